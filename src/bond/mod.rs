@@ -1,0 +1,219 @@
+//! Stiffness of one cement bond (paper section 2, Appendix A; PHYSICS-NOTES §2–§4).
+//!
+//! A bond of radius `a` (in R) joins two grains either at a precompressed contact of Hertz
+//! radius `b` or across a surface gap `h_m`. Its normal and tangential stiffnesses are the
+//! rigid-punch values (eqs. 7, 11) divided by a correction that depends on two dimensionless
+//! numbers only: β (β_n or β_t, eqs. 6, 10) and the shape number γ = h_m R/a² or δ = b/a.
+//! Three interchangeable [`BondModel`]s compute that correction:
+//! [`fit::FitModel`] (Appendix A), `slab` (the bond problem solved numerically) and `table`
+//! (slab results tabulated and interpolated).
+
+pub mod fit;
+
+use crate::material::Materials;
+use serde::{Deserialize, Serialize};
+
+/// Geometry of one bond before cementation, lengths in R.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum BondGeometry {
+    /// Precompressed contact (Fig. 2a): Hertz contact radius `b` ≥ 0, in R.
+    Contact { b: f64 },
+    /// Distant grains (Fig. 2b): surface gap `h_m` ≥ 0, in R.
+    Gap { h_m: f64 },
+}
+
+/// Dimensionless shape number of a bond.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Shape {
+    /// γ = h_m R / a² (gap bonds, Appendix A "distant grains").
+    Gamma(f64),
+    /// δ = b / a ∈ [0, 1] (precompressed contacts, Appendix A).
+    Delta(f64),
+}
+
+impl Shape {
+    /// The shape number of `geometry` for a bond of radius `a` (in R).
+    ///
+    /// A contact with b ≥ a is already bonded over radius b (PHYSICS-NOTES §3): it is
+    /// δ = 1 (a rigid punch of radius b); [`effective_radius`] gives that radius.
+    pub fn of(geometry: BondGeometry, a: f64) -> Shape {
+        match geometry {
+            BondGeometry::Contact { b } => Shape::Delta((b / a).min(1.0)),
+            BondGeometry::Gap { h_m } => Shape::Gamma(h_m / (a * a)),
+        }
+    }
+}
+
+/// Radius over which a bond acts, in R: `a`, or `b` for a contact whose Hertz radius
+/// already exceeds the cement radius (PHYSICS-NOTES §3: treated as δ = 1 with a := b).
+pub fn effective_radius(geometry: BondGeometry, a: f64) -> f64 {
+    match geometry {
+        BondGeometry::Contact { b } if b > a => b,
+        _ => a,
+    }
+}
+
+/// A stiffness ratio k/k^R (dimensionless) and whether the model extrapolated to get it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Ratio {
+    /// k_n/k_n^R or k_t/k_t^R, dimensionless, in (0, 1] for a physical model.
+    pub value: f64,
+    /// True when (β, shape) lies outside the model's validity range.
+    pub extrapolated: bool,
+}
+
+/// Which bond model to use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum BondModelKind {
+    /// Rigid punch corrected by the Appendix A fits (fast, ±5 % per the paper).
+    #[default]
+    Fit,
+    /// The bond problem of section 4 solved numerically (accurate path).
+    Slab,
+    /// Slab results tabulated over (β, γ) and (β, δ) and interpolated (fast path of slab).
+    Table,
+}
+
+impl BondModelKind {
+    /// Lowercase name as in the CLI and presets.
+    pub fn name(self) -> &'static str {
+        match self {
+            BondModelKind::Fit => "fit",
+            BondModelKind::Slab => "slab",
+            BondModelKind::Table => "table",
+        }
+    }
+}
+
+/// A bond model: the correction to the rigid punch as a function of β and shape.
+///
+/// Implementations are universal functions of these dimensionless numbers, so they are
+/// shared between threads and built once.
+pub trait BondModel: Send + Sync {
+    /// Which model this is.
+    fn kind(&self) -> BondModelKind;
+    /// k_n / k_n^R for β_n (eq. 6) and `shape`.
+    fn normal_ratio(&self, beta_n: f64, shape: Shape) -> Ratio;
+    /// k_t / k_t^R for β_t (eq. 10) and `shape`.
+    fn tangential_ratio(&self, beta_t: f64, shape: Shape) -> Ratio;
+}
+
+/// All four stiffnesses of one bond, internal units (see [`crate::units`]).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BondStiffness {
+    /// Radius over which the bond acts, in R ([`effective_radius`]).
+    pub a: f64,
+    /// Normal stiffness k_n, Ẽ_g R (eq. 1).
+    pub kn: f64,
+    /// Tangential stiffness k_t, Ẽ_g R (eq. 2).
+    pub kt: f64,
+    /// Rolling stiffness k_r = c0 a² k_n, Ẽ_g R³ (eq. 13).
+    pub kr: f64,
+    /// Pivoting stiffness k_p = c0 a² k_t, Ẽ_g R³ (eq. 13).
+    pub kp: f64,
+    /// True if the model extrapolated outside its validity range.
+    pub extrapolated: bool,
+}
+
+/// Stiffnesses of a bond of radius `a` (in R) with `geometry`, between grains of
+/// `materials`, with angular coefficient `c0` (eq. 13, dimensionless).
+///
+/// k_n = Ẽ_g a · (k_n/k_n^R)  (eq. 7), k_t = E*_g a · (k_t/k_t^R)  (eq. 11),
+/// k_r = c0 a² k_n, k_p = c0 a² k_t (eq. 13). In internal units Ẽ_g = R = 1.
+pub fn bond_stiffness(
+    model: &dyn BondModel,
+    materials: &Materials,
+    a: f64,
+    geometry: BondGeometry,
+    c0: f64,
+) -> BondStiffness {
+    let a_eff = effective_radius(geometry, a);
+    let shape = Shape::of(geometry, a_eff);
+    let rn = model.normal_ratio(materials.beta_n(a_eff), shape);
+    let rt = model.tangential_ratio(materials.beta_t(a_eff), shape);
+    let kn = a_eff * rn.value;
+    let kt = materials.e_star_over_e_tilde() * a_eff * rt.value;
+    BondStiffness {
+        a: a_eff,
+        kn,
+        kt,
+        kr: c0 * a_eff * a_eff * kn,
+        kp: c0 * a_eff * a_eff * kt,
+        extrapolated: rn.extrapolated || rt.extrapolated,
+    }
+}
+
+/// Rigid-limit angular coefficient c0 = (4-2ν_g)/3 implied by eq. (12), dimensionless.
+pub fn c0_rigid(nu_g: f64) -> f64 {
+    (4.0 - 2.0 * nu_g) / 3.0
+}
+
+/// Contact radius b (in R) of two identical Hertz spheres pressed by normal force `f_n`
+/// (in Ẽ_g R²): b = (3 F_N R / (4 Ẽ_g))^(1/3) (PHYSICS-NOTES §1).
+pub fn hertz_radius_from_force(f_n: f64) -> f64 {
+    (0.75 * f_n.max(0.0)).cbrt()
+}
+
+/// Contact radius b (in R) of two identical spheres with overlap `h` (in R):
+/// b = sqrt(R h / 2) (PHYSICS-NOTES §1).
+pub fn hertz_radius_from_overlap(h: f64) -> f64 {
+    (0.5 * h.max(0.0)).sqrt()
+}
+
+/// Coating-bond radius a (in R) for a gap `h_m` < 2Δ (eq. 14), lengths in R:
+/// a = sqrt((2Δ - h_m)R + Δ² - h_m²/4). Returns 0 when h_m ≥ 2Δ.
+pub fn coating_radius(delta: f64, h_m: f64) -> f64 {
+    let s = (2.0 * delta - h_m) + delta * delta - 0.25 * h_m * h_m;
+    if h_m >= 2.0 * delta || s <= 0.0 {
+        0.0
+    } else {
+        s.sqrt()
+    }
+}
+
+/// Coating-bond radius at a contact, a_0 = sqrt(2ΔR + Δ²) in R (eq. 15).
+pub fn coating_radius_contact(delta: f64) -> f64 {
+    (2.0 * delta + delta * delta).sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn coating_radius_at_zero_gap_is_a0() {
+        for d in [1e-3, 0.01, 0.055] {
+            let a = coating_radius(d, 0.0);
+            assert!((a - coating_radius_contact(d)).abs() < 1e-12);
+        }
+        // Paper section 3.2: Δ/R from 1e-3 to 0.055 gives a_0 from 0.0447 R to 0.336 R.
+        assert!((coating_radius_contact(1e-3) - 0.0447).abs() < 1e-4);
+        assert!((coating_radius_contact(0.055) - 0.336).abs() < 1e-3);
+        assert_eq!(coating_radius(0.01, 0.02), 0.0);
+    }
+
+    #[test]
+    fn hertz_radius_from_force_and_overlap_agree() {
+        // F_N = (Ẽ sqrt(d)/3) h^{3/2} with d = 2 in units of R, Ẽ = 1.
+        let h: f64 = 2.7e-4 * 2.0;
+        let f = 2f64.sqrt() / 3.0 * h.powf(1.5);
+        let b1 = hertz_radius_from_force(f);
+        let b2 = hertz_radius_from_overlap(h);
+        assert!((b1 - b2).abs() < 1e-12 * b2.max(1.0), "{b1} {b2}");
+    }
+
+    #[test]
+    fn contact_wider_than_cement_is_a_rigid_punch_of_radius_b() {
+        let m = Materials::HYDRATE;
+        let s = bond_stiffness(
+            &fit::FitModel,
+            &m,
+            0.05,
+            BondGeometry::Contact { b: 0.08 },
+            1.0,
+        );
+        assert_eq!(s.a, 0.08);
+        assert!(s.kn <= 0.08 * (1.0 + 1e-2));
+    }
+}

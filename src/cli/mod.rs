@@ -1,0 +1,32 @@
+//! The command line: one file per subcommand, each a thin client of the engine.
+//! Every error reaches `main` as one line and exit status 2.
+
+use clap::{Parser, Subcommand};
+
+pub mod bond;
+
+/// cempack: elasticity of cemented granular packs (Theocharis, Roux, Langlois 2020).
+#[derive(Debug, Parser)]
+#[command(name = "cempack", version, about)]
+pub struct Cli {
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// Subcommands. Without one, cempack opens the terminal application (or, with no
+/// terminal, prints a headless solve of the default preset).
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Stiffness of one cement bond (paper section 2, Appendix A).
+    Bond(bond::BondArgs),
+}
+
+/// Run the parsed command line.
+pub fn run(cli: Cli) -> crate::Result<()> {
+    match cli.command {
+        Some(Command::Bond(a)) => bond::run(a),
+        None => Err(crate::Error::NotYet(
+            "the terminal application (issue 6); try `cempack --help`".into(),
+        )),
+    }
+}

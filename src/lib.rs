@@ -1,0 +1,22 @@
+//! # cempack
+//!
+//! How cement bonds stiffen a granular material: a reproduction and extension of
+//! Theocharis, Roux & Langlois, *Elasticity of model weakly cemented granular materials:
+//! a numerical study*, IJSS 193–194 (2020).
+//!
+//! The engine (every module except [`cli`] and [`tui`]) never imports ratatui, crossterm or
+//! clap; the command line and the terminal application are thin clients of
+//! [`scenario`]. Units: see [`units`].
+
+pub mod bond;
+pub mod error;
+pub mod material;
+pub mod network;
+pub mod pack;
+pub mod scenario;
+pub mod units;
+
+pub mod cli;
+pub mod tui;
+
+pub use error::{Error, Result};
