@@ -9,6 +9,7 @@
 //! [`scenario`]. Units: see [`units`].
 
 pub mod bond;
+pub mod dem;
 pub mod error;
 pub mod material;
 pub mod network;

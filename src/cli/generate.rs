@@ -1,0 +1,160 @@
+//! `cempack generate`: assemble a pack by DEM (paper section 3.1) and save it, with
+//! checkpoints so that an interrupted run resumes with `--resume` and loses nothing.
+
+use crate::dem::DemParams;
+use crate::dem::checkpoint;
+use crate::dem::measure::stats;
+use crate::dem::progress::Progress;
+use crate::dem::protocol::Protocol;
+use crate::dem::run::Run;
+use crate::error::{Error, Result};
+use clap::Args;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// Arguments of `cempack generate`.
+#[derive(Debug, Args)]
+pub struct GenerateArgs {
+    /// Assembly protocol: A, B, C, D or L (paper section 3.1).
+    #[arg(long, default_value = "D")]
+    pub protocol: String,
+    /// Number of grains.
+    #[arg(long, default_value_t = 4000)]
+    pub n: usize,
+    /// Assembly pressure, Pa.
+    #[arg(long, default_value_t = 1.0e5)]
+    pub pressure: f64,
+    /// Further pressures (Pa), comma-separated, reached quasi-statically after assembly;
+    /// a pack is saved at each.
+    #[arg(long, value_delimiter = ',')]
+    pub path: Vec<f64>,
+    /// RNG seed of the initial gas.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Final friction coefficient μ.
+    #[arg(long, default_value_t = 0.3)]
+    pub friction: f64,
+    /// Output pack (native format); with a path, levels after the first get `_p{PA}` suffixes.
+    #[arg(long, default_value = "pack.cpk")]
+    pub out: PathBuf,
+    /// Resume from the checkpoint `<out>.ckpt` if it exists.
+    #[arg(long)]
+    pub resume: bool,
+    /// Seconds between checkpoints.
+    #[arg(long, default_value_t = 60.0)]
+    pub checkpoint_every: f64,
+    /// Largest inertial number during compression (quasi-static: small).
+    #[arg(long, default_value_t = 1e-3)]
+    pub inertial: f64,
+    /// Rate-cap multiplier while the pack is still a gas (< 1 contact per grain).
+    #[arg(long, default_value_t = 1.0)]
+    pub gas_factor: f64,
+    /// No progress output.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// Checkpoint path for output `out`.
+pub fn checkpoint_path(out: &Path) -> PathBuf {
+    let mut s = out.as_os_str().to_owned();
+    s.push(".ckpt");
+    PathBuf::from(s)
+}
+
+/// File name of level `k` of the path (`out` itself for the first).
+pub fn level_path(out: &Path, k: usize, pressure_pa: f64) -> PathBuf {
+    if k == 0 {
+        return out.to_path_buf();
+    }
+    let stem = out
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_default();
+    let ext = out
+        .extension()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "cpk".into());
+    out.with_file_name(format!("{stem}_p{pressure_pa:.0}.{ext}"))
+}
+
+/// Run `cempack generate`.
+pub fn run(a: GenerateArgs) -> Result<()> {
+    let protocol: Protocol = a.protocol.parse()?;
+    if !(a.friction.is_finite() && a.friction >= 0.0) {
+        return Err(Error::param("friction", a.friction, "must be ≥ 0"));
+    }
+    let mut path = vec![a.pressure];
+    path.extend(&a.path);
+    for (name, v) in [("inertial", a.inertial), ("gas-factor", a.gas_factor)] {
+        if !(v.is_finite() && v > 0.0) {
+            return Err(Error::param(name, v, "must be > 0"));
+        }
+    }
+    let mut params = DemParams {
+        friction: a.friction,
+        ..DemParams::default()
+    };
+    params.controller.inertial_max = a.inertial;
+    params.controller.gas_factor = a.gas_factor;
+    let ck = checkpoint_path(&a.out);
+    let mut run = if a.resume && ck.exists() {
+        let r = checkpoint::load(&ck)?;
+        eprintln!(
+            "resuming from {} at step {} (stage {})",
+            ck.display(),
+            r.sim.steps,
+            r.stage + 1
+        );
+        r
+    } else {
+        Run::new(params, protocol, a.n, &path, a.seed)?
+    };
+    let mut progress = Progress::new(a.quiet);
+    let t0 = Instant::now();
+    let mut last_ck = Instant::now();
+    let mut written = run.levels.len();
+    while !run.done() {
+        run.advance(2000, 500, &mut |s| progress.update(s));
+        while written < run.levels.len() {
+            write_level(&run, written, &a.out, &progress)?;
+            written += 1;
+        }
+        if last_ck.elapsed().as_secs_f64() >= a.checkpoint_every && !run.done() {
+            checkpoint::save(&run, &ck)?;
+            last_ck = Instant::now();
+        }
+    }
+    progress.finish();
+    let _ = std::fs::remove_file(&ck);
+    eprintln!(
+        "done: {} steps, {:.1} s wall (this session), τ = {:.3e} s, dt = {:.3} τ",
+        run.sim.steps,
+        t0.elapsed().as_secs_f64(),
+        run.params.tau_s(),
+        run.sim.dt
+    );
+    Ok(())
+}
+
+fn write_level(run: &Run, k: usize, out: &Path, progress: &Progress) -> Result<()> {
+    let lv = &run.levels[k];
+    let p = level_path(out, k, lv.pack.meta.pressure_pa);
+    crate::dem::save_pack(&lv.pack, &p)?;
+    let st = stats(&lv.pack);
+    let m = &lv.measures;
+    progress.println(&format!(
+        "saved {}: P {:.4e} Pa Φ {:.4} z {:.3} z* {:.3} x0 {:.2} % | criterion: unbalanced {:.2e} |P/Pt-1| {:.1e} Ek/Ee {:.1e} {} in {} steps",
+        p.display(),
+        lv.pack.meta.pressure_pa,
+        st.phi,
+        st.z,
+        st.z_star,
+        100.0 * st.x0,
+        m.unbalanced,
+        (m.pressure_ratio - 1.0).abs(),
+        m.kinetic,
+        if lv.converged { "met" } else { "NOT MET" },
+        lv.steps
+    ));
+    Ok(())
+}

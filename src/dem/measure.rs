@@ -1,0 +1,85 @@
+//! Pack statistics of Table 1: Φ, z, rattler fraction x0 and z* = z/(1 − x0) (eq. 17).
+//!
+//! Rattlers: grains with fewer than 2 force-carrying contacts, removed repeatedly
+//! (PHYSICS-NOTES §3, "before cementation (x0): the same rule on force-carrying contacts").
+
+use crate::pack::Pack;
+
+/// Φ, z (all grains), x0 and z* of a pack.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct PackStats {
+    /// Solid fraction.
+    pub phi: f64,
+    /// Force-carrying contacts per grain, 2 N_c / N.
+    pub z: f64,
+    /// Rattler fraction x0.
+    pub x0: f64,
+    /// Coordination number of the non-rattlers, 2 N_c' / (N (1 − x0)).
+    pub z_star: f64,
+}
+
+/// `kept[g]` after removing, repeatedly, grains with fewer than 2 contacts.
+pub fn non_rattlers(n: usize, contacts: &[(u32, u32)]) -> Vec<bool> {
+    let mut deg = vec![0usize; n];
+    for &(i, j) in contacts {
+        deg[i as usize] += 1;
+        deg[j as usize] += 1;
+    }
+    let mut adj_start = vec![0usize; n + 1];
+    for g in 0..n {
+        adj_start[g + 1] = adj_start[g] + deg[g];
+    }
+    let mut fill = adj_start.clone();
+    let mut adj = vec![0u32; adj_start[n]];
+    for &(i, j) in contacts {
+        adj[fill[i as usize]] = j;
+        fill[i as usize] += 1;
+        adj[fill[j as usize]] = i;
+        fill[j as usize] += 1;
+    }
+    let mut kept = vec![true; n];
+    let mut stack: Vec<usize> = (0..n).filter(|&g| deg[g] < 2).collect();
+    while let Some(g) = stack.pop() {
+        if !kept[g] {
+            continue;
+        }
+        kept[g] = false;
+        for &o in &adj[adj_start[g]..adj_start[g + 1]] {
+            let o = o as usize;
+            if kept[o] {
+                deg[o] -= 1;
+                if deg[o] < 2 {
+                    stack.push(o);
+                }
+            }
+        }
+    }
+    kept
+}
+
+/// Table-1 statistics of `pack` (contacts with F_N > 0 carry force).
+pub fn stats(pack: &Pack) -> PackStats {
+    let n = pack.n();
+    let c: Vec<(u32, u32)> = pack
+        .contacts
+        .iter()
+        .filter(|c| c.f_n > 0.0)
+        .map(|c| (c.i, c.j))
+        .collect();
+    let kept = non_rattlers(n, &c);
+    let nk = kept.iter().filter(|&&k| k).count();
+    let ck = c
+        .iter()
+        .filter(|&&(i, j)| kept[i as usize] && kept[j as usize])
+        .count();
+    PackStats {
+        phi: pack.solid_fraction(),
+        z: 2.0 * c.len() as f64 / n.max(1) as f64,
+        x0: 1.0 - nk as f64 / n.max(1) as f64,
+        z_star: if nk > 0 {
+            2.0 * ck as f64 / nk as f64
+        } else {
+            0.0
+        },
+    }
+}

@@ -1,0 +1,103 @@
+//! The DEM generator of initial states (paper section 3.1, Tables 1–2; PHYSICS-NOTES §6).
+//!
+//! A real discrete element simulation: N identical spheres in a periodic cubic cell, Hertz
+//! normal contact, Mindlin tangential stiffness, Coulomb friction, viscous normal damping
+//! ([`contact`]); velocity-Verlet integration ([`sim`]) with a Verlet list built from cell lists
+//! ([`neighbor`]); an isotropic stress-controlled cell and an equilibrium criterion
+//! ([`control`]); the assembly protocols ([`protocol`]) run as a resumable stage machine
+//! ([`run`]) with checkpoints ([`checkpoint`]).
+//!
+//! # Reduced units (internal)
+//!
+//! | quantity | unit |
+//! |---|---|
+//! | length | grain radius R |
+//! | force | Ẽ_g R² (as the rest of the engine, [`crate::units`]) |
+//! | mass | grain mass m = ρ (4/3)π R³ |
+//! | time | τ = √(m / (Ẽ_g R)) (1.84e-8 s for glass beads of d = 0.1 mm) |
+//! | stress | Ẽ_g (P = 100 kPa is 1.3e-6) |
+//!
+//! Dimensionless results (Φ, z, x0) then depend only on κ = (Ẽ_g/P)^(2/3) (eq. 16), ν, μ, ζ
+//! and the inertial number; R and the density only set the SI time.
+//!
+//! # Determinism
+//!
+//! Pair forces are computed in parallel (rayon) but summed onto grains in a fixed sequential
+//! order, so a run is bitwise reproducible for a given seed, whatever the thread count.
+
+pub mod checkpoint;
+pub mod cohesion;
+pub mod contact;
+pub mod control;
+pub mod measure;
+pub mod neighbor;
+pub mod progress;
+pub mod protocol;
+pub mod run;
+pub mod sim;
+
+use crate::material::Grain;
+use control::{Controller, Equilibrium};
+use serde::{Deserialize, Serialize};
+
+/// Every parameter of an assembly, with its default.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DemParams {
+    /// Grain material (glass: 70 GPa, ν 0.3, 2500 kg/m³).
+    pub grain: Grain,
+    /// Grain radius R, m (default 5e-5: d = 0.1 mm, as the LAMMPS reference).
+    pub radius_m: f64,
+    /// Final friction coefficient μ (default 0.3).
+    pub friction: f64,
+    /// Normal damping, fraction of critical ζ (default 0.98).
+    pub damping: f64,
+    /// Solid fraction of the initial gas Φ0 (default 0.30).
+    pub phi0: f64,
+    /// Rms velocity per component of the initial gas, R/τ (default 3.7e-4, about 1 m/s).
+    pub gas_speed: f64,
+    /// Time step as a fraction of √(m*/K) ([`run::Run::dt_for`]) (default 0.15).
+    pub dt_factor: f64,
+    /// Verlet skin, R (default 0.2).
+    pub skin: f64,
+    /// Stress controller (the target pressure is set per stage).
+    pub controller: Controller,
+    /// Static-equilibrium criterion.
+    pub equilibrium: Equilibrium,
+    /// Steps between criterion checks (default 50).
+    pub check_every: u64,
+    /// Step limit of one stage (default 5 000 000): the stage ends unconverged there.
+    pub max_stage_steps: u64,
+}
+
+impl Default for DemParams {
+    fn default() -> Self {
+        DemParams {
+            grain: Grain::GLASS,
+            radius_m: 5e-5,
+            friction: 0.3,
+            damping: 0.98,
+            phi0: 0.30,
+            gas_speed: 3.7e-4,
+            dt_factor: 0.15,
+            skin: 0.2,
+            controller: Controller::new(1.0),
+            equilibrium: Equilibrium::default(),
+            check_every: 50,
+            max_stage_steps: 5_000_000,
+        }
+    }
+}
+
+impl DemParams {
+    /// The time unit τ = √(m/(Ẽ_g R)), s.
+    pub fn tau_s(&self) -> f64 {
+        let m = self.grain.density_kg_m3 * 4.0 / 3.0 * std::f64::consts::PI * self.radius_m.powi(3);
+        (m / (self.grain.e_tilde_pa() * self.radius_m)).sqrt()
+    }
+}
+
+/// Save a pack in the native format (JSON until the native `pack::save` lands).
+pub fn save_pack(pack: &crate::pack::Pack, path: &std::path::Path) -> crate::Result<()> {
+    let s = serde_json::to_string(pack).map_err(|e| crate::Error::io(path.display(), e))?;
+    std::fs::write(path, s).map_err(|e| crate::Error::io(path.display(), e))
+}

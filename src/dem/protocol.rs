@@ -1,0 +1,159 @@
+//! Assembly protocols A, B, C, D, L and pressure paths (paper section 3.1; PHYSICS-NOTES §6),
+//! as a list of [`Stage`]s run one after the other by [`super::run::Run`].
+//!
+//! * D: direct compression from the gas with μ (0.3).
+//! * A: compression with μ = 0 to equilibrium, then μ switched on and equilibrium again.
+//! * B: as A with μ = 0.02 during assembly.
+//! * C: frictionless equilibrium, lengths dilated by `C_DILATION` (1 %), mixed at fixed volume
+//!   without friction or damping (random velocities, `C_MIX_DURATION`), then compressed with μ.
+//! * L: compression with capillary cohesion ([`super::cohesion`]) to a low pressure
+//!   `L_WET_PRESSURE_RATIO` × P, then the menisci removed (dried) and compressed with μ to P.
+//!
+//! After the assembly pressure, each further level of the path is a quasi-static pressure
+//! step with μ, and a pack is saved at each level.
+
+use super::sim::Cohesion;
+use serde::{Deserialize, Serialize};
+
+/// Protocol letters of the paper's states.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Protocol {
+    A,
+    B,
+    C,
+    D,
+    L,
+}
+
+impl std::str::FromStr for Protocol {
+    type Err = crate::Error;
+    fn from_str(s: &str) -> crate::Result<Self> {
+        match s.trim().to_ascii_uppercase().as_str() {
+            "A" => Ok(Protocol::A),
+            "B" => Ok(Protocol::B),
+            "C" => Ok(Protocol::C),
+            "D" => Ok(Protocol::D),
+            "L" => Ok(Protocol::L),
+            _ => Err(crate::Error::param(
+                "protocol",
+                s,
+                "expected one of A, B, C, D, L",
+            )),
+        }
+    }
+}
+
+impl std::fmt::Display for Protocol {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{self:?}")
+    }
+}
+
+/// Friction during assembly of protocol B (dimensionless).
+pub const B_FRICTION: f64 = 0.02;
+/// Protocol C: factor applied to all lengths before mixing (1 % dilation).
+pub const C_DILATION: f64 = 1.01;
+/// Protocol C: mixing time at fixed volume, τ.
+pub const C_MIX_DURATION: f64 = 2.0e4;
+/// Protocol C: rms velocity per component given for mixing, in units of √(P/ρ)·(1/10).
+pub const C_MIX_SPEED: f64 = 0.1;
+/// Protocol L: wet assembly pressure as a fraction of the final pressure.
+pub const L_WET_PRESSURE_RATIO: f64 = 0.02;
+/// Protocol L: meniscus force f0 in units of P_wet d² (reduced pressure P* = P d²/f0 = 0.1).
+pub const L_MENISCUS_FORCE: f64 = 10.0;
+/// Protocol L: meniscus rupture distance, R.
+pub const L_RUPTURE: f64 = 0.05;
+
+/// One stage of an assembly.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Stage {
+    /// Servo the cell to `pressure` (Ẽ_g) with friction `friction` (and optional menisci:
+    /// `cohesion` = (f0 in Ẽ_g R², rupture in R)), run to static equilibrium; `save` keeps a pack.
+    Equilibrate {
+        pressure: f64,
+        friction: f64,
+        cohesion: Option<(f64, f64)>,
+        save: bool,
+    },
+    /// Multiply all lengths (cell and positions) by `factor`.
+    Dilate { factor: f64 },
+    /// Fixed volume, μ = 0, no damping, fresh random velocities of rms `v0` (R/τ) per
+    /// component, for `duration` τ.
+    Mix { v0: f64, duration: f64, seed: u64 },
+}
+
+impl Stage {
+    /// Short label for logs.
+    pub fn label(&self) -> String {
+        match self {
+            Stage::Equilibrate {
+                pressure,
+                friction,
+                cohesion,
+                ..
+            } => format!(
+                "equilibrate P={:.3e} Ẽ μ={friction}{}",
+                pressure,
+                if cohesion.is_some() { " wet" } else { "" }
+            ),
+            Stage::Dilate { factor } => format!("dilate ×{factor}"),
+            Stage::Mix { duration, .. } => format!("mix {duration:.0} τ"),
+        }
+    }
+    /// Capillary cohesion of an equilibrate stage.
+    pub fn cohesion(&self) -> Option<Cohesion> {
+        match self {
+            Stage::Equilibrate {
+                cohesion: Some((f0, rupture)),
+                ..
+            } => Some(Cohesion {
+                f0: *f0,
+                rupture: *rupture,
+            }),
+            _ => None,
+        }
+    }
+}
+
+/// The stages of `protocol` at assembly pressure `path[0]` then the other levels of `path`
+/// (pressures in Ẽ_g), with final friction `mu`.
+pub fn stages(protocol: Protocol, path: &[f64], mu: f64, seed: u64) -> Vec<Stage> {
+    let p0 = path[0];
+    let eq = |pressure: f64, friction: f64, save: bool| Stage::Equilibrate {
+        pressure,
+        friction,
+        cohesion: None,
+        save,
+    };
+    let mut s = match protocol {
+        Protocol::D => vec![eq(p0, mu, true)],
+        Protocol::A => vec![eq(p0, 0.0, false), eq(p0, mu, true)],
+        Protocol::B => vec![eq(p0, B_FRICTION, false), eq(p0, mu, true)],
+        Protocol::C => vec![
+            eq(p0, 0.0, false),
+            Stage::Dilate { factor: C_DILATION },
+            Stage::Mix {
+                v0: C_MIX_SPEED * (p0 / super::control::RHO).sqrt(),
+                duration: C_MIX_DURATION,
+                seed: seed ^ 0x5eed_c0de,
+            },
+            eq(p0, mu, true),
+        ],
+        Protocol::L => {
+            let pw = L_WET_PRESSURE_RATIO * p0;
+            vec![
+                Stage::Equilibrate {
+                    pressure: pw,
+                    friction: mu,
+                    cohesion: Some((L_MENISCUS_FORCE * pw * 4.0, L_RUPTURE)),
+                    save: false,
+                },
+                eq(p0, mu, true),
+            ]
+        }
+    };
+    for &p in &path[1..] {
+        s.push(eq(p, mu, true));
+    }
+    s
+}
