@@ -8,7 +8,10 @@
 //! [`fit::FitModel`] (Appendix A), `slab` (the bond problem solved numerically) and `table`
 //! (slab results tabulated and interpolated).
 
+pub mod elliptic;
 pub mod fit;
+pub mod slab;
+pub mod table;
 
 use crate::material::Materials;
 use serde::{Deserialize, Serialize};
@@ -76,6 +79,28 @@ pub enum BondModelKind {
 }
 
 impl BondModelKind {
+    /// The model of this kind, ready to share between threads: the fit, the default slab
+    /// ([`slab::SlabModel::default`], relative error ≤ 1e-4), or the process-wide table
+    /// ([`table::TableModel::shared`], built on first use).
+    pub fn build(self) -> std::sync::Arc<dyn BondModel> {
+        match self {
+            BondModelKind::Fit => std::sync::Arc::new(fit::FitModel),
+            BondModelKind::Slab => std::sync::Arc::new(slab::SlabModel::default()),
+            BondModelKind::Table => table::TableModel::shared(),
+        }
+    }
+
+    /// Parse a lowercase name ("fit", "slab", "table").
+    pub fn parse(name: &str) -> Option<BondModelKind> {
+        [
+            BondModelKind::Fit,
+            BondModelKind::Slab,
+            BondModelKind::Table,
+        ]
+        .into_iter()
+        .find(|k| k.name() == name)
+    }
+
     /// Lowercase name as in the CLI and presets.
     pub fn name(self) -> &'static str {
         match self {

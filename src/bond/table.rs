@@ -1,0 +1,242 @@
+//! The slab model tabulated once over (β, γ) and (β, δ) and interpolated (the fast path of
+//! [`super::slab`]).
+//!
+//! k/k^R is a universal function of β and the shape number (the tangential problem is the same
+//! equation with β_t in Johnson's approximation, so one table serves both and does not depend
+//! on ν_g). Axes: x = ln(1 + β/[`BETA_SCALE`]) up to β = [`TABLE_BETA_MAX`], y = ln(1 + γ/[`GAMMA_SCALE`])
+//! on [0, ln(1 + [`TABLE_GAMMA_MAX`]/γ_s)] (log-spaced: the stiffness varies over decades of
+//! β and γ), Interpolation is bicubic Catmull-Rom (C¹, error
+//! O(h³)) of k/k^R. The table is built lazily, once per process, by [`TableModel::shared`]
+//! (an immutable cache); outside its axes the model falls back to a slab solve and reports
+//! the slab's extrapolation flag.
+
+use super::slab::{SlabModel, slab_extrapolates};
+use super::{BondModel, BondModelKind, Ratio, Shape};
+use std::sync::{Arc, OnceLock};
+
+/// Largest β tabulated (= the slab's validated range).
+pub const TABLE_BETA_MAX: f64 = super::slab::SLAB_BETA_MAX;
+/// Largest γ tabulated (covers the fits' γ ≤ 750).
+pub const TABLE_GAMMA_MAX: f64 = 1000.0;
+/// Scale of the β axis: x = ln(1 + β/BETA_SCALE) (k/k^R ≈ 1 - Cβ ln(1/β) at small β needs
+/// nodes below β ~ 0.1).
+pub const BETA_SCALE: f64 = 0.05;
+/// Scale of the γ axis: y = ln(1 + γ/GAMMA_SCALE).
+pub const GAMMA_SCALE: f64 = 0.01;
+/// Nodes along β.
+pub const N_BETA: usize = 64;
+/// Nodes along γ.
+pub const N_GAMMA: usize = 64;
+/// Nodes along δ.
+pub const N_DELTA: usize = 48;
+
+/// A function tabulated on a uniform 2-D grid, interpolated by bicubic Catmull-Rom.
+#[derive(Clone, Debug)]
+pub struct Grid2 {
+    /// Upper end of the x axis (the lower end is 0).
+    pub x_max: f64,
+    /// Upper end of the y axis (the lower end is 0).
+    pub y_max: f64,
+    nx: usize,
+    ny: usize,
+    /// values[i * ny + j] = f(x_i, y_j).
+    values: Vec<f64>,
+}
+
+impl Grid2 {
+    /// Tabulate `f(x, y)` on nx × ny nodes over [0, x_max] × [0, y_max].
+    pub fn build(
+        nx: usize,
+        ny: usize,
+        x_max: f64,
+        y_max: f64,
+        mut f: impl FnMut(f64, f64) -> f64,
+    ) -> Grid2 {
+        let mut values = Vec::with_capacity(nx * ny);
+        for i in 0..nx {
+            for j in 0..ny {
+                let x = x_max * i as f64 / (nx - 1) as f64;
+                let y = y_max * j as f64 / (ny - 1) as f64;
+                values.push(f(x, y));
+            }
+        }
+        Grid2 {
+            x_max,
+            y_max,
+            nx,
+            ny,
+            values,
+        }
+    }
+
+    /// Value at node (i, j), with linear extension by one node beyond each edge.
+    #[inline]
+    fn at(&self, i: isize, j: isize) -> f64 {
+        let (nx, ny) = (self.nx as isize, self.ny as isize);
+        let v = |i: isize, j: isize| self.values[(i * ny + j) as usize];
+        let ci = i.clamp(0, nx - 1);
+        let cj = j.clamp(0, ny - 1);
+        let base = v(ci, cj);
+        let mut out = base;
+        if i != ci {
+            let inner = if i < 0 { 1 } else { nx - 2 };
+            out += base - v(inner, cj);
+        }
+        if j != cj {
+            let inner = if j < 0 { 1 } else { ny - 2 };
+            out += base - v(ci, inner);
+        }
+        out
+    }
+
+    /// Interpolated value at (x, y), both inside the axes.
+    #[inline]
+    pub fn eval(&self, x: f64, y: f64) -> f64 {
+        let fx = (x / self.x_max * (self.nx - 1) as f64).clamp(0.0, (self.nx - 1) as f64);
+        let fy = (y / self.y_max * (self.ny - 1) as f64).clamp(0.0, (self.ny - 1) as f64);
+        let i = (fx as isize).min(self.nx as isize - 2);
+        let j = (fy as isize).min(self.ny as isize - 2);
+        let wx = catmull_rom(fx - i as f64);
+        let wy = catmull_rom(fy - j as f64);
+        let mut s = 0.0;
+        for (a, wa) in wx.iter().enumerate() {
+            let mut r = 0.0;
+            for (b, wb) in wy.iter().enumerate() {
+                r += wb * self.at(i - 1 + a as isize, j - 1 + b as isize);
+            }
+            s += wa * r;
+        }
+        s
+    }
+}
+
+/// Catmull-Rom weights of the nodes -1, 0, 1, 2 at fraction t ∈ [0, 1].
+#[inline]
+fn catmull_rom(t: f64) -> [f64; 4] {
+    let t2 = t * t;
+    let t3 = t2 * t;
+    [
+        0.5 * (-t3 + 2.0 * t2 - t),
+        0.5 * (3.0 * t3 - 5.0 * t2 + 2.0),
+        0.5 * (-3.0 * t3 + 4.0 * t2 + t),
+        0.5 * (t3 - t2),
+    ]
+}
+
+/// The table model: gap and contact tables of the slab model, and the slab for fall-back.
+#[derive(Debug)]
+pub struct TableModel {
+    gap: Grid2,
+    contact: Grid2,
+    slab: SlabModel,
+}
+
+/// β axis of the contact table.
+fn x_of(beta: f64) -> f64 {
+    (beta / BETA_SCALE).ln_1p()
+}
+/// γ axis of the gap table.
+fn y_of(gamma: f64) -> f64 {
+    (gamma / GAMMA_SCALE).ln_1p()
+}
+/// β axis of the gap table at γ: the slab term is β(γ + ρ²), so k/k^R changes where β(1+γ)
+/// is of order 1; u = ln(1 + β(1+γ)) / ln(1 + β_max(1+γ)) ∈ [0, 1] follows that scale.
+fn u_of(beta: f64, gamma: f64) -> f64 {
+    (beta * (1.0 + gamma) / BETA_SCALE).ln_1p()
+        / (TABLE_BETA_MAX * (1.0 + gamma) / BETA_SCALE).ln_1p()
+}
+/// δ axis of the contact table: δ = sin²(πv/2), refined at both ends (k/k^R changes fast
+/// at small δ when β is large, and as (1-δ)^p near the full contact δ = 1).
+fn delta_of_v(v: f64) -> f64 {
+    (0.5 * std::f64::consts::PI * v).sin().powi(2)
+}
+/// Inverse of [`delta_of_v`].
+fn v_of(delta: f64) -> f64 {
+    delta.sqrt().asin() * std::f64::consts::FRAC_2_PI
+}
+/// Inverse of [`u_of`] at fixed γ.
+fn beta_of_u(u: f64, gamma: f64) -> f64 {
+    BETA_SCALE * (u * (TABLE_BETA_MAX * (1.0 + gamma) / BETA_SCALE).ln_1p()).exp_m1()
+        / (1.0 + gamma)
+}
+
+impl TableModel {
+    /// Tabulate `slab` (every node is one slab solve; ~0.1 s with the default slab).
+    pub fn build(slab: SlabModel) -> TableModel {
+        let x_max = x_of(TABLE_BETA_MAX);
+        let gap = Grid2::build(N_BETA, N_GAMMA, 1.0, y_of(TABLE_GAMMA_MAX), |u, y| {
+            let gamma = GAMMA_SCALE * y.exp_m1();
+            slab.ratio(beta_of_u(u, gamma), Shape::Gamma(gamma)).ln()
+        });
+        let contact = build_contact(&slab, x_max);
+        TableModel { gap, contact, slab }
+    }
+
+    /// The process-wide table of the default slab model, built on first use.
+    pub fn shared() -> Arc<TableModel> {
+        static TABLE: OnceLock<Arc<TableModel>> = OnceLock::new();
+        TABLE
+            .get_or_init(|| Arc::new(TableModel::build(SlabModel::default())))
+            .clone()
+    }
+
+    /// The slab model the table was built from.
+    pub fn slab(&self) -> &SlabModel {
+        &self.slab
+    }
+
+    /// k/k^R from the table, or from a slab solve outside the axes.
+    #[inline]
+    pub fn ratio(&self, beta: f64, shape: Shape) -> Ratio {
+        let inside_beta = (0.0..=TABLE_BETA_MAX).contains(&beta);
+        let value = match shape {
+            Shape::Gamma(g) if inside_beta && (0.0..=TABLE_GAMMA_MAX).contains(&g) => {
+                Some(self.gap.eval(u_of(beta, g), y_of(g)).exp())
+            }
+            Shape::Delta(d) if inside_beta && (0.0..=1.0).contains(&d) => {
+                Some(self.contact.eval(x_of(beta), v_of(d)).exp().min(1.0))
+            }
+            _ => None,
+        };
+        match value {
+            Some(value) => Ratio {
+                value,
+                extrapolated: false,
+            },
+            None => Ratio {
+                value: self.slab.ratio(beta, shape),
+                extrapolated: slab_extrapolates(beta, shape),
+            },
+        }
+    }
+}
+
+/// The (β, δ) table: the contact mesh depends on δ, so build one column of β per δ node
+/// with a reused pair of solvers.
+fn build_contact(slab: &SlabModel, x_max: f64) -> Grid2 {
+    let mut cols: Vec<Vec<f64>> = Vec::with_capacity(N_DELTA);
+    for j in 0..N_DELTA {
+        let d = delta_of_v(j as f64 / (N_DELTA - 1) as f64);
+        cols.push(slab.column(
+            d,
+            (0..N_BETA).map(|i| BETA_SCALE * (x_max * i as f64 / (N_BETA - 1) as f64).exp_m1()),
+        ));
+    }
+    Grid2::build(N_BETA, N_DELTA, x_max, 1.0, |x, y| {
+        let i = (x / x_max * (N_BETA - 1) as f64).round() as usize;
+        let j = (y * (N_DELTA - 1) as f64).round() as usize;
+        cols[j][i].ln()
+    })
+}
+
+impl BondModel for TableModel {
+    fn kind(&self) -> BondModelKind {
+        BondModelKind::Table
+    }
+    fn normal_ratio(&self, beta_n: f64, shape: Shape) -> Ratio {
+        self.ratio(beta_n, shape)
+    }
+    fn tangential_ratio(&self, beta_t: f64, shape: Shape) -> Ratio {
+        self.ratio(beta_t, shape)
+    }
+}
