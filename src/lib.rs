@@ -10,6 +10,7 @@
 
 pub mod bond;
 pub mod error;
+pub mod estimates;
 pub mod material;
 pub mod network;
 pub mod pack;

@@ -4,6 +4,7 @@
 use clap::{Parser, Subcommand};
 
 pub mod bond;
+pub mod dn;
 
 /// cempack: elasticity of cemented granular packs (Theocharis, Roux, Langlois 2020).
 #[derive(Debug, Parser)]
@@ -19,12 +20,15 @@ pub struct Cli {
 pub enum Command {
     /// Stiffness of one cement bond (paper section 2, Appendix A).
     Bond(bond::BondArgs),
+    /// Dvorkin-Nur cemented-sand moduli and velocities (PHYSICS-NOTES §5).
+    Dn(dn::DnArgs),
 }
 
 /// Run the parsed command line.
 pub fn run(cli: Cli) -> crate::Result<()> {
     match cli.command {
         Some(Command::Bond(a)) => bond::run(a),
+        Some(Command::Dn(a)) => dn::run(a),
         None => Err(crate::Error::NotYet(
             "the terminal application (issue 6); try `cempack --help`".into(),
         )),

@@ -1,0 +1,107 @@
+//! `cempack dn`: the Dvorkin-Nur cemented-sand moduli (PHYSICS-NOTES §5).
+
+use super::bond::MaterialArgs;
+use crate::error::{Error, Result};
+use crate::estimates::dvorkin_nur::{DnScheme, dvorkin_nur};
+use crate::estimates::{dry_density, velocities_m_s};
+use clap::Args;
+
+/// Arguments of `cempack dn`.
+#[derive(Debug, Args)]
+pub struct DnArgs {
+    /// Porosity φ₀ before cementation, in (0, 1).
+    #[arg(long, allow_negative_numbers = true)]
+    pub porosity: f64,
+    /// Coordination number C (> 0).
+    #[arg(long, allow_negative_numbers = true)]
+    pub coordination: f64,
+    /// Cement saturation S (cement volume / pore volume), in [0, 1].
+    #[arg(long, allow_negative_numbers = true)]
+    pub saturation: f64,
+    /// 1: cement at contacts; 2: cement coating the grains.
+    #[arg(long, default_value_t = 2)]
+    pub scheme: u32,
+    #[command(flatten)]
+    pub materials: MaterialArgs,
+    /// Print one JSON object instead of a table.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The result of `cempack dn`, as printed.
+#[derive(Debug, Clone, serde::Serialize)]
+pub struct DnReport {
+    pub scheme: u32,
+    pub alpha: f64,
+    pub bulk_pa: f64,
+    pub shear_pa: f64,
+    pub lambda_n: f64,
+    pub lambda_tau: f64,
+    pub s_n: f64,
+    pub s_tau: f64,
+    pub density_kg_m3: f64,
+    pub vp_m_s: f64,
+    pub vs_m_s: f64,
+}
+
+/// Compute the report of `cempack dn` (validates every input).
+pub fn compute(args: &DnArgs) -> Result<DnReport> {
+    let scheme = DnScheme::from_number(args.scheme)?;
+    let m = args.materials.materials()?;
+    let r = dvorkin_nur(
+        &m,
+        scheme,
+        args.porosity,
+        args.coordination,
+        args.saturation,
+    )?;
+    let rho = dry_density(
+        args.porosity,
+        args.saturation,
+        m.grain.density_kg_m3,
+        m.cement.density_kg_m3,
+    );
+    let (vp, vs) = velocities_m_s(r.bulk_pa, r.shear_pa, rho);
+    Ok(DnReport {
+        scheme: args.scheme,
+        alpha: r.alpha,
+        bulk_pa: r.bulk_pa,
+        shear_pa: r.shear_pa,
+        lambda_n: r.lambda_n,
+        lambda_tau: r.lambda_tau,
+        s_n: r.s_n,
+        s_tau: r.s_tau,
+        density_kg_m3: rho,
+        vp_m_s: vp,
+        vs_m_s: vs,
+    })
+}
+
+/// Run `cempack dn`.
+pub fn run(args: DnArgs) -> Result<()> {
+    let r = compute(&args)?;
+    if args.json {
+        println!(
+            "{}",
+            serde_json::to_string(&r).map_err(|e| Error::Numerical(e.to_string()))?
+        );
+        return Ok(());
+    }
+    let rows = [
+        ("scheme", format!("{}", r.scheme)),
+        ("α = a/R", format!("{:.6}", r.alpha)),
+        ("Λ_n", format!("{:.6}", r.lambda_n)),
+        ("Λ_τ", format!("{:.6}", r.lambda_tau)),
+        ("S_n", format!("{:.6}", r.s_n)),
+        ("S_τ", format!("{:.6}", r.s_tau)),
+        ("K (GPa)", format!("{:.4}", r.bulk_pa * 1e-9)),
+        ("G (GPa)", format!("{:.4}", r.shear_pa * 1e-9)),
+        ("dry density (kg/m³)", format!("{:.1}", r.density_kg_m3)),
+        ("Vp (m/s)", format!("{:.1}", r.vp_m_s)),
+        ("Vs (m/s)", format!("{:.1}", r.vs_m_s)),
+    ];
+    for (k, v) in rows {
+        println!("{k:<20} {v}");
+    }
+    Ok(())
+}

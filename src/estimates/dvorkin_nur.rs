@@ -1,0 +1,129 @@
+//! The Dvorkin-Nur cemented-sand scheme (Geophysics 61(5), 1996), exactly as written in
+//! PHYSICS-NOTES §5 (the paper's section 4.3 discusses it). SI in and out: moduli in Pa.
+
+use crate::error::{Error, Result};
+use crate::material::Materials;
+use std::f64::consts::PI;
+
+/// Where the cement goes, which sets α = a/R from the saturation.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum DnScheme {
+    /// Scheme 1, cement at the contacts: α = 2 [S φ₀ / (3 C (1-φ₀))]^(1/4).
+    Contact,
+    /// Scheme 2, cement coating the grains: α = [2 S φ₀ / (3 (1-φ₀))]^(1/2).
+    Coating,
+}
+
+impl DnScheme {
+    /// Scheme from its number (1 or 2).
+    pub fn from_number(n: u32) -> Result<DnScheme> {
+        match n {
+            1 => Ok(DnScheme::Contact),
+            2 => Ok(DnScheme::Coating),
+            _ => Err(Error::param(
+                "scheme",
+                n,
+                "must be 1 (contact) or 2 (coating)",
+            )),
+        }
+    }
+}
+
+/// Everything the scheme computes.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DnResult {
+    /// α = a/R from the saturation, dimensionless.
+    pub alpha: f64,
+    /// Λ_n = 2G_c(1-ν)(1-ν_c)/(π G_g (1-2ν_c)), dimensionless.
+    pub lambda_n: f64,
+    /// Λ_τ = G_c/(π G_g), dimensionless.
+    pub lambda_tau: f64,
+    /// S_n = A_n α² + B_n α + C_n, dimensionless.
+    pub s_n: f64,
+    /// S_τ = A_τ α² + B_τ α + C_τ, dimensionless.
+    pub s_tau: f64,
+    /// Bulk modulus K = (1/6) C (1-φ₀) M_c S_n, Pa.
+    pub bulk_pa: f64,
+    /// Shear modulus G = (3/5) K + (3/20) C (1-φ₀) G_c S_τ, Pa.
+    pub shear_pa: f64,
+}
+
+/// Coefficients (A_n, B_n, C_n) of S_n for Λ_n.
+pub fn sn_coefficients(lambda_n: f64) -> (f64, f64, f64) {
+    (
+        -0.024153 * lambda_n.powf(-1.3646),
+        0.20405 * lambda_n.powf(-0.89008),
+        0.00024649 * lambda_n.powf(-1.9864),
+    )
+}
+
+/// Coefficients (A_τ, B_τ, C_τ) of S_τ for Λ_τ and grain Poisson ratio ν.
+pub fn stau_coefficients(lambda_tau: f64, nu: f64) -> (f64, f64, f64) {
+    let n2 = nu * nu;
+    (
+        -1e-2 * (2.26 * n2 + 2.07 * nu + 2.3) * lambda_tau.powf(0.079 * n2 + 0.1754 * nu - 1.342),
+        (0.0573 * n2 + 0.0937 * nu + 0.202) * lambda_tau.powf(0.0274 * n2 + 0.0529 * nu - 0.8765),
+        1e-4 * (9.654 * n2 + 4.945 * nu + 3.1)
+            * lambda_tau.powf(0.01867 * n2 + 0.4011 * nu - 1.8186),
+    )
+}
+
+/// α = a/R of `scheme` for porosity φ₀, coordination C and saturation S.
+pub fn dn_alpha(scheme: DnScheme, porosity: f64, coordination: f64, saturation: f64) -> f64 {
+    let x = saturation * porosity / (1.0 - porosity);
+    match scheme {
+        DnScheme::Contact => 2.0 * (x / (3.0 * coordination)).powf(0.25),
+        DnScheme::Coating => (2.0 * x / 3.0).sqrt(),
+    }
+}
+
+/// S_n at α for `materials`.
+pub fn dn_sn(materials: &Materials, alpha: f64) -> f64 {
+    let (a, b, c) = sn_coefficients(materials.lambda_n());
+    (a * alpha + b) * alpha + c
+}
+
+/// Dvorkin-Nur equivalent normal bond stiffness k_n^DN = π R M_c S_n, in Ẽ_g R (internal
+/// units; from comparing the scheme's K with eq. 19).
+pub fn dn_normal_stiffness(materials: &Materials, alpha: f64) -> f64 {
+    PI * materials.cement.oedometric_pa() / materials.grain.e_tilde_pa() * dn_sn(materials, alpha)
+}
+
+/// The Dvorkin-Nur moduli for porosity φ₀ ∈ (0, 1) before cementation, coordination C > 0
+/// and saturation S ∈ [0, 1]. Parameters are checked (names as on the command line).
+pub fn dvorkin_nur(
+    materials: &Materials,
+    scheme: DnScheme,
+    porosity: f64,
+    coordination: f64,
+    saturation: f64,
+) -> Result<DnResult> {
+    materials.validate()?;
+    if !(porosity > 0.0 && porosity < 1.0) {
+        return Err(Error::param("porosity", porosity, "must lie in (0, 1)"));
+    }
+    if !(coordination > 0.0 && coordination.is_finite()) {
+        return Err(Error::param("coordination", coordination, "must be > 0"));
+    }
+    if !(0.0..=1.0).contains(&saturation) {
+        return Err(Error::param("saturation", saturation, "must lie in [0, 1]"));
+    }
+    let alpha = dn_alpha(scheme, porosity, coordination, saturation);
+    let lambda_n = materials.lambda_n();
+    let lambda_tau = materials.lambda_t();
+    let s_n = dn_sn(materials, alpha);
+    let (a, b, c) = stau_coefficients(lambda_tau, materials.grain.poisson);
+    let s_tau = (a * alpha + b) * alpha + c;
+    let dens = coordination * (1.0 - porosity);
+    let bulk_pa = dens * materials.cement.oedometric_pa() * s_n / 6.0;
+    let shear_pa = 0.6 * bulk_pa + 0.15 * dens * materials.cement.shear_pa * s_tau;
+    Ok(DnResult {
+        alpha,
+        lambda_n,
+        lambda_tau,
+        s_n,
+        s_tau,
+        bulk_pa,
+        shear_pa,
+    })
+}

@@ -1,0 +1,123 @@
+//! `cempack bond` and `cempack dn` end to end: JSON keys, defaults, one-line errors, exit 2.
+
+use std::process::Command;
+
+fn run(args: &[&str]) -> (i32, String, String) {
+    let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
+        .args(args)
+        .output()
+        .unwrap();
+    (
+        o.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&o.stdout).into_owned(),
+        String::from_utf8_lossy(&o.stderr).into_owned(),
+    )
+}
+
+#[test]
+fn bond_json_has_the_issue_keys() {
+    for model in ["fit", "slab", "table"] {
+        let (code, out, err) = run(&[
+            "bond", "--alpha", "0.2", "--gamma", "0.01", "--model", model, "--json",
+        ]);
+        assert_eq!(code, 0, "{err}");
+        let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+        for key in [
+            "model",
+            "lambda_n",
+            "lambda_t_eff",
+            "beta_n",
+            "beta_t",
+            "kn_over_knr",
+            "kt_over_ktr",
+            "kt_over_kn",
+            "kr_over_kn_a2",
+            "extrapolated",
+        ] {
+            assert!(v.get(key).is_some(), "{model}: missing {key}");
+        }
+        assert_eq!(v["model"], model);
+        // Hydrate defaults: Λ_n = 0.10283 (PHYSICS-NOTES §1).
+        assert!((v["lambda_n"].as_f64().unwrap() - 0.10283).abs() < 5e-5);
+        let r = v["kn_over_knr"].as_f64().unwrap();
+        assert!(r > 0.5 && r < 1.0, "{r}");
+    }
+}
+
+#[test]
+fn bond_human_output_is_a_table() {
+    let (code, out, _) = run(&["bond", "--alpha", "0.3", "--delta", "0.4"]);
+    assert_eq!(code, 0);
+    assert!(
+        out.contains("k_n/k_n^R") && out.contains("extrapolated"),
+        "{out}"
+    );
+}
+
+#[test]
+fn bad_bond_input_is_one_line_and_exit_2() {
+    for args in [
+        vec!["bond", "--alpha", "-0.1", "--gamma", "0"],
+        vec!["bond", "--alpha", "NaN", "--gamma", "0"],
+        vec!["bond", "--alpha", "0.2", "--gamma", "0", "--delta", "0.1"],
+        vec!["bond", "--alpha", "0.2"],
+        vec!["bond", "--alpha", "0.2", "--delta", "1.5"],
+        vec![
+            "bond",
+            "--alpha",
+            "0.2",
+            "--gamma",
+            "0",
+            "--grain-nu",
+            "0.5",
+        ],
+        vec!["bond", "--alpha", "0.2", "--gamma", "0", "--model", "magic"],
+        vec![
+            "dn",
+            "--porosity",
+            "0.36",
+            "--coordination",
+            "9",
+            "--saturation",
+            "0.1",
+            "--scheme",
+            "3",
+        ],
+        vec![
+            "dn",
+            "--porosity",
+            "1.5",
+            "--coordination",
+            "9",
+            "--saturation",
+            "0.1",
+        ],
+    ] {
+        let (code, out, err) = run(&args);
+        assert_eq!(code, 2, "{args:?}");
+        assert!(out.is_empty(), "{args:?}: {out}");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
+        assert!(err.starts_with("error: "), "{err}");
+    }
+}
+
+#[test]
+fn dn_json_keys() {
+    let (code, out, err) = run(&[
+        "dn",
+        "--porosity",
+        "0.36",
+        "--coordination",
+        "9",
+        "--saturation",
+        "0.1",
+        "--scheme",
+        "1",
+        "--json",
+    ]);
+    assert_eq!(code, 0, "{err}");
+    let v: serde_json::Value = serde_json::from_str(&out).unwrap();
+    for key in ["alpha", "bulk_pa", "shear_pa"] {
+        assert!(v[key].as_f64().unwrap() > 0.0, "{key}");
+    }
+}
