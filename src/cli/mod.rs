@@ -11,6 +11,12 @@ pub mod bond;
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// Without a subcommand: open the application on this preset (RON, see presets/).
+    #[arg(long, value_name = "FILE")]
+    pub preset: Option<std::path::PathBuf>,
+    /// Without a subcommand: open the application on this pack (native or LAMMPS dump).
+    #[arg(long, value_name = "FILE")]
+    pub pack: Option<std::path::PathBuf>,
 }
 
 /// Subcommands. Without one, cempack opens the terminal application (or, with no
@@ -25,8 +31,6 @@ pub enum Command {
 pub fn run(cli: Cli) -> crate::Result<()> {
     match cli.command {
         Some(Command::Bond(a)) => bond::run(a),
-        None => Err(crate::Error::NotYet(
-            "the terminal application (issue 6); try `cempack --help`".into(),
-        )),
+        None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }

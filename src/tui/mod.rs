@@ -1,1 +1,292 @@
 //! The interactive terminal application (issue 6): a thin client of [`crate::scenario`].
+//!
+//! Data flows one way: key → [`Action`] (via the [`keymap`] table) → [`update()`] (pure)
+//! → maybe an [`Effect`] (a job for the [`worker`], a preset file) → a result [`Action`]
+//! → [`view()`]. The runtime below owns the terminal and the channels and does the I/O.
+//!
+//! The terminal is restored on every exit path: normal quit, error, Ctrl-C (a key in raw
+//! mode) and panics in the UI thread (panic hook). Panics in the worker are caught there
+//! and shown in the status line; the hook leaves the terminal alone for them.
+
+pub mod action;
+pub mod app;
+pub mod charts;
+pub mod compute;
+pub mod controls;
+pub mod engine;
+pub mod headless;
+pub mod keymap;
+pub mod panels;
+pub mod presets;
+pub mod slice;
+pub mod update;
+pub mod view;
+pub mod worker;
+
+pub use action::Action;
+pub use app::App;
+pub use update::{Effect, update};
+pub use view::view;
+
+use crate::Result;
+use crate::scenario::Scenario;
+use crossterm::event::{self, Event};
+use std::io::stdout;
+use std::path::PathBuf;
+use std::sync::mpsc::{self, RecvTimeoutError};
+use std::time::Duration;
+use worker::{Msg, WORKER_THREAD, Worker};
+
+/// Spinner period while the worker is busy (the only periodic redraw).
+const TICK: Duration = Duration::from_millis(120);
+
+/// One input of the event loop: a terminal event or a worker message.
+pub enum Input {
+    Term(Event),
+    Worker(Msg),
+    /// The terminal input thread stopped (message).
+    Closed(String),
+}
+
+/// Whether colour is allowed: the `NO_COLOR` convention (set and non-empty → no colour).
+pub fn colour_allowed() -> bool {
+    std::env::var_os("NO_COLOR").is_none_or(|v| v.is_empty())
+}
+
+/// Run the application on `scenario` (opened from preset `name`, if any) until the user
+/// quits.
+pub fn run(scenario: Scenario, presets_dir: PathBuf, name: Option<String>) -> Result<()> {
+    let mut app = App::new(scenario, engine::shipped_states(), presets_dir);
+    app.colour = colour_allowed();
+    app.preset_name = name;
+    install_panic_hook();
+    let mut terminal = init_terminal()?;
+    let out = event_loop(&mut terminal, &mut app);
+    restore_terminal();
+    out
+}
+
+fn init_terminal() -> Result<ratatui::DefaultTerminal> {
+    let io = |e: std::io::Error| crate::Error::io("terminal", e);
+    crossterm::terminal::enable_raw_mode().map_err(io)?;
+    if let Err(e) = crossterm::execute!(stdout(), crossterm::terminal::EnterAlternateScreen) {
+        restore_terminal();
+        return Err(io(e));
+    }
+    ratatui::Terminal::new(ratatui::backend::CrosstermBackend::new(stdout())).map_err(|e| {
+        restore_terminal();
+        io(e)
+    })
+}
+
+/// Undo everything `init_terminal` did (and mouse capture, which ratatui's restore does
+/// not undo); safe to call more than once.
+pub fn restore_terminal() {
+    let _ = crossterm::execute!(
+        stdout(),
+        crossterm::event::DisableMouseCapture,
+        crossterm::cursor::Show
+    );
+    ratatui::restore();
+}
+
+/// Restore the terminal before the default panic message, except for panics on the
+/// worker thread, which the worker catches and reports in the UI.
+fn install_panic_hook() {
+    let previous = std::panic::take_hook();
+    std::panic::set_hook(Box::new(move |info| {
+        if std::thread::current().name() == Some(WORKER_THREAD) {
+            return;
+        }
+        restore_terminal();
+        previous(info);
+    }));
+}
+
+fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> Result<()> {
+    let (tx, rx) = mpsc::channel::<Input>();
+    let tx_in = tx.clone();
+    std::thread::Builder::new()
+        .name("cempack-input".into())
+        .spawn(move || {
+            loop {
+                match event::read() {
+                    Ok(ev) => {
+                        if tx_in.send(Input::Term(ev)).is_err() {
+                            return;
+                        }
+                    }
+                    Err(e) => {
+                        let _ = tx_in.send(Input::Closed(e.to_string()));
+                        return;
+                    }
+                }
+            }
+        })
+        .map_err(|e| crate::Error::io("input thread", e))?;
+    let worker = Worker::start(engine_for_run(), tx, Input::Worker);
+    let first = update::resubmit(app);
+    apply(app, vec![first], &worker);
+    let draw = |t: &mut ratatui::DefaultTerminal, app: &App| {
+        t.draw(|f| view(app, f))
+            .map(|_| ())
+            .map_err(|e| crate::Error::io("terminal", e))
+    };
+    draw(terminal, app)?;
+    while !app.quit {
+        let input = if app.refining {
+            match rx.recv_timeout(TICK) {
+                Ok(i) => Some(i),
+                Err(RecvTimeoutError::Timeout) => None,
+                Err(RecvTimeoutError::Disconnected) => break,
+            }
+        } else {
+            match rx.recv() {
+                Ok(i) => Some(i),
+                Err(_) => break,
+            }
+        };
+        let mut changed = match input {
+            None => handle(app, Action::Tick, &worker),
+            Some(i) => handle_input(app, i, &worker)?,
+        };
+        // Coalesce whatever else is already waiting (a burst of keys or results) into
+        // one redraw.
+        while let Ok(i) = rx.try_recv() {
+            changed |= handle_input(app, i, &worker)?;
+            if app.quit {
+                break;
+            }
+        }
+        if changed && !app.quit {
+            draw(terminal, app)?;
+        }
+    }
+    Ok(())
+}
+
+/// Test-only fault injection (issue 8, e2e tests): `CEMPACK_TEST_PANIC=worker` makes the
+/// engine panic inside the worker on every evaluation; `=ui` makes the UI thread panic
+/// on the first key press.
+const TEST_PANIC: &str = "CEMPACK_TEST_PANIC";
+
+struct PanickingEngine;
+
+impl compute::Compute for PanickingEngine {
+    fn evaluate(
+        &mut self,
+        _: &Scenario,
+        _: compute::Level,
+        _: &std::sync::atomic::AtomicBool,
+    ) -> Result<compute::Outcome> {
+        panic!("injected by {TEST_PANIC}=worker");
+    }
+}
+
+fn engine_for_run() -> Box<dyn compute::Compute> {
+    if std::env::var(TEST_PANIC).as_deref() == Ok("worker") {
+        Box::new(PanickingEngine)
+    } else {
+        Box::new(engine::EngineCompute::new())
+    }
+}
+
+/// Handle one input; true if the screen must be redrawn.
+fn handle_input(app: &mut App, input: Input, worker: &Worker) -> Result<bool> {
+    if matches!(input, Input::Term(Event::Key(_)))
+        && std::env::var(TEST_PANIC).as_deref() == Ok("ui")
+    {
+        panic!("injected by {TEST_PANIC}=ui");
+    }
+    let action = match input {
+        Input::Worker(m) => Some(Action::Worker(m)),
+        Input::Term(Event::Key(k)) => keymap::action_for(app.mode.context(), &k),
+        Input::Term(Event::Resize(..)) => Some(Action::Resize),
+        Input::Term(_) => None,
+        Input::Closed(m) => return Err(crate::Error::io("terminal input", m)),
+    };
+    Ok(match action {
+        Some(a) => handle(app, a, worker),
+        None => false,
+    })
+}
+
+fn handle(app: &mut App, action: Action, worker: &Worker) -> bool {
+    let effects = update(app, action);
+    apply(app, effects, worker);
+    true
+}
+
+/// Carry out effects; file operations answer with actions, applied at once.
+pub fn apply(app: &mut App, effects: Vec<Effect>, worker: &Worker) {
+    let mut queue = effects;
+    while let Some(e) = queue.pop() {
+        let follow = match e {
+            Effect::Solve(job) => {
+                worker.submit(*job);
+                continue;
+            }
+            other => run_file_effect(&app.presets_dir, other),
+        };
+        queue.extend(update(app, follow));
+    }
+}
+
+/// The file half of the effects (also used by tests): the answer as an action.
+pub fn run_file_effect(presets_dir: &std::path::Path, e: Effect) -> Action {
+    match e {
+        Effect::SavePreset { path, scenario } => match presets::save(&path, &scenario) {
+            Ok(()) => Action::PresetSaved(path),
+            Err(e) => Action::FileError(e.to_string()),
+        },
+        Effect::LoadPreset(path) => match presets::load(&path) {
+            Ok(s) => Action::PresetLoaded(path, Box::new(s)),
+            Err(e) => Action::FileError(e.to_string()),
+        },
+        Effect::ListPresets => match presets::list(presets_dir) {
+            Ok(v) => Action::PresetsListed(v),
+            Err(e) => Action::FileError(e.to_string()),
+        },
+        Effect::Solve(_) => Action::FileError("internal: solve is not a file effect".into()),
+    }
+}
+
+/// The shipped default preset, embedded so that `cempack` works from any directory.
+pub const DEFAULT_PRESET: &str = include_str!("../../presets/default.ron");
+
+/// The scenario to open: `preset` (or the embedded default), with the pack replaced by
+/// `pack` if given.
+pub fn initial_scenario(
+    preset: Option<&std::path::Path>,
+    pack: Option<&std::path::Path>,
+) -> Result<Scenario> {
+    let mut s = match preset {
+        Some(p) => presets::load(p)?,
+        None => presets::parse(DEFAULT_PRESET, "presets/default.ron (embedded)")?,
+    };
+    if let Some(p) = pack {
+        if !p.is_file() {
+            return Err(crate::Error::io(p.display(), "no such file"));
+        }
+        s.source = crate::scenario::PackSource::File(p.to_path_buf());
+    }
+    Ok(s)
+}
+
+/// `cempack` without a subcommand: the application when stdout is a terminal, else a
+/// headless solve of the scenario and a hint.
+pub fn launch(preset: Option<&std::path::Path>, pack: Option<&std::path::Path>) -> Result<()> {
+    use std::io::IsTerminal;
+    let scenario = initial_scenario(preset, pack)?;
+    if std::io::stdout().is_terminal() && std::io::stdin().is_terminal() {
+        let name = preset
+            .and_then(|p| p.file_stem())
+            .map(|s| s.to_string_lossy().into_owned());
+        run(scenario, presets::default_dir(), name)
+    } else {
+        let mut engine = engine::EngineCompute::new();
+        print!("{}", headless::report(&mut engine, &scenario));
+        println!("{}", headless::HINT);
+        Ok(())
+    }
+}

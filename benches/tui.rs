@@ -1,0 +1,190 @@
+//! Benchmark of the application without a terminal (issue 6 targets), printing a table:
+//!
+//! - key press → redraw: keymap + `update` + `view` into an 80×24 TestBackend (target ≤ 16 ms);
+//! - instant level after a slider move: submit → the worker's instant result (≤ 20 ms);
+//! - one-sample update after a slider move: submit → the one-sample result (p50 ≤ 60 ms, N = 4000);
+//! - idle CPU of the real binary under tmux, from /proc (target: near zero).
+//!
+//! Run: `cargo bench --bench tui` (add `-- --quick` for fewer repetitions).
+
+use cempack::scenario::Scenario;
+use cempack::tui::app::App;
+use cempack::tui::compute::{Compute, Level};
+use cempack::tui::controls::Control;
+use cempack::tui::engine::EngineCompute;
+use cempack::tui::keymap::{Context, action_for};
+use cempack::tui::update::{Effect, resubmit, update};
+use cempack::tui::view;
+use cempack::tui::worker::{Job, Msg, Reply, Worker};
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use std::sync::mpsc;
+use std::time::{Duration, Instant};
+
+fn stats(mut v: Vec<f64>) -> (f64, f64, f64) {
+    v.sort_by(f64::total_cmp);
+    let q = |p: f64| v[((v.len() - 1) as f64 * p).round() as usize];
+    (q(0.5), q(0.05), q(0.95))
+}
+
+fn row(name: &str, v: Vec<f64>, target: &str) {
+    let n = v.len();
+    let (p50, p5, p95) = stats(v);
+    println!("| {name} | {p50:.3} ms | {p5:.3}–{p95:.3} ms | {n} | {target} |");
+}
+
+fn key_to_redraw(reps: usize) -> Vec<f64> {
+    let mut app = App::new(Scenario::default(), vec![], "presets".into());
+    let _ = resubmit(&mut app);
+    app.selected = app
+        .controls()
+        .iter()
+        .position(|c| *c == Control::Alpha)
+        .unwrap();
+    let mut term = Terminal::new(TestBackend::new(80, 24)).unwrap();
+    let mut out = Vec::with_capacity(reps);
+    for i in 0..reps {
+        let code = if i % 2 == 0 {
+            KeyCode::Right
+        } else {
+            KeyCode::Left
+        };
+        let t = Instant::now();
+        let a = action_for(Context::Main, &KeyEvent::new(code, KeyModifiers::NONE)).unwrap();
+        let effects = update(&mut app, a);
+        term.draw(|f| view(&app, f)).unwrap();
+        out.push(t.elapsed().as_secs_f64() * 1e3);
+        assert!(effects.iter().any(|e| matches!(e, Effect::Solve(_))));
+    }
+    out
+}
+
+/// Submit slider moves to a worker running the real engine; time to each level.
+fn levels(reps: usize) -> Result<(Vec<f64>, Vec<f64>), String> {
+    // Probe first: an engine that cannot evaluate has nothing to time.
+    let mut probe = EngineCompute::new();
+    probe
+        .evaluate(&Scenario::default(), Level::Instant, &Default::default())
+        .map_err(|e| e.to_string())?;
+    let (tx, rx) = mpsc::channel::<Msg>();
+    let w = Worker::start(Box::new(EngineCompute::new()), tx, |m| m);
+    let (mut inst, mut one) = (vec![], vec![]);
+    for g in 1..=reps as u64 {
+        let mut s = Scenario::default();
+        // Move α back and forth as a slider would (warm start from the previous solve).
+        if let cempack::network::Morphology::Bridging { alpha, .. } = &mut s.morphology {
+            *alpha = 0.2 + 0.01 * (g % 2) as f64;
+        }
+        let t = Instant::now();
+        w.submit(Job {
+            generation: g,
+            scenario: s,
+            levels: vec![Level::Instant, Level::OneSample],
+            curve: vec![],
+        });
+        loop {
+            let m = rx
+                .recv_timeout(Duration::from_secs(60))
+                .map_err(|e| e.to_string())?;
+            match m.reply {
+                Reply::Level(Level::Instant, _) => inst.push(t.elapsed().as_secs_f64() * 1e3),
+                Reply::Level(Level::OneSample, _) => one.push(t.elapsed().as_secs_f64() * 1e3),
+                Reply::Failed(l, e) => return Err(format!("{}: {e}", l.tag())),
+                Reply::Done => break,
+                _ => {}
+            }
+        }
+    }
+    Ok((inst, one))
+}
+
+/// CPU seconds used by the real binary sitting idle in tmux for `secs` seconds.
+fn idle_cpu(secs: u64) -> Result<(f64, f64), String> {
+    let bin = env!("CARGO_BIN_EXE_cempack");
+    let sock = format!("cempack-bench-{}", std::process::id());
+    let tmux = |args: &[&str]| {
+        std::process::Command::new("tmux")
+            .args(["-L", &sock])
+            .args(args)
+            .output()
+            .map_err(|e| e.to_string())
+    };
+    tmux(&[
+        "-f",
+        "/dev/null",
+        "new-session",
+        "-d",
+        "-x",
+        "80",
+        "-y",
+        "24",
+        bin,
+    ])?;
+    let pid = (|| {
+        let t = Instant::now();
+        while t.elapsed() < Duration::from_secs(20) {
+            let out = tmux(&["list-panes", "-F", "#{pane_pid}"])?;
+            let pid = String::from_utf8_lossy(&out.stdout).trim().to_string();
+            if !pid.is_empty() {
+                // Let the start-up solves finish before measuring idleness.
+                std::thread::sleep(Duration::from_secs(5));
+                return Ok(pid);
+            }
+            std::thread::sleep(Duration::from_millis(50));
+        }
+        Err("no pane".to_string())
+    })();
+    let result = pid.and_then(|pid| {
+        let cpu = || -> Result<f64, String> {
+            let s =
+                std::fs::read_to_string(format!("/proc/{pid}/stat")).map_err(|e| e.to_string())?;
+            let f: Vec<&str> = s
+                .rsplit_once(')')
+                .ok_or("stat")?
+                .1
+                .split_whitespace()
+                .collect();
+            let ticks: f64 = f[11].parse::<f64>().unwrap() + f[12].parse::<f64>().unwrap();
+            Ok(ticks / 100.0) // USER_HZ = 100 on Linux
+        };
+        let c0 = cpu()?;
+        std::thread::sleep(Duration::from_secs(secs));
+        let c1 = cpu()?;
+        Ok((c1 - c0, secs as f64))
+    });
+    let _ = tmux(&["kill-server"]);
+    result
+}
+
+fn main() {
+    let quick = std::env::args().any(|a| a == "--quick");
+    let reps = if quick { 50 } else { 500 };
+    println!(
+        "cempack TUI benchmark (machine shared with other jobs: medians with 5–95 % spread)\n"
+    );
+    println!("| measure | p50 | p5–p95 | n | target |");
+    println!("|---|---|---|---|---|");
+    row(
+        "key press → redraw (update + view, 80×24)",
+        key_to_redraw(reps),
+        "≤ 16 ms",
+    );
+    match levels(if quick { 5 } else { 30 }) {
+        Ok((inst, one)) => {
+            row("instant level after a slider move", inst, "≤ 20 ms");
+            row("one-sample update after a slider move", one, "p50 ≤ 60 ms");
+        }
+        Err(e) => {
+            println!("| instant level after a slider move | not available: {e} | | | ≤ 20 ms |");
+            println!("| one-sample update after a slider move | not available | | | p50 ≤ 60 ms |");
+        }
+    }
+    match idle_cpu(if quick { 3 } else { 10 }) {
+        Ok((cpu, secs)) => println!(
+            "| idle CPU of `cempack` in tmux | {:.2} % | {cpu:.2} s CPU over {secs:.0} s | 1 | near 0 |",
+            100.0 * cpu / secs
+        ),
+        Err(e) => println!("| idle CPU | not measured: {e} | | | near 0 |"),
+    }
+}

@@ -1,0 +1,71 @@
+//! Everything that can happen to the application, as data: key presses are turned into
+//! [`Action`]s by the keymap, the worker's results and the outcome of file operations
+//! arrive as actions too, and [`super::update::update`] is the only place that reacts.
+
+use super::worker::Msg;
+use crate::scenario::Scenario;
+use std::path::PathBuf;
+
+/// One step of a slider or choice: direction and size.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Step {
+    /// Fine step (arrows, h/l): `+1` up, `-1` down.
+    Fine(i8),
+    /// Coarse step (+/-, PgUp/PgDn): `+1` up, `-1` down.
+    Coarse(i8),
+    /// Jump to the lower end of the range.
+    Min,
+    /// Jump to the upper end of the range.
+    Max,
+}
+
+/// An input to [`super::update::update`].
+#[derive(Debug)]
+pub enum Action {
+    /// Leave the application (q, Ctrl-C).
+    Quit,
+    /// Show or hide the help overlay.
+    ToggleHelp,
+    /// Move the selection up one control (or one preset in the preset list).
+    SelectPrev,
+    /// Move the selection down one control (or one preset in the preset list).
+    SelectNext,
+    /// Change the selected control by a step.
+    Adjust(Step),
+    /// Switch between bridging and coating.
+    ToggleMorphology,
+    /// Show the next picture in the lower panel.
+    NextPicture,
+    /// Show the previous picture.
+    PrevPicture,
+    /// Start typing a value for the selected slider.
+    BeginEdit,
+    /// Open the "save preset as" prompt.
+    SavePrompt,
+    /// Open the preset list (the runtime lists `presets/`).
+    OpenPrompt,
+    /// Recompute the current scenario from scratch.
+    Recompute,
+    /// A typed character in a prompt.
+    Char(char),
+    /// Delete the last typed character.
+    Backspace,
+    /// Confirm the prompt or the list selection.
+    Confirm,
+    /// Close the prompt, list or help without doing anything.
+    Cancel,
+    /// The terminal was resized (the next frame redraws everything).
+    Resize,
+    /// Spinner animation tick while the worker is busy.
+    Tick,
+    /// The runtime listed the preset directory.
+    PresetsListed(Vec<String>),
+    /// A preset file was read.
+    PresetLoaded(PathBuf, Box<Scenario>),
+    /// A preset file was written.
+    PresetSaved(PathBuf),
+    /// A file operation failed (one-line message).
+    FileError(String),
+    /// A result message from the worker.
+    Worker(Msg),
+}

@@ -1,0 +1,221 @@
+//! Application state. [`super::update::update`] is the only code that changes it, and
+//! [`super::view::view`] draws it; nothing in here does I/O.
+
+use super::compute::{Level, Numbers, Outcome, Pictures, Val};
+use super::controls::Control;
+use super::keymap::Context;
+use crate::network::Morphology;
+use crate::scenario::{PackSource, Scenario};
+use std::path::PathBuf;
+
+/// The pictures of the lower panel, in Tab order.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Picture {
+    /// K and G against saturation along the active slider.
+    Curve,
+    /// z(h) with the current bonding range marked (Fig. 5).
+    ZofH,
+    /// Histogram of k_n over the bonds.
+    Histogram,
+    /// A slice of the pack with grains and bonds.
+    Slice,
+    /// Pressure under one bond (slab model).
+    Pressure,
+}
+
+impl Picture {
+    pub const ALL: [Picture; 5] = [
+        Picture::Curve,
+        Picture::ZofH,
+        Picture::Histogram,
+        Picture::Slice,
+        Picture::Pressure,
+    ];
+    /// Tab title.
+    pub fn title(self) -> &'static str {
+        match self {
+            Picture::Curve => "K,G vs S",
+            Picture::ZofH => "z(h)",
+            Picture::Histogram => "k_n hist",
+            Picture::Slice => "slice",
+            Picture::Pressure => "p(r) bond",
+        }
+    }
+}
+
+/// What the keyboard is talking to.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Mode {
+    /// The main screen.
+    Normal,
+    /// The `?` overlay.
+    Help,
+    /// Typing a value for a slider.
+    Edit { control: Control, buffer: String },
+    /// Typing a preset name to save as.
+    SaveAs { buffer: String },
+    /// Choosing a preset to open; `None` while the directory is being listed.
+    Open {
+        items: Option<Vec<String>>,
+        cursor: usize,
+    },
+}
+
+impl Mode {
+    /// The keymap context of this mode.
+    pub fn context(&self) -> Context {
+        match self {
+            Mode::Normal | Mode::Help => Context::Main,
+            Mode::Edit { .. } | Mode::SaveAs { .. } => Context::Prompt,
+            Mode::Open { .. } => Context::List,
+        }
+    }
+}
+
+/// The K, G vs S curve along one slider, filled progressively.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Curve {
+    /// The slider the curve runs along.
+    pub control: Control,
+    /// The scenario with the slider's value normalised: the curve is valid while this
+    /// does not change.
+    pub key: Scenario,
+    /// Slider values of the points (screen unit).
+    pub xs: Vec<f64>,
+    /// (S, K in Pa, G in Pa) per point once solved.
+    pub points: Vec<Option<(f64, f64, f64)>>,
+    /// Generation of the job computing the points.
+    pub generation: u64,
+}
+
+/// One message line under the results.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Status {
+    pub text: String,
+    pub error: bool,
+}
+
+/// The whole application state.
+#[derive(Clone, Debug)]
+pub struct App {
+    /// The scenario being explored.
+    pub scenario: Scenario,
+    /// Index into [`Control::visible`] of the selected control.
+    pub selected: usize,
+    pub mode: Mode,
+    pub picture: Picture,
+    /// Generation of the latest job sent to the worker.
+    pub generation: u64,
+    /// Best outcome per level, with the generation that produced it.
+    pub results: [Option<(u64, Box<Outcome>)>; 3],
+    /// Levels that failed for the current generation, with the message.
+    pub failures: Vec<(Level, String)>,
+    /// True from submitting a job until its `Done` arrives.
+    pub refining: bool,
+    /// Spinner frame (advanced by ticks while refining).
+    pub spinner: usize,
+    pub curve: Option<Curve>,
+    pub status: Option<Status>,
+    /// Pack sources offered by the state control, in order.
+    pub sources: Vec<PackSource>,
+    /// States 1–8 that are shipped (others are shown as unavailable).
+    pub shipped_states: Vec<u8>,
+    /// Directory of presets (s / o).
+    pub presets_dir: PathBuf,
+    /// File name of the last preset saved or opened.
+    pub preset_name: Option<String>,
+    /// Parameters of the other morphology, restored when switching back.
+    pub other_morphology: Option<Morphology>,
+    /// Colour allowed (false under NO_COLOR): selection is then reverse/bold only.
+    pub colour: bool,
+    /// Set by `Quit`; the runtime leaves its loop.
+    pub quit: bool,
+}
+
+impl App {
+    /// A new app on `scenario`; `shipped_states` are the states 1–8 the engine has.
+    pub fn new(scenario: Scenario, shipped_states: Vec<u8>, presets_dir: PathBuf) -> App {
+        // Every state is offered; those not shipped are marked unavailable and the
+        // engine says so when asked for them.
+        let mut sources = vec![PackSource::Embedded];
+        if let PackSource::File(_) = &scenario.source {
+            sources.insert(0, scenario.source.clone());
+        }
+        sources.extend((1..=8).map(PackSource::State));
+        App {
+            scenario,
+            selected: 0,
+            mode: Mode::Normal,
+            picture: Picture::Curve,
+            generation: 0,
+            results: [None, None, None],
+            failures: Vec::new(),
+            refining: false,
+            spinner: 0,
+            curve: None,
+            status: None,
+            sources,
+            shipped_states,
+            presets_dir,
+            preset_name: None,
+            other_morphology: None,
+            colour: true,
+            quit: false,
+        }
+    }
+
+    /// The visible controls, in panel order.
+    pub fn controls(&self) -> Vec<Control> {
+        Control::visible(&self.scenario)
+    }
+
+    /// The selected control.
+    pub fn selected_control(&self) -> Control {
+        let c = self.controls();
+        c[self.selected.min(c.len() - 1)]
+    }
+
+    /// The best outcome for the current generation: (level, outcome, fresh). Falls back
+    /// to the best outcome of an older generation (`fresh` = false) while refining.
+    pub fn best(&self) -> Option<(Level, &Outcome, bool)> {
+        self.pick(|_| true)
+    }
+
+    /// The best value of one number: (value, level, fresh).
+    pub fn number(&self, f: impl Fn(&Numbers) -> Option<Val>) -> Option<(Val, Level, bool)> {
+        self.pick(|o| f(&o.numbers).is_some())
+            .and_then(|(l, o, fresh)| f(&o.numbers).map(|v| (v, l, fresh)))
+    }
+
+    /// The best available picture data: (data, level, fresh).
+    pub fn picture_data<T>(
+        &self,
+        f: impl Fn(&Pictures) -> Option<&T>,
+    ) -> Option<(&T, Level, bool)> {
+        self.pick(|o| f(&o.pictures).is_some())
+            .and_then(|(l, o, fresh)| f(&o.pictures).map(|v| (v, l, fresh)))
+    }
+
+    fn pick(&self, want: impl Fn(&Outcome) -> bool) -> Option<(Level, &Outcome, bool)> {
+        // Highest level of the current generation first; else the most recent stale one.
+        let mut stale: Option<(u64, usize, &Outcome)> = None;
+        for i in (0..3).rev() {
+            if let Some((g, o)) = &self.results[i]
+                && want(o)
+            {
+                if *g == self.generation {
+                    return Some((Level::ALL[i], o, true));
+                }
+                if stale.is_none_or(|(sg, _, _)| *g > sg) {
+                    stale = Some((*g, i, o));
+                }
+            }
+        }
+        stale.map(|(_, i, o)| (Level::ALL[i], o, false))
+    }
+
+    /// True when the current generation's full level has arrived (numbers are final).
+    pub fn is_final(&self) -> bool {
+        matches!(&self.results[2], Some((g, _)) if *g == self.generation)
+    }
+}

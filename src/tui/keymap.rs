@@ -1,0 +1,382 @@
+//! The one keymap table: key → action → description. The key handler, the footer hints
+//! and the `?` help overlay are all generated from [`BINDINGS`], so they cannot drift.
+
+use super::action::{Action, Step};
+use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+
+/// Where a binding applies.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Context {
+    /// The main screen.
+    Main,
+    /// A text prompt (typed value, preset name).
+    Prompt,
+    /// The preset list.
+    List,
+    /// Everywhere (also over the help overlay).
+    Global,
+}
+
+/// A key as written in the table.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Key {
+    /// A key without Ctrl.
+    Code(KeyCode),
+    /// Ctrl + character.
+    Ctrl(char),
+    /// Any printable character (prompts).
+    AnyChar,
+}
+
+/// The action a binding produces (actions without data only).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Bound {
+    Quit,
+    ToggleHelp,
+    SelectPrev,
+    SelectNext,
+    Adjust(Step),
+    ToggleMorphology,
+    NextPicture,
+    PrevPicture,
+    BeginEdit,
+    SavePrompt,
+    OpenPrompt,
+    Recompute,
+    Char,
+    Backspace,
+    Confirm,
+    Cancel,
+}
+
+/// One row of the keymap.
+#[derive(Clone, Copy, Debug)]
+pub struct Binding {
+    pub context: Context,
+    pub keys: &'static [Key],
+    pub action: Bound,
+    /// Description for the help overlay.
+    pub help: &'static str,
+    /// Short hint for the footer, if the binding is shown there.
+    pub footer: Option<&'static str>,
+}
+
+use Context::*;
+use Key::{AnyChar, Code, Ctrl};
+use KeyCode as K;
+
+/// Every key binding of the application.
+pub const BINDINGS: &[Binding] = &[
+    b(
+        Global,
+        &[Ctrl('c')],
+        Bound::Quit,
+        "quit, from anywhere",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Char('q'))],
+        Bound::Quit,
+        "quit",
+        Some("quit"),
+    ),
+    b(
+        Main,
+        &[Code(K::Char('?'))],
+        Bound::ToggleHelp,
+        "show / hide this help",
+        Some("help"),
+    ),
+    b(
+        Main,
+        &[Code(K::Up), Code(K::Char('k'))],
+        Bound::SelectPrev,
+        "select the control above",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Down), Code(K::Char('j'))],
+        Bound::SelectNext,
+        "select the control below",
+        Some("move"),
+    ),
+    b(
+        Main,
+        &[Code(K::Left), Code(K::Char('h'))],
+        Bound::Adjust(Step::Fine(-1)),
+        "decrease (fine step)",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Right), Code(K::Char('l'))],
+        Bound::Adjust(Step::Fine(1)),
+        "increase (fine step)",
+        Some("adjust"),
+    ),
+    b(
+        Main,
+        &[Code(K::Char('-')), Code(K::PageDown)],
+        Bound::Adjust(Step::Coarse(-1)),
+        "decrease (coarse step)",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Char('+')), Code(K::Char('=')), Code(K::PageUp)],
+        Bound::Adjust(Step::Coarse(1)),
+        "increase (coarse step)",
+        Some("coarse"),
+    ),
+    b(
+        Main,
+        &[Code(K::Home)],
+        Bound::Adjust(Step::Min),
+        "jump to the lower end",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::End)],
+        Bound::Adjust(Step::Max),
+        "jump to the upper end",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Char('e')), Code(K::Enter)],
+        Bound::BeginEdit,
+        "type a slider's value",
+        Some("type"),
+    ),
+    b(
+        Main,
+        &[Code(K::Char('m'))],
+        Bound::ToggleMorphology,
+        "switch bridging / coating",
+        Some("morph"),
+    ),
+    b(
+        Main,
+        &[Code(K::Tab)],
+        Bound::NextPicture,
+        "next picture",
+        Some("pic"),
+    ),
+    b(
+        Main,
+        &[Code(K::BackTab)],
+        Bound::PrevPicture,
+        "previous picture",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Char('s'))],
+        Bound::SavePrompt,
+        "save as preset (presets/)",
+        Some("save"),
+    ),
+    b(
+        Main,
+        &[Code(K::Char('o'))],
+        Bound::OpenPrompt,
+        "open a preset (presets/)",
+        Some("open"),
+    ),
+    b(
+        Main,
+        &[Code(K::Char('r'))],
+        Bound::Recompute,
+        "recompute from scratch",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Esc)],
+        Bound::Cancel,
+        "close the help overlay",
+        None,
+    ),
+    b(Prompt, &[AnyChar], Bound::Char, "type", None),
+    b(
+        Prompt,
+        &[Code(K::Backspace)],
+        Bound::Backspace,
+        "delete the last character",
+        None,
+    ),
+    b(
+        Prompt,
+        &[Code(K::Enter)],
+        Bound::Confirm,
+        "confirm",
+        Some("confirm"),
+    ),
+    b(
+        Prompt,
+        &[Code(K::Esc)],
+        Bound::Cancel,
+        "cancel",
+        Some("cancel"),
+    ),
+    b(
+        List,
+        &[Code(K::Up), Code(K::Char('k'))],
+        Bound::SelectPrev,
+        "previous preset",
+        None,
+    ),
+    b(
+        List,
+        &[Code(K::Down), Code(K::Char('j'))],
+        Bound::SelectNext,
+        "next preset",
+        Some("select"),
+    ),
+    b(
+        List,
+        &[Code(K::Enter)],
+        Bound::Confirm,
+        "open the selected preset",
+        Some("open"),
+    ),
+    b(
+        List,
+        &[Code(K::Esc), Code(K::Char('q'))],
+        Bound::Cancel,
+        "close the list",
+        Some("cancel"),
+    ),
+];
+
+const fn b(
+    context: Context,
+    keys: &'static [Key],
+    action: Bound,
+    help: &'static str,
+    footer: Option<&'static str>,
+) -> Binding {
+    Binding {
+        context,
+        keys,
+        action,
+        help,
+        footer,
+    }
+}
+
+impl Bound {
+    /// The [`Action`] this binding produces; `c` is the typed character for [`Bound::Char`].
+    pub fn to_action(self, c: char) -> Action {
+        match self {
+            Bound::Quit => Action::Quit,
+            Bound::ToggleHelp => Action::ToggleHelp,
+            Bound::SelectPrev => Action::SelectPrev,
+            Bound::SelectNext => Action::SelectNext,
+            Bound::Adjust(s) => Action::Adjust(s),
+            Bound::ToggleMorphology => Action::ToggleMorphology,
+            Bound::NextPicture => Action::NextPicture,
+            Bound::PrevPicture => Action::PrevPicture,
+            Bound::BeginEdit => Action::BeginEdit,
+            Bound::SavePrompt => Action::SavePrompt,
+            Bound::OpenPrompt => Action::OpenPrompt,
+            Bound::Recompute => Action::Recompute,
+            Bound::Char => Action::Char(c),
+            Bound::Backspace => Action::Backspace,
+            Bound::Confirm => Action::Confirm,
+            Bound::Cancel => Action::Cancel,
+        }
+    }
+}
+
+impl Key {
+    fn matches(self, ev: &KeyEvent) -> bool {
+        let ctrl = ev.modifiers.contains(KeyModifiers::CONTROL);
+        match self {
+            Key::Ctrl(c) => ctrl && ev.code == KeyCode::Char(c),
+            Key::Code(code) => !ctrl && ev.code == code,
+            Key::AnyChar => !ctrl && matches!(ev.code, KeyCode::Char(_)),
+        }
+    }
+
+    /// How the key is written in the help and the footer.
+    pub fn label(self) -> String {
+        match self {
+            Key::Ctrl(c) => format!("Ctrl-{}", c.to_ascii_uppercase()),
+            Key::AnyChar => "text".into(),
+            Key::Code(code) => match code {
+                KeyCode::Up => "↑".into(),
+                KeyCode::Down => "↓".into(),
+                KeyCode::Left => "←".into(),
+                KeyCode::Right => "→".into(),
+                KeyCode::PageUp => "PgUp".into(),
+                KeyCode::PageDown => "PgDn".into(),
+                KeyCode::Home => "Home".into(),
+                KeyCode::End => "End".into(),
+                KeyCode::Enter => "Enter".into(),
+                KeyCode::Esc => "Esc".into(),
+                KeyCode::Tab => "Tab".into(),
+                KeyCode::BackTab => "S-Tab".into(),
+                KeyCode::Backspace => "Bksp".into(),
+                KeyCode::Char(c) => c.to_string(),
+                other => format!("{other:?}"),
+            },
+        }
+    }
+}
+
+impl Binding {
+    /// All keys of the binding, e.g. `↑/k`.
+    pub fn keys_label(&self) -> String {
+        self.keys
+            .iter()
+            .map(|k| k.label())
+            .collect::<Vec<_>>()
+            .join("/")
+    }
+}
+
+/// The action for key event `ev` in `context`, or `None` if unbound. Only key presses
+/// count (Windows also reports releases).
+pub fn action_for(context: Context, ev: &KeyEvent) -> Option<Action> {
+    if ev.kind != KeyEventKind::Press {
+        return None;
+    }
+    let c = match ev.code {
+        KeyCode::Char(c) => c,
+        _ => '\0',
+    };
+    // Exact keys first, then the catch-all text binding of prompts.
+    let exact = BINDINGS.iter().find(|bd| {
+        (bd.context == context || bd.context == Global)
+            && bd.keys.iter().any(|k| *k != AnyChar && k.matches(ev))
+    });
+    let found = exact.or_else(|| {
+        BINDINGS
+            .iter()
+            .find(|bd| bd.context == context && bd.keys.contains(&AnyChar) && AnyChar.matches(ev))
+    });
+    found.map(|bd| bd.action.to_action(c))
+}
+
+/// Footer hints for `context`: (keys, hint) pairs in table order.
+pub fn footer(context: Context) -> Vec<(String, &'static str)> {
+    BINDINGS
+        .iter()
+        .filter(|bd| bd.context == context)
+        .filter_map(|bd| bd.footer.map(|f| (footer_keys(bd), f)))
+        .collect()
+}
+
+/// Footer key label: for arrow pairs show both directions (↑↓, ←→).
+fn footer_keys(bd: &Binding) -> String {
+    match bd.action {
+        Bound::SelectNext => "↑↓".into(),
+        Bound::Adjust(Step::Fine(_)) => "←→".into(),
+        Bound::Adjust(Step::Coarse(_)) => "+-".into(),
+        _ => bd.keys[0].label(),
+    }
+}

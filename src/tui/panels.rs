@@ -1,0 +1,298 @@
+//! The controls panel (left) and the results panel (right).
+
+use super::app::App;
+use super::compute::{Level, Numbers, Val};
+use super::controls::{self, Control};
+use super::view::Theme;
+use crate::scenario::PackSource;
+use ratatui::Frame;
+use ratatui::layout::Rect;
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Paragraph};
+
+/// Draw the controls: label, value, and a slider bar for the sliders.
+pub fn controls(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
+    let inner_w = area.width.saturating_sub(2) as usize;
+    let bar_w = inner_w.saturating_sub(2 + 8 + 10);
+    let mut lines = Vec::new();
+    let sel = app.selected_control();
+    for c in app.controls() {
+        if c == Control::Grain {
+            lines.push(Line::styled(
+                format!("{:─^w$}", " advanced ", w = inner_w),
+                th.dim(),
+            ));
+        }
+        let selected = c == sel;
+        let marker = if selected { "▶ " } else { "  " };
+        let mut value = c.display(&app.scenario);
+        let mut value_style = ratatui::style::Style::new();
+        if c == Control::State
+            && let PackSource::State(n) = app.scenario.source
+            && !app.shipped_states.contains(&n)
+        {
+            value.push_str(" n/a");
+            value_style = th.dim();
+        }
+        let bar = match (c.range(), c.value(&app.scenario)) {
+            (Some(r), Some(v)) => slider_bar(r.fraction(v), bar_w),
+            _ => String::new(),
+        };
+        let label = Span::raw(format!("{marker}{:<8}", c.label()));
+        let mut spans = vec![
+            label,
+            Span::styled(format!("{value:<10}"), value_style),
+            Span::styled(bar, th.dim()),
+        ];
+        if selected {
+            for s in &mut spans[..2] {
+                s.style = th.selected();
+            }
+        }
+        lines.push(Line::from(spans));
+    }
+    let block = Block::bordered().title(" controls ");
+    frame.render_widget(Paragraph::new(lines).block(block), area);
+}
+
+/// A text slider `──●────` of `width` cells with the knob at fraction `f` (0–1).
+pub fn slider_bar(f: f64, width: usize) -> String {
+    if width == 0 {
+        return String::new();
+    }
+    let f = if f.is_nan() { 0.0 } else { f.clamp(0.0, 1.0) };
+    let knob = ((f * (width - 1) as f64).round() as usize).min(width - 1);
+    (0..width)
+        .map(|i| match i.cmp(&knob) {
+            std::cmp::Ordering::Less => '━',
+            std::cmp::Ordering::Equal => '●',
+            std::cmp::Ordering::Greater => '─',
+        })
+        .collect()
+}
+
+/// One value as the results panel prints it: `v` in `scale` units with std if any.
+fn fmt(v: Val, scale: f64) -> String {
+    let x = v.v / scale;
+    match v.std {
+        Some(s) => format!("{}±{}", sig(x), sig(s / scale)),
+        None => sig(x),
+    }
+}
+
+/// Three significant digits, switching to exponent notation outside 1e-3–1e5.
+pub fn sig(x: f64) -> String {
+    if !x.is_finite() {
+        return "–".into();
+    }
+    let a = x.abs();
+    if a == 0.0 {
+        "0".into()
+    } else if !(1e-3..1e5).contains(&a) {
+        format!("{x:.2e}")
+    } else if a >= 100.0 {
+        format!("{x:.0}")
+    } else if a >= 10.0 {
+        format!("{x:.1}")
+    } else if a >= 1.0 {
+        format!("{x:.2}")
+    } else {
+        format!("{x:.3}")
+    }
+}
+
+type Get = fn(&Numbers) -> Option<Val>;
+
+/// A results row being built: text spans and the weakest level behind them.
+struct Row<'a> {
+    spans: Vec<Span<'a>>,
+    level: Option<Level>,
+    stale: bool,
+    app: &'a App,
+}
+
+impl<'a> Row<'a> {
+    fn new(app: &'a App) -> Self {
+        Row {
+            spans: Vec::new(),
+            level: None,
+            stale: false,
+            app,
+        }
+    }
+    fn note(&mut self, l: Level, fresh: bool) {
+        self.level = Some(self.level.map_or(l, |x| x.min(l)));
+        self.stale |= !fresh;
+    }
+    /// `label value` with the value in units of `scale`.
+    fn val(mut self, label: &'a str, get: Get, scale: f64) -> Self {
+        let text = match self.app.number(get) {
+            Some((v, l, fresh)) => {
+                self.note(l, fresh);
+                fmt(v, scale)
+            }
+            None => "–".into(),
+        };
+        self.spans.push(Span::raw(format!("{label} {text}  ")));
+        self
+    }
+    /// `label a/b`.
+    fn ratio(mut self, label: &'a str, a: Get, b: Get) -> Self {
+        let text = match (self.app.number(a), self.app.number(b)) {
+            (Some((x, la, fa)), Some((y, lb, fb))) if y.v != 0.0 => {
+                self.note(la, fa);
+                self.note(lb, fb);
+                sig(x.v / y.v)
+            }
+            _ => "–".into(),
+        };
+        self.spans.push(Span::raw(format!("{label} {text}  ")));
+        self
+    }
+    fn text(mut self, t: &'a str) -> Self {
+        self.spans.push(Span::raw(t));
+        self
+    }
+    /// The finished line with the level tag right-aligned at `width`.
+    fn line(self, width: usize, th: Theme) -> Line<'a> {
+        let used: usize = self.spans.iter().map(|s| s.content.chars().count()).sum();
+        let (tag, style) = match self.level {
+            None => (String::new(), th.dim()),
+            Some(l) if self.stale => (format!("~{}", l.tag()), th.dim()),
+            Some(Level::Full) => (Level::Full.tag().to_string(), th.good()),
+            Some(l) => (l.tag().to_string(), th.accent()),
+        };
+        let pad = width.saturating_sub(used + tag.chars().count());
+        let mut spans = self.spans;
+        if self.stale {
+            for s in &mut spans {
+                s.style = th.dim();
+            }
+        }
+        spans.push(Span::raw(" ".repeat(pad)));
+        spans.push(Span::styled(tag, style));
+        Line::from(spans)
+    }
+}
+
+const MPA: f64 = 1e6;
+
+/// Draw the results: numbers with the level that produced each row.
+pub fn results(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
+    let w = area.width.saturating_sub(2) as usize;
+    let mut lines = vec![Line::styled(pack_line(app), th.accent())];
+    let r = |a| Row::new(a);
+    lines.push(
+        r(app)
+            .val("z", |n| n.z, 1.0)
+            .val("z*", |n| n.z_star, 1.0)
+            .val("x1", |n| n.x1, 1.0)
+            .val("S", |n| n.saturation, 1.0)
+            .line(w, th),
+    );
+    lines.push(
+        r(app)
+            .val("⟨kn⟩", |n| n.kn_mean, 1.0)
+            .val("⟨kt⟩", |n| n.kt_mean, 1.0)
+            .text("Ẽg·R")
+            .line(w, th),
+    );
+    lines.push(
+        r(app)
+            .val("K", |n| n.bulk_pa, MPA)
+            .val("G", |n| n.shear_pa, MPA)
+            .text("MPa")
+            .line(w, th),
+    );
+    lines.push(
+        r(app)
+            .ratio("K/K0", |n| n.bulk_pa, |n| n.bulk0_pa)
+            .ratio("G/G0", |n| n.shear_pa, |n| n.shear0_pa)
+            .ratio("G/K", |n| n.shear_pa, |n| n.bulk_pa)
+            .line(w, th),
+    );
+    lines.push(
+        r(app)
+            .val("Vp", |n| n.vp_m_s, 1.0)
+            .val("Vs", |n| n.vs_m_s, 1.0)
+            .text("m/s  ")
+            .val("ν*", |n| n.poisson, 1.0)
+            .line(w, th),
+    );
+    lines.push(
+        r(app)
+            .ratio("K/Kᵛ", |n| n.bulk_pa, |n| n.bulk_voigt_pa)
+            .ratio("G/Gᵛ", |n| n.shear_pa, |n| n.shear_voigt_pa)
+            .ratio("Kᴿ/K", |n| n.bulk_reuss_pa, |n| n.bulk_pa)
+            .line(w, th),
+    );
+    lines.push(
+        r(app)
+            .val("Voigt K", |n| n.bulk_voigt_pa, MPA)
+            .val("G", |n| n.shear_voigt_pa, MPA)
+            .text("MPa")
+            .line(w, th),
+    );
+    lines.push(
+        r(app)
+            .val("DN K", |n| n.bulk_dn_pa, MPA)
+            .val("G", |n| n.shear_dn_pa, MPA)
+            .text("MPa")
+            .line(w, th),
+    );
+    lines.push(levels_line(app, th));
+    lines.push(match app.failures.first() {
+        Some((l, m)) => Line::styled(format!("{}: {m}", l.tag()), th.error()),
+        None => Line::styled(
+            "tag: level behind each row; ~ = previous scenario",
+            th.dim(),
+        ),
+    });
+    let block = Block::bordered().title(" results ");
+    frame.render_widget(Paragraph::new(lines).block(block), area);
+}
+
+/// What pack the numbers are on: the paper's state data, or the engine's description.
+fn pack_line(app: &App) -> String {
+    let engine = app.best().and_then(|(_, o, _)| o.pack.clone());
+    match &app.scenario.source {
+        PackSource::State(n) => {
+            let paper = controls::paper_state(*n)
+                .map(|(p, kpa, phi, z)| format!("{p}, {kpa} kPa; paper Φ {phi} z* {z}"))
+                .unwrap_or_default();
+            if app.shipped_states.contains(n) {
+                format!("state {n} ({paper})")
+            } else {
+                format!("state {n} not shipped yet ({paper})")
+            }
+        }
+        _ => engine.unwrap_or_else(|| controls::Control::State.display(&app.scenario)),
+    }
+}
+
+/// Which levels have arrived for the current scenario.
+fn levels_line<'a>(app: &App, th: Theme) -> Line<'a> {
+    let mut spans = vec![Span::raw("levels ")];
+    for (i, l) in Level::ALL.iter().enumerate() {
+        let done = matches!(&app.results[i], Some((g, _)) if *g == app.generation);
+        let failed = app.failures.iter().any(|(fl, _)| fl == l);
+        let (mark, style) = if failed {
+            ("✗", th.error())
+        } else if done {
+            ("✓", th.good())
+        } else if app.refining {
+            ("…", th.accent())
+        } else {
+            ("·", th.dim())
+        };
+        spans.push(Span::styled(format!("{} {mark}  ", l.tag()), style));
+    }
+    if let Some((_, o, true)) = app.best() {
+        spans.push(Span::raw(format!(
+            "({} sample{})",
+            o.samples,
+            if o.samples == 1 { "" } else { "s" }
+        )));
+    }
+    Line::from(spans)
+}

@@ -1,0 +1,254 @@
+//! End-to-end sessions of the real binary under tmux: start, move sliders, switch
+//! morphology, save and reload a preset, resize, quit — and the terminal is restored
+//! (shell back on the normal screen, `stty` not raw). Every wait polls capture-pane for
+//! text with a deadline; nothing sleeps blindly. `.ci/run` installs tmux.
+
+use std::path::Path;
+use std::process::Command;
+use std::time::{Duration, Instant};
+
+const BIN: &str = env!("CARGO_BIN_EXE_cempack");
+/// Generous: the binary starts in milliseconds, but CI machines are loaded.
+const DEADLINE: Duration = Duration::from_secs(20);
+
+struct Session {
+    socket: String,
+    name: String,
+}
+
+impl Session {
+    /// Start `cmd` (a shell command line) in a detached w×h tmux session in `dir`.
+    /// After the app exits the shell prints its exit status and the tty modes, then waits.
+    fn start(tag: &str, dir: &Path, w: u16, h: u16, env: &str, args: &str) -> Session {
+        let socket = format!("cempack-e2e-{}-{tag}", std::process::id());
+        let name = "s".to_string();
+        let script = format!(
+            "{env} '{BIN}' {args}; echo EXIT=$?; stty -a | tr ' ;' '\\n\\n' | grep -x -e icanon -e -icanon -e echo -e -echo | tr '\\n' ' '; echo; sleep 600"
+        );
+        let st = Command::new("tmux")
+            .args([
+                "-L",
+                &socket,
+                "-f",
+                "/dev/null",
+                "new-session",
+                "-d",
+                "-s",
+                &name,
+            ])
+            .args(["-x", &w.to_string(), "-y", &h.to_string(), "-c"])
+            .arg(dir)
+            .arg(script)
+            .status()
+            .expect("tmux runs");
+        assert!(st.success(), "tmux new-session failed");
+        Session { socket, name }
+    }
+    fn tmux(&self, args: &[&str]) -> String {
+        let out = Command::new("tmux")
+            .args(["-L", &self.socket])
+            .args(args)
+            .output()
+            .expect("tmux runs");
+        String::from_utf8_lossy(&out.stdout).into_owned()
+    }
+    fn screen(&self) -> String {
+        self.tmux(&["capture-pane", "-p", "-t", &self.name])
+    }
+    /// Send keys in tmux notation (e.g. "l", "Enter", "C-c").
+    fn keys(&self, keys: &[&str]) {
+        for k in keys {
+            self.tmux(&["send-keys", "-t", &self.name, k]);
+        }
+    }
+    /// Type literal text.
+    fn text(&self, t: &str) {
+        self.tmux(&["send-keys", "-t", &self.name, "-l", t]);
+    }
+    /// Poll until `pred(screen)` holds; panic with the last screen at the deadline.
+    fn wait(&self, what: &str, pred: impl Fn(&str) -> bool) -> String {
+        let t = Instant::now();
+        loop {
+            let s = self.screen();
+            if pred(&s) {
+                return s;
+            }
+            assert!(
+                t.elapsed() < DEADLINE,
+                "timed out waiting for {what}; screen:\n{s}"
+            );
+            std::thread::sleep(Duration::from_millis(40));
+        }
+    }
+    fn wait_for(&self, text: &str) -> String {
+        self.wait(text, |s| s.contains(text))
+    }
+    /// Quit with `keys` and check that the terminal was restored.
+    fn quit_and_check_restored(&self, keys: &[&str], status: i32) {
+        self.keys(keys);
+        let s = self.wait_for("EXIT=");
+        assert!(s.contains(&format!("EXIT={status}")), "exit status:\n{s}");
+        let s = self.wait("tty modes", |s| s.contains("icanon"));
+        assert!(
+            s.contains(" icanon") || s.lines().any(|l| l.starts_with("icanon")),
+            "terminal left in raw mode:\n{s}"
+        );
+        assert!(
+            !s.contains("-icanon") && !s.contains("-echo"),
+            "raw mode left on:\n{s}"
+        );
+        assert!(!s.contains("┌ controls"), "alternate screen not left:\n{s}");
+    }
+}
+
+impl Drop for Session {
+    fn drop(&mut self) {
+        let _ = Command::new("tmux")
+            .args(["-L", &self.socket, "kill-server"])
+            .status();
+    }
+}
+
+fn control_line<'a>(screen: &'a str, label: &str) -> &'a str {
+    screen
+        .lines()
+        .find(|l| l.contains(&format!(" {label} ")))
+        .unwrap_or_else(|| panic!("no {label} row:\n{screen}"))
+}
+
+#[test]
+fn sliders_morphology_and_quit_restore_the_terminal() {
+    let d = tempfile::tempdir().unwrap();
+    let s = Session::start("sliders", d.path(), 80, 24, "NO_COLOR=1", "");
+    s.wait_for("┌ controls");
+    // Select a/R (state, samples, morph, a/R) and raise it by three fine steps.
+    s.keys(&["j", "j", "j", "l", "l", "Right"]);
+    let scr = s.wait("a/R = 0.23", |x| x.contains("a/R     0.23"));
+    assert!(
+        control_line(&scr, "a/R").contains('▶'),
+        "a/R selected:\n{scr}"
+    );
+    // Coarse steps (grid of 0.05) with '+' and PgUp: 0.23 → 0.30 → 0.35.
+    s.keys(&["+", "PPage"]);
+    s.wait("a/R = 0.35", |x| x.contains("a/R     0.35"));
+    s.keys(&["m"]);
+    let scr = s.wait_for("coating");
+    assert!(
+        scr.contains("Δ/R") && !scr.contains("a/R     "),
+        "coating sliders:\n{scr}"
+    );
+    s.keys(&["m"]);
+    s.wait("bridging restored", |x| {
+        x.contains("bridging") && x.contains("a/R     0.35")
+    });
+    // Help overlay from the keymap table, then close it.
+    s.keys(&["?"]);
+    s.wait_for("help — ? or Esc to close");
+    s.keys(&["Escape"]);
+    s.wait("help closed", |x| !x.contains("help — ?"));
+    s.quit_and_check_restored(&["q"], 0);
+}
+
+#[test]
+fn save_and_reload_a_preset() {
+    let d = tempfile::tempdir().unwrap();
+    let s = Session::start("presets", d.path(), 80, 24, "", "");
+    s.wait_for("┌ controls");
+    s.keys(&["j", "j", "j", "j", "l", "l"]); // h0/d 0.010 → 0.012
+    s.wait_for("h0/d    0.012");
+    s.keys(&["s"]);
+    s.wait_for("save as presets/");
+    for _ in 0..12 {
+        s.keys(&["BSpace"]);
+    }
+    s.text("e2e-one");
+    s.keys(&["Enter"]);
+    s.wait_for("saved presets/e2e-one.ron");
+    let saved = d.path().join("presets/e2e-one.ron");
+    let text = std::fs::read_to_string(&saved).expect("preset written");
+    assert!(text.contains("h0_d: 0.012"), "{text}");
+    // Move away, then open the preset again.
+    s.keys(&["End"]);
+    s.wait_for("h0/d    0.200");
+    s.keys(&["o"]);
+    s.wait_for("e2e-one.ron");
+    s.keys(&["Enter"]);
+    let scr = s.wait_for("opened presets/e2e-one.ron");
+    assert!(
+        scr.contains("h0/d    0.012") && scr.contains("preset e2e-one"),
+        "{scr}"
+    );
+    s.quit_and_check_restored(&["C-c"], 0);
+}
+
+#[test]
+fn resize_to_too_small_and_back_then_ctrl_c() {
+    let d = tempfile::tempdir().unwrap();
+    let s = Session::start("resize", d.path(), 80, 24, "", "");
+    s.wait_for("┌ controls");
+    s.tmux(&["resize-window", "-t", "s", "-x", "60", "-y", "20"]);
+    s.wait_for("Terminal too small");
+    s.tmux(&["resize-window", "-t", "s", "-x", "100", "-y", "30"]);
+    let scr = s.wait_for("┌ controls");
+    assert!(!scr.contains("too small"));
+    s.quit_and_check_restored(&["C-c"], 0);
+}
+
+#[test]
+fn worker_panic_is_shown_and_ui_panic_restores_the_terminal() {
+    let d = tempfile::tempdir().unwrap();
+    // Test-only hook: the engine panics inside the worker on every evaluation.
+    let s = Session::start("wpanic", d.path(), 80, 24, "CEMPACK_TEST_PANIC=worker", "");
+    s.wait_for("engine panicked");
+    s.keys(&["j", "j", "j", "l"]);
+    s.wait_for("a/R     0.21"); // the UI still responds
+    s.quit_and_check_restored(&["q"], 0);
+    drop(s);
+    // A panic on the UI thread: the hook restores the terminal before the message.
+    let s = Session::start("uipanic", d.path(), 80, 24, "CEMPACK_TEST_PANIC=ui", "");
+    s.wait_for("┌ controls");
+    s.quit_and_check_restored(&["x"], 101);
+}
+
+#[test]
+fn preset_option_opens_that_preset_and_bad_presets_fail_with_place() {
+    let d = tempfile::tempdir().unwrap();
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("presets/default.ron");
+    let text = std::fs::read_to_string(src)
+        .unwrap()
+        .replace("alpha: 0.2", "alpha: 0.35");
+    std::fs::write(d.path().join("mine.ron"), text).unwrap();
+    let s = Session::start("preset", d.path(), 80, 24, "", "--preset mine.ron");
+    let scr = s.wait_for("┌ controls");
+    assert!(
+        scr.contains("a/R     0.35") && scr.contains("preset mine"),
+        "{scr}"
+    );
+    s.quit_and_check_restored(&["q"], 0);
+    // Without a terminal, a bad preset is a one-line error with file:line:col, exit 2.
+    std::fs::write(
+        d.path().join("bad.ron"),
+        "(version: 1, scenario: (nope: 1))",
+    )
+    .unwrap();
+    let out = Command::new(BIN)
+        .current_dir(d.path())
+        .args(["--preset", "bad.ron"])
+        .output()
+        .unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(
+        err.starts_with("error: bad.ron:1:") && err.lines().count() == 1,
+        "{err}"
+    );
+}
+
+#[test]
+fn no_tty_prints_a_headless_solve_and_a_hint() {
+    let out = Command::new(BIN).output().unwrap();
+    assert_eq!(out.status.code(), Some(0));
+    let s = String::from_utf8_lossy(&out.stdout);
+    assert!(s.contains("level inst") && s.contains("level full"), "{s}");
+    assert!(s.contains("hint: stdout is not a terminal"), "{s}");
+}

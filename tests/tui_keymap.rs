@@ -1,0 +1,111 @@
+//! The keymap table is the one source of the key handler, the footer and the help
+//! overlay: every binding must be reachable, shown in help, and unambiguous.
+
+use cempack::tui::app::{App, Mode};
+use cempack::tui::keymap::{BINDINGS, Context, Key, action_for, footer};
+use cempack::tui::view;
+use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+
+fn render(app: &App, w: u16, h: u16) -> String {
+    let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
+    t.draw(|f| view(app, f)).unwrap();
+    let buf = t.backend().buffer().clone();
+    let mut s = String::new();
+    for y in 0..buf.area.height {
+        for x in 0..buf.area.width {
+            s.push_str(buf[(x, y)].symbol());
+        }
+        s.push('\n');
+    }
+    s
+}
+
+fn event(k: Key) -> KeyEvent {
+    match k {
+        Key::Code(c) => KeyEvent::new(c, KeyModifiers::NONE),
+        Key::Ctrl(c) => KeyEvent::new(KeyCode::Char(c), KeyModifiers::CONTROL),
+        Key::AnyChar => KeyEvent::new(KeyCode::Char('x'), KeyModifiers::NONE),
+    }
+}
+
+#[test]
+fn help_overlay_lists_every_binding() {
+    let mut app = App::new(Default::default(), vec![], "presets".into());
+    app.mode = Mode::Help;
+    let screen = render(&app, 100, 50);
+    for b in BINDINGS {
+        assert!(
+            screen.contains(b.help),
+            "help lacks {:?}:\n{screen}",
+            b.help
+        );
+        assert!(
+            screen.contains(&b.keys_label()),
+            "help lacks keys {}:\n{screen}",
+            b.keys_label()
+        );
+    }
+}
+
+#[test]
+fn every_key_in_the_table_triggers_its_own_binding() {
+    for b in BINDINGS {
+        let ctx = if b.context == Context::Global {
+            Context::Main
+        } else {
+            b.context
+        };
+        for &k in b.keys {
+            let got = action_for(ctx, &event(k)).unwrap_or_else(|| panic!("{k:?} unbound"));
+            let want = b.action.to_action('x');
+            assert_eq!(
+                format!("{got:?}"),
+                format!("{want:?}"),
+                "key {k:?} in {ctx:?}"
+            );
+        }
+    }
+}
+
+#[test]
+fn no_key_is_bound_twice_in_one_context() {
+    for (i, a) in BINDINGS.iter().enumerate() {
+        for b in &BINDINGS[i + 1..] {
+            let overlap = a.context == b.context
+                || a.context == Context::Global
+                || b.context == Context::Global;
+            if !overlap {
+                continue;
+            }
+            for k in a.keys {
+                assert!(
+                    !b.keys.contains(k),
+                    "{k:?} bound to {:?} and {:?}",
+                    a.action,
+                    b.action
+                );
+            }
+        }
+    }
+}
+
+#[test]
+fn footer_shows_the_table_hints() {
+    let app = App::new(Default::default(), vec![], "presets".into());
+    let screen = render(&app, 80, 24);
+    let last = screen.lines().last().unwrap();
+    let hints = footer(Context::Main);
+    assert!(hints.len() >= 6);
+    for (_, hint) in hints {
+        assert!(last.contains(hint), "footer lacks {hint}: {last}");
+    }
+}
+
+#[test]
+fn releases_are_ignored() {
+    let mut ev = KeyEvent::new(KeyCode::Char('q'), KeyModifiers::NONE);
+    ev.kind = crossterm::event::KeyEventKind::Release;
+    assert!(action_for(Context::Main, &ev).is_none());
+}

@@ -1,0 +1,140 @@
+//! Snapshots of the screen on ratatui's TestBackend (committed under tests/snapshots/;
+//! review changes with `INSTA_UPDATE=always cargo test --test tui_views` and git diff).
+//! The numbers are synthetic test data (tui_support::outcome), not engine results.
+
+mod tui_support;
+
+use cempack::tui::app::{App, Mode, Picture};
+use cempack::tui::compute::Level;
+use cempack::tui::update::{resubmit, update};
+use cempack::tui::view;
+use cempack::tui::worker::Reply;
+use ratatui::Terminal;
+use ratatui::backend::TestBackend;
+use ratatui::style::Modifier;
+use tui_support::*;
+
+fn screen(app: &App, w: u16, h: u16) -> String {
+    let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
+    t.draw(|f| view(app, f)).unwrap();
+    let buf = t.backend().buffer().clone();
+    let mut s = String::new();
+    for y in 0..buf.area.height {
+        let mut line = String::new();
+        for x in 0..buf.area.width {
+            line.push_str(buf[(x, y)].symbol());
+        }
+        s.push_str(line.trim_end());
+        s.push('\n');
+    }
+    s
+}
+
+/// An app that has received every level and the whole curve.
+fn full_app() -> App {
+    let mut app = app_in(std::path::Path::new("presets"));
+    resubmit(&mut app);
+    for l in Level::ALL {
+        deliver(&mut app, Reply::Level(l, Box::new(outcome(l))));
+    }
+    let n = app.curve.as_ref().unwrap().points.len();
+    for i in 0..n {
+        let mut o = outcome(Level::OneSample);
+        let f = i as f64 / (n - 1) as f64;
+        o.numbers.saturation = Some(cempack::tui::compute::Val::one(0.005 + 0.1 * f * f));
+        o.numbers.bulk_pa = Some(cempack::tui::compute::Val::one((0.3 + 2.0 * f) * 1e9));
+        o.numbers.shear_pa = Some(cempack::tui::compute::Val::one((0.2 + 1.5 * f) * 1e9));
+        deliver(&mut app, Reply::CurvePoint(i, Box::new(o)));
+    }
+    deliver(&mut app, Reply::Done);
+    app
+}
+
+#[test]
+fn main_screen_80x24_refining_at_the_instant_level() {
+    let mut app = app_in(std::path::Path::new("presets"));
+    resubmit(&mut app);
+    deliver(
+        &mut app,
+        Reply::Level(Level::Instant, Box::new(outcome(Level::Instant))),
+    );
+    insta::assert_snapshot!(screen(&app, 80, 24));
+}
+
+#[test]
+fn main_screen_80x24_final() {
+    insta::assert_snapshot!(screen(&full_app(), 80, 24));
+}
+
+#[test]
+fn every_picture_at_80x24() {
+    let mut app = full_app();
+    for p in Picture::ALL {
+        app.picture = p;
+        insta::assert_snapshot!(
+            format!("picture_{}", p.title().replace([' ', ',', '(', ')'], "_")),
+            screen(&app, 80, 24)
+        );
+    }
+}
+
+#[test]
+fn larger_terminal_uses_the_space() {
+    insta::assert_snapshot!(screen(&full_app(), 120, 40));
+}
+
+#[test]
+fn too_small_terminal_says_so() {
+    let s = screen(&full_app(), 60, 20);
+    assert!(
+        s.contains("Terminal too small") && s.contains("60×20") && s.contains("80×24"),
+        "{s}"
+    );
+    insta::assert_snapshot!(s);
+}
+
+#[test]
+fn help_overlay_fits_80x24() {
+    let mut app = full_app();
+    app.mode = Mode::Help;
+    insta::assert_snapshot!(screen(&app, 80, 24));
+}
+
+#[test]
+fn coating_and_a_prompt() {
+    let mut app = full_app();
+    update(&mut app, cempack::tui::Action::ToggleMorphology);
+    app.mode = Mode::Edit {
+        control: cempack::tui::controls::Control::Delta,
+        buffer: "0.02".into(),
+    };
+    insta::assert_snapshot!(screen(&app, 80, 24));
+}
+
+#[test]
+fn selection_is_visible_without_colour() {
+    // NO_COLOR: the selected control must be marked by reverse video + bold, no colour.
+    let app = full_app();
+    assert!(!app.colour);
+    let mut t = Terminal::new(TestBackend::new(80, 24)).unwrap();
+    t.draw(|f| view(&app, f)).unwrap();
+    let buf = t.backend().buffer();
+    let mut reversed = 0;
+    for y in 0..24 {
+        for x in 0..80 {
+            let c = &buf[(x, y)];
+            assert_eq!(
+                c.fg,
+                ratatui::style::Color::Reset,
+                "colour at {x},{y} under NO_COLOR"
+            );
+            if c.modifier.contains(Modifier::REVERSED | Modifier::BOLD) && y == 2 {
+                reversed += 1;
+            }
+        }
+    }
+    assert!(
+        reversed >= 8,
+        "selected row 'state' must be reverse+bold ({reversed} cells)"
+    );
+}
