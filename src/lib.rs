@@ -13,7 +13,9 @@ pub mod error;
 pub mod material;
 pub mod network;
 pub mod pack;
+pub mod preset;
 pub mod scenario;
+pub mod solver;
 pub mod units;
 
 pub mod cli;

@@ -32,8 +32,34 @@ pub enum Samples {
     All,
 }
 
-/// A complete description of one computation.
+/// Optional reference computations of a [`Scenario`] (each costs one more solve per sample).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct References {
+    /// Uncemented reference K0, G0: the same solver on the force-carrying contact network
+    /// with Hertz-Mindlin stiffnesses (k_n = Ẽ_g b, k_t = E*_g b, no angular stiffness).
+    pub uncemented: bool,
+    /// Stiff-cement reference K^rigid, G^rigid: rigid-punch bond stiffnesses (eqs. 7, 11).
+    pub rigid: bool,
+    /// c0 sensitivity K1/K0c, G1/G0c: the same network with c0 = 1 and with c0 = 0.
+    pub c0_sensitivity: bool,
+}
+
+impl Default for References {
+    /// The uncemented reference only.
+    fn default() -> Self {
+        References {
+            uncemented: true,
+            rigid: false,
+            c0_sensitivity: false,
+        }
+    }
+}
+
+/// A complete description of one computation. Every field may be omitted in a preset and
+/// then takes its value from [`Scenario::default`].
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct Scenario {
     /// Pack(s) before cementation.
     pub source: PackSource,
@@ -49,6 +75,8 @@ pub struct Scenario {
     pub c0: f64,
     /// Relative residual tolerance of the moduli solve, dimensionless.
     pub tol: f64,
+    /// Optional reference computations.
+    pub references: References,
 }
 
 impl Default for Scenario {
@@ -65,6 +93,50 @@ impl Default for Scenario {
             model: BondModelKind::Fit,
             c0: 1.0,
             tol: 1e-8,
+            references: References::default(),
         }
+    }
+}
+
+impl Scenario {
+    /// Check the parameters a user can type (names as in the CLI and presets).
+    pub fn validate(&self) -> crate::Result<()> {
+        use crate::Error;
+        self.materials.validate()?;
+        if !(self.c0.is_finite() && self.c0 >= 0.0) {
+            return Err(Error::param("c0", self.c0, "must be a finite number ≥ 0"));
+        }
+        if !(self.tol > 0.0 && self.tol < 1.0) {
+            return Err(Error::param("tol", self.tol, "must lie in (0, 1)"));
+        }
+        match self.morphology {
+            Morphology::Bridging { alpha, h0_d } => {
+                if !(alpha.is_finite() && alpha > 0.0 && alpha <= 1.0) {
+                    return Err(Error::param("alpha", alpha, "must lie in (0, 1]"));
+                }
+                if !((0.0..=0.5).contains(&h0_d)) {
+                    return Err(Error::param(
+                        "h0",
+                        h0_d,
+                        "must lie in [0, 0.5] (units of d)",
+                    ));
+                }
+            }
+            Morphology::Coating { delta } => {
+                if !(delta.is_finite() && delta > 0.0 && delta <= 0.5) {
+                    return Err(Error::param(
+                        "delta",
+                        delta,
+                        "must lie in (0, 0.5] (units of R)",
+                    ));
+                }
+            }
+        }
+        if let PackSource::State(s) = self.source
+            && !(1..=8).contains(&s)
+        {
+            return Err(Error::param("state", s, "the paper's states are 1–8"));
+        }
+        Ok(())
     }
 }

@@ -1,0 +1,352 @@
+//! Assembly of the periodic stiffness matrix of a bond network (paper section 3.4, eqs. 1–3).
+//!
+//! # Kinematics
+//! Each kept grain g carries 6 degrees of freedom: the fluctuating translation ũ_g (in R) and
+//! a small rotation θ_g (rad). Under an imposed macroscopic strain ε (symmetric) the grain
+//! centre moves by ε·x_g + ũ_g; ũ and θ are periodic. For a bond from i to j with minimum-image
+//! branch vector r = x_j − x_i, n = r/|r|, the contact point is the midpoint of the branch
+//! vector, so the **lever arm is ℓ = |r|/2 on each side**. The relative displacement of the
+//! two material points at the contact and the relative rotation are
+//!
+//! $$\delta u = \varepsilon r + \tilde u_j - \tilde u_i + \ell\, n \times (\theta_i + \theta_j),
+//!   \qquad \Delta\theta = \theta_j - \theta_i .$$
+//!
+//! # Energy (eqs. 1–3)
+//! $$W = \tfrac12 \sum_{\rm bonds} \left[ k_n (\delta u\cdot n)^2 + k_t |\delta u_T|^2
+//!   \right. \left. {} + k_p (\Delta\theta\cdot n)^2 + k_r |\Delta\theta_R|^2 \right] .$$
+//! Writing the 6-vector w = (δu, Δθ) = B x + a(ε) with D = diag(D_u, D_θ), where
+//! D_u = k_n nnᵀ + k_t (I − nnᵀ) and D_θ = k_p nnᵀ + k_r (I − nnᵀ), the stiffness matrix
+//! is K = Σ Bᵀ D B (6N × 6N, 6×6 blocks) and the right-hand side of strain ε is −Σ Bᵀ D a(ε).
+//!
+//! Voigt order of strains and stresses: xx, yy, zz, yz, xz, xy with **engineering** shear
+//! strains (γ_yz = 2ε_yz), so that σ_m = Σ_n C_mn ε_n.
+
+use crate::network::BondNetwork;
+
+/// The 6 unit macroscopic strains in Voigt order (xx, yy, zz, yz, xz, xy; engineering shear),
+/// as symmetric 3×3 tensors.
+pub fn unit_strain(m: usize) -> [[f64; 3]; 3] {
+    let mut e = [[0.0; 3]; 3];
+    match m {
+        0..=2 => e[m][m] = 1.0,
+        3 => {
+            e[1][2] = 0.5;
+            e[2][1] = 0.5;
+        }
+        4 => {
+            e[0][2] = 0.5;
+            e[2][0] = 0.5;
+        }
+        5 => {
+            e[0][1] = 0.5;
+            e[1][0] = 0.5;
+        }
+        _ => panic!("Voigt index {m} out of 0..6"),
+    }
+    e
+}
+
+/// One bond as the solver sees it, in internal units ([`crate::units`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Element {
+    /// Row (kept-grain index) of the two grains.
+    pub i: usize,
+    pub j: usize,
+    /// Branch vector from i to j, in R.
+    pub r: [f64; 3],
+    /// Unit normal r/|r|.
+    pub n: [f64; 3],
+    /// Lever arm ℓ = |r|/2, in R.
+    pub l: f64,
+    /// k_n, k_t (Ẽ_g R), k_r, k_p (Ẽ_g R³).
+    pub kn: f64,
+    pub kt: f64,
+    pub kr: f64,
+    pub kp: f64,
+}
+
+/// A 6×6 block, row-major.
+pub type Block = [f64; 36];
+
+impl Element {
+    /// The 6×6 local constitutive matrix D = diag(D_u, D_θ) (eqs. 1–3).
+    pub fn d_matrix(&self) -> Block {
+        let mut d = [0.0; 36];
+        let n = self.n;
+        for a in 0..3 {
+            for b in 0..3 {
+                let nn = n[a] * n[b];
+                let id = if a == b { 1.0 } else { 0.0 };
+                d[a * 6 + b] = self.kn * nn + self.kt * (id - nn);
+                d[(a + 3) * 6 + b + 3] = self.kp * nn + self.kr * (id - nn);
+            }
+        }
+        d
+    }
+
+    /// The kinematic blocks B_i, B_j (6×6, row-major) with w = B_i x_i + B_j x_j.
+    pub fn b_blocks(&self) -> (Block, Block) {
+        let (n, l) = (self.n, self.l);
+        // S θ = n × θ.
+        let s = [[0.0, -n[2], n[1]], [n[2], 0.0, -n[0]], [-n[1], n[0], 0.0]];
+        let mut bi = [0.0; 36];
+        let mut bj = [0.0; 36];
+        for a in 0..3 {
+            bi[a * 6 + a] = -1.0;
+            bj[a * 6 + a] = 1.0;
+            bi[(a + 3) * 6 + a + 3] = -1.0;
+            bj[(a + 3) * 6 + a + 3] = 1.0;
+            for b in 0..3 {
+                bi[a * 6 + b + 3] = l * s[a][b];
+                bj[a * 6 + b + 3] = l * s[a][b];
+            }
+        }
+        (bi, bj)
+    }
+
+    /// Affine part a(ε) of w for strain `e`: (ε r, 0).
+    pub fn affine(&self, e: &[[f64; 3]; 3]) -> [f64; 6] {
+        let mut w = [0.0; 6];
+        for a in 0..3 {
+            w[a] = (0..3).map(|b| e[a][b] * self.r[b]).sum();
+        }
+        w
+    }
+}
+
+/// `Aᵀ M B` for 6×6 row-major blocks.
+pub fn at_m_b(a: &Block, m: &Block, b: &Block) -> Block {
+    let mut mb = [0.0; 36];
+    for r in 0..6 {
+        for c in 0..6 {
+            mb[r * 6 + c] = (0..6).map(|k| m[r * 6 + k] * b[k * 6 + c]).sum();
+        }
+    }
+    let mut out = [0.0; 36];
+    for r in 0..6 {
+        for c in 0..6 {
+            out[r * 6 + c] = (0..6).map(|k| a[k * 6 + r] * mb[k * 6 + c]).sum();
+        }
+    }
+    out
+}
+
+/// Block-sparse symmetric matrix (both triangles stored), 6×6 blocks, rows sorted.
+#[derive(Clone, Debug)]
+pub struct BlockMatrix {
+    /// Number of block rows (kept grains).
+    pub n: usize,
+    pub row_ptr: Vec<usize>,
+    pub col: Vec<u32>,
+    pub val: Vec<Block>,
+    /// Position of the diagonal block of each row in `val`.
+    pub diag: Vec<usize>,
+}
+
+impl BlockMatrix {
+    fn find(&self, r: usize, c: usize) -> usize {
+        let s = &self.col[self.row_ptr[r]..self.row_ptr[r + 1]];
+        self.row_ptr[r] + s.binary_search(&(c as u32)).expect("block in pattern")
+    }
+
+    /// y = A x for 6 right-hand sides at once; a vector is one `[f64; 36]` per grain,
+    /// laid out `[dof * 6 + rhs]`.
+    pub fn mul(&self, x: &[Block], y: &mut [Block]) {
+        for (r, yr) in y.iter_mut().enumerate() {
+            let mut acc = [0.0; 36];
+            for k in self.row_ptr[r]..self.row_ptr[r + 1] {
+                let a = &self.val[k];
+                let xb = &x[self.col[k] as usize];
+                for d in 0..6 {
+                    let row = &mut acc[d * 6..d * 6 + 6];
+                    for e in 0..6 {
+                        let s = a[d * 6 + e];
+                        let xe = &xb[e * 6..e * 6 + 6];
+                        for q in 0..6 {
+                            row[q] += s * xe[q];
+                        }
+                    }
+                }
+            }
+            *yr = acc;
+        }
+    }
+
+    /// Number of stored scalar entries (36 per block), for memory reports.
+    pub fn nnz(&self) -> usize {
+        self.val.len() * 36
+    }
+}
+
+/// Everything the solvers need for one network: matrix, right-hand sides, elements.
+#[derive(Clone, Debug)]
+pub struct System {
+    /// `grain_of[row]`: pack index of the kept grain on this block row.
+    pub grain_of: Vec<usize>,
+    pub matrix: BlockMatrix,
+    /// Right-hand sides of the 6 unit strains, `[dof * 6 + strain]` per grain.
+    pub rhs: Vec<Block>,
+    pub elements: Vec<Element>,
+    /// Cell volume V, in R³.
+    pub volume: f64,
+}
+
+impl System {
+    /// Assemble K and the 6 right-hand sides of `net` (kept grains only).
+    pub fn assemble(net: &BondNetwork) -> System {
+        let mut row_of = vec![usize::MAX; net.n_grains];
+        let mut grain_of = Vec::new();
+        for (g, &k) in net.kept.iter().enumerate() {
+            if k {
+                row_of[g] = grain_of.len();
+                grain_of.push(g);
+            }
+        }
+        let elements: Vec<Element> = net
+            .bonds
+            .iter()
+            .filter(|b| net.kept[b.i as usize] && net.kept[b.j as usize])
+            .map(|b| {
+                let len = b.branch.iter().map(|x| x * x).sum::<f64>().sqrt();
+                Element {
+                    i: row_of[b.i as usize],
+                    j: row_of[b.j as usize],
+                    r: b.branch,
+                    n: b.branch.map(|x| x / len),
+                    l: 0.5 * len,
+                    kn: b.kn,
+                    kt: b.kt,
+                    kr: b.kr,
+                    kp: b.kp,
+                }
+            })
+            .collect();
+        let matrix = pattern(grain_of.len(), &elements);
+        let mut sys = System {
+            grain_of,
+            rhs: vec![[0.0; 36]; matrix.n],
+            matrix,
+            elements,
+            volume: net.volume(),
+        };
+        sys.fill();
+        sys
+    }
+
+    fn fill(&mut self) {
+        let strains: Vec<_> = (0..6).map(unit_strain).collect();
+        for e in &self.elements {
+            let d = e.d_matrix();
+            let (bi, bj) = e.b_blocks();
+            for (ra, ba) in [(e.i, &bi), (e.j, &bj)] {
+                for (cb, bb) in [(e.i, &bi), (e.j, &bj)] {
+                    let blk = at_m_b(ba, &d, bb);
+                    let pos = self.matrix.find(ra, cb);
+                    for (v, b) in self.matrix.val[pos].iter_mut().zip(blk) {
+                        *v += b;
+                    }
+                }
+                // rhs_a = −B_aᵀ D a(ε_m)
+                for (m, eps) in strains.iter().enumerate() {
+                    let a = e.affine(eps);
+                    let da: Vec<f64> = (0..6)
+                        .map(|r| (0..6).map(|k| d[r * 6 + k] * a[k]).sum())
+                        .collect();
+                    for dof in 0..6 {
+                        let v: f64 = (0..6).map(|k| ba[k * 6 + dof] * da[k]).sum();
+                        self.rhs[ra][dof * 6 + m] -= v;
+                    }
+                }
+            }
+        }
+    }
+
+    /// Number of block rows (kept grains).
+    pub fn n(&self) -> usize {
+        self.matrix.n
+    }
+
+    /// Elastic tensor C (Voigt, 6×6, in Ẽ_g) from the fluctuations `x` of the 6 unit strains:
+    /// C_mn = (1/V) Σ a(ε_m)ᵀ D (B x_n + a(ε_n)), i.e. the volume-averaged stress
+    /// σ = (1/V) Σ t ⊗ r of strain n (t = D_u δu the bond force), read in Voigt component m.
+    pub fn tensor(&self, x: &[Block]) -> [[f64; 6]; 6] {
+        let strains: Vec<_> = (0..6).map(unit_strain).collect();
+        let mut c = [[0.0; 6]; 6];
+        for e in &self.elements {
+            let d = e.d_matrix();
+            let (bi, bj) = e.b_blocks();
+            let aff: Vec<[f64; 6]> = strains.iter().map(|s| e.affine(s)).collect();
+            for n in 0..6 {
+                let mut w = aff[n];
+                for (b, xg) in [(&bi, &x[e.i]), (&bj, &x[e.j])] {
+                    for (r, wr) in w.iter_mut().enumerate() {
+                        *wr += (0..6).map(|k| b[r * 6 + k] * xg[k * 6 + n]).sum::<f64>();
+                    }
+                }
+                let dw: Vec<f64> = (0..6)
+                    .map(|r| (0..6).map(|k| d[r * 6 + k] * w[k]).sum())
+                    .collect();
+                for m in 0..6 {
+                    c[m][n] += (0..6).map(|k| aff[m][k] * dw[k]).sum::<f64>();
+                }
+            }
+        }
+        for row in c.iter_mut() {
+            for v in row.iter_mut() {
+                *v /= self.volume;
+            }
+        }
+        c
+    }
+
+    /// Energy W of the bonds for fluctuation `x` (one vector: 6 dofs per grain) under strain
+    /// `eps`, in Ẽ_g R³. Used by the finite-difference checks.
+    pub fn energy(&self, x: &[[f64; 6]], eps: &[[f64; 3]; 3]) -> f64 {
+        let mut w_tot = 0.0;
+        for e in &self.elements {
+            let d = e.d_matrix();
+            let (bi, bj) = e.b_blocks();
+            let mut w = e.affine(eps);
+            for (b, xg) in [(&bi, &x[e.i]), (&bj, &x[e.j])] {
+                for (r, wr) in w.iter_mut().enumerate() {
+                    *wr += (0..6).map(|k| b[r * 6 + k] * xg[k]).sum::<f64>();
+                }
+            }
+            for r in 0..6 {
+                for k in 0..6 {
+                    w_tot += 0.5 * w[r] * d[r * 6 + k] * w[k];
+                }
+            }
+        }
+        w_tot
+    }
+}
+
+/// Sparsity pattern: diagonal plus both (i, j) and (j, i) for every element.
+fn pattern(n: usize, elements: &[Element]) -> BlockMatrix {
+    let mut cols: Vec<Vec<u32>> = (0..n).map(|r| vec![r as u32]).collect();
+    for e in elements {
+        cols[e.i].push(e.j as u32);
+        cols[e.j].push(e.i as u32);
+    }
+    let mut row_ptr = Vec::with_capacity(n + 1);
+    let mut col = Vec::new();
+    let mut diag = Vec::with_capacity(n);
+    row_ptr.push(0);
+    for (r, c) in cols.iter_mut().enumerate() {
+        c.sort_unstable();
+        c.dedup();
+        let base = col.len();
+        diag.push(base + c.binary_search(&(r as u32)).expect("diagonal"));
+        col.extend_from_slice(c);
+        row_ptr.push(col.len());
+    }
+    let val = vec![[0.0; 36]; col.len()];
+    BlockMatrix {
+        n,
+        row_ptr,
+        col,
+        val,
+        diag,
+    }
+}

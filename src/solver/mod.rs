@@ -1,0 +1,249 @@
+//! Elastic moduli of a bond network (paper section 3.4): assembly of the periodic stiffness
+//! matrix, iterative and direct solvers for the 6 macroscopic strains, the 6×6 tensor and its
+//! isotropic reading.
+//!
+//! Entry point: [`solve`]. Mechanics and conventions: [`assembly`]; solvers: [`pcg`]
+//! (default) and [`direct`]; tensor reading: [`tensor`]; floppy modes and percolation:
+//! [`floppy`].
+
+pub mod assembly;
+pub mod direct;
+pub mod floppy;
+pub mod pcg;
+pub mod tensor;
+
+use crate::error::{Error, Result};
+use crate::network::BondNetwork;
+use assembly::{Block, System};
+use serde::{Deserialize, Serialize};
+use std::sync::atomic::AtomicBool;
+use std::time::Instant;
+use tensor::{Isotropic, Voigt};
+
+/// Which linear solver to use.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Method {
+    /// Block-Jacobi preconditioned conjugate gradients ([`pcg`]).
+    #[default]
+    Pcg,
+    /// Sparse Cholesky (faer) with pinning and a tiny shift ([`direct`]).
+    Direct,
+}
+
+impl Method {
+    /// Lowercase name, as in reports.
+    pub fn name(self) -> &'static str {
+        match self {
+            Method::Pcg => "pcg-block-jacobi",
+            Method::Direct => "direct-cholesky",
+        }
+    }
+}
+
+/// How the 3 free global translations are removed (PCG; the direct path always pins).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Translations {
+    /// Subtract the mean translation from every preconditioned residual.
+    #[default]
+    Project,
+    /// Fix the translations of the first kept grain.
+    Pin,
+}
+
+/// Solver settings.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SolveOptions {
+    pub method: Method,
+    /// Relative residual ‖b − Kx‖/‖b‖ to reach on every strain column, dimensionless.
+    pub tol: f64,
+    /// Iteration cap of PCG.
+    pub max_iter: usize,
+    pub translations: Translations,
+    /// Relative Tikhonov shift s: s·mean(diag K) is added to the diagonal (dimensionless).
+    /// PCG needs none (0 by default); the direct path uses [`direct::DEFAULT_SHIFT`] if 0.
+    pub shift: f64,
+}
+
+impl Default for SolveOptions {
+    fn default() -> Self {
+        SolveOptions {
+            method: Method::Pcg,
+            tol: 1e-8,
+            max_iter: 20_000,
+            translations: Translations::Project,
+            shift: 0.0,
+        }
+    }
+}
+
+/// What the solver did: the `solver` object of `cempack solve --json`.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct SolverReport {
+    /// "pcg-block-jacobi", "direct-cholesky" or "none" (nothing to solve).
+    pub method: String,
+    pub iterations: usize,
+    /// Largest true relative residual over the 6 strains, dimensionless.
+    pub rel_residual: f64,
+    /// Wall time of the solve (assembly included), ms.
+    pub time_ms: f64,
+    pub converged: bool,
+    /// Zero-energy single-grain modes found in the diagonal blocks (e.g. spinning 2-bond
+    /// grains with c0 = 0).
+    pub floppy_modes: usize,
+    /// Kept grains and bonds in the solve.
+    pub n_grains: usize,
+    pub n_bonds: usize,
+    /// Explanation when the moduli are zero or otherwise special.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub note: Option<String>,
+}
+
+/// Moduli of one network.
+#[derive(Clone, Debug)]
+pub struct Solution {
+    /// Elastic tensor, Voigt 6×6, in Ẽ_g ([`tensor`] conventions).
+    pub tensor: Voigt,
+    /// Isotropic projection of `tensor` (K, G in Ẽ_g).
+    pub iso: Isotropic,
+    pub report: SolverReport,
+    /// Number of independent directions in which the network wraps the cell (0–3).
+    pub percolation_dims: usize,
+    /// Pack grain index of each solved row, and the fluctuations (for warm starts).
+    pub grain_of: Vec<usize>,
+    pub x: Vec<Block>,
+}
+
+impl Solution {
+    /// Warm-start vector for `sys`, taken from this solution by pack grain index (grains not
+    /// in this solution start at 0).
+    pub fn warm_start_for(&self, sys: &System, n_grains: usize) -> Vec<Block> {
+        let mut by_grain = vec![usize::MAX; n_grains];
+        for (row, &g) in self.grain_of.iter().enumerate() {
+            if g < n_grains {
+                by_grain[g] = row;
+            }
+        }
+        sys.grain_of
+            .iter()
+            .map(|&g| {
+                let r = by_grain.get(g).copied().unwrap_or(usize::MAX);
+                if r == usize::MAX {
+                    [0.0; 36]
+                } else {
+                    self.x[r]
+                }
+            })
+            .collect()
+    }
+}
+
+/// Solve the 6 strain problems on `net` and read the elastic tensor.
+///
+/// `warm`: a previous solution on the same pack (any parameters) to start PCG from.
+/// `cancel`: polled between PCG iterations → [`Error::Cancelled`].
+/// An empty or non-percolating network gives C = 0 with the reason in `report.note`.
+pub fn solve(
+    net: &BondNetwork,
+    opts: &SolveOptions,
+    warm: Option<&Solution>,
+    cancel: Option<&AtomicBool>,
+) -> Result<Solution> {
+    let t0 = Instant::now();
+    validate(opts)?;
+    let dims = floppy::percolation_dims(net);
+    let mut sys = System::assemble(net);
+    let n = sys.n();
+    if sys.elements.is_empty() || dims == 0 {
+        let note = if sys.elements.is_empty() {
+            "no bonds between kept grains: K = G = 0".to_string()
+        } else {
+            "the bond network does not percolate (no bond path wraps the periodic cell): K = G = 0"
+                .to_string()
+        };
+        return Ok(zero_solution(&sys, n, Some(note), t0));
+    }
+    if opts.shift > 0.0 {
+        floppy::add_shift(&mut sys.matrix, opts.shift);
+    }
+    let mut x = match warm {
+        Some(w) => w.warm_start_for(&sys, net.n_grains),
+        None => vec![[0.0; 36]; n],
+    };
+    let (iterations, rel_residual, converged, floppy_modes) = match opts.method {
+        Method::Pcg => {
+            let o = pcg::solve(&sys.matrix, &sys.rhs, &mut x, opts, cancel)?;
+            (o.iterations, o.rel_residual, o.converged, o.floppy_modes)
+        }
+        Method::Direct => {
+            let s = if opts.shift > 0.0 {
+                0.0
+            } else {
+                direct::DEFAULT_SHIFT
+            };
+            x = direct::solve(&sys.matrix, &sys.rhs, s)?;
+            let r = floppy::relative_residual(&sys, &x);
+            (1, r, true, pcg::BlockJacobi::new(&sys.matrix).floppy_modes)
+        }
+    };
+    let c = tensor::symmetrise(&sys.tensor(&x));
+    let note = (dims < 3).then(|| {
+        format!(
+            "the bond network wraps the cell in {dims} direction(s) only: the tensor is degenerate"
+        )
+    });
+    Ok(Solution {
+        iso: tensor::isotropic(&c),
+        tensor: c,
+        report: SolverReport {
+            method: opts.method.name().to_string(),
+            iterations,
+            rel_residual,
+            time_ms: t0.elapsed().as_secs_f64() * 1e3,
+            converged,
+            floppy_modes,
+            n_grains: n,
+            n_bonds: sys.elements.len(),
+            note,
+        },
+        percolation_dims: dims,
+        grain_of: sys.grain_of,
+        x,
+    })
+}
+
+fn validate(opts: &SolveOptions) -> Result<()> {
+    if !(opts.tol > 0.0 && opts.tol < 1.0) {
+        return Err(Error::param("tol", opts.tol, "must lie in (0, 1)"));
+    }
+    if !(opts.shift >= 0.0 && opts.shift < 1.0) {
+        return Err(Error::param("shift", opts.shift, "must lie in [0, 1)"));
+    }
+    if opts.max_iter == 0 {
+        return Err(Error::param("max-iter", 0, "must be ≥ 1"));
+    }
+    Ok(())
+}
+
+fn zero_solution(sys: &System, n: usize, note: Option<String>, t0: Instant) -> Solution {
+    let c = [[0.0; 6]; 6];
+    Solution {
+        iso: tensor::isotropic(&c),
+        tensor: c,
+        report: SolverReport {
+            method: "none".into(),
+            iterations: 0,
+            rel_residual: 0.0,
+            time_ms: t0.elapsed().as_secs_f64() * 1e3,
+            converged: true,
+            floppy_modes: 0,
+            n_grains: n,
+            n_bonds: sys.elements.len(),
+            note,
+        },
+        percolation_dims: 0,
+        grain_of: sys.grain_of.clone(),
+        x: vec![[0.0; 36]; n],
+    }
+}
