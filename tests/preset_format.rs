@@ -6,9 +6,11 @@ use cempack::scenario::{SCENARIO_VERSION, Scenario};
 
 #[test]
 fn a_preset_round_trips_through_text_and_file() {
-    let mut s = Scenario::default();
-    s.c0 = 0.5;
-    s.morphology = Morphology::Coating { delta: 0.01 };
+    let s = Scenario {
+        c0: 0.5,
+        morphology: Morphology::Coating { delta: 0.01 },
+        ..Scenario::default()
+    };
     let p = Preset::new(s, "coating test");
     let text = preset::to_text(&p).unwrap();
     assert_eq!(preset::parse(&text, "mem").unwrap(), p);

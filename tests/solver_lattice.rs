@@ -1,5 +1,7 @@
 //! Analytic lattices and finite-difference checks of the stiffness matrix (issue 4).
 
+#![allow(clippy::needless_range_loop)] // tensor indices read better as C[i][j]
+
 mod solver_support;
 
 use cempack::solver::assembly::{System, unit_strain};

@@ -1,6 +1,8 @@
 //! Invariants on seeded disordered networks: bounds, solver agreement, floppy-mode handling,
 //! axis permutation, warm start, cancellation (issue 4).
 
+#![allow(clippy::needless_range_loop)] // tensor indices read better as C[i][j]
+
 mod solver_support;
 
 use cempack::Error;
