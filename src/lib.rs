@@ -14,7 +14,9 @@ pub mod estimates;
 pub mod material;
 pub mod network;
 pub mod pack;
+pub mod preset;
 pub mod scenario;
+pub mod solver;
 pub mod units;
 
 pub mod cli;
