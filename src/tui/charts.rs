@@ -280,7 +280,7 @@ fn pressure(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         frame,
         head,
         th,
-        "pressure p(ρ) under one bond, ρ = r/a (slab model, section 4)".into(),
+        "traction p(ρ) under a bond at a point contact (γ = 0), ρ = r/a; slab model §4".into(),
         Some((level, fresh)),
     );
     let xb = [0.0, 1.0];
