@@ -11,10 +11,13 @@
 pub mod bond;
 pub mod dem;
 pub mod error;
+pub mod estimates;
 pub mod material;
 pub mod network;
 pub mod pack;
+pub mod preset;
 pub mod scenario;
+pub mod solver;
 pub mod units;
 
 pub mod cli;

@@ -4,6 +4,7 @@
 use clap::{Parser, Subcommand};
 
 pub mod bond;
+pub mod dn;
 pub mod generate;
 
 /// cempack: elasticity of cemented granular packs (Theocharis, Roux, Langlois 2020).
@@ -12,6 +13,12 @@ pub mod generate;
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// Without a subcommand: open the application on this preset (RON, see presets/).
+    #[arg(long, value_name = "FILE")]
+    pub preset: Option<std::path::PathBuf>,
+    /// Without a subcommand: open the application on this pack (native or LAMMPS dump).
+    #[arg(long, value_name = "FILE")]
+    pub pack: Option<std::path::PathBuf>,
 }
 
 /// Subcommands. Without one, cempack opens the terminal application (or, with no
@@ -20,6 +27,8 @@ pub struct Cli {
 pub enum Command {
     /// Stiffness of one cement bond (paper section 2, Appendix A).
     Bond(bond::BondArgs),
+    /// Dvorkin-Nur cemented-sand moduli and velocities (PHYSICS-NOTES §5).
+    Dn(dn::DnArgs),
     /// Assemble a pack by DEM (paper section 3.1): protocols A, B, C, D, L and pressure paths.
     Generate(generate::GenerateArgs),
 }
@@ -28,9 +37,8 @@ pub enum Command {
 pub fn run(cli: Cli) -> crate::Result<()> {
     match cli.command {
         Some(Command::Bond(a)) => bond::run(a),
+        Some(Command::Dn(a)) => dn::run(a),
         Some(Command::Generate(a)) => generate::run(a),
-        None => Err(crate::Error::NotYet(
-            "the terminal application (issue 6); try `cempack --help`".into(),
-        )),
+        None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }

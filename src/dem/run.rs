@@ -253,10 +253,10 @@ impl Run {
                         self.sim.step();
                         self.stage_steps += 1;
                         left -= 1;
-                        if self.stage_steps % self.params.check_every == 0 {
+                        if self.stage_steps.is_multiple_of(self.params.check_every) {
                             let m = Measures::of(&self.sim, pressure);
                             let converged = eq.met(&m);
-                            if every > 0 && self.stage_steps % every == 0 {
+                            if every > 0 && self.stage_steps.is_multiple_of(every) {
                                 observe(&self.status(m));
                             }
                             if converged || self.stage_steps >= self.params.max_stage_steps {

@@ -146,9 +146,7 @@ impl Sim {
         let l = self.cell;
         for p in &mut self.pos {
             for x in p.iter_mut() {
-                if *x >= l {
-                    *x -= l * (*x / l).floor();
-                } else if *x < 0.0 {
+                if *x >= l || *x < 0.0 {
                     *x -= l * (*x / l).floor();
                 }
                 if *x >= l {
