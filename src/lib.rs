@@ -8,6 +8,7 @@
 //! clap; the command line and the terminal application are thin clients of
 //! [`scenario`]. Units: see [`units`].
 
+pub mod assets;
 pub mod bond;
 pub mod error;
 pub mod material;

@@ -4,6 +4,8 @@
 use clap::{Parser, Subcommand};
 
 pub mod bond;
+pub mod import;
+pub mod network;
 
 /// cempack: elasticity of cemented granular packs (Theocharis, Roux, Langlois 2020).
 #[derive(Debug, Parser)]
@@ -19,12 +21,18 @@ pub struct Cli {
 pub enum Command {
     /// Stiffness of one cement bond (paper section 2, Appendix A).
     Bond(bond::BondArgs),
+    /// Convert a LAMMPS text dump into a native pack file (Hertz forces from overlaps).
+    Import(import::ImportArgs),
+    /// Cement a pack (bridging or coating) and describe the bond network (section 3.2).
+    Network(network::NetworkArgs),
 }
 
 /// Run the parsed command line.
 pub fn run(cli: Cli) -> crate::Result<()> {
     match cli.command {
         Some(Command::Bond(a)) => bond::run(a),
+        Some(Command::Import(a)) => import::run(a),
+        Some(Command::Network(a)) => network::run(a),
         None => Err(crate::Error::NotYet(
             "the terminal application (issue 6); try `cempack --help`".into(),
         )),

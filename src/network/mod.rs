@@ -8,6 +8,14 @@
 use crate::bond::BondGeometry;
 use serde::{Deserialize, Serialize};
 
+pub mod cementation;
+pub mod prune;
+pub mod saturation;
+pub mod stats;
+
+pub use cementation::{NetworkBuilder, build, contact_network};
+pub use stats::NetworkStats;
+
 /// How cement is placed (section 2.1, Fig. 1).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

@@ -80,6 +80,19 @@ impl Pack {
     pub fn solid_fraction(&self) -> f64 {
         self.n() as f64 * 4.0 / 3.0 * std::f64::consts::PI / self.cell.powi(3)
     }
+    /// Mean pressure from the contact forces, P = Σ_c F_c · r_c / (3V) (the virial), in Ẽ_g.
+    /// Only the normal force contributes (F_T ⊥ r).
+    pub fn pressure(&self) -> f64 {
+        let s: f64 = self
+            .contacts
+            .iter()
+            .map(|c| {
+                let b = self.branch(c.i as usize, c.j as usize);
+                c.f_n * (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt()
+            })
+            .sum();
+        s / (3.0 * self.cell.powi(3))
+    }
     /// Minimum-image vector from grain `i` to grain `j`, in R.
     pub fn branch(&self, i: usize, j: usize) -> [f64; 3] {
         let (p, q) = (self.positions[i], self.positions[j]);
@@ -91,4 +104,149 @@ impl Pack {
         }
         d
     }
+}
+
+pub mod format;
+pub mod lammps;
+pub mod lattice;
+pub mod neighbors;
+
+pub use neighbors::{NeighborList, NeighborPair};
+
+use crate::error::{Error, Result};
+use std::path::Path;
+
+/// Largest overlap two grains may have in a valid pack, in R (0.05 R = 2.5 % of d). Packs of
+/// the paper have mean overlaps of 5·10⁻⁴ R at 100 kPa and ~10⁻² R at 10 MPa (state 8);
+/// anything above this bound is a broken pack, not a compressed one.
+pub const MAX_OVERLAP: f64 = 0.05;
+
+/// Largest surface gap of a listed contact, in R: a force-carrying contact must touch
+/// (a DEM contact list may include pairs that just separated by round-off).
+pub const MAX_CONTACT_GAP: f64 = 1e-6;
+
+/// Check a pack: finite numbers, positive cell wide enough for the minimum image, every
+/// position in [0, L), contact indices in range with i < j, F_N ≥ 0, contacts touching, and
+/// no overlap above [`MAX_OVERLAP`]. Errors name the grain or contact.
+pub fn validate(pack: &Pack) -> Result<()> {
+    check(pack).map_err(|why| Error::format("pack", why))
+}
+
+/// [`validate`] with a plain message (the caller adds the place).
+pub(crate) fn check(pack: &Pack) -> std::result::Result<(), String> {
+    let l = pack.cell;
+    if !(l.is_finite() && l > 0.0) {
+        return Err(format!("cell side L = {l} must be finite and > 0"));
+    }
+    for (g, p) in pack.positions.iter().enumerate() {
+        for (k, &x) in p.iter().enumerate() {
+            let axis = ["x", "y", "z"][k];
+            if !x.is_finite() {
+                return Err(format!("grain {g}: {axis} = {x} is not finite"));
+            }
+            if !(0.0..l).contains(&x) {
+                return Err(format!(
+                    "grain {g}: {axis} = {x} lies outside the cell [0, {l})"
+                ));
+            }
+        }
+    }
+    let n = pack.n() as u32;
+    for (k, c) in pack.contacts.iter().enumerate() {
+        if c.i >= c.j || c.j >= n {
+            return Err(format!(
+                "contact {k}: grains ({}, {}) out of range or not i < j (N = {n})",
+                c.i, c.j
+            ));
+        }
+        if !(c.f_n.is_finite() && c.f_n >= 0.0) || c.f_t.iter().any(|x| !x.is_finite()) {
+            return Err(format!("contact {k}: forces must be finite with F_N ≥ 0"));
+        }
+        let b = pack.branch(c.i as usize, c.j as usize);
+        let gap = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt() - 2.0;
+        if gap > MAX_CONTACT_GAP {
+            return Err(format!(
+                "contact {k}: grains {} and {} are {gap:.3e} R apart, not touching",
+                c.i, c.j
+            ));
+        }
+    }
+    if pack.n() > 1 {
+        let nl = NeighborList::build(pack, 0.0).map_err(|e| e.to_string())?;
+        if let Some(p) = nl.pairs.first().filter(|p| -p.gap > MAX_OVERLAP) {
+            return Err(format!(
+                "grains {} and {} overlap by {:.4} R (bound {MAX_OVERLAP} R)",
+                p.i, p.j, -p.gap
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// Load a pack from `path`, native (`.cpk`, sniffed by its magic) or LAMMPS text dump
+/// (sniffed by a leading `ITEM:`), validated. Imported dumps get Hertz contact forces
+/// from the overlaps ([`lammps`]); glass grains are assumed.
+pub fn load(path: &Path) -> Result<Pack> {
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path.display(), e))?;
+    let place = path.display().to_string();
+    if format::is_native(&bytes) {
+        format::decode_from(&bytes, &place)
+    } else if bytes.trim_ascii_start().starts_with(b"ITEM:") {
+        let text = std::str::from_utf8(&bytes)
+            .map_err(|e| Error::format(&place, format!("LAMMPS dump is not UTF-8 text: {e}")))?;
+        lammps::import(text, &place, &lammps::ImportOptions::default())
+    } else {
+        Err(Error::format(
+            &place,
+            "neither a cempack pack (magic CEMPACK) nor a LAMMPS text dump (ITEM: …)",
+        ))
+    }
+}
+
+/// Hertz normal force of an overlap `h` (in R) between identical spheres, in Ẽ_g R²:
+/// F_N = (Ẽ_g √d / 3) h^{3/2} with d = 2 (PHYSICS-NOTES §1).
+pub fn hertz_force(h: f64) -> f64 {
+    std::f64::consts::SQRT_2 / 3.0 * h.max(0.0).powf(1.5)
+}
+
+/// Contacts of `pack` rebuilt from its geometry: every overlapping pair (gap < 0) with the
+/// Hertz normal force of its overlap ([`hertz_force`]) and F_T = 0, sorted by (i, j).
+pub fn hertz_contacts(pack: &Pack) -> Result<Vec<Contact>> {
+    let nl = NeighborList::build(pack, 0.0)?;
+    let mut v: Vec<Contact> = nl
+        .pairs
+        .iter()
+        .filter(|p| p.gap < 0.0)
+        .map(|p| Contact {
+            i: p.i,
+            j: p.j,
+            f_n: hertz_force(-p.gap),
+            f_t: [0.0; 3],
+        })
+        .collect();
+    v.sort_by_key(|c| (c.i, c.j));
+    Ok(v)
+}
+
+/// Validate and save `pack` to `path` in the native format, atomically (a temporary file in
+/// the same directory, then a rename).
+pub fn save(pack: &Pack, path: &Path) -> Result<()> {
+    check(pack).map_err(|why| Error::format(path.display(), why))?;
+    let bytes = format::encode(pack)?;
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    };
+    let io = |e: std::io::Error| Error::io(path.display(), e);
+    let mut tmp = tempfile::NamedTempFile::new_in(dir).map_err(io)?;
+    std::io::Write::write_all(&mut tmp, &bytes).map_err(io)?;
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::PermissionsExt;
+        let perm = std::fs::Permissions::from_mode(0o644);
+        tmp.as_file().set_permissions(perm).map_err(io)?;
+    }
+    tmp.as_file().sync_all().map_err(io)?;
+    tmp.persist(path).map_err(|e| io(e.error))?;
+    Ok(())
 }

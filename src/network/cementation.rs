@@ -1,0 +1,384 @@
+//! Cementation: from a pack and its neighbour list to a pruned [`BondNetwork`]
+//! (PHYSICS-NOTES §3; paper sections 2.6, 3.2).
+//!
+//! * Bridging (α, h0): every pair with surface gap h < h0 gets a cylinder of radius a = αR;
+//!   contacts (h ≤ 0, or listed in the pack) always do. A contact whose Hertz radius
+//!   b ≥ a is already bonded over radius b: it is a rigid punch of radius b (δ = 1, a := b,
+//!   [`crate::bond::effective_radius`]).
+//! * Coating (Δ): pairs with h < 2Δ, radius from eq. (14); contacts get a₀ of eq. (15),
+//!   with the same b ≥ a rule.
+//!
+//! Contacts take b from their DEM normal force, b = (3F_N R/(4Ẽ_g))^{1/3}; a pair that
+//! overlaps but is not in the pack's contact list takes b = √(Rh/2) from its overlap.
+//!
+//! [`NetworkBuilder`] keeps the candidate list (from the neighbour list) and the last
+//! geometry, so that changing only materials, bond model or c0 recomputes stiffnesses on the
+//! same topology, and changing h0, α or Δ takes a prefix of the sorted list without a search.
+
+use super::prune::{prune, removed_fraction};
+use super::saturation as sat;
+use super::stats::{NetworkStats, bond_kinds, stiffness_summary, z_curve_d};
+use super::{Bond, BondNetwork, Morphology};
+use crate::bond::{self, BondGeometry, BondModel};
+use crate::error::{Error, Result};
+use crate::material::Materials;
+use crate::pack::{NeighborList, Pack};
+use std::collections::HashMap;
+use std::time::Instant;
+
+/// Largest coating thickness Δ accepted, in R (pairwise saturation exact below 0.155 R).
+pub const MAX_DELTA: f64 = 0.15;
+
+/// One pair that may be bonded.
+#[derive(Clone, Copy, Debug)]
+struct Candidate {
+    i: u32,
+    j: u32,
+    /// Surface gap, R; 0 for contacts (they are all "within range").
+    gap: f64,
+    /// Centre distance |r|, R.
+    r: f64,
+    branch: [f64; 3],
+    /// Hertz radius of a contact, R; None for a gap pair.
+    b: Option<f64>,
+    f_n: f64,
+    f_t: [f64; 3],
+}
+
+/// The geometry of one morphology: everything but the stiffnesses.
+#[derive(Clone, Debug)]
+struct Geometry {
+    morphology: Morphology,
+    /// Kept bonds (stiffnesses zero until filled) and their nominal cement radii.
+    bonds: Vec<Bond>,
+    radii: Vec<f64>,
+    kept: Vec<bool>,
+    n_unpruned: usize,
+    saturation: f64,
+    saturation_b: f64,
+    saturation_b_direct: Option<f64>,
+}
+
+/// Builds networks on one pack, caching topology between calls.
+#[derive(Clone, Debug)]
+pub struct NetworkBuilder {
+    n_grains: usize,
+    cell: f64,
+    cap: f64,
+    cands: Vec<Candidate>,
+    n_contacts: usize,
+    x0: f64,
+    power_law: Option<sat::PowerLaw>,
+    geometry: Option<Geometry>,
+}
+
+impl NetworkBuilder {
+    /// Prepare the candidates of `pack` from `neighbors` (built on the same pack).
+    pub fn new(pack: &Pack, neighbors: &NeighborList) -> Result<NetworkBuilder> {
+        if neighbors.n_grains != pack.n() {
+            return Err(Error::param(
+                "neighbours",
+                neighbors.n_grains,
+                &format!("neighbour list is for a different pack (N = {})", pack.n()),
+            ));
+        }
+        let listed: HashMap<(u32, u32), usize> = pack
+            .contacts
+            .iter()
+            .enumerate()
+            .map(|(k, c)| ((c.i, c.j), k))
+            .collect();
+        let mut cands: Vec<Candidate> = neighbors
+            .pairs
+            .iter()
+            .map(|p| {
+                let r = p.gap + 2.0;
+                let mut c = Candidate {
+                    i: p.i,
+                    j: p.j,
+                    gap: p.gap,
+                    r,
+                    branch: p.branch,
+                    b: None,
+                    f_n: 0.0,
+                    f_t: [0.0; 3],
+                };
+                if let Some(&k) = listed.get(&(p.i, p.j)) {
+                    let ct = pack.contacts[k];
+                    c.b = Some(bond::hertz_radius_from_force(ct.f_n));
+                    (c.f_n, c.f_t) = (ct.f_n, ct.f_t);
+                } else if p.gap <= 0.0 {
+                    c.b = Some(bond::hertz_radius_from_overlap(-p.gap));
+                }
+                if c.b.is_some() {
+                    c.gap = 0.0;
+                }
+                c
+            })
+            .collect();
+        // Contacts first (gap set to 0), then gaps increasing: a stable sort keeps the order.
+        cands.sort_by(|p, q| {
+            p.gap
+                .total_cmp(&q.gap)
+                .then(q.b.is_some().cmp(&p.b.is_some()))
+        });
+        let n_contacts = cands.iter().take_while(|c| c.b.is_some()).count();
+        let force_edges: Vec<(u32, u32)> = pack
+            .contacts
+            .iter()
+            .filter(|c| c.f_n > 0.0)
+            .map(|c| (c.i, c.j))
+            .collect();
+        let x0 = removed_fraction(&prune(pack.n(), &force_edges));
+        let z_c = 2.0 * n_contacts as f64 / pack.n().max(1) as f64;
+        // (B.3) over the paper's range of bonding distances, h0 from 10⁻³ d to 0.1 d.
+        let hs: Vec<f64> = (0..=20)
+            .map(|k| 1e-3 * 100f64.powf(k as f64 / 20.0))
+            .collect();
+        let samples: Vec<(f64, f64)> = z_curve_d(neighbors, &hs)
+            .into_iter()
+            .map(|(h, z)| (2.0 * h, z - z_c))
+            .collect();
+        Ok(NetworkBuilder {
+            n_grains: pack.n(),
+            cell: pack.cell,
+            cap: neighbors.cap,
+            cands,
+            n_contacts,
+            x0,
+            power_law: sat::fit_power_law(&samples),
+            geometry: None,
+        })
+    }
+
+    /// Rattler fraction x₀ of the force-carrying contact network (section 3.1).
+    pub fn x0(&self) -> f64 {
+        self.x0
+    }
+
+    /// The (B.3) power law fitted on this pack (h in R), if z(h) rises above z_c.
+    pub fn power_law(&self) -> Option<sat::PowerLaw> {
+        self.power_law
+    }
+
+    /// Build (or update) the network for these parameters, with its statistics.
+    pub fn build(
+        &mut self,
+        morphology: Morphology,
+        materials: &Materials,
+        model: &dyn BondModel,
+        c0: f64,
+    ) -> Result<(BondNetwork, NetworkStats)> {
+        let t0 = Instant::now();
+        materials.validate()?;
+        if !(c0.is_finite() && c0 >= 0.0) {
+            return Err(Error::param("c0", c0, "must be finite and ≥ 0"));
+        }
+        if self.geometry.as_ref().map(|g| g.morphology) != Some(morphology) {
+            self.geometry = Some(self.geometry_of(morphology)?);
+        }
+        let g = self.geometry.as_ref().expect("geometry just built");
+        let mut bonds = g.bonds.clone();
+        let mut n_extrapolated = 0;
+        let mut n_b_exceeds_a = 0;
+        for (b, &a) in bonds.iter_mut().zip(&g.radii) {
+            let s = bond::bond_stiffness(model, materials, a, b.geometry, c0);
+            (b.a, b.kn, b.kt, b.kr, b.kp) = (s.a, s.kn, s.kt, s.kr, s.kp);
+            b.extrapolated = s.extrapolated;
+            n_extrapolated += s.extrapolated as usize;
+            n_b_exceeds_a += (s.a > a) as usize;
+        }
+        let net = BondNetwork {
+            n_grains: self.n_grains,
+            cell: self.cell,
+            kept: g.kept.clone(),
+            bonds,
+        };
+        let (kn, kt, kn_r2_ratio, kt_r2_ratio, a_mean) = stiffness_summary(&net.bonds);
+        let (n_contact_bonds, n_gap_bonds) = bond_kinds(&net);
+        let n = self.n_grains.max(1) as f64;
+        let stats = NetworkStats {
+            n_grains: self.n_grains,
+            n_kept: net.n_kept(),
+            x0: self.x0,
+            x1: net.x1(),
+            z: net.z(),
+            z_star: net.z_star(),
+            z_c: 2.0 * self.n_contacts as f64 / n,
+            z_unpruned: 2.0 * g.n_unpruned as f64 / n,
+            n_bonds: net.bonds.len(),
+            n_contact_bonds,
+            n_gap_bonds,
+            n_b_exceeds_a,
+            n_extrapolated,
+            saturation: g.saturation,
+            saturation_appendix_b: g.saturation_b,
+            saturation_appendix_b_direct: g.saturation_b_direct,
+            power_law_m: self.power_law.map(|p| p.m),
+            kt_over_kn: if kn.mean > 0.0 {
+                kt.mean / kn.mean
+            } else {
+                0.0
+            },
+            kn_mean_egr: kn.mean,
+            kt_mean_egr: kt.mean,
+            kn_r2_ratio,
+            kt_r2_ratio,
+            kn,
+            kt,
+            a_mean,
+            phi: self.n_grains as f64 * 4.0 / 3.0 * std::f64::consts::PI / self.cell.powi(3),
+            time_ms: t0.elapsed().as_secs_f64() * 1e3,
+        };
+        Ok((net, stats))
+    }
+
+    /// Bonding range in R and validated parameters of `m`.
+    fn range_of(&self, m: Morphology) -> Result<f64> {
+        match m {
+            Morphology::Bridging { alpha, h0_d } => {
+                if !(alpha.is_finite() && alpha > 0.0 && alpha <= 1.0) {
+                    return Err(Error::param("alpha", alpha, "α = a/R must lie in (0, 1]"));
+                }
+                if !(h0_d.is_finite() && h0_d >= 0.0 && 2.0 * h0_d <= self.cap) {
+                    let why = format!(
+                        "h0 (in d) must lie in [0, {}] (neighbour cap)",
+                        self.cap / 2.0
+                    );
+                    return Err(Error::param("h0", h0_d, &why));
+                }
+                Ok(2.0 * h0_d)
+            }
+            Morphology::Coating { delta } => {
+                let max = MAX_DELTA.min(self.cap / 2.0);
+                if !(delta.is_finite() && delta >= 0.0 && delta <= max) {
+                    let why = format!("Δ (in R) must lie in [0, {max}]");
+                    return Err(Error::param("delta", delta, &why));
+                }
+                Ok(2.0 * delta)
+            }
+        }
+    }
+
+    fn geometry_of(&self, morphology: Morphology) -> Result<Geometry> {
+        let h = self.range_of(morphology)?;
+        let count = self.cands.partition_point(|c| c.b.is_some() || c.gap < h);
+        let cands = &self.cands[..count];
+        let radius = |c: &Candidate| match (morphology, c.b) {
+            (Morphology::Bridging { alpha, .. }, _) => alpha,
+            (Morphology::Coating { delta }, Some(_)) => bond::coating_radius_contact(delta),
+            (Morphology::Coating { delta }, None) => bond::coating_radius(delta, c.gap),
+        };
+        let edges: Vec<(u32, u32)> = cands.iter().map(|c| (c.i, c.j)).collect();
+        let kept = prune(self.n_grains, &edges);
+        let mut bonds = Vec::with_capacity(count);
+        let mut radii = Vec::with_capacity(count);
+        for c in cands
+            .iter()
+            .filter(|c| kept[c.i as usize] && kept[c.j as usize])
+        {
+            radii.push(radius(c));
+            bonds.push(Bond {
+                i: c.i,
+                j: c.j,
+                branch: c.branch,
+                geometry: match c.b {
+                    Some(b) => BondGeometry::Contact { b },
+                    None => BondGeometry::Gap { h_m: c.gap },
+                },
+                a: 0.0,
+                kn: 0.0,
+                kt: 0.0,
+                kr: 0.0,
+                kp: 0.0,
+                f_n: c.f_n,
+                f_t: c.f_t,
+                extrapolated: false,
+            });
+        }
+        let n = self.n_grains;
+        let pore = sat::pore_volume(n, self.cell);
+        let phi = 1.0 - pore / self.cell.powi(3);
+        let z = 2.0 * count as f64 / n.max(1) as f64;
+        let z_c = 2.0 * self.n_contacts as f64 / n.max(1) as f64;
+        let (saturation, saturation_b, saturation_b_direct) = match morphology {
+            Morphology::Bridging { alpha, .. } => {
+                let v: f64 = cands.iter().map(|c| sat::bridge_volume(alpha, c.r)).sum();
+                let m = self.power_law.map_or(0.5, |p| p.m);
+                let sum_gaps: f64 = cands.iter().filter(|c| c.b.is_none()).map(|c| c.gap).sum();
+                (
+                    v / pore,
+                    sat::appendix_b_bridging(phi, z, z_c, alpha, h, m),
+                    Some(sat::appendix_b_bridging_direct(phi, z, alpha, sum_gaps, n)),
+                )
+            }
+            Morphology::Coating { delta } => {
+                let twice: f64 = cands
+                    .iter()
+                    .map(|c| sat::coating_double_count(delta, c.r))
+                    .sum();
+                let v = n as f64 * sat::shell_volume(delta) - twice;
+                (v / pore, sat::appendix_b_coating(phi, delta), None)
+            }
+        };
+        Ok(Geometry {
+            morphology,
+            bonds,
+            radii,
+            kept,
+            n_unpruned: count,
+            saturation,
+            saturation_b,
+            saturation_b_direct,
+        })
+    }
+}
+
+/// Build the network of `morphology` on `pack` (one-shot form of [`NetworkBuilder`]).
+pub fn build(
+    pack: &Pack,
+    neighbors: &NeighborList,
+    morphology: Morphology,
+    materials: &Materials,
+    model: &dyn BondModel,
+    c0: f64,
+) -> Result<(BondNetwork, NetworkStats)> {
+    NetworkBuilder::new(pack, neighbors)?.build(morphology, materials, model, c0)
+}
+
+/// The uncemented reference: force-carrying contacts (F_N > 0) of `pack`, pruned, with
+/// Hertz-Mindlin stiffnesses k_n = Ẽ_g b, k_t = E*_g b (PHYSICS-NOTES §1), k_r = k_p = 0;
+/// in internal units k_n = b, k_t = (E*_g/Ẽ_g) b, and `a` = b.
+pub fn contact_network(pack: &Pack, materials: &Materials) -> BondNetwork {
+    let force: Vec<_> = pack.contacts.iter().filter(|c| c.f_n > 0.0).collect();
+    let edges: Vec<(u32, u32)> = force.iter().map(|c| (c.i, c.j)).collect();
+    let kept = prune(pack.n(), &edges);
+    let ratio = materials.e_star_over_e_tilde();
+    let bonds = force
+        .iter()
+        .filter(|c| kept[c.i as usize] && kept[c.j as usize])
+        .map(|c| {
+            let b = bond::hertz_radius_from_force(c.f_n);
+            Bond {
+                i: c.i,
+                j: c.j,
+                branch: pack.branch(c.i as usize, c.j as usize),
+                geometry: BondGeometry::Contact { b },
+                a: b,
+                kn: b,
+                kt: ratio * b,
+                kr: 0.0,
+                kp: 0.0,
+                f_n: c.f_n,
+                f_t: c.f_t,
+                extrapolated: false,
+            }
+        })
+        .collect();
+    BondNetwork {
+        n_grains: pack.n(),
+        cell: pack.cell,
+        kept,
+        bonds,
+    }
+}

@@ -1,0 +1,181 @@
+//! Cement saturation S = cement volume / pore volume (paper section 3.2, Appendix B), computed
+//! two ways: exactly from the geometry of every bond, and from the Appendix B formulas.
+//! Lengths in R. See `docs/saturation.md` for why the two differ.
+//!
+//! Pore volume: (1 − Φ) L³ with the nominal Φ = N (4/3)π R³ / L³, as in the paper (the
+//! contact overlaps, ~10⁻⁹ of the grain volume at 100 kPa, are not subtracted).
+
+use std::f64::consts::PI;
+
+/// Volume of a cement cylinder of radius `a` on the axis of two unit spheres whose centres
+/// are `r` apart, outside both spheres (bridging bond, Fig. 1a), in R³.
+///
+/// V = ∫_{ρ₀}^{a} 2πρ [r − 2√(1 − ρ²)] dρ = π r (a² − ρ₀²) − (4π/3)[(1 − ρ₀²)^{3/2} − (1 − a²)^{3/2}],
+/// where ρ₀ = √(1 − r²/4) is the radius of the circle where the undeformed spheres intersect
+/// (ρ₀ = 0 when r ≥ 2). For a contact (r < 2) this counts only the region where the rigid,
+/// overlapping spheres are separated: the Hertz flattening is ignored (its correction to the
+/// volume is of order b²·h, below 10⁻³ of V for the paper's α ≥ 0.06 at 100 kPa). Returns 0
+/// when a ≤ ρ₀ (the cylinder lies within the overlap lens).
+pub fn bridge_volume(a: f64, r: f64) -> f64 {
+    let rho0_sq = (1.0 - 0.25 * r * r).max(0.0);
+    let a_sq = a * a;
+    if a_sq <= rho0_sq {
+        return 0.0;
+    }
+    // (1 − ρ₀²)^{3/2} − (1 − a²)^{3/2}, without cancellation for small radii.
+    let caps = pow32_1m(rho0_sq) - pow32_1m(a_sq);
+    (PI * r * (a_sq - rho0_sq) - 4.0 * PI / 3.0 * caps).max(0.0)
+}
+
+/// (1 − x)^{3/2} for x ∈ [0, 1].
+fn pow32_1m(x: f64) -> f64 {
+    (1.5 * (-x.min(1.0)).ln_1p()).exp()
+}
+
+/// Volume of the lens where two spheres of radius `s` with centres `r` apart intersect, R³:
+/// π (4s + r)(2s − r)² / 12, zero for r ≥ 2s.
+pub fn lens_volume(s: f64, r: f64) -> f64 {
+    if r >= 2.0 * s {
+        0.0
+    } else {
+        PI * (4.0 * s + r) * (2.0 * s - r).powi(2) / 12.0
+    }
+}
+
+/// Volume of a coating layer of thickness `delta` on one unit sphere, (4π/3)[(1+Δ)³ − 1], R³.
+pub fn shell_volume(delta: f64) -> f64 {
+    4.0 * PI / 3.0 * (3.0 * delta + 3.0 * delta * delta + delta.powi(3))
+}
+
+/// Cement counted twice when the layers of two grains with centres `r` apart intersect
+/// (coating, Fig. 1b), R³: lens of the coated spheres minus lens of the bare grains.
+///
+/// With pairwise inclusion–exclusion, cement = N·shell − Σ_pairs this (exact as long as no
+/// three coated spheres share a point; three mutually touching unit spheres have a common
+/// point only if 1 + Δ > 2/√3, i.e. Δ > 0.155 R; the engine accepts Δ ≤ 0.15 R).
+pub fn coating_double_count(delta: f64, r: f64) -> f64 {
+    lens_volume(1.0 + delta, r) - lens_volume(1.0, r)
+}
+
+/// Pore volume (1 − Φ) L³ of a cell of side `cell` with `n` unit spheres, R³.
+pub fn pore_volume(n: usize, cell: f64) -> f64 {
+    cell.powi(3) - n as f64 * 4.0 * PI / 3.0
+}
+
+/// Power law z(h) = z_c + A h^m (eq. B.3), h in R.
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct PowerLaw {
+    /// Prefactor A, in R^{−m}.
+    pub a: f64,
+    /// Exponent m, dimensionless (paper: 0.4–0.6).
+    pub m: f64,
+    /// Fit range, in R.
+    pub h_min: f64,
+    pub h_max: f64,
+}
+
+/// Least-squares fit of log(z(h) − z_c) = log A + m log h over `samples` pairs (h, z(h) − z_c)
+/// with positive values; None if fewer than 3 usable points.
+pub fn fit_power_law(samples: &[(f64, f64)]) -> Option<PowerLaw> {
+    let pts: Vec<(f64, f64)> = samples
+        .iter()
+        .filter(|(h, dz)| *h > 0.0 && *dz > 0.0)
+        .map(|(h, dz)| (h.ln(), dz.ln()))
+        .collect();
+    if pts.len() < 3 {
+        return None;
+    }
+    let n = pts.len() as f64;
+    let (sx, sy) = pts.iter().fold((0.0, 0.0), |(a, b), (x, y)| (a + x, b + y));
+    let (mx, my) = (sx / n, sy / n);
+    let (sxy, sxx) = pts.iter().fold((0.0, 0.0), |(a, b), (x, y)| {
+        (a + (x - mx) * (y - my), b + (x - mx) * (x - mx))
+    });
+    let m = sxy / sxx;
+    let hs = samples.iter().filter(|(h, dz)| *h > 0.0 && *dz > 0.0);
+    let (h_min, h_max) = hs.fold((f64::INFINITY, 0.0f64), |(a, b), (h, _)| {
+        (a.min(*h), b.max(*h))
+    });
+    Some(PowerLaw {
+        a: (my - m * mx).exp(),
+        m,
+        h_min,
+        h_max,
+    })
+}
+
+/// Bridging saturation of eq. (B.4), with a = α R and h0 in R:
+/// S = 3Φ/(8(1−Φ)) { z (α⁴/2 + α⁶/12) + z_d m/(m+1) α² h0 }, z_d = z − z_c.
+pub fn appendix_b_bridging(phi: f64, z: f64, z_c: f64, alpha: f64, h0: f64, m: f64) -> f64 {
+    let a2 = alpha * alpha;
+    let con = z * (a2 * a2 / 2.0 + a2 * a2 * a2 / 12.0);
+    let dis = (z - z_c) * m / (m + 1.0) * a2 * h0;
+    3.0 * phi / (8.0 * (1.0 - phi)) * (con + dis)
+}
+
+/// Bridging saturation of eqs. (B.1) + (B.2) with the integral ∫₀^{h0} h z'(h) dh taken from
+/// the actual gaps (`sum_gaps` = Σ h over gap bonds, in R, so the integral is 2 Σh / N):
+/// the same small-α, no-deformation approximations as (B.4) but no power law.
+pub fn appendix_b_bridging_direct(phi: f64, z: f64, alpha: f64, sum_gaps: f64, n: usize) -> f64 {
+    let a2 = alpha * alpha;
+    let integral = 2.0 * sum_gaps / n as f64;
+    3.0 * phi / (8.0 * (1.0 - phi)) * (z * (a2 * a2 / 2.0 + a2 * a2 * a2 / 12.0) + a2 * integral)
+}
+
+/// Coating saturation S₀ of eq. (B.6): Φ/(1−Φ) [3Δ + 3Δ² + Δ³] (Δ in R), the layer volume
+/// without the intersection correction S₁ (the paper: S₁/S < 3 % for its Δ).
+pub fn appendix_b_coating(phi: f64, delta: f64) -> f64 {
+    phi / (1.0 - phi) * (3.0 * delta + 3.0 * delta * delta + delta.powi(3))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn touching_bridge_volume_matches_the_series_of_b1() {
+        // r = 2: V = π (α⁴/2 + α⁶/12 + α⁸/32 + …); the series to α⁶ is B.1's bracket.
+        for a in [0.06, 0.2, 0.6] {
+            let v = bridge_volume(a, 2.0);
+            let s = PI * (a.powi(4) / 2.0 + a.powi(6) / 12.0);
+            assert!(
+                (v - s).abs() <= 0.05 * s * a * a + 1e-15,
+                "a = {a}: {v} vs {s}"
+            );
+            assert!(v > s, "higher-order terms are positive");
+        }
+    }
+
+    #[test]
+    fn gap_bridge_adds_the_cylinder_length() {
+        let (a, h) = (0.2, 0.05);
+        let dv = bridge_volume(a, 2.0 + h) - bridge_volume(a, 2.0);
+        assert!((dv - PI * a * a * h).abs() < 1e-14);
+    }
+
+    #[test]
+    fn bridge_inside_the_overlap_lens_has_no_volume() {
+        // Overlap h = 0.01: lens radius ρ₀ = √(1 − 0.995²) ≈ 0.0999.
+        assert_eq!(bridge_volume(0.09, 1.99), 0.0);
+        assert!(bridge_volume(0.11, 1.99) > 0.0);
+    }
+
+    #[test]
+    fn lens_of_touching_spheres_vanishes() {
+        assert_eq!(lens_volume(1.0, 2.0), 0.0);
+        // Coincident spheres: the whole sphere.
+        assert!((lens_volume(1.0, 0.0) - 4.0 * PI / 3.0).abs() < 1e-14);
+    }
+
+    #[test]
+    fn power_law_is_recovered() {
+        let s: Vec<(f64, f64)> = (1..20)
+            .map(|k| {
+                let h = 1e-3 * k as f64;
+                (h, 3.0 * h.powf(0.5))
+            })
+            .collect();
+        let p = fit_power_law(&s).unwrap();
+        assert!((p.m - 0.5).abs() < 1e-12 && (p.a - 3.0).abs() < 1e-10);
+    }
+}
