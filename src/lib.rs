@@ -11,6 +11,7 @@
 pub mod assets;
 pub mod bond;
 pub mod error;
+pub mod estimates;
 pub mod material;
 pub mod network;
 pub mod pack;

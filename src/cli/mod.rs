@@ -4,6 +4,7 @@
 use clap::{Parser, Subcommand};
 
 pub mod bond;
+pub mod dn;
 pub mod import;
 pub mod network;
 
@@ -31,6 +32,8 @@ pub enum Command {
     Import(import::ImportArgs),
     /// Cement a pack (bridging or coating) and describe the bond network (section 3.2).
     Network(network::NetworkArgs),
+    /// Dvorkin-Nur cemented-sand moduli and velocities (PHYSICS-NOTES §5).
+    Dn(dn::DnArgs),
 }
 
 /// Run the parsed command line.
@@ -39,6 +42,7 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Bond(a)) => bond::run(a),
         Some(Command::Import(a)) => import::run(a),
         Some(Command::Network(a)) => network::run(a),
+        Some(Command::Dn(a)) => dn::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }
