@@ -98,7 +98,10 @@ pub fn run(a: GenerateArgs) -> Result<()> {
     params.controller.gas_factor = a.gas_factor;
     let ck = checkpoint_path(&a.out);
     let mut run = if a.resume && ck.exists() {
-        let r = checkpoint::load(&ck)?;
+        let mut r = checkpoint::load(&ck)?;
+        // The equilibrium criterion is that of this binary (it may have been tightened or
+        // relaxed since the checkpoint); everything else continues as saved.
+        r.params.equilibrium = params.equilibrium;
         eprintln!(
             "resuming from {} at step {} (stage {})",
             ck.display(),
@@ -139,7 +142,7 @@ pub fn run(a: GenerateArgs) -> Result<()> {
 fn write_level(run: &Run, k: usize, out: &Path, progress: &Progress) -> Result<()> {
     let lv = &run.levels[k];
     let p = level_path(out, k, lv.pack.meta.pressure_pa);
-    crate::dem::save_pack(&lv.pack, &p)?;
+    crate::pack::save(&lv.pack, &p)?;
     let st = stats(&lv.pack);
     let m = &lv.measures;
     progress.println(&format!(

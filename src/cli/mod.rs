@@ -6,6 +6,8 @@ use clap::{Parser, Subcommand};
 pub mod bond;
 pub mod dn;
 pub mod generate;
+pub mod import;
+pub mod network;
 
 /// cempack: elasticity of cemented granular packs (Theocharis, Roux, Langlois 2020).
 #[derive(Debug, Parser)]
@@ -27,6 +29,10 @@ pub struct Cli {
 pub enum Command {
     /// Stiffness of one cement bond (paper section 2, Appendix A).
     Bond(bond::BondArgs),
+    /// Convert a LAMMPS text dump into a native pack file (Hertz forces from overlaps).
+    Import(import::ImportArgs),
+    /// Cement a pack (bridging or coating) and describe the bond network (section 3.2).
+    Network(network::NetworkArgs),
     /// Dvorkin-Nur cemented-sand moduli and velocities (PHYSICS-NOTES §5).
     Dn(dn::DnArgs),
     /// Assemble a pack by DEM (paper section 3.1): protocols A, B, C, D, L and pressure paths.
@@ -37,6 +43,8 @@ pub enum Command {
 pub fn run(cli: Cli) -> crate::Result<()> {
     match cli.command {
         Some(Command::Bond(a)) => bond::run(a),
+        Some(Command::Import(a)) => import::run(a),
+        Some(Command::Network(a)) => network::run(a),
         Some(Command::Dn(a)) => dn::run(a),
         Some(Command::Generate(a)) => generate::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),

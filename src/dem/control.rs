@@ -63,7 +63,9 @@ pub struct Equilibrium {
     pub force_tol: f64,
     /// |P/P_t − 1| (default 1e-3).
     pub pressure_tol: f64,
-    /// Kinetic energy of the non-rattlers (≥ 2 contacts) / elastic energy (default 1e-4).
+    /// Kinetic energy of the non-rattlers / elastic energy (default 1e-3). Damping is normal
+    /// only (as specified), so rotational/tangential oscillations of a static network decay
+    /// slowly; the force criterion (which includes torques) is the stringent one.
     pub kinetic_tol: f64,
 }
 
@@ -72,7 +74,7 @@ impl Default for Equilibrium {
         Equilibrium {
             force_tol: 1e-4,
             pressure_tol: 1e-3,
-            kinetic_tol: 1e-4,
+            kinetic_tol: 1e-3,
         }
     }
 }
@@ -84,7 +86,7 @@ pub struct Measures {
     pub unbalanced: f64,
     /// P / P_t.
     pub pressure_ratio: f64,
-    /// Kinetic energy of the grains with ≥ 2 contacts / elastic energy.
+    /// Kinetic energy of the non-rattlers (pruned network) / elastic energy.
     pub kinetic: f64,
     /// Solid fraction Φ.
     pub phi: f64,

@@ -1,7 +1,9 @@
 //! Pack statistics of Table 1: Φ, z, rattler fraction x0 and z* = z/(1 − x0) (eq. 17).
 //!
-//! Rattlers: grains with fewer than 2 force-carrying contacts, removed repeatedly
-//! (PHYSICS-NOTES §3, "before cementation (x0): the same rule on force-carrying contacts").
+//! Rattlers: grains with fewer than 2 force-carrying contacts, removed repeatedly, then only
+//! the largest connected cluster kept — the network module's rule
+//! ([`crate::network::prune::prune`]; PHYSICS-NOTES §3, "before cementation (x0): the same
+//! rule on force-carrying contacts").
 
 use crate::pack::Pack;
 
@@ -18,45 +20,6 @@ pub struct PackStats {
     pub z_star: f64,
 }
 
-/// `kept[g]` after removing, repeatedly, grains with fewer than 2 contacts.
-pub fn non_rattlers(n: usize, contacts: &[(u32, u32)]) -> Vec<bool> {
-    let mut deg = vec![0usize; n];
-    for &(i, j) in contacts {
-        deg[i as usize] += 1;
-        deg[j as usize] += 1;
-    }
-    let mut adj_start = vec![0usize; n + 1];
-    for g in 0..n {
-        adj_start[g + 1] = adj_start[g] + deg[g];
-    }
-    let mut fill = adj_start.clone();
-    let mut adj = vec![0u32; adj_start[n]];
-    for &(i, j) in contacts {
-        adj[fill[i as usize]] = j;
-        fill[i as usize] += 1;
-        adj[fill[j as usize]] = i;
-        fill[j as usize] += 1;
-    }
-    let mut kept = vec![true; n];
-    let mut stack: Vec<usize> = (0..n).filter(|&g| deg[g] < 2).collect();
-    while let Some(g) = stack.pop() {
-        if !kept[g] {
-            continue;
-        }
-        kept[g] = false;
-        for &o in &adj[adj_start[g]..adj_start[g + 1]] {
-            let o = o as usize;
-            if kept[o] {
-                deg[o] -= 1;
-                if deg[o] < 2 {
-                    stack.push(o);
-                }
-            }
-        }
-    }
-    kept
-}
-
 /// Table-1 statistics of `pack` (contacts with F_N > 0 carry force).
 pub fn stats(pack: &Pack) -> PackStats {
     let n = pack.n();
@@ -66,7 +29,7 @@ pub fn stats(pack: &Pack) -> PackStats {
         .filter(|c| c.f_n > 0.0)
         .map(|c| (c.i, c.j))
         .collect();
-    let kept = non_rattlers(n, &c);
+    let kept = crate::network::prune::prune(n, &c);
     let nk = kept.iter().filter(|&&k| k).count();
     let ck = c
         .iter()

@@ -95,9 +95,3 @@ impl DemParams {
         (m / (self.grain.e_tilde_pa() * self.radius_m)).sqrt()
     }
 }
-
-/// Save a pack in the native format (JSON until the native `pack::save` lands).
-pub fn save_pack(pack: &crate::pack::Pack, path: &std::path::Path) -> crate::Result<()> {
-    let s = serde_json::to_string(pack).map_err(|e| crate::Error::io(path.display(), e))?;
-    std::fs::write(path, s).map_err(|e| crate::Error::io(path.display(), e))
-}

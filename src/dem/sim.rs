@@ -321,12 +321,26 @@ impl Sim {
         0.5 * t + 0.5 * 0.4 * r
     }
 
-    /// Kinetic energy of the grains with at least 2 contacts (rattlers, which may roll in
-    /// their cages for ever without rolling resistance, excluded), Ẽ_g R³.
+    /// Touching pairs (i, j) at the current positions.
+    pub fn touching(&self) -> Vec<(u32, u32)> {
+        self.pairs
+            .iter()
+            .filter(|p| {
+                super::neighbor::dist2(self.pos[p.i as usize], self.pos[p.j as usize], self.cell)
+                    < 4.0
+            })
+            .map(|p| (p.i, p.j))
+            .collect()
+    }
+
+    /// Kinetic energy (translation + rotation) of the force-carrying network: rattlers
+    /// removed by the network module's rule ([`crate::network::prune::prune`]). Rattlers may
+    /// roll in their cages for ever (no rolling resistance) and carry no force. Ẽ_g R³.
     pub fn kinetic_energy_network(&self) -> f64 {
+        let kept = crate::network::prune::prune(self.n(), &self.touching());
         let mut e = 0.0;
-        for ((v, w), &c) in self.vel.iter().zip(&self.omega).zip(&self.ncontact) {
-            if c >= 2 {
+        for ((v, w), &k) in self.vel.iter().zip(&self.omega).zip(&kept) {
+            if k {
                 e += 0.5 * (v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
                     + 0.2 * (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
             }
