@@ -52,3 +52,23 @@ fn every_kind_builds_its_model() {
         assert!(r > 0.7 && r < 1.0, "{k:?}: {r}");
     }
 }
+
+#[test]
+fn shared_work_fast_path_equals_the_separate_calls() {
+    let table = TableModel::shared();
+    let fit = cempack::bond::fit::FitModel;
+    for model in [table.as_ref() as &dyn BondModel, &fit] {
+        for shape in [
+            Shape::Gamma(0.0),
+            Shape::Gamma(0.3),
+            Shape::Delta(0.0),
+            Shape::Delta(0.4),
+        ] {
+            for (bn, bt) in [(0.0, 0.0), (2.0, 5.8), (40.0, 120.0)] {
+                let (n, t) = model.ratios(bn, bt, shape);
+                assert_eq!(n, model.normal_ratio(bn, shape), "{shape:?} {bn}");
+                assert_eq!(t, model.tangential_ratio(bt, shape), "{shape:?} {bt}");
+            }
+        }
+    }
+}

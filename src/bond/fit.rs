@@ -21,26 +21,49 @@ pub const C1T_CONST: f64 = 0.9705;
 /// jump by 40 % as γ leaves 0. A dropped zero: 0.07682 (PHYSICS-NOTES §2).
 pub const C1T_GAMMA_COEF: f64 = 0.07682;
 
-/// γ^p for p > 0 with 0^p = 0.
-fn pow0(g: f64, p: f64) -> f64 {
-    if g <= 0.0 { 0.0 } else { g.powf(p) }
+/// γ^p = exp(p ln γ) for p > 0 from `ln_g` = ln γ (−∞ for γ = 0 gives 0^p = 0).
+#[inline]
+fn pow_ln(ln_g: f64, p: f64) -> f64 {
+    (p * ln_g).exp()
+}
+
+/// ln γ, with ln 0 = −∞ (so that [`pow_ln`] gives 0^p = 0).
+#[inline]
+fn ln0(gamma: f64) -> f64 {
+    if gamma <= 0.0 {
+        f64::NEG_INFINITY
+    } else {
+        gamma.ln()
+    }
 }
 
 /// g₁ⁿ(β, γ), eqs. (A.2), (A.3).
 pub fn g1_normal(beta: f64, gamma: f64) -> f64 {
-    let c = 0.9769 + 0.0607 * pow0(gamma, 0.0959);
+    g1_normal_ln(beta, gamma, ln0(gamma))
+}
+
+/// g₁ⁿ with ln γ precomputed.
+#[inline]
+fn g1_normal_ln(beta: f64, gamma: f64, lg: f64) -> f64 {
+    let c = 0.9769 + 0.0607 * pow_ln(lg, 0.0959);
     let d = 0.1147 + 0.4051 * gamma;
-    let e = -0.0054 + 0.0036 * pow0(gamma, 0.0869);
-    let h = 0.00009 - 0.00006 * pow0(gamma, 0.1060);
+    let e = -0.0054 + 0.0036 * pow_ln(lg, 0.0869);
+    let h = 0.00009 - 0.00006 * pow_ln(lg, 0.1060);
     c + beta * (d + beta * (e + beta * h))
 }
 
 /// g₁ᵗ(β, γ), eqs. (A.2), (A.4) with the corrected [`C1T_GAMMA_COEF`].
 pub fn g1_tangential(beta: f64, gamma: f64) -> f64 {
-    let c = C1T_CONST + C1T_GAMMA_COEF * pow0(gamma, 0.0910);
+    g1_tangential_ln(beta, gamma, ln0(gamma))
+}
+
+/// g₁ᵗ with ln γ precomputed.
+#[inline]
+fn g1_tangential_ln(beta: f64, gamma: f64, lg: f64) -> f64 {
+    let c = C1T_CONST + C1T_GAMMA_COEF * pow_ln(lg, 0.0910);
     let d = 0.1356 + 0.4765 * gamma;
-    let e = -0.0073 + 0.0052 * pow0(gamma, 0.0731);
-    let h = 0.00013 - 0.00009 * pow0(gamma, 0.0794);
+    let e = -0.0073 + 0.0052 * pow_ln(lg, 0.0731);
+    let h = 0.00013 - 0.00009 * pow_ln(lg, 0.0794);
     c + beta * (d + beta * (e + beta * h))
 }
 
@@ -92,6 +115,29 @@ impl BondModel for FitModel {
     }
     fn tangential_ratio(&self, beta_t: f64, shape: Shape) -> Ratio {
         Self::ratio(beta_t, shape, g1_tangential, g2_tangential)
+    }
+    /// One ln γ shared by both g₁ (the per-bond fast path).
+    fn ratios(&self, beta_n: f64, beta_t: f64, shape: Shape) -> (Ratio, Ratio) {
+        match shape {
+            Shape::Gamma(gamma) => {
+                let lg = ln0(gamma);
+                let ex = |b: f64| b > G1_BETA_MAX || gamma > G1_GAMMA_MAX;
+                (
+                    Ratio {
+                        value: 1.0 / g1_normal_ln(beta_n, gamma, lg),
+                        extrapolated: ex(beta_n),
+                    },
+                    Ratio {
+                        value: 1.0 / g1_tangential_ln(beta_t, gamma, lg),
+                        extrapolated: ex(beta_t),
+                    },
+                )
+            }
+            Shape::Delta(_) => (
+                self.normal_ratio(beta_n, shape),
+                self.tangential_ratio(beta_t, shape),
+            ),
+        }
     }
 }
 

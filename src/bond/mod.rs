@@ -122,6 +122,14 @@ pub trait BondModel: Send + Sync {
     fn normal_ratio(&self, beta_n: f64, shape: Shape) -> Ratio;
     /// k_t / k_t^R for β_t (eq. 10) and `shape`.
     fn tangential_ratio(&self, beta_t: f64, shape: Shape) -> Ratio;
+    /// Both ratios of one bond, (normal, tangential); models override it to share the work
+    /// that depends on the shape only (this is the per-bond fast path).
+    fn ratios(&self, beta_n: f64, beta_t: f64, shape: Shape) -> (Ratio, Ratio) {
+        (
+            self.normal_ratio(beta_n, shape),
+            self.tangential_ratio(beta_t, shape),
+        )
+    }
 }
 
 /// All four stiffnesses of one bond, internal units (see [`crate::units`]).
@@ -155,8 +163,7 @@ pub fn bond_stiffness(
 ) -> BondStiffness {
     let a_eff = effective_radius(geometry, a);
     let shape = Shape::of(geometry, a_eff);
-    let rn = model.normal_ratio(materials.beta_n(a_eff), shape);
-    let rt = model.tangential_ratio(materials.beta_t(a_eff), shape);
+    let (rn, rt) = model.ratios(materials.beta_n(a_eff), materials.beta_t(a_eff), shape);
     let kn = a_eff * rn.value;
     let kt = materials.e_star_over_e_tilde() * a_eff * rt.value;
     BondStiffness {

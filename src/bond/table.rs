@@ -31,6 +31,9 @@ pub const N_GAMMA: usize = 64;
 pub const N_DELTA: usize = 48;
 
 /// A function tabulated on a uniform 2-D grid, interpolated by bicubic Catmull-Rom.
+///
+/// Stored with one ghost node on every side (linear extension of the edge), so evaluation
+/// is branch-free indexing.
 #[derive(Clone, Debug)]
 pub struct Grid2 {
     /// Upper end of the x axis (the lower end is 0).
@@ -39,7 +42,10 @@ pub struct Grid2 {
     pub y_max: f64,
     nx: usize,
     ny: usize,
-    /// values[i * ny + j] = f(x_i, y_j).
+    /// (nx-1)/x_max and (ny-1)/y_max: node index per unit of x and y.
+    sx: f64,
+    sy: f64,
+    /// values[(i + 1) * (ny + 2) + j + 1] = f(x_i, y_j), i in -1..=nx, j in -1..=ny.
     values: Vec<f64>,
 }
 
@@ -52,12 +58,30 @@ impl Grid2 {
         y_max: f64,
         mut f: impl FnMut(f64, f64) -> f64,
     ) -> Grid2 {
-        let mut values = Vec::with_capacity(nx * ny);
+        let mut v = vec![0.0; nx * ny];
         for i in 0..nx {
             for j in 0..ny {
                 let x = x_max * i as f64 / (nx - 1) as f64;
                 let y = y_max * j as f64 / (ny - 1) as f64;
-                values.push(f(x, y));
+                v[i * ny + j] = f(x, y);
+            }
+        }
+        let (nxi, nyi) = (nx as isize, ny as isize);
+        let at = |i: isize, j: isize| v[(i * nyi + j) as usize];
+        let mut values = Vec::with_capacity((nx + 2) * (ny + 2));
+        for i in -1..=nxi {
+            for j in -1..=nyi {
+                let ci = i.clamp(0, nxi - 1);
+                let cj = j.clamp(0, nyi - 1);
+                let base = at(ci, cj);
+                let mut out = base;
+                if i != ci {
+                    out += base - at(if i < 0 { 1 } else { nxi - 2 }, cj);
+                }
+                if j != cj {
+                    out += base - at(ci, if j < 0 { 1 } else { nyi - 2 });
+                }
+                values.push(out);
             }
         }
         Grid2 {
@@ -65,46 +89,27 @@ impl Grid2 {
             y_max,
             nx,
             ny,
+            sx: (nx - 1) as f64 / x_max,
+            sy: (ny - 1) as f64 / y_max,
             values,
         }
     }
 
-    /// Value at node (i, j), with linear extension by one node beyond each edge.
-    #[inline]
-    fn at(&self, i: isize, j: isize) -> f64 {
-        let (nx, ny) = (self.nx as isize, self.ny as isize);
-        let v = |i: isize, j: isize| self.values[(i * ny + j) as usize];
-        let ci = i.clamp(0, nx - 1);
-        let cj = j.clamp(0, ny - 1);
-        let base = v(ci, cj);
-        let mut out = base;
-        if i != ci {
-            let inner = if i < 0 { 1 } else { nx - 2 };
-            out += base - v(inner, cj);
-        }
-        if j != cj {
-            let inner = if j < 0 { 1 } else { ny - 2 };
-            out += base - v(ci, inner);
-        }
-        out
-    }
-
-    /// Interpolated value at (x, y), both inside the axes.
+    /// Interpolated value at (x, y), clamped to the axes.
     #[inline]
     pub fn eval(&self, x: f64, y: f64) -> f64 {
-        let fx = (x / self.x_max * (self.nx - 1) as f64).clamp(0.0, (self.nx - 1) as f64);
-        let fy = (y / self.y_max * (self.ny - 1) as f64).clamp(0.0, (self.ny - 1) as f64);
-        let i = (fx as isize).min(self.nx as isize - 2);
-        let j = (fy as isize).min(self.ny as isize - 2);
+        let fx = (x * self.sx).max(0.0).min((self.nx - 1) as f64);
+        let fy = (y * self.sy).max(0.0).min((self.ny - 1) as f64);
+        let i = (fx as usize).min(self.nx - 2);
+        let j = (fy as usize).min(self.ny - 2);
         let wx = catmull_rom(fx - i as f64);
         let wy = catmull_rom(fy - j as f64);
+        let stride = self.ny + 2;
+        // Node (i-1, j-1) sits at padded index (i, j).
         let mut s = 0.0;
         for (a, wa) in wx.iter().enumerate() {
-            let mut r = 0.0;
-            for (b, wb) in wy.iter().enumerate() {
-                r += wb * self.at(i - 1 + a as isize, j - 1 + b as isize);
-            }
-            s += wa * r;
+            let row = &self.values[(i + a) * stride + j..(i + a) * stride + j + 4];
+            s += wa * (wy[0] * row[0] + wy[1] * row[1] + wy[2] * row[2] + wy[3] * row[3]);
         }
         s
     }
@@ -132,18 +137,30 @@ pub struct TableModel {
 }
 
 /// β axis of the contact table.
+#[inline]
 fn x_of(beta: f64) -> f64 {
-    (beta / BETA_SCALE).ln_1p()
+    (1.0 + beta / BETA_SCALE).ln()
 }
 /// γ axis of the gap table.
+#[inline]
 fn y_of(gamma: f64) -> f64 {
-    (gamma / GAMMA_SCALE).ln_1p()
+    (1.0 + gamma / GAMMA_SCALE).ln()
 }
 /// β axis of the gap table at γ: the slab term is β(γ + ρ²), so k/k^R changes where β(1+γ)
 /// is of order 1; u = ln(1 + β(1+γ)) / ln(1 + β_max(1+γ)) ∈ [0, 1] follows that scale.
+#[inline]
 fn u_of(beta: f64, gamma: f64) -> f64 {
-    (beta * (1.0 + gamma) / BETA_SCALE).ln_1p()
-        / (TABLE_BETA_MAX * (1.0 + gamma) / BETA_SCALE).ln_1p()
+    u_scaled(beta, gamma, 1.0 / u_norm(gamma))
+}
+/// ln(1 + β_max(1+γ)/β_s), the length of the gap table's β axis at γ.
+#[inline]
+fn u_norm(gamma: f64) -> f64 {
+    (1.0 + TABLE_BETA_MAX * (1.0 + gamma) / BETA_SCALE).ln()
+}
+/// [`u_of`] with 1/[`u_norm`] precomputed.
+#[inline]
+fn u_scaled(beta: f64, gamma: f64, inv_norm: f64) -> f64 {
+    (1.0 + beta * (1.0 + gamma) / BETA_SCALE).ln() * inv_norm
 }
 /// δ axis of the contact table: δ = sin²(πv/2), refined at both ends (k/k^R changes fast
 /// at small δ when β is large, and as (1-δ)^p near the full contact δ = 1).
@@ -232,6 +249,33 @@ fn build_contact(slab: &SlabModel, x_max: f64) -> Grid2 {
 impl BondModel for TableModel {
     fn kind(&self) -> BondModelKind {
         BondModelKind::Table
+    }
+    /// The shape axis (and the gap table's β normalisation) computed once for both ratios.
+    #[inline]
+    fn ratios(&self, beta_n: f64, beta_t: f64, shape: Shape) -> (Ratio, Ratio) {
+        let inside = |b: f64| (0.0..=TABLE_BETA_MAX).contains(&b);
+        let ok = |value: f64| Ratio {
+            value,
+            extrapolated: false,
+        };
+        if inside(beta_n) && inside(beta_t) {
+            match shape {
+                Shape::Gamma(g) if (0.0..=TABLE_GAMMA_MAX).contains(&g) => {
+                    let (y, inv) = (y_of(g), 1.0 / u_norm(g));
+                    let n = self.gap.eval(u_scaled(beta_n, g, inv), y).exp();
+                    let t = self.gap.eval(u_scaled(beta_t, g, inv), y).exp();
+                    return (ok(n), ok(t));
+                }
+                Shape::Delta(d) if (0.0..=1.0).contains(&d) => {
+                    let v = v_of(d);
+                    let n = self.contact.eval(x_of(beta_n), v).exp().min(1.0);
+                    let t = self.contact.eval(x_of(beta_t), v).exp().min(1.0);
+                    return (ok(n), ok(t));
+                }
+                _ => {}
+            }
+        }
+        (self.ratio(beta_n, shape), self.ratio(beta_t, shape))
     }
     fn normal_ratio(&self, beta_n: f64, shape: Shape) -> Ratio {
         self.ratio(beta_n, shape)
