@@ -73,3 +73,41 @@ fn shipped_presets_cover_the_papers_cases() {
     assert_eq!(&d, get("default.ron"));
     assert_eq!(d, Scenario::default());
 }
+
+#[test]
+fn every_shipped_preset_solves_with_the_real_engine() {
+    use cempack::tui::compute::{Compute, Level};
+    use cempack::tui::engine::{EngineCompute, shipped_states};
+    let on_disk = shipped_states();
+    let mut engine = EngineCompute::new();
+    let cancel = std::sync::atomic::AtomicBool::new(false);
+    for (name, mut s) in shipped() {
+        if let PackSource::State(n) = s.source
+            && !on_disk.contains(&n)
+        {
+            println!(
+                "{name}: state {n} is not shipped in assets/ yet; solved on the embedded pack"
+            );
+            s.source = PackSource::Embedded;
+            s.samples = cempack::scenario::Samples::One(0);
+        }
+        // One sample at the loose tolerance: what the app shows first; the full level only
+        // tightens the tolerance and adds samples.
+        let o = engine
+            .evaluate(&s, Level::OneSample, &cancel)
+            .unwrap_or_else(|e| panic!("{name}: {e}"));
+        let n = &o.numbers;
+        let (k, g) = (n.bulk_pa.unwrap().v, n.shear_pa.unwrap().v);
+        let (kv, gv) = (n.bulk_voigt_pa.unwrap().v, n.shear_voigt_pa.unwrap().v);
+        assert!(k > 0.0 && g > 0.0, "{name}: K = {k}, G = {g}");
+        // Voigt is an upper bound; 1e-3 relative covers the loose solver tolerance (1e-4).
+        assert!(
+            k <= kv * (1.0 + 1e-3) && g <= gv * (1.0 + 1e-3),
+            "{name}: K {k} ≤ {kv}, G {g} ≤ {gv}"
+        );
+        assert!(
+            n.z.unwrap().v > 0.0 && n.saturation.unwrap().v > 0.0,
+            "{name}"
+        );
+    }
+}

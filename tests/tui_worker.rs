@@ -19,6 +19,8 @@ struct Slow {
     iters: usize,
     seen: Arc<Mutex<Vec<(f64, Level)>>>,
     cancelled: Arc<AtomicUsize>,
+    /// Evaluations started (lets a test wait until a job is running).
+    started: Arc<AtomicUsize>,
 }
 
 impl Compute for Slow {
@@ -29,6 +31,7 @@ impl Compute for Slow {
         cancel: &AtomicBool,
     ) -> cempack::Result<Outcome> {
         assert!(s.c0 >= 0.0, "injected test panic");
+        self.started.fetch_add(1, Ordering::SeqCst);
         for _ in 0..self.iters {
             if cancel.load(Ordering::Relaxed) {
                 self.cancelled.fetch_add(1, Ordering::Relaxed);
@@ -53,6 +56,11 @@ fn job(generation: u64, c0: f64) -> Job {
     }
 }
 
+thread_local! {
+    /// The started-evaluations counter of the worker made by `start` on this thread.
+    static STARTED: Arc<AtomicUsize> = Arc::new(AtomicUsize::new(0));
+}
+
 type Seen = Arc<Mutex<Vec<(f64, Level)>>>;
 
 fn start(iters: usize) -> (Worker, mpsc::Receiver<Msg>, Seen, Arc<AtomicUsize>) {
@@ -64,6 +72,7 @@ fn start(iters: usize) -> (Worker, mpsc::Receiver<Msg>, Seen, Arc<AtomicUsize>) 
             iters,
             seen: seen.clone(),
             cancelled: cancelled.clone(),
+            started: STARTED.with(|s| s.clone()),
         }),
         tx,
         |m| m,
@@ -115,7 +124,15 @@ fn levels_arrive_in_order_with_their_generation() {
 fn latest_wins_and_a_running_stale_solve_is_cancelled() {
     let (w, rx, seen, cancelled) = start(50);
     w.submit(job(1, 0.1));
-    std::thread::sleep(Duration::from_millis(10)); // job 1 is running its instant level
+    // Wait (bounded) until job 1 is inside its instant level.
+    let t = Instant::now();
+    while STARTED.with(|s| s.load(Ordering::SeqCst)) == 0 {
+        assert!(
+            t.elapsed() < Duration::from_secs(10),
+            "worker never started"
+        );
+        std::thread::yield_now();
+    }
     for g in 2..=10 {
         w.submit(job(g, 0.1 * g as f64)); // 2..9 only ever sit in the queue
     }

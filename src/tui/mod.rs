@@ -14,6 +14,8 @@ pub mod charts;
 pub mod compute;
 pub mod controls;
 pub mod engine;
+pub mod engine_json;
+pub mod engine_pictures;
 pub mod headless;
 pub mod keymap;
 pub mod panels;
