@@ -303,7 +303,13 @@ impl NetworkBuilder {
         let z_c = 2.0 * self.n_contacts as f64 / n.max(1) as f64;
         let (saturation, saturation_b, saturation_b_direct) = match morphology {
             Morphology::Bridging { alpha, .. } => {
-                let v: f64 = cands.iter().map(|c| sat::bridge_volume(alpha, c.r)).sum();
+                let v: f64 = cands
+                    .iter()
+                    .map(|c| match c.b {
+                        Some(b) => sat::contact_bridge_volume(alpha, c.r, b),
+                        None => sat::bridge_volume(alpha, c.r),
+                    })
+                    .sum();
                 let m = self.power_law.map_or(0.5, |p| p.m);
                 let sum_gaps: f64 = cands.iter().filter(|c| c.b.is_none()).map(|c| c.gap).sum();
                 (

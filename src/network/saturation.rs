@@ -7,15 +7,14 @@
 
 use std::f64::consts::PI;
 
-/// Volume of a cement cylinder of radius `a` on the axis of two unit spheres whose centres
-/// are `r` apart, outside both spheres (bridging bond, Fig. 1a), in R³.
+/// Volume of a cement cylinder of radius `a` on the axis of two rigid unit spheres whose
+/// centres are `r` apart, outside both spheres (bridging bond, Fig. 1a), in R³:
 ///
 /// V = ∫_{ρ₀}^{a} 2πρ [r − 2√(1 − ρ²)] dρ = π r (a² − ρ₀²) − (4π/3)[(1 − ρ₀²)^{3/2} − (1 − a²)^{3/2}],
-/// where ρ₀ = √(1 − r²/4) is the radius of the circle where the undeformed spheres intersect
-/// (ρ₀ = 0 when r ≥ 2). For a contact (r < 2) this counts only the region where the rigid,
-/// overlapping spheres are separated: the Hertz flattening is ignored (its correction to the
-/// volume is of order b²·h, below 10⁻³ of V for the paper's α ≥ 0.06 at 100 kPa). Returns 0
-/// when a ≤ ρ₀ (the cylinder lies within the overlap lens).
+///
+/// where ρ₀ = √(1 − r²/4) is the radius of the circle where the spheres intersect (ρ₀ = 0 for
+/// r ≥ 2). For a precompressed contact use [`contact_bridge_volume`], which accounts for the
+/// Hertz flattening. Returns 0 when a ≤ ρ₀.
 pub fn bridge_volume(a: f64, r: f64) -> f64 {
     let rho0_sq = (1.0 - 0.25 * r * r).max(0.0);
     let a_sq = a * a;
@@ -25,6 +24,33 @@ pub fn bridge_volume(a: f64, r: f64) -> f64 {
     // (1 − ρ₀²)^{3/2} − (1 − a²)^{3/2}, without cancellation for small radii.
     let caps = pow32_1m(rho0_sq) - pow32_1m(a_sq);
     (PI * r * (a_sq - rho0_sq) - 4.0 * PI / 3.0 * caps).max(0.0)
+}
+
+/// Volume of a cement cylinder of radius `a` around a Hertz contact of radius `b` between
+/// unit spheres with centres `r` apart, R³: the space between the *deformed* surfaces for
+/// b < ρ < a (zero if a ≤ b).
+///
+/// Each surface outside the contact is displaced by (Johnson, *Contact Mechanics*, eq. 3.42)
+/// u(ρ) = (h/2π) [(2 − x²) asin(1/x) + √(x² − 1)], x = ρ/b, with the Hertz approach
+/// h = 2b²/R; the gap is the rigid one, r − 2√(1 − ρ²), plus 2u(ρ). Integrating,
+/// V = π r (a² − b²) − (4π/3)[(1 − b²)^{3/2} − (1 − a²)^{3/2}] + 2 h b² [G(a/b) − 3π/8],
+/// G(x) = (x² − x⁴/4) asin(1/x) + (3/4)√(x²−1) + (1/4)(x²−1)^{3/2}. For a ≫ b the last term is
+/// (8/3) h a b: the deformation gives back a fraction ≈ 0.85 b/a of the volume π a² h that
+/// the centres' approach removes. With b = 0 this is [`bridge_volume`] at r.
+pub fn contact_bridge_volume(a: f64, r: f64, b: f64) -> f64 {
+    if b <= 0.0 {
+        return bridge_volume(a, r);
+    }
+    if a <= b {
+        return 0.0;
+    }
+    let (a_sq, b_sq) = (a * a, b * b);
+    let rigid = PI * r * (a_sq - b_sq) - 4.0 * PI / 3.0 * (pow32_1m(b_sq) - pow32_1m(a_sq));
+    let x = a / b;
+    let s = (x * x - 1.0).sqrt();
+    let g = (x * x - 0.25 * x.powi(4)) * (1.0 / x).asin() + 0.75 * s + 0.25 * s.powi(3);
+    let h = 2.0 * b_sq;
+    (rigid + 2.0 * h * b_sq * (g - 3.0 * PI / 8.0)).max(0.0)
 }
 
 /// (1 − x)^{3/2} for x ∈ [0, 1].
@@ -158,6 +184,22 @@ mod tests {
         // Overlap h = 0.01: lens radius ρ₀ = √(1 − 0.995²) ≈ 0.0999.
         assert_eq!(bridge_volume(0.09, 1.99), 0.0);
         assert!(bridge_volume(0.11, 1.99) > 0.0);
+    }
+
+    #[test]
+    fn hertz_correction_tends_to_8_3_h_a_b() {
+        // a ≫ b: the deformation term → (8/3) h a b; check against the rigid volume at the
+        // same centre distance (which lacks it) with h = 2b².
+        let (a, b) = (0.5, 0.005);
+        let h = 2.0 * b * b;
+        let with = contact_bridge_volume(a, 2.0 - h, b);
+        let rigid_from_b = PI * (2.0 - h) * (a * a - b * b)
+            - 4.0 * PI / 3.0 * ((1.0 - b * b).powf(1.5) - (1.0 - a * a).powf(1.5));
+        let extra = with - rigid_from_b;
+        assert!(
+            (extra / (8.0 / 3.0 * h * a * b) - 1.0).abs() < 0.02,
+            "{extra}"
+        );
     }
 
     #[test]

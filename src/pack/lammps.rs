@@ -280,7 +280,11 @@ fn build_pack(
             friction_final: opts.friction,
             seed: opts.seed,
             generator: "LAMMPS text dump (cempack import)".into(),
-            source: place.to_string(),
+            // The file name only, so that the same dump imports to the same bytes from any
+            // directory.
+            source: std::path::Path::new(place)
+                .file_name()
+                .map_or(place.to_string(), |f| f.to_string_lossy().into_owned()),
         },
     };
     pack.contacts = super::hertz_contacts(&pack).map_err(|e| bad(e.to_string()))?;

@@ -1,0 +1,115 @@
+//! `cempack network` and `cempack import` end to end.
+
+use std::process::Command;
+
+fn cempack(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_cempack"))
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+const DUMP: &str = concat!(
+    env!("CARGO_MANIFEST_DIR"),
+    "/../shared/packs/lammps-direct-4000-seed12345.dump"
+);
+
+#[test]
+fn json_has_the_issue_keys() {
+    let o = cempack(&[
+        "network",
+        "--pack",
+        DUMP,
+        "--bridging",
+        "--alpha",
+        "0.2",
+        "--h0",
+        "0.01",
+        "--json",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    for k in [
+        "n_grains",
+        "n_kept",
+        "x0",
+        "x1",
+        "z",
+        "z_star",
+        "n_bonds",
+        "n_contact_bonds",
+        "n_gap_bonds",
+        "saturation",
+        "saturation_appendix_b",
+        "kn_mean_egr",
+        "kt_mean_egr",
+        "phi",
+        "time_ms",
+    ] {
+        assert!(v.get(k).is_some_and(|x| !x.is_null()), "missing {k}");
+    }
+    assert_eq!(v["n_grains"], 4000);
+    assert!((v["phi"].as_f64().unwrap() - 0.5973).abs() < 5e-5);
+    let n = v["n_bonds"].as_u64().unwrap();
+    assert_eq!(
+        n,
+        v["n_contact_bonds"].as_u64().unwrap() + v["n_gap_bonds"].as_u64().unwrap()
+    );
+}
+
+#[test]
+fn absent_state_is_reported_with_exit_2() {
+    let o = cempack(&[
+        "network",
+        "--state",
+        "3",
+        "--sample",
+        "17",
+        "--coating",
+        "--delta",
+        "0.01",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(e.contains("not") && e.contains("state 3"), "{e}");
+}
+
+#[test]
+fn bad_parameter_is_exit_2_with_its_name() {
+    let o = cempack(&["network", "--bridging", "--alpha", "0.2", "--h0", "0.9"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("h0"));
+}
+
+#[test]
+fn help_states_the_units() {
+    let o = cempack(&["network", "--help"]);
+    let h = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        h.contains("units of the grain diameter d") && h.contains("units of the grain radius R"),
+        "{h}"
+    );
+}
+
+#[test]
+fn import_writes_a_loadable_pack_and_says_forces_are_normal_only() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("p.cpk");
+    let o = cempack(&[
+        "import",
+        DUMP,
+        "--out",
+        out.to_str().unwrap(),
+        "--seed",
+        "12345",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("tangential forces unknown"));
+    let p = cempack::pack::load(&out).unwrap();
+    assert_eq!((p.n(), p.contacts.len()), (4000, 8672));
+    // Reproducible: identical to the embedded default.
+    assert!(
+        std::fs::read(&out).unwrap() == cempack::assets::DEFAULT_PACK_BYTES,
+        "differs from assets/default.cpk"
+    );
+}
