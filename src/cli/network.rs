@@ -1,6 +1,6 @@
 //! `cempack network`: cement a pack and describe the bond network (paper section 3.2).
 
-use crate::bond::{BondModel, BondModelKind, fit::FitModel};
+use crate::bond::BondModelKind;
 use crate::error::{Error, Result};
 use crate::material::{Cement, Grain, Materials};
 use crate::network::{Morphology, NetworkBuilder};
@@ -72,17 +72,6 @@ pub enum ModelArg {
     Table,
 }
 
-/// The bond model of `kind` (only the Appendix A fit lives in this crate so far).
-pub fn model_of(kind: BondModelKind) -> Result<Box<dyn BondModel>> {
-    match kind {
-        BondModelKind::Fit => Ok(Box::new(FitModel)),
-        k => Err(Error::NotYet(format!(
-            "bond model `{}` (issue 2)",
-            k.name()
-        ))),
-    }
-}
-
 /// Run `cempack network`.
 pub fn run(a: NetworkArgs) -> Result<()> {
     let (p, origin) = match (&a.pack, a.state) {
@@ -120,7 +109,7 @@ pub fn run(a: NetworkArgs) -> Result<()> {
         ModelArg::Slab => BondModelKind::Slab,
         ModelArg::Table => BondModelKind::Table,
     };
-    let model = model_of(kind)?;
+    let model = kind.build();
     let t0 = std::time::Instant::now();
     let nl = NeighborList::build(&p, DEFAULT_CAP)?;
     let (_net, mut stats) =
