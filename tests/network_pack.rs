@@ -1,7 +1,7 @@
-//! Cementation of the shared LAMMPS pack (the embedded default): published numbers,
+//! Cementation of the shared LAMMPS pack (the embedded default until issue 5 shipped the DEM
+//! states; now loaded from ../shared): published numbers,
 //! invariances, limits, and the builder cache.
 
-use cempack::assets;
 use cempack::bond::fit::FitModel;
 use cempack::material::Materials;
 use cempack::network::{self, BondNetwork, Morphology, NetworkBuilder};
@@ -10,7 +10,11 @@ use cempack::pack::{NeighborList, Pack};
 const M: Materials = Materials::HYDRATE;
 
 fn setup() -> (Pack, NeighborList) {
-    let p = assets::default_pack();
+    let dump = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../shared/packs/lammps-direct-4000-seed12345.dump"
+    );
+    let p = cempack::pack::load(std::path::Path::new(dump)).unwrap();
     let nl = NeighborList::build(&p, 0.4).unwrap();
     (p, nl)
 }
