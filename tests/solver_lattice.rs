@@ -63,6 +63,11 @@ fn fcc_central_springs_affine_response_is_exact() {
     });
     assert_eq!(net.bonds.len(), 6 * pos.len(), "FCC has 12 neighbours");
     let sol = solve(&net, &opts(Method::Pcg), None, None).unwrap();
+    assert!(
+        sol.report.iterations <= 1,
+        "the load is zero up to round-off: {:?}",
+        sol.report
+    );
     let aff = affine_tensor(&net);
     for i in 0..6 {
         for j in 0..6 {
@@ -169,5 +174,44 @@ fn tensor_from_stresses_equals_relaxed_energy() {
             2.0 * w,
             c
         );
+    }
+}
+
+/// The matrix-free operator of the PCG loop equals the assembled matrix (to round-off), with
+/// and without shift, on a network with all four stiffnesses and a self-image bond.
+#[test]
+fn matrix_free_operator_equals_the_assembled_matrix() {
+    use cempack::solver::operator::Operator;
+    let mut net = random_network(2, 0.4, 0.8, 1.0, 4);
+    let cell = net.cell;
+    let g = net.bonds[0].i;
+    net.bonds.push(bond(
+        g as usize,
+        g as usize,
+        [cell, 0.0, 0.0],
+        (0.1, 0.05, 0.01, 0.02),
+    ));
+    let sys = System::assemble(&net);
+    let n = sys.n();
+    let mut rng = ChaCha8Rng::seed_from_u64(5);
+    let x: Vec<[f64; 36]> = (0..n)
+        .map(|_| [0; 36].map(|_| rng.random::<f64>() - 0.5))
+        .collect();
+    let mut y1 = vec![[0.0; 36]; n];
+    let mut y2 = vec![[0.0; 36]; n];
+    sys.matrix.mul(&x, &mut y1);
+    Operator::new(n, &sys.elements, 0.0).apply(&x, &mut y2);
+    let scale = y1.iter().flatten().fold(0.0f64, |m, v| m.max(v.abs()));
+    for (a, b) in y1.iter().flatten().zip(y2.iter().flatten()) {
+        assert!((a - b).abs() < 1e-13 * scale, "{a} vs {b}");
+    }
+    Operator::new(n, &sys.elements, 0.5).apply(&x, &mut y2);
+    for ((a, b), xv) in y1
+        .iter()
+        .flatten()
+        .zip(y2.iter().flatten())
+        .zip(x.iter().flatten())
+    {
+        assert!((a + 0.5 * xv - b).abs() < 1e-13 * scale);
     }
 }

@@ -189,6 +189,9 @@ pub struct System {
     pub elements: Vec<Element>,
     /// Cell volume V, in R³.
     pub volume: f64,
+    /// Per strain, the norm of the bond contributions to the right-hand side before they
+    /// cancel at the grains, ‖(Bᵀ D a)_bond‖: the scale of round-off in `rhs`.
+    pub load_scale: [f64; 6],
 }
 
 impl System {
@@ -228,8 +231,12 @@ impl System {
             matrix,
             elements,
             volume: net.volume(),
+            load_scale: [0.0; 6],
         };
         sys.fill();
+        for v in sys.load_scale.iter_mut() {
+            *v = v.sqrt();
+        }
         sys
     }
 
@@ -255,6 +262,7 @@ impl System {
                     for dof in 0..6 {
                         let v: f64 = (0..6).map(|k| ba[k * 6 + dof] * da[k]).sum();
                         self.rhs[ra][dof * 6 + m] -= v;
+                        self.load_scale[m] += v * v;
                     }
                 }
             }

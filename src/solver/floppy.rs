@@ -77,10 +77,11 @@ fn add_to_basis(basis: &mut Vec<[f64; 3]>, w: [f64; 3]) {
     }
 }
 
-/// Add `shift · mean(diag K)` to every diagonal entry (relative Tikhonov regularisation).
-pub fn add_shift(a: &mut BlockMatrix, shift: f64) {
+/// Add `shift · mean(diag K)` to every diagonal entry (relative Tikhonov regularisation);
+/// returns the absolute shift added.
+pub fn add_shift(a: &mut BlockMatrix, shift: f64) -> f64 {
     if a.n == 0 {
-        return;
+        return 0.0;
     }
     let mean: f64 = a
         .diag
@@ -93,6 +94,7 @@ pub fn add_shift(a: &mut BlockMatrix, shift: f64) {
             a.val[p][d * 7] += shift * mean;
         }
     }
+    shift * mean
 }
 
 /// Largest relative residual ‖b − Kx‖/‖b‖ over the 6 strain columns.

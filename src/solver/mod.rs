@@ -9,7 +9,9 @@
 pub mod assembly;
 pub mod direct;
 pub mod floppy;
+pub mod operator;
 pub mod pcg;
+pub mod report;
 pub mod tensor;
 
 use crate::error::{Error, Result};
@@ -71,7 +73,7 @@ impl Default for SolveOptions {
         SolveOptions {
             method: Method::Pcg,
             tol: 1e-8,
-            max_iter: 20_000,
+            max_iter: 5_000,
             translations: Translations::Project,
             shift: 0.0,
         }
@@ -164,16 +166,20 @@ pub fn solve(
         };
         return Ok(zero_solution(&sys, n, Some(note), t0));
     }
-    if opts.shift > 0.0 {
-        floppy::add_shift(&mut sys.matrix, opts.shift);
-    }
+    let abs_shift = if opts.shift > 0.0 {
+        floppy::add_shift(&mut sys.matrix, opts.shift)
+    } else {
+        0.0
+    };
     let mut x = match warm {
         Some(w) => w.warm_start_for(&sys, net.n_grains),
         None => vec![[0.0; 36]; n],
     };
     let (iterations, rel_residual, converged, floppy_modes) = match opts.method {
         Method::Pcg => {
-            let o = pcg::solve(&sys.matrix, &sys.rhs, &mut x, opts, cancel)?;
+            let op = operator::Operator::new(n, &sys.elements, abs_shift);
+            let pre = pcg::BlockJacobi::new(&sys.matrix);
+            let o = pcg::solve(&op, &pre, &sys.rhs, &sys.load_scale, &mut x, opts, cancel)?;
             (o.iterations, o.rel_residual, o.converged, o.floppy_modes)
         }
         Method::Direct => {

@@ -18,6 +18,7 @@
 //! Neither changes the bond deformations, hence neither changes the stresses.
 
 use super::assembly::{Block, BlockMatrix};
+use super::operator::Operator;
 use super::{SolveOptions, Translations};
 use crate::error::{Error, Result};
 use nalgebra::{Matrix6, SymmetricEigen};
@@ -25,6 +26,9 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Relative eigenvalue threshold below which a diagonal-block mode counts as floppy.
 pub const FLOPPY_EIG_REL: f64 = 1e-12;
+
+/// Right-hand sides below this fraction of their uncancelled load scale are round-off.
+pub const RHS_ROUNDOFF: f64 = 1e-12;
 
 /// Block-Jacobi preconditioner: one 6×6 (pseudo-)inverse per grain.
 pub struct BlockJacobi {
@@ -88,7 +92,8 @@ impl BlockJacobi {
 #[derive(Clone, Debug)]
 pub struct PcgOutcome {
     pub iterations: usize,
-    /// Largest relative residual ‖b − Kx‖/‖b‖ over the 6 columns (recomputed at the end).
+    /// Largest relative residual ‖b − Kx‖/‖b‖ over the 6 columns (recomputed at the end;
+    /// ‖b‖ floored at [`RHS_ROUNDOFF`] × load scale / tol).
     pub rel_residual: f64,
     pub converged: bool,
     pub floppy_modes: usize,
@@ -134,18 +139,19 @@ fn constrain(v: &mut [Block], how: Translations) {
     }
 }
 
-/// Solve K X = B for the 6 columns of `b` by block-Jacobi PCG, starting from `x` (warm start;
+/// Solve K X = B for the 6 columns of `b` by PCG with operator `a` and preconditioner `pre`, starting from `x` (warm start;
 /// zeros for a cold one). `cancel` is polled between iterations.
 #[allow(clippy::needless_range_loop)]
 pub fn solve(
-    a: &BlockMatrix,
+    a: &Operator,
+    pre: &BlockJacobi,
     b: &[Block],
+    load_scale: &[f64; 6],
     x: &mut [Block],
     opts: &SolveOptions,
     cancel: Option<&AtomicBool>,
 ) -> Result<PcgOutcome> {
     let n = a.n;
-    let pre = BlockJacobi::new(a);
     let how = opts.translations;
     // Start from the handled subspace: translations are null modes, so this changes nothing.
     if how == Translations::Pin && n > 0 {
@@ -160,9 +166,15 @@ pub fn solve(
     if how == Translations::Pin {
         constrain(&mut bm, how);
     }
-    let bnorm = dots(&bm, &bm).map(f64::sqrt);
+    // Reference norm of each column: ‖b‖, floored so that a residual below the round-off
+    // level of the right-hand side (RHS_ROUNDOFF × load scale) counts as converged: a load
+    // that cancels at every grain, as in an affine lattice, is zero, not noise to chase.
+    let mut bnorm = dots(&bm, &bm).map(f64::sqrt);
+    for (bn, s) in bnorm.iter_mut().zip(load_scale) {
+        *bn = bn.max(RHS_ROUNDOFF * s / opts.tol);
+    }
     let mut r = vec![[0.0; 36]; n];
-    a.mul(x, &mut r);
+    a.apply(x, &mut r);
     for (rg, bg) in r.iter_mut().zip(&bm) {
         for k in 0..36 {
             rg[k] = bg[k] - rg[k];
@@ -198,7 +210,7 @@ pub fn solve(
             return Err(Error::Cancelled);
         }
         it += 1;
-        a.mul(&p, &mut ap);
+        a.apply(&p, &mut ap);
         if how == Translations::Pin {
             constrain(&mut ap, how);
         }
@@ -246,7 +258,7 @@ pub fn solve(
         rz = rz_new;
     }
     // True residual of the final iterate.
-    a.mul(x, &mut r);
+    a.apply(x, &mut r);
     for (rg, bg) in r.iter_mut().zip(&bm) {
         for k in 0..36 {
             rg[k] = bg[k] - rg[k];

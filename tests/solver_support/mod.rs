@@ -241,3 +241,93 @@ pub fn random_network_fast(m: usize, jitter: f64, keep: f64, c0: f64, seed: u64)
     prune(&mut net);
     net
 }
+
+/// The LAMMPS pack of `../shared/packs` read directly (positions in R, cubic cell), for
+/// measurements on a realistic structure before the network module lands.
+pub fn lammps_positions() -> (Vec<[f64; 3]>, f64) {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../shared/packs/lammps-direct-4000-seed12345.dump"
+    );
+    let text = std::fs::read_to_string(path).expect("shared LAMMPS pack");
+    let lines: Vec<&str> = text.lines().collect();
+    let lo_hi: Vec<f64> = lines[5]
+        .split_whitespace()
+        .map(|x| x.parse().unwrap())
+        .collect();
+    let n: usize = lines[3].trim().parse().unwrap();
+    let mut pos = Vec::with_capacity(n);
+    let mut radius = 0.0;
+    for l in &lines[9..9 + n] {
+        let v: Vec<f64> = l.split_whitespace().map(|x| x.parse().unwrap()).collect();
+        radius = v[4];
+        pos.push([v[1], v[2], v[3]]);
+    }
+    let cell = (lo_hi[1] - lo_hi[0]) / radius;
+    let pos = pos
+        .into_iter()
+        .map(|p| p.map(|x| ((x - lo_hi[0]) / radius).rem_euclid(cell)))
+        .collect();
+    (pos, cell)
+}
+
+/// Bridging network on the LAMMPS pack: every pair with surface gap < h0 (in R) bonded with
+/// radius `alpha` through the Appendix A fits, hydrate cement, angular coefficient `c0`;
+/// pruned of grains with fewer than 2 bonds.
+pub fn lammps_bridging(alpha: f64, h0: f64, c0: f64) -> BondNetwork {
+    use cempack::bond::{bond_stiffness, fit::FitModel, hertz_radius_from_overlap};
+    use cempack::material::Materials;
+    let (pos, cell) = lammps_positions();
+    let m = Materials::HYDRATE;
+    let cutoff = 2.0 + h0;
+    let nb = ((cell / cutoff).floor() as usize).max(1);
+    let side = cell / nb as f64;
+    let bin = |p: &[f64; 3]| p.map(|x| ((x / side) as usize).min(nb - 1));
+    let mut bins: Vec<Vec<usize>> = vec![Vec::new(); nb * nb * nb];
+    for (g, p) in pos.iter().enumerate() {
+        let b = bin(p);
+        bins[b[0] + nb * (b[1] + nb * b[2])].push(g);
+    }
+    let mut bonds = Vec::new();
+    for (i, p) in pos.iter().enumerate() {
+        let b = bin(p);
+        let mut seen = Vec::new();
+        for dx in [nb - 1, 0, 1] {
+            for dy in [nb - 1, 0, 1] {
+                for dz in [nb - 1, 0, 1] {
+                    let k = (b[0] + dx) % nb + nb * ((b[1] + dy) % nb + nb * ((b[2] + dz) % nb));
+                    if seen.contains(&k) {
+                        continue;
+                    }
+                    seen.push(k);
+                    for &j in &bins[k] {
+                        if j <= i {
+                            continue;
+                        }
+                        let r = min_image(*p, pos[j], cell);
+                        let d = r.iter().map(|x| x * x).sum::<f64>().sqrt();
+                        let gap = d - 2.0;
+                        if gap >= h0 {
+                            continue;
+                        }
+                        let geom = if gap <= 0.0 {
+                            BondGeometry::Contact {
+                                b: hertz_radius_from_overlap(-gap),
+                            }
+                        } else {
+                            BondGeometry::Gap { h_m: gap }
+                        };
+                        let s = bond_stiffness(&FitModel, &m, alpha, geom, c0);
+                        let mut bd = bond(i, j, r, (s.kn, s.kt, s.kr, s.kp));
+                        bd.geometry = geom;
+                        bd.a = s.a;
+                        bonds.push(bd);
+                    }
+                }
+            }
+        }
+    }
+    let mut net = network(pos.len(), cell, bonds);
+    prune(&mut net);
+    net
+}
