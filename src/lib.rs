@@ -8,8 +8,10 @@
 //! clap; the command line and the terminal application are thin clients of
 //! [`scenario`]. Units: see [`units`].
 
+pub mod assets;
 pub mod bond;
 pub mod error;
+pub mod estimates;
 pub mod material;
 pub mod network;
 pub mod pack;

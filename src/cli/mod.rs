@@ -4,6 +4,9 @@
 use clap::{Parser, Subcommand};
 
 pub mod bond;
+pub mod dn;
+pub mod import;
+pub mod network;
 
 /// cempack: elasticity of cemented granular packs (Theocharis, Roux, Langlois 2020).
 #[derive(Debug, Parser)]
@@ -11,6 +14,12 @@ pub mod bond;
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// Without a subcommand: open the application on this preset (RON, see presets/).
+    #[arg(long, value_name = "FILE")]
+    pub preset: Option<std::path::PathBuf>,
+    /// Without a subcommand: open the application on this pack (native or LAMMPS dump).
+    #[arg(long, value_name = "FILE")]
+    pub pack: Option<std::path::PathBuf>,
 }
 
 /// Subcommands. Without one, cempack opens the terminal application (or, with no
@@ -19,14 +28,21 @@ pub struct Cli {
 pub enum Command {
     /// Stiffness of one cement bond (paper section 2, Appendix A).
     Bond(bond::BondArgs),
+    /// Convert a LAMMPS text dump into a native pack file (Hertz forces from overlaps).
+    Import(import::ImportArgs),
+    /// Cement a pack (bridging or coating) and describe the bond network (section 3.2).
+    Network(network::NetworkArgs),
+    /// Dvorkin-Nur cemented-sand moduli and velocities (PHYSICS-NOTES §5).
+    Dn(dn::DnArgs),
 }
 
 /// Run the parsed command line.
 pub fn run(cli: Cli) -> crate::Result<()> {
     match cli.command {
         Some(Command::Bond(a)) => bond::run(a),
-        None => Err(crate::Error::NotYet(
-            "the terminal application (issue 6); try `cempack --help`".into(),
-        )),
+        Some(Command::Import(a)) => import::run(a),
+        Some(Command::Network(a)) => network::run(a),
+        Some(Command::Dn(a)) => dn::run(a),
+        None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }
