@@ -140,3 +140,318 @@ impl Scenario {
         Ok(())
     }
 }
+
+pub use crate::solver::report::{Report, SampleValues};
+
+use crate::estimates;
+use crate::estimates::dvorkin_nur::{DnScheme, dvorkin_nur};
+use crate::network::{BondNetwork, NetworkBuilder, NetworkStats};
+use crate::pack::{NeighborList, Pack, neighbors::DEFAULT_CAP};
+use crate::solver::{self, Solution, SolveOptions, SolverReport};
+use std::collections::HashMap;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+/// How much to compute.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Fidelity {
+    /// Network statistics and the Voigt, Reuss and Dvorkin-Nur estimates only (no solve).
+    Instant,
+    /// The moduli of the scenario's sample, PCG to relative residual `tol`.
+    OneSample { tol: f64 },
+    /// The moduli of every available sample (means and standard deviations).
+    AllSamples { tol: f64 },
+}
+
+impl Fidelity {
+    /// "instant", "one-sample" or "all-samples".
+    pub fn name(self) -> &'static str {
+        match self {
+            Fidelity::Instant => "instant",
+            Fidelity::OneSample { .. } => "one-sample",
+            Fidelity::AllSamples { .. } => "all-samples",
+        }
+    }
+}
+
+/// Evaluate `scenario` once (no caches kept). See [`Engine::evaluate`].
+pub fn evaluate(
+    scenario: &Scenario,
+    level: Fidelity,
+    cancel: Option<&AtomicBool>,
+) -> crate::Result<Report> {
+    Engine::new().evaluate(scenario, level, cancel)
+}
+
+/// Everything cached for one pack (one sample of one source).
+struct PackEntry {
+    pack: Arc<Pack>,
+    builder: NetworkBuilder,
+    /// Previous cemented solution, for warm starts.
+    warm: Option<Solution>,
+    /// Uncemented K0, G0 (Ẽ_g) keyed by the grain material (they depend on nothing else).
+    uncemented: HashMap<(u64, u64), (f64, f64)>,
+}
+
+/// A reusable evaluator: caches loaded packs, their neighbour lists and network topology,
+/// the uncemented reference and the previous solution (warm start). The TUI's worker thread
+/// owns one; a CLI call uses [`evaluate`].
+#[derive(Default)]
+pub struct Engine {
+    packs: HashMap<(String, usize), PackEntry>,
+}
+
+impl Engine {
+    pub fn new() -> Engine {
+        Engine::default()
+    }
+
+    /// Forget every cache.
+    pub fn clear(&mut self) {
+        self.packs.clear();
+    }
+
+    /// Evaluate `scenario` at `level`; `cancel` is polled between solver iterations and a
+    /// raised flag returns [`crate::Error::Cancelled`].
+    pub fn evaluate(
+        &mut self,
+        scenario: &Scenario,
+        level: Fidelity,
+        cancel: Option<&AtomicBool>,
+    ) -> crate::Result<Report> {
+        scenario.validate()?;
+        let samples = self.samples_of(scenario, level);
+        let tol = match level {
+            Fidelity::Instant => None,
+            Fidelity::OneSample { tol } | Fidelity::AllSamples { tol } => Some(tol),
+        };
+        if let Some(t) = tol
+            && !(t > 0.0 && t < 1.0)
+        {
+            return Err(crate::Error::param("tol", t, "must lie in (0, 1)"));
+        }
+        let mut values = Vec::new();
+        let mut notes = Vec::new();
+        let mut solver_total: Option<SolverReport> = None;
+        for &s in &samples {
+            let (v, rep, mut n) = self.one_sample(scenario, s, tol, cancel)?;
+            values.push(v);
+            notes.append(&mut n);
+            if let Some(r) = rep {
+                solver_total = Some(match solver_total {
+                    None => r,
+                    Some(mut t) => {
+                        t.iterations += r.iterations;
+                        t.time_ms += r.time_ms;
+                        t.rel_residual = t.rel_residual.max(r.rel_residual);
+                        t.converged &= r.converged;
+                        t
+                    }
+                });
+            }
+        }
+        notes.sort();
+        notes.dedup();
+        let (mean, std) = if values.len() == 1 {
+            (values[0].clone(), serde_json::Map::new())
+        } else {
+            solver::report::aggregate(&values)
+        };
+        Ok(Report {
+            values: mean,
+            std,
+            fidelity: level.name().to_string(),
+            n_samples: samples.len(),
+            samples,
+            solver: solver_total,
+            per_sample: if values.len() > 1 { values } else { Vec::new() },
+            notes,
+        })
+    }
+
+    fn samples_of(&self, scenario: &Scenario, level: Fidelity) -> Vec<usize> {
+        let all = match scenario.source {
+            PackSource::State(s) => crate::assets::available_samples(s),
+            _ => vec![0],
+        };
+        let one = match scenario.samples {
+            Samples::One(k) => k,
+            Samples::All => all.first().copied().unwrap_or(0),
+        };
+        match (level, scenario.samples) {
+            (Fidelity::AllSamples { .. }, _) | (_, Samples::All) if !all.is_empty() => all,
+            _ => vec![one],
+        }
+    }
+
+    fn entry(&mut self, source: &PackSource, sample: usize) -> crate::Result<&mut PackEntry> {
+        let key = (format!("{source:?}"), sample);
+        if !self.packs.contains_key(&key) {
+            let pack = crate::assets::source_pack(source, sample)?;
+            let nl = NeighborList::build(&pack, DEFAULT_CAP)?;
+            let builder = NetworkBuilder::new(&pack, &nl)?;
+            self.packs.insert(
+                key.clone(),
+                PackEntry {
+                    pack: Arc::new(pack),
+                    builder,
+                    warm: None,
+                    uncemented: HashMap::new(),
+                },
+            );
+        }
+        Ok(self.packs.get_mut(&key).expect("inserted"))
+    }
+
+    fn one_sample(
+        &mut self,
+        sc: &Scenario,
+        sample: usize,
+        tol: Option<f64>,
+        cancel: Option<&AtomicBool>,
+    ) -> crate::Result<(SampleValues, Option<SolverReport>, Vec<String>)> {
+        let model = sc.model.build();
+        let e = self.entry(&sc.source, sample)?;
+        let (net, stats) = e
+            .builder
+            .build(sc.morphology, &sc.materials, model.as_ref(), sc.c0)?;
+        let scales = e.pack.meta.scales();
+        let pa = |m: f64| scales.modulus_pa(m);
+        let mut notes = Vec::new();
+        let mut v = SampleValues {
+            network: match serde_json::to_value(&stats) {
+                Ok(serde_json::Value::Object(m)) => m,
+                _ => serde_json::Map::new(),
+            },
+            ..SampleValues::default()
+        };
+        estimates_into(&mut v, &net, &stats, sc, &mut notes, pa);
+        let mut rep = None;
+        if let Some(tol) = tol {
+            let opts = SolveOptions {
+                tol,
+                ..SolveOptions::default()
+            };
+            let sol = solver::solve(&net, &opts, e.warm.as_ref(), cancel)?;
+            if let Some(n) = &sol.report.note {
+                notes.push(n.clone());
+            }
+            if !sol.report.converged {
+                notes.push(format!(
+                    "the solver stopped at relative residual {:.1e} above tol {tol:.0e}",
+                    sol.report.rel_residual
+                ));
+            }
+            v.bulk_pa = Some(pa(sol.iso.bulk));
+            v.shear_pa = Some(pa(sol.iso.shear));
+            v.poisson = Some(sol.iso.poisson);
+            v.anisotropy = Some(sol.iso.anisotropy);
+            v.elastic_tensor_pa = Some(sol.tensor.map(|r| r.map(pa)));
+            rep = Some(sol.report.clone());
+            e.warm = Some(sol);
+            if sc.references.uncemented {
+                let key = (
+                    sc.materials.grain.young_pa.to_bits(),
+                    sc.materials.grain.poisson.to_bits(),
+                );
+                let (k0, g0) = match e.uncemented.get(&key) {
+                    Some(&kg) => kg,
+                    None => {
+                        let cn = crate::network::contact_network(&e.pack, &sc.materials);
+                        let s0 = solver::solve(&cn, &opts, None, cancel)?;
+                        if let Some(n) = &s0.report.note {
+                            notes.push(format!("uncemented reference: {n}"));
+                        }
+                        e.uncemented.insert(key, (s0.iso.bulk, s0.iso.shear));
+                        (s0.iso.bulk, s0.iso.shear)
+                    }
+                };
+                v.bulk_uncemented_pa = Some(pa(k0));
+                v.shear_uncemented_pa = Some(pa(g0));
+            }
+            if sc.references.rigid {
+                let ratio = sc.materials.e_star_over_e_tilde();
+                let rigid = restiffen(&net, |b| {
+                    let (kn, kt) = (b.a, ratio * b.a);
+                    (kn, kt, sc.c0 * b.a * b.a * kn, sc.c0 * b.a * b.a * kt)
+                });
+                let s = solver::solve(&rigid, &opts, None, cancel)?;
+                v.bulk_rigid_pa = Some(pa(s.iso.bulk));
+                v.shear_rigid_pa = Some(pa(s.iso.shear));
+            }
+            if sc.references.c0_sensitivity {
+                let with = |c0: f64| {
+                    restiffen(&net, |b| {
+                        (b.kn, b.kt, c0 * b.a * b.a * b.kn, c0 * b.a * b.a * b.kt)
+                    })
+                };
+                let s1 = solver::solve(&with(1.0), &opts, None, cancel)?;
+                let s0 = solver::solve(&with(0.0), &opts, None, cancel)?;
+                let r = |a: f64, b: f64| (b > 0.0).then(|| a / b);
+                v.k1_over_k0c = r(s1.iso.bulk, s0.iso.bulk);
+                v.g1_over_g0c = r(s1.iso.shear, s0.iso.shear);
+            }
+        }
+        let phi0 = stats.phi;
+        let density = estimates::dry_density(
+            1.0 - phi0,
+            stats.saturation.clamp(0.0, 1.0),
+            sc.materials.grain.density_kg_m3,
+            sc.materials.cement.density_kg_m3,
+        );
+        solver::report::derive(&mut v, density);
+        if stats.n_extrapolated > 0 {
+            notes.push(format!(
+                "{} bonds lie outside the bond model's validity range (extrapolated)",
+                stats.n_extrapolated
+            ));
+        }
+        Ok((v, rep, notes))
+    }
+}
+
+/// The same network with stiffnesses from `f(bond) = (k_n, k_t, k_r, k_p)`.
+fn restiffen(
+    net: &BondNetwork,
+    f: impl Fn(&crate::network::Bond) -> (f64, f64, f64, f64),
+) -> BondNetwork {
+    let mut n = net.clone();
+    for b in &mut n.bonds {
+        (b.kn, b.kt, b.kr, b.kp) = f(b);
+    }
+    n
+}
+
+/// Voigt, Reuss and Dvorkin-Nur estimates of the network into `v` (Pa through `pa`).
+fn estimates_into(
+    v: &mut SampleValues,
+    net: &BondNetwork,
+    stats: &NetworkStats,
+    sc: &Scenario,
+    notes: &mut Vec<String>,
+    pa: impl Fn(f64) -> f64,
+) {
+    let voigt = estimates::voigt_network(net, stats.phi);
+    v.bulk_voigt_pa = Some(pa(voigt.bulk));
+    v.shear_voigt_pa = Some(pa(voigt.shear));
+    let kr = estimates::reuss_network(net);
+    v.bulk_reuss_pa = (kr > 0.0).then(|| pa(kr));
+    let scheme = match sc.morphology {
+        Morphology::Bridging { .. } => DnScheme::Contact,
+        Morphology::Coating { .. } => DnScheme::Coating,
+    };
+    let porosity = 1.0 - stats.phi;
+    let sat = stats.saturation;
+    for (z, bulk, shear) in [
+        (stats.z, &mut v.bulk_dn_pa, &mut v.shear_dn_pa),
+        (stats.z_c, &mut v.bulk_dn_zc_pa, &mut v.shear_dn_zc_pa),
+    ] {
+        match dvorkin_nur(&sc.materials, scheme, porosity, z, sat.min(1.0)) {
+            Ok(d) => {
+                *bulk = Some(d.bulk_pa);
+                *shear = Some(d.shear_pa);
+            }
+            Err(e) => notes.push(format!("Dvorkin-Nur estimate not available: {e}")),
+        }
+    }
+}

@@ -7,6 +7,7 @@ pub mod bond;
 pub mod dn;
 pub mod import;
 pub mod network;
+pub mod solve;
 
 /// cempack: elasticity of cemented granular packs (Theocharis, Roux, Langlois 2020).
 #[derive(Debug, Parser)]
@@ -34,6 +35,8 @@ pub enum Command {
     Network(network::NetworkArgs),
     /// Dvorkin-Nur cemented-sand moduli and velocities (PHYSICS-NOTES §5).
     Dn(dn::DnArgs),
+    /// Elastic tensor, K and G of a cemented pack, with estimates and references (section 3.4).
+    Solve(solve::SolveArgs),
 }
 
 /// Run the parsed command line.
@@ -43,6 +46,7 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Import(a)) => import::run(a),
         Some(Command::Network(a)) => network::run(a),
         Some(Command::Dn(a)) => dn::run(a),
+        Some(Command::Solve(a)) => solve::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }
