@@ -236,21 +236,11 @@ fn histogram(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         Some((level, fresh)),
     );
     let width = (body.width as usize / n).max(2) as u16;
+    // The range is in the header; bars this narrow cannot carry readable labels.
     let bars: Vec<Bar> = h
         .counts
         .iter()
-        .enumerate()
-        .map(|(i, &c)| {
-            let label = if i % 4 == 0 {
-                h.edges.get(i).map(|e| sig(*e)).unwrap_or_default()
-            } else {
-                String::new()
-            };
-            Bar::default()
-                .value(c)
-                .label(Line::raw(label))
-                .text_value(String::new())
-        })
+        .map(|&c| Bar::default().value(c).text_value(String::new()))
         .collect();
     let chart = BarChart::default()
         .data(BarGroup::default().bars(&bars))

@@ -254,7 +254,7 @@ fn dn(m: &Materials, morph: Morphology, phi: f64, st: &NetworkStats) -> Option<(
 
 fn describe(p: &Pack, st: &NetworkStats) -> String {
     format!(
-        "{} pack, N = {}, Φ {:.3}, P {} kPa, x0 {:.1} %",
+        "{} N={} Φ {:.3} P {} kPa x0 {:.1}%",
         p.meta.protocol,
         p.n(),
         p.solid_fraction(),

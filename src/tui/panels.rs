@@ -243,10 +243,7 @@ pub fn results(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     lines.push(levels_line(app, th));
     lines.push(match app.failures.first() {
         Some((l, m)) => Line::styled(format!("{}: {m}", l.tag()), th.error()),
-        None => Line::styled(
-            "tag: level behind each row; ~ = previous scenario",
-            th.dim(),
-        ),
+        None => Line::styled("tags: level behind each row; ~ = stale", th.dim()),
     });
     let block = Block::bordered().title(" results ");
     frame.render_widget(Paragraph::new(lines).block(block), area);

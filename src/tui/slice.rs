@@ -5,43 +5,47 @@ use super::app::App;
 use super::charts::{header, unavailable};
 use super::view::Theme;
 use ratatui::Frame;
-use ratatui::layout::{Constraint, Rect};
+use ratatui::layout::Rect;
 use ratatui::style::Color;
 use ratatui::symbols::Marker;
 use ratatui::widgets::canvas::{Canvas, Circle, Line as CLine};
 
-/// Draw the slice (square in cell units; terminal cells are about twice as tall as wide,
-/// so the canvas is twice as many columns as rows).
+/// Draw the slice.
 pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
     let Some((s, level, fresh)) = app.picture_data(|p| p.slice.as_ref()) else {
         header(frame, head, th, "slice of the pack".into(), None);
         return unavailable(frame, body, th, "pack slice not available from the engine");
     };
+    // Terminal cells are about twice as tall as wide: a strip of the cell's full width and
+    // of height L·(2 rows / cols) keeps circles round.
+    let cell = s.cell.max(1e-9);
+    let aspect = (2.0 * f64::from(body.height) / f64::from(body.width.max(1))).min(1.0);
+    let (y0, y1) = (0.5 * cell * (1.0 - aspect), 0.5 * cell * (1.0 + aspect));
     header(
         frame,
         head,
         th,
         format!(
-            "slice z = {:.1} R of the {:.1} R cell: {} grains cut, {} bonds",
+            "slice z = {:.1} R ({} grains, {} bonds), shown y {:.1}–{:.1} of {:.1} R",
             s.z,
-            s.cell,
             s.grains.len(),
-            s.bonds.len()
+            s.bonds.len(),
+            y0,
+            y1,
+            cell
         ),
         Some((level, fresh)),
     );
-    let w = (body.height * 2).min(body.width);
-    let area = body.centered_horizontally(Constraint::Length(w));
+    let area = body;
     let (grain_c, bond_c) = if th.colour {
         (Color::Gray, Color::Yellow)
     } else {
         (Color::Reset, Color::Reset)
     };
-    let cell = s.cell.max(1e-9);
     let canvas = Canvas::default()
         .marker(Marker::Braille)
         .x_bounds([0.0, cell])
-        .y_bounds([0.0, cell])
+        .y_bounds([y0, y1])
         .paint(|ctx| {
             for g in &s.grains {
                 ctx.draw(&Circle::new(g[0], g[1], g[2], grain_c));
