@@ -138,3 +138,19 @@ fn selection_is_visible_without_colour() {
         "selected row 'state' must be reverse+bold ({reversed} cells)"
     );
 }
+
+#[test]
+fn worker_error_is_shown_in_the_results_panel() {
+    let mut app = full_app();
+    update(&mut app, cempack::tui::Action::Recompute);
+    deliver(
+        &mut app,
+        Reply::Failed(Level::Instant, "engine panicked: injected".into()),
+    );
+    let s = screen(&app, 80, 24);
+    assert!(
+        s.contains("inst: engine panicked") && s.contains("inst ✗"),
+        "{s}"
+    );
+    insta::assert_snapshot!(s);
+}
