@@ -123,17 +123,17 @@ fn idle_cpu(secs: u64) -> Result<(f64, f64), String> {
     ])?;
     let pid = (|| {
         let t = Instant::now();
-        while t.elapsed() < Duration::from_secs(20) {
-            let out = tmux(&["list-panes", "-F", "#{pane_pid}"])?;
-            let pid = String::from_utf8_lossy(&out.stdout).trim().to_string();
-            if !pid.is_empty() {
-                // Let the start-up solves finish before measuring idleness.
-                std::thread::sleep(Duration::from_secs(5));
-                return Ok(pid);
+        // Idle means: every level final and the whole curve solved (nothing refining).
+        while t.elapsed() < Duration::from_secs(300) {
+            let screen =
+                String::from_utf8_lossy(&tmux(&["capture-pane", "-p"])?.stdout).into_owned();
+            if screen.contains(" final") && screen.contains("9/9 points") {
+                let out = tmux(&["list-panes", "-F", "#{pane_pid}"])?;
+                return Ok(String::from_utf8_lossy(&out.stdout).trim().to_string());
             }
-            std::thread::sleep(Duration::from_millis(50));
+            std::thread::sleep(Duration::from_millis(100));
         }
-        Err("no pane".to_string())
+        Err("the app did not become idle within 300 s".to_string())
     })();
     let result = pid.and_then(|pid| {
         let cpu = || -> Result<f64, String> {
@@ -160,8 +160,11 @@ fn idle_cpu(secs: u64) -> Result<(f64, f64), String> {
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");
     let reps = if quick { 50 } else { 500 };
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    let load: Vec<&str> = load.split_whitespace().take(3).collect();
     println!(
-        "cempack TUI benchmark (machine shared with other jobs: medians with 5–95 % spread)\n"
+        "cempack TUI benchmark (2 cores shared with other jobs, load average {}): medians, 5–95 % spread\n",
+        load.join(" ")
     );
     println!("| measure | p50 | p5–p95 | n | target |");
     println!("|---|---|---|---|---|");
