@@ -257,3 +257,29 @@ fn out_of_range_parameters_are_refused_by_name() {
         .to_string();
     assert!(e.contains("c0"), "{e}");
 }
+
+#[test]
+fn fig5_curve_agrees_with_full_builds() {
+    let (p, nl) = setup();
+    let mut nb = NetworkBuilder::new(&p, &nl).unwrap();
+    let hs = [0.0, 0.004, 0.02, 0.1];
+    let curve = nb.z_x1_curve(&hs);
+    for (q, &h) in curve.iter().zip(&hs) {
+        let (_, s) = nb
+            .build(
+                Morphology::Bridging {
+                    alpha: 0.1,
+                    h0_d: h,
+                },
+                &M,
+                &FitModel,
+                1.0,
+            )
+            .unwrap();
+        assert_eq!((q.z, q.z_star, q.z_unpruned), (s.z, s.z_star, s.z_unpruned));
+        assert!((q.x1 - s.x1).abs() < 1e-12, "x1 {} vs {}", q.x1, s.x1);
+        assert!((q.z_unpruned - nl.z_at(2.0 * h)).abs() < 1e-15);
+    }
+    // Fig. 5b: pruning removes fewer grains as more pairs are bonded.
+    assert!(curve.windows(2).all(|w| w[1].x1 <= w[0].x1));
+}

@@ -59,6 +59,9 @@ pub struct NetworkArgs {
     /// Angular stiffness coefficient c0 of eq. (13), dimensionless.
     #[arg(long, default_value_t = 1.0)]
     pub c0: f64,
+    /// Also print z(h0), x₁(h0) and z*(h0) for h0 from 0 to 0.1 d (paper Fig. 5).
+    #[arg(long)]
+    pub z_curve: bool,
     /// Print the statistics as JSON.
     #[arg(long)]
     pub json: bool,
@@ -112,13 +115,22 @@ pub fn run(a: NetworkArgs) -> Result<()> {
     let model = kind.build();
     let t0 = std::time::Instant::now();
     let nl = NeighborList::build(&p, DEFAULT_CAP)?;
-    let (_net, mut stats) =
-        NetworkBuilder::new(&p, &nl)?.build(morphology, &materials, model.as_ref(), a.c0)?;
+    let mut builder = NetworkBuilder::new(&p, &nl)?;
+    let (_net, mut stats) = builder.build(morphology, &materials, model.as_ref(), a.c0)?;
     stats.time_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let hs: Vec<f64> = (0..=20).map(|k| 0.005 * k as f64).collect();
+    let curve = a.z_curve.then(|| builder.z_x1_curve(&hs));
     if a.json {
-        let s = serde_json::to_string_pretty(&stats)
+        let mut v = serde_json::to_value(&stats)
             .map_err(|e| Error::Numerical(format!("cannot print JSON: {e}")))?;
-        println!("{s}");
+        if let Some(c) = &curve {
+            v["z_curve"] = serde_json::to_value(c)
+                .map_err(|e| Error::Numerical(format!("cannot print JSON: {e}")))?;
+        }
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&v).expect("a JSON value prints")
+        );
         return Ok(());
     }
     let tangential_known = p.contacts.iter().any(|c| c.f_t != [0.0; 3]);
@@ -171,5 +183,18 @@ pub fn run(a: NetworkArgs) -> Result<()> {
         "time: {:.2} ms (neighbour search + cementation)",
         stats.time_ms
     );
+    if let Some(c) = curve {
+        println!("h0/d     z(h0)    z       x1 %    z*   (Fig. 5; for coating read h0 as 2Δ)");
+        for q in c {
+            println!(
+                "{:<8.3} {:<8.3} {:<7.3} {:<7.2} {:.3}",
+                q.h0_d,
+                q.z_unpruned,
+                q.z,
+                100.0 * q.x1,
+                q.z_star
+            );
+        }
+    }
     Ok(())
 }

@@ -13,7 +13,7 @@ pub mod prune;
 pub mod saturation;
 pub mod stats;
 
-pub use cementation::{NetworkBuilder, build, contact_network};
+pub use cementation::{CurvePoint, NetworkBuilder, build, contact_network};
 pub use stats::NetworkStats;
 
 /// How cement is placed (section 2.1, Fig. 1).
