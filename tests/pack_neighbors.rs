@@ -100,11 +100,19 @@ fn translating_every_grain_changes_no_gap() {
 
 #[test]
 fn z_of_h_is_non_decreasing() {
-    let nl = NeighborList::build(&shared(), 0.4).unwrap();
+    let p = shared();
+    let nl = NeighborList::build(&p, 0.4).unwrap();
     let hs: Vec<f64> = (0..=400).map(|k| k as f64 * 1e-3).collect();
     let z = nl.z_curve(&hs);
     assert!(z.windows(2).all(|w| w[1] >= w[0]));
-    assert!((z[0] - 4.336).abs() < 5e-4, "z(0) = {}", z[0]);
+    // z(0) counts the overlapping pairs: the pack's own contact list (the default pack is
+    // the DEM state 2 since issue 5; the LAMMPS pack had 4.336).
+    let zc = 2.0 * p.contacts.len() as f64 / p.n() as f64;
+    assert!(
+        (z[0] - zc).abs() < 1e-12,
+        "z(0) = {} vs contacts {zc}",
+        z[0]
+    );
     // Paper Fig. 5a: z rises well above z_c by h0 = 0.1 d (0.2 R): ≈ 7–8 for Φ ≈ 0.6.
     assert!(z[200] > 6.5 && z[200] < 9.0, "z(0.1 d) = {}", z[200]);
 }
