@@ -88,8 +88,11 @@ fn bench(c: &mut Criterion) {
     let mut rng = ChaCha8Rng::seed_from_u64(9);
     for tol in [1e-3, 1e-4, 1e-5] {
         let slab = SlabModel::with_tolerance(tol);
-        for (kind, shape) in [("gap", Shape::Gamma(0.05)), ("contact", Shape::Delta(0.3))] {
-            g.bench_function(format!("{kind} tol {tol:e} ({} rings)", slab.rings), |b| {
+        for (kind, shape, rings) in [
+            ("gap", Shape::Gamma(0.05), slab.rings),
+            ("contact", Shape::Delta(0.3), slab.contact_rings),
+        ] {
+            g.bench_function(format!("{kind} tol {tol:e} ({rings} rings)"), |b| {
                 b.iter_batched(
                     || rng.random_range(0.5..30.0),
                     |beta| black_box(slab.ratio(beta, shape)),

@@ -69,22 +69,27 @@ fn mesh_convergence_is_second_order() {
 }
 
 #[test]
-fn default_model_meets_its_tolerance() {
-    // Default: 1e-4 (rings_for_tolerance); checked against a 320-ring extrapolated reference.
-    let fine = SlabModel::with_rings(320);
-    for (beta, shape) in [
-        (35.0, Shape::Gamma(0.0)),
-        (30.0, Shape::Gamma(0.01)),
-        (3.0, Shape::Gamma(10.0)),
-        (35.0, Shape::Delta(0.1)),
-        (35.0, Shape::Delta(0.6)),
-        (2.0, Shape::Delta(0.95)),
-    ] {
-        let (r, r_ref) = (model().ratio(beta, shape), fine.ratio(beta, shape));
-        assert!(
-            (r / r_ref - 1.0).abs() < 1e-4,
-            "{shape:?} β={beta}: {r} vs {r_ref}"
-        );
+fn with_tolerance_meets_its_tolerance_over_the_validated_range() {
+    // Sweep β ∈ [0, 100] × γ ∈ [0, 1000] and × δ ∈ [0.02, 0.98] against a 256-ring
+    // extrapolated reference (its own error is ~1e-6, negligible against 1e-4).
+    let reference = SlabModel::with_rings(256);
+    let betas = [0.0, 0.1, 1.0, 5.0, 35.0, 100.0];
+    let mut cases: Vec<(f64, Shape)> = Vec::new();
+    for &b in &betas {
+        for g in [0.0, 1e-3, 0.01, 0.1, 1.0, 10.0, 1000.0] {
+            cases.push((b, Shape::Gamma(g)));
+        }
+        for d in [0.02, 0.1, 0.5, 0.9, 0.98] {
+            cases.push((b, Shape::Delta(d)));
+        }
+    }
+    let refs: Vec<f64> = cases.iter().map(|&(b, s)| reference.ratio(b, s)).collect();
+    for tol in [1e-3, 1e-4] {
+        let m = SlabModel::with_tolerance(tol);
+        for (&(b, s), r) in cases.iter().zip(&refs) {
+            let e = (m.ratio(b, s) / r - 1.0).abs();
+            assert!(e <= tol, "tol {tol}: β={b} {s:?}: error {e:.2e}");
+        }
     }
 }
 

@@ -249,12 +249,18 @@ fn solve_dense(a: &mut [f64], mut b: Vec<f64>, n: usize) -> Vec<f64> {
     b
 }
 
-/// Ring count giving relative error ≤ `tol` against the converged solution with Richardson
-/// extrapolation over (N/2, N), from the mesh-convergence study (docs/bond-model.md): the worst
-/// error over the validated range behaves like 0.2/N² (β ≤ 35 for γ = 0, all contacts).
-pub fn rings_for_tolerance(tol: f64) -> usize {
-    let n = (0.2 / tol.clamp(1e-8, 0.1)).sqrt().ceil() as usize;
-    (n.max(12) + 1) & !1
+/// Ring counts (gap, contact) giving relative error ≤ `tol` against the converged solution
+/// (Richardson over (N/2, N)) over the validated range β ≤ 100, from the convergence sweeps
+/// of docs/bond-model.md: gaps N = max(24, √(0.2/tol)), contacts N = max(28, √(0.4/tol))
+/// (the breakpoint at δ makes contacts converge more slowly; measured worst errors at
+/// 1e-4: 5.7e-5 gap (N = 46), 6.7e-5 contact (N = 64)).
+pub fn rings_for_tolerance(tol: f64) -> (usize, usize) {
+    let t = tol.clamp(1e-8, 0.1);
+    let even = |n: f64| ((n.ceil() as usize) + 1) & !1;
+    (
+        even((0.2 / t).sqrt().max(24.0)),
+        even((0.4 / t).sqrt().max(28.0)),
+    )
 }
 
 /// The slab model behind the [`BondModel`] interface: `rings` ring elements, with Richardson
@@ -265,8 +271,10 @@ pub fn rings_for_tolerance(tol: f64) -> usize {
 /// integrals).
 #[derive(Clone, Debug)]
 pub struct SlabModel {
-    /// Number of rings N of the fine mesh.
+    /// Number of rings N of the fine gap mesh.
     pub rings: usize,
+    /// Number of rings N of the fine contact mesh.
+    pub contact_rings: usize,
     /// Extrapolate from N/2 and N rings (true by default).
     pub richardson: bool,
     fine: SlabSolver,
@@ -279,6 +287,7 @@ impl SlabModel {
         let rings = rings.max(4);
         SlabModel {
             rings,
+            contact_rings: rings,
             richardson: true,
             fine: SlabSolver::new(rings),
             coarse: SlabSolver::new(rings / 2),
@@ -287,7 +296,11 @@ impl SlabModel {
     /// Slab model whose relative error is ≤ `tol` over the validated range
     /// ([`rings_for_tolerance`]).
     pub fn with_tolerance(tol: f64) -> SlabModel {
-        SlabModel::with_rings(rings_for_tolerance(tol))
+        let (gap, contact) = rings_for_tolerance(tol);
+        SlabModel {
+            contact_rings: contact,
+            ..SlabModel::with_rings(gap)
+        }
     }
     /// Without Richardson extrapolation (plain N-ring solution), for convergence studies.
     pub fn plain(rings: usize) -> SlabModel {
@@ -303,12 +316,13 @@ impl SlabModel {
         let (fine, coarse) = match shape {
             Shape::Delta(d) if d >= 1.0 => return 1.0,
             Shape::Delta(d) if d > 0.0 => {
-                let f = SlabSolver::with_mesh(Mesh::contact(self.rings, d, Q)).ratio(beta, shape);
+                let f = SlabSolver::with_mesh(Mesh::contact(self.contact_rings, d, Q))
+                    .ratio(beta, shape);
                 if !self.richardson {
                     return f;
                 }
-                let c =
-                    SlabSolver::with_mesh(Mesh::contact(self.rings / 2, d, Q)).ratio(beta, shape);
+                let c = SlabSolver::with_mesh(Mesh::contact(self.contact_rings / 2, d, Q))
+                    .ratio(beta, shape);
                 (f, c)
             }
             _ => {
@@ -331,8 +345,8 @@ impl SlabModel {
         if delta <= 0.0 || delta >= 1.0 {
             return betas.map(|b| self.ratio(b, shape)).collect();
         }
-        let fine = SlabSolver::with_mesh(Mesh::contact(self.rings, delta, Q));
-        let coarse = SlabSolver::with_mesh(Mesh::contact(self.rings / 2, delta, Q));
+        let fine = SlabSolver::with_mesh(Mesh::contact(self.contact_rings, delta, Q));
+        let coarse = SlabSolver::with_mesh(Mesh::contact(self.contact_rings / 2, delta, Q));
         betas
             .map(|b| {
                 let b = b.max(0.0);
