@@ -154,3 +154,24 @@ fn worker_error_is_shown_in_the_results_panel() {
     );
     insta::assert_snapshot!(s);
 }
+
+#[test]
+fn curve_along_a_slider_that_keeps_s_is_drawn_against_the_slider() {
+    let mut app = app_in(std::path::Path::new("presets"));
+    app.selected = app
+        .controls()
+        .iter()
+        .position(|c| *c == cempack::tui::controls::Control::CementShear)
+        .unwrap();
+    resubmit(&mut app);
+    for i in 0..app.curve.as_ref().unwrap().points.len() {
+        let mut o = outcome(Level::OneSample);
+        o.numbers.bulk_pa = Some(cempack::tui::compute::Val::one((0.5 + i as f64) * 1e8));
+        deliver(&mut app, Reply::CurvePoint(i, Box::new(o)));
+    }
+    let s = screen(&app, 80, 24);
+    assert!(
+        s.contains("MPa vs G_c GPa along G_c GPa 0.1–100: 9/9"),
+        "{s}"
+    );
+}

@@ -107,12 +107,28 @@ fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
     } else {
         ""
     };
+    // (x, S, K, G) of the solved points: x is the slider value.
+    let pts: Vec<(f64, f64, f64, f64)> = c
+        .points
+        .iter()
+        .zip(&c.xs)
+        .filter_map(|(p, &x)| p.map(|(s, k, g)| (x, s, k, g)))
+        .collect();
+    // Along sliders that leave the saturation unchanged (G_c, ν_c, c0) the curve is
+    // drawn against the slider value instead of S.
+    let (s_lo, s_hi) = pts
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
+            (a.min(p.1), b.max(p.1))
+        });
+    let along_s = pts.len() < 2 || s_hi - s_lo > 1e-9 * s_hi.abs().max(1e-12);
+    let x_name = if along_s { "S" } else { c.control.label() };
     header(
         frame,
         head,
         th,
         format!(
-            "K (•) and G (⠤) MPa vs S along {} {}–{}: {done}/{} points{filling}",
+            "K (•) and G (⠤) MPa vs {x_name} along {} {}–{}: {done}/{} points{filling}",
             c.control.label(),
             r.min,
             r.max,
@@ -120,21 +136,23 @@ fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         ),
         Some((Level::OneSample, true)),
     );
-    let pts: Vec<(f64, f64, f64)> = c.points.iter().flatten().copied().collect();
     if pts.is_empty() {
         return unavailable(frame, body, th, "waiting for the first point…");
     }
-    let k: Vec<(f64, f64)> = pts.iter().map(|p| (p.0, p.1 / 1e6)).collect();
-    let g: Vec<(f64, f64)> = pts.iter().map(|p| (p.0, p.2 / 1e6)).collect();
+    let xof = |p: &(f64, f64, f64, f64)| if along_s { p.1 } else { p.0 };
+    let k: Vec<(f64, f64)> = pts.iter().map(|p| (xof(p), p.2 / 1e6)).collect();
+    let g: Vec<(f64, f64)> = pts.iter().map(|p| (xof(p), p.3 / 1e6)).collect();
     let xb = bounds(k.iter().map(|p| p.0));
     let yb = [0.0, bounds(k.iter().chain(&g).map(|p| p.1))[1] * 1.05];
-    let now: Vec<(f64, f64)> = match (
-        app.number(|n| n.saturation),
-        app.number(|n| n.bulk_pa),
-        app.number(|n| n.shear_pa),
-    ) {
-        (Some((s, _, true)), Some((kk, _, true)), Some((gg, _, true))) => {
-            vec![(s.v, kk.v / 1e6), (s.v, gg.v / 1e6)]
+    let x_now = if along_s {
+        app.number(|n| n.saturation).filter(|x| x.2).map(|x| x.0.v)
+    } else {
+        c.control.value(&app.scenario)
+    };
+    let now: Vec<(f64, f64)> = match (x_now, app.number(|n| n.bulk_pa), app.number(|n| n.shear_pa))
+    {
+        (Some(x), Some((kk, _, true)), Some((gg, _, true))) => {
+            vec![(x, kk.v / 1e6), (x, gg.v / 1e6)]
         }
         _ => vec![],
     };
@@ -159,7 +177,7 @@ fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
             .data(&now),
     ];
     let chart = Chart::new(ds)
-        .x_axis(Axis::default().title("S").bounds(xb).labels(labels(xb)))
+        .x_axis(Axis::default().title(x_name).bounds(xb).labels(labels(xb)))
         .y_axis(Axis::default().title("MPa").bounds(yb).labels(labels(yb)));
     frame.render_widget(chart, body);
 }
