@@ -4,23 +4,21 @@ use cempack::{assets, pack};
 use std::path::PathBuf;
 
 #[test]
-fn embedded_default_is_the_imported_lammps_pack() {
+fn embedded_default_is_state_2_sample_0() {
+    // Since the DEM states shipped (issue 5), the default pack is the paper's state 2
+    // (protocol D, 100 kPa), sample 0: the same bytes as assets/states/s2_0.cpk.
     let d = assets::default_pack();
-    let dump = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/packs/lammps-direct-4000-seed12345.dump");
-    let p = pack::load(&dump).unwrap();
-    // Same grains and contacts; metadata differs only by the recorded seed and source.
-    // (Regenerate with the command in assets/README.md if the importer changes.)
+    let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/states/s2_0.cpk");
+    let bytes = std::fs::read(&file).unwrap();
     assert!(
-        d.positions == p.positions,
-        "positions differ: re-import assets/default.cpk"
+        assets::DEFAULT_PACK_BYTES == bytes.as_slice(),
+        "assets/default.cpk differs from assets/states/s2_0.cpk: copy it again"
     );
-    assert!(
-        d.contacts == p.contacts,
-        "contacts differ: re-import assets/default.cpk"
-    );
-    assert_eq!(d.cell, p.cell);
-    assert_eq!(d.meta.seed, 12345);
+    let p = pack::load(&file).unwrap();
+    assert_eq!(d, p);
+    assert_eq!(d.n(), 4000);
+    assert_eq!(d.meta.protocol, "D");
+    assert!((d.meta.pressure_pa / 1e5 - 1.0).abs() < 1e-12);
     // Compact: < 1 MB per 4000-grain pack with contacts.
     assert!(assets::DEFAULT_PACK_BYTES.len() < 1_000_000);
 }
