@@ -36,13 +36,10 @@ pub enum Command {
     Network(network::NetworkArgs),
     /// Dvorkin-Nur cemented-sand moduli and velocities (PHYSICS-NOTES §5).
     Dn(dn::DnArgs),
-<<<<<<< HEAD
     /// Assemble a pack by DEM (paper section 3.1): protocols A, B, C, D, L and pressure paths.
     Generate(generate::GenerateArgs),
-=======
     /// Elastic tensor, K and G of a cemented pack, with estimates and references (section 3.4).
     Solve(solve::SolveArgs),
->>>>>>> main
 }
 
 /// Run the parsed command line.
@@ -52,11 +49,8 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Import(a)) => import::run(a),
         Some(Command::Network(a)) => network::run(a),
         Some(Command::Dn(a)) => dn::run(a),
-<<<<<<< HEAD
         Some(Command::Generate(a)) => generate::run(a),
-=======
         Some(Command::Solve(a)) => solve::run(a),
->>>>>>> main
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }

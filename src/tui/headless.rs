@@ -16,6 +16,7 @@ pub fn report(engine: &mut dyn Compute, scenario: &crate::scenario::Scenario) ->
     let cancel = AtomicBool::new(false);
     let mut out = String::new();
     let mut best: Option<(Level, Outcome)> = None;
+    let mut pack: Option<String> = None;
     for level in Level::ALL {
         let t = std::time::Instant::now();
         match engine.evaluate(scenario, level, &cancel) {
@@ -32,6 +33,7 @@ pub fn report(engine: &mut dyn Compute, scenario: &crate::scenario::Scenario) ->
                         format!(" — {}", o.note)
                     }
                 );
+                pack = pack.or(o.pack.clone());
                 best = Some((level, o));
             }
             Err(e) => {
@@ -42,7 +44,7 @@ pub fn report(engine: &mut dyn Compute, scenario: &crate::scenario::Scenario) ->
     match best {
         Some((level, o)) => {
             let _ = writeln!(out, "results (best level: {}):", level.tag());
-            if let Some(p) = &o.pack {
+            if let Some(p) = &pack {
                 let _ = writeln!(out, "  pack {p}");
             }
             out.push_str(&numbers_text(&o.numbers));
