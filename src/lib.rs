@@ -19,6 +19,7 @@ pub mod pack;
 pub mod preset;
 pub mod scenario;
 pub mod solver;
+pub mod states;
 pub mod units;
 
 pub mod cli;

@@ -9,6 +9,7 @@ pub mod generate;
 pub mod import;
 pub mod network;
 pub mod solve;
+pub mod states;
 
 /// cempack: elasticity of cemented granular packs (Theocharis, Roux, Langlois 2020).
 #[derive(Debug, Parser)]
@@ -38,6 +39,8 @@ pub enum Command {
     Dn(dn::DnArgs),
     /// Assemble a pack by DEM (paper section 3.1): protocols A, B, C, D, L and pressure paths.
     Generate(generate::GenerateArgs),
+    /// The shipped initial states (mean ± std over samples) beside the paper's Tables 1–2.
+    States(states::StatesArgs),
     /// Elastic tensor, K and G of a cemented pack, with estimates and references (section 3.4).
     Solve(solve::SolveArgs),
 }
@@ -50,6 +53,7 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Network(a)) => network::run(a),
         Some(Command::Dn(a)) => dn::run(a),
         Some(Command::Generate(a)) => generate::run(a),
+        Some(Command::States(a)) => states::run(a),
         Some(Command::Solve(a)) => solve::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }

@@ -1,0 +1,82 @@
+//! `cempack states [--json]`: the shipped initial states beside the paper's Tables 1–2.
+
+use crate::dem::measure::stats;
+use crate::states::PAPER;
+use clap::Args;
+
+/// Arguments of `cempack states`.
+#[derive(Debug, Args)]
+pub struct StatesArgs {
+    /// JSON output (one object per state).
+    #[arg(long)]
+    pub json: bool,
+}
+
+fn mean_std(v: &[f64]) -> (f64, f64) {
+    if v.is_empty() {
+        return (f64::NAN, f64::NAN);
+    }
+    let m = v.iter().sum::<f64>() / v.len() as f64;
+    let s = (v.iter().map(|x| (x - m).powi(2)).sum::<f64>() / v.len() as f64).sqrt();
+    (m, s)
+}
+
+/// Run `cempack states`.
+pub fn run(a: StatesArgs) -> crate::Result<()> {
+    let mut rows = Vec::new();
+    for p in &PAPER {
+        let samples = crate::assets::available_samples(p.state);
+        let (mut phi, mut zs, mut x0, mut n) = (vec![], vec![], vec![], 0usize);
+        for &s in &samples {
+            let pack = crate::assets::state_pack(p.state, s)?;
+            let st = stats(&pack);
+            phi.push(st.phi);
+            zs.push(st.z_star);
+            x0.push(100.0 * st.x0);
+            n = pack.n();
+        }
+        let ((pm, ps), (zm, zsd), (xm, xs)) = (mean_std(&phi), mean_std(&zs), mean_std(&x0));
+        rows.push(serde_json::json!({
+            "state": p.state, "protocol": p.protocol.to_string(), "pressure_pa": p.pressure_pa,
+            "kappa": crate::material::Grain::GLASS.kappa(p.pressure_pa),
+            "phi": pm, "phi_std": ps, "z_star": zm, "z_star_std": zsd, "x0": xm, "x0_std": xs,
+            "paper_phi": p.phi, "paper_z_star": p.z_star, "paper_x0": p.x0_pct,
+            "n_grains": n, "samples": samples.len(),
+        }));
+        if !a.json {
+            if samples.is_empty() {
+                println!(
+                    "state {} ({}, {:.0} Pa): not shipped | paper Φ {} z* {} x0 {} %",
+                    p.state, p.protocol, p.pressure_pa, p.phi, p.z_star, p.x0_pct
+                );
+            } else {
+                println!(
+                    "state {} ({}, {:.0} Pa, κ {:.0}): Φ {:.4}±{:.4} z* {:.3}±{:.3} x0 {:.2}±{:.2} % | paper Φ {} z* {} x0 {} % | N {} samples {}",
+                    p.state,
+                    p.protocol,
+                    p.pressure_pa,
+                    crate::material::Grain::GLASS.kappa(p.pressure_pa),
+                    pm,
+                    ps,
+                    zm,
+                    zsd,
+                    xm,
+                    xs,
+                    p.phi,
+                    p.z_star,
+                    p.x0_pct,
+                    n,
+                    samples.len()
+                );
+            }
+        }
+    }
+    if a.json {
+        // NaN (unshipped) becomes null.
+        println!(
+            "{}",
+            serde_json::to_string_pretty(&rows).unwrap_or_default()
+        );
+    }
+    Ok(())
+}

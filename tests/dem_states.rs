@@ -1,0 +1,46 @@
+//! `cempack states --json`: every state listed with the keys; shipped ones measured.
+
+use std::process::Command;
+
+#[test]
+fn states_json_has_the_keys_and_the_paper_values() {
+    let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
+        .args(["states", "--json"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let rows = v.as_array().unwrap();
+    assert_eq!(rows.len(), 8);
+    let keys = [
+        "state",
+        "protocol",
+        "pressure_pa",
+        "kappa",
+        "phi",
+        "phi_std",
+        "z_star",
+        "z_star_std",
+        "x0",
+        "x0_std",
+        "paper_phi",
+        "paper_z_star",
+        "paper_x0",
+        "n_grains",
+        "samples",
+    ];
+    for r in rows {
+        for k in keys {
+            assert!(r.get(k).is_some(), "missing key {k} in {r}");
+        }
+    }
+    let s2 = &rows[1];
+    assert_eq!(s2["protocol"], "D");
+    assert_eq!(s2["paper_phi"], 0.594);
+    // State 2 sample 0 is shipped (it is also the embedded default).
+    assert!(s2["samples"].as_u64().unwrap() >= 1);
+    let phi = s2["phi"].as_f64().unwrap();
+    assert!(phi > 0.55 && phi < 0.65, "Φ {phi}");
+    // κ = (Ẽ_g/P)^(2/3): 8395 at 100 kPa for glass (Table 1).
+    assert!((s2["kappa"].as_f64().unwrap() - 8395.0).abs() < 1.0);
+}
