@@ -211,6 +211,13 @@ impl Engine {
         self.packs.clear();
     }
 
+    /// Drop the previous solutions (the next solves start cold); packs stay cached.
+    pub fn forget_solutions(&mut self) {
+        for e in self.packs.values_mut() {
+            e.warm = None;
+        }
+    }
+
     /// Evaluate `scenario` at `level`; `cancel` is polled between solver iterations and a
     /// raised flag returns [`crate::Error::Cancelled`].
     pub fn evaluate(

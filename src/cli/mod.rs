@@ -3,6 +3,7 @@
 
 use clap::{Parser, Subcommand};
 
+pub mod bench;
 pub mod bond;
 pub mod dn;
 pub mod import;
@@ -37,6 +38,8 @@ pub enum Command {
     Dn(dn::DnArgs),
     /// Elastic tensor, K and G of a cemented pack, with estimates and references (section 3.4).
     Solve(solve::SolveArgs),
+    /// Speed against error of the moduli engine (issue 4 ladder): a table or --json.
+    Bench(bench::BenchArgs),
 }
 
 /// Run the parsed command line.
@@ -47,6 +50,7 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Network(a)) => network::run(a),
         Some(Command::Dn(a)) => dn::run(a),
         Some(Command::Solve(a)) => solve::run(a),
+        Some(Command::Bench(a)) => bench::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }

@@ -1,0 +1,310 @@
+//! `cempack bench`: the speed-against-error ladder of issue 4.
+//!
+//! Every level is timed with a warmed [`Engine`] (pack, neighbour list and uncemented
+//! reference cached; warm starts dropped before each cold row) and compared with the
+//! reference: slab bonds, PCG to 1e-10, on the same pack. Sizes above 4000 grains are the
+//! periodic pack replicated k×k×k (same structure, so the moduli must not change); the
+//! shipped states are used when `--state` names one, else the embedded LAMMPS pack.
+
+use crate::bond::BondModelKind;
+use crate::error::{Error, Result};
+use crate::pack::{Contact, Pack};
+use crate::scenario::{Engine, Fidelity, PackSource, Samples, Scenario};
+use clap::Args;
+use serde::Serialize;
+use std::time::Instant;
+
+/// Print the speed-against-error table of the moduli engine.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// Paper state to use (default: the embedded pack).
+    #[arg(long)]
+    pub state: Option<u8>,
+    /// Largest replication factor k for the size rows (N = 4000 k³); 1 skips them.
+    #[arg(long, default_value_t = 2)]
+    pub replicate: usize,
+    /// Skip the slab rows (the reference then uses table bonds).
+    #[arg(long)]
+    pub no_slab: bool,
+    /// Print the table as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// One row of the ladder.
+#[derive(Clone, Debug, Serialize)]
+pub struct Row {
+    pub level: String,
+    pub n_grains: usize,
+    pub time_ms: f64,
+    pub iterations: usize,
+    pub bulk_pa: f64,
+    pub shear_pa: f64,
+    /// |K − K_ref|/K_ref, |G − G_ref|/G_ref.
+    pub err_bulk: f64,
+    pub err_shear: f64,
+}
+
+/// Replicate a periodic pack k×k×k (contacts keep their branch vectors).
+pub fn replicate(p: &Pack, k: usize) -> Pack {
+    let n = p.n();
+    let l = p.cell;
+    let big = l * k as f64;
+    let copies: Vec<[usize; 3]> = (0..k * k * k)
+        .map(|c| [c % k, (c / k) % k, c / (k * k)])
+        .collect();
+    let mut positions = Vec::with_capacity(n * copies.len());
+    for c in &copies {
+        for x in &p.positions {
+            positions.push([0, 1, 2].map(|a| x[a] + c[a] as f64 * l));
+        }
+    }
+    let mut contacts = Vec::with_capacity(p.contacts.len() * copies.len());
+    for ci in 0..copies.len() {
+        for ct in &p.contacts {
+            let (i, j) = (ct.i as usize, ct.j as usize);
+            let r = p.branch(i, j);
+            let pi = positions[ci * n + i];
+            let cj = [0, 1, 2].map(|a| {
+                let target = (pi[a] + r[a]).rem_euclid(big);
+                (((target - p.positions[j][a]) / l).round() as isize).rem_euclid(k as isize)
+                    as usize
+            });
+            let cj = cj[0] + k * (cj[1] + k * cj[2]);
+            let (a, b) = (ci * n + i, cj * n + j);
+            contacts.push(Contact {
+                i: a.min(b) as u32,
+                j: a.max(b) as u32,
+                ..*ct
+            });
+        }
+    }
+    contacts.sort_by_key(|c| (c.i, c.j));
+    Pack {
+        cell: big,
+        positions,
+        contacts,
+        meta: p.meta.clone(),
+    }
+}
+
+/// Run `cempack bench`.
+pub fn run(a: BenchArgs) -> Result<()> {
+    let rows = ladder(&a)?;
+    if a.json {
+        let t = serde_json::to_string_pretty(&rows)
+            .map_err(|e| Error::Numerical(format!("cannot print JSON: {e}")))?;
+        println!("{t}");
+        return Ok(());
+    }
+    println!("| level | N | time (ms) | PCG it. | K (GPa) | G (GPa) | err K | err G |");
+    println!("|---|---|---|---|---|---|---|---|");
+    for r in &rows {
+        println!(
+            "| {} | {} | {:.1} | {} | {:.4} | {:.4} | {:.1e} | {:.1e} |",
+            r.level,
+            r.n_grains,
+            r.time_ms,
+            r.iterations,
+            r.bulk_pa * 1e-9,
+            r.shear_pa * 1e-9,
+            r.err_bulk,
+            r.err_shear
+        );
+    }
+    Ok(())
+}
+
+/// Compute the ladder's rows.
+pub fn ladder(a: &BenchArgs) -> Result<Vec<Row>> {
+    let base = Scenario {
+        source: a.state.map_or(PackSource::Embedded, PackSource::State),
+        samples: Samples::One(0),
+        ..Scenario::default()
+    };
+    let ref_model = if a.no_slab {
+        BondModelKind::Table
+    } else {
+        BondModelKind::Slab
+    };
+    let mut engine = Engine::new();
+    let run = |e: &mut Engine,
+               s: &Scenario,
+               level: Fidelity,
+               cold: bool|
+     -> Result<(f64, crate::scenario::Report)> {
+        if cold {
+            e.forget_solutions();
+        }
+        let t = Instant::now();
+        let r = e.evaluate(s, level, None)?;
+        Ok((t.elapsed().as_secs_f64() * 1e3, r))
+    };
+    let with_model = |m: BondModelKind| Scenario {
+        model: m,
+        ..base.clone()
+    };
+    // Warm the caches (pack, neighbours, uncemented reference, table/slab set-up).
+    run(
+        &mut engine,
+        &with_model(ref_model),
+        Fidelity::OneSample { tol: 1e-4 },
+        true,
+    )?;
+    let (_, reference) = run(
+        &mut engine,
+        &with_model(ref_model),
+        Fidelity::OneSample { tol: 1e-10 },
+        true,
+    )?;
+    let kref = reference.values.bulk_pa.unwrap_or(0.0);
+    let gref = reference.values.shear_pa.unwrap_or(0.0);
+    let n0 = reference
+        .values
+        .network
+        .get("n_grains")
+        .and_then(|v| v.as_u64())
+        .unwrap_or(0) as usize;
+    let err = |x: f64, r: f64| if r > 0.0 { (x - r).abs() / r } else { 0.0 };
+    let mut rows = Vec::new();
+    let mut push =
+        |level: String, n: usize, t: f64, r: &crate::scenario::Report, k: f64, g: f64| {
+            rows.push(Row {
+                level,
+                n_grains: n,
+                time_ms: t,
+                iterations: r.solver.as_ref().map_or(0, |s| s.iterations),
+                bulk_pa: k,
+                shear_pa: g,
+                err_bulk: err(k, kref),
+                err_shear: err(g, gref),
+            });
+        };
+    let (t, r) = run(
+        &mut engine,
+        &with_model(BondModelKind::Fit),
+        Fidelity::Instant,
+        true,
+    )?;
+    let v = r.values.clone();
+    push(
+        "Voigt (fit bonds)".into(),
+        n0,
+        t,
+        &r,
+        v.bulk_voigt_pa.unwrap_or(0.0),
+        v.shear_voigt_pa.unwrap_or(0.0),
+    );
+    push(
+        "Dvorkin-Nur".into(),
+        n0,
+        t,
+        &r,
+        v.bulk_dn_pa.unwrap_or(0.0),
+        v.shear_dn_pa.unwrap_or(0.0),
+    );
+    let mut models = vec![BondModelKind::Fit, BondModelKind::Table];
+    if !a.no_slab {
+        models.push(BondModelKind::Slab);
+    }
+    for m in models {
+        let (t, r) = run(
+            &mut engine,
+            &with_model(m),
+            Fidelity::OneSample { tol: 1e-8 },
+            true,
+        )?;
+        let v = &r.values;
+        push(
+            format!("{} bonds, PCG 1e-8", m.name()),
+            n0,
+            t,
+            &r,
+            v.bulk_pa.unwrap_or(0.0),
+            v.shear_pa.unwrap_or(0.0),
+        );
+    }
+    for tol in [1e-2, 1e-4, 1e-6, 1e-8] {
+        let (t, r) = run(
+            &mut engine,
+            &with_model(ref_model),
+            Fidelity::OneSample { tol },
+            true,
+        )?;
+        let v = &r.values;
+        push(
+            format!("{} bonds, PCG {tol:.0e}", ref_model.name()),
+            n0,
+            t,
+            &r,
+            v.bulk_pa.unwrap_or(0.0),
+            v.shear_pa.unwrap_or(0.0),
+        );
+    }
+    // Slider update: c0 1 → 0.9 with the previous solution as warm start.
+    let s1 = with_model(BondModelKind::Fit);
+    run(&mut engine, &s1, Fidelity::OneSample { tol: 1e-8 }, true)?;
+    let moved = Scenario {
+        c0: 0.9,
+        ..s1.clone()
+    };
+    let (t, r) = run(
+        &mut engine,
+        &moved,
+        Fidelity::OneSample { tol: 1e-8 },
+        false,
+    )?;
+    let v = &r.values;
+    push(
+        "fit, warm-started update (c0 1→0.9), 1e-8".into(),
+        n0,
+        t,
+        &r,
+        v.bulk_pa.unwrap_or(0.0),
+        v.shear_pa.unwrap_or(0.0),
+    );
+    if let PackSource::State(st) = base.source {
+        let all = Scenario {
+            samples: Samples::All,
+            ..with_model(BondModelKind::Fit)
+        };
+        let (t, r) = run(&mut engine, &all, Fidelity::AllSamples { tol: 1e-8 }, true)?;
+        let v = &r.values;
+        push(
+            format!("fit, all samples of state {st} ({})", r.n_samples),
+            n0,
+            t,
+            &r,
+            v.bulk_pa.unwrap_or(0.0),
+            v.shear_pa.unwrap_or(0.0),
+        );
+    }
+    // Sizes: the pack replicated k×k×k, fit bonds, 1e-8 (compared with the fit 1e-8 row).
+    let pack = crate::assets::source_pack(&base.source, 0)?;
+    let dir = tempfile::tempdir().map_err(|e| Error::io("temporary directory", e))?;
+    for k in 2..=a.replicate {
+        let path = dir.path().join(format!("rep{k}.cpk"));
+        crate::pack::save(&replicate(&pack, k), &path)?;
+        let s = Scenario {
+            source: PackSource::File(path),
+            references: crate::scenario::References {
+                uncemented: false,
+                ..Default::default()
+            },
+            ..with_model(BondModelKind::Fit)
+        };
+        let mut e = Engine::new();
+        run(&mut e, &s, Fidelity::Instant, true)?;
+        let (t, r) = run(&mut e, &s, Fidelity::OneSample { tol: 1e-8 }, true)?;
+        let v = &r.values;
+        push(
+            format!("fit, PCG 1e-8, pack replicated {k}×{k}×{k}"),
+            n0 * k * k * k,
+            t,
+            &r,
+            v.bulk_pa.unwrap_or(0.0),
+            v.shear_pa.unwrap_or(0.0),
+        );
+    }
+    Ok(rows)
+}
