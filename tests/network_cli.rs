@@ -107,9 +107,20 @@ fn import_writes_a_loadable_pack_and_says_forces_are_normal_only() {
     assert!(String::from_utf8_lossy(&o.stdout).contains("tangential forces unknown"));
     let p = cempack::pack::load(&out).unwrap();
     assert_eq!((p.n(), p.contacts.len()), (4000, 8672));
-    // Reproducible: identical to the embedded default.
+    // Reproducible: a second import gives the same bytes. (The embedded default is the DEM
+    // state 2 since issue 5, no longer this import.)
+    let out2 = dir.path().join("p2.cpk");
+    let o = cempack(&[
+        "import",
+        DUMP,
+        "--out",
+        out2.to_str().unwrap(),
+        "--seed",
+        "12345",
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert!(
-        std::fs::read(&out).unwrap() == cempack::assets::DEFAULT_PACK_BYTES,
-        "differs from assets/default.cpk"
+        std::fs::read(&out).unwrap() == std::fs::read(&out2).unwrap(),
+        "two imports differ"
     );
 }

@@ -6,6 +6,7 @@ use clap::{Parser, Subcommand};
 pub mod bench;
 pub mod bond;
 pub mod dn;
+pub mod generate;
 pub mod import;
 pub mod network;
 pub mod solve;
@@ -36,6 +37,8 @@ pub enum Command {
     Network(network::NetworkArgs),
     /// Dvorkin-Nur cemented-sand moduli and velocities (PHYSICS-NOTES §5).
     Dn(dn::DnArgs),
+    /// Assemble a pack by DEM (paper section 3.1): protocols A, B, C, D, L and pressure paths.
+    Generate(generate::GenerateArgs),
     /// Elastic tensor, K and G of a cemented pack, with estimates and references (section 3.4).
     Solve(solve::SolveArgs),
     /// Speed against error of the moduli engine (issue 4 ladder): a table or --json.
@@ -49,6 +52,7 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Import(a)) => import::run(a),
         Some(Command::Network(a)) => network::run(a),
         Some(Command::Dn(a)) => dn::run(a),
+        Some(Command::Generate(a)) => generate::run(a),
         Some(Command::Solve(a)) => solve::run(a),
         Some(Command::Bench(a)) => bench::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
