@@ -3,6 +3,7 @@
 
 use clap::{Parser, Subcommand};
 
+pub mod bench;
 pub mod bond;
 pub mod dn;
 pub mod generate;
@@ -43,6 +44,8 @@ pub enum Command {
     States(states::StatesArgs),
     /// Elastic tensor, K and G of a cemented pack, with estimates and references (section 3.4).
     Solve(solve::SolveArgs),
+    /// Speed against error of the moduli engine (issue 4 ladder): a table or --json.
+    Bench(bench::BenchArgs),
 }
 
 /// Run the parsed command line.
@@ -55,6 +58,7 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Generate(a)) => generate::run(a),
         Some(Command::States(a)) => states::run(a),
         Some(Command::Solve(a)) => solve::run(a),
+        Some(Command::Bench(a)) => bench::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }
