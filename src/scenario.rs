@@ -322,7 +322,14 @@ impl Engine {
         let (net, stats) = e
             .builder
             .build(sc.morphology, &sc.materials, model.as_ref(), sc.c0)?;
-        let scales = e.pack.meta.scales();
+        // Bond stiffnesses are in units of the *scenario's* Ẽ_g (bond_stiffness works with
+        // Ẽ_g = 1 for `sc.materials`), so moduli convert with that Ẽ_g, not the pack's. The
+        // pack keeps its geometry (contact radii from its own forces/overlaps); the Reuss
+        // bound is independent of the force scale (K^R ∝ P²/Σ F²/k).
+        let scales = crate::units::Scales {
+            radius_m: e.pack.meta.radius_m,
+            e_tilde_pa: sc.materials.grain.e_tilde_pa(),
+        };
         let pa = |m: f64| scales.modulus_pa(m);
         let mut notes = Vec::new();
         let mut v = SampleValues {
