@@ -12,12 +12,14 @@ pub mod assets;
 pub mod bond;
 pub mod error;
 pub mod estimates;
+pub mod figures;
 pub mod material;
 pub mod network;
 pub mod pack;
 pub mod preset;
 pub mod scenario;
 pub mod solver;
+pub mod sweep;
 pub mod units;
 
 pub mod cli;

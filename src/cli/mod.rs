@@ -5,8 +5,10 @@ use clap::{Parser, Subcommand};
 
 pub mod bond;
 pub mod dn;
+pub mod figures;
 pub mod import;
 pub mod network;
+pub mod sweep;
 
 /// cempack: elasticity of cemented granular packs (Theocharis, Roux, Langlois 2020).
 #[derive(Debug, Parser)]
@@ -34,6 +36,10 @@ pub enum Command {
     Network(network::NetworkArgs),
     /// Dvorkin-Nur cemented-sand moduli and velocities (PHYSICS-NOTES §5).
     Dn(dn::DnArgs),
+    /// Sweep one scenario parameter; one flat solve row per value (CSV or JSON lines).
+    Sweep(sweep::SweepArgs),
+    /// Regenerate the paper's figures (SVG and PNG) that cempack can compute.
+    Figures(figures::FiguresArgs),
 }
 
 /// Run the parsed command line.
@@ -43,6 +49,8 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Import(a)) => import::run(a),
         Some(Command::Network(a)) => network::run(a),
         Some(Command::Dn(a)) => dn::run(a),
+        Some(Command::Sweep(a)) => sweep::run(a),
+        Some(Command::Figures(a)) => figures::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }

@@ -1,0 +1,43 @@
+//! `cempack figures`: regenerate the paper's figures cempack can compute (SVG and PNG).
+
+use crate::error::Result;
+use crate::figures::{self, Options};
+use clap::Args;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Regenerate the paper's figures as DIR/figN.svg and DIR/figN.png, on the embedded pack
+/// and every shipped DEM state; prints each figure's time and the total.
+#[derive(Debug, Args)]
+pub struct FiguresArgs {
+    /// Output directory (created if missing).
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Comma-separated subset, e.g. fig3,fig6 (default: all).
+    #[arg(long)]
+    pub only: Option<String>,
+    /// Fewer points per curve (a quick look; the paper's ranges are kept).
+    #[arg(long)]
+    pub quick: bool,
+}
+
+/// Run `cempack figures`.
+pub fn run(a: FiguresArgs) -> Result<()> {
+    let t0 = Instant::now();
+    let ids = match &a.only {
+        Some(s) => figures::parse_only(s)?,
+        None => figures::ALL.iter().map(|s| s.to_string()).collect(),
+    };
+    let o = Options {
+        quick: a.quick,
+        sets: figures::pack_sets(),
+    };
+    let labels: Vec<&str> = o.sets.iter().map(|s| s.label.as_str()).collect();
+    eprintln!("figures: packs {}", labels.join(", "));
+    for w in figures::run(&a.out, &ids, &o)? {
+        let names: Vec<String> = w.files.iter().map(|f| f.display().to_string()).collect();
+        println!("{:6} {:7.1} s  {}", w.id, w.seconds, names.join(" "));
+    }
+    println!("total {:.1} s", t0.elapsed().as_secs_f64());
+    Ok(())
+}

@@ -1,0 +1,182 @@
+//! `cempack sweep`: one scenario parameter over a list or range, every point evaluated
+//! (all samples) in parallel, one flat row per point (CSV with units, or JSON lines).
+
+use crate::error::{Error, Result};
+use crate::scenario::{Samples, Scenario};
+use crate::sweep::{self, Job, Param, rows};
+use clap::{ArgGroup, Args};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::io::{IsTerminal, Write};
+use std::path::PathBuf;
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+/// Sweep one parameter of a preset (or of the default scenario) and write one row per value,
+/// each row the full flattened `cempack solve --json` result.
+///
+/// Units: a = α = a/R, h0 in grain diameters d, delta = Δ/R, gc in Pa, nuc, c0 and state
+/// dimensionless. Examples:
+///   cempack sweep --param a --range 0.06:0.6:10 --log
+///   cempack sweep --param h0 --values 0,0.01,0.05 --jsonl --out h0.jsonl
+///   cempack sweep --param a --values 0.1,0.2 --emit-jobs > jobs.txt   (one job per line)
+///   cempack sweep --jobs jobs.txt --out part1.csv ;  cempack sweep --merge part*.csv
+#[derive(Debug, Args)]
+#[command(group(ArgGroup::new("what").args(["values", "range"]).requires("param")))]
+#[command(group(ArgGroup::new("mode").args(["param", "jobs", "merge"]).required(true)))]
+pub struct SweepArgs {
+    /// Parameter to sweep: a, h0, delta, gc, nuc, c0 or state.
+    #[arg(long)]
+    pub param: Option<String>,
+    /// Comma-separated values, e.g. 0.1,0.2,0.4.
+    #[arg(long, allow_hyphen_values = true)]
+    pub values: Option<String>,
+    /// start:stop:n, n values inclusive.
+    #[arg(long)]
+    pub range: Option<String>,
+    /// Space the --range values evenly in log.
+    #[arg(long, requires = "range")]
+    pub log: bool,
+    /// Base scenario (RON preset); default: the default scenario on the embedded pack.
+    #[arg(long, value_name = "FILE")]
+    pub preset: Option<PathBuf>,
+    /// Only the first sample of each state (default: all shipped samples).
+    #[arg(long)]
+    pub one_sample: bool,
+    /// Write JSON lines instead of CSV.
+    #[arg(long)]
+    pub jsonl: bool,
+    /// Output file (default: standard output).
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+    /// Print the jobs (one JSON object per line: param, value, scenario) and run nothing.
+    #[arg(long)]
+    pub emit_jobs: bool,
+    /// Run the jobs of a file written by --emit-jobs (or any subset of its lines).
+    #[arg(long, value_name = "FILE")]
+    pub jobs: Option<PathBuf>,
+    /// Join sweep outputs (CSV and/or JSON lines) into one, in sweep order.
+    #[arg(long, num_args = 1.., value_name = "FILES")]
+    pub merge: Vec<PathBuf>,
+}
+
+/// Run `cempack sweep`.
+pub fn run(a: SweepArgs) -> Result<()> {
+    if !a.merge.is_empty() {
+        let paths: Vec<&std::path::Path> = a.merge.iter().map(|p| p.as_path()).collect();
+        let rows = rows::merge(&paths)?;
+        return write_rows(&rows, &a);
+    }
+    let jobs = match &a.jobs {
+        Some(path) => read_jobs(path)?,
+        None => {
+            let param = Param::parse(a.param.as_deref().unwrap_or(""))?;
+            let values = match (&a.values, &a.range) {
+                (Some(v), _) => sweep::parse_values(v)?,
+                (None, Some(r)) => sweep::parse_range(r, a.log)?,
+                (None, None) => {
+                    return Err(Error::param(
+                        "param",
+                        param.name(),
+                        "needs --values or --range",
+                    ));
+                }
+            };
+            let mut base = match &a.preset {
+                Some(p) => crate::preset::load(p)?.scenario,
+                None => Scenario::default(),
+            };
+            base.samples = if a.one_sample {
+                Samples::One(0)
+            } else {
+                Samples::All
+            };
+            sweep::jobs(&base, param, &values)?
+        }
+    };
+    if a.emit_jobs {
+        let mut out = std::io::stdout().lock();
+        for j in &jobs {
+            let line = serde_json::to_string(j)
+                .map_err(|e| Error::Numerical(format!("cannot serialise a job: {e}")))?;
+            writeln!(out, "{line}").map_err(|e| Error::io("<stdout>", e))?;
+        }
+        return Ok(());
+    }
+    let t0 = std::time::Instant::now();
+    let results = run_with_progress(&jobs);
+    let mut out_rows = Vec::with_capacity(jobs.len());
+    for (j, r) in jobs.iter().zip(results) {
+        let report = r.map_err(|e| {
+            Error::Numerical(format!("sweep {} = {}: {e}", j.param.name(), j.value))
+        })?;
+        out_rows.push(sweep::row(j, &report));
+    }
+    write_rows(&out_rows, &a)?;
+    eprintln!(
+        "sweep: {} point(s) in {:.1} s",
+        jobs.len(),
+        t0.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+/// Evaluate with an indicatif bar on a terminal, plain `done k/n` lines otherwise.
+fn run_with_progress(jobs: &[Job]) -> Vec<Result<serde_json::Value>> {
+    let n = jobs.len();
+    let tty = std::io::stderr().is_terminal();
+    let bar = tty.then(|| {
+        let b = ProgressBar::new(n as u64);
+        if let Ok(st) = ProgressStyle::with_template("{bar:40} {pos}/{len} {elapsed} eta {eta}") {
+            b.set_style(st);
+        }
+        b
+    });
+    let count = AtomicUsize::new(0);
+    let done = |k: usize| {
+        let c = count.fetch_add(1, Ordering::Relaxed) + 1;
+        match &bar {
+            Some(b) => b.inc(1),
+            None => eprintln!(
+                "sweep: {c}/{n} done ({} = {})",
+                jobs[k].param.name(),
+                jobs[k].value
+            ),
+        }
+    };
+    let r = sweep::run(jobs, &sweep::eval::evaluate, &done);
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    r
+}
+
+fn read_jobs(path: &std::path::Path) -> Result<Vec<Job>> {
+    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path.display(), e))?;
+    text.lines()
+        .enumerate()
+        .filter(|(_, l)| !l.trim().is_empty())
+        .map(|(n, l)| {
+            let j: Job = serde_json::from_str(l)
+                .map_err(|e| Error::format(format!("{}:{}", path.display(), n + 1), e))?;
+            j.scenario
+                .validate()
+                .map_err(|e| Error::format(format!("{}:{}", path.display(), n + 1), e))?;
+            Ok(j)
+        })
+        .collect()
+}
+
+fn write_rows(r: &[rows::Row], a: &SweepArgs) -> Result<()> {
+    let mut buf = Vec::new();
+    let res = if a.jsonl {
+        rows::write_jsonl(r, &mut buf)
+    } else {
+        rows::write_csv(r, &mut buf)
+    };
+    res.map_err(|e| Error::io("<buffer>", e))?;
+    match &a.out {
+        Some(p) => std::fs::write(p, buf).map_err(|e| Error::io(p.display(), e)),
+        None => std::io::stdout()
+            .write_all(&buf)
+            .map_err(|e| Error::io("<stdout>", e)),
+    }
+}

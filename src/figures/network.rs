@@ -1,0 +1,137 @@
+//! Network figures (cementation only, no moduli solve): Fig. 5 (z and x₁ vs h0) and
+//! Figs. 7–8 (⟨k_n⟩, ⟨k_t⟩ and ⟨k_t⟩/⟨k_n⟩ vs a/d), on every available pack.
+
+use super::plot::{Figure, Panel, Series};
+use super::{PackSet, mean_std};
+use crate::bond::BondModelKind;
+use crate::error::Result;
+use crate::material::Materials;
+use crate::network::{Morphology, NetworkBuilder, NetworkStats};
+use crate::pack::{NeighborList, neighbors::DEFAULT_CAP};
+
+/// One builder per sample of `set`.
+fn builders(set: &PackSet) -> Result<Vec<NetworkBuilder>> {
+    set.samples
+        .iter()
+        .map(|&k| {
+            let pack = crate::assets::source_pack(&set.source, k)?;
+            let nl = NeighborList::build(&pack, DEFAULT_CAP)?;
+            NetworkBuilder::new(&pack, &nl)
+        })
+        .collect()
+}
+
+/// Statistics of bridging (α, h0) on each sample, fit bonds, hydrate cement, c0 = 1.
+fn stats(bs: &mut [NetworkBuilder], alpha: f64, h0_d: f64) -> Result<Vec<NetworkStats>> {
+    let model = BondModelKind::Fit.build();
+    bs.iter_mut()
+        .map(|b| {
+            let m = Morphology::Bridging { alpha, h0_d };
+            Ok(b.build(m, &Materials::HYDRATE, model.as_ref(), 1.0)?.1)
+        })
+        .collect()
+}
+
+/// A series of `f(stats)` (mean ± std over samples) against `xs`.
+fn series(label: String, pts: Vec<(f64, Vec<f64>)>) -> Series {
+    let (points, err): (Vec<(f64, f64)>, Vec<f64>) = pts
+        .into_iter()
+        .map(|(x, v)| {
+            let (m, s) = mean_std(&v);
+            ((x, m), s)
+        })
+        .unzip();
+    Series {
+        label,
+        points,
+        err: err.iter().any(|&e| e > 0.0).then_some(err),
+        markers: false,
+        color: None,
+    }
+}
+
+/// Fig. 5: (a) z and (b) x₁ vs h0/d ∈ [0, 0.1] (`n` points), bridging (z does not depend
+/// on α), one curve per pack.
+pub fn fig5(sets: &[PackSet], n: usize) -> Result<Figure> {
+    let hs: Vec<f64> = (0..n).map(|k| 0.1 * k as f64 / (n - 1) as f64).collect();
+    let mut pz = Panel {
+        title: "(a) coordination number".into(),
+        x_label: "h0 / d".into(),
+        y_label: "z".into(),
+        ..Panel::default()
+    };
+    let mut px = Panel {
+        title: "(b) fraction of discarded grains".into(),
+        x_label: "h0 / d".into(),
+        y_label: "x1".into(),
+        ..Panel::default()
+    };
+    for set in sets {
+        let mut bs = builders(set)?;
+        let (mut z, mut x1) = (Vec::new(), Vec::new());
+        for &h in &hs {
+            let st = stats(&mut bs, 0.2, h)?;
+            z.push((h, st.iter().map(|s| s.z).collect()));
+            x1.push((h, st.iter().map(|s| s.x1).collect()));
+        }
+        pz.series.push(series(set.label.clone(), z));
+        px.series.push(series(set.label.clone(), x1));
+    }
+    Ok(Figure {
+        id: "fig5".into(),
+        caption:
+            "Fig. 5 — bridging cementation (topology only); z after pruning, x1 = pruned fraction."
+                .into(),
+        panels: vec![pz, px],
+    })
+}
+
+/// h0/d values of Figs. 7–8.
+pub const H0_78: [f64; 3] = [0.0, 0.01, 0.05];
+
+/// Figs. 7 and 8: ⟨k_n⟩, ⟨k_t⟩ (Ẽ_g R) and their ratio vs a/d for α ∈ [0.06, 0.6]
+/// (`n` points) and h0 ∈ [`H0_78`], fit bonds, hydrate cement.
+pub fn fig7_8(sets: &[PackSet], n: usize) -> Result<(Figure, Figure)> {
+    let alphas: Vec<f64> = (0..n)
+        .map(|k| 0.06 + 0.54 * k as f64 / (n - 1) as f64)
+        .collect();
+    let panel = |t: &str, y: &str| Panel {
+        title: t.into(),
+        x_label: "a / d".into(),
+        y_label: y.into(),
+        ..Panel::default()
+    };
+    let (mut pn, mut pt, mut pr) = (
+        panel("(a) mean normal stiffness", "<k_n> / (Eg~ R)"),
+        panel("(b) mean tangential stiffness", "<k_t> / (Eg~ R)"),
+        panel("<k_t>/<k_n>", "<k_t> / <k_n>"),
+    );
+    for set in sets {
+        let mut bs = builders(set)?;
+        for h in H0_78 {
+            let (mut kn, mut kt, mut r) = (Vec::new(), Vec::new(), Vec::new());
+            for &a in &alphas {
+                let st = stats(&mut bs, a, h)?;
+                kn.push((a / 2.0, st.iter().map(|s| s.kn_mean_egr).collect()));
+                kt.push((a / 2.0, st.iter().map(|s| s.kt_mean_egr).collect()));
+                r.push((a / 2.0, st.iter().map(|s| s.kt_over_kn).collect()));
+            }
+            let label = format!("{} h0/d={h}", set.label);
+            pn.series.push(series(label.clone(), kn));
+            pt.series.push(series(label.clone(), kt));
+            pr.series.push(series(label, r));
+        }
+    }
+    Ok((
+        Figure {
+            id: "fig7".into(),
+            caption: "Fig. 7 — bridging, hydrate cement, Appendix A fit bonds.".into(),
+            panels: vec![pn, pt],
+        },
+        Figure {
+            id: "fig8".into(),
+            caption: "Fig. 8 — bridging, hydrate cement, Appendix A fit bonds.".into(),
+            panels: vec![pr],
+        },
+    ))
+}

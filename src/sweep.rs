@@ -1,0 +1,261 @@
+//! Parameter sweeps (issue 7): one scenario parameter over a list or range of values →
+//! a list of independent [`Job`]s, evaluated in parallel (rayon), each result flattened
+//! into one row of `key → value` (CSV with a units header, or JSON lines).
+//!
+//! A job is self-contained (parameter, value, full scenario), so a sweep can be cut into
+//! lines for a batch scheduler (`--emit-jobs`), run anywhere, and joined again
+//! ([`rows::merge`]). The engine side knows nothing of the terminal: progress is a
+//! callback.
+
+pub mod eval;
+pub mod rows;
+
+use crate::error::{Error, Result};
+use crate::material::Materials;
+use crate::network::Morphology;
+use crate::scenario::{PackSource, Scenario};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+use serde_json::{Map, Value};
+
+/// A sweepable scenario parameter.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Param {
+    /// Bond radius α = a/R (bridging), dimensionless.
+    A,
+    /// Bonding range h0 (bridging), in units of the diameter d.
+    H0,
+    /// Coating thickness Δ/R (coating), dimensionless.
+    Delta,
+    /// Cement shear modulus G_c, Pa.
+    Gc,
+    /// Cement Poisson ratio ν_c, dimensionless.
+    Nuc,
+    /// Angular stiffness coefficient c0 (eq. 13), dimensionless.
+    C0,
+    /// The paper's initial state 1–8 (Tables 1, 2).
+    State,
+}
+
+impl Param {
+    /// Every parameter, in CLI order.
+    pub const ALL: [Param; 7] = [
+        Param::A,
+        Param::H0,
+        Param::Delta,
+        Param::Gc,
+        Param::Nuc,
+        Param::C0,
+        Param::State,
+    ];
+
+    /// CLI name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Param::A => "a",
+            Param::H0 => "h0",
+            Param::Delta => "delta",
+            Param::Gc => "gc",
+            Param::Nuc => "nuc",
+            Param::C0 => "c0",
+            Param::State => "state",
+        }
+    }
+
+    /// Unit of the parameter's values, as written in CSV headers.
+    pub fn unit(self) -> &'static str {
+        match self {
+            Param::A => "R",
+            Param::H0 => "d",
+            Param::Delta => "R",
+            Param::Gc => "Pa",
+            Param::Nuc | Param::C0 | Param::State => "1",
+        }
+    }
+
+    /// Parse a CLI name.
+    pub fn parse(name: &str) -> Result<Param> {
+        Param::ALL
+            .into_iter()
+            .find(|p| p.name() == name)
+            .ok_or_else(|| {
+                let names: Vec<&str> = Param::ALL.iter().map(|p| p.name()).collect();
+                Error::param(
+                    "param",
+                    name,
+                    &format!("must be one of {}", names.join(", ")),
+                )
+            })
+    }
+
+    /// `base` with this parameter set to `v` (validated). α and h0 need a bridging scenario,
+    /// Δ a coating one: a bridging base gets coating with Δ = v (and vice versa, keeping the
+    /// default of the other parameter) so that `--param delta` works on the default scenario.
+    pub fn apply(self, base: &Scenario, v: f64) -> Result<Scenario> {
+        let mut s = base.clone();
+        let def = Scenario::default();
+        let (alpha0, h00) = match def.morphology {
+            Morphology::Bridging { alpha, h0_d } => (alpha, h0_d),
+            Morphology::Coating { .. } => (0.2, 0.01),
+        };
+        match self {
+            Param::A => {
+                let h0_d = match s.morphology {
+                    Morphology::Bridging { h0_d, .. } => h0_d,
+                    Morphology::Coating { .. } => h00,
+                };
+                s.morphology = Morphology::Bridging { alpha: v, h0_d };
+            }
+            Param::H0 => {
+                let alpha = match s.morphology {
+                    Morphology::Bridging { alpha, .. } => alpha,
+                    Morphology::Coating { .. } => alpha0,
+                };
+                s.morphology = Morphology::Bridging { alpha, h0_d: v };
+            }
+            Param::Delta => s.morphology = Morphology::Coating { delta: v },
+            Param::Gc => s.materials.cement.shear_pa = v,
+            Param::Nuc => s.materials.cement.poisson = v,
+            Param::C0 => s.c0 = v,
+            Param::State => {
+                if v.fract() != 0.0 || !(1.0..=8.0).contains(&v) {
+                    return Err(Error::param("state", v, "the paper's states are 1–8"));
+                }
+                s.source = PackSource::State(v as u8);
+            }
+        }
+        s.validate()?;
+        Ok(s)
+    }
+}
+
+/// Parse `v1,v2,…`.
+pub fn parse_values(text: &str) -> Result<Vec<f64>> {
+    let v: Vec<f64> = text
+        .split(',')
+        .map(|t| {
+            t.trim()
+                .parse::<f64>()
+                .map_err(|_| Error::param("values", t, "must be a comma-separated list of numbers"))
+        })
+        .collect::<Result<_>>()?;
+    if v.is_empty() {
+        return Err(Error::param("values", text, "is empty"));
+    }
+    Ok(v)
+}
+
+/// Parse `start:stop:n`: n values from start to stop inclusive, evenly spaced (or evenly in
+/// log if `log`, which needs start, stop > 0).
+pub fn parse_range(text: &str, log: bool) -> Result<Vec<f64>> {
+    let bad = |why: &str| Error::param("range", text, why);
+    let parts: Vec<&str> = text.split(':').collect();
+    if parts.len() != 3 {
+        return Err(bad("must read start:stop:n"));
+    }
+    let start: f64 = parts[0]
+        .trim()
+        .parse()
+        .map_err(|_| bad("start is not a number"))?;
+    let stop: f64 = parts[1]
+        .trim()
+        .parse()
+        .map_err(|_| bad("stop is not a number"))?;
+    let n: usize = parts[2]
+        .trim()
+        .parse()
+        .map_err(|_| bad("n is not a whole number"))?;
+    if n == 0 || !start.is_finite() || !stop.is_finite() {
+        return Err(bad("needs n ≥ 1 and finite ends"));
+    }
+    if log && !(start > 0.0 && stop > 0.0) {
+        return Err(bad("--log needs start > 0 and stop > 0"));
+    }
+    Ok((0..n)
+        .map(|k| {
+            let t = if n == 1 {
+                0.0
+            } else {
+                k as f64 / (n - 1) as f64
+            };
+            if log {
+                (start.ln() + t * (stop.ln() - start.ln())).exp()
+            } else {
+                start + t * (stop - start)
+            }
+        })
+        .collect())
+}
+
+/// One point of a sweep: which parameter, its value, and the complete scenario to evaluate.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Job {
+    pub param: Param,
+    /// Value of `param`, in [`Param::unit`].
+    pub value: f64,
+    pub scenario: Scenario,
+}
+
+/// The jobs of sweeping `param` over `values` from `base`; an invalid value is an error
+/// naming it (nothing is run).
+pub fn jobs(base: &Scenario, param: Param, values: &[f64]) -> Result<Vec<Job>> {
+    values
+        .iter()
+        .map(|&v| {
+            Ok(Job {
+                param,
+                value: v,
+                scenario: param.apply(base, v)?,
+            })
+        })
+        .collect()
+}
+
+/// An evaluator: scenario → the `cempack solve --json` object.
+pub type Evaluator = dyn Fn(&Scenario) -> Result<Value> + Sync;
+
+/// Evaluate every job in parallel (rayon), results in job order. `done(k)` is called after
+/// each job finishes (from worker threads; `k` is the job index).
+pub fn run(
+    jobs: &[Job],
+    evaluate: &Evaluator,
+    done: &(dyn Fn(usize) + Sync),
+) -> Vec<Result<Value>> {
+    jobs.par_iter()
+        .enumerate()
+        .map(|(k, j)| {
+            let r = evaluate(&j.scenario);
+            done(k);
+            r
+        })
+        .collect()
+}
+
+/// One output row: the sweep columns (`param`, `value`, the scenario's morphology and
+/// materials) followed by the flattened report ([`rows::flatten`]).
+pub fn row(job: &Job, report: &Value) -> Map<String, Value> {
+    let mut m = Map::new();
+    m.insert("sweep_param".into(), Value::from(job.param.name()));
+    m.insert("sweep_value".into(), Value::from(job.value));
+    let (alpha, h0, delta) = match job.scenario.morphology {
+        Morphology::Bridging { alpha, h0_d } => (Some(alpha), Some(h0_d), None),
+        Morphology::Coating { delta } => (None, None, Some(delta)),
+    };
+    m.insert("in_alpha".into(), alpha.into());
+    m.insert("in_h0_d".into(), h0.into());
+    m.insert("in_delta".into(), delta.into());
+    let Materials { cement, .. } = job.scenario.materials;
+    m.insert("in_gc_pa".into(), cement.shear_pa.into());
+    m.insert("in_nuc".into(), cement.poisson.into());
+    m.insert("in_c0".into(), job.scenario.c0.into());
+    m.insert("in_model".into(), job.scenario.model.name().into());
+    let state = match &job.scenario.source {
+        PackSource::State(s) => Value::from(*s),
+        PackSource::Embedded => Value::from("embedded"),
+        PackSource::File(p) => Value::from(p.display().to_string()),
+    };
+    m.insert("in_source".into(), state);
+    rows::flatten_into("", report, &mut m);
+    m
+}
