@@ -1,8 +1,9 @@
 //! `cempack sweep` end to end on the embedded pack: emit jobs, run them in two parts (CSV
-//! and JSON lines), merge, and check every number against the engine's evaluation of the
+//! and JSON lines), merge, and check every number against `cempack solve --json` for the
 //! same scenario.
 
-use cempack::sweep::{Job, eval, rows};
+use cempack::network::Morphology;
+use cempack::sweep::{Job, rows};
 use std::process::Command;
 
 const BIN: &str = env!("CARGO_BIN_EXE_cempack");
@@ -57,12 +58,26 @@ fn sweep_rows_equal_the_engine_report_and_jobs_merge() {
     for (line, row) in lines.iter().zip(&merged) {
         let job: Job = serde_json::from_str(line).unwrap();
         assert_eq!(row["sweep_value"].as_f64(), Some(job.value));
-        let report = eval::evaluate(&job.scenario).unwrap();
+        let Morphology::Bridging { alpha, h0_d } = job.scenario.morphology else {
+            panic!("a sweep of a is bridging")
+        };
+        let o = run(&[
+            "solve",
+            "--json",
+            "--samples",
+            "all",
+            "--bridging",
+            "--alpha",
+            &alpha.to_string(),
+            "--h0",
+            &h0_d.to_string(),
+        ]);
+        let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
         let mut want = rows::Row::new();
         rows::flatten_into("", &report, &mut want);
         let mut compared = 0;
         for (k, v) in &want {
-            if k.contains("time_ms") {
+            if k.contains("time_ms") || k.contains("time") {
                 continue; // wall times differ between runs
             }
             match v.as_f64() {

@@ -6,8 +6,10 @@ use clap::{Parser, Subcommand};
 pub mod bond;
 pub mod dn;
 pub mod figures;
+pub mod generate;
 pub mod import;
 pub mod network;
+pub mod solve;
 pub mod sweep;
 
 /// cempack: elasticity of cemented granular packs (Theocharis, Roux, Langlois 2020).
@@ -36,6 +38,10 @@ pub enum Command {
     Network(network::NetworkArgs),
     /// Dvorkin-Nur cemented-sand moduli and velocities (PHYSICS-NOTES §5).
     Dn(dn::DnArgs),
+    /// Assemble a pack by DEM (paper section 3.1): protocols A, B, C, D, L and pressure paths.
+    Generate(generate::GenerateArgs),
+    /// Elastic tensor, K and G of a cemented pack, with estimates and references (section 3.4).
+    Solve(solve::SolveArgs),
     /// Sweep one scenario parameter; one flat solve row per value (CSV or JSON lines).
     Sweep(sweep::SweepArgs),
     /// Regenerate the paper's figures (SVG and PNG) that cempack can compute.
@@ -49,6 +55,8 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Import(a)) => import::run(a),
         Some(Command::Network(a)) => network::run(a),
         Some(Command::Dn(a)) => dn::run(a),
+        Some(Command::Generate(a)) => generate::run(a),
+        Some(Command::Solve(a)) => solve::run(a),
         Some(Command::Sweep(a)) => sweep::run(a),
         Some(Command::Figures(a)) => figures::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),

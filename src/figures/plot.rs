@@ -168,7 +168,7 @@ fn draw_panel<DB: DrawingBackend>(
     let log_x = p.log_x;
     let fmt_x = move |v: &f64| {
         let x = if log_x { 10f64.powf(*v) } else { *v };
-        format!("{}", format_sig(x))
+        format_sig(x)
     };
     chart
         .configure_mesh()
