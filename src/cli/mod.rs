@@ -3,6 +3,7 @@
 
 use clap::{Parser, Subcommand};
 
+pub mod bench;
 pub mod bond;
 pub mod dn;
 pub mod figures;
@@ -42,6 +43,8 @@ pub enum Command {
     Generate(generate::GenerateArgs),
     /// Elastic tensor, K and G of a cemented pack, with estimates and references (section 3.4).
     Solve(solve::SolveArgs),
+    /// Speed against error of the moduli engine (issue 4 ladder): a table or --json.
+    Bench(bench::BenchArgs),
     /// Sweep one scenario parameter; one flat solve row per value (CSV or JSON lines).
     Sweep(sweep::SweepArgs),
     /// Regenerate the paper's figures (SVG and PNG) that cempack can compute.
@@ -57,6 +60,7 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Dn(a)) => dn::run(a),
         Some(Command::Generate(a)) => generate::run(a),
         Some(Command::Solve(a)) => solve::run(a),
+        Some(Command::Bench(a)) => bench::run(a),
         Some(Command::Sweep(a)) => sweep::run(a),
         Some(Command::Figures(a)) => figures::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
