@@ -20,6 +20,7 @@ pub mod pack;
 pub mod preset;
 pub mod scenario;
 pub mod solver;
+pub mod states;
 pub mod sweep;
 pub mod units;
 
