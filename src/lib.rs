@@ -13,6 +13,7 @@ pub mod bond;
 pub mod dem;
 pub mod error;
 pub mod estimates;
+pub mod figures;
 pub mod material;
 pub mod network;
 pub mod pack;
@@ -20,6 +21,7 @@ pub mod preset;
 pub mod scenario;
 pub mod solver;
 pub mod states;
+pub mod sweep;
 pub mod units;
 
 pub mod cli;

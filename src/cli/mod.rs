@@ -6,11 +6,13 @@ use clap::{Parser, Subcommand};
 pub mod bench;
 pub mod bond;
 pub mod dn;
+pub mod figures;
 pub mod generate;
 pub mod import;
 pub mod network;
 pub mod solve;
 pub mod states;
+pub mod sweep;
 
 /// cempack: elasticity of cemented granular packs (Theocharis, Roux, Langlois 2020).
 #[derive(Debug, Parser)]
@@ -46,6 +48,10 @@ pub enum Command {
     Solve(solve::SolveArgs),
     /// Speed against error of the moduli engine (issue 4 ladder): a table or --json.
     Bench(bench::BenchArgs),
+    /// Sweep one scenario parameter; one flat solve row per value (CSV or JSON lines).
+    Sweep(sweep::SweepArgs),
+    /// Regenerate the paper's figures (SVG and PNG) that cempack can compute.
+    Figures(figures::FiguresArgs),
 }
 
 /// Run the parsed command line.
@@ -59,6 +65,8 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::States(a)) => states::run(a),
         Some(Command::Solve(a)) => solve::run(a),
         Some(Command::Bench(a)) => bench::run(a),
+        Some(Command::Sweep(a)) => sweep::run(a),
+        Some(Command::Figures(a)) => figures::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }
