@@ -198,45 +198,16 @@ pub fn random_network_fast(m: usize, jitter: f64, keep: f64, c0: f64, seed: u64)
         .map(|p| p.map(|x| (x + jitter * (rng.random::<f64>() - 0.5)).rem_euclid(cell)))
         .collect();
     let cutoff = 2.3;
-    let nb = ((cell / cutoff).floor() as usize).max(1);
-    let side = cell / nb as f64;
-    let bin = |p: &[f64; 3]| p.map(|x| ((x / side) as usize).min(nb - 1));
-    let mut bins: Vec<Vec<usize>> = vec![Vec::new(); nb * nb * nb];
-    for (g, p) in pos.iter().enumerate() {
-        let b = bin(p);
-        bins[b[0] + nb * (b[1] + nb * b[2])].push(g);
-    }
     let mut bonds = Vec::new();
-    for (i, p) in pos.iter().enumerate() {
-        let b = bin(p);
-        let mut seen = Vec::new();
-        for dx in [nb - 1, 0, 1] {
-            for dy in [nb - 1, 0, 1] {
-                for dz in [nb - 1, 0, 1] {
-                    let k = (b[0] + dx) % nb + nb * ((b[1] + dy) % nb + nb * ((b[2] + dz) % nb));
-                    if seen.contains(&k) {
-                        continue;
-                    }
-                    seen.push(k);
-                    for &j in &bins[k] {
-                        if j <= i {
-                            continue;
-                        }
-                        let r = min_image(*p, pos[j], cell);
-                        if r.iter().map(|x| x * x).sum::<f64>() >= cutoff * cutoff
-                            || rng.random::<f64>() > keep
-                        {
-                            continue;
-                        }
-                        let a = 0.2 * (0.5 + rng.random::<f64>());
-                        let kn = a * (0.6 + 0.4 * rng.random::<f64>());
-                        let kt = 0.8 * kn * (0.5 + 0.5 * rng.random::<f64>());
-                        bonds.push(bond(i, j, r, (kn, kt, c0 * a * a * kn, c0 * a * a * kt)));
-                    }
-                }
-            }
+    for_pairs_within(&pos, cell, cutoff, |i, j, r| {
+        if rng.random::<f64>() > keep {
+            return;
         }
-    }
+        let a = 0.2 * (0.5 + rng.random::<f64>());
+        let kn = a * (0.6 + 0.4 * rng.random::<f64>());
+        let kt = 0.8 * kn * (0.5 + 0.5 * rng.random::<f64>());
+        bonds.push(bond(i, j, r, (kn, kt, c0 * a * a * kn, c0 * a * a * kt)));
+    });
     let mut net = network(pos.len(), cell, bonds);
     prune(&mut net);
     net
@@ -280,6 +251,39 @@ pub fn lammps_bridging(alpha: f64, h0: f64, c0: f64) -> BondNetwork {
     let (pos, cell) = lammps_positions();
     let m = Materials::HYDRATE;
     let cutoff = 2.0 + h0;
+    let mut bonds = Vec::new();
+    for_pairs_within(&pos, cell, cutoff, |i, j, r| {
+        let gap = r.iter().map(|x| x * x).sum::<f64>().sqrt() - 2.0;
+        if gap >= h0 {
+            return;
+        }
+        let geom = if gap <= 0.0 {
+            BondGeometry::Contact {
+                b: hertz_radius_from_overlap(-gap),
+            }
+        } else {
+            BondGeometry::Gap { h_m: gap }
+        };
+        let s = bond_stiffness(&FitModel, &m, alpha, geom, c0);
+        let mut bd = bond(i, j, r, (s.kn, s.kt, s.kr, s.kp));
+        bd.geometry = geom;
+        bd.a = s.a;
+        bonds.push(bd);
+    });
+    let mut net = network(pos.len(), cell, bonds);
+    prune(&mut net);
+    net
+}
+
+/// Visit every pair i < j of `pos` (periodic cubic cell of side `cell`) whose minimum-image
+/// centre distance is below `cutoff`, with a cell-list search, calling `f(i, j, r_ij)`.
+/// Pairs come in a fixed order (by i, then by bin), so seeded callers stay reproducible.
+pub fn for_pairs_within(
+    pos: &[[f64; 3]],
+    cell: f64,
+    cutoff: f64,
+    mut f: impl FnMut(usize, usize, [f64; 3]),
+) {
     let nb = ((cell / cutoff).floor() as usize).max(1);
     let side = cell / nb as f64;
     let bin = |p: &[f64; 3]| p.map(|x| ((x / side) as usize).min(nb - 1));
@@ -288,7 +292,6 @@ pub fn lammps_bridging(alpha: f64, h0: f64, c0: f64) -> BondNetwork {
         let b = bin(p);
         bins[b[0] + nb * (b[1] + nb * b[2])].push(g);
     }
-    let mut bonds = Vec::new();
     for (i, p) in pos.iter().enumerate() {
         let b = bin(p);
         let mut seen = Vec::new();
@@ -305,29 +308,12 @@ pub fn lammps_bridging(alpha: f64, h0: f64, c0: f64) -> BondNetwork {
                             continue;
                         }
                         let r = min_image(*p, pos[j], cell);
-                        let d = r.iter().map(|x| x * x).sum::<f64>().sqrt();
-                        let gap = d - 2.0;
-                        if gap >= h0 {
-                            continue;
+                        if r.iter().map(|x| x * x).sum::<f64>() < cutoff * cutoff {
+                            f(i, j, r);
                         }
-                        let geom = if gap <= 0.0 {
-                            BondGeometry::Contact {
-                                b: hertz_radius_from_overlap(-gap),
-                            }
-                        } else {
-                            BondGeometry::Gap { h_m: gap }
-                        };
-                        let s = bond_stiffness(&FitModel, &m, alpha, geom, c0);
-                        let mut bd = bond(i, j, r, (s.kn, s.kt, s.kr, s.kp));
-                        bd.geometry = geom;
-                        bd.a = s.a;
-                        bonds.push(bd);
                     }
                 }
             }
         }
     }
-    let mut net = network(pos.len(), cell, bonds);
-    prune(&mut net);
-    net
 }
