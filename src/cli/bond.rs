@@ -184,11 +184,7 @@ pub fn compute(args: &BondArgs) -> Result<BondReport> {
 pub fn run(args: BondArgs) -> Result<()> {
     let r = compute(&args)?;
     if args.json {
-        println!(
-            "{}",
-            serde_json::to_string(&r).map_err(|e| Error::Numerical(e.to_string()))?
-        );
-        return Ok(());
+        return super::print_json(&r);
     }
     let shape = match (r.gamma, r.delta) {
         (Some(g), _) => format!("gap, γ = h_m R/a² = {g}"),

@@ -1,7 +1,7 @@
 //! `cempack dn`: the Dvorkin-Nur cemented-sand moduli (PHYSICS-NOTES §5).
 
 use super::bond::MaterialArgs;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::estimates::dvorkin_nur::{DnScheme, dvorkin_nur};
 use crate::estimates::{dry_density, velocities_m_s};
 use clap::Args;
@@ -81,11 +81,7 @@ pub fn compute(args: &DnArgs) -> Result<DnReport> {
 pub fn run(args: DnArgs) -> Result<()> {
     let r = compute(&args)?;
     if args.json {
-        println!(
-            "{}",
-            serde_json::to_string(&r).map_err(|e| Error::Numerical(e.to_string()))?
-        );
-        return Ok(());
+        return super::print_json(&r);
     }
     let rows = [
         ("scheme", format!("{}", r.scheme)),

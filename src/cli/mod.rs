@@ -70,3 +70,10 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }
+
+/// Print `value` as one line of compact JSON on stdout (the `--json` output of a command).
+pub(crate) fn print_json<T: serde::Serialize>(value: &T) -> crate::Result<()> {
+    let line = serde_json::to_string(value).map_err(|e| crate::Error::Numerical(e.to_string()))?;
+    println!("{line}");
+    Ok(())
+}
