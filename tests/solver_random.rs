@@ -218,7 +218,7 @@ fn moved_network(net: &cempack::network::BondNetwork, t: f64) -> cempack::networ
 fn galerkin_warm_start_lowers_the_starting_energy() {
     use cempack::solver::assembly::System;
     use cempack::solver::operator::Operator;
-    use cempack::solver::pcg::galerkin_start;
+    use cempack::solver::warm::galerkin_start;
     let net = random_network(3, 0.5, 0.7, 1.0, 4);
     let path: Vec<_> = (0..4).map(|t| moved_network(&net, t as f64)).collect();
     let o = SolveOptions {

@@ -15,6 +15,7 @@ pub mod pcg;
 pub mod precond;
 pub mod report;
 pub mod tensor;
+pub mod warm;
 
 use crate::error::{Error, Result};
 use crate::network::BondNetwork;
@@ -74,7 +75,7 @@ pub struct SolveOptions {
     pub threads: usize,
     /// Warm start (PCG, when a previous solution is given): 0 starts from the previous
     /// solution as it is ("plain"); m ≥ 1 starts from the best combination of the last m
-    /// solutions ([`pcg::galerkin_start`]). At most [`MAX_WARM_HISTORY`].
+    /// solutions ([`warm::galerkin_start`]). At most [`MAX_WARM_HISTORY`].
     #[serde(default = "default_history")]
     pub warm_history: usize,
 }
@@ -235,7 +236,7 @@ pub fn solve(
             }
             let pre = precond::BlockJacobi::from_blocks(&diag);
             if opts.warm_history >= 1 {
-                pcg::galerkin_start(&op, &sys.rhs, &starts, &mut x);
+                warm::galerkin_start(&op, &sys.rhs, &starts, &mut x);
             }
             let o = pcg::solve(&op, &pre, &sys.rhs, &sys.load_scale, &mut x, opts, cancel)?;
             (o.iterations, o.rel_residual, o.converged, o.floppy_modes)
