@@ -4,6 +4,7 @@ use crate::bond::BondModelKind;
 use crate::error::{Error, Result};
 use crate::network::Morphology;
 use crate::scenario::{Engine, Fidelity, PackSource, Report, Samples, Scenario};
+use crate::solver::Preconditioner;
 use clap::Args;
 use std::path::PathBuf;
 
@@ -66,6 +67,10 @@ pub struct SolveArgs {
     /// Relative residual of the solve (default 1e-8).
     #[arg(long)]
     pub tol: Option<f64>,
+    /// PCG preconditioner: auto (default: two-level when the bonds have angular
+    /// stiffness, else block-jacobi), block-jacobi or two-level.
+    #[arg(long, value_name = "NAME")]
+    pub precond: Option<String>,
     /// Estimates only (network statistics, Voigt, Reuss, Dvorkin-Nur): no solve.
     #[arg(long)]
     pub instant: bool,
@@ -161,7 +166,11 @@ pub fn run(a: SolveArgs) -> Result<()> {
     } else {
         Fidelity::OneSample { tol: s.tol }
     };
-    let r = Engine::new().evaluate(&s, level, None)?;
+    let mut engine = Engine::new();
+    if let Some(p) = &a.precond {
+        engine.set_preconditioner(parse_precond(p)?);
+    }
+    let r = engine.evaluate(&s, level, None)?;
     if a.json {
         let t = serde_json::to_string_pretty(&r)
             .map_err(|e| Error::Numerical(format!("cannot print JSON: {e}")))?;
@@ -170,6 +179,20 @@ pub fn run(a: SolveArgs) -> Result<()> {
         print_report(&s, &r);
     }
     Ok(())
+}
+
+/// `--precond` value.
+pub fn parse_precond(p: &str) -> Result<Preconditioner> {
+    match p {
+        "auto" => Ok(Preconditioner::Auto),
+        "block-jacobi" => Ok(Preconditioner::BlockJacobi),
+        "two-level" => Ok(Preconditioner::TwoLevel),
+        _ => Err(Error::param(
+            "precond",
+            p,
+            "one of auto, block-jacobi, two-level",
+        )),
+    }
 }
 
 fn get(r: &Report, key: &str) -> Option<f64> {

@@ -61,6 +61,8 @@ pub struct Engine {
     packs: HashMap<(String, usize), PackEntry>,
     /// Previous solutions combined by the warm start ([`SolveOptions::warm_history`]).
     warm_history: usize,
+    /// PCG preconditioner of every solve ([`SolveOptions::preconditioner`]).
+    preconditioner: solver::Preconditioner,
 }
 
 impl Default for Engine {
@@ -68,6 +70,7 @@ impl Default for Engine {
         Engine {
             packs: HashMap::new(),
             warm_history: solver::WARM_HISTORY,
+            preconditioner: solver::Preconditioner::default(),
         }
     }
 }
@@ -82,6 +85,11 @@ impl Engine {
     /// For measurements; out-of-range values are rejected by the next solve.
     pub fn set_warm_history(&mut self, m: usize) {
         self.warm_history = m;
+    }
+
+    /// Choose the PCG preconditioner of later solves (default [`solver::Preconditioner::Auto`]).
+    pub fn set_preconditioner(&mut self, p: solver::Preconditioner) {
+        self.preconditioner = p;
     }
 
     /// Forget every cache.
@@ -197,6 +205,7 @@ impl Engine {
     ) -> crate::Result<(SampleValues, Option<SolverReport>, Vec<String>)> {
         let model = sc.model.build();
         let warm_history = self.warm_history;
+        let preconditioner = self.preconditioner;
         let e = self.entry(&sc.source, sample)?;
         let (net, stats) = e
             .builder
@@ -224,6 +233,7 @@ impl Engine {
             let opts = SolveOptions {
                 tol,
                 warm_history,
+                preconditioner,
                 ..SolveOptions::default()
             };
             let sol = solver::solve(&net, &opts, e.warm.as_ref(), cancel)?;

@@ -7,10 +7,12 @@
 //! [`floppy`].
 
 pub mod assembly;
+pub mod coarse;
 pub mod direct;
 pub mod floppy;
 pub mod kernel;
 pub mod operator;
+pub mod passes;
 pub mod pcg;
 pub mod precond;
 pub mod report;
@@ -29,7 +31,8 @@ use tensor::{Isotropic, Voigt};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum Method {
-    /// Block-Jacobi preconditioned conjugate gradients ([`pcg`]).
+    /// Preconditioned conjugate gradients ([`pcg`]; preconditioner
+    /// [`SolveOptions::preconditioner`]).
     #[default]
     Pcg,
     /// Sparse Cholesky (faer) with pinning and a tiny shift ([`direct`]).
@@ -40,8 +43,50 @@ impl Method {
     /// Lowercase name, as in reports.
     pub fn name(self) -> &'static str {
         match self {
-            Method::Pcg => "pcg-block-jacobi",
+            Method::Pcg => "pcg",
             Method::Direct => "direct-cholesky",
+        }
+    }
+}
+
+/// Preconditioner of the PCG path.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "kebab-case")]
+pub enum Preconditioner {
+    /// [`Preconditioner::TwoLevel`] when the bonds carry angular stiffness (c0 > 0),
+    /// [`Preconditioner::BlockJacobi`] otherwise: with k_r = k_p = 0 the slow modes are
+    /// the grains' soft rolling mechanisms, which rigid aggregates do not represent, and the
+    /// coarse level only adds cost (measured in benches/solver.rs `-- --precond`).
+    #[default]
+    Auto,
+    /// The (pseudo-)inverse of each grain's 6×6 diagonal block ([`precond`]).
+    BlockJacobi,
+    /// Block-Jacobi plus a coarse correction with the rigid-body modes of grain aggregates
+    /// ([`coarse`]).
+    TwoLevel,
+}
+
+impl Preconditioner {
+    /// Name in reports: "auto", "block-jacobi" or "two-level".
+    pub fn name(self) -> &'static str {
+        match self {
+            Preconditioner::Auto => "auto",
+            Preconditioner::BlockJacobi => "block-jacobi",
+            Preconditioner::TwoLevel => "two-level",
+        }
+    }
+
+    /// The preconditioner [`Preconditioner::Auto`] stands for on `elements`.
+    pub fn resolve(self, elements: &[assembly::Element]) -> Preconditioner {
+        match self {
+            Preconditioner::Auto => {
+                if elements.iter().any(|e| e.kr > 0.0 || e.kp > 0.0) {
+                    Preconditioner::TwoLevel
+                } else {
+                    Preconditioner::BlockJacobi
+                }
+            }
+            p => p,
         }
     }
 }
@@ -78,6 +123,13 @@ pub struct SolveOptions {
     /// solutions ([`warm::galerkin_start`]). At most [`MAX_WARM_HISTORY`].
     #[serde(default = "default_history")]
     pub warm_history: usize,
+    /// Preconditioner of PCG.
+    #[serde(default)]
+    pub preconditioner: Preconditioner,
+    /// Aggregate grid of the two-level preconditioner: boxes a side (0 = from N, see
+    /// [`coarse::default_boxes`]).
+    #[serde(default)]
+    pub coarse_boxes: usize,
 }
 
 /// Previous solutions the default warm start combines.
@@ -103,6 +155,8 @@ impl Default for SolveOptions {
             shift: 0.0,
             threads: 1,
             warm_history: WARM_HISTORY,
+            preconditioner: Preconditioner::default(),
+            coarse_boxes: 0,
         }
     }
 }
@@ -110,7 +164,7 @@ impl Default for SolveOptions {
 /// What the solver did: the `solver` object of `cempack solve --json`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SolverReport {
-    /// "pcg-block-jacobi", "direct-cholesky" or "none" (nothing to solve).
+    /// "pcg-two-level", "pcg-block-jacobi", "direct-cholesky" or "none" (nothing to solve).
     pub method: String,
     pub iterations: usize,
     /// Largest true relative residual over the 6 strains, dimensionless.
@@ -216,6 +270,7 @@ pub fn solve(
         .first()
         .cloned()
         .unwrap_or_else(|| vec![[0.0; 36]; n]);
+    let mut used = Preconditioner::BlockJacobi;
     let (iterations, rel_residual, converged, floppy_modes) = match opts.method {
         Method::Pcg => {
             let mut op = operator::Operator::with(
@@ -235,10 +290,31 @@ pub fn solve(
                 }
             }
             let pre = precond::BlockJacobi::from_blocks(&diag);
+            let coarse = match opts.preconditioner.resolve(&sys.elements) {
+                Preconditioner::TwoLevel => {
+                    let boxes = (opts.coarse_boxes > 0).then_some(opts.coarse_boxes);
+                    coarse::Coarse::new(&op, sys.volume.cbrt(), boxes)
+                }
+                _ => None,
+            };
             if opts.warm_history >= 1 {
                 warm::galerkin_start(&op, &sys.rhs, &starts, &mut x);
             }
-            let o = pcg::solve(&op, &pre, &sys.rhs, &sys.load_scale, &mut x, opts, cancel)?;
+            let o = pcg::solve_with(
+                &op,
+                &pre,
+                coarse.as_ref(),
+                &sys.rhs,
+                &sys.load_scale,
+                &mut x,
+                opts,
+                cancel,
+            )?;
+            used = if coarse.is_some() {
+                Preconditioner::TwoLevel
+            } else {
+                Preconditioner::BlockJacobi
+            };
             (o.iterations, o.rel_residual, o.converged, o.floppy_modes)
         }
         Method::Direct => {
@@ -272,7 +348,10 @@ pub fn solve(
         iso: tensor::isotropic(&c),
         tensor: c,
         report: SolverReport {
-            method: opts.method.name().to_string(),
+            method: match opts.method {
+                Method::Pcg => format!("pcg-{}", used.name()),
+                Method::Direct => opts.method.name().to_string(),
+            },
             iterations,
             rel_residual,
             time_ms: t0.elapsed().as_secs_f64() * 1e3,

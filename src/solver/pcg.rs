@@ -2,13 +2,15 @@
 //!
 //! The 6 systems K x_m = b_m share one matrix: each iteration does one matrix-free product
 //! on all 6 vectors ([`Operator`]), while every column keeps its own CG coefficients and
-//! stops on its own. The preconditioner is block-Jacobi ([`super::precond`]).
+//! stops on its own. The preconditioner is block-Jacobi ([`super::precond`]), optionally
+//! with the coarse correction of [`super::coarse`] (two-level).
 //!
-//! # Passes per iteration
+//! # Passes per iteration ([`super::passes`])
 //! 1. a = K p, with pᵀ K p accumulated inside the bond kernel (no separate dot product);
-//! 2. one pass over the grains: x += α p, r −= α a, z = M⁺ r, and the sums r·r, r·z, Σ z
-//!    and Σ r (for the projection of the translations);
-//! 3. p = (z − z̄) + β p.
+//! 2. one pass over the grains: x += α p, r −= α a, z = D⁺ r, and the sums r·r, r·z, Σ z
+//!    and Σ r (for the projection of the translations); two-level: also rc = Pᵀ r, then
+//!    the coarse solve y = K_c⁻¹ rc;
+//! 3. p = (z + P y − z̄) + β p.
 //!
 //! Passes 2 and 3 use the operator's row split ([`Operator::cuts`]), so with two threads
 //! every sum is formed the same way each run (partial sums in a fixed order).
@@ -23,9 +25,9 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::assembly::Block;
-use super::kernel::Isa;
+use super::coarse::{Coarse, coarse_dots};
 use super::operator::Operator;
-use super::precond::apply_block;
+use super::passes::{self, Update};
 use super::{SolveOptions, Translations};
 use crate::error::{Error, Result};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -44,145 +46,6 @@ pub struct PcgOutcome {
     pub rel_residual: f64,
     pub converged: bool,
     pub floppy_modes: usize,
-}
-
-/// Sums of one row range in pass 2.
-#[derive(Clone, Copy, Default)]
-struct Sums {
-    rr: [f64; 6],
-    rz: [f64; 6],
-    /// Σ z and Σ r over the translation entries (dof 0..3 × 6 columns).
-    zsum: [f64; 18],
-    rsum: [f64; 18],
-}
-
-impl Sums {
-    fn add(mut self, o: Sums) -> Sums {
-        for q in 0..6 {
-            self.rr[q] += o.rr[q];
-            self.rz[q] += o.rz[q];
-        }
-        for k in 0..18 {
-            self.zsum[k] += o.zsum[k];
-            self.rsum[k] += o.rsum[k];
-        }
-        self
-    }
-}
-
-/// Pass 2 on one row range.
-#[inline(always)]
-fn update_rows_impl(
-    alpha: &[f64; 6],
-    x: &mut [Block],
-    r: &mut [Block],
-    z: &mut [Block],
-    p: &[Block],
-    ap: &[Block],
-    inv: &[Block],
-) -> Sums {
-    let mut s = Sums::default();
-    let n = x
-        .len()
-        .min(r.len())
-        .min(z.len())
-        .min(p.len())
-        .min(ap.len())
-        .min(inv.len());
-    for g in 0..n {
-        let (xg, rg, pg, ag) = (&mut x[g], &mut r[g], &p[g], &ap[g]);
-        for d in 0..6 {
-            for q in 0..6 {
-                let k = d * 6 + q;
-                xg[k] += alpha[q] * pg[k];
-                rg[k] -= alpha[q] * ag[k];
-                s.rr[q] += rg[k] * rg[k];
-            }
-        }
-        let zg = apply_block(&inv[g], rg);
-        for d in 0..6 {
-            for q in 0..6 {
-                s.rz[q] += rg[d * 6 + q] * zg[d * 6 + q];
-            }
-        }
-        for k in 0..18 {
-            s.zsum[k] += zg[k];
-            s.rsum[k] += rg[k];
-        }
-        z[g] = zg;
-    }
-    s
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn update_rows_avx2(
-    alpha: &[f64; 6],
-    x: &mut [Block],
-    r: &mut [Block],
-    z: &mut [Block],
-    p: &[Block],
-    ap: &[Block],
-    inv: &[Block],
-) -> Sums {
-    update_rows_impl(alpha, x, r, z, p, ap, inv)
-}
-
-/// Pass 2 with the instruction set `isa`.
-#[allow(clippy::too_many_arguments)]
-fn update_rows(
-    isa: Isa,
-    alpha: &[f64; 6],
-    x: &mut [Block],
-    r: &mut [Block],
-    z: &mut [Block],
-    p: &[Block],
-    ap: &[Block],
-    inv: &[Block],
-) -> Sums {
-    #[cfg(target_arch = "x86_64")]
-    if isa.is_avx2_fma() {
-        // SAFETY: `is_avx2_fma` checked the CPU features at run time.
-        return unsafe { update_rows_avx2(alpha, x, r, z, p, ap, inv) };
-    }
-    let _ = isa;
-    update_rows_impl(alpha, x, r, z, p, ap, inv)
-}
-
-/// Pass 3 on one row range: p = (z − shift) + β p.
-#[inline(always)]
-fn direction_rows_impl(beta: &[f64; 6], shift: &[f64; 18], p: &mut [Block], z: &[Block]) {
-    for (pg, zg) in p.iter_mut().zip(z) {
-        for d in 0..3 {
-            for q in 0..6 {
-                let k = d * 6 + q;
-                pg[k] = (zg[k] - shift[k]) + beta[q] * pg[k];
-            }
-        }
-        for d in 3..6 {
-            for q in 0..6 {
-                let k = d * 6 + q;
-                pg[k] = zg[k] + beta[q] * pg[k];
-            }
-        }
-    }
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-fn direction_rows_avx2(beta: &[f64; 6], shift: &[f64; 18], p: &mut [Block], z: &[Block]) {
-    direction_rows_impl(beta, shift, p, z)
-}
-
-/// Pass 3 with the instruction set `isa`.
-fn direction_rows(isa: Isa, beta: &[f64; 6], shift: &[f64; 18], p: &mut [Block], z: &[Block]) {
-    #[cfg(target_arch = "x86_64")]
-    if isa.is_avx2_fma() {
-        // SAFETY: `is_avx2_fma` checked the CPU features at run time.
-        return unsafe { direction_rows_avx2(beta, shift, p, z) };
-    }
-    let _ = isa;
-    direction_rows_impl(beta, shift, p, z)
 }
 
 fn dots(a: &[Block], b: &[Block]) -> [f64; 6] {
@@ -251,6 +114,45 @@ pub fn solve(
     opts: &SolveOptions,
     cancel: Option<&AtomicBool>,
 ) -> Result<PcgOutcome> {
+    solve_with(a, pre, None, b, load_scale, x, opts, cancel)
+}
+
+/// z += P K_c⁻¹ Pᵀ r (the coarse correction of [`super::coarse`]), with its share of the
+/// sums r·z and Σ z (translations) added to `rz` and `zsum`.
+fn coarse_correct(
+    c: &Coarse,
+    r: &[Block],
+    z: &mut [Block],
+    rz: &mut [f64; 6],
+    zsum: &mut [f64; 18],
+) {
+    let rc = c.restrict(r);
+    let mut yc = rc.clone();
+    c.solve(&mut yc);
+    let add = coarse_dots(&rc, &yc);
+    for q in 0..6 {
+        rz[q] += add[q];
+    }
+    let ts = c.translation_sum(&yc);
+    for k in 0..18 {
+        zsum[k] += ts[k];
+    }
+    c.prolong_add(&yc, z);
+}
+
+/// [`solve`] with the two-level preconditioner M⁻¹ = D⁺ + P K_c⁻¹ Pᵀ when `coarse` is
+/// given (block-Jacobi `pre` alone otherwise).
+#[allow(clippy::too_many_arguments)]
+pub fn solve_with(
+    a: &Operator,
+    pre: &BlockJacobi,
+    coarse: Option<&Coarse>,
+    b: &[Block],
+    load_scale: &[f64; 6],
+    x: &mut [Block],
+    opts: &SolveOptions,
+    cancel: Option<&AtomicBool>,
+) -> Result<PcgOutcome> {
     let n = a.n;
     let how = opts.translations;
     // Start from the handled subspace: translations are null modes, so this changes nothing.
@@ -285,6 +187,9 @@ pub fn solve(
     let mut r = residual(a, &bm, x, how);
     let mut z = vec![[0.0; 36]; n];
     pre.apply(&r, &mut z);
+    if let Some(c) = coarse {
+        coarse_correct(c, &r, &mut z, &mut [0.0; 6], &mut [0.0; 18]);
+    }
     constrain(&mut z, how);
     let mut p = z.clone();
     let mut rz = dots(&r, &z);
@@ -312,19 +217,86 @@ pub fn solve(
                 active[q] = false;
             }
         }
-        // Pass 2.
+        // Pass 2 (with the restriction rc = Pᵀ r of the two-level preconditioner).
+        let mut rc = coarse.map(|c| c.zeros());
+        let rows = coarse.map(|c| c.rows());
         let mut s = if cuts.len() == 2 {
             let m = cuts[1].0;
             let (x0, x1) = x.split_at_mut(m);
             let (r0, r1) = r.split_at_mut(m);
             let (z0, z1) = z.split_at_mut(m);
+            let mut rc1 = coarse.map(|c| c.zeros());
+            let (rows0, rows1) = match rows {
+                Some(rw) => {
+                    let (a, b) = rw.split_at(m);
+                    (Some(a), Some(b))
+                }
+                None => (None, None),
+            };
+            let u0 = Update {
+                x: x0,
+                r: r0,
+                z: z0,
+                p: &p[..m],
+                ap: &ap[..m],
+                inv: &pre.inv[..m],
+                coarse: rows0.zip(rc.as_deref_mut()),
+            };
+            let u1 = Update {
+                x: x1,
+                r: r1,
+                z: z1,
+                p: &p[m..],
+                ap: &ap[m..],
+                inv: &pre.inv[m..],
+                coarse: rows1.zip(rc1.as_deref_mut()),
+            };
             let (s0, s1) = rayon::join(
-                || update_rows(a.isa, &alpha, x0, r0, z0, &p[..m], &ap[..m], &pre.inv[..m]),
-                || update_rows(a.isa, &alpha, x1, r1, z1, &p[m..], &ap[m..], &pre.inv[m..]),
+                || passes::update(a.isa, &alpha, u0),
+                || passes::update(a.isa, &alpha, u1),
             );
-            s0.add(s1)
+            if let (Some(c0), Some(c1)) = (rc.as_mut(), rc1.as_ref()) {
+                for (u, v) in c0.iter_mut().zip(c1) {
+                    for k in 0..36 {
+                        u[k] += v[k];
+                    }
+                }
+            }
+            s0.plus(s1)
         } else {
-            update_rows(a.isa, &alpha, x, &mut r, &mut z, &p, &ap, &pre.inv)
+            let u = Update {
+                x,
+                r: &mut r,
+                z: &mut z,
+                p: &p,
+                ap: &ap,
+                inv: &pre.inv,
+                coarse: rows.zip(rc.as_deref_mut()),
+            };
+            passes::update(a.isa, &alpha, u)
+        };
+        // Coarse solve: r·(P y) = rcᵀ y and Σ (P y) on the translations enter the sums now;
+        // P y itself is added in pass 3 (or here, when the pinning needs z₀).
+        let yc = match (coarse, rc) {
+            (Some(c), Some(rc)) => {
+                let mut y = rc.clone();
+                c.solve(&mut y);
+                let add = coarse_dots(&rc, &y);
+                let ts = c.translation_sum(&y);
+                for q in 0..6 {
+                    s.rz[q] += add[q];
+                }
+                for k in 0..18 {
+                    s.zsum[k] += ts[k];
+                }
+                if how == Translations::Pin {
+                    c.prolong_add(&y, &mut z);
+                    None
+                } else {
+                    Some(y)
+                }
+            }
+            _ => None,
         };
         let mut shift = [0.0; 18];
         match how {
@@ -356,15 +328,23 @@ pub fn solve(
             }
         }
         // Pass 3.
+        let pro = rows.zip(yc.as_deref());
         if cuts.len() == 2 {
             let m = cuts[1].0;
             let (p0, p1) = p.split_at_mut(m);
+            let (pro0, pro1) = match pro {
+                Some((rw, y)) => {
+                    let (a, b) = rw.split_at(m);
+                    (Some((a, y)), Some((b, y)))
+                }
+                None => (None, None),
+            };
             rayon::join(
-                || direction_rows(a.isa, &beta, &shift, p0, &z[..m]),
-                || direction_rows(a.isa, &beta, &shift, p1, &z[m..]),
+                || passes::direction(a.isa, &beta, &shift, p0, &z[..m], pro0),
+                || passes::direction(a.isa, &beta, &shift, p1, &z[m..], pro1),
             );
         } else {
-            direction_rows(a.isa, &beta, &shift, &mut p, &z);
+            passes::direction(a.isa, &beta, &shift, &mut p, &z, pro);
         }
         rz = s.rz;
     }

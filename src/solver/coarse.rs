@@ -1,0 +1,411 @@
+//! Coarse level of the two-level preconditioner: rigid-body modes of grain aggregates.
+//!
+//! Block-Jacobi ([`super::precond`]) damps the short-wavelength error well but the long
+//! waves (errors that vary smoothly over the cell) only slowly: its iteration count grows
+//! with the cell size in grains. A coarse space that represents those waves removes that
+//! growth. Here the coarse space is that of aggregation multigrid for elasticity (Vaněk,
+//! Mandel & Brezina, Computing 56, 1996, unsmoothed): the kept grains are grouped into
+//! compact aggregates A (the grains whose centres lie in one box of an m × m × m grid
+//! of the periodic cell), and each aggregate carries its 6 rigid-body motions,
+//!
+//! $$u_g = t_A + \omega_A \times d_g,\qquad \theta_g = \omega_A,\qquad d_g = x_g - c_A ,$$
+//!
+//! with c_A the centroid of the aggregate's grains. A rigid motion deforms no bond inside
+//! the aggregate (δu = ω × r + ℓ n × 2ω = 0 with ℓ = |r|/2), so only bonds between two
+//! aggregates enter the coarse matrix K_c = Pᵀ K P (6 n_A × 6 n_A, dense).
+//!
+//! The preconditioner is additive: M⁻¹ r = D⁺ r + P K_c⁻¹ Pᵀ r, symmetric and positive
+//! semi-definite, so PCG stays CG. K_c is singular along the global translations (and along
+//! any free rigid motion of an aggregate, e.g. one hanging on a single bond with c0 = 0):
+//! it is factored after diagonal scaling with a relative shift [`COARSE_SHIFT`]. A null
+//! mode of K_c is a null mode of K, which the loads never excite, so the shift only bounds
+//! the round-off the coarse solve may put into such modes (the global translations are
+//! projected out afterwards anyway).
+//!
+//! # Cost
+//! Set-up: grain positions from the bond branch vectors (a spanning tree), the aggregate
+//! grid, K_c from the inter-aggregate bonds, and one dense Cholesky factorisation
+//! ((6 n_A)³/3 flops). Per iteration: Pᵀ r and P y (about 100 flops per grain and strain
+//! column each) and two triangular solves with 6 columns.
+
+// Index loops over the 6 strain columns and 6 dofs mirror the formulas.
+#![allow(clippy::needless_range_loop)]
+
+use super::assembly::Block;
+use super::kernel::BondOp;
+use super::operator::Operator;
+use faer::linalg::cholesky::llt::factor::{LltRegularization, cholesky_in_place};
+use faer::linalg::triangular_solve::{
+    solve_lower_triangular_in_place, solve_upper_triangular_in_place,
+};
+use faer::{Mat, Par};
+
+/// Relative shift of the diagonally scaled coarse matrix (see the module docs).
+pub const COARSE_SHIFT: f64 = 1e-8;
+
+/// Target number of grains per aggregate: the grid has m = round(∛(N / target)) boxes a
+/// side, at least 2 and at most [`MAX_BOXES`].
+pub const AGGREGATE_TARGET: f64 = 64.0;
+
+/// Largest number of boxes a side (the coarse matrix is dense: 6 m³ unknowns).
+pub const MAX_BOXES: usize = 5;
+
+/// The coarse level: aggregates, offsets and the factored coarse matrix.
+#[derive(Clone, Debug)]
+pub struct Coarse {
+    /// Aggregate of each row.
+    agg: Vec<u32>,
+    /// d_g = x_g − c_A of each row, in R.
+    offset: Vec<[f64; 3]>,
+    /// Grains per aggregate.
+    count: Vec<f64>,
+    /// Diagonal scaling of the coarse unknowns (1/√(K_c)_kk, 0 for an unloaded unknown).
+    scale: Vec<f64>,
+    /// Lower Cholesky factor of S K_c S + ε I.
+    l: Mat<f64>,
+}
+
+/// Coarse right-hand side or solution: one 6×6 block per aggregate, `[dof * 6 + strain]`
+/// with dofs (t, ω).
+pub type CoarseVec = Vec<Block>;
+
+impl Coarse {
+    /// Build the coarse level of operator `a` on a periodic cubic cell of side `cell` (R)
+    /// with m boxes a side (`None`: from [`AGGREGATE_TARGET`]). `None` if there are fewer
+    /// than 2 aggregates (no coarse level is useful).
+    pub fn new(a: &Operator, cell: f64, boxes: Option<usize>) -> Option<Coarse> {
+        let n = a.n;
+        let m = boxes.unwrap_or_else(|| default_boxes(n));
+        if n < 2 || m < 2 || cell.is_nan() || cell <= 0.0 {
+            return None;
+        }
+        let pos = positions(n, &a.bonds, cell);
+        let side = cell / m as f64;
+        let cell_of = |x: f64| ((x / side) as usize).min(m - 1);
+        let mut box_id = vec![u32::MAX; m * m * m];
+        let mut agg = Vec::with_capacity(n);
+        let mut n_agg = 0usize;
+        for p in &pos {
+            let b = cell_of(p[0]) + m * (cell_of(p[1]) + m * cell_of(p[2]));
+            if box_id[b] == u32::MAX {
+                box_id[b] = n_agg as u32;
+                n_agg += 1;
+            }
+            agg.push(box_id[b]);
+        }
+        if n_agg < 2 {
+            return None;
+        }
+        let mut count = vec![0.0; n_agg];
+        let mut centre = vec![[0.0; 3]; n_agg];
+        for (p, &g) in pos.iter().zip(&agg) {
+            count[g as usize] += 1.0;
+            for k in 0..3 {
+                centre[g as usize][k] += p[k];
+            }
+        }
+        for (c, &w) in centre.iter_mut().zip(&count) {
+            *c = c.map(|v| v / w);
+        }
+        let offset: Vec<[f64; 3]> = pos
+            .iter()
+            .zip(&agg)
+            .map(|(p, &g)| std::array::from_fn(|k| p[k] - centre[g as usize][k]))
+            .collect();
+        let nc = 6 * n_agg;
+        let mut kc = Mat::<f64>::zeros(nc, nc);
+        for b in &a.bonds {
+            let (gi, gj) = (agg[b.i as usize] as usize, agg[b.j as usize] as usize);
+            if gi == gj {
+                continue;
+            }
+            add_bond(
+                &mut kc,
+                b,
+                gi,
+                gj,
+                &offset[b.i as usize],
+                &offset[b.j as usize],
+            );
+        }
+        if a.shift != 0.0 {
+            // Pᵀ (s I) P = s Σ_g [[I, 0], [0, I + |d|² I − d dᵀ]] (Σ d_g = 0 per aggregate).
+            for (g, d) in agg.iter().zip(&offset) {
+                let o = 6 * *g as usize;
+                let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+                for r in 0..3 {
+                    kc[(o + r, o + r)] += a.shift;
+                    for c in 0..3 {
+                        let id = if r == c { 1.0 + d2 } else { 0.0 };
+                        kc[(o + 3 + r, o + 3 + c)] += a.shift * (id - d[r] * d[c]);
+                    }
+                }
+            }
+        }
+        let scale: Vec<f64> = (0..nc)
+            .map(|k| {
+                let d = kc[(k, k)];
+                if d > 0.0 && d.is_finite() {
+                    1.0 / d.sqrt()
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let mut shift = COARSE_SHIFT;
+        loop {
+            let mut l = Mat::<f64>::from_fn(nc, nc, |r, c| {
+                let v = if r >= c {
+                    kc[(r, c)] * scale[r] * scale[c]
+                } else {
+                    0.0
+                };
+                if r == c { v + shift } else { v }
+            });
+            let mut mem = faer::dyn_stack::MemBuffer::new(
+                faer::linalg::cholesky::llt::factor::cholesky_in_place_scratch::<f64>(
+                    nc,
+                    Par::Seq,
+                    Default::default(),
+                ),
+            );
+            let stack = faer::dyn_stack::MemStack::new(&mut mem);
+            let reg = LltRegularization {
+                dynamic_regularization_delta: 0.0,
+                dynamic_regularization_epsilon: 0.0,
+            };
+            if cholesky_in_place(l.as_mut(), reg, Par::Seq, stack, Default::default()).is_ok() {
+                for c in 0..nc {
+                    for r in 0..c {
+                        l[(r, c)] = 0.0;
+                    }
+                }
+                return Some(Coarse {
+                    agg,
+                    offset,
+                    count,
+                    scale,
+                    l,
+                });
+            }
+            // Round-off made a pivot non-positive: a larger shift (still a valid
+            // preconditioner, only a weaker coarse correction of near-null modes).
+            shift *= 100.0;
+            if shift > 1e-2 {
+                return None;
+            }
+        }
+    }
+
+    /// Number of aggregates.
+    pub fn n_aggregates(&self) -> usize {
+        self.count.len()
+    }
+
+    /// The aggregate and offset of every row (for the passes of [`super::pcg`] that fuse
+    /// the restriction and the prolongation into their loops).
+    pub fn rows(&self) -> Rows<'_> {
+        Rows {
+            agg: &self.agg,
+            offset: &self.offset,
+        }
+    }
+
+    /// A zero coarse vector.
+    pub fn zeros(&self) -> CoarseVec {
+        vec![[0.0; 36]; self.count.len()]
+    }
+
+    /// rc = Pᵀ r: per aggregate, the net force Σ r_u and the net moment Σ (d × r_u + r_θ).
+    pub fn restrict(&self, r: &[Block]) -> CoarseVec {
+        let mut rc = self.zeros();
+        for ((rg, &a), d) in r.iter().zip(&self.agg).zip(&self.offset) {
+            restrict_row(&mut rc[a as usize], d, rg);
+        }
+        rc
+    }
+
+    /// y = (S K_c S + ε I)⁻¹-scaled solve of K_c y = rc, in place.
+    pub fn solve(&self, rc: &mut CoarseVec) {
+        let nc = self.scale.len();
+        let mut m = Mat::<f64>::from_fn(nc, 6, |k, q| rc[k / 6][(k % 6) * 6 + q] * self.scale[k]);
+        solve_lower_triangular_in_place(self.l.as_ref(), m.as_mut(), Par::Seq);
+        solve_upper_triangular_in_place(self.l.transpose(), m.as_mut(), Par::Seq);
+        for k in 0..nc {
+            for q in 0..6 {
+                rc[k / 6][(k % 6) * 6 + q] = m[(k, q)] * self.scale[k];
+            }
+        }
+    }
+
+    /// z += P y: u_g += t + ω × d_g, θ_g += ω.
+    pub fn prolong_add(&self, y: &CoarseVec, z: &mut [Block]) {
+        for ((zg, &a), d) in z.iter_mut().zip(&self.agg).zip(&self.offset) {
+            prolong_row_add(zg, d, &y[a as usize]);
+        }
+    }
+
+    /// Σ_g of the translation entries of P y (dof 0..3 × 6 columns): Σ_A n_A t_A, since
+    /// the offsets of an aggregate sum to zero.
+    pub fn translation_sum(&self, y: &CoarseVec) -> [f64; 18] {
+        let mut s = [0.0; 18];
+        for (c, &w) in y.iter().zip(&self.count) {
+            for k in 0..18 {
+                s[k] += w * c[k];
+            }
+        }
+        s
+    }
+}
+
+/// Aggregate and offset d_g of each row of a range (see [`Coarse::rows`]).
+#[derive(Clone, Copy, Debug)]
+pub struct Rows<'a> {
+    pub agg: &'a [u32],
+    pub offset: &'a [[f64; 3]],
+}
+
+impl<'a> Rows<'a> {
+    /// The rows before and from `m`.
+    pub fn split_at(self, m: usize) -> (Rows<'a>, Rows<'a>) {
+        let (a0, a1) = self.agg.split_at(m);
+        let (o0, o1) = self.offset.split_at(m);
+        (
+            Rows {
+                agg: a0,
+                offset: o0,
+            },
+            Rows {
+                agg: a1,
+                offset: o1,
+            },
+        )
+    }
+}
+
+/// c += P_gᵀ r_g for one grain with offset `d`.
+#[inline(always)]
+pub fn restrict_row(c: &mut Block, d: &[f64; 3], rg: &Block) {
+    for q in 0..6 {
+        let (fx, fy, fz) = (rg[q], rg[6 + q], rg[12 + q]);
+        c[q] += fx;
+        c[6 + q] += fy;
+        c[12 + q] += fz;
+        c[18 + q] += d[1] * fz - d[2] * fy + rg[18 + q];
+        c[24 + q] += d[2] * fx - d[0] * fz + rg[24 + q];
+        c[30 + q] += d[0] * fy - d[1] * fx + rg[30 + q];
+    }
+}
+
+/// zg += P_g c for one grain with offset `d` (u += t + ω × d, θ += ω).
+#[inline(always)]
+pub fn prolong_row_add(zg: &mut Block, d: &[f64; 3], c: &Block) {
+    for q in 0..6 {
+        let (wx, wy, wz) = (c[18 + q], c[24 + q], c[30 + q]);
+        zg[q] += c[q] + wy * d[2] - wz * d[1];
+        zg[6 + q] += c[6 + q] + wz * d[0] - wx * d[2];
+        zg[12 + q] += c[12 + q] + wx * d[1] - wy * d[0];
+        zg[18 + q] += wx;
+        zg[24 + q] += wy;
+        zg[30 + q] += wz;
+    }
+}
+
+/// Per-column dot products of two coarse vectors (rcᵀ y = rᵀ P y).
+pub fn coarse_dots(a: &CoarseVec, b: &CoarseVec) -> [f64; 6] {
+    let mut s = [0.0; 6];
+    for (x, y) in a.iter().zip(b) {
+        for k in 0..36 {
+            s[k % 6] += x[k] * y[k];
+        }
+    }
+    s
+}
+
+/// Boxes a side for `n` grains.
+pub fn default_boxes(n: usize) -> usize {
+    ((n as f64 / AGGREGATE_TARGET).cbrt().round() as usize).clamp(2, MAX_BOXES)
+}
+
+/// Grain centres (R, wrapped into [0, cell)³) rebuilt from the branch vectors: breadth-first
+/// over the bonds, x_j = x_i + r_ij (r = 2ℓ n from i to j). Each connected component starts
+/// at the origin; the positions are the true ones up to a translation per component.
+fn positions(n: usize, bonds: &[BondOp], cell: f64) -> Vec<[f64; 3]> {
+    let mut adj: Vec<Vec<(u32, [f64; 3])>> = vec![Vec::new(); n];
+    for b in bonds {
+        let r = b.n.map(|v| 2.0 * b.l * v);
+        adj[b.i as usize].push((b.j, r));
+        adj[b.j as usize].push((b.i, r.map(|v| -v)));
+    }
+    let mut pos = vec![[0.0; 3]; n];
+    let mut seen = vec![false; n];
+    let mut queue = Vec::with_capacity(n);
+    for start in 0..n {
+        if seen[start] {
+            continue;
+        }
+        seen[start] = true;
+        queue.clear();
+        queue.push(start);
+        let mut head = 0;
+        while head < queue.len() {
+            let g = queue[head];
+            head += 1;
+            for &(h, r) in &adj[g] {
+                let h = h as usize;
+                if !seen[h] {
+                    seen[h] = true;
+                    pos[h] = std::array::from_fn(|k| pos[g][k] + r[k]);
+                    queue.push(h);
+                }
+            }
+        }
+    }
+    for p in pos.iter_mut() {
+        *p = p.map(|v| v.rem_euclid(cell).min(cell * (1.0 - f64::EPSILON)));
+    }
+    pos
+}
+
+/// Add the coarse blocks of one inter-aggregate bond: with C_i = B_i P_i = [[−I, [d_i + ℓn]×],
+/// [0, −I]] and C_j = B_j P_j = [[I, [ℓn − d_j]×], [0, I]], K_c[a, b] += C_aᵀ D C_b.
+fn add_bond(kc: &mut Mat<f64>, b: &BondOp, gi: usize, gj: usize, di: &[f64; 3], dj: &[f64; 3]) {
+    let n = b.n;
+    let ci = cmat(-1.0, std::array::from_fn(|k| di[k] + b.l * n[k]));
+    let cj = cmat(1.0, std::array::from_fn(|k| b.l * n[k] - dj[k]));
+    // D C for each end.
+    let mut d = [0.0; 36];
+    for r in 0..3 {
+        for c in 0..3 {
+            let nn = n[r] * n[c];
+            let id = if r == c { 1.0 } else { 0.0 };
+            d[r * 6 + c] = b.kn * nn + b.kt * (id - nn);
+            d[(r + 3) * 6 + c + 3] = b.kp * nn + b.kr * (id - nn);
+        }
+    }
+    for (ga, ca) in [(gi, &ci), (gj, &cj)] {
+        for (gb, cb) in [(gi, &ci), (gj, &cj)] {
+            let blk = super::assembly::at_m_b(ca, &d, cb);
+            let (oa, ob) = (6 * ga, 6 * gb);
+            for r in 0..6 {
+                for c in 0..6 {
+                    kc[(oa + r, ob + c)] += blk[r * 6 + c];
+                }
+            }
+        }
+    }
+}
+
+/// [[s I, [v]×], [0, s I]] (row-major), [v]× θ = v × θ.
+fn cmat(s: f64, v: [f64; 3]) -> Block {
+    let x = [[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]];
+    let mut m = [0.0; 36];
+    for r in 0..3 {
+        m[r * 6 + r] = s;
+        m[(r + 3) * 6 + r + 3] = s;
+        for c in 0..3 {
+            m[r * 6 + c + 3] = x[r][c];
+        }
+    }
+    m
+}
