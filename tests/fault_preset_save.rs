@@ -119,3 +119,75 @@ fn killed_first_save_leaves_no_preset_at_all() {
         );
     }
 }
+
+/// Set the modification time of `dir/name` to `secs` seconds ago.
+fn age(dir: &Path, name: &str, secs: u64) {
+    let f = std::fs::File::options()
+        .write(true)
+        .open(dir.join(name))
+        .unwrap();
+    let t = std::time::SystemTime::now() - std::time::Duration::from_secs(secs);
+    f.set_modified(t).unwrap();
+}
+
+/// The orphan temporaries of p.ron (`.p.ron.<6 random>.tmp`) in `dir`, sorted.
+fn orphans_of_p(dir: &Path) -> Vec<String> {
+    names_in(dir)
+        .into_iter()
+        .filter(|n| n.starts_with(".p.ron.") && n.ends_with(".tmp") && n.len() == 17)
+        .collect()
+}
+
+/// A user who killed a save does not want the litter forever: the next successful save of
+/// the same preset removes its orphan once it is a minute old (`preset::STALE_TMP_AGE`),
+/// but not a younger one (it could be another process's save in progress), nor files of
+/// other presets or of other shapes.
+#[test]
+fn next_save_removes_the_stale_orphan_of_a_killed_save_and_nothing_else() {
+    let d = tempfile::tempdir().unwrap();
+    let dir = d.path();
+    write_source(dir, "new.ron", "0.45");
+    killed_save(dir, "save-mid-write");
+    let stale = orphans_of_p(dir);
+    assert_eq!(stale.len(), 1, "{:?}", names_in(dir));
+    age(dir, &stale[0], 120);
+    killed_save(dir, "save-before-rename");
+    let young: Vec<String> = orphans_of_p(dir)
+        .into_iter()
+        .filter(|n| *n != stale[0])
+        .collect();
+    assert_eq!(young.len(), 1, "{:?}", names_in(dir));
+    // Old look-alikes that are not p.ron's temporaries: another preset's, the preset
+    // "p.ron.x"'s, a wrong random part, and a directory of the right name.
+    let decoys = [".q.ron.abcdef.tmp", ".p.ron.x.abcdef.tmp", ".p.ron.abc.tmp"];
+    for n in decoys {
+        std::fs::write(dir.join(n), "x").unwrap();
+        age(dir, n, 3600);
+    }
+    std::fs::create_dir(dir.join(".p.ron.zzzzzz.tmp")).unwrap();
+    let out = cempack(dir, None, &["preset", "save", "p.ron", "--from", "new.ron"]);
+    assert!(out.status.success(), "{out:?}");
+    assert!(!dir.join(&stale[0]).exists(), "stale orphan kept");
+    assert!(
+        dir.join(&young[0]).exists(),
+        "a young temporary was removed"
+    );
+    for n in decoys.iter().chain(&[".p.ron.zzzzzz.tmp"]) {
+        assert!(dir.join(n).exists(), "{n} removed");
+    }
+    // Once the other one is a minute old too, the next save removes it.
+    age(dir, &young[0], 61);
+    let out = cempack(dir, None, &["preset", "save", "p.ron", "--from", "new.ron"]);
+    assert!(out.status.success(), "{out:?}");
+    assert_eq!(
+        orphans_of_p(dir),
+        [".p.ron.zzzzzz.tmp"],
+        "{:?}",
+        names_in(dir)
+    );
+    assert!(
+        std::fs::read_to_string(dir.join("p.ron"))
+            .unwrap()
+            .contains("alpha: 0.45")
+    );
+}

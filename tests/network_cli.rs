@@ -124,3 +124,45 @@ fn import_writes_a_loadable_pack_and_says_forces_are_normal_only() {
         "two imports differ"
     );
 }
+
+/// A dump without a single overlap (8 grains of radius 0.5 m, simple cubic, spacing 1.2 m,
+/// periodic 2.4 m box): no contact, so P is 0 — printed and stored as +0, never "−0".
+#[test]
+fn import_without_contacts_reports_a_pressure_of_zero_not_minus_zero() {
+    let dir = tempfile::tempdir().unwrap();
+    let mut dump =
+        String::from("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n8\nITEM: BOX BOUNDS pp pp pp\n");
+    dump.push_str(&"0.0 2.4\n".repeat(3));
+    dump.push_str("ITEM: ATOMS id type x y z radius\n");
+    for id in 0..8 {
+        let (x, y, z) = (
+            1.2 * (id & 1) as f64,
+            0.6 * (id & 2) as f64,
+            0.3 * (id & 4) as f64,
+        );
+        dump.push_str(&format!("{} 1 {x} {y} {z} 0.5\n", id + 1));
+    }
+    let src = dir.path().join("gap.dump");
+    std::fs::write(&src, dump).unwrap();
+    let out = dir.path().join("gap.cpk");
+    let o = cempack(&[
+        "import",
+        src.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("0 contacts"), "{text}");
+    assert!(text.contains(", P = 0 Pa\n"), "{text}");
+    assert!(!text.contains("-0"), "{text}");
+    let p = cempack::pack::load(&out).unwrap();
+    assert!(p.contacts.is_empty());
+    assert!(
+        p.meta.pressure_pa == 0.0 && p.meta.pressure_pa.is_sign_positive(),
+        "stored P = {:?}",
+        p.meta.pressure_pa
+    );
+    assert_eq!(cempack::cli::import::pressure_text(-0.0), "0 Pa");
+    assert_eq!(cempack::cli::import::pressure_text(98300.0), "9.8300e4 Pa");
+}

@@ -51,11 +51,16 @@ pub fn run(a: ImportArgs) -> Result<()> {
         friction: a.friction,
         seed: a.seed,
     };
-    let p = lammps::import(&text, &a.dump.display().to_string(), &opts)?;
+    let mut p = lammps::import(&text, &a.dump.display().to_string(), &opts)?;
+    // Without contacts the virial sum is an empty f64 sum, which Rust starts at −0.0: store
+    // and print a pressure of exactly +0 Pa, never "−0".
+    if p.meta.pressure_pa == 0.0 {
+        p.meta.pressure_pa = 0.0;
+    }
     pack::save(&p, &a.out)?;
     let nl = pack::NeighborList::build(&p, 0.0)?;
     println!(
-        "{}: {} grains, cell {:.4} R, Φ = {:.4}, {} contacts (z = {:.3}), max overlap {:.3e} R, P = {:.4e} Pa",
+        "{}: {} grains, cell {:.4} R, Φ = {:.4}, {} contacts (z = {:.3}), max overlap {:.3e} R, P = {}",
         a.out.display(),
         p.n(),
         p.cell,
@@ -63,10 +68,20 @@ pub fn run(a: ImportArgs) -> Result<()> {
         p.contacts.len(),
         nl.z_at(0.0),
         nl.max_overlap(),
-        p.meta.pressure_pa
+        pressure_text(p.meta.pressure_pa)
     );
     println!(
         "contact forces: Hertz normal forces from the overlaps; tangential forces unknown, set to 0"
     );
     Ok(())
+}
+
+/// The confining pressure P (Pa) as printed by `cempack import`: `0 Pa` when there is no
+/// contact force (either sign of zero), else four significant digits, e.g. `9.9830e4 Pa`.
+pub fn pressure_text(p_pa: f64) -> String {
+    if p_pa == 0.0 {
+        "0 Pa".to_string()
+    } else {
+        format!("{p_pa:.4e} Pa")
+    }
 }

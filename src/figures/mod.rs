@@ -11,6 +11,7 @@
 
 pub mod bond;
 pub mod grid;
+pub mod legend;
 pub mod moduli;
 pub mod network;
 pub mod plot;

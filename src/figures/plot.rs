@@ -1,11 +1,15 @@
 //! Drawing of one figure (one or more panels of x–y series) to SVG and PNG with plotters.
 //! PNG text uses the bundled DejaVu Sans (assets/fonts), so no system font is needed.
+//! The pixel layout, the legend and the caption are in [`super::legend`].
 
 use crate::error::{Error, Result};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::{Path, PathBuf};
 use std::sync::Once;
+
+pub use super::legend::{LegendEntry, PANEL_H, PANEL_W};
+use super::legend::{draw_caption, draw_legend};
 
 static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
@@ -95,16 +99,6 @@ pub struct Panel {
     pub log_x: bool,
 }
 
-/// One legend line: a colour swatch (line and/or marker) and its text. `color: None` draws
-/// black (used for "marker = family" entries).
-#[derive(Clone, Debug, Default)]
-pub struct LegendEntry {
-    pub label: String,
-    pub color: Option<usize>,
-    pub shape: Option<Marker>,
-    pub line: bool,
-}
-
 /// A figure: an id (file stem, e.g. "fig3"), a caption naming the bond model and pack, and
 /// its panels in rows of `cols` (0: all in one row). The legend is drawn below the panels,
 /// outside every plot area; when `legend` is empty it lists the labelled series.
@@ -115,79 +109,6 @@ pub struct Figure {
     pub panels: Vec<Panel>,
     pub cols: usize,
     pub legend: Vec<LegendEntry>,
-}
-
-/// Width and height of one panel, px.
-pub const PANEL_W: u32 = 560;
-pub const PANEL_H: u32 = 440;
-const LEGEND_COL_W: u32 = 200;
-const LEGEND_ROW_H: u32 = 18;
-const CAPTION_LINE_H: u32 = 17;
-/// Caption characters per px of width (DejaVu Sans 13 px averages about 7 px a character).
-const CAPTION_PX_PER_CHAR: u32 = 7;
-
-impl Figure {
-    fn grid(&self) -> (u32, u32) {
-        let n = self.panels.len().max(1) as u32;
-        let cols = if self.cols == 0 { n } else { self.cols as u32 };
-        (cols, n.div_ceil(cols))
-    }
-
-    /// The legend entries to draw (explicit or from the labelled series, first style wins).
-    pub fn legend_entries(&self) -> Vec<LegendEntry> {
-        if !self.legend.is_empty() {
-            return self.legend.clone();
-        }
-        let mut v: Vec<LegendEntry> = Vec::new();
-        for p in &self.panels {
-            for (k, s) in p.series.iter().enumerate() {
-                if s.label.is_empty() || v.iter().any(|e| e.label == s.label) {
-                    continue;
-                }
-                v.push(LegendEntry {
-                    label: s.label.clone(),
-                    color: Some(s.color.unwrap_or(k)),
-                    shape: s.markers.then_some(s.shape),
-                    line: !s.markers || s.joined,
-                });
-            }
-        }
-        v
-    }
-
-    fn caption_lines(&self, width: u32) -> Vec<String> {
-        let per = (width.saturating_sub(20) / CAPTION_PX_PER_CHAR).max(20) as usize;
-        let mut lines = Vec::new();
-        let mut cur = String::new();
-        for w in self.caption.split_whitespace() {
-            if !cur.is_empty() && cur.chars().count() + 1 + w.chars().count() > per {
-                lines.push(std::mem::take(&mut cur));
-            }
-            if !cur.is_empty() {
-                cur.push(' ');
-            }
-            cur.push_str(w);
-        }
-        if !cur.is_empty() {
-            lines.push(cur);
-        }
-        lines
-    }
-
-    /// Pixel layout: (width, panels height, legend height, caption height).
-    pub fn layout(&self) -> (u32, u32, u32, u32) {
-        let (cols, rows) = self.grid();
-        let w = PANEL_W * cols;
-        let per_row = (w / LEGEND_COL_W).max(1) as usize;
-        let n = self.legend_entries().len();
-        let legend_h = if n == 0 {
-            0
-        } else {
-            n.div_ceil(per_row) as u32 * LEGEND_ROW_H + 8
-        };
-        let cap_h = self.caption_lines(w).len().max(1) as u32 * CAPTION_LINE_H + 10;
-        (w, PANEL_H * rows, legend_h, cap_h)
-    }
 }
 
 /// Write `DIR/<id>.svg`, `DIR/<id>.png` and the plotted data as `DIR/<id>.csv`; returns the
@@ -271,7 +192,7 @@ const PALETTE: [(u8, u8, u8); 10] = [
     (23, 190, 207),
 ];
 
-fn color_of(k: Option<usize>) -> RGBAColor {
+pub(super) fn color_of(k: Option<usize>) -> RGBAColor {
     match k {
         Some(k) => {
             let (r, g, b) = PALETTE[k % PALETTE.len()];
@@ -293,32 +214,8 @@ where
     let (w, ph, lh, _) = fig.layout();
     let (top, rest) = root.split_vertically(ph);
     let (legend, bottom) = rest.split_vertically(lh);
-    let font = TextStyle::from(("sans-serif", 13).into_font()).color(&BLACK);
-    for (i, line) in fig.caption_lines(w).iter().enumerate() {
-        let y = 4 + i as i32 * CAPTION_LINE_H as i32;
-        bottom.draw_text(line, &font, (10, y)).map_err(e)?;
-    }
-    let per_row = (w / LEGEND_COL_W).max(1) as usize;
-    let lfont = TextStyle::from(("sans-serif", 12).into_font()).color(&BLACK);
-    for (i, en) in fig.legend_entries().iter().enumerate() {
-        let x = 10 + (i % per_row) as i32 * LEGEND_COL_W as i32;
-        let y = 4 + (i / per_row) as i32 * LEGEND_ROW_H as i32 + LEGEND_ROW_H as i32 / 2;
-        let c = color_of(en.color);
-        if en.line {
-            legend
-                .draw(&PathElement::new(
-                    vec![(x, y), (x + 22, y)],
-                    c.stroke_width(2),
-                ))
-                .map_err(e)?;
-        }
-        if let Some(m) = en.shape {
-            draw_marker(&legend, m, (x + 11, y), c).map_err(e)?;
-        }
-        legend
-            .draw_text(&en.label, &lfont, (x + 28, y - 7))
-            .map_err(e)?;
-    }
+    draw_caption(&bottom, fig, w).map_err(e)?;
+    draw_legend(&legend, fig, w).map_err(e)?;
     let (cols, rows) = fig.grid();
     let areas = top.split_evenly((rows as usize, cols as usize));
     for (panel, area) in fig.panels.iter().zip(areas) {
@@ -329,7 +226,7 @@ where
 }
 
 /// One marker at pixel position `p` of a drawing area.
-fn draw_marker<DB: DrawingBackend>(
+pub(super) fn draw_marker<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     m: Marker,
     p: (i32, i32),
