@@ -56,8 +56,9 @@ fn rows(dir: &Path, id: &str) -> Vec<(String, String, f64, f64)> {
     v
 }
 
-/// `cempack solve` of coating Δ = 0.01 R on state 4 with bond `model`: (S, K in GPa).
-fn solve_coating_state4(model: &str) -> (f64, f64) {
+/// `cempack solve` of coating Δ = 0.01 R on state 4 with bond `model` and angular
+/// coefficient `c0`: (S, K in GPa).
+fn solve_coating_state4(model: &str, c0: &str) -> (f64, f64) {
     let s = Command::new(env!("CARGO_BIN_EXE_cempack"))
         .args([
             "solve",
@@ -68,7 +69,15 @@ fn solve_coating_state4(model: &str) -> (f64, f64) {
             "0.01",
             "--model",
         ])
-        .args([model, "--tol", "1e-10", "--no-uncemented", "--json"])
+        .args([
+            model,
+            "--c0",
+            c0,
+            "--tol",
+            "1e-10",
+            "--no-uncemented",
+            "--json",
+        ])
         .output()
         .unwrap();
     assert!(s.status.success(), "{}", String::from_utf8_lossy(&s.stderr));
@@ -124,7 +133,7 @@ fn every_figure_is_written_as_svg_png_and_csv() {
     // Fig. 10, coating at Δ = 0.01 R on state 4: the plotted K equals cempack solve's. Both
     // solves stop at relative residual ≤ 1e-6 (the figure's grid starts warm), so K agrees
     // to well within 1e-4 relative.
-    let (sat, k_gpa) = solve_coating_state4("fit");
+    let (sat, k_gpa) = solve_coating_state4("fit", "1");
     let pt = fig10_bulk(dir.path(), "coating", sat);
     assert!(
         (pt - k_gpa).abs() <= 1e-4 * k_gpa,
@@ -132,7 +141,7 @@ fn every_figure_is_written_as_svg_png_and_csv() {
     );
     // The same point with slab bonds (the tabulated slab model): fig10's "coating slab"
     // cross equals cempack solve --model table, and differs from the fit point.
-    let (_, k_slab) = solve_coating_state4("table");
+    let (_, k_slab) = solve_coating_state4("table", "1");
     let pt = fig10_bulk(dir.path(), "coating slab", sat);
     assert!(
         (pt - k_slab).abs() <= 1e-4 * k_slab,
@@ -162,6 +171,31 @@ fn every_figure_is_written_as_svg_png_and_csv() {
         (k_grid - k_gpa).abs() <= 1e-4 * k_gpa,
         "{k_grid} vs {k_gpa}"
     );
+    // The slab pack's c0 = 0 slab solve (`slab_c0_0.`) is the same scenario as cempack
+    // solve --model table --c0 0, and softer than the c0 = 1 one.
+    let (_, k_slab0) = solve_coating_state4("table", "0");
+    let k_grid0 = row[col("slab_c0_0.bulk_pa")].parse::<f64>().unwrap() * 1e-9;
+    assert!(
+        (k_grid0 - k_slab0).abs() <= 1e-4 * k_slab0,
+        "{k_grid0} vs {k_slab0}"
+    );
+    assert!(k_slab0 < k_slab, "c0 = 0 {k_slab0} vs c0 = 1 {k_slab}");
+    // Its slab bridging rows carry the rigid-punch reference, which does not depend on the
+    // bond model: equal to the fit rows' (state 4 is also Fig. 14's pack here, as the only
+    // pack given).
+    let (kr, skr) = (col("bulk_rigid_pa"), col("slab.bulk_rigid_pa"));
+    let bridging: Vec<&Vec<String>> = rows_g
+        .iter()
+        .filter(|r| r[cs].starts_with("bridging"))
+        .collect();
+    assert!(!bridging.is_empty());
+    for r in bridging {
+        let (a, b): (f64, f64) = (r[kr].parse().unwrap(), r[skr].parse().unwrap());
+        assert!(
+            a > 0.0 && (a - b).abs() <= 1e-9 * a,
+            "rigid K {a} vs slab row {b}"
+        );
+    }
 }
 
 #[test]

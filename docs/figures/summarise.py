@@ -91,6 +91,82 @@ def show(title, rows, f, fmt="%.3f"):
     print("| %s | %d | %s | %s |" % (title, len(v), cell(lo), cell(hi)))
 
 
+def side_by_side(title, rows, f_fit, f_slab, fmt="%.3f"):
+    """Fit against slab bonds at the same grid points (sample means): the min–max of each
+    and the smallest / largest relative difference slab/fit − 1, with where it is."""
+    fit = {(t[3]["series"], t[3]["value"]): t for t in groups(rows, f_fit)}
+    slab = {(t[3]["series"], t[3]["value"]): t for t in groups(rows, f_slab)}
+    both = [k for k in fit if k in slab and fit[k][0]]
+    if not both:
+        print("| %s | — | — | — | — |" % title)
+        return
+    rng = lambda d: "%s–%s" % (fmt % min(d[k][0] for k in both), fmt % max(d[k][0] for k in both))
+    d = sorted((slab[k][0] / fit[k][0] - 1, k) for k in both)
+
+    def at(t):
+        return "%+.1f %% (%s, %s = %g)" % (
+            100 * t[0], t[1][0], "Δ/R" if t[1][0] == "coating" else "α", t[1][1])
+
+    print("| %s | %d | %s | %s | %s … %s |" % (title, len(both), rng(fit), rng(slab),
+                                                at(d[0]), at(d[-1])))
+
+
+def slab_tables(rows):
+    """Every ratio of Figs. 9, 10, 12–18 with fit and with slab bonds, on the packs that
+    have slab solves (Fig. 10's state)."""
+    egt = 70e9 / (1 - 0.3 ** 2)
+    kd = lambda m, kn: (lambda r: 2 * num(r, m) / egt / num(r, kn)
+                        if num(r, m) is not None and num(r, kn) else None)
+    specs = [
+        ("Fig. 9 K1/K0 (c0 1 vs 0)", lambda r: ratio(r, "bulk_pa", "c0_0.bulk_pa"),
+         lambda r: ratio(r, "slab.bulk_pa", "slab_c0_0.bulk_pa"), "%.4f"),
+        ("Fig. 9 G1/G0 (c0 1 vs 0)", lambda r: ratio(r, "shear_pa", "c0_0.shear_pa"),
+         lambda r: ratio(r, "slab.shear_pa", "slab_c0_0.shear_pa"), "%.4f"),
+        ("Fig. 10 K/K0", lambda r: num(r, "k_over_k0"), lambda r: num(r, "slab.k_over_k0"),
+         "%.1f"),
+        ("Fig. 10 G/G0", lambda r: num(r, "g_over_g0"), lambda r: num(r, "slab.g_over_g0"),
+         "%.1f"),
+        ("Fig. 12 K d/<k_n>", kd("bulk_pa", "kn_mean_egr"),
+         kd("slab.bulk_pa", "slab.kn_mean_egr"), "%.3f"),
+        ("Fig. 12 G d/<k_n>", kd("shear_pa", "kn_mean_egr"),
+         kd("slab.shear_pa", "slab.kn_mean_egr"), "%.3f"),
+        ("Fig. 13 G/K (c0 1)", lambda r: num(r, "g_over_k"), lambda r: num(r, "slab.g_over_k"),
+         "%.3f"),
+        ("Fig. 13 G/K (c0 0)", lambda r: ratio(r, "c0_0.shear_pa", "c0_0.bulk_pa"),
+         lambda r: ratio(r, "slab_c0_0.shear_pa", "slab_c0_0.bulk_pa"), "%.3f"),
+        ("Fig. 14 K/K^rigid", lambda r: ratio(r, "bulk_pa", "slab.bulk_rigid_pa"),
+         lambda r: ratio(r, "slab.bulk_pa", "slab.bulk_rigid_pa"), "%.3f"),
+        ("Fig. 14 G/G^rigid", lambda r: ratio(r, "shear_pa", "slab.shear_rigid_pa"),
+         lambda r: ratio(r, "slab.shear_pa", "slab.shear_rigid_pa"), "%.3f"),
+        ("Fig. 15 K/K^V (c0 1)", lambda r: num(r, "k_over_kv"),
+         lambda r: num(r, "slab.k_over_kv"), "%.3f"),
+        ("Fig. 15 G/G^V (c0 1)", lambda r: num(r, "g_over_gv"),
+         lambda r: num(r, "slab.g_over_gv"), "%.3f"),
+        ("Fig. 16 G/G^V (c0 0)", lambda r: ratio(r, "c0_0.shear_pa", "shear_voigt_pa"),
+         lambda r: ratio(r, "slab_c0_0.shear_pa", "slab.shear_voigt_pa"), "%.3f"),
+        ("Fig. 17 K^R/K", lambda r: num(r, "kr_over_k"), lambda r: num(r, "slab.kr_over_k"),
+         "%.3f"),
+        ("Fig. 18 K_DN/K (C = z*)", lambda r: ratio(r, "bulk_dn_pa", "bulk_pa"),
+         lambda r: ratio(r, "slab.bulk_dn_pa", "slab.bulk_pa"), "%.3f"),
+        ("Fig. 18 G_DN/G (C = z*)", lambda r: ratio(r, "shear_dn_pa", "shear_pa"),
+         lambda r: ratio(r, "slab.shear_dn_pa", "slab.shear_pa"), "%.3f"),
+        ("Fig. 18 G_DN/G (C = z_c)", lambda r: ratio(r, "shear_dn_zc_pa", "shear_pa"),
+         lambda r: ratio(r, "slab.shear_dn_zc_pa", "slab.shear_pa"), "%.3f"),
+    ]
+    for p in sorted({r["pack"] for r in rows if num(r, "slab.bulk_pa") is not None}):
+        pr = [r for r in rows if r["pack"] == p and num(r, "slab.bulk_pa") is not None]
+        n = len({r["sample"] for r in pr})
+        print()
+        print("Fit against slab bonds on %s (%d sample(s); sample means per grid point):" % (p, n))
+        print()
+        print("| quantity | grid points | fit min–max | slab min–max | slab/fit − 1: min … max |")
+        print("|---|---|---|---|---|")
+        for title, ff, fs, fmt in specs:
+            # Fig. 18 is the coating series only.
+            sub = [r for r in pr if r["series"] == "coating"] if "Fig. 18" in title else pr
+            side_by_side(title, sub, ff, fs, fmt)
+
+
 def main():
     rows = load(sys.argv[1] if len(sys.argv) > 1 else "docs/figures/grid.csv")
     packs = sorted({r["pack"] for r in rows})
@@ -187,6 +263,7 @@ def main():
                       100 * rms, 100 * max(res)))
     print()
     dn_bonds(rows)
+    slab_tables(rows)
 
 
 def dn_bonds(rows):

@@ -3,7 +3,10 @@
 //! section 3.2); hydrate cement, Appendix A fit bonds. Each point is solved with c0 = 1
 //! (the paper's default, eq. 13) and, when a figure needs it, again with c0 = 0 (Figs. 9,
 //! 13b, 16), with rigid-punch bonds (Fig. 14, eqs. 7 and 11) and with the slab bond model
-//! (section 4, through its table; Fig. 10).
+//! (section 4, through its table; Fig. 10). On the slab pack the slab solves come with
+//! their own c0 = 0 solve and (bridging) rigid-punch reference, so that every fit-bond ratio
+//! of Figs. 9 and 12–18 can be put beside its slab-bond value on one state
+//! (REPRODUCTION.md, "Bond model per figure").
 //!
 //! One [`Engine`] per pack sample evaluates that sample's points in sequence, so the pack,
 //! its topology and the uncemented reference K0, G0 are computed once and each solve starts
@@ -78,13 +81,14 @@ pub struct Needs {
     pub c0_zero: bool,
     /// The rigid-punch reference of the bridging points on these pack indices.
     pub rigid_packs: Vec<usize>,
-    /// The c0 = 1 solve with slab bonds (`BondModelKind::Table`) on these pack indices.
+    /// The slab-bond solves (`BondModelKind::Table`) on these pack indices: c0 = 1 with the
+    /// uncemented and (bridging) rigid references, and c0 = 0.
     pub slab_packs: Vec<usize>,
 }
 
 /// One sample's results at one grid point: the `cempack solve --json` object with c0 = 1
 /// (with the uncemented reference, and `bulk_rigid_pa` when asked), with c0 = 0, and with
-/// slab bonds (c0 = 1, with the uncemented reference).
+/// slab bonds (c0 = 1 with the uncemented and, bridging, the rigid reference; and c0 = 0).
 #[derive(Clone, Debug)]
 pub struct Point {
     /// The grid value: α (bridging) or Δ/R (coating).
@@ -92,6 +96,7 @@ pub struct Point {
     pub base: Map<String, Value>,
     pub c0_zero: Option<Map<String, Value>>,
     pub slab: Option<Map<String, Value>>,
+    pub slab_c0_zero: Option<Map<String, Value>>,
 }
 
 /// One series of one pack: per grid value, one [`Point`] per sample.
@@ -169,6 +174,7 @@ pub fn compute(sets: &[PackSet], quick: bool, needs: &Needs) -> Result<Vec<Famil
                         base,
                         c0_zero: None,
                         slab: None,
+                        slab_c0_zero: None,
                     });
                 }
                 out.push(row);
@@ -182,13 +188,21 @@ pub fn compute(sets: &[PackSet], quick: bool, needs: &Needs) -> Result<Vec<Famil
                 }
             }
             if needs.slab_packs.contains(&p) {
+                let slab = |m, c0, rigid| Scenario {
+                    model: BondModelKind::Table,
+                    ..scenario(set, sample, m, c0, rigid)
+                };
+                for ((kind, values), row) in sv.iter().zip(out.iter_mut()) {
+                    let r = matches!(kind, Kind::Bridging { .. });
+                    for (&v, pt) in values.iter().zip(row.iter_mut()) {
+                        let s = slab(kind.morphology(v), 1.0, r);
+                        pt.slab = Some(to_map(&engine.evaluate(&s, level, None)?)?);
+                    }
+                }
                 for ((kind, values), row) in sv.iter().zip(out.iter_mut()) {
                     for (&v, pt) in values.iter().zip(row.iter_mut()) {
-                        let s = Scenario {
-                            model: BondModelKind::Table,
-                            ..scenario(set, sample, kind.morphology(v), 1.0, false)
-                        };
-                        pt.slab = Some(to_map(&engine.evaluate(&s, level, None)?)?);
+                        let s = slab(kind.morphology(v), 0.0, false);
+                        pt.slab_c0_zero = Some(to_map(&engine.evaluate(&s, level, None)?)?);
                     }
                 }
             }
@@ -233,8 +247,9 @@ pub fn get(m: &Map<String, Value>, key: &str) -> f64 {
 
 /// Every solve of the grid as flat rows (one per pack, sample, series and value): `pack`,
 /// `sample`, `series`, `value` (α or Δ/R), the c0 = 1 report's keys, and the c0 = 0
-/// report's keys prefixed `c0_0.` and the slab-bond report's prefixed `slab.` when computed. The tensor is left out (it is in the
-/// `cempack solve --json` of the same scenario). `sets` are the pack sets of `fams`.
+/// report's keys prefixed `c0_0.`, the slab-bond reports' prefixed `slab.` (c0 = 1) and
+/// `slab_c0_0.` when computed. The tensor is left out (it is in the `cempack solve --json`
+/// of the same scenario). `sets` are the pack sets of `fams`.
 pub fn rows(fams: &[Family], sets: &[PackSet]) -> Vec<crate::sweep::rows::Row> {
     use crate::sweep::rows::flatten_into;
     let mut out = Vec::new();
@@ -257,6 +272,9 @@ pub fn rows(fams: &[Family], sets: &[PackSet]) -> Vec<crate::sweep::rows::Row> {
                 }
                 if let Some(z) = &pt.slab {
                     flatten_into("slab", &strip(z), &mut r);
+                }
+                if let Some(z) = &pt.slab_c0_zero {
+                    flatten_into("slab_c0_0", &strip(z), &mut r);
                 }
                 out.push(r);
             }
