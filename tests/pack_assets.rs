@@ -6,7 +6,9 @@ use std::path::PathBuf;
 #[test]
 fn embedded_default_is_state_2_sample_0() {
     // Since the DEM states shipped (issue 5), the default pack is the paper's state 2
-    // (protocol D, 100 kPa), sample 0: the same bytes as assets/states/s2_0.cpk.
+    // (protocol D, 100 kPa), sample 0: the same bytes as assets/states/s2_0.cpk. Since
+    // session 4 it follows the paper's route (assembled at 1 kPa, seed 25, then compressed to
+    // 100 kPa), like samples 1–4; the direct 100 kPa assembly it replaced had Φ 0.5817.
     let d = assets::default_pack();
     let file = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("assets/states/s2_0.cpk");
     let bytes = std::fs::read(&file).unwrap();
@@ -19,6 +21,13 @@ fn embedded_default_is_state_2_sample_0() {
     assert_eq!(d.n(), 4000);
     assert_eq!(d.meta.protocol, "D");
     assert!((d.meta.pressure_pa / 1e5 - 1.0).abs() < 1e-12);
+    // The 1 kPa route's solid fraction (0.5931; Table 1: 0.594), not the direct route's 0.5817.
+    let phi = d.solid_fraction();
+    assert!((phi - 0.5931).abs() < 5e-4, "default pack Φ {phi}");
+    assert!(
+        (phi - 0.594).abs() < 0.005,
+        "default pack Φ {phi} vs Table 1's 0.594"
+    );
     // Compact: < 1 MB per 4000-grain pack with contacts.
     assert!(assets::DEFAULT_PACK_BYTES.len() < 1_000_000);
 }
