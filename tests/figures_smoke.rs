@@ -1,5 +1,5 @@
-//! `cempack figures` smoke test on one fixed pack (state 4, quick settings), so its time
-//! does not grow as states are shipped: every figure is written as SVG, PNG and CSV; the
+//! `cempack figures` smoke test on one fixed pack (state 4 sample 0, `--packs 4:0`, quick
+//! settings), so neither its time nor its numbers change as states and samples are shipped: every figure is written as SVG, PNG and CSV; the
 //! SVG is a complete document, the PNG has a valid header and at least one panel's size,
 //! the CSV parses with finite numbers; one plotted point equals `cempack solve --json`
 //! for the same scenario with fit and with slab (table) bonds; grid.csv holds every solve.
@@ -56,7 +56,7 @@ fn rows(dir: &Path, id: &str) -> Vec<(String, String, f64, f64)> {
     v
 }
 
-/// `cempack solve` of coating Δ = 0.01 R on state 4 with bond `model` and angular
+/// `cempack solve` of coating Δ = 0.01 R on state 4 sample 0 with bond `model` and angular
 /// coefficient `c0`: (S, K in GPa).
 fn solve_coating_state4(model: &str, c0: &str) -> (f64, f64) {
     let s = Command::new(env!("CARGO_BIN_EXE_cempack"))
@@ -64,6 +64,8 @@ fn solve_coating_state4(model: &str, c0: &str) -> (f64, f64) {
             "solve",
             "--state",
             "4",
+            "--sample",
+            "0",
             "--coating",
             "--delta",
             "0.01",
@@ -103,7 +105,7 @@ fn fig10_bulk(dir: &Path, series: &str, sat: f64) -> f64 {
 fn every_figure_is_written_as_svg_png_and_csv() {
     let dir = tempfile::tempdir().unwrap();
     let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
-        .args(["figures", "--quick", "--packs", "4", "--out"])
+        .args(["figures", "--quick", "--packs", "4:0", "--out"])
         .arg(dir.path())
         .output()
         .unwrap();
@@ -200,7 +202,12 @@ fn every_figure_is_written_as_svg_png_and_csv() {
 
 #[test]
 fn unknown_figure_or_pack_is_refused() {
-    for args in [["--only", "fig99"], ["--packs", "9"]] {
+    for args in [
+        ["--only", "fig99"],
+        ["--packs", "9"],
+        ["--packs", "4:99"],
+        ["--packs", "4:x"],
+    ] {
         let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
             .args(["figures", "--out", "/tmp/never"])
             .args(args)
@@ -210,4 +217,26 @@ fn unknown_figure_or_pack_is_refused() {
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(err.trim().lines().count(), 1, "one-line error: {err}");
     }
+}
+
+/// `--packs STATE:SAMPLE` keeps one sample; `--packs STATE` keeps all shipped ones.
+#[test]
+fn packs_option_selects_one_sample_or_all() {
+    let all = cempack::figures::parse_packs("2").unwrap();
+    let shipped = cempack::assets::available_samples(2);
+    assert!(
+        shipped.len() > 1,
+        "state 2 ships several samples: {shipped:?}"
+    );
+    assert_eq!(all[0].samples, shipped);
+    let one = cempack::figures::parse_packs("2:1, 4:0").unwrap();
+    assert_eq!(one.len(), 2);
+    assert_eq!(
+        (one[0].label.as_str(), &one[0].samples[..]),
+        ("state 2", &[1][..])
+    );
+    assert_eq!(
+        (one[1].label.as_str(), &one[1].samples[..]),
+        ("state 4", &[0][..])
+    );
 }

@@ -20,7 +20,8 @@ pub struct FiguresArgs {
     /// Fewer points per curve (a quick look; the paper's ranges are kept).
     #[arg(long)]
     pub quick: bool,
-    /// Comma-separated packs, e.g. 2,4,5 or embedded (default: every shipped state).
+    /// Comma-separated packs: states with all their samples, e.g. 2,4,5; one sample of a
+    /// state as STATE:SAMPLE, e.g. 4:0; or embedded (default: every shipped state).
     #[arg(long)]
     pub packs: Option<String>,
 }

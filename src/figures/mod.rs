@@ -83,7 +83,8 @@ pub fn pack_sets() -> Vec<PackSet> {
     }
 }
 
-/// Parse `--packs`: comma-separated `embedded` or state numbers 1–8 (each must be shipped).
+/// Parse `--packs`: comma-separated `embedded`, state numbers 1–8 (all their shipped
+/// samples) or `STATE:SAMPLE` (that one sample, e.g. `4:0`); each must be shipped.
 pub fn parse_packs(list: &str) -> Result<Vec<PackSet>> {
     list.split(',')
         .map(str::trim)
@@ -92,18 +93,42 @@ pub fn parse_packs(list: &str) -> Result<Vec<PackSet>> {
             if t == "embedded" {
                 return Ok(embedded_set());
             }
-            let s: u8 = t
+            let (state, sample) = match t.split_once(':') {
+                Some((s, k)) => (s, Some(k)),
+                None => (t, None),
+            };
+            let s: u8 = state
                 .parse()
                 .ok()
                 .filter(|s| (1..=assets::N_STATES).contains(s))
-                .ok_or_else(|| Error::param("packs", t, "must be embedded or a state 1–8"))?;
-            state_set(s).ok_or_else(|| {
+                .ok_or_else(|| {
+                    Error::param("packs", t, "must be embedded, a state 1–8 or STATE:SAMPLE")
+                })?;
+            let mut set = state_set(s).ok_or_else(|| {
                 Error::param(
                     "packs",
                     t,
                     "this state has no shipped sample (see cempack states)",
                 )
-            })
+            })?;
+            if let Some(k) = sample {
+                let k: usize = k
+                    .parse()
+                    .ok()
+                    .filter(|k| set.samples.contains(k))
+                    .ok_or_else(|| {
+                        Error::param(
+                            "packs",
+                            t,
+                            &format!(
+                                "state {s} ships samples {:?} (see cempack states)",
+                                set.samples
+                            ),
+                        )
+                    })?;
+                set.samples = vec![k];
+            }
+            Ok(set)
         })
         .collect()
 }
