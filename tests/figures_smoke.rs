@@ -1,5 +1,5 @@
-//! `cempack figures` smoke test on one fixed pack (state 4, quick settings), so its time
-//! does not grow as states are shipped: every figure is written as SVG, PNG and CSV; the
+//! `cempack figures` smoke test on one fixed pack (state 4 sample 0, `--packs 4:0`, quick
+//! settings), so neither its time nor its numbers change as states and samples are shipped: every figure is written as SVG, PNG and CSV; the
 //! SVG is a complete document, the PNG has a valid header and at least one panel's size,
 //! the CSV parses with finite numbers; one plotted point equals `cempack solve --json`
 //! for the same scenario with fit and with slab (table) bonds; grid.csv holds every solve.
@@ -56,19 +56,30 @@ fn rows(dir: &Path, id: &str) -> Vec<(String, String, f64, f64)> {
     v
 }
 
-/// `cempack solve` of coating Δ = 0.01 R on state 4 with bond `model`: (S, K in GPa).
-fn solve_coating_state4(model: &str) -> (f64, f64) {
+/// `cempack solve` of coating Δ = 0.01 R on state 4 sample 0 with bond `model` and angular
+/// coefficient `c0`: (S, K in GPa).
+fn solve_coating_state4(model: &str, c0: &str) -> (f64, f64) {
     let s = Command::new(env!("CARGO_BIN_EXE_cempack"))
         .args([
             "solve",
             "--state",
             "4",
+            "--sample",
+            "0",
             "--coating",
             "--delta",
             "0.01",
             "--model",
         ])
-        .args([model, "--tol", "1e-10", "--no-uncemented", "--json"])
+        .args([
+            model,
+            "--c0",
+            c0,
+            "--tol",
+            "1e-10",
+            "--no-uncemented",
+            "--json",
+        ])
         .output()
         .unwrap();
     assert!(s.status.success(), "{}", String::from_utf8_lossy(&s.stderr));
@@ -94,7 +105,7 @@ fn fig10_bulk(dir: &Path, series: &str, sat: f64) -> f64 {
 fn every_figure_is_written_as_svg_png_and_csv() {
     let dir = tempfile::tempdir().unwrap();
     let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
-        .args(["figures", "--quick", "--packs", "4", "--out"])
+        .args(["figures", "--quick", "--packs", "4:0", "--out"])
         .arg(dir.path())
         .output()
         .unwrap();
@@ -124,7 +135,7 @@ fn every_figure_is_written_as_svg_png_and_csv() {
     // Fig. 10, coating at Δ = 0.01 R on state 4: the plotted K equals cempack solve's. Both
     // solves stop at relative residual ≤ 1e-6 (the figure's grid starts warm), so K agrees
     // to well within 1e-4 relative.
-    let (sat, k_gpa) = solve_coating_state4("fit");
+    let (sat, k_gpa) = solve_coating_state4("fit", "1");
     let pt = fig10_bulk(dir.path(), "coating", sat);
     assert!(
         (pt - k_gpa).abs() <= 1e-4 * k_gpa,
@@ -132,7 +143,7 @@ fn every_figure_is_written_as_svg_png_and_csv() {
     );
     // The same point with slab bonds (the tabulated slab model): fig10's "coating slab"
     // cross equals cempack solve --model table, and differs from the fit point.
-    let (_, k_slab) = solve_coating_state4("table");
+    let (_, k_slab) = solve_coating_state4("table", "1");
     let pt = fig10_bulk(dir.path(), "coating slab", sat);
     assert!(
         (pt - k_slab).abs() <= 1e-4 * k_slab,
@@ -162,11 +173,41 @@ fn every_figure_is_written_as_svg_png_and_csv() {
         (k_grid - k_gpa).abs() <= 1e-4 * k_gpa,
         "{k_grid} vs {k_gpa}"
     );
+    // The slab pack's c0 = 0 slab solve (`slab_c0_0.`) is the same scenario as cempack
+    // solve --model table --c0 0, and softer than the c0 = 1 one.
+    let (_, k_slab0) = solve_coating_state4("table", "0");
+    let k_grid0 = row[col("slab_c0_0.bulk_pa")].parse::<f64>().unwrap() * 1e-9;
+    assert!(
+        (k_grid0 - k_slab0).abs() <= 1e-4 * k_slab0,
+        "{k_grid0} vs {k_slab0}"
+    );
+    assert!(k_slab0 < k_slab, "c0 = 0 {k_slab0} vs c0 = 1 {k_slab}");
+    // Its slab bridging rows carry the rigid-punch reference, which does not depend on the
+    // bond model: equal to the fit rows' (state 4 is also Fig. 14's pack here, as the only
+    // pack given).
+    let (kr, skr) = (col("bulk_rigid_pa"), col("slab.bulk_rigid_pa"));
+    let bridging: Vec<&Vec<String>> = rows_g
+        .iter()
+        .filter(|r| r[cs].starts_with("bridging"))
+        .collect();
+    assert!(!bridging.is_empty());
+    for r in bridging {
+        let (a, b): (f64, f64) = (r[kr].parse().unwrap(), r[skr].parse().unwrap());
+        assert!(
+            a > 0.0 && (a - b).abs() <= 1e-9 * a,
+            "rigid K {a} vs slab row {b}"
+        );
+    }
 }
 
 #[test]
 fn unknown_figure_or_pack_is_refused() {
-    for args in [["--only", "fig99"], ["--packs", "9"]] {
+    for args in [
+        ["--only", "fig99"],
+        ["--packs", "9"],
+        ["--packs", "4:99"],
+        ["--packs", "4:x"],
+    ] {
         let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
             .args(["figures", "--out", "/tmp/never"])
             .args(args)
@@ -176,4 +217,26 @@ fn unknown_figure_or_pack_is_refused() {
         let err = String::from_utf8_lossy(&o.stderr);
         assert_eq!(err.trim().lines().count(), 1, "one-line error: {err}");
     }
+}
+
+/// `--packs STATE:SAMPLE` keeps one sample; `--packs STATE` keeps all shipped ones.
+#[test]
+fn packs_option_selects_one_sample_or_all() {
+    let all = cempack::figures::parse_packs("2").unwrap();
+    let shipped = cempack::assets::available_samples(2);
+    assert!(
+        shipped.len() > 1,
+        "state 2 ships several samples: {shipped:?}"
+    );
+    assert_eq!(all[0].samples, shipped);
+    let one = cempack::figures::parse_packs("2:1, 4:0").unwrap();
+    assert_eq!(one.len(), 2);
+    assert_eq!(
+        (one[0].label.as_str(), &one[0].samples[..]),
+        ("state 2", &[1][..])
+    );
+    assert_eq!(
+        (one[1].label.as_str(), &one[1].samples[..]),
+        ("state 4", &[0][..])
+    );
 }
