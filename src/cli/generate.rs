@@ -61,6 +61,15 @@ pub struct GenerateArgs {
     /// replaces the checkpoint's value from the current stage on (say so in the state's notes).
     #[arg(long)]
     pub tangential_damping: Option<f64>,
+    /// Protocol C: factor applied to all lengths before mixing (default 1.01).
+    #[arg(long)]
+    pub c_dilation: Option<f64>,
+    /// Protocol C: rms mixing velocity per component, in √(P/ρ) (default 0.1).
+    #[arg(long)]
+    pub c_mix_speed: Option<f64>,
+    /// Protocol C: mixing time, τ (default 2e4).
+    #[arg(long)]
+    pub c_mix_duration: Option<f64>,
     /// No progress output.
     #[arg(long)]
     pub quiet: bool,
@@ -131,6 +140,28 @@ pub fn run(a: GenerateArgs) -> Result<()> {
         // m/s → R/τ.
         params.gas_speed = v * params.tau_s() / params.radius_m;
     }
+    if let Some(f) = a.c_dilation {
+        if !(f.is_finite() && f >= 1.0) {
+            return Err(Error::param("c-dilation", f, "must be ≥ 1"));
+        }
+        params.c_mix.dilation = f;
+    }
+    for (name, v) in [
+        ("c-mix-speed", a.c_mix_speed),
+        ("c-mix-duration", a.c_mix_duration),
+    ] {
+        if let Some(v) = v
+            && !(v.is_finite() && v >= 0.0)
+        {
+            return Err(Error::param(name, v, "must be ≥ 0"));
+        }
+    }
+    if let Some(v) = a.c_mix_speed {
+        params.c_mix.speed = v;
+    }
+    if let Some(t) = a.c_mix_duration {
+        params.c_mix.duration = t;
+    }
     let ck = checkpoint_path(&a.out);
     let mut run = if a.resume && ck.exists() {
         let mut r = checkpoint::load(&ck)?;
@@ -141,7 +172,8 @@ pub fn run(a: GenerateArgs) -> Result<()> {
         // a protocol's intermediate-stage settings apply to a resumed run.
         let e = r.params.grain.e_tilde_pa();
         let p: Vec<f64> = r.path_pa.iter().map(|x| x / e).collect();
-        let fresh = crate::dem::protocol::stages(r.protocol, &p, r.params.friction, r.seed);
+        let fresh =
+            crate::dem::protocol::stages(r.protocol, &p, r.params.friction, r.params.c_mix, r.seed);
         if fresh.len() == r.stages.len() {
             r.stages = fresh;
         }

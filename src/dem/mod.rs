@@ -72,6 +72,10 @@ pub struct DemParams {
     pub check_every: u64,
     /// Step limit of one stage (default 5 000 000): the stage ends unconverged there.
     pub max_stage_steps: u64,
+    /// Protocol C's dilation and mixing (defaults: [`protocol::C_DILATION`],
+    /// [`protocol::C_MIX_SPEED`], [`protocol::C_MIX_DURATION`]).
+    #[serde(default)]
+    pub c_mix: protocol::CMix,
 }
 
 impl Default for DemParams {
@@ -90,6 +94,7 @@ impl Default for DemParams {
             equilibrium: Equilibrium::default(),
             check_every: 50,
             max_stage_steps: 5_000_000,
+            c_mix: protocol::CMix::default(),
         }
     }
 }

@@ -56,8 +56,30 @@ pub const B_FRICTION: f64 = 0.02;
 pub const C_DILATION: f64 = 1.01;
 /// Protocol C: mixing time at fixed volume, τ.
 pub const C_MIX_DURATION: f64 = 2.0e4;
-/// Protocol C: rms velocity per component given for mixing, in units of √(P/ρ)·(1/10).
+/// Protocol C: rms velocity per component given for mixing, in units of √(P/ρ).
 pub const C_MIX_SPEED: f64 = 0.1;
+/// Protocol C's dilation and mixing, adjustable for experiments (`generate --c-dilation`,
+/// `--c-mix-speed`, `--c-mix-duration`); the shipped states use the defaults.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CMix {
+    /// Factor applied to all lengths before mixing (≥ 1).
+    pub dilation: f64,
+    /// Rms velocity per component for mixing, in units of √(P/ρ) (P the assembly pressure).
+    pub speed: f64,
+    /// Mixing time at fixed volume, τ.
+    pub duration: f64,
+}
+
+impl Default for CMix {
+    fn default() -> Self {
+        CMix {
+            dilation: C_DILATION,
+            speed: C_MIX_SPEED,
+            duration: C_MIX_DURATION,
+        }
+    }
+}
+
 /// Protocol C: criterion of the frictionless stage. Its state is dilated and mixed next, so
 /// only its density matters: a frictionless pack with normal damping only creeps towards
 /// force balance over ~10⁶ steps (session 1: unbalanced 1.3e-2 after 9e5 steps, Φ within
@@ -145,8 +167,8 @@ impl Stage {
 }
 
 /// The stages of `protocol` at assembly pressure `path[0]` then the other levels of `path`
-/// (pressures in Ẽ_g), with final friction `mu`.
-pub fn stages(protocol: Protocol, path: &[f64], mu: f64, seed: u64) -> Vec<Stage> {
+/// (pressures in Ẽ_g), with final friction `mu` and protocol C's mixing `c_mix`.
+pub fn stages(protocol: Protocol, path: &[f64], mu: f64, c_mix: CMix, seed: u64) -> Vec<Stage> {
     let p0 = path[0];
     let eq = |pressure: f64, friction: f64, save: bool| Stage::Equilibrate {
         pressure,
@@ -169,10 +191,12 @@ pub fn stages(protocol: Protocol, path: &[f64], mu: f64, seed: u64) -> Vec<Stage
                 tolerance: Some(C_PRE_MIX_TOLERANCE),
                 rate_pressure: None,
             },
-            Stage::Dilate { factor: C_DILATION },
+            Stage::Dilate {
+                factor: c_mix.dilation,
+            },
             Stage::Mix {
-                v0: C_MIX_SPEED * (p0 / super::control::RHO).sqrt(),
-                duration: C_MIX_DURATION,
+                v0: c_mix.speed * (p0 / super::control::RHO).sqrt(),
+                duration: c_mix.duration,
                 seed: seed ^ 0x5eed_c0de,
             },
             eq(p0, mu, true),
