@@ -5,6 +5,8 @@
 //! With `-- --memory`: peak heap bytes of `solver::solve` and of a whole engine evaluation
 //! against N (500 … 32 000), counted by a global allocator (exact and repeatable).
 //!
+//! With `-- --precond`: block-Jacobi against the two-level preconditioner ([`precond`]).
+//!
 //! Run: `cargo bench --bench solver` (add `-- --quick` for fewer repetitions).
 
 use cempack::network::{BondNetwork, NetworkBuilder};
@@ -18,6 +20,9 @@ use cempack::solver::{SolveOptions, solve};
 use std::alloc::{GlobalAlloc, Layout, System as SystemAlloc};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
+
+#[path = "solver_parts/precond.rs"]
+mod precond;
 
 /// Heap bytes in use and their peak (for the memory rows).
 struct Counting;
@@ -121,7 +126,7 @@ fn main() {
         return;
     }
     if std::env::args().any(|a| a == "--precond") {
-        precond_rows(std::env::args().any(|a| a == "--quick"));
+        precond::precond_rows(std::env::args().any(|a| a == "--quick"));
         return;
     }
     if std::env::args().any(|a| a == "--update-loop") {
@@ -387,153 +392,4 @@ fn update_loop() {
         t.push(t0.elapsed().as_secs_f64() * 1e3);
     }
     row("update loop α 0.20 ↔ 0.21, 1e-4", t);
-}
-
-/// Block-Jacobi against the two-level preconditioner (several aggregate grids), cold
-/// `solver::solve` to 1e-8 (set-up included), interleaved in every repetition, on the default
-/// network (c0 = 1), the same with c0 = 0, and the near-isostatic c0 = 0 network of
-/// tests/hard_cases_packs.rs (z* < 4.5). `-- --precond`.
-fn precond_rows(quick: bool) {
-    use cempack::solver::Preconditioner;
-    use rand::{RngExt, SeedableRng};
-    let reps = if quick { 3 } else { 7 };
-    let load = || std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
-    println!("load average before: {}", load().trim());
-    let sparse = {
-        let s = Scenario::default();
-        let pack = cempack::assets::default_pack();
-        let nl = NeighborList::build(&pack, DEFAULT_CAP).unwrap();
-        let mut b = NetworkBuilder::new(&pack, &nl).unwrap();
-        let model = cempack::bond::BondModelKind::Fit.build();
-        let net = b
-            .build(
-                cempack::network::Morphology::Bridging {
-                    alpha: 0.2,
-                    h0_d: 0.0,
-                },
-                &s.materials,
-                model.as_ref(),
-                0.0,
-            )
-            .unwrap()
-            .0;
-        (1..20)
-            .map(|step| {
-                let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
-                let f = 0.02 * step as f64;
-                let bonds: Vec<_> = net
-                    .bonds
-                    .iter()
-                    .filter(|_| rng.random::<f64>() > f)
-                    .cloned()
-                    .collect();
-                let edges: Vec<(u32, u32)> = bonds.iter().map(|b| (b.i, b.j)).collect();
-                let kept = cempack::network::prune::prune(net.n_grains, &edges);
-                let bonds = bonds
-                    .into_iter()
-                    .filter(|b| kept[b.i as usize] && kept[b.j as usize])
-                    .collect();
-                BondNetwork {
-                    n_grains: net.n_grains,
-                    cell: net.cell,
-                    kept,
-                    bonds,
-                }
-            })
-            .find(|n| n.z_star() < 4.5)
-            .unwrap()
-    };
-    let nets = [
-        ("default, c0 1", default_network(1.0)),
-        ("default, c0 0", default_network(0.0)),
-        ("near-isostatic, c0 0", sparse),
-    ];
-    let mut variants: Vec<(String, SolveOptions)> = vec![(
-        "block-Jacobi".into(),
-        SolveOptions {
-            preconditioner: Preconditioner::BlockJacobi,
-            ..SolveOptions::default()
-        },
-    )];
-    variants.push(("auto (the default)".into(), SolveOptions::default()));
-    for m in [0, 3, 4, 5] {
-        variants.push((
-            if m == 0 {
-                "two-level, default grid".into()
-            } else {
-                format!("two-level, {m}³ aggregates")
-            },
-            SolveOptions {
-                preconditioner: Preconditioner::TwoLevel,
-                coarse_boxes: m,
-                ..SolveOptions::default()
-            },
-        ));
-    }
-    {
-        let sys = System::loads(&nets[0].1);
-        let op = Operator::new(sys.n(), &sys.elements, 0.0);
-        let cell = sys.volume.cbrt();
-        for m in [3, 4, 5] {
-            row(
-                &format!("Coarse::new, {m}³ aggregates"),
-                time(reps * 3, || {
-                    std::hint::black_box(cempack::solver::coarse::Coarse::new(&op, cell, Some(m)));
-                }),
-            );
-            let c = cempack::solver::coarse::Coarse::new(&op, cell, Some(m)).unwrap();
-            let mut z = sys.rhs.clone();
-            row(
-                &format!("restrict + solve + prolong ×10, {m}³"),
-                time(reps * 3, || {
-                    for _ in 0..10 {
-                        let mut y = c.restrict(&sys.rhs);
-                        c.solve(&mut y);
-                        c.prolong_add(&y, &mut z);
-                    }
-                }),
-            );
-            row(
-                &format!("coarse solve only ×10, {m}³"),
-                time(reps * 3, || {
-                    let mut y = c.restrict(&sys.rhs);
-                    for _ in 0..10 {
-                        c.solve(&mut y);
-                    }
-                }),
-            );
-        }
-        let mut y = sys.rhs.clone();
-        row(
-            "K x ×10",
-            time(reps * 3, || {
-                for _ in 0..10 {
-                    op.apply(&sys.rhs, &mut y);
-                }
-            }),
-        );
-    }
-    println!("| network | preconditioner | iterations | median ms | p5–p95 ms | runs | K | G |");
-    println!("|---|---|---|---|---|---|---|---|");
-    for (name, net) in &nets {
-        let mut times = vec![Vec::new(); variants.len()];
-        let mut out = vec![None; variants.len()];
-        for _ in 0..reps {
-            for (k, (_, o)) in variants.iter().enumerate() {
-                let t = Instant::now();
-                let sol = solve(net, o, None, None).unwrap();
-                times[k].push(t.elapsed().as_secs_f64() * 1e3);
-                out[k] = Some((sol.report.iterations, sol.iso.bulk, sol.iso.shear));
-            }
-        }
-        for (k, (label, _)) in variants.iter().enumerate() {
-            let (it, kb, g) = out[k].unwrap();
-            let (p50, p5, p95) = stats(times[k].clone());
-            println!(
-                "| {name} | {label} | {it} | {p50:.1} | {p5:.1}–{p95:.1} | {} | {kb:.6e} | {g:.6e} |",
-                times[k].len()
-            );
-        }
-    }
-    println!("load average after: {}", load().trim());
 }

@@ -14,11 +14,13 @@
 
 use crate::bond::BondModelKind;
 use crate::error::{Error, Result};
-use crate::pack::{Contact, Pack};
 use crate::scenario::{Engine, Fidelity, PackSource, Samples, Scenario};
 use clap::Args;
 use serde::Serialize;
 use std::time::Instant;
+
+mod packs;
+pub use packs::{bench_pack_file, bench_pack_path, replicate};
 
 /// Print the speed-against-error table of the moduli engine.
 #[derive(Debug, Args)]
@@ -52,63 +54,6 @@ pub struct Row {
     /// |K − K_ref|/K_ref, |G − G_ref|/G_ref.
     pub err_bulk: f64,
     pub err_shear: f64,
-}
-
-/// Replicate a periodic pack k×k×k (contacts keep their branch vectors).
-pub fn replicate(p: &Pack, k: usize) -> Pack {
-    let n = p.n();
-    let l = p.cell;
-    let big = l * k as f64;
-    let copies: Vec<[usize; 3]> = (0..k * k * k)
-        .map(|c| [c % k, (c / k) % k, c / (k * k)])
-        .collect();
-    let mut positions = Vec::with_capacity(n * copies.len());
-    for c in &copies {
-        for x in &p.positions {
-            positions.push([0, 1, 2].map(|a| x[a] + c[a] as f64 * l));
-        }
-    }
-    let mut contacts = Vec::with_capacity(p.contacts.len() * copies.len());
-    for ci in 0..copies.len() {
-        for ct in &p.contacts {
-            let (i, j) = (ct.i as usize, ct.j as usize);
-            let r = p.branch(i, j);
-            let pi = positions[ci * n + i];
-            let cj = [0, 1, 2].map(|a| {
-                let target = (pi[a] + r[a]).rem_euclid(big);
-                (((target - p.positions[j][a]) / l).round() as isize).rem_euclid(k as isize)
-                    as usize
-            });
-            let cj = cj[0] + k * (cj[1] + k * cj[2]);
-            let (a, b) = (ci * n + i, cj * n + j);
-            contacts.push(Contact {
-                i: a.min(b) as u32,
-                j: a.max(b) as u32,
-                ..*ct
-            });
-        }
-    }
-    contacts.sort_by_key(|c| (c.i, c.j));
-    Pack {
-        cell: big,
-        positions,
-        contacts,
-        meta: p.meta.clone(),
-    }
-}
-
-/// Packs of the size and sample rows, in `bench/` of an asset directory
-/// ([`crate::assets::asset_dirs`]): DEM protocol D, 100 kPa, seed s, N grains.
-pub fn bench_pack_file(n: usize, seed: u64) -> String {
-    format!("d{n}_s{seed}.cpk")
-}
-
-/// First existing path of a bench pack along the asset directories.
-pub fn bench_pack_path(n: usize, seed: u64) -> Option<std::path::PathBuf> {
-    crate::assets::asset_dirs()
-        .into_iter()
-        .map(|d| d.join("bench").join(bench_pack_file(n, seed)))
-        .find(|p| p.is_file())
 }
 
 /// Grains in the pack of a report (its network's `n_grains`; 0 if absent).

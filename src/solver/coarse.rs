@@ -367,45 +367,49 @@ fn positions(n: usize, bonds: &[BondOp], cell: f64) -> Vec<[f64; 3]> {
     pos
 }
 
-/// Add the coarse blocks of one inter-aggregate bond: with C_i = B_i P_i = [[−I, [d_i + ℓn]×],
-/// [0, −I]] and C_j = B_j P_j = [[I, [ℓn − d_j]×], [0, I]], K_c[a, b] += C_aᵀ D C_b.
+/// Add the coarse blocks of one inter-aggregate bond: with C_i = B_i P_i = [[−I, X_i], [0, −I]],
+/// X_i = [d_i + ℓn]×, and C_j = B_j P_j = [[I, X_j], [0, I]], X_j = [ℓn − d_j]×,
+/// K_c[a, b] += C_aᵀ D C_b = [[s_a s_b D_u, s_a D_u X_b], [s_b X_aᵀ D_u, X_aᵀ D_u X_b +
+/// s_a s_b D_θ]] (s_i = −1, s_j = 1; D_u, D_θ of eqs. 1–3).
 fn add_bond(kc: &mut Mat<f64>, b: &BondOp, gi: usize, gj: usize, di: &[f64; 3], dj: &[f64; 3]) {
     let n = b.n;
-    let ci = cmat(-1.0, std::array::from_fn(|k| di[k] + b.l * n[k]));
-    let cj = cmat(1.0, std::array::from_fn(|k| b.l * n[k] - dj[k]));
-    // D C for each end.
-    let mut d = [0.0; 36];
+    let cross = |v: [f64; 3]| [[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]];
+    let xs = [
+        cross(std::array::from_fn(|k| di[k] + b.l * n[k])),
+        cross(std::array::from_fn(|k| b.l * n[k] - dj[k])),
+    ];
+    let mut du = [[0.0; 3]; 3];
+    let mut dt = [[0.0; 3]; 3];
     for r in 0..3 {
         for c in 0..3 {
             let nn = n[r] * n[c];
             let id = if r == c { 1.0 } else { 0.0 };
-            d[r * 6 + c] = b.kn * nn + b.kt * (id - nn);
-            d[(r + 3) * 6 + c + 3] = b.kp * nn + b.kr * (id - nn);
+            du[r][c] = b.kn * nn + b.kt * (id - nn);
+            dt[r][c] = b.kp * nn + b.kr * (id - nn);
         }
     }
-    for (ga, ca) in [(gi, &ci), (gj, &cj)] {
-        for (gb, cb) in [(gi, &ci), (gj, &cj)] {
-            let blk = super::assembly::at_m_b(ca, &d, cb);
-            let (oa, ob) = (6 * ga, 6 * gb);
-            for r in 0..6 {
-                for c in 0..6 {
-                    kc[(oa + r, ob + c)] += blk[r * 6 + c];
+    // Y_b = D_u X_b.
+    let ys: [[[f64; 3]; 3]; 2] = std::array::from_fn(|e| {
+        std::array::from_fn(|r| {
+            std::array::from_fn(|c| (0..3).map(|k| du[r][k] * xs[e][k][c]).sum())
+        })
+    });
+    let sign = [-1.0, 1.0];
+    let agg = [gi, gj];
+    for ea in 0..2 {
+        for eb in 0..2 {
+            let (oa, ob) = (6 * agg[ea], 6 * agg[eb]);
+            let ss = sign[ea] * sign[eb];
+            for r in 0..3 {
+                for c in 0..3 {
+                    let xty: f64 = (0..3).map(|k| xs[ea][k][r] * ys[eb][k][c]).sum();
+                    kc[(oa + r, ob + c)] += ss * du[r][c];
+                    kc[(oa + r, ob + 3 + c)] += sign[ea] * ys[eb][r][c];
+                    // (X_aᵀ D_u)[r][c] = (D_u X_a)[c][r] (D_u symmetric).
+                    kc[(oa + 3 + r, ob + c)] += sign[eb] * ys[ea][c][r];
+                    kc[(oa + 3 + r, ob + 3 + c)] += xty + ss * dt[r][c];
                 }
             }
         }
     }
-}
-
-/// [[s I, [v]×], [0, s I]] (row-major), [v]× θ = v × θ.
-fn cmat(s: f64, v: [f64; 3]) -> Block {
-    let x = [[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]];
-    let mut m = [0.0; 36];
-    for r in 0..3 {
-        m[r * 6 + r] = s;
-        m[(r + 3) * 6 + r + 3] = s;
-        for c in 0..3 {
-            m[r * 6 + c + 3] = x[r][c];
-        }
-    }
-    m
 }

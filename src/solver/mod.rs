@@ -7,6 +7,7 @@
 //! [`floppy`].
 
 pub mod assembly;
+pub mod blockmatrix;
 pub mod coarse;
 pub mod direct;
 pub mod floppy;
