@@ -70,6 +70,11 @@ pub struct GenerateArgs {
     /// Protocol C: mixing time, τ (default 2e4).
     #[arg(long)]
     pub c_mix_duration: Option<f64>,
+    /// Protocols A and B: criterion of the assembly stage (before μ is set), as
+    /// FORCE,PRESSURE,KINETIC (mean unbalanced force / mean contact force, abs(P/P_t − 1),
+    /// Ek/Ee); default: the run's criterion 1e-4,1e-3,1e-3.
+    #[arg(long, value_delimiter = ',', value_name = "F,P,K")]
+    pub pre_tolerance: Option<Vec<f64>>,
     /// No progress output.
     #[arg(long)]
     pub quiet: bool,
@@ -162,6 +167,20 @@ pub fn run(a: GenerateArgs) -> Result<()> {
     if let Some(t) = a.c_mix_duration {
         params.c_mix.duration = t;
     }
+    if let Some(t) = &a.pre_tolerance {
+        if t.len() != 3 || t.iter().any(|v| !(v.is_finite() && *v > 0.0)) {
+            return Err(Error::param(
+                "pre-tolerance",
+                format!("{t:?}"),
+                "expected three positive numbers FORCE,PRESSURE,KINETIC",
+            ));
+        }
+        params.pre_tolerance = Some(crate::dem::control::Equilibrium {
+            force_tol: t[0],
+            pressure_tol: t[1],
+            kinetic_tol: t[2],
+        });
+    }
     let ck = checkpoint_path(&a.out);
     let mut run = if a.resume && ck.exists() {
         let mut r = checkpoint::load(&ck)?;
@@ -172,8 +191,7 @@ pub fn run(a: GenerateArgs) -> Result<()> {
         // a protocol's intermediate-stage settings apply to a resumed run.
         let e = r.params.grain.e_tilde_pa();
         let p: Vec<f64> = r.path_pa.iter().map(|x| x / e).collect();
-        let fresh =
-            crate::dem::protocol::stages(r.protocol, &p, r.params.friction, r.params.c_mix, r.seed);
+        let fresh = crate::dem::protocol::stages(r.protocol, &p, &r.params, r.seed);
         if fresh.len() == r.stages.len() {
             r.stages = fresh;
         }

@@ -76,6 +76,11 @@ pub struct DemParams {
     /// [`protocol::C_MIX_SPEED`], [`protocol::C_MIX_DURATION`]).
     #[serde(default)]
     pub c_mix: protocol::CMix,
+    /// Criterion of the assembly stage of protocols A (μ = 0) and B (μ = 0.02), whose state
+    /// gets μ and is brought to equilibrium again next (None, the default: the run's
+    /// criterion, as every shipped A and B sample; `generate --pre-tolerance`).
+    #[serde(default)]
+    pub pre_tolerance: Option<Equilibrium>,
 }
 
 impl Default for DemParams {
@@ -95,6 +100,7 @@ impl Default for DemParams {
             check_every: 50,
             max_stage_steps: 5_000_000,
             c_mix: protocol::CMix::default(),
+            pre_tolerance: None,
         }
     }
 }

@@ -167,8 +167,15 @@ impl Stage {
 }
 
 /// The stages of `protocol` at assembly pressure `path[0]` then the other levels of `path`
-/// (pressures in Ẽ_g), with final friction `mu` and protocol C's mixing `c_mix`.
-pub fn stages(protocol: Protocol, path: &[f64], mu: f64, c_mix: CMix, seed: u64) -> Vec<Stage> {
+/// (pressures in Ẽ_g), with the final friction, protocol C's mixing and the A/B assembly
+/// criterion of `params`.
+pub fn stages(
+    protocol: Protocol,
+    path: &[f64],
+    params: &super::DemParams,
+    seed: u64,
+) -> Vec<Stage> {
+    let (mu, c_mix) = (params.friction, params.c_mix);
     let p0 = path[0];
     let eq = |pressure: f64, friction: f64, save: bool| Stage::Equilibrate {
         pressure,
@@ -180,8 +187,24 @@ pub fn stages(protocol: Protocol, path: &[f64], mu: f64, c_mix: CMix, seed: u64)
     };
     let mut s = match protocol {
         Protocol::D => vec![eq(p0, mu, true)],
-        Protocol::A => vec![eq(p0, 0.0, false), eq(p0, mu, true)],
-        Protocol::B => vec![eq(p0, B_FRICTION, false), eq(p0, mu, true)],
+        Protocol::A | Protocol::B => {
+            let friction = if protocol == Protocol::A {
+                0.0
+            } else {
+                B_FRICTION
+            };
+            vec![
+                Stage::Equilibrate {
+                    pressure: p0,
+                    friction,
+                    cohesion: None,
+                    save: false,
+                    tolerance: params.pre_tolerance,
+                    rate_pressure: None,
+                },
+                eq(p0, mu, true),
+            ]
+        }
         Protocol::C => vec![
             Stage::Equilibrate {
                 pressure: p0,

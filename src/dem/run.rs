@@ -159,7 +159,7 @@ impl Run {
         };
         let sim = granular_gas(n, params.phi0, params.gas_speed, seed, law)?;
         Ok(Run {
-            stages: stages(protocol, &path, params.friction, params.c_mix, seed),
+            stages: stages(protocol, &path, &params, seed),
             params,
             protocol,
             path_pa: path_pa.to_vec(),
