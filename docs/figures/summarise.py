@@ -111,6 +111,140 @@ def side_by_side(title, rows, f_fit, f_slab, fmt="%.3f"):
                                                 at(d[0]), at(d[-1])))
 
 
+def fig18_table(rows):
+    """Fig. 18: DN (scheme 2) with C = z_min (contact z* of the uncemented pack, z_c/(1 − x0)
+    at the smallest Δ) and C = z_max (z* at the largest Δ) over our moduli, per Δ, states 3
+    and 4. DN is linear in C, so K_DN(C) = bulk_dn_zc_pa · C / z_c. Means over samples; with
+    slab bonds too where the grid has them."""
+    print()
+    print("Fig. 18, DN over ours (K_DN/K with z_min and z_max, G_DN/G with z_min; "
+          "'slab' = the same with slab bonds):")
+    print()
+    print("| pack | Δ/R | S | K_DN(z_min)/K | K_DN(z_max)/K | G_DN(z_min)/G | slab: K z_min, K z_max, G z_min |")
+    print("|---|---|---|---|---|---|---|")
+    for p in ("state 4", "state 3"):
+        pc = sorted((r for r in rows if r["pack"] == p and r["series"] == "coating"),
+                    key=lambda r: r["value"])
+        if not pc:
+            continue
+        vals = sorted({r["value"] for r in pc})
+        at = lambda v: [r for r in pc if r["value"] == v]
+        zmin = mean_std([num(r, "z_c") / (1 - num(r, "x0")) for r in at(vals[0])])[0]
+        zmax = mean_std([num(r, "z_star") for r in at(vals[-1])])[0]
+        for v in vals:
+            rs = at(v)
+
+            def m(f):
+                x = [f(r) for r in rs]
+                return mean_std(x)[0] if all(y is not None for y in x) else None
+
+            def dn(pre, key, model_key, z):
+                return m(lambda r: num(r, pre + key) * z / num(r, pre + "z_c") / num(r, pre + model_key)
+                         if num(r, pre + model_key) else None)
+
+            fit = (dn("", "bulk_dn_zc_pa", "bulk_pa", zmin), dn("", "bulk_dn_zc_pa", "bulk_pa", zmax),
+                   dn("", "shear_dn_zc_pa", "shear_pa", zmin))
+            slab = "—"
+            if num(rs[0], "slab.bulk_pa") is not None:
+                slab = ", ".join("%.3f" % x for x in (
+                    dn("slab.", "bulk_dn_zc_pa", "bulk_pa", zmin),
+                    dn("slab.", "bulk_dn_zc_pa", "bulk_pa", zmax),
+                    dn("slab.", "shear_dn_zc_pa", "shear_pa", zmin)))
+            print("| %s (z_min %.2f, z_max %.2f, n = %d) | %g | %.3f | %.3f | %.3f | %.3f | %s |" % (
+                p, zmin, zmax, len(rs), v, m(lambda r: num(r, "saturation")), *fit, slab))
+
+
+def fig11_table(rows):
+    """Fig. 11: the sample means of K and G of states 6, 7, 8 over state 2's at the same α and
+    h0 (pre-cementation pressure 1 kPa, 1 MPa, 10 MPa against 100 kPa)."""
+    def mean_of(p, series, v, key):
+        x = [num(r, key) for r in rows
+             if r["pack"] == p and r["series"] == series and r["value"] == v]
+        x = [y for y in x if y is not None]
+        return (mean_std(x)[0], len(x)) if x else (None, 0)
+
+    print()
+    print("Fig. 11, state over state 2 at the same point (sample means):")
+    print()
+    print("| point | state 6: K, G | state 7: K, G | state 8: K, G |")
+    print("|---|---|---|---|")
+    for series, v in (("bridging h0/d=0", 0.06), ("bridging h0/d=0", 0.6),
+                      ("bridging h0/d=0.1", 0.06), ("bridging h0/d=0.1", 0.6)):
+        k2, n2 = mean_of("state 2", series, v, "bulk_pa")
+        g2, _ = mean_of("state 2", series, v, "shear_pa")
+        if not k2:
+            continue
+        cells = []
+        for p in ("state 6", "state 7", "state 8"):
+            k, n = mean_of(p, series, v, "bulk_pa")
+            g, _ = mean_of(p, series, v, "shear_pa")
+            cells.append("× %.2f, × %.2f (n = %d)" % (k / k2, g / g2, n) if k else "—")
+        print("| %s, α = %g (state 2: n = %d) | %s |" % (series, v, n2, " | ".join(cells)))
+
+
+def fig_csv(directory, fid):
+    """Rows (panel, series, x, y, y_std) of a figure's CSV beside grid.csv ([] if absent)."""
+    path = os.path.join(directory, fid + ".csv")
+    if not os.path.exists(path):
+        return []
+    with open(path, newline="") as f:
+        r = csv.reader(f)
+        next(r)
+        return [(p, sr, float(x), float(y), float(e) if e else 0.0)
+                for p, sr, _, x, _, y, e in r]
+
+
+def figure_csvs(directory, rows):
+    """Numbers quoted from the figure CSVs (Figs. 5, 8) and per-sample ranges (Fig. 17)."""
+    print()
+    f5 = fig_csv(directory, "fig5")
+    if f5:
+        print("Fig. 5 z at h0/d = 0, 0.05, 0.1 (mean ± std over samples); x1 at 0, 0.01, 0.05:")
+        packs = sorted({sr for p, sr, *_ in f5})
+        for sr in packs:
+            z = {round(x, 6): (y, e) for p, s2, x, y, e in f5
+                 if s2 == sr and p.startswith("(a)")}
+            x1 = {round(x, 6): y for p, s2, x, y, e in f5 if s2 == sr and p.startswith("(b)")}
+            print("  %s: z %s; x1 %s" % (
+                sr, ", ".join("%.2f ± %.2f" % z[h] for h in (0.0, 0.05, 0.1) if h in z),
+                ", ".join("%.1f %%" % (100 * x1[h]) for h in (0.0, 0.01, 0.05) if h in x1)))
+        print("  largest std of z: %.2f at h0 = 0, %.2f at h0 = 0.1 d" % (
+            max(e for p, _, x, y, e in f5 if p.startswith("(a)") and x == 0.0),
+            max(e for p, _, x, y, e in f5 if p.startswith("(a)") and abs(x - 0.1) < 1e-9)))
+    ms = defaultdict(dict)
+    for r in rows:
+        if num(r, "power_law_m") is not None:
+            ms[r["pack"]].setdefault(r["sample"], num(r, "power_law_m"))
+    if ms:
+        print("power_law_m (mean over samples): " + ", ".join(
+            "%s %.2f" % (p, mean_std(list(v.values()))[0]) for p, v in sorted(ms.items())))
+    f8 = fig_csv(directory, "fig8")
+    if f8:
+        amin = min(x for *_, x, y, e in [(a, b, c, d, e) for a, b, c, d, e in f8])
+        print("Fig. 8 <k_t>/<k_n> (fit) at a/d = %g and 0.3:" % amin)
+        for sr in sorted({sr for _, sr, *_ in f8 if not sr.endswith("slab")}):
+            v = {round(x, 6): y for _, s2, x, y, _ in f8 if s2 == sr}
+            print("  %s: %.3f, %.3f" % (sr, v.get(round(amin, 6), float("nan")),
+                                        v.get(0.3, float("nan"))))
+    h00 = [r for r in rows if r["series"] == "bridging h0/d=0"]
+    for label, sub in (("states 7, 8", [r for r in h00 if r["pack"] in ("state 7", "state 8")]),
+                       ("states 1-6", [r for r in h00 if r["pack"] not in ("state 7", "state 8")])):
+        kr = [num(r, "kr_over_k") for r in sub if num(r, "kr_over_k") is not None]
+        krv = [num(r, "kr_over_k") * num(r, "k_over_kv") for r in sub
+               if num(r, "kr_over_k") is not None and num(r, "k_over_kv") is not None]
+        if kr:
+            print("Fig. 17, h0 = 0, every sample, %s: K^R/K %.3f–%.3f, K^R/K^V %.3f–%.3f" % (
+                label, min(kr), max(kr), min(krv), max(krv)))
+    h01 = [num(r, "kr_over_k") for r in rows if r["series"] == "bridging h0/d=0.1"
+           and num(r, "kr_over_k") is not None]
+    if h01:
+        print("Fig. 17, h0 = 0.1 d, every sample: K^R/K down to %.3f" % min(h01))
+    krv = [num(r, "kr_over_k") * num(r, "k_over_kv") for r in h00
+           if num(r, "kr_over_k") is not None and num(r, "k_over_kv") is not None]
+    if krv:
+        print("Fig. 17, h0 = 0, every sample, all states: K^R/K^V %.3f–%.3f" % (min(krv), max(krv)))
+
+
 def slab_tables(rows):
     """Every ratio of Figs. 9, 10, 12–18 with fit and with slab bonds, on the packs that
     have slab solves (Fig. 10's state)."""
@@ -177,6 +311,15 @@ def main():
         ns[r["pack"]].add(r["sample"])
     print("grid.csv: %d rows; packs %s; samples per pack %s" % (
         len(rows), ", ".join(packs), ", ".join("%s: %d" % (p, len(ns[p])) for p in packs)))
+    for pre, name in (("", "c0 = 1"), ("c0_0.", "c0 = 0"), ("slab.", "slab, c0 = 1"),
+                      ("slab_c0_0.", "slab, c0 = 0")):
+        conv = [r.get(pre + "solver.converged") for r in rows]
+        conv = [c for c in conv if c is not None]
+        res = [num(r, pre + "solver.rel_residual") for r in rows]
+        res = [x for x in res if x is not None]
+        if conv:
+            print("solves %s: %d, converged %d, worst relative residual %.2g" % (
+                name, len(conv), sum(1 for c in conv if str(c).lower() == "true"), max(res)))
     print()
     print("Each cell: mean ± standard deviation over the samples of one grid point (n samples),")
     print("at the grid point (pack, series, α or Δ/R) where that mean is smallest / largest.")
@@ -200,6 +343,11 @@ def main():
     show("bridging: K1/K0 (c0 1 vs 0)", bridging, k1)
     show("bridging: G1/G0 (c0 1 vs 0)", bridging, g1)
     show("bridging, α = 0.2: G1/G0", [r for r in bridging if r["value"] == 0.2], g1)
+    for p in packs:
+        show("%s, h0 0, α = 0.2: G1/G0" % p, [r for r in bridging if r["pack"] == p and
+             r["series"] == "bridging h0/d=0" and r["value"] == 0.2], g1)
+        show("%s, h0 0, α = 0.45: G1/G0" % p, [r for r in bridging if r["pack"] == p and
+             r["series"] == "bridging h0/d=0" and r["value"] == 0.45], g1)
     show("coating: K1/K0", coating, k1, "%.4f")
     show("coating: G1/G0", coating, g1, "%.4f")
     for p in packs:
@@ -263,6 +411,10 @@ def main():
                       100 * rms, 100 * max(res)))
     print()
     dn_bonds(rows)
+    figure_csvs(os.path.dirname(os.path.abspath(sys.argv[1] if len(sys.argv) > 1
+                                                else "docs/figures/grid.csv")), rows)
+    fig11_table(rows)
+    fig18_table(rows)
     slab_tables(rows)
 
 
