@@ -207,3 +207,57 @@ fn solve_command_reports_the_preconditioner() {
         "{err}"
     );
 }
+
+/// The topology cache: a solve that reuses the topology of a network with other bond
+/// stiffnesses (same bonds) gives exactly the result of a solve without reuse; a network
+/// with one bond less is detected and gets its own topology (again the uncached result).
+#[test]
+fn reused_topology_gives_the_uncached_result() {
+    use cempack::solver::solve_reusing;
+    use cempack::solver::topology::Topology;
+    let a = random_network(4, 0.5, 0.8, 1.0, 21);
+    let mut b = a.clone();
+    for (k, bd) in b.bonds.iter_mut().enumerate() {
+        let f = 0.7 + 0.05 * (k % 7) as f64;
+        (bd.kn, bd.kt, bd.kr, bd.kp) = (f * bd.kn, f * bd.kt, 0.5 * bd.kr, 0.4 * bd.kp);
+    }
+    let mut c = b.clone();
+    c.bonds.remove(3);
+    let o = SolveOptions::default();
+    let mut topo = Some(Topology::of(&a));
+    assert!(topo.as_ref().unwrap().matches(&b));
+    assert!(!topo.as_ref().unwrap().matches(&c));
+    for net in [&a, &b, &c] {
+        let reused = solve_reusing(net, &o, None, &mut topo, None).unwrap();
+        let fresh = solve(net, &o, None, None).unwrap();
+        assert_eq!(reused.tensor, fresh.tensor);
+        assert_eq!(reused.report.iterations, fresh.report.iterations);
+        assert_eq!(reused.grain_of, fresh.grain_of);
+        assert!(topo.as_ref().unwrap().matches(net));
+    }
+}
+
+/// Through the engine: after a solve at the default scenario, a G_c move (same bonds, cached
+/// topology) solved cold gives exactly what a fresh engine gives for that scenario.
+#[test]
+fn engine_topology_cache_matches_a_fresh_engine() {
+    use cempack::scenario::{Engine, Fidelity, Scenario};
+    let level = Fidelity::OneSample { tol: 1e-6 };
+    let base = Scenario::default();
+    let mut moved = base.clone();
+    moved.materials.cement.shear_pa *= 1.05;
+    moved.c0 = 0.8;
+    let mut e = Engine::new();
+    e.evaluate(&base, level, None).unwrap();
+    e.forget_solutions();
+    let cached = e.evaluate(&moved, level, None).unwrap();
+    let fresh = Engine::new().evaluate(&moved, level, None).unwrap();
+    assert_eq!(
+        cached.values.elastic_tensor_pa,
+        fresh.values.elastic_tensor_pa
+    );
+    assert_eq!(
+        cached.solver.as_ref().map(|s| s.iterations),
+        fresh.solver.as_ref().map(|s| s.iterations)
+    );
+}

@@ -50,6 +50,8 @@ struct PackEntry {
     builder: NetworkBuilder,
     /// Previous cemented solution, for warm starts.
     warm: Option<Solution>,
+    /// Topology of the previous cemented network (reused when only stiffnesses moved).
+    topology: Option<solver::topology::Topology>,
     /// Uncemented K0, G0 (Ẽ_g) keyed by the grain material (they depend on nothing else).
     uncemented: HashMap<(u64, u64), (f64, f64)>,
 }
@@ -189,6 +191,7 @@ impl Engine {
                     pack: Arc::new(pack),
                     builder,
                     warm: None,
+                    topology: None,
                     uncemented: HashMap::new(),
                 },
             );
@@ -236,7 +239,7 @@ impl Engine {
                 preconditioner,
                 ..SolveOptions::default()
             };
-            let sol = solver::solve(&net, &opts, e.warm.as_ref(), cancel)?;
+            let sol = solver::solve_reusing(&net, &opts, e.warm.as_ref(), &mut e.topology, cancel)?;
             if let Some(n) = &sol.report.note {
                 notes.push(n.clone());
             }

@@ -174,8 +174,13 @@ impl System {
 
     /// The elements and the 6 right-hand sides of `net`, without the matrix (PCG path).
     pub fn loads(net: &BondNetwork) -> System {
+        System::loads_with_rows(net, breadth_first_rows(net))
+    }
+
+    /// [`System::loads`] with the row order given (`grain_of[row]`, the breadth-first order
+    /// of [`breadth_first_rows`] of a network with the same bonds).
+    pub fn loads_with_rows(net: &BondNetwork, grain_of: Vec<usize>) -> System {
         let mut row_of = vec![usize::MAX; net.n_grains];
-        let grain_of = breadth_first_rows(net);
         for (row, &g) in grain_of.iter().enumerate() {
             row_of[g] = row;
         }
@@ -293,7 +298,7 @@ impl System {
 }
 
 /// Row order: breadth-first over the bond graph of the kept grains (see [`System`]).
-fn breadth_first_rows(net: &BondNetwork) -> Vec<usize> {
+pub fn breadth_first_rows(net: &BondNetwork) -> Vec<usize> {
     let n = net.n_grains;
     let mut adj: Vec<Vec<u32>> = vec![Vec::new(); n];
     for b in &net.bonds {

@@ -6,7 +6,8 @@
 //! growth. Here the coarse space is that of aggregation multigrid for elasticity (Vaněk,
 //! Mandel & Brezina, Computing 56, 1996, unsmoothed): the kept grains are grouped into
 //! compact aggregates A (the grains whose centres lie in one box of an m × m × m grid
-//! of the periodic cell), and each aggregate carries its 6 rigid-body motions,
+//! of the periodic cell, [`super::aggregates`]), and each aggregate carries its 6 rigid-body
+//! motions,
 //!
 //! $$u_g = t_A + \omega_A \times d_g,\qquad \theta_g = \omega_A,\qquad d_g = x_g - c_A ,$$
 //!
@@ -31,6 +32,7 @@
 // Index loops over the 6 strain columns and 6 dofs mirror the formulas.
 #![allow(clippy::needless_range_loop)]
 
+pub use super::aggregates::{AGGREGATE_TARGET, Layout, MAX_BOXES, default_boxes};
 use super::assembly::Block;
 use super::kernel::BondOp;
 use super::operator::Operator;
@@ -42,13 +44,6 @@ use faer::{Mat, Par};
 
 /// Relative shift of the diagonally scaled coarse matrix (see the module docs).
 pub const COARSE_SHIFT: f64 = 1e-8;
-
-/// Target number of grains per aggregate: the grid has m = round(∛(N / target)) boxes a
-/// side, at least 2 and at most [`MAX_BOXES`].
-pub const AGGREGATE_TARGET: f64 = 64.0;
-
-/// Largest number of boxes a side (the coarse matrix is dense: 6 m³ unknowns).
-pub const MAX_BOXES: usize = 5;
 
 /// The coarse level: aggregates, offsets and the factored coarse matrix.
 #[derive(Clone, Debug)]
@@ -70,48 +65,17 @@ pub struct Coarse {
 pub type CoarseVec = Vec<Block>;
 
 impl Coarse {
-    /// Build the coarse level of operator `a` on a periodic cubic cell of side `cell` (R)
-    /// with m boxes a side (`None`: from [`AGGREGATE_TARGET`]). `None` if there are fewer
-    /// than 2 aggregates (no coarse level is useful).
+    /// Build the coarse level of operator `a` (see [`Layout::new`] for the arguments).
     pub fn new(a: &Operator, cell: f64, boxes: Option<usize>) -> Option<Coarse> {
-        let n = a.n;
-        let m = boxes.unwrap_or_else(|| default_boxes(n));
-        if n < 2 || m < 2 || cell.is_nan() || cell <= 0.0 {
-            return None;
-        }
-        let pos = positions(n, &a.bonds, cell);
-        let side = cell / m as f64;
-        let cell_of = |x: f64| ((x / side) as usize).min(m - 1);
-        let mut box_id = vec![u32::MAX; m * m * m];
-        let mut agg = Vec::with_capacity(n);
-        let mut n_agg = 0usize;
-        for p in &pos {
-            let b = cell_of(p[0]) + m * (cell_of(p[1]) + m * cell_of(p[2]));
-            if box_id[b] == u32::MAX {
-                box_id[b] = n_agg as u32;
-                n_agg += 1;
-            }
-            agg.push(box_id[b]);
-        }
-        if n_agg < 2 {
-            return None;
-        }
-        let mut count = vec![0.0; n_agg];
-        let mut centre = vec![[0.0; 3]; n_agg];
-        for (p, &g) in pos.iter().zip(&agg) {
-            count[g as usize] += 1.0;
-            for k in 0..3 {
-                centre[g as usize][k] += p[k];
-            }
-        }
-        for (c, &w) in centre.iter_mut().zip(&count) {
-            *c = c.map(|v| v / w);
-        }
-        let offset: Vec<[f64; 3]> = pos
-            .iter()
-            .zip(&agg)
-            .map(|(p, &g)| std::array::from_fn(|k| p[k] - centre[g as usize][k]))
-            .collect();
+        Coarse::with_layout(a, &Layout::new(a, cell, boxes)?)
+    }
+
+    /// Build the coarse level of operator `a` on the aggregates `layout` (made for a network
+    /// of the same topology and geometry). `None` if the factorisation fails.
+    pub fn with_layout(a: &Operator, layout: &Layout) -> Option<Coarse> {
+        assert_eq!(layout.agg.len(), a.n, "coarse layout of another network");
+        let Layout { agg, offset, count } = layout.clone();
+        let n_agg = count.len();
         let nc = 6 * n_agg;
         let mut kc = Mat::<f64>::zeros(nc, nc);
         for b in &a.bonds {
@@ -320,51 +284,6 @@ pub fn coarse_dots(a: &CoarseVec, b: &CoarseVec) -> [f64; 6] {
         }
     }
     s
-}
-
-/// Boxes a side for `n` grains.
-pub fn default_boxes(n: usize) -> usize {
-    ((n as f64 / AGGREGATE_TARGET).cbrt().round() as usize).clamp(2, MAX_BOXES)
-}
-
-/// Grain centres (R, wrapped into [0, cell)³) rebuilt from the branch vectors: breadth-first
-/// over the bonds, x_j = x_i + r_ij (r = 2ℓ n from i to j). Each connected component starts
-/// at the origin; the positions are the true ones up to a translation per component.
-fn positions(n: usize, bonds: &[BondOp], cell: f64) -> Vec<[f64; 3]> {
-    let mut adj: Vec<Vec<(u32, [f64; 3])>> = vec![Vec::new(); n];
-    for b in bonds {
-        let r = b.n.map(|v| 2.0 * b.l * v);
-        adj[b.i as usize].push((b.j, r));
-        adj[b.j as usize].push((b.i, r.map(|v| -v)));
-    }
-    let mut pos = vec![[0.0; 3]; n];
-    let mut seen = vec![false; n];
-    let mut queue = Vec::with_capacity(n);
-    for start in 0..n {
-        if seen[start] {
-            continue;
-        }
-        seen[start] = true;
-        queue.clear();
-        queue.push(start);
-        let mut head = 0;
-        while head < queue.len() {
-            let g = queue[head];
-            head += 1;
-            for &(h, r) in &adj[g] {
-                let h = h as usize;
-                if !seen[h] {
-                    seen[h] = true;
-                    pos[h] = std::array::from_fn(|k| pos[g][k] + r[k]);
-                    queue.push(h);
-                }
-            }
-        }
-    }
-    for p in pos.iter_mut() {
-        *p = p.map(|v| v.rem_euclid(cell).min(cell * (1.0 - f64::EPSILON)));
-    }
-    pos
 }
 
 /// Add the coarse blocks of one inter-aggregate bond: with C_i = B_i P_i = [[−I, X_i], [0, −I]],

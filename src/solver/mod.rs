@@ -6,6 +6,7 @@
 //! (default) and [`direct`]; tensor reading: [`tensor`]; floppy modes and percolation:
 //! [`floppy`].
 
+pub mod aggregates;
 pub mod assembly;
 pub mod blockmatrix;
 pub mod coarse;
@@ -17,16 +18,20 @@ pub mod passes;
 pub mod pcg;
 pub mod precond;
 pub mod report;
+mod solution;
 pub mod tensor;
+pub mod topology;
 pub mod warm;
 
 use crate::error::{Error, Result};
 use crate::network::BondNetwork;
-use assembly::{Block, System};
+use assembly::System;
 use serde::{Deserialize, Serialize};
+use solution::zero_solution;
+pub use solution::{Solution, SolverReport};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
-use tensor::{Isotropic, Voigt};
+use topology::Topology;
 
 /// Which linear solver to use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -162,79 +167,6 @@ impl Default for SolveOptions {
     }
 }
 
-/// What the solver did: the `solver` object of `cempack solve --json`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct SolverReport {
-    /// "pcg-two-level", "pcg-block-jacobi", "direct-cholesky" or "none" (nothing to solve).
-    pub method: String,
-    pub iterations: usize,
-    /// Largest true relative residual over the 6 strains, dimensionless.
-    pub rel_residual: f64,
-    /// Wall time of the solve (assembly included), ms.
-    pub time_ms: f64,
-    pub converged: bool,
-    /// Zero-energy single-grain modes found in the diagonal blocks (e.g. spinning 2-bond
-    /// grains with c0 = 0).
-    pub floppy_modes: usize,
-    /// Kept grains and bonds in the solve.
-    pub n_grains: usize,
-    pub n_bonds: usize,
-    /// Explanation when the moduli are zero or otherwise special.
-    #[serde(skip_serializing_if = "Option::is_none")]
-    pub note: Option<String>,
-}
-
-/// Moduli of one network.
-#[derive(Clone, Debug)]
-pub struct Solution {
-    /// Elastic tensor, Voigt 6×6, in Ẽ_g ([`tensor`] conventions).
-    pub tensor: Voigt,
-    /// Isotropic projection of `tensor` (K, G in Ẽ_g).
-    pub iso: Isotropic,
-    pub report: SolverReport,
-    /// Number of independent directions in which the network wraps the cell (0–3).
-    pub percolation_dims: usize,
-    /// Pack grain index of each solved row, and the fluctuations (for warm starts).
-    pub grain_of: Vec<usize>,
-    pub x: Vec<Block>,
-    /// Earlier solutions (newest first, in this solution's rows) kept for the next warm
-    /// start: at most [`SolveOptions::warm_history`] − 1 of them.
-    pub history: Vec<Vec<Block>>,
-}
-
-impl Solution {
-    /// Warm-start vector for `sys`, taken from this solution by pack grain index (grains not
-    /// in this solution start at 0).
-    pub fn warm_start_for(&self, sys: &System, n_grains: usize) -> Vec<Block> {
-        self.warm_starts_for(sys, n_grains, 1).remove(0)
-    }
-
-    /// This solution and up to `depth` − 1 earlier ones (newest first), mapped to the rows
-    /// of `sys` by pack grain index (grains absent from this solution get 0).
-    pub fn warm_starts_for(&self, sys: &System, n_grains: usize, depth: usize) -> Vec<Vec<Block>> {
-        let mut by_grain = vec![usize::MAX; n_grains];
-        for (row, &g) in self.grain_of.iter().enumerate() {
-            if g < n_grains {
-                by_grain[g] = row;
-            }
-        }
-        let rows: Vec<usize> = sys
-            .grain_of
-            .iter()
-            .map(|&g| by_grain.get(g).copied().unwrap_or(usize::MAX))
-            .collect();
-        std::iter::once(&self.x)
-            .chain(&self.history)
-            .take(depth.max(1))
-            .map(|v| {
-                rows.iter()
-                    .map(|&r| v.get(r).copied().unwrap_or([0.0; 36]))
-                    .collect()
-            })
-            .collect()
-    }
-}
-
 /// Solve the 6 strain problems on `net` and read the elastic tensor.
 ///
 /// `warm`: a previous solution on the same pack (any parameters) to start PCG from.
@@ -246,11 +178,29 @@ pub fn solve(
     warm: Option<&Solution>,
     cancel: Option<&AtomicBool>,
 ) -> Result<Solution> {
+    solve_reusing(net, opts, warm, &mut None, cancel)
+}
+
+/// [`solve`], reusing `topo` (row order, percolation, coarse aggregates) when it was made
+/// for a network of the same topology and geometry as `net` (only the bond stiffnesses
+/// differ: a G_c, ν_c, c0 or bond-model move), and leaving the topology of `net` in it.
+/// The result is the same as without reuse (tests/solver_two_level.rs).
+pub fn solve_reusing(
+    net: &BondNetwork,
+    opts: &SolveOptions,
+    warm: Option<&Solution>,
+    topo: &mut Option<Topology>,
+    cancel: Option<&AtomicBool>,
+) -> Result<Solution> {
     let t0 = Instant::now();
     validate(opts)?;
-    let dims = floppy::percolation_dims(net);
+    if !topo.as_ref().is_some_and(|t| t.matches(net)) {
+        *topo = Some(Topology::of(net));
+    }
+    let topo = topo.as_mut().expect("just set");
+    let dims = topo.dims;
     let mut sys = match opts.method {
-        Method::Pcg => System::loads(net),
+        Method::Pcg => System::loads_with_rows(net, topo.grain_of.clone()),
         Method::Direct => System::assemble(net),
     };
     let n = sys.n();
@@ -294,7 +244,8 @@ pub fn solve(
             let coarse = match opts.preconditioner.resolve(&sys.elements) {
                 Preconditioner::TwoLevel => {
                     let boxes = (opts.coarse_boxes > 0).then_some(opts.coarse_boxes);
-                    coarse::Coarse::new(&op, sys.volume.cbrt(), boxes)
+                    let layout = topo.layout(&op, sys.volume.cbrt(), boxes);
+                    layout.and_then(|l| coarse::Coarse::with_layout(&op, l))
                 }
                 _ => None,
             };
@@ -393,27 +344,4 @@ fn validate(opts: &SolveOptions) -> Result<()> {
         return Err(Error::param("max-iter", 0, "must be ≥ 1"));
     }
     Ok(())
-}
-
-fn zero_solution(sys: &System, n: usize, note: Option<String>, t0: Instant) -> Solution {
-    let c = [[0.0; 6]; 6];
-    Solution {
-        iso: tensor::isotropic(&c),
-        tensor: c,
-        report: SolverReport {
-            method: "none".into(),
-            iterations: 0,
-            rel_residual: 0.0,
-            time_ms: t0.elapsed().as_secs_f64() * 1e3,
-            converged: true,
-            floppy_modes: 0,
-            n_grains: n,
-            n_bonds: sys.elements.len(),
-            note,
-        },
-        percolation_dims: 0,
-        grain_of: sys.grain_of.clone(),
-        x: vec![[0.0; 36]; n],
-        history: Vec::new(),
-    }
 }
