@@ -101,3 +101,30 @@ fn a_loose_pre_tolerance_ends_the_frictionless_stage_sooner() {
         "loose {loose_steps} vs strict {strict_steps} steps in the frictionless stage"
     );
 }
+
+#[test]
+fn bad_knob_values_are_refused_with_exit_2_and_nothing_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("p.cpk");
+    for (args, name) in [
+        (&["--c-dilation", "0.99"][..], "c-dilation"),
+        (&["--c-mix-speed", "-1"][..], "c-mix-speed"),
+        (&["--c-mix-duration", "nan"][..], "c-mix-duration"),
+        (&["--pre-tolerance", "1e-2,1e-2"][..], "pre-tolerance"),
+        (&["--pre-tolerance", "1e-2,0,1e-2"][..], "pre-tolerance"),
+    ] {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_cempack"))
+            .args(["generate", "--protocol", "C", "--n", "20", "--out"])
+            .arg(&out)
+            .args(args)
+            .output()
+            .unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(
+            err.contains(name) && err.trim().lines().count() == 1,
+            "{args:?}: {err}"
+        );
+        assert!(!out.exists(), "{args:?} wrote a pack");
+    }
+}

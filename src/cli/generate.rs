@@ -123,6 +123,9 @@ pub fn run(a: GenerateArgs) -> Result<()> {
     for (name, v) in [
         ("damping", a.damping),
         ("tangential-damping", a.tangential_damping),
+        ("gas-speed", a.gas_speed),
+        ("c-mix-speed", a.c_mix_speed),
+        ("c-mix-duration", a.c_mix_duration),
     ] {
         if let Some(v) = v
             && !(v.is_finite() && v >= 0.0)
@@ -139,9 +142,6 @@ pub fn run(a: GenerateArgs) -> Result<()> {
     params.controller.inertial_max = a.inertial;
     params.controller.gas_factor = a.gas_factor;
     if let Some(v) = a.gas_speed {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(Error::param("gas-speed", v, "must be ≥ 0"));
-        }
         // m/s → R/τ.
         params.gas_speed = v * params.tau_s() / params.radius_m;
     }
@@ -150,16 +150,6 @@ pub fn run(a: GenerateArgs) -> Result<()> {
             return Err(Error::param("c-dilation", f, "must be ≥ 1"));
         }
         params.c_mix.dilation = f;
-    }
-    for (name, v) in [
-        ("c-mix-speed", a.c_mix_speed),
-        ("c-mix-duration", a.c_mix_duration),
-    ] {
-        if let Some(v) = v
-            && !(v.is_finite() && v >= 0.0)
-        {
-            return Err(Error::param(name, v, "must be ≥ 0"));
-        }
     }
     if let Some(v) = a.c_mix_speed {
         params.c_mix.speed = v;
