@@ -108,8 +108,8 @@ fn default_network(c0: f64) -> BondNetwork {
         .0
 }
 
-/// One cold PCG solve to 1e-8 on `sys` with the given kernel and thread count (the same
-/// steps as `solver::solve`); returns the iterations.
+/// One cold block-Jacobi PCG solve to 1e-8 on `sys` with the given kernel and thread count
+/// (the steps of `solver::solve` with `Preconditioner::BlockJacobi`); returns the iterations.
 fn pcg(sys: &System, isa: Isa, threads: usize) -> usize {
     let op = Operator::with(sys.n(), &sys.elements, 0.0, isa, threads);
     let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
@@ -203,7 +203,7 @@ fn main() {
     for (k, &(isa, th)) in variants.iter().enumerate() {
         row(
             &format!(
-                "PCG 1e-8 cold ({} it.), {} kernel, {th} thread(s)",
+                "block-Jacobi PCG 1e-8 cold ({} it.), {} kernel, {th} thread(s)",
                 its[k],
                 isa.name()
             ),
@@ -211,8 +211,12 @@ fn main() {
         );
     }
     let o = SolveOptions::default();
+    let first = solve(&net, &o, None, None).unwrap();
     row(
-        "solver::solve, cold, 1e-8 (everything)",
+        &format!(
+            "solver::solve, cold, 1e-8 (everything; default {}, {} it.)",
+            first.report.method, first.report.iterations
+        ),
         time(reps, || {
             std::hint::black_box(solve(&net, &o, None, None).unwrap());
         }),
