@@ -249,44 +249,49 @@ def slab_tables(rows):
     """Every ratio of Figs. 9, 10, 12–18 with fit and with slab bonds, on the packs that
     have slab solves (Fig. 10's state)."""
     egt = 70e9 / (1 - 0.3 ** 2)
-    kd = lambda m, kn: (lambda r: 2 * num(r, m) / egt / num(r, kn)
-                        if num(r, m) is not None and num(r, kn) else None)
-    specs = [
-        ("Fig. 9 K1/K0 (c0 1 vs 0)", lambda r: ratio(r, "bulk_pa", "c0_0.bulk_pa"),
-         lambda r: ratio(r, "slab.bulk_pa", "slab_c0_0.bulk_pa"), "%.4f"),
-        ("Fig. 9 G1/G0 (c0 1 vs 0)", lambda r: ratio(r, "shear_pa", "c0_0.shear_pa"),
-         lambda r: ratio(r, "slab.shear_pa", "slab_c0_0.shear_pa"), "%.4f"),
-        ("Fig. 10 K/K0", lambda r: num(r, "k_over_k0"), lambda r: num(r, "slab.k_over_k0"),
-         "%.1f"),
-        ("Fig. 10 G/G0", lambda r: num(r, "g_over_g0"), lambda r: num(r, "slab.g_over_g0"),
-         "%.1f"),
-        ("Fig. 12 K d/<k_n>", kd("bulk_pa", "kn_mean_egr"),
-         kd("slab.bulk_pa", "slab.kn_mean_egr"), "%.3f"),
-        ("Fig. 12 G d/<k_n>", kd("shear_pa", "kn_mean_egr"),
-         kd("slab.shear_pa", "slab.kn_mean_egr"), "%.3f"),
-        ("Fig. 13 G/K (c0 1)", lambda r: num(r, "g_over_k"), lambda r: num(r, "slab.g_over_k"),
-         "%.3f"),
-        ("Fig. 13 G/K (c0 0)", lambda r: ratio(r, "c0_0.shear_pa", "c0_0.bulk_pa"),
-         lambda r: ratio(r, "slab_c0_0.shear_pa", "slab_c0_0.bulk_pa"), "%.3f"),
-        ("Fig. 14 K/K^rigid", lambda r: ratio(r, "bulk_pa", "slab.bulk_rigid_pa"),
-         lambda r: ratio(r, "slab.bulk_pa", "slab.bulk_rigid_pa"), "%.3f"),
-        ("Fig. 14 G/G^rigid", lambda r: ratio(r, "shear_pa", "slab.shear_rigid_pa"),
-         lambda r: ratio(r, "slab.shear_pa", "slab.shear_rigid_pa"), "%.3f"),
-        ("Fig. 15 K/K^V (c0 1)", lambda r: num(r, "k_over_kv"),
-         lambda r: num(r, "slab.k_over_kv"), "%.3f"),
-        ("Fig. 15 G/G^V (c0 1)", lambda r: num(r, "g_over_gv"),
-         lambda r: num(r, "slab.g_over_gv"), "%.3f"),
-        ("Fig. 16 G/G^V (c0 0)", lambda r: ratio(r, "c0_0.shear_pa", "shear_voigt_pa"),
-         lambda r: ratio(r, "slab_c0_0.shear_pa", "slab.shear_voigt_pa"), "%.3f"),
-        ("Fig. 17 K^R/K", lambda r: num(r, "kr_over_k"), lambda r: num(r, "slab.kr_over_k"),
-         "%.3f"),
-        ("Fig. 18 K_DN/K (C = z*)", lambda r: ratio(r, "bulk_dn_pa", "bulk_pa"),
-         lambda r: ratio(r, "slab.bulk_dn_pa", "slab.bulk_pa"), "%.3f"),
-        ("Fig. 18 G_DN/G (C = z*)", lambda r: ratio(r, "shear_dn_pa", "shear_pa"),
-         lambda r: ratio(r, "slab.shear_dn_pa", "slab.shear_pa"), "%.3f"),
-        ("Fig. 18 G_DN/G (C = z_c)", lambda r: ratio(r, "shear_dn_zc_pa", "shear_pa"),
-         lambda r: ratio(r, "slab.shear_dn_zc_pa", "slab.shear_pa"), "%.3f"),
+
+    def make(keys):
+        """One key: its value; two: their ratio; "kd": 2 · modulus / (Ẽ_g ⟨k_n⟩) (Fig. 12)."""
+        if len(keys) == 1:
+            return lambda r: num(r, keys[0])
+        if keys[0] == "kd":
+            m, kn = keys[1], keys[2]
+            return lambda r: (2 * num(r, m) / egt / num(r, kn)
+                              if num(r, m) is not None and num(r, kn) else None)
+        return lambda r: ratio(r, keys[0], keys[1])
+
+    # (title, fit keys, slab keys, format)
+    table = [
+        ("Fig. 9 K1/K0 (c0 1 vs 0)", ("bulk_pa", "c0_0.bulk_pa"),
+         ("slab.bulk_pa", "slab_c0_0.bulk_pa"), "%.4f"),
+        ("Fig. 9 G1/G0 (c0 1 vs 0)", ("shear_pa", "c0_0.shear_pa"),
+         ("slab.shear_pa", "slab_c0_0.shear_pa"), "%.4f"),
+        ("Fig. 10 K/K0", ("k_over_k0",), ("slab.k_over_k0",), "%.1f"),
+        ("Fig. 10 G/G0", ("g_over_g0",), ("slab.g_over_g0",), "%.1f"),
+        ("Fig. 12 K d/<k_n>", ("kd", "bulk_pa", "kn_mean_egr"),
+         ("kd", "slab.bulk_pa", "slab.kn_mean_egr"), "%.3f"),
+        ("Fig. 12 G d/<k_n>", ("kd", "shear_pa", "kn_mean_egr"),
+         ("kd", "slab.shear_pa", "slab.kn_mean_egr"), "%.3f"),
+        ("Fig. 13 G/K (c0 1)", ("g_over_k",), ("slab.g_over_k",), "%.3f"),
+        ("Fig. 13 G/K (c0 0)", ("c0_0.shear_pa", "c0_0.bulk_pa"),
+         ("slab_c0_0.shear_pa", "slab_c0_0.bulk_pa"), "%.3f"),
+        ("Fig. 14 K/K^rigid", ("bulk_pa", "slab.bulk_rigid_pa"),
+         ("slab.bulk_pa", "slab.bulk_rigid_pa"), "%.3f"),
+        ("Fig. 14 G/G^rigid", ("shear_pa", "slab.shear_rigid_pa"),
+         ("slab.shear_pa", "slab.shear_rigid_pa"), "%.3f"),
+        ("Fig. 15 K/K^V (c0 1)", ("k_over_kv",), ("slab.k_over_kv",), "%.3f"),
+        ("Fig. 15 G/G^V (c0 1)", ("g_over_gv",), ("slab.g_over_gv",), "%.3f"),
+        ("Fig. 16 G/G^V (c0 0)", ("c0_0.shear_pa", "shear_voigt_pa"),
+         ("slab_c0_0.shear_pa", "slab.shear_voigt_pa"), "%.3f"),
+        ("Fig. 17 K^R/K", ("kr_over_k",), ("slab.kr_over_k",), "%.3f"),
+        ("Fig. 18 K_DN/K (C = z*)", ("bulk_dn_pa", "bulk_pa"),
+         ("slab.bulk_dn_pa", "slab.bulk_pa"), "%.3f"),
+        ("Fig. 18 G_DN/G (C = z*)", ("shear_dn_pa", "shear_pa"),
+         ("slab.shear_dn_pa", "slab.shear_pa"), "%.3f"),
+        ("Fig. 18 G_DN/G (C = z_c)", ("shear_dn_zc_pa", "shear_pa"),
+         ("slab.shear_dn_zc_pa", "slab.shear_pa"), "%.3f"),
     ]
+    specs = [(t, make(f), make(sl), fmt) for t, f, sl, fmt in table]
     for p in sorted({r["pack"] for r in rows if num(r, "slab.bulk_pa") is not None}):
         pr = [r for r in rows if r["pack"] == p and num(r, "slab.bulk_pa") is not None]
         n = len({r["sample"] for r in pr})
