@@ -154,6 +154,48 @@ def fig18_table(rows):
                 p, zmin, zmax, len(rs), v, m(lambda r: num(r, "saturation")), *fit, slab))
 
 
+def interp(pts, x):
+    """Linear interpolation of sorted (x, y) points at x (None outside their range)."""
+    for (x0, y0), (x1, y1) in zip(pts, pts[1:]):
+        if x0 <= x <= x1 and x1 > x0:
+            return y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+    return None
+
+
+def fig10_table(directory, rows):
+    """Fig. 10 (state 4, fit bonds): K at the coating's largest S and at S = 0.05 on every
+    series (interpolated in S along the series; sample means as plotted), and K, S at the
+    bridging series' largest α."""
+    f10 = [t for t in fig_csv(directory, "fig10") if t[0] == "(a) bulk"]
+    if not f10:
+        return
+    series = {}
+    for _, sr, x, y, e in f10:
+        series.setdefault(sr, []).append((x, y, e))
+    coat = sorted(series.get("coating", []))
+    if not coat:
+        return
+    s_top = coat[-1][0]
+    print()
+    print("Fig. 10, K (GPa) of the fit series: at the coating's largest S = %.3f, at S = 0.05, "
+          "and the last point (α 0.6):" % s_top)
+    for sr in sorted(k for k in series if not k.endswith("slab")):
+        pts = sorted((x, y) for x, y, _ in series[sr])
+        last = max(series[sr])
+        a, b = interp(pts, s_top), interp(pts, 0.05)
+        print("  %s: %s at S %.3f, %s at S 0.05; last S %.3f K %.2f ± %.2f" % (
+            sr, "%.2f" % a if a is not None else "—", s_top,
+            "%.2f" % b if b is not None else "—", last[0], last[1], last[2]))
+    p4 = [r for r in rows if r["pack"] == "state 4" and r["series"] == "bridging h0/d=0.1"
+          and r["value"] == 0.6]
+    if p4:
+        k = mean_std([num(r, "bulk_pa") for r in p4])[0]
+        k0 = mean_std([num(r, "bulk_uncemented_pa") for r in p4])[0]
+        print("  state 4, α 0.6, h0 0.1 d: K %.2f GPa, K0 %.3f GPa (n = %d): K/K0 = 50 needs "
+              "K0 < %.3f GPa, %.0f %% below ours" % (k * 1e-9, k0 * 1e-9, len(p4), k / 50 * 1e-9,
+                                                     100 * (1 - k / 50 / k0)))
+
+
 def fig11_table(rows):
     """Fig. 11: the sample means of K and G of states 6, 7, 8 over state 2's at the same α and
     h0 (pre-cementation pressure 1 kPa, 1 MPa, 10 MPa against 100 kPa)."""
@@ -348,6 +390,7 @@ def main():
     show("bridging: K1/K0 (c0 1 vs 0)", bridging, k1)
     show("bridging: G1/G0 (c0 1 vs 0)", bridging, g1)
     show("bridging, α = 0.2: G1/G0", [r for r in bridging if r["value"] == 0.2], g1)
+    show("z* ≥ 8: G1/G0", [r for r in rows if (num(r, "z_star") or 0) >= 8], g1)
     for p in packs:
         show("%s, h0 0, α = 0.2: G1/G0" % p, [r for r in bridging if r["pack"] == p and
              r["series"] == "bridging h0/d=0" and r["value"] == 0.2], g1)
@@ -370,6 +413,11 @@ def main():
     show("all: G/K (c0 0)", rows, lambda r: ratio(r, "c0_0.shear_pa", "c0_0.bulk_pa"))
     show("bridging: K/K^rigid", bridging, lambda r: ratio(r, "bulk_pa", "bulk_rigid_pa"))
     show("bridging: G/G^rigid", bridging, lambda r: ratio(r, "shear_pa", "shear_rigid_pa"))
+    for p in packs:
+        pb = [r for r in bridging if r["pack"] == p and num(r, "bulk_rigid_pa") is not None]
+        if pb:
+            show("%s: K/K^rigid" % p, pb, lambda r: ratio(r, "bulk_pa", "bulk_rigid_pa"))
+            show("%s: G/G^rigid" % p, pb, lambda r: ratio(r, "shear_pa", "shear_rigid_pa"))
     small = [r for r in bridging if r["value"] <= 0.2 and
              r["series"] in ("bridging h0/d=0", "bridging h0/d=0.01")]
     show("α ≤ 0.2, h0 ≤ 0.01 d: K/K^rigid", small,
@@ -417,6 +465,8 @@ def main():
     print()
     dn_bonds(rows)
     figure_csvs(os.path.dirname(os.path.abspath(sys.argv[1] if len(sys.argv) > 1
+                                                else "docs/figures/grid.csv")), rows)
+    fig10_table(os.path.dirname(os.path.abspath(sys.argv[1] if len(sys.argv) > 1
                                                 else "docs/figures/grid.csv")), rows)
     fig11_table(rows)
     fig18_table(rows)
