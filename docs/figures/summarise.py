@@ -154,6 +154,48 @@ def fig18_table(rows):
                 p, zmin, zmax, len(rs), v, m(lambda r: num(r, "saturation")), *fit, slab))
 
 
+def interp(pts, x):
+    """Linear interpolation of sorted (x, y) points at x (None outside their range)."""
+    for (x0, y0), (x1, y1) in zip(pts, pts[1:]):
+        if x0 <= x <= x1 and x1 > x0:
+            return y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+    return None
+
+
+def fig10_table(directory, rows):
+    """Fig. 10 (state 4, fit bonds): K at the coating's largest S and at S = 0.05 on every
+    series (interpolated in S along the series; sample means as plotted), and K, S at the
+    bridging series' largest α."""
+    f10 = [t for t in fig_csv(directory, "fig10") if t[0] == "(a) bulk"]
+    if not f10:
+        return
+    series = {}
+    for _, sr, x, y, e in f10:
+        series.setdefault(sr, []).append((x, y, e))
+    coat = sorted(series.get("coating", []))
+    if not coat:
+        return
+    s_top = coat[-1][0]
+    print()
+    print("Fig. 10, K (GPa) of the fit series: at the coating's largest S = %.3f, at S = 0.05, "
+          "and the last point (α 0.6):" % s_top)
+    for sr in sorted(k for k in series if not k.endswith("slab")):
+        pts = sorted((x, y) for x, y, _ in series[sr])
+        last = max(series[sr])
+        a, b = interp(pts, s_top), interp(pts, 0.05)
+        print("  %s: %s at S %.3f, %s at S 0.05; last S %.3f K %.2f ± %.2f" % (
+            sr, "%.2f" % a if a is not None else "—", s_top,
+            "%.2f" % b if b is not None else "—", last[0], last[1], last[2]))
+    p4 = [r for r in rows if r["pack"] == "state 4" and r["series"] == "bridging h0/d=0.1"
+          and r["value"] == 0.6]
+    if p4:
+        k = mean_std([num(r, "bulk_pa") for r in p4])[0]
+        k0 = mean_std([num(r, "bulk_uncemented_pa") for r in p4])[0]
+        print("  state 4, α 0.6, h0 0.1 d: K %.2f GPa, K0 %.3f GPa (n = %d): K/K0 = 50 needs "
+              "K0 < %.3f GPa, %.0f %% below ours" % (k * 1e-9, k0 * 1e-9, len(p4), k / 50 * 1e-9,
+                                                     100 * (1 - k / 50 / k0)))
+
+
 def fig11_table(rows):
     """Fig. 11: the sample means of K and G of states 6, 7, 8 over state 2's at the same α and
     h0 (pre-cementation pressure 1 kPa, 1 MPa, 10 MPa against 100 kPa)."""
@@ -249,44 +291,49 @@ def slab_tables(rows):
     """Every ratio of Figs. 9, 10, 12–18 with fit and with slab bonds, on the packs that
     have slab solves (Fig. 10's state)."""
     egt = 70e9 / (1 - 0.3 ** 2)
-    kd = lambda m, kn: (lambda r: 2 * num(r, m) / egt / num(r, kn)
-                        if num(r, m) is not None and num(r, kn) else None)
-    specs = [
-        ("Fig. 9 K1/K0 (c0 1 vs 0)", lambda r: ratio(r, "bulk_pa", "c0_0.bulk_pa"),
-         lambda r: ratio(r, "slab.bulk_pa", "slab_c0_0.bulk_pa"), "%.4f"),
-        ("Fig. 9 G1/G0 (c0 1 vs 0)", lambda r: ratio(r, "shear_pa", "c0_0.shear_pa"),
-         lambda r: ratio(r, "slab.shear_pa", "slab_c0_0.shear_pa"), "%.4f"),
-        ("Fig. 10 K/K0", lambda r: num(r, "k_over_k0"), lambda r: num(r, "slab.k_over_k0"),
-         "%.1f"),
-        ("Fig. 10 G/G0", lambda r: num(r, "g_over_g0"), lambda r: num(r, "slab.g_over_g0"),
-         "%.1f"),
-        ("Fig. 12 K d/<k_n>", kd("bulk_pa", "kn_mean_egr"),
-         kd("slab.bulk_pa", "slab.kn_mean_egr"), "%.3f"),
-        ("Fig. 12 G d/<k_n>", kd("shear_pa", "kn_mean_egr"),
-         kd("slab.shear_pa", "slab.kn_mean_egr"), "%.3f"),
-        ("Fig. 13 G/K (c0 1)", lambda r: num(r, "g_over_k"), lambda r: num(r, "slab.g_over_k"),
-         "%.3f"),
-        ("Fig. 13 G/K (c0 0)", lambda r: ratio(r, "c0_0.shear_pa", "c0_0.bulk_pa"),
-         lambda r: ratio(r, "slab_c0_0.shear_pa", "slab_c0_0.bulk_pa"), "%.3f"),
-        ("Fig. 14 K/K^rigid", lambda r: ratio(r, "bulk_pa", "slab.bulk_rigid_pa"),
-         lambda r: ratio(r, "slab.bulk_pa", "slab.bulk_rigid_pa"), "%.3f"),
-        ("Fig. 14 G/G^rigid", lambda r: ratio(r, "shear_pa", "slab.shear_rigid_pa"),
-         lambda r: ratio(r, "slab.shear_pa", "slab.shear_rigid_pa"), "%.3f"),
-        ("Fig. 15 K/K^V (c0 1)", lambda r: num(r, "k_over_kv"),
-         lambda r: num(r, "slab.k_over_kv"), "%.3f"),
-        ("Fig. 15 G/G^V (c0 1)", lambda r: num(r, "g_over_gv"),
-         lambda r: num(r, "slab.g_over_gv"), "%.3f"),
-        ("Fig. 16 G/G^V (c0 0)", lambda r: ratio(r, "c0_0.shear_pa", "shear_voigt_pa"),
-         lambda r: ratio(r, "slab_c0_0.shear_pa", "slab.shear_voigt_pa"), "%.3f"),
-        ("Fig. 17 K^R/K", lambda r: num(r, "kr_over_k"), lambda r: num(r, "slab.kr_over_k"),
-         "%.3f"),
-        ("Fig. 18 K_DN/K (C = z*)", lambda r: ratio(r, "bulk_dn_pa", "bulk_pa"),
-         lambda r: ratio(r, "slab.bulk_dn_pa", "slab.bulk_pa"), "%.3f"),
-        ("Fig. 18 G_DN/G (C = z*)", lambda r: ratio(r, "shear_dn_pa", "shear_pa"),
-         lambda r: ratio(r, "slab.shear_dn_pa", "slab.shear_pa"), "%.3f"),
-        ("Fig. 18 G_DN/G (C = z_c)", lambda r: ratio(r, "shear_dn_zc_pa", "shear_pa"),
-         lambda r: ratio(r, "slab.shear_dn_zc_pa", "slab.shear_pa"), "%.3f"),
+
+    def make(keys):
+        """One key: its value; two: their ratio; "kd": 2 · modulus / (Ẽ_g ⟨k_n⟩) (Fig. 12)."""
+        if len(keys) == 1:
+            return lambda r: num(r, keys[0])
+        if keys[0] == "kd":
+            m, kn = keys[1], keys[2]
+            return lambda r: (2 * num(r, m) / egt / num(r, kn)
+                              if num(r, m) is not None and num(r, kn) else None)
+        return lambda r: ratio(r, keys[0], keys[1])
+
+    # (title, fit keys, slab keys, format)
+    table = [
+        ("Fig. 9 K1/K0 (c0 1 vs 0)", ("bulk_pa", "c0_0.bulk_pa"),
+         ("slab.bulk_pa", "slab_c0_0.bulk_pa"), "%.4f"),
+        ("Fig. 9 G1/G0 (c0 1 vs 0)", ("shear_pa", "c0_0.shear_pa"),
+         ("slab.shear_pa", "slab_c0_0.shear_pa"), "%.4f"),
+        ("Fig. 10 K/K0", ("k_over_k0",), ("slab.k_over_k0",), "%.1f"),
+        ("Fig. 10 G/G0", ("g_over_g0",), ("slab.g_over_g0",), "%.1f"),
+        ("Fig. 12 K d/<k_n>", ("kd", "bulk_pa", "kn_mean_egr"),
+         ("kd", "slab.bulk_pa", "slab.kn_mean_egr"), "%.3f"),
+        ("Fig. 12 G d/<k_n>", ("kd", "shear_pa", "kn_mean_egr"),
+         ("kd", "slab.shear_pa", "slab.kn_mean_egr"), "%.3f"),
+        ("Fig. 13 G/K (c0 1)", ("g_over_k",), ("slab.g_over_k",), "%.3f"),
+        ("Fig. 13 G/K (c0 0)", ("c0_0.shear_pa", "c0_0.bulk_pa"),
+         ("slab_c0_0.shear_pa", "slab_c0_0.bulk_pa"), "%.3f"),
+        ("Fig. 14 K/K^rigid", ("bulk_pa", "slab.bulk_rigid_pa"),
+         ("slab.bulk_pa", "slab.bulk_rigid_pa"), "%.3f"),
+        ("Fig. 14 G/G^rigid", ("shear_pa", "slab.shear_rigid_pa"),
+         ("slab.shear_pa", "slab.shear_rigid_pa"), "%.3f"),
+        ("Fig. 15 K/K^V (c0 1)", ("k_over_kv",), ("slab.k_over_kv",), "%.3f"),
+        ("Fig. 15 G/G^V (c0 1)", ("g_over_gv",), ("slab.g_over_gv",), "%.3f"),
+        ("Fig. 16 G/G^V (c0 0)", ("c0_0.shear_pa", "shear_voigt_pa"),
+         ("slab_c0_0.shear_pa", "slab.shear_voigt_pa"), "%.3f"),
+        ("Fig. 17 K^R/K", ("kr_over_k",), ("slab.kr_over_k",), "%.3f"),
+        ("Fig. 18 K_DN/K (C = z*)", ("bulk_dn_pa", "bulk_pa"),
+         ("slab.bulk_dn_pa", "slab.bulk_pa"), "%.3f"),
+        ("Fig. 18 G_DN/G (C = z*)", ("shear_dn_pa", "shear_pa"),
+         ("slab.shear_dn_pa", "slab.shear_pa"), "%.3f"),
+        ("Fig. 18 G_DN/G (C = z_c)", ("shear_dn_zc_pa", "shear_pa"),
+         ("slab.shear_dn_zc_pa", "slab.shear_pa"), "%.3f"),
     ]
+    specs = [(t, make(f), make(sl), fmt) for t, f, sl, fmt in table]
     for p in sorted({r["pack"] for r in rows if num(r, "slab.bulk_pa") is not None}):
         pr = [r for r in rows if r["pack"] == p and num(r, "slab.bulk_pa") is not None]
         n = len({r["sample"] for r in pr})
@@ -343,6 +390,7 @@ def main():
     show("bridging: K1/K0 (c0 1 vs 0)", bridging, k1)
     show("bridging: G1/G0 (c0 1 vs 0)", bridging, g1)
     show("bridging, α = 0.2: G1/G0", [r for r in bridging if r["value"] == 0.2], g1)
+    show("z* ≥ 8: G1/G0", [r for r in rows if (num(r, "z_star") or 0) >= 8], g1)
     for p in packs:
         show("%s, h0 0, α = 0.2: G1/G0" % p, [r for r in bridging if r["pack"] == p and
              r["series"] == "bridging h0/d=0" and r["value"] == 0.2], g1)
@@ -365,6 +413,11 @@ def main():
     show("all: G/K (c0 0)", rows, lambda r: ratio(r, "c0_0.shear_pa", "c0_0.bulk_pa"))
     show("bridging: K/K^rigid", bridging, lambda r: ratio(r, "bulk_pa", "bulk_rigid_pa"))
     show("bridging: G/G^rigid", bridging, lambda r: ratio(r, "shear_pa", "shear_rigid_pa"))
+    for p in packs:
+        pb = [r for r in bridging if r["pack"] == p and num(r, "bulk_rigid_pa") is not None]
+        if pb:
+            show("%s: K/K^rigid" % p, pb, lambda r: ratio(r, "bulk_pa", "bulk_rigid_pa"))
+            show("%s: G/G^rigid" % p, pb, lambda r: ratio(r, "shear_pa", "shear_rigid_pa"))
     small = [r for r in bridging if r["value"] <= 0.2 and
              r["series"] in ("bridging h0/d=0", "bridging h0/d=0.01")]
     show("α ≤ 0.2, h0 ≤ 0.01 d: K/K^rigid", small,
@@ -412,6 +465,8 @@ def main():
     print()
     dn_bonds(rows)
     figure_csvs(os.path.dirname(os.path.abspath(sys.argv[1] if len(sys.argv) > 1
+                                                else "docs/figures/grid.csv")), rows)
+    fig10_table(os.path.dirname(os.path.abspath(sys.argv[1] if len(sys.argv) > 1
                                                 else "docs/figures/grid.csv")), rows)
     fig11_table(rows)
     fig18_table(rows)
