@@ -13,7 +13,7 @@ use super::operator::Operator;
 pub const AGGREGATE_TARGET: f64 = 64.0;
 
 /// Largest number of boxes a side (the coarse matrix is dense: 6 m³ unknowns).
-pub const MAX_BOXES: usize = 5;
+pub const MAX_BOXES: usize = 6;
 
 /// The aggregates of a network: they depend on its topology and geometry only (not on the
 /// bond stiffnesses), so a solve whose network differs only in stiffnesses reuses them
