@@ -23,6 +23,8 @@ use std::time::Instant;
 
 #[path = "solver_parts/precond.rs"]
 mod precond;
+#[path = "../tests/solver_support/mod.rs"]
+mod solver_support;
 
 /// Heap bytes in use and their peak (for the memory rows).
 struct Counting;

@@ -14,8 +14,6 @@ use cempack::pack::{NeighborList, Pack, neighbors::DEFAULT_CAP};
 use cempack::scenario::{Engine, Fidelity, References, Report, Scenario};
 use cempack::solver::tensor::isotropic;
 use cempack::solver::{Solution, SolveOptions, Translations, solve};
-use rand::{RngExt, SeedableRng};
-use rand_chacha::ChaCha8Rng;
 use std::time::Instant;
 
 const TOL: f64 = 1e-8;
@@ -50,23 +48,6 @@ fn pack_network(morphology: Morphology, c0: f64) -> (Pack, BondNetwork, NetworkS
         .build(morphology, &Materials::HYDRATE, model.as_ref(), c0)
         .unwrap();
     (pack, net, st)
-}
-
-/// Keep only `keep(bond)` bonds, then prune with the network rule (section 3.2).
-fn thin(net: &BondNetwork, mut keep: impl FnMut(&cempack::network::Bond) -> bool) -> BondNetwork {
-    let bonds: Vec<_> = net.bonds.iter().filter(|b| keep(b)).cloned().collect();
-    let edges: Vec<(u32, u32)> = bonds.iter().map(|b| (b.i, b.j)).collect();
-    let kept = cempack::network::prune::prune(net.n_grains, &edges);
-    let bonds = bonds
-        .into_iter()
-        .filter(|b| kept[b.i as usize] && kept[b.j as usize])
-        .collect();
-    BondNetwork {
-        n_grains: net.n_grains,
-        cell: net.cell,
-        kept,
-        bonds,
-    }
 }
 
 fn solved(net: &BondNetwork, o: &SolveOptions, label: &str) -> Solution {
@@ -123,15 +104,7 @@ fn near_isostatic_real_pack_with_c0_zero_converges_to_a_small_finite_shear_modul
 /// The near-isostatic networks (c0 = 0, c0 = 1) of the test above.
 fn near_isostatic_networks() -> (BondNetwork, BondNetwork) {
     let (_, net1, _) = pack_network(bridging(0.2, 0.0), 1.0);
-    // The smallest seeded removal fraction (steps of 2 %) that brings z* below 4.5.
-    let sparse1 = (1..20)
-        .map(|step| {
-            let mut rng = ChaCha8Rng::seed_from_u64(4);
-            let f = 0.02 * step as f64;
-            thin(&net1, |_| rng.random::<f64>() > f)
-        })
-        .find(|n| n.z_star() < 4.5)
-        .expect("some removal fraction brings z* below 4.5");
+    let sparse1 = solver_support::thinned_below(&net1, 4.5);
     let mut sparse0 = sparse1.clone();
     for b in &mut sparse0.bonds {
         (b.kr, b.kp) = (0.0, 0.0);

@@ -1,7 +1,7 @@
 //! `cargo bench --bench solver -- --precond`: the preconditioners side by side.
 
 use super::{default_network, row, stats, time};
-use cempack::network::{BondNetwork, NetworkBuilder};
+use cempack::network::NetworkBuilder;
 use cempack::pack::{NeighborList, neighbors::DEFAULT_CAP};
 use cempack::scenario::Scenario;
 use cempack::solver::assembly::System;
@@ -15,7 +15,6 @@ use std::time::Instant;
 /// tests/hard_cases_packs.rs (z* < 4.5). `-- --precond`.
 pub fn precond_rows(quick: bool) {
     use cempack::solver::Preconditioner;
-    use rand::{RngExt, SeedableRng};
     let reps = if quick { 3 } else { 7 };
     let load = || std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     println!("load average before: {}", load().trim());
@@ -37,31 +36,7 @@ pub fn precond_rows(quick: bool) {
             )
             .unwrap()
             .0;
-        (1..20)
-            .map(|step| {
-                let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(4);
-                let f = 0.02 * step as f64;
-                let bonds: Vec<_> = net
-                    .bonds
-                    .iter()
-                    .filter(|_| rng.random::<f64>() > f)
-                    .cloned()
-                    .collect();
-                let edges: Vec<(u32, u32)> = bonds.iter().map(|b| (b.i, b.j)).collect();
-                let kept = cempack::network::prune::prune(net.n_grains, &edges);
-                let bonds = bonds
-                    .into_iter()
-                    .filter(|b| kept[b.i as usize] && kept[b.j as usize])
-                    .collect();
-                BondNetwork {
-                    n_grains: net.n_grains,
-                    cell: net.cell,
-                    kept,
-                    bonds,
-                }
-            })
-            .find(|n| n.z_star() < 4.5)
-            .unwrap()
+        super::solver_support::thinned_below(&net, 4.5)
     };
     let nets = [
         ("default, c0 1", default_network(1.0)),

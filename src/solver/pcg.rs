@@ -25,7 +25,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::assembly::Block;
-use super::coarse::{Coarse, coarse_dots};
+use super::coarse::{Coarse, CoarseVec, coarse_dots};
 use super::operator::Operator;
 use super::passes::{self, Update};
 use super::{SolveOptions, Translations};
@@ -117,27 +117,20 @@ pub fn solve(
     solve_with(a, pre, None, b, load_scale, x, opts, cancel)
 }
 
-/// z += P K_c⁻¹ Pᵀ r (the coarse correction of [`super::coarse`]), with its share of the
-/// sums r·z and Σ z (translations) added to `rz` and `zsum`.
-fn coarse_correct(
-    c: &Coarse,
-    r: &[Block],
-    z: &mut [Block],
-    rz: &mut [f64; 6],
-    zsum: &mut [f64; 18],
-) {
-    let rc = c.restrict(r);
-    let mut yc = rc.clone();
-    c.solve(&mut yc);
-    let add = coarse_dots(&rc, &yc);
+/// y = K_c⁻¹ rc (the coarse solve of [`super::coarse`]), with the share of P y in the sums
+/// r·z (= rcᵀ y) and Σ z (translations, Σ_A n_A t_A) added to `rz` and `zsum`.
+fn coarse_solve(c: &Coarse, rc: &CoarseVec, rz: &mut [f64; 6], zsum: &mut [f64; 18]) -> CoarseVec {
+    let mut y = rc.clone();
+    c.solve(&mut y);
+    let add = coarse_dots(rc, &y);
     for q in 0..6 {
         rz[q] += add[q];
     }
-    let ts = c.translation_sum(&yc);
+    let ts = c.translation_sum(&y);
     for k in 0..18 {
         zsum[k] += ts[k];
     }
-    c.prolong_add(&yc, z);
+    y
 }
 
 /// [`solve`] with the two-level preconditioner M⁻¹ = D⁺ + P K_c⁻¹ Pᵀ when `coarse` is
@@ -188,7 +181,8 @@ pub fn solve_with(
     let mut z = vec![[0.0; 36]; n];
     pre.apply(&r, &mut z);
     if let Some(c) = coarse {
-        coarse_correct(c, &r, &mut z, &mut [0.0; 6], &mut [0.0; 18]);
+        let y = coarse_solve(c, &c.restrict(&r), &mut [0.0; 6], &mut [0.0; 18]);
+        c.prolong_add(&y, &mut z);
     }
     constrain(&mut z, how);
     let mut p = z.clone();
@@ -279,16 +273,7 @@ pub fn solve_with(
         // P y itself is added in pass 3 (or here, when the pinning needs z₀).
         let yc = match (coarse, rc) {
             (Some(c), Some(rc)) => {
-                let mut y = rc.clone();
-                c.solve(&mut y);
-                let add = coarse_dots(&rc, &y);
-                let ts = c.translation_sum(&y);
-                for q in 0..6 {
-                    s.rz[q] += add[q];
-                }
-                for k in 0..18 {
-                    s.zsum[k] += ts[k];
-                }
+                let y = coarse_solve(c, &rc, &mut s.rz, &mut s.zsum);
                 if how == Translations::Pin {
                     c.prolong_add(&y, &mut z);
                     None

@@ -299,3 +299,36 @@ pub fn for_pairs_within(
         }
     }
 }
+
+/// Keep only `keep(bond)` bonds, then prune with the network rule (section 3.2).
+pub fn thin(
+    net: &BondNetwork,
+    mut keep: impl FnMut(&cempack::network::Bond) -> bool,
+) -> BondNetwork {
+    let bonds: Vec<_> = net.bonds.iter().filter(|b| keep(b)).cloned().collect();
+    let edges: Vec<(u32, u32)> = bonds.iter().map(|b| (b.i, b.j)).collect();
+    let kept = cempack::network::prune::prune(net.n_grains, &edges);
+    let bonds = bonds
+        .into_iter()
+        .filter(|b| kept[b.i as usize] && kept[b.j as usize])
+        .collect();
+    BondNetwork {
+        n_grains: net.n_grains,
+        cell: net.cell,
+        kept,
+        bonds,
+    }
+}
+
+/// `net` with the smallest seeded fraction of its bonds removed (steps of 2 %, seed 4) that
+/// brings z* below `z_max`, re-pruned: the near-isostatic networks of the hard cases.
+pub fn thinned_below(net: &BondNetwork, z_max: f64) -> BondNetwork {
+    (1..20)
+        .map(|step| {
+            let mut rng = ChaCha8Rng::seed_from_u64(4);
+            let f = 0.02 * step as f64;
+            thin(net, |_| rng.random::<f64>() > f)
+        })
+        .find(|n| n.z_star() < z_max)
+        .expect("some removal fraction brings z* below the limit")
+}
