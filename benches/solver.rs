@@ -269,12 +269,13 @@ fn slider_updates(reps: usize) {
             vec![alpha(0.2), alpha(0.21), alpha(0.2), alpha(0.21)],
         ),
     ];
-    // (label, warm history; None = cold)
-    let variants: [(&str, Option<usize>); 4] = [
-        ("cold", None),
-        ("plain warm", Some(0)),
-        ("Galerkin 1", Some(1)),
-        ("Galerkin 3", Some(3)),
+    // (label, warm history (None = cold), PCG threads)
+    let variants: [(&str, Option<usize>, usize); 5] = [
+        ("cold", None, 1),
+        ("plain warm", Some(0), 1),
+        ("Galerkin 1", Some(1), 1),
+        ("Galerkin 3", Some(3), 1),
+        ("Galerkin 3, 2 threads", Some(3), 2),
     ];
     let mut e = Engine::new();
     e.evaluate(&base, Fidelity::OneSample { tol: 1e-8 }, None)
@@ -289,8 +290,9 @@ fn slider_updates(reps: usize) {
             let mut times = vec![Vec::new(); variants.len()];
             let mut its = vec![0; variants.len()];
             for _ in 0..reps {
-                for (k, &(_, hist)) in variants.iter().enumerate() {
+                for (k, &(_, hist, threads)) in variants.iter().enumerate() {
                     e.set_warm_history(hist.unwrap_or(0));
+                    e.set_threads(threads);
                     e.forget_solutions();
                     for s in &path[..path.len() - 1] {
                         e.evaluate(s, level, None).unwrap();
@@ -304,7 +306,7 @@ fn slider_updates(reps: usize) {
                     its[k] = r.solver.map_or(0, |s| s.iterations);
                 }
             }
-            for (k, (label, _)) in variants.iter().enumerate() {
+            for (k, (label, _, _)) in variants.iter().enumerate() {
                 row(
                     &format!("{name}, tol {tol:.0e}, {label} ({} it.)", its[k]),
                     times[k].clone(),
@@ -313,6 +315,7 @@ fn slider_updates(reps: usize) {
         }
     }
     e.set_warm_history(cempack::solver::WARM_HISTORY);
+    e.set_threads(1);
 }
 
 /// Peak heap bytes against N: the DEM bench packs (500, 1000, 2000), the embedded pack

@@ -95,3 +95,25 @@ fn engine_instant_warm_start_and_cancel() {
         Err(Error::Cancelled)
     ));
 }
+
+/// `Engine::set_threads(2)` splits the PCG rows over two threads: the same iterations and
+/// the same moduli (the row split sums the same partial sums in the same order), and an
+/// out-of-range thread count is rejected by the next solve.
+#[test]
+fn two_pcg_threads_give_the_same_moduli_and_three_are_rejected() {
+    let s = Scenario::default();
+    let level = Fidelity::OneSample { tol: 1e-8 };
+    let mut one = Engine::new();
+    let a = one.evaluate(&s, level, None).unwrap();
+    let mut two = Engine::new();
+    two.set_threads(2);
+    let b = two.evaluate(&s, level, None).unwrap();
+    let (sa, sb) = (a.solver.as_ref().unwrap(), b.solver.as_ref().unwrap());
+    assert_eq!(sa.iterations, sb.iterations);
+    let rel = |x: f64, y: f64| (x - y).abs() / x.abs();
+    assert!(rel(a.values.bulk_pa.unwrap(), b.values.bulk_pa.unwrap()) < 1e-12);
+    assert!(rel(a.values.shear_pa.unwrap(), b.values.shear_pa.unwrap()) < 1e-12);
+    two.set_threads(3);
+    let err = two.evaluate(&s, level, None).unwrap_err().to_string();
+    assert!(err.contains("threads"), "{err}");
+}

@@ -65,6 +65,8 @@ pub struct Engine {
     warm_history: usize,
     /// PCG preconditioner of every solve ([`SolveOptions::preconditioner`]).
     preconditioner: solver::Preconditioner,
+    /// Threads of every PCG solve ([`SolveOptions::threads`]: 1 or 2).
+    threads: usize,
 }
 
 impl Default for Engine {
@@ -73,6 +75,7 @@ impl Default for Engine {
             packs: HashMap::new(),
             warm_history: solver::WARM_HISTORY,
             preconditioner: solver::Preconditioner::default(),
+            threads: 1,
         }
     }
 }
@@ -92,6 +95,12 @@ impl Engine {
     /// Choose the PCG preconditioner of later solves (default [`solver::Preconditioner::Auto`]).
     pub fn set_preconditioner(&mut self, p: solver::Preconditioner) {
         self.preconditioner = p;
+    }
+
+    /// Threads of later PCG solves (default 1; 2 splits the operator's rows, with the same
+    /// result). For measurements; out-of-range values are rejected by the next solve.
+    pub fn set_threads(&mut self, threads: usize) {
+        self.threads = threads;
     }
 
     /// Forget every cache.
@@ -209,6 +218,7 @@ impl Engine {
         let model = sc.model.build();
         let warm_history = self.warm_history;
         let preconditioner = self.preconditioner;
+        let threads = self.threads;
         let e = self.entry(&sc.source, sample)?;
         let (net, stats) = e
             .builder
@@ -237,6 +247,7 @@ impl Engine {
                 tol,
                 warm_history,
                 preconditioner,
+                threads,
                 ..SolveOptions::default()
             };
             let sol = solver::solve_reusing(&net, &opts, e.warm.as_ref(), &mut e.topology, cancel)?;
