@@ -51,12 +51,7 @@ pub fn run(a: ImportArgs) -> Result<()> {
         friction: a.friction,
         seed: a.seed,
     };
-    let mut p = lammps::import(&text, &a.dump.display().to_string(), &opts)?;
-    // Without contacts the virial sum is an empty f64 sum, which Rust starts at −0.0: store
-    // and print a pressure of exactly +0 Pa, never "−0".
-    if p.meta.pressure_pa == 0.0 {
-        p.meta.pressure_pa = 0.0;
-    }
+    let p = lammps::import(&text, &a.dump.display().to_string(), &opts)?;
     pack::save(&p, &a.out)?;
     let nl = pack::NeighborList::build(&p, 0.0)?;
     println!(

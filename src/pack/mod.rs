@@ -81,16 +81,17 @@ impl Pack {
         self.n() as f64 * 4.0 / 3.0 * std::f64::consts::PI / self.cell.powi(3)
     }
     /// Mean pressure from the contact forces, P = Σ_c F_c · r_c / (3V) (the virial), in Ẽ_g.
-    /// Only the normal force contributes (F_T ⊥ r).
+    /// Only the normal force contributes (F_T ⊥ r). Without contacts it is +0 (a fold from
+    /// +0.0: `Sum` of an empty f64 iterator gives −0.0, which would print as "−0").
     pub fn pressure(&self) -> f64 {
-        let s: f64 = self
+        let s = self
             .contacts
             .iter()
             .map(|c| {
                 let b = self.branch(c.i as usize, c.j as usize);
                 c.f_n * (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt()
             })
-            .sum();
+            .fold(0.0, |acc, x| acc + x);
         s / (3.0 * self.cell.powi(3))
     }
     /// Minimum-image vector from grain `i` to grain `j`, in R.
