@@ -193,10 +193,7 @@ pub fn to_text(preset: &Preset) -> Result<String> {
 /// the save still succeeds).
 pub fn save(preset: &Preset, path: &Path) -> Result<()> {
     let text = to_text(preset)?;
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
+    let dir = parent_dir(path);
     let name = path
         .file_name()
         .map_or("preset".into(), |n| n.to_string_lossy());
@@ -222,6 +219,14 @@ pub fn save(preset: &Preset, path: &Path) -> Result<()> {
     Ok(())
 }
 
+/// The directory `path` is in ("." for a bare file name), where a save's temporary file goes.
+fn parent_dir(path: &Path) -> &Path {
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
+}
+
 /// Random characters in a save's temporary file name `.<name>.<random>.tmp`.
 const TMP_RAND_LEN: usize = 6;
 
@@ -236,10 +241,7 @@ pub const STALE_TMP_AGE: Duration = Duration::from_secs(60);
 /// last modified at least `min_age` ago; other presets' temporaries and younger files are
 /// kept. Returns the removed paths, sorted. Errors: the directory cannot be read.
 pub fn remove_stale_temps(path: &Path, min_age: Duration) -> Result<Vec<PathBuf>> {
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    };
+    let dir = parent_dir(path);
     let Some(name) = path.file_name().map(|n| n.to_string_lossy()) else {
         return Ok(vec![]);
     };
