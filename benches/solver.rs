@@ -137,6 +137,10 @@ fn main() {
         update_loop();
         return;
     }
+    if std::env::args().any(|a| a == "--update-loop-c0") {
+        update_loop_c0();
+        return;
+    }
     let quick = std::env::args().any(|a| a == "--quick");
     let reps = if quick { 5 } else { 21 };
     let net = default_network(1.0);
@@ -312,4 +316,31 @@ fn update_loop() {
         t.push(t0.elapsed().as_secs_f64() * 1e3);
     }
     row("update loop α 0.20 ↔ 0.21, 1e-4", t);
+}
+
+/// 200 Engine updates c0 1 ↔ 0.9 at 1e-8 (a stiffness-only move; after the first two the
+/// Galerkin start over the last solutions is exact, so this times the fixed cost of an
+/// update outside PCG: `perf record … -- --update-loop-c0`); prints the median.
+fn update_loop_c0() {
+    use cempack::scenario::{Engine, Fidelity};
+    let mut e = Engine::new();
+    let level = Fidelity::OneSample { tol: 1e-8 };
+    let mut t = Vec::new();
+    let mut its = 0;
+    for k in 0..200 {
+        let s = Scenario {
+            c0: if k % 2 == 0 { 1.0 } else { 0.9 },
+            ..Scenario::default()
+        };
+        let t0 = Instant::now();
+        let r = e.evaluate(&s, level, None).unwrap();
+        t.push(t0.elapsed().as_secs_f64() * 1e3);
+        if k >= 2 {
+            its += r.solver.map_or(0, |s| s.iterations);
+        }
+    }
+    row(
+        &format!("update loop c0 1 ↔ 0.9, 1e-8 ({its} PCG it. after the first 2)"),
+        t.split_off(2),
+    );
 }

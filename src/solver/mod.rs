@@ -249,19 +249,27 @@ pub fn solve_reusing(
                 }
                 _ => None,
             };
-            if opts.warm_history >= 1 {
-                warm::galerkin_start(&op, &sys.rhs, &starts, &mut x);
-            }
-            let o = pcg::solve_with(
-                &op,
-                &pre,
-                coarse.as_ref(),
-                &sys.rhs,
-                &sys.load_scale,
-                &mut x,
-                opts,
-                cancel,
-            )?;
+            let kx = match opts.warm_history {
+                0 => None,
+                _ => warm::galerkin_start(&op, &sys.rhs, &starts, &mut x),
+            };
+            let done = kx.and_then(|kx| {
+                let (b, s) = (&sys.rhs, &sys.load_scale);
+                warm::converged_start(&op, b, s, &x, &kx, opts, pre.floppy_modes)
+            });
+            let o = match done {
+                Some(o) => o,
+                None => pcg::solve_with(
+                    &op,
+                    &pre,
+                    coarse.as_ref(),
+                    &sys.rhs,
+                    &sys.load_scale,
+                    &mut x,
+                    opts,
+                    cancel,
+                )?,
+            };
             used = if coarse.is_some() {
                 Preconditioner::TwoLevel
             } else {

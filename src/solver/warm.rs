@@ -7,6 +7,8 @@
 
 use super::assembly::Block;
 use super::operator::Operator;
+use super::pcg::{PcgOutcome, RHS_ROUNDOFF};
+use super::{SolveOptions, Translations};
 
 /// Relative eigenvalue below which a direction of the warm-start Gram matrix is dropped
 /// (previous solutions at nearby parameters are nearly parallel).
@@ -23,10 +25,19 @@ pub const GALERKIN_EIG_REL: f64 = 1e-11;
 /// extrapolates along a slider's path. It never raises the energy error of the start above
 /// that of the plain warm start S₁ (C = [I 0 …] is a candidate), up to the dropped
 /// directions. Costs m products K S_k plus O(N m²) for the Gram matrix.
-pub fn galerkin_start(a: &Operator, b: &[Block], starts: &[Vec<Block>], x: &mut [Block]) {
+///
+/// Returns K x = Σ (K S_k) C_k when it replaced `x` (no further product: the start's
+/// residual B − K x for [`converged_start`]); `None` when it left `x` as it was.
+pub fn galerkin_start<S: AsRef<[Block]>>(
+    a: &Operator,
+    b: &[Block],
+    starts: &[S],
+    x: &mut [Block],
+) -> Option<Vec<Block>> {
+    let starts: Vec<&[Block]> = starts.iter().map(|s| s.as_ref()).collect();
     let m = starts.len();
     if m == 0 {
-        return;
+        return None;
     }
     let n = a.n;
     let nc = 6 * m;
@@ -78,7 +89,7 @@ pub fn galerkin_start(a: &Operator, b: &[Block], starts: &[Vec<Block>], x: &mut 
         };
     }
     if scale.iter().all(|&s| s == 0.0) {
-        return; // nothing with energy in the span (e.g. an affine lattice: x = 0)
+        return None; // nothing with energy in the span (e.g. an affine lattice: x = 0)
     }
     for i in 0..nc {
         for j in 0..nc {
@@ -91,7 +102,7 @@ pub fn galerkin_start(a: &Operator, b: &[Block], starts: &[Vec<Block>], x: &mut 
     let eig = nalgebra::SymmetricEigen::new(g);
     let lmax = eig.eigenvalues.iter().cloned().fold(0.0, f64::max);
     if !(lmax > 0.0 && lmax.is_finite()) {
-        return;
+        return None;
     }
     let mut c = nalgebra::DMatrix::<f64>::zeros(nc, 6);
     for (k, &lam) in eig.eigenvalues.iter().enumerate() {
@@ -109,21 +120,76 @@ pub fn galerkin_start(a: &Operator, b: &[Block], starts: &[Vec<Block>], x: &mut 
     let cb: Vec<[[f64; 6]; 6]> = (0..m)
         .map(|k| std::array::from_fn(|p| std::array::from_fn(|q| c[(6 * k + p, q)])))
         .collect();
-    for (row, xg) in x.iter_mut().enumerate() {
+    let mut kx = vec![[0.0; 36]; n];
+    for (row, (xg, kg)) in x.iter_mut().zip(kx.iter_mut()).enumerate() {
         let mut out = [0.0; 36];
+        let mut kout = [0.0; 36];
         for (k, ck) in cb.iter().enumerate() {
             let s = &starts[k][row];
+            let y = &ks[k][row];
             for d in 0..6 {
                 for p in 0..6 {
-                    let sv = s[d * 6 + p];
+                    let (sv, yv) = (s[d * 6 + p], y[d * 6 + p]);
                     for q in 0..6 {
                         out[d * 6 + q] += sv * ck[p][q];
+                        kout[d * 6 + q] += yv * ck[p][q];
                     }
                 }
             }
         }
         *xg = out;
+        *kg = kout;
     }
+    Some(kx)
+}
+
+/// The outcome of a solve that needs no PCG iteration: when the start `x` (with
+/// `kx` = K x from [`galerkin_start`]) already meets `opts.tol` on every strain column,
+/// its true residual B − K x is recomputed with one product and, if it meets the
+/// tolerance too, returned as a 0-iteration outcome (the same measure as
+/// [`super::pcg::solve_with`]'s final residual: ‖b‖ floored at [`RHS_ROUNDOFF`] × load
+/// scale / tol). `None`: PCG has to run. Only with [`Translations::Project`] (pinning
+/// also shifts the start, which PCG does).
+pub fn converged_start(
+    a: &Operator,
+    b: &[Block],
+    load_scale: &[f64; 6],
+    x: &[Block],
+    kx: &[Block],
+    opts: &SolveOptions,
+    floppy_modes: usize,
+) -> Option<PcgOutcome> {
+    if opts.translations != Translations::Project {
+        return None;
+    }
+    let worst = |kx: &[Block]| {
+        let (mut rr, mut bb) = ([0.0; 6], [0.0; 6]);
+        for (bg, kg) in b.iter().zip(kx) {
+            for k in 0..36 {
+                let r = bg[k] - kg[k];
+                rr[k % 6] += r * r;
+                bb[k % 6] += bg[k] * bg[k];
+            }
+        }
+        (0..6)
+            .map(|q| {
+                let bn = bb[q].sqrt().max(RHS_ROUNDOFF * load_scale[q] / opts.tol);
+                if bn > 0.0 { rr[q].sqrt() / bn } else { 0.0 }
+            })
+            .fold(0.0, f64::max)
+    };
+    if worst(kx) > opts.tol {
+        return None;
+    }
+    let mut true_kx = vec![[0.0; 36]; a.n];
+    a.apply(x, &mut true_kx);
+    let rel_residual = worst(&true_kx);
+    (rel_residual <= opts.tol).then_some(PcgOutcome {
+        iterations: 0,
+        rel_residual,
+        converged: true,
+        floppy_modes,
+    })
 }
 
 /// acc[p][q] += Σ_d s[d·6 + p] y[d·6 + q] (one row's share of a 6×6 Gram block).
