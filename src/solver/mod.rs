@@ -213,14 +213,14 @@ pub fn solve_reusing(
         };
         return Ok(zero_solution(&sys, n, Some(note), t0));
     }
-    let mut starts = match (warm, opts.method) {
-        (Some(w), Method::Pcg) => w.warm_starts_for(&sys, net.n_grains, opts.warm_history),
+    let starts = match (warm, opts.method) {
+        (Some(w), Method::Pcg) => w.warm_starts_in(&sys, net.n_grains, opts.warm_history),
         _ => Vec::new(),
     };
-    let mut x = starts
-        .first()
-        .cloned()
-        .unwrap_or_else(|| vec![[0.0; 36]; n]);
+    let mut x = match starts.first() {
+        Some(s) => s.to_vec(),
+        None => vec![[0.0; 36]; n],
+    };
     let mut used = Preconditioner::BlockJacobi;
     let (iterations, rel_residual, converged, floppy_modes) = match opts.method {
         Method::Pcg => {
@@ -324,10 +324,11 @@ pub fn solve_reusing(
         percolation_dims: dims,
         grain_of: sys.grain_of,
         x,
-        history: {
-            starts.truncate(opts.warm_history.saturating_sub(1));
-            starts
-        },
+        history: starts
+            .into_iter()
+            .take(opts.warm_history.saturating_sub(1))
+            .map(std::borrow::Cow::into_owned)
+            .collect(),
     })
 }
 

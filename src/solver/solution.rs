@@ -4,6 +4,7 @@
 use super::assembly::{Block, System};
 use super::tensor::{self, Isotropic, Voigt};
 use serde::Serialize;
+use std::borrow::Cow;
 use std::time::Instant;
 
 /// What the solver did: the `solver` object of `cempack solve --json`.
@@ -51,6 +52,29 @@ impl Solution {
     /// in this solution start at 0).
     pub fn warm_start_for(&self, sys: &System, n_grains: usize) -> Vec<Block> {
         self.warm_starts_for(sys, n_grains, 1).remove(0)
+    }
+
+    /// [`Solution::warm_starts_for`] without copies when `sys` has this solution's rows
+    /// (a network of the same topology: every stiffness-only move): the vectors are then
+    /// borrowed as they are.
+    pub fn warm_starts_in(
+        &self,
+        sys: &System,
+        n_grains: usize,
+        depth: usize,
+    ) -> Vec<Cow<'_, [Block]>> {
+        if sys.grain_of == self.grain_of {
+            std::iter::once(&self.x)
+                .chain(&self.history)
+                .take(depth.max(1))
+                .map(|v| Cow::Borrowed(v.as_slice()))
+                .collect()
+        } else {
+            self.warm_starts_for(sys, n_grains, depth)
+                .into_iter()
+                .map(Cow::Owned)
+                .collect()
+        }
     }
 
     /// This solution and up to `depth` − 1 earlier ones (newest first), mapped to the rows

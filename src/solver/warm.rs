@@ -6,6 +6,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::assembly::Block;
+use super::kernel::Isa;
 use super::operator::Operator;
 use super::pcg::{PcgOutcome, RHS_ROUNDOFF};
 use super::{SolveOptions, Translations};
@@ -49,19 +50,10 @@ pub fn galerkin_start<S: AsRef<[Block]>>(
             y
         })
         .collect();
-    // 6×6 blocks: gb[k·m + l] = S_kᵀ K S_l (k ≤ l), fb[k] = S_kᵀ B, summed row by row with
-    // fixed-size loops (the inner q loop vectorises).
+    // 6×6 blocks: gb[k·m + l] = S_kᵀ K S_l (k ≤ l), fb[k] = S_kᵀ B.
     let mut gb = vec![[[0.0f64; 6]; 6]; m * m];
     let mut fb = vec![[[0.0f64; 6]; 6]; m];
-    for row in 0..n {
-        for k in 0..m {
-            let s = &starts[k][row];
-            for l in k..m {
-                gram_block(&mut gb[k * m + l], s, &ks[l][row]);
-            }
-            gram_block(&mut fb[k], s, &b[row]);
-        }
-    }
+    gram(a.isa, &starts, &ks, b, &mut gb, &mut fb);
     let mut g = nalgebra::DMatrix::<f64>::zeros(nc, nc);
     let mut f = nalgebra::DMatrix::<f64>::zeros(nc, 6);
     for k in 0..m {
@@ -121,25 +113,7 @@ pub fn galerkin_start<S: AsRef<[Block]>>(
         .map(|k| std::array::from_fn(|p| std::array::from_fn(|q| c[(6 * k + p, q)])))
         .collect();
     let mut kx = vec![[0.0; 36]; n];
-    for (row, (xg, kg)) in x.iter_mut().zip(kx.iter_mut()).enumerate() {
-        let mut out = [0.0; 36];
-        let mut kout = [0.0; 36];
-        for (k, ck) in cb.iter().enumerate() {
-            let s = &starts[k][row];
-            let y = &ks[k][row];
-            for d in 0..6 {
-                for p in 0..6 {
-                    let (sv, yv) = (s[d * 6 + p], y[d * 6 + p]);
-                    for q in 0..6 {
-                        out[d * 6 + q] += sv * ck[p][q];
-                        kout[d * 6 + q] += yv * ck[p][q];
-                    }
-                }
-            }
-        }
-        *xg = out;
-        *kg = kout;
-    }
+    combine(a.isa, &starts, &ks, &cb, x, &mut kx);
     Some(kx)
 }
 
@@ -203,4 +177,117 @@ fn gram_block(acc: &mut [[f64; 6]; 6], s: &Block, y: &Block) {
             }
         }
     }
+}
+
+type Gram6 = [[f64; 6]; 6];
+
+/// The Gram pass, row by row with fixed-size loops (the inner q loop vectorises).
+#[inline(always)]
+fn gram_impl(
+    starts: &[&[Block]],
+    ks: &[Vec<Block>],
+    b: &[Block],
+    gb: &mut [Gram6],
+    fb: &mut [Gram6],
+) {
+    let m = starts.len();
+    for (row, brow) in b.iter().enumerate() {
+        for k in 0..m {
+            let s = &starts[k][row];
+            for l in k..m {
+                gram_block(&mut gb[k * m + l], s, &ks[l][row]);
+            }
+            gram_block(&mut fb[k], s, brow);
+        }
+    }
+}
+
+/// x = Σ_k S_k C_k and K x = Σ_k (K S_k) C_k, row by row.
+#[inline(always)]
+fn combine_impl(
+    starts: &[&[Block]],
+    ks: &[Vec<Block>],
+    cb: &[Gram6],
+    x: &mut [Block],
+    kx: &mut [Block],
+) {
+    for (row, (xg, kg)) in x.iter_mut().zip(kx.iter_mut()).enumerate() {
+        let mut out = [0.0; 36];
+        let mut kout = [0.0; 36];
+        for (k, ck) in cb.iter().enumerate() {
+            let s = &starts[k][row];
+            let y = &ks[k][row];
+            for d in 0..6 {
+                for p in 0..6 {
+                    let (sv, yv) = (s[d * 6 + p], y[d * 6 + p]);
+                    for q in 0..6 {
+                        out[d * 6 + q] += sv * ck[p][q];
+                        kout[d * 6 + q] += yv * ck[p][q];
+                    }
+                }
+            }
+        }
+        *xg = out;
+        *kg = kout;
+    }
+}
+
+// The same two passes compiled for AVX2 + FMA (4-wide vectors), chosen at run time like
+// the bond kernel ([`super::kernel`]): ≈ 2 ms of a warm update with 3 starts on SSE2.
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn gram_avx2(
+    starts: &[&[Block]],
+    ks: &[Vec<Block>],
+    b: &[Block],
+    gb: &mut [Gram6],
+    fb: &mut [Gram6],
+) {
+    gram_impl(starts, ks, b, gb, fb)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+fn combine_avx2(
+    starts: &[&[Block]],
+    ks: &[Vec<Block>],
+    cb: &[Gram6],
+    x: &mut [Block],
+    kx: &mut [Block],
+) {
+    combine_impl(starts, ks, cb, x, kx)
+}
+
+fn gram(
+    isa: Isa,
+    starts: &[&[Block]],
+    ks: &[Vec<Block>],
+    b: &[Block],
+    gb: &mut [Gram6],
+    fb: &mut [Gram6],
+) {
+    #[cfg(target_arch = "x86_64")]
+    if isa.is_avx2_fma() {
+        // SAFETY: `is_avx2_fma` checked the CPU features at run time.
+        return unsafe { gram_avx2(starts, ks, b, gb, fb) };
+    }
+    let _ = isa;
+    gram_impl(starts, ks, b, gb, fb)
+}
+
+fn combine(
+    isa: Isa,
+    starts: &[&[Block]],
+    ks: &[Vec<Block>],
+    cb: &[Gram6],
+    x: &mut [Block],
+    kx: &mut [Block],
+) {
+    #[cfg(target_arch = "x86_64")]
+    if isa.is_avx2_fma() {
+        // SAFETY: `is_avx2_fma` checked the CPU features at run time.
+        return unsafe { combine_avx2(starts, ks, cb, x, kx) };
+    }
+    let _ = isa;
+    combine_impl(starts, ks, cb, x, kx)
 }
