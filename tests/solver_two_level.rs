@@ -89,23 +89,184 @@ fn coarse_matrix_is_the_galerkin_product_of_the_operator() {
     }
 }
 
-/// Two-level and block-Jacobi PCG give the same moduli (1e-10 residual: agreement to 1e-8)
-/// on disordered networks with and without angular stiffness (c0 = 0: spinning 2-bond
-/// grains, floppy modes), with the translations projected or pinned; the report names the
-/// preconditioner used.
+/// The matrix-free SGS sweeps are (D + Lᵀ)⁻¹ D (D + L)⁻¹ r of the assembled matrix: the
+/// reference below sweeps the assembled blocks (System::assemble, an independent code path
+/// from the bond data) with the same block inverses. Also symmetric: (S r₁)·r₂ = r₁·(S r₂).
+#[test]
+fn sgs_sweeps_match_the_assembled_matrix() {
+    use cempack::solver::kernel::Isa;
+    use cempack::solver::pcg::BlockJacobi;
+    use cempack::solver::precond::apply_block;
+    use cempack::solver::sgs::Sgs;
+    for (c0, keep, seed) in [(1.0, 0.8, 31), (0.0, 0.6, 32)] {
+        let net = random_network(3, 0.5, keep, c0, seed);
+        let sys = System::assemble(&net);
+        let m = sys.matrix();
+        let op = Operator::new(sys.n(), &sys.elements, 0.0);
+        let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
+        let s = Sgs::new(&op);
+        let r = random_vectors(sys.n(), seed);
+        let n = sys.n();
+        // Reference sweeps on the assembled blocks.
+        let mut w = vec![[0.0; 36]; n];
+        for g in 0..n {
+            let mut t = r[g];
+            for k in m.row_ptr[g]..m.row_ptr[g + 1] {
+                let h = m.col[k] as usize;
+                if h < g {
+                    let a = apply_block(&m.val[k], &w[h]);
+                    for e in 0..36 {
+                        t[e] -= a[e];
+                    }
+                }
+            }
+            w[g] = apply_block(&pre.inv[g], &t);
+        }
+        for g in (0..n).rev() {
+            let mut t = [0.0; 36];
+            for k in m.row_ptr[g]..m.row_ptr[g + 1] {
+                let h = m.col[k] as usize;
+                if h > g {
+                    let a = apply_block(&m.val[k], &w[h]);
+                    for e in 0..36 {
+                        t[e] += a[e];
+                    }
+                }
+            }
+            let c = apply_block(&pre.inv[g], &t);
+            for e in 0..36 {
+                w[g][e] -= c[e];
+            }
+        }
+        for isa in [Isa::Portable, Isa::detect()] {
+            let mut z = vec![[0.0; 36]; n];
+            s.apply(isa, &pre.inv, &r, &mut z);
+            let diff: Vec<Block> = z
+                .iter()
+                .zip(&w)
+                .map(|(a, b)| std::array::from_fn(|k| a[k] - b[k]))
+                .collect();
+            let e = (dot(&diff, &diff) / dot(&w, &w)).sqrt();
+            assert!(
+                e < 1e-12,
+                "c0 {c0}, {}: relative difference {e:e}",
+                isa.name()
+            );
+        }
+        let r2 = random_vectors(n, seed + 100);
+        let (mut z1, mut z2) = (vec![[0.0; 36]; n], vec![[0.0; 36]; n]);
+        s.apply(Isa::detect(), &pre.inv, &r, &mut z1);
+        s.apply(Isa::detect(), &pre.inv, &r2, &mut z2);
+        let (a, b) = (dot(&z1, &r2), dot(&r, &z2));
+        assert!(rel(a, b) < 1e-10, "c0 {c0}: SGS not symmetric, {a} vs {b}");
+    }
+}
+
+/// The deflation's P₀ᵀ K y, formed from the bonds that cross an aggregate boundary only, is
+/// the restriction of the full matrix-free product K y (every bond), also with a diagonal
+/// shift in K; were a crossing bond missed or a rigid mode wrong, the two would differ.
+#[test]
+fn deflation_coarse_product_is_the_restricted_operator() {
+    use cempack::solver::deflation::Deflation;
+    for (c0, boxes, shift) in [(1.0, 2, 0.0), (0.3, 3, 0.0), (1.0, 3, 1e-3)] {
+        let net = random_network(4, 0.5, 0.8, c0, 41);
+        let sys = System::loads(&net);
+        let mut op = Operator::new(sys.n(), &sys.elements, 0.0);
+        op.shift = shift;
+        let c = Coarse::new(&op, sys.volume.cbrt(), Some(boxes)).unwrap();
+        let d = Deflation::new(&op, c.clone());
+        assert!(d.crossing_bonds() > 0 && d.crossing_bonds() < op.bonds.len());
+        let y = random_vectors(sys.n(), 5);
+        let mut ky = vec![[0.0; 36]; sys.n()];
+        op.apply(&y, &mut ky);
+        let want = c.restrict(&ky);
+        let got = d.coarse_of_k(&y);
+        let diff: Vec<Block> = got
+            .iter()
+            .zip(&want)
+            .map(|(a, b)| std::array::from_fn(|k| a[k] - b[k]))
+            .collect();
+        let e = (dot(&diff, &diff) / dot(&want, &want)).sqrt();
+        assert!(
+            e < 1e-12,
+            "c0 {c0}, {boxes}³, shift {shift}: relative error {e:e}"
+        );
+    }
+}
+
+/// A caller-supplied K x0 (the `kx0` argument, e.g. from the warm start) replaces the first
+/// product: with the true K x0 the solve is the same bit for bit (same product, same
+/// order), with a wrong one it is not (the argument is used), for both PCG loops.
+#[test]
+fn supplied_initial_product_replaces_the_first_one() {
+    use cempack::solver::deflation::Deflation;
+    use cempack::solver::pcg::{self, BlockJacobi};
+    use cempack::solver::{pcg_sgs, sgs::Sgs};
+    let net = random_network(4, 0.5, 0.8, 1.0, 51);
+    let sys = System::loads(&net);
+    let op = Operator::new(sys.n(), &sys.elements, 0.0);
+    let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
+    let s = Sgs::new(&op);
+    let d = Deflation::new(&op, Coarse::new(&op, sys.volume.cbrt(), Some(2)).unwrap());
+    let x0 = random_vectors(sys.n(), 52);
+    let mut kx0 = vec![[0.0; 36]; sys.n()];
+    op.apply(&x0, &mut kx0);
+    let wrong = vec![[0.0; 36]; sys.n()];
+    let o = with(Preconditioner::Auto);
+    let (b, ls) = (&sys.rhs, &sys.load_scale);
+    let run = |k: Option<&[Block]>, deflated: bool| {
+        let mut x = x0.clone();
+        let out = if deflated {
+            pcg_sgs::solve(&op, &pre, &s, Some(&d), b, ls, &mut x, k, &o, None)
+        } else {
+            pcg::solve_with(&op, &pre, None, b, ls, &mut x, k, &o, None)
+        };
+        (x, out.unwrap().iterations)
+    };
+    for deflated in [false, true] {
+        let (x_none, it_none) = run(None, deflated);
+        let (x_some, it_some) = run(Some(&kx0), deflated);
+        assert_eq!(it_none, it_some);
+        assert_eq!(x_none, x_some, "deflated {deflated}");
+        let (x_wrong, _) = run(Some(&wrong), deflated);
+        assert_ne!(x_none, x_wrong, "deflated {deflated}: kx0 ignored");
+    }
+}
+
+/// Two-level, SGS, deflated SGS and block-Jacobi PCG give the same moduli (1e-10 residual:
+/// agreement to 1e-8) on disordered networks with and without angular stiffness (c0 = 0:
+/// spinning 2-bond grains, floppy modes), with the translations projected or pinned; the
+/// report names the preconditioner used.
 #[test]
 fn two_level_and_block_jacobi_give_the_same_moduli() {
     for (seed, c0, keep) in [(1, 1.0, 0.8), (2, 0.0, 0.8), (3, 0.0, 0.6)] {
         let net = random_network(4, 0.5, keep, c0, seed);
         let bj = solve(&net, &with(Preconditioner::BlockJacobi), None, None).unwrap();
         assert_eq!(bj.report.method, "pcg-block-jacobi");
-        for how in [Translations::Project, Translations::Pin] {
+        let cases = [
+            (
+                Preconditioner::TwoLevel,
+                Translations::Project,
+                "pcg-two-level",
+            ),
+            (Preconditioner::TwoLevel, Translations::Pin, "pcg-two-level"),
+            (Preconditioner::Sgs, Translations::Project, "pcg-sgs"),
+            (Preconditioner::Sgs, Translations::Pin, "pcg-sgs"),
+            (
+                Preconditioner::DeflatedSgs,
+                Translations::Project,
+                "pcg-deflated-sgs",
+            ),
+            // The deflation needs the projected translations: SGS alone when pinned.
+            (Preconditioner::DeflatedSgs, Translations::Pin, "pcg-sgs"),
+        ];
+        for (p, how, method) in cases {
             let o = SolveOptions {
                 translations: how,
-                ..with(Preconditioner::TwoLevel)
+                ..with(p)
             };
             let tl = solve(&net, &o, None, None).unwrap();
-            assert_eq!(tl.report.method, "pcg-two-level");
+            assert_eq!(tl.report.method, method);
             assert!(tl.report.converged && tl.report.rel_residual <= 1e-10);
             assert_eq!(tl.report.floppy_modes, bj.report.floppy_modes);
             let (kb, gb) = (bj.iso.bulk, bj.iso.shear);
@@ -119,22 +280,32 @@ fn two_level_and_block_jacobi_give_the_same_moduli() {
     }
 }
 
-/// The automatic choice: two-level when the bonds carry angular stiffness, block-Jacobi when
+/// The automatic choice: deflated SGS when the bonds carry angular stiffness, SGS alone when
 /// they carry none (c0 = 0), as measured in benches/solver.rs `-- --precond`.
 #[test]
-fn auto_picks_two_level_only_with_angular_stiffness() {
+fn auto_deflates_only_with_angular_stiffness() {
     let auto = SolveOptions::default();
     assert_eq!(auto.preconditioner, Preconditioner::Auto);
     let s1 = solve(&random_network(3, 0.5, 0.8, 1.0, 5), &auto, None, None).unwrap();
-    assert_eq!(s1.report.method, "pcg-two-level");
+    assert_eq!(s1.report.method, "pcg-deflated-sgs");
     let s0 = solve(&random_network(3, 0.5, 0.8, 0.0, 5), &auto, None, None).unwrap();
-    assert_eq!(s0.report.method, "pcg-block-jacobi");
+    assert_eq!(s0.report.method, "pcg-sgs");
 }
 
-/// On the embedded pack (N = 4000, default scenario) the coarse level cuts the iterations
-/// (measured: 116 block-Jacobi, 71 two-level on the state 2 sample); checked here as at
-/// least a quarter fewer, with the same moduli to 1e-6 at tol 1e-8. Two threads give the
-/// same moduli and iteration count as one.
+/// Every preconditioner's name parses back to it (the CLI uses the same list).
+#[test]
+fn preconditioner_names_round_trip() {
+    for p in Preconditioner::ALL {
+        assert_eq!(Preconditioner::from_name(p.name()), Some(p));
+    }
+    assert_eq!(Preconditioner::from_name("ilu"), None);
+}
+
+/// On the embedded pack (N = 4000, default scenario) each step cuts the iterations
+/// (measured: block-Jacobi 113, two-level 72, SGS 48, deflated SGS 30); checked here as at
+/// least a quarter fewer at each step (block-Jacobi → two-level, block-Jacobi → SGS →
+/// deflated SGS), with the same moduli to 1e-6 at tol 1e-8. Two threads give the same
+/// moduli and iteration count as one.
 #[test]
 fn two_level_needs_fewer_iterations_on_the_embedded_pack() {
     use cempack::network::NetworkBuilder;
@@ -165,6 +336,23 @@ fn two_level_needs_fewer_iterations_on_the_embedded_pack() {
     assert!(tl2.report.iterations.abs_diff(it) <= 1);
     assert!(rel(tl2.iso.bulk, tl.iso.bulk) < 1e-9);
     assert!(rel(tl2.iso.shear, tl.iso.shear) < 1e-9);
+    let sgs = solve(&net, &o(Preconditioner::Sgs), None, None).unwrap();
+    let ds = solve(&net, &o(Preconditioner::DeflatedSgs), None, None).unwrap();
+    let (is, id) = (sgs.report.iterations, ds.report.iterations);
+    assert!(4 * is <= 3 * ib, "SGS {is} it. vs block-Jacobi {ib}");
+    assert!(4 * id <= 3 * is, "deflated SGS {id} it. vs SGS {is}");
+    for x in [&sgs, &ds] {
+        assert!(rel(x.iso.bulk, bj.iso.bulk) < 1e-6, "{}", x.report.method);
+        assert!(rel(x.iso.shear, bj.iso.shear) < 1e-6, "{}", x.report.method);
+    }
+    let d2 = SolveOptions {
+        threads: 2,
+        ..o(Preconditioner::DeflatedSgs)
+    };
+    let ds2 = solve(&net, &d2, None, None).unwrap();
+    assert!(ds2.report.iterations.abs_diff(id) <= 1);
+    assert!(rel(ds2.iso.bulk, ds.iso.bulk) < 1e-9);
+    assert!(rel(ds2.iso.shear, ds.iso.shear) < 1e-9);
 }
 
 /// `cempack solve --precond` chooses the preconditioner, `solver.method` in `--json` names
@@ -188,7 +376,9 @@ fn solve_command_reports_the_preconditioner() {
     for (p, method) in [
         ("block-jacobi", "pcg-block-jacobi"),
         ("two-level", "pcg-two-level"),
-        ("auto", "pcg-two-level"),
+        ("sgs", "pcg-sgs"),
+        ("deflated-sgs", "pcg-deflated-sgs"),
+        ("auto", "pcg-deflated-sgs"),
     ] {
         let out = run(p);
         assert!(
@@ -206,6 +396,13 @@ fn solve_command_reports_the_preconditioner() {
         err.contains("precond") && err.trim().lines().count() == 1,
         "{err}"
     );
+    for p in Preconditioner::ALL {
+        assert!(
+            err.contains(p.name()),
+            "the error lists {}: {err}",
+            p.name()
+        );
+    }
 }
 
 /// The topology cache: a solve that reuses the topology of a network with other bond

@@ -5,11 +5,15 @@ use cempack::network::NetworkBuilder;
 use cempack::pack::{NeighborList, neighbors::DEFAULT_CAP};
 use cempack::scenario::Scenario;
 use cempack::solver::assembly::System;
+use cempack::solver::deflation::Deflation;
 use cempack::solver::operator::Operator;
+use cempack::solver::pcg::BlockJacobi;
+use cempack::solver::sgs::Sgs;
 use cempack::solver::{SolveOptions, solve};
 use std::time::Instant;
 
-/// Block-Jacobi against the two-level preconditioner (several aggregate grids), cold
+/// Block-Jacobi against SGS, deflated SGS and the additive two-level preconditioner (several
+/// aggregate grids), cold
 /// `solver::solve` to 1e-8 (set-up included), interleaved in every repetition, on the default
 /// network (c0 = 1), the same with c0 = 0, and the near-isostatic c0 = 0 network of
 /// tests/hard_cases_packs.rs (z* < 4.5). `-- --precond`.
@@ -51,6 +55,27 @@ pub fn precond_rows(quick: bool) {
         },
     )];
     variants.push(("auto (the default)".into(), SolveOptions::default()));
+    variants.push((
+        "SGS".into(),
+        SolveOptions {
+            preconditioner: Preconditioner::Sgs,
+            ..SolveOptions::default()
+        },
+    ));
+    for m in [0, 3, 5] {
+        variants.push((
+            if m == 0 {
+                "deflated SGS, default grid".into()
+            } else {
+                format!("deflated SGS, {m}³ aggregates")
+            },
+            SolveOptions {
+                preconditioner: Preconditioner::DeflatedSgs,
+                coarse_boxes: m,
+                ..SolveOptions::default()
+            },
+        ));
+    }
     for m in [0, 3, 4, 5] {
         variants.push((
             if m == 0 {
@@ -105,6 +130,29 @@ pub fn precond_rows(quick: bool) {
                 for _ in 0..10 {
                     op.apply(&sys.rhs, &mut y);
                 }
+            }),
+        );
+        let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
+        row(
+            "Sgs::new",
+            time(reps * 3, || {
+                std::hint::black_box(Sgs::new(&op));
+            }),
+        );
+        let sgs = Sgs::new(&op);
+        row(
+            "SGS sweeps ×10 (forward + backward)",
+            time(reps * 3, || {
+                for _ in 0..10 {
+                    sgs.apply(op.isa, &pre.inv, &sys.rhs, &mut y);
+                }
+            }),
+        );
+        let c = cempack::solver::coarse::Coarse::new(&op, cell, None).unwrap();
+        row(
+            "Deflation::new (default grid, Coarse given)",
+            time(reps * 3, || {
+                std::hint::black_box(Deflation::new(&op, c.clone()));
             }),
         );
     }

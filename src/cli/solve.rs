@@ -67,8 +67,8 @@ pub struct SolveArgs {
     /// Relative residual of the solve (default 1e-8).
     #[arg(long)]
     pub tol: Option<f64>,
-    /// PCG preconditioner: auto (default: two-level when the bonds have angular
-    /// stiffness, else block-jacobi), block-jacobi or two-level.
+    /// PCG preconditioner: auto (default: deflated-sgs when the bonds have angular
+    /// stiffness, else sgs), block-jacobi, two-level, sgs or deflated-sgs.
     #[arg(long, value_name = "NAME")]
     pub precond: Option<String>,
     /// Estimates only (network statistics, Voigt, Reuss, Dvorkin-Nur): no solve.
@@ -181,18 +181,12 @@ pub fn run(a: SolveArgs) -> Result<()> {
     Ok(())
 }
 
-/// `--precond` value.
+/// `--precond` value: one of the names of [`Preconditioner::name`].
 pub fn parse_precond(p: &str) -> Result<Preconditioner> {
-    match p {
-        "auto" => Ok(Preconditioner::Auto),
-        "block-jacobi" => Ok(Preconditioner::BlockJacobi),
-        "two-level" => Ok(Preconditioner::TwoLevel),
-        _ => Err(Error::param(
-            "precond",
-            p,
-            "one of auto, block-jacobi, two-level",
-        )),
-    }
+    Preconditioner::from_name(p).ok_or_else(|| {
+        let names: Vec<&str> = Preconditioner::ALL.iter().map(|q| q.name()).collect();
+        Error::param("precond", p, &format!("one of {}", names.join(", ")))
+    })
 }
 
 fn get(r: &Report, key: &str) -> Option<f64> {

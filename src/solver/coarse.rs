@@ -80,7 +80,7 @@ impl Coarse {
         let mut kc = Mat::<f64>::zeros(nc, nc);
         for b in &a.bonds {
             let (gi, gj) = (agg[b.i as usize] as usize, agg[b.j as usize] as usize);
-            if gi == gj {
+            if inside(b, &agg, &offset) {
                 continue;
             }
             add_bond(
@@ -273,6 +273,19 @@ pub fn prolong_row_add(zg: &mut Block, d: &[f64; 3], c: &Block) {
         zg[24 + q] += wy;
         zg[30 + q] += wz;
     }
+}
+
+/// Whether bond `b` lies inside one aggregate with consistent offsets (d_j − d_i = r, the
+/// branch vector), so that no rigid motion of the aggregate deforms it. A bond between two
+/// grains of one box whose offsets differ by a cell vector (tiny cells), or from a grain to
+/// its own periodic image, is deformed by the rotations and counts as crossing.
+pub fn inside(b: &BondOp, agg: &[u32], offset: &[[f64; 3]]) -> bool {
+    let (i, j) = (b.i as usize, b.j as usize);
+    if i == j || agg[i] != agg[j] {
+        return false;
+    }
+    let (di, dj) = (&offset[i], &offset[j]);
+    (0..3).all(|k| (dj[k] - di[k] - 2.0 * b.l * b.n[k]).abs() <= 1e-9 * (1.0 + b.l))
 }
 
 /// Per-column dot products of two coarse vectors (rcᵀ y = rᵀ P y).

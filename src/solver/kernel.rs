@@ -242,3 +242,76 @@ pub fn add_bond_forces(
         bonds_impl::<false, false>(bonds, ends, x, y, base)
     }
 }
+
+/// y_i += −t, ℓ (t × n) − m and y_j += t, ℓ (t × n) + m: the forces and moments of bond `b`
+/// on its two ends from their displacements `xi`, `xj` (6 columns).
+#[inline(always)]
+pub fn add_bond_pair<const F: bool>(
+    b: &BondOp,
+    xi: &Block,
+    xj: &Block,
+    yi: &mut Block,
+    yj: &mut Block,
+) {
+    bond::<F, false, true, true>(b, xi, xj, yi, yj, &mut [0.0; 6], 0.0)
+}
+
+/// acc += K_ji x_i: the force and moment on the j end of bond `b` when only its i end moves
+/// by `xi` (δu = −u_i + ℓ n × θ_i, Δθ = −θ_i; +t on u_j, ℓ (t × n) + m on θ_j). The
+/// coupling block of the forward Gauss–Seidel sweep ([`super::sgs`]).
+#[inline(always)]
+pub fn add_coupling_ji<const F: bool>(b: &BondOp, xi: &Block, acc: &mut Block) {
+    coupling::<F, true>(b, xi, acc)
+}
+
+/// acc += K_ij x_j: the force and moment on the i end of bond `b` when only its j end moves
+/// by `xj` (δu = u_j + ℓ n × θ_j, Δθ = θ_j; −t on u_i, ℓ (t × n) − m on θ_i). The coupling
+/// block of the backward sweep.
+#[inline(always)]
+pub fn add_coupling_ij<const F: bool>(b: &BondOp, xj: &Block, acc: &mut Block) {
+    coupling::<F, false>(b, xj, acc)
+}
+
+/// The one-ended bond kernel of [`add_coupling_ji`] (`FROM_I`) and [`add_coupling_ij`].
+#[inline(always)]
+fn coupling<const F: bool, const FROM_I: bool>(b: &BondOp, xs: &Block, acc: &mut Block) {
+    let [nx, ny, nz] = b.n;
+    let (l, kt, kr) = (b.l, b.kt, b.kr);
+    let dkn = b.kn - b.kt;
+    let dkp = b.kp - b.kr;
+    // The moving end's displacement enters δu and Δθ with this sign.
+    let s = if FROM_I { -1.0 } else { 1.0 };
+    for q in 0..6 {
+        let (tx0, ty0, tz0) = (xs[18 + q], xs[24 + q], xs[30 + q]);
+        let dux = madd::<F>(l, madd::<F>(ny, tz0, -nz * ty0), s * xs[q]);
+        let duy = madd::<F>(l, madd::<F>(nz, tx0, -nx * tz0), s * xs[6 + q]);
+        let duz = madd::<F>(l, madd::<F>(nx, ty0, -ny * tx0), s * xs[12 + q]);
+        let dn = madd::<F>(nx, dux, madd::<F>(ny, duy, nz * duz)) * dkn;
+        let tx = madd::<F>(kt, dux, dn * nx);
+        let ty = madd::<F>(kt, duy, dn * ny);
+        let tz = madd::<F>(kt, duz, dn * nz);
+        let (ax, ay, az) = (s * tx0, s * ty0, s * tz0);
+        let an = madd::<F>(nx, ax, madd::<F>(ny, ay, nz * az)) * dkp;
+        let mx = madd::<F>(kr, ax, an * nx);
+        let my = madd::<F>(kr, ay, an * ny);
+        let mz = madd::<F>(kr, az, an * nz);
+        let cx = l * madd::<F>(ty, nz, -tz * ny);
+        let cy = l * madd::<F>(tz, nx, -tx * nz);
+        let cz = l * madd::<F>(tx, ny, -ty * nx);
+        if FROM_I {
+            acc[q] += tx;
+            acc[6 + q] += ty;
+            acc[12 + q] += tz;
+            acc[18 + q] += cx + mx;
+            acc[24 + q] += cy + my;
+            acc[30 + q] += cz + mz;
+        } else {
+            acc[q] -= tx;
+            acc[6 + q] -= ty;
+            acc[12 + q] -= tz;
+            acc[18 + q] += cx - mx;
+            acc[24 + q] += cy - my;
+            acc[30 + q] += cz - mz;
+        }
+    }
+}

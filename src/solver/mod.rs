@@ -10,14 +10,17 @@ pub mod aggregates;
 pub mod assembly;
 pub mod blockmatrix;
 pub mod coarse;
+pub mod deflation;
 pub mod direct;
 pub mod floppy;
 pub mod kernel;
 pub mod operator;
 pub mod passes;
 pub mod pcg;
+pub mod pcg_sgs;
 pub mod precond;
 pub mod report;
+pub mod sgs;
 mod solution;
 pub mod tensor;
 pub mod topology;
@@ -59,10 +62,11 @@ impl Method {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "kebab-case")]
 pub enum Preconditioner {
-    /// [`Preconditioner::TwoLevel`] when the bonds carry angular stiffness (c0 > 0),
-    /// [`Preconditioner::BlockJacobi`] otherwise: with k_r = k_p = 0 the slow modes are
-    /// the grains' soft rolling mechanisms, which rigid aggregates do not represent, and the
-    /// coarse level only adds cost (measured in benches/solver.rs `-- --precond`).
+    /// [`Preconditioner::DeflatedSgs`] when the bonds carry angular stiffness (c0 > 0),
+    /// [`Preconditioner::Sgs`] otherwise: with k_r = k_p = 0 the slow modes are the grains'
+    /// soft rolling mechanisms, which rigid aggregates hardly represent (near-isostatic
+    /// pack: 345 → 342 iterations), so the coarse level does not pay for itself (measured
+    /// in benches/solver.rs `-- --precond`).
     #[default]
     Auto,
     /// The (pseudo-)inverse of each grain's 6×6 diagonal block ([`precond`]).
@@ -70,16 +74,38 @@ pub enum Preconditioner {
     /// Block-Jacobi plus a coarse correction with the rigid-body modes of grain aggregates
     /// ([`coarse`]).
     TwoLevel,
+    /// Block symmetric Gauss–Seidel ([`sgs`]).
+    Sgs,
+    /// Block symmetric Gauss–Seidel deflated by the rigid-body modes of grain aggregates
+    /// ([`deflation`]); SGS alone with [`Translations::Pin`].
+    DeflatedSgs,
 }
 
 impl Preconditioner {
-    /// Name in reports: "auto", "block-jacobi" or "two-level".
+    /// Every preconditioner, in the order of [`Preconditioner::name`]'s list.
+    pub const ALL: [Preconditioner; 5] = [
+        Preconditioner::Auto,
+        Preconditioner::BlockJacobi,
+        Preconditioner::TwoLevel,
+        Preconditioner::Sgs,
+        Preconditioner::DeflatedSgs,
+    ];
+
+    /// Name in reports and on the command line: "auto", "block-jacobi", "two-level", "sgs"
+    /// or "deflated-sgs".
     pub fn name(self) -> &'static str {
         match self {
             Preconditioner::Auto => "auto",
             Preconditioner::BlockJacobi => "block-jacobi",
             Preconditioner::TwoLevel => "two-level",
+            Preconditioner::Sgs => "sgs",
+            Preconditioner::DeflatedSgs => "deflated-sgs",
         }
+    }
+
+    /// The preconditioner called `name` ([`Preconditioner::name`]).
+    pub fn from_name(name: &str) -> Option<Preconditioner> {
+        Preconditioner::ALL.into_iter().find(|p| p.name() == name)
     }
 
     /// The preconditioner [`Preconditioner::Auto`] stands for on `elements`.
@@ -87,9 +113,9 @@ impl Preconditioner {
         match self {
             Preconditioner::Auto => {
                 if elements.iter().any(|e| e.kr > 0.0 || e.kp > 0.0) {
-                    Preconditioner::TwoLevel
+                    Preconditioner::DeflatedSgs
                 } else {
-                    Preconditioner::BlockJacobi
+                    Preconditioner::Sgs
                 }
             }
             p => p,
@@ -241,8 +267,9 @@ pub fn solve_reusing(
                 }
             }
             let pre = precond::BlockJacobi::from_blocks(&diag);
-            let coarse = match opts.preconditioner.resolve(&sys.elements) {
-                Preconditioner::TwoLevel => {
+            let kind = opts.preconditioner.resolve(&sys.elements);
+            let coarse = match kind {
+                Preconditioner::TwoLevel | Preconditioner::DeflatedSgs => {
                     let boxes = (opts.coarse_boxes > 0).then_some(opts.coarse_boxes);
                     let layout = topo.layout(&op, sys.volume.cbrt(), boxes);
                     layout.and_then(|l| coarse::Coarse::with_layout(&op, l))
@@ -252,20 +279,28 @@ pub fn solve_reusing(
             if opts.warm_history >= 1 {
                 warm::galerkin_start(&op, &sys.rhs, &starts, &mut x);
             }
-            let o = pcg::solve_with(
-                &op,
-                &pre,
-                coarse.as_ref(),
-                &sys.rhs,
-                &sys.load_scale,
-                &mut x,
-                opts,
-                cancel,
-            )?;
-            used = if coarse.is_some() {
-                Preconditioner::TwoLevel
+            let o = if matches!(kind, Preconditioner::Sgs | Preconditioner::DeflatedSgs) {
+                let defl = coarse
+                    .filter(|_| opts.translations == Translations::Project)
+                    .map(|c| deflation::Deflation::new(&op, c));
+                used = if defl.is_some() {
+                    Preconditioner::DeflatedSgs
+                } else {
+                    Preconditioner::Sgs
+                };
+                let s = sgs::Sgs::new(&op);
+                let (rhs, ls) = (&sys.rhs, &sys.load_scale);
+                let d = defl.as_ref();
+                pcg_sgs::solve(&op, &pre, &s, d, rhs, ls, &mut x, None, opts, cancel)?
             } else {
-                Preconditioner::BlockJacobi
+                used = if coarse.is_some() {
+                    Preconditioner::TwoLevel
+                } else {
+                    Preconditioner::BlockJacobi
+                };
+                let (rhs, ls) = (&sys.rhs, &sys.load_scale);
+                let c = coarse.as_ref();
+                pcg::solve_with(&op, &pre, c, rhs, ls, &mut x, None, opts, cancel)?
             };
             (o.iterations, o.rel_residual, o.converged, o.floppy_modes)
         }

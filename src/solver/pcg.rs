@@ -48,7 +48,7 @@ pub struct PcgOutcome {
     pub floppy_modes: usize,
 }
 
-fn dots(a: &[Block], b: &[Block]) -> [f64; 6] {
+pub(super) fn dots(a: &[Block], b: &[Block]) -> [f64; 6] {
     let mut s = [0.0; 6];
     for (x, y) in a.iter().zip(b) {
         for k in 0..36 {
@@ -59,7 +59,7 @@ fn dots(a: &[Block], b: &[Block]) -> [f64; 6] {
 }
 
 /// Remove the handled global translations from `v` (see [`Translations`]).
-fn constrain(v: &mut [Block], how: Translations) {
+pub(super) fn constrain(v: &mut [Block], how: Translations) {
     if v.is_empty() {
         return;
     }
@@ -87,9 +87,30 @@ fn constrain(v: &mut [Block], how: Translations) {
 }
 
 /// b − K x, constrained.
-fn residual(a: &Operator, b: &[Block], x: &[Block], how: Translations) -> Vec<Block> {
-    let mut r = vec![[0.0; 36]; a.n];
-    a.apply(x, &mut r);
+pub(super) fn residual(a: &Operator, b: &[Block], x: &[Block], how: Translations) -> Vec<Block> {
+    start_residual(a, b, x, None, how)
+}
+
+/// b − K x, constrained, with K x taken from `kx` when given (the product the caller
+/// already has for this x).
+pub(super) fn start_residual(
+    a: &Operator,
+    b: &[Block],
+    x: &[Block],
+    kx: Option<&[Block]>,
+    how: Translations,
+) -> Vec<Block> {
+    let mut r = match kx {
+        Some(kx) => {
+            assert_eq!(kx.len(), a.n, "pcg: K x0 has the wrong length");
+            kx.to_vec()
+        }
+        None => {
+            let mut r = vec![[0.0; 36]; a.n];
+            a.apply(x, &mut r);
+            r
+        }
+    };
     for (rg, bg) in r.iter_mut().zip(b) {
         for k in 0..36 {
             rg[k] = bg[k] - rg[k];
@@ -114,7 +135,7 @@ pub fn solve(
     opts: &SolveOptions,
     cancel: Option<&AtomicBool>,
 ) -> Result<PcgOutcome> {
-    solve_with(a, pre, None, b, load_scale, x, opts, cancel)
+    solve_with(a, pre, None, b, load_scale, x, None, opts, cancel)
 }
 
 /// y = K_c⁻¹ rc (the coarse solve of [`super::coarse`]), with the share of P y in the sums
@@ -134,7 +155,8 @@ fn coarse_solve(c: &Coarse, rc: &CoarseVec, rz: &mut [f64; 6], zsum: &mut [f64; 
 }
 
 /// [`solve`] with the two-level preconditioner M⁻¹ = D⁺ + P K_c⁻¹ Pᵀ when `coarse` is
-/// given (block-Jacobi `pre` alone otherwise).
+/// given (block-Jacobi `pre` alone otherwise). `kx0`: K x for the incoming `x`, when the
+/// caller has it (saves the first product; see [`prepare`]).
 #[allow(clippy::too_many_arguments)]
 pub fn solve_with(
     a: &Operator,
@@ -143,41 +165,15 @@ pub fn solve_with(
     b: &[Block],
     load_scale: &[f64; 6],
     x: &mut [Block],
+    kx0: Option<&[Block]>,
     opts: &SolveOptions,
     cancel: Option<&AtomicBool>,
 ) -> Result<PcgOutcome> {
     let n = a.n;
     let how = opts.translations;
-    // Start from the handled subspace: translations are null modes, so this changes nothing.
-    if how == Translations::Pin && n > 0 {
-        let t0: Vec<f64> = x[0][..18].to_vec();
-        for g in x.iter_mut() {
-            for (k, t) in t0.iter().enumerate() {
-                g[k] -= t;
-            }
-        }
-    }
-    let mut bm = b.to_vec();
-    if how == Translations::Pin {
-        constrain(&mut bm, how);
-    }
-    // Reference norm of each column: ‖b‖, floored so that a residual below the round-off
-    // level of the right-hand side (RHS_ROUNDOFF × load scale) counts as converged: a load
-    // that cancels at every grain, as in an affine lattice, is zero, not noise to chase.
-    let mut bnorm = dots(&bm, &bm).map(f64::sqrt);
-    for (bn, s) in bnorm.iter_mut().zip(load_scale) {
-        *bn = bn.max(RHS_ROUNDOFF * s / opts.tol);
-    }
-    let rel = |rr: &[f64; 6]| -> [f64; 6] {
-        std::array::from_fn(|q| {
-            if bnorm[q] > 0.0 {
-                rr[q].sqrt() / bnorm[q]
-            } else {
-                0.0
-            }
-        })
-    };
-    let mut r = residual(a, &bm, x, how);
+    let (bm, bnorm, kx0) = prepare(a, b, load_scale, x, kx0, opts);
+    let rel = |rr: &[f64; 6]| relative(&bnorm, rr);
+    let mut r = start_residual(a, &bm, x, kx0, how);
     let mut z = vec![[0.0; 36]; n];
     pre.apply(&r, &mut z);
     if let Some(c) = coarse {
@@ -333,13 +329,75 @@ pub fn solve_with(
         }
         rz = s.rz;
     }
-    // True residual of the final iterate.
-    let r = residual(a, &bm, x, how);
-    let worst = rel(&dots(&r, &r)).iter().cloned().fold(0.0, f64::max);
-    Ok(PcgOutcome {
+    Ok(finish(a, &bm, &bnorm, x, it, opts, pre.floppy_modes))
+}
+
+/// The start shared by the PCG loops: `x` moved into the handled subspace (pinning:
+/// translations are null modes, so this changes nothing), the constrained right-hand sides
+/// and the reference norm of each column: ‖b‖, floored so that a residual below the
+/// round-off level of the right-hand side (RHS_ROUNDOFF × load scale) counts as converged:
+/// a load that cancels at every grain, as in an affine lattice, is zero, not noise to chase.
+/// The given K x0 is kept unless that move changed it (a shifted operator: K t = s t for a
+/// translation t; the bonds alone give exactly 0).
+pub(super) fn prepare<'k>(
+    a: &Operator,
+    b: &[Block],
+    load_scale: &[f64; 6],
+    x: &mut [Block],
+    kx0: Option<&'k [Block]>,
+    opts: &SolveOptions,
+) -> (Vec<Block>, [f64; 6], Option<&'k [Block]>) {
+    let how = opts.translations;
+    let kx0 = kx0.filter(|_| how == Translations::Project || a.shift == 0.0);
+    if how == Translations::Pin && !x.is_empty() {
+        let t0: Vec<f64> = x[0][..18].to_vec();
+        for g in x.iter_mut() {
+            for (k, t) in t0.iter().enumerate() {
+                g[k] -= t;
+            }
+        }
+    }
+    let mut bm = b.to_vec();
+    if how == Translations::Pin {
+        constrain(&mut bm, how);
+    }
+    let mut bnorm = dots(&bm, &bm).map(f64::sqrt);
+    for (bn, s) in bnorm.iter_mut().zip(load_scale) {
+        *bn = bn.max(RHS_ROUNDOFF * s / opts.tol);
+    }
+    (bm, bnorm, kx0)
+}
+
+/// ‖r‖/‖b‖ per column from the squared norms `rr`.
+pub(super) fn relative(bnorm: &[f64; 6], rr: &[f64; 6]) -> [f64; 6] {
+    std::array::from_fn(|q| {
+        if bnorm[q] > 0.0 {
+            rr[q].sqrt() / bnorm[q]
+        } else {
+            0.0
+        }
+    })
+}
+
+/// The outcome, with the true residual of the final iterate.
+pub(super) fn finish(
+    a: &Operator,
+    bm: &[Block],
+    bnorm: &[f64; 6],
+    x: &[Block],
+    it: usize,
+    opts: &SolveOptions,
+    floppy_modes: usize,
+) -> PcgOutcome {
+    let r = residual(a, bm, x, opts.translations);
+    let worst = relative(bnorm, &dots(&r, &r))
+        .iter()
+        .cloned()
+        .fold(0.0, f64::max);
+    PcgOutcome {
         iterations: it,
         rel_residual: worst,
         converged: it < opts.max_iter || worst <= opts.tol,
-        floppy_modes: pre.floppy_modes,
-    })
+        floppy_modes,
+    }
 }

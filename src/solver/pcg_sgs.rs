@@ -1,0 +1,177 @@
+//! PCG with the block symmetric Gauss–Seidel preconditioner ([`super::sgs`]), optionally
+//! deflated by the rigid-body modes of grain aggregates ([`super::deflation`], A-DEF2).
+//!
+//! # Passes per iteration
+//! 1. a = K p with pᵀ K p (the operator, one or two threads);
+//! 2. forward sweep: x += α p, r −= α a, r·r, P₀ᵀ r and w = (D + L)⁻¹ r row by row;
+//! 3. backward sweep: y = (D + Lᵀ)⁻¹ D w in place, r·y, Σ y, Σ r and P₀ᵀ K y;
+//! 4. coarse solve e = K_c⁻¹ (P₀ᵀ r − P₀ᵀ K y), with r·(P₀ e) = (P₀ᵀ r)·e;
+//! 5. p = (y + P₀ e − z̄) + β p ([`super::passes::direction`]).
+//!
+//! The global translations are handled as in [`super::pcg`]. With pinned translations the
+//! deflation is not used (its coarse matrix would have to be that of the pinned operator):
+//! SGS alone, and the report says so.
+
+// Index loops over the 6 strain columns and 6 dofs mirror the formulas.
+#![allow(clippy::needless_range_loop)]
+
+use super::assembly::Block;
+use super::coarse::{CoarseVec, coarse_dots};
+use super::deflation::Deflation;
+use super::operator::Operator;
+use super::passes::{self, Sums};
+use super::pcg::{PcgOutcome, constrain, dots, finish, prepare, relative, start_residual};
+use super::precond::BlockJacobi;
+use super::sgs::{self, Forward, Sgs, Step};
+use super::{SolveOptions, Translations};
+use crate::error::{Error, Result};
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// z = M⁻¹ r (after the fused step, when given): the sweeps, then the coarse solve of the
+/// deflation. Returns the sums (with the coarse shares of r·z and Σ z added) and the coarse
+/// solution e, whose prolongation P₀ e the caller adds.
+fn precondition(
+    a: &Operator,
+    inv: &[Block],
+    s: &Sgs,
+    defl: Option<&Deflation>,
+    step: Option<Step<'_>>,
+    r: &mut [Block],
+    z: &mut [Block],
+) -> (Sums, Option<CoarseVec>) {
+    let mut rc = defl.map(|d| d.coarse.zeros());
+    let mut vy = defl.map(|d| d.coarse.zeros());
+    let fw = Forward {
+        step,
+        r,
+        inv,
+        coarse: defl.map(|d| d.coarse.rows()).zip(rc.as_deref_mut()),
+    };
+    let rr = sgs::forward(a.isa, s, fw, z);
+    let mut sums = sgs::backward(a.isa, s, r, inv, defl.zip(vy.as_deref_mut()), z);
+    sums.rr = rr;
+    let e = match (defl, rc, vy) {
+        (Some(d), Some(rc), Some(vy)) => {
+            let mut e: CoarseVec = rc
+                .iter()
+                .zip(&vy)
+                .map(|(u, v)| std::array::from_fn(|k| u[k] - v[k]))
+                .collect();
+            d.coarse.solve(&mut e);
+            let add = coarse_dots(&rc, &e);
+            for q in 0..6 {
+                sums.rz[q] += add[q];
+            }
+            let ts = d.coarse.translation_sum(&e);
+            for k in 0..18 {
+                sums.zsum[k] += ts[k];
+            }
+            Some(e)
+        }
+        _ => None,
+    };
+    (sums, e)
+}
+
+/// Solve K X = B for the 6 columns of `b` by PCG with the SGS preconditioner of `sgs`
+/// (block inverses `pre`), deflated by `defl` when given, starting from `x` (`kx0`: K x
+/// for it, when the caller has it); `cancel` is polled between iterations. The outcome as
+/// [`super::pcg::solve`].
+#[allow(clippy::too_many_arguments)]
+pub fn solve(
+    a: &Operator,
+    pre: &BlockJacobi,
+    s: &Sgs,
+    defl: Option<&Deflation>,
+    b: &[Block],
+    load_scale: &[f64; 6],
+    x: &mut [Block],
+    kx0: Option<&[Block]>,
+    opts: &SolveOptions,
+    cancel: Option<&AtomicBool>,
+) -> Result<PcgOutcome> {
+    let n = a.n;
+    let how = opts.translations;
+    let defl = defl.filter(|_| how == Translations::Project);
+    let (bm, bnorm, kx0) = prepare(a, b, load_scale, x, kx0, opts);
+    let rel = |rr: &[f64; 6]| relative(&bnorm, rr);
+    let mut r = start_residual(a, &bm, x, kx0, how);
+    if let Some(d) = defl {
+        // A-DEF2 start: x += Q (b − K x), so that P₀ᵀ r = 0; r −= K P₀ e from the bonds that
+        // cross an aggregate boundary (the only ones P₀ e deforms).
+        let mut e = d.coarse.restrict(&r);
+        d.coarse.solve(&mut e);
+        d.coarse.prolong_add(&e, x);
+        d.sub_k_prolonged(&e, &mut r);
+    }
+    let mut z = vec![[0.0; 36]; n];
+    let (_, e) = precondition(a, &pre.inv, s, defl, None, &mut r, &mut z);
+    if let (Some(d), Some(e)) = (defl, e) {
+        d.coarse.prolong_add(&e, &mut z);
+    }
+    constrain(&mut z, how);
+    let mut p = z.clone();
+    let mut rz = dots(&r, &z);
+    let mut ap = vec![[0.0; 36]; n];
+    let mut active: [bool; 6] = rel(&dots(&r, &r)).map(|e| e > opts.tol);
+    let rows = defl.map(|d| d.coarse.rows());
+    let mut it = 0;
+    while active.iter().any(|&a| a) && it < opts.max_iter {
+        if let Some(c) = cancel
+            && c.load(Ordering::Relaxed)
+        {
+            return Err(Error::Cancelled);
+        }
+        it += 1;
+        let pap = a.apply_energy(&p, &mut ap);
+        if how == Translations::Pin {
+            constrain(&mut ap, how);
+        }
+        let mut alpha = [0.0; 6];
+        for q in 0..6 {
+            if active[q] && pap[q] > 0.0 {
+                alpha[q] = rz[q] / pap[q];
+            } else {
+                active[q] = false;
+            }
+        }
+        let step = Step {
+            alpha: &alpha,
+            x: &mut *x,
+            p: &p,
+            ap: &ap,
+        };
+        let (mut s, e) = precondition(a, &pre.inv, s, defl, Some(step), &mut r, &mut z);
+        let mut shift = [0.0; 18];
+        match how {
+            Translations::Project => {
+                let inv_n = 1.0 / n as f64;
+                for k in 0..18 {
+                    shift[k] = s.zsum[k] * inv_n;
+                    s.rz[k % 6] -= shift[k] * s.rsum[k];
+                }
+            }
+            Translations::Pin => {
+                for k in 0..18 {
+                    s.rz[k % 6] -= r[0][k] * z[0][k];
+                    z[0][k] = 0.0;
+                }
+            }
+        }
+        let err = rel(&s.rr);
+        for q in 0..6 {
+            if err[q] <= opts.tol {
+                active[q] = false;
+            }
+        }
+        let mut beta = [0.0; 6];
+        for q in 0..6 {
+            if active[q] && rz[q] != 0.0 {
+                beta[q] = s.rz[q] / rz[q];
+            }
+        }
+        passes::direction(a.isa, &beta, &shift, &mut p, &z, rows.zip(e.as_deref()));
+        rz = s.rz;
+    }
+    Ok(finish(a, &bm, &bnorm, x, it, opts, pre.floppy_modes))
+}
