@@ -141,6 +141,10 @@ fn main() {
         update_loop_c0();
         return;
     }
+    if std::env::args().any(|a| a == "--first-move-loop") {
+        first_move_loop();
+        return;
+    }
     let quick = std::env::args().any(|a| a == "--quick");
     let reps = if quick { 5 } else { 21 };
     let net = default_network(1.0);
@@ -343,4 +347,27 @@ fn update_loop_c0() {
         &format!("update loop c0 1 ↔ 0.9, 1e-8 ({its} PCG it. after the first 2)"),
         t.split_off(2),
     );
+}
+
+/// 40 first moves G_c +5 % at 1e-8, each after a cold solve of the default scenario (one
+/// earlier solution): `perf record … -- --first-move-loop` profiles the update of a first
+/// move, PCG iterations included; prints the median of the timed moves.
+fn first_move_loop() {
+    use cempack::scenario::{Engine, Fidelity};
+    let mut e = Engine::new();
+    let level = Fidelity::OneSample { tol: 1e-8 };
+    let base = Scenario::default();
+    let mut moved = base.clone();
+    moved.materials.cement.shear_pa *= 1.05;
+    let mut t = Vec::new();
+    let mut its = 0;
+    for _ in 0..40 {
+        e.forget_solutions();
+        e.evaluate(&base, level, None).unwrap();
+        let t0 = Instant::now();
+        let r = e.evaluate(&moved, level, None).unwrap();
+        t.push(t0.elapsed().as_secs_f64() * 1e3);
+        its = r.solver.map_or(0, |s| s.iterations);
+    }
+    row(&format!("first move G_c +5 %, 1e-8 ({its} it.)"), t);
 }
