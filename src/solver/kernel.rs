@@ -281,7 +281,7 @@ fn coupling<const F: bool, const FROM_I: bool>(b: &BondOp, xs: &Block, acc: &mut
     let dkp = b.kp - b.kr;
     // The moving end's displacement enters δu and Δθ with this sign.
     let s = if FROM_I { -1.0 } else { 1.0 };
-    for q in 0..6 {
+    let mut col = |q: usize| {
         let (tx0, ty0, tz0) = (xs[18 + q], xs[24 + q], xs[30 + q]);
         let dux = madd::<F>(l, madd::<F>(ny, tz0, -nz * ty0), s * xs[q]);
         let duy = madd::<F>(l, madd::<F>(nz, tx0, -nx * tz0), s * xs[6 + q]);
@@ -313,5 +313,14 @@ fn coupling<const F: bool, const FROM_I: bool>(b: &BondOp, xs: &Block, acc: &mut
             acc[24 + q] += cy - my;
             acc[30 + q] += cz - mz;
         }
+    };
+    // Columns 0..4 and 4..6 as separate loops: 4- and 2-wide vectors, no masked stores (a
+    // masked store cannot forward to the next bond's load of `acc`): measured 0.91–1.04 →
+    // 0.69 ms per SGS application. (The same split in `bond` made K x slower, 0.49 → 0.57.)
+    for q in 0..4 {
+        col(q);
+    }
+    for q in 4..6 {
+        col(q);
     }
 }

@@ -125,13 +125,17 @@ impl Operator {
         assert_eq!(y.len(), self.n, "operator: y has the wrong length");
         let part = |p: &Part, yp: &mut [Block]| -> [f64; 6] {
             let mut e = [0.0; 6];
-            for (yg, xg) in yp.iter_mut().zip(&x[p.lo..p.hi]) {
-                for k in 0..36 {
-                    yg[k] = self.shift * xg[k];
-                }
-                if energy && self.shift != 0.0 {
+            if self.shift == 0.0 {
+                yp.fill([0.0; 36]);
+            } else {
+                for (yg, xg) in yp.iter_mut().zip(&x[p.lo..p.hi]) {
                     for k in 0..36 {
-                        e[k % 6] += self.shift * xg[k] * xg[k];
+                        yg[k] = self.shift * xg[k];
+                    }
+                    if energy {
+                        for k in 0..36 {
+                            e[k % 6] += self.shift * xg[k] * xg[k];
+                        }
                     }
                 }
             }
