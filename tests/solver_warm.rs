@@ -111,3 +111,101 @@ fn converged_start_confirms_the_true_residual() {
     let kx = galerkin_start(&op, b, std::slice::from_ref(&sol.x), &mut x).expect("a start");
     assert!(converged_start(&op, b, s, &x, &kx, &o, 0).is_some());
 }
+
+/// `BondNetwork::set_c0` makes, bit for bit, the network the builder makes at that c0
+/// (the engine's c0 moves skip the rebuild), for every bond model kind.
+#[test]
+fn set_c0_is_the_builders_network_at_that_c0() {
+    use cempack::bond::BondModelKind;
+    use cempack::network::NetworkBuilder;
+    use cempack::pack::{NeighborList, neighbors::DEFAULT_CAP};
+    let s = Scenario::default();
+    let pack = cempack::assets::default_pack();
+    let nl = NeighborList::build(&pack, DEFAULT_CAP).unwrap();
+    let mut b = NetworkBuilder::new(&pack, &nl).unwrap();
+    for kind in [BondModelKind::Fit, BondModelKind::Table] {
+        let model = kind.build();
+        let mut net = b
+            .build(s.morphology, &s.materials, model.as_ref(), 1.0)
+            .unwrap()
+            .0;
+        for c0 in [0.9, 0.0, 0.37] {
+            let built = b
+                .build(s.morphology, &s.materials, model.as_ref(), c0)
+                .unwrap()
+                .0;
+            assert_ne!(net, built, "{kind:?} c0 {c0}: the move changes the network");
+            net.set_c0(c0);
+            assert_eq!(net, built, "{kind:?} c0 {c0}");
+        }
+    }
+}
+
+/// Engine moves that reuse the last network (c0 alone) or must rebuild it (α, G_c, the
+/// bond model): each result equals a fresh engine's to the tolerance, so the cached
+/// network and topology are replaced when the move changes them.
+#[test]
+fn engine_network_cache_follows_the_moves() {
+    use cempack::bond::BondModelKind;
+    use cempack::network::Morphology;
+    let level = Fidelity::OneSample { tol: 1e-8 };
+    let base = Scenario::default();
+    let mut gc = Scenario {
+        c0: 0.8,
+        ..base.clone()
+    };
+    gc.materials.cement.shear_pa *= 1.2;
+    let path = [
+        base.clone(),
+        Scenario {
+            c0: 0.8,
+            ..base.clone()
+        },
+        gc.clone(),
+        Scenario {
+            model: BondModelKind::Table,
+            ..gc.clone()
+        },
+        Scenario {
+            morphology: Morphology::Bridging {
+                alpha: 0.3,
+                h0_d: 0.02,
+            },
+            ..gc
+        },
+    ];
+    let mut e = Engine::new();
+    let mut last_k = 0.0;
+    for (k, sc) in path.iter().enumerate() {
+        let got = e.evaluate(sc, level, None).unwrap();
+        let fresh = Engine::new().evaluate(sc, level, None).unwrap();
+        let (kg, kf) = (got.values.bulk_pa.unwrap(), fresh.values.bulk_pa.unwrap());
+        let (gg, gf) = (got.values.shear_pa.unwrap(), fresh.values.shear_pa.unwrap());
+        assert!(
+            (kg - kf).abs() <= 1e-7 * kf,
+            "step {k}: K {kg} vs fresh {kf}"
+        );
+        assert!(
+            (gg - gf).abs() <= 1e-7 * gf,
+            "step {k}: G {gg} vs fresh {gf}"
+        );
+        let gap = tensor_gap(
+            &got.values.elastic_tensor_pa.unwrap(),
+            &fresh.values.elastic_tensor_pa.unwrap(),
+        );
+        assert!(
+            gap <= 1e-6,
+            "step {k}: tensor differs from fresh by {gap:e}"
+        );
+        let mut a = got.values.network.clone();
+        let mut b = fresh.values.network.clone();
+        a.remove("time_ms");
+        b.remove("time_ms");
+        assert_eq!(a, b, "step {k}: network statistics");
+        assert!(
+            (kg - last_k).abs() > 1e-3 * kf,
+            "step {k}: the move changes K"
+        );
+        last_k = kg;
+    }
+}

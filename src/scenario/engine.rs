@@ -4,8 +4,10 @@
 
 use super::estimates::estimates_into;
 use super::{PackSource, Report, SampleValues, Samples, Scenario};
+use crate::bond::BondModelKind;
 use crate::estimates;
-use crate::network::{BondNetwork, NetworkBuilder};
+use crate::material::Materials;
+use crate::network::{BondNetwork, Morphology, NetworkBuilder, NetworkStats};
 use crate::pack::{NeighborList, Pack, neighbors::DEFAULT_CAP};
 use crate::solver::{self, Solution, SolveOptions, SolverReport};
 use serde::{Deserialize, Serialize};
@@ -44,10 +46,24 @@ pub fn evaluate(
     Engine::new().evaluate(scenario, level, cancel)
 }
 
+/// The last network built on a pack and what it was built for.
+struct CachedNetwork {
+    morphology: Morphology,
+    materials: Materials,
+    model: BondModelKind,
+    c0: f64,
+    net: BondNetwork,
+    stats: NetworkStats,
+}
+
 /// Everything cached for one pack (one sample of one source).
 struct PackEntry {
     pack: Arc<Pack>,
     builder: NetworkBuilder,
+    /// The last network: a move of c0 alone only rescales its angular stiffnesses
+    /// ([`BondNetwork::set_c0`]); any other move rebuilds it (the builder keeps the
+    /// geometry).
+    network: Option<CachedNetwork>,
     /// Previous cemented solution, for warm starts.
     warm: Option<Solution>,
     /// Topology of the previous cemented network (reused when only stiffnesses moved).
@@ -200,6 +216,7 @@ impl Engine {
                 PackEntry {
                     pack: Arc::new(pack),
                     builder,
+                    network: None,
                     warm: None,
                     topology: None,
                     uncemented: HashMap::new(),
@@ -216,14 +233,40 @@ impl Engine {
         tol: Option<f64>,
         cancel: Option<&AtomicBool>,
     ) -> crate::Result<(SampleValues, Option<SolverReport>, Vec<String>)> {
-        let model = sc.model.build();
         let warm_history = self.warm_history;
         let preconditioner = self.preconditioner;
         let threads = self.threads;
         let e = self.entry(&sc.source, sample)?;
-        let (net, stats) = e
-            .builder
-            .build(sc.morphology, &sc.materials, model.as_ref(), sc.c0)?;
+        let t_net = std::time::Instant::now();
+        match e.network.as_mut() {
+            Some(c)
+                if c.morphology == sc.morphology
+                    && c.materials == sc.materials
+                    && c.model == sc.model =>
+            {
+                if c.c0.to_bits() != sc.c0.to_bits() {
+                    c.net.set_c0(sc.c0);
+                    c.c0 = sc.c0;
+                }
+                c.stats.time_ms = t_net.elapsed().as_secs_f64() * 1e3;
+            }
+            _ => {
+                let model = sc.model.build();
+                let (net, stats) =
+                    e.builder
+                        .build(sc.morphology, &sc.materials, model.as_ref(), sc.c0)?;
+                e.network = Some(CachedNetwork {
+                    morphology: sc.morphology,
+                    materials: sc.materials,
+                    model: sc.model,
+                    c0: sc.c0,
+                    net,
+                    stats,
+                });
+            }
+        }
+        let cached = e.network.as_ref().expect("just set");
+        let (net, stats) = (&cached.net, &cached.stats);
         // Bond stiffnesses are in units of the *scenario's* Ẽ_g (bond_stiffness works with
         // Ẽ_g = 1 for `sc.materials`), so moduli convert with that Ẽ_g, not the pack's. The
         // pack keeps its geometry (contact radii from its own forces/overlaps); the Reuss
@@ -235,13 +278,13 @@ impl Engine {
         let pa = |m: f64| scales.modulus_pa(m);
         let mut notes = Vec::new();
         let mut v = SampleValues {
-            network: match serde_json::to_value(&stats) {
+            network: match serde_json::to_value(stats) {
                 Ok(serde_json::Value::Object(m)) => m,
                 _ => serde_json::Map::new(),
             },
             ..SampleValues::default()
         };
-        estimates_into(&mut v, &net, &stats, sc, &mut notes, pa);
+        estimates_into(&mut v, net, stats, sc, &mut notes, pa);
         let mut rep = None;
         if let Some(tol) = tol {
             let opts = SolveOptions {
@@ -251,7 +294,7 @@ impl Engine {
                 threads,
                 ..SolveOptions::default()
             };
-            let sol = solver::solve_reusing(&net, &opts, e.warm.as_ref(), &mut e.topology, cancel)?;
+            let sol = solver::solve_reusing(net, &opts, e.warm.as_ref(), &mut e.topology, cancel)?;
             if let Some(n) = &sol.report.note {
                 notes.push(n.clone());
             }
@@ -290,7 +333,7 @@ impl Engine {
             }
             if sc.references.rigid {
                 let ratio = sc.materials.e_star_over_e_tilde();
-                let rigid = restiffen(&net, |b| {
+                let rigid = restiffen(net, |b| {
                     let (kn, kt) = (b.a, ratio * b.a);
                     (kn, kt, sc.c0 * b.a * b.a * kn, sc.c0 * b.a * b.a * kt)
                 });
@@ -300,7 +343,7 @@ impl Engine {
             }
             if sc.references.c0_sensitivity {
                 let with = |c0: f64| {
-                    restiffen(&net, |b| {
+                    restiffen(net, |b| {
                         (b.kn, b.kt, c0 * b.a * b.a * b.kn, c0 * b.a * b.a * b.kt)
                     })
                 };
