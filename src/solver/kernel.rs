@@ -95,7 +95,7 @@ fn bond<const F: bool, const E: bool, const WI: bool, const WJ: bool>(
     let (l, kt, kr) = (b.l, b.kt, b.kr);
     let dkn = b.kn - b.kt;
     let dkp = b.kp - b.kr;
-    for q in 0..6 {
+    let mut col = |q: usize| {
         let (sx, sy, sz) = (
             xi[18 + q] + xj[18 + q],
             xi[24 + q] + xj[24 + q],
@@ -141,6 +141,19 @@ fn bond<const F: bool, const E: bool, const WI: bool, const WJ: bool>(
                 + madd::<F>(mx, ax, madd::<F>(my, ay, mz * az));
             e[q] = madd::<F>(ew, w, e[q]);
         }
+    };
+    // The 6 columns in three loops of 2: LLVM then uses 2-wide vectors throughout. One
+    // loop of 6 becomes 4-wide plus masked 2-wide loads and stores, and a masked store
+    // cannot forward to the next bond's load of the same row: K x 0.42–0.55 → 0.30 ms
+    // (thread CPU, minimum of 50, interleaved binaries; 4 + 2 columns: 0.57).
+    for q in 0..2 {
+        col(q);
+    }
+    for q in 2..4 {
+        col(q);
+    }
+    for q in 4..6 {
+        col(q);
     }
 }
 
@@ -314,10 +327,12 @@ fn coupling<const F: bool, const FROM_I: bool>(b: &BondOp, xs: &Block, acc: &mut
             acc[30 + q] += cz - mz;
         }
     };
-    // Columns 0..4 and 4..6 as separate loops: 4- and 2-wide vectors, no masked stores (a
-    // masked store cannot forward to the next bond's load of `acc`): measured 0.91–1.04 →
-    // 0.69 ms per SGS application. (The same split in `bond` made K x slower, 0.49 → 0.57.)
-    for q in 0..4 {
+    // Columns in pairs, as in `bond`: 0.91–1.04 → 0.61–0.69 ms per SGS application
+    // (thread CPU, interleaved binaries; 4 + 2 columns measured the same).
+    for q in 0..2 {
+        col(q);
+    }
+    for q in 2..4 {
         col(q);
     }
     for q in 4..6 {
