@@ -9,7 +9,7 @@
 
 mod solver_support;
 
-use cempack::scenario::{Engine, Fidelity, Scenario};
+use cempack::scenario::{Engine, Fidelity, References, Scenario};
 use cempack::solver::assembly::System;
 use cempack::solver::operator::Operator;
 use cempack::solver::warm::{converged_start, galerkin_start};
@@ -36,6 +36,10 @@ fn back_at_a_solved_point_skips_pcg_with_the_cold_moduli() {
     let level = Fidelity::OneSample { tol: 1e-8 };
     let at = |c0: f64| Scenario {
         c0,
+        references: References {
+            uncemented: false,
+            ..References::default()
+        },
         ..Scenario::default()
     };
     let mut e = Engine::new();
@@ -149,7 +153,13 @@ fn engine_network_cache_follows_the_moves() {
     use cempack::bond::BondModelKind;
     use cempack::network::Morphology;
     let level = Fidelity::OneSample { tol: 1e-8 };
-    let base = Scenario::default();
+    let base = Scenario {
+        references: References {
+            uncemented: false,
+            ..References::default()
+        },
+        ..Scenario::default()
+    };
     let mut gc = Scenario {
         c0: 0.8,
         ..base.clone()

@@ -232,8 +232,10 @@ fn combine_impl(
     }
 }
 
-// The same two passes compiled for AVX2 + FMA (4-wide vectors), chosen at run time like
-// the bond kernel ([`super::kernel`]): ≈ 2 ms of a warm update with 3 starts on SSE2.
+// The same two passes compiled with AVX2 enabled (4-wide vectors; the sums stay separate
+// multiplies and adds, Rust does not fuse a·b + c), chosen at run time like the bond kernel
+// ([`super::kernel`]). On SSE2 the two were ≈ 10 % of the samples of a 0-iteration update
+// with 3 starts (perf of benches/solver.rs `-- --update-loop-c0`).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2,fma")]
 fn gram_avx2(
