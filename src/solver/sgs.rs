@@ -121,22 +121,27 @@ fn forward_impl<const F: bool>(s: &Sgs, f: Forward<'_>, w: &mut [Block]) -> [f64
     } = f;
     let mut rr = [0.0; 6];
     for g in 0..r.len() {
+        // r·r from the values just updated (not reloaded after the stores).
         if let Some(st) = step.as_mut() {
             let (xg, rg, pg, ag) = (&mut st.x[g], &mut r[g], &st.p[g], &st.ap[g]);
             for d in 0..6 {
                 for q in 0..6 {
                     let k = d * 6 + q;
                     xg[k] += st.alpha[q] * pg[k];
-                    rg[k] -= st.alpha[q] * ag[k];
+                    let v = rg[k] - st.alpha[q] * ag[k];
+                    rg[k] = v;
+                    rr[q] += v * v;
+                }
+            }
+        } else {
+            let rg = &r[g];
+            for d in 0..6 {
+                for q in 0..6 {
+                    rr[q] += rg[d * 6 + q] * rg[d * 6 + q];
                 }
             }
         }
         let rg = &r[g];
-        for d in 0..6 {
-            for q in 0..6 {
-                rr[q] += rg[d * 6 + q] * rg[d * 6 + q];
-            }
-        }
         if let Some((rows, rc)) = coarse.as_mut() {
             restrict_row(&mut rc[rows.agg[g] as usize], &rows.offset[g], rg);
         }
