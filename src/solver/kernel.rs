@@ -73,6 +73,50 @@ impl Isa {
     }
 }
 
+/// One strain column of a bond: the force t = D_u δu = k_t δu + (k_n − k_t)(n·δu) n, the
+/// moment m = D_θ Δθ = k_r Δθ + (k_p − k_r)(n·Δθ) n (eqs. 1–3) and the lever term
+/// c = ℓ (t × n) of the moments on both ends.
+#[inline(always)]
+fn response<const F: bool>(
+    b: &BondOp,
+    du: [f64; 3],
+    a: [f64; 3],
+) -> ([f64; 3], [f64; 3], [f64; 3]) {
+    let [nx, ny, nz] = b.n;
+    let dn = madd::<F>(nx, du[0], madd::<F>(ny, du[1], nz * du[2])) * (b.kn - b.kt);
+    let t = [
+        madd::<F>(b.kt, du[0], dn * nx),
+        madd::<F>(b.kt, du[1], dn * ny),
+        madd::<F>(b.kt, du[2], dn * nz),
+    ];
+    let an = madd::<F>(nx, a[0], madd::<F>(ny, a[1], nz * a[2])) * (b.kp - b.kr);
+    let m = [
+        madd::<F>(b.kr, a[0], an * nx),
+        madd::<F>(b.kr, a[1], an * ny),
+        madd::<F>(b.kr, a[2], an * nz),
+    ];
+    let c = [
+        b.l * madd::<F>(t[1], nz, -t[2] * ny),
+        b.l * madd::<F>(t[2], nx, -t[0] * nz),
+        b.l * madd::<F>(t[0], ny, -t[1] * nx),
+    ];
+    (t, m, c)
+}
+
+/// `col(q)` for the 6 strain columns, as three loops of 2 (see [`bond`]).
+#[inline(always)]
+fn in_pairs(mut col: impl FnMut(usize)) {
+    for q in 0..2 {
+        col(q);
+    }
+    for q in 2..4 {
+        col(q);
+    }
+    for q in 4..6 {
+        col(q);
+    }
+}
+
 #[inline(always)]
 fn madd<const F: bool>(a: f64, b: f64, c: f64) -> f64 {
     if F { a.mul_add(b, c) } else { a * b + c }
@@ -92,10 +136,8 @@ fn bond<const F: bool, const E: bool, const WI: bool, const WJ: bool>(
     ew: f64,
 ) {
     let [nx, ny, nz] = b.n;
-    let (l, kt, kr) = (b.l, b.kt, b.kr);
-    let dkn = b.kn - b.kt;
-    let dkp = b.kp - b.kr;
-    let mut col = |q: usize| {
+    let l = b.l;
+    let col = |q: usize| {
         let (sx, sy, sz) = (
             xi[18 + q] + xj[18 + q],
             xi[24 + q] + xj[24 + q],
@@ -104,22 +146,13 @@ fn bond<const F: bool, const E: bool, const WI: bool, const WJ: bool>(
         let dux = madd::<F>(l, madd::<F>(ny, sz, -nz * sy), xj[q] - xi[q]);
         let duy = madd::<F>(l, madd::<F>(nz, sx, -nx * sz), xj[6 + q] - xi[6 + q]);
         let duz = madd::<F>(l, madd::<F>(nx, sy, -ny * sx), xj[12 + q] - xi[12 + q]);
-        let dn = madd::<F>(nx, dux, madd::<F>(ny, duy, nz * duz)) * dkn;
-        let tx = madd::<F>(kt, dux, dn * nx);
-        let ty = madd::<F>(kt, duy, dn * ny);
-        let tz = madd::<F>(kt, duz, dn * nz);
         let (ax, ay, az) = (
             xj[18 + q] - xi[18 + q],
             xj[24 + q] - xi[24 + q],
             xj[30 + q] - xi[30 + q],
         );
-        let an = madd::<F>(nx, ax, madd::<F>(ny, ay, nz * az)) * dkp;
-        let mx = madd::<F>(kr, ax, an * nx);
-        let my = madd::<F>(kr, ay, an * ny);
-        let mz = madd::<F>(kr, az, an * nz);
-        let cx = l * madd::<F>(ty, nz, -tz * ny);
-        let cy = l * madd::<F>(tz, nx, -tx * nz);
-        let cz = l * madd::<F>(tx, ny, -ty * nx);
+        let ([tx, ty, tz], [mx, my, mz], [cx, cy, cz]) =
+            response::<F>(b, [dux, duy, duz], [ax, ay, az]);
         if WI {
             yi[q] -= tx;
             yi[6 + q] -= ty;
@@ -146,15 +179,7 @@ fn bond<const F: bool, const E: bool, const WI: bool, const WJ: bool>(
     // loop of 6 becomes 4-wide plus masked 2-wide loads and stores, and a masked store
     // cannot forward to the next bond's load of the same row: K x 0.42–0.55 → 0.30 ms
     // (thread CPU, minimum of 50, interleaved binaries; 4 + 2 columns: 0.57).
-    for q in 0..2 {
-        col(q);
-    }
-    for q in 2..4 {
-        col(q);
-    }
-    for q in 4..6 {
-        col(q);
-    }
+    in_pairs(col);
 }
 
 /// Which ends of the bonds of one list are written (the others belong to another part).
@@ -289,28 +314,16 @@ pub fn add_coupling_ij<const F: bool>(b: &BondOp, xj: &Block, acc: &mut Block) {
 #[inline(always)]
 fn coupling<const F: bool, const FROM_I: bool>(b: &BondOp, xs: &Block, acc: &mut Block) {
     let [nx, ny, nz] = b.n;
-    let (l, kt, kr) = (b.l, b.kt, b.kr);
-    let dkn = b.kn - b.kt;
-    let dkp = b.kp - b.kr;
+    let l = b.l;
     // The moving end's displacement enters δu and Δθ with this sign.
     let s = if FROM_I { -1.0 } else { 1.0 };
-    let mut col = |q: usize| {
+    let col = |q: usize| {
         let (tx0, ty0, tz0) = (xs[18 + q], xs[24 + q], xs[30 + q]);
         let dux = madd::<F>(l, madd::<F>(ny, tz0, -nz * ty0), s * xs[q]);
         let duy = madd::<F>(l, madd::<F>(nz, tx0, -nx * tz0), s * xs[6 + q]);
         let duz = madd::<F>(l, madd::<F>(nx, ty0, -ny * tx0), s * xs[12 + q]);
-        let dn = madd::<F>(nx, dux, madd::<F>(ny, duy, nz * duz)) * dkn;
-        let tx = madd::<F>(kt, dux, dn * nx);
-        let ty = madd::<F>(kt, duy, dn * ny);
-        let tz = madd::<F>(kt, duz, dn * nz);
-        let (ax, ay, az) = (s * tx0, s * ty0, s * tz0);
-        let an = madd::<F>(nx, ax, madd::<F>(ny, ay, nz * az)) * dkp;
-        let mx = madd::<F>(kr, ax, an * nx);
-        let my = madd::<F>(kr, ay, an * ny);
-        let mz = madd::<F>(kr, az, an * nz);
-        let cx = l * madd::<F>(ty, nz, -tz * ny);
-        let cy = l * madd::<F>(tz, nx, -tx * nz);
-        let cz = l * madd::<F>(tx, ny, -ty * nx);
+        let a = [s * tx0, s * ty0, s * tz0];
+        let ([tx, ty, tz], [mx, my, mz], [cx, cy, cz]) = response::<F>(b, [dux, duy, duz], a);
         if FROM_I {
             acc[q] += tx;
             acc[6 + q] += ty;
@@ -329,13 +342,5 @@ fn coupling<const F: bool, const FROM_I: bool>(b: &BondOp, xs: &Block, acc: &mut
     };
     // Columns in pairs, as in `bond`: 0.91–1.04 → 0.61–0.69 ms per SGS application
     // (thread CPU, interleaved binaries; 4 + 2 columns measured the same).
-    for q in 0..2 {
-        col(q);
-    }
-    for q in 2..4 {
-        col(q);
-    }
-    for q in 4..6 {
-        col(q);
-    }
+    in_pairs(col);
 }

@@ -25,6 +25,20 @@ pub struct Sums {
 }
 
 impl Sums {
+    /// Add one row's share of r·z, Σ z and Σ r.
+    #[inline(always)]
+    pub fn add_row(&mut self, rg: &Block, zg: &Block) {
+        for d in 0..6 {
+            for q in 0..6 {
+                self.rz[q] += rg[d * 6 + q] * zg[d * 6 + q];
+            }
+        }
+        for k in 0..18 {
+            self.zsum[k] += zg[k];
+            self.rsum[k] += rg[k];
+        }
+    }
+
     pub fn plus(mut self, o: Sums) -> Sums {
         for q in 0..6 {
             self.rr[q] += o.rr[q];
@@ -80,15 +94,7 @@ fn update_impl(alpha: &[f64; 6], u: Update<'_>) -> Sums {
             }
         }
         let zg = apply_block(&inv[g], rg);
-        for d in 0..6 {
-            for q in 0..6 {
-                s.rz[q] += rg[d * 6 + q] * zg[d * 6 + q];
-            }
-        }
-        for k in 0..18 {
-            s.zsum[k] += zg[k];
-            s.rsum[k] += rg[k];
-        }
+        s.add_row(rg, &zg);
         if let Some((rows, rc)) = coarse.as_mut() {
             restrict_row(&mut rc[rows.agg[g] as usize], &rows.offset[g], rg);
         }

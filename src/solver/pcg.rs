@@ -27,7 +27,7 @@
 use super::assembly::Block;
 use super::coarse::{Coarse, CoarseVec, coarse_dots};
 use super::operator::Operator;
-use super::passes::{self, Update};
+use super::passes::{self, Sums, Update};
 use super::{SolveOptions, Translations};
 use crate::error::{Error, Result};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -188,25 +188,9 @@ pub fn solve_with(
     let cuts = a.cuts();
     let mut it = 0;
     while active.iter().any(|&a| a) && it < opts.max_iter {
-        if let Some(c) = cancel
-            && c.load(Ordering::Relaxed)
-        {
-            return Err(Error::Cancelled);
-        }
         it += 1;
-        // Pass 1. Pinning: p vanishes on the pinned entries, so pᵀ a is unchanged.
-        let pap = a.apply_energy(&p, &mut ap);
-        if how == Translations::Pin {
-            constrain(&mut ap, how);
-        }
-        let mut alpha = [0.0; 6];
-        for q in 0..6 {
-            if active[q] && pap[q] > 0.0 {
-                alpha[q] = rz[q] / pap[q];
-            } else {
-                active[q] = false;
-            }
-        }
+        // Pass 1.
+        let alpha = product_and_steps(a, &p, &mut ap, how, &rz, &mut active, cancel)?;
         // Pass 2 (with the restriction rc = Pᵀ r of the two-level preconditioner).
         let mut rc = coarse.map(|c| c.zeros());
         let rows = coarse.map(|c| c.rows());
@@ -279,35 +263,7 @@ pub fn solve_with(
             }
             _ => None,
         };
-        let mut shift = [0.0; 18];
-        match how {
-            Translations::Project => {
-                let inv_n = 1.0 / n as f64;
-                for k in 0..18 {
-                    shift[k] = s.zsum[k] * inv_n;
-                    s.rz[k % 6] -= shift[k] * s.rsum[k];
-                }
-            }
-            Translations::Pin => {
-                // z₀ := 0 on the translations: remove its share of r·z.
-                for k in 0..18 {
-                    s.rz[k % 6] -= r[0][k] * z[0][k];
-                    z[0][k] = 0.0;
-                }
-            }
-        }
-        let e = rel(&s.rr);
-        for q in 0..6 {
-            if e[q] <= opts.tol {
-                active[q] = false;
-            }
-        }
-        let mut beta = [0.0; 6];
-        for q in 0..6 {
-            if active[q] && rz[q] != 0.0 {
-                beta[q] = s.rz[q] / rz[q];
-            }
-        }
+        let (shift, beta) = close(&mut s, how, &r, &mut z, &bnorm, &rz, &mut active, opts.tol);
         // Pass 3.
         let pro = rows.zip(yc.as_deref());
         if cuts.len() == 2 {
@@ -366,6 +322,86 @@ pub(super) fn prepare<'k>(
         *bn = bn.max(RHS_ROUNDOFF * s / opts.tol);
     }
     (bm, bnorm, kx0)
+}
+
+/// The start of an iteration shared by the PCG loops: the cancellation poll, a = K p
+/// (constrained; pinning: p vanishes on the pinned entries, so pᵀ a is unchanged) and the
+/// step lengths α = r·z / pᵀ K p per active column (a column whose pᵀ K p is not positive
+/// stops).
+pub(super) fn product_and_steps(
+    a: &Operator,
+    p: &[Block],
+    ap: &mut [Block],
+    how: Translations,
+    rz: &[f64; 6],
+    active: &mut [bool; 6],
+    cancel: Option<&AtomicBool>,
+) -> Result<[f64; 6]> {
+    if let Some(c) = cancel
+        && c.load(Ordering::Relaxed)
+    {
+        return Err(Error::Cancelled);
+    }
+    let pap = a.apply_energy(p, ap);
+    if how == Translations::Pin {
+        constrain(ap, how);
+    }
+    let mut alpha = [0.0; 6];
+    for q in 0..6 {
+        if active[q] && pap[q] > 0.0 {
+            alpha[q] = rz[q] / pap[q];
+        } else {
+            active[q] = false;
+        }
+    }
+    Ok(alpha)
+}
+
+/// The end of an iteration shared by the PCG loops, after the preconditioner's pass gave
+/// the sums `s`: the translations handled in them (projection: the mean z̄ is the returned
+/// shift, r·(z − z̄) = r·z − z̄·Σr; pinning: z₀ := 0 on the translations and its share of
+/// r·z removed), the converged columns dropped from `active` (‖r‖/‖b‖ ≤ tol), and
+/// β = (r·z)_new / (r·z)_old. Returns (shift, β).
+#[allow(clippy::too_many_arguments)]
+pub(super) fn close(
+    s: &mut Sums,
+    how: Translations,
+    r: &[Block],
+    z: &mut [Block],
+    bnorm: &[f64; 6],
+    rz_old: &[f64; 6],
+    active: &mut [bool; 6],
+    tol: f64,
+) -> ([f64; 18], [f64; 6]) {
+    let mut shift = [0.0; 18];
+    match how {
+        Translations::Project => {
+            let inv_n = 1.0 / z.len() as f64;
+            for k in 0..18 {
+                shift[k] = s.zsum[k] * inv_n;
+                s.rz[k % 6] -= shift[k] * s.rsum[k];
+            }
+        }
+        Translations::Pin => {
+            for k in 0..18 {
+                s.rz[k % 6] -= r[0][k] * z[0][k];
+                z[0][k] = 0.0;
+            }
+        }
+    }
+    let e = relative(bnorm, &s.rr);
+    for q in 0..6 {
+        if e[q] <= tol {
+            active[q] = false;
+        }
+    }
+    let mut beta = [0.0; 6];
+    for q in 0..6 {
+        if active[q] && rz_old[q] != 0.0 {
+            beta[q] = s.rz[q] / rz_old[q];
+        }
+    }
+    (shift, beta)
 }
 
 /// ‖r‖/‖b‖ per column from the squared norms `rr`.

@@ -20,12 +20,15 @@ use super::coarse::{CoarseVec, coarse_dots};
 use super::deflation::Deflation;
 use super::operator::Operator;
 use super::passes::{self, Sums};
-use super::pcg::{PcgOutcome, constrain, dots, finish, prepare, relative, start_residual};
+use super::pcg::{
+    PcgOutcome, close, constrain, dots, finish, prepare, product_and_steps, relative,
+    start_residual,
+};
 use super::precond::BlockJacobi;
 use super::sgs::{self, Forward, Sgs, Step};
 use super::{SolveOptions, Translations};
-use crate::error::{Error, Result};
-use std::sync::atomic::{AtomicBool, Ordering};
+use crate::error::Result;
+use std::sync::atomic::AtomicBool;
 
 /// z = M⁻¹ r (after the fused step, when given): the sweeps, then the coarse solve of the
 /// deflation. Returns the sums (with the coarse shares of r·z and Σ z added) and the coarse
@@ -117,24 +120,8 @@ pub fn solve(
     let rows = defl.map(|d| d.coarse.rows());
     let mut it = 0;
     while active.iter().any(|&a| a) && it < opts.max_iter {
-        if let Some(c) = cancel
-            && c.load(Ordering::Relaxed)
-        {
-            return Err(Error::Cancelled);
-        }
         it += 1;
-        let pap = a.apply_energy(&p, &mut ap);
-        if how == Translations::Pin {
-            constrain(&mut ap, how);
-        }
-        let mut alpha = [0.0; 6];
-        for q in 0..6 {
-            if active[q] && pap[q] > 0.0 {
-                alpha[q] = rz[q] / pap[q];
-            } else {
-                active[q] = false;
-            }
-        }
+        let alpha = product_and_steps(a, &p, &mut ap, how, &rz, &mut active, cancel)?;
         let step = Step {
             alpha: &alpha,
             x: &mut *x,
@@ -142,34 +129,7 @@ pub fn solve(
             ap: &ap,
         };
         let (mut s, e) = precondition(a, &pre.inv, s, defl, Some(step), &mut r, &mut z);
-        let mut shift = [0.0; 18];
-        match how {
-            Translations::Project => {
-                let inv_n = 1.0 / n as f64;
-                for k in 0..18 {
-                    shift[k] = s.zsum[k] * inv_n;
-                    s.rz[k % 6] -= shift[k] * s.rsum[k];
-                }
-            }
-            Translations::Pin => {
-                for k in 0..18 {
-                    s.rz[k % 6] -= r[0][k] * z[0][k];
-                    z[0][k] = 0.0;
-                }
-            }
-        }
-        let err = rel(&s.rr);
-        for q in 0..6 {
-            if err[q] <= opts.tol {
-                active[q] = false;
-            }
-        }
-        let mut beta = [0.0; 6];
-        for q in 0..6 {
-            if active[q] && rz[q] != 0.0 {
-                beta[q] = s.rz[q] / rz[q];
-            }
-        }
+        let (shift, beta) = close(&mut s, how, &r, &mut z, &bnorm, &rz, &mut active, opts.tol);
         passes::direction(a.isa, &beta, &shift, &mut p, &z, rows.zip(e.as_deref()));
         rz = s.rz;
     }

@@ -196,16 +196,7 @@ fn backward_impl<const F: bool>(
         for k in 0..36 {
             zg[k] -= c[k];
         }
-        let (zg, rg) = (&z[g], &r[g]);
-        for d in 0..6 {
-            for q in 0..6 {
-                sums.rz[q] += rg[d * 6 + q] * zg[d * 6 + q];
-            }
-        }
-        for k in 0..18 {
-            sums.zsum[k] += zg[k];
-            sums.rsum[k] += rg[k];
-        }
+        sums.add_row(&r[g], &z[g]);
         if let Some((d, vy)) = defl.as_mut() {
             d.add_row::<F>(g, z, vy);
         }
