@@ -120,17 +120,30 @@ impl Operator {
         self.run(true, x, y)
     }
 
+    /// y += K x, returning xᵀ K x per column: [`Operator::apply_energy`] into a `y` the
+    /// caller has zeroed itself (a pass that reads y last can clear it in the same sweep,
+    /// saving the separate fill).
+    pub fn add_energy(&self, x: &[Block], y: &mut [Block]) -> [f64; 6] {
+        self.run_with(true, false, x, y)
+    }
+
     fn run(&self, energy: bool, x: &[Block], y: &mut [Block]) -> [f64; 6] {
+        self.run_with(energy, true, x, y)
+    }
+
+    fn run_with(&self, energy: bool, init: bool, x: &[Block], y: &mut [Block]) -> [f64; 6] {
         assert_eq!(x.len(), self.n, "operator: x has the wrong length");
         assert_eq!(y.len(), self.n, "operator: y has the wrong length");
         let part = |p: &Part, yp: &mut [Block]| -> [f64; 6] {
             let mut e = [0.0; 6];
             if self.shift == 0.0 {
-                yp.fill([0.0; 36]);
+                if init {
+                    yp.fill([0.0; 36]);
+                }
             } else {
                 for (yg, xg) in yp.iter_mut().zip(&x[p.lo..p.hi]) {
                     for k in 0..36 {
-                        yg[k] = self.shift * xg[k];
+                        yg[k] = if init { 0.0 } else { yg[k] } + self.shift * xg[k];
                     }
                     if energy {
                         for k in 0..36 {

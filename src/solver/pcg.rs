@@ -190,7 +190,7 @@ pub fn solve_with(
     while active.iter().any(|&a| a) && it < opts.max_iter {
         it += 1;
         // Pass 1.
-        let alpha = product_and_steps(a, &p, &mut ap, how, &rz, &mut active, cancel)?;
+        let alpha = product_and_steps(a, &p, &mut ap, false, how, &rz, &mut active, cancel)?;
         // Pass 2 (with the restriction rc = Pᵀ r of the two-level preconditioner).
         let mut rc = coarse.map(|c| c.zeros());
         let rows = coarse.map(|c| c.rows());
@@ -325,13 +325,15 @@ pub(super) fn prepare<'k>(
 }
 
 /// The start of an iteration shared by the PCG loops: the cancellation poll, a = K p
-/// (constrained; pinning: p vanishes on the pinned entries, so pᵀ a is unchanged) and the
+/// (added to `ap` when the caller has `zeroed` it; constrained; pinning: p vanishes on the pinned entries, so pᵀ a is unchanged) and the
 /// step lengths α = r·z / pᵀ K p per active column (a column whose pᵀ K p is not positive
 /// stops).
+#[allow(clippy::too_many_arguments)]
 pub(super) fn product_and_steps(
     a: &Operator,
     p: &[Block],
     ap: &mut [Block],
+    zeroed: bool,
     how: Translations,
     rz: &[f64; 6],
     active: &mut [bool; 6],
@@ -342,7 +344,11 @@ pub(super) fn product_and_steps(
     {
         return Err(Error::Cancelled);
     }
-    let pap = a.apply_energy(p, ap);
+    let pap = if zeroed {
+        a.add_energy(p, ap)
+    } else {
+        a.apply_energy(p, ap)
+    };
     if how == Translations::Pin {
         constrain(ap, how);
     }

@@ -121,12 +121,13 @@ pub fn solve(
     let mut it = 0;
     while active.iter().any(|&a| a) && it < opts.max_iter {
         it += 1;
-        let alpha = product_and_steps(a, &p, &mut ap, how, &rz, &mut active, cancel)?;
+        // The forward sweep of the previous iteration zeroed ap (a fresh vector at first).
+        let alpha = product_and_steps(a, &p, &mut ap, true, how, &rz, &mut active, cancel)?;
         let step = Step {
             alpha: &alpha,
             x: &mut *x,
             p: &p,
-            ap: &ap,
+            ap: &mut ap,
         };
         let (mut s, e) = precondition(a, &pre.inv, s, defl, Some(step), &mut r, &mut z);
         let (shift, beta) = close(&mut s, how, &r, &mut z, &bnorm, &rz, &mut active, opts.tol);

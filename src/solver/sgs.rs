@@ -94,12 +94,13 @@ impl Sgs {
     }
 }
 
-/// x += α p, r −= α a, fused into the forward sweep.
+/// x += α p, r −= α a, fused into the forward sweep, which then zeroes a (for the next
+/// [`Operator::add_energy`]).
 pub struct Step<'a> {
     pub alpha: &'a [f64; 6],
     pub x: &'a mut [Block],
     pub p: &'a [Block],
-    pub ap: &'a [Block],
+    pub ap: &'a mut [Block],
 }
 
 /// The forward sweep's inputs: the residual (updated by `step` first when given) and the
@@ -123,7 +124,7 @@ fn forward_impl<const F: bool>(s: &Sgs, f: Forward<'_>, w: &mut [Block]) -> [f64
     for g in 0..r.len() {
         // r·r from the values just updated (not reloaded after the stores).
         if let Some(st) = step.as_mut() {
-            let (xg, rg, pg, ag) = (&mut st.x[g], &mut r[g], &st.p[g], &st.ap[g]);
+            let (xg, rg, pg, ag) = (&mut st.x[g], &mut r[g], &st.p[g], &mut st.ap[g]);
             for d in 0..6 {
                 for q in 0..6 {
                     let k = d * 6 + q;
@@ -133,6 +134,7 @@ fn forward_impl<const F: bool>(s: &Sgs, f: Forward<'_>, w: &mut [Block]) -> [f64
                     rr[q] += v * v;
                 }
             }
+            *ag = [0.0; 36];
         } else {
             let rg = &r[g];
             for d in 0..6 {
