@@ -194,6 +194,67 @@ fn deflation_coarse_product_is_the_restricted_operator() {
     }
 }
 
+/// A two-grain cell of side 2 (tiny: every grain is also bonded to its own periodic images
+/// along y and z, and the pair is bonded twice, once across the cell): the couplings a
+/// self-bond leaves out of the sweeps, and the rotations that deform it inside its aggregate,
+/// must not change the result. Every preconditioner gives the direct solver's tensor.
+#[test]
+fn tiny_cell_with_self_bonds_gives_the_direct_tensor() {
+    use cempack::solver::Method;
+    let k = |f: f64| (0.3 * f, 0.2 * f, 0.01 * f, 0.02 * f);
+    let bonds = vec![
+        bond(0, 1, [1.0, 0.2, 0.1], k(1.0)),
+        bond(1, 0, [1.0, -0.2, -0.1], k(0.6)),
+        bond(0, 0, [0.0, 2.0, 0.0], k(0.8)),
+        bond(0, 0, [0.0, 0.0, 2.0], k(1.3)),
+        bond(1, 1, [0.0, 2.0, 0.0], k(0.7)),
+        bond(1, 1, [0.0, 0.0, 2.0], k(1.1)),
+        bond(0, 1, [1.0, 0.2 - 2.0, 0.1], k(0.9)),
+    ];
+    let net = network(2, 2.0, bonds);
+    let direct = solve(
+        &net,
+        &SolveOptions {
+            method: Method::Direct,
+            ..with(Preconditioner::Auto)
+        },
+        None,
+        None,
+    )
+    .unwrap();
+    let scale = direct
+        .tensor
+        .iter()
+        .flatten()
+        .fold(0.0f64, |m, v| m.max(v.abs()));
+    // The fluctuations matter here: the tensor is well below the affine (Voigt) one.
+    let affine = affine_tensor(&net);
+    let gap = (0..6)
+        .map(|i| affine[i][i] - direct.tensor[i][i])
+        .fold(0.0, f64::max);
+    assert!(gap > 1e-2 * scale, "affine gap {gap} of {scale}");
+    for p in Preconditioner::ALL {
+        let o = SolveOptions {
+            coarse_boxes: 2,
+            ..with(p)
+        };
+        let sol = solve(&net, &o, None, None).unwrap();
+        assert!(
+            sol.report.converged && sol.report.iterations > 0,
+            "{}",
+            p.name()
+        );
+        for (a, b) in sol
+            .tensor
+            .iter()
+            .flatten()
+            .zip(direct.tensor.iter().flatten())
+        {
+            assert!((a - b).abs() <= 1e-8 * scale, "{}: {a} vs {b}", p.name());
+        }
+    }
+}
+
 /// A caller-supplied K x0 (the `kx0` argument, e.g. from the warm start) replaces the first
 /// product: with the true K x0 the solve is the same bit for bit (same product, same
 /// order), with a wrong one it is not (the argument is used), for both PCG loops.
