@@ -156,7 +156,7 @@ fn coarse_solve(c: &Coarse, rc: &CoarseVec, rz: &mut [f64; 6], zsum: &mut [f64; 
 
 /// [`solve`] with the two-level preconditioner M⁻¹ = D⁺ + P K_c⁻¹ Pᵀ when `coarse` is
 /// given (block-Jacobi `pre` alone otherwise). `kx0`: K x for the incoming `x`, when the
-/// caller has it (saves the first product; see [`prepare`]).
+/// caller has it (saves the first product; not used when pinning moved x and K has a shift).
 #[allow(clippy::too_many_arguments)]
 pub fn solve_with(
     a: &Operator,
