@@ -94,12 +94,13 @@ impl Sgs {
     }
 }
 
-/// x += α p, r −= α a, fused into the forward sweep.
+/// x += α p, r −= α a, fused into the forward sweep, which then zeroes a (for the next
+/// [`Operator::add_energy`]).
 pub struct Step<'a> {
     pub alpha: &'a [f64; 6],
     pub x: &'a mut [Block],
     pub p: &'a [Block],
-    pub ap: &'a [Block],
+    pub ap: &'a mut [Block],
 }
 
 /// The forward sweep's inputs: the residual (updated by `step` first when given) and the
@@ -121,22 +122,28 @@ fn forward_impl<const F: bool>(s: &Sgs, f: Forward<'_>, w: &mut [Block]) -> [f64
     } = f;
     let mut rr = [0.0; 6];
     for g in 0..r.len() {
+        // r·r from the values just updated (not reloaded after the stores).
         if let Some(st) = step.as_mut() {
-            let (xg, rg, pg, ag) = (&mut st.x[g], &mut r[g], &st.p[g], &st.ap[g]);
+            let (xg, rg, pg, ag) = (&mut st.x[g], &mut r[g], &st.p[g], &mut st.ap[g]);
             for d in 0..6 {
                 for q in 0..6 {
                     let k = d * 6 + q;
                     xg[k] += st.alpha[q] * pg[k];
-                    rg[k] -= st.alpha[q] * ag[k];
+                    let v = rg[k] - st.alpha[q] * ag[k];
+                    rg[k] = v;
+                    rr[q] += v * v;
+                }
+            }
+            *ag = [0.0; 36];
+        } else {
+            let rg = &r[g];
+            for d in 0..6 {
+                for q in 0..6 {
+                    rr[q] += rg[d * 6 + q] * rg[d * 6 + q];
                 }
             }
         }
         let rg = &r[g];
-        for d in 0..6 {
-            for q in 0..6 {
-                rr[q] += rg[d * 6 + q] * rg[d * 6 + q];
-            }
-        }
         if let Some((rows, rc)) = coarse.as_mut() {
             restrict_row(&mut rc[rows.agg[g] as usize], &rows.offset[g], rg);
         }
@@ -191,16 +198,7 @@ fn backward_impl<const F: bool>(
         for k in 0..36 {
             zg[k] -= c[k];
         }
-        let (zg, rg) = (&z[g], &r[g]);
-        for d in 0..6 {
-            for q in 0..6 {
-                sums.rz[q] += rg[d * 6 + q] * zg[d * 6 + q];
-            }
-        }
-        for k in 0..18 {
-            sums.zsum[k] += zg[k];
-            sums.rsum[k] += rg[k];
-        }
+        sums.add_row(&r[g], &z[g]);
         if let Some((d, vy)) = defl.as_mut() {
             d.add_row::<F>(g, z, vy);
         }
