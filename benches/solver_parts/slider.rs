@@ -26,6 +26,11 @@ pub fn slider_updates(reps: usize) {
         s.materials.cement.shear_pa *= 1.05;
         s
     };
+    let nuc = {
+        let mut s = base.clone();
+        s.materials.cement.poisson = 0.25;
+        s
+    };
     let paths: Vec<(&str, Vec<Scenario>)> = vec![
         (
             "c0 1 → 0.9",
@@ -38,6 +43,7 @@ pub fn slider_updates(reps: usize) {
             ],
         ),
         ("G_c +5 %", vec![base.clone(), gc]),
+        ("ν_c 0.30 → 0.25", vec![base.clone(), nuc]),
         (
             "α 0.20 → 0.21 after 0.18, 0.19",
             vec![alpha(0.18), alpha(0.19), alpha(0.2), alpha(0.21)],
