@@ -109,9 +109,12 @@ fn state_out_of_range_is_refused() {
 fn solve_tolerance_must_lie_in_zero_one() {
     cli(
         &["solve", "--instant", "--tol", "0"],
-        &["tol = 0", "(0, 1)"],
+        &["tol = 0", "[1e-10, 1)"],
     );
     cli(&["solve", "--instant", "--tol", "1.5"], &["tol = 1.5"]);
+    // Below the round-off floor of the residual (solver::MIN_TOL) the reported residual
+    // would not be ‖b − Kx‖/‖b‖.
+    cli(&["solve", "--tol", "1e-16"], &["tol = ", "1e-10"]);
 }
 
 #[test]

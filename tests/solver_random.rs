@@ -231,7 +231,7 @@ fn galerkin_warm_start_lowers_the_starting_energy() {
     }
     assert_eq!(prev.history.len(), 2, "two earlier solutions kept");
     let target = &path[3];
-    let exact = solve(target, &opts(Method::Pcg, 1e-12), None, None).unwrap();
+    let exact = solve(target, &opts(Method::Pcg, 1e-10), None, None).unwrap();
     let sys = System::loads(target);
     let op = Operator::new(sys.n(), &sys.elements, 0.0);
     let starts = prev.warm_starts_for(&sys, target.n_grains, 3);

@@ -146,10 +146,8 @@ impl Engine {
             Fidelity::Instant => None,
             Fidelity::OneSample { tol } | Fidelity::AllSamples { tol } => Some(tol),
         };
-        if let Some(t) = tol
-            && !(t > 0.0 && t < 1.0)
-        {
-            return Err(crate::Error::param("tol", t, "must lie in (0, 1)"));
+        if let Some(t) = tol {
+            solver::check_tol(t)?;
         }
         let mut values = Vec::new();
         let mut notes = Vec::new();

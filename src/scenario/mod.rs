@@ -115,9 +115,7 @@ impl Scenario {
         if !(self.c0.is_finite() && self.c0 >= 0.0) {
             return Err(Error::param("c0", self.c0, "must be a finite number ≥ 0"));
         }
-        if !(self.tol > 0.0 && self.tol < 1.0) {
-            return Err(Error::param("tol", self.tol, "must lie in (0, 1)"));
-        }
+        crate::solver::check_tol(self.tol)?;
         match self.morphology {
             Morphology::Bridging { alpha, h0_d } => {
                 if !(alpha.is_finite() && alpha > 0.0 && alpha <= 1.0) {

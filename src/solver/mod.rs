@@ -28,7 +28,7 @@ pub mod warm;
 
 use crate::error::{Error, Result};
 use crate::network::BondNetwork;
-use assembly::System;
+use assembly::{Block, System};
 use serde::{Deserialize, Serialize};
 use solution::zero_solution;
 pub use solution::{Solution, SolverReport};
@@ -304,7 +304,12 @@ pub fn solve_reusing(
                 };
                 let s = sgs::Sgs::new(&op);
                 let d = defl.as_ref();
-                pcg_sgs::solve(&op, &pre, &s, d, rhs, ls, &mut x, kx0, opts, cancel)?
+                restarted(
+                    opts,
+                    kx0,
+                    |o, x, kx0| pcg_sgs::solve(&op, &pre, &s, d, rhs, ls, x, kx0, o, cancel),
+                    &mut x,
+                )?
             } else {
                 used = if coarse.is_some() {
                     Preconditioner::TwoLevel
@@ -312,7 +317,12 @@ pub fn solve_reusing(
                     Preconditioner::BlockJacobi
                 };
                 let c = coarse.as_ref();
-                pcg::solve_with(&op, &pre, c, rhs, ls, &mut x, kx0, opts, cancel)?
+                restarted(
+                    opts,
+                    kx0,
+                    |o, x, kx0| pcg::solve_with(&op, &pre, c, rhs, ls, x, kx0, o, cancel),
+                    &mut x,
+                )?
             };
             (o.iterations, o.rel_residual, o.converged, o.floppy_modes)
         }
@@ -371,10 +381,64 @@ pub fn solve_reusing(
     })
 }
 
-fn validate(opts: &SolveOptions) -> Result<()> {
-    if !(opts.tol > 0.0 && opts.tol < 1.0) {
-        return Err(Error::param("tol", opts.tol, "must lie in (0, 1)"));
+/// PCG restarts from its own iterate allowed when the recursively updated residual met the
+/// tolerance but the true one, recomputed at the end, does not (round-off drift).
+pub const MAX_RESTARTS: usize = 2;
+
+/// Run `pcg` from `x`, then restart it from its iterate (true residual, no supplied K x)
+/// while the recomputed residual misses `opts.tol` and iterations are left, at most
+/// [`MAX_RESTARTS`] times. The outcome counts every iteration and is `converged` only if
+/// the true residual meets the tolerance.
+fn restarted(
+    opts: &SolveOptions,
+    kx0: Option<&[Block]>,
+    mut pcg: impl FnMut(&SolveOptions, &mut [Block], Option<&[Block]>) -> Result<pcg::PcgOutcome>,
+    x: &mut [Block],
+) -> Result<pcg::PcgOutcome> {
+    let mut out = pcg(opts, x, kx0)?;
+    let mut restarts = 0;
+    while (out.rel_residual.is_nan() || out.rel_residual > opts.tol)
+        && out.iterations < opts.max_iter
+        && restarts < MAX_RESTARTS
+    {
+        let left = SolveOptions {
+            max_iter: opts.max_iter - out.iterations,
+            ..*opts
+        };
+        let more = pcg(&left, x, None)?;
+        out = pcg::PcgOutcome {
+            iterations: out.iterations + more.iterations,
+            ..more
+        };
+        restarts += 1;
     }
+    out.converged = out.rel_residual <= opts.tol;
+    Ok(out)
+}
+
+/// Smallest accepted relative residual tolerance, dimensionless. A column's residual is
+/// measured against ‖b‖ floored at [`pcg::RHS_ROUNDOFF`] × load scale / tol (so that a load
+/// cancelling to round-off counts as zero); from tol = 1e-10 down that floor is at most 1 % of
+/// the load scale, below it the floor could exceed ‖b‖ and the reported "relative" residual
+/// would understate ‖b − Kx‖/‖b‖ (at tol 1e-16 it printed 1e-17 for a solve that stopped at
+/// round-off).
+pub const MIN_TOL: f64 = 1e-10;
+
+/// Check a relative residual tolerance: [`MIN_TOL`] ≤ tol < 1.
+pub fn check_tol(tol: f64) -> Result<()> {
+    if (MIN_TOL..1.0).contains(&tol) {
+        Ok(())
+    } else {
+        Err(Error::param(
+            "tol",
+            tol,
+            "must lie in [1e-10, 1) (below 1e-10 the residual reaches the round-off floor)",
+        ))
+    }
+}
+
+fn validate(opts: &SolveOptions) -> Result<()> {
+    check_tol(opts.tol)?;
     if !(opts.shift >= 0.0 && opts.shift < 1.0) {
         return Err(Error::param("shift", opts.shift, "must lie in [0, 1)"));
     }
