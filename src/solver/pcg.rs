@@ -317,11 +317,18 @@ pub(super) fn prepare<'k>(
     if how == Translations::Pin {
         constrain(&mut bm, how);
     }
-    let mut bnorm = dots(&bm, &bm).map(f64::sqrt);
-    for (bn, s) in bnorm.iter_mut().zip(load_scale) {
-        *bn = bn.max(RHS_ROUNDOFF * s / opts.tol);
-    }
+    let bnorm = reference_norms(&bm, load_scale, opts.tol);
     (bm, bnorm, kx0)
+}
+
+/// The reference norm of each strain column of `b`: ‖b‖, floored at [`RHS_ROUNDOFF`] ×
+/// load scale / tol (see [`prepare`]).
+pub(super) fn reference_norms(b: &[Block], load_scale: &[f64; 6], tol: f64) -> [f64; 6] {
+    let mut bnorm = dots(b, b).map(f64::sqrt);
+    for (bn, s) in bnorm.iter_mut().zip(load_scale) {
+        *bn = bn.max(RHS_ROUNDOFF * s / tol);
+    }
+    bnorm
 }
 
 /// The start of an iteration shared by the PCG loops: the cancellation poll, a = K p

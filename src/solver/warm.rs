@@ -8,7 +8,7 @@
 use super::assembly::Block;
 use super::kernel::Isa;
 use super::operator::Operator;
-use super::pcg::{PcgOutcome, RHS_ROUNDOFF};
+use super::pcg::{PcgOutcome, reference_norms, relative};
 use super::{SolveOptions, Translations};
 
 /// Relative eigenvalue below which a direction of the warm-start Gram matrix is dropped
@@ -121,7 +121,7 @@ pub fn galerkin_start<S: AsRef<[Block]>>(
 /// `kx` = K x from [`galerkin_start`]) already meets `opts.tol` on every strain column,
 /// its true residual B − K x is recomputed with one product and, if it meets the
 /// tolerance too, returned as a 0-iteration outcome (the same measure as
-/// [`super::pcg::solve_with`]'s final residual: ‖b‖ floored at [`RHS_ROUNDOFF`] × load
+/// [`super::pcg::solve_with`]'s final residual: ‖b‖ floored at [`super::pcg::RHS_ROUNDOFF`] × load
 /// scale / tol). `None`: PCG has to run. Only with [`Translations::Project`] (pinning
 /// also shifts the start, which PCG does).
 pub fn converged_start(
@@ -136,21 +136,16 @@ pub fn converged_start(
     if opts.translations != Translations::Project {
         return None;
     }
+    let bnorm = reference_norms(b, load_scale, opts.tol);
     let worst = |kx: &[Block]| {
-        let (mut rr, mut bb) = ([0.0; 6], [0.0; 6]);
+        let mut rr = [0.0; 6];
         for (bg, kg) in b.iter().zip(kx) {
             for k in 0..36 {
                 let r = bg[k] - kg[k];
                 rr[k % 6] += r * r;
-                bb[k % 6] += bg[k] * bg[k];
             }
         }
-        (0..6)
-            .map(|q| {
-                let bn = bb[q].sqrt().max(RHS_ROUNDOFF * load_scale[q] / opts.tol);
-                if bn > 0.0 { rr[q].sqrt() / bn } else { 0.0 }
-            })
-            .fold(0.0, f64::max)
+        relative(&bnorm, &rr).into_iter().fold(0.0, f64::max)
     };
     if worst(kx) > opts.tol {
         return None;
