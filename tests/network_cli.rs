@@ -11,7 +11,7 @@ fn cempack(args: &[&str]) -> std::process::Output {
 
 const DUMP: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
-    "/../shared/packs/lammps-direct-4000-seed12345.dump"
+    "/tests/data/lammps-direct-4000-seed12345.dump"
 );
 
 #[test]

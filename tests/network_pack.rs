@@ -1,6 +1,5 @@
-//! Cementation of the shared LAMMPS pack (the embedded default until issue 5 shipped the DEM
-//! states; now loaded from ../shared): published numbers,
-//! invariances, limits, and the builder cache.
+//! Cementation of the LAMMPS pack of `tests/data/` (4000 glass beads, see its README):
+//! published numbers, invariances, limits, and the builder cache.
 
 use cempack::bond::fit::FitModel;
 use cempack::material::Materials;
@@ -12,7 +11,7 @@ const M: Materials = Materials::HYDRATE;
 fn setup() -> (Pack, NeighborList) {
     let dump = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../shared/packs/lammps-direct-4000-seed12345.dump"
+        "/tests/data/lammps-direct-4000-seed12345.dump"
     );
     let p = cempack::pack::load(std::path::Path::new(dump)).unwrap();
     let nl = NeighborList::build(&p, 0.4).unwrap();
@@ -29,7 +28,7 @@ fn pairs(n: &BondNetwork) -> Vec<(u32, u32)> {
 fn contact_network_matches_the_lammps_readme() {
     let (p, _) = setup();
     let c = network::contact_network(&p, &M);
-    // README (shared/packs): rattlers (fewer than 2 contacts, removed repeatedly) 8.5 %,
+    // tests/data/README.md: rattlers (fewer than 2 contacts, removed repeatedly) 8.5 %,
     // z* 4.738 = z/(1 − x0) with z = 4.336 over all grains. Our pruning also drops islands;
     // there are none here, so x0 matches to the printed digit.
     assert!((c.x1() - 0.085).abs() < 5e-4, "x0 = {}", c.x1());

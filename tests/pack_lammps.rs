@@ -1,12 +1,12 @@
-//! LAMMPS dump import: the shared 4000-grain pack, and refusals of what the engine does not
+//! LAMMPS dump import: the 4000-grain pack of `tests/data/`, and refusals of what the engine does not
 //! model.
 
 use cempack::pack::{self, lammps};
 use std::path::PathBuf;
 
-fn shared_dump() -> PathBuf {
+fn lammps_dump() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("../shared/packs/lammps-direct-4000-seed12345.dump")
+        .join("tests/data/lammps-direct-4000-seed12345.dump")
 }
 
 fn import(text: &str) -> Result<cempack::pack::Pack, String> {
@@ -43,10 +43,10 @@ fn sc_dump(header_box: &str, radius: impl Fn(usize) -> f64, cols: &str) -> Strin
 }
 
 #[test]
-fn shared_lammps_pack_matches_its_readme() {
-    let p = pack::load(&shared_dump()).unwrap();
+fn lammps_pack_matches_its_readme() {
+    let p = pack::load(&lammps_dump()).unwrap();
     assert_eq!(p.n(), 4000);
-    // README: Φ 0.5973 (4 digits).
+    // tests/data/README.md: Φ 0.5973 (4 digits).
     assert!(
         (p.solid_fraction() - 0.5973).abs() < 5e-5,
         "Φ = {}",

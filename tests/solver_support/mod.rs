@@ -213,14 +213,14 @@ pub fn random_network_fast(m: usize, jitter: f64, keep: f64, c0: f64, seed: u64)
     net
 }
 
-/// The LAMMPS pack of `../shared/packs`, read by the library's reader
+/// The LAMMPS pack of `tests/data/`, read by the library's reader
 /// ([`cempack::pack::load`]): positions in R in [0, cell), and the cubic cell side in R.
 pub fn lammps_positions() -> (Vec<[f64; 3]>, f64) {
     let path = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/../shared/packs/lammps-direct-4000-seed12345.dump"
+        "/tests/data/lammps-direct-4000-seed12345.dump"
     );
-    let pack = cempack::pack::load(std::path::Path::new(path)).expect("shared LAMMPS pack");
+    let pack = cempack::pack::load(std::path::Path::new(path)).expect("LAMMPS pack of tests/data");
     (pack.positions, pack.cell)
 }
 
