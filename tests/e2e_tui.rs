@@ -1,7 +1,8 @@
 //! End-to-end sessions of the real binary under tmux: start, move sliders, switch
 //! morphology, save and reload a preset, resize, quit — and the terminal is restored
 //! (shell back on the normal screen, `stty` not raw). Every wait polls capture-pane for
-//! text with a deadline; nothing sleeps blindly. `.ci/run` installs tmux.
+//! text with a deadline; nothing sleeps blindly. Without tmux these tests print why and
+//! pass; with `CEMPACK_REQUIRE_TMUX=1` (set by `.ci/run`, which installs tmux) they fail.
 
 use std::path::Path;
 use std::process::Command;
@@ -10,6 +11,23 @@ use std::time::{Duration, Instant};
 const BIN: &str = env!("CARGO_BIN_EXE_cempack");
 /// Generous: the binary starts in milliseconds, but CI machines are loaded.
 const DEADLINE: Duration = Duration::from_secs(20);
+
+/// Whether tmux can be run. Without it the caller skips (the reason is printed), unless
+/// `CEMPACK_REQUIRE_TMUX=1`, where a missing tmux fails the test.
+fn have_tmux() -> bool {
+    let ok = Command::new("tmux")
+        .arg("-V")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !ok {
+        assert!(
+            std::env::var("CEMPACK_REQUIRE_TMUX").as_deref() != Ok("1"),
+            "tmux is required (CEMPACK_REQUIRE_TMUX=1) but `tmux -V` does not run"
+        );
+        eprintln!("skipped: tmux not found (install tmux to run the end-to-end TUI tests)");
+    }
+    ok
+}
 
 struct Session {
     socket: String,
@@ -124,6 +142,9 @@ fn control_line<'a>(screen: &'a str, label: &str) -> &'a str {
 
 #[test]
 fn sliders_morphology_and_quit_restore_the_terminal() {
+    if !have_tmux() {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let s = Session::start("sliders", d.path(), 80, 24, "NO_COLOR=1", "");
     s.wait_for("┌ controls");
@@ -157,6 +178,9 @@ fn sliders_morphology_and_quit_restore_the_terminal() {
 
 #[test]
 fn save_and_reload_a_preset() {
+    if !have_tmux() {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let s = Session::start("presets", d.path(), 80, 24, "", "");
     s.wait_for("┌ controls");
@@ -189,6 +213,9 @@ fn save_and_reload_a_preset() {
 
 #[test]
 fn resize_to_too_small_and_back_then_ctrl_c() {
+    if !have_tmux() {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let s = Session::start("resize", d.path(), 80, 24, "", "");
     s.wait_for("┌ controls");
@@ -200,6 +227,9 @@ fn resize_to_too_small_and_back_then_ctrl_c() {
 
 #[test]
 fn worker_panic_is_shown_and_ui_panic_restores_the_terminal() {
+    if !have_tmux() {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     // Test-only hook: the engine panics inside the worker on every evaluation.
     let s = Session::start("wpanic", d.path(), 80, 24, "CEMPACK_TEST_PANIC=worker", "");
@@ -216,6 +246,9 @@ fn worker_panic_is_shown_and_ui_panic_restores_the_terminal() {
 
 #[test]
 fn preset_option_opens_that_preset_and_bad_presets_fail_with_place() {
+    if !have_tmux() {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("presets/default.ron");
     let text = std::fs::read_to_string(src)
@@ -261,6 +294,9 @@ fn no_tty_prints_a_headless_solve_and_a_hint() {
 /// saying why, exit 0, and the terminal never left cooked mode.
 #[test]
 fn term_dumb_prints_a_headless_solve_and_says_why() {
+    if !have_tmux() {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let s = Session::start("dumb", d.path(), 100, 40, "TERM=dumb", "");
     let scr = s.wait_for("hint: TERM=dumb");
@@ -272,6 +308,9 @@ fn term_dumb_prints_a_headless_solve_and_says_why() {
 /// application appears when the window grows, and q still quits from the notice.
 #[test]
 fn tiny_20x5_terminal_shows_the_notice_and_still_quits() {
+    if !have_tmux() {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     let s = Session::start("tiny", d.path(), 20, 5, "", "");
     s.wait_for("Terminal too small");
@@ -285,6 +324,9 @@ fn tiny_20x5_terminal_shows_the_notice_and_still_quits() {
 /// written, and the application keeps responding.
 #[test]
 fn failed_preset_save_is_shown_and_the_app_keeps_responding() {
+    if !have_tmux() {
+        return;
+    }
     let d = tempfile::tempdir().unwrap();
     std::fs::write(d.path().join("presets"), "not a directory").unwrap();
     let s = Session::start("savefail", d.path(), 100, 24, "", "");
