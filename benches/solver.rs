@@ -25,7 +25,7 @@ use std::time::Instant;
 mod precond;
 #[path = "solver_parts/slider.rs"]
 mod slider;
-#[path = "../tests/solver_support/mod.rs"]
+#[path = "../tests/solver/solver_support/mod.rs"]
 mod solver_support;
 
 /// Heap bytes in use and their peak (for the memory rows).

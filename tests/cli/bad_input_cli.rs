@@ -5,7 +5,7 @@
 //! errors are folded into one line by `cli::one_line`; negative numbers reach the range
 //! checks (`--alpha -0.1` is a value, not a flag).
 
-mod bad_input_support;
+use crate::bad_input_support;
 use bad_input_support::*;
 
 fn cli(args: &[&str], needles: &[&str]) -> String {

@@ -4,7 +4,7 @@
 //! `cempack network --pack`) with one line naming `file:line` where there is a line, exit 2,
 //! no panic, no allocation bomb (2 GiB address-space limit), and no output file written.
 
-mod bad_input_support;
+use crate::bad_input_support;
 use bad_input_support::*;
 
 /// A valid dump: 64 grains of radius 0.5 m on a simple cubic lattice of spacing 1.2 m

@@ -4,7 +4,7 @@
 //! with one line naming the file and the problem, exit 2, no panic, no allocation bomb
 //! (the runs have a 2 GiB address-space limit).
 
-mod bad_input_support;
+use crate::bad_input_support;
 use bad_input_support::*;
 use cempack::pack::{Pack, format, lattice};
 

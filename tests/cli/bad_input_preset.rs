@@ -3,7 +3,7 @@
 //! Most cases go through `cempack preset check`; the last ones through `cempack --preset`
 //! and `cempack solve --preset`, and the save path.
 
-mod bad_input_support;
+use crate::bad_input_support;
 use bad_input_support::*;
 use std::path::Path;
 

@@ -1,7 +1,7 @@
 //! Fault: `cempack generate` killed with SIGKILL, then run again with `--resume` (issue 8).
 //! The resumed run continues from the last checkpoint `<out>.ckpt` and writes a pack equal,
 //! byte for byte, to that of an uninterrupted run with the same arguments. Small N so that
-//! it runs in seconds (the in-process version of this check is tests/dem_assembly.rs).
+//! it runs in seconds (the in-process version of this check is tests/dem/dem_assembly.rs).
 
 use std::path::Path;
 use std::process::{Command, Stdio};

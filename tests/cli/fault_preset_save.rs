@@ -6,7 +6,7 @@
 //! the next save without a fault writes the new preset. The TUI's `s` goes through the same
 //! `preset::save`.
 
-mod bad_input_support;
+use crate::bad_input_support;
 use bad_input_support::names_in;
 use std::path::Path;
 use std::process::{Command, Output};

@@ -1,6 +1,6 @@
 //! Prints the tables of docs/bond-model.md (not a check; the assertions live in bond_slab.rs,
 //! bond_table.rs and bond_paper.rs). Run:
-//! `cargo test --release --test bond_report -- --ignored --nocapture`
+//! `cargo test --release --test engine bond_report -- --ignored --nocapture`
 
 use cempack::bond::Shape;
 use cempack::bond::fit::{g1_normal, g1_tangential, g2_normal, g2_tangential};

@@ -1,7 +1,7 @@
 //! Timings of the N = 4000 paths (ignored: a benchmark measures, a test asserts nothing about
 //! time). Prints the minimum, median and 90th percentile of the wall time: on a loaded machine
 //! the minimum is the best estimate of the unloaded cost.
-//! Run: `cargo test --release --test network_timing -- --ignored --nocapture`.
+//! Run: `cargo test --release --test engine network_timing -- --ignored --nocapture`.
 
 use cempack::bond::fit::FitModel;
 use cempack::material::Materials;

@@ -1,12 +1,12 @@
 //! Hard cases of the moduli engine on a real pack (the embedded pack: cempack's DEM state 2,
 //! N = 4000), each with its documented expected behaviour. The table of docs/hard-cases.md
-//! lists them; every row there names its test here (or in tests/solver_hard_cases.rs for the
+//! lists them; every row there names its test here (or in tests/solver/solver_hard_cases.rs for the
 //! hand-built networks).
 //!
-//! Times: `cargo test --release --test hard_cases_packs -- --include-ignored --nocapture`
+//! Times: `cargo test --release --test solver hard_cases_packs -- --include-ignored --nocapture`
 //! prints each case's wall time (the 32 000-grain case is `#[ignore]`d: about 10 s release).
 
-mod solver_support;
+use crate::solver_support;
 
 use cempack::material::Materials;
 use cempack::network::{BondNetwork, Morphology, NetworkBuilder, NetworkStats};
@@ -115,7 +115,7 @@ fn near_isostatic_networks() -> (BondNetwork, BondNetwork) {
 /// The same near-isostatic c0 = 0 network: K and G do not depend on how the floppy modes
 /// and translations are handled (projection, pinning, a tiny Tikhonov shift agree to 1e-6).
 /// About 1100–1400 PCG iterations each (the hardest case here): ignored by default,
-/// `cargo test --release --test hard_cases_packs -- --ignored`.
+/// `cargo test --release --test solver hard_cases_packs -- --ignored`.
 #[test]
 #[ignore]
 fn near_isostatic_real_pack_moduli_do_not_depend_on_the_floppy_mode_handling() {
@@ -381,7 +381,7 @@ fn vanishing_coating_recovers_the_uncemented_moduli() {
 /// N = 32 000: the embedded pack replicated 2×2×2 (a periodic pack of the same structure).
 /// Expected: the same K and G as N = 4000 (the tiled solution solves the big cell) to 1e-6,
 /// converged to 1e-8, iterations within 25 % of N = 4000's and time about 8× (linear in N
-/// per iteration). Long: `cargo test --release --test hard_cases_packs -- --ignored`.
+/// per iteration). Long: `cargo test --release --test solver hard_cases_packs -- --ignored`.
 #[test]
 #[ignore]
 fn replicated_pack_of_32000_grains_has_the_same_moduli() {

@@ -1,7 +1,7 @@
 //! Hard cases of the moduli solver on hand-built networks, each with its documented expected
 //! behaviour (issue 4).
 
-mod solver_support;
+use crate::solver_support;
 
 use cempack::solver::tensor::isotropic;
 use cempack::solver::{Method, SolveOptions, solve};

@@ -2,7 +2,7 @@
 //! portable, two threads vs one, diagonal blocks from the bond data vs the assembled
 //! matrix, Cholesky inverses vs the eigen pseudo-inverse, and run-to-run determinism.
 
-mod solver_support;
+use crate::solver_support;
 
 use cempack::solver::assembly::System;
 use cempack::solver::kernel::Isa;

@@ -2,7 +2,7 @@
 
 #![allow(clippy::needless_range_loop)] // tensor indices read better as C[i][j]
 
-mod solver_support;
+use crate::solver_support;
 
 use cempack::solver::assembly::{System, unit_strain};
 use cempack::solver::{Method, SolveOptions, solve};

@@ -3,7 +3,7 @@
 
 #![allow(clippy::needless_range_loop)] // tensor indices read better as C[i][j]
 
-mod solver_support;
+use crate::solver_support;
 
 use cempack::Error;
 use cempack::solver::tensor::{isotropic, permute};

@@ -1,7 +1,7 @@
 //! Size scaling and speed of the PCG solver (ignored: run with
-//! `cargo test --release --test solver_scaling -- --ignored --nocapture`).
+//! `cargo test --release --test solver solver_scaling -- --ignored --nocapture`).
 
-mod solver_support;
+use crate::solver_support;
 
 use cempack::solver::{Method, SolveOptions, solve};
 use solver_support::*;

@@ -2,7 +2,7 @@
 //! `solver::coarse`): its pieces against independent references, and the moduli it gives
 //! against block-Jacobi's, with floppy modes, pinning and two threads (issue 4).
 
-mod solver_support;
+use crate::solver_support;
 
 use cempack::solver::assembly::{Block, System};
 use cempack::solver::coarse::Coarse;

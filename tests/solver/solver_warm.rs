@@ -7,7 +7,7 @@
 //!   (a wrong K x is caught by the confirming product), and when the start does not meet
 //!   the tolerance (a new point runs PCG).
 
-mod solver_support;
+use crate::solver_support;
 
 use cempack::scenario::{Engine, Fidelity, References, Scenario};
 use cempack::solver::assembly::System;

@@ -1,7 +1,7 @@
 //! `update` is pure: these tests feed it synthetic key events (through the keymap) and
 //! worker messages, and check the state and the effects it returns.
 
-mod tui_support;
+use crate::tui_support;
 
 use cempack::network::Morphology;
 use cempack::tui::action::Action;

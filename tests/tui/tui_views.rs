@@ -1,8 +1,8 @@
-//! Snapshots of the screen on ratatui's TestBackend (committed under tests/snapshots/;
-//! review changes with `INSTA_UPDATE=always cargo test --test tui_views` and git diff).
+//! Snapshots of the screen on ratatui's TestBackend (committed under tests/tui/snapshots/;
+//! review changes with `INSTA_UPDATE=always cargo test --test tui tui_views` and git diff).
 //! The numbers are synthetic test data (tui_support::outcome), not engine results.
 
-mod tui_support;
+use crate::tui_support;
 
 use cempack::tui::app::{App, Mode, Picture};
 use cempack::tui::compute::Level;

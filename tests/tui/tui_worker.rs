@@ -2,7 +2,7 @@
 //! generation, a panic in the engine becomes an error message and the worker lives on.
 //! The engines here are test doubles that record what they were asked.
 
-mod tui_support;
+use crate::tui_support;
 
 use cempack::Error;
 use cempack::scenario::Scenario;
