@@ -1,5 +1,8 @@
 //! `cempack generate`: assemble a pack by DEM (paper section 3.1) and save it, with
-//! checkpoints so that an interrupted run resumes with `--resume` and loses nothing.
+//! checkpoints so that an interrupted run resumes with `--resume` and loses nothing; with
+//! `--emit-jobs`, the runs of a sample set as shell command lines (docs/batch.md).
+
+mod jobs;
 
 use crate::dem::DemParams;
 use crate::dem::checkpoint;
@@ -78,6 +81,36 @@ pub struct GenerateArgs {
     /// No progress output.
     #[arg(long)]
     pub quiet: bool,
+    /// Print the DEM runs of a sample set (--states × samples) as shell command lines, one
+    /// per run, and run nothing: for GNU parallel or a job array (docs/batch.md). Protocol
+    /// and pressures are the states' (Tables 1–2); --n and --quiet are passed on.
+    #[arg(long)]
+    pub emit_jobs: bool,
+    /// With --emit-jobs: paper states 1–8, comma-separated.
+    #[arg(
+        long,
+        value_delimiter = ',',
+        requires = "emit_jobs",
+        default_value = "1,2,3,4,5,6,7,8"
+    )]
+    pub states: Vec<u8>,
+    /// With --emit-jobs: samples per state (seeds 10·g + 1 + k as for the shipped states).
+    #[arg(
+        long,
+        default_value_t = 5,
+        requires = "emit_jobs",
+        conflicts_with = "seeds"
+    )]
+    pub samples: usize,
+    /// With --emit-jobs: one seed per sample, comma-separated (instead of --samples).
+    #[arg(long, value_delimiter = ',', requires = "emit_jobs")]
+    pub seeds: Vec<u64>,
+    /// With --emit-jobs: directory of the state files s{state}_{sample}.cpk.
+    #[arg(long, default_value = "states", requires = "emit_jobs")]
+    pub out_dir: PathBuf,
+    /// With --emit-jobs: the program each line runs.
+    #[arg(long, default_value = "cempack", requires = "emit_jobs")]
+    pub program: String,
 }
 
 /// Checkpoint path for output `out`.
@@ -105,6 +138,9 @@ pub fn level_path(out: &Path, k: usize, pressure_pa: f64) -> PathBuf {
 
 /// Run `cempack generate`.
 pub fn run(a: GenerateArgs) -> Result<()> {
+    if a.emit_jobs {
+        return emit_jobs(&a);
+    }
     let protocol: Protocol = a.protocol.parse()?;
     if !(a.friction.is_finite() && a.friction >= 0.0) {
         return Err(Error::param("friction", a.friction, "must be ≥ 0"));
@@ -217,7 +253,7 @@ pub fn run(a: GenerateArgs) -> Result<()> {
     progress.finish();
     let _ = std::fs::remove_file(&ck);
     eprintln!(
-        "done: {} steps, {:.1} s wall (this session), τ = {:.3e} s, dt = {:.3} τ",
+        "done: {} steps, {:.1} s wall (this run), τ = {:.3e} s, dt = {:.3} τ",
         run.sim.steps,
         t0.elapsed().as_secs_f64(),
         run.params.tau_s(),
@@ -246,5 +282,32 @@ fn write_level(run: &Run, k: usize, out: &Path, progress: &Progress) -> Result<(
         if lv.converged { "met" } else { "NOT MET" },
         lv.steps
     ));
+    Ok(())
+}
+
+/// `--emit-jobs`: the sample set's command lines on standard output.
+fn emit_jobs(a: &GenerateArgs) -> Result<()> {
+    use std::io::Write;
+    if a.n == 0 {
+        return Err(Error::param("n", 0, "must be ≥ 1"));
+    }
+    let extra: Vec<String> = if a.quiet {
+        vec!["--quiet".into()]
+    } else {
+        Vec::new()
+    };
+    let set = jobs::SampleSet {
+        states: &a.states,
+        seeds: &a.seeds,
+        samples: a.samples,
+        n: a.n,
+        out_dir: &a.out_dir,
+        program: &a.program,
+        extra: &extra,
+    };
+    let mut out = std::io::stdout().lock();
+    for line in jobs::lines(&set)? {
+        writeln!(out, "{line}").map_err(|e| Error::io("<stdout>", e))?;
+    }
     Ok(())
 }

@@ -7,6 +7,7 @@ mod bad_input_cli;
 mod bad_input_lammps;
 mod bad_input_pack;
 mod bad_input_preset;
+mod batch;
 mod bond_cli;
 mod cli_broken_pipe;
 mod fault_generate_kill;

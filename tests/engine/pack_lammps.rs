@@ -5,8 +5,7 @@ use cempack::pack::{self, lammps};
 use std::path::PathBuf;
 
 fn lammps_dump() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data/lammps-direct-4000-seed12345.dump")
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("tests/data/lammps-direct-4000-seed12345.dump")
 }
 
 fn import(text: &str) -> Result<cempack::pack::Pack, String> {
