@@ -1,9 +1,10 @@
-//! Shipped packs: the paper's initial states in `assets/states/` and the default pack
+//! Shipped packs: the paper's initial states in `assets/states/` and the default pack, all
 //! embedded in the binary (so an installed `cempack` works from any directory).
 //!
 //! State files are `assets/states/s{state}_{sample}.cpk` (state 1–8 of Tables 1–2, sample
-//! 0–4), written by the DEM generator. The asset directory is searched in this order:
-//! `$CEMPACK_ASSETS`, `./assets`, then the source tree's `assets/` (`CARGO_MANIFEST_DIR`).
+//! 0–4), written by the DEM generator. A state sample is read from the first of
+//! `$CEMPACK_ASSETS/states/` and `./assets/states/` that has its file, else from the copy
+//! embedded at build time. Other assets (benchmark packs) are searched along [`asset_dirs`].
 
 use crate::error::{Error, Result};
 use crate::pack::{self, Pack};
@@ -18,6 +19,34 @@ pub const N_STATES: u8 = 8;
 /// Samples per state in the paper.
 pub const N_SAMPLES: usize = 5;
 
+/// `(state, sample, bytes)` of `assets/states/s{state}_{sample}.cpk`.
+macro_rules! embedded_states {
+    ($($s:literal: $($k:literal),+;)+) => {
+        &[$($(($s, $k, include_bytes!(concat!("../assets/states/s", $s, "_", $k, ".cpk")))),+),+]
+    };
+}
+
+/// The shipped state samples, embedded at build time (`assets/states/`).
+static EMBEDDED_STATES: &[(u8, usize, &[u8])] = embedded_states! {
+    1: 0, 1, 2, 3, 4;
+    2: 0, 1, 2, 3, 4;
+    3: 0, 1, 2, 3, 4;
+    4: 0, 1, 2, 3, 4;
+    5: 0, 1, 2, 3, 4;
+    6: 0, 1, 2, 3, 4;
+    7: 0, 1, 2, 3, 4;
+    8: 0, 1, 2, 3, 4;
+};
+
+/// Where a state sample is read from.
+#[derive(Debug, Clone, PartialEq)]
+pub enum StateSource {
+    /// A file in `$CEMPACK_ASSETS/states/` or `./assets/states/`.
+    File(PathBuf),
+    /// The copy embedded in the binary.
+    Embedded(&'static [u8]),
+}
+
 /// The embedded default pack (decoded once, then cloned).
 ///
 /// # Panics
@@ -26,7 +55,7 @@ pub fn default_pack() -> Pack {
     static PACK: OnceLock<Pack> = OnceLock::new();
     PACK.get_or_init(|| {
         pack::format::decode_from(DEFAULT_PACK_BYTES, "embedded assets/default.cpk")
-            .expect("the embedded default pack is valid (tested by tests/pack_assets.rs)")
+            .expect("the embedded default pack is valid (tested by tests/engine/pack_assets.rs)")
     })
     .clone()
 }
@@ -59,47 +88,66 @@ fn check_state(state: u8) -> Result<()> {
     }
 }
 
-/// The first existing path of `state`/`sample` along [`asset_dirs`].
+/// Directories whose `states/` override the embedded state samples, in search order.
+fn state_dirs() -> Vec<PathBuf> {
+    let mut v = Vec::new();
+    if let Some(d) = std::env::var_os("CEMPACK_ASSETS") {
+        v.push(PathBuf::from(d));
+    }
+    v.push(PathBuf::from("assets"));
+    v
+}
+
+/// The first existing file of `state`/`sample` in [`state_dirs`].
 pub fn state_path(state: u8, sample: usize) -> Option<PathBuf> {
-    asset_dirs()
+    state_dirs()
         .into_iter()
         .map(|d| d.join(state_file(state, sample)))
         .find(|p| p.is_file())
 }
 
+/// Where `state`/`sample` is read from: a file of [`state_path`], else the embedded copy.
+pub fn state_source(state: u8, sample: usize) -> Option<StateSource> {
+    state_path(state, sample)
+        .map(StateSource::File)
+        .or_else(|| embedded_state(state, sample).map(StateSource::Embedded))
+}
+
+/// The bytes of `state`/`sample` embedded in the binary, if it was shipped.
+pub fn embedded_state(state: u8, sample: usize) -> Option<&'static [u8]> {
+    EMBEDDED_STATES
+        .iter()
+        .find(|(s, k, _)| *s == state && *k == sample)
+        .map(|(_, _, b)| *b)
+}
+
 /// Load shipped sample `sample` (0-based) of paper state `state` (1–8).
 pub fn state_pack(state: u8, sample: usize) -> Result<Pack> {
     check_state(state)?;
-    match state_path(state, sample) {
-        Some(p) => pack::load(&p),
-        None => {
-            let avail = available_samples(state);
-            let dirs: Vec<String> = asset_dirs()
-                .iter()
-                .map(|d| d.display().to_string())
-                .collect();
-            Err(Error::NotYet(if avail.is_empty() {
-                format!(
-                    "initial state {state} is not shipped yet (no {} under {}); use --pack FILE",
-                    state_file(state, sample).display(),
-                    dirs.join(", ")
-                )
-            } else {
-                format!(
-                    "state {state} sample {sample} is not shipped; available samples: {avail:?}"
-                )
-            }))
+    match state_source(state, sample) {
+        Some(StateSource::File(p)) => pack::load(&p),
+        Some(StateSource::Embedded(b)) => {
+            let name = format!("embedded assets/{}", state_file(state, sample).display());
+            pack::format::decode_from(b, &name)
         }
+        None => Err(Error::NotYet(format!(
+            "state {state} sample {sample} is not shipped (available samples: {:?}); make it \
+             with `cempack generate --emit-jobs --states {state} --samples {}` (docs/batch.md) \
+             and set CEMPACK_ASSETS to the directory that holds states/",
+            available_samples(state),
+            sample + 1
+        ))),
     }
 }
 
-/// Sample indices of `state` that exist along [`asset_dirs`] (empty for an invalid state).
+/// Sample indices of `state` that are embedded or found in [`state_dirs`] (empty for an
+/// invalid state).
 pub fn available_samples(state: u8) -> Vec<usize> {
     if check_state(state).is_err() {
         return Vec::new();
     }
     (0..20)
-        .filter(|&s| state_path(state, s).is_some())
+        .filter(|&s| state_source(state, s).is_some())
         .collect()
 }
 

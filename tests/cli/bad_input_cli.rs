@@ -1,4 +1,4 @@
-//! Bad-input catalogue, command-line arguments (issue 8): out-of-range physics (negative or
+//! Bad-input catalogue, command-line arguments: out-of-range physics (negative or
 //! zero moduli, ν ≥ 0.5, α ≤ 0 or > 1, h0 < 0, Δ < 0, NaN, inf, state out of range) and
 //! malformed command lines (unknown flag, bad number, missing value, unknown subcommand).
 //! Each gives one stderr line naming the parameter or flag, exit 2, no panic. clap's own
@@ -199,7 +199,7 @@ fn help_and_version_are_not_errors() {
 
 /// `--model slab|table` run the issue-2 models (they were once refused here). On a small
 /// simple cubic pack (27 grains, 81 contact bonds) the table agrees with the slab within 1e-3 in ⟨k_n⟩ and
-/// ⟨k_t⟩ (the table's measured error against the slab is ≤ 4.6e-4, issue 2).
+/// ⟨k_t⟩ (the table's measured error against the slab is ≤ 4.6e-4).
 #[test]
 fn network_runs_the_slab_and_table_models() {
     use cempack::pack::{format, lattice};

@@ -1,4 +1,4 @@
-//! Bad-input catalogue, LAMMPS text dumps (issue 8): polydisperse, non-periodic, triclinic,
+//! Bad-input catalogue, LAMMPS text dumps: polydisperse, non-periodic, triclinic,
 //! non-cubic, missing columns, truncated, bad numbers, duplicate ids, huge atom counts,
 //! overlapping grains, non-UTF-8. Each is refused by the real binary (`cempack import`,
 //! `cempack network --pack`) with one line naming `file:line` where there is a line, exit 2,

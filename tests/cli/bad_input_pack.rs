@@ -1,4 +1,4 @@
-//! Bad-input catalogue, native packs (.cpk, issue 8): empty, truncated, bit-flipped,
+//! Bad-input catalogue, native packs (.cpk): empty, truncated, bit-flipped,
 //! wrong version, huge counts, corrupt physics or metadata, directory, unreadable. Each is
 //! refused by the real binary (`cempack network --pack`, `solve --pack`, `cempack --pack`)
 //! with one line naming the file and the problem, exit 2, no panic, no allocation bomb

@@ -1,4 +1,4 @@
-//! Bad-input catalogue, presets (issue 8): each malformed or out-of-range preset is refused
+//! Bad-input catalogue, presets: each malformed or out-of-range preset is refused
 //! by the real binary with one line `error: file:line:col: …` naming the problem, exit 2.
 //! Most cases go through `cempack preset check`; the last ones through `cempack --preset`
 //! and `cempack solve --preset`, and the save path.

@@ -52,7 +52,7 @@ fn bond_json_has_the_issue_keys() {
             assert!(v.get(key).is_some(), "{model}: missing {key}");
         }
         assert_eq!(v["model"], model);
-        // Hydrate defaults: Λ_n = 0.10283 (PHYSICS-NOTES §1).
+        // Hydrate defaults: Λ_n = 0.10283.
         assert!((v["lambda_n"].as_f64().unwrap() - 0.10283).abs() < 5e-5);
         let r = v["kn_over_knr"].as_f64().unwrap();
         assert!(r > 0.5 && r < 1.0, "{r}");

@@ -1,4 +1,4 @@
-//! Fault: `cempack generate` killed with SIGKILL, then run again with `--resume` (issue 8).
+//! Fault: `cempack generate` killed with SIGKILL, then run again with `--resume`.
 //! The resumed run continues from the last checkpoint `<out>.ckpt` and writes a pack equal,
 //! byte for byte, to that of an uninterrupted run with the same arguments. Small N so that
 //! it runs in seconds (the in-process version of this check is tests/dem/dem_assembly.rs).

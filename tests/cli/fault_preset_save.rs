@@ -1,4 +1,4 @@
-//! Fault: a preset save killed mid-write (issue 8). The save is simulated dying at two
+//! Fault: a preset save killed mid-write. The save is simulated dying at two
 //! instants through the debug-build hook `CEMPACK_TEST_FAULT` (the process aborts there,
 //! so no destructor cleans up): half of the new text written to the temporary file, and
 //! the whole new text synced but not yet renamed. Each time the target holds the old

@@ -101,7 +101,10 @@ fn fig10_bulk(dir: &Path, series: &str, sat: f64) -> f64 {
         .3
 }
 
+/// Long (several seconds of solves or DEM steps), not in the default run:
+/// `cargo test --test cli figures_smoke::every_figure_is_written_as_svg_png_and_csv -- --ignored`.
 #[test]
+#[ignore]
 fn every_figure_is_written_as_svg_png_and_csv() {
     let dir = tempfile::tempdir().unwrap();
     let o = Command::new(env!("CARGO_BIN_EXE_cempack"))

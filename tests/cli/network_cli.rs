@@ -108,7 +108,7 @@ fn import_writes_a_loadable_pack_and_says_forces_are_normal_only() {
     let p = cempack::pack::load(&out).unwrap();
     assert_eq!((p.n(), p.contacts.len()), (4000, 8672));
     // Reproducible: a second import gives the same bytes. (The embedded default is the DEM
-    // state 2 since issue 5, no longer this import.)
+    // state 2, not this import.)
     let out2 = dir.path().join("p2.cpk");
     let o = cempack(&[
         "import",

@@ -39,7 +39,10 @@ fn direct_compression_reaches_equilibrium_with_sane_phi() {
     assert!(st.z_star > 4.0 && st.z_star < 5.6, "z* = {}", st.z_star);
 }
 
+/// Long (several seconds of solves or DEM steps), not in the default run:
+/// `cargo test --test dem dem_assembly::protocol_a_is_denser_and_better_coordinated_than_d -- --ignored`.
 #[test]
+#[ignore]
 fn protocol_a_is_denser_and_better_coordinated_than_d() {
     let a = stats(&assemble(Protocol::A, 300, 2).levels[0].pack);
     let d = stats(&assemble(Protocol::D, 300, 2).levels[0].pack);

@@ -1,5 +1,5 @@
 //! Contact law of the DEM: two-sphere collisions (Hertz law, restitution), a resting pair
-//! under load, the Mindlin stiffness and the Coulomb cap (PHYSICS-NOTES §1, §6).
+//! under load, the Mindlin stiffness and the Coulomb cap.
 
 use cempack::dem::contact::{ContactLaw, HERTZ_K, History, PairState, contact_radius, hertz_force};
 use cempack::dem::sim::Sim;
@@ -141,7 +141,7 @@ fn resting_pair_under_load_has_the_hertz_overlap() {
     let h = 2.0 - (s.pos[1][0] - s.pos[0][0]);
     let h_th = (f / HERTZ_K).powf(2.0 / 3.0);
     assert!((h / h_th - 1.0).abs() < 1e-6, "overlap {h} vs Hertz {h_th}");
-    // b = (3 F R / (4 Ẽ_g))^(1/3) = √(R h / 2) (PHYSICS-NOTES §1).
+    // b = (3 F R / (4 Ẽ_g))^(1/3) = √(R h / 2).
     let b = contact_radius(h);
     assert!(
         (b / (0.75 * f).cbrt() - 1.0).abs() < 1e-6,

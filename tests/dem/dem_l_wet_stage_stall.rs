@@ -1,4 +1,4 @@
-//! Regression (session 3): protocol L's wet stage never finished. Its compression-rate cap was
+//! Regression: protocol L's wet stage never finished. Its compression-rate cap was
 //! that of the final pressure (50× the wet one) also once the cohesive network had formed; the
 //! viscous normal forces then carried a pressure η ε̇ larger than the wet target, so the
 //! saturated controller flipped the sign of the rate every step (P alternating between
@@ -12,11 +12,14 @@ use cempack::dem::measure::stats;
 use cempack::dem::protocol::{Protocol, Stage};
 use cempack::dem::run::Run;
 
+/// Long (several seconds of solves or DEM steps), not in the default run:
+/// `cargo test --test dem dem_l_wet_stage_stall::wet_stage_reaches_its_criterion_and_the_dry_pack_is_saved -- --ignored`.
 #[test]
+#[ignore]
 fn wet_stage_reaches_its_criterion_and_the_dry_pack_is_saved() {
     // The default cap I ≤ 1e-3: the wet stage's controller loop gain is ≈ 0.4 there (see
     // `Run::advance`); at I = 3e-3 it exceeds 1 and the period-2 cycle returns.
-    // Session 2's code was still in the wet stage after 9e5 steps at 300 grains.
+    // The stalling version was still in the wet stage after 9e5 steps at 300 grains.
     let p = DemParams {
         max_stage_steps: 400_000,
         ..DemParams::default()

@@ -1,4 +1,4 @@
-//! The slab bond model (PHYSICS-NOTES §4): analytic limits, mesh convergence, invariants.
+//! The slab bond model (docs/bond-model.md): analytic limits, mesh convergence, invariants.
 
 use cempack::bond::slab::{SlabModel, SlabSolver, hertz_gap};
 use cempack::bond::{BondModel, Shape};
@@ -14,7 +14,7 @@ fn model() -> &'static SlabModel {
 
 #[test]
 fn rigid_punch_limit_within_1e4() {
-    // β → 0: the p ∝ 1/√(1-ρ²) punch, k = k^R, whatever the shape (issue #2: within 1e-4).
+    // β → 0: the p ∝ 1/√(1-ρ²) punch, k = k^R, whatever the shape (within 1e-4).
     for beta in [0.0, 1e-7] {
         for shape in [
             Shape::Gamma(0.0),

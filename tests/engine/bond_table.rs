@@ -1,4 +1,4 @@
-//! The table model against the slab it tabulates (issue #2: ≤ 1e-3 relative error).
+//! The table model against the slab it tabulates (≤ 1e-3 relative error).
 
 use cempack::bond::slab::SlabModel;
 use cempack::bond::table::{TABLE_BETA_MAX, TableModel};

@@ -1,4 +1,4 @@
-//! Dvorkin-Nur scheme: PHYSICS-NOTES §5 check values and invariances.
+//! Dvorkin-Nur scheme: published check values and invariances.
 
 use cempack::estimates::dvorkin_nur::{
     DnScheme, dn_alpha, dn_normal_stiffness, dvorkin_nur, sn_coefficients,
@@ -10,7 +10,7 @@ use std::f64::consts::PI;
 fn hydrate_check_values() {
     let m = Materials::HYDRATE;
     let r = dvorkin_nur(&m, DnScheme::Coating, 0.36, 9.0, 0.1).unwrap();
-    // Given to 5 significant digits in PHYSICS-NOTES §5: compare to half a unit of the last.
+    // The check values have 5 significant digits: compare to half a unit of the last.
     assert!((r.lambda_n - 0.10283).abs() < 5e-6, "{}", r.lambda_n);
     assert!((r.lambda_tau - 0.041971).abs() < 5e-7, "{}", r.lambda_tau);
     let (a, b, c) = sn_coefficients(r.lambda_n);
@@ -24,7 +24,7 @@ fn hydrate_check_values() {
 fn alpha_of_both_schemes_from_saturation() {
     let (phi, c, s) = (0.36, 9.0, 0.1);
     let x: f64 = s * phi / (1.0 - phi);
-    // Scheme 1 keeps the factor 2 (one library drops it; PHYSICS-NOTES §5).
+    // Scheme 1 keeps the factor 2 (one library drops it).
     let a1 = dn_alpha(DnScheme::Contact, phi, c, s);
     assert!((a1 - 2.0 * (x / (3.0 * c)).powf(0.25)).abs() < 1e-15);
     assert!((a1 - 0.4273).abs() < 1e-4, "{a1}");

@@ -106,7 +106,7 @@ fn z_of_h_is_non_decreasing() {
     let z = nl.z_curve(&hs);
     assert!(z.windows(2).all(|w| w[1] >= w[0]));
     // z(0) counts the overlapping pairs: the pack's own contact list (the default pack is
-    // the DEM state 2 since issue 5; the LAMMPS pack had 4.336).
+    // the DEM state 2; the LAMMPS pack of tests/data has 4.336).
     let zc = 2.0 * p.contacts.len() as f64 / p.n() as f64;
     assert!(
         (z[0] - zc).abs() < 1e-12,

@@ -1,5 +1,5 @@
 //! The engine API on the embedded default pack: bounds, references, JSON keys, warm start,
-//! cancellation, instant fidelity (issue 4).
+//! cancellation, instant fidelity.
 
 use cempack::Error;
 use cempack::scenario::{Engine, Fidelity, Scenario, evaluate};

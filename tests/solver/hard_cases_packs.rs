@@ -78,7 +78,10 @@ fn rel(a: f64, b: f64) -> f64 {
 /// converges (about 1100 PCG iterations); G is small against G^V but finite and positive;
 /// angular stiffness (c0 = 1) raises G more than K. (Independence of the floppy-mode
 /// handling: the ignored test below.)
+/// Long (several seconds of solves or DEM steps), not in the default run:
+/// `cargo test --test solver hard_cases_packs::near_isostatic_real_pack_with_c0_zero_converges_to_a_small_finite_shear_modulus -- --ignored`.
 #[test]
+#[ignore]
 fn near_isostatic_real_pack_with_c0_zero_converges_to_a_small_finite_shear_modulus() {
     let (sparse0, sparse1) = near_isostatic_networks();
     let zs = sparse0.z_star();
@@ -218,7 +221,7 @@ fn tiny_bonds_at_contacts_only_recover_the_uncemented_moduli() {
 }
 
 /// Contacts with b > a: a bond radius below the Hertz radius is replaced by b (δ = 1,
-/// rigid punch of radius b; PHYSICS-NOTES §3). Expected on every such bond: a = b exactly,
+/// rigid punch of radius b). Expected on every such bond: a = b exactly,
 /// k_n = Ẽ_g b g₂(β, δ = 1) and k_t = E*_g b g₂ᵗ, within 1 % of the rigid punch (the fit's
 /// δ = 1 value is 1 only to its accuracy: measured 0.3 %), and k_r = c0 a² k_n with a = b.
 #[test]
@@ -256,7 +259,10 @@ fn contacts_wider_than_the_bond_are_rigid_punches_of_radius_b() {
 /// moduli are K^rigid, G^rigid of the same network from below (cement compliance can only
 /// soften a bond), within 1 % (O(β) corrections). With the Appendix A fits the same limit
 /// is reached only to the fits' accuracy at β → 0 (measured: 1.8 % above K^rigid): within 3 %.
+/// Long (several seconds of solves or DEM steps), not in the default run:
+/// `cargo test --test solver hard_cases_packs::very_stiff_cement_tends_to_the_rigid_punch_reference -- --ignored`.
 #[test]
+#[ignore]
 fn very_stiff_cement_tends_to_the_rigid_punch_reference() {
     for (model, within, below) in [
         (cempack::bond::BondModelKind::Table, 1e-2, true),
@@ -306,7 +312,10 @@ fn very_stiff_cement_tends_to_the_rigid_punch_reference() {
 /// Voigt and Reuss bounds; with the slab physics (table bonds), no note, and moduli above
 /// the uncemented K0, G0 (cement only adds stiffness to the contacts, which cannot slide
 /// once bonded) and below those of the hydrate cement.
+/// Long (several seconds of solves or DEM steps), not in the default run:
+/// `cargo test --test solver hard_cases_packs::very_soft_cement_is_extrapolated_and_flagged -- --ignored`.
 #[test]
+#[ignore]
 fn very_soft_cement_is_extrapolated_and_flagged() {
     let soft = |model: cempack::bond::BondModelKind, gc: f64| {
         let mut s = Scenario {

@@ -1,5 +1,5 @@
 //! Hard cases of the moduli solver on hand-built networks, each with its documented expected
-//! behaviour (issue 4).
+//! behaviour.
 
 use crate::solver_support;
 

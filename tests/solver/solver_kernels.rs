@@ -1,4 +1,4 @@
-//! The fast paths of the PCG solver against their references (issue 4): SIMD kernel vs
+//! The fast paths of the PCG solver against their references: SIMD kernel vs
 //! portable, two threads vs one, diagonal blocks from the bond data vs the assembled
 //! matrix, Cholesky inverses vs the eigen pseudo-inverse, and run-to-run determinism.
 

@@ -1,4 +1,4 @@
-//! Analytic lattices and finite-difference checks of the stiffness matrix (issue 4).
+//! Analytic lattices and finite-difference checks of the stiffness matrix.
 
 #![allow(clippy::needless_range_loop)] // tensor indices read better as C[i][j]
 

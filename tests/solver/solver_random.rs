@@ -1,5 +1,5 @@
 //! Invariants on seeded disordered networks: bounds, solver agreement, floppy-mode handling,
-//! axis permutation, warm start, cancellation (issue 4).
+//! axis permutation, warm start, cancellation.
 
 #![allow(clippy::needless_range_loop)] // tensor indices read better as C[i][j]
 

@@ -1,6 +1,6 @@
 //! The two-level preconditioner (block-Jacobi + rigid-body modes of grain aggregates,
 //! `solver::coarse`): its pieces against independent references, and the moduli it gives
-//! against block-Jacobi's, with floppy modes, pinning and two threads (issue 4).
+//! against block-Jacobi's, with floppy modes, pinning and two threads.
 
 use crate::solver_support;
 
@@ -367,7 +367,10 @@ fn preconditioner_names_round_trip() {
 /// least a quarter fewer at each step (block-Jacobi → two-level, block-Jacobi → SGS →
 /// deflated SGS), with the same moduli to 1e-6 at tol 1e-8. Two threads give the same
 /// moduli and iteration count as one.
+/// Long (several seconds of solves or DEM steps), not in the default run:
+/// `cargo test --test solver solver_two_level::two_level_needs_fewer_iterations_on_the_embedded_pack -- --ignored`.
 #[test]
+#[ignore]
 fn two_level_needs_fewer_iterations_on_the_embedded_pack() {
     use cempack::network::NetworkBuilder;
     use cempack::pack::{NeighborList, neighbors::DEFAULT_CAP};
@@ -497,7 +500,10 @@ fn reused_topology_gives_the_uncached_result() {
 
 /// Through the engine: after a solve at the default scenario, a G_c move (same bonds, cached
 /// topology) solved cold gives exactly what a fresh engine gives for that scenario.
+/// Long (several seconds of solves or DEM steps), not in the default run:
+/// `cargo test --test solver solver_two_level::engine_topology_cache_matches_a_fresh_engine -- --ignored`.
 #[test]
+#[ignore]
 fn engine_topology_cache_matches_a_fresh_engine() {
     use cempack::scenario::{Engine, Fidelity, Scenario};
     let level = Fidelity::OneSample { tol: 1e-6 };

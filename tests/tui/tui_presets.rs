@@ -74,7 +74,10 @@ fn shipped_presets_cover_the_papers_cases() {
     assert_eq!(d, Scenario::default());
 }
 
+/// Long (several seconds of solves or DEM steps), not in the default run:
+/// `cargo test --test tui tui_presets::every_shipped_preset_solves_with_the_real_engine -- --ignored`.
 #[test]
+#[ignore]
 fn every_shipped_preset_solves_with_the_real_engine() {
     use cempack::tui::compute::{Compute, Level};
     use cempack::tui::engine::{EngineCompute, shipped_states};
