@@ -1,0 +1,346 @@
+//! The `--json` output of every command is a contract: these tests pin its full key set.
+//!
+//! Keys are listed as paths: `solver.iterations` is a key of the `solver` object,
+//! `per_sample[].bulk_pa` a key of every element of the `per_sample` array. A key added on
+//! purpose goes into the sorted list of its command; a key that disappears or is renamed
+//! fails here.
+
+use serde_json::Value;
+use std::collections::BTreeSet;
+use std::process::Command;
+
+fn cempack_json(args: &[&str]) -> Value {
+    let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
+        .args(args)
+        .output()
+        .expect("cempack runs");
+    assert!(
+        o.status.success(),
+        "cempack {}: {}",
+        args.join(" "),
+        String::from_utf8_lossy(&o.stderr)
+    );
+    serde_json::from_slice(&o.stdout).expect("stdout is one JSON value")
+}
+
+/// Every key path of `v` below `prefix`; arrays of objects contribute `name[].key`, arrays
+/// of numbers (the elastic tensor, histogram counts) are leaves.
+fn key_paths(v: &Value, prefix: &str, out: &mut BTreeSet<String>) {
+    match v {
+        Value::Object(m) => {
+            for (k, x) in m {
+                let p = if prefix.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{prefix}.{k}")
+                };
+                out.insert(p.clone());
+                key_paths(x, &p, out);
+            }
+        }
+        Value::Array(a) => {
+            for x in a.iter().filter(|x| x.is_object()) {
+                key_paths(x, &format!("{prefix}[]"), out);
+            }
+        }
+        _ => {}
+    }
+}
+
+fn assert_keys(what: &str, v: &Value, expected: &[&str]) {
+    let mut got = BTreeSet::new();
+    key_paths(v, "", &mut got);
+    let want: BTreeSet<String> = expected.iter().map(|s| s.to_string()).collect();
+    let missing: Vec<&String> = want.difference(&got).collect();
+    let extra: Vec<&String> = got.difference(&want).collect();
+    assert!(
+        missing.is_empty() && extra.is_empty(),
+        "{what}: missing keys {missing:?}, unexpected keys {extra:?}"
+    );
+}
+
+/// Keys of `cempack network --json` (also the network part of every `solve` report).
+const NETWORK: &[&str] = &[
+    "a_mean",
+    "kn",
+    "kn.histogram",
+    "kn.histogram.counts",
+    "kn.histogram.hi",
+    "kn.histogram.lo",
+    "kn.max",
+    "kn.mean",
+    "kn.min",
+    "kn.std",
+    "kn_mean_egr",
+    "kn_r2_ratio",
+    "kt",
+    "kt.histogram",
+    "kt.histogram.counts",
+    "kt.histogram.hi",
+    "kt.histogram.lo",
+    "kt.max",
+    "kt.mean",
+    "kt.min",
+    "kt.std",
+    "kt_mean_egr",
+    "kt_over_kn",
+    "kt_r2_ratio",
+    "n_b_exceeds_a",
+    "n_bonds",
+    "n_contact_bonds",
+    "n_extrapolated",
+    "n_gap_bonds",
+    "n_grains",
+    "n_kept",
+    "phi",
+    "power_law_m",
+    "saturation",
+    "saturation_appendix_b",
+    "saturation_appendix_b_direct",
+    "time_ms",
+    "x0",
+    "x1",
+    "z",
+    "z_c",
+    "z_star",
+    "z_unpruned",
+];
+
+/// Numeric network keys: averaged over samples, each with a `<key>_std`.
+const NETWORK_AVERAGED: &[&str] = &[
+    "a_mean",
+    "kn_mean_egr",
+    "kn_r2_ratio",
+    "kt_mean_egr",
+    "kt_over_kn",
+    "kt_r2_ratio",
+    "n_b_exceeds_a",
+    "n_bonds",
+    "n_contact_bonds",
+    "n_extrapolated",
+    "n_gap_bonds",
+    "n_grains",
+    "n_kept",
+    "phi",
+    "power_law_m",
+    "saturation",
+    "saturation_appendix_b",
+    "saturation_appendix_b_direct",
+    "time_ms",
+    "x0",
+    "x1",
+    "z",
+    "z_c",
+    "z_star",
+    "z_unpruned",
+];
+
+/// Keys of one sample's moduli, estimates, references and derived values in `solve --json`.
+const SOLVE_VALUES: &[&str] = &[
+    "anisotropy",
+    "bulk_dn_pa",
+    "bulk_dn_zc_pa",
+    "bulk_pa",
+    "bulk_reuss_pa",
+    "bulk_rigid_pa",
+    "bulk_uncemented_pa",
+    "bulk_voigt_pa",
+    "elastic_tensor_pa",
+    "g1_over_g0c",
+    "g_over_g0",
+    "g_over_gv",
+    "g_over_k",
+    "k1_over_k0c",
+    "k_over_k0",
+    "k_over_kv",
+    "kr_over_k",
+    "poisson",
+    "shear_dn_pa",
+    "shear_dn_zc_pa",
+    "shear_pa",
+    "shear_rigid_pa",
+    "shear_uncemented_pa",
+    "shear_voigt_pa",
+    "vp_m_s",
+    "vs_m_s",
+];
+
+/// Keys of `solve --json` outside the values.
+const SOLVE_REPORT: &[&str] = &[
+    "fidelity",
+    "n_samples",
+    "notes",
+    "samples",
+    "solver",
+    "solver.converged",
+    "solver.floppy_modes",
+    "solver.iterations",
+    "solver.method",
+    "solver.n_bonds",
+    "solver.n_grains",
+    "solver.rel_residual",
+    "solver.time_ms",
+];
+
+fn solve_keys(samples: bool) -> Vec<String> {
+    let values = NETWORK.iter().chain(SOLVE_VALUES);
+    let mut keys: Vec<String> = values
+        .clone()
+        .chain(SOLVE_REPORT)
+        .map(|s| s.to_string())
+        .collect();
+    if samples {
+        keys.push("per_sample".into());
+        keys.extend(values.map(|k| format!("per_sample[].{k}")));
+        let averaged = NETWORK_AVERAGED
+            .iter()
+            .chain(SOLVE_VALUES.iter().filter(|k| **k != "elastic_tensor_pa"));
+        keys.extend(averaged.map(|k| format!("{k}_std")));
+    }
+    keys
+}
+
+fn check_solve(what: &str, v: &Value, samples: bool) {
+    let keys = solve_keys(samples);
+    let keys: Vec<&str> = keys.iter().map(String::as_str).collect();
+    assert_keys(what, v, &keys);
+}
+
+/// One sample of the embedded pack with every reference requested.
+#[test]
+fn solve_json_keys_with_every_reference() {
+    let v = cempack_json(&["solve", "--rigid", "--c0-sensitivity", "--json"]);
+    check_solve("solve --json", &v, false);
+}
+
+/// Every sample of state 1 (means, `<key>_std`, `per_sample`) with every reference; a loose
+/// tolerance keeps it quick (the key set does not depend on it).
+#[test]
+fn solve_json_keys_over_all_samples() {
+    let v = cempack_json(&[
+        "solve",
+        "--state",
+        "1",
+        "--samples",
+        "all",
+        "--rigid",
+        "--c0-sensitivity",
+        "--tol",
+        "1e-3",
+        "--json",
+    ]);
+    check_solve("solve --samples all --json", &v, true);
+}
+
+#[test]
+fn network_json_keys() {
+    let v = cempack_json(&[
+        "network",
+        "--bridging",
+        "--alpha",
+        "0.2",
+        "--h0",
+        "0.01",
+        "--json",
+    ]);
+    assert_keys("network --json", &v, NETWORK);
+    let v = cempack_json(&["network", "--coating", "--delta", "0.01", "--z-curve", "--json"]);
+    let mut keys: Vec<&str> = NETWORK.to_vec();
+    keys.extend([
+        "z_curve",
+        "z_curve[].h0_d",
+        "z_curve[].x1",
+        "z_curve[].z",
+        "z_curve[].z_star",
+        "z_curve[].z_unpruned",
+    ]);
+    assert_keys("network --z-curve --json", &v, &keys);
+}
+
+const BOND: &[&str] = &[
+    "alpha",
+    "beta_n",
+    "beta_t",
+    "c0",
+    "delta",
+    "extrapolated",
+    "gamma",
+    "kn_over_knr",
+    "kn_over_r_pa",
+    "kr_over_kn_a2",
+    "kt_over_kn",
+    "kt_over_ktr",
+    "lambda_n",
+    "lambda_t_eff",
+    "model",
+];
+
+#[test]
+fn bond_json_keys() {
+    let v = cempack_json(&["bond", "--alpha", "0.2", "--gamma", "0.5", "--json"]);
+    assert_keys("bond --gamma --json", &v, BOND);
+    let v = cempack_json(&["bond", "--alpha", "0.2", "--delta", "0.5", "--json"]);
+    assert_keys("bond --delta --json", &v, BOND);
+}
+
+const DN: &[&str] = &[
+    "alpha",
+    "bulk_pa",
+    "density_kg_m3",
+    "lambda_n",
+    "lambda_tau",
+    "s_n",
+    "s_tau",
+    "scheme",
+    "shear_pa",
+    "vp_m_s",
+    "vs_m_s",
+];
+
+#[test]
+fn dn_json_keys() {
+    for scheme in ["1", "2"] {
+        let v = cempack_json(&[
+            "dn",
+            "--porosity",
+            "0.36",
+            "--coordination",
+            "9",
+            "--saturation",
+            "0.1",
+            "--scheme",
+            scheme,
+            "--json",
+        ]);
+        assert_keys(&format!("dn --scheme {scheme} --json"), &v, DN);
+    }
+}
+
+/// Keys of every element of `states --json` (an array, one object per state).
+const STATES: &[&str] = &[
+    "kappa",
+    "n_grains",
+    "paper_phi",
+    "paper_x0",
+    "paper_z_star",
+    "phi",
+    "phi_std",
+    "pressure_pa",
+    "protocol",
+    "samples",
+    "state",
+    "x0",
+    "x0_std",
+    "z_star",
+    "z_star_std",
+];
+
+#[test]
+fn states_json_keys() {
+    let v = cempack_json(&["states", "--json"]);
+    let rows = v.as_array().expect("an array of states");
+    assert_eq!(rows.len(), 8, "one row per paper state");
+    for (k, row) in rows.iter().enumerate() {
+        assert_keys(&format!("states --json row {k}"), row, STATES);
+    }
+}
