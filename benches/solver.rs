@@ -125,6 +125,7 @@ fn pcg(sys: &System, isa: Isa, threads: usize) -> usize {
 }
 
 fn main() {
+    cempack::scenario::keep_freed_memory();
     if std::env::args().any(|a| a == "--memory") {
         memory_rows();
         return;

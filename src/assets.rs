@@ -102,13 +102,3 @@ pub fn available_samples(state: u8) -> Vec<usize> {
         .filter(|&s| state_path(state, s).is_some())
         .collect()
 }
-
-/// The pack of a scenario source: the embedded default, a shipped state sample, or a file.
-pub fn source_pack(source: &crate::scenario::PackSource, sample: usize) -> Result<Pack> {
-    use crate::scenario::PackSource;
-    match source {
-        PackSource::Embedded => Ok(default_pack()),
-        PackSource::State(s) => state_pack(*s, sample),
-        PackSource::File(p) => pack::load(p),
-    }
-}

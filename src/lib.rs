@@ -10,6 +10,7 @@
 
 pub mod assets;
 pub mod bond;
+pub mod catalogue;
 pub mod dem;
 pub mod error;
 pub mod estimates;

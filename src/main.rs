@@ -2,6 +2,7 @@ use std::process::ExitCode;
 
 fn main() -> ExitCode {
     restore_default_sigpipe();
+    cempack::scenario::keep_freed_memory();
     let cli = match cempack::cli::parse_args(std::env::args_os()) {
         Ok(cli) => cli,
         // --help and --version print (to stdout) and exit 0; clap does that.

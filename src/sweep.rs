@@ -120,8 +120,9 @@ impl Param {
             Param::Nuc => s.materials.cement.poisson = v,
             Param::C0 => s.c0 = v,
             Param::State => {
-                if v.fract() != 0.0 || !(1.0..=8.0).contains(&v) {
-                    return Err(Error::param("state", v, "the paper's states are 1–8"));
+                crate::catalogue::check("state", v)?;
+                if v.fract() != 0.0 {
+                    return Err(Error::param("state", v, "must be a whole number"));
                 }
                 s.source = PackSource::State(v as u8);
             }

@@ -57,3 +57,136 @@ fn engine_modules_do_not_import_ui_crates() {
         offenders.join("\n")
     );
 }
+
+/// The module table of ARCHITECTURE.md: module → the crate modules it may import.
+fn allowed_imports() -> Vec<(String, Vec<String>)> {
+    let doc =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("ARCHITECTURE.md"))
+            .expect("read ARCHITECTURE.md");
+    let mut rows = Vec::new();
+    for line in doc.lines() {
+        let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+        // | `module` | role | may import |
+        if cells.len() < 5 || !cells[1].starts_with('`') {
+            continue;
+        }
+        let name = cells[1].trim_matches('`').to_string();
+        let allowed = cells[3]
+            .split(',')
+            .map(|s| s.trim().trim_matches('`').to_string())
+            .filter(|s| !s.is_empty() && s != "—")
+            .collect();
+        rows.push((name, allowed));
+    }
+    rows
+}
+
+/// The top-level names of a `{a, b::c, d::{e}}` group (after its `{`), or `None` if the
+/// group does not close in `g`.
+fn group_names(g: &str) -> Option<Vec<String>> {
+    let (mut depth, mut start, mut names) = (0, true, Vec::new());
+    for (k, c) in g.char_indices() {
+        match c {
+            '{' => depth += 1,
+            '}' if depth == 0 => return Some(names),
+            '}' => depth -= 1,
+            ',' if depth == 0 => start = true,
+            c if start && depth == 0 && (c.is_alphanumeric() || c == '_') => {
+                names.push(ident(&g[k..]));
+                start = false;
+            }
+            _ => {}
+        }
+    }
+    None
+}
+
+fn ident(s: &str) -> String {
+    s.chars()
+        .take_while(|c| c.is_alphanumeric() || *c == '_')
+        .collect()
+}
+
+/// The top-level crate modules named by `crate::…` paths in `text` (comments skipped), with
+/// the line of each use; `crate::{a, b::c}` names a and b.
+fn crate_paths(text: &str) -> Vec<(usize, String)> {
+    let code: Vec<&str> = text
+        .lines()
+        .map(|l| l.find("//").map_or(l, |i| &l[..i]))
+        .collect();
+    let mut out = Vec::new();
+    for (n, l) in code.iter().enumerate() {
+        let mut rest = *l;
+        while let Some(i) = rest.find("crate::") {
+            let after = &rest[i + "crate::".len()..];
+            if let Some(g) = after.strip_prefix('{') {
+                let mut group = g.to_string();
+                let mut m = n;
+                while group_names(&group).is_none() && m + 1 < code.len() {
+                    m += 1;
+                    group.push(' ');
+                    group.push_str(code[m]);
+                }
+                for name in group_names(&group).unwrap_or_default() {
+                    out.push((n + 1, name));
+                }
+                break;
+            }
+            out.push((n + 1, ident(after)));
+            rest = after;
+        }
+    }
+    out
+}
+
+/// Every module's `crate::` paths stay within the imports ARCHITECTURE.md allows it
+/// (`error`, re-exported as `crate::Error` / `crate::Result`, is open to every module).
+#[test]
+fn modules_import_only_what_the_architecture_table_allows() {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
+    let table = allowed_imports();
+    assert!(table.len() >= 15, "module table not found: {table:?}");
+    let mut offenders = Vec::new();
+    let mut files = Vec::new();
+    rust_files(&src, &mut files);
+    for f in &files {
+        let rel = f.strip_prefix(&src).expect("under src");
+        let first = rel.components().next().expect("a path");
+        let module = first
+            .as_os_str()
+            .to_string_lossy()
+            .trim_end_matches(".rs")
+            .to_string();
+        if module == "lib" || module == "main" {
+            continue;
+        }
+        let Some((_, allowed)) = table.iter().find(|(m, _)| *m == module) else {
+            offenders.push(format!(
+                "src/{module}: not in ARCHITECTURE.md's module table"
+            ));
+            continue;
+        };
+        let text = std::fs::read_to_string(f).expect("read source");
+        for (line, used) in crate_paths(&text) {
+            let used = match used.as_str() {
+                "Error" | "Result" => "error".to_string(),
+                _ => used,
+            };
+            if used != module && used != "error" && !allowed.contains(&used) {
+                offenders.push(format!("{}:{line}: imports `{used}`", f.display()));
+            }
+        }
+    }
+    for (m, _) in &table {
+        let exists = src.join(format!("{m}.rs")).exists() || src.join(m).is_dir();
+        assert!(
+            exists,
+            "ARCHITECTURE.md lists `{m}`, which is not a module of src/"
+        );
+    }
+    assert!(
+        offenders.is_empty(),
+        "imports outside ARCHITECTURE.md's table:\n{}",
+        offenders.join("\n")
+    );
+}

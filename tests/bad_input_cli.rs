@@ -101,7 +101,7 @@ fn negative_angular_coefficient_is_refused() {
 
 #[test]
 fn state_out_of_range_is_refused() {
-    network(&br_with(&["--state", "9"]), &["state = 9", "1 to 8"]);
+    network(&br_with(&["--state", "9"]), &["state = 9", "[1, 8]"]);
     network(&br_with(&["--state", "0"]), &["state = 0"]);
 }
 

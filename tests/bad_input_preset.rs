@@ -152,7 +152,7 @@ fn negative_coating_thickness_is_refused() {
 #[test]
 fn state_out_of_range_is_refused() {
     let t = default_with("source: Embedded", "source: State(9)");
-    check(&t, &[&line_of(&t, "State(9)"), "state = 9", "1–8"]);
+    check(&t, &[&line_of(&t, "State(9)"), "state = 9", "[1, 8]"]);
 }
 
 #[test]

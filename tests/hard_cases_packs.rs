@@ -397,7 +397,10 @@ fn replicated_pack_of_32000_grains_has_the_same_moduli() {
             ..Scenario::default()
         },
     );
-    assert_eq!(big.values.network["n_grains"].as_u64(), Some(32_000));
+    assert_eq!(
+        big.values.network.n_grains,
+        cempack::scenario::Count::Exact(32_000)
+    );
     let (sv, bv) = (&small.values, &big.values);
     assert!(rel(bv.bulk_pa.unwrap(), sv.bulk_pa.unwrap()) < 1e-6);
     assert!(rel(bv.shear_pa.unwrap(), sv.shear_pa.unwrap()) < 1e-6);

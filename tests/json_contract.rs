@@ -244,7 +244,14 @@ fn network_json_keys() {
         "--json",
     ]);
     assert_keys("network --json", &v, NETWORK);
-    let v = cempack_json(&["network", "--coating", "--delta", "0.01", "--z-curve", "--json"]);
+    let v = cempack_json(&[
+        "network",
+        "--coating",
+        "--delta",
+        "0.01",
+        "--z-curve",
+        "--json",
+    ]);
     let mut keys: Vec<&str> = NETWORK.to_vec();
     keys.extend([
         "z_curve",
@@ -343,4 +350,48 @@ fn states_json_keys() {
     for (k, row) in rows.iter().enumerate() {
         assert_keys(&format!("states --json row {k}"), row, STATES);
     }
+}
+
+/// `scalars_mut` and `NetworkStats::scalars` list every numeric key a sample serialises.
+#[test]
+fn scalar_lists_cover_every_numeric_key() {
+    let mut v = cempack::scenario::SampleValues::default();
+    for (_, x) in v.scalars_mut() {
+        *x = Some(1.0);
+    }
+    v.elastic_tensor_pa = Some([[1.0; 6]; 6]);
+    v.network.power_law_m = Some(1.0);
+    v.network.saturation_appendix_b_direct = Some(1.0);
+    let json = serde_json::to_value(&v).unwrap();
+    let mut numeric: Vec<&str> = json
+        .as_object()
+        .unwrap()
+        .iter()
+        .filter(|(_, x)| x.is_number())
+        .map(|(k, _)| k.as_str())
+        .collect();
+    numeric.sort();
+    let mut listed: Vec<&str> = v.scalars().iter().map(|(k, _)| *k).collect();
+    listed.extend(
+        v.network
+            .scalars(cempack::scenario::Count::value)
+            .iter()
+            .map(|(k, _)| *k),
+    );
+    listed.sort();
+    assert_eq!(numeric, listed);
+}
+
+/// The `<key>_std` keys of an averaged report come from its statistics.
+#[test]
+fn spread_serialises_as_std_keys() {
+    use cempack::scenario::{Spread, Stat};
+    let st = Stat {
+        mean: 2.0,
+        std: 0.5,
+        n: 3,
+    };
+    let json = serde_json::to_value(Spread(vec![("bulk_pa", st), ("z", st)])).unwrap();
+    assert_eq!(json["bulk_pa_std"].as_f64(), Some(0.5));
+    assert_eq!(json.as_object().unwrap().len(), 2);
 }

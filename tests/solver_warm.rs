@@ -209,8 +209,7 @@ fn engine_network_cache_follows_the_moves() {
         );
         let mut a = got.values.network.clone();
         let mut b = fresh.values.network.clone();
-        a.remove("time_ms");
-        b.remove("time_ms");
+        (a.time_ms, b.time_ms) = (0.0, 0.0);
         assert_eq!(a, b, "step {k}: network statistics");
         assert!(
             (kg - last_k).abs() > 1e-3 * kf,

@@ -58,11 +58,7 @@ pub struct Row {
 
 /// Grains in the pack of a report (its network's `n_grains`; 0 if absent).
 fn n_grains(r: &crate::scenario::Report) -> usize {
-    r.values
-        .network
-        .get("n_grains")
-        .and_then(|v| v.as_u64())
-        .unwrap_or(0) as usize
+    r.values.network.n_grains.value() as usize
 }
 
 /// Run `cempack bench`.
@@ -347,7 +343,7 @@ pub fn ladder(a: &BenchArgs) -> Result<Vec<Row>> {
         }
     }
     // Sizes: the base pack replicated k×k×k, fit bonds, 1e-8 (compared with the fit 1e-8 row).
-    let pack = crate::assets::source_pack(&base.source, 0)?;
+    let pack = base.source.load(0)?;
     let dir = tempfile::tempdir().map_err(|e| Error::io("temporary directory", e))?;
     for k in 2..=a.replicate {
         let path = dir.path().join(format!("rep{k}.cpk"));

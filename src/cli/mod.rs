@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 
 pub mod bench;
 pub mod bond;
+pub mod catalogue;
 pub mod dem_bench;
 pub mod dn;
 pub mod figures;
@@ -60,6 +61,8 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// Regenerate the paper's figures (SVG and PNG) that cempack can compute.
     Figures(figures::FiguresArgs),
+    /// The catalogue of reported quantities and scenario parameters (units, ranges, references).
+    Catalogue(catalogue::CatalogueArgs),
 }
 
 /// The command line as clap sees it, with negative numbers accepted as values of every
@@ -137,6 +140,7 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Bench(a)) => bench::run(a),
         Some(Command::Sweep(a)) => sweep::run(a),
         Some(Command::Figures(a)) => figures::run(a),
+        Some(Command::Catalogue(a)) => catalogue::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }

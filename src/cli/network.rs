@@ -77,14 +77,6 @@ pub enum ModelArg {
 
 /// Run `cempack network`.
 pub fn run(a: NetworkArgs) -> Result<()> {
-    let (p, origin) = match (&a.pack, a.state) {
-        (Some(path), _) => (pack::load(path)?, path.display().to_string()),
-        (None, Some(s)) => (
-            assets::state_pack(s, a.sample)?,
-            format!("state {s} sample {}", a.sample),
-        ),
-        (None, None) => (assets::default_pack(), "embedded default pack".into()),
-    };
     let morphology = if a.bridging {
         Morphology::Bridging {
             alpha: a.alpha.expect("clap requires --alpha"),
@@ -111,6 +103,27 @@ pub fn run(a: NetworkArgs) -> Result<()> {
         ModelArg::Fit => BondModelKind::Fit,
         ModelArg::Slab => BondModelKind::Slab,
         ModelArg::Table => BondModelKind::Table,
+    };
+    crate::scenario::Scenario {
+        source: match (&a.pack, a.state) {
+            (Some(path), _) => crate::scenario::PackSource::File(path.clone()),
+            (None, Some(s)) => crate::scenario::PackSource::State(s),
+            (None, None) => crate::scenario::PackSource::Embedded,
+        },
+        morphology,
+        materials,
+        model: kind,
+        c0: a.c0,
+        ..crate::scenario::Scenario::default()
+    }
+    .validate()?;
+    let (p, origin) = match (&a.pack, a.state) {
+        (Some(path), _) => (pack::load(path)?, path.display().to_string()),
+        (None, Some(s)) => (
+            assets::state_pack(s, a.sample)?,
+            format!("state {s} sample {}", a.sample),
+        ),
+        (None, None) => (assets::default_pack(), "embedded default pack".into()),
     };
     let model = kind.build();
     let t0 = std::time::Instant::now();

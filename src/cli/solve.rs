@@ -19,8 +19,7 @@ pub struct SolveArgs {
     /// Start from this preset (RON); flags override its fields.
     #[arg(long, value_name = "FILE")]
     pub preset: Option<PathBuf>,
-    /// Paper initial state 1–8 (Tables 1, 2), shipped in assets/states/.
-    #[arg(long, conflicts_with = "pack")]
+    #[arg(long, conflicts_with = "pack", help = crate::catalogue::help("state"))]
     pub state: Option<u8>,
     /// Sample of the state, 0-based.
     #[arg(long)]
@@ -34,38 +33,29 @@ pub struct SolveArgs {
     /// Bridging cementation with bond radius α = a/R and range h0 (in d).
     #[arg(long, conflicts_with = "coating")]
     pub bridging: bool,
-    /// Bond radius α = a/R (bridging).
-    #[arg(long)]
+    #[arg(long, help = crate::catalogue::help("alpha"))]
     pub alpha: Option<f64>,
-    /// Bonding range h0, in grain diameters d (bridging).
-    #[arg(long)]
+    #[arg(long, help = crate::catalogue::help("h0"))]
     pub h0: Option<f64>,
     /// Grain coating of thickness Δ.
     #[arg(long)]
     pub coating: bool,
-    /// Coating thickness Δ, in grain radii R.
-    #[arg(long)]
+    #[arg(long, help = crate::catalogue::help("delta"))]
     pub delta: Option<f64>,
     /// Bond stiffness model: fit, slab or table.
     #[arg(long)]
     pub model: Option<String>,
-    /// Grain Young modulus E_g, Pa.
-    #[arg(long)]
+    #[arg(long, help = crate::catalogue::help("grain-e"))]
     pub grain_e: Option<f64>,
-    /// Grain Poisson ratio ν_g.
-    #[arg(long)]
+    #[arg(long, help = crate::catalogue::help("grain-nu"))]
     pub grain_nu: Option<f64>,
-    /// Cement shear modulus G_c, Pa.
-    #[arg(long)]
+    #[arg(long, help = crate::catalogue::help("cement-g"))]
     pub cement_g: Option<f64>,
-    /// Cement Poisson ratio ν_c.
-    #[arg(long)]
+    #[arg(long, help = crate::catalogue::help("cement-nu"))]
     pub cement_nu: Option<f64>,
-    /// Angular stiffness coefficient c0 of eq. (13).
-    #[arg(long)]
+    #[arg(long, help = crate::catalogue::help("c0"))]
     pub c0: Option<f64>,
-    /// Relative residual of the solve (default 1e-8).
-    #[arg(long)]
+    #[arg(long, help = crate::catalogue::help("tol"))]
     pub tol: Option<f64>,
     /// PCG preconditioner: auto (default: deflated-sgs when the bonds have angular
     /// stiffness, else sgs), block-jacobi, two-level, sgs or deflated-sgs.
@@ -189,10 +179,6 @@ pub fn parse_precond(p: &str) -> Result<Preconditioner> {
     })
 }
 
-fn get(r: &Report, key: &str) -> Option<f64> {
-    r.values.network.get(key).and_then(|v| v.as_f64())
-}
-
 fn gpa(x: Option<f64>) -> String {
     x.map_or("—".into(), |v| format!("{:.4} GPa", v * 1e-9))
 }
@@ -215,16 +201,15 @@ fn print_report(s: &Scenario, r: &Report) {
     );
     println!(
         "network: z = {:.3}, z* = {:.3}, x1 = {:.2} %, saturation {:.4}",
-        get(r, "z").unwrap_or(0.0),
-        get(r, "z_star").unwrap_or(0.0),
-        100.0 * get(r, "x1").unwrap_or(0.0),
-        get(r, "saturation").unwrap_or(0.0)
+        v.network.z,
+        v.network.z_star,
+        100.0 * v.network.x1,
+        v.network.saturation
     );
     let std = |k: &str| {
         r.std
-            .get(&format!("{k}_std"))
-            .and_then(|x| x.as_f64())
-            .map_or(String::new(), |x| format!(" ± {:.4}", x * 1e-9))
+            .get(k)
+            .map_or(String::new(), |x| format!(" ± {:.4}", x.std * 1e-9))
     };
     println!(
         "K = {}{}   G = {}{}",

@@ -14,7 +14,7 @@ fn builders(set: &PackSet) -> Result<Vec<NetworkBuilder>> {
     set.samples
         .iter()
         .map(|&k| {
-            let pack = crate::assets::source_pack(&set.source, k)?;
+            let pack = set.source.load(k)?;
             let nl = NeighborList::build(&pack, DEFAULT_CAP)?;
             NetworkBuilder::new(&pack, &nl)
         })

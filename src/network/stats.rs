@@ -6,7 +6,7 @@ use crate::pack::NeighborList;
 use serde::Serialize;
 
 /// Histogram with equal bins over [lo, hi].
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct Histogram {
     /// Lower edge of the first bin (same unit as the data).
     pub lo: f64,
@@ -42,7 +42,7 @@ impl Histogram {
 }
 
 /// Mean, standard deviation and histogram of one stiffness, in its internal unit.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct Distribution {
     pub mean: f64,
     /// Population standard deviation.
@@ -70,12 +70,15 @@ impl Distribution {
 }
 
 /// Everything known about a built network. Keys of `cempack network --json`.
-#[derive(Clone, Debug, PartialEq, Serialize)]
-pub struct NetworkStats {
+///
+/// `C` is the type of the counts: `usize` for one network; a report averaged over samples
+/// holds their means (see `scenario::Count`).
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct NetworkStats<C = usize> {
     /// Grains in the pack, N.
-    pub n_grains: usize,
+    pub n_grains: C,
     /// Grains on the main cluster after pruning.
-    pub n_kept: usize,
+    pub n_kept: C,
     /// Rattler fraction of the contact network before cementation (section 3.1).
     pub x0: f64,
     /// Fraction removed by pruning the cemented network (section 3.2).
@@ -89,15 +92,15 @@ pub struct NetworkStats {
     /// Coordination of all bonds before pruning, z(h0) or z(2Δ) (Fig. 5a).
     pub z_unpruned: f64,
     /// Bonds after pruning.
-    pub n_bonds: usize,
+    pub n_bonds: C,
     /// Of which at precompressed contacts …
-    pub n_contact_bonds: usize,
+    pub n_contact_bonds: C,
     /// … and across gaps.
-    pub n_gap_bonds: usize,
+    pub n_gap_bonds: C,
     /// Contact bonds whose Hertz radius b exceeds the cement radius (rigid punch of radius b).
-    pub n_b_exceeds_a: usize,
+    pub n_b_exceeds_a: C,
     /// Bonds for which the bond model extrapolated.
-    pub n_extrapolated: usize,
+    pub n_extrapolated: C,
     /// Saturation from the exact geometry of every bond (before pruning), dimensionless.
     pub saturation: f64,
     /// Saturation from Appendix B: (B.4) for bridging, S₀ of (B.6) for coating.
@@ -126,6 +129,78 @@ pub struct NetworkStats {
     pub phi: f64,
     /// Wall time of the build, ms.
     pub time_ms: f64,
+}
+
+impl<C: Copy> NetworkStats<C> {
+    /// The same statistics with every count converted by `f`.
+    pub fn map_counts<D>(self, f: impl Fn(C) -> D) -> NetworkStats<D> {
+        NetworkStats {
+            n_grains: f(self.n_grains),
+            n_kept: f(self.n_kept),
+            n_bonds: f(self.n_bonds),
+            n_contact_bonds: f(self.n_contact_bonds),
+            n_gap_bonds: f(self.n_gap_bonds),
+            n_b_exceeds_a: f(self.n_b_exceeds_a),
+            n_extrapolated: f(self.n_extrapolated),
+            x0: self.x0,
+            x1: self.x1,
+            z: self.z,
+            z_star: self.z_star,
+            z_c: self.z_c,
+            z_unpruned: self.z_unpruned,
+            saturation: self.saturation,
+            saturation_appendix_b: self.saturation_appendix_b,
+            saturation_appendix_b_direct: self.saturation_appendix_b_direct,
+            power_law_m: self.power_law_m,
+            kn_mean_egr: self.kn_mean_egr,
+            kt_mean_egr: self.kt_mean_egr,
+            kt_over_kn: self.kt_over_kn,
+            kn_r2_ratio: self.kn_r2_ratio,
+            kt_r2_ratio: self.kt_r2_ratio,
+            kn: self.kn,
+            kt: self.kt,
+            a_mean: self.a_mean,
+            phi: self.phi,
+            time_ms: self.time_ms,
+        }
+    }
+
+    /// Every numeric value with its JSON key, counts through `count` (`None`: not defined
+    /// for this network). The key order is the field order; [`NetworkStats::map_scalars`]
+    /// takes the values back in the same order.
+    pub fn scalars(&self, count: impl Fn(C) -> f64) -> Vec<(&'static str, Option<f64>)> {
+        let c = |x: C| Some(count(x));
+        vec![
+            ("n_grains", c(self.n_grains)),
+            ("n_kept", c(self.n_kept)),
+            ("x0", Some(self.x0)),
+            ("x1", Some(self.x1)),
+            ("z", Some(self.z)),
+            ("z_star", Some(self.z_star)),
+            ("z_c", Some(self.z_c)),
+            ("z_unpruned", Some(self.z_unpruned)),
+            ("n_bonds", c(self.n_bonds)),
+            ("n_contact_bonds", c(self.n_contact_bonds)),
+            ("n_gap_bonds", c(self.n_gap_bonds)),
+            ("n_b_exceeds_a", c(self.n_b_exceeds_a)),
+            ("n_extrapolated", c(self.n_extrapolated)),
+            ("saturation", Some(self.saturation)),
+            ("saturation_appendix_b", Some(self.saturation_appendix_b)),
+            (
+                "saturation_appendix_b_direct",
+                self.saturation_appendix_b_direct,
+            ),
+            ("power_law_m", self.power_law_m),
+            ("kn_mean_egr", Some(self.kn_mean_egr)),
+            ("kt_mean_egr", Some(self.kt_mean_egr)),
+            ("kt_over_kn", Some(self.kt_over_kn)),
+            ("kn_r2_ratio", Some(self.kn_r2_ratio)),
+            ("kt_r2_ratio", Some(self.kt_r2_ratio)),
+            ("a_mean", Some(self.a_mean)),
+            ("phi", Some(self.phi)),
+            ("time_ms", Some(self.time_ms)),
+        ]
+    }
 }
 
 /// Stiffness summaries of `bonds`: (kn, kt, ⟨k_n r²⟩/(4⟨k_n⟩), same for k_t, ⟨a⟩).

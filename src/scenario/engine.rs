@@ -3,6 +3,7 @@
 //! [`Scenario`] into a [`Report`] at a [`Fidelity`].
 
 use super::estimates::estimates_into;
+use super::report::{self, Count, Spread};
 use super::{PackSource, Report, SampleValues, Samples, Scenario};
 use crate::bond::BondModelKind;
 use crate::estimates;
@@ -87,7 +88,6 @@ pub struct Engine {
 
 impl Default for Engine {
     fn default() -> Self {
-        keep_freed_memory();
         Engine {
             packs: HashMap::new(),
             warm_history: solver::WARM_HISTORY,
@@ -147,7 +147,7 @@ impl Engine {
             Fidelity::OneSample { tol } | Fidelity::AllSamples { tol } => Some(tol),
         };
         if let Some(t) = tol {
-            solver::check_tol(t)?;
+            crate::catalogue::check("tol", t)?;
         }
         let mut values = Vec::new();
         let mut notes = Vec::new();
@@ -172,9 +172,9 @@ impl Engine {
         notes.sort();
         notes.dedup();
         let (mean, std) = if values.len() == 1 {
-            (values[0].clone(), serde_json::Map::new())
+            (values[0].clone(), Spread::default())
         } else {
-            solver::report::aggregate(&values)
+            report::aggregate(&values)
         };
         Ok(Report {
             values: mean,
@@ -206,7 +206,7 @@ impl Engine {
     fn entry(&mut self, source: &PackSource, sample: usize) -> crate::Result<&mut PackEntry> {
         let key = (format!("{source:?}"), sample);
         if !self.packs.contains_key(&key) {
-            let pack = crate::assets::source_pack(source, sample)?;
+            let pack = source.load(sample)?;
             let nl = NeighborList::build(&pack, DEFAULT_CAP)?;
             let builder = NetworkBuilder::new(&pack, &nl)?;
             self.packs.insert(
@@ -276,10 +276,7 @@ impl Engine {
         let pa = |m: f64| scales.modulus_pa(m);
         let mut notes = Vec::new();
         let mut v = SampleValues {
-            network: match serde_json::to_value(stats) {
-                Ok(serde_json::Value::Object(m)) => m,
-                _ => serde_json::Map::new(),
-            },
+            network: stats.clone().map_counts(Count::Exact),
             ..SampleValues::default()
         };
         estimates_into(&mut v, net, stats, sc, &mut notes, pa);
@@ -359,7 +356,7 @@ impl Engine {
             sc.materials.grain.density_kg_m3,
             sc.materials.cement.density_kg_m3,
         );
-        solver::report::derive(&mut v, density);
+        report::derive(&mut v, density);
         if stats.n_extrapolated > 0 {
             notes.push(format!(
                 "{} bonds lie outside the bond model's validity range (extrapolated)",
@@ -376,9 +373,10 @@ impl Engine {
 /// update and the next one page-faults it in again, zeroed: ≈ 3 ms of a 14 ms update
 /// (perf of `cargo bench --bench solver -- --update-loop-c0`: page faults and memset 25 %
 /// of the samples). Fixed thresholds (no trimming below 256 MiB; mmap only above 32 MiB, glibc's largest)
-/// keep those pages in the process; the peak heap is unchanged. Process-wide, set once,
-/// by the first engine; does nothing on other platforms.
-fn keep_freed_memory() {
+/// keep those pages in the process; the peak heap is unchanged. Process-wide, so the
+/// program opts in (the binary's `main`, the benchmarks), never a library call; does
+/// nothing on other platforms.
+pub fn keep_freed_memory() {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     {
         static ONCE: std::sync::Once = std::sync::Once::new();

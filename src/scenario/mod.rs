@@ -8,9 +8,10 @@
 
 mod engine;
 mod estimates;
+pub mod report;
 
-pub use crate::solver::report::{Report, SampleValues};
-pub use engine::{Engine, Fidelity, evaluate};
+pub use engine::{Engine, Fidelity, evaluate, keep_freed_memory};
+pub use report::{Count, Report, SampleValues, Spread, Stat};
 
 use crate::bond::BondModelKind;
 use crate::material::Materials;
@@ -30,6 +31,27 @@ pub enum PackSource {
     State(u8),
     /// A pack file: native format or a LAMMPS text dump.
     File(PathBuf),
+}
+
+impl PackSource {
+    /// Load sample `sample` of this source (files and the embedded pack have only sample 0,
+    /// which any index reads).
+    pub fn load(&self, sample: usize) -> crate::Result<crate::pack::Pack> {
+        match self {
+            PackSource::Embedded => Ok(crate::assets::default_pack()),
+            PackSource::State(s) => crate::assets::state_pack(*s, sample),
+            PackSource::File(p) => crate::pack::load(p),
+        }
+    }
+
+    /// The sample indices available for this source (all shipped samples of a state; 0
+    /// otherwise).
+    pub fn available_samples(&self) -> Vec<usize> {
+        match self {
+            PackSource::State(s) => crate::assets::available_samples(*s),
+            _ => vec![0],
+        }
+    }
 }
 
 /// Which samples of a state to use.
@@ -108,42 +130,39 @@ impl Default for Scenario {
 }
 
 impl Scenario {
-    /// Check the parameters a user can type (names as in the CLI and presets).
+    /// Check every parameter a user can type against its range in [`crate::catalogue`]
+    /// (names as in the CLI and presets): the one validator of CLI flags, presets, sweeps
+    /// and the terminal application. The limits are the ones the network builder needs
+    /// (h0 ≤ 0.2 d and Δ ≤ 0.15 R: the neighbour list's reach), so a scenario accepted
+    /// here builds.
     pub fn validate(&self) -> crate::Result<()> {
-        use crate::Error;
-        self.materials.validate()?;
-        if !(self.c0.is_finite() && self.c0 >= 0.0) {
-            return Err(Error::param("c0", self.c0, "must be a finite number ≥ 0"));
-        }
-        crate::solver::check_tol(self.tol)?;
-        match self.morphology {
-            Morphology::Bridging { alpha, h0_d } => {
-                if !(alpha.is_finite() && alpha > 0.0 && alpha <= 1.0) {
-                    return Err(Error::param("alpha", alpha, "must lie in (0, 1]"));
-                }
-                if !((0.0..=0.5).contains(&h0_d)) {
-                    return Err(Error::param(
-                        "h0",
-                        h0_d,
-                        "must lie in [0, 0.5] (units of d)",
-                    ));
-                }
-            }
-            Morphology::Coating { delta } => {
-                if !(delta.is_finite() && delta > 0.0 && delta <= 0.5) {
-                    return Err(Error::param(
-                        "delta",
-                        delta,
-                        "must lie in (0, 0.5] (units of R)",
-                    ));
-                }
-            }
-        }
-        if let PackSource::State(s) = self.source
-            && !(1..=8).contains(&s)
-        {
-            return Err(Error::param("state", s, "the paper's states are 1–8"));
+        for (id, v) in self.parameters() {
+            crate::catalogue::check(id, v)?;
         }
         Ok(())
+    }
+
+    /// Every checked parameter of the scenario with its catalogue id, in the order they are
+    /// checked (materials, c0, tol, morphology, state).
+    pub fn parameters(&self) -> Vec<(&'static str, f64)> {
+        let (g, c) = (&self.materials.grain, &self.materials.cement);
+        let mut p = vec![
+            ("grain-e", g.young_pa),
+            ("grain-nu", g.poisson),
+            ("grain-density", g.density_kg_m3),
+            ("cement-g", c.shear_pa),
+            ("cement-nu", c.poisson),
+            ("cement-density", c.density_kg_m3),
+            ("c0", self.c0),
+            ("tol", self.tol),
+        ];
+        match self.morphology {
+            Morphology::Bridging { alpha, h0_d } => p.extend([("alpha", alpha), ("h0", h0_d)]),
+            Morphology::Coating { delta } => p.push(("delta", delta)),
+        }
+        if let PackSource::State(s) = self.source {
+            p.push(("state", f64::from(s)));
+        }
+        p
     }
 }

@@ -3,16 +3,40 @@
 //! Moduli are in Pa, velocities in m/s, ratios dimensionless. A value that was not computed
 //! at the requested fidelity (or is undefined, e.g. K/K0 when K0 = 0) is `null`, never NaN.
 
-use super::SolverReport;
-use serde::{Deserialize, Serialize};
-use serde_json::{Map, Value};
+use crate::network::NetworkStats;
+use crate::solver::SolverReport;
+use serde::{Serialize, Serializer};
+
+/// A count in a report: exact for one sample, the mean over several samples.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum Count {
+    Exact(usize),
+    Mean(f64),
+}
+
+impl Default for Count {
+    fn default() -> Self {
+        Count::Exact(0)
+    }
+}
+
+impl Count {
+    /// The count as a number.
+    pub fn value(self) -> f64 {
+        match self {
+            Count::Exact(n) => n as f64,
+            Count::Mean(m) => m,
+        }
+    }
+}
 
 /// Everything computed for one sample (or, in [`Report`], the mean over samples).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct SampleValues {
-    /// The `cempack network` keys of this sample's network (z, z*, x1, saturation, …).
+    /// This sample's network statistics: the `cempack network --json` keys (z, z*, x1, …).
     #[serde(flatten)]
-    pub network: Map<String, Value>,
+    pub network: NetworkStats<Count>,
     /// Bulk modulus K of the isotropic projection of the computed tensor, Pa.
     pub bulk_pa: Option<f64>,
     /// Shear modulus G of the isotropic projection, Pa.
@@ -77,15 +101,115 @@ pub fn derive(v: &mut SampleValues, density: f64) {
     }
 }
 
+impl SampleValues {
+    /// Every optional scalar with its JSON key, in field order (the tensor aside): what a
+    /// report averages over samples. A field added to [`SampleValues`] is added here too
+    /// (a test compares this list with the serialised keys).
+    pub fn scalars_mut(&mut self) -> [(&'static str, &mut Option<f64>); 25] {
+        [
+            ("bulk_pa", &mut self.bulk_pa),
+            ("shear_pa", &mut self.shear_pa),
+            ("bulk_voigt_pa", &mut self.bulk_voigt_pa),
+            ("shear_voigt_pa", &mut self.shear_voigt_pa),
+            ("bulk_reuss_pa", &mut self.bulk_reuss_pa),
+            ("bulk_dn_pa", &mut self.bulk_dn_pa),
+            ("shear_dn_pa", &mut self.shear_dn_pa),
+            ("bulk_dn_zc_pa", &mut self.bulk_dn_zc_pa),
+            ("shear_dn_zc_pa", &mut self.shear_dn_zc_pa),
+            ("bulk_uncemented_pa", &mut self.bulk_uncemented_pa),
+            ("shear_uncemented_pa", &mut self.shear_uncemented_pa),
+            ("bulk_rigid_pa", &mut self.bulk_rigid_pa),
+            ("shear_rigid_pa", &mut self.shear_rigid_pa),
+            ("k1_over_k0c", &mut self.k1_over_k0c),
+            ("g1_over_g0c", &mut self.g1_over_g0c),
+            ("poisson", &mut self.poisson),
+            ("g_over_k", &mut self.g_over_k),
+            ("anisotropy", &mut self.anisotropy),
+            ("k_over_k0", &mut self.k_over_k0),
+            ("g_over_g0", &mut self.g_over_g0),
+            ("k_over_kv", &mut self.k_over_kv),
+            ("g_over_gv", &mut self.g_over_gv),
+            ("kr_over_k", &mut self.kr_over_k),
+            ("vp_m_s", &mut self.vp_m_s),
+            ("vs_m_s", &mut self.vs_m_s),
+        ]
+    }
+
+    /// The values of [`SampleValues::scalars_mut`], same keys and order.
+    pub fn scalars(&self) -> Vec<(&'static str, Option<f64>)> {
+        let mut v = self.clone();
+        v.scalars_mut().into_iter().map(|(k, x)| (k, *x)).collect()
+    }
+}
+
+/// Mean, standard deviation and count of one value over samples.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Stat {
+    pub mean: f64,
+    /// Sample standard deviation (n − 1 denominator; 0 for one value).
+    pub std: f64,
+    pub n: usize,
+}
+
+impl Stat {
+    /// Statistics of `x` (`None` when empty).
+    pub fn of(x: &[f64]) -> Option<Stat> {
+        if x.is_empty() {
+            return None;
+        }
+        let n = x.len() as f64;
+        let mean = x.iter().sum::<f64>() / n;
+        let std = if x.len() > 1 {
+            (x.iter().map(|v| (v - mean) * (v - mean)).sum::<f64>() / (n - 1.0)).sqrt()
+        } else {
+            0.0
+        };
+        Some(Stat {
+            mean,
+            std,
+            n: x.len(),
+        })
+    }
+
+    /// Statistics of values that may be undefined: `None` if any is (or none is given).
+    pub fn of_all(x: impl IntoIterator<Item = Option<f64>>) -> Option<Stat> {
+        let x: Option<Vec<f64>> = x.into_iter().collect();
+        Stat::of(&x?)
+    }
+}
+
+/// The statistics over samples of every averaged value, by JSON key; serialised as the
+/// standard deviations `<key>_std` (the means are the report's values).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Spread(pub Vec<(&'static str, Stat)>);
+
+impl Spread {
+    /// The statistics of the value with JSON key `key`, if it was averaged.
+    pub fn get(&self, key: &str) -> Option<Stat> {
+        self.0.iter().find(|(k, _)| *k == key).map(|(_, s)| *s)
+    }
+}
+
+impl Serialize for Spread {
+    fn serialize<S: Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeMap;
+        let mut m = s.serialize_map(Some(self.0.len()))?;
+        for (k, st) in &self.0 {
+            m.serialize_entry(&format!("{k}_std"), &st.std)?;
+        }
+        m.end()
+    }
+}
+
 /// The report of one evaluation.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Report {
     /// One sample's values, or the means over the samples.
     #[serde(flatten)]
     pub values: SampleValues,
-    /// Standard deviations over the samples, keyed `<key>_std` (only with several samples).
+    /// Statistics over the samples (empty for one sample); the `<key>_std` keys.
     #[serde(flatten)]
-    pub std: Map<String, Value>,
+    pub std: Spread,
     /// "instant", "one-sample" or "all-samples".
     pub fidelity: String,
     /// Number of samples averaged.
@@ -103,80 +227,95 @@ pub struct Report {
     pub notes: Vec<String>,
 }
 
-/// Mean and standard deviation (n − 1 denominator; 0 for one sample) of every numeric field
-/// over `samples`; arrays (the tensor) are averaged entry by entry, other values come from
-/// the first sample. A field that is null in any sample is null in the mean.
-pub fn aggregate(samples: &[SampleValues]) -> (SampleValues, Map<String, Value>) {
-    let maps: Vec<Map<String, Value>> = samples
-        .iter()
-        .map(|s| match serde_json::to_value(s) {
-            Ok(Value::Object(m)) => m,
-            _ => Map::new(),
-        })
-        .collect();
-    let mut mean = Map::new();
-    let mut std = Map::new();
-    let Some(first) = maps.first() else {
-        return (SampleValues::default(), std);
+/// Mean and statistics of every numeric value over `samples` (a value undefined in any
+/// sample is undefined in the mean, with no statistics); the tensor is averaged entry by
+/// entry; the stiffness distributions are the first sample's.
+pub fn aggregate(samples: &[SampleValues]) -> (SampleValues, Spread) {
+    let Some(first) = samples.first() else {
+        return (SampleValues::default(), Spread::default());
     };
-    for (key, v0) in first {
-        let vals: Vec<&Value> = maps.iter().filter_map(|m| m.get(key)).collect();
-        let out = if vals.len() != maps.len() {
-            v0.clone()
-        } else if v0.is_number() {
-            match numbers(&vals) {
-                Some(x) => {
-                    let (m, s) = mean_std(&x);
-                    std.insert(format!("{key}_std"), num(s));
-                    num(m)
-                }
-                None => Value::Null,
-            }
-        } else if v0.is_array() {
-            average_arrays(&vals).unwrap_or(Value::Null)
-        } else {
-            v0.clone()
-        };
-        mean.insert(key.clone(), out);
-    }
-    let values = serde_json::from_value(Value::Object(mean)).unwrap_or_default();
-    (values, std)
-}
-
-fn num(x: f64) -> Value {
-    serde_json::Number::from_f64(x).map_or(Value::Null, Value::Number)
-}
-
-fn numbers(vals: &[&Value]) -> Option<Vec<f64>> {
-    vals.iter().map(|v| v.as_f64()).collect()
-}
-
-fn mean_std(x: &[f64]) -> (f64, f64) {
-    let n = x.len() as f64;
-    let m = x.iter().sum::<f64>() / n;
-    let s = if x.len() > 1 {
-        (x.iter().map(|v| (v - m) * (v - m)).sum::<f64>() / (n - 1.0)).sqrt()
-    } else {
-        0.0
-    };
-    (m, s)
-}
-
-fn average_arrays(vals: &[&Value]) -> Option<Value> {
-    let first = vals[0].as_array()?;
-    let mut out = Vec::with_capacity(first.len());
-    for k in 0..first.len() {
-        let items: Vec<&Value> = vals
-            .iter()
-            .map(|v| v.as_array().and_then(|a| a.get(k)))
-            .collect::<Option<_>>()?;
-        if items[0].is_array() {
-            out.push(average_arrays(&items)?);
-        } else {
-            out.push(num(mean_std(&numbers(&items)?).0));
+    let nets: Vec<&NetworkStats<Count>> = samples.iter().map(|s| &s.network).collect();
+    let mut spread = Vec::new();
+    let per_key: Vec<Vec<(&'static str, Option<f64>)>> =
+        nets.iter().map(|n| n.scalars(Count::value)).collect();
+    for (k, (key, _)) in per_key[0].iter().enumerate() {
+        if let Some(st) = Stat::of_all(per_key.iter().map(|s| s[k].1)) {
+            spread.push((*key, st));
         }
     }
-    Some(Value::Array(out))
+    let mut mean = SampleValues {
+        network: mean_network(&nets),
+        ..first.clone()
+    };
+    let all: Vec<Vec<(&'static str, Option<f64>)>> =
+        samples.iter().map(SampleValues::scalars).collect();
+    for (k, (key, slot)) in mean.scalars_mut().into_iter().enumerate() {
+        let st = Stat::of_all(all.iter().map(|s| s[k].1));
+        *slot = st.map(|s| s.mean);
+        if let Some(st) = st {
+            spread.push((key, st));
+        }
+    }
+    mean.elastic_tensor_pa = mean_tensor(samples);
+    (mean, Spread(spread))
+}
+
+/// Entry-by-entry mean of the tensors (`None` if a sample has none).
+fn mean_tensor(samples: &[SampleValues]) -> Option<[[f64; 6]; 6]> {
+    let ts: Vec<[[f64; 6]; 6]> = samples
+        .iter()
+        .map(|s| s.elastic_tensor_pa)
+        .collect::<Option<_>>()?;
+    let mut out = [[0.0; 6]; 6];
+    for (i, row) in out.iter_mut().enumerate() {
+        for (j, x) in row.iter_mut().enumerate() {
+            let v: Vec<f64> = ts.iter().map(|t| t[i][j]).collect();
+            *x = Stat::of(&v)?.mean;
+        }
+    }
+    Some(out)
+}
+
+/// Means of the network statistics (counts become [`Count::Mean`]); the stiffness
+/// distributions are the first network's.
+fn mean_network(n: &[&NetworkStats<Count>]) -> NetworkStats<Count> {
+    let m = |x: Vec<f64>| Stat::of(&x).map_or(f64::NAN, |s| s.mean);
+    let f = |g: fn(&NetworkStats<Count>) -> f64| m(n.iter().map(|x| g(x)).collect());
+    let c = |g: fn(&NetworkStats<Count>) -> Count| {
+        Count::Mean(m(n.iter().map(|x| g(x).value()).collect()))
+    };
+    let o = |g: fn(&NetworkStats<Count>) -> Option<f64>| {
+        Stat::of_all(n.iter().map(|x| g(x))).map(|s| s.mean)
+    };
+    NetworkStats {
+        n_grains: c(|x| x.n_grains),
+        n_kept: c(|x| x.n_kept),
+        x0: f(|x| x.x0),
+        x1: f(|x| x.x1),
+        z: f(|x| x.z),
+        z_star: f(|x| x.z_star),
+        z_c: f(|x| x.z_c),
+        z_unpruned: f(|x| x.z_unpruned),
+        n_bonds: c(|x| x.n_bonds),
+        n_contact_bonds: c(|x| x.n_contact_bonds),
+        n_gap_bonds: c(|x| x.n_gap_bonds),
+        n_b_exceeds_a: c(|x| x.n_b_exceeds_a),
+        n_extrapolated: c(|x| x.n_extrapolated),
+        saturation: f(|x| x.saturation),
+        saturation_appendix_b: f(|x| x.saturation_appendix_b),
+        saturation_appendix_b_direct: o(|x| x.saturation_appendix_b_direct),
+        power_law_m: o(|x| x.power_law_m),
+        kn_mean_egr: f(|x| x.kn_mean_egr),
+        kt_mean_egr: f(|x| x.kt_mean_egr),
+        kt_over_kn: f(|x| x.kt_over_kn),
+        kn_r2_ratio: f(|x| x.kn_r2_ratio),
+        kt_r2_ratio: f(|x| x.kt_r2_ratio),
+        kn: n[0].kn.clone(),
+        kt: n[0].kt.clone(),
+        a_mean: f(|x| x.a_mean),
+        phi: f(|x| x.phi),
+        time_ms: f(|x| x.time_ms),
+    }
 }
 
 #[cfg(test)]
@@ -191,20 +330,27 @@ mod tests {
             elastic_tensor_pa: Some([[1.0; 6]; 6]),
             ..SampleValues::default()
         };
-        a.network.insert("z".into(), num(4.0));
+        a.network.z = 4.0;
+        a.network.n_bonds = Count::Exact(3);
         let mut b = a.clone();
         b.bulk_pa = Some(3.0);
         b.shear_pa = None;
         b.elastic_tensor_pa = Some([[3.0; 6]; 6]);
-        b.network.insert("z".into(), num(6.0));
+        b.network.z = 6.0;
+        b.network.n_bonds = Count::Exact(4);
         let (m, s) = aggregate(&[a, b]);
         assert_eq!(m.bulk_pa, Some(2.0));
         assert_eq!(m.shear_pa, None, "null in one sample is null in the mean");
+        assert!(
+            s.get("shear_pa").is_none(),
+            "no statistics for an undefined value"
+        );
         assert_eq!(m.elastic_tensor_pa.unwrap()[2][3], 2.0);
-        assert_eq!(m.network["z"].as_f64(), Some(5.0));
-        let sd = s["bulk_pa_std"].as_f64().unwrap();
+        assert_eq!(m.network.z, 5.0);
+        assert_eq!(m.network.n_bonds, Count::Mean(3.5));
+        let sd = s.get("bulk_pa").unwrap().std;
         assert!((sd - 2f64.sqrt()).abs() < 1e-12, "{sd}");
-        assert!(s.contains_key("z_std"));
+        assert_eq!(s.get("z").unwrap().n, 2);
     }
 
     #[test]

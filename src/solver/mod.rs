@@ -19,7 +19,6 @@ pub mod passes;
 pub mod pcg;
 pub mod pcg_sgs;
 pub mod precond;
-pub mod report;
 pub mod sgs;
 mod solution;
 pub mod tensor;

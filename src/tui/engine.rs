@@ -1,23 +1,22 @@
 //! The real engine behind [`Compute`]: the app is a thin client of
 //! [`crate::scenario::Engine`] (packs, neighbour lists and network topology cached, warm
 //! starts, the uncemented reference, cancellation between solver iterations). Each level
-//! is one engine evaluation at a [`Fidelity`]; its report is read through the
-//! `cempack solve --json` keys ([`super::engine_json`]), so the numbers on screen are the
-//! CLI's numbers.
+//! is one engine evaluation at a [`Fidelity`]; its typed report becomes the app's outcome
+//! ([`super::engine_json`]), so the numbers on screen are the CLI's numbers.
 //!
 //! The pictures need the engine's objects rather than its report: the pack, its neighbour
 //! list and the network are kept here for them ([`super::engine_pictures`]), at the
 //! instant level only.
 
 use super::compute::{Compute, Level, Outcome};
-use super::engine_json::outcome_from_json;
+use super::engine_json::outcome_of;
 use super::engine_pictures as pictures;
+use crate::Result;
 use crate::assets;
 use crate::bond::{BondModel, BondModelKind};
 use crate::network::{NetworkBuilder, NetworkStats};
 use crate::pack::{NeighborList, Pack, neighbors::DEFAULT_CAP};
 use crate::scenario::{Engine, Fidelity, PackSource, Samples, Scenario};
-use crate::{Error, Result};
 use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
@@ -87,7 +86,7 @@ impl EngineCompute {
         {
             return Ok(i);
         }
-        let pack = assets::source_pack(source, sample)?;
+        let pack = source.load(sample)?;
         let neighbors = NeighborList::build(&pack, DEFAULT_CAP)?;
         let builder = NetworkBuilder::new(&pack, &neighbors)?;
         if self.packs.len() >= MAX_PACKS {
@@ -153,9 +152,7 @@ impl Compute for EngineCompute {
     fn evaluate(&mut self, s: &Scenario, level: Level, cancel: &AtomicBool) -> Result<Outcome> {
         let (sc, fidelity) = Self::plan(s, level);
         let report = self.engine.evaluate(&sc, fidelity, Some(cancel))?;
-        let json = serde_json::to_value(&report)
-            .map_err(|e| Error::Numerical(format!("engine report: {e}")))?;
-        let mut out = outcome_from_json(&json);
+        let mut out = outcome_of(&report);
         if level == Level::Instant {
             self.pictures(&sc, &mut out)?;
         }
