@@ -275,7 +275,7 @@ pub fn remove_stale_temps(path: &Path, min_age: Duration) -> Result<Vec<PathBuf>
     Ok(removed)
 }
 
-/// Test-only fault injection (debug builds only; issue 8 fault tests): when the variable
+/// Test-only fault injection (debug builds only; the fault tests): when the variable
 /// `CEMPACK_TEST_FAULT` equals `point`, the process aborts there, like a kill at that
 /// instant (no destructor runs, so the temporary file stays behind). Release builds ignore
 /// the variable.

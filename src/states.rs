@@ -1,4 +1,4 @@
-//! The paper's initial states (Tables 1 and 2) and how cempack makes them (PHYSICS-NOTES §6):
+//! The paper's initial states (Tables 1 and 2) and how cempack makes them (the DEM protocols of Agnolin & Roux, PRE 76, 2007):
 //! state 1 = protocol L at 80 kPa; 2 = D, 3 = C, 4 = B, 5 = A at 100 kPa; 6, 7, 8 on state 2's
 //! compression path at 1 kPa, 1 MPa, 10 MPa.
 

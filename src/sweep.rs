@@ -1,4 +1,4 @@
-//! Parameter sweeps (issue 7): one scenario parameter over a list or range of values →
+//! Parameter sweeps: one scenario parameter over a list or range of values →
 //! a list of independent [`Job`]s, evaluated in parallel (rayon), each result flattened
 //! into one row of `key → value` (CSV with a units header, or JSON lines).
 //!
@@ -95,10 +95,9 @@ impl Param {
     /// default of the other parameter) so that `--param delta` works on the default scenario.
     pub fn apply(self, base: &Scenario, v: f64) -> Result<Scenario> {
         let mut s = base.clone();
-        let def = Scenario::default();
-        let (alpha0, h00) = match def.morphology {
+        let (alpha0, h00) = match crate::scenario::DEFAULT_BRIDGING {
             Morphology::Bridging { alpha, h0_d } => (alpha, h0_d),
-            Morphology::Coating { .. } => (0.2, 0.01),
+            Morphology::Coating { .. } => unreachable!("the default morphology is bridging"),
         };
         match self {
             Param::A => {

@@ -1,4 +1,4 @@
-//! `cempack bond`: stiffness of one bond (paper section 2, Appendix A; PHYSICS-NOTES §2–§4).
+//! `cempack bond`: stiffness of one bond (paper section 2, Appendix A; docs/bond-model.md).
 
 use crate::bond::{BondModelKind, Shape, c0_rigid};
 use crate::error::{Error, Result};

@@ -1,4 +1,4 @@
-//! `cempack dn`: the Dvorkin-Nur cemented-sand moduli (PHYSICS-NOTES §5).
+//! `cempack dn`: the Dvorkin-Nur cemented-sand moduli (Dvorkin & Nur, Geophysics 61(5), 1996; docs/quantities.md).
 
 use super::bond::MaterialArgs;
 use crate::error::Result;

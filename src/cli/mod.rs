@@ -45,7 +45,7 @@ pub enum Command {
     Network(network::NetworkArgs),
     /// Check a preset file, or write one atomically (the TUI's save, for scripts).
     Preset(preset::PresetArgs),
-    /// Dvorkin-Nur cemented-sand moduli and velocities (PHYSICS-NOTES §5).
+    /// Dvorkin-Nur cemented-sand moduli and velocities (Dvorkin & Nur 1996; docs/quantities.md).
     Dn(dn::DnArgs),
     /// Assemble a pack by DEM (paper section 3.1): protocols A, B, C, D, L and pressure paths.
     Generate(generate::GenerateArgs),
@@ -55,7 +55,7 @@ pub enum Command {
     States(states::StatesArgs),
     /// Elastic tensor, K and G of a cemented pack, with estimates and references (section 3.4).
     Solve(solve::SolveArgs),
-    /// Speed against error of the moduli engine (issue 4 ladder): a table or --json.
+    /// Speed against error of the moduli engine (a ladder of fidelities): a table or --json.
     Bench(bench::BenchArgs),
     /// Sweep one scenario parameter; one flat solve row per value (CSV or JSON lines).
     Sweep(sweep::SweepArgs),

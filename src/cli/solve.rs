@@ -16,6 +16,24 @@ use std::path::PathBuf;
 /// α = 0.2, h0 = 0.01 d, fit bonds, c0 = 1, embedded pack). Moduli are printed in Pa.
 #[derive(Debug, Args)]
 pub struct SolveArgs {
+    #[command(flatten)]
+    pub scenario: ScenarioArgs,
+    /// PCG preconditioner: auto (default: deflated-sgs when the bonds have angular
+    /// stiffness, else sgs), block-jacobi, two-level, sgs or deflated-sgs.
+    #[arg(long, value_name = "NAME")]
+    pub precond: Option<String>,
+    /// Estimates only (network statistics, Voigt, Reuss, Dvorkin-Nur): no solve.
+    #[arg(long)]
+    pub instant: bool,
+    /// Print the report as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The scenario flags shared by `solve` and `sweep`: a preset (optional), then flags that
+/// override its fields.
+#[derive(Debug, Default, Args)]
+pub struct ScenarioArgs {
     /// Start from this preset (RON); flags override its fields.
     #[arg(long, value_name = "FILE")]
     pub preset: Option<PathBuf>,
@@ -57,13 +75,6 @@ pub struct SolveArgs {
     pub c0: Option<f64>,
     #[arg(long, help = crate::catalogue::help("tol"))]
     pub tol: Option<f64>,
-    /// PCG preconditioner: auto (default: deflated-sgs when the bonds have angular
-    /// stiffness, else sgs), block-jacobi, two-level, sgs or deflated-sgs.
-    #[arg(long, value_name = "NAME")]
-    pub precond: Option<String>,
-    /// Estimates only (network statistics, Voigt, Reuss, Dvorkin-Nur): no solve.
-    #[arg(long)]
-    pub instant: bool,
     /// Also compute the stiff-cement (rigid-punch) reference.
     #[arg(long)]
     pub rigid: bool,
@@ -73,13 +84,10 @@ pub struct SolveArgs {
     /// Skip the uncemented reference.
     #[arg(long)]
     pub no_uncemented: bool,
-    /// Print the report as JSON.
-    #[arg(long)]
-    pub json: bool,
 }
 
 /// The scenario described by the arguments (preset, then flags).
-pub fn scenario_of(a: &SolveArgs) -> Result<Scenario> {
+pub fn scenario_of(a: &ScenarioArgs) -> Result<Scenario> {
     let mut s = match &a.preset {
         Some(p) => crate::preset::load(p)?.scenario,
         None => Scenario::default(),
@@ -106,9 +114,10 @@ pub fn scenario_of(a: &SolveArgs) -> Result<Scenario> {
         };
         s.morphology = Morphology::Coating { delta };
     } else if a.bridging || a.alpha.is_some() || a.h0.is_some() {
-        let (a0, h0) = match s.morphology {
-            Morphology::Bridging { alpha, h0_d } => (alpha, h0_d),
-            _ => (0.2, 0.01),
+        let (a0, h0) = match (s.morphology, crate::scenario::DEFAULT_BRIDGING) {
+            (Morphology::Bridging { alpha, h0_d }, _)
+            | (_, Morphology::Bridging { alpha, h0_d }) => (alpha, h0_d),
+            _ => unreachable!("the default morphology is bridging"),
         };
         s.morphology = Morphology::Bridging {
             alpha: a.alpha.unwrap_or(a0),
@@ -148,13 +157,11 @@ pub fn scenario_of(a: &SolveArgs) -> Result<Scenario> {
 
 /// Run `cempack solve`.
 pub fn run(a: SolveArgs) -> Result<()> {
-    let s = scenario_of(&a)?;
+    let s = scenario_of(&a.scenario)?;
     let level = if a.instant {
         Fidelity::Instant
-    } else if s.samples == Samples::All {
-        Fidelity::AllSamples { tol: s.tol }
     } else {
-        Fidelity::OneSample { tol: s.tol }
+        Fidelity::of(&s)
     };
     let mut engine = Engine::new();
     if let Some(p) = &a.precond {

@@ -41,9 +41,10 @@ pub struct SweepArgs {
     /// Space the --range values evenly in log.
     #[arg(long, requires = "range")]
     pub log: bool,
-    /// Base scenario (RON preset); default: the default scenario on the embedded pack.
-    #[arg(long, value_name = "FILE")]
-    pub preset: Option<PathBuf>,
+    /// The base scenario: a preset and/or the scenario flags of `cempack solve` (default:
+    /// the default scenario on the embedded pack).
+    #[command(flatten)]
+    pub scenario: super::solve::ScenarioArgs,
     /// Only the first sample of each state (default: all shipped samples).
     #[arg(long)]
     pub one_sample: bool,
@@ -75,15 +76,12 @@ pub fn run(a: SweepArgs) -> Result<()> {
         Some(path) => read_jobs(path)?,
         None => {
             let param = Param::parse(a.param.as_deref().unwrap_or(""))?;
-            let mut base = match &a.preset {
-                Some(p) => crate::preset::load(p)?.scenario,
-                None => Scenario::default(),
-            };
-            base.samples = if a.one_sample {
-                Samples::One(0)
-            } else {
-                Samples::All
-            };
+            let mut base = super::solve::scenario_of(&a.scenario)?;
+            if a.one_sample {
+                base.samples = Samples::One(0);
+            } else if a.scenario.sample.is_none() && a.scenario.samples.is_none() {
+                base.samples = Samples::All;
+            }
             if let Some(pct) = a.sensitivity {
                 return run_sensitivity(&base, param, pct, &a);
             }

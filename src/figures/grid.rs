@@ -122,8 +122,20 @@ impl Family {
     }
 }
 
+/// Grain and cement of every grid scenario.
+pub const GRID_MATERIALS: crate::material::Materials = crate::material::Materials::HYDRATE;
+
+/// The modulus scale of the grid's reports (Ẽ_g of [`GRID_MATERIALS`]; lengths in R).
+pub fn grid_scales() -> crate::units::Scales {
+    crate::units::Scales {
+        radius_m: 1.0,
+        e_tilde_pa: GRID_MATERIALS.grain.e_tilde_pa(),
+    }
+}
+
 fn scenario(set: &PackSet, sample: usize, m: Morphology, c0: f64, rigid: bool) -> Scenario {
     Scenario {
+        materials: GRID_MATERIALS,
         source: set.source.clone(),
         samples: Samples::One(sample),
         morphology: m,

@@ -1,4 +1,4 @@
-//! The paper's figures that cempack can compute, regenerated as SVG and PNG (issue 7).
+//! The paper's figures that cempack can compute, regenerated as SVG and PNG.
 //!
 //! One file per figure family: [`bond`] (Figs. 3, 6: single bonds, no pack), [`network`]
 //! (Figs. 5, 7, 8: cementation statistics), [`grid`] (the moduli solves behind Figs. 9–18),

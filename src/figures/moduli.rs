@@ -102,12 +102,12 @@ pub fn ratio(f: impl Fn(&Point) -> f64, g: impl Fn(&Point) -> f64) -> impl Fn(&P
 }
 
 fn kd(m: &Map<String, Value>) -> (f64, f64) {
-    // K d/<k_n>: K in Pa → Ẽ_g units, <k_n> in Ẽ_g R, d = 2R.
-    let egt = crate::material::Materials::HYDRATE.grain.e_tilde_pa();
+    // K d/<k_n>: K in Pa → Ẽ_g units of the grid's grain, <k_n> in Ẽ_g R, d = 2R.
+    let scales = super::grid::grid_scales();
     let kn = get(m, "kn_mean_egr");
     (
-        2.0 * get(m, "bulk_pa") / egt / kn,
-        2.0 * get(m, "shear_pa") / egt / kn,
+        2.0 * scales.stress_internal(get(m, "bulk_pa")) / kn,
+        2.0 * scales.stress_internal(get(m, "shear_pa")) / kn,
     )
 }
 

@@ -1,4 +1,4 @@
-//! Cement bond networks (paper sections 3.2–3.3, Appendix B; PHYSICS-NOTES §3).
+//! Cement bond networks (paper sections 3.2–3.3, Appendix B; docs/saturation.md).
 //!
 //! A [`BondNetwork`] is what the moduli solver consumes: bonds between kept grains (rattlers
 //! and islands removed), each with its branch vector and its four stiffnesses in internal

@@ -28,6 +28,16 @@ pub enum Fidelity {
 }
 
 impl Fidelity {
+    /// The fidelity of a complete evaluation of `s` (`cempack solve`, sweeps, figures):
+    /// every sample when the scenario asks for them, else its sample, at its tolerance.
+    pub fn of(s: &Scenario) -> Fidelity {
+        if s.samples == Samples::All {
+            Fidelity::AllSamples { tol: s.tol }
+        } else {
+            Fidelity::OneSample { tol: s.tol }
+        }
+    }
+
     /// "instant", "one-sample" or "all-samples".
     pub fn name(self) -> &'static str {
         match self {
@@ -53,13 +63,27 @@ struct CachedNetwork {
     materials: Materials,
     model: BondModelKind,
     c0: f64,
-    net: BondNetwork,
+    net: Arc<BondNetwork>,
     stats: NetworkStats,
+}
+
+/// A built network and what its pictures need: [`Engine::network`].
+#[derive(Clone, Debug)]
+pub struct NetworkView {
+    /// The pack before cementation.
+    pub pack: Arc<Pack>,
+    /// Its neighbour list (gaps up to the default cap), for z(h) curves (Fig. 5a).
+    pub neighbors: Arc<NeighborList>,
+    /// The pruned bond network of the scenario.
+    pub network: Arc<BondNetwork>,
+    /// Its statistics (the `cempack network --json` keys).
+    pub stats: NetworkStats,
 }
 
 /// Everything cached for one pack (one sample of one source).
 struct PackEntry {
     pack: Arc<Pack>,
+    neighbors: Arc<NeighborList>,
     builder: NetworkBuilder,
     /// The last network: a move of c0 alone only rescales its angular stiffnesses
     /// ([`BondNetwork::set_c0`]); any other move rebuilds it (the builder keeps the
@@ -71,6 +95,42 @@ struct PackEntry {
     topology: Option<solver::topology::Topology>,
     /// Uncemented K0, G0 (Ẽ_g) keyed by the grain material (they depend on nothing else).
     uncemented: HashMap<(u64, u64), (f64, f64)>,
+}
+
+impl PackEntry {
+    /// The network of `sc` on this pack: the cached one when only c0 moved (its angular
+    /// stiffnesses rescaled, eq. 13) or nothing did, else a new build.
+    fn network_for(&mut self, sc: &Scenario) -> crate::Result<&CachedNetwork> {
+        let t_net = std::time::Instant::now();
+        match self.network.as_mut() {
+            Some(c)
+                if c.morphology == sc.morphology
+                    && c.materials == sc.materials
+                    && c.model == sc.model =>
+            {
+                if c.c0.to_bits() != sc.c0.to_bits() {
+                    Arc::make_mut(&mut c.net).set_c0(sc.c0);
+                    c.c0 = sc.c0;
+                }
+                c.stats.time_ms = t_net.elapsed().as_secs_f64() * 1e3;
+            }
+            _ => {
+                let model = sc.model.build();
+                let (net, stats) =
+                    self.builder
+                        .build(sc.morphology, &sc.materials, model.as_ref(), sc.c0)?;
+                self.network = Some(CachedNetwork {
+                    morphology: sc.morphology,
+                    materials: sc.materials,
+                    model: sc.model,
+                    c0: sc.c0,
+                    net: Arc::new(net),
+                    stats,
+                });
+            }
+        }
+        Ok(self.network.as_ref().expect("just set"))
+    }
 }
 
 /// A reusable evaluator: caches loaded packs, their neighbour lists and network topology,
@@ -189,14 +249,8 @@ impl Engine {
     }
 
     fn samples_of(&self, scenario: &Scenario, level: Fidelity) -> Vec<usize> {
-        let all = match scenario.source {
-            PackSource::State(s) => crate::assets::available_samples(s),
-            _ => vec![0],
-        };
-        let one = match scenario.samples {
-            Samples::One(k) => k,
-            Samples::All => all.first().copied().unwrap_or(0),
-        };
+        let all = scenario.source.available_samples();
+        let one = scenario.first_sample();
         match (level, scenario.samples) {
             (Fidelity::AllSamples { .. }, _) | (_, Samples::All) if !all.is_empty() => all,
             _ => vec![one],
@@ -213,6 +267,7 @@ impl Engine {
                 key.clone(),
                 PackEntry {
                     pack: Arc::new(pack),
+                    neighbors: Arc::new(nl),
                     builder,
                     network: None,
                     warm: None,
@@ -222,6 +277,23 @@ impl Engine {
             );
         }
         Ok(self.packs.get_mut(&key).expect("inserted"))
+    }
+
+    /// The network of `scenario` on sample `sample` of its source, with its pack, neighbour
+    /// list and statistics: what `cempack network`, the figures of the network (Figs. 5, 7,
+    /// 8) and the terminal application's pictures show. Built once and cached with the
+    /// pack: evaluating the same scenario afterwards (or before) does not rebuild it.
+    pub fn network(&mut self, scenario: &Scenario, sample: usize) -> crate::Result<NetworkView> {
+        scenario.validate()?;
+        let e = self.entry(&scenario.source, sample)?;
+        let (pack, neighbors) = (e.pack.clone(), e.neighbors.clone());
+        let c = e.network_for(scenario)?;
+        Ok(NetworkView {
+            pack,
+            neighbors,
+            network: c.net.clone(),
+            stats: c.stats.clone(),
+        })
     }
 
     fn one_sample(
@@ -235,36 +307,9 @@ impl Engine {
         let preconditioner = self.preconditioner;
         let threads = self.threads;
         let e = self.entry(&sc.source, sample)?;
-        let t_net = std::time::Instant::now();
-        match e.network.as_mut() {
-            Some(c)
-                if c.morphology == sc.morphology
-                    && c.materials == sc.materials
-                    && c.model == sc.model =>
-            {
-                if c.c0.to_bits() != sc.c0.to_bits() {
-                    c.net.set_c0(sc.c0);
-                    c.c0 = sc.c0;
-                }
-                c.stats.time_ms = t_net.elapsed().as_secs_f64() * 1e3;
-            }
-            _ => {
-                let model = sc.model.build();
-                let (net, stats) =
-                    e.builder
-                        .build(sc.morphology, &sc.materials, model.as_ref(), sc.c0)?;
-                e.network = Some(CachedNetwork {
-                    morphology: sc.morphology,
-                    materials: sc.materials,
-                    model: sc.model,
-                    c0: sc.c0,
-                    net,
-                    stats,
-                });
-            }
-        }
-        let cached = e.network.as_ref().expect("just set");
-        let (net, stats) = (&cached.net, &cached.stats);
+        let cached = e.network_for(sc)?;
+        let (net, stats) = (cached.net.clone(), cached.stats.clone());
+        let (net, stats) = (net.as_ref(), &stats);
         // Bond stiffnesses are in units of the *scenario's* Ẽ_g (bond_stiffness works with
         // Ẽ_g = 1 for `sc.materials`), so moduli convert with that Ẽ_g, not the pack's. The
         // pack keeps its geometry (contact radii from its own forces/overlaps); the Reuss

@@ -10,7 +10,7 @@ mod engine;
 mod estimates;
 pub mod report;
 
-pub use engine::{Engine, Fidelity, evaluate, keep_freed_memory};
+pub use engine::{Engine, Fidelity, NetworkView, evaluate, keep_freed_memory};
 pub use report::{Count, Report, SampleValues, Spread, Stat};
 
 use crate::bond::BondModelKind;
@@ -18,6 +18,13 @@ use crate::material::Materials;
 use crate::network::Morphology;
 use serde::{Deserialize, Serialize};
 use std::path::PathBuf;
+
+/// The default bridging morphology: α = a/R = 0.2, h0 = 0.01 d (also the bridging
+/// parameters a coating scenario takes when switched to bridging).
+pub const DEFAULT_BRIDGING: Morphology = Morphology::Bridging {
+    alpha: 0.2,
+    h0_d: 0.01,
+};
 
 /// Current scenario/preset format version.
 pub const SCENARIO_VERSION: u32 = 1;
@@ -116,10 +123,7 @@ impl Default for Scenario {
         Scenario {
             source: PackSource::Embedded,
             samples: Samples::One(0),
-            morphology: Morphology::Bridging {
-                alpha: 0.2,
-                h0_d: 0.01,
-            },
+            morphology: DEFAULT_BRIDGING,
             materials: Materials::HYDRATE,
             model: BondModelKind::Fit,
             c0: 1.0,
@@ -140,6 +144,20 @@ impl Scenario {
             crate::catalogue::check(id, v)?;
         }
         Ok(())
+    }
+
+    /// The sample a one-sample evaluation uses: the chosen one, or the first shipped
+    /// sample when every sample is asked for.
+    pub fn first_sample(&self) -> usize {
+        match self.samples {
+            Samples::One(k) => k,
+            Samples::All => self
+                .source
+                .available_samples()
+                .first()
+                .copied()
+                .unwrap_or(0),
+        }
     }
 
     /// Every checked parameter of the scenario with its catalogue id, in the order they are

@@ -46,7 +46,7 @@ pub struct SampleValues {
     pub shear_voigt_pa: Option<f64>,
     /// Reuss estimate K^R from the pre-cementation contact forces (eq. 20, corrected), Pa.
     pub bulk_reuss_pa: Option<f64>,
-    /// Dvorkin-Nur K, G with the network's coordination z and the saturation (PHYSICS-NOTES §5), Pa.
+    /// Dvorkin-Nur K, G with the network's coordination z and the saturation (docs/quantities.md), Pa.
     pub bulk_dn_pa: Option<f64>,
     pub shear_dn_pa: Option<f64>,
     /// Dvorkin-Nur K, G with the pack's contact coordination z_c instead, Pa.
@@ -76,7 +76,7 @@ pub struct SampleValues {
     pub k_over_kv: Option<f64>,
     pub g_over_gv: Option<f64>,
     pub kr_over_k: Option<f64>,
-    /// P- and S-wave velocities from K, G and the dry density (PHYSICS-NOTES §5), m/s.
+    /// P- and S-wave velocities from K, G and the dry density (docs/quantities.md), m/s.
     pub vp_m_s: Option<f64>,
     pub vs_m_s: Option<f64>,
 }

@@ -10,11 +10,7 @@ use serde_json::{Map, Value};
 
 /// The fidelity `cempack solve` uses for `s`.
 pub fn fidelity(s: &Scenario) -> Fidelity {
-    if s.samples == Samples::All {
-        Fidelity::AllSamples { tol: s.tol }
-    } else {
-        Fidelity::OneSample { tol: s.tol }
-    }
+    Fidelity::of(s)
 }
 
 /// Evaluate `s`: the `cempack solve --json` object (moduli in Pa).

@@ -10,7 +10,7 @@ use crate::Result;
 use crate::scenario::Scenario;
 use std::sync::atomic::AtomicBool;
 
-/// Progressive refinement levels, cheapest first (issue 6, "Background solver").
+/// Progressive refinement levels, cheapest first.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord, Hash)]
 pub enum Level {
     /// Network statistics, Voigt bounds and Dvorkin-Nur on the first sample: no solve.
@@ -98,7 +98,7 @@ pub struct Numbers {
     pub shear_voigt_pa: Option<Val>,
     /// Reuss bulk modulus K^R (eq. 20, corrected), Pa.
     pub bulk_reuss_pa: Option<Val>,
-    /// Dvorkin-Nur bulk modulus, Pa (PHYSICS-NOTES §5).
+    /// Dvorkin-Nur bulk modulus, Pa (docs/quantities.md).
     pub bulk_dn_pa: Option<Val>,
     /// Dvorkin-Nur shear modulus, Pa.
     pub shear_dn_pa: Option<Val>,

@@ -4,43 +4,27 @@
 //! is one engine evaluation at a [`Fidelity`]; its typed report becomes the app's outcome
 //! ([`super::engine_json`]), so the numbers on screen are the CLI's numbers.
 //!
-//! The pictures need the engine's objects rather than its report: the pack, its neighbour
-//! list and the network are kept here for them ([`super::engine_pictures`]), at the
-//! instant level only.
+//! The pictures come from the same engine: [`Engine::network`] returns the network the
+//! instant evaluation just built (cached with its pack), with its pack and neighbour list
+//! ([`super::engine_pictures`]), at the instant level only.
 
 use super::compute::{Compute, Level, Outcome};
 use super::engine_json::outcome_of;
 use super::engine_pictures as pictures;
 use crate::Result;
 use crate::assets;
-use crate::bond::{BondModel, BondModelKind};
-use crate::network::{NetworkBuilder, NetworkStats};
-use crate::pack::{NeighborList, Pack, neighbors::DEFAULT_CAP};
-use crate::scenario::{Engine, Fidelity, PackSource, Samples, Scenario};
-use std::collections::HashMap;
-use std::sync::Arc;
+use crate::network::NetworkStats;
+use crate::pack::Pack;
+use crate::scenario::{Engine, Fidelity, Samples, Scenario};
 use std::sync::atomic::AtomicBool;
 
 /// Relative residual of the one-sample level (loose: K, G to about 1e-4 relative).
 pub const LOOSE_TOL: f64 = 1e-4;
-/// Packs kept for the pictures (5 samples of one state plus the embedded pack).
-const MAX_PACKS: usize = 6;
-
-/// One pack with what the pictures need.
-struct Loaded {
-    source: PackSource,
-    sample: usize,
-    pack: Pack,
-    neighbors: NeighborList,
-    builder: NetworkBuilder,
-}
 
 /// The engine adapter owned by the worker thread.
 #[derive(Default)]
 pub struct EngineCompute {
     engine: Engine,
-    packs: Vec<Loaded>,
-    models: HashMap<BondModelKind, Arc<dyn BondModel>>,
     slab: Option<crate::bond::slab::SlabSolver>,
 }
 
@@ -52,15 +36,8 @@ impl EngineCompute {
     /// The scenario and fidelity of one level: the first two levels use the first sample
     /// only, the full level every requested sample.
     fn plan(s: &Scenario, level: Level) -> (Scenario, Fidelity) {
-        let first = match (&s.source, s.samples) {
-            (_, Samples::One(i)) => i,
-            (PackSource::State(n), Samples::All) => {
-                assets::available_samples(*n).first().copied().unwrap_or(0)
-            }
-            (_, Samples::All) => 0,
-        };
         let one = Scenario {
-            samples: Samples::One(first),
+            samples: Samples::One(s.first_sample()),
             ..s.clone()
         };
         match level {
@@ -78,52 +55,19 @@ impl EngineCompute {
         }
     }
 
-    fn loaded(&mut self, source: &PackSource, sample: usize) -> Result<usize> {
-        if let Some(i) = self
-            .packs
-            .iter()
-            .position(|l| l.source == *source && l.sample == sample)
-        {
-            return Ok(i);
-        }
-        let pack = source.load(sample)?;
-        let neighbors = NeighborList::build(&pack, DEFAULT_CAP)?;
-        let builder = NetworkBuilder::new(&pack, &neighbors)?;
-        if self.packs.len() >= MAX_PACKS {
-            self.packs.remove(0);
-        }
-        self.packs.push(Loaded {
-            source: source.clone(),
-            sample,
-            pack,
-            neighbors,
-            builder,
-        });
-        Ok(self.packs.len() - 1)
-    }
-
     /// Fill the pictures (and the pack line) of `out` for the first sample of `s`.
     fn pictures(&mut self, s: &Scenario, out: &mut Outcome) -> Result<()> {
         let Samples::One(sample) = s.samples else {
             return Ok(());
         };
-        let model = self
-            .models
-            .entry(s.model)
-            .or_insert_with(|| s.model.build())
-            .clone();
-        let i = self.loaded(&s.source, sample)?;
-        let l = &mut self.packs[i];
-        let (net, st) = l
-            .builder
-            .build(s.morphology, &s.materials, model.as_ref(), s.c0)?;
-        out.pack = Some(describe(&l.pack, &st));
-        out.pictures.z_of_h = Some(pictures::z_of_h(&l.neighbors));
-        out.pictures.kn_hist = Some(pictures::kn_histogram(&st));
-        out.pictures.slice = Some(pictures::slice(&l.pack, &net));
+        let view = self.engine.network(s, sample)?;
+        out.pack = Some(describe(&view.pack, &view.stats));
+        out.pictures.z_of_h = Some(pictures::z_of_h(&view.neighbors));
+        out.pictures.kn_hist = Some(pictures::kn_histogram(&view.stats));
+        out.pictures.slice = Some(pictures::slice(&view.pack, &view.network));
         out.pictures.pressure = Some(self.pressure_profile(s));
         if out.note.is_empty() {
-            out.note = format!("network built in {:.1} ms", st.time_ms);
+            out.note = format!("network built in {:.1} ms", view.stats.time_ms);
         }
         Ok(())
     }
@@ -166,7 +110,7 @@ impl Compute for EngineCompute {
 
 /// The paper's states (1–8) with at least one shipped sample.
 pub fn shipped_states() -> Vec<u8> {
-    (1..=8)
+    (1..=crate::catalogue::N_STATES)
         .filter(|&n| !assets::available_samples(n).is_empty())
         .collect()
 }
