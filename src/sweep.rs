@@ -1,4 +1,4 @@
-//! Parameter sweeps (issue 7): one scenario parameter over a list or range of values →
+//! Parameter sweeps: one scenario parameter over a list or range of values →
 //! a list of independent [`Job`]s, evaluated in parallel (rayon), each result flattened
 //! into one row of `key → value` (CSV with a units header, or JSON lines).
 //!
@@ -95,10 +95,9 @@ impl Param {
     /// default of the other parameter) so that `--param delta` works on the default scenario.
     pub fn apply(self, base: &Scenario, v: f64) -> Result<Scenario> {
         let mut s = base.clone();
-        let def = Scenario::default();
-        let (alpha0, h00) = match def.morphology {
+        let (alpha0, h00) = match crate::scenario::DEFAULT_BRIDGING {
             Morphology::Bridging { alpha, h0_d } => (alpha, h0_d),
-            Morphology::Coating { .. } => (0.2, 0.01),
+            Morphology::Coating { .. } => unreachable!("the default morphology is bridging"),
         };
         match self {
             Param::A => {
@@ -120,8 +119,9 @@ impl Param {
             Param::Nuc => s.materials.cement.poisson = v,
             Param::C0 => s.c0 = v,
             Param::State => {
-                if v.fract() != 0.0 || !(1.0..=8.0).contains(&v) {
-                    return Err(Error::param("state", v, "the paper's states are 1–8"));
+                crate::catalogue::check("state", v)?;
+                if v.fract() != 0.0 {
+                    return Err(Error::param("state", v, "must be a whole number"));
                 }
                 s.source = PackSource::State(v as u8);
             }

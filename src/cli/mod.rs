@@ -7,6 +7,7 @@ use clap::{Parser, Subcommand};
 
 pub mod bench;
 pub mod bond;
+pub mod catalogue;
 pub mod dem_bench;
 pub mod dn;
 pub mod figures;
@@ -44,7 +45,7 @@ pub enum Command {
     Network(network::NetworkArgs),
     /// Check a preset file, or write one atomically (the TUI's save, for scripts).
     Preset(preset::PresetArgs),
-    /// Dvorkin-Nur cemented-sand moduli and velocities (PHYSICS-NOTES §5).
+    /// Dvorkin-Nur cemented-sand moduli and velocities (Dvorkin & Nur 1996; docs/quantities.md).
     Dn(dn::DnArgs),
     /// Assemble a pack by DEM (paper section 3.1): protocols A, B, C, D, L and pressure paths.
     Generate(generate::GenerateArgs),
@@ -54,12 +55,14 @@ pub enum Command {
     States(states::StatesArgs),
     /// Elastic tensor, K and G of a cemented pack, with estimates and references (section 3.4).
     Solve(solve::SolveArgs),
-    /// Speed against error of the moduli engine (issue 4 ladder): a table or --json.
+    /// Speed against error of the moduli engine (a ladder of fidelities): a table or --json.
     Bench(bench::BenchArgs),
     /// Sweep one scenario parameter; one flat solve row per value (CSV or JSON lines).
     Sweep(sweep::SweepArgs),
     /// Regenerate the paper's figures (SVG and PNG) that cempack can compute.
     Figures(figures::FiguresArgs),
+    /// The catalogue of reported quantities and scenario parameters (units, ranges, references).
+    Catalogue(catalogue::CatalogueArgs),
 }
 
 /// The command line as clap sees it, with negative numbers accepted as values of every
@@ -137,6 +140,7 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Bench(a)) => bench::run(a),
         Some(Command::Sweep(a)) => sweep::run(a),
         Some(Command::Figures(a)) => figures::run(a),
+        Some(Command::Catalogue(a)) => catalogue::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }

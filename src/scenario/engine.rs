@@ -3,6 +3,7 @@
 //! [`Scenario`] into a [`Report`] at a [`Fidelity`].
 
 use super::estimates::estimates_into;
+use super::report::{self, Count, Spread};
 use super::{PackSource, Report, SampleValues, Samples, Scenario};
 use crate::bond::BondModelKind;
 use crate::estimates;
@@ -27,6 +28,16 @@ pub enum Fidelity {
 }
 
 impl Fidelity {
+    /// The fidelity of a complete evaluation of `s` (`cempack solve`, sweeps, figures):
+    /// every sample when the scenario asks for them, else its sample, at its tolerance.
+    pub fn of(s: &Scenario) -> Fidelity {
+        if s.samples == Samples::All {
+            Fidelity::AllSamples { tol: s.tol }
+        } else {
+            Fidelity::OneSample { tol: s.tol }
+        }
+    }
+
     /// "instant", "one-sample" or "all-samples".
     pub fn name(self) -> &'static str {
         match self {
@@ -52,13 +63,27 @@ struct CachedNetwork {
     materials: Materials,
     model: BondModelKind,
     c0: f64,
-    net: BondNetwork,
+    net: Arc<BondNetwork>,
     stats: NetworkStats,
+}
+
+/// A built network and what its pictures need: [`Engine::network`].
+#[derive(Clone, Debug)]
+pub struct NetworkView {
+    /// The pack before cementation.
+    pub pack: Arc<Pack>,
+    /// Its neighbour list (gaps up to the default cap), for z(h) curves (Fig. 5a).
+    pub neighbors: Arc<NeighborList>,
+    /// The pruned bond network of the scenario.
+    pub network: Arc<BondNetwork>,
+    /// Its statistics (the `cempack network --json` keys).
+    pub stats: NetworkStats,
 }
 
 /// Everything cached for one pack (one sample of one source).
 struct PackEntry {
     pack: Arc<Pack>,
+    neighbors: Arc<NeighborList>,
     builder: NetworkBuilder,
     /// The last network: a move of c0 alone only rescales its angular stiffnesses
     /// ([`BondNetwork::set_c0`]); any other move rebuilds it (the builder keeps the
@@ -70,6 +95,42 @@ struct PackEntry {
     topology: Option<solver::topology::Topology>,
     /// Uncemented K0, G0 (Ẽ_g) keyed by the grain material (they depend on nothing else).
     uncemented: HashMap<(u64, u64), (f64, f64)>,
+}
+
+impl PackEntry {
+    /// The network of `sc` on this pack: the cached one when only c0 moved (its angular
+    /// stiffnesses rescaled, eq. 13) or nothing did, else a new build.
+    fn network_for(&mut self, sc: &Scenario) -> crate::Result<&CachedNetwork> {
+        let t_net = std::time::Instant::now();
+        match self.network.as_mut() {
+            Some(c)
+                if c.morphology == sc.morphology
+                    && c.materials == sc.materials
+                    && c.model == sc.model =>
+            {
+                if c.c0.to_bits() != sc.c0.to_bits() {
+                    Arc::make_mut(&mut c.net).set_c0(sc.c0);
+                    c.c0 = sc.c0;
+                }
+                c.stats.time_ms = t_net.elapsed().as_secs_f64() * 1e3;
+            }
+            _ => {
+                let model = sc.model.build();
+                let (net, stats) =
+                    self.builder
+                        .build(sc.morphology, &sc.materials, model.as_ref(), sc.c0)?;
+                self.network = Some(CachedNetwork {
+                    morphology: sc.morphology,
+                    materials: sc.materials,
+                    model: sc.model,
+                    c0: sc.c0,
+                    net: Arc::new(net),
+                    stats,
+                });
+            }
+        }
+        Ok(self.network.as_ref().expect("just set"))
+    }
 }
 
 /// A reusable evaluator: caches loaded packs, their neighbour lists and network topology,
@@ -87,7 +148,6 @@ pub struct Engine {
 
 impl Default for Engine {
     fn default() -> Self {
-        keep_freed_memory();
         Engine {
             packs: HashMap::new(),
             warm_history: solver::WARM_HISTORY,
@@ -147,7 +207,7 @@ impl Engine {
             Fidelity::OneSample { tol } | Fidelity::AllSamples { tol } => Some(tol),
         };
         if let Some(t) = tol {
-            solver::check_tol(t)?;
+            crate::catalogue::check("tol", t)?;
         }
         let mut values = Vec::new();
         let mut notes = Vec::new();
@@ -172,9 +232,9 @@ impl Engine {
         notes.sort();
         notes.dedup();
         let (mean, std) = if values.len() == 1 {
-            (values[0].clone(), serde_json::Map::new())
+            (values[0].clone(), Spread::default())
         } else {
-            solver::report::aggregate(&values)
+            report::aggregate(&values)
         };
         Ok(Report {
             values: mean,
@@ -189,14 +249,8 @@ impl Engine {
     }
 
     fn samples_of(&self, scenario: &Scenario, level: Fidelity) -> Vec<usize> {
-        let all = match scenario.source {
-            PackSource::State(s) => crate::assets::available_samples(s),
-            _ => vec![0],
-        };
-        let one = match scenario.samples {
-            Samples::One(k) => k,
-            Samples::All => all.first().copied().unwrap_or(0),
-        };
+        let all = scenario.source.available_samples();
+        let one = scenario.first_sample();
         match (level, scenario.samples) {
             (Fidelity::AllSamples { .. }, _) | (_, Samples::All) if !all.is_empty() => all,
             _ => vec![one],
@@ -206,13 +260,14 @@ impl Engine {
     fn entry(&mut self, source: &PackSource, sample: usize) -> crate::Result<&mut PackEntry> {
         let key = (format!("{source:?}"), sample);
         if !self.packs.contains_key(&key) {
-            let pack = crate::assets::source_pack(source, sample)?;
+            let pack = source.load(sample)?;
             let nl = NeighborList::build(&pack, DEFAULT_CAP)?;
             let builder = NetworkBuilder::new(&pack, &nl)?;
             self.packs.insert(
                 key.clone(),
                 PackEntry {
                     pack: Arc::new(pack),
+                    neighbors: Arc::new(nl),
                     builder,
                     network: None,
                     warm: None,
@@ -222,6 +277,23 @@ impl Engine {
             );
         }
         Ok(self.packs.get_mut(&key).expect("inserted"))
+    }
+
+    /// The network of `scenario` on sample `sample` of its source, with its pack, neighbour
+    /// list and statistics: what `cempack network`, the figures of the network (Figs. 5, 7,
+    /// 8) and the terminal application's pictures show. Built once and cached with the
+    /// pack: evaluating the same scenario afterwards (or before) does not rebuild it.
+    pub fn network(&mut self, scenario: &Scenario, sample: usize) -> crate::Result<NetworkView> {
+        scenario.validate()?;
+        let e = self.entry(&scenario.source, sample)?;
+        let (pack, neighbors) = (e.pack.clone(), e.neighbors.clone());
+        let c = e.network_for(scenario)?;
+        Ok(NetworkView {
+            pack,
+            neighbors,
+            network: c.net.clone(),
+            stats: c.stats.clone(),
+        })
     }
 
     fn one_sample(
@@ -235,36 +307,9 @@ impl Engine {
         let preconditioner = self.preconditioner;
         let threads = self.threads;
         let e = self.entry(&sc.source, sample)?;
-        let t_net = std::time::Instant::now();
-        match e.network.as_mut() {
-            Some(c)
-                if c.morphology == sc.morphology
-                    && c.materials == sc.materials
-                    && c.model == sc.model =>
-            {
-                if c.c0.to_bits() != sc.c0.to_bits() {
-                    c.net.set_c0(sc.c0);
-                    c.c0 = sc.c0;
-                }
-                c.stats.time_ms = t_net.elapsed().as_secs_f64() * 1e3;
-            }
-            _ => {
-                let model = sc.model.build();
-                let (net, stats) =
-                    e.builder
-                        .build(sc.morphology, &sc.materials, model.as_ref(), sc.c0)?;
-                e.network = Some(CachedNetwork {
-                    morphology: sc.morphology,
-                    materials: sc.materials,
-                    model: sc.model,
-                    c0: sc.c0,
-                    net,
-                    stats,
-                });
-            }
-        }
-        let cached = e.network.as_ref().expect("just set");
-        let (net, stats) = (&cached.net, &cached.stats);
+        let cached = e.network_for(sc)?;
+        let (net, stats) = (cached.net.clone(), cached.stats.clone());
+        let (net, stats) = (net.as_ref(), &stats);
         // Bond stiffnesses are in units of the *scenario's* Ẽ_g (bond_stiffness works with
         // Ẽ_g = 1 for `sc.materials`), so moduli convert with that Ẽ_g, not the pack's. The
         // pack keeps its geometry (contact radii from its own forces/overlaps); the Reuss
@@ -276,10 +321,7 @@ impl Engine {
         let pa = |m: f64| scales.modulus_pa(m);
         let mut notes = Vec::new();
         let mut v = SampleValues {
-            network: match serde_json::to_value(stats) {
-                Ok(serde_json::Value::Object(m)) => m,
-                _ => serde_json::Map::new(),
-            },
+            network: stats.clone().map_counts(Count::Exact),
             ..SampleValues::default()
         };
         estimates_into(&mut v, net, stats, sc, &mut notes, pa);
@@ -359,7 +401,7 @@ impl Engine {
             sc.materials.grain.density_kg_m3,
             sc.materials.cement.density_kg_m3,
         );
-        solver::report::derive(&mut v, density);
+        report::derive(&mut v, density);
         if stats.n_extrapolated > 0 {
             notes.push(format!(
                 "{} bonds lie outside the bond model's validity range (extrapolated)",
@@ -376,9 +418,10 @@ impl Engine {
 /// update and the next one page-faults it in again, zeroed: ≈ 3 ms of a 14 ms update
 /// (perf of `cargo bench --bench solver -- --update-loop-c0`: page faults and memset 25 %
 /// of the samples). Fixed thresholds (no trimming below 256 MiB; mmap only above 32 MiB, glibc's largest)
-/// keep those pages in the process; the peak heap is unchanged. Process-wide, set once,
-/// by the first engine; does nothing on other platforms.
-fn keep_freed_memory() {
+/// keep those pages in the process; the peak heap is unchanged. Process-wide, so the
+/// program opts in (the binary's `main`, the benchmarks), never a library call; does
+/// nothing on other platforms.
+pub fn keep_freed_memory() {
     #[cfg(all(target_os = "linux", target_env = "gnu"))]
     {
         static ONCE: std::sync::Once = std::sync::Once::new();
