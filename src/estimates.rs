@@ -1,6 +1,6 @@
 //! Analytic estimates of the moduli from network statistics (paper section 4;
-//! PHYSICS-NOTES §2, §5): the Voigt upper bounds K^V, G^V (eq. 19), the Reuss-type lower
-//! bound K^R (eqs. 20–21, corrected), the Dvorkin-Nur cemented-sand scheme
+//! docs/bond-model.md, docs/saturation.md): the Voigt upper bounds K^V, G^V (eq. 19), the
+//! Reuss-type lower bound K^R (eqs. 20–21, corrected), the Dvorkin-Nur cemented-sand scheme
 //! ([`dvorkin_nur`]) and wave velocities.
 //!
 //! Units: internal ([`crate::units`]: lengths in R, stiffnesses in Ẽ_g R, forces in Ẽ_g R²,
@@ -114,7 +114,7 @@ pub struct ReussContact {
 /// With N_c contacts, r ≈ 2R and N_c/V = z_c Φ·3/(8π R³) this is eq. (21),
 /// K^R = z_c Φ ⟨k_n⟩_c/(6π R Z̃), with Z̃ = (⟨k_n⟩_c/⟨F_N⟩²) ⟨(F_N²/k_n)[1 + (k_n/k_t)
 /// F_T²/F_N²]⟩ — the bracket of eq. (20) reads k_t/k_n in the transcription, which is not
-/// the complementary energy (PHYSICS-NOTES §2). Returns 0 if no contact carries force.
+/// the complementary energy (docs/bond-model.md, "Reading the paper"). Returns 0 if no contact carries force.
 pub fn reuss_bulk(volume: f64, contacts: &[ReussContact]) -> f64 {
     let (mut p3v, mut energy) = (0.0, 0.0);
     for c in contacts.iter().filter(|c| c.f_n > 0.0) {
@@ -171,7 +171,7 @@ pub fn reuss_network(net: &BondNetwork) -> f64 {
 }
 
 /// P- and S-wave velocities (m/s) of a medium with bulk and shear moduli (Pa) and density
-/// (kg/m³): Vp = √((K + 4G/3)/ρ), Vs = √(G/ρ) (PHYSICS-NOTES §5).
+/// (kg/m³): Vp = √((K + 4G/3)/ρ), Vs = √(G/ρ) (docs/saturation.md).
 pub fn velocities_m_s(bulk_pa: f64, shear_pa: f64, density_kg_m3: f64) -> (f64, f64) {
     (
         ((bulk_pa + 4.0 * shear_pa / 3.0) / density_kg_m3).sqrt(),
@@ -180,7 +180,7 @@ pub fn velocities_m_s(bulk_pa: f64, shear_pa: f64, density_kg_m3: f64) -> (f64, 
 }
 
 /// Dry density of the cemented pack, kg/m³: ρ = (1-φ₀) ρ_grain + S φ₀ ρ_cement
-/// (porosity φ₀ before cementation, saturation S; PHYSICS-NOTES §5).
+/// (porosity φ₀ before cementation, saturation S; docs/saturation.md).
 pub fn dry_density(porosity: f64, saturation: f64, grain_kg_m3: f64, cement_kg_m3: f64) -> f64 {
     (1.0 - porosity) * grain_kg_m3 + saturation * porosity * cement_kg_m3
 }

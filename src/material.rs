@@ -1,5 +1,5 @@
 //! Grain and cement materials and every derived modulus of the paper (section 2, eqs. 4–10;
-//! PHYSICS-NOTES §1).
+//! docs/bond-model.md, "Reading the paper").
 //!
 //! All moduli here are in Pa (SI, as at the edges); the dimensionless groups Λ_n, Λ_t, β_n,
 //! β_t are what the bond model consumes.
@@ -111,6 +111,15 @@ impl Cement {
     }
 }
 
+/// Poisson ratio ν_c of the paper's stiff cement, dimensionless.
+///
+/// Section 3.3 gives G_c = G_g = 26.9 GPa with Λ_n ≈ 0.52 and Λ_t(1−ν_g/2) ≈ 0.27. Eq. (9)
+/// gives Λ_t(1−ν_g/2) = (1−ν_g/2)/π = 0.2706 for any ν_c. Eq. (5) with G_c = G_g reads
+/// Λ_n = (1−ν_g) · 2(1−ν_c)/(1−2ν_c) / π, which is 0.52 for ν_c = 0.1251 (0.5199 at 0.125)
+/// and 0.78 for ν_c = ν_g = 0.3. So the paper's stiff cement has ν_c ≈ 0.125 (its β_n range
+/// 0.115–1.15 confirms it); docs/bond-model.md gives the derivation.
+pub const STIFF_CEMENT_POISSON: f64 = 0.125;
+
 /// A grain/cement pair: everything the bond model needs.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -133,16 +142,29 @@ impl Materials {
         cement: Cement::HYDRATE,
     };
 
-    /// Glass beads with "stiff" cement G_c = G_g, ν_c = 0.3 (section 3.3): Λ_n ≈ 0.52.
+    /// Glass beads with the paper's stiff cement (section 3.3, Fig. 14): G_c = G_g and
+    /// ν_c = [`STIFF_CEMENT_POISSON`], so that Λ_n ≈ 0.52 and Λ_t(1−ν_g/2) ≈ 0.27 as stated.
     pub fn stiff_cement() -> Materials {
-        Materials {
-            grain: Grain::GLASS,
-            cement: Cement {
-                shear_pa: Grain::GLASS.shear_pa(),
-                poisson: 0.3,
-                density_kg_m3: 2500.0,
-            },
-        }
+        Materials::HYDRATE.with_stiff_cement()
+    }
+
+    /// The same grain with the stiff cement of section 3.3: G_c = G_g of this grain,
+    /// ν_c = [`STIFF_CEMENT_POISSON`], the cement density unchanged. This is the cement of
+    /// the paper's reference K^rigid, G^rigid (Fig. 14): the bond model is run with it, the
+    /// rigid-punch laws (eqs. 7, 11) are not ([`crate::bond::rigid_punch`]).
+    pub fn with_stiff_cement(&self) -> Materials {
+        let mut m = *self;
+        m.cement.shear_pa = self.grain.shear_pa();
+        m.cement.poisson = STIFF_CEMENT_POISSON;
+        m
+    }
+
+    /// The variant G_c = G_g with ν_c = ν_g (Λ_t as the paper's, Λ_n ≈ 0.78 for glass
+    /// instead of its 0.52): shows how much the reference depends on ν_c.
+    pub fn with_stiff_cement_same_poisson(&self) -> Materials {
+        let mut m = self.with_stiff_cement();
+        m.cement.poisson = self.grain.poisson;
+        m
     }
 
     /// Validate both materials.
@@ -221,9 +243,9 @@ mod tests {
     use super::*;
 
     #[test]
-    fn hydrate_case_matches_physics_notes() {
+    fn hydrate_case_check_values() {
         let m = Materials::HYDRATE;
-        // PHYSICS-NOTES §1 check values, given to 5 digits.
+        // Check values of docs/bond-model.md, given to 5 digits.
         assert!((m.lambda_n() - 0.10283).abs() < 5e-5, "{}", m.lambda_n());
         assert!(
             (m.lambda_t_eff() - 0.035676).abs() < 5e-6,
@@ -242,20 +264,17 @@ mod tests {
 
     #[test]
     fn stiff_cement_against_section_3_3() {
-        // Section 3.3 states Λ_n ≈ 0.52 and Λ_t(1-ν_g/2) ≈ 0.27 for G_c = G_g. The tangential
-        // value follows from eq. (9); the normal one does not follow from eq. (5): with
-        // ν_c = 0.3 both Λ scale by G_g/G_c = 7.58 from the hydrate case (0.103 → 0.78),
-        // while 0.52 is 0.103 × 5.05. We keep eq. (5) and record the paper's number as
-        // inconsistent (docs/bond-model.md); β_n for stiff cement is therefore 0.077–0.77.
+        // Section 3.3: G_c = G_g, Λ_n ≈ 0.52, Λ_t(1-ν_g/2) ≈ 0.27, β_n 0.115–1.15, β_t
+        // 0.222–2.22 for α 0.06–0.6. ν_c = 0.125 reproduces all four; ν_c = ν_g does not.
         let m = Materials::stiff_cement();
-        assert!((m.lambda_n() - 0.78).abs() < 0.005, "{}", m.lambda_n());
-        assert!(
-            (m.lambda_t_eff() - 0.27).abs() < 0.005,
-            "{}",
-            m.lambda_t_eff()
-        );
-        let ratio = m.lambda_n() / Materials::HYDRATE.lambda_n();
-        assert!((ratio - m.cement.shear_pa / Cement::HYDRATE.shear_pa).abs() < 1e-9);
+        assert!((m.cement.shear_pa / m.grain.shear_pa() - 1.0).abs() < 1e-15);
+        assert!((m.lambda_n() - 0.52).abs() < 0.002, "{}", m.lambda_n());
+        assert!((m.lambda_t_eff() - 0.27).abs() < 0.002);
+        assert!((m.beta_n(0.06) - 0.115).abs() < 0.001 && (m.beta_n(0.6) - 1.15).abs() < 0.01);
+        assert!((m.beta_t(0.06) - 0.222).abs() < 0.001 && (m.beta_t(0.6) - 2.22).abs() < 0.01);
+        let v = Materials::HYDRATE.with_stiff_cement_same_poisson();
+        assert!((v.lambda_n() - 0.78).abs() < 0.005, "{}", v.lambda_n());
+        assert_eq!(v.lambda_t_eff(), m.lambda_t_eff());
     }
 
     #[test]

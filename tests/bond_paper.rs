@@ -12,22 +12,25 @@ fn hydrate_and_stiff_lambdas() {
     let h = Materials::HYDRATE;
     assert!((h.lambda_n() - 0.103).abs() < 5e-4);
     assert!((h.lambda_t_eff() - 0.0357).abs() < 5e-5);
-    // Stiff cement: Λ_t(1-ν_g/2) ≈ 0.27 as stated; Λ_n is 0.78 from eq. (5), not the
-    // paper's 0.52 (see src/material.rs and docs/bond-model.md).
+    // Stiff cement (G_c = G_g, ν_c = 0.125): Λ_t(1-ν_g/2) ≈ 0.27 and Λ_n ≈ 0.52 as stated;
+    // with ν_c = ν_g eq. (5) gives Λ_n 0.78 instead (src/material.rs, docs/bond-model.md).
     let s = Materials::stiff_cement();
     assert!((s.lambda_t_eff() - 0.27).abs() < 5e-3);
-    assert!((s.lambda_n() - 0.78).abs() < 5e-3);
+    assert!((s.lambda_n() - 0.52).abs() < 5e-3);
+    assert!((h.with_stiff_cement_same_poisson().lambda_n() - 0.78).abs() < 5e-3);
 }
 
 #[test]
 fn beta_ranges_of_section_3_3() {
-    // α from 0.06 to 0.6: β_n 0.58–5.8, β_t 1.68–16.8 (hydrate); β_t 0.222–2.22 (stiff).
+    // α from 0.06 to 0.6: β_n 0.58–5.8, β_t 1.68–16.8 (hydrate); β_n 0.115–1.15 and
+    // β_t 0.222–2.22 (stiff).
     let h = Materials::HYDRATE;
     for (a, bn, bt) in [(0.06, 0.58, 1.68), (0.6, 5.8, 16.8)] {
         assert!((h.beta_n(a) / bn - 1.0).abs() < 0.01, "{}", h.beta_n(a));
         assert!((h.beta_t(a) / bt - 1.0).abs() < 0.01, "{}", h.beta_t(a));
     }
     let s = Materials::stiff_cement();
+    assert!((s.beta_n(0.06) / 0.115 - 1.0).abs() < 0.01 && (s.beta_n(0.6) / 1.15 - 1.0).abs() < 0.01);
     assert!(
         (s.beta_t(0.06) / 0.222 - 1.0).abs() < 0.01 && (s.beta_t(0.6) / 2.22 - 1.0).abs() < 0.01
     );

@@ -185,7 +185,7 @@ fn every_figure_is_written_as_svg_png_and_csv() {
     // Its slab bridging rows carry the rigid-punch reference, which does not depend on the
     // bond model: equal to the fit rows' (state 4 is also Fig. 14's pack here, as the only
     // pack given).
-    let (kr, skr) = (col("bulk_rigid_pa"), col("slab.bulk_rigid_pa"));
+    let (kr, skr) = (col("bulk_rigid_punch_pa"), col("slab.bulk_rigid_punch_pa"));
     let bridging: Vec<&Vec<String>> = rows_g
         .iter()
         .filter(|r| r[cs].starts_with("bridging"))

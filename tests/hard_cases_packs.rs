@@ -266,16 +266,16 @@ fn very_stiff_cement_tends_to_the_rigid_punch_reference() {
             model,
             references: References {
                 uncemented: false,
-                rigid: true,
-                c0_sensitivity: false,
+                rigid_punch: true,
+                ..References::default()
             },
             ..Scenario::default()
         };
         s.materials.cement.shear_pa *= 1000.0;
         let r = timed(&format!("β → 0 (G_c × 1000), {} bonds", model.name()), &s);
         let v = &r.values;
-        let (k, kr) = (v.bulk_pa.unwrap(), v.bulk_rigid_pa.unwrap());
-        let (g, gr) = (v.shear_pa.unwrap(), v.shear_rigid_pa.unwrap());
+        let (k, kr) = (v.bulk_pa.unwrap(), v.bulk_rigid_punch_pa.unwrap());
+        let (g, gr) = (v.shear_pa.unwrap(), v.shear_rigid_punch_pa.unwrap());
         eprintln!(
             "{}: K/K^rigid {:.5}, G/G^rigid {:.5}",
             model.name(),

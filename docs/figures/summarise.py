@@ -317,10 +317,14 @@ def slab_tables(rows):
         ("Fig. 13 G/K (c0 1)", ("g_over_k",), ("slab.g_over_k",), "%.3f"),
         ("Fig. 13 G/K (c0 0)", ("c0_0.shear_pa", "c0_0.bulk_pa"),
          ("slab_c0_0.shear_pa", "slab_c0_0.bulk_pa"), "%.3f"),
-        ("Fig. 14 K/K^rigid", ("bulk_pa", "slab.bulk_rigid_pa"),
-         ("slab.bulk_pa", "slab.bulk_rigid_pa"), "%.3f"),
-        ("Fig. 14 G/G^rigid", ("shear_pa", "slab.shear_rigid_pa"),
-         ("slab.shear_pa", "slab.shear_rigid_pa"), "%.3f"),
+        ("Fig. 14 K/K^rigid (stiff cement)", ("bulk_pa", "bulk_stiff_cement_pa"),
+         ("slab.bulk_pa", "slab.bulk_stiff_cement_pa"), "%.3f"),
+        ("Fig. 14 G/G^rigid (stiff cement)", ("shear_pa", "shear_stiff_cement_pa"),
+         ("slab.shear_pa", "slab.shear_stiff_cement_pa"), "%.3f"),
+        ("Fig. 14 K/K^punch", ("bulk_pa", "slab.bulk_rigid_punch_pa"),
+         ("slab.bulk_pa", "slab.bulk_rigid_punch_pa"), "%.3f"),
+        ("Fig. 14 G/G^punch", ("shear_pa", "slab.shear_rigid_punch_pa"),
+         ("slab.shear_pa", "slab.shear_rigid_punch_pa"), "%.3f"),
         ("Fig. 15 K/K^V (c0 1)", ("k_over_kv",), ("slab.k_over_kv",), "%.3f"),
         ("Fig. 15 G/G^V (c0 1)", ("g_over_gv",), ("slab.g_over_gv",), "%.3f"),
         ("Fig. 16 G/G^V (c0 0)", ("c0_0.shear_pa", "shear_voigt_pa"),
@@ -411,19 +415,22 @@ def main():
     show("bridging h0 = 0: K^R/K", h00, lambda r: num(r, "kr_over_k"))
     show("all: G/K (c0 1)", rows, lambda r: num(r, "g_over_k"))
     show("all: G/K (c0 0)", rows, lambda r: ratio(r, "c0_0.shear_pa", "c0_0.bulk_pa"))
-    show("bridging: K/K^rigid", bridging, lambda r: ratio(r, "bulk_pa", "bulk_rigid_pa"))
-    show("bridging: G/G^rigid", bridging, lambda r: ratio(r, "shear_pa", "shear_rigid_pa"))
-    for p in packs:
-        pb = [r for r in bridging if r["pack"] == p and num(r, "bulk_rigid_pa") is not None]
-        if pb:
-            show("%s: K/K^rigid" % p, pb, lambda r: ratio(r, "bulk_pa", "bulk_rigid_pa"))
-            show("%s: G/G^rigid" % p, pb, lambda r: ratio(r, "shear_pa", "shear_rigid_pa"))
-    small = [r for r in bridging if r["value"] <= 0.2 and
-             r["series"] in ("bridging h0/d=0", "bridging h0/d=0.01")]
-    show("α ≤ 0.2, h0 ≤ 0.01 d: K/K^rigid", small,
-         lambda r: ratio(r, "bulk_pa", "bulk_rigid_pa"))
-    show("α ≤ 0.2, h0 ≤ 0.01 d: G/G^rigid", small,
-         lambda r: ratio(r, "shear_pa", "shear_rigid_pa"))
+    for ref, name in (("stiff_cement", "K^rigid (stiff cement)"), ("rigid_punch", "rigid punch")):
+        kk, gk = "bulk_%s_pa" % ref, "shear_%s_pa" % ref
+        fk = lambda r, kk=kk: ratio(r, "bulk_pa", kk)
+        fg = lambda r, gk=gk: ratio(r, "shear_pa", gk)
+        show("bridging: K over %s" % name, bridging, fk)
+        show("bridging: G over %s" % name, bridging, fg)
+        for p in packs:
+            pb = [r for r in bridging if r["pack"] == p and num(r, kk) is not None]
+            if pb:
+                show("%s: K over %s" % (p, name), pb, fk)
+                show("%s: G over %s" % (p, name), pb, fg)
+        for h0s, lab in ((("0", "0.01"), "h0 ≤ 0.01 d"), (("0", "0.01", "0.03"), "h0 ≤ 0.03 d")):
+            small = [r for r in bridging if r["value"] <= 0.2 and
+                     r["series"] in ["bridging h0/d=" + h for h in h0s]]
+            show("α ≤ 0.2, %s: K over %s" % (lab, name), small, fk)
+            show("α ≤ 0.2, %s: G over %s" % (lab, name), small, fg)
     show("coating: K_DN/K (C = z* of the network)", coating,
          lambda r: ratio(r, "bulk_dn_pa", "bulk_pa"))
     show("coating: G_DN/G (C = z* of the network)", coating,
@@ -471,22 +478,189 @@ def main():
     fig11_table(rows)
     fig18_table(rows)
     slab_tables(rows)
+    paper_claims(rows, os.path.dirname(os.path.abspath(sys.argv[1] if len(sys.argv) > 1
+                                                      else "docs/figures/grid.csv")))
+    bond_claims()
+
+
+# Pre-cementation pressure of each state (Tables 1, 2), Pa: κ = (Ẽ_g/P)^(2/3) of eq. (16).
+PRESSURE = {"state 1": 80e3, "state 2": 1e5, "state 3": 1e5, "state 4": 1e5, "state 5": 1e5,
+            "state 6": 1e3, "state 7": 1e6, "state 8": 1e7}
+E_TILDE = 70e9 / (1 - 0.3 ** 2)
+
+
+def b_eq18(r, pack):
+    """<b³>^(1/3)/R of eq. (18): κ^(-1/2) (3π/(zΦ))^(1/3) with z = z_c/(1 − x0), Φ of the row."""
+    kappa = (E_TILDE / PRESSURE[pack]) ** (2.0 / 3.0)
+    z = num(r, "z_c") / (1 - num(r, "x0"))
+    return kappa ** -0.5 * (3 * math.pi / (z * num(r, "phi"))) ** (1.0 / 3.0)
+
+
+def paper_claims(rows, directory):
+    """The numbers behind the claims of the verdict table that no figure table prints."""
+    packs = sorted({r["pack"] for r in rows})
+    bridging = [r for r in rows if r["series"].startswith("bridging")]
+    coating = [r for r in rows if r["series"] == "coating"]
+    g1 = lambda r: ratio(r, "shear_pa", "c0_0.shear_pa")
+    print()
+    print("Claims (each line is cited by its label in REPRODUCTION.md):")
+    print()
+    print("| quantity | grid points | min (where) | max (where) |")
+    print("|---|---|---|---|")
+    h00 = [r for r in bridging if r["series"] == "bridging h0/d=0"]
+    for p in packs:
+        pr = [r for r in h00 if r["pack"] == p]
+        show("%s, h0 0: K^R/K" % p, pr, lambda r: num(r, "kr_over_k"))
+        show("%s, h0 0: K/K^V" % p, pr, lambda r: num(r, "k_over_kv"))
+        show("%s, h0 0: Z_eff = K^V/K^R" % p, pr,
+             lambda r: 1 / (num(r, "kr_over_k") * num(r, "k_over_kv"))
+             if num(r, "kr_over_k") and num(r, "k_over_kv") else None)
+    show("z* ≥ 5.5: G1/G0", [r for r in rows if (num(r, "z_star") or 0) >= 5.5], g1)
+    show("bridging α < 0.1: G1/G0", [r for r in bridging if r["value"] < 0.1], g1)
+    show("z* < 5.5, α ≥ 0.1: G1/G0", [r for r in bridging if (num(r, "z_star") or 9) < 5.5
+                                      and r["value"] >= 0.1], g1)
+    show("all: ν* (c0 1)", rows, lambda r: num(r, "poisson"))
+    show("coating: S0/S − 1", coating, lambda r: ratio(r, "saturation_appendix_b", "saturation")
+         - 1 if ratio(r, "saturation_appendix_b", "saturation") else None, "%.4f")
+    for d in sorted({r["value"] for r in coating}):
+        show("coating Δ/R = %g: S0/S − 1" % d, [r for r in coating if r["value"] == d],
+             lambda r: ratio(r, "saturation_appendix_b", "saturation") - 1, "%.4f")
+    big = [r for r in bridging if (num(r, "saturation") or 0) > 1e-3]
+    show("bridging (S > 1e-3): (B.4)/S − 1", big,
+         lambda r: ratio(r, "saturation_appendix_b", "saturation") - 1, "%.3f")
+
+    def second_term(r):
+        """Ratio of the second term of (B.4) to its first: 2m/(m+1) (z_d/z) h0 R/a²."""
+        m, z, zc = num(r, "power_law_m"), num(r, "z_unpruned"), num(r, "z_c")
+        h0 = float(r["series"].split("=")[1]) * 2
+        if None in (m, z, zc) or h0 == 0:
+            return None
+        return 2 * m / (m + 1) * (z - zc) / z * h0 / r["value"] ** 2
+
+    gap = [r for r in bridging if r["series"] != "bridging h0/d=0"]
+    show("bridging h0 > 0: (B.4) second/first term", gap, second_term, "%.3f")
+    pts = groups(gap, second_term)
+    if pts:
+        print("(B.4) second/first term over %d grid points: > 0.1 at %d, > 1 at %d" % (
+            len(pts), sum(1 for t in pts if t[0] > 0.1), sum(1 for t in pts if t[0] > 1)))
+    print()
+    for key, name in (("kn_r2_ratio", "k_n"), ("kt_r2_ratio", "k_t")):
+        v = [abs(num(r, key) - 1) for r in rows if num(r, key) is not None]
+        if v:
+            print("<%s r²>/(4R² <%s>) − 1: largest |…| %.1f %% (%d rows)" % (
+                name, name, 100 * max(v), len(v)))
+    su = [(num(r, "saturation") / num(r, "saturation_union") - 1, num(r, "saturation_union_error")
+           / num(r, "saturation_union"), r) for r in bridging
+          if num(r, "saturation_union") and num(r, "saturation_union_error") is not None]
+    if su:
+        for a in sorted({r["value"] for _, _, r in su}):
+            v = [(x, e, r) for x, e, r in su if r["value"] == a]
+            hi = max(v, key=lambda t: t[0])
+            print("saturation over saturation_union − 1 at α %g: %.2f–%.2f %% (%d rows; "
+                  "largest at %s); largest relative MC error %.1e" % (
+                      a, 100 * min(x for x, _, _ in v), 100 * hi[0], len(v), where(hi[2]),
+                      max(e for _, e, _ in v)))
+    deltas = sorted({r["value"] for r in coating})
+    if deltas:
+        a0 = [math.sqrt(2 * d + d * d) for d in (deltas[0], deltas[-1])]
+        print("coating a0 = √(2Δ + Δ²) (eq. 15) from %.4f R (Δ %g R) to %.3f R (Δ %g R)" % (
+            a0[0], deltas[0], a0[1], deltas[-1]))
+    bs = {}
+    for r in h00:
+        if r["value"] == 0.06 and r["pack"] in PRESSURE and num(r, "z_c") is not None:
+            bs.setdefault(r["pack"], []).append((b_eq18(r, r["pack"]), num(r, "k_over_k0"), r))
+    for p, v in sorted(bs.items()):
+        b = mean_std([x for x, _, _ in v])[0]
+        k = mean_std([y for _, y, _ in v if y is not None])[0]
+        print("%s: <b³>^(1/3)/R (eq. 18) %.4f; at α 0.06, h0 0: a/b = %.2f, K/K0 = %.2f "
+              "(n = %d)" % (p, b, 0.06 / b, k, len(v)))
+    if bs:
+        allb = [mean_std([x for x, _, _ in v])[0] for v in bs.values()]
+        print("eq. (18) over the states: <b³>^(1/3)/R from %.3f to %.3f" % (min(allb), max(allb)))
+    f5 = fig_csv(directory, "fig5")
+    z = defaultdict(dict)
+    for pnl, sr, x, y, _ in f5:
+        if pnl.startswith("(a)"):
+            z[sr][round(x, 6)] = y
+    for a, b in (("state 3", "state 4"), ("state 3", "state 5")):
+        if a in z and b in z:
+            hs = sorted(set(z[a]) & set(z[b]))
+            cross = next((h for h in hs if h > 0 and z[a][h] >= z[b][h]), None)
+            print("Fig. 5: z(%s) ≥ z(%s) from h0/d = %s on (grid step %.3f d)" % (
+                a, b, "%.3f" % cross if cross is not None else "never", hs[1] - hs[0]))
+    dn_variants(rows)
+
+
+def dn_variants(rows):
+    """Coating, Dvorkin-Nur with the paper's S0 (default keys) against the exact-S variant."""
+    coating = [r for r in rows if r["series"] == "coating"]
+    for p in ("state 4", "state 3"):
+        pc = [r for r in coating if r["pack"] == p and num(r, "bulk_dn_exact_s_pa") is not None]
+        if not pc:
+            continue
+        d = max(r["value"] for r in pc)
+        at = [r for r in pc if r["value"] == d]
+        m = lambda k: mean_std([num(r, k) for r in at])[0] * 1e-9
+        print("%s, Δ %g R: DN (C = z) K %.3f GPa with S0 (a0, eq. 15), %.3f with exact S; "
+              "G %.3f, %.3f (n = %d)" % (p, d, m("bulk_dn_pa"), m("bulk_dn_exact_s_pa"),
+                                         m("shear_dn_pa"), m("shear_dn_exact_s_pa"), len(at)))
+
+
+def bond_claims():
+    """Section 3.3 and Appendix A numbers from `cempack bond --json` (skipped without it)."""
+    stiff = ["--cement-g", repr(70e9 / 2.6), "--cement-nu", "0.125"]
+    same_nu = ["--cement-g", repr(70e9 / 2.6), "--cement-nu", "0.3"]
+    cases = [
+        ("hydrate α 0.06", ["--alpha", "0.06", "--gamma", "0"]),
+        ("hydrate α 0.6", ["--alpha", "0.6", "--gamma", "0"]),
+        ("hydrate α 0.6 slab", ["--alpha", "0.6", "--gamma", "0", "--model", "slab"]),
+        ("hydrate α 0.6, b/a 0.5", ["--alpha", "0.6", "--delta", "0.5"]),
+        ("hydrate α 0.6, b/a 0.5 slab", ["--alpha", "0.6", "--delta", "0.5", "--model", "slab"]),
+        ("hydrate α 0.6, h_m 0.01 d", ["--alpha", "0.6", "--gamma", "0.05556"]),
+        ("hydrate α 0.6, h_m 0.01 d slab", ["--alpha", "0.6", "--gamma", "0.05556",
+                                            "--model", "slab"]),
+        ("hydrate α 0.6, h_m 0.1 d", ["--alpha", "0.6", "--gamma", "0.5556"]),
+        ("hydrate α 0.6, h_m 0.1 d slab", ["--alpha", "0.6", "--gamma", "0.5556",
+                                           "--model", "slab"]),
+        ("rigid limit α 1e-6", ["--alpha", "1e-6", "--delta", "0"]),
+        ("rigid limit α 1e-6 slab", ["--alpha", "1e-6", "--delta", "0", "--model", "slab"]),
+        ("stiff α 0.06", ["--alpha", "0.06", "--gamma", "0"] + stiff),
+        ("stiff α 0.6", ["--alpha", "0.6", "--gamma", "0"] + stiff),
+        ("stiff α 0.6 slab", ["--alpha", "0.6", "--gamma", "0", "--model", "slab"] + stiff),
+        ("stiff ν_c = ν_g α 0.06", ["--alpha", "0.06", "--gamma", "0"] + same_nu),
+        ("stiff ν_c = ν_g α 0.6", ["--alpha", "0.6", "--gamma", "0"] + same_nu),
+    ]
+    print()
+    print("Bond level (`cempack bond --json` with the arguments named):")
+    for label, args in cases:
+        try:
+            o = json.loads(subprocess.run([CEMPACK, "bond"] + args + ["--json"],
+                                          capture_output=True, text=True, check=True).stdout)
+        except (OSError, subprocess.CalledProcessError, ValueError) as e:
+            print("bond claims skipped (%s: %s)" % (CEMPACK, e))
+            return
+        print("[bond] %s (%s): Λ_n %.5f, Λ_t(1−ν_g/2) %.6f, β_n %.4f, β_t %.4f, k_n/k_n^R %.4f "
+              "(%+.1f %%), k_t/k_t^R %.4f, k_t/k_n %.4f" % (
+                  label, " ".join(args), o["lambda_n"], o["lambda_t_eff"], o["beta_n"],
+                  o["beta_t"], o["kn_over_knr"], 100 * (o["kn_over_knr"] - 1), o["kt_over_ktr"],
+                  o["kt_over_kn"]))
 
 
 def dn_bonds(rows):
     """Section 4.3: Dvorkin-Nur's bond stiffnesses against our mean ones, coating rows.
     Equating DN's K, G with eq. (19) gives k_n^DN = pi R M_c S_n and k_t^DN = pi R G_c S_tau
-    (PHYSICS-NOTES section 5); S_n, S_tau come from `cempack dn --json` at the row's porosity,
-    z* and saturation (scheme 2). Hydrate cement, glass grains (the grid's materials)."""
+    (docs/saturation.md); S_n, S_tau come from `cempack dn --eq15 --json` at the row's
+    porosity, z* and S0 (scheme 2 as the paper applies it). Hydrate cement, glass grains."""
     gc, nuc, eg = 3.55e9, 0.3, 70e9 / (1 - 0.3 ** 2)
     mc = 2 * (1 - nuc) / (1 - 2 * nuc) * gc
     out = []
     for r in rows:
         if r["series"] != "coating":
             continue
+        # The paper's route (S read as S0, a0 from eq. 15), as the grid's DN values.
         args = [CEMPACK, "dn", "--porosity", repr(1 - r["phi"]), "--coordination",
-                repr(r["z_star"]), "--saturation", repr(r["saturation"]), "--scheme", "2",
-                "--json"]
+                repr(r["z_star"]), "--saturation", repr(r["saturation_appendix_b"]),
+                "--scheme", "2", "--eq15", "--json"]
         try:
             o = json.loads(subprocess.run(args, capture_output=True, text=True,
                                           check=True).stdout)

@@ -18,7 +18,7 @@ pub const G2_BETA_MAX: f64 = 35.0;
 pub const C1T_CONST: f64 = 0.9705;
 /// Coefficient of γ^0.0910 in c₁ᵗ (eq. A.4). The transcription prints 0.7682; that value
 /// breaks the rigid-punch limit (g₁ → 1 as β → 0 for every γ, as c₁ⁿ does) and makes k_t
-/// jump by 40 % as γ leaves 0. A dropped zero: 0.07682 (PHYSICS-NOTES §2).
+/// jump by 40 % as γ leaves 0. A dropped zero: 0.07682 (docs/bond-model.md, "Reading the paper").
 pub const C1T_GAMMA_COEF: f64 = 0.07682;
 
 /// γ^p = exp(p ln γ) for p > 0 from `ln_g` = ln γ (−∞ for γ = 0 gives 0^p = 0).
@@ -147,7 +147,7 @@ mod tests {
 
     #[test]
     fn rigid_limit_for_every_gamma() {
-        // PHYSICS-NOTES §2: g₁ → ~1 as β → 0 for γ in [0, 750]; fits are good to a few %.
+        // docs/bond-model.md: g₁ → ~1 as β → 0 for γ in [0, 750]; fits are good to a few %.
         for &g in &[0.0, 1e-3, 0.1, 1.0, 10.0, 100.0, 750.0] {
             let n = 1.0 / g1_normal(0.0, g);
             let t = 1.0 / g1_tangential(0.0, g);
@@ -172,7 +172,7 @@ mod tests {
     fn thirty_percent_below_rigid_at_alpha_06_touching() {
         // Section 3.3: k_n about 30 % below k_n^R at α = 0.6 for barely touching grains.
         // g₁(γ = 0) gives 32 %; g₂(δ = 0), which should describe the same bond, gives 37 %
-        // (the two fit families disagree, PHYSICS-NOTES §2).
+        // (the two fit families disagree, docs/bond-model.md).
         let m = crate::material::Materials::HYDRATE;
         let r = FitModel
             .normal_ratio(m.beta_n(0.6), Shape::Gamma(0.0))

@@ -1,4 +1,4 @@
-//! Stiffness of one cement bond (paper section 2, Appendix A; PHYSICS-NOTES §2–§4).
+//! Stiffness of one cement bond (paper section 2, Appendix A; docs/bond-model.md).
 //!
 //! A bond of radius `a` (in R) joins two grains either at a precompressed contact of Hertz
 //! radius `b` or across a surface gap `h_m`. Its normal and tangential stiffnesses are the
@@ -37,7 +37,7 @@ pub enum Shape {
 impl Shape {
     /// The shape number of `geometry` for a bond of radius `a` (in R).
     ///
-    /// A contact with b ≥ a is already bonded over radius b (PHYSICS-NOTES §3): it is
+    /// A contact with b ≥ a is already bonded over radius b (docs/bond-model.md, "Reading the paper"): it is
     /// δ = 1 (a rigid punch of radius b); [`effective_radius`] gives that radius.
     pub fn of(geometry: BondGeometry, a: f64) -> Shape {
         match geometry {
@@ -48,7 +48,7 @@ impl Shape {
 }
 
 /// Radius over which a bond acts, in R: `a`, or `b` for a contact whose Hertz radius
-/// already exceeds the cement radius (PHYSICS-NOTES §3: treated as δ = 1 with a := b).
+/// already exceeds the cement radius (docs/bond-model.md: treated as δ = 1 with a := b).
 pub fn effective_radius(geometry: BondGeometry, a: f64) -> f64 {
     match geometry {
         BondGeometry::Contact { b } if b > a => b,
@@ -176,19 +176,39 @@ pub fn bond_stiffness(
     }
 }
 
+/// Rigid-punch stiffnesses of a bond acting over radius `a` (in R) between grains of
+/// `materials`, internal units: k_n^R = Ẽ_g a (eq. 7), k_t^R = E*_g a (eq. 11), and the
+/// angular stiffnesses of eq. (13) on them, k_r = c0 a² k_n^R, k_p = c0 a² k_t^R.
+///
+/// This is the limit β → 0 of every [`BondModel`] (a cement that does not deform), not the
+/// paper's stiff-cement reference of Fig. 14, which runs the bond model with a cement as
+/// stiff as the grain ([`Materials::with_stiff_cement`]); docs/bond-model.md compares them.
+pub fn rigid_punch(materials: &Materials, a: f64, c0: f64) -> BondStiffness {
+    let kn = a;
+    let kt = materials.e_star_over_e_tilde() * a;
+    BondStiffness {
+        a,
+        kn,
+        kt,
+        kr: c0 * a * a * kn,
+        kp: c0 * a * a * kt,
+        extrapolated: false,
+    }
+}
+
 /// Rigid-limit angular coefficient c0 = (4-2ν_g)/3 implied by eq. (12), dimensionless.
 pub fn c0_rigid(nu_g: f64) -> f64 {
     (4.0 - 2.0 * nu_g) / 3.0
 }
 
 /// Contact radius b (in R) of two identical Hertz spheres pressed by normal force `f_n`
-/// (in Ẽ_g R²): b = (3 F_N R / (4 Ẽ_g))^(1/3) (PHYSICS-NOTES §1).
+/// (in Ẽ_g R²): b = (3 F_N R / (4 Ẽ_g))^(1/3) (docs/bond-model.md, "Reading the paper").
 pub fn hertz_radius_from_force(f_n: f64) -> f64 {
     (0.75 * f_n.max(0.0)).cbrt()
 }
 
 /// Contact radius b (in R) of two identical spheres with overlap `h` (in R):
-/// b = sqrt(R h / 2) (PHYSICS-NOTES §1).
+/// b = sqrt(R h / 2) (docs/bond-model.md, "Reading the paper").
 pub fn hertz_radius_from_overlap(h: f64) -> f64 {
     (0.5 * h.max(0.0)).sqrt()
 }
@@ -233,6 +253,21 @@ mod tests {
         let b1 = hertz_radius_from_force(f);
         let b2 = hertz_radius_from_overlap(h);
         assert!((b1 - b2).abs() < 1e-12 * b2.max(1.0), "{b1} {b2}");
+    }
+
+    #[test]
+    fn rigid_punch_is_the_small_beta_limit_of_the_fit() {
+        // G_c × 10⁴: β_n ≈ 2e-5 at α = 0.2, so the fit's correction is within its β → 0 error.
+        let mut m = Materials::HYDRATE;
+        m.cement.shear_pa *= 1e4;
+        let g = BondGeometry::Contact { b: 0.0 };
+        let r = rigid_punch(&m, 0.2, 1.0);
+        let f = bond_stiffness(&fit::FitModel, &m, 0.2, g, 1.0);
+        assert_eq!((r.kn, r.a), (0.2, 0.2));
+        assert!((r.kt / r.kn - m.grain.rigid_kt_over_kn()).abs() < 1e-12);
+        assert!((r.kr - 0.04 * r.kn).abs() < 1e-15 && (r.kp - 0.04 * r.kt).abs() < 1e-15);
+        assert!((f.kn / r.kn - 1.0).abs() < 0.03, "{}", f.kn / r.kn);
+        assert!((f.kt / r.kt - 1.0).abs() < 0.03, "{}", f.kt / r.kt);
     }
 
     #[test]

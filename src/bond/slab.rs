@@ -1,4 +1,4 @@
-//! The bond problem of section 4 (stage i) solved numerically (PHYSICS-NOTES §4).
+//! The bond problem of section 4 (stage i) solved numerically (docs/bond-model.md).
 //!
 //! # The equation
 //! A thin cement slab (one strain component, assumption ii) of local thickness h(r) joins two

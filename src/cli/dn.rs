@@ -1,8 +1,8 @@
 //! `cempack dn`: the Dvorkin-Nur cemented-sand moduli (PHYSICS-NOTES §5).
 
 use super::bond::MaterialArgs;
-use crate::error::Result;
-use crate::estimates::dvorkin_nur::{DnScheme, dvorkin_nur};
+use crate::error::{Error, Result};
+use crate::estimates::dvorkin_nur::{DnScheme, dn_coating_delta, dvorkin_nur, dvorkin_nur_at_alpha};
 use crate::estimates::{dry_density, velocities_m_s};
 use clap::Args;
 
@@ -21,6 +21,10 @@ pub struct DnArgs {
     /// 1: cement at contacts; 2: cement coating the grains.
     #[arg(long, default_value_t = 2)]
     pub scheme: u32,
+    /// Scheme 2 as the paper applies it (Appendix B, end): read the saturation as S₀ of
+    /// eq. (B.6), invert it for the layer Δ and take α = a₀ of eq. (15).
+    #[arg(long)]
+    pub eq15: bool,
     #[command(flatten)]
     pub materials: MaterialArgs,
     /// Print one JSON object instead of a table.
@@ -32,6 +36,10 @@ pub struct DnArgs {
 #[derive(Debug, Clone, serde::Serialize)]
 pub struct DnReport {
     pub scheme: u32,
+    /// How the saturation was read: "S" (scheme's own α from S) or "S0" (`--eq15`).
+    pub dn_saturation: String,
+    /// Coating layer Δ/R from S = S₀ (`--eq15` only).
+    pub delta: Option<f64>,
     pub alpha: f64,
     pub bulk_pa: f64,
     pub shear_pa: f64,
@@ -48,13 +56,24 @@ pub struct DnReport {
 pub fn compute(args: &DnArgs) -> Result<DnReport> {
     let scheme = DnScheme::from_number(args.scheme)?;
     let m = args.materials.materials()?;
-    let r = dvorkin_nur(
-        &m,
-        scheme,
-        args.porosity,
-        args.coordination,
-        args.saturation,
-    )?;
+    let (r, delta) = if args.eq15 {
+        if scheme != DnScheme::Coating {
+            return Err(Error::param("eq15", args.scheme, "needs --scheme 2 (coating)"));
+        }
+        let d = dn_coating_delta(1.0 - args.porosity, args.saturation)?;
+        let a0 = crate::bond::coating_radius_contact(d);
+        let r = dvorkin_nur_at_alpha(&m, args.porosity, args.coordination, a0)?;
+        (r, Some(d))
+    } else {
+        let r = dvorkin_nur(
+            &m,
+            scheme,
+            args.porosity,
+            args.coordination,
+            args.saturation,
+        )?;
+        (r, None)
+    };
     let rho = dry_density(
         args.porosity,
         args.saturation,
@@ -64,6 +83,8 @@ pub fn compute(args: &DnArgs) -> Result<DnReport> {
     let (vp, vs) = velocities_m_s(r.bulk_pa, r.shear_pa, rho);
     Ok(DnReport {
         scheme: args.scheme,
+        dn_saturation: if args.eq15 { "S0" } else { "S" }.into(),
+        delta,
         alpha: r.alpha,
         bulk_pa: r.bulk_pa,
         shear_pa: r.shear_pa,
@@ -85,6 +106,8 @@ pub fn run(args: DnArgs) -> Result<()> {
     }
     let rows = [
         ("scheme", format!("{}", r.scheme)),
+        ("saturation read as", r.dn_saturation.clone()),
+        ("Δ/R (from S₀)", r.delta.map_or("—".into(), |d| format!("{d:.6}"))),
         ("α = a/R", format!("{:.6}", r.alpha)),
         ("Λ_n", format!("{:.6}", r.lambda_n)),
         ("Λ_τ", format!("{:.6}", r.lambda_tau)),

@@ -74,9 +74,18 @@ pub struct SolveArgs {
     /// Estimates only (network statistics, Voigt, Reuss, Dvorkin-Nur): no solve.
     #[arg(long)]
     pub instant: bool,
-    /// Also compute the stiff-cement (rigid-punch) reference.
+    /// Also compute the stiff-cement reference of Fig. 14 (the same bond model with
+    /// G_c = G_g, ν_c = 0.125): keys bulk_stiff_cement_pa, shear_stiff_cement_pa.
     #[arg(long)]
     pub rigid: bool,
+    /// Also compute the rigid-punch reference (eqs. 7, 11): keys bulk_rigid_punch_pa,
+    /// shear_rigid_punch_pa (and their deprecated aliases bulk_rigid_pa, shear_rigid_pa).
+    #[arg(long)]
+    pub rigid_punch: bool,
+    /// Also compute the union saturation (overlapping bridges counted once): keys
+    /// saturation_union, saturation_union_error.
+    #[arg(long)]
+    pub saturation_union: bool,
     /// Also compute the c0 sensitivity K1/K0c, G1/G0c.
     #[arg(long)]
     pub c0_sensitivity: bool,
@@ -148,6 +157,8 @@ pub fn scenario_of(a: &SolveArgs) -> Result<Scenario> {
         s.tol = v;
     }
     s.references.rigid |= a.rigid;
+    s.references.rigid_punch |= a.rigid_punch;
+    s.references.saturation_union |= a.saturation_union;
     s.references.c0_sensitivity |= a.c0_sensitivity;
     if a.no_uncemented {
         s.references.uncemented = false;
@@ -262,11 +273,24 @@ fn print_report(s: &Scenario, r: &Report) {
         ratio(v.k_over_k0),
         ratio(v.g_over_g0)
     );
-    if v.bulk_rigid_pa.is_some() {
+    if v.bulk_stiff_cement_pa.is_some() {
         println!(
-            "rigid bonds: K = {}, G = {}",
-            gpa(v.bulk_rigid_pa),
-            gpa(v.shear_rigid_pa)
+            "stiff cement (G_c = G_g): K = {}, G = {}",
+            gpa(v.bulk_stiff_cement_pa),
+            gpa(v.shear_stiff_cement_pa)
+        );
+    }
+    if v.bulk_rigid_punch_pa.is_some() {
+        println!(
+            "rigid punch (eqs. 7, 11): K = {}, G = {}",
+            gpa(v.bulk_rigid_punch_pa),
+            gpa(v.shear_rigid_punch_pa)
+        );
+    }
+    if let Some(su) = v.saturation_union {
+        println!(
+            "saturation, overlaps counted once: {su:.4} ± {:.1e}",
+            v.saturation_union_error.unwrap_or(0.0)
         );
     }
     if v.k1_over_k0c.is_some() {

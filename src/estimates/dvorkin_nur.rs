@@ -1,5 +1,6 @@
-//! The Dvorkin-Nur cemented-sand scheme (Geophysics 61(5), 1996), exactly as written in
-//! PHYSICS-NOTES §5 (the paper's section 4.3 discusses it). SI in and out: moduli in Pa.
+//! The Dvorkin-Nur cemented-sand scheme (Geophysics 61(5), 1996), as written in
+//! docs/saturation.md, "The Dvorkin-Nur scheme" (the paper's section 4.3 discusses it).
+//! SI in and out: moduli in Pa.
 
 use crate::error::{Error, Result};
 use crate::material::Materials;
@@ -90,7 +91,8 @@ pub fn dn_normal_stiffness(materials: &Materials, alpha: f64) -> f64 {
 }
 
 /// The Dvorkin-Nur moduli for porosity φ₀ ∈ (0, 1) before cementation, coordination C > 0
-/// and saturation S ∈ [0, 1]. Parameters are checked (names as on the command line).
+/// and saturation S ∈ [0, 1], α from S by `scheme`. Parameters are checked (names as on the
+/// command line).
 pub fn dvorkin_nur(
     materials: &Materials,
     scheme: DnScheme,
@@ -98,17 +100,31 @@ pub fn dvorkin_nur(
     coordination: f64,
     saturation: f64,
 ) -> Result<DnResult> {
-    materials.validate()?;
-    if !(porosity > 0.0 && porosity < 1.0) {
-        return Err(Error::param("porosity", porosity, "must lie in (0, 1)"));
-    }
-    if !(coordination > 0.0 && coordination.is_finite()) {
-        return Err(Error::param("coordination", coordination, "must be > 0"));
-    }
     if !(0.0..=1.0).contains(&saturation) {
         return Err(Error::param("saturation", saturation, "must lie in [0, 1]"));
     }
+    check_porosity(porosity)?;
     let alpha = dn_alpha(scheme, porosity, coordination, saturation);
+    dvorkin_nur_at_alpha(materials, porosity, coordination, alpha)
+}
+
+/// The Dvorkin-Nur moduli at a given bond radius α = a/R (dimensionless, > 0) instead of
+/// one inverted from the saturation: for coating the paper's choice is α = a₀ of eq. (15)
+/// with S ≈ S₀ (Appendix B, end), [`dn_coating_alpha`]. Other parameters as [`dvorkin_nur`].
+pub fn dvorkin_nur_at_alpha(
+    materials: &Materials,
+    porosity: f64,
+    coordination: f64,
+    alpha: f64,
+) -> Result<DnResult> {
+    materials.validate()?;
+    check_porosity(porosity)?;
+    if !(coordination > 0.0 && coordination.is_finite()) {
+        return Err(Error::param("coordination", coordination, "must be > 0"));
+    }
+    if !(alpha.is_finite() && alpha >= 0.0) {
+        return Err(Error::param("alpha", alpha, "must be a finite number ≥ 0"));
+    }
     let lambda_n = materials.lambda_n();
     let lambda_tau = materials.lambda_t();
     let s_n = dn_sn(materials, alpha);
@@ -126,4 +142,68 @@ pub fn dvorkin_nur(
         bulk_pa,
         shear_pa,
     })
+}
+
+/// The paper's coating inputs of the Dvorkin-Nur scheme for a layer Δ (in R) on a pack of
+/// solid fraction Φ: (S₀ of eq. B.6, α = a₀ = √(2Δ + Δ²) of eq. 15), both dimensionless.
+pub fn dn_coating_alpha(phi: f64, delta: f64) -> (f64, f64) {
+    (
+        crate::network::saturation::appendix_b_coating(phi, delta),
+        crate::bond::coating_radius_contact(delta),
+    )
+}
+
+/// The coating layer Δ (in R) whose S₀ of eq. (B.6) is `s0` on a pack of solid fraction Φ:
+/// (1 + Δ)³ = 1 + S₀ (1 − Φ)/Φ. Checks S₀ ∈ [0, 1] and Φ ∈ (0, 1).
+pub fn dn_coating_delta(phi: f64, s0: f64) -> Result<f64> {
+    check_porosity(1.0 - phi)?;
+    if !(0.0..=1.0).contains(&s0) {
+        return Err(Error::param("saturation", s0, "must lie in [0, 1]"));
+    }
+    Ok((1.0 + s0 * (1.0 - phi) / phi).cbrt() - 1.0)
+}
+
+fn check_porosity(porosity: f64) -> Result<()> {
+    if porosity > 0.0 && porosity < 1.0 {
+        Ok(())
+    } else {
+        Err(Error::param("porosity", porosity, "must lie in (0, 1)"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn scheme_2_alpha_is_eq_15_to_leading_order() {
+        // With S = S₀, scheme 2's α² = (2/3)(3Δ + 3Δ² + Δ³) against eq. (15)'s 2Δ + Δ².
+        let phi = 0.627;
+        for delta in [1e-3, 0.01, 0.055] {
+            let (s0, a0) = dn_coating_alpha(phi, delta);
+            let a = dn_alpha(DnScheme::Coating, 1.0 - phi, 6.0, s0);
+            let want = (2.0 * delta + 2.0 * delta * delta + 2.0 * delta.powi(3) / 3.0).sqrt();
+            assert!((a - want).abs() < 1e-12, "{a} {want}");
+            assert!(a >= a0 && a / a0 - 1.0 < 0.6 * delta, "Δ {delta}: {a} vs {a0}");
+        }
+    }
+
+    #[test]
+    fn coating_delta_inverts_s0() {
+        let phi = 0.634;
+        for delta in [1e-3, 0.02, 0.055] {
+            let (s0, _) = dn_coating_alpha(phi, delta);
+            assert!((dn_coating_delta(phi, s0).unwrap() - delta).abs() < 1e-12);
+        }
+        assert!(dn_coating_delta(phi, 1.5).is_err());
+    }
+
+    #[test]
+    fn given_alpha_matches_the_saturation_route() {
+        let m = Materials::HYDRATE;
+        let r = dvorkin_nur(&m, DnScheme::Coating, 0.37, 7.8, 0.2).unwrap();
+        let q = dvorkin_nur_at_alpha(&m, 0.37, 7.8, r.alpha).unwrap();
+        assert_eq!(r, q);
+        assert!(dvorkin_nur_at_alpha(&m, 0.37, 7.8, f64::NAN).is_err());
+    }
 }

@@ -1,7 +1,7 @@
 //! Single-bond figures (no pack needed): Fig. 3 (k_n/k_n^R vs β_n) and Fig. 6 (k_t/k_n vs
 //! a/d). Both show the Appendix A fit (lines) and the slab model of section 4 (markers).
 
-use super::plot::{Figure, Panel, Series};
+use super::plot::{Figure, LegendEntry, Panel, Series};
 use crate::bond::{BondGeometry, BondModel, BondModelKind, Shape, bond_stiffness};
 use crate::material::Materials;
 
@@ -69,10 +69,26 @@ pub fn fig3(n_slab: usize) -> Figure {
                 .push(Series::markers("", curve(slab.as_ref(), &sb, Shape::Gamma(g))).colored(k));
         }
     }
+    // One key per panel: the colours mean b/a in (a) and h_m R/a² in (b).
+    let key = |head: &str, vals: &[f64]| {
+        let mut v = vec![LegendEntry::heading(head)];
+        v.extend(vals.iter().enumerate().map(|(k, x)| LegendEntry {
+            label: format!("{x}"),
+            color: Some(k),
+            shape: None,
+            line: true,
+        }));
+        v
+    };
+    let mut legend = key("(a) colour = b/a:", &B_OVER_A);
+    legend.extend(key("(b) colour = h_m R/a²:", &GAMMA));
     Figure {
         id: "fig3".into(),
-        caption: "Fig. 3 — lines: Appendix A fit; dots: slab model (section 4). No pack.".into(),
+        caption: "Fig. 3 — lines: Appendix A fit; dots: slab model (section 4), same colour \
+                  = same b/a (a) or h_m R/a² (b). No pack."
+            .into(),
         panels: vec![pa, pb],
+        legend,
         ..Figure::default()
     }
 }

@@ -59,7 +59,8 @@ pub fn series_values(quick: bool) -> Vec<(Kind, Vec<f64>)> {
     let h0s: &[f64] = if quick {
         &[0.01]
     } else {
-        &[0.0, 0.01, 0.05, 0.1]
+        // The paper's: h0 ≤ 0.03 d (Fig. 14's claim) and beyond 0.1 d (Fig. 10's remark).
+        &[0.0, 0.01, 0.03, 0.05, 0.1, 0.15]
     };
     let deltas: Vec<f64> = if quick {
         vec![0.01, 0.03]
@@ -133,7 +134,9 @@ fn scenario(set: &PackSet, sample: usize, m: Morphology, c0: f64, rigid: bool) -
         references: References {
             uncemented: c0 == 1.0,
             rigid,
+            rigid_punch: rigid,
             c0_sensitivity: false,
+            saturation_union: c0 == 1.0,
         },
         ..Scenario::default()
     }

@@ -6,7 +6,8 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 
 /// One legend line: a colour swatch (line and/or marker) and its text. `color: None` draws
-/// black (used for "marker = family" entries).
+/// black (used for "marker = family" entries). An entry with no colour, no marker and no
+/// line is a heading: it starts a new legend row and prints its text only.
 #[derive(Clone, Debug, Default)]
 pub struct LegendEntry {
     pub label: String,
@@ -18,7 +19,7 @@ pub struct LegendEntry {
 /// Width and height of one panel, px.
 pub const PANEL_W: u32 = 560;
 pub const PANEL_H: u32 = 440;
-const LEGEND_COL_W: u32 = 200;
+const LEGEND_COL_W: u32 = 186;
 const LEGEND_ROW_H: u32 = 18;
 const CAPTION_LINE_H: u32 = 17;
 /// Caption characters per px of width (DejaVu Sans 13 px averages about 7 px a character).
@@ -32,25 +33,53 @@ impl Figure {
     }
 
     /// The legend entries to draw (explicit or from the labelled series, first style wins).
+    /// A figure of several panels whose legend has no heading gets one saying that the
+    /// legend holds for every panel.
     pub fn legend_entries(&self) -> Vec<LegendEntry> {
-        if !self.legend.is_empty() {
-            return self.legend.clone();
-        }
-        let mut v: Vec<LegendEntry> = Vec::new();
-        for p in &self.panels {
-            for (k, s) in p.series.iter().enumerate() {
-                if s.label.is_empty() || v.iter().any(|e| e.label == s.label) {
-                    continue;
+        let mut v: Vec<LegendEntry> = if !self.legend.is_empty() {
+            self.legend.clone()
+        } else {
+            let mut v: Vec<LegendEntry> = Vec::new();
+            for p in &self.panels {
+                for (k, s) in p.series.iter().enumerate() {
+                    if s.label.is_empty() || v.iter().any(|e| e.label == s.label) {
+                        continue;
+                    }
+                    v.push(LegendEntry {
+                        label: s.label.clone(),
+                        color: Some(s.color.unwrap_or(k)),
+                        shape: s.markers.then_some(s.shape),
+                        line: !s.markers || s.joined,
+                    });
                 }
-                v.push(LegendEntry {
-                    label: s.label.clone(),
-                    color: Some(s.color.unwrap_or(k)),
-                    shape: s.markers.then_some(s.shape),
-                    line: !s.markers || s.joined,
-                });
             }
+            v
+        };
+        if self.panels.len() > 1 && !v.is_empty() && !v.iter().any(LegendEntry::is_heading) {
+            v.insert(0, LegendEntry::heading("all panels:"));
         }
         v
+    }
+
+    /// Legend cells (entry, column, row): rows of `LEGEND_COL_W`-wide columns across the
+    /// figure width `w`; a heading starts a new row, and so does the first black (marker)
+    /// entry after coloured ones, so that colours and markers read as separate keys.
+    pub(super) fn legend_cells(&self, w: u32) -> Vec<(LegendEntry, usize, usize)> {
+        let per_row = (w / LEGEND_COL_W).max(1) as usize;
+        let (mut col, mut row) = (0usize, 0usize);
+        let mut out = Vec::new();
+        let mut prev_coloured = false;
+        for e in self.legend_entries() {
+            let new_group = e.is_heading() || (prev_coloured && e.color.is_none());
+            if (new_group && col > 0) || col == per_row {
+                col = 0;
+                row += 1;
+            }
+            prev_coloured = e.color.is_some();
+            out.push((e, col, row));
+            col += 1;
+        }
+        out
     }
 
     pub(super) fn caption_lines(&self, width: u32) -> Vec<String> {
@@ -76,12 +105,10 @@ impl Figure {
     pub fn layout(&self) -> (u32, u32, u32, u32) {
         let (cols, rows) = self.grid();
         let w = PANEL_W * cols;
-        let per_row = (w / LEGEND_COL_W).max(1) as usize;
-        let n = self.legend_entries().len();
-        let legend_h = if n == 0 {
-            0
-        } else {
-            n.div_ceil(per_row) as u32 * LEGEND_ROW_H + 8
+        let cells = self.legend_cells(w);
+        let legend_h = match cells.last() {
+            None => 0,
+            Some(&(_, _, row)) => (row as u32 + 1) * LEGEND_ROW_H + 8,
         };
         let cap_h = self.caption_lines(w).len().max(1) as u32 * CAPTION_LINE_H + 10;
         (w, PANEL_H * rows, legend_h, cap_h)
@@ -102,17 +129,20 @@ pub(super) fn draw_caption<DB: DrawingBackend>(
     Ok(())
 }
 
-/// The legend entries in rows of `LEGEND_COL_W`-wide columns (`w`: figure width, px).
+/// The legend cells of [`Figure::legend_cells`] (`w`: figure width, px).
 pub(super) fn draw_legend<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     fig: &Figure,
     w: u32,
 ) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    let per_row = (w / LEGEND_COL_W).max(1) as usize;
     let font = TextStyle::from(("sans-serif", 12).into_font()).color(&BLACK);
-    for (i, en) in fig.legend_entries().iter().enumerate() {
-        let x = 10 + (i % per_row) as i32 * LEGEND_COL_W as i32;
-        let y = 4 + (i / per_row) as i32 * LEGEND_ROW_H as i32 + LEGEND_ROW_H as i32 / 2;
+    for (en, col, row) in fig.legend_cells(w) {
+        let x = 10 + col as i32 * LEGEND_COL_W as i32;
+        let y = 4 + row as i32 * LEGEND_ROW_H as i32 + LEGEND_ROW_H as i32 / 2;
+        if en.is_heading() {
+            area.draw_text(&en.label, &font, (x, y - 7))?;
+            continue;
+        }
         let c = color_of(en.color);
         if en.line {
             area.draw(&PathElement::new(
@@ -126,4 +156,18 @@ pub(super) fn draw_legend<DB: DrawingBackend>(
         area.draw_text(&en.label, &font, (x + 28, y - 7))?;
     }
     Ok(())
+}
+
+impl LegendEntry {
+    /// A heading: text only, on a new legend row.
+    pub fn heading(label: impl Into<String>) -> LegendEntry {
+        LegendEntry {
+            label: label.into(),
+            ..LegendEntry::default()
+        }
+    }
+    /// True for a heading (no colour, marker or line).
+    pub fn is_heading(&self) -> bool {
+        self.color.is_none() && self.shape.is_none() && !self.line
+    }
 }

@@ -116,23 +116,99 @@ pub const HYDRATE: &str = "hydrate cement (G_c 3.55 GPa, ν_c 0.3)";
 /// The caption's common part.
 pub const CAP: &str = "hydrate cement (G_c 3.55 GPa, ν_c 0.3), Appendix A fit bonds";
 
-/// Fig. 9: K1/K0 and G1/G0 (c0 = 1 over c0 = 0) vs z*.
-pub fn fig9(fams: &[&Family], quick: bool) -> super::plot::Figure {
+/// Largest a/d of the colour scale of Fig. 9 (the grid's largest α = 0.6).
+pub const AD_SCALE_MAX: f64 = 0.3;
+
+/// a/d of a grid point: α/2 for bridging, a₀/d = √(2Δ + Δ²)/2 (eq. 15) for coating.
+pub fn a_over_d(kind: Kind, value: f64) -> f64 {
+    match kind {
+        Kind::Bridging { .. } => value / 2.0,
+        Kind::Coating => crate::bond::coating_radius_contact(value) / 2.0,
+    }
+}
+
+/// One single-point series per grid point of `fams`, coloured by a/d on the continuous
+/// scale and marked by pack (as the paper's Fig. 9: colour = a/d).
+pub fn points_by_ad(fams: &[&Family], fx: Fx, fy: Fx) -> Vec<Series> {
+    let mut out = Vec::new();
+    for f in fams {
+        let s = series(f, fx, fy, false);
+        let kept: Vec<usize> = (0..f.points.len())
+            .filter(|&i| {
+                let ok = |g: Fx| f.points[i].iter().all(|p| g(p).is_finite());
+                !f.points[i].is_empty() && ok(fx) && ok(fy)
+            })
+            .collect();
+        for (k, &i) in kept.iter().enumerate() {
+            let ad = a_over_d(f.kind, f.values[i]);
+            out.push(Series {
+                label: String::new(),
+                points: vec![s.points[k]],
+                err: s.err.as_ref().map(|e| vec![e[k]]),
+                markers: true,
+                joined: false,
+                shape: Marker::nth(f.color),
+                color: Some(super::plot::scale_index(ad / AD_SCALE_MAX)),
+            });
+        }
+    }
+    out
+}
+
+/// Legend of [`points_by_ad`]: the a/d colour scale at the grid's α, then one marker per pack.
+pub fn legend_by_ad(fams: &[&Family]) -> Vec<LegendEntry> {
+    let mut v = vec![LegendEntry::heading("all panels, colour a/d:")];
+    for ad in [0.03, 0.05, 0.1, 0.15, 0.225, 0.3] {
+        v.push(LegendEntry {
+            label: format!("{ad}"),
+            color: Some(super::plot::scale_index(ad / AD_SCALE_MAX)),
+            shape: Some(Marker::Circle),
+            line: false,
+        });
+    }
+    v.push(LegendEntry::heading("marker:"));
+    let mut packs: Vec<(usize, usize, String)> = fams
+        .iter()
+        .map(|f| (f.pack, f.color, f.pack_label.clone()))
+        .collect();
+    packs.sort_by_key(|p| p.0);
+    packs.dedup_by_key(|p| p.0);
+    for (_, c, l) in packs {
+        v.push(LegendEntry {
+            label: l,
+            color: None,
+            shape: Some(Marker::nth(c)),
+            line: false,
+        });
+    }
+    v
+}
+
+/// Fig. 9: K1/K0 and G1/G0 (c0 = 1 over c0 = 0) vs z*, coloured by a/d as in the paper.
+pub fn fig9(fams: &[&Family], _quick: bool) -> super::plot::Figure {
     let zs = b("z_star");
     let k = ratio(b("bulk_pa"), z0("bulk_pa"));
     let g = ratio(b("shear_pa"), z0("shear_pa"));
+    let pan = |t: &str, y: &str, fy: Fx| Panel {
+        title: t.into(),
+        x_label: "z*".into(),
+        y_label: y.into(),
+        series: points_by_ad(fams, &zs, fy),
+        log_x: false,
+    };
     super::plot::Figure {
         id: "fig9".into(),
         caption: format!(
             "Fig. 9 — {CAP}; K1, G1 with c0 = 1, K0, G0 with c0 = 0 on the same network. \
-             At fixed z* (one pack, one bridging h0) α grows from bottom to top."
+             Colour: a/d (bridging α/2; coating a₀/d of eq. 15); marker: pack. Every bridging \
+             h0 and the coating series are drawn; z* separates them."
         ),
         panels: vec![
-            panel("(a) bulk", "z*", "K1 / K0", fams, &zs, &k, false),
-            panel("(b) shear", "z*", "G1 / G0", fams, &zs, &g, false),
+            pan("(a) bulk", "K1 / K0", &k),
+            pan("(b) shear", "G1 / G0", &g),
         ],
         cols: 0,
-        legend: legend(fams, quick),
+        legend: legend_by_ad(fams),
     }
 }
 
@@ -170,12 +246,16 @@ pub fn fig13(fams: &[&Family], quick: bool) -> super::plot::Figure {
     }
 }
 
-/// Fig. 14: K/K^rigid and G/G^rigid vs a/d, bridging, on `fams` (the packs with the rigid
-/// reference); `note` names the packs used.
+/// Fig. 14: K/K^rigid and G/G^rigid vs a/d, bridging, on `fams` (the packs with the
+/// references); `note` names the packs used. Top row: the paper's reference, the same bond
+/// model with the stiff cement (G_c = G_g, ν_c = 0.125); bottom row: the rigid-punch laws
+/// (eqs. 7, 11) as the second reference.
 pub fn fig14(fams: &[&Family], quick: bool, note: &str) -> super::plot::Figure {
     let ad = |p: &Point| p.value / 2.0;
-    let k = ratio(b("bulk_pa"), b("bulk_rigid_pa"));
-    let g = ratio(b("shear_pa"), b("shear_rigid_pa"));
+    let k = ratio(b("bulk_pa"), b("bulk_stiff_cement_pa"));
+    let g = ratio(b("shear_pa"), b("shear_stiff_cement_pa"));
+    let kp = ratio(b("bulk_pa"), b("bulk_rigid_punch_pa"));
+    let gp = ratio(b("shear_pa"), b("shear_rigid_punch_pa"));
     let br: Vec<&Family> = fams
         .iter()
         .copied()
@@ -184,14 +264,18 @@ pub fn fig14(fams: &[&Family], quick: bool, note: &str) -> super::plot::Figure {
     super::plot::Figure {
         id: "fig14".into(),
         caption: format!(
-            "Fig. 14 — {CAP}, c0 = 1, bridging; K^rigid, G^rigid: the same network with \
-             rigid-punch bonds k_n = Ẽ_g a, k_t = E*_g a (eqs. 7, 11). {note}"
+            "Fig. 14 — {CAP}, c0 = 1, bridging. (a), (b): K^rigid, G^rigid as in the paper, \
+             the same network and fit bonds with a cement as stiff as the grain (G_c = G_g = \
+             26.9 GPa, ν_c = 0.125: Λ_n = 0.52, Λ_t(1 − ν_g/2) = 0.27). (c), (d): the \
+             rigid-punch laws k_n = Ẽ_g a, k_t = E*_g a (eqs. 7, 11) instead. {note}"
         ),
         panels: vec![
-            panel("(a) bulk", "a / d", "K / K^rigid", &br, &ad, &k, true),
-            panel("(b) shear", "a / d", "G / G^rigid", &br, &ad, &g, true),
+            panel("(a) bulk, stiff cement", "a / d", "K / K^rigid", &br, &ad, &k, true),
+            panel("(b) shear, stiff cement", "a / d", "G / G^rigid", &br, &ad, &g, true),
+            panel("(c) bulk, rigid punch", "a / d", "K / K^punch", &br, &ad, &kp, true),
+            panel("(d) shear, rigid punch", "a / d", "G / G^punch", &br, &ad, &gp, true),
         ],
-        cols: 0,
+        cols: 2,
         legend: legend(&br, quick),
     }
 }
@@ -239,7 +323,9 @@ pub fn fig17(fams: &[&Family], quick: bool) -> super::plot::Figure {
         id: "fig17".into(),
         caption: format!(
             "Fig. 17 — {CAP}, c0 = 1; Reuss K^R from the pre-cementation forces (eq. 20 with \
-             the bracket [1 + (k_n/k_t) F_T²/F_N²], PHYSICS-NOTES §2)."
+             the bracket [1 + (k_n/k_t) F_T²/F_N²], docs/bond-model.md). Along one pack's \
+             markers z* grows with h0 (bonding range), not with the initial state: the trend \
+             with z* is the effect of h0, K^R staying that of the contact network."
         ),
         panels: vec![panel(
             "Reuss / numerical",

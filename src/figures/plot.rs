@@ -31,10 +31,14 @@ pub enum Marker {
     Triangle,
     Diamond,
     Cross,
+    /// Outlined versions of the first three.
+    CircleOpen,
+    SquareOpen,
+    TriangleOpen,
 }
 
 impl Marker {
-    /// The k-th shape, cycling.
+    /// The k-th shape, cycling over the eight.
     pub fn nth(k: usize) -> Marker {
         [
             Marker::Circle,
@@ -42,8 +46,37 @@ impl Marker {
             Marker::Triangle,
             Marker::Diamond,
             Marker::Cross,
-        ][k % 5]
+            Marker::CircleOpen,
+            Marker::SquareOpen,
+            Marker::TriangleOpen,
+        ][k % 8]
     }
+}
+
+/// First palette index of the continuous colour scale: `SCALE + k` for k in 0..=100 is the
+/// point k/100 of a viridis-like scale (dark blue → green → yellow), for colour-coded values.
+pub const SCALE: usize = 100;
+
+/// The palette index of the value `t` ∈ [0, 1] on the continuous scale.
+pub fn scale_index(t: f64) -> usize {
+    SCALE + (100.0 * t.clamp(0.0, 1.0)).round() as usize
+}
+
+fn scale_rgb(t: f64) -> (u8, u8, u8) {
+    // Five stops of viridis, linearly interpolated.
+    const STOPS: [(f64, f64, f64); 5] = [
+        (68.0, 1.0, 84.0),
+        (59.0, 82.0, 139.0),
+        (33.0, 145.0, 140.0),
+        (94.0, 201.0, 98.0),
+        (253.0, 231.0, 37.0),
+    ];
+    let x = t.clamp(0.0, 1.0) * 4.0;
+    let k = (x.floor() as usize).min(3);
+    let f = x - k as f64;
+    let (a, b) = (STOPS[k], STOPS[k + 1]);
+    let mix = |p: f64, q: f64| (p + (q - p) * f).round() as u8;
+    (mix(a.0, b.0), mix(a.1, b.1), mix(a.2, b.2))
 }
 
 /// One curve: points (x, y), optional symmetric error bars (same unit as y).
@@ -194,6 +227,10 @@ const PALETTE: [(u8, u8, u8); 10] = [
 
 pub(super) fn color_of(k: Option<usize>) -> RGBAColor {
     match k {
+        Some(k) if k >= SCALE => {
+            let (r, g, b) = scale_rgb((k - SCALE) as f64 / 100.0);
+            RGBColor(r, g, b).to_rgba()
+        }
         Some(k) => {
             let (r, g, b) = PALETTE[k % PALETTE.len()];
             RGBColor(r, g, b).to_rgba()
@@ -245,6 +282,12 @@ pub(super) fn draw_marker<DB: DrawingBackend>(
             c.filled(),
         )),
         Marker::Cross => area.draw(&Cross::new(p, 4, c.stroke_width(2))),
+        Marker::CircleOpen => area.draw(&Circle::new(p, 4, c.stroke_width(2))),
+        Marker::SquareOpen => area.draw(&Rectangle::new(
+            [(x - 3, y - 3), (x + 3, y + 3)],
+            c.stroke_width(2),
+        )),
+        Marker::TriangleOpen => area.draw(&TriangleMarker::new(p, 5, c.stroke_width(2))),
     }
 }
 
@@ -323,6 +366,21 @@ fn draw_panel<DB: DrawingBackend>(
                 Marker::Cross => {
                     let cs = color.stroke_width(2);
                     chart.draw_series(pts.iter().map(|&q| Cross::new(q, 4, cs)))?;
+                }
+                Marker::CircleOpen => {
+                    let cs = color.stroke_width(2);
+                    chart.draw_series(pts.iter().map(|&q| Circle::new(q, 4, cs)))?;
+                }
+                Marker::SquareOpen => {
+                    let cs = color.stroke_width(2);
+                    chart
+                        .draw_series(pts.iter().map(|&q| {
+                            EmptyElement::at(q) + Rectangle::new([(-3, -3), (3, 3)], cs)
+                        }))?;
+                }
+                Marker::TriangleOpen => {
+                    let cs = color.stroke_width(2);
+                    chart.draw_series(pts.iter().map(|&q| TriangleMarker::new(q, 5, cs)))?;
                 }
             }
         }

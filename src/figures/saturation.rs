@@ -1,13 +1,15 @@
 //! Moduli against cement saturation S: Fig. 10 (state 4, bridging per h0 and coating),
 //! Fig. 11 (states 6, 2, 7, 8, bridging per h0) and Fig. 18 (coating on states 4 and 3
-//! against the Dvorkin-Nur scheme, PHYSICS-NOTES §5). S is the exact cement volume over the
-//! pore volume (network `saturation`). K and G in GPa.
+//! against the Dvorkin-Nur scheme, docs/saturation.md). S is the pairwise cement volume over
+//! the pore volume (network `saturation`, as the paper's Appendix B). K and G in GPa.
 
 use super::grid::{Family, Kind, Point, get};
 use super::mean_std;
 use super::moduli::{CAP, HYDRATE, b, legend, panel, sl};
 use super::plot::{Figure, LegendEntry, Marker, Panel, Series};
-use crate::estimates::dvorkin_nur::{DnScheme, dvorkin_nur};
+use crate::bond::coating_radius_contact;
+use crate::estimates::dvorkin_nur::dvorkin_nur_at_alpha;
+use crate::network::saturation::appendix_b_coating;
 use crate::material::Materials;
 
 fn gpa(key: &'static str) -> impl Fn(&Point) -> f64 {
@@ -141,6 +143,21 @@ pub fn fig11(fams: &[&Family], quick: bool, note: &str) -> Figure {
     }
 }
 
+/// Points of each Dvorkin-Nur line of Fig. 18 (quadratic in Δ: dense at small S).
+pub const DN_LINE_POINTS: usize = 200;
+
+/// Linear interpolation in sorted (x, y) points, constant outside them.
+fn interpolate(pts: &[(f64, f64)], x: f64) -> f64 {
+    match pts.iter().position(|p| p.0 >= x) {
+        None => pts.last().map_or(1.0, |p| p.1),
+        Some(0) => pts[0].1,
+        Some(k) => {
+            let ((x0, y0), (x1, y1)) = (pts[k - 1], pts[k]);
+            y0 + (y1 - y0) * (x - x0) / (x1 - x0)
+        }
+    }
+}
+
 /// Mean over samples of `f` at grid point `i` of `fam`.
 fn mean_at(fam: &Family, i: usize, f: &dyn Fn(&Point) -> f64) -> f64 {
     let v: Vec<f64> = fam.points[i].iter().map(f).collect();
@@ -163,14 +180,26 @@ pub fn fig18(fams: &[&Family], note: &str) -> Figure {
         });
         let zmax = mean_at(fam, n - 1, &b("z_star"));
         let phi = mean_at(fam, 0, &b("phi"));
-        let smax = mean_at(fam, n - 1, &b("saturation"));
-        let s_grid: Vec<f64> = (1..=40).map(|k| smax * 1.05 * k as f64 / 40.0).collect();
+        // The paper's DN for coating (Appendix B, end): a₀ of eq. (15) from Δ, S ≈ S₀. The
+        // lines run over a fine Δ grid and are drawn at the exact S of that Δ (S/S₀
+        // interpolated between the grid's Δ, as the data points are drawn at the exact S).
+        let s_over_s0: Vec<(f64, f64)> = (0..n)
+            .map(|i| {
+                let r = mean_at(fam, i, &|p| {
+                    get(&p.base, "saturation") / get(&p.base, "saturation_appendix_b")
+                });
+                (fam.values[i], r)
+            })
+            .collect();
+        let dmax = fam.values[n - 1];
         let dn_line = |z: f64, shear: bool| -> Vec<(f64, f64)> {
-            s_grid
-                .iter()
-                .filter_map(|&s| {
-                    let d = dvorkin_nur(&m, DnScheme::Coating, 1.0 - phi, z, s.min(1.0)).ok()?;
-                    Some((s, 1e-9 * if shear { d.shear_pa } else { d.bulk_pa }))
+            (1..=DN_LINE_POINTS)
+                .filter_map(|k| {
+                    let d = dmax * (k as f64 / DN_LINE_POINTS as f64).powi(2);
+                    let s = appendix_b_coating(phi, d) * interpolate(&s_over_s0, d);
+                    let a0 = coating_radius_contact(d);
+                    let r = dvorkin_nur_at_alpha(&m, 1.0 - phi, z, a0).ok()?;
+                    Some((s, 1e-9 * if shear { r.shear_pa } else { r.bulk_pa }))
                 })
                 .collect()
         };
@@ -233,8 +262,9 @@ pub fn fig18(fams: &[&Family], note: &str) -> Figure {
     Figure {
         id: "fig18".into(),
         caption: format!(
-            "Fig. 18 — grain coating, {CAP}, c0 = 1, against Dvorkin-Nur (1996) scheme 2 with \
-             porosity 1 − Φ of the pack; z_min = z_c/(1 − x0), z_max = z* at the largest Δ \
+            "Fig. 18 — grain coating, {CAP}, c0 = 1, against Dvorkin-Nur (1996) with porosity \
+             1 − Φ of the pack and, as in the paper, S ≈ S₀ with the bond radius a₀ of eq. (15); \
+             data and lines at the exact S. z_min = z_c/(1 − x0), z_max = z* at the largest Δ \
              (values in the panel titles). {note}"
         ),
         panels,

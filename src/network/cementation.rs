@@ -1,5 +1,5 @@
 //! Cementation: from a pack and its neighbour list to a pruned [`BondNetwork`]
-//! (PHYSICS-NOTES §3; paper sections 2.6, 3.2).
+//! (docs/bond-model.md, "Reading the paper"; paper sections 2.6, 3.2).
 //!
 //! * Bridging (α, h0): every pair with surface gap h < h0 gets a cylinder of radius a = αR;
 //!   contacts (h ≤ 0, or listed in the pack) always do. A contact whose Hertz radius
@@ -60,6 +60,17 @@ struct Geometry {
     saturation: f64,
     saturation_b: f64,
     saturation_b_direct: Option<f64>,
+}
+
+/// The saturation with overlapping bridges counted once ([`NetworkBuilder::saturation_union`]).
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize)]
+pub struct UnionSaturation {
+    /// Union cement volume / pore volume, dimensionless.
+    pub saturation: f64,
+    /// Its Monte Carlo standard error, dimensionless.
+    pub std_error: f64,
+    /// Bridges sampled (those that may meet another).
+    pub n_sampled: usize,
 }
 
 /// Builds networks on one pack, caching topology between calls.
@@ -241,6 +252,40 @@ impl NetworkBuilder {
             time_ms: t0.elapsed().as_secs_f64() * 1e3,
         };
         Ok((net, stats))
+    }
+
+    /// Saturation of the last built morphology with overlapping cement counted once
+    /// ([`sat::union_volume`]; bridging: every bridge before pruning, as `saturation`).
+    /// Coating's pairwise value is already exact below Δ = 0.155 R ([`MAX_DELTA`]) and is
+    /// returned as it is. None before the first build.
+    pub fn saturation_union(&self) -> Option<UnionSaturation> {
+        let g = self.geometry.as_ref()?;
+        let pore = sat::pore_volume(self.n_grains, self.cell);
+        let Morphology::Bridging { alpha, .. } = g.morphology else {
+            return Some(UnionSaturation {
+                saturation: g.saturation,
+                std_error: 0.0,
+                n_sampled: 0,
+            });
+        };
+        let bridges: Vec<sat::Bridge> = self.cands[..g.n_unpruned]
+            .iter()
+            .map(|c| sat::Bridge {
+                i: c.i,
+                j: c.j,
+                branch: c.branch,
+                volume: match c.b {
+                    Some(b) => sat::contact_bridge_volume(alpha, c.r, b),
+                    None => sat::bridge_volume(alpha, c.r),
+                },
+            })
+            .collect();
+        let u = sat::union_volume(self.n_grains, &bridges, alpha);
+        Some(UnionSaturation {
+            saturation: u.volume / pore,
+            std_error: u.std_error / pore,
+            n_sampled: u.n_sampled,
+        })
     }
 
     /// Bonding range in R and validated parameters of `m`.

@@ -1,4 +1,4 @@
-//! Removal of rattlers and islands (paper section 3.2; PHYSICS-NOTES §3).
+//! Removal of rattlers and islands (paper section 3.2; docs/bond-model.md).
 //!
 //! Rule: repeatedly remove every grain with fewer than 2 bonds (a grain held by one bond
 //! cannot carry load), then keep only the largest connected cluster (an "island" of

@@ -7,7 +7,7 @@ use crate::material::Materials;
 use crate::pack::Pack;
 
 /// The uncemented reference: force-carrying contacts (F_N > 0) of `pack`, pruned, with
-/// Hertz-Mindlin stiffnesses k_n = Ẽ_g b, k_t = E*_g b (PHYSICS-NOTES §1), k_r = k_p = 0;
+/// Hertz-Mindlin stiffnesses k_n = Ẽ_g b, k_t = E*_g b (docs/bond-model.md), k_r = k_p = 0;
 /// in internal units k_n = b, k_t = (E*_g/Ẽ_g) b, and `a` = b.
 pub fn contact_network(pack: &Pack, materials: &Materials) -> BondNetwork {
     let force: Vec<_> = pack.contacts.iter().filter(|c| c.f_n > 0.0).collect();

@@ -330,14 +330,24 @@ impl Engine {
                 v.shear_uncemented_pa = Some(pa(g0));
             }
             if sc.references.rigid {
-                let ratio = sc.materials.e_star_over_e_tilde();
+                // Fig. 14's reference: the same bond model with the stiff cement.
+                let stiff = sc.materials.with_stiff_cement();
+                let model = sc.model.build();
+                let (sn, _) = e.builder.build(sc.morphology, &stiff, model.as_ref(), sc.c0)?;
+                let s = solver::solve(&sn, &opts, None, cancel)?;
+                v.bulk_stiff_cement_pa = Some(pa(s.iso.bulk));
+                v.shear_stiff_cement_pa = Some(pa(s.iso.shear));
+            }
+            if sc.references.rigid_punch {
                 let rigid = restiffen(net, |b| {
-                    let (kn, kt) = (b.a, ratio * b.a);
-                    (kn, kt, sc.c0 * b.a * b.a * kn, sc.c0 * b.a * b.a * kt)
+                    let r = crate::bond::rigid_punch(&sc.materials, b.a, sc.c0);
+                    (r.kn, r.kt, r.kr, r.kp)
                 });
                 let s = solver::solve(&rigid, &opts, None, cancel)?;
-                v.bulk_rigid_pa = Some(pa(s.iso.bulk));
-                v.shear_rigid_pa = Some(pa(s.iso.shear));
+                v.bulk_rigid_punch_pa = Some(pa(s.iso.bulk));
+                v.shear_rigid_punch_pa = Some(pa(s.iso.shear));
+                v.bulk_rigid_pa = v.bulk_rigid_punch_pa;
+                v.shear_rigid_pa = v.shear_rigid_punch_pa;
             }
             if sc.references.c0_sensitivity {
                 let with = |c0: f64| {
@@ -351,6 +361,12 @@ impl Engine {
                 v.k1_over_k0c = r(s1.iso.bulk, s0.iso.bulk);
                 v.g1_over_g0c = r(s1.iso.shear, s0.iso.shear);
             }
+        }
+        if sc.references.saturation_union
+            && let Some(u) = e.builder.saturation_union()
+        {
+            v.saturation_union = Some(u.saturation);
+            v.saturation_union_error = Some(u.std_error);
         }
         let phi0 = stats.phi;
         let density = estimates::dry_density(

@@ -48,10 +48,18 @@ pub struct References {
     /// Uncemented reference K0, G0: the same solver on the force-carrying contact network
     /// with Hertz-Mindlin stiffnesses (k_n = Ẽ_g b, k_t = E*_g b, no angular stiffness).
     pub uncemented: bool,
-    /// Stiff-cement reference K^rigid, G^rigid: rigid-punch bond stiffnesses (eqs. 7, 11).
+    /// Stiff-cement reference K^rigid, G^rigid of Fig. 14: the same network and bond model
+    /// with a cement as stiff as the grain ([`Materials::with_stiff_cement`]: G_c = G_g,
+    /// ν_c = 0.125). A preset's `rigid: true` means this reference (docs/bond-model.md).
     pub rigid: bool,
+    /// Rigid-punch reference: the same network with k_n = Ẽ_g a, k_t = E*_g a (eqs. 7, 11;
+    /// [`crate::bond::rigid_punch`]), the β → 0 limit of every bond model.
+    pub rigid_punch: bool,
     /// c0 sensitivity K1/K0c, G1/G0c: the same network with c0 = 1 and with c0 = 0.
     pub c0_sensitivity: bool,
+    /// The true cement volume of bridging (the union of overlapping bridges,
+    /// [`crate::network::NetworkBuilder::saturation_union`]) as `saturation_union`.
+    pub saturation_union: bool,
 }
 
 impl Default for References {
@@ -60,7 +68,9 @@ impl Default for References {
         References {
             uncemented: true,
             rigid: false,
+            rigid_punch: false,
             c0_sensitivity: false,
+            saturation_union: false,
         }
     }
 }

@@ -22,16 +22,46 @@ pub struct SampleValues {
     pub shear_voigt_pa: Option<f64>,
     /// Reuss estimate K^R from the pre-cementation contact forces (eq. 20, corrected), Pa.
     pub bulk_reuss_pa: Option<f64>,
-    /// Dvorkin-Nur K, G with the network's coordination z and the saturation (PHYSICS-NOTES §5), Pa.
+    /// Dvorkin-Nur K, G with the network's coordination z (docs/saturation.md), Pa; the
+    /// saturation it used is named by `dn_saturation`.
     pub bulk_dn_pa: Option<f64>,
     pub shear_dn_pa: Option<f64>,
     /// Dvorkin-Nur K, G with the pack's contact coordination z_c instead, Pa.
     pub bulk_dn_zc_pa: Option<f64>,
     pub shear_dn_zc_pa: Option<f64>,
+    /// Which saturation the Dvorkin-Nur values above used: "S0" for coating (the paper's
+    /// choice, Appendix B: S ≈ S₀ of eq. B.6, bond radius a₀ from eq. 15), "S" for bridging
+    /// (the exact pairwise `saturation`, scheme 1).
+    pub dn_saturation: Option<String>,
+    /// Bond radius α = a/R the Dvorkin-Nur values above used, dimensionless.
+    pub dn_alpha: Option<f64>,
+    /// Coating only, the labelled variant: Dvorkin-Nur K, G fed the exact `saturation`
+    /// (scheme 2's α from S) instead of S₀, with z and with z_c, Pa.
+    pub bulk_dn_exact_s_pa: Option<f64>,
+    pub shear_dn_exact_s_pa: Option<f64>,
+    pub bulk_dn_zc_exact_s_pa: Option<f64>,
+    pub shear_dn_zc_exact_s_pa: Option<f64>,
+    /// Coating only: α = a/R of the exact-S variant, dimensionless.
+    pub dn_alpha_exact_s: Option<f64>,
+    /// True cement saturation: the union of the bridges inside the pore space (overlapping
+    /// bridges counted once), dimensionless; on request (docs/saturation.md).
+    pub saturation_union: Option<f64>,
+    /// Standard error of `saturation_union` (seeded Monte Carlo on overlapping bridges;
+    /// 0 where no two bridges can meet), dimensionless.
+    pub saturation_union_error: Option<f64>,
     /// Uncemented reference K0, G0 (Hertz-Mindlin contact network, same solver), Pa.
     pub bulk_uncemented_pa: Option<f64>,
     pub shear_uncemented_pa: Option<f64>,
-    /// Stiff-cement reference (rigid-punch bonds, eqs. 7, 11), Pa; on request.
+    /// Stiff-cement reference K^rigid, G^rigid of Fig. 14 (the bond model with G_c = G_g,
+    /// ν_c = 0.125), Pa; on request (`--rigid`).
+    pub bulk_stiff_cement_pa: Option<f64>,
+    pub shear_stiff_cement_pa: Option<f64>,
+    /// Rigid-punch reference (k_n = Ẽ_g a, k_t = E*_g a, eqs. 7, 11), Pa; on request
+    /// (`--rigid-punch`).
+    pub bulk_rigid_punch_pa: Option<f64>,
+    pub shear_rigid_punch_pa: Option<f64>,
+    /// Deprecated aliases of `bulk_rigid_punch_pa`, `shear_rigid_punch_pa` (their values),
+    /// kept for one release; Pa.
     pub bulk_rigid_pa: Option<f64>,
     pub shear_rigid_pa: Option<f64>,
     /// c0 sensitivity K1/K0c and G1/G0c (c0 = 1 vs c0 = 0, section 3.4.1); on request.

@@ -1,0 +1,74 @@
+//! Fig. 14's reference: `cempack solve --rigid` is the same scenario solved with the stiff
+//! cement of section 3.3 (G_c = G_g = 26.9 GPa, ν_c = 0.125), and `--rigid-punch` the
+//! rigid-punch laws (eqs. 7, 11), with the old `bulk_rigid_pa` keys as their aliases.
+
+use std::process::Command;
+
+fn solve(extra: &[&str]) -> serde_json::Value {
+    let mut args = vec![
+        "solve",
+        "--bridging",
+        "--alpha",
+        "0.3",
+        "--h0",
+        "0.01",
+        "--tol",
+        "1e-10",
+        "--no-uncemented",
+        "--json",
+    ];
+    args.extend_from_slice(extra);
+    let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
+        .args(&args)
+        .output()
+        .unwrap();
+    assert!(
+        o.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&o.stderr)
+    );
+    serde_json::from_slice(&o.stdout).unwrap()
+}
+
+fn num(v: &serde_json::Value, key: &str) -> f64 {
+    v[key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key} missing or null"))
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+#[test]
+fn rigid_equals_a_solve_with_the_stiff_cement() {
+    let r = solve(&["--rigid", "--rigid-punch"]);
+    // G_g = E_g / (2(1 + ν_g)) for glass (70 GPa, 0.3), to the last digit.
+    let g_g = format!("{}", 70e9 / 2.6);
+    let s = solve(&["--cement-g", &g_g, "--cement-nu", "0.125"]);
+    for (reference, direct) in [
+        ("bulk_stiff_cement_pa", "bulk_pa"),
+        ("shear_stiff_cement_pa", "shear_pa"),
+    ] {
+        let (a, b) = (num(&r, reference), num(&s, direct));
+        assert!(rel(a, b) < 1e-8, "{reference} {a} vs {direct} {b}");
+    }
+    // The stiff cement is stiffer than hydrate and softer than the rigid punch.
+    let (k, ks, kp) = (
+        num(&r, "bulk_pa"),
+        num(&r, "bulk_stiff_cement_pa"),
+        num(&r, "bulk_rigid_punch_pa"),
+    );
+    assert!(k < ks && ks < kp, "K {k}, stiff cement {ks}, rigid punch {kp}");
+    assert_eq!(r["bulk_rigid_pa"], r["bulk_rigid_punch_pa"], "alias");
+    assert_eq!(r["shear_rigid_pa"], r["shear_rigid_punch_pa"], "alias");
+}
+
+#[test]
+fn rigid_alone_computes_no_rigid_punch() {
+    let r = solve(&["--rigid", "--instant"]);
+    assert!(r["bulk_stiff_cement_pa"].is_null(), "instant: no solve");
+    let r = solve(&["--rigid"]);
+    assert!(r["bulk_stiff_cement_pa"].as_f64().unwrap() > 0.0);
+    assert!(r["bulk_rigid_punch_pa"].is_null() && r["bulk_rigid_pa"].is_null());
+}
