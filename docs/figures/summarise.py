@@ -481,6 +481,7 @@ def main():
     paper_claims(rows, os.path.dirname(os.path.abspath(sys.argv[1] if len(sys.argv) > 1
                                                       else "docs/figures/grid.csv")))
     bond_claims()
+    states_claims()
 
 
 # Pre-cementation pressure of each state (Tables 1, 2), Pa: κ = (Ẽ_g/P)^(2/3) of eq. (16).
@@ -588,6 +589,17 @@ def paper_claims(rows, directory):
             cross = next((h for h in hs if h > 0 and z[a][h] >= z[b][h]), None)
             print("Fig. 5: z(%s) ≥ z(%s) from h0/d = %s on (grid step %.3f d)" % (
                 a, b, "%.3f" % cross if cross is not None else "never", hs[1] - hs[0]))
+    for p in packs:
+        pts = [r for r in h00 if r["pack"] == p]
+        vals = sorted({r["value"] for r in pts})
+        if len(vals) < 2:
+            continue
+        at = lambda v, f: mean_std([f(r) for r in pts if r["value"] == v])[0]
+        gk1 = lambda r: ratio(r, "shear_pa", "bulk_pa")
+        gk0 = lambda r: ratio(r, "c0_0.shear_pa", "c0_0.bulk_pa")
+        print("%s, h0 0: G/K over α %g → %g: %.3f → %.3f with c0 = 1, %.3f → %.3f with c0 = 0" % (
+            p, vals[0], vals[-1], at(vals[0], gk1), at(vals[-1], gk1), at(vals[0], gk0),
+            at(vals[-1], gk0)))
     dn_variants(rows)
 
 
@@ -604,6 +616,27 @@ def dn_variants(rows):
         print("%s, Δ %g R: DN (C = z) K %.3f GPa with S0 (a0, eq. 15), %.3f with exact S; "
               "G %.3f, %.3f (n = %d)" % (p, d, m("bulk_dn_pa"), m("bulk_dn_exact_s_pa"),
                                          m("shear_dn_pa"), m("shear_dn_exact_s_pa"), len(at)))
+
+
+def states_claims():
+    """Tables 1 and 2: the shipped states from `cempack states --json` (skipped without it)."""
+    try:
+        st = json.loads(subprocess.run([CEMPACK, "states", "--json"], capture_output=True,
+                                       text=True, check=True).stdout)
+    except (OSError, subprocess.CalledProcessError, ValueError) as e:
+        print("states skipped (%s: %s)" % (CEMPACK, e))
+        return
+    print()
+    print("Initial states (`cempack states --json`; mean ± std over the samples):")
+    for r in st:
+        if not r["samples"]:
+            continue
+        sd = lambda k, f: (" ± " + f % r[k + "_std"]) if r[k + "_std"] is not None else ""
+        print("[states] state %d (%s, %g Pa): Φ %.4f%s / z* %.3f%s / x0 %.2f%s %% (%d); "
+              "paper %s / %s / %s %%" % (
+                  r["state"], r["protocol"], r["pressure_pa"], r["phi"], sd("phi", "%.4f"),
+                  r["z_star"], sd("z_star", "%.3f"), r["x0"], sd("x0", "%.2f"), r["samples"],
+                  r["paper_phi"], r["paper_z_star"], r["paper_x0"]))
 
 
 def bond_claims():

@@ -2,7 +2,9 @@
 
 use super::bond::MaterialArgs;
 use crate::error::{Error, Result};
-use crate::estimates::dvorkin_nur::{DnScheme, dn_coating_delta, dvorkin_nur, dvorkin_nur_at_alpha};
+use crate::estimates::dvorkin_nur::{
+    DnScheme, dn_coating_delta, dvorkin_nur, dvorkin_nur_at_alpha,
+};
 use crate::estimates::{dry_density, velocities_m_s};
 use clap::Args;
 
@@ -58,7 +60,11 @@ pub fn compute(args: &DnArgs) -> Result<DnReport> {
     let m = args.materials.materials()?;
     let (r, delta) = if args.eq15 {
         if scheme != DnScheme::Coating {
-            return Err(Error::param("eq15", args.scheme, "needs --scheme 2 (coating)"));
+            return Err(Error::param(
+                "eq15",
+                args.scheme,
+                "needs --scheme 2 (coating)",
+            ));
         }
         let d = dn_coating_delta(1.0 - args.porosity, args.saturation)?;
         let a0 = crate::bond::coating_radius_contact(d);
@@ -107,7 +113,10 @@ pub fn run(args: DnArgs) -> Result<()> {
     let rows = [
         ("scheme", format!("{}", r.scheme)),
         ("saturation read as", r.dn_saturation.clone()),
-        ("Δ/R (from S₀)", r.delta.map_or("—".into(), |d| format!("{d:.6}"))),
+        (
+            "Δ/R (from S₀)",
+            r.delta.map_or("—".into(), |d| format!("{d:.6}")),
+        ),
         ("α = a/R", format!("{:.6}", r.alpha)),
         ("Λ_n", format!("{:.6}", r.lambda_n)),
         ("Λ_τ", format!("{:.6}", r.lambda_tau)),

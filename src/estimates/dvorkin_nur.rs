@@ -184,7 +184,10 @@ mod tests {
             let a = dn_alpha(DnScheme::Coating, 1.0 - phi, 6.0, s0);
             let want = (2.0 * delta + 2.0 * delta * delta + 2.0 * delta.powi(3) / 3.0).sqrt();
             assert!((a - want).abs() < 1e-12, "{a} {want}");
-            assert!(a >= a0 && a / a0 - 1.0 < 0.6 * delta, "Δ {delta}: {a} vs {a0}");
+            assert!(
+                a >= a0 && a / a0 - 1.0 < 0.6 * delta,
+                "Δ {delta}: {a} vs {a0}"
+            );
         }
     }
 

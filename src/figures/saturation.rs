@@ -9,8 +9,8 @@ use super::moduli::{CAP, HYDRATE, b, legend, panel, sl};
 use super::plot::{Figure, LegendEntry, Marker, Panel, Series};
 use crate::bond::coating_radius_contact;
 use crate::estimates::dvorkin_nur::dvorkin_nur_at_alpha;
-use crate::network::saturation::appendix_b_coating;
 use crate::material::Materials;
+use crate::network::saturation::appendix_b_coating;
 
 fn gpa(key: &'static str) -> impl Fn(&Point) -> f64 {
     move |p: &Point| get(&p.base, key) * 1e-9

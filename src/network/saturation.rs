@@ -226,7 +226,10 @@ pub fn union_volume(n_grains: usize, bridges: &[Bridge], alpha: f64) -> UnionVol
         let (mut sw, mut sw2) = (0.0, 0.0);
         for _ in 0..UNION_SAMPLES {
             let p = sample_in_bridge(&mut rng, &frame, r, alpha);
-            let c = 1 + segs.iter().filter(|(a, e)| in_bridge(p, *a, *e, alpha)).count();
+            let c = 1 + segs
+                .iter()
+                .filter(|(a, e)| in_bridge(p, *a, *e, alpha))
+                .count();
             let inside_third = segs.iter().any(|&(_, e)| dist2(p, e) < 1.0);
             let w = if inside_third { 0.0 } else { 1.0 / c as f64 };
             sw += w;
@@ -248,7 +251,11 @@ pub fn union_volume(n_grains: usize, bridges: &[Bridge], alpha: f64) -> UnionVol
 /// Unit vectors (u along `d`, e1, e2) of `d` (length `r`).
 fn orthonormal(d: [f64; 3], r: f64) -> [[f64; 3]; 3] {
     let u = d.map(|x| x / r);
-    let t = if u[0].abs() < 0.9 { [1.0, 0.0, 0.0] } else { [0.0, 1.0, 0.0] };
+    let t = if u[0].abs() < 0.9 {
+        [1.0, 0.0, 0.0]
+    } else {
+        [0.0, 1.0, 0.0]
+    };
     let e1 = cross(u, t);
     let n1 = norm(e1);
     let e1 = e1.map(|x| x / n1);
@@ -367,7 +374,10 @@ mod tests {
             x.volume = bridge_volume(0.45, 2.0);
         }
         let u = union_volume(4, &b, 0.45);
-        assert_eq!((u.volume, u.std_error, u.n_sampled), (3.0 * b[0].volume, 0.0, 0));
+        assert_eq!(
+            (u.volume, u.std_error, u.n_sampled),
+            (3.0 * b[0].volume, 0.0, 0)
+        );
         // α = 0.6: bridges 0-1 and 0-2 meet; the union is smaller by a few per cent of a
         // bridge each, with a stated error that covers it.
         for x in &mut b {

@@ -333,7 +333,9 @@ impl Engine {
                 // Fig. 14's reference: the same bond model with the stiff cement.
                 let stiff = sc.materials.with_stiff_cement();
                 let model = sc.model.build();
-                let (sn, _) = e.builder.build(sc.morphology, &stiff, model.as_ref(), sc.c0)?;
+                let (sn, _) = e
+                    .builder
+                    .build(sc.morphology, &stiff, model.as_ref(), sc.c0)?;
                 let s = solver::solve(&sn, &opts, None, cancel)?;
                 v.bulk_stiff_cement_pa = Some(pa(s.iso.bulk));
                 v.shear_stiff_cement_pa = Some(pa(s.iso.shear));
