@@ -46,16 +46,46 @@ pub struct SampleValues {
     pub shear_voigt_pa: Option<f64>,
     /// Reuss estimate K^R from the pre-cementation contact forces (eq. 20, corrected), Pa.
     pub bulk_reuss_pa: Option<f64>,
-    /// Dvorkin-Nur K, G with the network's coordination z and the saturation (docs/quantities.md), Pa.
+    /// Dvorkin-Nur K, G with the network's coordination z (docs/saturation.md), Pa; the
+    /// saturation it used is named by `dn_saturation`.
     pub bulk_dn_pa: Option<f64>,
     pub shear_dn_pa: Option<f64>,
     /// Dvorkin-Nur K, G with the pack's contact coordination z_c instead, Pa.
     pub bulk_dn_zc_pa: Option<f64>,
     pub shear_dn_zc_pa: Option<f64>,
+    /// Which saturation the Dvorkin-Nur values above used: "S0" for coating (the paper's
+    /// choice, Appendix B: S ≈ S₀ of eq. B.6, bond radius a₀ from eq. 15), "S" for bridging
+    /// (the exact pairwise `saturation`, scheme 1).
+    pub dn_saturation: Option<String>,
+    /// Bond radius α = a/R the Dvorkin-Nur values above used, dimensionless.
+    pub dn_alpha: Option<f64>,
+    /// Coating only, the labelled variant: Dvorkin-Nur K, G fed the exact `saturation`
+    /// (scheme 2's α from S) instead of S₀, with z and with z_c, Pa.
+    pub bulk_dn_exact_s_pa: Option<f64>,
+    pub shear_dn_exact_s_pa: Option<f64>,
+    pub bulk_dn_zc_exact_s_pa: Option<f64>,
+    pub shear_dn_zc_exact_s_pa: Option<f64>,
+    /// Coating only: α = a/R of the exact-S variant, dimensionless.
+    pub dn_alpha_exact_s: Option<f64>,
+    /// True cement saturation: the union of the bridges inside the pore space (overlapping
+    /// bridges counted once), dimensionless; on request (docs/saturation.md).
+    pub saturation_union: Option<f64>,
+    /// Standard error of `saturation_union` (seeded Monte Carlo on overlapping bridges;
+    /// 0 where no two bridges can meet), dimensionless.
+    pub saturation_union_error: Option<f64>,
     /// Uncemented reference K0, G0 (Hertz-Mindlin contact network, same solver), Pa.
     pub bulk_uncemented_pa: Option<f64>,
     pub shear_uncemented_pa: Option<f64>,
-    /// Stiff-cement reference (rigid-punch bonds, eqs. 7, 11), Pa; on request.
+    /// Stiff-cement reference K^rigid, G^rigid of Fig. 14 (the bond model with G_c = G_g,
+    /// ν_c = 0.125), Pa; on request (`--rigid`).
+    pub bulk_stiff_cement_pa: Option<f64>,
+    pub shear_stiff_cement_pa: Option<f64>,
+    /// Rigid-punch reference (k_n = Ẽ_g a, k_t = E*_g a, eqs. 7, 11), Pa; on request
+    /// (`--rigid-punch`).
+    pub bulk_rigid_punch_pa: Option<f64>,
+    pub shear_rigid_punch_pa: Option<f64>,
+    /// Deprecated aliases of `bulk_rigid_punch_pa`, `shear_rigid_punch_pa` (their values),
+    /// kept for one release; Pa.
     pub bulk_rigid_pa: Option<f64>,
     pub shear_rigid_pa: Option<f64>,
     /// c0 sensitivity K1/K0c and G1/G0c (c0 = 1 vs c0 = 0, section 3.4.1); on request.
@@ -105,7 +135,7 @@ impl SampleValues {
     /// Every optional scalar with its JSON key, in field order (the tensor aside): what a
     /// report averages over samples. A field added to [`SampleValues`] is added here too
     /// (a test compares this list with the serialised keys).
-    pub fn scalars_mut(&mut self) -> [(&'static str, &mut Option<f64>); 25] {
+    pub fn scalars_mut(&mut self) -> [(&'static str, &mut Option<f64>); 39] {
         [
             ("bulk_pa", &mut self.bulk_pa),
             ("shear_pa", &mut self.shear_pa),
@@ -116,8 +146,20 @@ impl SampleValues {
             ("shear_dn_pa", &mut self.shear_dn_pa),
             ("bulk_dn_zc_pa", &mut self.bulk_dn_zc_pa),
             ("shear_dn_zc_pa", &mut self.shear_dn_zc_pa),
+            ("dn_alpha", &mut self.dn_alpha),
+            ("bulk_dn_exact_s_pa", &mut self.bulk_dn_exact_s_pa),
+            ("shear_dn_exact_s_pa", &mut self.shear_dn_exact_s_pa),
+            ("bulk_dn_zc_exact_s_pa", &mut self.bulk_dn_zc_exact_s_pa),
+            ("shear_dn_zc_exact_s_pa", &mut self.shear_dn_zc_exact_s_pa),
+            ("dn_alpha_exact_s", &mut self.dn_alpha_exact_s),
+            ("saturation_union", &mut self.saturation_union),
+            ("saturation_union_error", &mut self.saturation_union_error),
             ("bulk_uncemented_pa", &mut self.bulk_uncemented_pa),
             ("shear_uncemented_pa", &mut self.shear_uncemented_pa),
+            ("bulk_stiff_cement_pa", &mut self.bulk_stiff_cement_pa),
+            ("shear_stiff_cement_pa", &mut self.shear_stiff_cement_pa),
+            ("bulk_rigid_punch_pa", &mut self.bulk_rigid_punch_pa),
+            ("shear_rigid_punch_pa", &mut self.shear_rigid_punch_pa),
             ("bulk_rigid_pa", &mut self.bulk_rigid_pa),
             ("shear_rigid_pa", &mut self.shear_rigid_pa),
             ("k1_over_k0c", &mut self.k1_over_k0c),
