@@ -9,6 +9,7 @@ pub mod bench;
 pub mod bond;
 pub mod dem_bench;
 pub mod dn;
+pub mod export;
 pub mod figures;
 pub mod generate;
 pub mod import;

@@ -86,6 +86,10 @@ pub struct SolveArgs {
     /// Print the report as JSON.
     #[arg(long)]
     pub json: bool,
+    /// Also write the stiffness matrix, right-hand sides and rigid-body modes (Matrix
+    /// Market) with meta.json into this directory, then solve as usual.
+    #[arg(long, value_name = "DIR")]
+    pub export_matrix: Option<PathBuf>,
 }
 
 /// The scenario described by the arguments (preset, then flags).
@@ -159,6 +163,15 @@ pub fn scenario_of(a: &SolveArgs) -> Result<Scenario> {
 /// Run `cempack solve`.
 pub fn run(a: SolveArgs) -> Result<()> {
     let s = scenario_of(&a)?;
+    if let Some(dir) = &a.export_matrix {
+        let info = super::export::export_matrix(&s, dir)?;
+        eprintln!(
+            "matrix: {} dofs, {} entries (lower triangle) written to {}",
+            info.n_dofs,
+            info.nnz_lower,
+            dir.display()
+        );
+    }
     let level = if a.instant {
         Fidelity::Instant
     } else if s.samples == Samples::All {

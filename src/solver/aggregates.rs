@@ -80,10 +80,21 @@ pub fn default_boxes(n: usize) -> usize {
     ((n as f64 / AGGREGATE_TARGET).cbrt().round() as usize).clamp(2, MAX_BOXES)
 }
 
-/// Grain centres (R, wrapped into [0, cell)³) rebuilt from the branch vectors: breadth-first
-/// over the bonds, x_j = x_i + r_ij (r = 2ℓ n from i to j). Each connected component starts
-/// at the origin; the positions are the true ones up to a translation per component.
+/// Grain centres (R, wrapped into [0, cell)³) rebuilt from the branch vectors
+/// ([`tree_positions`]).
 fn positions(n: usize, bonds: &[BondOp], cell: f64) -> Vec<[f64; 3]> {
+    let mut pos = tree_positions(n, bonds);
+    for p in pos.iter_mut() {
+        *p = p.map(|v| v.rem_euclid(cell).min(cell * (1.0 - f64::EPSILON)));
+    }
+    pos
+}
+
+/// Grain centres (R, not wrapped) rebuilt from the branch vectors: breadth-first over the
+/// bonds, x_j = x_i + r_ij (r = 2ℓ n from i to j). Each connected component starts at the
+/// origin; the positions are the true ones up to a translation per component, and
+/// x_j − x_i = r_ij on every bond of the breadth-first tree.
+pub(crate) fn tree_positions(n: usize, bonds: &[BondOp]) -> Vec<[f64; 3]> {
     let mut adj: Vec<Vec<(u32, [f64; 3])>> = vec![Vec::new(); n];
     for b in bonds {
         let r = b.n.map(|v| 2.0 * b.l * v);
@@ -113,9 +124,6 @@ fn positions(n: usize, bonds: &[BondOp], cell: f64) -> Vec<[f64; 3]> {
                 }
             }
         }
-    }
-    for p in pos.iter_mut() {
-        *p = p.map(|v| v.rem_euclid(cell).min(cell * (1.0 - f64::EPSILON)));
     }
     pos
 }

@@ -12,6 +12,7 @@ pub mod blockmatrix;
 pub mod coarse;
 pub mod deflation;
 pub mod direct;
+pub mod export;
 pub mod floppy;
 pub mod kernel;
 pub mod operator;
@@ -247,113 +248,160 @@ pub fn solve_reusing(
         Some(s) => s.to_vec(),
         None => vec![[0.0; 36]; n],
     };
-    let mut used = Preconditioner::BlockJacobi;
-    let (iterations, rel_residual, converged, floppy_modes) = match opts.method {
-        Method::Pcg => {
-            let mut op = operator::Operator::with(
-                n,
-                &sys.elements,
-                0.0,
-                kernel::Isa::detect(),
-                opts.threads,
-            );
-            let mut diag = op.diagonal_blocks();
-            if opts.shift > 0.0 {
-                op.shift = opts.shift * floppy::mean_diagonal(&diag);
-                for d in diag.iter_mut() {
-                    for k in 0..6 {
-                        d[k * 7] += op.shift;
-                    }
-                }
-            }
-            let pre = precond::BlockJacobi::from_blocks(&diag);
-            let kind = opts.preconditioner.resolve(&sys.elements);
-            // The Galerkin start returns K x; at an already solved point it meets the
-            // tolerance by itself and PCG (and its preconditioner's set-up) is skipped.
-            let kx = match opts.warm_history {
-                0 => None,
-                _ => warm::galerkin_start(&op, &sys.rhs, &starts, &mut x),
-            };
-            let (rhs, ls) = (&sys.rhs, &sys.load_scale);
-            let done = kx
-                .as_deref()
-                .and_then(|kx| warm::converged_start(&op, rhs, ls, &x, kx, opts, pre.floppy_modes));
-            // PCG's first residual product, supplied (same operator, no shift, projection).
-            let kx0 = kx
-                .as_deref()
-                .filter(|_| op.shift == 0.0 && opts.translations == Translations::Project);
-            let coarse = match (kind, &done) {
-                (Preconditioner::TwoLevel | Preconditioner::DeflatedSgs, None) => {
-                    let boxes = (opts.coarse_boxes > 0).then_some(opts.coarse_boxes);
-                    let layout = topo.layout(&op, sys.volume.cbrt(), boxes);
-                    layout.and_then(|l| coarse::Coarse::with_layout(&op, l))
-                }
-                _ => None,
-            };
-            let o = if let Some(o) = done {
-                used = kind;
-                o
-            } else if matches!(kind, Preconditioner::Sgs | Preconditioner::DeflatedSgs) {
-                let defl = coarse
-                    .filter(|_| opts.translations == Translations::Project)
-                    .map(|c| deflation::Deflation::new(&op, c));
-                used = if defl.is_some() {
-                    Preconditioner::DeflatedSgs
-                } else {
-                    Preconditioner::Sgs
-                };
-                let s = sgs::Sgs::new(&op);
-                let d = defl.as_ref();
-                restarted(
-                    opts,
-                    kx0,
-                    |o, x, kx0| pcg_sgs::solve(&op, &pre, &s, d, rhs, ls, x, kx0, o, cancel),
-                    &mut x,
-                )?
-            } else {
-                used = if coarse.is_some() {
-                    Preconditioner::TwoLevel
-                } else {
-                    Preconditioner::BlockJacobi
-                };
-                let c = coarse.as_ref();
-                restarted(
-                    opts,
-                    kx0,
-                    |o, x, kx0| pcg::solve_with(&op, &pre, c, rhs, ls, x, kx0, o, cancel),
-                    &mut x,
-                )?
-            };
-            (o.iterations, o.rel_residual, o.converged, o.floppy_modes)
-        }
-        Method::Direct => {
-            let m = sys
-                .assembled
-                .as_mut()
-                .expect("assembled for the direct path");
-            let s = if opts.shift > 0.0 {
-                floppy::add_shift(m, opts.shift);
-                0.0
-            } else {
-                direct::DEFAULT_SHIFT
-            };
-            x = direct::solve(m, &sys.rhs, s)?;
-            let r = floppy::relative_residual(&sys, &x);
-            (
-                1,
-                r,
-                true,
-                precond::BlockJacobi::new(sys.matrix()).floppy_modes,
-            )
-        }
+    let (outcome, used) = match opts.method {
+        Method::Pcg => pcg_path(&sys, topo, opts, &starts, &mut x, cancel)?,
+        Method::Direct => (
+            direct_path(&mut sys, opts, &mut x)?,
+            Preconditioner::BlockJacobi,
+        ),
     };
+    let history = starts
+        .into_iter()
+        .take(opts.warm_history.saturating_sub(1))
+        .map(std::borrow::Cow::into_owned)
+        .collect();
+    Ok(finish(sys, opts, dims, x, history, outcome, used, t0))
+}
+
+/// The PCG solve of `sys` from `x` (warm starts `starts`): the operator, the Galerkin warm
+/// start, the preconditioner [`SolveOptions::preconditioner`] resolved and built, then PCG
+/// with restarts. Returns the outcome and the preconditioner used.
+fn pcg_path(
+    sys: &System,
+    topo: &mut Topology,
+    opts: &SolveOptions,
+    starts: &[std::borrow::Cow<'_, [Block]>],
+    x: &mut [Block],
+    cancel: Option<&AtomicBool>,
+) -> Result<(pcg::PcgOutcome, Preconditioner)> {
+    let (op, pre) = operator_of(sys, opts);
+    let kind = opts.preconditioner.resolve(&sys.elements);
+    // The Galerkin start returns K x; at an already solved point it meets the tolerance by
+    // itself and PCG (and its preconditioner's set-up) is skipped.
+    let kx = match opts.warm_history {
+        0 => None,
+        _ => warm::galerkin_start(&op, &sys.rhs, starts, x),
+    };
+    let (rhs, ls) = (&sys.rhs, &sys.load_scale);
+    if let Some(done) = kx
+        .as_deref()
+        .and_then(|kx| warm::converged_start(&op, rhs, ls, x, kx, opts, pre.floppy_modes))
+    {
+        return Ok((done, kind));
+    }
+    // PCG's first residual product, supplied (same operator, no shift, projection).
+    let kx0 = kx
+        .as_deref()
+        .filter(|_| op.shift == 0.0 && opts.translations == Translations::Project);
+    let coarse = match kind {
+        Preconditioner::TwoLevel | Preconditioner::DeflatedSgs => {
+            let boxes = (opts.coarse_boxes > 0).then_some(opts.coarse_boxes);
+            let layout = topo.layout(&op, sys.volume.cbrt(), boxes);
+            layout.and_then(|l| coarse::Coarse::with_layout(&op, l))
+        }
+        _ => None,
+    };
+    if matches!(kind, Preconditioner::Sgs | Preconditioner::DeflatedSgs) {
+        let defl = coarse
+            .filter(|_| opts.translations == Translations::Project)
+            .map(|c| deflation::Deflation::new(&op, c));
+        let used = match defl {
+            Some(_) => Preconditioner::DeflatedSgs,
+            None => Preconditioner::Sgs,
+        };
+        let s = sgs::Sgs::new(&op);
+        let d = defl.as_ref();
+        let o = restarted(
+            opts,
+            kx0,
+            |o, x, kx0| pcg_sgs::solve(&op, &pre, &s, d, rhs, ls, x, kx0, o, cancel),
+            x,
+        )?;
+        Ok((o, used))
+    } else {
+        let used = match coarse {
+            Some(_) => Preconditioner::TwoLevel,
+            None => Preconditioner::BlockJacobi,
+        };
+        let c = coarse.as_ref();
+        let o = restarted(
+            opts,
+            kx0,
+            |o, x, kx0| pcg::solve_with(&op, &pre, c, rhs, ls, x, kx0, o, cancel),
+            x,
+        )?;
+        Ok((o, used))
+    }
+}
+
+/// The matrix-free operator of `sys` (with the Tikhonov shift of `opts`, if any) and the
+/// block-Jacobi preconditioner of its (shifted) diagonal blocks.
+fn operator_of(sys: &System, opts: &SolveOptions) -> (operator::Operator, precond::BlockJacobi) {
+    let mut op = operator::Operator::with(
+        sys.n(),
+        &sys.elements,
+        0.0,
+        kernel::Isa::detect(),
+        opts.threads,
+    );
+    let mut diag = op.diagonal_blocks();
+    if opts.shift > 0.0 {
+        op.shift = opts.shift * floppy::mean_diagonal(&diag);
+        for d in diag.iter_mut() {
+            for k in 0..6 {
+                d[k * 7] += op.shift;
+            }
+        }
+    }
+    let pre = precond::BlockJacobi::from_blocks(&diag);
+    (op, pre)
+}
+
+/// The sparse Cholesky solve of the assembled `sys` into `x` (shift of `opts`, else
+/// [`direct::DEFAULT_SHIFT`]).
+fn direct_path(
+    sys: &mut System,
+    opts: &SolveOptions,
+    x: &mut Vec<Block>,
+) -> Result<pcg::PcgOutcome> {
+    let m = sys
+        .assembled
+        .as_mut()
+        .expect("assembled for the direct path");
+    let s = if opts.shift > 0.0 {
+        floppy::add_shift(m, opts.shift);
+        0.0
+    } else {
+        direct::DEFAULT_SHIFT
+    };
+    *x = direct::solve(m, &sys.rhs, s)?;
+    Ok(pcg::PcgOutcome {
+        iterations: 1,
+        rel_residual: floppy::relative_residual(sys, x),
+        converged: true,
+        floppy_modes: precond::BlockJacobi::new(sys.matrix()).floppy_modes,
+    })
+}
+
+/// The [`Solution`] of the solved `sys`: tensor, isotropic reading and report.
+#[allow(clippy::too_many_arguments)]
+fn finish(
+    sys: System,
+    opts: &SolveOptions,
+    dims: usize,
+    x: Vec<Block>,
+    history: Vec<Vec<Block>>,
+    o: pcg::PcgOutcome,
+    used: Preconditioner,
+    t0: Instant,
+) -> Solution {
     let c = tensor::symmetrise(&sys.tensor(&x));
     let note = (dims < 3).then(|| {
         format!(
             "the bond network wraps the cell in {dims} direction(s) only: the tensor is degenerate"
         )
     });
-    Ok(Solution {
+    Solution {
         iso: tensor::isotropic(&c),
         tensor: c,
         report: SolverReport {
@@ -361,24 +409,20 @@ pub fn solve_reusing(
                 Method::Pcg => format!("pcg-{}", used.name()),
                 Method::Direct => opts.method.name().to_string(),
             },
-            iterations,
-            rel_residual,
+            iterations: o.iterations,
+            rel_residual: o.rel_residual,
             time_ms: t0.elapsed().as_secs_f64() * 1e3,
-            converged,
-            floppy_modes,
-            n_grains: n,
+            converged: o.converged,
+            floppy_modes: o.floppy_modes,
+            n_grains: sys.n(),
             n_bonds: sys.elements.len(),
             note,
         },
         percolation_dims: dims,
         grain_of: sys.grain_of,
         x,
-        history: starts
-            .into_iter()
-            .take(opts.warm_history.saturating_sub(1))
-            .map(std::borrow::Cow::into_owned)
-            .collect(),
-    })
+        history,
+    }
 }
 
 /// PCG restarts from its own iterate allowed when the recursively updated residual met the
