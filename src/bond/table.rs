@@ -6,13 +6,17 @@
 //! on ν_g). Axes: x = ln(1 + β/[`BETA_SCALE`]) up to β = [`TABLE_BETA_MAX`], y = ln(1 + γ/[`GAMMA_SCALE`])
 //! on [0, ln(1 + [`TABLE_GAMMA_MAX`]/γ_s)] (log-spaced: the stiffness varies over decades of
 //! β and γ), Interpolation is bicubic Catmull-Rom (C¹, error
-//! O(h³)) of k/k^R. The table is built lazily, once per process, by [`TableModel::shared`]
-//! (an immutable cache); outside its axes the model falls back to a slab solve and reports
-//! the slab's extrapolation flag.
+//! O(h³)) of k/k^R. The table is built once at development time (`cempack table build --out
+//! assets/bond/slab-table.bin`, versioned and checksummed: [`file`]) and embedded in the
+//! binary; [`TableModel::shared`] decodes it once per process. Outside its axes the model
+//! falls back to a slab solve and reports the slab's extrapolation flag.
 
 use super::slab::{SlabModel, slab_extrapolates};
 use super::{BondModel, BondModelKind, Ratio, Shape};
 use std::sync::{Arc, OnceLock};
+
+mod file;
+pub use file::{EMBEDDED, TABLE_FORMAT_VERSION};
 
 /// Largest β tabulated (= the slab's validated range).
 pub const TABLE_BETA_MAX: f64 = super::slab::SLAB_BETA_MAX;
@@ -66,6 +70,12 @@ impl Grid2 {
                 v[i * ny + j] = f(x, y);
             }
         }
+        Grid2::from_nodes(nx, ny, x_max, y_max, &v)
+    }
+
+    /// The grid of node values `v[i * ny + j]` = f(x_i, y_j) over [0, x_max] × [0, y_max].
+    pub fn from_nodes(nx: usize, ny: usize, x_max: f64, y_max: f64, v: &[f64]) -> Grid2 {
+        assert_eq!(v.len(), nx * ny, "Grid2::from_nodes: {nx} × {ny} values");
         let (nxi, nyi) = (nx as isize, ny as isize);
         let at = |i: isize, j: isize| v[(i * nyi + j) as usize];
         let mut values = Vec::with_capacity((nx + 2) * (ny + 2));
@@ -93,6 +103,18 @@ impl Grid2 {
             sy: (ny - 1) as f64 / y_max,
             values,
         }
+    }
+
+    /// Node value f(x_i, y_j).
+    pub fn node(&self, i: usize, j: usize) -> f64 {
+        self.values[(i + 1) * (self.ny + 2) + j + 1]
+    }
+
+    /// Every node value, `[i * ny + j]`.
+    pub fn nodes(&self) -> Vec<f64> {
+        (0..self.nx)
+            .flat_map(|i| (0..self.ny).map(move |j| self.node(i, j)))
+            .collect()
     }
 
     /// Interpolated value at (x, y), clamped to the axes.
@@ -128,12 +150,13 @@ fn catmull_rom(t: f64) -> [f64; 4] {
     ]
 }
 
-/// The table model: gap and contact tables of the slab model, and the slab for fall-back.
+/// The table model: gap and contact tables of the slab model, and the slab for fall-back
+/// (made on first use: a table loaded from its file needs no slab inside its axes).
 #[derive(Debug)]
 pub struct TableModel {
     gap: Grid2,
     contact: Grid2,
-    slab: SlabModel,
+    slab: OnceLock<SlabModel>,
 }
 
 /// β axis of the contact table.
@@ -171,6 +194,11 @@ fn delta_of_v(v: f64) -> f64 {
 fn v_of(delta: f64) -> f64 {
     delta.sqrt().asin() * std::f64::consts::FRAC_2_PI
 }
+/// β and shape of the gap table's point (u, y).
+fn gap_point(u: f64, y: f64) -> (f64, Shape) {
+    let gamma = GAMMA_SCALE * y.exp_m1();
+    (beta_of_u(u, gamma), Shape::Gamma(gamma))
+}
 /// Inverse of [`u_of`] at fixed γ.
 fn beta_of_u(u: f64, gamma: f64) -> f64 {
     BETA_SCALE * (u * (TABLE_BETA_MAX * (1.0 + gamma) / BETA_SCALE).ln_1p()).exp_m1()
@@ -178,28 +206,57 @@ fn beta_of_u(u: f64, gamma: f64) -> f64 {
 }
 
 impl TableModel {
-    /// Tabulate `slab` (every node is one slab solve; ~0.1 s with the default slab).
+    /// Tabulate `slab` (every node is one slab solve: seconds in a release build; the shipped
+    /// table, [`TableModel::shared`], is built once by `cempack table build`).
     pub fn build(slab: SlabModel) -> TableModel {
-        let x_max = x_of(TABLE_BETA_MAX);
         let gap = Grid2::build(N_BETA, N_GAMMA, 1.0, y_of(TABLE_GAMMA_MAX), |u, y| {
-            let gamma = GAMMA_SCALE * y.exp_m1();
-            slab.ratio(beta_of_u(u, gamma), Shape::Gamma(gamma)).ln()
+            let (beta, shape) = gap_point(u, y);
+            slab.ratio(beta, shape).ln()
         });
-        let contact = build_contact(&slab, x_max);
-        TableModel { gap, contact, slab }
+        let contact = build_contact(&slab, x_of(TABLE_BETA_MAX));
+        TableModel {
+            gap,
+            contact,
+            slab: OnceLock::from(slab),
+        }
     }
 
-    /// The process-wide table of the default slab model, built on first use.
+    /// The process-wide table of the default slab model: the shipped table ([`EMBEDDED`],
+    /// `assets/bond/slab-table.bin`), decoded and checked on first use; built from the slab
+    /// only if the shipped bytes do not decode (tests/bond_table_shipped.rs checks they do).
     pub fn shared() -> Arc<TableModel> {
         static TABLE: OnceLock<Arc<TableModel>> = OnceLock::new();
         TABLE
-            .get_or_init(|| Arc::new(TableModel::build(SlabModel::default())))
+            .get_or_init(|| {
+                let t = TableModel::from_bytes(EMBEDDED, "embedded slab table")
+                    .unwrap_or_else(|_| TableModel::build(SlabModel::default()));
+                Arc::new(t)
+            })
             .clone()
     }
 
-    /// The slab model the table was built from.
+    /// The slab model the table was built from (the default one), made on first use.
     pub fn slab(&self) -> &SlabModel {
-        &self.slab
+        self.slab.get_or_init(SlabModel::default)
+    }
+
+    /// The gap table's node (i, j): its β and shape, and the stored ln(k/k^R).
+    pub fn gap_node(&self, i: usize, j: usize) -> (f64, Shape, f64) {
+        let u = i as f64 / (N_BETA - 1) as f64;
+        let y = self.gap.y_max * j as f64 / (N_GAMMA - 1) as f64;
+        let (beta, shape) = gap_point(u, y);
+        (beta, shape, self.gap.node(i, j))
+    }
+
+    /// The contact table's node (i, j): its β and shape, and the stored ln(k/k^R).
+    pub fn contact_node(&self, i: usize, j: usize) -> (f64, Shape, f64) {
+        let x = self.contact.x_max * i as f64 / (N_BETA - 1) as f64;
+        let d = delta_of_v(j as f64 / (N_DELTA - 1) as f64);
+        (
+            BETA_SCALE * x.exp_m1(),
+            Shape::Delta(d),
+            self.contact.node(i, j),
+        )
     }
 
     /// k/k^R from the table, or from a slab solve outside the axes.
@@ -221,7 +278,7 @@ impl TableModel {
                 extrapolated: false,
             },
             None => Ratio {
-                value: self.slab.ratio(beta, shape),
+                value: self.slab().ratio(beta, shape),
                 extrapolated: slab_extrapolates(beta, shape),
             },
         }

@@ -18,6 +18,7 @@ pub mod preset;
 pub mod solve;
 pub mod states;
 pub mod sweep;
+pub mod table;
 
 /// cempack: elasticity of cemented granular packs (Theocharis, Roux, Langlois 2020).
 #[derive(Debug, Parser)]
@@ -61,6 +62,8 @@ pub enum Command {
     Sweep(sweep::SweepArgs),
     /// Regenerate the paper's figures (SVG and PNG) that cempack can compute.
     Figures(figures::FiguresArgs),
+    /// Build (development time) or check the shipped table of the slab bond model.
+    Table(table::TableArgs),
 }
 
 /// The command line as clap sees it, with negative numbers accepted as values of every
@@ -138,6 +141,7 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Bench(a)) => bench::run(a),
         Some(Command::Sweep(a)) => sweep::run(a),
         Some(Command::Figures(a)) => figures::run(a),
+        Some(Command::Table(a)) => table::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }
