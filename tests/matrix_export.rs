@@ -2,6 +2,9 @@
 //! matrix-free operator, its right-hand sides and its solution; the near-nullspace is what
 //! its doc says (translations exact, rotations exact away from the bonds closing periodic loops).
 
+// Index loops over strains and dofs mirror the formulas.
+#![allow(clippy::needless_range_loop)]
+
 use cempack::bond::BondGeometry;
 use cempack::network::{Bond, BondNetwork};
 use cempack::solver::assembly::{Block, System};

@@ -27,6 +27,9 @@
 //! With the solution X of K X = B, the elastic tensor is C_mn = C^aff_mn − b_mᵀ x_n / V
 //! (in Ẽ_g), C^aff = `affine_tensor` of `meta.json`, V its `volume_r3`.
 
+// Index loops over the 3 coordinates and 6 dofs mirror the formulas.
+#![allow(clippy::needless_range_loop)]
+
 use super::assembly::{Block, System};
 use super::blockmatrix::BlockMatrix;
 use crate::error::{Error, Result};

@@ -250,10 +250,11 @@ pub fn solve_reusing(
     };
     let (outcome, used) = match opts.method {
         Method::Pcg => pcg_path(&sys, topo, opts, &starts, &mut x, cancel)?,
-        Method::Direct => (
-            direct_path(&mut sys, opts, &mut x)?,
-            Preconditioner::BlockJacobi,
-        ),
+        Method::Direct => {
+            let (o, xd) = direct_path(&mut sys, opts)?;
+            x = xd;
+            (o, Preconditioner::BlockJacobi)
+        }
     };
     let history = starts
         .into_iter()
@@ -357,13 +358,9 @@ fn operator_of(sys: &System, opts: &SolveOptions) -> (operator::Operator, precon
     (op, pre)
 }
 
-/// The sparse Cholesky solve of the assembled `sys` into `x` (shift of `opts`, else
+/// The sparse Cholesky solve of the assembled `sys` and its solution (shift of `opts`, else
 /// [`direct::DEFAULT_SHIFT`]).
-fn direct_path(
-    sys: &mut System,
-    opts: &SolveOptions,
-    x: &mut Vec<Block>,
-) -> Result<pcg::PcgOutcome> {
+fn direct_path(sys: &mut System, opts: &SolveOptions) -> Result<(pcg::PcgOutcome, Vec<Block>)> {
     let m = sys
         .assembled
         .as_mut()
@@ -374,13 +371,14 @@ fn direct_path(
     } else {
         direct::DEFAULT_SHIFT
     };
-    *x = direct::solve(m, &sys.rhs, s)?;
-    Ok(pcg::PcgOutcome {
+    let x = direct::solve(m, &sys.rhs, s)?;
+    let o = pcg::PcgOutcome {
         iterations: 1,
-        rel_residual: floppy::relative_residual(sys, x),
+        rel_residual: floppy::relative_residual(sys, &x),
         converged: true,
         floppy_modes: precond::BlockJacobi::new(sys.matrix()).floppy_modes,
-    })
+    };
+    Ok((o, x))
 }
 
 /// The [`Solution`] of the solved `sys`: tensor, isotropic reading and report.
