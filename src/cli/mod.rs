@@ -10,6 +10,7 @@ pub mod bond;
 pub mod catalogue;
 pub mod dem_bench;
 pub mod dn;
+pub mod export;
 pub mod figures;
 pub mod generate;
 pub mod import;
@@ -18,6 +19,7 @@ pub mod preset;
 pub mod solve;
 pub mod states;
 pub mod sweep;
+pub mod table;
 
 /// cempack: elasticity of cemented granular packs (Theocharis, Roux, Langlois 2020).
 #[derive(Debug, Parser)]
@@ -63,6 +65,8 @@ pub enum Command {
     Figures(figures::FiguresArgs),
     /// The catalogue of reported quantities and scenario parameters (units, ranges, references).
     Catalogue(catalogue::CatalogueArgs),
+    /// Build (development time) or check the shipped table of the slab bond model.
+    Table(table::TableArgs),
 }
 
 /// The command line as clap sees it, with negative numbers accepted as values of every
@@ -141,6 +145,7 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Sweep(a)) => sweep::run(a),
         Some(Command::Figures(a)) => figures::run(a),
         Some(Command::Catalogue(a)) => catalogue::run(a),
+        Some(Command::Table(a)) => table::run(a),
         None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
     }
 }

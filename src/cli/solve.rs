@@ -28,6 +28,10 @@ pub struct SolveArgs {
     /// Print the report as JSON.
     #[arg(long)]
     pub json: bool,
+    /// Also write the stiffness matrix, right-hand sides and rigid-body modes (Matrix
+    /// Market) with meta.json into this directory, then solve as usual.
+    #[arg(long, value_name = "DIR")]
+    pub export_matrix: Option<PathBuf>,
 }
 
 /// The scenario flags shared by `solve` and `sweep`: a preset (optional), then flags that
@@ -169,6 +173,15 @@ pub fn scenario_of(a: &ScenarioArgs) -> Result<Scenario> {
 /// Run `cempack solve`.
 pub fn run(a: SolveArgs) -> Result<()> {
     let s = scenario_of(&a.scenario)?;
+    if let Some(dir) = &a.export_matrix {
+        let info = super::export::export_matrix(&s, dir)?;
+        eprintln!(
+            "matrix: {} dofs, {} entries (lower triangle) written to {}",
+            info.n_dofs,
+            info.nnz_lower,
+            dir.display()
+        );
+    }
     let level = if a.instant {
         Fidelity::Instant
     } else {
