@@ -1,0 +1,89 @@
+//! The README's keys table is the keymap's rendering: the section between
+//! `<!-- keys:start -->` and `<!-- keys:end -->` must equal [`markdown_table`] of
+//! `cempack::tui::keymap::BINDINGS`, so the guide cannot drift from the application.
+//! After a keymap change, regenerate the section with
+//! `CEMPACK_UPDATE_README=1 cargo test --test readme_keys` and review the diff.
+
+use cempack::tui::keymap::{BINDINGS, Context};
+use std::path::Path;
+
+const START: &str = "<!-- keys:start -->";
+const END: &str = "<!-- keys:end -->";
+
+/// Where a binding applies, as the help overlay names it.
+fn context_name(c: Context) -> &'static str {
+    match c {
+        Context::Main => "main screen",
+        Context::Global => "everywhere",
+        Context::Prompt => "prompts",
+        Context::List => "preset list",
+    }
+}
+
+/// The keymap as a markdown table (where, keys, what), in the order of the help overlay:
+/// main screen, everywhere, prompts, preset list; within each, the keymap's order.
+fn markdown_table() -> String {
+    let mut s = String::from("| where | keys | what |\n|---|---|---|\n");
+    for ctx in [Context::Main, Context::Global, Context::Prompt, Context::List] {
+        for b in BINDINGS.iter().filter(|b| b.context == ctx) {
+            let keys: Vec<String> = b.keys.iter().map(|k| format!("`{}`", k.label())).collect();
+            s.push_str(&format!(
+                "| {} | {} | {} |\n",
+                context_name(ctx),
+                keys.join(" "),
+                b.help.replace('|', "\\|")
+            ));
+        }
+    }
+    s
+}
+
+fn readme_path() -> std::path::PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")
+}
+
+/// The README split around the keys section: (before, section, after).
+fn split(readme: &str) -> (String, String, String) {
+    let a = readme
+        .find(START)
+        .unwrap_or_else(|| panic!("README.md: no {START} marker"));
+    let body = a + START.len();
+    let b = readme[body..]
+        .find(END)
+        .map(|i| body + i)
+        .unwrap_or_else(|| panic!("README.md: no {END} marker after {START}"));
+    (
+        readme[..body].to_string(),
+        readme[body..b].trim_matches('\n').to_string(),
+        readme[b..].to_string(),
+    )
+}
+
+#[test]
+fn readme_keys_section_is_the_keymap() {
+    let readme = std::fs::read_to_string(readme_path()).expect("README.md readable");
+    let (before, section, after) = split(&readme);
+    let want = markdown_table();
+    if std::env::var_os("CEMPACK_UPDATE_README").is_some() && section != want.trim_end() {
+        std::fs::write(readme_path(), format!("{before}\n{want}{after}")).unwrap();
+        return;
+    }
+    assert_eq!(
+        section,
+        want.trim_end(),
+        "README.md's keys section differs from the keymap; regenerate it with \
+         CEMPACK_UPDATE_README=1 cargo test --test readme_keys"
+    );
+}
+
+#[test]
+fn table_has_one_row_per_binding_and_every_key() {
+    let t = markdown_table();
+    assert_eq!(t.lines().count(), 2 + BINDINGS.len());
+    for b in BINDINGS {
+        for k in b.keys {
+            assert!(t.contains(&format!("`{}`", k.label())), "{:?} missing", k);
+        }
+        assert!(t.contains(b.help), "{} missing", b.help);
+    }
+}
