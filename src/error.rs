@@ -26,7 +26,7 @@ pub enum Error {
     /// A background computation was cancelled because a newer one superseded it.
     #[error("cancelled")]
     Cancelled,
-    /// A feature that exists in the interface but is not built yet (names the issue).
+    /// A feature that exists in the interface but is not built yet (names the feature).
     #[error("not available yet: {0}")]
     NotYet(String),
 }

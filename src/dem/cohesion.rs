@@ -1,4 +1,4 @@
-//! Transient capillary cohesion for protocol L (wet beads, Than et al. 2016; PHYSICS-NOTES §6).
+//! Transient capillary cohesion for protocol L (wet beads, Than et al. 2016; docs/dem.md, "Protocols").
 //!
 //! Simplified meniscus law (documented choice): a bridge forms when two grains touch
 //! (overlap h > 0); while it exists it pulls the grains together with force

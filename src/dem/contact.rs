@@ -1,4 +1,4 @@
-//! The contact law between two identical spheres (PHYSICS-NOTES §1, §6; paper section 3.1).
+//! The contact law between two identical spheres (paper section 3.1; docs/dem.md, "Contact law").
 //!
 //! Reduced units ([`super`]): lengths in R, forces in Ẽ_g R², masses in the grain mass m.
 //! With h the overlap (2R − |r|):
@@ -43,7 +43,7 @@ pub struct ContactLaw {
     pub friction: f64,
     /// K_T/K_N = 2(1-ν)/(2-ν) (0.8235 for glass, ν = 0.3).
     pub kt_over_kn: f64,
-    /// Normal damping as a fraction ζ of critical (PHYSICS-NOTES §6: ≈ 0.98).
+    /// Normal damping as a fraction ζ of critical (default 0.98, almost critical).
     pub damping: f64,
     /// Tangential viscous damping η_t as a multiple of the normal coefficient η_n = 2ζ√(m*K_N)
     /// (0: none, the default; LAMMPS's `damping tsuji` with x_γt = 1 is 1). As in LAMMPS's

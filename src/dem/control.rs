@@ -1,4 +1,4 @@
-//! Stress-controlled cell and the static-equilibrium criterion (PHYSICS-NOTES §6).
+//! Stress-controlled cell and the static-equilibrium criterion (docs/dem.md).
 //!
 //! The isotropic cell strains at the rate
 //! $\dot\varepsilon = \dot\varepsilon_{max}\,\mathrm{clamp}\big(g\,(P-P_t)/P_t,\,-1,\,1\big)$,

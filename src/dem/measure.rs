@@ -2,8 +2,8 @@
 //!
 //! Rattlers: grains with fewer than 2 force-carrying contacts, removed repeatedly, then only
 //! the largest connected cluster kept — the network module's rule
-//! ([`crate::network::prune::prune`]; PHYSICS-NOTES §3, "before cementation (x0): the same
-//! rule on force-carrying contacts").
+//! ([`crate::network::prune::prune`]), applied to force-carrying contacts instead of bonds
+//! (docs/dem.md, "Pack statistics").
 
 use crate::pack::Pack;
 

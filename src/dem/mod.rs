@@ -1,4 +1,4 @@
-//! The DEM generator of initial states (paper section 3.1, Tables 1–2; PHYSICS-NOTES §6).
+//! The DEM generator of initial states (paper section 3.1, Tables 1–2; docs/dem.md).
 //!
 //! A real discrete element simulation: N identical spheres in a periodic cubic cell, Hertz
 //! normal contact, Mindlin tangential stiffness, Coulomb friction, viscous normal damping
@@ -52,8 +52,8 @@ pub struct DemParams {
     pub friction: f64,
     /// Normal damping, fraction of critical ζ (default 0.98).
     pub damping: f64,
-    /// Tangential damping, a multiple of the normal damping coefficient (default 0: the
-    /// issue's law, normal damping only; 1 is LAMMPS's Tsuji model with x_γt = 1).
+    /// Tangential damping, a multiple of the normal damping coefficient (default 0:
+    /// normal damping only, docs/dem.md; 1 is LAMMPS's Tsuji model with x_γt = 1).
     #[serde(default)]
     pub tangential_damping: f64,
     /// Solid fraction of the initial gas Φ0 (default 0.30).

@@ -1,4 +1,4 @@
-//! Assembly protocols A, B, C, D, L and pressure paths (paper section 3.1; PHYSICS-NOTES §6),
+//! Assembly protocols A, B, C, D, L and pressure paths (paper section 3.1; docs/dem.md),
 //! as a list of [`Stage`]s run one after the other by [`super::run::Run`].
 //!
 //! * D: direct compression from the gas with μ (0.3).
@@ -82,7 +82,7 @@ impl Default for CMix {
 
 /// Protocol C: criterion of the frictionless stage. Its state is dilated and mixed next, so
 /// only its density matters: a frictionless pack with normal damping only creeps towards
-/// force balance over ~10⁶ steps (session 1: unbalanced 1.3e-2 after 9e5 steps, Φ within
+/// force balance over ~10⁶ steps (at N = 4000: unbalanced 1.3e-2 after 9e5 steps, Φ within
 /// 0.003 of its final value after 4e5), and a strict criterion would waste them.
 pub const C_PRE_MIX_TOLERANCE: Equilibrium = Equilibrium {
     force_tol: 2e-2,
@@ -91,7 +91,7 @@ pub const C_PRE_MIX_TOLERANCE: Equilibrium = Equilibrium {
 };
 /// Protocol L: criterion of the wet stage (its state is dried and compressed next): forces
 /// balanced to 1e-3, pressure within 5 %, no kinetic condition (the cohesive loose network
-/// keeps vibrating: Ek/Ee stayed 8e-2 in session 1). "No condition" is `f64::MAX`, not
+/// keeps vibrating: Ek/Ee stays near 8e-2 at N = 4000). "No condition" is `f64::MAX`, not
 /// infinity: a checkpoint is JSON, which writes infinity as `null` and cannot read it back.
 pub const L_WET_TOLERANCE: Equilibrium = Equilibrium {
     force_tol: 1e-3,

@@ -280,10 +280,10 @@ impl Run {
                         // normal forces respond at once to the affine rate, and with the cap
                         // of a pressure pr ≫ P their pressure η ε̇ exceeds P, so the
                         // saturated controller flips the rate sign every step (a period-2
-                        // limit cycle with no net strain: the L wet stage of session 2 stalled
-                        // so at Φ 0.34, P alternating between ±1.66 P_t). With the target's
-                        // own cap at I = 1e-3 the loop gain (viscous pressure change per step /
-                        // P_t) is ≈ 0.4 in that stage: stable, but it exceeds 1 above I ≈ 2.5e-3
+                        // limit cycle with no net strain: an L wet stage stalled so at Φ 0.34,
+                        // P alternating between ±1.66 P_t). With the target's own cap at
+                        // I = 1e-3 the loop gain (viscous pressure change per step / P_t) is
+                        // ≈ 0.4 in that stage: stable, but it exceeds 1 above I ≈ 2.5e-3
                         // (tests/dem_l_wet_stage_stall.rs).
                         ctrl.gas_factor *= (pr / pressure).sqrt();
                     }

@@ -10,7 +10,7 @@
 //! non-cubic boxes, unequal radii, missing columns, duplicate ids, unparsable numbers.
 //!
 //! Contact forces are not in a dump: each overlapping pair (h = 2R − |r| > 0) becomes a
-//! contact with the Hertz normal force F_N = (Ẽ_g √d / 3) h^{3/2} (PHYSICS-NOTES §1), which in
+//! contact with the Hertz normal force F_N = (Ẽ_g √d / 3) h^{3/2} (docs/dem.md), which in
 //! internal units (R = Ẽ_g = 1, d = 2) is F_N = (√2/3) h^{3/2}; the tangential force is
 //! set to zero (unknown), which matters only for the Reuss bound.
 
@@ -23,7 +23,7 @@ use crate::material::Grain;
 pub struct ImportOptions {
     /// Grain material (sets Ẽ_g, hence the pressure in Pa); default glass.
     pub grain: Grain,
-    /// Friction coefficient during and after assembly; default 0.3 (the shared LAMMPS input).
+    /// Friction coefficient during and after assembly; default 0.3 (the paper's μ).
     pub friction: f64,
     /// RNG seed of the run, 0 if unknown.
     pub seed: u64,

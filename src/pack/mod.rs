@@ -205,7 +205,7 @@ pub fn load(path: &Path) -> Result<Pack> {
 }
 
 /// Hertz normal force of an overlap `h` (in R) between identical spheres, in Ẽ_g R²:
-/// F_N = (Ẽ_g √d / 3) h^{3/2} with d = 2 (PHYSICS-NOTES §1).
+/// F_N = (Ẽ_g √d / 3) h^{3/2} with d = 2 (docs/dem.md, "Contact law").
 pub fn hertz_force(h: f64) -> f64 {
     std::f64::consts::SQRT_2 / 3.0 * h.max(0.0).powf(1.5)
 }

@@ -37,7 +37,7 @@ pub struct NeighborList {
 }
 
 /// Whether a pair at surface gap `gap` lies within bonding range `h` (both in R): contacts
-/// (gap ≤ 0) always do, other pairs when gap < h (PHYSICS-NOTES §3, "h < h0").
+/// (gap ≤ 0) always do, other pairs when gap < h (docs/dem.md, "Cementation range").
 pub fn within_range(gap: f64, h: f64) -> bool {
     gap <= 0.0 || gap < h
 }
