@@ -1,0 +1,132 @@
+#!/usr/bin/env bash
+# Regenerate docs/benchmarks.md: every measured figure of cempack in one table, with the
+# machine, the load at the start and the command that reproduces each number.
+#
+# Usage: scripts/benchmarks.sh [--quick] [--test-time] [--ci-time] [--out FILE]
+#   --quick      short runs (fewer repetitions, no slab or size rows): minutes, not tens
+#   --test-time  also time `cargo test` in a clean clone with an empty target directory
+#                (compiles everything: 10–20 min on 2 cores)
+#   --ci-time    also time `.ci/run` in a clean clone with an empty target directory
+#   --out FILE   write the page there (default: docs/benchmarks.md)
+#
+# Sources, each skipped with a note on the page when it cannot run:
+#   cempack bench --json                     (release binary, built here)
+#   cargo bench --bench bond / network       (criterion: median and 95 % interval)
+#   cargo bench --bench solver / tui         (medians with p5–p95, printed as tables)
+#   scripts/bench-dem-vs-lammps.py           (only if its LAMMPS venv and pack exist)
+#   scripts/bench-solver-vs-petsc.py         (only if the script exists and PETSc is found)
+# Raw outputs are kept in $CARGO_TARGET_DIR/benchmarks/ (default target/benchmarks/).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+ROOT=$(pwd)
+
+QUICK=0 TEST_TIME=0 CI_TIME=0 OUT=docs/benchmarks.md
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --quick) QUICK=1 ;;
+    --test-time) TEST_TIME=1 ;;
+    --ci-time) CI_TIME=1 ;;
+    --out) OUT=$2; shift ;;
+    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    *) echo "error: scripts/benchmarks.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
+  esac
+  shift
+done
+
+TARGET=${CARGO_TARGET_DIR:-$ROOT/target}
+RAW=$TARGET/benchmarks
+rm -rf "$RAW" && mkdir -p "$RAW"
+BIN=$TARGET/release/cempack
+
+# The machine and the load before anything runs.
+{
+  echo "date=$(date -u +%Y-%m-%d)"
+  echo "cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2- | sed 's/^ *//' || uname -m)"
+  echo "cores=$(nproc)"
+  echo "load=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)"
+  echo "rustc=$(rustc --version)"
+  echo "commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet 2>/dev/null || echo ' (with uncommitted changes)')"
+  echo "quick=$QUICK"
+} > "$RAW/machine.env"
+
+note() { echo "$1" >> "$RAW/notes.txt"; echo "benchmarks: $1" >&2; }
+touch "$RAW/notes.txt"
+
+echo "benchmarks: cargo build --release" >&2
+cargo build --release --quiet
+
+# 1. The moduli engine's speed-against-error ladder.
+if [ $QUICK = 1 ]; then BENCH_FLAGS="--no-slab --no-sizes --replicate 1"; else BENCH_FLAGS=""; fi
+echo "benchmarks: cempack bench $BENCH_FLAGS --json" >&2
+# shellcheck disable=SC2086
+if "$BIN" bench $BENCH_FLAGS --json > "$RAW/cempack-bench.json" 2> "$RAW/cempack-bench.err"; then
+  echo "cempack bench $BENCH_FLAGS --json" > "$RAW/cempack-bench.cmd"
+else
+  note "cempack bench failed: $(tail -1 "$RAW/cempack-bench.err")"; rm -f "$RAW/cempack-bench.json"
+fi
+
+# 2. criterion benches (their estimates are read from target/criterion after the run).
+QFLAG=""; [ $QUICK = 1 ] && QFLAG="--quick"
+touch "$RAW/criterion.start"
+for b in bond network; do
+  echo "benchmarks: cargo bench --bench $b -- $QFLAG" >&2
+  # shellcheck disable=SC2086
+  if ! cargo bench --quiet --bench $b -- $QFLAG > "$RAW/bench-$b.txt" 2>&1; then
+    note "cargo bench --bench $b failed: $(tail -1 "$RAW/bench-$b.txt")"
+  fi
+done
+
+# 3. Benches that print their own tables (medians with p5–p95).
+for b in solver tui; do
+  echo "benchmarks: cargo bench --bench $b -- $QFLAG" >&2
+  # shellcheck disable=SC2086
+  if ! cargo bench --quiet --bench $b -- $QFLAG > "$RAW/table-$b.txt" 2>&1; then
+    note "cargo bench --bench $b failed: $(tail -1 "$RAW/table-$b.txt")"
+  fi
+done
+
+# 4. DEM against LAMMPS, only where its environment already exists (never installs it).
+LMP_VENV=${LAMMPS_VENV:-/work/venv-lammps}
+if [ -x "$LMP_VENV/bin/lmp" ]; then
+  REPEATS=3; [ $QUICK = 1 ] && REPEATS=1
+  echo "benchmarks: scripts/bench-dem-vs-lammps.py --repeats $REPEATS" >&2
+  if python3 scripts/bench-dem-vs-lammps.py --repeats $REPEATS --no-build --exe "$BIN" \
+      --json "$RAW/dem-vs-lammps.json" > "$RAW/dem-vs-lammps.txt" 2>&1; then
+    echo "scripts/bench-dem-vs-lammps.py --repeats $REPEATS" > "$RAW/dem-vs-lammps.cmd"
+  else
+    note "scripts/bench-dem-vs-lammps.py failed: $(tail -1 "$RAW/dem-vs-lammps.txt")"
+  fi
+else
+  note "DEM against LAMMPS not measured: no LAMMPS venv at $LMP_VENV (scripts/bench-dem-vs-lammps.py creates it)"
+fi
+
+# 5. The moduli solver against PETSc, if that comparison exists here.
+if [ -f scripts/bench-solver-vs-petsc.py ]; then
+  echo "benchmarks: scripts/bench-solver-vs-petsc.py --markdown" >&2
+  if python3 scripts/bench-solver-vs-petsc.py --markdown > "$RAW/table-petsc.txt" 2> "$RAW/petsc.err"; then
+    echo "scripts/bench-solver-vs-petsc.py --markdown" > "$RAW/table-petsc.cmd"
+  else
+    note "scripts/bench-solver-vs-petsc.py not measured: $(tail -1 "$RAW/petsc.err")"; rm -f "$RAW/table-petsc.txt"
+  fi
+fi
+
+# 6. Test-suite wall times from a clean clone (committed HEAD, empty target directory).
+clean_clone_time() { # $1 = name, $2... = command
+  local name=$1; shift
+  local dir; dir=$(mktemp -d)
+  git clone --quiet "$ROOT" "$dir/cempack"
+  echo "benchmarks: $* in a clean clone ($dir)" >&2
+  local t0 t1 rc=0
+  t0=$(date +%s)
+  (cd "$dir/cempack" && CARGO_TARGET_DIR="$dir/target" "$@") > "$RAW/$name.log" 2>&1 || rc=$?
+  t1=$(date +%s)
+  echo "$((t1 - t0)) $rc $(cut -d' ' -f1 /proc/loadavg)" > "$RAW/$name.time"
+  rm -rf "$dir"
+}
+[ $TEST_TIME = 1 ] && clean_clone_time test-time cargo test
+[ $CI_TIME = 1 ] && clean_clone_time ci-time .ci/run
+
+echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)" >> "$RAW/machine.env"
+python3 scripts/benchmarks_render.py "$RAW" "$TARGET/criterion" > "$OUT.tmp"
+mv "$OUT.tmp" "$OUT"
+echo "benchmarks: wrote $OUT" >&2
