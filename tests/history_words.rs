@@ -29,17 +29,34 @@ const EXEMPT: &[&str] = &["tests/history_words.rs", "docs/benchmarks.md"];
 
 /// Words after "helper(s)" that make it a piece of code, not a person.
 const CODE_NOUNS: &[&str] = &[
-    "fn", "fns", "function", "functions", "method", "methods", "module", "modules", "struct",
-    "type", "types", "closure", "closures", "binary", "crate", "thread", "macro", "trait",
+    "fn",
+    "fns",
+    "function",
+    "functions",
+    "method",
+    "methods",
+    "module",
+    "modules",
+    "struct",
+    "type",
+    "types",
+    "closure",
+    "closures",
+    "binary",
+    "crate",
+    "thread",
+    "macro",
+    "trait",
 ];
 
 /// Words before "session" that make it a work session (a terminal session is "a tmux session").
-const SESSION_DETERMINERS: &[&str] = &["this", "that", "last", "previous", "next", "earlier", "later"];
+const SESSION_DETERMINERS: &[&str] = &[
+    "this", "that", "last", "previous", "next", "earlier", "later",
+];
 
 /// Words before "helper(s)" that make it a person.
 const PERSON_DETERMINERS: &[&str] = &[
-    "the", "other", "another", "each", "every", "all", "two", "three", "four", "five", "a",
-    "one",
+    "the", "other", "another", "each", "every", "all", "two", "three", "four", "five", "a", "one",
 ];
 
 fn files() -> Vec<PathBuf> {
@@ -54,7 +71,10 @@ fn files() -> Vec<PathBuf> {
 
 fn walk(p: &Path, out: &mut Vec<PathBuf>) {
     if p.is_dir() {
-        let mut entries: Vec<_> = fs::read_dir(p).unwrap().map(|e| e.unwrap().path()).collect();
+        let mut entries: Vec<_> = fs::read_dir(p)
+            .unwrap()
+            .map(|e| e.unwrap().path())
+            .collect();
         entries.sort();
         for e in entries {
             walk(&e, out);
@@ -184,12 +204,17 @@ fn time_of_day(s: &str) -> Option<&'static str> {
         }
         let mm = b.get(i + 3).is_some_and(|c| c.is_ascii_digit())
             && b.get(i + 4).is_some_and(|c| c.is_ascii_digit());
-        if !mm || b.get(i + 5).is_some_and(|c| c.is_ascii_digit() || *c == b':') {
+        if !mm
+            || b.get(i + 5)
+                .is_some_and(|c| c.is_ascii_digit() || *c == b':')
+        {
             continue;
         }
         let rest = &s[i + 5..];
         let rest = rest.trim_start_matches(|c: char| c == '–' || c == '-' || c.is_ascii_digit());
-        let rest = rest.trim_start_matches(':').trim_start_matches(|c: char| c.is_ascii_digit());
+        let rest = rest
+            .trim_start_matches(':')
+            .trim_start_matches(|c: char| c.is_ascii_digit());
         if rest.trim_start().starts_with("utc") || s[..i].ends_with("at ") {
             return Some("time of day (hh:mm)");
         }
@@ -274,7 +299,11 @@ fn hits() -> Vec<String> {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut out = Vec::new();
     for f in files() {
-        let rel = f.strip_prefix(root).unwrap().to_string_lossy().replace('\\', "/");
+        let rel = f
+            .strip_prefix(root)
+            .unwrap()
+            .to_string_lossy()
+            .replace('\\', "/");
         if EXEMPT.contains(&rel.as_str()) {
             continue;
         }
@@ -288,8 +317,9 @@ fn hits() -> Vec<String> {
             let r = why(line).filter(|r| {
                 // Benches print the load beside their numbers, as docs/benchmarks.md does;
                 // a program's own message may speak of "this session" (the current run).
-                !(bench && r.starts_with("load"))
-                    && !(code && !comment && r.starts_with("work session ("))
+                let bench_load = bench && r.starts_with("load");
+                let run_message = code && !comment && r.starts_with("work session (");
+                !(bench_load || run_message)
             });
             if let Some(r) = r {
                 out.push(format!("{rel}:{}: {r}: {}", n + 1, line.trim()));

@@ -24,7 +24,12 @@ fn context_name(c: Context) -> &'static str {
 /// main screen, everywhere, prompts, preset list; within each, the keymap's order.
 fn markdown_table() -> String {
     let mut s = String::from("| where | keys | what |\n|---|---|---|\n");
-    for ctx in [Context::Main, Context::Global, Context::Prompt, Context::List] {
+    for ctx in [
+        Context::Main,
+        Context::Global,
+        Context::Prompt,
+        Context::List,
+    ] {
         for b in BINDINGS.iter().filter(|b| b.context == ctx) {
             let keys: Vec<String> = b.keys.iter().map(|k| format!("`{}`", k.label())).collect();
             s.push_str(&format!(
