@@ -207,10 +207,10 @@ fn tiny_bonds_at_contacts_only_recover_the_uncemented_moduli() {
     };
     let r = timed("h0 = 0, α = 1e-3, c0 = 0", &s);
     let v = &r.values;
-    let n_bonds = v.network["n_bonds"].as_u64().unwrap();
-    let wide = v.network["n_b_exceeds_a"].as_u64().unwrap();
-    assert!(wide as f64 >= 0.99 * n_bonds as f64, "{wide} of {n_bonds}");
-    assert_eq!(v.network["n_gap_bonds"].as_u64().unwrap(), 0);
+    let n_bonds = v.network.n_bonds.value();
+    let wide = v.network.n_b_exceeds_a.value();
+    assert!(wide >= 0.99 * n_bonds, "{wide} of {n_bonds}");
+    assert_eq!(v.network.n_gap_bonds.value(), 0.0);
     let (k, k0) = (v.bulk_pa.unwrap(), v.bulk_uncemented_pa.unwrap());
     let (g, g0) = (v.shear_pa.unwrap(), v.shear_uncemented_pa.unwrap());
     assert!(rel(k, k0) < 1e-2, "K/K0 = {}", k / k0);

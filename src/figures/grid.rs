@@ -147,7 +147,6 @@ fn scenario(set: &PackSet, sample: usize, m: Morphology, c0: f64, rigid: bool) -
             rigid,
             c0_sensitivity: false,
         },
-        ..Scenario::default()
     }
 }
 
