@@ -150,7 +150,6 @@ fn scenario(set: &PackSet, sample: usize, m: Morphology, c0: f64, rigid: bool) -
             c0_sensitivity: false,
             saturation_union: c0 == 1.0,
         },
-        ..Scenario::default()
     }
 }
 
