@@ -30,7 +30,9 @@ fn beta_ranges_of_section_3_3() {
         assert!((h.beta_t(a) / bt - 1.0).abs() < 0.01, "{}", h.beta_t(a));
     }
     let s = Materials::stiff_cement();
-    assert!((s.beta_n(0.06) / 0.115 - 1.0).abs() < 0.01 && (s.beta_n(0.6) / 1.15 - 1.0).abs() < 0.01);
+    assert!(
+        (s.beta_n(0.06) / 0.115 - 1.0).abs() < 0.01 && (s.beta_n(0.6) / 1.15 - 1.0).abs() < 0.01
+    );
     assert!(
         (s.beta_t(0.06) / 0.222 - 1.0).abs() < 0.01 && (s.beta_t(0.6) / 2.22 - 1.0).abs() < 0.01
     );

@@ -25,7 +25,14 @@ fn num(v: &serde_json::Value, key: &str) -> f64 {
 
 #[test]
 fn coating_dn_uses_s0_and_keeps_the_exact_s_variant() {
-    let r = cempack(&["solve", "--coating", "--delta", "0.055", "--instant", "--json"]);
+    let r = cempack(&[
+        "solve",
+        "--coating",
+        "--delta",
+        "0.055",
+        "--instant",
+        "--json",
+    ]);
     assert_eq!(r["dn_saturation"], "S0");
     // α = a₀ = √(2Δ + Δ²) (eq. 15).
     let a0 = (2.0f64 * 0.055 + 0.055 * 0.055).sqrt();
@@ -62,7 +69,14 @@ fn coating_dn_uses_s0_and_keeps_the_exact_s_variant() {
 
 #[test]
 fn dn_eq15_reads_the_saturation_as_s0() {
-    let r = cempack(&["solve", "--coating", "--delta", "0.02", "--instant", "--json"]);
+    let r = cempack(&[
+        "solve",
+        "--coating",
+        "--delta",
+        "0.02",
+        "--instant",
+        "--json",
+    ]);
     let z = format!("{}", num(&r, "z"));
     let por = format!("{}", 1.0 - num(&r, "phi"));
     let s0 = format!("{}", num(&r, "saturation_appendix_b"));

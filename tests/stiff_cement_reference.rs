@@ -59,7 +59,10 @@ fn rigid_equals_a_solve_with_the_stiff_cement() {
         num(&r, "bulk_stiff_cement_pa"),
         num(&r, "bulk_rigid_punch_pa"),
     );
-    assert!(k < ks && ks < kp, "K {k}, stiff cement {ks}, rigid punch {kp}");
+    assert!(
+        k < ks && ks < kp,
+        "K {k}, stiff cement {ks}, rigid punch {kp}"
+    );
     assert_eq!(r["bulk_rigid_pa"], r["bulk_rigid_punch_pa"], "alias");
     assert_eq!(r["shear_rigid_pa"], r["shear_rigid_punch_pa"], "alias");
 }

@@ -34,6 +34,13 @@ def load(path):
                     d[k] = float(v)
                 except ValueError:
                     d[k] = v
+            # A grid written before the rigid-punch keys had their own name carries them as
+            # the (deprecated) bulk_rigid_pa, shear_rigid_pa.
+            for pre in ("", "slab."):
+                for m in ("bulk", "shear"):
+                    old, new = pre + m + "_rigid_pa", pre + m + "_rigid_punch_pa"
+                    if d.get(new) is None and d.get(old) is not None:
+                        d[new] = d[old]
             rows.append(d)
     return rows
 
