@@ -11,6 +11,23 @@ const BIN: &str = env!("CARGO_BIN_EXE_cempack");
 /// Generous: the binary starts in milliseconds, but CI machines are loaded.
 const DEADLINE: Duration = Duration::from_secs(20);
 
+/// Whether tmux can be run; prints why a test is skipped when not, and panics instead
+/// when `CEMPACK_REQUIRE_TMUX=1` (CI, where tmux is installed).
+fn tmux_available() -> bool {
+    let ok = Command::new("tmux")
+        .arg("-V")
+        .output()
+        .is_ok_and(|o| o.status.success());
+    if !ok {
+        assert!(
+            std::env::var("CEMPACK_REQUIRE_TMUX").as_deref() != Ok("1"),
+            "tmux is required (CEMPACK_REQUIRE_TMUX=1) but cannot be run"
+        );
+        eprintln!("skipped: tmux is not installed (set CEMPACK_REQUIRE_TMUX=1 to fail instead)");
+    }
+    ok
+}
+
 struct Session {
     socket: String,
     name: String,
@@ -19,7 +36,12 @@ struct Session {
 impl Session {
     /// Start `cmd` (a shell command line) in a detached w×h tmux session in `dir`.
     /// After the app exits the shell prints its exit status and the tty modes, then waits.
-    fn start(tag: &str, dir: &Path, w: u16, h: u16, env: &str, args: &str) -> Session {
+    /// `None` (test skipped, reason printed) when tmux is not installed, unless
+    /// `CEMPACK_REQUIRE_TMUX=1`, which makes a missing tmux a failure.
+    fn start(tag: &str, dir: &Path, w: u16, h: u16, env: &str, args: &str) -> Option<Session> {
+        if !tmux_available() {
+            return None;
+        }
         let socket = format!("cempack-e2e-{}-{tag}", std::process::id());
         let name = "s".to_string();
         let script = format!(
@@ -42,7 +64,7 @@ impl Session {
             .status()
             .expect("tmux runs");
         assert!(st.success(), "tmux new-session failed");
-        Session { socket, name }
+        Some(Session { socket, name })
     }
     fn tmux(&self, args: &[&str]) -> String {
         let out = Command::new("tmux")
@@ -103,7 +125,10 @@ impl Session {
             !s.contains("-icanon") && !s.contains("-echo"),
             "raw mode left on:\n{s}"
         );
-        assert!(!s.contains("┌ controls"), "alternate screen not left:\n{s}");
+        assert!(
+            !s.contains("controls ──"),
+            "alternate screen not left:\n{s}"
+        );
     }
 }
 
@@ -125,8 +150,10 @@ fn control_line<'a>(screen: &'a str, label: &str) -> &'a str {
 #[test]
 fn sliders_morphology_and_quit_restore_the_terminal() {
     let d = tempfile::tempdir().unwrap();
-    let s = Session::start("sliders", d.path(), 80, 24, "NO_COLOR=1", "");
-    s.wait_for("┌ controls");
+    let Some(s) = Session::start("sliders", d.path(), 80, 24, "NO_COLOR=1", "") else {
+        return;
+    };
+    s.wait_for("controls ──");
     // Select a/R (state, samples, morph, a/R) and raise it by three fine steps.
     s.keys(&["j", "j", "j", "l", "l", "Right"]);
     let scr = s.wait("a/R = 0.23", |x| x.contains("a/R     0.23"));
@@ -158,15 +185,15 @@ fn sliders_morphology_and_quit_restore_the_terminal() {
 #[test]
 fn save_and_reload_a_preset() {
     let d = tempfile::tempdir().unwrap();
-    let s = Session::start("presets", d.path(), 80, 24, "", "");
-    s.wait_for("┌ controls");
+    let Some(s) = Session::start("presets", d.path(), 80, 24, "", "--preset-dir presets") else {
+        return;
+    };
+    s.wait_for("controls ──");
     s.keys(&["j", "j", "j", "j", "l", "l"]); // h0/d 0.010 → 0.012
     s.wait_for("h0/d    0.012");
     s.keys(&["s"]);
-    s.wait_for("save as presets/");
-    for _ in 0..12 {
-        s.keys(&["BSpace"]);
-    }
+    s.wait_for("save as my-scenario");
+    // The pre-filled name is selected: typing replaces it.
     s.text("e2e-one");
     s.keys(&["Enter"]);
     s.wait_for("saved presets/e2e-one.ron");
@@ -190,10 +217,12 @@ fn save_and_reload_a_preset() {
 #[test]
 fn resize_to_too_small_and_back_then_ctrl_c() {
     let d = tempfile::tempdir().unwrap();
-    let s = Session::start("resize", d.path(), 80, 24, "", "");
-    s.wait_for("┌ controls");
+    let Some(s) = Session::start("resize", d.path(), 80, 24, "", "") else {
+        return;
+    };
+    s.wait_for("controls ──");
     s.resize_and_wait(60, 20, "Terminal too small");
-    let scr = s.resize_and_wait(100, 30, "┌ controls");
+    let scr = s.resize_and_wait(100, 30, "controls ──");
     assert!(!scr.contains("too small"));
     s.quit_and_check_restored(&["C-c"], 0);
 }
@@ -202,15 +231,20 @@ fn resize_to_too_small_and_back_then_ctrl_c() {
 fn worker_panic_is_shown_and_ui_panic_restores_the_terminal() {
     let d = tempfile::tempdir().unwrap();
     // Test-only hook: the engine panics inside the worker on every evaluation.
-    let s = Session::start("wpanic", d.path(), 80, 24, "CEMPACK_TEST_PANIC=worker", "");
+    let Some(s) = Session::start("wpanic", d.path(), 80, 24, "CEMPACK_TEST_PANIC=worker", "")
+    else {
+        return;
+    };
     s.wait_for("engine panicked");
     s.keys(&["j", "j", "j", "l"]);
     s.wait_for("a/R     0.21"); // the UI still responds
     s.quit_and_check_restored(&["q"], 0);
     drop(s);
     // A panic on the UI thread: the hook restores the terminal before the message.
-    let s = Session::start("uipanic", d.path(), 80, 24, "CEMPACK_TEST_PANIC=ui", "");
-    s.wait_for("┌ controls");
+    let Some(s) = Session::start("uipanic", d.path(), 80, 24, "CEMPACK_TEST_PANIC=ui", "") else {
+        return;
+    };
+    s.wait_for("controls ──");
     s.quit_and_check_restored(&["x"], 101);
 }
 
@@ -222,8 +256,10 @@ fn preset_option_opens_that_preset_and_bad_presets_fail_with_place() {
         .unwrap()
         .replace("alpha: 0.2", "alpha: 0.35");
     std::fs::write(d.path().join("mine.ron"), text).unwrap();
-    let s = Session::start("preset", d.path(), 80, 24, "", "--preset mine.ron");
-    let scr = s.wait_for("┌ controls");
+    let Some(s) = Session::start("preset", d.path(), 80, 24, "", "--preset mine.ron") else {
+        return;
+    };
+    let scr = s.wait_for("controls ──");
     assert!(
         scr.contains("a/R     0.35") && scr.contains("preset mine"),
         "{scr}"
@@ -262,7 +298,9 @@ fn no_tty_prints_a_headless_solve_and_a_hint() {
 #[test]
 fn term_dumb_prints_a_headless_solve_and_says_why() {
     let d = tempfile::tempdir().unwrap();
-    let s = Session::start("dumb", d.path(), 100, 40, "TERM=dumb", "");
+    let Some(s) = Session::start("dumb", d.path(), 100, 40, "TERM=dumb", "") else {
+        return;
+    };
     let scr = s.wait_for("hint: TERM=dumb");
     assert!(scr.contains("level full"), "{scr}");
     s.quit_and_check_restored(&[], 0);
@@ -273,9 +311,11 @@ fn term_dumb_prints_a_headless_solve_and_says_why() {
 #[test]
 fn tiny_20x5_terminal_shows_the_notice_and_still_quits() {
     let d = tempfile::tempdir().unwrap();
-    let s = Session::start("tiny", d.path(), 20, 5, "", "");
+    let Some(s) = Session::start("tiny", d.path(), 20, 5, "", "") else {
+        return;
+    };
     s.wait_for("Terminal too small");
-    s.resize_and_wait(80, 24, "┌ controls");
+    s.resize_and_wait(80, 24, "controls ──");
     s.resize_and_wait(20, 5, "Terminal too small");
     s.quit_and_check_restored(&["q"], 0);
 }
@@ -287,10 +327,12 @@ fn tiny_20x5_terminal_shows_the_notice_and_still_quits() {
 fn failed_preset_save_is_shown_and_the_app_keeps_responding() {
     let d = tempfile::tempdir().unwrap();
     std::fs::write(d.path().join("presets"), "not a directory").unwrap();
-    let s = Session::start("savefail", d.path(), 100, 24, "", "");
-    s.wait_for("┌ controls");
+    let Some(s) = Session::start("savefail", d.path(), 100, 24, "", "--preset-dir presets") else {
+        return;
+    };
+    s.wait_for("controls ──");
     s.keys(&["s"]);
-    s.wait_for("save as presets/");
+    s.wait_for("save as my-scenario");
     s.keys(&["Enter"]);
     let scr = s.wait("save error", |x| {
         x.contains("presets:") && (x.contains("exists") || x.contains("directory"))
@@ -303,4 +345,40 @@ fn failed_preset_save_is_shown_and_the_app_keeps_responding() {
         std::fs::read_to_string(d.path().join("presets")).unwrap(),
         "not a directory"
     );
+}
+
+/// A value typed with a decimal comma: `1,5` for G_c is 1.5 GPa (not 15); the pre-filled
+/// text is replaced by typing.
+#[test]
+fn a_typed_value_with_a_comma_is_read_as_a_decimal() {
+    let d = tempfile::tempdir().unwrap();
+    let Some(s) = Session::start("comma", d.path(), 80, 24, "", "") else {
+        return;
+    };
+    s.wait_for("controls ──");
+    s.keys(&["j", "j", "j", "j", "j", "Enter"]); // G_c GPa
+    s.wait_for("G_c GPa = 3.55");
+    s.text("1,5");
+    s.keys(&["Enter"]);
+    let scr = s.wait_for("G_c GPa 1.50");
+    assert!(!scr.contains("G_c GPa 15"), "{scr}");
+    s.quit_and_check_restored(&["q"], 0);
+}
+
+/// The shipped presets are offered (read-only, marked) from a directory without any, and
+/// one of them opens.
+#[test]
+fn shipped_presets_open_from_any_directory() {
+    let d = tempfile::tempdir().unwrap();
+    let Some(s) = Session::start("shipped", d.path(), 80, 24, "", "--preset-dir mine") else {
+        return;
+    };
+    s.wait_for("controls ──");
+    s.keys(&["o"]);
+    s.wait_for("default.ron  shipped, read-only");
+    s.keys(&["j", "Enter"]);
+    let scr = s.wait_for("opened c0-zero-state4.ron (shipped)");
+    assert!(scr.contains("preset c0-zero-state4"), "{scr}");
+    s.quit_and_check_restored(&["q"], 0);
+    assert!(!d.path().join("presets").exists() && !d.path().join("mine").exists());
 }

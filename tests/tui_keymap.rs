@@ -109,3 +109,17 @@ fn releases_are_ignored() {
     ev.kind = crossterm::event::KeyEventKind::Release;
     assert!(action_for(Context::Main, &ev).is_none());
 }
+
+/// The README's keys table comes from the keymap: every binding's help and keys appear.
+#[test]
+fn markdown_table_lists_every_binding() {
+    let t = cempack::tui::keymap::markdown_table();
+    assert!(t.starts_with("| where | keys | does |"), "{t}");
+    for b in BINDINGS {
+        assert!(t.contains(b.help), "table lacks {:?}:\n{t}", b.help);
+        for k in b.keys {
+            assert!(t.contains(&format!("`{}`", k.label())), "table lacks {k:?}");
+        }
+    }
+    assert_eq!(t.lines().count(), BINDINGS.len() + 2);
+}

@@ -9,7 +9,7 @@ use std::path::Path;
 
 fn shipped() -> Vec<(String, Scenario)> {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("presets");
-    let names = presets::list(&dir).expect("presets/ readable");
+    let names = presets::list_dir(&dir).expect("presets/ readable");
     assert!(
         names.len() >= 13,
         "expected the paper's presets, found {names:?}"
@@ -21,6 +21,19 @@ fn shipped() -> Vec<(String, Scenario)> {
             (n, s)
         })
         .collect()
+}
+
+/// Every file of presets/ is embedded (offered from any directory) with the same text.
+#[test]
+fn every_file_of_presets_is_embedded() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("presets");
+    let names = presets::list_dir(&dir).unwrap();
+    let embedded: Vec<&str> = presets::SHIPPED.iter().map(|(n, _)| *n).collect();
+    assert_eq!(names.len(), embedded.len(), "{names:?} vs {embedded:?}");
+    for n in &names {
+        let text = std::fs::read_to_string(dir.join(n)).unwrap();
+        assert_eq!(presets::shipped_text(n), Some(text.as_str()), "{n}");
+    }
 }
 
 #[test]

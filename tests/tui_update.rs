@@ -138,13 +138,15 @@ fn typed_value_is_applied_and_bad_ones_are_refused_with_a_message() {
     let e = press(&mut app, KeyCode::Enter);
     assert!(solve_jobs(&e).is_empty());
     let st = app.status.clone().expect("status");
-    assert!(st.error && st.text.contains("outside"), "{st:?}");
-    // Letters are not accepted in a numeric prompt; Esc cancels.
+    assert!(st.error && st.text.contains("out of range"), "{st:?}");
+    let Morphology::Bridging { h0_d, .. } = app.scenario.morphology else {
+        panic!()
+    };
+    assert_eq!(h0_d, 0.05, "refused value leaves the scenario unchanged");
+    // Letters are refused at Enter (showing what was typed); Esc cancels.
     press(&mut app, KeyCode::Char('e'));
     press(&mut app, KeyCode::Char('x'));
-    if let Mode::Edit { buffer, .. } = &app.mode {
-        assert!(!buffer.contains('x'));
-    }
+    assert!(matches!(&app.mode, Mode::Edit { buffer, .. } if buffer == "x"));
     press(&mut app, KeyCode::Esc);
     assert_eq!(app.mode, Mode::Normal);
 }
@@ -319,7 +321,7 @@ fn save_and_open_prompts_produce_file_effects() {
     }
     let e = press(&mut app, KeyCode::Enter);
     match &e[..] {
-        [Effect::SavePreset { path, scenario }] => {
+        [Effect::SavePreset { path, scenario, .. }] => {
             assert_eq!(path, &d.path().join("mine.ron"));
             assert_eq!(**scenario, app.scenario);
         }
@@ -329,12 +331,22 @@ fn save_and_open_prompts_produce_file_effects() {
     assert!(matches!(&e[..], [Effect::ListPresets]));
     update(
         &mut app,
-        Action::PresetsListed(vec!["a.ron".into(), "mine.ron".into()]),
+        Action::PresetsListed(
+            ["a.ron", "mine.ron"]
+                .iter()
+                .map(|n| cempack::tui::presets::Item {
+                    name: n.to_string(),
+                    shipped: false,
+                })
+                .collect(),
+        ),
     );
     press(&mut app, KeyCode::Down);
     let e = press(&mut app, KeyCode::Enter);
     match &e[..] {
-        [Effect::LoadPreset(p)] => assert_eq!(p, &d.path().join("mine.ron")),
+        [Effect::LoadPreset(cempack::tui::presets::Origin::File(p))] => {
+            assert_eq!(p, &d.path().join("mine.ron"))
+        }
         other => panic!("{other:?}"),
     }
 }

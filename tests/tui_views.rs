@@ -67,13 +67,20 @@ fn main_screen_80x24_final() {
 }
 
 #[test]
-fn every_picture_at_80x24() {
+fn every_picture_at_80x24_and_160x48() {
     let mut app = full_app();
     for p in Picture::ALL {
         app.picture = p;
         insta::assert_snapshot!(
             format!("picture_{}", p.title().replace([' ', ',', '(', ')'], "_")),
             screen(&app, 80, 24)
+        );
+        insta::assert_snapshot!(
+            format!(
+                "picture_160x48_{}",
+                p.title().replace([' ', ',', '(', ')'], "_")
+            ),
+            screen(&app, 160, 48)
         );
     }
 }
@@ -107,6 +114,7 @@ fn coating_and_a_prompt() {
     app.mode = Mode::Edit {
         control: cempack::tui::controls::Control::Delta,
         buffer: "0.02".into(),
+        fresh: true,
     };
     insta::assert_snapshot!(screen(&app, 80, 24));
 }
@@ -170,8 +178,5 @@ fn curve_along_a_slider_that_keeps_s_is_drawn_against_the_slider() {
         deliver(&mut app, Reply::CurvePoint(i, Box::new(o)));
     }
     let s = screen(&app, 80, 24);
-    assert!(
-        s.contains("MPa vs G_c GPa along G_c GPa 0.1–100: 9/9"),
-        "{s}"
-    );
+    assert!(s.contains("MPa vs G_c (log) · G_c 0.1–100 · 9/9"), "{s}");
 }

@@ -24,9 +24,14 @@ pub mod sweep;
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
-    /// Without a subcommand: open the application on this preset (RON, see presets/).
+    /// Without a subcommand: open the application on this preset (a RON file, or the name
+    /// of a shipped preset such as `default`).
     #[arg(long, value_name = "FILE")]
     pub preset: Option<std::path::PathBuf>,
+    /// Without a subcommand: where the application saves and lists your presets (default
+    /// $XDG_DATA_HOME/cempack/presets, else ~/.local/share/cempack/presets).
+    #[arg(long, value_name = "DIR")]
+    pub preset_dir: Option<std::path::PathBuf>,
     /// Without a subcommand: open the application on this pack (native or LAMMPS dump).
     #[arg(long, value_name = "FILE")]
     pub pack: Option<std::path::PathBuf>,
@@ -137,7 +142,13 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Bench(a)) => bench::run(a),
         Some(Command::Sweep(a)) => sweep::run(a),
         Some(Command::Figures(a)) => figures::run(a),
-        None => crate::tui::launch(cli.preset.as_deref(), cli.pack.as_deref()),
+        None => crate::tui::launch(
+            cli.preset.as_deref(),
+            cli.pack.as_deref(),
+            crate::tui::Options {
+                preset_dir: cli.preset_dir,
+            },
+        ),
     }
 }
 

@@ -2,6 +2,7 @@
 //! [`Action`]s by the keymap, the worker's results and the outcome of file operations
 //! arrive as actions too, and [`super::update::update`] is the only place that reacts.
 
+use super::presets::Item;
 use super::worker::Msg;
 use crate::scenario::Scenario;
 use std::path::PathBuf;
@@ -54,14 +55,20 @@ pub enum Action {
     Confirm,
     /// Close the prompt, list or help without doing anything.
     Cancel,
-    /// The terminal was resized (the next frame redraws everything).
-    Resize,
+    /// The terminal was resized to (columns, rows) (the next frame redraws everything).
+    Resize(u16, u16),
+    /// Answer "yes" to a question (replace the preset).
+    Yes,
+    /// Answer "no" to a question.
+    No,
     /// Spinner animation tick while the worker is busy.
     Tick,
-    /// The runtime listed the preset directory.
-    PresetsListed(Vec<String>),
-    /// A preset file was read.
-    PresetLoaded(PathBuf, Box<Scenario>),
+    /// The runtime listed the shipped presets and the preset directory.
+    PresetsListed(Vec<Item>),
+    /// A preset was read: its name as shown, and the scenario.
+    PresetLoaded(String, Box<Scenario>),
+    /// Saving would replace the user preset of this name: ask first.
+    AskOverwrite(String),
     /// A preset file was written.
     PresetSaved(PathBuf),
     /// A file operation failed (one-line message).

@@ -4,9 +4,11 @@
 use super::compute::{Level, Numbers, Outcome, Pictures, Val};
 use super::controls::Control;
 use super::keymap::Context;
+use super::presets::Item;
 use crate::network::Morphology;
 use crate::scenario::{PackSource, Scenario};
 use std::path::PathBuf;
+use std::time::{Duration, Instant};
 
 /// The pictures of the lower panel, in Tab order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -50,13 +52,20 @@ pub enum Mode {
     Normal,
     /// The `?` overlay.
     Help,
-    /// Typing a value for a slider.
-    Edit { control: Control, buffer: String },
-    /// Typing a preset name to save as.
-    SaveAs { buffer: String },
+    /// Typing a value for a slider. `fresh`: the pre-filled text is selected, so the
+    /// first typed character replaces it (Backspace clears it).
+    Edit {
+        control: Control,
+        buffer: String,
+        fresh: bool,
+    },
+    /// Typing a preset name to save as (`fresh` as for [`Mode::Edit`]).
+    SaveAs { buffer: String, fresh: bool },
+    /// Asking whether to replace the existing user preset `name` (y / n).
+    ConfirmOverwrite { name: String },
     /// Choosing a preset to open; `None` while the directory is being listed.
     Open {
-        items: Option<Vec<String>>,
+        items: Option<Vec<Item>>,
         cursor: usize,
     },
 }
@@ -67,6 +76,7 @@ impl Mode {
         match self {
             Mode::Normal | Mode::Help => Context::Main,
             Mode::Edit { .. } | Mode::SaveAs { .. } => Context::Prompt,
+            Mode::ConfirmOverwrite { .. } => Context::Confirm,
             Mode::Open { .. } => Context::List,
         }
     }
@@ -88,12 +98,29 @@ pub struct Curve {
     pub generation: u64,
 }
 
-/// One message line under the results.
+/// One message line under the results; it gives way to the solver line after
+/// [`STATUS_TTL`].
 #[derive(Clone, Debug, PartialEq)]
 pub struct Status {
     pub text: String,
     pub error: bool,
+    /// When the message was said.
+    pub at: Instant,
 }
+
+/// How long a status message stays before the solver line comes back.
+pub const STATUS_TTL: Duration = Duration::from_secs(4);
+
+/// What the worker is computing right now (progress line).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Running {
+    /// The stage: a refinement level, or the curve.
+    pub stage: Stage,
+    /// When the stage started.
+    pub since: Instant,
+}
+
+pub use super::worker::Stage;
 
 /// The whole application state.
 #[derive(Clone, Debug)]
@@ -130,6 +157,17 @@ pub struct App {
     pub colour: bool,
     /// Set by `Quit`; the runtime leaves its loop.
     pub quit: bool,
+    /// Terminal size (columns, rows) when known; keys are ignored while it is below the
+    /// supported minimum (the screen only says "too small" then).
+    pub size: Option<(u16, u16)>,
+    /// The scenario as last opened or saved: the title marks "modified" when it differs.
+    pub saved: Option<Scenario>,
+    /// Description written into saved presets.
+    pub description: String,
+    /// Sample indices shipped per state (1–8); other sources have sample 0 only.
+    pub sample_sets: Vec<(u8, Vec<usize>)>,
+    /// What the worker is computing (for the progress line).
+    pub running: Option<Running>,
 }
 
 impl App {
@@ -161,6 +199,11 @@ impl App {
             other_morphology: None,
             colour: true,
             quit: false,
+            size: None,
+            saved: None,
+            description: "saved from the cempack application".into(),
+            sample_sets: Vec::new(),
+            running: None,
         }
     }
 
@@ -185,6 +228,41 @@ impl App {
     pub fn number(&self, f: impl Fn(&Numbers) -> Option<Val>) -> Option<(Val, Level, bool)> {
         self.pick(|o| f(&o.numbers).is_some())
             .and_then(|(l, o, fresh)| f(&o.numbers).map(|v| (v, l, fresh)))
+    }
+
+    /// The best values of two numbers taken from one outcome (one generation and level),
+    /// so that a ratio never mixes scenarios: (a, b, level, fresh).
+    pub fn pair(
+        &self,
+        a: impl Fn(&Numbers) -> Option<Val>,
+        b: impl Fn(&Numbers) -> Option<Val>,
+    ) -> Option<(Val, Val, Level, bool)> {
+        self.pick(|o| a(&o.numbers).is_some() && b(&o.numbers).is_some())
+            .and_then(|(l, o, fresh)| Some((a(&o.numbers)?, b(&o.numbers)?, l, fresh)))
+    }
+
+    /// True while the terminal is smaller than the layout supports.
+    pub fn too_small(&self) -> bool {
+        self.size
+            .is_some_and(|(w, h)| w < super::view::MIN_WIDTH || h < super::view::MIN_HEIGHT)
+    }
+
+    /// True when the scenario differs from the one last opened or saved.
+    pub fn modified(&self) -> bool {
+        self.saved.as_ref().is_some_and(|s| *s != self.scenario)
+    }
+
+    /// Sample indices the current source offers (at least sample 0).
+    pub fn samples_offered(&self) -> Vec<usize> {
+        let set = match self.scenario.source {
+            PackSource::State(n) => self
+                .sample_sets
+                .iter()
+                .find(|(s, _)| *s == n)
+                .map(|(_, v)| v.clone()),
+            _ => None,
+        };
+        set.filter(|v| !v.is_empty()).unwrap_or_else(|| vec![0])
     }
 
     /// The best available picture data: (data, level, fresh).

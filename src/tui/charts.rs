@@ -25,10 +25,12 @@ pub fn pictures(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         } else {
             th.dim()
         };
-        tabs.push(Span::styled(format!(" {} ", p.title()), style));
+        tabs.push(Span::styled(format!(" {} ", tab_title(app, p)), style));
         tabs.push(Span::raw(" "));
     }
-    let block = Block::bordered().title(Line::from(tabs));
+    let block = Block::new()
+        .borders(ratatui::widgets::Borders::TOP)
+        .title(Line::from(tabs));
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let [head, body] = Layout::vertical([Constraint::Length(1), Constraint::Min(1)]).areas(inner);
@@ -38,6 +40,57 @@ pub fn pictures(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         Picture::Histogram => histogram(app, frame, head, body, th),
         Picture::Slice => slice::draw(app, frame, head, body, th),
         Picture::Pressure => pressure(app, frame, head, body, th),
+    }
+}
+
+/// The tab title of picture `p`: the curve's follows its x quantity.
+pub fn tab_title(app: &App, p: Picture) -> String {
+    match p {
+        Picture::Curve => format!("K,G vs {}", curve_axis(app).name),
+        other => other.title().to_string(),
+    }
+}
+
+/// The x axis of the curve: the quantity, and whether it is drawn on a log scale.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CurveAxis {
+    pub name: &'static str,
+    /// True: x is S (else the slider value).
+    pub along_s: bool,
+    pub log: bool,
+}
+
+/// S when the curve's slider changes the saturation, else the slider itself (G_c, ν_c,
+/// c0 leave S unchanged). Log when the slider is log, or for S when the solved points
+/// span more than two decades.
+pub fn curve_axis(app: &App) -> CurveAxis {
+    let Some(c) = &app.curve else {
+        return CurveAxis {
+            name: "S",
+            along_s: true,
+            log: false,
+        };
+    };
+    let ss: Vec<f64> = c.points.iter().flatten().map(|p| p.0).collect();
+    let (lo, hi) = ss
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
+            (a.min(x), b.max(x))
+        });
+    let moves_s = c.control.moves_saturation();
+    let along_s = moves_s && (ss.len() < 2 || hi - lo > 1e-9 * hi.abs().max(1e-12));
+    if along_s {
+        CurveAxis {
+            name: "S",
+            along_s,
+            log: lo > 0.0 && hi / lo > 100.0,
+        }
+    } else {
+        CurveAxis {
+            name: c.control.short_label(),
+            along_s,
+            log: c.control.range().is_some_and(|r| r.log),
+        }
     }
 }
 
@@ -96,90 +149,143 @@ fn labels(b: [f64; 2]) -> Vec<Line<'static>> {
     ]
 }
 
+/// Axis labels of a log10 axis whose bounds are `b` (in log10 units): the values.
+fn log_labels(b: [f64; 2]) -> Vec<Line<'static>> {
+    [b[0], 0.5 * (b[0] + b[1]), b[1]]
+        .iter()
+        .map(|e| Line::raw(sig(10f64.powf(*e))))
+        .collect()
+}
+
+/// The curve's solved points: (x on the axis, K MPa, G MPa); x is log10 on a log axis.
+fn curve_points(app: &App, ax: CurveAxis) -> Vec<(f64, f64, f64)> {
+    let Some(c) = &app.curve else { return vec![] };
+    c.points
+        .iter()
+        .zip(&c.xs)
+        .filter_map(|(p, &x)| p.map(|(s, k, g)| (if ax.along_s { s } else { x }, k, g)))
+        .filter(|(x, _, _)| !ax.log || *x > 0.0)
+        .map(|(x, k, g)| (if ax.log { x.log10() } else { x }, k / 1e6, g / 1e6))
+        .collect()
+}
+
+/// Markers of the curve: K •, G ×-like block, and one mark where both share a cell.
+const K_MARK: &str = "•";
+const G_MARK: &str = "▪";
+const BOTH_MARK: &str = "◆";
+
 fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
     let Some(c) = &app.curve else {
         return unavailable(frame, body, th, "no curve yet");
     };
     let r = c.control.range().expect("slider");
+    let ax = curve_axis(app);
     let done = c.points.iter().flatten().count();
     let filling = if done < c.points.len() && app.refining {
-        " (filling…)"
+        "…"
     } else {
         ""
     };
-    // (x, S, K, G) of the solved points: x is the slider value.
-    let pts: Vec<(f64, f64, f64, f64)> = c
-        .points
-        .iter()
-        .zip(&c.xs)
-        .filter_map(|(p, &x)| p.map(|(s, k, g)| (x, s, k, g)))
-        .collect();
-    // Along sliders that leave the saturation unchanged (G_c, ν_c, c0) the curve is
-    // drawn against the slider value instead of S.
-    let (s_lo, s_hi) = pts
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), p| {
-            (a.min(p.1), b.max(p.1))
-        });
-    let along_s = pts.len() < 2 || s_hi - s_lo > 1e-9 * s_hi.abs().max(1e-12);
-    let x_name = if along_s { "S" } else { c.control.label() };
     header(
         frame,
         head,
         th,
         format!(
-            "K (•) and G (⠤) MPa vs {x_name} along {} {}–{}: {done}/{} points{filling}",
-            c.control.label(),
+            "K {K_MARK} G {G_MARK} both {BOTH_MARK} MPa vs {}{} · {} {}–{} · {done}/{}{filling}",
+            ax.name,
+            if ax.log { " (log)" } else { "" },
+            c.control.short_label(),
             r.min,
             r.max,
             c.points.len()
         ),
         Some((Level::OneSample, true)),
     );
+    let pts = curve_points(app, ax);
     if pts.is_empty() {
         return unavailable(frame, body, th, "waiting for the first point…");
     }
-    let xof = |p: &(f64, f64, f64, f64)| if along_s { p.1 } else { p.0 };
-    let k: Vec<(f64, f64)> = pts.iter().map(|p| (xof(p), p.2 / 1e6)).collect();
-    let g: Vec<(f64, f64)> = pts.iter().map(|p| (xof(p), p.3 / 1e6)).collect();
+    let k: Vec<(f64, f64)> = pts.iter().map(|p| (p.0, p.1)).collect();
+    let g: Vec<(f64, f64)> = pts.iter().map(|p| (p.0, p.2)).collect();
     let xb = bounds(k.iter().map(|p| p.0));
     let yb = [0.0, bounds(k.iter().chain(&g).map(|p| p.1))[1] * 1.05];
-    let x_now = if along_s {
-        app.number(|n| n.saturation).filter(|x| x.2).map(|x| x.0.v)
-    } else {
-        c.control.value(&app.scenario)
-    };
-    let now: Vec<(f64, f64)> = match (x_now, app.number(|n| n.bulk_pa), app.number(|n| n.shear_pa))
-    {
-        (Some(x), Some((kk, _, true)), Some((gg, _, true))) => {
-            vec![(x, kk.v / 1e6), (x, gg.v / 1e6)]
-        }
-        _ => vec![],
-    };
+    // A point of K and one of G closer than a cell row: one "both" mark instead.
+    let rows = f64::from(body.height.saturating_sub(2).max(1));
+    let cell = (yb[1] - yb[0]) / rows;
+    let (both, k_only, g_only) = split_shared(&pts, cell);
+    let now = now_point(app, ax, &pts);
     let ds = vec![
-        Dataset::default()
-            .name("K")
-            .marker(Marker::Dot)
-            .graph_type(GraphType::Line)
-            .style(th.bulk())
-            .data(&k),
-        Dataset::default()
-            .name("G")
-            .marker(Marker::Braille)
-            .graph_type(GraphType::Line)
-            .style(th.shear())
-            .data(&g),
-        Dataset::default()
-            .name("now")
-            .marker(Marker::Block)
-            .graph_type(GraphType::Scatter)
-            .style(th.accent())
-            .data(&now),
+        mark_ds(&now, "│", th.dim()),
+        line_ds(&k, th.bulk()),
+        line_ds(&g, th.shear()),
+        mark_ds(&k_only, K_MARK, th.bulk()),
+        mark_ds(&g_only, G_MARK, th.shear()),
+        mark_ds(&both, BOTH_MARK, th.accent()),
     ];
+    let (x_title, xl) = if ax.log {
+        (format!("{} (log)", ax.name), log_labels(xb))
+    } else {
+        (ax.name.to_string(), labels(xb))
+    };
     let chart = Chart::new(ds)
-        .x_axis(Axis::default().title(x_name).bounds(xb).labels(labels(xb)))
+        .legend_position(None)
+        .x_axis(Axis::default().title(x_title).bounds(xb).labels(xl))
         .y_axis(Axis::default().title("MPa").bounds(yb).labels(labels(yb)));
     frame.render_widget(chart, body);
+}
+
+/// The current scenario's x on the curve's axis, as a short vertical mark at the bottom.
+fn now_point(app: &App, ax: CurveAxis, pts: &[(f64, f64, f64)]) -> Vec<(f64, f64)> {
+    let x = if ax.along_s {
+        app.number(|n| n.saturation).filter(|x| x.2).map(|x| x.0.v)
+    } else {
+        app.curve
+            .as_ref()
+            .and_then(|c| c.control.value(&app.scenario))
+    };
+    match x {
+        Some(x) if !ax.log || x > 0.0 => {
+            let x = if ax.log { x.log10() } else { x };
+            let top = pts.iter().map(|p| p.1.max(p.2)).fold(0.0, f64::max);
+            vec![(x, 0.0), (x, 0.02 * top)]
+        }
+        _ => vec![],
+    }
+}
+
+/// Points of K and G that share a cell (|K − G| < `cell`), and the rest of each.
+type Pts = Vec<(f64, f64)>;
+fn split_shared(pts: &[(f64, f64, f64)], cell: f64) -> (Pts, Pts, Pts) {
+    let (mut both, mut k, mut g) = (vec![], vec![], vec![]);
+    for &(x, kk, gg) in pts {
+        if (kk - gg).abs() < cell {
+            both.push((x, 0.5 * (kk + gg)));
+        } else {
+            k.push((x, kk));
+            g.push((x, gg));
+        }
+    }
+    (both, k, g)
+}
+
+fn line_ds(d: &[(f64, f64)], style: ratatui::style::Style) -> Dataset<'_> {
+    Dataset::default()
+        .marker(Marker::Braille)
+        .graph_type(GraphType::Line)
+        .style(style)
+        .data(d)
+}
+
+fn mark_ds<'a>(
+    d: &'a [(f64, f64)],
+    mark: &'static str,
+    style: ratatui::style::Style,
+) -> Dataset<'a> {
+    Dataset::default()
+        .marker(Marker::Custom(mark.chars().next().unwrap_or('•')))
+        .graph_type(GraphType::Scatter)
+        .style(style)
+        .data(d)
 }
 
 fn z_of_h(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
@@ -202,11 +308,14 @@ fn z_of_h(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         frame,
         head,
         th,
-        format!("z vs h/d (Fig. 5); │ marks {name} = {} d", sig(mark)),
+        format!("z (─) vs h/d, Fig. 5; │ marks {name} = {} d", sig(mark)),
         Some((level, fresh)),
     );
     let xb = bounds(pts.iter().map(|p| p.0).chain([mark]));
-    let yb = [0.0, bounds(pts.iter().map(|p| p.1))[1] * 1.05];
+    // z starts near the uncemented coordination, not at 0: the axis spans the data.
+    let yd = bounds(pts.iter().map(|p| p.1));
+    let pad = 0.05 * (yd[1] - yd[0]);
+    let yb = [yd[0] - pad, yd[1] + pad];
     let line = [(mark, yb[0]), (mark, yb[1])];
     let ds = vec![
         Dataset::default()
@@ -223,6 +332,7 @@ fn z_of_h(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
             .data(&line),
     ];
     let chart = Chart::new(ds)
+        .legend_position(None)
         .x_axis(Axis::default().title("h/d").bounds(xb).labels(labels(xb)))
         .y_axis(Axis::default().title("z").bounds(yb).labels(labels(yb)));
     frame.render_widget(chart, body);
@@ -239,33 +349,61 @@ fn histogram(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         );
     };
     let n = h.counts.len().max(1);
-    let lo = h.edges.first().copied().unwrap_or(0.0);
-    let hi = h.edges.last().copied().unwrap_or(0.0);
+    let total: u64 = h.counts.iter().sum();
+    let top = h.counts.iter().copied().max().unwrap_or(0);
     header(
         frame,
         head,
         th,
-        format!(
-            "k_n / (Ẽg R) over the bonds: {} bins from {} to {}",
-            n,
-            sig(lo),
-            sig(hi)
-        ),
+        format!("bonds per k_n/(ẼgR) bin: {total} bonds in {n} bins, tallest {top}"),
         Some((level, fresh)),
     );
-    let width = (body.width as usize / n).max(2) as u16;
-    // The range is in the header; bars this narrow cannot carry readable labels.
+    // Bars with their counts on top, a y label column with the tallest count, and the
+    // k_n axis (bin edges) underneath.
+    let [yaxis, plot] = Layout::horizontal([Constraint::Length(6), Constraint::Min(1)]).areas(body);
+    let [bars_area, xaxis] =
+        Layout::vertical([Constraint::Min(1), Constraint::Length(2)]).areas(plot);
+    let width = ((bars_area.width as usize / n).max(2) as u16).min(12);
     let bars: Vec<Bar> = h
         .counts
         .iter()
-        .map(|&c| Bar::default().value(c).text_value(String::new()))
+        .map(|&c| {
+            let label = c.to_string();
+            let text = if label.len() < width as usize {
+                label
+            } else {
+                String::new()
+            };
+            Bar::default().value(c).text_value(text)
+        })
         .collect();
     let chart = BarChart::default()
         .data(BarGroup::default().bars(&bars))
         .bar_width(width - 1)
         .bar_gap(1)
-        .bar_style(th.bulk());
-    frame.render_widget(chart, body);
+        .bar_style(th.bulk())
+        .value_style(th.selected());
+    frame.render_widget(chart, bars_area);
+    let ylab = vec![
+        Line::raw(format!("{top:>5}")),
+        Line::raw(format!("{:>5}", "count")),
+    ];
+    frame.render_widget(Paragraph::new(ylab), yaxis);
+    let lo = h.edges.first().copied().unwrap_or(0.0);
+    let hi = h.edges.last().copied().unwrap_or(0.0);
+    let used = (width as usize * n).min(xaxis.width as usize);
+    let (a, b) = (sig(lo), sig(hi));
+    let mid = "k_n/(ẼgR)";
+    let gap = used.saturating_sub(a.chars().count() + b.chars().count() + mid.chars().count());
+    let axis = vec![
+        Line::raw("─".repeat(used)),
+        Line::raw(format!(
+            "{a}{}{mid}{}{b}",
+            " ".repeat(gap / 2),
+            " ".repeat(gap - gap / 2)
+        )),
+    ];
+    frame.render_widget(Paragraph::new(axis), xaxis);
 }
 
 fn pressure(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
@@ -288,7 +426,7 @@ fn pressure(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         frame,
         head,
         th,
-        "traction p(ρ) under a bond at a point contact (γ = 0), ρ = r/a; slab model §4".into(),
+        "traction p(ρ)/(Ẽg δ/a) under a bond at a contact (γ = 0) vs ρ = r/a; slab §4".into(),
         Some((level, fresh)),
     );
     let xb = [0.0, 1.0];
@@ -302,7 +440,18 @@ fn pressure(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
             .data(pts),
     ];
     let chart = Chart::new(ds)
-        .x_axis(Axis::default().title("ρ").bounds(xb).labels(labels(xb)))
-        .y_axis(Axis::default().title("p").bounds(yb).labels(labels(yb)));
+        .legend_position(None)
+        .x_axis(
+            Axis::default()
+                .title("ρ = r/a")
+                .bounds(xb)
+                .labels(labels(xb)),
+        )
+        .y_axis(
+            Axis::default()
+                .title("p/(Ẽg δ/a)")
+                .bounds(yb)
+                .labels(labels(yb)),
+        );
     frame.render_widget(chart, body);
 }

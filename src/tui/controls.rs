@@ -186,6 +186,19 @@ impl Control {
         }
     }
 
+    /// The label without its unit (axis and tab titles).
+    pub fn short_label(self) -> &'static str {
+        match self {
+            Control::CementShear => "G_c",
+            other => other.label(),
+        }
+    }
+
+    /// True for sliders that change the cement volume, hence the saturation S.
+    pub fn moves_saturation(self) -> bool {
+        matches!(self, Control::Alpha | Control::H0 | Control::Delta)
+    }
+
     /// True for controls in the advanced section.
     pub fn advanced(self) -> bool {
         matches!(self, Control::Grain | Control::Model)
@@ -224,7 +237,12 @@ impl Control {
         if !v.is_finite() {
             return false;
         }
-        let v = v.clamp(r.min, r.max);
+        self.set_raw(s, v.clamp(r.min, r.max))
+    }
+
+    /// Set a slider to `v` (screen unit) without clamping to the slider's range: typed
+    /// values, which [`Scenario::validate`] judges. False if not applicable.
+    pub fn set_raw(self, s: &mut Scenario, v: f64) -> bool {
         match (self, &mut s.morphology) {
             (Control::Alpha, Morphology::Bridging { alpha, .. }) => *alpha = v,
             (Control::H0, Morphology::Bridging { h0_d, .. }) => *h0_d = v,
@@ -258,16 +276,24 @@ impl Control {
             },
             Control::Grain => grain_name(&s.materials.grain).into(),
             Control::Model => s.model.name().into(),
-            Control::Delta => self.value(s).map(|v| format!("{v:.4}")).unwrap_or_default(),
             Control::H0 => self.value(s).map(|v| format!("{v:.3}")).unwrap_or_default(),
-            Control::CementShear => self.value(s).map(fmt_sig3).unwrap_or_default(),
+            Control::Delta | Control::CementShear => {
+                self.value(s).map(fmt_sig3).unwrap_or_default()
+            }
             _ => self.value(s).map(|v| format!("{v:.2}")).unwrap_or_default(),
         }
     }
 
     /// Cycle a choice control by `dir` (±1). `states` lists the sources offered by the
-    /// state control, in order. Returns true if the scenario changed.
-    pub fn cycle(self, s: &mut Scenario, dir: i8, states: &[PackSource]) -> bool {
+    /// state control, in order; `samples` the sample indices of the current source.
+    /// Returns true if the scenario changed.
+    pub fn cycle(
+        self,
+        s: &mut Scenario,
+        dir: i8,
+        states: &[PackSource],
+        samples: &[usize],
+    ) -> bool {
         let before = s.clone();
         match self {
             Control::State => {
@@ -278,11 +304,14 @@ impl Control {
                 s.source = states[wrap(i, dir, states.len())].clone();
             }
             Control::Samples => {
-                s.samples = match (s.samples, dir > 0) {
-                    (Samples::One(_), true) => Samples::All,
-                    (Samples::All, _) => Samples::One(0),
-                    (Samples::One(_), false) => Samples::All,
+                // sample 1 … sample n, then all, in order (no wrap past either end).
+                let mut order: Vec<Samples> = samples.iter().map(|&i| Samples::One(i)).collect();
+                if samples.len() > 1 {
+                    order.push(Samples::All);
                 }
+                let i = order.iter().position(|x| *x == s.samples).unwrap_or(0) as i64;
+                let j = (i + i64::from(dir)).clamp(0, order.len() as i64 - 1) as usize;
+                s.samples = order[j];
             }
             Control::Morphology => toggle_morphology(s, None),
             Control::Grain => {
@@ -325,18 +354,9 @@ pub fn toggle_morphology(s: &mut Scenario, remembered: Option<Morphology>) {
     };
 }
 
-/// Three significant digits, no exponent for the GPa range shown.
+/// Three significant digits (the results' format, [`super::format::sig`]).
 pub fn fmt_sig3(v: f64) -> String {
-    let a = v.abs();
-    if a >= 100.0 {
-        format!("{v:.0}")
-    } else if a >= 10.0 {
-        format!("{v:.1}")
-    } else if a >= 1.0 {
-        format!("{v:.2}")
-    } else {
-        format!("{v:.3}")
-    }
+    super::format::sig(v)
 }
 
 /// Default cement for the "stiff" case (G_c = G_g of glass), used by the presets test.

@@ -13,6 +13,8 @@ pub enum Context {
     Prompt,
     /// The preset list.
     List,
+    /// A yes / no question (replace a preset).
+    Confirm,
     /// Everywhere (also over the help overlay).
     Global,
 }
@@ -47,6 +49,8 @@ pub enum Bound {
     Backspace,
     Confirm,
     Cancel,
+    Yes,
+    No,
 }
 
 /// One row of the keymap.
@@ -176,14 +180,14 @@ pub const BINDINGS: &[Binding] = &[
         Main,
         &[Code(K::Char('s'))],
         Bound::SavePrompt,
-        "save as preset (presets/)",
+        "save as your preset",
         Some("save"),
     ),
     b(
         Main,
         &[Code(K::Char('o'))],
         Bound::OpenPrompt,
-        "open a preset (presets/)",
+        "open a preset",
         Some("open"),
     ),
     b(
@@ -250,6 +254,20 @@ pub const BINDINGS: &[Binding] = &[
         "close the list",
         Some("cancel"),
     ),
+    b(
+        Confirm,
+        &[Code(K::Char('y'))],
+        Bound::Yes,
+        "yes: replace the preset",
+        Some("replace"),
+    ),
+    b(
+        Confirm,
+        &[Code(K::Char('n')), Code(K::Esc)],
+        Bound::No,
+        "no: back to the name",
+        Some("keep"),
+    ),
 ];
 
 const fn b(
@@ -288,6 +306,8 @@ impl Bound {
             Bound::Backspace => Action::Backspace,
             Bound::Confirm => Action::Confirm,
             Bound::Cancel => Action::Cancel,
+            Bound::Yes => Action::Yes,
+            Bound::No => Action::No,
         }
     }
 }
@@ -379,4 +399,43 @@ fn footer_keys(bd: &Binding) -> String {
         Bound::Adjust(Step::Coarse(_)) => "+-".into(),
         _ => bd.keys[0].label(),
     }
+}
+
+/// Name of a context in the help and the keys table.
+pub fn context_name(c: Context) -> &'static str {
+    match c {
+        Context::Main => "main screen",
+        Context::Prompt => "prompts",
+        Context::List => "preset list",
+        Context::Confirm => "questions",
+        Context::Global => "everywhere",
+    }
+}
+
+/// The whole keymap as a markdown table (context, keys, action): the README's keys
+/// table is generated from it, so that it cannot drift from the bindings.
+pub fn markdown_table() -> String {
+    let mut out = String::from("| where | keys | does |\n|---|---|---|\n");
+    for ctx in [
+        Context::Global,
+        Context::Main,
+        Context::Prompt,
+        Context::List,
+        Context::Confirm,
+    ] {
+        for bd in BINDINGS.iter().filter(|b| b.context == ctx) {
+            let keys = bd
+                .keys
+                .iter()
+                .map(|k| format!("`{}`", k.label().replace('|', "\\|")))
+                .collect::<Vec<_>>()
+                .join(" ");
+            out.push_str(&format!(
+                "| {} | {keys} | {} |\n",
+                context_name(ctx),
+                bd.help.replace('|', "\\|")
+            ));
+        }
+    }
+    out
 }

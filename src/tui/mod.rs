@@ -16,12 +16,15 @@ pub mod controls;
 pub mod engine;
 pub mod engine_json;
 pub mod engine_pictures;
+pub mod engine_samples;
+pub mod format;
 pub mod headless;
 pub mod keymap;
 pub mod panels;
 pub mod presets;
 pub mod slice;
 pub mod update;
+pub mod validity;
 pub mod view;
 pub mod worker;
 
@@ -60,7 +63,9 @@ pub fn colour_allowed() -> bool {
 pub fn run(scenario: Scenario, presets_dir: PathBuf, name: Option<String>) -> Result<()> {
     let mut app = App::new(scenario, engine::shipped_states(), presets_dir);
     app.colour = colour_allowed();
+    app.saved = name.as_ref().map(|_| app.scenario.clone());
     app.preset_name = name;
+    app.sample_sets = engine_samples::sample_sets();
     install_panic_hook();
     let mut terminal = init_terminal()?;
     let out = event_loop(&mut terminal, &mut app);
@@ -134,9 +139,14 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> Result<
             .map(|_| ())
             .map_err(|e| crate::Error::io("terminal", e))
     };
+    if let Ok(sz) = terminal.size() {
+        app.size = Some((sz.width, sz.height));
+    }
     draw(terminal, app)?;
     while !app.quit {
-        let input = if app.refining {
+        // Ticks only while something changes on its own: the spinner, a status message
+        // waiting to expire.
+        let input = if app.refining || app.status.is_some() {
             match rx.recv_timeout(TICK) {
                 Ok(i) => Some(i),
                 Err(RecvTimeoutError::Timeout) => None,
@@ -207,7 +217,7 @@ fn handle_input(app: &mut App, input: Input, worker: &Worker) -> Result<bool> {
     let action = match input {
         Input::Worker(m) => Some(Action::Worker(m)),
         Input::Term(Event::Key(k)) => keymap::action_for(app.mode.context(), &k),
-        Input::Term(Event::Resize(..)) => Some(Action::Resize),
+        Input::Term(Event::Resize(w, h)) => Some(Action::Resize(w, h)),
         Input::Term(_) => None,
         Input::Closed(m) => return Err(crate::Error::io("terminal input", m)),
     };
@@ -241,12 +251,32 @@ pub fn apply(app: &mut App, effects: Vec<Effect>, worker: &Worker) {
 /// The file half of the effects (also used by tests): the answer as an action.
 pub fn run_file_effect(presets_dir: &std::path::Path, e: Effect) -> Action {
     match e {
-        Effect::SavePreset { path, scenario } => match presets::save(&path, &scenario) {
-            Ok(()) => Action::PresetSaved(path),
-            Err(e) => Action::FileError(e.to_string()),
-        },
-        Effect::LoadPreset(path) => match presets::load(&path) {
-            Ok(s) => Action::PresetLoaded(path, Box::new(s)),
+        Effect::SavePreset {
+            path,
+            scenario,
+            description,
+            overwrite,
+        } => {
+            if !overwrite && path.exists() {
+                let name = path
+                    .file_stem()
+                    .map(|s| s.to_string_lossy().into_owned())
+                    .unwrap_or_default();
+                return Action::AskOverwrite(name);
+            }
+            match presets::save(&path, &scenario, &description) {
+                Ok(()) => Action::PresetSaved(path),
+                Err(e) => Action::FileError(e.to_string()),
+            }
+        }
+        Effect::LoadPreset(origin) => match presets::open(&origin) {
+            Ok(s) => {
+                let name = match &origin {
+                    presets::Origin::Shipped(n) => format!("{n} (shipped)"),
+                    presets::Origin::File(p) => p.display().to_string(),
+                };
+                Action::PresetLoaded(name, Box::new(s))
+            }
             Err(e) => Action::FileError(e.to_string()),
         },
         Effect::ListPresets => match presets::list(presets_dir) {
@@ -260,6 +290,13 @@ pub fn run_file_effect(presets_dir: &std::path::Path, e: Effect) -> Action {
 /// The shipped default preset, embedded so that `cempack` works from any directory.
 pub const DEFAULT_PRESET: &str = include_str!("../../presets/default.ron");
 
+/// Options of the application beyond the scenario.
+#[derive(Clone, Debug, Default)]
+pub struct Options {
+    /// Directory of the user's presets (default [`presets::default_dir`]).
+    pub preset_dir: Option<PathBuf>,
+}
+
 /// The scenario to open: `preset` (or the embedded default), with the pack replaced by
 /// `pack` if given.
 pub fn initial_scenario(
@@ -267,6 +304,9 @@ pub fn initial_scenario(
     pack: Option<&std::path::Path>,
 ) -> Result<Scenario> {
     let mut s = match preset {
+        Some(p) if !p.exists() && presets::is_shipped(&p.to_string_lossy()) => {
+            presets::open(&presets::Origin::Shipped(p.to_string_lossy().into_owned()))?
+        }
         Some(p) => presets::load(p)?,
         None => presets::parse(DEFAULT_PRESET, "presets/default.ron (embedded)")?,
     };
@@ -288,7 +328,11 @@ pub fn initial_scenario(
 /// `cempack` without a subcommand: the application when stdin and stdout are a terminal
 /// that can draw it (not `TERM=dumb`, which has no cursor addressing), else a headless
 /// solve of the scenario and a hint saying why.
-pub fn launch(preset: Option<&std::path::Path>, pack: Option<&std::path::Path>) -> Result<()> {
+pub fn launch(
+    preset: Option<&std::path::Path>,
+    pack: Option<&std::path::Path>,
+    options: Options,
+) -> Result<()> {
     use std::io::IsTerminal;
     let scenario = initial_scenario(preset, pack)?;
     let dumb = std::env::var("TERM").is_ok_and(|t| t == "dumb");
@@ -296,7 +340,8 @@ pub fn launch(preset: Option<&std::path::Path>, pack: Option<&std::path::Path>) 
         let name = preset
             .and_then(|p| p.file_stem())
             .map(|s| s.to_string_lossy().into_owned());
-        run(scenario, presets::default_dir(), name)
+        let dir = options.preset_dir.unwrap_or_else(presets::default_dir);
+        run(scenario, dir, name)
     } else {
         let mut engine = engine::EngineCompute::new();
         print!("{}", headless::report(&mut engine, &scenario));

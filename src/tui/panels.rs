@@ -8,11 +8,11 @@ use crate::scenario::PackSource;
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
-use ratatui::widgets::{Block, Paragraph};
+use ratatui::widgets::{Block, Borders, Paragraph};
 
 /// Draw the controls: label, value, and a slider bar for the sliders.
 pub fn controls(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
-    let inner_w = area.width.saturating_sub(2) as usize;
+    let inner_w = area.width as usize;
     let bar_w = inner_w.saturating_sub(2 + 8 + 10);
     let mut lines = Vec::new();
     let sel = app.selected_control();
@@ -51,8 +51,12 @@ pub fn controls(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         }
         lines.push(Line::from(spans));
     }
-    let block = Block::bordered().title(" controls ");
-    frame.render_widget(Paragraph::new(lines).block(block), area);
+    frame.render_widget(Paragraph::new(lines).block(panel_block(" controls ")), area);
+}
+
+/// The panels' frame: a title rule on top, no sides (the picture keeps the height).
+pub fn panel_block(title: &str) -> Block<'_> {
+    Block::new().borders(Borders::TOP).title(title)
 }
 
 /// A text slider `──●────` of `width` cells with the knob at fraction `f` (0–1).
@@ -71,34 +75,15 @@ pub fn slider_bar(f: f64, width: usize) -> String {
         .collect()
 }
 
-/// One value as the results panel prints it: `v` in `scale` units with std if any.
+/// One value as the results panel prints it: `v` in `scale` units with its spread, if
+/// any, to the value's precision.
 fn fmt(v: Val, scale: f64) -> String {
-    let x = v.v / scale;
-    match v.std {
-        Some(s) => format!("{}±{}", sig(x), sig(s / scale)),
-        None => sig(x),
-    }
+    super::format::pm(v.v / scale, v.std.map(|s| s / scale))
 }
 
-/// Three significant digits, switching to exponent notation outside 1e-3–1e5.
+/// Three significant digits ([`super::format::sig`]).
 pub fn sig(x: f64) -> String {
-    if !x.is_finite() {
-        return "–".into();
-    }
-    let a = x.abs();
-    if a == 0.0 {
-        "0".into()
-    } else if !(1e-3..1e5).contains(&a) {
-        format!("{x:.2e}")
-    } else if a >= 100.0 {
-        format!("{x:.0}")
-    } else if a >= 10.0 {
-        format!("{x:.1}")
-    } else if a >= 1.0 {
-        format!("{x:.2}")
-    } else {
-        format!("{x:.3}")
-    }
+    super::format::sig(x)
 }
 
 type Get = fn(&Numbers) -> Option<Val>;
@@ -136,12 +121,11 @@ impl<'a> Row<'a> {
         self.spans.push(Span::raw(format!("{label} {text}  ")));
         self
     }
-    /// `label a/b`.
+    /// `label a/b`, both from one outcome (never a ratio across scenarios).
     fn ratio(mut self, label: &'a str, a: Get, b: Get) -> Self {
-        let text = match (self.app.number(a), self.app.number(b)) {
-            (Some((x, la, fa)), Some((y, lb, fb))) if y.v != 0.0 => {
-                self.note(la, fa);
-                self.note(lb, fb);
+        let text = match self.app.pair(a, b) {
+            Some((x, y, l, fresh)) if y.v != 0.0 => {
+                self.note(l, fresh);
                 sig(x.v / y.v)
             }
             _ => "–".into(),
@@ -153,6 +137,10 @@ impl<'a> Row<'a> {
         self.spans.push(Span::raw(t));
         self
     }
+    fn styled(mut self, t: String, style: ratatui::style::Style) -> Self {
+        self.spans.push(Span::styled(t, style));
+        self
+    }
     /// The finished line with the level tag right-aligned at `width`.
     fn line(self, width: usize, th: Theme) -> Line<'a> {
         let used: usize = self.spans.iter().map(|s| s.content.chars().count()).sum();
@@ -161,6 +149,12 @@ impl<'a> Row<'a> {
             Some(l) if self.stale => (format!("~{}", l.tag()), th.dim()),
             Some(Level::Full) => (Level::Full.tag().to_string(), th.good()),
             Some(l) => (l.tag().to_string(), th.accent()),
+        };
+        // The tag gives way when the row needs the whole width.
+        let tag = if used + 1 + tag.chars().count() > width {
+            String::new()
+        } else {
+            tag
         };
         let pad = width.saturating_sub(used + tag.chars().count());
         let mut spans = self.spans;
@@ -179,13 +173,21 @@ const MPA: f64 = 1e6;
 
 /// Draw the results: numbers with the level that produced each row.
 pub fn results(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
-    let w = area.width.saturating_sub(2) as usize;
-    let mut lines = vec![Line::styled(pack_line(app), th.accent())];
+    let w = area.width as usize;
+    let mut lines = vec![Line::styled(
+        super::format::fit(&pack_line(app), w),
+        th.accent(),
+    )];
     let r = |a| Row::new(a);
     lines.push(
         r(app)
             .val("z", |n| n.z, 1.0)
             .val("z*", |n| n.z_star, 1.0)
+            .text("(bonds)")
+            .line(w, th),
+    );
+    lines.push(
+        r(app)
             .val("x1", |n| n.x1, 1.0)
             .val("S", |n| n.saturation, 1.0)
             .line(w, th),
@@ -194,7 +196,7 @@ pub fn results(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         r(app)
             .val("⟨kn⟩", |n| n.kn_mean, 1.0)
             .val("⟨kt⟩", |n| n.kt_mean, 1.0)
-            .text("Ẽg·R")
+            .text("ẼgR")
             .line(w, th),
     );
     lines.push(
@@ -233,34 +235,41 @@ pub fn results(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
             .text("MPa")
             .line(w, th),
     );
-    lines.push(
-        r(app)
-            .val("DN K", |n| n.bulk_dn_pa, MPA)
-            .val("G", |n| n.shear_dn_pa, MPA)
-            .text("MPa")
-            .line(w, th),
-    );
-    lines.push(levels_line(app, th));
-    lines.push(match app.failures.first() {
-        Some((l, m)) => Line::styled(format!("{}: {m}", l.tag()), th.error()),
-        None => Line::styled("tags: level behind each row; ~ = stale", th.dim()),
-    });
-    let block = Block::bordered().title(" results ");
-    frame.render_widget(Paragraph::new(lines).block(block), area);
+    let dn = r(app)
+        .val("DN K", |n| n.bulk_dn_pa, MPA)
+        .val("G", |n| n.shear_dn_pa, MPA)
+        .text("MPa");
+    let dn = match super::validity::dvorkin_nur(&app.scenario) {
+        Some(_) => dn.styled(" outside validity".into(), th.error()),
+        None => dn,
+    };
+    lines.push(dn.line(w, th));
+    lines.push(levels_line(app, th, w));
+    frame.render_widget(Paragraph::new(lines).block(panel_block(" results ")), area);
 }
 
-/// What pack the numbers are on: the paper's state data, or the engine's description.
+/// Pressure in kPa as the header shows it: kPa below 1000, else MPa.
+fn pressure(kpa: f64) -> String {
+    if kpa >= 1000.0 {
+        format!("{} MPa", sig(kpa / 1e3))
+    } else {
+        format!("{} kPa", sig(kpa))
+    }
+}
+
+/// What pack the numbers are on: the paper's state data (its z*c is the contact
+/// coordination of Tables 1–2, not the bond network's z*), or the engine's description.
 fn pack_line(app: &App) -> String {
     let engine = app.best().and_then(|(_, o, _)| o.pack.clone());
     match &app.scenario.source {
         PackSource::State(n) => {
             let paper = controls::paper_state(*n)
-                .map(|(p, kpa, phi, z)| format!("{p}, {kpa} kPa; paper Φ {phi} z* {z}"))
+                .map(|(p, kpa, phi, z)| format!("({p}, {}) paper Φ {phi}, z*c {z}", pressure(kpa)))
                 .unwrap_or_default();
             if app.shipped_states.contains(n) {
-                format!("state {n} ({paper})")
+                format!("state {n} {paper}")
             } else {
-                format!("state {n} not shipped yet ({paper})")
+                format!("state {n} not shipped {paper}")
             }
         }
         _ => engine.unwrap_or_else(|| controls::Control::State.display(&app.scenario)),
@@ -268,8 +277,10 @@ fn pack_line(app: &App) -> String {
 }
 
 /// Which levels have arrived for the current scenario.
-fn levels_line<'a>(app: &App, th: Theme) -> Line<'a> {
-    let mut spans = vec![Span::raw("levels ")];
+/// With a failure, the marks are followed by its message (cut to the width).
+fn levels_line<'a>(app: &App, th: Theme, width: usize) -> Line<'a> {
+    let failure = app.failures.first();
+    let mut spans = vec![Span::raw(if failure.is_some() { "" } else { "levels " })];
     for (i, l) in Level::ALL.iter().enumerate() {
         let done = matches!(&app.results[i], Some((g, _)) if *g == app.generation);
         let failed = app.failures.iter().any(|(fl, _)| fl == l);
@@ -282,7 +293,16 @@ fn levels_line<'a>(app: &App, th: Theme) -> Line<'a> {
         } else {
             ("·", th.dim())
         };
-        spans.push(Span::styled(format!("{} {mark}  ", l.tag()), style));
+        spans.push(Span::styled(format!("{} {mark} ", l.tag()), style));
+    }
+    if let Some((l, m)) = failure {
+        let used: usize = spans.iter().map(|s| s.content.chars().count()).sum();
+        let msg = format!("{}: {m}", l.tag());
+        spans.push(Span::styled(
+            super::format::fit(&msg, width.saturating_sub(used)),
+            th.error(),
+        ));
+        return Line::from(spans);
     }
     if let Some((_, o, true)) = app.best() {
         spans.push(Span::raw(format!(

@@ -3,6 +3,7 @@
 
 use super::app::App;
 use super::charts::{header, unavailable};
+use super::format::sig;
 use super::view::Theme;
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -26,13 +27,13 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         head,
         th,
         format!(
-            "slice z = {:.1} R ({} grains, {} bonds), shown y {:.1}–{:.1} of {:.1} R",
-            s.z,
+            "○ {} grains cut by z = {} R, ─ {} bonds; y {}–{} of {} R",
             s.grains.len(),
+            sig(s.z),
             s.bonds.len(),
-            y0,
-            y1,
-            cell
+            sig(y0),
+            sig(y1),
+            sig(cell)
         ),
         Some((level, fresh)),
     );

@@ -3,12 +3,15 @@
 //! the runtime (`super::run`) to carry out, which answers with another [`Action`].
 
 use super::action::{Action, Step};
-use super::app::{App, Curve, Mode, Picture, Status};
+use super::app::{App, Curve, Mode, Picture, Running, STATUS_TTL, Status};
 use super::compute::Level;
 use super::controls::{self, Control};
+use super::format;
+use super::presets::{self, Origin};
 use super::worker::{Job, Reply};
 use crate::scenario::{PackSource, Scenario};
 use std::path::PathBuf;
+use std::time::Instant;
 
 /// Number of points of the K, G vs S curve along a slider.
 pub const CURVE_POINTS: usize = 9;
@@ -18,14 +21,17 @@ pub const CURVE_POINTS: usize = 9;
 pub enum Effect {
     /// Send this job to the worker (latest wins).
     Solve(Box<Job>),
-    /// Write the scenario as a preset at `path` (atomically).
+    /// Write the scenario as a preset at `path` (atomically). Without `overwrite`, an
+    /// existing file is not replaced: the runtime answers [`Action::AskOverwrite`].
     SavePreset {
         path: PathBuf,
         scenario: Box<Scenario>,
+        description: String,
+        overwrite: bool,
     },
-    /// Read the preset at `path`.
-    LoadPreset(PathBuf),
-    /// List the preset directory.
+    /// Read a preset.
+    LoadPreset(Origin),
+    /// List the shipped presets and the user's preset directory.
     ListPresets,
 }
 
@@ -44,9 +50,13 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             if app.refining {
                 app.spinner = app.spinner.wrapping_add(1);
             }
+            expire_status(app, Instant::now());
             vec![]
         }
-        Action::Resize => vec![],
+        Action::Resize(w, h) => {
+            app.size = Some((w, h));
+            vec![]
+        }
         Action::PresetsListed(items) => {
             if let Mode::Open { items: it, cursor } = &mut app.mode {
                 *cursor = 0;
@@ -54,32 +64,30 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             }
             vec![]
         }
-        Action::PresetLoaded(path, scenario) => {
-            app.scenario = *scenario;
-            if let PackSource::File(_) = &app.scenario.source
-                && !app.sources.contains(&app.scenario.source)
-            {
-                app.sources.insert(0, app.scenario.source.clone());
-            }
-            app.preset_name = file_stem(&path);
-            app.other_morphology = None;
-            app.mode = Mode::Normal;
-            clamp_selection(app);
-            say(app, format!("opened {}", path.display()), false);
-            vec![resubmit(app)]
-        }
+        Action::PresetLoaded(name, scenario) => opened(app, name, *scenario),
         Action::PresetSaved(path) => {
             app.preset_name = file_stem(&path);
+            app.saved = Some(app.scenario.clone());
+            app.mode = Mode::Normal;
             say(app, format!("saved {}", path.display()), false);
             vec![]
         }
+        Action::AskOverwrite(name) => {
+            app.mode = Mode::ConfirmOverwrite { name };
+            vec![]
+        }
         Action::FileError(m) => {
-            if matches!(app.mode, Mode::Open { items: None, .. }) {
+            if matches!(
+                app.mode,
+                Mode::Open { items: None, .. } | Mode::ConfirmOverwrite { .. }
+            ) {
                 app.mode = Mode::Normal;
             }
             say(app, m, true);
             vec![]
         }
+        // Nothing acts while the screen only says "terminal too small".
+        _ if app.too_small() => vec![],
         other => match app.mode.clone() {
             Mode::Help => {
                 if matches!(other, Action::ToggleHelp | Action::Cancel) {
@@ -89,8 +97,39 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             }
             Mode::Normal => normal(app, other),
             Mode::Edit { .. } | Mode::SaveAs { .. } => prompt(app, other),
+            Mode::ConfirmOverwrite { name } => confirm_overwrite(app, other, name),
             Mode::Open { .. } => list(app, other),
         },
+    }
+}
+
+fn opened(app: &mut App, name: String, scenario: Scenario) -> Vec<Effect> {
+    let keep = app.selected_control();
+    app.scenario = scenario;
+    if let PackSource::File(_) = &app.scenario.source
+        && !app.sources.contains(&app.scenario.source)
+    {
+        app.sources.insert(0, app.scenario.source.clone());
+    }
+    // "name.ron (shipped)" or a path: the preset's name is the file stem.
+    let file = name.strip_suffix(" (shipped)").unwrap_or(&name);
+    app.preset_name = file_stem(std::path::Path::new(file));
+    app.saved = Some(app.scenario.clone());
+    app.other_morphology = None;
+    app.mode = Mode::Normal;
+    select_or(app, keep, 0);
+    say(app, format!("opened {name}"), false);
+    vec![resubmit(app)]
+}
+
+/// Clear a status message older than [`STATUS_TTL`] at `now`.
+pub fn expire_status(app: &mut App, now: Instant) {
+    if app
+        .status
+        .as_ref()
+        .is_some_and(|s| now.saturating_duration_since(s.at) >= STATUS_TTL)
+    {
+        app.status = None;
     }
 }
 
@@ -112,35 +151,28 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
     let n = app.controls().len();
     match action {
         Action::ToggleHelp => app.mode = Mode::Help,
-        Action::SelectPrev => app.selected = (app.selected + n - 1) % n,
-        Action::SelectNext => app.selected = (app.selected + 1) % n,
+        // No wrap-around: from the first row, ↑ stays there.
+        Action::SelectPrev => app.selected = app.selected.saturating_sub(1),
+        Action::SelectNext => app.selected = (app.selected + 1).min(n - 1),
         Action::Adjust(step) => return adjust(app, step),
-        Action::ToggleMorphology => {
-            let here = app.scenario.morphology;
-            controls::toggle_morphology(&mut app.scenario, app.other_morphology);
-            app.other_morphology = Some(here);
-            clamp_selection(app);
-            return vec![resubmit(app)];
-        }
+        Action::ToggleMorphology => return toggle_morphology(app),
         Action::NextPicture => app.picture = cycle_picture(app.picture, 1),
         Action::PrevPicture => app.picture = cycle_picture(app.picture, -1),
-        Action::BeginEdit => {
-            let c = app.selected_control();
-            if c.range().is_some() {
-                app.mode = Mode::Edit {
-                    control: c,
-                    buffer: c.display(&app.scenario),
-                };
-            } else {
-                return adjust(app, Step::Fine(1));
-            }
-        }
+        Action::BeginEdit => begin_edit(app),
         Action::SavePrompt => {
+            let name = app
+                .preset_name
+                .clone()
+                .unwrap_or_else(|| "my-scenario".into());
+            // A shipped preset is read-only: offer a copy's name.
+            let buffer = if presets::is_shipped(&name) {
+                format!("my-{name}")
+            } else {
+                name
+            };
             app.mode = Mode::SaveAs {
-                buffer: app
-                    .preset_name
-                    .clone()
-                    .unwrap_or_else(|| "my-scenario".into()),
+                buffer,
+                fresh: true,
             }
         }
         Action::OpenPrompt => {
@@ -159,6 +191,55 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
     vec![]
 }
 
+/// `e`/Enter: a slider opens the value prompt with its text selected; a choice is not
+/// changed (that takes ←/→), a hint says so.
+fn begin_edit(app: &mut App) {
+    let c = app.selected_control();
+    if c.range().is_some() && c.value(&app.scenario).is_some() {
+        app.mode = Mode::Edit {
+            control: c,
+            buffer: c.display(&app.scenario),
+            fresh: true,
+        };
+    } else {
+        say(
+            app,
+            format!("{} is a choice: ←/→ change it", c.label()),
+            false,
+        );
+    }
+}
+
+/// Switch bridging ↔ coating. The selection stays on the same control when it is still
+/// shown, else moves to the new morphology's geometric slider (never onto another row
+/// by index).
+fn toggle_morphology(app: &mut App) -> Vec<Effect> {
+    let keep = app.selected_control();
+    let here = app.scenario.morphology;
+    controls::toggle_morphology(&mut app.scenario, app.other_morphology);
+    app.other_morphology = Some(here);
+    let geometric = match app.scenario.morphology {
+        crate::network::Morphology::Bridging { .. } => Control::Alpha,
+        crate::network::Morphology::Coating { .. } => Control::Delta,
+    };
+    let target = if app.controls().contains(&keep) {
+        keep
+    } else {
+        geometric
+    };
+    select_or(app, target, 0);
+    vec![resubmit(app)]
+}
+
+/// Select control `c` if shown, else row `fallback` (clamped).
+fn select_or(app: &mut App, c: Control, fallback: usize) {
+    let v = app.controls();
+    app.selected = v
+        .iter()
+        .position(|x| *x == c)
+        .unwrap_or(fallback.min(v.len() - 1));
+}
+
 fn adjust(app: &mut App, step: Step) -> Vec<Effect> {
     let c = app.selected_control();
     let changed = if let Some(r) = c.range() {
@@ -171,9 +252,20 @@ fn adjust(app: &mut App, step: Step) -> Vec<Effect> {
             Step::Min | Step::Max => return vec![],
         };
         if c == Control::Morphology {
-            return normal(app, Action::ToggleMorphology);
+            return toggle_morphology(app);
         }
-        c.cycle(&mut app.scenario, dir, &app.sources)
+        let samples = app.samples_offered();
+        let changed = c.cycle(&mut app.scenario, dir, &app.sources, &samples);
+        if c == Control::State {
+            // A sample the new state does not ship falls back to its first one.
+            let offered = app.samples_offered();
+            if let crate::scenario::Samples::One(i) = app.scenario.samples
+                && !offered.contains(&i)
+            {
+                app.scenario.samples = crate::scenario::Samples::One(offered[0]);
+            }
+        }
+        changed
     };
     if changed {
         if c == Control::State {
@@ -186,24 +278,27 @@ fn adjust(app: &mut App, step: Step) -> Vec<Effect> {
 }
 
 fn prompt(app: &mut App, action: Action) -> Vec<Effect> {
-    let (buffer, is_edit) = match &mut app.mode {
-        Mode::Edit { buffer, .. } => (buffer, true),
-        Mode::SaveAs { buffer } => (buffer, false),
+    let (buffer, fresh) = match &mut app.mode {
+        Mode::Edit { buffer, fresh, .. } | Mode::SaveAs { buffer, fresh } => (buffer, fresh),
         _ => return vec![],
     };
     match action {
         Action::Char(c) => {
-            let ok = if is_edit {
-                c.is_ascii_digit() || matches!(c, '.' | 'e' | 'E' | '-' | '+')
-            } else {
-                c.is_ascii_alphanumeric() || matches!(c, '-' | '_' | '.')
-            };
-            if ok && buffer.len() < 40 {
+            // Every printable character is kept, so that a refusal can show what was
+            // typed; the selected pre-filled text is replaced by the first one.
+            if std::mem::take(fresh) {
+                buffer.clear();
+            }
+            if !c.is_control() && buffer.chars().count() < MAX_TYPED {
                 buffer.push(c);
             }
         }
         Action::Backspace => {
-            buffer.pop();
+            if std::mem::take(fresh) {
+                buffer.clear();
+            } else {
+                buffer.pop();
+            }
         }
         Action::Cancel => app.mode = Mode::Normal,
         Action::Confirm => return confirm_prompt(app),
@@ -212,49 +307,106 @@ fn prompt(app: &mut App, action: Action) -> Vec<Effect> {
     vec![]
 }
 
+/// Longest text a prompt takes.
+pub const MAX_TYPED: usize = 40;
+
 fn confirm_prompt(app: &mut App) -> Vec<Effect> {
     match std::mem::replace(&mut app.mode, Mode::Normal) {
-        Mode::Edit { control, buffer } => {
-            let r = control.range().expect("edit only on sliders");
-            match buffer.trim().parse::<f64>() {
-                Ok(v) if v.is_finite() && v >= r.min && v <= r.max => {
-                    if control.set(&mut app.scenario, v) {
+        Mode::Edit {
+            control, buffer, ..
+        } => {
+            match typed_value(control, &buffer, &app.scenario) {
+                Ok(v) => {
+                    if control.set_raw(&mut app.scenario, v) {
                         return vec![resubmit(app)];
                     }
                 }
-                Ok(v) => say(
-                    app,
-                    format!("{} = {v}: outside {}–{}", control.label(), r.min, r.max),
-                    true,
-                ),
-                Err(_) => say(
-                    app,
-                    format!("{} = {buffer:?}: not a number", control.label()),
-                    true,
-                ),
+                Err(m) => say(app, m, true),
             }
             vec![]
         }
-        Mode::SaveAs { buffer } => {
-            let name = buffer.trim().trim_end_matches(".ron").to_string();
-            if name.is_empty() || name.starts_with('.') {
-                say(
-                    app,
-                    "preset name: give a file name (letters, digits, - _)".into(),
-                    true,
-                );
-                app.mode = Mode::SaveAs { buffer };
-                return vec![];
-            }
-            vec![Effect::SavePreset {
-                path: app.presets_dir.join(format!("{name}.ron")),
-                scenario: Box::new(app.scenario.clone()),
-            }]
-        }
+        Mode::SaveAs { buffer, .. } => save_as(app, buffer),
         other => {
             app.mode = other;
             vec![]
         }
+    }
+}
+
+fn save_as(app: &mut App, buffer: String) -> Vec<Effect> {
+    let name = buffer.trim().trim_end_matches(".ron").to_string();
+    let problem = presets::name_problem(&name).or_else(|| {
+        presets::is_shipped(&name)
+            .then(|| format!("{name} is a shipped preset (read-only): choose another name"))
+    });
+    if let Some(m) = problem {
+        say(app, m, true);
+        app.mode = Mode::SaveAs {
+            buffer,
+            fresh: false,
+        };
+        return vec![];
+    }
+    vec![save_effect(app, &name, false)]
+}
+
+fn save_effect(app: &App, name: &str, overwrite: bool) -> Effect {
+    Effect::SavePreset {
+        path: app.presets_dir.join(format!("{name}.ron")),
+        scenario: Box::new(app.scenario.clone()),
+        description: app.description.clone(),
+        overwrite,
+    }
+}
+
+fn confirm_overwrite(app: &mut App, action: Action, name: String) -> Vec<Effect> {
+    match action {
+        Action::Yes => {
+            app.mode = Mode::Normal;
+            vec![save_effect(app, &name, true)]
+        }
+        Action::No | Action::Cancel => {
+            app.mode = Mode::SaveAs {
+                buffer: name,
+                fresh: true,
+            };
+            vec![]
+        }
+        _ => vec![],
+    }
+}
+
+/// The value typed for `control`, or the one-line refusal (fits 80 columns). A comma is
+/// read as the decimal mark; the range is the engine's ([`Scenario::validate`] on the
+/// scenario with the value set).
+pub fn typed_value(control: Control, typed: &str, scenario: &Scenario) -> Result<f64, String> {
+    let t = typed.trim();
+    let shown = format::fit(t, 14);
+    let label = control.label();
+    let refuse = |why: &str| Err(format::fit(&format!("{label} = {shown:?}: {why}"), 80));
+    let commas = t.matches(',').count();
+    if commas > 1 || (commas == 1 && t.contains('.')) {
+        return refuse("one decimal mark please (1.5 or 1,5)");
+    }
+    let Some(v) = t
+        .replace(',', ".")
+        .parse::<f64>()
+        .ok()
+        .filter(|v| v.is_finite())
+    else {
+        return refuse("not a number");
+    };
+    let mut s = scenario.clone();
+    if !control.set_raw(&mut s, v) {
+        return refuse("not a slider");
+    }
+    match s.validate() {
+        Ok(()) => Ok(v),
+        Err(crate::Error::Param { why, .. }) => Err(format::fit(
+            &format!("{label} = {shown}: out of range, {why}"),
+            80,
+        )),
+        Err(e) => Err(format::fit(&format!("{label} = {shown}: {e}"), 80)),
     }
 }
 
@@ -264,13 +416,17 @@ fn list(app: &mut App, action: Action) -> Vec<Effect> {
     };
     let n = items.as_ref().map_or(0, Vec::len);
     match action {
-        Action::SelectPrev if n > 0 => *cursor = (*cursor + n - 1) % n,
-        Action::SelectNext if n > 0 => *cursor = (*cursor + 1) % n,
+        Action::SelectPrev if n > 0 => *cursor = cursor.saturating_sub(1),
+        Action::SelectNext if n > 0 => *cursor = (*cursor + 1).min(n - 1),
         Action::Cancel => app.mode = Mode::Normal,
         Action::Confirm => {
-            if let Some(name) = items.as_ref().and_then(|v| v.get(*cursor)) {
-                let path = app.presets_dir.join(name);
-                return vec![Effect::LoadPreset(path)];
+            if let Some(item) = items.as_ref().and_then(|v| v.get(*cursor)) {
+                let origin = if item.shipped {
+                    Origin::Shipped(item.name.clone())
+                } else {
+                    Origin::File(app.presets_dir.join(&item.name))
+                };
+                return vec![Effect::LoadPreset(origin)];
             }
         }
         _ => {}
@@ -292,9 +448,18 @@ fn on_reply(app: &mut App, generation: u64, reply: Reply) {
             }
         }
         _ if generation != app.generation => {} // stale: a newer job superseded it
+        Reply::Started(stage) => {
+            app.running = Some(Running {
+                stage,
+                since: Instant::now(),
+            })
+        }
         Reply::Level(level, out) => app.results[level as usize] = Some((generation, out)),
         Reply::Failed(level, m) => app.failures.push((level, m)),
-        Reply::Done => app.refining = false,
+        Reply::Done => {
+            app.refining = false;
+            app.running = None;
+        }
     }
 }
 
@@ -351,13 +516,13 @@ fn cycle_picture(p: Picture, dir: i8) -> Picture {
     all[i.rem_euclid(all.len() as i64) as usize]
 }
 
-fn clamp_selection(app: &mut App) {
-    let n = app.controls().len();
-    app.selected = app.selected.min(n - 1);
-}
-
-fn say(app: &mut App, text: String, error: bool) {
-    app.status = Some(Status { text, error });
+/// Show a status message (it expires after [`STATUS_TTL`]).
+pub fn say(app: &mut App, text: String, error: bool) {
+    app.status = Some(Status {
+        text,
+        error,
+        at: Instant::now(),
+    });
 }
 
 fn say_state(app: &mut App) {

@@ -2,7 +2,7 @@
 //! title and footer lines, the too-small guard, prompts and the help overlay live here;
 //! the panels are in `panels`, the pictures in `charts` and `slice`.
 
-use super::app::{App, Mode};
+use super::app::{App, Mode, Stage};
 use super::compute::Level;
 use super::keymap::{self, BINDINGS, Context};
 use super::{charts, panels};
@@ -15,6 +15,8 @@ use ratatui::widgets::{Block, Clear, List, ListItem, ListState, Paragraph, Wrap}
 /// Smallest terminal the layout supports.
 pub const MIN_WIDTH: u16 = 80;
 pub const MIN_HEIGHT: u16 = 24;
+/// Rows of the controls and results panels (title rule + 11 lines).
+pub const TOP_ROWS: u16 = 12;
 
 /// Styles, with colour only when allowed (NO_COLOR): selection is always reverse + bold.
 #[derive(Clone, Copy, Debug)]
@@ -78,17 +80,23 @@ pub fn view(app: &App, frame: &mut Frame) {
         too_small(frame, area, th);
         return;
     }
+    // The panels have a title rule but no box, so that the picture keeps most of the
+    // height at 80×24.
     let [title, top, pictures, status, footer] = Layout::vertical([
         Constraint::Length(1),
-        Constraint::Length(13),
+        Constraint::Length(TOP_ROWS),
         Constraint::Min(8),
         Constraint::Length(1),
         Constraint::Length(1),
     ])
     .areas(area);
-    let left_w = (area.width / 3).clamp(34, 48);
-    let [controls, results] =
-        Layout::horizontal([Constraint::Length(left_w), Constraint::Min(40)]).areas(top);
+    let left_w = (area.width / 3).clamp(33, 48);
+    let [controls, _, results] = Layout::horizontal([
+        Constraint::Length(left_w),
+        Constraint::Length(1),
+        Constraint::Min(40),
+    ])
+    .areas(top);
     title_line(app, frame, title, th);
     panels::controls(app, frame, controls, th);
     panels::results(app, frame, results, th);
@@ -97,24 +105,39 @@ pub fn view(app: &App, frame: &mut Frame) {
     footer_line(app, frame, footer, th);
     match &app.mode {
         Mode::Help => help(frame, area, th),
-        Mode::Edit { control, buffer } => prompt(
+        Mode::Edit {
+            control,
+            buffer,
+            fresh,
+        } => prompt(
             frame,
             area,
             th,
             &format!("{} = ", control.label()),
-            buffer,
+            (buffer, *fresh),
             &control
                 .range()
-                .map(|r| format!("range {} – {}", r.min, r.max))
+                .map(|r| format!("slider {} – {}; 1.5 or 1,5; typing replaces", r.min, r.max))
                 .unwrap_or_default(),
         ),
-        Mode::SaveAs { buffer } => prompt(
+        Mode::SaveAs { buffer, fresh } => prompt(
             frame,
             area,
             th,
-            "save as presets/",
-            buffer,
-            "name.ron (letters, digits, - _)",
+            "save as ",
+            (buffer, *fresh),
+            &format!(
+                "in {}; letters, digits, - _ .",
+                super::format::fit(&app.presets_dir.display().to_string(), 30)
+            ),
+        ),
+        Mode::ConfirmOverwrite { name } => prompt(
+            frame,
+            area,
+            th,
+            &format!("{name}.ron exists: replace it? "),
+            ("y/n", false),
+            "y replaces it, n or Esc goes back to the name",
         ),
         Mode::Open { items, cursor } => open_list(app, frame, area, th, items.as_deref(), *cursor),
         Mode::Normal => {}
@@ -128,7 +151,7 @@ fn too_small(frame: &mut Frame, area: Rect, th: Theme) {
             "{}×{} — cempack needs at least {MIN_WIDTH}×{MIN_HEIGHT}",
             area.width, area.height
         )),
-        Line::raw("enlarge the window, or press q to quit"),
+        Line::raw("enlarge the window (keys wait until then), or press q to quit"),
     ];
     frame.render_widget(Paragraph::new(msg).wrap(Wrap { trim: true }), area);
 }
@@ -137,7 +160,11 @@ fn title_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     let preset = app.preset_name.as_deref().unwrap_or("(unsaved)");
     let state = if app.refining {
         Span::styled(
-            format!(" {} refining", SPINNER[app.spinner % SPINNER.len()]),
+            format!(
+                " {} {}",
+                SPINNER[app.spinner % SPINNER.len()],
+                progress(app)
+            ),
             th.accent(),
         )
     } else if !app.failures.is_empty() {
@@ -147,21 +174,48 @@ fn title_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     } else {
         Span::styled(" idle", th.dim())
     };
+    let modified = if app.modified() { " (modified)" } else { "" };
     let line = Line::from(vec![
         Span::styled("cempack", th.accent()),
-        Span::raw(format!("  preset {preset}  ")),
+        Span::raw(format!("  preset {preset}{modified}  ")),
         state,
     ]);
     frame.render_widget(Paragraph::new(line), area);
 }
 
+/// What the worker is doing: the stage, the bond model when it is a slow one, how long.
+pub fn progress(app: &App) -> String {
+    let Some(r) = &app.running else {
+        return "refining".into();
+    };
+    let secs = r.since.elapsed().as_secs();
+    let model = match app.scenario.model {
+        crate::bond::BondModelKind::Fit => String::new(),
+        m => format!(" ({} bonds)", m.name()),
+    };
+    let stage = match r.stage {
+        Stage::Level(l) => format!(
+            "level {}/3 {}{model}",
+            Level::ALL.iter().position(|x| *x == l).unwrap_or(0) + 1,
+            l.tag()
+        ),
+        Stage::Curve(i, n) => format!("curve point {}/{n}", i + 1),
+    };
+    if secs >= 1 {
+        format!("{stage}, {secs} s")
+    } else {
+        stage
+    }
+}
+
 fn status_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
+    let w = area.width as usize;
     let line = match &app.status {
-        Some(s) if s.error => Line::styled(s.text.clone(), th.error()),
-        Some(s) => Line::raw(s.text.clone()),
+        Some(s) if s.error => Line::styled(super::format::fit(&s.text, w), th.error()),
+        Some(s) => Line::raw(super::format::fit(&s.text, w)),
         None => Line::styled(
             app.best()
-                .map(|(_, o, _)| o.note.clone())
+                .map(|(_, o, _)| super::format::fit(&super::format::grammar(&o.note), w))
                 .unwrap_or_default(),
             th.dim(),
         ),
@@ -203,6 +257,7 @@ fn help(frame: &mut Frame, area: Rect, th: Theme) {
         (Context::Global, "everywhere"),
         (Context::Prompt, "prompts"),
         (Context::List, "preset list"),
+        (Context::Confirm, "questions"),
     ]);
     right.push(Line::styled("result tags", th.accent()));
     for l in Level::ALL {
@@ -218,13 +273,27 @@ fn help(frame: &mut Frame, area: Rect, th: Theme) {
     frame.render_widget(Paragraph::new(right), r);
 }
 
-fn prompt(frame: &mut Frame, area: Rect, th: Theme, label: &str, buffer: &str, hint: &str) {
-    let rect = area.centered(Constraint::Length(50), Constraint::Length(4));
+/// A one-line prompt: `label`, the typed text (reverse video when it is selected: the
+/// next key replaces it) and a hint.
+fn prompt(
+    frame: &mut Frame,
+    area: Rect,
+    th: Theme,
+    label: &str,
+    (buffer, selected): (&str, bool),
+    hint: &str,
+) {
+    let rect = area.centered(Constraint::Length(60), Constraint::Length(4));
+    let text = if selected {
+        Span::styled(buffer.to_string(), th.selected())
+    } else {
+        Span::styled(
+            format!("{buffer}_"),
+            Style::new().add_modifier(Modifier::BOLD),
+        )
+    };
     let lines = vec![
-        Line::from(vec![
-            Span::raw(label.to_string()),
-            Span::styled(format!("{buffer}_"), th.selected()),
-        ]),
+        Line::from(vec![Span::raw(label.to_string()), text]),
         Line::styled(hint.to_string(), th.dim()),
     ];
     frame.render_widget(Clear, rect);
@@ -236,23 +305,35 @@ fn open_list(
     frame: &mut Frame,
     area: Rect,
     th: Theme,
-    items: Option<&[String]>,
+    items: Option<&[super::presets::Item]>,
     cursor: usize,
 ) {
-    let rect = area.centered(Constraint::Length(50), Constraint::Length(14));
+    let rect = area.centered(Constraint::Length(60), Constraint::Length(16));
     frame.render_widget(Clear, rect);
-    let block = Block::bordered().title(format!(" open {}/ ", app.presets_dir.display()));
+    let dir = super::format::fit(&app.presets_dir.display().to_string(), 40);
+    let block = Block::bordered()
+        .title(" open a preset ")
+        .title_bottom(format!(" yours: {dir} "));
     match items {
         None => frame.render_widget(Paragraph::new("listing…").block(block), rect),
         Some([]) => frame.render_widget(
-            Paragraph::new(Line::styled("no presets (*.ron) here yet", th.dim())).block(block),
+            Paragraph::new(Line::styled("no presets", th.dim())).block(block),
             rect,
         ),
         Some(items) => {
-            let list = List::new(items.iter().map(|s| ListItem::new(s.as_str())))
-                .block(block)
-                .highlight_style(th.selected())
-                .highlight_symbol("> ");
+            let list = List::new(items.iter().map(|it| {
+                if it.shipped {
+                    ListItem::new(Line::from(vec![
+                        Span::raw(it.name.clone()),
+                        Span::styled("  shipped, read-only", th.dim()),
+                    ]))
+                } else {
+                    ListItem::new(it.name.clone())
+                }
+            }))
+            .block(block)
+            .highlight_style(th.selected())
+            .highlight_symbol("> ");
             let mut st = ListState::default().with_selected(Some(cursor));
             frame.render_stateful_widget(list, rect, &mut st);
         }

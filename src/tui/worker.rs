@@ -32,9 +32,19 @@ pub struct Job {
     pub curve: Vec<(usize, Scenario)>,
 }
 
+/// A stage of a job, reported when it starts (the progress line).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Stage {
+    Level(Level),
+    /// Curve point `i` (0-based) of `n` still to solve in this job.
+    Curve(usize, usize),
+}
+
 /// What the worker reports.
 #[derive(Debug)]
 pub enum Reply {
+    /// A stage started.
+    Started(Stage),
     /// The result of one refinement level.
     Level(Level, Box<Outcome>),
     /// One point of the curve: its index (as in `Job::curve`) and its outcome.
@@ -177,6 +187,9 @@ fn run_job(
         if cancel.load(Ordering::Relaxed) {
             return send(msg(Reply::Done));
         }
+        if !send(msg(Reply::Started(Stage::Level(level)))) {
+            return false;
+        }
         let reply = match guarded(engine, &job.scenario, level, cancel) {
             Ok(out) => Reply::Level(level, Box::new(out)),
             Err(e) if cancel.load(Ordering::Relaxed) => {
@@ -194,9 +207,12 @@ fn run_job(
             break;
         }
     }
-    for (i, sc) in &job.curve {
+    for (k, (i, sc)) in job.curve.iter().enumerate() {
         if cancel.load(Ordering::Relaxed) {
             break;
+        }
+        if !send(msg(Reply::Started(Stage::Curve(k, job.curve.len())))) {
+            return false;
         }
         if let Ok(out) = guarded(engine, sc, Level::OneSample, cancel)
             && !send(msg(Reply::CurvePoint(*i, Box::new(out))))
