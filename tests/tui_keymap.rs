@@ -121,5 +121,8 @@ fn markdown_table_lists_every_binding() {
             assert!(t.contains(&format!("`{}`", k.label())), "table lacks {k:?}");
         }
     }
-    assert_eq!(t.lines().count(), BINDINGS.len() + 2);
+    assert_eq!(
+        t.lines().count(),
+        BINDINGS.len() + cempack::tui::keymap::MOUSE.len() + 2
+    );
 }

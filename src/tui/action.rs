@@ -57,6 +57,14 @@ pub enum Action {
     Cancel,
     /// The terminal was resized to (columns, rows) (the next frame redraws everything).
     Resize(u16, u16),
+    /// Select the control at this row index (mouse click).
+    SelectControl(usize),
+    /// Select the slider at this row index and set it at this fraction (0–1) of its bar.
+    SelectAndSet(usize, f64),
+    /// Set the selected slider at this fraction (0–1) of its bar (mouse drag).
+    SetFraction(f64),
+    /// Show this picture (click on its tab).
+    ShowPicture(super::app::Picture),
     /// Answer "yes" to a question (replace the preset).
     Yes,
     /// Answer "no" to a question.

@@ -84,6 +84,16 @@ impl Range {
             self.min + f * (self.max - self.min)
         }
     }
+    /// `v` rounded to the fine step grid (log sliders: to their steps per decade),
+    /// clamped to the range.
+    pub fn snap(&self, v: f64) -> f64 {
+        let out = if self.log {
+            10f64.powf((v.log10() * self.fine).round() / self.fine)
+        } else {
+            (v / self.fine).round() * self.fine
+        };
+        out.clamp(self.min, self.max)
+    }
     /// `v` moved by `step`, clamped to the range; rounding keeps values on the step grid.
     pub fn step(&self, v: f64, step: Step) -> f64 {
         let (size, dir) = match step {

@@ -412,6 +412,17 @@ pub fn context_name(c: Context) -> &'static str {
     }
 }
 
+/// What the mouse does on the main screen (see `super::mouse`): (gesture, effect).
+pub const MOUSE: &[(&str, &str)] = &[
+    (
+        "click",
+        "select a control; on a slider's bar, set its value",
+    ),
+    ("drag", "move the selected slider along its bar"),
+    ("wheel", "adjust the selected control (fine step)"),
+    ("click a tab", "show that picture"),
+];
+
 /// The whole keymap as a markdown table (context, keys, action): the README's keys
 /// table is generated from it, so that it cannot drift from the bindings.
 pub fn markdown_table() -> String {
@@ -436,6 +447,9 @@ pub fn markdown_table() -> String {
                 bd.help.replace('|', "\\|")
             ));
         }
+    }
+    for (gesture, does) in MOUSE {
+        out.push_str(&format!("| mouse | {gesture} | {does} |\n"));
     }
     out
 }

@@ -1,4 +1,4 @@
-//! The interactive terminal application (issue 6): a thin client of [`crate::scenario`].
+//! The interactive terminal application: a thin client of [`crate::scenario`].
 //!
 //! Data flows one way: key → [`Action`] (via the [`keymap`] table) → [`update()`] (pure)
 //! → maybe an [`Effect`] (a job for the [`worker`], a preset file) → a result [`Action`]
@@ -20,6 +20,7 @@ pub mod engine_samples;
 pub mod format;
 pub mod headless;
 pub mod keymap;
+pub mod mouse;
 pub mod panels;
 pub mod presets;
 pub mod slice;
@@ -76,7 +77,11 @@ pub fn run(scenario: Scenario, presets_dir: PathBuf, name: Option<String>) -> Re
 fn init_terminal() -> Result<ratatui::DefaultTerminal> {
     let io = |e: std::io::Error| crate::Error::io("terminal", e);
     crossterm::terminal::enable_raw_mode().map_err(io)?;
-    if let Err(e) = crossterm::execute!(stdout(), crossterm::terminal::EnterAlternateScreen) {
+    if let Err(e) = crossterm::execute!(
+        stdout(),
+        crossterm::terminal::EnterAlternateScreen,
+        crossterm::event::EnableMouseCapture
+    ) {
         restore_terminal();
         return Err(io(e));
     }
@@ -86,8 +91,8 @@ fn init_terminal() -> Result<ratatui::DefaultTerminal> {
     })
 }
 
-/// Undo everything `init_terminal` did (and mouse capture, which ratatui's restore does
-/// not undo); safe to call more than once.
+/// Undo everything `init_terminal` did (mouse capture included, which ratatui's restore
+/// does not undo); safe to call more than once. The panic hook calls it too.
 pub fn restore_terminal() {
     let _ = crossterm::execute!(
         stdout(),
@@ -177,7 +182,7 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> Result<
     Ok(())
 }
 
-/// Test-only fault injection (issue 8, e2e tests): `CEMPACK_TEST_PANIC=worker` makes the
+/// Test-only fault injection (end-to-end tests): `CEMPACK_TEST_PANIC=worker` makes the
 /// engine panic inside the worker on every evaluation; `=ui` makes the UI thread panic
 /// on the first key press. Read in debug builds only ([`test_panic`]); release builds
 /// ignore the variable.
@@ -218,6 +223,7 @@ fn handle_input(app: &mut App, input: Input, worker: &Worker) -> Result<bool> {
         Input::Worker(m) => Some(Action::Worker(m)),
         Input::Term(Event::Key(k)) => keymap::action_for(app.mode.context(), &k),
         Input::Term(Event::Resize(w, h)) => Some(Action::Resize(w, h)),
+        Input::Term(Event::Mouse(m)) => mouse::action_for(app, &m),
         Input::Term(_) => None,
         Input::Closed(m) => return Err(crate::Error::io("terminal input", m)),
     };

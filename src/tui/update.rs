@@ -156,6 +156,13 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
         Action::SelectNext => app.selected = (app.selected + 1).min(n - 1),
         Action::Adjust(step) => return adjust(app, step),
         Action::ToggleMorphology => return toggle_morphology(app),
+        Action::SelectControl(i) => app.selected = i.min(n - 1),
+        Action::SelectAndSet(i, f) => {
+            app.selected = i.min(n - 1);
+            return set_fraction(app, f);
+        }
+        Action::SetFraction(f) => return set_fraction(app, f),
+        Action::ShowPicture(p) => app.picture = p,
         Action::NextPicture => app.picture = cycle_picture(app.picture, 1),
         Action::PrevPicture => app.picture = cycle_picture(app.picture, -1),
         Action::BeginEdit => begin_edit(app),
@@ -189,6 +196,17 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
         _ => {}
     }
     vec![]
+}
+
+/// Set the selected slider at fraction `f` of its bar, on its step grid.
+fn set_fraction(app: &mut App, f: f64) -> Vec<Effect> {
+    let c = app.selected_control();
+    let Some(r) = c.range() else { return vec![] };
+    let v = r.snap(r.at(f.clamp(0.0, 1.0)));
+    if c.value(&app.scenario) == Some(v) || !c.set(&mut app.scenario, v) {
+        return vec![];
+    }
+    vec![resubmit(app)]
 }
 
 /// `e`/Enter: a slider opens the value prompt with its text selected; a choice is not

@@ -1,13 +1,14 @@
 //! Whether an estimate shown beside the network's moduli applies to the scenario.
 //!
-//! Dvorkin-Nur (the contact-cement scheme, docs/quantities.md) models cement deposited at
-//! the contacts of touching grains, with a fit of the bond stiffness in Λ_n that was made
-//! for cements not much softer than the grains. The rule, kept deliberately simple:
+//! Dvorkin-Nur (the contact-cement scheme of `crate::estimates::dvorkin_nur`) models
+//! cement deposited at the contacts of touching grains, with a fit of the bond stiffness
+//! in Λ_n made for cements not much softer than the grains. The rule, kept simple:
 //!
 //! - bridging with h0 > 0: bonds also join grains that do not touch, which the scheme
 //!   does not describe → outside;
-//! - Λ_n = 2M_c/(π Ẽ_g) (eq. 5) below [`DN_MIN_LAMBDA_N`]: the cement is so soft that
-//!   the scheme's S_n fit is no longer monotonic in G_c → outside.
+//! - Λ_n = 2M_c/(π Ẽ_g) (eq. 5) below [`DN_MIN_LAMBDA_N`]: the cement is much softer
+//!   than the grains, where the scheme's S_n fit gives moduli that do not follow G_c
+//!   steadily → outside.
 //!
 //! Everything else (h0 = 0 bridging, coating) is inside.
 
@@ -26,7 +27,7 @@ pub fn dvorkin_nur(s: &Scenario) -> Option<&'static str> {
         return Some("h0 > 0: DN is for cement at contacts");
     }
     let l = s.materials.lambda_n();
-    if !(l >= DN_MIN_LAMBDA_N) {
+    if l.is_nan() || l < DN_MIN_LAMBDA_N {
         return Some("cement too soft for DN's fit (Λn < 0.05)");
     }
     None

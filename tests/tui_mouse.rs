@@ -1,0 +1,130 @@
+//! Mouse handling at the update level: synthesized crossterm mouse events go through
+//! `tui::mouse::action_for` (the layout's geometry) and `update`.
+
+mod tui_support;
+
+use cempack::tui::app::{App, Picture};
+use cempack::tui::controls::Control;
+use cempack::tui::mouse::{self, BAR_X, control_rows, controls_width, tab_spans};
+use cempack::tui::update::{Effect, update};
+use crossterm::event::{KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
+use tui_support::*;
+
+fn ev(kind: MouseEventKind, column: u16, row: u16) -> MouseEvent {
+    MouseEvent {
+        kind,
+        column,
+        row,
+        modifiers: KeyModifiers::NONE,
+    }
+}
+
+fn mouse(app: &mut App, kind: MouseEventKind, x: u16, y: u16) -> Vec<Effect> {
+    match mouse::action_for(app, &ev(kind, x, y)) {
+        Some(a) => update(app, a),
+        None => vec![],
+    }
+}
+
+fn app80() -> App {
+    let mut app = app_in(std::path::Path::new("unused"));
+    app.size = Some((80, 24));
+    app
+}
+
+fn row_of(app: &App, c: Control) -> u16 {
+    control_rows(app)
+        .into_iter()
+        .find(|(x, _)| *x == c)
+        .unwrap()
+        .1
+}
+
+const LEFT: MouseEventKind = MouseEventKind::Down(MouseButton::Left);
+
+#[test]
+fn a_click_selects_the_control_under_it() {
+    let mut app = app80();
+    let y = row_of(&app, Control::C0);
+    let e = mouse(&mut app, LEFT, 3, y);
+    assert!(e.is_empty());
+    assert_eq!(app.selected_control(), Control::C0);
+    // The grain row sits below the "advanced" rule.
+    let y = row_of(&app, Control::Grain);
+    assert_eq!(y, row_of(&app, Control::C0) + 2);
+    mouse(&mut app, LEFT, 3, y);
+    assert_eq!(app.selected_control(), Control::Grain);
+    // The rule itself selects nothing.
+    mouse(&mut app, LEFT, 3, y - 1);
+    assert_eq!(app.selected_control(), Control::Grain);
+}
+
+#[test]
+fn click_and_drag_on_a_bar_set_the_slider() {
+    let mut app = app80();
+    let y = row_of(&app, Control::C0);
+    let bar_w = controls_width(80) - BAR_X;
+    // The bar's last cell is the top of the range (c0 = 2).
+    let e = mouse(&mut app, LEFT, BAR_X + bar_w - 1, y);
+    assert_eq!(app.selected_control(), Control::C0);
+    assert_eq!(app.scenario.c0, 2.0);
+    assert_eq!(e.len(), 1);
+    // Dragging to the first cell: c0 = 0, on the step grid.
+    mouse(&mut app, MouseEventKind::Drag(MouseButton::Left), BAR_X, y);
+    assert_eq!(app.scenario.c0, 0.0);
+    mouse(
+        &mut app,
+        MouseEventKind::Drag(MouseButton::Left),
+        BAR_X + bar_w / 2,
+        y,
+    );
+    let c0 = app.scenario.c0;
+    assert!((0.8..=1.2).contains(&c0), "{c0}");
+    assert!(
+        ((c0 / 0.05).round() * 0.05 - c0).abs() < 1e-12,
+        "on the grid: {c0}"
+    );
+}
+
+#[test]
+fn the_wheel_adjusts_the_selected_control() {
+    let mut app = app80();
+    let y = row_of(&app, Control::C0);
+    mouse(&mut app, LEFT, 3, y);
+    mouse(&mut app, MouseEventKind::ScrollUp, 40, 10);
+    assert!(
+        (app.scenario.c0 - 1.05).abs() < 1e-12,
+        "{}",
+        app.scenario.c0
+    );
+    mouse(&mut app, MouseEventKind::ScrollDown, 40, 10);
+    mouse(&mut app, MouseEventKind::ScrollDown, 40, 10);
+    assert!(
+        (app.scenario.c0 - 0.95).abs() < 1e-12,
+        "{}",
+        app.scenario.c0
+    );
+}
+
+#[test]
+fn a_click_on_a_tab_shows_that_picture() {
+    let mut app = app80();
+    for (p, x0, x1) in tab_spans(&app) {
+        mouse(&mut app, LEFT, (x0 + x1) / 2, 13);
+        assert_eq!(app.picture, p);
+    }
+    assert_eq!(app.picture, Picture::Pressure);
+}
+
+#[test]
+fn the_mouse_does_nothing_while_too_small_or_in_a_prompt() {
+    let mut app = app80();
+    app.size = Some((60, 20));
+    let y = row_of(&app, Control::C0);
+    mouse(&mut app, LEFT, 3, y);
+    assert_eq!(app.selected, 0);
+    app.size = Some((80, 24));
+    app.mode = cempack::tui::app::Mode::Help;
+    mouse(&mut app, MouseEventKind::ScrollUp, 3, 3);
+    assert_eq!(app.scenario, cempack::scenario::Scenario::default());
+}
