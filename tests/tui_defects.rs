@@ -94,10 +94,7 @@ fn saving_under_a_shipped_name_is_refused() {
     let mut app = app_in(d.path());
     update(
         &mut app,
-        Action::PresetLoaded(
-            "default.ron (shipped)".into(),
-            Box::new(Scenario::default()),
-        ),
+        Action::PresetLoaded("default.ron (shipped)".into(), Box::default()),
     );
     press(&mut app, KeyCode::Char('s'));
     let Mode::SaveAs { buffer, fresh } = &app.mode else {
@@ -564,10 +561,7 @@ fn a_changed_preset_is_marked_modified() {
     let mut app = app_in(d.path());
     update(
         &mut app,
-        Action::PresetLoaded(
-            "default.ron (shipped)".into(),
-            Box::new(Scenario::default()),
-        ),
+        Action::PresetLoaded("default.ron (shipped)".into(), Box::default()),
     );
     assert!(!screen(&app, 80, 24).contains("(modified)"));
     select(&mut app, Control::C0);
