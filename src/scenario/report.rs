@@ -135,7 +135,7 @@ impl SampleValues {
     /// Every optional scalar with its JSON key, in field order (the tensor aside): what a
     /// report averages over samples. A field added to [`SampleValues`] is added here too
     /// (a test compares this list with the serialised keys).
-    pub fn scalars_mut(&mut self) -> [(&'static str, &mut Option<f64>); 39] {
+    pub fn scalars_mut(&mut self) -> [(&'static str, &mut Option<f64>); 37] {
         [
             ("bulk_pa", &mut self.bulk_pa),
             ("shear_pa", &mut self.shear_pa),

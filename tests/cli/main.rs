@@ -1,17 +1,20 @@
 //! The `cempack` binary end to end: subcommands, bad input (one-line errors naming the place,
 //! non-zero exit), broken pipes and interrupted runs.
 
-mod bad_input_support;
-
 mod bad_input_cli;
 mod bad_input_lammps;
 mod bad_input_pack;
 mod bad_input_preset;
+mod bad_input_support;
 mod batch;
 mod bond_cli;
 mod cli_broken_pipe;
 mod fault_generate_kill;
 mod fault_preset_save;
 mod figures_smoke;
+mod json_contract;
 mod network_cli;
+mod readme_keys;
+mod reproduction_numbers;
 mod sweep_cli;
+

@@ -1,7 +1,7 @@
 //! Mouse handling at the update level: synthesized crossterm mouse events go through
 //! `tui::mouse::action_for` (the layout's geometry) and `update`.
 
-mod tui_support;
+use crate::tui_support;
 
 use cempack::tui::app::{App, Picture};
 use cempack::tui::controls::Control;

@@ -2,7 +2,7 @@
 //! the update level (pure: key → Action → update) or on the rendered screen
 //! (ratatui TestBackend). Numbers are synthetic test data (tui_support::outcome).
 
-mod tui_support;
+use crate::tui_support;
 
 use cempack::network::Morphology;
 use cempack::scenario::{PackSource, Samples, Scenario};

@@ -25,7 +25,7 @@ const TEXT_EXT: &[&str] = &["rs", "md", "toml", "ron", "sh", "py", "snap", "txt"
 
 /// Not scanned: this file spells the patterns out, and the generated benchmarks page states
 /// the machine, its load and the source revision of its measurements by design.
-const EXEMPT: &[&str] = &["tests/history_words.rs", "docs/benchmarks.md"];
+const EXEMPT: &[&str] = &["tests/engine/history_words.rs", "docs/benchmarks.md"];
 
 /// Words after "helper(s)" that make it a piece of code, not a person.
 const CODE_NOUNS: &[&str] = &[

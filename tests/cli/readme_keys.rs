@@ -1,47 +1,14 @@
 //! The README's keys table is the keymap's rendering: the section between
-//! `<!-- keys:start -->` and `<!-- keys:end -->` must equal [`markdown_table`] of
-//! `cempack::tui::keymap::BINDINGS`, so the guide cannot drift from the application.
+//! `<!-- keys:start -->` and `<!-- keys:end -->` must equal
+//! `cempack::tui::keymap::markdown_table()`, so the guide cannot drift from the application.
 //! After a keymap change, regenerate the section with
-//! `CEMPACK_UPDATE_README=1 cargo test --test readme_keys` and review the diff.
+//! `CEMPACK_UPDATE_README=1 cargo test --test cli readme_keys` and review the diff.
 
-use cempack::tui::keymap::{BINDINGS, Context};
+use cempack::tui::keymap::{BINDINGS, MOUSE, markdown_table};
 use std::path::Path;
 
 const START: &str = "<!-- keys:start -->";
 const END: &str = "<!-- keys:end -->";
-
-/// Where a binding applies, as the help overlay names it.
-fn context_name(c: Context) -> &'static str {
-    match c {
-        Context::Main => "main screen",
-        Context::Global => "everywhere",
-        Context::Prompt => "prompts",
-        Context::List => "preset list",
-    }
-}
-
-/// The keymap as a markdown table (where, keys, what), in the order of the help overlay:
-/// main screen, everywhere, prompts, preset list; within each, the keymap's order.
-fn markdown_table() -> String {
-    let mut s = String::from("| where | keys | what |\n|---|---|---|\n");
-    for ctx in [
-        Context::Main,
-        Context::Global,
-        Context::Prompt,
-        Context::List,
-    ] {
-        for b in BINDINGS.iter().filter(|b| b.context == ctx) {
-            let keys: Vec<String> = b.keys.iter().map(|k| format!("`{}`", k.label())).collect();
-            s.push_str(&format!(
-                "| {} | {} | {} |\n",
-                context_name(ctx),
-                keys.join(" "),
-                b.help.replace('|', "\\|")
-            ));
-        }
-    }
-    s
-}
 
 fn readme_path() -> std::path::PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("README.md")
@@ -77,14 +44,14 @@ fn readme_keys_section_is_the_keymap() {
         section,
         want.trim_end(),
         "README.md's keys section differs from the keymap; regenerate it with \
-         CEMPACK_UPDATE_README=1 cargo test --test readme_keys"
+         CEMPACK_UPDATE_README=1 cargo test --test cli readme_keys"
     );
 }
 
 #[test]
 fn table_has_one_row_per_binding_and_every_key() {
     let t = markdown_table();
-    assert_eq!(t.lines().count(), 2 + BINDINGS.len());
+    assert_eq!(t.lines().count(), 2 + BINDINGS.len() + MOUSE.len());
     for b in BINDINGS {
         for k in b.keys {
             assert!(t.contains(&format!("`{}`", k.label())), "{:?} missing", k);
