@@ -17,4 +17,3 @@ mod network_cli;
 mod readme_keys;
 mod reproduction_numbers;
 mod sweep_cli;
-

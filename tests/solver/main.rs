@@ -12,4 +12,3 @@ mod solver_scaling;
 mod solver_support;
 mod solver_two_level;
 mod solver_warm;
-

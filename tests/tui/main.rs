@@ -10,4 +10,3 @@ mod tui_support;
 mod tui_update;
 mod tui_views;
 mod tui_worker;
-
