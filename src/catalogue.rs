@@ -591,22 +591,139 @@ pub static QUANTITIES: &[Entry] = &[
         ""
     ),
     q!(
-        "bulk_rigid_pa",
+        "bulk_stiff_cement_pa",
         "K^rigid",
         "Pa",
-        "K with rigid-punch bond stiffnesses (stiff-cement limit)",
-        "",
-        "eqs. 7, 11",
+        "K of the same network and bond model with a cement as stiff as the grain",
+        "G_c = G_g, ν_c = 0.125 (Λ_n ≈ 0.52, Λ_t(1−ν_g/2) ≈ 0.27)",
+        "Fig. 14, section 3.4",
         "on request (--rigid)"
     ),
     q!(
-        "shear_rigid_pa",
+        "shear_stiff_cement_pa",
         "G^rigid",
         "Pa",
+        "G of the same network and bond model with a cement as stiff as the grain",
+        "G_c = G_g, ν_c = 0.125",
+        "Fig. 14, section 3.4",
+        "on request (--rigid)"
+    ),
+    q!(
+        "bulk_rigid_punch_pa",
+        "K^punch",
+        "Pa",
+        "K with rigid-punch bond stiffnesses (the β → 0 limit of every bond model)",
+        "k_n = Ẽ_g a, k_t = E*_g a",
+        "eqs. 7, 11",
+        "on request (--rigid-punch)"
+    ),
+    q!(
+        "shear_rigid_punch_pa",
+        "G^punch",
+        "Pa",
         "G with rigid-punch bond stiffnesses",
+        "k_n = Ẽ_g a, k_t = E*_g a",
+        "eqs. 7, 11",
+        "on request (--rigid-punch)"
+    ),
+    q!(
+        "bulk_rigid_pa",
+        "K^punch",
+        "Pa",
+        "deprecated alias of bulk_rigid_punch_pa, kept for one release",
         "",
         "eqs. 7, 11",
-        "on request (--rigid)"
+        "on request (--rigid-punch)"
+    ),
+    q!(
+        "shear_rigid_pa",
+        "G^punch",
+        "Pa",
+        "deprecated alias of shear_rigid_punch_pa, kept for one release",
+        "",
+        "eqs. 7, 11",
+        "on request (--rigid-punch)"
+    ),
+    q!(
+        "dn_saturation",
+        "S_DN",
+        "",
+        "which saturation the Dvorkin-Nur values used: S0 (coating) or S (bridging)",
+        "",
+        "Appendix B",
+        ""
+    ),
+    q!(
+        "dn_alpha",
+        "α_DN",
+        "1",
+        "bond radius a/R fed to Dvorkin-Nur",
+        "coating: a₀ = √(2Δ + Δ²) (eq. 15); bridging: scheme 1's α from S",
+        "eq. 15, Appendix B",
+        DN_VALIDITY
+    ),
+    q!(
+        "dn_alpha_exact_s",
+        "α_DN(S)",
+        "1",
+        "coating only: bond radius a/R of the exact-S Dvorkin-Nur variant",
+        "scheme 2's α from the exact saturation",
+        "Appendix B",
+        DN_VALIDITY
+    ),
+    q!(
+        "bulk_dn_exact_s_pa",
+        "K_DN(S)",
+        "Pa",
+        "coating only: Dvorkin-Nur K fed the exact saturation instead of S0",
+        "",
+        "Dvorkin & Nur, Geophysics 61(5), 1996",
+        DN_VALIDITY
+    ),
+    q!(
+        "shear_dn_exact_s_pa",
+        "G_DN(S)",
+        "Pa",
+        "coating only: Dvorkin-Nur G fed the exact saturation instead of S0",
+        "",
+        "Dvorkin & Nur, Geophysics 61(5), 1996",
+        DN_VALIDITY
+    ),
+    q!(
+        "bulk_dn_zc_exact_s_pa",
+        "K_DN(z_c, S)",
+        "Pa",
+        "coating only: exact-S Dvorkin-Nur K with the contact coordination z_c",
+        "",
+        "Dvorkin & Nur, Geophysics 61(5), 1996",
+        DN_VALIDITY
+    ),
+    q!(
+        "shear_dn_zc_exact_s_pa",
+        "G_DN(z_c, S)",
+        "Pa",
+        "coating only: exact-S Dvorkin-Nur G with the contact coordination z_c",
+        "",
+        "Dvorkin & Nur, Geophysics 61(5), 1996",
+        DN_VALIDITY
+    ),
+    q!(
+        "saturation_union",
+        "S_∪",
+        "1",
+        "cement volume over pore volume with overlapping bridges counted once",
+        "seeded Monte Carlo on bridges that can meet (sin(θ/2) < α)",
+        "Appendix B (docs/saturation.md)",
+        "on request (--saturation-union); equals S where no two bridges meet (α ≤ 0.45)"
+    ),
+    q!(
+        "saturation_union_error",
+        "σ(S_∪)",
+        "1",
+        "standard error of saturation_union",
+        "",
+        "docs/saturation.md",
+        "on request (--saturation-union)"
     ),
     q!(
         "k1_over_k0c",

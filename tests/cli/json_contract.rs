@@ -138,13 +138,20 @@ const NETWORK_AVERAGED: &[&str] = &[
 /// Keys of one sample's moduli, estimates, references and derived values in `solve --json`.
 const SOLVE_VALUES: &[&str] = &[
     "anisotropy",
+    "bulk_dn_exact_s_pa",
     "bulk_dn_pa",
+    "bulk_dn_zc_exact_s_pa",
     "bulk_dn_zc_pa",
     "bulk_pa",
     "bulk_reuss_pa",
     "bulk_rigid_pa",
+    "bulk_rigid_punch_pa",
+    "bulk_stiff_cement_pa",
     "bulk_uncemented_pa",
     "bulk_voigt_pa",
+    "dn_alpha",
+    "dn_alpha_exact_s",
+    "dn_saturation",
     "elastic_tensor_pa",
     "g1_over_g0c",
     "g_over_g0",
@@ -155,14 +162,33 @@ const SOLVE_VALUES: &[&str] = &[
     "k_over_kv",
     "kr_over_k",
     "poisson",
+    "saturation_union",
+    "saturation_union_error",
+    "shear_dn_exact_s_pa",
     "shear_dn_pa",
+    "shear_dn_zc_exact_s_pa",
     "shear_dn_zc_pa",
     "shear_pa",
     "shear_rigid_pa",
+    "shear_rigid_punch_pa",
+    "shear_stiff_cement_pa",
     "shear_uncemented_pa",
     "shear_voigt_pa",
     "vp_m_s",
     "vs_m_s",
+];
+
+/// Values of `solve --json` with no `<key>_std` over bridging samples: the tensor (averaged
+/// entry by entry), the name of the Dvorkin-Nur saturation, and the coating-only exact-S
+/// Dvorkin-Nur variant (null for bridging).
+const NOT_AVERAGED: &[&str] = &[
+    "bulk_dn_exact_s_pa",
+    "bulk_dn_zc_exact_s_pa",
+    "dn_alpha_exact_s",
+    "dn_saturation",
+    "elastic_tensor_pa",
+    "shear_dn_exact_s_pa",
+    "shear_dn_zc_exact_s_pa",
 ];
 
 /// Keys of `solve --json` outside the values.
@@ -194,7 +220,7 @@ fn solve_keys(samples: bool) -> Vec<String> {
         keys.extend(values.map(|k| format!("per_sample[].{k}")));
         let averaged = NETWORK_AVERAGED
             .iter()
-            .chain(SOLVE_VALUES.iter().filter(|k| **k != "elastic_tensor_pa"));
+            .chain(SOLVE_VALUES.iter().filter(|k| !NOT_AVERAGED.contains(k)));
         keys.extend(averaged.map(|k| format!("{k}_std")));
     }
     keys
@@ -209,7 +235,14 @@ fn check_solve(what: &str, v: &Value, samples: bool) {
 /// One sample of the embedded pack with every reference requested.
 #[test]
 fn solve_json_keys_with_every_reference() {
-    let v = cempack_json(&["solve", "--rigid", "--c0-sensitivity", "--json"]);
+    let v = cempack_json(&[
+        "solve",
+        "--rigid",
+        "--rigid-punch",
+        "--saturation-union",
+        "--c0-sensitivity",
+        "--json",
+    ]);
     check_solve("solve --json", &v, false);
 }
 
@@ -224,6 +257,8 @@ fn solve_json_keys_over_all_samples() {
         "--samples",
         "all",
         "--rigid",
+        "--rigid-punch",
+        "--saturation-union",
         "--c0-sensitivity",
         "--tol",
         "1e-3",
@@ -293,7 +328,9 @@ fn bond_json_keys() {
 const DN: &[&str] = &[
     "alpha",
     "bulk_pa",
+    "delta",
     "density_kg_m3",
+    "dn_saturation",
     "lambda_n",
     "lambda_tau",
     "s_n",
