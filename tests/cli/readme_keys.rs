@@ -59,3 +59,11 @@ fn table_has_one_row_per_binding_and_every_key() {
         assert!(t.contains(b.help), "{} missing", b.help);
     }
 }
+
+/// The README is a user guide that fits on a few screens; reference material lives in docs/.
+#[test]
+fn readme_stays_within_150_lines() {
+    let readme = std::fs::read_to_string(readme_path()).expect("README.md readable");
+    let n = readme.lines().count();
+    assert!(n <= 150, "README.md has {n} lines; move detail into docs/ (limit 150)");
+}
