@@ -51,15 +51,21 @@ pub fn panel(t: &str, x: &str, y: &str, fams: &[&Family], fx: Fx, fy: Fx, joined
     }
 }
 
-/// Legend of colour = pack, marker = series, for the packs and series present in `fams`.
-pub fn legend(fams: &[&Family], quick: bool) -> Vec<LegendEntry> {
-    let mut v: Vec<LegendEntry> = Vec::new();
+/// The packs present in `fams`, once each in pack order: (pack, colour, label).
+fn packs_of(fams: &[&Family]) -> Vec<(usize, usize, String)> {
     let mut packs: Vec<(usize, usize, String)> = fams
         .iter()
         .map(|f| (f.pack, f.color, f.pack_label.clone()))
         .collect();
     packs.sort_by_key(|p| p.0);
     packs.dedup_by_key(|p| p.0);
+    packs
+}
+
+/// Legend of colour = pack, marker = series, for the packs and series present in `fams`.
+pub fn legend(fams: &[&Family], quick: bool) -> Vec<LegendEntry> {
+    let mut v: Vec<LegendEntry> = Vec::new();
+    let packs = packs_of(fams);
     for (_, p, l) in packs {
         v.push(LegendEntry {
             label: l,
@@ -167,12 +173,7 @@ pub fn legend_by_ad(fams: &[&Family]) -> Vec<LegendEntry> {
         });
     }
     v.push(LegendEntry::heading("marker:"));
-    let mut packs: Vec<(usize, usize, String)> = fams
-        .iter()
-        .map(|f| (f.pack, f.color, f.pack_label.clone()))
-        .collect();
-    packs.sort_by_key(|p| p.0);
-    packs.dedup_by_key(|p| p.0);
+    let packs = packs_of(fams);
     for (_, c, l) in packs {
         v.push(LegendEntry {
             label: l,
