@@ -27,6 +27,8 @@ pub enum Action {
     Quit,
     /// Show or hide the help overlay.
     ToggleHelp,
+    /// Show or hide the explain pane of the selected control.
+    ToggleExplain,
     /// Move the selection up one control (or one preset in the preset list).
     SelectPrev,
     /// Move the selection down one control (or one preset in the preset list).

@@ -52,6 +52,8 @@ pub enum Mode {
     Normal,
     /// The `?` overlay.
     Help,
+    /// The `i` pane: the catalogue entry of the selected control.
+    Explain,
     /// Typing a value for a slider. `fresh`: the pre-filled text is selected, so the
     /// first typed character replaces it (Backspace clears it).
     Edit {
@@ -74,7 +76,7 @@ impl Mode {
     /// The keymap context of this mode.
     pub fn context(&self) -> Context {
         match self {
-            Mode::Normal | Mode::Help => Context::Main,
+            Mode::Normal | Mode::Help | Mode::Explain => Context::Main,
             Mode::Edit { .. } | Mode::SaveAs { .. } => Context::Prompt,
             Mode::ConfirmOverwrite { .. } => Context::Confirm,
             Mode::Open { .. } => Context::List,

@@ -196,6 +196,23 @@ impl Control {
         }
     }
 
+    /// The id of this control's entry in [`crate::catalogue`] (the explain pane).
+    pub fn catalogue_id(self) -> &'static str {
+        match self {
+            Control::State => "state",
+            Control::Samples => "samples",
+            Control::Morphology => "morphology",
+            Control::Alpha => "alpha",
+            Control::H0 => "h0",
+            Control::Delta => "delta",
+            Control::CementShear => "cement-g",
+            Control::CementPoisson => "cement-nu",
+            Control::C0 => "c0",
+            Control::Grain => "grain-e",
+            Control::Model => "model",
+        }
+    }
+
     /// The label without its unit (axis and tab titles).
     pub fn short_label(self) -> &'static str {
         match self {

@@ -35,6 +35,7 @@ pub enum Key {
 pub enum Bound {
     Quit,
     ToggleHelp,
+    ToggleExplain,
     SelectPrev,
     SelectNext,
     Adjust(Step),
@@ -91,6 +92,13 @@ pub const BINDINGS: &[Binding] = &[
         Bound::ToggleHelp,
         "show / hide this help",
         Some("help"),
+    ),
+    b(
+        Main,
+        &[Code(K::Char('i'))],
+        Bound::ToggleExplain,
+        "explain this control",
+        None,
     ),
     b(
         Main,
@@ -292,6 +300,7 @@ impl Bound {
         match self {
             Bound::Quit => Action::Quit,
             Bound::ToggleHelp => Action::ToggleHelp,
+            Bound::ToggleExplain => Action::ToggleExplain,
             Bound::SelectPrev => Action::SelectPrev,
             Bound::SelectNext => Action::SelectNext,
             Bound::Adjust(s) => Action::Adjust(s),

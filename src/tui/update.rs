@@ -95,6 +95,12 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
                 }
                 vec![]
             }
+            Mode::Explain => {
+                if matches!(other, Action::ToggleExplain | Action::Cancel) {
+                    app.mode = Mode::Normal;
+                }
+                vec![]
+            }
             Mode::Normal => normal(app, other),
             Mode::Edit { .. } | Mode::SaveAs { .. } => prompt(app, other),
             Mode::ConfirmOverwrite { name } => confirm_overwrite(app, other, name),
@@ -151,6 +157,7 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
     let n = app.controls().len();
     match action {
         Action::ToggleHelp => app.mode = Mode::Help,
+        Action::ToggleExplain => app.mode = Mode::Explain,
         // No wrap-around: from the first row, ↑ stays there.
         Action::SelectPrev => app.selected = app.selected.saturating_sub(1),
         Action::SelectNext => app.selected = (app.selected + 1).min(n - 1),

@@ -105,6 +105,7 @@ pub fn view(app: &App, frame: &mut Frame) {
     footer_line(app, frame, footer, th);
     match &app.mode {
         Mode::Help => help(frame, area, th),
+        Mode::Explain => explain(app, frame, area, th),
         Mode::Edit {
             control,
             buffer,
@@ -232,10 +233,67 @@ fn footer_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     frame.render_widget(Paragraph::new(Line::from(spans)), area);
 }
 
+/// The lines of the explain pane for `control`: its catalogue entry (what it is, formula,
+/// the paper's reference, unit, allowed range, validity) and its current value.
+pub fn explain_lines(app: &App, control: super::controls::Control) -> Vec<(String, String)> {
+    let mut rows = vec![("value".to_string(), control.display(&app.scenario))];
+    let Some(e) = crate::catalogue::entry(control.catalogue_id()) else {
+        return rows;
+    };
+    let unit = match e.unit {
+        "" => "—".to_string(),
+        "1" => "dimensionless".to_string(),
+        u => u.to_string(),
+    };
+    let range = match crate::catalogue::range_text(e) {
+        r if r.is_empty() => "—".to_string(),
+        r => r,
+    };
+    for (k, v) in [
+        ("what", e.definition.to_string()),
+        ("formula", e.formula.to_string()),
+        ("paper", e.reference.to_string()),
+        ("unit", unit),
+        ("allowed", range),
+        ("validity", e.validity.to_string()),
+    ] {
+        if !v.is_empty() {
+            rows.push((k.to_string(), v));
+        }
+    }
+    rows.insert(0, ("".to_string(), format!("{} ({})", e.symbol, e.id)));
+    rows
+}
+
+/// The explain pane over the screen (fits 80×24; long lines wrap).
+fn explain(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
+    let rect = area.centered(Constraint::Length(78), Constraint::Length(14));
+    let Some(&control) = app.controls().get(app.selected) else {
+        return;
+    };
+    let lines: Vec<Line> = explain_lines(app, control)
+        .into_iter()
+        .map(|(k, v)| {
+            Line::from(vec![
+                Span::styled(format!("{k:<9}"), th.accent()),
+                Span::raw(v),
+            ])
+        })
+        .collect();
+    frame.render_widget(Clear, rect);
+    let block = Block::bordered().title(format!(" {} — i or Esc to close ", control.label()));
+    let inner = block.inner(rect);
+    frame.render_widget(block, rect);
+    frame.render_widget(
+        Paragraph::new(lines).wrap(ratatui::widgets::Wrap { trim: true }),
+        inner,
+    );
+}
+
 /// The help overlay: every binding of the keymap table, by context, in two columns
 /// (fits 80×24).
 fn help(frame: &mut Frame, area: Rect, th: Theme) {
-    let rect = area.centered(Constraint::Length(78), Constraint::Length(22));
+    let rect = area.centered(Constraint::Length(78), Constraint::Length(23));
     let rows = |ctxs: &[(Context, &'static str)]| {
         let mut lines = Vec::new();
         for &(ctx, name) in ctxs {

@@ -65,5 +65,8 @@ fn table_has_one_row_per_binding_and_every_key() {
 fn readme_stays_within_150_lines() {
     let readme = std::fs::read_to_string(readme_path()).expect("README.md readable");
     let n = readme.lines().count();
-    assert!(n <= 150, "README.md has {n} lines; move detail into docs/ (limit 150)");
+    assert!(
+        n <= 150,
+        "README.md has {n} lines; move detail into docs/ (limit 150)"
+    );
 }

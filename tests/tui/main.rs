@@ -3,6 +3,7 @@
 
 mod e2e_tui;
 mod tui_defects;
+mod tui_explain;
 mod tui_keymap;
 mod tui_mouse;
 mod tui_presets;
