@@ -1,4 +1,5 @@
-//! Benchmark of the application without a terminal (issue 6 targets), printing a table:
+//! Benchmark of the application without a terminal, against its response-time targets,
+//! printing a table:
 //!
 //! - key press → redraw: keymap + `update` + `view` into an 80×24 TestBackend (target ≤ 16 ms);
 //! - instant level after a slider move: submit → the worker's instant result (≤ 20 ms);

@@ -16,7 +16,7 @@ use std::time::Instant;
 /// aggregate grids), cold
 /// `solver::solve` to 1e-8 (set-up included), interleaved in every repetition, on the default
 /// network (c0 = 1), the same with c0 = 0, and the near-isostatic c0 = 0 network of
-/// tests/hard_cases_packs.rs (z* < 4.5). `-- --precond`.
+/// tests/solver/hard_cases_packs.rs (z* < 4.5). `-- --precond`.
 pub fn precond_rows(quick: bool) {
     use cempack::solver::Preconditioner;
     let reps = if quick { 3 } else { 7 };

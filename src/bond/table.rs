@@ -223,7 +223,7 @@ impl TableModel {
 
     /// The process-wide table of the default slab model: the shipped table ([`EMBEDDED`],
     /// `assets/bond/slab-table.bin`), decoded and checked on first use; built from the slab
-    /// only if the shipped bytes do not decode (tests/bond_table_shipped.rs checks they do).
+    /// only if the shipped bytes do not decode (tests/engine/bond_table_shipped.rs checks they do).
     pub fn shared() -> Arc<TableModel> {
         static TABLE: OnceLock<Arc<TableModel>> = OnceLock::new();
         TABLE

@@ -1,4 +1,4 @@
-//! `cempack bench`: the speed-against-error ladder of issue 4.
+//! `cempack bench`: the speed-against-error ladder of the moduli engine's fidelity levels.
 //!
 //! Every level is timed with a warmed [`Engine`] (pack, neighbour list and uncemented
 //! reference cached; warm starts dropped before each cold row) and compared with the

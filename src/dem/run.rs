@@ -284,7 +284,7 @@ impl Run {
                         // P alternating between ±1.66 P_t). With the target's own cap at
                         // I = 1e-3 the loop gain (viscous pressure change per step / P_t) is
                         // ≈ 0.4 in that stage: stable, but it exceeds 1 above I ≈ 2.5e-3
-                        // (tests/dem_l_wet_stage_stall.rs).
+                        // (tests/dem/dem_l_wet_stage_stall.rs).
                         ctrl.gas_factor *= (pr / pressure).sqrt();
                     }
                     let eq = tolerance.unwrap_or(self.params.equilibrium);

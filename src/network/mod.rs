@@ -117,7 +117,7 @@ impl BondNetwork {
     /// k_r = c0 a² k_n, k_p = c0 a² k_t, with the expression (and order of operations) of
     /// [`crate::bond::bond_stiffness`]. k_n, k_t and a do not depend on c0, so the network
     /// becomes the one [`NetworkBuilder::build`] makes at this c0, bit for bit
-    /// (tests/solver_warm.rs): a c0 move of the engine needs no rebuild.
+    /// (tests/solver/solver_warm.rs): a c0 move of the engine needs no rebuild.
     pub fn set_c0(&mut self, c0: f64) {
         for b in &mut self.bonds {
             b.kr = c0 * b.a * b.a * b.kn;

@@ -210,7 +210,7 @@ pub fn solve(
 /// [`solve`], reusing `topo` (row order, percolation, coarse aggregates) when it was made
 /// for a network of the same topology and geometry as `net` (only the bond stiffnesses
 /// differ: a G_c, ν_c, c0 or bond-model move), and leaving the topology of `net` in it.
-/// The result is the same as without reuse (tests/solver_two_level.rs).
+/// The result is the same as without reuse (tests/solver/solver_two_level.rs).
 pub fn solve_reusing(
     net: &BondNetwork,
     opts: &SolveOptions,

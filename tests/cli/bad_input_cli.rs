@@ -197,7 +197,7 @@ fn help_and_version_are_not_errors() {
     }
 }
 
-/// `--model slab|table` run the issue-2 models (they were once refused here). On a small
+/// `--model slab|table` run the slab and table bond models. On a small
 /// simple cubic pack (27 grains, 81 contact bonds) the table agrees with the slab within 1e-3 in ⟨k_n⟩ and
 /// ⟨k_t⟩ (the table's measured error against the slab is ≤ 4.6e-4).
 #[test]

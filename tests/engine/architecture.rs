@@ -1,4 +1,4 @@
-//! The engine never depends on a user interface (STYLE.md, "Engine without UI"; issue 2):
+//! The engine never depends on a user interface:
 //! every module of the library except `cli` and `tui` must be free of ratatui, crossterm
 //! and clap, so that the TUI and the CLI stay thin clients of one engine API.
 

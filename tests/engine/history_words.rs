@@ -329,10 +329,8 @@ fn hits() -> Vec<String> {
     out
 }
 
-/// Run alone: `cargo test --test history_words -- --include-ignored`.
+/// Run alone: `cargo test --test engine history_words`.
 #[test]
-// integrator: un-ignore after merging
-#[ignore]
 fn product_files_carry_no_history() {
     let hits = hits();
     assert!(

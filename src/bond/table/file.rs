@@ -6,8 +6,8 @@
 //! tabulated; f64 β_max, γ_max, β scale, γ scale of the axes; the gap table's node values
 //! ln(k/k^R) (β × γ, β-major), the contact table's (β × δ); u32 CRC-32 of everything before.
 //! A table is accepted only if every header field equals this build's constants, so a change
-//! of the axes or of the default slab model needs a rebuilt table (tests/bond_table_shipped.rs
-//! rebuilds random nodes with the slab and compares).
+//! of the axes or of the default slab model needs a rebuilt table
+//! (tests/engine/bond_table_shipped.rs rebuilds random nodes with the slab and compares).
 
 use super::{
     BETA_SCALE, GAMMA_SCALE, Grid2, N_BETA, N_DELTA, N_GAMMA, TABLE_BETA_MAX, TABLE_GAMMA_MAX,
