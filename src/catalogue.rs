@@ -168,36 +168,6 @@ pub static PARAMETERS: &[Entry] = &[
         range: range(1.0, N_STATES as f64, true, true),
     },
     Entry {
-        id: "samples",
-        symbol: "samples",
-        unit: "",
-        definition: "which shipped samples of a state to cement: one, or all (means ± std)",
-        formula: "",
-        reference: "section 3.1 (5 samples per state)",
-        validity: "",
-        range: None,
-    },
-    Entry {
-        id: "morphology",
-        symbol: "morphology",
-        unit: "",
-        definition: "where the cement sits: bridges between close pairs, or a coating on every grain",
-        formula: "",
-        reference: "section 2.1, Fig. 1",
-        validity: "",
-        range: None,
-    },
-    Entry {
-        id: "model",
-        symbol: "bond model",
-        unit: "",
-        definition: "how a bond's stiffness follows its geometry: Appendix A fits, the bond problem solved (slab), or its table",
-        formula: "k_n, k_t from β_n, β_t and the gap (eqs. 4–12)",
-        reference: "section 2.2, Appendix A, Fig. 3",
-        validity: "fit = the paper's numbers; slab/table = the solved bond problem (docs/bond-model.md)",
-        range: None,
-    },
-    Entry {
         id: "grain-e",
         symbol: "E_g",
         unit: "Pa",
@@ -256,6 +226,41 @@ pub static PARAMETERS: &[Entry] = &[
         reference: "",
         validity: "",
         range: range(0.0, INF, false, false),
+    },
+];
+
+/// The scenario's choices (no numeric range): what the terminal application's choice
+/// controls explain.
+pub static CHOICES: &[Entry] = &[
+    Entry {
+        id: "samples",
+        symbol: "samples",
+        unit: "",
+        definition: "which shipped samples of a state to cement: one, or all (means ± std)",
+        formula: "",
+        reference: "section 3.1 (5 samples per state)",
+        validity: "",
+        range: None,
+    },
+    Entry {
+        id: "morphology",
+        symbol: "morphology",
+        unit: "",
+        definition: "where the cement sits: bridges between close pairs, or a coating on every grain",
+        formula: "",
+        reference: "section 2.1, Fig. 1",
+        validity: "",
+        range: None,
+    },
+    Entry {
+        id: "model",
+        symbol: "bond model",
+        unit: "",
+        definition: "how a bond's stiffness follows its geometry: Appendix A fits, the bond problem solved (slab), or its table",
+        formula: "k_n, k_t from β_n, β_t and the gap (eqs. 4–12)",
+        reference: "section 2.2, Appendix A, Fig. 3",
+        validity: "fit = the paper's numbers; slab/table = the solved bond problem (docs/bond-model.md)",
+        range: None,
     },
 ];
 
@@ -876,7 +881,11 @@ pub static QUANTITIES: &[Entry] = &[
 
 /// The entry of a quantity or parameter by id.
 pub fn entry(id: &str) -> Option<&'static Entry> {
-    PARAMETERS.iter().chain(QUANTITIES).find(|e| e.id == id)
+    PARAMETERS
+        .iter()
+        .chain(CHOICES)
+        .chain(QUANTITIES)
+        .find(|e| e.id == id)
 }
 
 /// Check a parameter value against its catalogue range: the one validator of every user
@@ -956,6 +965,15 @@ pub fn markdown() -> String {
         let r = e.range.map_or(String::new(), |r| r.to_string());
         s += &row(e, &r);
     }
+    s += "\n## Choices\n\n\
+          | id | definition | formula | reference | notes |\n\
+          |---|---|---|---|---|\n";
+    for e in CHOICES {
+        s += &format!(
+            "| `{}` | {} | {} | {} | {} |\n",
+            e.id, e.definition, e.formula, e.reference, e.validity
+        );
+    }
     s += "\n## Quantities\n\n\
           | id | symbol | unit | definition | formula | reference | notes |\n\
           |---|---|---|---|---|---|---|\n";
@@ -986,7 +1004,12 @@ mod tests {
 
     #[test]
     fn ids_are_unique_and_ranges_well_formed() {
-        let mut ids: Vec<&str> = PARAMETERS.iter().chain(QUANTITIES).map(|e| e.id).collect();
+        let mut ids: Vec<&str> = PARAMETERS
+            .iter()
+            .chain(CHOICES)
+            .chain(QUANTITIES)
+            .map(|e| e.id)
+            .collect();
         ids.sort();
         let n = ids.len();
         ids.dedup();
@@ -995,7 +1018,7 @@ mod tests {
             let r = e.range.expect("every parameter has a range");
             assert!(r.min < r.max, "{}", e.id);
         }
-        assert!(QUANTITIES.iter().all(|e| e.range.is_none()));
+        assert!(QUANTITIES.iter().chain(CHOICES).all(|e| e.range.is_none()));
     }
 
     #[test]
