@@ -63,6 +63,11 @@ fn shipped_presets_cover_the_papers_cases() {
         (stiff.materials.cement.shear_pa - want).abs() <= 1e-9 * want,
         "G_c = G_g"
     );
+    assert_eq!(
+        stiff.materials.cement.poisson,
+        Materials::stiff_cement().cement.poisson,
+        "ν_c of the stiff cement (Fig. 14's reference)"
+    );
     for st in [3u8, 4] {
         let s = get(&format!("coating-state{st}.ron"));
         assert!(matches!(
