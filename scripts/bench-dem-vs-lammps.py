@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Side-by-side DEM step cost: cempack vs LAMMPS on the same dense 4000-bead pack.
 
-Both engines start from the LAMMPS pack ../shared/packs/lammps-direct-4000-seed12345.dump
+Both engines start from the LAMMPS pack tests/data/lammps-direct-4000-seed12345.dump
 (direct compression, mu = 0.3, 100 kPa), grains at rest, fixed periodic cell, and run the
 same number of steps with the same contact law and parameters:
 
@@ -35,7 +35,7 @@ import sys
 import tempfile
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-DUMP = os.path.join(ROOT, "..", "shared", "packs", "lammps-direct-4000-seed12345.dump")
+DUMP = os.path.join(ROOT, "tests", "data", "lammps-direct-4000-seed12345.dump")
 VENV = os.environ.get("LAMMPS_VENV", "/work/venv-lammps")
 
 LAMMPS_IN = """\

@@ -3,27 +3,11 @@
 
 use crate::tui_support::*;
 use cempack::network::Morphology;
-use cempack::tui::app::{App, Mode};
+use cempack::tui::app::Mode;
 use cempack::tui::controls::Control;
 use cempack::tui::update::update;
-use cempack::tui::view::{explain_lines, view};
+use cempack::tui::view::explain_lines;
 use crossterm::event::KeyCode;
-use ratatui::Terminal;
-use ratatui::backend::TestBackend;
-
-fn screen(app: &App, w: u16, h: u16) -> String {
-    let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
-    t.draw(|f| view(app, f)).unwrap();
-    let buf = t.backend().buffer().clone();
-    let mut s = String::new();
-    for y in 0..buf.area.height {
-        for x in 0..buf.area.width {
-            s.push_str(buf[(x, y)].symbol());
-        }
-        s.push('\n');
-    }
-    s
-}
 
 #[test]
 fn i_opens_the_pane_and_i_or_esc_closes_it() {
@@ -84,7 +68,7 @@ fn the_pane_for_h0_shows_its_meaning_range_and_reference_at_80x24() {
         .expect("h0 is a bridging control");
     let a = act(&app, KeyCode::Char('i'));
     update(&mut app, a);
-    let s = screen(&app, 80, 24);
+    let s = render(&app, 80, 24);
     assert!(s.contains("h₀ (h0)"), "{s}");
     assert!(s.contains("bonding range"), "{s}");
     assert!(

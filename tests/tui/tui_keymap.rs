@@ -1,26 +1,10 @@
 //! The keymap table is the one source of the key handler, the footer and the help
 //! overlay: every binding must be reachable, shown in help, and unambiguous.
 
+use crate::tui_support::render;
 use cempack::tui::app::{App, Mode};
 use cempack::tui::keymap::{BINDINGS, Context, Key, action_for, footer};
-use cempack::tui::view;
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
-use ratatui::Terminal;
-use ratatui::backend::TestBackend;
-
-fn render(app: &App, w: u16, h: u16) -> String {
-    let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
-    t.draw(|f| view(app, f)).unwrap();
-    let buf = t.backend().buffer().clone();
-    let mut s = String::new();
-    for y in 0..buf.area.height {
-        for x in 0..buf.area.width {
-            s.push_str(buf[(x, y)].symbol());
-        }
-        s.push('\n');
-    }
-    s
-}
 
 fn event(k: Key) -> KeyEvent {
     match k {

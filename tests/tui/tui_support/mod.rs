@@ -103,3 +103,18 @@ pub fn deliver(app: &mut App, r: Reply) {
         }),
     );
 }
+
+/// The whole screen of `app` drawn on a `w`×`h` TestBackend, one line per row.
+pub fn render(app: &App, w: u16, h: u16) -> String {
+    let mut t = ratatui::Terminal::new(ratatui::backend::TestBackend::new(w, h)).unwrap();
+    t.draw(|f| cempack::tui::view::view(app, f)).unwrap();
+    let buf = t.backend().buffer().clone();
+    let mut s = String::new();
+    for y in 0..buf.area.height {
+        for x in 0..buf.area.width {
+            s.push_str(buf[(x, y)].symbol());
+        }
+        s.push('\n');
+    }
+    s
+}
