@@ -203,9 +203,14 @@ def main():
     p.add_argument("--cempack", help="cempack binary (default: $CARGO_TARGET_DIR/release, target/release, PATH)")
     p.add_argument("--markdown", action="store_true", help="print the table for docs/benchmarks.md")
     p.add_argument("--keep", help="export into this directory and keep it")
+    p.add_argument("--check-deps", action="store_true",
+                   help="exit 0 when PETSc and pyamg import with this interpreter, 1 otherwise")
     p.add_argument("solve_args", nargs="*", help="arguments of cempack solve (after --)")
     a = p.parse_args()
     missing = missing_modules()
+    if a.check_deps:
+        print("missing: " + "; ".join(missing) if missing else "PETSc and pyamg found")
+        return 1 if missing else 0
     if "numpy/scipy" in missing or len(missing) == 2:
         print("bench-solver-vs-petsc: skipped, not installed: " + "; ".join(missing)
               + " (scripts/install-bench-deps.sh installs them; run with /usr/bin/python3)")

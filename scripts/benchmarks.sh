@@ -100,10 +100,15 @@ else
   note "DEM against LAMMPS not measured: no LAMMPS venv at $LMP_VENV (scripts/bench-dem-vs-lammps.py creates it)"
 fi
 
-# 5. The moduli solver against PETSc, if that comparison exists here.
+# 5. The moduli solver against PETSc, if that comparison exists here. Debian's petsc4py is
+# installed for the system interpreter, which may not be the first python3 on PATH.
+PETSC_PY=python3
+for py in /usr/bin/python3 python3; do
+  if "$py" scripts/bench-solver-vs-petsc.py --check-deps > /dev/null 2>&1; then PETSC_PY=$py; break; fi
+done
 if [ -f scripts/bench-solver-vs-petsc.py ]; then
   echo "benchmarks: scripts/bench-solver-vs-petsc.py --markdown" >&2
-  if python3 scripts/bench-solver-vs-petsc.py --markdown > "$RAW/table-petsc.txt" 2> "$RAW/petsc.err"; then
+  if "$PETSC_PY" scripts/bench-solver-vs-petsc.py --markdown > "$RAW/table-petsc.txt" 2> "$RAW/petsc.err"; then
     echo "scripts/bench-solver-vs-petsc.py --markdown" > "$RAW/table-petsc.cmd"
   else
     note "scripts/bench-solver-vs-petsc.py not measured: $(tail -1 "$RAW/petsc.err")"; rm -f "$RAW/table-petsc.txt"
@@ -116,11 +121,12 @@ clean_clone_time() { # $1 = name, $2... = command
   local dir; dir=$(mktemp -d)
   git clone --quiet "$ROOT" "$dir/cempack"
   echo "benchmarks: $* in a clean clone ($dir)" >&2
-  local t0 t1 rc=0
+  local t0 t1 rc=0 load0
+  load0=$(cut -d' ' -f1 /proc/loadavg)
   t0=$(date +%s)
   (cd "$dir/cempack" && CARGO_TARGET_DIR="$dir/target" "$@") > "$RAW/$name.log" 2>&1 || rc=$?
   t1=$(date +%s)
-  echo "$((t1 - t0)) $rc $(cut -d' ' -f1 /proc/loadavg)" > "$RAW/$name.time"
+  echo "$((t1 - t0)) $rc $load0 $(cut -d' ' -f1 /proc/loadavg)" > "$RAW/$name.time"
   rm -rf "$dir"
 }
 [ $TEST_TIME = 1 ] && clean_clone_time test-time cargo test

@@ -179,10 +179,12 @@ def suite_time(raw, name, cmd):
     path = os.path.join(raw, f"{name}.time")
     if not os.path.exists(path):
         return []
-    secs, rc, load = read(path).split()
+    fields = read(path).split()
+    secs, rc = fields[0], fields[1]
+    load = f"{fields[2]} at the start, {fields[3]} at the end" if len(fields) > 3 else f"{fields[2]} at the end"
     status = "passed" if rc == "0" else f"FAILED (exit {rc})"
     return [(f"`{cmd}` from a clean clone, empty target directory ({status})",
-             f"{int(secs) // 60} min {int(secs) % 60} s wall", f"1 run; load {load} at the end",
+             f"{int(secs) // 60} min {int(secs) % 60} s wall", f"1 run; load {load}",
              f"scripts/benchmarks.sh --{name}")]
 
 
