@@ -422,22 +422,24 @@ def main():
     show("bridging h0 = 0: K^R/K", h00, lambda r: num(r, "kr_over_k"))
     show("all: G/K (c0 1)", rows, lambda r: num(r, "g_over_k"))
     show("all: G/K (c0 0)", rows, lambda r: ratio(r, "c0_0.shear_pa", "c0_0.bulk_pa"))
-    for ref, name in (("stiff_cement", "K^rigid (stiff cement)"), ("rigid_punch", "rigid punch")):
+    refs = (("stiff_cement", "K^rigid (stiff cement)", "G^rigid (stiff cement)"),
+            ("rigid_punch", "rigid punch", "rigid punch"))
+    for ref, kname, gname in refs:
         kk, gk = "bulk_%s_pa" % ref, "shear_%s_pa" % ref
         fk = lambda r, kk=kk: ratio(r, "bulk_pa", kk)
         fg = lambda r, gk=gk: ratio(r, "shear_pa", gk)
-        show("bridging: K over %s" % name, bridging, fk)
-        show("bridging: G over %s" % name, bridging, fg)
+        show("bridging: K over %s" % kname, bridging, fk)
+        show("bridging: G over %s" % gname, bridging, fg)
         for p in packs:
             pb = [r for r in bridging if r["pack"] == p and num(r, kk) is not None]
             if pb:
-                show("%s: K over %s" % (p, name), pb, fk)
-                show("%s: G over %s" % (p, name), pb, fg)
+                show("%s: K over %s" % (p, kname), pb, fk)
+                show("%s: G over %s" % (p, gname), pb, fg)
         for h0s, lab in ((("0", "0.01"), "h0 ≤ 0.01 d"), (("0", "0.01", "0.03"), "h0 ≤ 0.03 d")):
             small = [r for r in bridging if r["value"] <= 0.2 and
                      r["series"] in ["bridging h0/d=" + h for h in h0s]]
-            show("α ≤ 0.2, %s: K over %s" % (lab, name), small, fk)
-            show("α ≤ 0.2, %s: G over %s" % (lab, name), small, fg)
+            show("α ≤ 0.2, %s: K over %s" % (lab, kname), small, fk)
+            show("α ≤ 0.2, %s: G over %s" % (lab, gname), small, fg)
     show("coating: K_DN/K (C = z* of the network)", coating,
          lambda r: ratio(r, "bulk_dn_pa", "bulk_pa"))
     show("coating: G_DN/G (C = z* of the network)", coating,
