@@ -124,11 +124,12 @@ fn idle_cpu(secs: u64) -> Result<(f64, f64), String> {
     ])?;
     let pid = (|| {
         let t = Instant::now();
-        // Idle means: every level final and the whole curve solved (nothing refining).
+        // Idle means: every level final and the whole curve solved (nothing refining): the
+        // picture's title counts the solved points as "9/9".
         while t.elapsed() < Duration::from_secs(300) {
             let screen =
                 String::from_utf8_lossy(&tmux(&["capture-pane", "-p"])?.stdout).into_owned();
-            if screen.contains(" final") && screen.contains("9/9 points") {
+            if screen.contains(" final") && screen.contains("9/9") {
                 let out = tmux(&["list-panes", "-F", "#{pane_pid}"])?;
                 return Ok(String::from_utf8_lossy(&out.stdout).trim().to_string());
             }
