@@ -1,14 +1,19 @@
 //! Benchmark of the application without a terminal, against its response-time targets,
 //! printing a table:
 //!
-//! - key press → redraw: keymap + `update` + `view` into an 80×24 TestBackend (target ≤ 16 ms);
+//! - key press → redraw: keymap + `update` + `view` into an 80×24 TestBackend (≤ 16 ms);
 //! - instant level after a slider move: submit → the worker's instant result (≤ 20 ms);
-//! - one-sample update after a slider move: submit → the one-sample result (p50 ≤ 60 ms, N = 4000);
-//! - idle CPU of the real binary under tmux, from /proc (target: near zero).
+//! - one-sample update after a slider move: submit → the one-sample result (p50 ≤ 40 ms,
+//!   N = 4000), with fit, table (≤ 1.3 × fit) and slab bonds (≤ 3 s);
+//! - a state switch between two shipped states → one-sample level (≤ 150 ms);
+//! - all 5 samples of a state → full level after a slider move (≤ 600 ms);
+//! - a near-isostatic network without angular stiffness (state 6, h0 0, c0 0, ≤ 500 ms);
+//! - idle CPU of the real binary under tmux, from /proc (< 1 %).
 //!
 //! Run: `cargo bench --bench tui` (add `-- --quick` for fewer repetitions).
 
-use cempack::scenario::Scenario;
+use cempack::bond::BondModelKind;
+use cempack::scenario::{PackSource, Samples, Scenario};
 use cempack::tui::app::App;
 use cempack::tui::compute::{Compute, Level};
 use cempack::tui::controls::Control;
@@ -61,43 +66,75 @@ fn key_to_redraw(reps: usize) -> Vec<f64> {
     out
 }
 
-/// Submit slider moves to a worker running the real engine; time to each level.
-fn levels(reps: usize) -> Result<(Vec<f64>, Vec<f64>), String> {
+/// Submit `reps` jobs made by `make(generation)` to a worker running the real engine, each
+/// asking for `levels`; the time from each submission to each level's result.
+fn levels_of(
+    reps: usize,
+    make: impl Fn(u64) -> Scenario,
+    levels: &[Level],
+) -> Result<Vec<(Level, Vec<f64>)>, String> {
     // Probe first: an engine that cannot evaluate has nothing to time.
     let mut probe = EngineCompute::new();
     probe
-        .evaluate(&Scenario::default(), Level::Instant, &Default::default())
+        .evaluate(&make(1), Level::Instant, &Default::default())
         .map_err(|e| e.to_string())?;
     let (tx, rx) = mpsc::channel::<Msg>();
     let w = Worker::start(Box::new(EngineCompute::new()), tx, |m| m);
-    let (mut inst, mut one) = (vec![], vec![]);
+    let mut out: Vec<(Level, Vec<f64>)> = levels.iter().map(|&l| (l, vec![])).collect();
     for g in 1..=reps as u64 {
-        let mut s = Scenario::default();
-        // Move α back and forth as a slider would (warm start from the previous solve).
-        if let cempack::network::Morphology::Bridging { alpha, .. } = &mut s.morphology {
-            *alpha = 0.2 + 0.01 * (g % 2) as f64;
-        }
         let t = Instant::now();
         w.submit(Job {
             generation: g,
-            scenario: s,
-            levels: vec![Level::Instant, Level::OneSample],
+            scenario: make(g),
+            levels: levels.to_vec(),
             curve: vec![],
         });
         loop {
             let m = rx
-                .recv_timeout(Duration::from_secs(60))
+                .recv_timeout(Duration::from_secs(120))
                 .map_err(|e| e.to_string())?;
             match m.reply {
-                Reply::Level(Level::Instant, _) => inst.push(t.elapsed().as_secs_f64() * 1e3),
-                Reply::Level(Level::OneSample, _) => one.push(t.elapsed().as_secs_f64() * 1e3),
+                Reply::Level(l, _) => {
+                    if let Some((_, v)) = out.iter_mut().find(|(k, _)| *k == l) {
+                        v.push(t.elapsed().as_secs_f64() * 1e3);
+                    }
+                }
                 Reply::Failed(l, e) => return Err(format!("{}: {e}", l.tag())),
                 Reply::Done => break,
                 _ => {}
             }
         }
     }
-    Ok((inst, one))
+    Ok(out)
+}
+
+/// The scenario of a slider moving α up one small step per job: warm starts from the
+/// previous solve help, but no job repeats an earlier scenario (which the engine would
+/// answer from what it kept).
+fn alpha_move(base: Scenario, g: u64) -> Scenario {
+    let mut s = base;
+    if let cempack::network::Morphology::Bridging { alpha, .. } = &mut s.morphology {
+        *alpha = 0.2 + 0.002 * g as f64;
+    }
+    s
+}
+
+/// Print one row per level of `measured`, or a "not available" row per level.
+fn rows_of(measured: Result<Vec<(Level, Vec<f64>)>, String>, names: &[(Level, &str, &str)]) {
+    match measured {
+        Ok(v) => {
+            for (l, times) in v {
+                if let Some((_, name, target)) = names.iter().find(|(k, _, _)| *k == l) {
+                    row(name, times, target);
+                }
+            }
+        }
+        Err(e) => {
+            for (_, name, target) in names {
+                println!("| {name} | not available: {e} | | | {target} |");
+            }
+        }
+    }
 }
 
 /// CPU seconds used by the real binary sitting idle in tmux for `secs` seconds.
@@ -176,21 +213,99 @@ fn main() {
         key_to_redraw(reps),
         "≤ 16 ms",
     );
-    match levels(if quick { 5 } else { 30 }) {
-        Ok((inst, one)) => {
-            row("instant level after a slider move", inst, "≤ 20 ms");
-            row("one-sample update after a slider move", one, "p50 ≤ 60 ms");
-        }
-        Err(e) => {
-            println!("| instant level after a slider move | not available: {e} | | | ≤ 20 ms |");
-            println!("| one-sample update after a slider move | not available | | | p50 ≤ 60 ms |");
-        }
+    let n = if quick { 5 } else { 30 };
+    let (one, inst) = (Level::OneSample, Level::Instant);
+    rows_of(
+        levels_of(n, |g| alpha_move(Scenario::default(), g), &[inst, one]),
+        &[
+            (inst, "instant level after a slider move", "≤ 20 ms"),
+            (one, "one-sample update after a slider move", "p50 ≤ 40 ms"),
+        ],
+    );
+    // A state switch between two shipped states (packs cached after the first visit).
+    let state = |g: u64| {
+        let s = Scenario {
+            source: PackSource::State(if g % 2 == 0 { 1 } else { 4 }),
+            ..Scenario::default()
+        };
+        alpha_move(s, g)
+    };
+    rows_of(
+        levels_of(n, state, &[one]),
+        &[(one, "state switch (1 ↔ 4) → one-sample level", "≤ 150 ms")],
+    );
+    let all = Scenario {
+        source: PackSource::State(4),
+        samples: Samples::All,
+        ..Scenario::default()
+    };
+    rows_of(
+        levels_of(n, |g| alpha_move(all.clone(), g), &Level::ALL),
+        &[(
+            Level::Full,
+            "all 5 samples of state 4 → full level after a slider move",
+            "≤ 600 ms",
+        )],
+    );
+    for (model, name, target) in [
+        (
+            BondModelKind::Fit,
+            "fit bonds: one-sample update",
+            "reference",
+        ),
+        (
+            BondModelKind::Table,
+            "table bonds: one-sample update",
+            "≤ 1.3 × fit",
+        ),
+    ] {
+        let base = Scenario {
+            model,
+            ..Scenario::default()
+        };
+        rows_of(
+            levels_of(n, |g| alpha_move(base.clone(), g), &[one]),
+            &[(one, name, target)],
+        );
     }
+    let full = Level::Full;
+    let slab = Scenario {
+        model: BondModelKind::Slab,
+        ..Scenario::default()
+    };
+    rows_of(
+        levels_of(
+            n.min(5),
+            |g| alpha_move(slab.clone(), g),
+            &[inst, one, full],
+        ),
+        &[(full, "slab bonds: one sample's result at 1e-8", "≤ 3 s")],
+    );
+    // Near-isostatic network without angular stiffness: state 6, h0 = 0, c0 = 0.
+    let iso = |g: u64| {
+        let mut s = Scenario {
+            source: PackSource::State(6),
+            c0: 0.0,
+            ..Scenario::default()
+        };
+        if let cempack::network::Morphology::Bridging { alpha, h0_d } = &mut s.morphology {
+            *alpha = 0.2 + 0.002 * g as f64;
+            *h0_d = 0.0;
+        }
+        s
+    };
+    rows_of(
+        levels_of(n.min(10), iso, &[one, full]),
+        &[
+            (one, "state 6, h0 0, c0 0: one-sample level", "—"),
+            (full, "state 6, h0 0, c0 0: result at 1e-8", "≤ 500 ms"),
+        ],
+    );
     match idle_cpu(if quick { 3 } else { 10 }) {
         Ok((cpu, secs)) => println!(
-            "| idle CPU of `cempack` in tmux | {:.2} % | {cpu:.2} s CPU over {secs:.0} s | 1 | near 0 |",
+            "| idle CPU of `cempack` in tmux | {:.2} % | {cpu:.2} s CPU over {secs:.0} s | 1 | < 1 % |",
             100.0 * cpu / secs
         ),
-        Err(e) => println!("| idle CPU | not measured: {e} | | | near 0 |"),
+        Err(e) => println!("| idle CPU | not measured: {e} | | | < 1 % |"),
     }
 }

@@ -126,7 +126,8 @@ clean_clone_time() { # $1 = name, $2... = command
   t0=$(date +%s)
   (cd "$dir/cempack" && CARGO_TARGET_DIR="$dir/target" "$@") > "$RAW/$name.log" 2>&1 || rc=$?
   t1=$(date +%s)
-  echo "$((t1 - t0)) $rc $load0 $(cut -d' ' -f1 /proc/loadavg)" > "$RAW/$name.time"
+  echo "$((t1 - t0)) $rc $load0 $(cut -d' ' -f1 /proc/loadavg) $(git -C "$dir/cempack" rev-parse --short HEAD)" \
+    > "$RAW/$name.time"
   rm -rf "$dir"
 }
 [ $TEST_TIME = 1 ] && clean_clone_time test-time cargo test

@@ -182,6 +182,8 @@ def suite_time(raw, name, cmd):
     fields = read(path).split()
     secs, rc = fields[0], fields[1]
     load = f"{fields[2]} at the start, {fields[3]} at the end" if len(fields) > 3 else f"{fields[2]} at the end"
+    if len(fields) > 4:
+        load += f"; source {fields[4]}"
     status = "passed" if rc == "0" else f"FAILED (exit {rc})"
     return [(f"`{cmd}` from a clean clone, empty target directory ({status})",
              f"{int(secs) // 60} min {int(secs) % 60} s wall", f"1 run; load {load}",
@@ -223,6 +225,13 @@ def main():
     if kernel:
         out.append(f"| solver kernel chosen at run time | {esc(kernel)} |")
     out.append(f"| source | {esc(m.get('commit', '?'))} |")
+    # Sources re-measured after the run (one line each: what, its command, the source and
+    # the load then), written by hand-run commands into RAW/rerun.txt.
+    rerun = os.path.join(raw, "rerun.txt")
+    if os.path.exists(rerun):
+        for line in read(rerun).splitlines():
+            if line.strip():
+                out.append(f"| re-measured after the run | {esc(line)} |")
     out.append(f"| mode | {'quick (short runs: fewer repetitions, no slab or size rows)' if quick else 'full'} |")
     out.append("")
     out.append("Times are wall-clock unless a row says otherwise. On a shared or loaded machine "
@@ -232,6 +241,19 @@ def main():
     out.append("|---|---|---|---|")
     for what, value, spread, cmd in rows:
         out.append(f"| {esc(what)} | {esc(value)} | {esc(spread)} | `{esc(cmd)}` |")
+    # The PETSc comparison's own text: the problem solved and the options of each solver.
+    petsc = os.path.join(raw, "table-petsc.txt")
+    if os.path.exists(petsc):
+        prose = [l for l in read(petsc).splitlines() if l.strip() and not l.startswith("|")]
+        if prose:
+            out.append("")
+            out.append("## The moduli solver against PETSc and pyamg")
+            out.append("")
+            out.append("The problem and the options of the rows above marked `petsc:` "
+                       "(`scripts/bench-solver-vs-petsc.py --markdown`):")
+            out.append("")
+            for l in prose:
+                out.append(f"- {l}")
     notes = [n for n in read(os.path.join(raw, "notes.txt")).splitlines() if n.strip()]
     if not (os.path.exists(os.path.join(raw, "test-time.time"))):
         notes.append("`cargo test` wall time from a clean clone not measured in this run "
