@@ -49,6 +49,16 @@ pub enum Action {
     OpenPrompt,
     /// Recompute the current scenario from scratch.
     Recompute,
+    /// Move the cursor to the results table, or back to the controls.
+    FocusResults,
+    /// Pin the current scenario's results as the baseline.
+    Pin,
+    /// Forget the baseline.
+    Unpin,
+    /// Next y quantity of the curve picture.
+    CycleCurveY,
+    /// Show the picture full screen, or back.
+    ToggleFullPicture,
     /// A typed character in a prompt.
     Char(char),
     /// Delete the last typed character.

@@ -52,7 +52,7 @@ pub enum Mode {
     Normal,
     /// The `?` overlay.
     Help,
-    /// The `i` pane: the catalogue entry of the selected control.
+    /// The `i` pane: the catalogue entry of the selected control or result.
     Explain,
     /// Typing a value for a slider. `fresh`: the pre-filled text is selected, so the
     /// first typed character replaces it (Backspace clears it).
@@ -94,8 +94,9 @@ pub struct Curve {
     pub key: Scenario,
     /// Slider values of the points (screen unit).
     pub xs: Vec<f64>,
-    /// (S, K in Pa, G in Pa) per point once solved.
-    pub points: Vec<Option<(f64, f64, f64)>>,
+    /// The numbers of each point once solved (S, K, G, …: the y quantity is chosen
+    /// when drawing).
+    pub points: Vec<Option<Numbers>>,
     /// Generation of the job computing the points.
     pub generation: u64,
 }
@@ -170,6 +171,14 @@ pub struct App {
     pub sample_sets: Vec<(u8, Vec<usize>)>,
     /// What the worker is computing (for the progress line).
     pub running: Option<Running>,
+    /// Cursor (row, column) in the results table while the results have the focus (`v`).
+    pub result_cursor: Option<(usize, usize)>,
+    /// The pinned scenario compared against (`p`, `P`).
+    pub baseline: Option<Box<super::compare::Baseline>>,
+    /// The y quantity of the curve picture (`y`).
+    pub curve_y: super::charts::CurveY,
+    /// The picture fills the screen (`f`).
+    pub full_picture: bool,
 }
 
 impl App {
@@ -206,6 +215,10 @@ impl App {
             description: "saved from the cempack application".into(),
             sample_sets: Vec::new(),
             running: None,
+            result_cursor: None,
+            baseline: None,
+            curve_y: super::charts::CurveY::Moduli,
+            full_picture: false,
         }
     }
 
@@ -241,6 +254,13 @@ impl App {
     ) -> Option<(Val, Val, Level, bool)> {
         self.pick(|o| a(&o.numbers).is_some() && b(&o.numbers).is_some())
             .and_then(|(l, o, fresh)| Some((a(&o.numbers)?, b(&o.numbers)?, l, fresh)))
+    }
+
+    /// The best value of a results cell, from one outcome: (value in the cell's unit,
+    /// level, fresh).
+    pub fn value_of(&self, q: &super::quantities::Quantity) -> Option<(Val, Level, bool)> {
+        self.pick(|o| q.present(&o.numbers))
+            .and_then(|(l, o, fresh)| q.of(&o.numbers).map(|v| (v, l, fresh)))
     }
 
     /// True while the terminal is smaller than the layout supports.

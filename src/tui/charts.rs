@@ -2,8 +2,8 @@
 //! active slider, z(h), the k_n histogram and the pressure profile are drawn here; the
 //! pack slice is in `slice`.
 
-use super::app::{App, Picture};
-use super::compute::Level;
+use super::app::{App, Curve, Picture};
+use super::compute::{Level, Numbers, Val};
 use super::panels::sig;
 use super::slice;
 use super::view::Theme;
@@ -46,7 +46,7 @@ pub fn pictures(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
 /// The tab title of picture `p`: the curve's follows its x quantity.
 pub fn tab_title(app: &App, p: Picture) -> String {
     match p {
-        Picture::Curve => format!("K,G vs {}", curve_axis(app).name),
+        Picture::Curve => format!("{} vs {}", app.curve_y.tab(), curve_axis(app).name),
         other => other.title().to_string(),
     }
 }
@@ -71,7 +71,12 @@ pub fn curve_axis(app: &App) -> CurveAxis {
             log: false,
         };
     };
-    let ss: Vec<f64> = c.points.iter().flatten().map(|p| p.0).collect();
+    let ss: Vec<f64> = c
+        .points
+        .iter()
+        .flatten()
+        .filter_map(|n| n.saturation.map(|v| v.v))
+        .collect();
     let (lo, hi) = ss
         .iter()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
@@ -157,67 +162,177 @@ fn log_labels(b: [f64; 2]) -> Vec<Line<'static>> {
         .collect()
 }
 
-/// The curve's solved points: (x on the axis, K MPa, G MPa); x is log10 on a log axis.
-fn curve_points(app: &App, ax: CurveAxis) -> Vec<(f64, f64, f64)> {
-    let Some(c) = &app.curve else { return vec![] };
+/// The y quantities of the curve picture, cycled with `y`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum CurveY {
+    /// K and G, MPa.
+    Moduli,
+    /// K/K0 and G/G0: against the uncemented pack.
+    Uncemented,
+    /// K/Kᵛ and G/Gᵛ: against the Voigt (affine) estimate, eq. 19.
+    Voigt,
+    /// P- and S-wave velocities, m/s.
+    Velocities,
+}
+
+impl CurveY {
+    /// The next one (`y`).
+    pub fn next(self) -> CurveY {
+        match self {
+            CurveY::Moduli => CurveY::Uncemented,
+            CurveY::Uncemented => CurveY::Voigt,
+            CurveY::Voigt => CurveY::Velocities,
+            CurveY::Velocities => CurveY::Moduli,
+        }
+    }
+    /// Names of the two series.
+    pub fn names(self) -> (&'static str, &'static str) {
+        match self {
+            CurveY::Moduli => ("K", "G"),
+            CurveY::Uncemented => ("K/K0", "G/G0"),
+            CurveY::Voigt => ("K/Kᵛ", "G/Gᵛ"),
+            CurveY::Velocities => ("Vp", "Vs"),
+        }
+    }
+    /// The y axis title (unit, or "ratio").
+    pub fn unit(self) -> &'static str {
+        match self {
+            CurveY::Moduli => "MPa",
+            CurveY::Uncemented | CurveY::Voigt => "ratio",
+            CurveY::Velocities => "m/s",
+        }
+    }
+    /// The tab title's y part.
+    pub fn tab(self) -> String {
+        let (a, b) = self.names();
+        format!("{a},{b}")
+    }
+    /// The two values of one point, both from its one outcome.
+    pub fn values(self, n: &Numbers) -> Option<(f64, f64)> {
+        let r = |a: Option<Val>, b: Option<Val>| match (a, b) {
+            (Some(a), Some(b)) if b.v != 0.0 => Some(a.v / b.v),
+            _ => None,
+        };
+        match self {
+            CurveY::Moduli => Some((n.bulk_pa?.v / 1e6, n.shear_pa?.v / 1e6)),
+            CurveY::Uncemented => Some((r(n.bulk_pa, n.bulk0_pa)?, r(n.shear_pa, n.shear0_pa)?)),
+            CurveY::Voigt => Some((
+                r(n.bulk_pa, n.bulk_voigt_pa)?,
+                r(n.shear_pa, n.shear_voigt_pa)?,
+            )),
+            CurveY::Velocities => Some((n.vp_m_s?.v, n.vs_m_s?.v)),
+        }
+    }
+}
+
+/// A curve's solved points: (x on the axis, first y, second y); x is log10 on a log axis.
+pub fn curve_points(c: &Curve, ax: CurveAxis, y: CurveY) -> Vec<(f64, f64, f64)> {
     c.points
         .iter()
         .zip(&c.xs)
-        .filter_map(|(p, &x)| p.map(|(s, k, g)| (if ax.along_s { s } else { x }, k, g)))
+        .filter_map(|(p, &x)| {
+            let n = p.as_ref()?;
+            let x = if ax.along_s { n.saturation?.v } else { x };
+            let (a, b) = y.values(n)?;
+            Some((x, a, b))
+        })
         .filter(|(x, _, _)| !ax.log || *x > 0.0)
-        .map(|(x, k, g)| (if ax.log { x.log10() } else { x }, k / 1e6, g / 1e6))
+        .map(|(x, a, b)| (if ax.log { x.log10() } else { x }, a, b))
         .collect()
 }
 
-/// Markers of the curve: K •, G ×-like block, and one mark where both share a cell.
+/// Markers of the curve: K •, G ×-like block, and one mark where both share a cell;
+/// the pinned baseline's points.
 const K_MARK: &str = "•";
 const G_MARK: &str = "▪";
 const BOTH_MARK: &str = "◆";
+const PINNED_MARK: &str = "∘";
 
-fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
-    let Some(c) = &app.curve else {
-        return unavailable(frame, body, th, "no curve yet");
-    };
+/// The pinned baseline's points on the current curve's axes, when its curve runs along
+/// the same slider; else the slider it runs along (said in the header).
+fn pinned_points(app: &App, c: &Curve, ax: CurveAxis) -> Pinned {
+    let b = app.baseline.as_ref()?.curve.as_ref()?;
+    Some(if b.control == c.control {
+        Ok(curve_points(b, ax, app.curve_y))
+    } else {
+        Err(b.control.short_label())
+    })
+}
+
+type Pinned = Option<Result<Vec<(f64, f64, f64)>, &'static str>>;
+
+/// The curve's header: the legend (series, marks, the pinned baseline), the axes and how
+/// many points are solved.
+fn curve_header(app: &App, c: &Curve, ax: CurveAxis, pinned: &Pinned) -> String {
     let r = c.control.range().expect("slider");
-    let ax = curve_axis(app);
     let done = c.points.iter().flatten().count();
     let filling = if done < c.points.len() && app.refining {
         "…"
     } else {
         ""
     };
+    let (ka, ga) = app.curve_y.names();
+    let pinned_note = match pinned {
+        None => String::new(),
+        Some(Ok(_)) => format!(" · pinned {PINNED_MARK} ·"),
+        Some(Err(along)) => format!(" (pinned curve: along {along})"),
+    };
+    format!(
+        "{ka} {K_MARK} {ga} {G_MARK} both {BOTH_MARK}{pinned_note} {} vs {}{} · {} {}–{} · {done}/{}{filling}",
+        app.curve_y.unit(),
+        ax.name,
+        if ax.log { " (log)" } else { "" },
+        c.control.short_label(),
+        r.min,
+        r.max,
+        c.points.len()
+    )
+}
+
+fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
+    let Some(c) = &app.curve else {
+        return unavailable(frame, body, th, "no curve yet");
+    };
+    let ax = curve_axis(app);
+    let pinned = pinned_points(app, c, ax);
     header(
         frame,
         head,
         th,
-        format!(
-            "K {K_MARK} G {G_MARK} both {BOTH_MARK} MPa vs {}{} · {} {}–{} · {done}/{}{filling}",
-            ax.name,
-            if ax.log { " (log)" } else { "" },
-            c.control.short_label(),
-            r.min,
-            r.max,
-            c.points.len()
-        ),
+        curve_header(app, c, ax, &pinned),
         Some((Level::OneSample, true)),
     );
-    let pts = curve_points(app, ax);
+    let pts = curve_points(c, ax, app.curve_y);
     if pts.is_empty() {
         return unavailable(frame, body, th, "waiting for the first point…");
     }
+    let base = match pinned {
+        Some(Ok(p)) => p,
+        _ => vec![],
+    };
     let k: Vec<(f64, f64)> = pts.iter().map(|p| (p.0, p.1)).collect();
     let g: Vec<(f64, f64)> = pts.iter().map(|p| (p.0, p.2)).collect();
-    let xb = bounds(k.iter().map(|p| p.0));
-    let yb = [0.0, bounds(k.iter().chain(&g).map(|p| p.1))[1] * 1.05];
+    let bk: Vec<(f64, f64)> = base.iter().map(|p| (p.0, p.1)).collect();
+    let bg: Vec<(f64, f64)> = base.iter().map(|p| (p.0, p.2)).collect();
+    let xb = bounds(k.iter().chain(&bk).map(|p| p.0));
+    let yb = [
+        0.0,
+        bounds(k.iter().chain(&g).chain(&bk).chain(&bg).map(|p| p.1))[1] * 1.05,
+    ];
     // A point of K and one of G closer than a cell row: one "both" mark instead.
     let rows = f64::from(body.height.saturating_sub(2).max(1));
     let cell = (yb[1] - yb[0]) / rows;
     let (both, k_only, g_only) = split_shared(&pts, cell);
     let now = now_point(app, ax, &pts);
+    let bmarks: Vec<(f64, f64)> = bk.iter().chain(&bg).copied().collect();
     let ds = vec![
         mark_ds(&now, "│", th.dim()),
+        line_ds(&bk, th.dim()),
+        line_ds(&bg, th.dim()),
         line_ds(&k, th.bulk()),
         line_ds(&g, th.shear()),
+        // The pinned points over the current lines, under the current points.
+        mark_ds(&bmarks, PINNED_MARK, th.dim()),
         mark_ds(&k_only, K_MARK, th.bulk()),
         mark_ds(&g_only, G_MARK, th.shear()),
         mark_ds(&both, BOTH_MARK, th.accent()),
@@ -230,7 +345,12 @@ fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
     let chart = Chart::new(ds)
         .legend_position(None)
         .x_axis(Axis::default().title(x_title).bounds(xb).labels(xl))
-        .y_axis(Axis::default().title("MPa").bounds(yb).labels(labels(yb)));
+        .y_axis(
+            Axis::default()
+                .title(app.curve_y.unit())
+                .bounds(yb)
+                .labels(labels(yb)),
+        );
     frame.render_widget(chart, body);
 }
 
@@ -308,12 +428,21 @@ fn z_of_h(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         frame,
         head,
         th,
-        format!("z (─) vs h/d, Fig. 5; │ marks {name} = {} d", sig(mark)),
+        format!(
+            "z (─) vs h/d, Fig. 5; │ marks {name} = {} d{}",
+            sig(mark),
+            pinned_label(app)
+        ),
         Some((level, fresh)),
     );
-    let xb = bounds(pts.iter().map(|p| p.0).chain([mark]));
+    let base: &[(f64, f64)] = app
+        .baseline
+        .as_ref()
+        .and_then(|b| b.picture(|p| p.z_of_h.as_ref()))
+        .map_or(&[][..], |v| v.as_slice());
+    let xb = bounds(pts.iter().chain(base).map(|p| p.0).chain([mark]));
     // z starts near the uncemented coordination, not at 0: the axis spans the data.
-    let yd = bounds(pts.iter().map(|p| p.1));
+    let yd = bounds(pts.iter().chain(base).map(|p| p.1));
     let pad = 0.05 * (yd[1] - yd[0]);
     let yb = [yd[0] - pad, yd[1] + pad];
     let line = [(mark, yb[0]), (mark, yb[1])];
@@ -330,12 +459,38 @@ fn z_of_h(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
             .graph_type(GraphType::Line)
             .style(th.accent())
             .data(&line),
+        line_ds(base, th.dim()),
     ];
     let chart = Chart::new(ds)
         .legend_position(None)
         .x_axis(Axis::default().title("h/d").bounds(xb).labels(labels(xb)))
         .y_axis(Axis::default().title("z").bounds(yb).labels(labels(yb)));
     frame.render_widget(chart, body);
+}
+
+/// The header's note on the pinned baseline's line in a picture.
+fn pinned_label(app: &App) -> &'static str {
+    if app.baseline.is_some() {
+        " · pinned: dim"
+    } else {
+        ""
+    }
+}
+
+/// The pinned baseline's histogram, summed up for the header.
+fn pinned_histogram(app: &App) -> String {
+    match app
+        .baseline
+        .as_ref()
+        .and_then(|b| b.picture(|p| p.kn_hist.as_ref()))
+    {
+        Some(h) => format!(
+            " · pinned: {} bonds, tallest {}",
+            h.counts.iter().sum::<u64>(),
+            h.counts.iter().copied().max().unwrap_or(0)
+        ),
+        None => String::new(),
+    }
 }
 
 fn histogram(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
@@ -355,7 +510,10 @@ fn histogram(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         frame,
         head,
         th,
-        format!("bonds per k_n/(ẼgR) bin: {total} bonds in {n} bins, tallest {top}"),
+        format!(
+            "bonds per k_n/(ẼgR) bin: {total} bonds in {n} bins, tallest {top}{}",
+            pinned_histogram(app)
+        ),
         Some((level, fresh)),
     );
     // Bars with their counts on top, a y label column with the tallest count, and the
@@ -426,11 +584,19 @@ fn pressure(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         frame,
         head,
         th,
-        "traction p(ρ)/(Ẽg δ/a) under a bond at a contact (γ = 0) vs ρ = r/a; slab §4".into(),
+        format!(
+            "traction p(ρ)/(Ẽg δ/a) under a bond at a contact (γ = 0) vs ρ = r/a; slab §4{}",
+            pinned_label(app)
+        ),
         Some((level, fresh)),
     );
+    let base: &[(f64, f64)] = app
+        .baseline
+        .as_ref()
+        .and_then(|b| b.picture(|p| p.pressure.as_ref()))
+        .map_or(&[][..], |v| v.as_slice());
     let xb = [0.0, 1.0];
-    let yb = [0.0, bounds(pts.iter().map(|p| p.1))[1] * 1.05];
+    let yb = [0.0, bounds(pts.iter().chain(base).map(|p| p.1))[1] * 1.05];
     let ds = vec![
         Dataset::default()
             .name("p")
@@ -438,6 +604,7 @@ fn pressure(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
             .graph_type(GraphType::Line)
             .style(th.bulk())
             .data(pts),
+        line_ds(base, th.dim()),
     ];
     let chart = Chart::new(ds)
         .legend_position(None)

@@ -108,6 +108,11 @@ pub struct Numbers {
     pub vp_m_s: Option<Val>,
     /// S-wave velocity Vs = sqrt(G/ρ), m/s.
     pub vs_m_s: Option<Val>,
+    /// Bonds of the network after pruning, N_bonds (a count; mean over samples).
+    pub n_bonds: Option<Val>,
+    /// Bonds outside the bond model's validity range, whose stiffness is extrapolated
+    /// (Appendix A; a count, mean over samples).
+    pub n_extrapolated: Option<Val>,
 }
 
 /// A histogram: `counts[i]` values fell in `[edges[i], edges[i+1])`.

@@ -34,6 +34,8 @@ pub fn outcome_of(r: &Report) -> Outcome {
         poisson: val("poisson", v.poisson),
         vp_m_s: val("vp_m_s", v.vp_m_s),
         vs_m_s: val("vs_m_s", v.vs_m_s),
+        n_bonds: val("n_bonds", Some(n.n_bonds.value())),
+        n_extrapolated: val("n_extrapolated", Some(n.n_extrapolated.value())),
     };
     let solver = r.solver.as_ref().map(|s| {
         format!(

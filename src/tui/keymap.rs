@@ -46,6 +46,11 @@ pub enum Bound {
     SavePrompt,
     OpenPrompt,
     Recompute,
+    FocusResults,
+    Pin,
+    Unpin,
+    CycleCurveY,
+    ToggleFullPicture,
     Char,
     Backspace,
     Confirm,
@@ -97,7 +102,14 @@ pub const BINDINGS: &[Binding] = &[
         Main,
         &[Code(K::Char('i'))],
         Bound::ToggleExplain,
-        "explain this control",
+        "explain the selected item",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Char('v'))],
+        Bound::FocusResults,
+        "cursor to results / back",
         None,
     ),
     b(
@@ -207,6 +219,34 @@ pub const BINDINGS: &[Binding] = &[
     ),
     b(
         Main,
+        &[Code(K::Char('p'))],
+        Bound::Pin,
+        "pin results to compare",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Char('P'))],
+        Bound::Unpin,
+        "clear the pinned results",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Char('y'))],
+        Bound::CycleCurveY,
+        "next y quantity (curve)",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Char('f'))],
+        Bound::ToggleFullPicture,
+        "picture full screen / back",
+        None,
+    ),
+    b(
+        Main,
         &[Code(K::Esc)],
         Bound::Cancel,
         "close the help overlay",
@@ -311,6 +351,11 @@ impl Bound {
             Bound::SavePrompt => Action::SavePrompt,
             Bound::OpenPrompt => Action::OpenPrompt,
             Bound::Recompute => Action::Recompute,
+            Bound::FocusResults => Action::FocusResults,
+            Bound::Pin => Action::Pin,
+            Bound::Unpin => Action::Unpin,
+            Bound::CycleCurveY => Action::CycleCurveY,
+            Bound::ToggleFullPicture => Action::ToggleFullPicture,
             Bound::Char => Action::Char(c),
             Bound::Backspace => Action::Backspace,
             Bound::Confirm => Action::Confirm,
@@ -432,10 +477,12 @@ pub const MOUSE: &[(&str, &str)] = &[
     ("click a tab", "show that picture"),
 ];
 
-/// The whole keymap as a markdown table (context, keys, action): the README's keys
-/// table is generated from it, so that it cannot drift from the bindings.
+/// The whole keymap as a markdown table, two bindings to a row (where, then keys and
+/// what they do twice): the README's keys table is generated from it, so that it cannot
+/// drift from the bindings.
 pub fn markdown_table() -> String {
-    let mut out = String::from("| where | keys | does |\n|---|---|---|\n");
+    let mut out = String::from("| where | keys | does | keys | does |\n|---|---|---|---|---|\n");
+    let cell = |keys: String, does: &str| format!("{keys} | {}", does.replace('|', "\\|"));
     for ctx in [
         Context::Global,
         Context::Main,
@@ -443,22 +490,56 @@ pub fn markdown_table() -> String {
         Context::List,
         Context::Confirm,
     ] {
-        for bd in BINDINGS.iter().filter(|b| b.context == ctx) {
-            let keys = bd
-                .keys
-                .iter()
-                .map(|k| format!("`{}`", k.label().replace('|', "\\|")))
-                .collect::<Vec<_>>()
-                .join(" ");
-            out.push_str(&format!(
-                "| {} | {keys} | {} |\n",
-                context_name(ctx),
-                bd.help.replace('|', "\\|")
-            ));
-        }
+        let cells: Vec<String> = BINDINGS
+            .iter()
+            .filter(|b| b.context == ctx)
+            .map(|bd| {
+                let keys = bd
+                    .keys
+                    .iter()
+                    .map(|k| format!("`{}`", k.label().replace('|', "\\|")))
+                    .collect::<Vec<_>>()
+                    .join(" ");
+                cell(keys, bd.help)
+            })
+            .collect();
+        push_pairs(&mut out, context_name(ctx), &cells);
     }
-    for (gesture, does) in MOUSE {
-        out.push_str(&format!("| mouse | {gesture} | {does} |\n"));
-    }
+    let mouse: Vec<String> = MOUSE
+        .iter()
+        .map(|(gesture, does)| cell(gesture.to_string(), does))
+        .collect();
+    push_pairs(&mut out, "mouse", &mouse);
     out
+}
+
+/// Rows of the keys table: `where`, then the cells two by two.
+fn push_pairs(out: &mut String, place: &str, cells: &[String]) {
+    for pair in cells.chunks(2) {
+        let second = pair.get(1).map_or(" | ", String::as_str);
+        out.push_str(&format!("| {place} | {} | {second} |\n", pair[0]));
+    }
+}
+
+/// Rows of [`markdown_table`] below its header: each context's bindings and the mouse's
+/// gestures, two to a row.
+pub fn markdown_rows() -> usize {
+    let contexts = [
+        Context::Global,
+        Context::Main,
+        Context::Prompt,
+        Context::List,
+        Context::Confirm,
+    ];
+    contexts
+        .iter()
+        .map(|c| {
+            BINDINGS
+                .iter()
+                .filter(|b| b.context == *c)
+                .count()
+                .div_ceil(2)
+        })
+        .sum::<usize>()
+        + MOUSE.len().div_ceil(2)
 }

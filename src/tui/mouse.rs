@@ -58,14 +58,15 @@ pub fn action_for(app: &App, ev: &MouseEvent) -> Option<Action> {
         MouseEventKind::ScrollUp => Some(Action::Adjust(Step::Fine(1))),
         MouseEventKind::ScrollDown => Some(Action::Adjust(Step::Fine(-1))),
         MouseEventKind::Down(MouseButton::Left) => {
-            if y == 1 + TOP_ROWS {
+            let top = if app.full_picture { 0 } else { TOP_ROWS };
+            if y == 1 + top {
                 return tab_spans(app)
                     .into_iter()
                     .find(|(_, a, b)| (*a..*b).contains(&x))
                     .map(|(p, _, _)| Action::ShowPicture(p));
             }
             let left = controls_width(w);
-            if x >= left {
+            if x >= left || app.full_picture {
                 return None;
             }
             let rows = control_rows(app);

@@ -1,8 +1,10 @@
 //! The controls panel (left) and the results panel (right).
 
 use super::app::App;
-use super::compute::{Level, Numbers, Val};
+use super::compute::{Level, Val};
 use super::controls::{self, Control};
+use super::quantities::{self, Quantity};
+use super::validity;
 use super::view::Theme;
 use crate::scenario::PackSource;
 use ratatui::Frame;
@@ -23,7 +25,8 @@ pub fn controls(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
                 th.dim(),
             ));
         }
-        let selected = c == sel;
+        // While the results have the cursor (`v`), no control is marked.
+        let selected = c == sel && app.result_cursor.is_none();
         let marker = if selected { "▶ " } else { "  " };
         let mut value = c.display(&app.scenario);
         let mut value_style = ratatui::style::Style::new();
@@ -75,24 +78,32 @@ pub fn slider_bar(f: f64, width: usize) -> String {
         .collect()
 }
 
-/// One value as the results panel prints it: `v` in `scale` units with its spread, if
-/// any, to the value's precision.
-fn fmt(v: Val, scale: f64) -> String {
-    super::format::pm(v.v / scale, v.std.map(|s| s / scale))
-}
-
 /// Three significant digits ([`super::format::sig`]).
 pub fn sig(x: f64) -> String {
     super::format::sig(x)
 }
 
-type Get = fn(&Numbers) -> Option<Val>;
+/// How much of a comparison with the pinned baseline a results cell shows: the richest
+/// that fits the panel's width is used for every row.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Detail {
+    /// No baseline: value ± spread.
+    Plain,
+    /// Value ± spread, the baseline's value in brackets, Δ %.
+    Full,
+    /// Value and Δ %.
+    Delta,
+    /// Δ % only.
+    DeltaOnly,
+}
 
 /// A results row being built: text spans and the weakest level behind them.
 struct Row<'a> {
     spans: Vec<Span<'a>>,
     level: Option<Level>,
     stale: bool,
+    /// The span of the cell under the results cursor.
+    selected: Option<usize>,
     app: &'a App,
 }
 
@@ -102,6 +113,7 @@ impl<'a> Row<'a> {
             spans: Vec::new(),
             level: None,
             stale: false,
+            selected: None,
             app,
         }
     }
@@ -109,41 +121,37 @@ impl<'a> Row<'a> {
         self.level = Some(self.level.map_or(l, |x| x.min(l)));
         self.stale |= !fresh;
     }
-    /// `label value` with the value in units of `scale`.
-    fn val(mut self, label: &'a str, get: Get, scale: f64) -> Self {
-        let text = match self.app.number(get) {
+    /// One cell: `label value` (with the baseline's value and Δ at `detail`), then the
+    /// text the cell is followed by.
+    fn cell(mut self, q: &Quantity, detail: Detail, selected: bool) -> Self {
+        let text = match self.app.value_of(q) {
             Some((v, l, fresh)) => {
                 self.note(l, fresh);
-                fmt(v, scale)
+                let base = self.app.baseline.as_ref().and_then(|b| b.value(q, l));
+                cell_text(v, base, detail)
             }
             None => "–".into(),
         };
-        self.spans.push(Span::raw(format!("{label} {text}  ")));
-        self
-    }
-    /// `label a/b`, both from one outcome (never a ratio across scenarios).
-    fn ratio(mut self, label: &'a str, a: Get, b: Get) -> Self {
-        let text = match self.app.pair(a, b) {
-            Some((x, y, l, fresh)) if y.v != 0.0 => {
-                self.note(l, fresh);
-                sig(x.v / y.v)
-            }
-            _ => "–".into(),
-        };
-        self.spans.push(Span::raw(format!("{label} {text}  ")));
-        self
-    }
-    fn text(mut self, t: &'a str) -> Self {
-        self.spans.push(Span::raw(t));
+        if selected {
+            self.selected = Some(self.spans.len());
+        }
+        self.spans.push(Span::raw(format!("{} {text}", q.label)));
+        self.spans.push(Span::raw("  "));
+        if !q.after.is_empty() {
+            self.spans.push(Span::raw(q.after));
+        }
         self
     }
     fn styled(mut self, t: String, style: ratatui::style::Style) -> Self {
         self.spans.push(Span::styled(t, style));
         self
     }
+    fn used(&self) -> usize {
+        self.spans.iter().map(|s| s.content.chars().count()).sum()
+    }
     /// The finished line with the level tag right-aligned at `width`.
     fn line(self, width: usize, th: Theme) -> Line<'a> {
-        let used: usize = self.spans.iter().map(|s| s.content.chars().count()).sum();
+        let used = self.used();
         let (tag, style) = match self.level {
             None => (String::new(), th.dim()),
             Some(l) if self.stale => (format!("~{}", l.tag()), th.dim()),
@@ -163,89 +171,73 @@ impl<'a> Row<'a> {
                 s.style = th.dim();
             }
         }
+        if let Some(i) = self.selected {
+            spans[i].style = th.selected();
+        }
         spans.push(Span::raw(" ".repeat(pad)));
         spans.push(Span::styled(tag, style));
         Line::from(spans)
     }
 }
 
-const MPA: f64 = 1e6;
+/// The value text of one cell at `detail`: `1200±24 (1140) +5.3%`, `1200 +5.3%`, `+5.3%`.
+pub fn cell_text(v: Val, base: Option<Val>, detail: Detail) -> String {
+    let value = super::format::pm(v.v, v.std);
+    let d = base.map_or("Δ –".to_string(), |b| super::compare::delta(v.v, b.v));
+    match detail {
+        Detail::Plain => value,
+        Detail::Full => format!(
+            "{value} ({}) {d}",
+            base.map_or("–".to_string(), |b| sig(b.v))
+        ),
+        Detail::Delta => format!("{} {d}", sig(v.v)),
+        Detail::DeltaOnly => d,
+    }
+}
 
-/// Draw the results: numbers with the level that produced each row.
+/// One results row of the table at `detail`.
+fn table_row<'a>(app: &'a App, r: usize, detail: Detail, th: Theme) -> Row<'a> {
+    let mut row = Row::new(app);
+    for (c, q) in quantities::ROWS[r].iter().enumerate() {
+        row = row.cell(q, detail, app.result_cursor == Some((r, c)));
+    }
+    if quantities::ROWS[r][0].is_dvorkin_nur() && validity::dvorkin_nur(&app.scenario).is_some() {
+        row = row.styled(" outside validity".into(), th.error());
+    }
+    row
+}
+
+/// The richest detail at which results row `r` fits `width` (with room for its level
+/// tag): at 80 columns the wide rows show Δ % only.
+pub fn detail_for(app: &App, r: usize, width: usize, th: Theme) -> Detail {
+    if app.baseline.is_none() {
+        return Detail::Plain;
+    }
+    [Detail::Full, Detail::Delta]
+        .into_iter()
+        .find(|&d| table_row(app, r, d, th).used() + 5 <= width)
+        .unwrap_or(Detail::DeltaOnly)
+}
+
+/// Draw the results: numbers with the level that produced each row (and, with a pinned
+/// baseline, its values and the differences).
 pub fn results(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     let w = area.width as usize;
     let mut lines = vec![Line::styled(
         super::format::fit(&pack_line(app), w),
         th.accent(),
     )];
-    let r = |a| Row::new(a);
-    lines.push(
-        r(app)
-            .val("z", |n| n.z, 1.0)
-            .val("z*", |n| n.z_star, 1.0)
-            .text("(bonds)")
-            .line(w, th),
-    );
-    lines.push(
-        r(app)
-            .val("x1", |n| n.x1, 1.0)
-            .val("S", |n| n.saturation, 1.0)
-            .line(w, th),
-    );
-    lines.push(
-        r(app)
-            .val("⟨kn⟩", |n| n.kn_mean, 1.0)
-            .val("⟨kt⟩", |n| n.kt_mean, 1.0)
-            .text("ẼgR")
-            .line(w, th),
-    );
-    lines.push(
-        r(app)
-            .val("K", |n| n.bulk_pa, MPA)
-            .val("G", |n| n.shear_pa, MPA)
-            .text("MPa")
-            .line(w, th),
-    );
-    lines.push(
-        r(app)
-            .ratio("K/K0", |n| n.bulk_pa, |n| n.bulk0_pa)
-            .ratio("G/G0", |n| n.shear_pa, |n| n.shear0_pa)
-            .ratio("G/K", |n| n.shear_pa, |n| n.bulk_pa)
-            .line(w, th),
-    );
-    lines.push(
-        r(app)
-            .val("Vp", |n| n.vp_m_s, 1.0)
-            .val("Vs", |n| n.vs_m_s, 1.0)
-            .text("m/s  ")
-            .val("ν*", |n| n.poisson, 1.0)
-            .line(w, th),
-    );
-    lines.push(
-        r(app)
-            .ratio("K/Kᵛ", |n| n.bulk_pa, |n| n.bulk_voigt_pa)
-            .ratio("G/Gᵛ", |n| n.shear_pa, |n| n.shear_voigt_pa)
-            .ratio("Kᴿ/K", |n| n.bulk_reuss_pa, |n| n.bulk_pa)
-            .line(w, th),
-    );
-    lines.push(
-        r(app)
-            .val("Voigt K", |n| n.bulk_voigt_pa, MPA)
-            .val("G", |n| n.shear_voigt_pa, MPA)
-            .text("MPa")
-            .line(w, th),
-    );
-    let dn = r(app)
-        .val("DN K", |n| n.bulk_dn_pa, MPA)
-        .val("G", |n| n.shear_dn_pa, MPA)
-        .text("MPa");
-    let dn = match super::validity::dvorkin_nur(&app.scenario) {
-        Some(_) => dn.styled(" outside validity".into(), th.error()),
-        None => dn,
-    };
-    lines.push(dn.line(w, th));
+    for r in 0..quantities::ROWS.len() {
+        let detail = detail_for(app, r, w, th);
+        lines.push(table_row(app, r, detail, th).line(w, th));
+    }
     lines.push(levels_line(app, th, w));
-    frame.render_widget(Paragraph::new(lines).block(panel_block(" results ")), area);
+    let title = if app.baseline.is_some() {
+        " results (pinned) Δ % "
+    } else {
+        " results "
+    };
+    frame.render_widget(Paragraph::new(lines).block(panel_block(title)), area);
 }
 
 /// Pressure in kPa as the header shows it: kPa below 1000, else MPa.

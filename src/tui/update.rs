@@ -155,7 +155,20 @@ pub fn resubmit(app: &mut App) -> Effect {
 
 fn normal(app: &mut App, action: Action) -> Vec<Effect> {
     let n = app.controls().len();
+    if super::quantities::steer(&mut app.result_cursor, &action) {
+        return vec![];
+    }
+    if matches!(action, Action::SelectControl(_) | Action::SelectAndSet(..)) {
+        app.result_cursor = None;
+    }
     match action {
+        Action::FocusResults => {
+            app.result_cursor = app.result_cursor.xor(Some((0, 0)));
+        }
+        Action::Pin => super::compare::pin(app),
+        Action::Unpin => super::compare::unpin(app),
+        Action::CycleCurveY => app.curve_y = app.curve_y.next(),
+        Action::ToggleFullPicture => app.full_picture = !app.full_picture,
         Action::ToggleHelp => app.mode = Mode::Help,
         Action::ToggleExplain => app.mode = Mode::Explain,
         // No wrap-around: from the first row, ↑ stays there.
@@ -460,16 +473,16 @@ fn list(app: &mut App, action: Action) -> Vec<Effect> {
 }
 
 fn on_reply(app: &mut App, generation: u64, reply: Reply) {
+    if let Some(b) = &mut app.baseline {
+        b.on_reply(generation, &reply, app.curve.as_ref());
+    }
     match reply {
         Reply::CurvePoint(i, out) => {
             if let Some(c) = &mut app.curve
                 && c.generation == generation
                 && i < c.points.len()
             {
-                let n = &out.numbers;
-                if let (Some(s), Some(k), Some(g)) = (n.saturation, n.bulk_pa, n.shear_pa) {
-                    c.points[i] = Some((s.v, k.v, g.v));
-                }
+                c.points[i] = Some(out.numbers);
             }
         }
         _ if generation != app.generation => {} // stale: a newer job superseded it

@@ -81,10 +81,11 @@ pub fn view(app: &App, frame: &mut Frame) {
         return;
     }
     // The panels have a title rule but no box, so that the picture keeps most of the
-    // height at 80×24.
+    // height at 80×24; full screen (`f`) the picture takes the panels' rows too.
+    let top_rows = if app.full_picture { 0 } else { TOP_ROWS };
     let [title, top, pictures, status, footer] = Layout::vertical([
         Constraint::Length(1),
-        Constraint::Length(TOP_ROWS),
+        Constraint::Length(top_rows),
         Constraint::Min(8),
         Constraint::Length(1),
         Constraint::Length(1),
@@ -98,8 +99,10 @@ pub fn view(app: &App, frame: &mut Frame) {
     ])
     .areas(top);
     title_line(app, frame, title, th);
-    panels::controls(app, frame, controls, th);
-    panels::results(app, frame, results, th);
+    if !app.full_picture {
+        panels::controls(app, frame, controls, th);
+        panels::results(app, frame, results, th);
+    }
     charts::pictures(app, frame, pictures, th);
     status_line(app, frame, status, th);
     footer_line(app, frame, footer, th);
@@ -176,11 +179,21 @@ fn title_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         Span::styled(" idle", th.dim())
     };
     let modified = if app.modified() { " (modified)" } else { "" };
-    let line = Line::from(vec![
+    let mut spans = vec![
         Span::styled("cempack", th.accent()),
         Span::raw(format!("  preset {preset}{modified}  ")),
         state,
-    ]);
+    ];
+    if let Some(b) = &app.baseline {
+        let used: usize = spans.iter().map(|s| s.content.chars().count()).sum();
+        let diff = super::compare::differences(&app.scenario, &b.scenario);
+        let room = (area.width as usize).saturating_sub(used + 2);
+        spans.push(Span::styled(
+            format!("  {}", super::format::fit(&format!("pinned: {diff}"), room)),
+            th.bulk(),
+        ));
+    }
+    let line = Line::from(spans);
     frame.render_widget(Paragraph::new(line), area);
 }
 
@@ -267,11 +280,18 @@ pub fn explain_lines(app: &App, control: super::controls::Control) -> Vec<(Strin
 
 /// The explain pane over the screen (fits 80×24; long lines wrap).
 fn explain(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
-    let rect = area.centered(Constraint::Length(78), Constraint::Length(14));
-    let Some(&control) = app.controls().get(app.selected) else {
-        return;
+    let rect = area.centered(Constraint::Length(78), Constraint::Length(16));
+    let (label, rows) = match app.result_cursor {
+        Some((r, c)) => {
+            let (_, _, q) = super::quantities::cell(r, c);
+            (q.label, super::explain::quantity_lines(app, q))
+        }
+        None => {
+            let control = app.selected_control();
+            (control.label(), explain_lines(app, control))
+        }
     };
-    let lines: Vec<Line> = explain_lines(app, control)
+    let lines: Vec<Line> = rows
         .into_iter()
         .map(|(k, v)| {
             Line::from(vec![
@@ -281,7 +301,7 @@ fn explain(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         })
         .collect();
     frame.render_widget(Clear, rect);
-    let block = Block::bordered().title(format!(" {} — i or Esc to close ", control.label()));
+    let block = Block::bordered().title(format!(" {label} — i or Esc to close "));
     let inner = block.inner(rect);
     frame.render_widget(block, rect);
     frame.render_widget(
@@ -290,45 +310,60 @@ fn explain(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     );
 }
 
-/// The help overlay: every binding of the keymap table, by context, in two columns
-/// (fits 80×24).
+/// Width of one column of the help overlay.
+const HELP_COLUMN: u16 = 38;
+
+/// The help overlay: every binding of the keymap table, by context, flowing through as
+/// many columns as the width takes (two at 80 columns), then the result tags when they
+/// fit too (fits 80×24).
 fn help(frame: &mut Frame, area: Rect, th: Theme) {
-    let rect = area.centered(Constraint::Length(78), Constraint::Length(23));
-    let rows = |ctxs: &[(Context, &'static str)]| {
-        let mut lines = Vec::new();
-        for &(ctx, name) in ctxs {
-            lines.push(Line::styled(name, th.accent()));
-            for bd in BINDINGS.iter().filter(|b| b.context == ctx) {
-                lines.push(Line::from(vec![
-                    Span::styled(
-                        format!("  {:<10}", bd.keys_label()),
-                        Style::new().add_modifier(Modifier::BOLD),
-                    ),
-                    Span::raw(bd.help),
-                ]));
-            }
-        }
-        lines
-    };
-    let left = rows(&[(Context::Main, "main screen")]);
-    let mut right = rows(&[
+    let mut lines = Vec::new();
+    for (ctx, name) in [
+        (Context::Main, "main screen"),
         (Context::Global, "everywhere"),
         (Context::Prompt, "prompts"),
         (Context::List, "preset list"),
         (Context::Confirm, "questions"),
-    ]);
-    right.push(Line::styled("result tags", th.accent()));
-    for l in Level::ALL {
-        right.push(Line::raw(format!("  {:<5} {}", l.tag(), l.brief())));
+    ] {
+        lines.push(Line::styled(name, th.accent()));
+        for bd in BINDINGS.iter().filter(|b| b.context == ctx) {
+            lines.push(Line::from(vec![
+                Span::styled(
+                    format!("  {:<10}", bd.keys_label()),
+                    Style::new().add_modifier(Modifier::BOLD),
+                ),
+                Span::raw(bd.help),
+            ]));
+        }
     }
-    right.push(Line::raw("  ~tag  previous scenario (refining)"));
+    let cols = (area.width.saturating_sub(2) / HELP_COLUMN).clamp(1, 4);
+    let fits = |n: usize| n.div_ceil(usize::from(cols)) + 2 <= usize::from(area.height);
+    let tags = 1 + Level::ALL.len();
+    if fits(lines.len() + tags) {
+        lines.push(Line::styled(
+            "result tags (~tag: previous scenario)",
+            th.accent(),
+        ));
+        for l in Level::ALL {
+            lines.push(Line::raw(format!("  {:<5} {}", l.tag(), l.brief())));
+        }
+    }
+    let rows = lines.len().div_ceil(usize::from(cols));
+    let rect = area.centered(
+        Constraint::Length(cols * HELP_COLUMN + 2),
+        Constraint::Length((rows as u16 + 2).min(area.height)),
+    );
     frame.render_widget(Clear, rect);
     let block = Block::bordered().title(" help — ? or Esc to close ");
     let inner = block.inner(rect);
     frame.render_widget(block, rect);
-    let [l, r] = Layout::horizontal([Constraint::Length(38), Constraint::Min(1)]).areas(inner);
-    frame.render_widget(Paragraph::new(left), l);
-    frame.render_widget(Paragraph::new(right), r);
+    let areas =
+        Layout::horizontal(vec![Constraint::Length(HELP_COLUMN); usize::from(cols)]).split(inner);
+    for (i, col) in lines.chunks(rows.max(1)).enumerate() {
+        if let Some(a) = areas.get(i) {
+            frame.render_widget(Paragraph::new(col.to_vec()), *a);
+        }
+    }
 }
 
 /// A one-line prompt: `label`, the typed text (reverse video when it is selected: the

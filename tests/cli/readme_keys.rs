@@ -49,9 +49,11 @@ fn readme_keys_section_is_the_keymap() {
 }
 
 #[test]
-fn table_has_one_row_per_binding_and_every_key() {
+fn table_has_every_binding_and_key_two_to_a_row() {
     let t = markdown_table();
-    assert_eq!(t.lines().count(), 2 + BINDINGS.len() + MOUSE.len());
+    assert_eq!(t.lines().count(), 2 + cempack::tui::keymap::markdown_rows());
+    assert!(2 * (t.lines().count() - 2) >= BINDINGS.len() + MOUSE.len());
+    assert!(MOUSE.iter().all(|(g, d)| t.contains(g) && t.contains(d)));
     for b in BINDINGS {
         for k in b.keys {
             assert!(t.contains(&format!("`{}`", k.label())), "{:?} missing", k);

@@ -382,3 +382,64 @@ fn shipped_presets_open_from_any_directory() {
     s.quit_and_check_restored(&["q"], 0);
     assert!(!d.path().join("presets").exists() && !d.path().join("mine").exists());
 }
+
+/// The explain pane: `i` on a control shows its catalogue entry; `v` moves the cursor to
+/// the results, and `i` there explains the value under it with its level.
+#[test]
+fn the_explain_pane_for_a_control_and_for_a_result() {
+    let d = tempfile::tempdir().unwrap();
+    let Some(s) = Session::start("explain", d.path(), 80, 24, "NO_COLOR=1", "") else {
+        return;
+    };
+    s.wait_for("controls ──");
+    s.keys(&["j", "j", "j", "j", "i"]); // h0/d
+    let scr = s.wait_for("h0/d — i or Esc to close");
+    assert!(
+        scr.contains("bonding range") && scr.contains("[0, 0.2]"),
+        "{scr}"
+    );
+    s.keys(&["Escape"]);
+    s.wait("pane closed", |x| !x.contains("i or Esc to close"));
+    // Results: the row of K and G, then K's pane once the solve has given it.
+    s.keys(&["v", "j", "j", "j"]);
+    s.wait("K solved", |x| {
+        x.lines().any(|l| l.contains(" K ") && l.contains("MPa"))
+    });
+    s.keys(&["i"]);
+    let scr = s.wait_for("K — i or Esc to close");
+    assert!(
+        scr.contains("(bulk_pa)") && scr.contains("bulk modulus"),
+        "{scr}"
+    );
+    assert!(
+        scr.contains("MPa ·"),
+        "the value with its unit and level:\n{scr}"
+    );
+    s.keys(&["Escape", "v"]);
+    s.quit_and_check_restored(&["q"], 0);
+}
+
+/// Compare: `p` pins the scenario, a change shows what differs in the title and Δ % in
+/// the results; `P` clears the baseline.
+#[test]
+fn pin_change_and_see_the_differences() {
+    let d = tempfile::tempdir().unwrap();
+    let Some(s) = Session::start("compare", d.path(), 80, 24, "NO_COLOR=1", "") else {
+        return;
+    };
+    s.wait_for("levels inst ✓");
+    s.keys(&["p"]);
+    s.wait_for("pinned: same scenario");
+    s.keys(&["j", "j", "j", "j", "l", "l", "l", "l", "l"]); // h0/d 0.010 → 0.015
+    s.wait_for("pinned: h0/d 0.015 vs 0.010");
+    // The coordination rises with the bonding range: z's Δ is positive.
+    let scr = s.wait("z compared", |x| {
+        x.lines()
+            .any(|l| l.contains("(bonds)") && l.contains("z ") && l.contains("%"))
+    });
+    let z_row = scr.lines().find(|l| l.contains("(bonds)")).unwrap();
+    assert!(z_row.contains('+'), "z rises with h0: {z_row}");
+    s.keys(&["P"]);
+    s.wait("baseline cleared", |x| !x.contains("pinned:"));
+    s.quit_and_check_restored(&["q"], 0);
+}

@@ -2,6 +2,7 @@
 //! snapshots in `snapshots/`), the background worker and end-to-end sessions under tmux.
 
 mod e2e_tui;
+mod tui_compare;
 mod tui_defects;
 mod tui_explain;
 mod tui_keymap;

@@ -78,3 +78,129 @@ fn the_pane_for_h0_shows_its_meaning_range_and_reference_at_80x24() {
     assert!(s.contains("section 2.1"), "{s}");
     assert!(s.contains("i or Esc to close"), "{s}");
 }
+
+// Result rows: `v` puts the cursor on the results table, `i` explains the cell under it.
+
+fn full(app: &mut cempack::tui::app::App) {
+    cempack::tui::update::resubmit(app);
+    for l in cempack::tui::compute::Level::ALL {
+        deliver(app, Reply::Level(l, Box::new(outcome(l))));
+    }
+    deliver(app, Reply::Done);
+}
+
+use cempack::tui::quantities::{ROWS, cell};
+use cempack::tui::worker::Reply;
+
+#[test]
+fn every_result_cell_has_a_catalogue_entry_and_a_value_in_the_pane() {
+    let d = tempfile::tempdir().unwrap();
+    let mut app = app_in(d.path());
+    full(&mut app);
+    let mut n = 0;
+    for (r, row) in ROWS.iter().enumerate() {
+        for (c, q) in row.iter().enumerate() {
+            let e = cempack::catalogue::entry(q.id)
+                .unwrap_or_else(|| panic!("{}: no catalogue entry {}", q.label, q.id));
+            assert!(!e.definition.is_empty(), "{}", q.id);
+            app.result_cursor = Some((r, c));
+            let rows = cempack::tui::explain::quantity_lines(&app, cell(r, c).2);
+            assert!(rows.iter().any(|(k, v)| k == "what" && v == e.definition));
+            let value = &rows.iter().find(|(k, _)| k == "value").unwrap().1;
+            assert!(
+                value.contains("all samples, full tolerance"),
+                "{}: level in {value:?}",
+                q.id
+            );
+            n += 1;
+        }
+    }
+    assert_eq!(n, ROWS.iter().map(|r| r.len()).sum::<usize>());
+    assert!(n >= 20, "{n} cells");
+}
+
+#[test]
+fn v_moves_the_cursor_through_the_results_and_back() {
+    let d = tempfile::tempdir().unwrap();
+    let mut app = app_in(d.path());
+    full(&mut app);
+    let before = app.scenario.clone();
+    for k in [
+        KeyCode::Char('v'),
+        KeyCode::Down,
+        KeyCode::Down,
+        KeyCode::Down,
+        KeyCode::Right,
+    ] {
+        let a = act(&app, k);
+        update(&mut app, a);
+    }
+    assert_eq!(app.result_cursor, Some((3, 1)), "row K G, cell G");
+    assert_eq!(app.scenario, before, "←/→ move the cursor, not a slider");
+    let s = render(&app, 80, 24);
+    assert!(
+        !s.contains('▶'),
+        "no control is marked while the results have the cursor"
+    );
+    let a = act(&app, KeyCode::Char('i'));
+    update(&mut app, a);
+    let s = render(&app, 80, 24);
+    assert!(s.contains("G (shear_pa)"), "{s}");
+    assert!(s.contains("750±15 MPa"), "value with its spread: {s}");
+    assert!(s.contains("5 samples"), "{s}");
+    let a = act(&app, KeyCode::Esc);
+    update(&mut app, a);
+    let a = act(&app, KeyCode::Char('v'));
+    update(&mut app, a);
+    assert_eq!(app.result_cursor, None);
+    assert!(matches!(app.mode, Mode::Normal));
+}
+
+#[test]
+fn the_pane_says_where_a_value_stands_against_its_validity() {
+    let d = tempfile::tempdir().unwrap();
+    let mut app = app_in(d.path());
+    full(&mut app);
+    let at = |id: &str| {
+        ROWS.iter()
+            .enumerate()
+            .find_map(|(r, row)| row.iter().position(|q| q.id == id).map(|c| (r, c)))
+            .unwrap()
+    };
+    let validity = |app: &cempack::tui::app::App, id: &str| {
+        let (r, c) = at(id);
+        cempack::tui::explain::quantity_lines(app, cell(r, c).2)
+            .into_iter()
+            .find(|(k, _)| k == "validity")
+            .map(|(_, v)| v)
+            .unwrap_or_default()
+    };
+    // The default bridging has h0 > 0: Dvorkin-Nur is outside its calibration.
+    assert!(
+        validity(&app, "bulk_dn_pa").contains("OUTSIDE"),
+        "{}",
+        validity(&app, "bulk_dn_pa")
+    );
+    assert!(
+        validity(&app, "x1").contains("4.10 % of the grains"),
+        "{}",
+        validity(&app, "x1")
+    );
+    assert!(!validity(&app, "bulk_pa").contains("extrapolated"));
+    // Extrapolated bonds are counted on the quantities computed from the bonds.
+    let mut o = outcome(cempack::tui::compute::Level::Full);
+    o.numbers.n_extrapolated = Some(cempack::tui::compute::Val::one(1.0));
+    o.numbers.n_bonds = Some(cempack::tui::compute::Val::one(10200.0));
+    deliver(
+        &mut app,
+        Reply::Level(cempack::tui::compute::Level::Full, Box::new(o)),
+    );
+    let v = validity(&app, "bulk_pa");
+    assert!(v.contains("1 bond of 10200 lies outside"), "{v}");
+    assert!(!validity(&app, "z").contains("extrapolated"));
+    app.scenario.morphology = Morphology::Bridging {
+        alpha: 0.2,
+        h0_d: 0.0,
+    };
+    assert!(validity(&app, "shear_dn_pa").contains("inside its calibration"));
+}

@@ -98,15 +98,20 @@ fn releases_are_ignored() {
 #[test]
 fn markdown_table_lists_every_binding() {
     let t = cempack::tui::keymap::markdown_table();
-    assert!(t.starts_with("| where | keys | does |"), "{t}");
+    assert!(
+        t.starts_with("| where | keys | does | keys | does |"),
+        "{t}"
+    );
     for b in BINDINGS {
         assert!(t.contains(b.help), "table lacks {:?}:\n{t}", b.help);
         for k in b.keys {
             assert!(t.contains(&format!("`{}`", k.label())), "table lacks {k:?}");
         }
     }
-    assert_eq!(
-        t.lines().count(),
-        BINDINGS.len() + cempack::tui::keymap::MOUSE.len() + 2
+    // Two bindings to a row, never two contexts in one row.
+    assert_eq!(t.lines().count(), cempack::tui::keymap::markdown_rows() + 2);
+    assert!(
+        t.lines().count() < BINDINGS.len(),
+        "the table is compact enough for the README"
     );
 }

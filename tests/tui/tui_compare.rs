@@ -1,0 +1,258 @@
+//! Pin and compare (`p`, `P`), the curve's y quantity (`y`) and the full-screen picture
+//! (`f`): update-level tests on synthetic outcomes (tui_support::outcome) and insta
+//! snapshots of every picture with a pinned baseline at 80×24 and 160×48.
+
+use crate::tui_support::*;
+use cempack::tui::app::{App, Picture};
+use cempack::tui::charts::CurveY;
+use cempack::tui::compute::{Level, Outcome, Val};
+use cempack::tui::controls::Control;
+use cempack::tui::update::{resubmit, update};
+use cempack::tui::worker::Reply;
+use crossterm::event::KeyCode;
+
+fn press(app: &mut App, code: KeyCode) {
+    let a = act(app, code);
+    update(app, a);
+}
+
+fn select(app: &mut App, c: Control) {
+    app.selected = app.controls().iter().position(|x| *x == c).unwrap();
+}
+
+/// The synthetic outcome with K and G multiplied by `scale`.
+fn scaled(level: Level, scale: f64) -> Outcome {
+    let mut o = outcome(level);
+    for v in [&mut o.numbers.bulk_pa, &mut o.numbers.shear_pa] {
+        if let Some(x) = v {
+            *x = Val {
+                v: x.v * scale,
+                std: x.std.map(|s| s * scale),
+            };
+        }
+    }
+    o
+}
+
+/// Deliver every level and every curve point of the current generation, K and G
+/// multiplied by `scale`.
+fn fill(app: &mut App, scale: f64) {
+    for l in Level::ALL {
+        deliver(app, Reply::Level(l, Box::new(scaled(l, scale))));
+    }
+    let n = app.curve.as_ref().unwrap().points.len();
+    for i in 0..n {
+        let f = i as f64 / (n - 1) as f64;
+        let mut o = scaled(Level::OneSample, scale);
+        o.numbers.saturation = Some(Val::one(0.005 + 0.1 * f * f));
+        o.numbers.bulk_pa = Some(Val::one((0.3 + 2.0 * f) * 1e9 * scale));
+        o.numbers.shear_pa = Some(Val::one((0.2 + 1.5 * f) * 1e9 * scale));
+        deliver(app, Reply::CurvePoint(i, Box::new(o)));
+    }
+    deliver(app, Reply::Done);
+}
+
+/// A final app, pinned, then switched to the table bond model whose K and G are 10 %
+/// higher (synthetic): the curve runs along a/R for both.
+fn compared() -> App {
+    let mut app = app_in(std::path::Path::new("presets"));
+    resubmit(&mut app);
+    fill(&mut app, 1.0);
+    press(&mut app, KeyCode::Char('p'));
+    select(&mut app, Control::Model);
+    press(&mut app, KeyCode::Right);
+    fill(&mut app, 1.1);
+    app
+}
+
+#[test]
+fn p_pins_the_results_and_the_panel_shows_the_differences() {
+    let app = compared();
+    let b = app.baseline.as_ref().expect("pinned");
+    assert_eq!(b.scenario.model, cempack::bond::BondModelKind::Fit);
+    let s = render(&app, 80, 24);
+    assert!(
+        s.contains("pinned: table vs fit"),
+        "title says what differs:\n{s}"
+    );
+    // 80 columns: the value and Δ %, or Δ % only on the wide rows.
+    assert!(
+        s.contains("K 1320 +10.0%") && s.contains("G 825 +10.0%"),
+        "{s}"
+    );
+    assert!(s.contains("z 5.10 ±0.0%"), "{s}");
+    assert!(s.lines().all(|l| l.chars().count() <= 80));
+    // 160 columns: value ± spread, the baseline in brackets, Δ.
+    let s = render(&app, 160, 48);
+    assert!(s.contains("K 1320±26 (1200) +10.0%"), "{s}");
+    assert!(s.contains("K/K0 12.0 (10.9) +10.0%"), "{s}");
+}
+
+#[test]
+fn capital_p_clears_the_baseline() {
+    let mut app = compared();
+    press(&mut app, KeyCode::Char('P'));
+    assert!(app.baseline.is_none());
+    let s = render(&app, 80, 24);
+    assert!(
+        !s.contains("pinned") && s.contains("K 1320±26  G 825"),
+        "{s}"
+    );
+}
+
+#[test]
+fn a_baseline_pinned_while_refining_takes_its_own_later_results_only() {
+    let mut app = app_in(std::path::Path::new("presets"));
+    resubmit(&mut app);
+    deliver(
+        &mut app,
+        Reply::Level(Level::Instant, Box::new(outcome(Level::Instant))),
+    );
+    press(&mut app, KeyCode::Char('p'));
+    let b = app.baseline.as_ref().unwrap();
+    assert!(b.results[0].is_some() && b.results[2].is_none());
+    // Its full level arrives: the baseline takes it.
+    deliver(
+        &mut app,
+        Reply::Level(Level::Full, Box::new(outcome(Level::Full))),
+    );
+    assert!(app.baseline.as_ref().unwrap().results[2].is_some());
+    // A newer scenario's results never enter the baseline.
+    select(&mut app, Control::C0);
+    press(&mut app, KeyCode::Right);
+    deliver(
+        &mut app,
+        Reply::Level(Level::Full, Box::new(scaled(Level::Full, 2.0))),
+    );
+    let b = app.baseline.as_ref().unwrap();
+    let k = b.results[2].as_ref().unwrap().numbers.bulk_pa.unwrap().v;
+    assert_eq!(k, 1.2e9);
+    // Pinned before anything of its scenario arrived: nothing stale is kept.
+    let mut app = app_in(std::path::Path::new("presets"));
+    resubmit(&mut app);
+    fill(&mut app, 1.0);
+    select(&mut app, Control::C0);
+    press(&mut app, KeyCode::Right);
+    press(&mut app, KeyCode::Char('p'));
+    assert!(
+        app.baseline
+            .as_ref()
+            .unwrap()
+            .results
+            .iter()
+            .all(Option::is_none)
+    );
+}
+
+#[test]
+fn a_delta_never_mixes_generations() {
+    let mut app = compared();
+    // Pin the table scenario, then change c0: only the new instant level has arrived
+    // (a new Voigt K, no K yet), so K/Kᵛ is still the previous scenario's own ratio.
+    press(&mut app, KeyCode::Char('p'));
+    select(&mut app, Control::C0);
+    press(&mut app, KeyCode::Right);
+    let mut inst = scaled(Level::Instant, 1.1);
+    inst.numbers.bulk_voigt_pa = Some(Val::one(4.0e9));
+    deliver(&mut app, Reply::Level(Level::Instant, Box::new(inst)));
+    let s = render(&app, 160, 48);
+    // 1320/1900 = 0.695 against the pinned 0.695; never 1320/4000 = 0.330 (−52.5 %).
+    assert!(s.contains("K/Kᵛ 0.695 (0.695) ±0.0%"), "{s}");
+    assert!(!s.contains("0.330") && !s.contains("−52.5%"), "{s}");
+    // Voigt K itself is the new instant value against the pinned one at that level.
+    assert!(s.contains("Voigt K 4000 (1900) +111%"), "{s}");
+}
+
+#[test]
+fn the_curve_overlays_the_pinned_curve() {
+    let app = compared();
+    let s = render(&app, 80, 24);
+    assert!(s.contains("pinned ∘"), "legend names the baseline:\n{s}");
+    assert!(s.matches('∘').count() > 3, "baseline points drawn:\n{s}");
+    // Along another slider the baseline's curve is not drawn; the header says why.
+    let mut app = compared();
+    select(&mut app, Control::C0);
+    press(&mut app, KeyCode::Right);
+    let s = render(&app, 80, 24);
+    assert!(s.contains("(pinned curve: along a/R)"), "{s}");
+}
+
+#[test]
+fn y_cycles_the_curves_quantity_and_the_titles_follow() {
+    let mut app = app_in(std::path::Path::new("presets"));
+    resubmit(&mut app);
+    fill(&mut app, 1.0);
+    let mut seen = Vec::new();
+    for _ in 0..4 {
+        seen.push(app.curve_y);
+        press(&mut app, KeyCode::Char('y'));
+    }
+    assert_eq!(
+        seen,
+        [
+            CurveY::Moduli,
+            CurveY::Uncemented,
+            CurveY::Voigt,
+            CurveY::Velocities
+        ]
+    );
+    assert_eq!(app.curve_y, CurveY::Moduli, "back to K, G");
+    press(&mut app, KeyCode::Char('y'));
+    let s = render(&app, 80, 24);
+    assert!(
+        s.contains("K/K0,G/G0 vs S") && s.contains("ratio vs S"),
+        "{s}"
+    );
+    press(&mut app, KeyCode::Char('y'));
+    press(&mut app, KeyCode::Char('y'));
+    let s = render(&app, 80, 24);
+    assert!(s.contains("Vp,Vs vs S") && s.contains("m/s"), "{s}");
+    // Vp of the synthetic points is 1650 m/s everywhere: the axis reaches just above.
+    let top = cempack::tui::format::sig(1650.0 * 1.05);
+    assert!(s.contains(&top), "{top} at the top of the axis:\n{s}");
+}
+
+#[test]
+fn f_shows_the_picture_full_screen_and_back() {
+    let mut app = app_in(std::path::Path::new("presets"));
+    app.size = Some((80, 24));
+    resubmit(&mut app);
+    fill(&mut app, 1.0);
+    let rows = |s: &str| s.lines().filter(|l| l.contains('│')).count();
+    let small = rows(&render(&app, 80, 24));
+    press(&mut app, KeyCode::Char('f'));
+    let s = render(&app, 80, 24);
+    assert!(!s.contains(" controls ") && !s.contains(" results "), "{s}");
+    assert!(
+        rows(&s) >= small + 10,
+        "{} vs {small} plot rows:\n{s}",
+        rows(&s)
+    );
+    // The tabs sit on the second line: a click there picks a picture.
+    let click = crossterm::event::MouseEvent {
+        kind: crossterm::event::MouseEventKind::Down(crossterm::event::MouseButton::Left),
+        column: 15,
+        row: 1,
+        modifiers: crossterm::event::KeyModifiers::NONE,
+    };
+    let a = cempack::tui::mouse::action_for(&app, &click).expect("a tab");
+    update(&mut app, a);
+    assert_eq!(app.picture, Picture::ZofH);
+    press(&mut app, KeyCode::Char('f'));
+    assert!(render(&app, 80, 24).contains(" controls "));
+}
+
+/// Snapshot name of a picture.
+fn name(p: Picture) -> String {
+    p.title().replace([' ', ',', '(', ')'], "_")
+}
+
+#[test]
+fn every_picture_with_a_baseline_at_80x24_and_160x48() {
+    let mut app = compared();
+    for p in Picture::ALL {
+        app.picture = p;
+        insta::assert_snapshot!(format!("pinned_{}", name(p)), render(&app, 80, 24));
+        insta::assert_snapshot!(format!("pinned_160x48_{}", name(p)), render(&app, 160, 48));
+    }
+}
