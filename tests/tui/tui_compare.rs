@@ -23,13 +23,14 @@ fn select(app: &mut App, c: Control) {
 /// The synthetic outcome with K and G multiplied by `scale`.
 fn scaled(level: Level, scale: f64) -> Outcome {
     let mut o = outcome(level);
-    for v in [&mut o.numbers.bulk_pa, &mut o.numbers.shear_pa] {
-        if let Some(x) = v {
-            *x = Val {
-                v: x.v * scale,
-                std: x.std.map(|s| s * scale),
-            };
-        }
+    for x in [&mut o.numbers.bulk_pa, &mut o.numbers.shear_pa]
+        .into_iter()
+        .flatten()
+    {
+        *x = Val {
+            v: x.v * scale,
+            std: x.std.map(|s| s * scale),
+        };
     }
     o
 }
