@@ -14,6 +14,7 @@ pub mod export;
 pub mod figures;
 pub mod generate;
 pub mod import;
+pub mod lesson;
 pub mod network;
 pub mod preset;
 pub mod solve;
@@ -35,6 +36,10 @@ pub struct Cli {
     /// $XDG_DATA_HOME/cempack/presets, else ~/.local/share/cempack/presets).
     #[arg(long, value_name = "DIR")]
     pub preset_dir: Option<std::path::PathBuf>,
+    /// Without a subcommand: where the application's `x` writes its `cempack-export-<n>`
+    /// folders (default: the working directory).
+    #[arg(long, value_name = "DIR")]
+    pub export_dir: Option<std::path::PathBuf>,
     /// Without a subcommand: open the application on this pack (native or LAMMPS dump).
     #[arg(long, value_name = "FILE")]
     pub pack: Option<std::path::PathBuf>,
@@ -72,6 +77,8 @@ pub enum Command {
     Catalogue(catalogue::CatalogueArgs),
     /// Build (development time) or check the shipped table of the slab bond model.
     Table(table::TableArgs),
+    /// The application's lessons on the paper's findings: list them, or check a lesson file.
+    Lesson(lesson::LessonArgs),
 }
 
 /// The command line as clap sees it, with negative numbers accepted as values of every
@@ -151,11 +158,13 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Figures(a)) => figures::run(a),
         Some(Command::Catalogue(a)) => catalogue::run(a),
         Some(Command::Table(a)) => table::run(a),
+        Some(Command::Lesson(a)) => lesson::run(a),
         None => crate::tui::launch(
             cli.preset.as_deref(),
             cli.pack.as_deref(),
             crate::tui::Options {
                 preset_dir: cli.preset_dir,
+                export_dir: cli.export_dir,
             },
         ),
     }

@@ -153,16 +153,21 @@ pub fn render(fig: &Figure, dir: &Path) -> Result<Vec<PathBuf>> {
     let svg = dir.join(format!("{}.svg", fig.id));
     let png = dir.join(format!("{}.png", fig.id));
     let csv = dir.join(format!("{}.csv", fig.id));
-    {
-        let root = SVGBackend::new(&svg, (w, h)).into_drawing_area();
-        draw(root, fig).map_err(|e| Error::io(svg.display(), e))?;
-    }
+    render_svg(fig, &svg)?;
     {
         let root = BitMapBackend::new(&png, (w, h)).into_drawing_area();
         draw(root, fig).map_err(|e| Error::io(png.display(), e))?;
     }
     std::fs::write(&csv, data_csv(fig)).map_err(|e| Error::io(csv.display(), e))?;
     Ok(vec![svg, png, csv])
+}
+
+/// Write `fig` as SVG only, at `path`.
+pub fn render_svg(fig: &Figure, path: &Path) -> Result<()> {
+    register_font();
+    let (w, ph, lh, ch) = fig.layout();
+    let root = SVGBackend::new(path, (w, ph + lh + ch)).into_drawing_area();
+    draw(root, fig).map_err(|e| Error::io(path.display(), e))
 }
 
 /// The plotted points as CSV: `panel,series,x_label,x,y_label,y,y_std` (units in the

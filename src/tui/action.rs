@@ -85,4 +85,14 @@ pub enum Action {
     FileError(String),
     /// A result message from the worker.
     Worker(Msg),
+    /// Open the list of lessons.
+    OpenLessons,
+    /// Next step of the lesson (next lesson in the list).
+    LessonNext,
+    /// Previous step of the lesson (previous lesson in the list).
+    LessonPrev,
+    /// Export the scenario, its report and the picture into a new folder.
+    Export,
+    /// The export folder was written; what it lacks (empty when complete).
+    Exported(PathBuf, String),
 }

@@ -70,6 +70,8 @@ pub enum Mode {
         items: Option<Vec<Item>>,
         cursor: usize,
     },
+    /// Choosing or walking a lesson (`L`).
+    Lesson(Box<super::lesson_mode::LessonState>),
 }
 
 impl Mode {
@@ -80,6 +82,7 @@ impl Mode {
             Mode::Edit { .. } | Mode::SaveAs { .. } => Context::Prompt,
             Mode::ConfirmOverwrite { .. } => Context::Confirm,
             Mode::Open { .. } => Context::List,
+            Mode::Lesson(_) => Context::Lesson,
         }
     }
 }
@@ -170,6 +173,8 @@ pub struct App {
     pub sample_sets: Vec<(u8, Vec<usize>)>,
     /// What the worker is computing (for the progress line).
     pub running: Option<Running>,
+    /// Where `x` makes its `cempack-export-<n>` folders.
+    pub export_dir: PathBuf,
 }
 
 impl App {
@@ -206,6 +211,7 @@ impl App {
             description: "saved from the cempack application".into(),
             sample_sets: Vec::new(),
             running: None,
+            export_dir: PathBuf::from("."),
         }
     }
 

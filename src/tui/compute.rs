@@ -155,6 +155,8 @@ pub struct Outcome {
     pub pack: Option<String>,
     /// One line on how the numbers were obtained (solver, iterations, residual, time).
     pub note: String,
+    /// The engine's report behind the numbers (what export writes).
+    pub report: Option<Box<crate::scenario::Report>>,
 }
 
 /// The engine as seen by the worker thread.

@@ -51,6 +51,7 @@ pub fn outcome_of(r: &Report) -> Outcome {
         numbers,
         samples: r.n_samples,
         note,
+        report: Some(Box::new(r.clone())),
         ..Outcome::default()
     }
 }

@@ -15,6 +15,8 @@ pub enum Context {
     List,
     /// A yes / no question (replace a preset).
     Confirm,
+    /// A lesson and the list of lessons.
+    Lesson,
     /// Everywhere (also over the help overlay).
     Global,
 }
@@ -52,6 +54,10 @@ pub enum Bound {
     Cancel,
     Yes,
     No,
+    OpenLessons,
+    LessonNext,
+    LessonPrev,
+    Export,
 }
 
 /// One row of the keymap.
@@ -200,6 +206,20 @@ pub const BINDINGS: &[Binding] = &[
     ),
     b(
         Main,
+        &[Code(K::Char('L'))],
+        Bound::OpenLessons,
+        "walk a lesson of the paper",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Char('x'))],
+        Bound::Export,
+        "export report and picture",
+        None,
+    ),
+    b(
+        Main,
         &[Code(K::Char('r'))],
         Bound::Recompute,
         "recompute from scratch",
@@ -276,6 +296,41 @@ pub const BINDINGS: &[Binding] = &[
         "no: back to the name",
         Some("keep"),
     ),
+    b(
+        Lesson,
+        &[Code(K::Right), Code(K::Down), Code(K::Char('n'))],
+        Bound::LessonNext,
+        "next step / next lesson",
+        Some("next"),
+    ),
+    b(
+        Lesson,
+        &[Code(K::Left), Code(K::Up), Code(K::Char('b'))],
+        Bound::LessonPrev,
+        "previous step / lesson",
+        Some("back"),
+    ),
+    b(
+        Lesson,
+        &[Code(K::Enter)],
+        Bound::Confirm,
+        "start lesson; next step",
+        None,
+    ),
+    b(
+        Lesson,
+        &[Code(K::Tab)],
+        Bound::NextPicture,
+        "next picture",
+        Some("pic"),
+    ),
+    b(
+        Lesson,
+        &[Code(K::Esc)],
+        Bound::Cancel,
+        "leave, keep the scenario",
+        Some("leave"),
+    ),
 ];
 
 const fn b(
@@ -317,6 +372,10 @@ impl Bound {
             Bound::Cancel => Action::Cancel,
             Bound::Yes => Action::Yes,
             Bound::No => Action::No,
+            Bound::OpenLessons => Action::OpenLessons,
+            Bound::LessonNext => Action::LessonNext,
+            Bound::LessonPrev => Action::LessonPrev,
+            Bound::Export => Action::Export,
         }
     }
 }
@@ -417,6 +476,7 @@ pub fn context_name(c: Context) -> &'static str {
         Context::Prompt => "prompts",
         Context::List => "preset list",
         Context::Confirm => "questions",
+        Context::Lesson => "lessons",
         Context::Global => "everywhere",
     }
 }
@@ -442,6 +502,7 @@ pub fn markdown_table() -> String {
         Context::Prompt,
         Context::List,
         Context::Confirm,
+        Context::Lesson,
     ] {
         for bd in BINDINGS.iter().filter(|b| b.context == ctx) {
             let keys = bd

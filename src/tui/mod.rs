@@ -17,9 +17,13 @@ pub mod engine;
 pub mod engine_json;
 pub mod engine_pictures;
 pub mod engine_samples;
+pub mod export;
 pub mod format;
 pub mod headless;
+pub mod help;
 pub mod keymap;
+pub mod lesson_mode;
+pub mod lessons;
 pub mod mouse;
 pub mod panels;
 pub mod presets;
@@ -61,8 +65,16 @@ pub fn colour_allowed() -> bool {
 
 /// Run the application on `scenario` (opened from preset `name`, if any) until the user
 /// quits.
-pub fn run(scenario: Scenario, presets_dir: PathBuf, name: Option<String>) -> Result<()> {
+pub fn run(
+    scenario: Scenario,
+    presets_dir: PathBuf,
+    name: Option<String>,
+    export_dir: Option<PathBuf>,
+) -> Result<()> {
     let mut app = App::new(scenario, engine::shipped_states(), presets_dir);
+    if let Some(d) = export_dir {
+        app.export_dir = d;
+    }
     app.colour = colour_allowed();
     app.saved = name.as_ref().map(|_| app.scenario.clone());
     app.preset_name = name;
@@ -289,6 +301,10 @@ pub fn run_file_effect(presets_dir: &std::path::Path, e: Effect) -> Action {
             Ok(v) => Action::PresetsListed(v),
             Err(e) => Action::FileError(e.to_string()),
         },
+        Effect::Export(job) => match export::write(&job) {
+            Ok((dir, missing)) => Action::Exported(dir, missing),
+            Err(e) => Action::FileError(e.to_string()),
+        },
         Effect::Solve(_) => Action::FileError("internal: solve is not a file effect".into()),
     }
 }
@@ -301,6 +317,8 @@ pub const DEFAULT_PRESET: &str = include_str!("../../presets/default.ron");
 pub struct Options {
     /// Directory of the user's presets (default [`presets::default_dir`]).
     pub preset_dir: Option<PathBuf>,
+    /// Where `x` makes its export folders (default: the working directory).
+    pub export_dir: Option<PathBuf>,
 }
 
 /// The scenario to open: `preset` (or the embedded default), with the pack replaced by
@@ -347,7 +365,7 @@ pub fn launch(
             .and_then(|p| p.file_stem())
             .map(|s| s.to_string_lossy().into_owned());
         let dir = options.preset_dir.unwrap_or_else(presets::default_dir);
-        run(scenario, dir, name)
+        run(scenario, dir, name, options.export_dir)
     } else {
         let mut engine = engine::EngineCompute::new();
         print!("{}", headless::report(&mut engine, &scenario));

@@ -33,6 +33,8 @@ pub enum Effect {
     LoadPreset(Origin),
     /// List the shipped presets and the user's preset directory.
     ListPresets,
+    /// Write an export folder.
+    Export(Box<super::export::ExportJob>),
 }
 
 /// Apply `action` to `app`; returns the effects to run.
@@ -72,6 +74,15 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             say(app, format!("saved {}", path.display()), false);
             vec![]
         }
+        Action::Exported(path, missing) => {
+            let lacks = if missing.is_empty() {
+                String::new()
+            } else {
+                format!(" ({missing})")
+            };
+            say(app, format!("exported to {}{lacks}", path.display()), false);
+            vec![]
+        }
         Action::AskOverwrite(name) => {
             app.mode = Mode::ConfirmOverwrite { name };
             vec![]
@@ -105,6 +116,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             Mode::Edit { .. } | Mode::SaveAs { .. } => prompt(app, other),
             Mode::ConfirmOverwrite { name } => confirm_overwrite(app, other, name),
             Mode::Open { .. } => list(app, other),
+            Mode::Lesson(_) => super::lesson_mode::update(app, other),
         },
     }
 }
@@ -199,6 +211,11 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
         Action::Recompute => {
             app.curve = None;
             return vec![resubmit(app)];
+        }
+        Action::OpenLessons => return super::lesson_mode::open(app),
+        Action::Export => {
+            let job = super::export::job(app, &app.export_dir);
+            return vec![Effect::Export(Box::new(job))];
         }
         _ => {}
     }

@@ -1,10 +1,11 @@
 //! `view(&App, &mut Frame)`: the screen as a pure function of the state. Layout, the
-//! title and footer lines, the too-small guard, prompts and the help overlay live here;
+//! title and footer lines, the too-small guard and prompts live here (the help overlay in
+//! `help`, the lesson pane in `lesson_mode`);
 //! the panels are in `panels`, the pictures in `charts` and `slice`.
 
 use super::app::{App, Mode, Stage};
 use super::compute::Level;
-use super::keymap::{self, BINDINGS, Context};
+use super::keymap;
 use super::{charts, panels};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -104,7 +105,7 @@ pub fn view(app: &App, frame: &mut Frame) {
     status_line(app, frame, status, th);
     footer_line(app, frame, footer, th);
     match &app.mode {
-        Mode::Help => help(frame, area, th),
+        Mode::Help => super::help::draw(frame, area, th),
         Mode::Explain => explain(app, frame, area, th),
         Mode::Edit {
             control,
@@ -141,6 +142,7 @@ pub fn view(app: &App, frame: &mut Frame) {
             "y replaces it, n or Esc goes back to the name",
         ),
         Mode::Open { items, cursor } => open_list(app, frame, area, th, items.as_deref(), *cursor),
+        Mode::Lesson(st) => super::lesson_mode::draw(st, frame, controls, th),
         Mode::Normal => {}
     }
 }
@@ -288,47 +290,6 @@ fn explain(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         Paragraph::new(lines).wrap(ratatui::widgets::Wrap { trim: true }),
         inner,
     );
-}
-
-/// The help overlay: every binding of the keymap table, by context, in two columns
-/// (fits 80×24).
-fn help(frame: &mut Frame, area: Rect, th: Theme) {
-    let rect = area.centered(Constraint::Length(78), Constraint::Length(23));
-    let rows = |ctxs: &[(Context, &'static str)]| {
-        let mut lines = Vec::new();
-        for &(ctx, name) in ctxs {
-            lines.push(Line::styled(name, th.accent()));
-            for bd in BINDINGS.iter().filter(|b| b.context == ctx) {
-                lines.push(Line::from(vec![
-                    Span::styled(
-                        format!("  {:<10}", bd.keys_label()),
-                        Style::new().add_modifier(Modifier::BOLD),
-                    ),
-                    Span::raw(bd.help),
-                ]));
-            }
-        }
-        lines
-    };
-    let left = rows(&[(Context::Main, "main screen")]);
-    let mut right = rows(&[
-        (Context::Global, "everywhere"),
-        (Context::Prompt, "prompts"),
-        (Context::List, "preset list"),
-        (Context::Confirm, "questions"),
-    ]);
-    right.push(Line::styled("result tags", th.accent()));
-    for l in Level::ALL {
-        right.push(Line::raw(format!("  {:<5} {}", l.tag(), l.brief())));
-    }
-    right.push(Line::raw("  ~tag  previous scenario (refining)"));
-    frame.render_widget(Clear, rect);
-    let block = Block::bordered().title(" help — ? or Esc to close ");
-    let inner = block.inner(rect);
-    frame.render_widget(block, rect);
-    let [l, r] = Layout::horizontal([Constraint::Length(38), Constraint::Min(1)]).areas(inner);
-    frame.render_widget(Paragraph::new(left), l);
-    frame.render_widget(Paragraph::new(right), r);
 }
 
 /// A one-line prompt: `label`, the typed text (reverse video when it is selected: the

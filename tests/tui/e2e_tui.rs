@@ -28,7 +28,7 @@ fn tmux_available() -> bool {
     ok
 }
 
-struct Session {
+pub(crate) struct Session {
     socket: String,
     name: String,
 }
@@ -38,7 +38,14 @@ impl Session {
     /// After the app exits the shell prints its exit status and the tty modes, then waits.
     /// `None` (test skipped, reason printed) when tmux is not installed, unless
     /// `CEMPACK_REQUIRE_TMUX=1`, which makes a missing tmux a failure.
-    fn start(tag: &str, dir: &Path, w: u16, h: u16, env: &str, args: &str) -> Option<Session> {
+    pub(crate) fn start(
+        tag: &str,
+        dir: &Path,
+        w: u16,
+        h: u16,
+        env: &str,
+        args: &str,
+    ) -> Option<Session> {
         if !tmux_available() {
             return None;
         }
@@ -74,11 +81,11 @@ impl Session {
             .expect("tmux runs");
         String::from_utf8_lossy(&out.stdout).into_owned()
     }
-    fn screen(&self) -> String {
+    pub(crate) fn screen(&self) -> String {
         self.tmux(&["capture-pane", "-p", "-t", &self.name])
     }
     /// Send keys in tmux notation (e.g. "l", "Enter", "C-c").
-    fn keys(&self, keys: &[&str]) {
+    pub(crate) fn keys(&self, keys: &[&str]) {
         for k in keys {
             self.tmux(&["send-keys", "-t", &self.name, k]);
         }
@@ -88,7 +95,7 @@ impl Session {
         self.tmux(&["send-keys", "-t", &self.name, "-l", t]);
     }
     /// Poll until `pred(screen)` holds; panic with the last screen at the deadline.
-    fn wait(&self, what: &str, pred: impl Fn(&str) -> bool) -> String {
+    pub(crate) fn wait(&self, what: &str, pred: impl Fn(&str) -> bool) -> String {
         let t = Instant::now();
         loop {
             let s = self.screen();
@@ -102,7 +109,7 @@ impl Session {
             std::thread::sleep(Duration::from_millis(40));
         }
     }
-    fn wait_for(&self, text: &str) -> String {
+    pub(crate) fn wait_for(&self, text: &str) -> String {
         self.wait(text, |s| s.contains(text))
     }
     /// Resize the window to w×h and wait for `text`.
@@ -112,7 +119,7 @@ impl Session {
         self.wait_for(text)
     }
     /// Quit with `keys` and check that the terminal was restored.
-    fn quit_and_check_restored(&self, keys: &[&str], status: i32) {
+    pub(crate) fn quit_and_check_restored(&self, keys: &[&str], status: i32) {
         self.keys(keys);
         let s = self.wait_for("EXIT=");
         assert!(s.contains(&format!("EXIT={status}")), "exit status:\n{s}");

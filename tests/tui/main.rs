@@ -1,10 +1,12 @@
 //! The terminal application: key map, presets, state updates, rendered views (insta
 //! snapshots in `snapshots/`), the background worker and end-to-end sessions under tmux.
 
+mod e2e_lessons;
 mod e2e_tui;
 mod tui_defects;
 mod tui_explain;
 mod tui_keymap;
+mod tui_lessons;
 mod tui_mouse;
 mod tui_presets;
 mod tui_support;

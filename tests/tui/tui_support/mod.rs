@@ -89,6 +89,7 @@ pub fn outcome(level: Level) -> Outcome {
         samples: if level == Level::Full { 5 } else { 1 },
         pack: Some("embedded: synthetic test pack, N = 4000".into()),
         note: format!("synthetic {}", level.tag()),
+        report: None,
     }
 }
 

@@ -1,0 +1,414 @@
+//! Lessons (`L`) and export (`x`): the lesson files parse and check, bad ones are refused
+//! with the step and field named, every shipped trend claim holds on the engine, a lesson
+//! is walked at the update level, and an export writes files that parse back.
+
+use crate::tui_support::*;
+use cempack::scenario::{Engine, Fidelity, Report, SampleValues, Samples, Scenario, Spread};
+use cempack::tui::action::Action;
+use cempack::tui::app::{Mode, Picture};
+use cempack::tui::compute::Level;
+use cempack::tui::lessons::{self, Claim, SHIPPED};
+use cempack::tui::update::{Effect, update};
+use cempack::tui::worker::Reply;
+use crossterm::event::KeyCode;
+
+fn press(app: &mut cempack::tui::App, code: KeyCode) -> Vec<Effect> {
+    let a = act(app, code);
+    update(app, a)
+}
+
+const SMALL: &str = r#"(
+    title: "t",
+    cites: "Fig. 5",
+    steps: [
+        (
+            change: (source: State(4), c0: 0.5),
+            text: "first",
+            question: "why?",
+            look: (picture: ZofH, rows: ["z_star"]),
+        ),
+        (
+            change: (morphology: Bridging(alpha: 0.3, h0_d: 0.02)),
+            text: "second",
+            question: "and now?",
+            claims: [Rises("z_star"), Below("g_over_gv", "k_over_kv")],
+        ),
+    ],
+)"#;
+
+#[test]
+fn a_lesson_parses_with_partial_changes_that_accumulate() {
+    let l = lessons::parse(SMALL, "small.ron").expect("parses");
+    assert_eq!(l.steps.len(), 2);
+    assert_eq!(l.steps[0].change.c0, Some(0.5));
+    assert_eq!(l.steps[1].claims[0], Claim::Rises("z_star".into()));
+    let base = Scenario::default();
+    let s1 = l.scenario_at(&base, 1);
+    // Step 2 keeps step 1's c0 and state and adds its morphology.
+    assert_eq!(s1.c0, 0.5);
+    assert_eq!(s1.source, cempack::scenario::PackSource::State(4));
+    assert_eq!(
+        s1.morphology,
+        cempack::network::Morphology::Bridging {
+            alpha: 0.3,
+            h0_d: 0.02
+        }
+    );
+    assert_eq!(l.scenario_at(&base, 0).morphology, base.morphology);
+}
+
+#[test]
+fn every_shipped_lesson_passes_check_and_cites_the_paper() {
+    assert!(SHIPPED.len() >= 5);
+    for (name, text) in SHIPPED {
+        let l = lessons::parse(text, name).unwrap_or_else(|e| panic!("{e}"));
+        assert!(
+            l.cites.contains("Fig.") || l.cites.contains("section"),
+            "{name} cites {}",
+            l.cites
+        );
+        assert!(l.steps.len() >= 3, "{name}");
+        // The file on disk is the one embedded.
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("lessons")
+            .join(name);
+        assert_eq!(lessons::load(&path).unwrap(), l);
+    }
+    let all: String = lessons::shipped().iter().map(|l| l.cites.clone()).collect();
+    for fig in ["Fig. 5", "Fig. 9", "Figs. 15-16", "Fig. 3", "Fig. 11"] {
+        assert!(all.contains(fig), "no lesson cites {fig}: {all}");
+    }
+}
+
+#[test]
+fn bad_lessons_are_refused_with_the_place() {
+    let e = lessons::parse("(\n  title: \"t\",\n  cites: 5,\n)", "bad.ron")
+        .unwrap_err()
+        .to_string();
+    assert!(e.starts_with("bad.ron:3:"), "{e}");
+    assert!(!e.contains('\n'), "{e}");
+
+    let out_of_range = SMALL.replace("c0: 0.5", "c0: -1.0");
+    let e = lessons::parse(&out_of_range, "r.ron")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("r.ron: step 1 (of 2), field change.c0: invalid parameter c0 = -1"),
+        "{e}"
+    );
+    let h0 = SMALL.replace("h0_d: 0.02", "h0_d: 0.3");
+    let e = lessons::parse(&h0, "h.ron").unwrap_err().to_string();
+    assert!(
+        e.contains("step 2 (of 2), field change.morphology.h0_d") && e.contains("h0 = 0.3"),
+        "{e}"
+    );
+    let unknown = SMALL.replace("\"z_star\"]", "\"z_starr\"]");
+    let e = lessons::parse(&unknown, "u.ron").unwrap_err().to_string();
+    assert!(
+        e.contains("step 1") && e.contains("\"z_starr\" is not a quantity"),
+        "{e}"
+    );
+    let long = SMALL.replace("\"first\"", &format!("{:?}", "x".repeat(300)));
+    let e = lessons::parse(&long, "l.ron").unwrap_err().to_string();
+    assert!(
+        e.contains("step 1 (of 2), field text: 300 characters"),
+        "{e}"
+    );
+    let first_trend = SMALL.replace(
+        "look: (picture: ZofH",
+        "claims: [Falls(\"bulk_pa\")],\n            look: (picture: ZofH",
+    );
+    let e = lessons::parse(&first_trend, "f.ron")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("no previous step"), "{e}");
+}
+
+/// The report keys of one engine evaluation at the lesson's step, one sample.
+fn values(engine: &mut Engine, s: &Scenario) -> serde_json::Value {
+    let mut s = s.clone();
+    s.samples = Samples::One(s.first_sample());
+    let r = engine
+        .evaluate(&s, Fidelity::OneSample { tol: 1e-6 }, None)
+        .unwrap_or_else(|e| panic!("{e}"));
+    serde_json::to_value(&r).unwrap()
+}
+
+/// What a lesson says happens is what the engine computes: every claim of every shipped
+/// lesson, on the lesson's scenarios at one sample (bond models as the lesson sets them;
+/// the shipped lessons use the fit and the table, both quick).
+#[test]
+fn every_shipped_trend_claim_holds_on_the_engine() {
+    let mut engine = Engine::new();
+    let base = Scenario::default();
+    let mut checked = 0;
+    for (name, text) in SHIPPED {
+        let l = lessons::parse(text, name).unwrap();
+        let mut prev: Option<serde_json::Value> = None;
+        for (k, st) in l.steps.iter().enumerate() {
+            let needs_this = !st.claims.is_empty();
+            let needs_next = l.steps.get(k + 1).is_some_and(|n| !n.claims.is_empty());
+            if !needs_this && !needs_next {
+                prev = None;
+                continue;
+            }
+            let s = l.scenario_at(&base, k);
+            assert_ne!(s.model, cempack::bond::BondModelKind::Slab, "{name}: slow");
+            let v = values(&mut engine, &s);
+            for c in &st.claims {
+                let get = |key: &str| v.get(key).and_then(|x| x.as_f64());
+                let before = |key: &str| {
+                    prev.as_ref()
+                        .and_then(|p| p.get(key))
+                        .and_then(|x| x.as_f64())
+                };
+                if let Some(why) = c.fails(get, before) {
+                    panic!("{name} step {}: {why}", k + 1);
+                }
+                checked += 1;
+            }
+            prev = Some(v);
+        }
+    }
+    assert!(checked >= 20, "only {checked} claims");
+}
+
+#[test]
+fn a_false_claim_is_caught() {
+    let v = |x: f64| move |_: &str| Some(x);
+    assert!(
+        Claim::Rises("bulk_pa".into())
+            .fails(v(1.0), v(2.0))
+            .is_some()
+    );
+    assert!(
+        Claim::Rises("bulk_pa".into())
+            .fails(v(2.0), v(1.0))
+            .is_none()
+    );
+    assert!(
+        Claim::Ratio("g".into(), 0.9, 1.0)
+            .fails(v(0.8), v(1.0))
+            .is_some()
+    );
+    assert!(Claim::Falls("g".into()).fails(|_| None, v(1.0)).is_some());
+}
+
+#[test]
+fn walking_a_lesson_sets_each_steps_scenario_and_picture() {
+    let d = tempfile::tempdir().unwrap();
+    let mut app = app_in(d.path());
+    let before = app.scenario.clone();
+    assert!(press(&mut app, KeyCode::Char('L')).is_empty());
+    let Mode::Lesson(st) = &app.mode else {
+        panic!("{:?}", app.mode)
+    };
+    assert_eq!(st.step, None);
+    let lesson = st.lesson().clone();
+    // Enter starts the first lesson: step 1's scenario, solved, its picture shown.
+    let e = press(&mut app, KeyCode::Enter);
+    assert!(matches!(e.as_slice(), [Effect::Solve(_)]), "{e:?}");
+    assert_eq!(app.scenario, lesson.scenario_at(&before, 0));
+    assert_eq!(app.picture, Picture::ZofH);
+    let e = press(&mut app, KeyCode::Right);
+    assert!(matches!(e.as_slice(), [Effect::Solve(_)]));
+    assert_eq!(app.scenario, lesson.scenario_at(&before, 1));
+    let Mode::Lesson(st) = &app.mode else {
+        panic!()
+    };
+    assert_eq!(st.step, Some(1));
+    // Back: exactly step 1's scenario again.
+    press(&mut app, KeyCode::Char('b'));
+    assert_eq!(app.scenario, lesson.scenario_at(&before, 0));
+    // Past the last step nothing changes and the status says how to leave.
+    for _ in 0..lesson.steps.len() + 2 {
+        press(&mut app, KeyCode::Char('n'));
+    }
+    assert_eq!(
+        app.scenario,
+        lesson.scenario_at(&before, lesson.steps.len() - 1)
+    );
+    assert!(app.status.as_ref().unwrap().text.contains("last step"));
+    // Slider keys do not act inside a lesson; Esc leaves with the scenario kept.
+    let kept = app.scenario.clone();
+    assert!(
+        cempack::tui::keymap::action_for(app.mode.context(), &key(KeyCode::Char('l'))).is_none()
+    );
+    update(
+        &mut app,
+        Action::Adjust(cempack::tui::action::Step::Fine(1)),
+    );
+    assert_eq!(app.scenario, kept);
+    press(&mut app, KeyCode::Esc);
+    assert_eq!(app.mode, Mode::Normal);
+    assert_eq!(app.scenario, kept);
+}
+
+#[test]
+fn the_lesson_list_moves_and_closes() {
+    let d = tempfile::tempdir().unwrap();
+    let mut app = app_in(d.path());
+    press(&mut app, KeyCode::Char('L'));
+    press(&mut app, KeyCode::Down);
+    press(&mut app, KeyCode::Down);
+    let Mode::Lesson(st) = &app.mode else {
+        panic!()
+    };
+    assert_eq!(st.cursor, 2);
+    let screen = render(&app, 80, 24);
+    assert!(screen.contains("▶ Voigt overestimates G"), "{screen}");
+    press(&mut app, KeyCode::Esc);
+    assert_eq!(app.mode, Mode::Normal);
+    assert_eq!(app.scenario, Scenario::default());
+}
+
+/// Every step of every shipped lesson fits the pane at 80×24: the question's last word
+/// and the "look" line are on screen.
+#[test]
+fn every_lesson_step_fits_at_80x24() {
+    let d = tempfile::tempdir().unwrap();
+    for (i, l) in lessons::shipped().iter().enumerate() {
+        for k in 0..l.steps.len() {
+            let mut app = app_in(d.path());
+            press(&mut app, KeyCode::Char('L'));
+            for _ in 0..i {
+                press(&mut app, KeyCode::Down);
+            }
+            press(&mut app, KeyCode::Enter);
+            for _ in 0..k {
+                press(&mut app, KeyCode::Right);
+            }
+            let screen = render(&app, 80, 24);
+            let q = &l.steps[k].question;
+            let last = q.split_whitespace().last().unwrap();
+            let look = cempack::tui::lesson_mode::look_text(l, k);
+            let look_start: String = look.chars().take(10).collect();
+            assert!(
+                screen.contains(last) && screen.contains(&format!("look: {look_start}")),
+                "{} step {}:\n{screen}",
+                l.title,
+                k + 1
+            );
+            assert!(screen.contains(&format!("step {}/{}", k + 1, l.steps.len())));
+        }
+    }
+}
+
+/// A synthetic report (test data) behind the synthetic outcome.
+fn report() -> Report {
+    let values = SampleValues {
+        bulk_pa: Some(1.2e9),
+        shear_pa: Some(0.75e9),
+        ..SampleValues::default()
+    };
+    Report {
+        values,
+        std: Spread::default(),
+        fidelity: "one-sample".into(),
+        n_samples: 1,
+        samples: vec![0],
+        solver: None,
+        per_sample: Vec::new(),
+        notes: vec!["a note, with a comma".into()],
+    }
+}
+
+fn app_with_results(dir: &std::path::Path) -> cempack::tui::App {
+    let mut app = app_in(dir);
+    app.export_dir = dir.join("out");
+    cempack::tui::update::resubmit(&mut app);
+    let mut o = outcome(Level::OneSample);
+    o.report = Some(Box::new(report()));
+    deliver(&mut app, Reply::Level(Level::OneSample, Box::new(o)));
+    app
+}
+
+fn export(app: &mut cempack::tui::App) -> std::path::PathBuf {
+    let mut e = press(app, KeyCode::Char('x'));
+    assert_eq!(e.len(), 1);
+    let answer = cempack::tui::run_file_effect(&app.presets_dir.clone(), e.pop().unwrap());
+    let Action::Exported(path, _) = &answer else {
+        panic!("{answer:?}")
+    };
+    let path = path.clone();
+    update(app, answer);
+    assert!(
+        app.status
+            .as_ref()
+            .unwrap()
+            .text
+            .contains(&format!("exported to {}", path.display()))
+    );
+    path
+}
+
+#[test]
+fn export_writes_files_that_parse_into_a_new_folder() {
+    let d = tempfile::tempdir().unwrap();
+    let mut app = app_with_results(d.path());
+    app.picture = Picture::ZofH;
+    let dir = export(&mut app);
+    assert_eq!(dir, d.path().join("out/cempack-export-1"));
+    let read =
+        |n: &str| std::fs::read_to_string(dir.join(n)).unwrap_or_else(|e| panic!("{n}: {e}"));
+    let json: serde_json::Value = serde_json::from_str(&read("report.json")).unwrap();
+    assert_eq!(json["bulk_pa"].as_f64(), Some(1.2e9));
+    assert_eq!(json, serde_json::to_value(report()).unwrap());
+    let csv = read("report.csv");
+    let (head, row) = csv.split_once('\n').unwrap();
+    assert!(
+        head.contains("bulk_pa [Pa]") && head.contains("z_star [1]"),
+        "{head}"
+    );
+    let header = cempack::sweep::rows::split_csv_line(head);
+    let cells = cempack::sweep::rows::split_csv_line(row.trim_end());
+    assert_eq!(header.len(), cells.len(), "{csv}");
+    let k = header.iter().position(|h| h == "bulk_pa [Pa]").unwrap();
+    assert_eq!(cells[k].parse::<f64>().unwrap(), 1.2e9);
+    let z = read("z_of_h.csv");
+    let mut lines = z.lines();
+    assert_eq!(lines.next(), Some("h [d],z [1]"));
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
+        .collect();
+    assert_eq!(rows.len(), 21);
+    assert_eq!(rows[2], vec![2.0 * 0.005, 4.6 + 30.0 * (2.0 * 0.005)]);
+    assert!(read("picture.svg").contains("<svg"));
+    let preset = cempack::preset::load(&dir.join("preset.ron")).unwrap();
+    assert_eq!(preset.scenario, app.scenario);
+    // Never overwrite: the next export makes a new folder.
+    assert_eq!(export(&mut app), d.path().join("out/cempack-export-2"));
+}
+
+#[test]
+fn export_of_the_slice_says_it_has_no_svg() {
+    let d = tempfile::tempdir().unwrap();
+    let mut app = app_with_results(d.path());
+    app.picture = Picture::Slice;
+    let mut e = press(&mut app, KeyCode::Char('x'));
+    let answer = cempack::tui::run_file_effect(d.path(), e.pop().unwrap());
+    let Action::Exported(dir, missing) = &answer else {
+        panic!("{answer:?}")
+    };
+    assert_eq!(missing, "no SVG of the slice");
+    assert!(!dir.join("picture.svg").exists());
+    let grains = std::fs::read_to_string(dir.join("slice_grains.csv")).unwrap();
+    assert!(grains.starts_with("x [R],y [R],radius [R]\n"), "{grains}");
+    assert_eq!(grains.lines().count(), 5);
+}
+
+#[test]
+fn export_never_takes_a_report_of_another_scenario() {
+    let d = tempfile::tempdir().unwrap();
+    let mut app = app_with_results(d.path());
+    // A new scenario: the old report is stale and is not exported as this one's.
+    press(&mut app, KeyCode::Char('r'));
+    let mut e = press(&mut app, KeyCode::Char('x'));
+    let answer = cempack::tui::run_file_effect(d.path(), e.pop().unwrap());
+    let Action::Exported(dir, missing) = &answer else {
+        panic!("{answer:?}")
+    };
+    assert!(missing.contains("no report yet"), "{missing}");
+    assert!(!dir.join("report.json").exists());
+    assert!(dir.join("preset.ron").exists());
+}
