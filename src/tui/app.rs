@@ -70,6 +70,8 @@ pub enum Mode {
         items: Option<Vec<Item>>,
         cursor: usize,
     },
+    /// Choosing or walking a lesson (`L`).
+    Lesson(Box<super::lesson_mode::LessonState>),
 }
 
 impl Mode {
@@ -80,6 +82,7 @@ impl Mode {
             Mode::Edit { .. } | Mode::SaveAs { .. } => Context::Prompt,
             Mode::ConfirmOverwrite { .. } => Context::Confirm,
             Mode::Open { .. } => Context::List,
+            Mode::Lesson(_) => Context::Lesson,
         }
     }
 }
@@ -179,6 +182,8 @@ pub struct App {
     pub curve_y: super::charts::CurveY,
     /// The picture fills the screen (`f`).
     pub full_picture: bool,
+    /// Where `x` makes its `cempack-export-<n>` folders.
+    pub export_dir: PathBuf,
 }
 
 impl App {
@@ -219,6 +224,7 @@ impl App {
             baseline: None,
             curve_y: super::charts::CurveY::Moduli,
             full_picture: false,
+            export_dir: PathBuf::from("."),
         }
     }
 

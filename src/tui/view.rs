@@ -1,10 +1,11 @@
 //! `view(&App, &mut Frame)`: the screen as a pure function of the state. Layout, the
-//! title and footer lines, the too-small guard, prompts and the help overlay live here;
+//! title and footer lines, the too-small guard and prompts live here (the help overlay in
+//! `help`, the lesson pane in `lesson_mode`);
 //! the panels are in `panels`, the pictures in `charts` and `slice`.
 
 use super::app::{App, Mode, Stage};
 use super::compute::Level;
-use super::keymap::{self, BINDINGS, Context};
+use super::keymap;
 use super::{charts, panels};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -107,7 +108,7 @@ pub fn view(app: &App, frame: &mut Frame) {
     status_line(app, frame, status, th);
     footer_line(app, frame, footer, th);
     match &app.mode {
-        Mode::Help => help(frame, area, th),
+        Mode::Help => super::help::draw(frame, area, th),
         Mode::Explain => explain(app, frame, area, th),
         Mode::Edit {
             control,
@@ -144,6 +145,7 @@ pub fn view(app: &App, frame: &mut Frame) {
             "y replaces it, n or Esc goes back to the name",
         ),
         Mode::Open { items, cursor } => open_list(app, frame, area, th, items.as_deref(), *cursor),
+        Mode::Lesson(st) => super::lesson_mode::draw(st, frame, controls, th),
         Mode::Normal => {}
     }
 }
@@ -308,62 +310,6 @@ fn explain(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         Paragraph::new(lines).wrap(ratatui::widgets::Wrap { trim: true }),
         inner,
     );
-}
-
-/// Width of one column of the help overlay.
-const HELP_COLUMN: u16 = 38;
-
-/// The help overlay: every binding of the keymap table, by context, flowing through as
-/// many columns as the width takes (two at 80 columns), then the result tags when they
-/// fit too (fits 80×24).
-fn help(frame: &mut Frame, area: Rect, th: Theme) {
-    let mut lines = Vec::new();
-    for (ctx, name) in [
-        (Context::Main, "main screen"),
-        (Context::Global, "everywhere"),
-        (Context::Prompt, "prompts"),
-        (Context::List, "preset list"),
-        (Context::Confirm, "questions"),
-    ] {
-        lines.push(Line::styled(name, th.accent()));
-        for bd in BINDINGS.iter().filter(|b| b.context == ctx) {
-            lines.push(Line::from(vec![
-                Span::styled(
-                    format!("  {:<10}", bd.keys_label()),
-                    Style::new().add_modifier(Modifier::BOLD),
-                ),
-                Span::raw(bd.help),
-            ]));
-        }
-    }
-    let cols = (area.width.saturating_sub(2) / HELP_COLUMN).clamp(1, 4);
-    let fits = |n: usize| n.div_ceil(usize::from(cols)) + 2 <= usize::from(area.height);
-    let tags = 1 + Level::ALL.len();
-    if fits(lines.len() + tags) {
-        lines.push(Line::styled(
-            "result tags (~tag: previous scenario)",
-            th.accent(),
-        ));
-        for l in Level::ALL {
-            lines.push(Line::raw(format!("  {:<5} {}", l.tag(), l.brief())));
-        }
-    }
-    let rows = lines.len().div_ceil(usize::from(cols));
-    let rect = area.centered(
-        Constraint::Length(cols * HELP_COLUMN + 2),
-        Constraint::Length((rows as u16 + 2).min(area.height)),
-    );
-    frame.render_widget(Clear, rect);
-    let block = Block::bordered().title(" help — ? or Esc to close ");
-    let inner = block.inner(rect);
-    frame.render_widget(block, rect);
-    let areas =
-        Layout::horizontal(vec![Constraint::Length(HELP_COLUMN); usize::from(cols)]).split(inner);
-    for (i, col) in lines.chunks(rows.max(1)).enumerate() {
-        if let Some(a) = areas.get(i) {
-            frame.render_widget(Paragraph::new(col.to_vec()), *a);
-        }
-    }
 }
 
 /// A one-line prompt: `label`, the typed text (reverse video when it is selected: the
