@@ -5,6 +5,7 @@ use clap::{Parser, Subcommand};
 
 // Parsing goes through [`parse_args`] (negative numbers allowed, one-line errors).
 
+pub mod args;
 pub mod bench;
 pub mod bond;
 pub mod catalogue;
@@ -49,6 +50,11 @@ pub enum Command {
     /// Convert a LAMMPS text dump into a native pack file (Hertz forces from overlaps).
     Import(import::ImportArgs),
     /// Cement a pack (bridging or coating) and describe the bond network (section 3.2).
+    ///
+    /// Units: h0 in units of the grain diameter d, Δ in units of the grain radius R,
+    /// α = a/R; stiffnesses are printed in Ẽ_g R (Ẽ_g = E_g/(1−ν_g²)). Values not given on
+    /// the command line come from --preset FILE, else from the default scenario (hydrate
+    /// bridging, α = 0.2, h0 = 0.01 d, fit bonds, c0 = 1, embedded pack).
     Network(network::NetworkArgs),
     /// Check a preset file, or write one atomically (the TUI's save, for scripts).
     Preset(preset::PresetArgs),

@@ -1,9 +1,8 @@
 //! `cempack solve`: elastic moduli of a cemented pack (paper section 3.4).
 
-use crate::bond::BondModelKind;
+use super::args::{ComputeArgs, ScenarioArgs, scenario_of};
 use crate::error::{Error, Result};
-use crate::network::Morphology;
-use crate::scenario::{Engine, Fidelity, PackSource, Report, Samples, Scenario};
+use crate::scenario::{Engine, Fidelity, Report, Scenario};
 use crate::solver::Preconditioner;
 use clap::Args;
 use std::path::PathBuf;
@@ -18,6 +17,8 @@ use std::path::PathBuf;
 pub struct SolveArgs {
     #[command(flatten)]
     pub scenario: ScenarioArgs,
+    #[command(flatten)]
+    pub compute: ComputeArgs,
     /// PCG preconditioner: auto (default: deflated-sgs when the bonds have angular
     /// stiffness, else sgs), block-jacobi, two-level, sgs or deflated-sgs.
     #[arg(long, value_name = "NAME")]
@@ -34,145 +35,9 @@ pub struct SolveArgs {
     pub export_matrix: Option<PathBuf>,
 }
 
-/// The scenario flags shared by `solve` and `sweep`: a preset (optional), then flags that
-/// override its fields.
-#[derive(Debug, Default, Args)]
-pub struct ScenarioArgs {
-    /// Start from this preset (RON); flags override its fields.
-    #[arg(long, value_name = "FILE")]
-    pub preset: Option<PathBuf>,
-    #[arg(long, conflicts_with = "pack", help = crate::catalogue::help("state"))]
-    pub state: Option<u8>,
-    /// Sample of the state, 0-based.
-    #[arg(long)]
-    pub sample: Option<usize>,
-    /// `--samples all`: every shipped sample of the state (means and standard deviations).
-    #[arg(long, value_name = "all")]
-    pub samples: Option<String>,
-    /// A pack file: native .cpk or LAMMPS text dump.
-    #[arg(long)]
-    pub pack: Option<PathBuf>,
-    /// Bridging cementation with bond radius α = a/R and range h0 (in d).
-    #[arg(long, conflicts_with = "coating")]
-    pub bridging: bool,
-    #[arg(long, help = crate::catalogue::help("alpha"))]
-    pub alpha: Option<f64>,
-    #[arg(long, help = crate::catalogue::help("h0"))]
-    pub h0: Option<f64>,
-    /// Grain coating of thickness Δ.
-    #[arg(long)]
-    pub coating: bool,
-    #[arg(long, help = crate::catalogue::help("delta"))]
-    pub delta: Option<f64>,
-    /// Bond stiffness model: fit, slab or table.
-    #[arg(long)]
-    pub model: Option<String>,
-    #[arg(long, help = crate::catalogue::help("grain-e"))]
-    pub grain_e: Option<f64>,
-    #[arg(long, help = crate::catalogue::help("grain-nu"))]
-    pub grain_nu: Option<f64>,
-    #[arg(long, help = crate::catalogue::help("cement-g"))]
-    pub cement_g: Option<f64>,
-    #[arg(long, help = crate::catalogue::help("cement-nu"))]
-    pub cement_nu: Option<f64>,
-    #[arg(long, help = crate::catalogue::help("c0"))]
-    pub c0: Option<f64>,
-    #[arg(long, help = crate::catalogue::help("tol"))]
-    pub tol: Option<f64>,
-    /// Also compute the stiff-cement reference of Fig. 14 (the same bond model with
-    /// G_c = G_g, ν_c = 0.125): keys bulk_stiff_cement_pa, shear_stiff_cement_pa.
-    #[arg(long)]
-    pub rigid: bool,
-    /// Also compute the rigid-punch reference (eqs. 7, 11): keys bulk_rigid_punch_pa,
-    /// shear_rigid_punch_pa (and their deprecated aliases bulk_rigid_pa, shear_rigid_pa).
-    #[arg(long)]
-    pub rigid_punch: bool,
-    /// Also compute the union saturation (overlapping bridges counted once): keys
-    /// saturation_union, saturation_union_error.
-    #[arg(long)]
-    pub saturation_union: bool,
-    /// Also compute the c0 sensitivity K1/K0c, G1/G0c.
-    #[arg(long)]
-    pub c0_sensitivity: bool,
-    /// Skip the uncemented reference.
-    #[arg(long)]
-    pub no_uncemented: bool,
-}
-
-/// The scenario described by the arguments (preset, then flags).
-pub fn scenario_of(a: &ScenarioArgs) -> Result<Scenario> {
-    let mut s = match &a.preset {
-        Some(p) => crate::preset::load(p)?.scenario,
-        None => Scenario::default(),
-    };
-    if let Some(st) = a.state {
-        s.source = PackSource::State(st);
-    }
-    if let Some(p) = &a.pack {
-        s.source = PackSource::File(p.clone());
-    }
-    if let Some(k) = a.sample {
-        s.samples = Samples::One(k);
-    }
-    match a.samples.as_deref() {
-        None => {}
-        Some("all") => s.samples = Samples::All,
-        Some(x) => return Err(Error::param("samples", x, "the only value is `all`")),
-    }
-    if a.coating || a.delta.is_some() {
-        let delta = match (a.delta, s.morphology) {
-            (Some(d), _) => d,
-            (None, Morphology::Coating { delta }) => delta,
-            _ => return Err(Error::param("coating", "", "needs --delta")),
-        };
-        s.morphology = Morphology::Coating { delta };
-    } else if a.bridging || a.alpha.is_some() || a.h0.is_some() {
-        let (a0, h0) = match (s.morphology, crate::scenario::DEFAULT_BRIDGING) {
-            (Morphology::Bridging { alpha, h0_d }, _)
-            | (_, Morphology::Bridging { alpha, h0_d }) => (alpha, h0_d),
-            _ => unreachable!("the default morphology is bridging"),
-        };
-        s.morphology = Morphology::Bridging {
-            alpha: a.alpha.unwrap_or(a0),
-            h0_d: a.h0.unwrap_or(h0),
-        };
-    }
-    if let Some(m) = &a.model {
-        s.model = BondModelKind::parse(m)
-            .ok_or_else(|| Error::param("model", m, "one of fit, slab, table"))?;
-    }
-    if let Some(v) = a.grain_e {
-        s.materials.grain.young_pa = v;
-    }
-    if let Some(v) = a.grain_nu {
-        s.materials.grain.poisson = v;
-    }
-    if let Some(v) = a.cement_g {
-        s.materials.cement.shear_pa = v;
-    }
-    if let Some(v) = a.cement_nu {
-        s.materials.cement.poisson = v;
-    }
-    if let Some(v) = a.c0 {
-        s.c0 = v;
-    }
-    if let Some(v) = a.tol {
-        s.tol = v;
-    }
-    s.references.rigid |= a.rigid;
-    s.references.rigid_punch |= a.rigid_punch;
-    s.references.saturation_union |= a.saturation_union;
-    s.references.c0_sensitivity |= a.c0_sensitivity;
-    if a.no_uncemented {
-        s.references.uncemented = false;
-    }
-    s.validate()?;
-    Ok(s)
-}
-
 /// Run `cempack solve`.
 pub fn run(a: SolveArgs) -> Result<()> {
-    let s = scenario_of(&a.scenario)?;
+    let s = scenario_of(&a.scenario, &a.compute)?;
     if let Some(dir) = &a.export_matrix {
         let info = super::export::export_matrix(&s, dir)?;
         eprintln!(

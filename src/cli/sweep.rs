@@ -44,7 +44,9 @@ pub struct SweepArgs {
     /// The base scenario: a preset and/or the scenario flags of `cempack solve` (default:
     /// the default scenario on the embedded pack).
     #[command(flatten)]
-    pub scenario: super::solve::ScenarioArgs,
+    pub scenario: super::args::ScenarioArgs,
+    #[command(flatten)]
+    pub compute: super::args::ComputeArgs,
     /// Only the first sample of each state (default: all shipped samples).
     #[arg(long)]
     pub one_sample: bool,
@@ -76,7 +78,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
         Some(path) => read_jobs(path)?,
         None => {
             let param = Param::parse(a.param.as_deref().unwrap_or(""))?;
-            let mut base = super::solve::scenario_of(&a.scenario)?;
+            let mut base = super::args::scenario_of(&a.scenario, &a.compute)?;
             if a.one_sample {
                 base.samples = Samples::One(0);
             } else if a.scenario.sample.is_none() && a.scenario.samples.is_none() {

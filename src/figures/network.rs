@@ -1,39 +1,35 @@
 //! Network figures (cementation only, no moduli solve): Fig. 5 (z and x₁ vs h0) and
-//! Figs. 7–8 (⟨k_n⟩, ⟨k_t⟩ and ⟨k_t⟩/⟨k_n⟩ vs a/d), on every available pack.
+//! Figs. 7–8 (⟨k_n⟩, ⟨k_t⟩ and ⟨k_t⟩/⟨k_n⟩ vs a/d), on every available pack, through
+//! [`Engine::network`] (one engine per pack set: its packs and builders stay cached).
 
 use super::plot::{Figure, LegendEntry, Marker, Panel, Series};
 use super::{PackSet, mean_std};
 use crate::bond::BondModelKind;
 use crate::error::Result;
 use crate::material::Materials;
-use crate::network::{Morphology, NetworkBuilder, NetworkStats};
-use crate::pack::{NeighborList, neighbors::DEFAULT_CAP};
+use crate::network::{Morphology, NetworkStats};
+use crate::scenario::{Engine, Scenario};
 
-/// One builder per sample of `set`.
-fn builders(set: &PackSet) -> Result<Vec<NetworkBuilder>> {
-    set.samples
-        .iter()
-        .map(|&k| {
-            let pack = set.source.load(k)?;
-            let nl = NeighborList::build(&pack, DEFAULT_CAP)?;
-            NetworkBuilder::new(&pack, &nl)
-        })
-        .collect()
-}
-
-/// Statistics of bridging (α, h0) on each sample, `model` bonds, hydrate cement, c0 = 1.
+/// Statistics of bridging (α, h0) on each sample of `set`, `model` bonds, hydrate cement,
+/// c0 = 1.
 fn stats(
-    bs: &mut [NetworkBuilder],
+    engine: &mut Engine,
+    set: &PackSet,
     model: BondModelKind,
     alpha: f64,
     h0_d: f64,
 ) -> Result<Vec<NetworkStats>> {
-    let model = model.build();
-    bs.iter_mut()
-        .map(|b| {
-            let m = Morphology::Bridging { alpha, h0_d };
-            Ok(b.build(m, &Materials::HYDRATE, model.as_ref(), 1.0)?.1)
-        })
+    let s = Scenario {
+        source: set.source.clone(),
+        morphology: Morphology::Bridging { alpha, h0_d },
+        materials: Materials::HYDRATE,
+        model,
+        c0: 1.0,
+        ..Scenario::default()
+    };
+    set.samples
+        .iter()
+        .map(|&k| Ok(engine.network(&s, k)?.stats))
         .collect()
 }
 
@@ -71,10 +67,10 @@ pub fn fig5(sets: &[PackSet], n: usize) -> Result<Figure> {
         ..Panel::default()
     };
     for set in sets {
-        let mut bs = builders(set)?;
+        let mut engine = Engine::new();
         let (mut z, mut x1) = (Vec::new(), Vec::new());
         for &h in &hs {
-            let st = stats(&mut bs, BondModelKind::Fit, 0.2, h)?;
+            let st = stats(&mut engine, set, BondModelKind::Fit, 0.2, h)?;
             z.push((h, st.iter().map(|s| s.z).collect()));
             x1.push((h, st.iter().map(|s| s.x1).collect()));
         }
@@ -118,12 +114,12 @@ pub fn fig7_8(sets: &[PackSet], n: usize) -> Result<(Figure, Figure)> {
     // Legend: one line per pack and h0 (fit); the slab dots share the colour.
     let mut legend = Vec::new();
     for set in sets {
-        let mut bs = builders(set)?;
+        let mut engine = Engine::new();
         for h in H0_78 {
             for model in [BondModelKind::Fit, BondModelKind::Table] {
                 let (mut kn, mut kt, mut r) = (Vec::new(), Vec::new(), Vec::new());
                 for &a in &alphas {
-                    let st = stats(&mut bs, model, a, h)?;
+                    let st = stats(&mut engine, set, model, a, h)?;
                     kn.push((a / 2.0, st.iter().map(|s| s.kn_mean_egr).collect()));
                     kt.push((a / 2.0, st.iter().map(|s| s.kt_mean_egr).collect()));
                     r.push((a / 2.0, st.iter().map(|s| s.kt_over_kn).collect()));

@@ -8,7 +8,7 @@ use super::{PackSource, Report, SampleValues, Samples, Scenario};
 use crate::bond::BondModelKind;
 use crate::estimates;
 use crate::material::Materials;
-use crate::network::{BondNetwork, Morphology, NetworkBuilder, NetworkStats};
+use crate::network::{BondNetwork, CurvePoint, Morphology, NetworkBuilder, NetworkStats};
 use crate::pack::{NeighborList, Pack, neighbors::DEFAULT_CAP};
 use crate::solver::{self, Solution, SolveOptions, SolverReport};
 use serde::{Deserialize, Serialize};
@@ -277,6 +277,18 @@ impl Engine {
             );
         }
         Ok(self.packs.get_mut(&key).expect("inserted"))
+    }
+
+    /// Fig. 5's points on sample `sample` of `source`: for each bonding range h0 (in d; 2Δ
+    /// for coating) the coordination before pruning, and z, x₁, z* after it (topology
+    /// only), from the cached pack ([`NetworkBuilder::z_x1_curve`]).
+    pub fn z_x1_curve(
+        &mut self,
+        source: &PackSource,
+        sample: usize,
+        h0_d: &[f64],
+    ) -> crate::Result<Vec<CurvePoint>> {
+        Ok(self.entry(source, sample)?.builder.z_x1_curve(h0_d))
     }
 
     /// The network of `scenario` on sample `sample` of its source, with its pack, neighbour

@@ -117,12 +117,16 @@ fn solve_tolerance_must_lie_in_zero_one() {
     cli(&["solve", "--tol", "1e-16"], &["tol = ", "1e-10"]);
 }
 
+/// `--model` is one typed flag of the shared scenario flags: the same refusal, listing the
+/// models, from every command that takes it.
 #[test]
 fn unknown_bond_model_is_refused() {
-    cli(
-        &["solve", "--instant", "--model", "magic"],
-        &["model = magic"],
-    );
+    for cmd in ["solve", "sweep"] {
+        cli(
+            &[cmd, "--model", "magic"],
+            &["invalid value 'magic'", "--model", "fit, slab, table"],
+        );
+    }
     network(
         &br_with(&["--model", "magic"]),
         &["invalid value 'magic'", "--model"],
@@ -151,7 +155,10 @@ fn missing_required_argument_is_one_line() {
         &["bond"],
         &["required arguments were not provided", "--alpha"],
     );
-    network(&[], &["--bridging|--coating"]);
+    cli(
+        &["figures"],
+        &["required arguments were not provided", "--out"],
+    );
 }
 
 #[test]

@@ -57,6 +57,54 @@ fn json_has_the_issue_keys() {
     );
 }
 
+/// The statistics of `network --json` with `args`, without the timing.
+fn stats(args: &[&str]) -> serde_json::Value {
+    let mut a = vec!["network", "--json"];
+    a.extend_from_slice(args);
+    let o = cempack(&a);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let mut v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    v.as_object_mut().unwrap().remove("time_ms");
+    v
+}
+
+/// `network` takes the scenario flags of `solve`: without flags it describes the default
+/// scenario (bridging, α = 0.2, h0 = 0.01 d on the embedded pack), a preset sets every
+/// field and flags override it, one sample of a preset's "all samples" (the first).
+#[test]
+fn network_takes_the_scenario_flags_and_presets_of_solve() {
+    let default = stats(&[]);
+    assert_eq!(
+        default,
+        stats(&["--bridging", "--alpha", "0.2", "--h0", "0.01"])
+    );
+    assert_eq!(
+        stats(&["--alpha", "0.3"]),
+        stats(&["--bridging", "--alpha", "0.3", "--h0", "0.01"])
+    );
+    let preset = concat!(env!("CARGO_MANIFEST_DIR"), "/presets/coating-state3.ron");
+    let coated = stats(&[
+        "--state",
+        "3",
+        "--sample",
+        "0",
+        "--coating",
+        "--delta",
+        "0.01",
+    ]);
+    assert_eq!(stats(&["--preset", preset]), coated);
+    assert_ne!(coated, default);
+    // A flag overrides the preset's field.
+    assert_eq!(
+        stats(&["--preset", preset, "--delta", "0.02"]),
+        stats(&["--state", "3", "--coating", "--delta", "0.02"])
+    );
+    // The model flag is the typed one of `solve`.
+    let table = stats(&["--model", "table"]);
+    assert_eq!(table["n_bonds"], default["n_bonds"]);
+    assert_ne!(table["kn"], default["kn"]);
+}
+
 #[test]
 fn absent_state_is_reported_with_exit_2() {
     let o = cempack(&[
