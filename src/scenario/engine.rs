@@ -2,6 +2,7 @@
 //! topology, the uncemented reference and previous solutions (warm starts), and turns a
 //! [`Scenario`] into a [`Report`] at a [`Fidelity`].
 
+use super::cache::{Lru, PACK_CACHE_CAPACITY};
 use super::estimates::estimates_into;
 use super::report::{self, Count, Spread};
 use super::{PackSource, Report, SampleValues, Samples, Scenario};
@@ -80,6 +81,13 @@ pub struct NetworkView {
     pub stats: NetworkStats,
 }
 
+/// The key of a cached pack: its source and sample.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+struct PackKey {
+    source: PackSource,
+    sample: usize,
+}
+
 /// Everything cached for one pack (one sample of one source).
 struct PackEntry {
     pack: Arc<Pack>,
@@ -137,7 +145,8 @@ impl PackEntry {
 /// the uncemented reference and the previous solution (warm start). The TUI's worker thread
 /// owns one; a CLI call uses [`evaluate`].
 pub struct Engine {
-    packs: HashMap<(String, usize), PackEntry>,
+    /// The last [`PACK_CACHE_CAPACITY`] packs used, least recently used evicted first.
+    packs: Lru<PackKey, PackEntry>,
     /// Previous solutions combined by the warm start ([`SolveOptions::warm_history`]).
     warm_history: usize,
     /// PCG preconditioner of every solve ([`SolveOptions::preconditioner`]).
@@ -149,7 +158,7 @@ pub struct Engine {
 impl Default for Engine {
     fn default() -> Self {
         Engine {
-            packs: HashMap::new(),
+            packs: Lru::new(PACK_CACHE_CAPACITY),
             warm_history: solver::WARM_HISTORY,
             preconditioner: solver::Preconditioner::default(),
             threads: 1,
@@ -258,25 +267,24 @@ impl Engine {
     }
 
     fn entry(&mut self, source: &PackSource, sample: usize) -> crate::Result<&mut PackEntry> {
-        let key = (format!("{source:?}"), sample);
-        if !self.packs.contains_key(&key) {
+        let key = PackKey {
+            source: source.clone(),
+            sample,
+        };
+        self.packs.get_or_try_insert(key, || {
             let pack = source.load(sample)?;
             let nl = NeighborList::build(&pack, DEFAULT_CAP)?;
             let builder = NetworkBuilder::new(&pack, &nl)?;
-            self.packs.insert(
-                key.clone(),
-                PackEntry {
-                    pack: Arc::new(pack),
-                    neighbors: Arc::new(nl),
-                    builder,
-                    network: None,
-                    warm: None,
-                    topology: None,
-                    uncemented: HashMap::new(),
-                },
-            );
-        }
-        Ok(self.packs.get_mut(&key).expect("inserted"))
+            Ok(PackEntry {
+                pack: Arc::new(pack),
+                neighbors: Arc::new(nl),
+                builder,
+                network: None,
+                warm: None,
+                topology: None,
+                uncemented: HashMap::new(),
+            })
+        })
     }
 
     /// Fig. 5's points on sample `sample` of `source`: for each bonding range h0 (in d; 2Δ

@@ -4,8 +4,10 @@
 //! Everything in a scenario is SI or dimensionless at this edge, as a user types it.
 //!
 //! Modules: the scenario types and their validation (here), the evaluator with its caches
-//! and warm starts ([`engine`]), the estimates written into a report ([`estimates`]).
+//! and warm starts ([`engine`]) with its bounded pack cache ([`cache`]), the estimates
+//! written into a report ([`estimates`]).
 
+mod cache;
 mod engine;
 mod estimates;
 pub mod report;
@@ -30,7 +32,7 @@ pub const DEFAULT_BRIDGING: Morphology = Morphology::Bridging {
 pub const SCENARIO_VERSION: u32 = 1;
 
 /// Which pack(s) to cement.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum PackSource {
     /// The pack embedded in the binary (works from any directory).
     Embedded,
