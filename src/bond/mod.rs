@@ -170,10 +170,19 @@ pub fn bond_stiffness(
         a: a_eff,
         kn,
         kt,
-        kr: c0 * a_eff * a_eff * kn,
-        kp: c0 * a_eff * a_eff * kt,
+        kr: angular_stiffness(c0, a_eff, kn),
+        kp: angular_stiffness(c0, a_eff, kt),
         extrapolated: rn.extrapolated || rt.extrapolated,
     }
+}
+
+/// Angular stiffness of eq. (13), Ẽ_g R³: k_r = c0 a² k_n from the normal stiffness `k`
+/// = k_n (rolling), k_p = c0 a² k_t from `k` = k_t (pivoting); `a` in R, `k` in Ẽ_g R,
+/// `c0` dimensionless. The one place eq. (13) is written: the builder, the engine's c0
+/// moves ([`crate::network::BondNetwork::set_c0`]) and its references all call it, so a
+/// network rescaled to a new c0 equals the one built at that c0 bit for bit.
+pub fn angular_stiffness(c0: f64, a: f64, k: f64) -> f64 {
+    c0 * a * a * k
 }
 
 /// Rigid-punch stiffnesses of a bond acting over radius `a` (in R) between grains of
@@ -190,8 +199,8 @@ pub fn rigid_punch(materials: &Materials, a: f64, c0: f64) -> BondStiffness {
         a,
         kn,
         kt,
-        kr: c0 * a * a * kn,
-        kp: c0 * a * a * kt,
+        kr: angular_stiffness(c0, a, kn),
+        kp: angular_stiffness(c0, a, kt),
         extrapolated: false,
     }
 }

@@ -100,7 +100,7 @@ pub fn run(a: DemBenchArgs) -> Result<()> {
         "pairs": sim.pairs.len(),
         "contacts": sim.obs.contacts,
         "rebuilds": sim.rebuilds - rebuilds0,
-        "pressure_pa": sim.obs.pressure * pack.meta.grain.e_tilde_pa(),
+        "pressure_pa": pack.meta.scales().modulus_pa(sim.obs.pressure),
     });
     if a.json {
         super::print_json(&out)
@@ -116,7 +116,7 @@ pub fn run(a: DemBenchArgs) -> Result<()> {
             sim.pairs.len(),
             sim.obs.contacts,
             sim.rebuilds - rebuilds0,
-            sim.obs.pressure * pack.meta.grain.e_tilde_pa()
+            pack.meta.scales().modulus_pa(sim.obs.pressure)
         );
         Ok(())
     }

@@ -215,8 +215,12 @@ pub fn run(a: GenerateArgs) -> Result<()> {
         r.params.equilibrium = params.equilibrium;
         // Stage definitions are also this binary's (same protocol, path and seed), so that
         // a protocol's intermediate-stage settings apply to a resumed run.
-        let e = r.params.grain.e_tilde_pa();
-        let p: Vec<f64> = r.path_pa.iter().map(|x| x / e).collect();
+        let scales = r.params.scales();
+        let p: Vec<f64> = r
+            .path_pa
+            .iter()
+            .map(|&x| scales.stress_internal(x))
+            .collect();
         let fresh = crate::dem::protocol::stages(r.protocol, &p, &r.params, r.seed);
         if fresh.len() == r.stages.len() {
             r.stages = fresh;

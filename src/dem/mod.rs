@@ -110,6 +110,15 @@ impl DemParams {
     pub fn tau_s(&self) -> f64 {
         tau_s(self.grain, self.radius_m)
     }
+
+    /// The SI scales of the assembly (R and Ẽ_g of its grain): the one conversion between
+    /// the pressures a user gives in Pa and the simulation's units ([`crate::units`]).
+    pub fn scales(&self) -> crate::units::Scales {
+        crate::units::Scales {
+            radius_m: self.radius_m,
+            e_tilde_pa: self.grain.e_tilde_pa(),
+        }
+    }
 }
 
 /// The time unit τ = √(m/(Ẽ_g R)) for `grain` of radius `radius_m` (m), s.

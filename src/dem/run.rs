@@ -149,8 +149,8 @@ impl Run {
         if n < 2 {
             return Err(crate::Error::param("n", n, "need at least 2 grains"));
         }
-        let e = params.grain.e_tilde_pa();
-        let path: Vec<f64> = path_pa.iter().map(|p| p / e).collect();
+        let scales = params.scales();
+        let path: Vec<f64> = path_pa.iter().map(|&p| scales.stress_internal(p)).collect();
         let law = ContactLaw {
             friction: 0.0,
             kt_over_kn: params.grain.rigid_kt_over_kn(),
@@ -363,14 +363,14 @@ impl Run {
                 });
             }
         }
-        let e = self.params.grain.e_tilde_pa();
+        let scales = self.params.scales();
         Pack {
             cell: s.cell,
             positions: s.pos.clone(),
             contacts,
             meta: PackMeta {
                 protocol: self.protocol.to_string(),
-                pressure_pa: pressure * e,
+                pressure_pa: scales.modulus_pa(pressure),
                 radius_m: self.params.radius_m,
                 grain: self.params.grain,
                 friction_assembly: match self.protocol {

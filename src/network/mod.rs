@@ -114,14 +114,14 @@ impl BondNetwork {
     }
 
     /// Set the angular stiffnesses for coefficient `c0` (eq. 13), dimensionless:
-    /// k_r = c0 a² k_n, k_p = c0 a² k_t, with the expression (and order of operations) of
-    /// [`crate::bond::bond_stiffness`]. k_n, k_t and a do not depend on c0, so the network
+    /// k_r = c0 a² k_n, k_p = c0 a² k_t ([`crate::bond::angular_stiffness`], as in
+    /// [`crate::bond::bond_stiffness`]). k_n, k_t and a do not depend on c0, so the network
     /// becomes the one [`NetworkBuilder::build`] makes at this c0, bit for bit
     /// (tests/solver/solver_warm.rs): a c0 move of the engine needs no rebuild.
     pub fn set_c0(&mut self, c0: f64) {
         for b in &mut self.bonds {
-            b.kr = c0 * b.a * b.a * b.kn;
-            b.kp = c0 * b.a * b.a * b.kt;
+            b.kr = crate::bond::angular_stiffness(c0, b.a, b.kn);
+            b.kp = crate::bond::angular_stiffness(c0, b.a, b.kt);
         }
     }
 }

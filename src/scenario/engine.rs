@@ -416,7 +416,8 @@ impl Engine {
             if sc.references.c0_sensitivity {
                 let with = |c0: f64| {
                     restiffen(net, |b| {
-                        (b.kn, b.kt, c0 * b.a * b.a * b.kn, c0 * b.a * b.a * b.kt)
+                        let angular = |k| crate::bond::angular_stiffness(c0, b.a, k);
+                        (b.kn, b.kt, angular(b.kn), angular(b.kt))
                     })
                 };
                 let s1 = solver::solve(&with(1.0), &opts, None, cancel)?;
