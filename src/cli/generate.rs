@@ -3,15 +3,16 @@
 //! `--emit-jobs`, the runs of a sample set as shell command lines (docs/batch.md).
 
 mod jobs;
+mod progress;
 
 use crate::dem::DemParams;
 use crate::dem::checkpoint;
 use crate::dem::measure::stats;
-use crate::dem::progress::Progress;
 use crate::dem::protocol::Protocol;
 use crate::dem::run::Run;
 use crate::error::{Error, Result};
 use clap::Args;
+use progress::Progress;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 

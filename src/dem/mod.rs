@@ -5,7 +5,9 @@
 //! ([`contact`]); velocity-Verlet integration ([`sim`]) with a Verlet list built from cell lists
 //! ([`neighbor`]); an isotropic stress-controlled cell and an equilibrium criterion
 //! ([`control`]); the assembly protocols ([`protocol`]) run as a resumable stage machine
-//! ([`run`]) with checkpoints ([`checkpoint`]).
+//! ([`run`]) with checkpoints ([`checkpoint`]). The engine prints nothing: a run reports
+//! its [`run::Status`] to the caller's observer ([`run::Run::advance`]), which the binary
+//! shows as a progress bar.
 //!
 //! # Reduced units (internal)
 //!
@@ -32,7 +34,6 @@ pub mod control;
 pub mod forces;
 pub mod measure;
 pub mod neighbor;
-pub mod progress;
 pub mod protocol;
 pub mod run;
 pub mod sim;

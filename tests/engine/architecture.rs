@@ -1,6 +1,8 @@
 //! The engine never depends on a user interface:
 //! every module of the library except `cli` and `tui` must be free of ratatui, crossterm
-//! and clap, so that the TUI and the CLI stay thin clients of one engine API.
+//! and clap, and must not print (no `println!`, `eprintln!`, indicatif), so that the TUI and
+//! the CLI stay thin clients of one engine API; every module imports only what
+//! ARCHITECTURE.md's table allows it.
 
 use std::path::{Path, PathBuf};
 
@@ -15,8 +17,9 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-#[test]
-fn engine_modules_do_not_import_ui_crates() {
+/// Every line of the engine modules' sources (all of src/ but the clients `cli`, `tui` and
+/// `main`), comments skipped, as (file, line number, line).
+fn engine_lines() -> Vec<(PathBuf, usize, String)> {
     let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
     let mut files = Vec::new();
     rust_files(&src, &mut files);
@@ -27,33 +30,71 @@ fn engine_modules_do_not_import_ui_crates() {
         src.join("tui.rs"),
         src.join("main.rs"),
     ];
-    let mut checked = 0;
-    let mut offenders = Vec::new();
-    for f in &files {
-        if clients.iter().any(|c| f.starts_with(c)) {
-            continue;
-        }
-        checked += 1;
+    let mut lines = Vec::new();
+    for f in files
+        .iter()
+        .filter(|f| !clients.iter().any(|c| f.starts_with(c)))
+    {
         let text = std::fs::read_to_string(f).expect("read source");
         for (n, line) in text.lines().enumerate() {
-            let l = line.trim_start();
-            if l.starts_with("//") {
-                continue;
-            }
-            for krate in ["ratatui", "crossterm", "clap"] {
-                if l.contains(&format!("{krate}::")) || l.contains(&format!("use {krate}")) {
-                    offenders.push(format!("{}:{}: {}", f.display(), n + 1, line.trim()));
-                }
+            if !line.trim_start().starts_with("//") {
+                lines.push((f.clone(), n + 1, line.to_string()));
             }
         }
     }
+    lines
+}
+
+/// The engine lines containing one of `needles`, as `file:line: text`.
+fn engine_lines_with(needles: &[String]) -> Vec<String> {
+    let lines = engine_lines();
+    let files: std::collections::HashSet<&PathBuf> = lines.iter().map(|(f, _, _)| f).collect();
     assert!(
-        checked >= 5,
-        "expected to scan the engine modules, scanned {checked}"
+        files.len() >= 5,
+        "expected to scan the engine modules, scanned {}",
+        files.len()
     );
+    lines
+        .iter()
+        .filter(|(_, _, l)| needles.iter().any(|n| l.contains(n.as_str())))
+        .map(|(f, n, l)| format!("{}:{n}: {}", f.display(), l.trim()))
+        .collect()
+}
+
+#[test]
+fn engine_modules_do_not_import_ui_crates() {
+    let needles: Vec<String> = ["ratatui", "crossterm", "clap"]
+        .iter()
+        .flat_map(|k| [format!("{k}::"), format!("use {k}")])
+        .collect();
+    let offenders = engine_lines_with(&needles);
     assert!(
         offenders.is_empty(),
         "engine imports a UI crate:\n{}",
+        offenders.join("\n")
+    );
+}
+
+/// The engine never writes to the terminal: long computations (the DEM assembly) report
+/// progress to an observer the caller passes, and the binary draws the bar (indicatif).
+#[test]
+fn engine_modules_do_not_print_or_draw_progress_bars() {
+    let needles: Vec<String> = [
+        "indicatif",
+        "println!",
+        "print!(",
+        "eprint!(",
+        "dbg!(",
+        "std::io::stdout",
+        "std::io::stderr",
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    let offenders = engine_lines_with(&needles);
+    assert!(
+        offenders.is_empty(),
+        "engine module prints to the terminal:\n{}",
         offenders.join("\n")
     );
 }

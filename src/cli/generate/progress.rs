@@ -1,7 +1,10 @@
-//! Progress display for long assemblies: an indicatif bar with ETA and the live criterion
-//! values (P/P_t, Φ, z, unbalanced force) when stderr is a terminal, plain log lines otherwise.
+//! Progress display for long assemblies, the observer of [`Run::advance`]: an indicatif bar
+//! with ETA and the live criterion values (P/P_t, Φ, z, unbalanced force) when stderr is a
+//! terminal, plain log lines otherwise.
+//!
+//! [`Run::advance`]: crate::dem::run::Run::advance
 
-use super::run::Status;
+use crate::dem::run::Status;
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;
 use std::time::Instant;
