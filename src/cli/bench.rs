@@ -88,6 +88,258 @@ pub fn run(a: BenchArgs) -> Result<()> {
     Ok(())
 }
 
+/// Evaluate `s` at `level` on `e` (dropping previous solutions first if `cold`): the time
+/// in ms and the report.
+fn timed(
+    e: &mut Engine,
+    s: &Scenario,
+    level: Fidelity,
+    cold: bool,
+) -> Result<(f64, crate::scenario::Report)> {
+    if cold {
+        e.forget_solutions();
+    }
+    let t = Instant::now();
+    let r = e.evaluate(s, level, None)?;
+    Ok((t.elapsed().as_secs_f64() * 1e3, r))
+}
+
+/// The ladder being measured: its base scenario, the reference moduli and the rows so far.
+struct Ladder {
+    engine: Engine,
+    base: Scenario,
+    ref_model: BondModelKind,
+    kref: f64,
+    gref: f64,
+    /// Grains of the base pack.
+    n0: usize,
+    rows: Vec<Row>,
+}
+
+impl Ladder {
+    fn with_model(&self, m: BondModelKind) -> Scenario {
+        Scenario {
+            model: m,
+            ..self.base.clone()
+        }
+    }
+
+    /// Fit bonds on `source`, without the uncemented reference (the size rows).
+    fn fit_on(&self, source: PackSource) -> Scenario {
+        Scenario {
+            source,
+            references: crate::scenario::References {
+                uncemented: false,
+                ..Default::default()
+            },
+            ..self.with_model(BondModelKind::Fit)
+        }
+    }
+
+    fn push(
+        &mut self,
+        level: String,
+        n: usize,
+        t: f64,
+        r: &crate::scenario::Report,
+        k: f64,
+        g: f64,
+    ) {
+        let err = |x: f64, r: f64| if r > 0.0 { (x - r).abs() / r } else { 0.0 };
+        self.rows.push(Row {
+            level,
+            n_grains: n,
+            time_ms: t,
+            iterations: r.solver.as_ref().map_or(0, |s| s.iterations),
+            bulk_pa: k,
+            shear_pa: g,
+            err_bulk: err(k, self.kref),
+            err_shear: err(g, self.gref),
+        });
+    }
+
+    /// A row of the solved K, G of `r`.
+    fn push_moduli(&mut self, level: String, n: usize, t: f64, r: &crate::scenario::Report) {
+        let v = &r.values;
+        let (k, g) = (v.bulk_pa.unwrap_or(0.0), v.shear_pa.unwrap_or(0.0));
+        self.push(level, n, t, r, k, g);
+    }
+
+    /// Voigt and Dvorkin-Nur (the instant level, fit bonds).
+    fn estimates(&mut self) -> Result<()> {
+        let s = self.with_model(BondModelKind::Fit);
+        let (t, r) = timed(&mut self.engine, &s, Fidelity::Instant, true)?;
+        let v = r.values.clone();
+        let n0 = self.n0;
+        let (kv, gv) = (v.bulk_voigt_pa, v.shear_voigt_pa);
+        self.push(
+            "Voigt (fit bonds)".into(),
+            n0,
+            t,
+            &r,
+            kv.unwrap_or(0.0),
+            gv.unwrap_or(0.0),
+        );
+        let (kd, gd) = (v.bulk_dn_pa, v.shear_dn_pa);
+        self.push(
+            "Dvorkin-Nur".into(),
+            n0,
+            t,
+            &r,
+            kd.unwrap_or(0.0),
+            gd.unwrap_or(0.0),
+        );
+        Ok(())
+    }
+
+    /// Every bond model at PCG 1e-8, then the reference model at tolerances 1e-2 to 1e-8.
+    fn models_and_tolerances(&mut self, slab: bool) -> Result<()> {
+        let mut models = vec![BondModelKind::Fit, BondModelKind::Table];
+        if slab {
+            models.push(BondModelKind::Slab);
+        }
+        for m in models {
+            let s = self.with_model(m);
+            let (t, r) = timed(
+                &mut self.engine,
+                &s,
+                Fidelity::OneSample { tol: 1e-8 },
+                true,
+            )?;
+            self.push_moduli(format!("{} bonds, PCG 1e-8", m.name()), self.n0, t, &r);
+        }
+        for tol in [1e-2, 1e-4, 1e-6, 1e-8] {
+            let s = self.with_model(self.ref_model);
+            let (t, r) = timed(&mut self.engine, &s, Fidelity::OneSample { tol }, true)?;
+            let label = format!("{} bonds, PCG {tol:.0e}", self.ref_model.name());
+            self.push_moduli(label, self.n0, t, &r);
+        }
+        Ok(())
+    }
+
+    /// Slider update: c0 1 → 0.9 from the previous solution, plain and Galerkin warm start,
+    /// at the CLI tolerance and the TUI's one-sample tolerance.
+    fn updates(&mut self) -> Result<()> {
+        let s1 = self.with_model(BondModelKind::Fit);
+        let moved = Scenario {
+            c0: 0.9,
+            ..s1.clone()
+        };
+        for tol in [1e-8, 1e-4] {
+            for (label, hist) in [("plain", 0), ("Galerkin", crate::solver::WARM_HISTORY)] {
+                self.engine.set_warm_history(hist);
+                timed(&mut self.engine, &s1, Fidelity::OneSample { tol }, true)?;
+                let (t, r) = timed(&mut self.engine, &moved, Fidelity::OneSample { tol }, false)?;
+                let label = format!("fit, update c0 1→0.9, {label} warm start, PCG {tol:.0e}");
+                self.push_moduli(label, self.n0, t, &r);
+            }
+        }
+        self.engine.set_warm_history(crate::solver::WARM_HISTORY);
+        Ok(())
+    }
+
+    /// Every sample of the base state, when it is a state.
+    fn all_samples(&mut self) -> Result<()> {
+        let PackSource::State(st) = self.base.source else {
+            return Ok(());
+        };
+        let all = Scenario {
+            samples: Samples::All,
+            ..self.with_model(BondModelKind::Fit)
+        };
+        let (t, r) = timed(
+            &mut self.engine,
+            &all,
+            Fidelity::AllSamples { tol: 1e-8 },
+            true,
+        )?;
+        let label = format!("fit, all samples of state {st} ({})", r.n_samples);
+        self.push_moduli(label, self.n0, t, &r);
+        Ok(())
+    }
+
+    /// One sample vs five: five 1000-grain packs (seeds 1–5), if shipped.
+    fn five_samples(&mut self) -> Result<()> {
+        let five: Vec<_> = (1..=5).filter_map(|s| bench_pack_path(1000, s)).collect();
+        if five.len() != 5 {
+            return Ok(());
+        }
+        let (mut ks, mut gs, mut total, mut last) = (Vec::new(), Vec::new(), 0.0, None);
+        for path in &five {
+            let mut e = Engine::new();
+            let s = self.fit_on(PackSource::File(path.clone()));
+            timed(&mut e, &s, Fidelity::Instant, true)?;
+            let (t, r) = timed(&mut e, &s, Fidelity::OneSample { tol: 1e-8 }, true)?;
+            total += t;
+            ks.push(r.values.bulk_pa.unwrap_or(0.0));
+            gs.push(r.values.shear_pa.unwrap_or(0.0));
+            last = Some((t, r));
+        }
+        let (t1, r1) = last.expect("five packs");
+        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
+        let sd = |v: &[f64]| {
+            let m = mean(v);
+            (v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / (v.len() - 1) as f64).sqrt() / m
+        };
+        let (k1, g1) = (*ks.last().expect("five"), *gs.last().expect("five"));
+        self.push(
+            "fit, PCG 1e-8, 1 sample (N = 1000, seed 5)".into(),
+            1000,
+            t1,
+            &r1,
+            k1,
+            g1,
+        );
+        let label = format!(
+            "fit, PCG 1e-8, mean of 5 samples (N = 1000; sample std K {:.1} %, G {:.1} %)",
+            100.0 * sd(&ks),
+            100.0 * sd(&gs)
+        );
+        self.push(label, 1000, total, &r1, mean(&ks), mean(&gs));
+        Ok(())
+    }
+
+    /// Sizes: own DEM packs below 4000, and each replicated 2×2×2.
+    fn sizes(&mut self) -> Result<()> {
+        for n in [500, 1000, 2000] {
+            let Some(path) = bench_pack_path(n, 1) else {
+                continue;
+            };
+            let label = format!("fit, PCG 1e-8, DEM pack of {n}");
+            self.size_row(label, PackSource::File(path.clone()), None)?;
+            let dir = tempfile::tempdir().map_err(|e| Error::io("temporary directory", e))?;
+            let p = dir.path().join(format!("rep{n}.cpk"));
+            crate::pack::save(&replicate(&crate::pack::load(&path)?, 2), &p)?;
+            let label = format!("fit, PCG 1e-8, DEM pack of {n} replicated 2×2×2");
+            self.size_row(label, PackSource::File(p), None)?;
+        }
+        Ok(())
+    }
+
+    /// Fit bonds on `source` at PCG 1e-8 on a fresh engine; `n` grains, else the pack's.
+    fn size_row(&mut self, label: String, source: PackSource, n: Option<usize>) -> Result<()> {
+        let s = self.fit_on(source);
+        let mut e = Engine::new();
+        let (_, inst) = timed(&mut e, &s, Fidelity::Instant, true)?;
+        let (t, r) = timed(&mut e, &s, Fidelity::OneSample { tol: 1e-8 }, true)?;
+        self.push_moduli(label, n.unwrap_or_else(|| n_grains(&inst)), t, &r);
+        Ok(())
+    }
+
+    /// The base pack replicated k×k×k, fit bonds, 1e-8 (compared with the fit 1e-8 row).
+    fn replicated(&mut self, max_k: usize) -> Result<()> {
+        let pack = self.base.source.load(0)?;
+        let dir = tempfile::tempdir().map_err(|e| Error::io("temporary directory", e))?;
+        for k in 2..=max_k {
+            let path = dir.path().join(format!("rep{k}.cpk"));
+            crate::pack::save(&replicate(&pack, k), &path)?;
+            let label = format!("fit, PCG 1e-8, base pack replicated {k}×{k}×{k}");
+            self.size_row(label, PackSource::File(path), Some(self.n0 * k * k * k))?;
+        }
+        Ok(())
+    }
+}
+
 /// Compute the ladder's rows.
 pub fn ladder(a: &BenchArgs) -> Result<Vec<Row>> {
     let base = Scenario {
@@ -101,273 +353,40 @@ pub fn ladder(a: &BenchArgs) -> Result<Vec<Row>> {
         BondModelKind::Slab
     };
     let mut engine = Engine::new();
-    let run = |e: &mut Engine,
-               s: &Scenario,
-               level: Fidelity,
-               cold: bool|
-     -> Result<(f64, crate::scenario::Report)> {
-        if cold {
-            e.forget_solutions();
-        }
-        let t = Instant::now();
-        let r = e.evaluate(s, level, None)?;
-        Ok((t.elapsed().as_secs_f64() * 1e3, r))
-    };
-    let with_model = |m: BondModelKind| Scenario {
-        model: m,
+    let reference = Scenario {
+        model: ref_model,
         ..base.clone()
     };
     // Warm the caches (pack, neighbours, uncemented reference, table/slab set-up).
-    run(
+    timed(
         &mut engine,
-        &with_model(ref_model),
+        &reference,
         Fidelity::OneSample { tol: 1e-4 },
         true,
     )?;
-    let (_, reference) = run(
+    let (_, r) = timed(
         &mut engine,
-        &with_model(ref_model),
+        &reference,
         Fidelity::OneSample { tol: 1e-10 },
         true,
     )?;
-    let kref = reference.values.bulk_pa.unwrap_or(0.0);
-    let gref = reference.values.shear_pa.unwrap_or(0.0);
-    let n0 = n_grains(&reference);
-    let err = |x: f64, r: f64| if r > 0.0 { (x - r).abs() / r } else { 0.0 };
-    let mut rows = Vec::new();
-    let mut push =
-        |level: String, n: usize, t: f64, r: &crate::scenario::Report, k: f64, g: f64| {
-            rows.push(Row {
-                level,
-                n_grains: n,
-                time_ms: t,
-                iterations: r.solver.as_ref().map_or(0, |s| s.iterations),
-                bulk_pa: k,
-                shear_pa: g,
-                err_bulk: err(k, kref),
-                err_shear: err(g, gref),
-            });
-        };
-    let (t, r) = run(
-        &mut engine,
-        &with_model(BondModelKind::Fit),
-        Fidelity::Instant,
-        true,
-    )?;
-    let v = r.values.clone();
-    push(
-        "Voigt (fit bonds)".into(),
-        n0,
-        t,
-        &r,
-        v.bulk_voigt_pa.unwrap_or(0.0),
-        v.shear_voigt_pa.unwrap_or(0.0),
-    );
-    push(
-        "Dvorkin-Nur".into(),
-        n0,
-        t,
-        &r,
-        v.bulk_dn_pa.unwrap_or(0.0),
-        v.shear_dn_pa.unwrap_or(0.0),
-    );
-    let mut models = vec![BondModelKind::Fit, BondModelKind::Table];
-    if !a.no_slab {
-        models.push(BondModelKind::Slab);
-    }
-    for m in models {
-        let (t, r) = run(
-            &mut engine,
-            &with_model(m),
-            Fidelity::OneSample { tol: 1e-8 },
-            true,
-        )?;
-        let v = &r.values;
-        push(
-            format!("{} bonds, PCG 1e-8", m.name()),
-            n0,
-            t,
-            &r,
-            v.bulk_pa.unwrap_or(0.0),
-            v.shear_pa.unwrap_or(0.0),
-        );
-    }
-    for tol in [1e-2, 1e-4, 1e-6, 1e-8] {
-        let (t, r) = run(
-            &mut engine,
-            &with_model(ref_model),
-            Fidelity::OneSample { tol },
-            true,
-        )?;
-        let v = &r.values;
-        push(
-            format!("{} bonds, PCG {tol:.0e}", ref_model.name()),
-            n0,
-            t,
-            &r,
-            v.bulk_pa.unwrap_or(0.0),
-            v.shear_pa.unwrap_or(0.0),
-        );
-    }
-    // Slider update: c0 1 → 0.9 from the previous solution, plain and Galerkin warm start,
-    // at the CLI tolerance and the TUI's one-sample tolerance.
-    let s1 = with_model(BondModelKind::Fit);
-    let moved = Scenario {
-        c0: 0.9,
-        ..s1.clone()
+    let mut l = Ladder {
+        engine,
+        base,
+        ref_model,
+        kref: r.values.bulk_pa.unwrap_or(0.0),
+        gref: r.values.shear_pa.unwrap_or(0.0),
+        n0: n_grains(&r),
+        rows: Vec::new(),
     };
-    for tol in [1e-8, 1e-4] {
-        for (label, hist) in [("plain", 0), ("Galerkin", crate::solver::WARM_HISTORY)] {
-            engine.set_warm_history(hist);
-            run(&mut engine, &s1, Fidelity::OneSample { tol }, true)?;
-            let (t, r) = run(&mut engine, &moved, Fidelity::OneSample { tol }, false)?;
-            let v = &r.values;
-            push(
-                format!("fit, update c0 1→0.9, {label} warm start, PCG {tol:.0e}"),
-                n0,
-                t,
-                &r,
-                v.bulk_pa.unwrap_or(0.0),
-                v.shear_pa.unwrap_or(0.0),
-            );
-        }
-    }
-    engine.set_warm_history(crate::solver::WARM_HISTORY);
-    if let PackSource::State(st) = base.source {
-        let all = Scenario {
-            samples: Samples::All,
-            ..with_model(BondModelKind::Fit)
-        };
-        let (t, r) = run(&mut engine, &all, Fidelity::AllSamples { tol: 1e-8 }, true)?;
-        let v = &r.values;
-        push(
-            format!("fit, all samples of state {st} ({})", r.n_samples),
-            n0,
-            t,
-            &r,
-            v.bulk_pa.unwrap_or(0.0),
-            v.shear_pa.unwrap_or(0.0),
-        );
-    }
+    l.estimates()?;
+    l.models_and_tolerances(!a.no_slab)?;
+    l.updates()?;
+    l.all_samples()?;
     if !a.no_sizes {
-        let fit = |src: PackSource| Scenario {
-            source: src,
-            references: crate::scenario::References {
-                uncemented: false,
-                ..Default::default()
-            },
-            ..with_model(BondModelKind::Fit)
-        };
-        // One sample vs five: five 1000-grain packs (seeds 1–5).
-        let five: Vec<_> = (1..=5).filter_map(|s| bench_pack_path(1000, s)).collect();
-        if five.len() == 5 {
-            let mut ks = Vec::new();
-            let mut gs = Vec::new();
-            let mut total = 0.0;
-            let mut last = None;
-            for path in &five {
-                let mut e = Engine::new();
-                let s = fit(PackSource::File(path.clone()));
-                run(&mut e, &s, Fidelity::Instant, true)?;
-                let (t, r) = run(&mut e, &s, Fidelity::OneSample { tol: 1e-8 }, true)?;
-                total += t;
-                ks.push(r.values.bulk_pa.unwrap_or(0.0));
-                gs.push(r.values.shear_pa.unwrap_or(0.0));
-                last = Some((t, r));
-            }
-            let (t1, r1) = last.expect("five packs");
-            let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
-            let sd = |v: &[f64]| {
-                let m = mean(v);
-                (v.iter().map(|x| (x - m) * (x - m)).sum::<f64>() / (v.len() - 1) as f64).sqrt() / m
-            };
-            let (km, gm) = (mean(&ks), mean(&gs));
-            push(
-                "fit, PCG 1e-8, 1 sample (N = 1000, seed 5)".into(),
-                1000,
-                t1,
-                &r1,
-                *ks.last().expect("five"),
-                *gs.last().expect("five"),
-            );
-            push(
-                format!(
-                    "fit, PCG 1e-8, mean of 5 samples (N = 1000; sample std K {:.1} %, G {:.1} %)",
-                    100.0 * sd(&ks),
-                    100.0 * sd(&gs)
-                ),
-                1000,
-                total,
-                &r1,
-                km,
-                gm,
-            );
-        }
-        // Sizes: own DEM packs below 4000, replicated 2×2×2 above.
-        for n in [500, 1000, 2000] {
-            let Some(path) = bench_pack_path(n, 1) else {
-                continue;
-            };
-            for k in [1, 2] {
-                let (label, src, _dir) = if k == 1 {
-                    (
-                        format!("fit, PCG 1e-8, DEM pack of {n}"),
-                        PackSource::File(path.clone()),
-                        None,
-                    )
-                } else {
-                    let dir =
-                        tempfile::tempdir().map_err(|e| Error::io("temporary directory", e))?;
-                    let p = dir.path().join(format!("rep{n}.cpk"));
-                    crate::pack::save(&replicate(&crate::pack::load(&path)?, 2), &p)?;
-                    (
-                        format!("fit, PCG 1e-8, DEM pack of {n} replicated 2×2×2"),
-                        PackSource::File(p),
-                        Some(dir),
-                    )
-                };
-                let s = fit(src);
-                let mut e = Engine::new();
-                let (_, inst) = run(&mut e, &s, Fidelity::Instant, true)?;
-                let (t, r) = run(&mut e, &s, Fidelity::OneSample { tol: 1e-8 }, true)?;
-                let v = &r.values;
-                push(
-                    label,
-                    n_grains(&inst),
-                    t,
-                    &r,
-                    v.bulk_pa.unwrap_or(0.0),
-                    v.shear_pa.unwrap_or(0.0),
-                );
-            }
-        }
+        l.five_samples()?;
+        l.sizes()?;
     }
-    // Sizes: the base pack replicated k×k×k, fit bonds, 1e-8 (compared with the fit 1e-8 row).
-    let pack = base.source.load(0)?;
-    let dir = tempfile::tempdir().map_err(|e| Error::io("temporary directory", e))?;
-    for k in 2..=a.replicate {
-        let path = dir.path().join(format!("rep{k}.cpk"));
-        crate::pack::save(&replicate(&pack, k), &path)?;
-        let s = Scenario {
-            source: PackSource::File(path),
-            references: crate::scenario::References {
-                uncemented: false,
-                ..Default::default()
-            },
-            ..with_model(BondModelKind::Fit)
-        };
-        let mut e = Engine::new();
-        run(&mut e, &s, Fidelity::Instant, true)?;
-        let (t, r) = run(&mut e, &s, Fidelity::OneSample { tol: 1e-8 }, true)?;
-        let v = &r.values;
-        push(
-            format!("fit, PCG 1e-8, base pack replicated {k}×{k}×{k}"),
-            n0 * k * k * k,
-            t,
-            &r,
-            v.bulk_pa.unwrap_or(0.0),
-            v.shear_pa.unwrap_or(0.0),
-        );
-    }
-    Ok(rows)
+    l.replicated(a.replicate)?;
+    Ok(l.rows)
 }

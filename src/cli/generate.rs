@@ -143,11 +143,23 @@ pub fn run(a: GenerateArgs) -> Result<()> {
         return emit_jobs(&a);
     }
     let protocol: Protocol = a.protocol.parse()?;
+    let params = params_of(&a)?;
+    let mut path = vec![a.pressure];
+    path.extend(&a.path);
+    let ck = checkpoint_path(&a.out);
+    let run = if a.resume && ck.exists() {
+        resume(&ck, &params, a.tangential_damping)?
+    } else {
+        Run::new(params, protocol, a.n, &path, a.seed)?
+    };
+    assemble(run, &a, &ck)
+}
+
+/// The DEM parameters of the arguments, each checked.
+fn params_of(a: &GenerateArgs) -> Result<DemParams> {
     if !(a.friction.is_finite() && a.friction >= 0.0) {
         return Err(Error::param("friction", a.friction, "must be ≥ 0"));
     }
-    let mut path = vec![a.pressure];
-    path.extend(&a.path);
     for (name, v) in [("inertial", a.inertial), ("gas-factor", a.gas_factor)] {
         if !(v.is_finite() && v > 0.0) {
             return Err(Error::param(name, v, "must be > 0"));
@@ -208,38 +220,44 @@ pub fn run(a: GenerateArgs) -> Result<()> {
             kinetic_tol: t[2],
         });
     }
-    let ck = checkpoint_path(&a.out);
-    let mut run = if a.resume && ck.exists() {
-        let mut r = checkpoint::load(&ck)?;
-        // The equilibrium criterion is that of this binary (it may have been tightened or
-        // relaxed since the checkpoint); everything else continues as saved.
-        r.params.equilibrium = params.equilibrium;
-        // Stage definitions are also this binary's (same protocol, path and seed), so that
-        // a protocol's intermediate-stage settings apply to a resumed run.
-        let scales = r.params.scales();
-        let p: Vec<f64> = r
-            .path_pa
-            .iter()
-            .map(|&x| scales.stress_internal(x))
-            .collect();
-        let fresh = crate::dem::protocol::stages(r.protocol, &p, &r.params, r.seed);
-        if fresh.len() == r.stages.len() {
-            r.stages = fresh;
-        }
-        if let Some(x) = a.tangential_damping {
-            r.params.tangential_damping = x;
-            r.sim.law.tangential_damping = x;
-        }
-        eprintln!(
-            "resuming from {} at step {} (stage {})",
-            ck.display(),
-            r.sim.steps,
-            r.stage + 1
-        );
-        r
-    } else {
-        Run::new(params, protocol, a.n, &path, a.seed)?
-    };
+    Ok(params)
+}
+
+/// The run saved in checkpoint `ck`, continued with this binary's criterion and stage
+/// definitions (and `tangential_damping` if given).
+fn resume(ck: &Path, params: &DemParams, tangential_damping: Option<f64>) -> Result<Run> {
+    let mut r = checkpoint::load(ck)?;
+    // The equilibrium criterion is that of this binary (it may have been tightened or
+    // relaxed since the checkpoint); everything else continues as saved.
+    r.params.equilibrium = params.equilibrium;
+    // Stage definitions are also this binary's (same protocol, path and seed), so that
+    // a protocol's intermediate-stage settings apply to a resumed run.
+    let scales = r.params.scales();
+    let p: Vec<f64> = r
+        .path_pa
+        .iter()
+        .map(|&x| scales.stress_internal(x))
+        .collect();
+    let fresh = crate::dem::protocol::stages(r.protocol, &p, &r.params, r.seed);
+    if fresh.len() == r.stages.len() {
+        r.stages = fresh;
+    }
+    if let Some(x) = tangential_damping {
+        r.params.tangential_damping = x;
+        r.sim.law.tangential_damping = x;
+    }
+    eprintln!(
+        "resuming from {} at step {} (stage {})",
+        ck.display(),
+        r.sim.steps,
+        r.stage + 1
+    );
+    Ok(r)
+}
+
+/// Run the assembly to its end: progress on stderr, each level saved when reached, a
+/// checkpoint every `--checkpoint-every` seconds (removed at the end).
+fn assemble(mut run: Run, a: &GenerateArgs, ck: &Path) -> Result<()> {
     let mut progress = Progress::new(a.quiet);
     let t0 = Instant::now();
     let mut last_ck = Instant::now();
@@ -251,12 +269,12 @@ pub fn run(a: GenerateArgs) -> Result<()> {
             written += 1;
         }
         if last_ck.elapsed().as_secs_f64() >= a.checkpoint_every && !run.done() {
-            checkpoint::save(&run, &ck)?;
+            checkpoint::save(&run, ck)?;
             last_ck = Instant::now();
         }
     }
     progress.finish();
-    let _ = std::fs::remove_file(&ck);
+    let _ = std::fs::remove_file(ck);
     eprintln!(
         "done: {} steps, {:.1} s wall (this run), τ = {:.3e} s, dt = {:.3} τ",
         run.sim.steps,

@@ -1,4 +1,4 @@
-//! docs/quantities.md is generated from the catalogue (`src/catalogue.rs`); this fails when
+//! docs/quantities.md is generated from the catalogue (`src/catalogue/entries.rs`); this fails when
 //! the committed file is stale.
 
 #[test]
@@ -24,5 +24,8 @@ fn every_reported_value_is_in_the_catalogue() {
         .iter()
         .filter(|k| cempack::catalogue::entry(k).is_none())
         .collect();
-    assert!(missing.is_empty(), "not in src/catalogue.rs: {missing:?}");
+    assert!(
+        missing.is_empty(),
+        "not in src/catalogue/entries.rs: {missing:?}"
+    );
 }
