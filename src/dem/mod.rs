@@ -5,7 +5,9 @@
 //! ([`contact`]); velocity-Verlet integration ([`sim`]) with a Verlet list built from cell lists
 //! ([`neighbor`]); an isotropic stress-controlled cell and an equilibrium criterion
 //! ([`control`]); the assembly protocols ([`protocol`]) run as a resumable stage machine
-//! ([`run`]) with checkpoints ([`checkpoint`]).
+//! ([`run`]) with checkpoints ([`checkpoint`]). The engine prints nothing: a run reports
+//! its [`run::Status`] to the caller's observer ([`run::Run::advance`]), which the binary
+//! shows as a progress bar.
 //!
 //! # Reduced units (internal)
 //!
@@ -32,7 +34,6 @@ pub mod control;
 pub mod forces;
 pub mod measure;
 pub mod neighbor;
-pub mod progress;
 pub mod protocol;
 pub mod run;
 pub mod sim;
@@ -109,6 +110,15 @@ impl DemParams {
     /// The time unit τ = √(m/(Ẽ_g R)), s.
     pub fn tau_s(&self) -> f64 {
         tau_s(self.grain, self.radius_m)
+    }
+
+    /// The SI scales of the assembly (R and Ẽ_g of its grain): the one conversion between
+    /// the pressures a user gives in Pa and the simulation's units ([`crate::units`]).
+    pub fn scales(&self) -> crate::units::Scales {
+        crate::units::Scales {
+            radius_m: self.radius_m,
+            e_tilde_pa: self.grain.e_tilde_pa(),
+        }
     }
 }
 
