@@ -225,7 +225,7 @@ fn main() {
     // A state switch between two shipped states (packs cached after the first visit).
     let state = |g: u64| {
         let s = Scenario {
-            source: PackSource::State(if g % 2 == 0 { 1 } else { 4 }),
+            source: PackSource::State(if g.is_multiple_of(2) { 1 } else { 4 }),
             ..Scenario::default()
         };
         alpha_move(s, g)

@@ -2,11 +2,13 @@
 # Regenerate docs/benchmarks.md: every measured figure of cempack in one table, with the
 # machine, the load at the start and the command that reproduces each number.
 #
-# Usage: scripts/benchmarks.sh [--quick] [--test-time] [--ci-time] [--out FILE]
+# Usage: scripts/benchmarks.sh [--quick] [--test-time] [--ci-time] [--suites-only] [--out FILE]
 #   --quick      short runs (fewer repetitions, no slab or size rows): minutes, not tens
 #   --test-time  also time `cargo test` in a clean clone with an empty target directory
 #                (compiles everything: 10–20 min on 2 cores)
 #   --ci-time    also time `.ci/run` in a clean clone with an empty target directory
+#   --suites-only  only the --test-time / --ci-time runs, added to the raw outputs of the
+#                last run (kept in $CARGO_TARGET_DIR/benchmarks/), then the page is re-rendered
 #   --out FILE   write the page there (default: docs/benchmarks.md)
 #
 # Sources, each skipped with a note on the page when it cannot run:
@@ -20,14 +22,15 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 
-QUICK=0 TEST_TIME=0 CI_TIME=0 OUT=docs/benchmarks.md
+QUICK=0 TEST_TIME=0 CI_TIME=0 SUITES_ONLY=0 OUT=docs/benchmarks.md
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) QUICK=1 ;;
     --test-time) TEST_TIME=1 ;;
     --ci-time) CI_TIME=1 ;;
+    --suites-only) SUITES_ONLY=1 ;;
     --out) OUT=$2; shift ;;
-    -h|--help) sed -n '2,18p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "error: scripts/benchmarks.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -35,9 +38,13 @@ done
 
 TARGET=${CARGO_TARGET_DIR:-$ROOT/target}
 RAW=$TARGET/benchmarks
-rm -rf "$RAW" && mkdir -p "$RAW"
 BIN=$TARGET/release/cempack
+if [ $SUITES_ONLY = 1 ]; then
+  [ -f "$RAW/machine.env" ] || { echo "error: scripts/benchmarks.sh: --suites-only needs the raw outputs of a full run in $RAW" >&2; exit 2; }
+fi
 
+if [ $SUITES_ONLY = 0 ]; then
+rm -rf "$RAW" && mkdir -p "$RAW"
 # The machine and the load before anything runs.
 {
   echo "date=$(date -u +%Y-%m-%d)"
@@ -115,6 +122,8 @@ if [ -f scripts/bench-solver-vs-petsc.py ]; then
   fi
 fi
 
+fi
+
 # 6. Test-suite wall times from a clean clone (committed HEAD, empty target directory).
 clean_clone_time() { # $1 = name, $2... = command
   local name=$1; shift
@@ -133,7 +142,7 @@ clean_clone_time() { # $1 = name, $2... = command
 [ $TEST_TIME = 1 ] && clean_clone_time test-time cargo test
 [ $CI_TIME = 1 ] && clean_clone_time ci-time .ci/run
 
-echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)" >> "$RAW/machine.env"
+[ $SUITES_ONLY = 0 ] && echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)" >> "$RAW/machine.env"
 python3 scripts/benchmarks_render.py "$RAW" "$TARGET/criterion" > "$OUT.tmp"
 mv "$OUT.tmp" "$OUT"
 echo "benchmarks: wrote $OUT" >&2

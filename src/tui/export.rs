@@ -156,7 +156,10 @@ fn curve(app: &App) -> (Vec<(String, String)>, Option<Panel>) {
         .points
         .iter()
         .zip(&c.xs)
-        .filter_map(|(p, &x)| p.map(|(s, k, g)| (x * to_si, s, k, g)))
+        .filter_map(|(p, &x)| {
+            let n = p.as_ref()?;
+            Some((x * to_si, n.saturation?.v, n.bulk_pa?.v, n.shear_pa?.v))
+        })
         .collect();
     let text = csv(
         &[

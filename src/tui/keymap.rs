@@ -537,20 +537,23 @@ pub const MOUSE: &[(&str, &str)] = &[
     ("click a tab", "show that picture"),
 ];
 
+/// The contexts of the keys table, in its order.
+const TABLE_CONTEXTS: [Context; 6] = [
+    Context::Global,
+    Context::Main,
+    Context::Prompt,
+    Context::List,
+    Context::Confirm,
+    Context::Lesson,
+];
+
 /// The whole keymap as a markdown table, two bindings to a row (where, then keys and
 /// what they do twice): the README's keys table is generated from it, so that it cannot
 /// drift from the bindings.
 pub fn markdown_table() -> String {
     let mut out = String::from("| where | keys | does | keys | does |\n|---|---|---|---|---|\n");
     let cell = |keys: String, does: &str| format!("{keys} | {}", does.replace('|', "\\|"));
-    for ctx in [
-        Context::Global,
-        Context::Main,
-        Context::Prompt,
-        Context::List,
-        Context::Confirm,
-        Context::Lesson,
-    ] {
+    for ctx in TABLE_CONTEXTS {
         let cells: Vec<String> = BINDINGS
             .iter()
             .filter(|b| b.context == ctx)
@@ -585,14 +588,7 @@ fn push_pairs(out: &mut String, place: &str, cells: &[String]) {
 /// Rows of [`markdown_table`] below its header: each context's bindings and the mouse's
 /// gestures, two to a row.
 pub fn markdown_rows() -> usize {
-    let contexts = [
-        Context::Global,
-        Context::Main,
-        Context::Prompt,
-        Context::List,
-        Context::Confirm,
-    ];
-    contexts
+    TABLE_CONTEXTS
         .iter()
         .map(|c| {
             BINDINGS

@@ -409,8 +409,10 @@ fn the_explain_pane_for_a_control_and_for_a_result() {
     s.wait("pane closed", |x| !x.contains("i or Esc to close"));
     // Results: the row of K and G, then K's pane once the solve has given it.
     s.keys(&["v", "j", "j", "j"]);
+    // Every level final (the header says so): K itself is solved, not only its Voigt row.
     s.wait("K solved", |x| {
-        x.lines().any(|l| l.contains(" K ") && l.contains("MPa"))
+        x.lines().next().is_some_and(|l| l.contains(" final"))
+            && x.lines().any(|l| l.contains(" K ") && l.contains("MPa"))
     });
     s.keys(&["i"]);
     let scr = s.wait_for("K — i or Esc to close");
