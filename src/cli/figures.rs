@@ -44,7 +44,12 @@ pub fn run(a: FiguresArgs) -> Result<()> {
     eprintln!("figures: packs {}", labels.join(", "));
     for w in figures::run(&a.out, &ids, &o)? {
         let names: Vec<String> = w.files.iter().map(|f| f.display().to_string()).collect();
-        println!("{:6} {:7.1} s  {}", w.id, w.seconds, names.join(" "));
+        let share = if w.shared_by > 1 {
+            format!(" (1/{} of the shared grid)", w.shared_by)
+        } else {
+            String::new()
+        };
+        println!("{:6} {:7.1} s{share}  {}", w.id, w.seconds, names.join(" "));
     }
     println!("total {:.1} s", t0.elapsed().as_secs_f64());
     Ok(())

@@ -210,7 +210,11 @@ pub struct Options {
 pub struct Written {
     pub id: String,
     pub files: Vec<PathBuf>,
+    /// Wall time of this figure, s; for figures drawn from one shared solve grid, an equal
+    /// share of the grid's time.
     pub seconds: f64,
+    /// How many figures share the solves behind this one (1: its own).
+    pub shared_by: usize,
     pub caption: String,
 }
 
@@ -245,6 +249,7 @@ pub fn run(out: &Path, ids: &[String], o: &Options) -> Result<Vec<Written>> {
             id: fig.id.clone(),
             files,
             seconds: t.elapsed().as_secs_f64(),
+            shared_by: 1,
             caption: fig.caption.clone(),
         });
         Ok(())
@@ -287,6 +292,7 @@ pub fn run(out: &Path, ids: &[String], o: &Options) -> Result<Vec<Written>> {
                 files,
                 // The grid is shared: each figure gets an equal share of its time.
                 seconds: t.elapsed().as_secs_f64() / per,
+                shared_by: per as usize,
                 caption: fig.caption.clone(),
             });
         }
