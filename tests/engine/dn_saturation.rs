@@ -2,26 +2,7 @@
 //! so (`dn_saturation`), with the exact-S variant beside it; `cempack dn --eq15` is the
 //! same route from a saturation read as S₀.
 
-use std::process::Command;
-
-fn cempack(args: &[&str]) -> serde_json::Value {
-    let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(
-        o.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    serde_json::from_slice(&o.stdout).unwrap()
-}
-
-fn num(v: &serde_json::Value, key: &str) -> f64 {
-    v[key]
-        .as_f64()
-        .unwrap_or_else(|| panic!("{key} missing or null"))
-}
+use crate::cli_json::{cempack, num};
 
 #[test]
 fn coating_dn_uses_s0_and_keeps_the_exact_s_variant() {

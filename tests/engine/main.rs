@@ -7,6 +7,7 @@ mod bond_report;
 mod bond_slab;
 mod bond_table;
 mod bond_table_shipped;
+mod cli_json;
 mod dn_saturation;
 mod estimates_bounds;
 mod estimates_dn;

@@ -2,7 +2,7 @@
 //! sum: equal where no two bridges on a grain can meet (α ≤ 0.5), a few per cent lower at
 //! α = 0.6, with a stated Monte Carlo error well below the difference.
 
-use std::process::Command;
+use crate::cli_json::cempack;
 
 fn network(alpha: &str, h0: &str) -> serde_json::Value {
     let args = [
@@ -16,12 +16,7 @@ fn network(alpha: &str, h0: &str) -> serde_json::Value {
         "--saturation-union",
         "--json",
     ];
-    let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
-        .args(args)
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    serde_json::from_slice(&o.stdout).unwrap()
+    cempack(&args)
 }
 
 #[test]

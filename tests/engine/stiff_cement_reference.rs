@@ -2,7 +2,7 @@
 //! cement of section 3.3 (G_c = G_g = 26.9 GPa, ν_c = 0.125), and `--rigid-punch` the
 //! rigid-punch laws (eqs. 7, 11), with the old `bulk_rigid_pa` keys as their aliases.
 
-use std::process::Command;
+use crate::cli_json::{cempack, num};
 
 fn solve(extra: &[&str]) -> serde_json::Value {
     let mut args = vec![
@@ -18,22 +18,7 @@ fn solve(extra: &[&str]) -> serde_json::Value {
         "--json",
     ];
     args.extend_from_slice(extra);
-    let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
-        .args(&args)
-        .output()
-        .unwrap();
-    assert!(
-        o.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    serde_json::from_slice(&o.stdout).unwrap()
-}
-
-fn num(v: &serde_json::Value, key: &str) -> f64 {
-    v[key]
-        .as_f64()
-        .unwrap_or_else(|| panic!("{key} missing or null"))
+    cempack(&args)
 }
 
 fn rel(a: f64, b: f64) -> f64 {

@@ -5,6 +5,7 @@
 // Index loops over strains and dofs mirror the formulas.
 #![allow(clippy::needless_range_loop)]
 
+use crate::solver_support::{fcc_positions, min_image};
 use cempack::bond::BondGeometry;
 use cempack::network::{Bond, BondNetwork};
 use cempack::solver::assembly::{Block, System};
@@ -20,31 +21,16 @@ fn network(m: usize, jitter: f64, cell_scale: f64, seed: u64) -> BondNetwork {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
     let a = 2.0 * 2f64.sqrt() * 1.05;
     let cell = m as f64 * a * cell_scale;
-    let basis = [
-        [0.0, 0.0, 0.0],
-        [0.5, 0.5, 0.0],
-        [0.5, 0.0, 0.5],
-        [0.0, 0.5, 0.5],
-    ];
-    let mut pos = Vec::new();
-    for x in 0..m {
-        for y in 0..m {
-            for z in 0..m {
-                for b in &basis {
-                    let c = [x as f64 + b[0], y as f64 + b[1], z as f64 + b[2]];
-                    pos.push(c.map(|v| v * a + jitter * (rng.random::<f64>() - 0.5)));
-                }
-            }
-        }
-    }
+    // Jitter drawn in the lattice's order, before any stiffness.
+    let pos: Vec<[f64; 3]> = fcc_positions(m, a)
+        .into_iter()
+        .map(|p| p.map(|v| v + jitter * (rng.random::<f64>() - 0.5)))
+        .collect();
     let n = pos.len();
     let mut bonds = Vec::new();
     for i in 0..n {
         for j in i + 1..n {
-            let r: [f64; 3] = std::array::from_fn(|k| {
-                let d = pos[j][k] - pos[i][k];
-                d - cell * (d / cell).round()
-            });
+            let r = min_image(pos[i], pos[j], cell);
             let len = r.iter().map(|v| v * v).sum::<f64>().sqrt();
             if len < 0.8 * a {
                 let kn = 0.5 + rng.random::<f64>();
