@@ -11,12 +11,10 @@ use cempack::tui::app::{App, Mode, Picture, STATUS_TTL, Stage};
 use cempack::tui::compute::{Level, Val};
 use cempack::tui::controls::Control;
 use cempack::tui::presets::{self, Item, Origin};
+use cempack::tui::run_file_effect;
 use cempack::tui::update::{Effect, expire_status, resubmit, update};
 use cempack::tui::worker::Reply;
-use cempack::tui::{run_file_effect, view};
 use crossterm::event::KeyCode;
-use ratatui::Terminal;
-use ratatui::backend::TestBackend;
 use tui_support::*;
 
 fn press(app: &mut App, code: KeyCode) -> Vec<Effect> {
@@ -36,22 +34,6 @@ fn select(app: &mut App, c: Control) {
 
 fn solves(e: &[Effect]) -> usize {
     e.iter().filter(|e| matches!(e, Effect::Solve(_))).count()
-}
-
-fn screen(app: &App, w: u16, h: u16) -> String {
-    let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
-    t.draw(|f| view(app, f)).unwrap();
-    let buf = t.backend().buffer().clone();
-    let mut s = String::new();
-    for y in 0..buf.area.height {
-        let mut line = String::new();
-        for x in 0..buf.area.width {
-            line.push_str(buf[(x, y)].symbol());
-        }
-        s.push_str(line.trim_end());
-        s.push('\n');
-    }
-    s
 }
 
 fn with_all_levels(mut app: App) -> App {

@@ -14,22 +14,6 @@ use ratatui::backend::TestBackend;
 use ratatui::style::Modifier;
 use tui_support::*;
 
-fn screen(app: &App, w: u16, h: u16) -> String {
-    let mut t = Terminal::new(TestBackend::new(w, h)).unwrap();
-    t.draw(|f| view(app, f)).unwrap();
-    let buf = t.backend().buffer().clone();
-    let mut s = String::new();
-    for y in 0..buf.area.height {
-        let mut line = String::new();
-        for x in 0..buf.area.width {
-            line.push_str(buf[(x, y)].symbol());
-        }
-        s.push_str(line.trim_end());
-        s.push('\n');
-    }
-    s
-}
-
 /// An app that has received every level and the whole curve.
 fn full_app() -> App {
     let mut app = app_in(std::path::Path::new("presets"));

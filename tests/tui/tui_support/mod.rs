@@ -119,3 +119,11 @@ pub fn render(app: &App, w: u16, h: u16) -> String {
     }
     s
 }
+
+/// [`render`] with each row's trailing blanks trimmed (the form the snapshots store).
+pub fn screen(app: &App, w: u16, h: u16) -> String {
+    render(app, w, h)
+        .lines()
+        .map(|l| format!("{}\n", l.trim_end()))
+        .collect()
+}
