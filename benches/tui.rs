@@ -282,18 +282,15 @@ fn main() {
         &[(full, "slab bonds: one sample's result at 1e-8", "≤ 3 s")],
     );
     // Near-isostatic network without angular stiffness: state 6, h0 = 0, c0 = 0.
-    let iso = |g: u64| {
-        let mut s = Scenario {
-            source: PackSource::State(6),
-            c0: 0.0,
-            ..Scenario::default()
-        };
-        if let cempack::network::Morphology::Bridging { alpha, h0_d } = &mut s.morphology {
-            *alpha = 0.2 + 0.002 * g as f64;
-            *h0_d = 0.0;
-        }
-        s
+    let mut iso = Scenario {
+        source: PackSource::State(6),
+        c0: 0.0,
+        ..Scenario::default()
     };
+    if let cempack::network::Morphology::Bridging { h0_d, .. } = &mut iso.morphology {
+        *h0_d = 0.0;
+    }
+    let iso = |g: u64| alpha_move(iso.clone(), g);
     rows_of(
         levels_of(n.min(10), iso, &[one, full]),
         &[

@@ -67,7 +67,7 @@ if [ $QUICK = 1 ]; then BENCH_FLAGS="--no-slab --no-sizes --replicate 1"; else B
 echo "benchmarks: cempack bench $BENCH_FLAGS --json" >&2
 # shellcheck disable=SC2086
 if "$BIN" bench $BENCH_FLAGS --json > "$RAW/cempack-bench.json" 2> "$RAW/cempack-bench.err"; then
-  echo "cempack bench $BENCH_FLAGS --json" > "$RAW/cempack-bench.cmd"
+  echo "cempack bench${BENCH_FLAGS:+ $BENCH_FLAGS} --json" > "$RAW/cempack-bench.cmd"
 else
   note "cempack bench failed: $(tail -1 "$RAW/cempack-bench.err")"; rm -f "$RAW/cempack-bench.json"
 fi
