@@ -111,17 +111,24 @@ pub fn pairs_within(
     network(pos.len(), cell, bonds)
 }
 
+/// FCC of touching spheres of radius 1 (m³·4 grains), each centre moved by up to
+/// ±`jitter`/2 per axis and wrapped into the cell; also the cell's side.
+fn jittered_fcc(m: usize, jitter: f64, rng: &mut ChaCha8Rng) -> (Vec<[f64; 3]>, f64) {
+    let a_lat = 2.0 * 2f64.sqrt();
+    let cell = m as f64 * a_lat;
+    let pos = fcc_positions(m, a_lat)
+        .into_iter()
+        .map(|p| p.map(|x| (x + jitter * (rng.random::<f64>() - 0.5)).rem_euclid(cell)))
+        .collect();
+    (pos, cell)
+}
+
 /// A disordered network: FCC (m³·4 grains, touching spheres of radius 1) jittered by
 /// `jitter` R, bonds within 2.3 R kept with probability `keep`, random stiffnesses around
 /// a bond of radius a = 0.2 with angular coefficient `c0`. Seeded.
 pub fn random_network(m: usize, jitter: f64, keep: f64, c0: f64, seed: u64) -> BondNetwork {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let a_lat = 2.0 * 2f64.sqrt();
-    let cell = m as f64 * a_lat;
-    let pos: Vec<[f64; 3]> = fcc_positions(m, a_lat)
-        .into_iter()
-        .map(|p| p.map(|x| (x + jitter * (rng.random::<f64>() - 0.5)).rem_euclid(cell)))
-        .collect();
+    let (pos, cell) = jittered_fcc(m, jitter, &mut rng);
     let mut net = pairs_within(&pos, cell, 2.3, |_, _, _| {
         if rng.random::<f64>() > keep {
             return None;
@@ -191,12 +198,7 @@ pub fn affine_tensor(net: &BondNetwork) -> [[f64; 6]; 6] {
 /// [`random_network`] with a cell-list neighbour search (for large m).
 pub fn random_network_fast(m: usize, jitter: f64, keep: f64, c0: f64, seed: u64) -> BondNetwork {
     let mut rng = ChaCha8Rng::seed_from_u64(seed);
-    let a_lat = 2.0 * 2f64.sqrt();
-    let cell = m as f64 * a_lat;
-    let pos: Vec<[f64; 3]> = fcc_positions(m, a_lat)
-        .into_iter()
-        .map(|p| p.map(|x| (x + jitter * (rng.random::<f64>() - 0.5)).rem_euclid(cell)))
-        .collect();
+    let (pos, cell) = jittered_fcc(m, jitter, &mut rng);
     let cutoff = 2.3;
     let mut bonds = Vec::new();
     for_pairs_within(&pos, cell, cutoff, |i, j, r| {
