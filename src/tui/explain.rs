@@ -18,11 +18,16 @@ pub fn quantity_lines(app: &App, q: &Quantity) -> Vec<(String, String)> {
     if let Some(b) = &app.baseline {
         let level = app.value_of(q).map_or(Level::Full, |(_, l, _)| l);
         let text = match (b.value(q, level), app.value_of(q)) {
-            (Some(bv), Some((v, _, _))) => format!(
+            (Some(bv), Some((v, _, fresh))) => format!(
                 "{}{} · Δ {}",
                 super::format::pm(bv.v, bv.std),
                 unit_suffix(q),
-                super::compare::delta(v.v, bv.v)
+                // A stale value is of an earlier scenario, not the one compared.
+                if fresh {
+                    super::compare::delta(v.v, bv.v)
+                } else {
+                    "… (waiting for this scenario's value)".into()
+                }
             ),
             (Some(bv), None) => format!("{}{}", super::format::sig(bv.v), unit_suffix(q)),
             (None, _) => "– (not computed for the pinned scenario)".into(),

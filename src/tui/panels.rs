@@ -127,7 +127,13 @@ impl<'a> Row<'a> {
         let text = match self.app.value_of(q) {
             Some((v, l, fresh)) => {
                 self.note(l, fresh);
-                let base = self.app.baseline.as_ref().and_then(|b| b.value(q, l));
+                // A stale value belongs to an earlier scenario: its Δ against the
+                // baseline would not be the difference the title names.
+                let base = match self.app.baseline.as_ref() {
+                    Some(b) if !fresh => Against::Pending(b.value(q, l)),
+                    Some(b) => b.value(q, l).map_or(Against::Missing, Against::Of),
+                    None => Against::Missing,
+                };
                 cell_text(v, base, detail)
             }
             None => "–".into(),
@@ -180,15 +186,35 @@ impl<'a> Row<'a> {
     }
 }
 
-/// The value text of one cell at `detail`: `1200±24 (1140) +5.3%`, `1200 +5.3%`, `+5.3%`.
-pub fn cell_text(v: Val, base: Option<Val>, detail: Detail) -> String {
+/// What a results cell is compared with.
+#[derive(Clone, Copy, Debug)]
+pub enum Against {
+    /// The pinned scenario's value at the same level.
+    Of(Val),
+    /// The pinned scenario has no value there.
+    Missing,
+    /// The shown value is stale (of an earlier scenario): its Δ waits for the new one;
+    /// the pinned value, if any, is still shown.
+    Pending(Option<Val>),
+}
+
+/// The value text of one cell at `detail`: `1200±24 (1140) +5.3%`, `1200 +5.3%`, `+5.3%`;
+/// `Δ –` without a baseline value, `Δ …` while the value shown is stale.
+pub fn cell_text(v: Val, base: Against, detail: Detail) -> String {
     let value = super::format::pm(v.v, v.std);
-    let d = base.map_or("Δ –".to_string(), |b| super::compare::delta(v.v, b.v));
+    let d = match base {
+        Against::Of(b) => super::compare::delta(v.v, b.v),
+        Against::Missing => "Δ –".to_string(),
+        Against::Pending(_) => "Δ …".to_string(),
+    };
     match detail {
         Detail::Plain => value,
         Detail::Full => format!(
             "{value} ({}) {d}",
-            base.map_or("–".to_string(), |b| sig(b.v))
+            match base {
+                Against::Of(b) | Against::Pending(Some(b)) => sig(b.v),
+                Against::Missing | Against::Pending(None) => "–".to_string(),
+            }
         ),
         Detail::Delta => format!("{} {d}", sig(v.v)),
         Detail::DeltaOnly => d,

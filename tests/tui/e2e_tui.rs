@@ -441,7 +441,8 @@ fn pin_change_and_see_the_differences() {
     s.wait_for("pinned: same scenario");
     s.keys(&["j", "j", "j", "j", "l", "l", "l", "l", "l"]); // h0/d 0.010 → 0.015
     s.wait_for("pinned: h0/d 0.015 vs 0.010");
-    // The coordination rises with the bonding range: z's Δ is positive.
+    // The coordination rises with the bonding range: once this scenario's z has come
+    // (a stale row shows `Δ …`), its Δ is positive.
     let scr = s.wait("z compared", |x| {
         x.lines()
             .any(|l| l.contains("(bonds)") && l.contains("z ") && l.contains("%"))

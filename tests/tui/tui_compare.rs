@@ -157,8 +157,9 @@ fn a_delta_never_mixes_generations() {
     inst.numbers.bulk_voigt_pa = Some(Val::one(4.0e9));
     deliver(&mut app, Reply::Level(Level::Instant, Box::new(inst)));
     let s = render(&app, 160, 48);
-    // 1320/1900 = 0.695 against the pinned 0.695; never 1320/4000 = 0.330 (−52.5 %).
-    assert!(s.contains("K/Kᵛ 0.695 (0.695) ±0.0%"), "{s}");
+    // The stale ratio 1320/1900 = 0.695 beside the pinned 0.695, its Δ waiting for
+    // this scenario's K; never 1320/4000 = 0.330 (−52.5 %).
+    assert!(s.contains("K/Kᵛ 0.695 (0.695) Δ …"), "{s}");
     assert!(!s.contains("0.330") && !s.contains("−52.5%"), "{s}");
     // Voigt K itself is the new instant value against the pinned one at that level.
     assert!(s.contains("Voigt K 4000 (1900) +111%"), "{s}");
