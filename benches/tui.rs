@@ -5,6 +5,8 @@
 //! - instant level after a slider move: submit → the worker's instant result (≤ 20 ms);
 //! - one-sample update after a slider move: submit → the one-sample result (p50 ≤ 40 ms,
 //!   N = 4000), with fit, table (≤ 1.3 × fit) and slab bonds (≤ 3 s);
+//! - sensitivity column complete after a slider move: levels, curve, then every slider's
+//!   two points (≤ 1.5 s);
 //! - a state switch between two shipped states → one-sample level (≤ 150 ms);
 //! - all 5 samples of a state → full level after a slider move (≤ 600 ms);
 //! - a near-isostatic network without angular stiffness (state 6, h0 0, c0 0, ≤ 500 ms);
@@ -88,6 +90,7 @@ fn levels_of(
             scenario: make(g),
             levels: levels.to_vec(),
             curve: vec![],
+            sensitivity: vec![],
         });
         loop {
             let m = rx
@@ -104,6 +107,60 @@ fn levels_of(
                 _ => {}
             }
         }
+    }
+    Ok(out)
+}
+
+/// The application's own path after a slider move: `update` on a fine α step builds the
+/// job (levels, the curve points it lacks, the sensitivity points), the worker runs it on
+/// the real engine and every reply goes back through `update`; the time from the
+/// submission until every slider's sensitivity is solved. The first job (which also solves
+/// the whole curve) is left out.
+fn sensitivity_after_stop(reps: usize) -> Result<Vec<f64>, String> {
+    use cempack::tui::action::{Action, Step};
+    let mut app = App::new(Scenario::default(), vec![], "presets".into());
+    app.selected = app
+        .controls()
+        .iter()
+        .position(|c| *c == Control::Alpha)
+        .unwrap();
+    let (tx, rx) = mpsc::channel::<Msg>();
+    let w = Worker::start(Box::new(EngineCompute::new()), tx, |m| m);
+    let mut effects = vec![resubmit(&mut app)];
+    let mut out = Vec::new();
+    for rep in 0..=reps {
+        let t = Instant::now();
+        for e in effects.drain(..) {
+            if let Effect::Solve(job) = e {
+                w.submit(*job);
+            }
+        }
+        let complete = |app: &App| {
+            app.sensitivity.as_ref().is_some_and(|s| {
+                let (done, n) = s.progress();
+                done == n
+            })
+        };
+        let mut took = None;
+        loop {
+            let m = rx
+                .recv_timeout(Duration::from_secs(120))
+                .map_err(|e| e.to_string())?;
+            let done = m.generation == app.generation && matches!(m.reply, Reply::Done);
+            update(&mut app, Action::Worker(m));
+            if took.is_none() && complete(&app) {
+                took = Some(t.elapsed().as_secs_f64() * 1e3);
+            }
+            if done {
+                break;
+            }
+        }
+        let took = took.ok_or("the sensitivities did not complete")?;
+        if rep > 0 {
+            out.push(took);
+        }
+        // Always up: no job repeats an earlier scenario.
+        effects = update(&mut app, Action::Adjust(Step::Fine(1)));
     }
     Ok(out)
 }
@@ -222,6 +279,14 @@ fn main() {
             (one, "one-sample update after a slider move", "p50 ≤ 40 ms"),
         ],
     );
+    match sensitivity_after_stop(if quick { 3 } else { 20 }) {
+        Ok(v) => row(
+            "sensitivity column complete after a slider move (levels, then 5 sliders × 2 points)",
+            v,
+            "≤ 1.5 s",
+        ),
+        Err(e) => println!("| sensitivity column | not available: {e} | | | ≤ 1.5 s |"),
+    }
     // A state switch between two shipped states (packs cached after the first visit).
     let state = |g: u64| {
         let s = Scenario {

@@ -51,7 +51,7 @@ pub fn values(x0: f64, pct: f64) -> Result<Vec<f64>> {
 }
 
 /// One central-difference estimate.
-#[derive(Clone, Debug, Serialize)]
+#[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct Slope {
     /// Relative step h, percent.
     pub step_pct: f64,
@@ -70,25 +70,48 @@ fn modulus(r: &Value, key: &str) -> Result<f64> {
         .ok_or_else(|| Error::Numerical(format!("sensitivity: {key} is missing or ≤ 0")))
 }
 
+/// One central-difference estimate from the moduli `lo` = (K, G) at `x_lo` and `hi` at
+/// `x_hi` (Pa, or any one unit): d ln y / d ln x ≈ (ln y(x_hi) − ln y(x_lo)) /
+/// (ln x_hi − ln x_lo). Moduli must be > 0 and finite.
+pub fn slope(step_pct: f64, x_lo: f64, x_hi: f64, lo: (f64, f64), hi: (f64, f64)) -> Result<Slope> {
+    let positive = |v: f64, what: &str| {
+        if v > 0.0 && v.is_finite() {
+            Ok(v)
+        } else {
+            Err(Error::Numerical(format!(
+                "sensitivity: {what} is {v}, not a positive modulus"
+            )))
+        }
+    };
+    let d = |a: f64, b: f64, what: &str| -> Result<f64> {
+        let (a, b) = (positive(a, what)?, positive(b, what)?);
+        Ok((b.ln() - a.ln()) / (x_hi.ln() - x_lo.ln()))
+    };
+    Ok(Slope {
+        step_pct,
+        x_lo,
+        x_hi,
+        dlnk_dlnx: d(lo.0, hi.0, "K")?,
+        dlng_dlnx: d(lo.1, hi.1, "G")?,
+    })
+}
+
 /// The slopes at steps h and h/2 from the reports of [`values`] (same order).
 pub fn slopes(pct: f64, xs: &[f64], reports: &[Value]) -> Result<Vec<Slope>> {
     if xs.len() != 4 || reports.len() != 4 {
         return Err(Error::Numerical("sensitivity needs four points".into()));
     }
+    let moduli =
+        |r: &Value| -> Result<(f64, f64)> { Ok((modulus(r, "bulk_pa")?, modulus(r, "shear_pa")?)) };
     let mut v = Vec::new();
     for (i, step) in [(0, pct), (2, pct / 2.0)] {
-        let (lo, hi) = (xs[i], xs[i + 1]);
-        let d = |key: &str| -> Result<f64> {
-            let (a, b) = (modulus(&reports[i], key)?, modulus(&reports[i + 1], key)?);
-            Ok((b.ln() - a.ln()) / (hi.ln() - lo.ln()))
-        };
-        v.push(Slope {
-            step_pct: step,
-            x_lo: lo,
-            x_hi: hi,
-            dlnk_dlnx: d("bulk_pa")?,
-            dlng_dlnx: d("shear_pa")?,
-        });
+        v.push(slope(
+            step,
+            xs[i],
+            xs[i + 1],
+            moduli(&reports[i])?,
+            moduli(&reports[i + 1])?,
+        )?);
     }
     Ok(v)
 }

@@ -23,15 +23,18 @@ pub enum Picture {
     Slice,
     /// Pressure under one bond (slab model).
     Pressure,
+    /// The sliders ranked by d ln K/d ln x and d ln G/d ln x (a tornado chart).
+    Sensitivity,
 }
 
 impl Picture {
-    pub const ALL: [Picture; 5] = [
+    pub const ALL: [Picture; 6] = [
         Picture::Curve,
         Picture::ZofH,
         Picture::Histogram,
         Picture::Slice,
         Picture::Pressure,
+        Picture::Sensitivity,
     ];
     /// Tab title.
     pub fn title(self) -> &'static str {
@@ -41,6 +44,7 @@ impl Picture {
             Picture::Histogram => "k_n hist",
             Picture::Slice => "slice",
             Picture::Pressure => "p(r) bond",
+            Picture::Sensitivity => "sensitivity",
         }
     }
 }
@@ -184,6 +188,9 @@ pub struct App {
     pub full_picture: bool,
     /// Where `x` makes its `cempack-export-<n>` folders.
     pub export_dir: PathBuf,
+    /// d ln K/d ln x, d ln G/d ln x of each slider at the current point, filled once the
+    /// user stops moving.
+    pub sensitivity: Option<super::sensitivity::Sensitivity>,
 }
 
 impl App {
@@ -225,6 +232,7 @@ impl App {
             curve_y: super::charts::CurveY::Moduli,
             full_picture: false,
             export_dir: PathBuf::from("."),
+            sensitivity: None,
         }
     }
 

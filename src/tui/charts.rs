@@ -40,6 +40,7 @@ pub fn pictures(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         Picture::Histogram => histogram(app, frame, head, body, th),
         Picture::Slice => slice::draw(app, frame, head, body, th),
         Picture::Pressure => pressure(app, frame, head, body, th),
+        Picture::Sensitivity => super::tornado::draw(app, frame, head, body, th),
     }
 }
 

@@ -109,6 +109,7 @@ fn picture_data(app: &App) -> (Vec<(String, String)>, Option<Figure>) {
         },
         Picture::Histogram => histogram(app, &title),
         Picture::Slice => (slice(app), None),
+        Picture::Sensitivity => (sensitivity(app), None),
         Picture::Pressure => match app.picture_data(|p| p.pressure.as_ref()) {
             Some((pts, _, _)) => (
                 vec![(
@@ -245,6 +246,35 @@ fn slice(app: &App) -> Vec<(String, String)> {
             ),
         ),
     ]
+}
+
+/// The solved sensitivities: one row per slider (the catalogue id of its parameter, the
+/// two values in the catalogue's unit, the slopes), as `cempack sweep --sensitivity`
+/// computes them.
+fn sensitivity(app: &App) -> Vec<(String, String)> {
+    let Some(s) = &app.sensitivity else {
+        return vec![];
+    };
+    let mut rows = Vec::new();
+    for e in &s.entries {
+        if let super::sensitivity::State::Done(sl) = e.state() {
+            let id = e.control.catalogue_id();
+            rows.push(format!(
+                "{id},{:e},{:e},{:e},{:e}",
+                sl.x_lo, sl.x_hi, sl.dlnk_dlnx, sl.dlng_dlnx
+            ));
+        }
+    }
+    if rows.is_empty() {
+        return vec![];
+    }
+    let mut text =
+        String::from("param,x_lo [param unit],x_hi [param unit],dlnK_dlnx [1],dlnG_dlnx [1]\n");
+    for r in rows {
+        text.push_str(&r);
+        text.push('\n');
+    }
+    vec![("sensitivity.csv".into(), text)]
 }
 
 /// The report as one CSV row: every scalar of the JSON (nested objects joined with `.`,

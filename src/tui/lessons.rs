@@ -106,6 +106,7 @@ pub enum Pic {
     Histogram,
     Slice,
     Pressure,
+    Sensitivity,
 }
 
 impl Pic {
@@ -118,6 +119,7 @@ impl Pic {
             Pic::Histogram => P::Histogram,
             Pic::Slice => P::Slice,
             Pic::Pressure => P::Pressure,
+            Pic::Sensitivity => P::Sensitivity,
         }
     }
 }

@@ -13,8 +13,8 @@ use super::controls::Control;
 use super::view::TOP_ROWS;
 use crossterm::event::{MouseButton, MouseEvent, MouseEventKind};
 
-/// Columns before a slider's bar: marker (2), label (8), value (10).
-pub const BAR_X: u16 = 20;
+/// Columns before a slider's bar ([`super::panels::BAR_X`]).
+pub const BAR_X: u16 = super::panels::BAR_X as u16;
 
 /// Width of the controls panel for a terminal `width` columns wide (as the view lays it).
 pub fn controls_width(width: u16) -> u16 {
@@ -83,7 +83,10 @@ pub fn action_for(app: &App, ev: &MouseEvent) -> Option<Action> {
             let on_row = rows.iter().any(|(c, r)| *c == sel && *r == y);
             // A drag keeps setting the selected slider while it stays on its row.
             if on_row {
-                bar_fraction(sel, x.max(BAR_X), left).map(Action::SetFraction)
+                // Past either end of the bar the knob stays at that end.
+                let bar_w = super::panels::bar_width(left as usize) as u16;
+                let x = x.clamp(BAR_X, BAR_X + bar_w.saturating_sub(1));
+                bar_fraction(sel, x, left).map(Action::SetFraction)
             } else {
                 None
             }
@@ -96,7 +99,7 @@ pub fn action_for(app: &App, ev: &MouseEvent) -> Option<Action> {
 /// choice.
 fn bar_fraction(c: Control, x: u16, left: u16) -> Option<f64> {
     c.range()?;
-    let bar_w = left.saturating_sub(BAR_X);
+    let bar_w = super::panels::bar_width(left as usize) as u16;
     if bar_w < 2 || x < BAR_X || x >= BAR_X + bar_w {
         return None;
     }

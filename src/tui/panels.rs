@@ -12,10 +12,26 @@ use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Borders, Paragraph};
 
-/// Draw the controls: label, value, and a slider bar for the sliders.
+/// Columns before a slider's bar: marker (2), label (8), value (10).
+pub const BAR_X: usize = 20;
+
+/// Columns of the sensitivity column beside the bars in a controls panel `panel_w` wide:
+/// d ln K/d ln x alone (6), or with d ln G/d ln x (12) from 46 columns.
+pub fn sensitivity_width(panel_w: usize) -> usize {
+    if panel_w >= 46 { 12 } else { 6 }
+}
+
+/// Cells of a slider's bar in a controls panel `panel_w` wide.
+pub fn bar_width(panel_w: usize) -> usize {
+    panel_w.saturating_sub(BAR_X + sensitivity_width(panel_w))
+}
+
+/// Draw the controls: label, value, a slider bar for the sliders and, beside it, the
+/// slider's sensitivity d ln K/d ln x (and d ln G/d ln x when there is room).
 pub fn controls(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     let inner_w = area.width as usize;
-    let bar_w = inner_w.saturating_sub(2 + 8 + 10);
+    let bar_w = bar_width(inner_w);
+    let sens_w = sensitivity_width(inner_w);
     let mut lines = Vec::new();
     let sel = app.selected_control();
     for c in app.controls() {
@@ -52,9 +68,40 @@ pub fn controls(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
                 s.style = th.selected();
             }
         }
+        if c.range().is_some() {
+            spans.push(sensitivity_cell(app, c, sens_w, th));
+        }
         lines.push(Line::from(spans));
     }
-    frame.render_widget(Paragraph::new(lines).block(panel_block(" controls ")), area);
+    // Right-aligned over the column: `dlnK  dlnG` sits over `+0.90 +1.10`.
+    let head = if sens_w >= 12 {
+        " per dlnx:  dlnK  dlnG"
+    } else {
+        " dlnK/dlnx"
+    };
+    let block = panel_block(" controls ").title_top(Line::from(head).right_aligned());
+    frame.render_widget(Paragraph::new(lines).block(block), area);
+}
+
+/// The sensitivity of slider `c`, right-aligned in `w` columns: the slope(s), dimmed while
+/// they are the previous scenario's, `…` while being solved, `–` where there is none.
+fn sensitivity_cell<'a>(app: &App, c: Control, w: usize, th: Theme) -> Span<'a> {
+    use super::sensitivity::{State, short};
+    let entry = app.sensitivity.as_ref().and_then(|s| s.entry(c));
+    let (text, style) = match entry.map(|e| e.state()) {
+        Some(State::Done(s)) => (pair(&s, w), ratatui::style::Style::new()),
+        Some(State::Pending(Some(s))) => (pair(&s, w), th.dim()),
+        Some(State::Pending(None)) => ("…".to_string(), th.dim()),
+        Some(State::Failed(_)) | None => ("–".to_string(), th.dim()),
+    };
+    fn pair(s: &crate::sweep::sensitivity::Slope, w: usize) -> String {
+        if w >= 12 {
+            format!("{} {}", short(s.dlnk_dlnx), short(s.dlng_dlnx))
+        } else {
+            short(s.dlnk_dlnx)
+        }
+    }
+    Span::styled(format!("{text:>w$}"), style)
 }
 
 /// The panels' frame: a title rule on top, no sides (the picture keeps the height).

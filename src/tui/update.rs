@@ -157,11 +157,19 @@ pub fn resubmit(app: &mut App) -> Effect {
     app.failures.clear();
     app.refining = true;
     let curve = refresh_curve(app);
+    let (plan, sensitivity) = super::sensitivity::Sensitivity::plan(
+        &app.scenario,
+        &app.controls(),
+        app.generation,
+        app.sensitivity.as_ref(),
+    );
+    app.sensitivity = Some(plan);
     Effect::Solve(Box::new(Job {
         generation: app.generation,
         scenario: app.scenario.clone(),
         levels: Level::ALL.to_vec(),
         curve,
+        sensitivity,
     }))
 }
 
@@ -503,6 +511,13 @@ fn on_reply(app: &mut App, generation: u64, reply: Reply) {
             }
         }
         _ if generation != app.generation => {} // stale: a newer job superseded it
+        Reply::SensitivityPoint(i, r) => {
+            if let Some(sens) = &mut app.sensitivity
+                && sens.generation == generation
+            {
+                sens.on_point(i, r);
+            }
+        }
         Reply::Started(stage) => {
             app.running = Some(Running {
                 stage,

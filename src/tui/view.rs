@@ -216,6 +216,7 @@ pub fn progress(app: &App) -> String {
             l.tag()
         ),
         Stage::Curve(i, n) => format!("curve point {}/{n}", i + 1),
+        Stage::Sensitivity(i, n) => format!("sensitivity point {}/{n}", i + 1),
     };
     if secs >= 1 {
         format!("{stage}, {secs} s")
@@ -252,6 +253,9 @@ fn footer_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
 /// the paper's reference, unit, allowed range, validity) and its current value.
 pub fn explain_lines(app: &App, control: super::controls::Control) -> Vec<(String, String)> {
     let mut rows = vec![("value".to_string(), control.display(&app.scenario))];
+    if let Some(t) = super::sensitivity::explain(app.sensitivity.as_ref(), control) {
+        rows.push(("slope".to_string(), t));
+    }
     let Some(e) = crate::catalogue::entry(control.catalogue_id()) else {
         return rows;
     };

@@ -4,8 +4,8 @@
 //! - [`Worker::submit`] overwrites the queued job (latest wins) and raises the cancel flag
 //!   of a running one, which the engine checks between solver iterations.
 //! - Each job runs the refinement [`Level`]s in order, then the curve points along the
-//!   active slider, and sends one [`Msg`] per result, tagged with the job's generation so
-//!   that the app drops stale ones.
+//!   active slider, then the sensitivity points, and sends one [`Msg`] per result,
+//!   tagged with the job's generation so that the app drops stale ones.
 //! - A panic inside the engine is caught and sent as [`Reply::Failed`]; the thread lives on.
 
 use super::compute::{Compute, Level, Outcome};
@@ -30,6 +30,9 @@ pub struct Job {
     /// Curve points still to solve along the active slider: (index of the point in the
     /// app's curve, scenario), solved at [`Level::OneSample`] after the main levels.
     pub curve: Vec<(usize, Scenario)>,
+    /// Sensitivity points still to solve: (index in the app's sensitivities, scenario of
+    /// one sample), solved at [`Level::Full`] (the scenario's tolerance) after the curve.
+    pub sensitivity: Vec<(usize, Scenario)>,
 }
 
 /// A stage of a job, reported when it starts (the progress line).
@@ -38,6 +41,8 @@ pub enum Stage {
     Level(Level),
     /// Curve point `i` (0-based) of `n` still to solve in this job.
     Curve(usize, usize),
+    /// Sensitivity point `i` (0-based) of `n` still to solve in this job.
+    Sensitivity(usize, usize),
 }
 
 /// What the worker reports.
@@ -49,6 +54,9 @@ pub enum Reply {
     Level(Level, Box<Outcome>),
     /// One point of the curve: its index (as in `Job::curve`) and its outcome.
     CurvePoint(usize, Box<Outcome>),
+    /// One sensitivity point: its index (as in `Job::sensitivity`) and (K, G) in Pa, or
+    /// why it has none (one line).
+    SensitivityPoint(usize, Result<(f64, f64), String>),
     /// A level failed (error or panic); `message` is one line.
     Failed(Level, String),
     /// The job finished (all levels and curve points ran or failed).
@@ -217,6 +225,30 @@ fn run_job(
         if let Ok(out) = guarded(engine, sc, Level::OneSample, cancel)
             && !send(msg(Reply::CurvePoint(*i, Box::new(out))))
         {
+            return false;
+        }
+    }
+    for (k, (i, sc)) in job.sensitivity.iter().enumerate() {
+        if cancel.load(Ordering::Relaxed) {
+            break;
+        }
+        if !send(msg(Reply::Started(Stage::Sensitivity(
+            k,
+            job.sensitivity.len(),
+        )))) {
+            return false;
+        }
+        let r = guarded(engine, sc, Level::Full, cancel).and_then(|o| {
+            match (o.numbers.bulk_pa, o.numbers.shear_pa) {
+                (Some(k), Some(g)) => Ok((k.v, g.v)),
+                _ => Err("the engine gave no K, G".to_string()),
+            }
+        });
+        // A cancelled point is no result: the job is superseded.
+        if cancel.load(Ordering::Relaxed) {
+            break;
+        }
+        if !send(msg(Reply::SensitivityPoint(*i, r))) {
             return false;
         }
     }

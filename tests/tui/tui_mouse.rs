@@ -63,7 +63,7 @@ fn a_click_selects_the_control_under_it() {
 fn click_and_drag_on_a_bar_set_the_slider() {
     let mut app = app80();
     let y = row_of(&app, Control::C0);
-    let bar_w = controls_width(80) - BAR_X;
+    let bar_w = cempack::tui::panels::bar_width(controls_width(80).into()) as u16;
     // The bar's last cell is the top of the range (c0 = 2).
     let e = mouse(&mut app, LEFT, BAR_X + bar_w - 1, y);
     assert_eq!(app.selected_control(), Control::C0);
@@ -113,7 +113,7 @@ fn a_click_on_a_tab_shows_that_picture() {
         mouse(&mut app, LEFT, (x0 + x1) / 2, 13);
         assert_eq!(app.picture, p);
     }
-    assert_eq!(app.picture, Picture::Pressure);
+    assert_eq!(app.picture, Picture::Sensitivity);
 }
 
 #[test]

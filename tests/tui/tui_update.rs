@@ -302,7 +302,7 @@ fn help_overlay_swallows_keys_until_closed() {
     assert_eq!(app.picture, Picture::ZofH);
     press(&mut app, KeyCode::BackTab);
     press(&mut app, KeyCode::BackTab);
-    assert_eq!(app.picture, Picture::Pressure);
+    assert_eq!(app.picture, Picture::Sensitivity);
     press(&mut app, KeyCode::Char('q'));
     assert!(app.quit);
 }

@@ -30,6 +30,7 @@ fn full_app() -> App {
         o.numbers.shear_pa = Some(cempack::tui::compute::Val::one((0.2 + 1.5 * f) * 1e9));
         deliver(&mut app, Reply::CurvePoint(i, Box::new(o)));
     }
+    fill_sensitivity(&mut app);
     deliver(&mut app, Reply::Done);
     app
 }

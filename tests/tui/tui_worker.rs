@@ -53,6 +53,7 @@ fn job(generation: u64, c0: f64) -> Job {
         },
         levels: Level::ALL.to_vec(),
         curve: vec![],
+        sensitivity: vec![],
     }
 }
 
@@ -207,5 +208,51 @@ fn curve_points_follow_the_levels_and_stop_when_superseded() {
     assert!(
         seen[3..].iter().all(|(_, l)| *l == Level::OneSample),
         "curve at one-sample level"
+    );
+}
+
+#[test]
+fn sensitivity_points_come_last_at_the_full_level_with_k_and_g() {
+    let (w, rx, seen, _) = start(1);
+    let mut j = job(1, 1.0);
+    let point = |c0: f64| Scenario {
+        c0,
+        ..Scenario::default()
+    };
+    j.curve = vec![(0, point(0.5))];
+    j.sensitivity = vec![(0, point(0.95)), (1, point(1.05))];
+    w.submit(j);
+    let msgs = until_done(&rx, 1);
+    let order: Vec<&str> = msgs
+        .iter()
+        .filter_map(|m| match &m.reply {
+            Reply::Level(..) => Some("level"),
+            Reply::CurvePoint(..) => Some("curve"),
+            Reply::SensitivityPoint(..) => Some("sensitivity"),
+            _ => None,
+        })
+        .collect();
+    assert_eq!(
+        order,
+        [
+            "level",
+            "level",
+            "level",
+            "curve",
+            "sensitivity",
+            "sensitivity"
+        ]
+    );
+    let o = tui_support::outcome(Level::Full);
+    let kg = (o.numbers.bulk_pa.unwrap().v, o.numbers.shear_pa.unwrap().v);
+    for m in &msgs {
+        if let Reply::SensitivityPoint(_, r) = &m.reply {
+            assert_eq!(r, &Ok(kg));
+        }
+    }
+    let seen = seen.lock().unwrap();
+    assert_eq!(
+        seen[seen.len() - 2..],
+        [(0.95, Level::Full), (1.05, Level::Full)]
     );
 }

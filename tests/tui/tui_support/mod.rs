@@ -127,3 +127,27 @@ pub fn screen(app: &App, w: u16, h: u16) -> String {
         .map(|l| format!("{}\n", l.trim_end()))
         .collect()
 }
+
+/// Synthetic slopes (d ln K, d ln G) of the sliders, in panel order of the default
+/// bridging scenario: a/R, h0/d, G_c, ν_c, c0.
+pub const SLOPES: [(f64, f64); 5] = [
+    (0.9, 1.1),
+    (0.12, 0.2),
+    (0.35, 0.45),
+    (-0.05, 0.1),
+    (0.6, 0.8),
+];
+
+/// Deliver every sensitivity point of the current job with moduli K = 1.2 GPa · x^sK,
+/// G = 0.75 GPa · x^sG, so that each slider's slopes are [`SLOPES`].
+pub fn fill_sensitivity(app: &mut App) {
+    let entries = app.sensitivity.as_ref().expect("planned").entries.clone();
+    for (i, e) in entries.iter().enumerate() {
+        let (sk, sg) = SLOPES[i % SLOPES.len()];
+        for side in 0..2 {
+            let x = e.xs[side];
+            let kg = (1.2e9 * x.powf(sk), 0.75e9 * x.powf(sg));
+            deliver(app, Reply::SensitivityPoint(2 * i + side, Ok(kg)));
+        }
+    }
+}
