@@ -1,7 +1,7 @@
-//! Pin and compare: `p` keeps the current scenario's results (and its curve) as the
-//! baseline, `P` forgets it. The results panel then shows each value beside the baseline's
-//! and their difference Δ %, the pictures overlay the baseline's curves and the title says
-//! what differs ("state 4 vs state 1", "slab vs fit", "a/R 0.35 vs 0.20").
+//! Pin and compare: `p` keeps the current scenario's results (its curve and its
+//! sensitivities) as the baseline, `P` forgets it. The results panel then shows each value
+//! beside the baseline's and their difference Δ %, the pictures overlay the baseline's
+//! curves (the sensitivity picture its slopes) and the title says what differs ("state 4 vs state 1", "slab vs fit", "a/R 0.35 vs 0.20").
 //!
 //! Both sides of a Δ come from one generation each: the current value from one outcome
 //! (as every number on screen), the baseline's from the outcomes of the pinned generation
@@ -24,6 +24,9 @@ pub struct Baseline {
     pub results: [Option<Box<Outcome>>; 3],
     /// The curve as it was (points still arriving for it are added).
     pub curve: Option<Curve>,
+    /// The sliders' sensitivities of the pinned generation (points still arriving for it
+    /// are added).
+    pub sensitivity: Option<super::sensitivity::Sensitivity>,
 }
 
 impl Baseline {
@@ -43,6 +46,10 @@ impl Baseline {
             generation: app.generation,
             results,
             curve: app.curve.clone(),
+            sensitivity: app
+                .sensitivity
+                .clone()
+                .filter(|s| s.generation == app.generation),
         }
     }
 
@@ -52,6 +59,11 @@ impl Baseline {
         match reply {
             Reply::Level(l, out) if generation == self.generation => {
                 self.results[*l as usize] = Some(out.clone());
+            }
+            Reply::SensitivityPoint(i, r) if generation == self.generation => {
+                if let Some(s) = &mut self.sensitivity {
+                    s.on_point(*i, r.clone());
+                }
             }
             Reply::CurvePoint(i, out) => {
                 if let (Some(b), Some(c)) = (&mut self.curve, current)

@@ -35,6 +35,9 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
     if done < n {
         caption.push_str(&format!(" · {done}/{n}"));
     }
+    if app.baseline.is_some() {
+        caption.push_str(" · (pinned)");
+    }
     header(frame, head, th, caption, None);
     let rows = ranked(&s.entries);
     let w = body.width as usize;
@@ -44,9 +47,18 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         .flat_map(|sl| [sl.dlnk_dlnx.abs(), sl.dlng_dlnx.abs()])
         .filter(|v| v.is_finite())
         .fold(0.0_f64, f64::max);
+    let pinned = app.baseline.as_ref().and_then(|b| b.sensitivity.as_ref());
     let lines: Vec<Line> = rows
         .iter()
-        .map(|(e, slope, fresh)| row(e, slope.as_ref(), *fresh, scale, w, th))
+        .map(|(e, slope, fresh)| {
+            let base = pinned
+                .and_then(|p| p.entry(e.control))
+                .and_then(|b| match b.state() {
+                    State::Done(s) => Some(s),
+                    _ => None,
+                });
+            row(e, (slope.as_ref(), *fresh), base.as_ref(), scale, w, th)
+        })
         .collect();
     frame.render_widget(Paragraph::new(lines), body);
 }
@@ -72,11 +84,12 @@ fn ranked(entries: &[Entry]) -> Vec<(&Entry, Option<Slope>, bool)> {
     v
 }
 
-/// One row: label, bars, numbers (or why there are none).
+/// One row: label, bars, numbers (or why there are none), and the pinned baseline's
+/// numbers in brackets.
 fn row<'a>(
     e: &Entry,
-    slope: Option<&Slope>,
-    fresh: bool,
+    (slope, fresh): (Option<&Slope>, bool),
+    pinned: Option<&Slope>,
     scale: f64,
     width: usize,
     th: Theme,
@@ -94,7 +107,14 @@ fn row<'a>(
         ]);
     };
     let (k, g) = (sl.dlnk_dlnx, sl.dlng_dlnx);
-    let numbers = format!("  K {} G {}", sens::short(k), sens::short(g));
+    let mut numbers = format!("  K {} G {}", sens::short(k), sens::short(g));
+    if let Some(b) = pinned {
+        numbers.push_str(&format!(
+            " ({} {})",
+            sens::short(b.dlnk_dlnx),
+            sens::short(b.dlng_dlnx)
+        ));
+    }
     let bar_w = width.saturating_sub(LABEL_W + numbers.chars().count());
     let mut spans = vec![label];
     spans.extend(bars(k, g, scale, bar_w, th));

@@ -258,3 +258,25 @@ fn every_picture_with_a_baseline_at_80x24_and_160x48() {
         insta::assert_snapshot!(format!("pinned_160x48_{}", name(p)), render(&app, 160, 48));
     }
 }
+
+#[test]
+fn the_sensitivity_picture_shows_the_pinned_slopes() {
+    let mut app = app_in(std::path::Path::new("presets"));
+    resubmit(&mut app);
+    fill(&mut app, 1.0);
+    fill_sensitivity(&mut app);
+    press(&mut app, KeyCode::Char('p'));
+    let pinned = app.generation;
+    select(&mut app, Control::C0);
+    press(&mut app, KeyCode::Right);
+    // The pinned slopes stay with the baseline; the current ones are being solved.
+    let b = app.baseline.as_ref().unwrap().sensitivity.as_ref().unwrap();
+    assert_eq!((b.generation, b.progress()), (pinned, (5, 5)));
+    app.picture = Picture::Sensitivity;
+    let s = render(&app, 80, 24);
+    assert!(s.contains("(pinned)") && s.contains("0/5"), "{s}");
+    fill_sensitivity(&mut app);
+    let s = render(&app, 80, 24);
+    let row = s.lines().find(|l| l.starts_with("a/R ")).unwrap();
+    assert!(row.ends_with("K +0.90 G +1.10 (+0.90 +1.10)"), "{row}");
+}
