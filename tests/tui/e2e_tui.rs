@@ -453,3 +453,38 @@ fn pin_change_and_see_the_differences() {
     s.wait("baseline cleared", |x| !x.contains("pinned:"));
     s.quit_and_check_restored(&["q"], 0);
 }
+
+/// The sensitivity column fills in once the levels are solved (a signed slope beside
+/// a/R in the controls panel, the first 33 columns at 80×24), and the sensitivity
+/// picture ranks the sliders with their K and G slopes.
+#[test]
+fn the_sensitivity_column_fills_in_and_the_picture_ranks_the_sliders() {
+    let d = tempfile::tempdir().unwrap();
+    let Some(s) = Session::start("sensitivity", d.path(), 80, 24, "NO_COLOR=1", "") else {
+        return;
+    };
+    // The last word of the controls panel's a/R row, once the screen has one.
+    let slope = |x: &str| -> Option<String> {
+        let row = x.lines().find(|l| l.contains(" a/R "))?;
+        let panel: String = row.chars().take(33).collect();
+        panel.trim_end().rsplit(' ').next().map(str::to_string)
+    };
+    let scr = s.wait("a/R slope", |x| {
+        slope(x).is_some_and(|w| w.starts_with('+') && w.parse::<f64>().is_ok())
+    });
+    // The moduli rise with the bond radius: d ln K/d ln α > 0 (checked above), and the
+    // column's header names the quantity.
+    assert!(scr.contains("dlnK/dlnx"), "{scr}");
+    for _ in 0..5 {
+        s.keys(&["Tab"]);
+    }
+    let scr = s.wait_for("d lnK (▀) and d lnG (▄) per d ln x");
+    s.wait("every slider ranked", |x| {
+        x.lines()
+            .filter(|l| l.contains("  K ") && l.contains(" G "))
+            .count()
+            >= 4
+    });
+    let _ = scr;
+    s.quit_and_check_restored(&["q"], 0);
+}
