@@ -20,11 +20,13 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 ///   cempack sweep --param a --values 0.1,0.2 --emit-jobs > jobs.txt   (one job per line)
 ///   cempack sweep --jobs jobs.txt --out part1.csv ;  cempack sweep --merge part*.csv
 ///   cempack sweep --param gc --sensitivity 5       (d ln K / d ln G_c at the default)
+///   cempack sweep --param all --sensitivity 5      (every continuous parameter, ranked)
 #[derive(Debug, Args)]
 #[command(group(ArgGroup::new("what").args(["values", "range", "sensitivity"]).requires("param")))]
 #[command(group(ArgGroup::new("mode").args(["param", "jobs", "merge"]).required(true)))]
 pub struct SweepArgs {
-    /// Parameter to sweep: a, h0, delta, gc, nuc, c0 or state.
+    /// Parameter to sweep: a, h0, delta, gc, nuc, c0 or state; with --sensitivity also
+    /// `all` (every continuous parameter of the scenario, ranked).
     #[arg(long)]
     pub param: Option<String>,
     /// Comma-separated values, e.g. 0.1,0.2,0.4.
@@ -77,13 +79,16 @@ pub fn run(a: SweepArgs) -> Result<()> {
     let jobs = match &a.jobs {
         Some(path) => read_jobs(path)?,
         None => {
-            let param = Param::parse(a.param.as_deref().unwrap_or(""))?;
             let mut base = super::args::scenario_of(&a.scenario, &a.compute)?;
             if a.one_sample {
                 base.samples = Samples::One(0);
             } else if a.scenario.sample.is_none() && a.scenario.samples.is_none() {
                 base.samples = Samples::All;
             }
+            if let (Some(pct), Some("all")) = (a.sensitivity, a.param.as_deref()) {
+                return run_sensitivity_all(&base, pct, &a);
+            }
+            let param = Param::parse(a.param.as_deref().unwrap_or(""))?;
             if let Some(pct) = a.sensitivity {
                 return run_sensitivity(&base, param, pct, &a);
             }
@@ -166,6 +171,74 @@ fn run_sensitivity(base: &Scenario, param: Param, pct: f64, a: &SweepArgs) -> Re
         .write_all(text.as_bytes())
         .map_err(|e| Error::io("<stdout>", e))?;
     eprintln!("sweep: 4 points in {:.1} s", t0.elapsed().as_secs_f64());
+    Ok(())
+}
+
+/// `--param all --sensitivity`: the four points of every continuous parameter in one
+/// parallel run, the parameters ranked on stdout (JSON lines: one slope per line with its
+/// `param`).
+fn run_sensitivity_all(base: &Scenario, pct: f64, a: &SweepArgs) -> Result<()> {
+    use crate::sweep::sensitivity as sens;
+    let t0 = std::time::Instant::now();
+    let mut planned = Vec::new();
+    let mut jobs = Vec::new();
+    for param in sens::params_of(base) {
+        let plan = sens::base_value(param, base).and_then(|x0| {
+            let xs = sens::values(x0, pct)?;
+            Ok((x0, xs.clone(), sweep::jobs(base, param, &xs)?))
+        });
+        match plan {
+            Ok((x0, xs, js)) => {
+                planned.push((param, Ok((x0, xs, jobs.len()))));
+                jobs.extend(js);
+            }
+            Err(e) => planned.push((param, Err(e.to_string()))),
+        }
+    }
+    let results = run_with_progress(&jobs);
+    let mut ranked: Vec<sens::Ranked> = Vec::new();
+    for (param, plan) in planned {
+        let r = plan.and_then(|(x0, xs, at)| {
+            let reports: Vec<serde_json::Value> = results[at..at + 4]
+                .iter()
+                .map(|r| r.as_ref().map_err(|e| e.to_string()).cloned())
+                .collect::<std::result::Result<_, _>>()?;
+            let sl = sens::slopes(pct, &xs, &reports).map_err(|e| e.to_string())?;
+            Ok((x0, sl))
+        });
+        ranked.push((param, r));
+    }
+    let text = if a.jsonl {
+        let mut s = String::new();
+        for (param, r) in &ranked {
+            let line = match r {
+                Ok((x0, sl)) => sl
+                    .iter()
+                    .map(|sl| {
+                        let mut v = serde_json::to_value(sl).unwrap_or_default();
+                        v["param"] = param.name().into();
+                        v["x0"] = (*x0).into();
+                        v.to_string()
+                    })
+                    .collect::<Vec<_>>()
+                    .join("\n"),
+                Err(e) => serde_json::json!({"param": param.name(), "error": e}).to_string(),
+            };
+            s.push_str(&line);
+            s.push('\n');
+        }
+        s
+    } else {
+        sens::ranking_table(pct, &ranked)
+    };
+    std::io::stdout()
+        .write_all(text.as_bytes())
+        .map_err(|e| Error::io("<stdout>", e))?;
+    eprintln!(
+        "sweep: {} points in {:.1} s",
+        jobs.len(),
+        t0.elapsed().as_secs_f64()
+    );
     Ok(())
 }
 

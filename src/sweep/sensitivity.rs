@@ -116,6 +116,55 @@ pub fn slopes(pct: f64, xs: &[f64], reports: &[Value]) -> Result<Vec<Slope>> {
     Ok(v)
 }
 
+/// The continuous parameters of `s` (the sliders of the application): α and h0 for a
+/// bridging scenario or Δ for a coating one, then G_c, ν_c and c0.
+pub fn params_of(s: &Scenario) -> Vec<Param> {
+    let mut v = match s.morphology {
+        Morphology::Bridging { .. } => vec![Param::A, Param::H0],
+        Morphology::Coating { .. } => vec![Param::Delta],
+    };
+    v.extend([Param::Gc, Param::Nuc, Param::C0]);
+    v
+}
+
+/// One parameter's line of the ranking: its base value and slopes at h and h/2, or why
+/// it has none.
+pub type Ranked = (Param, std::result::Result<(f64, Vec<Slope>), String>);
+
+/// A plain-text table ranking the parameters by the larger of |d ln K/d ln x| and
+/// |d ln G/d ln x| at step h (those without a slope last, with the reason).
+pub fn ranking_table(pct: f64, rows: &[Ranked]) -> String {
+    let size = |r: &Ranked| match &r.1 {
+        Ok((_, sl)) => sl.first().map_or(-1.0, |s| {
+            let m = s.dlnk_dlnx.abs().max(s.dlng_dlnx.abs());
+            if m.is_finite() { m } else { -1.0 }
+        }),
+        Err(_) => -1.0,
+    };
+    let mut order: Vec<&Ranked> = rows.iter().collect();
+    order.sort_by(|a, b| size(b).total_cmp(&size(a)));
+    let mut s = format!(
+        "sensitivities ranked: central differences d ln y / d ln x at ±{pct}% (±{}% in brackets)\n",
+        pct / 2.0
+    );
+    s.push_str("param  x0            dlnK/dlnx          dlnG/dlnx\n");
+    let pair = |a: f64, b: f64| format!("{a:.4} ({b:.4})");
+    for (param, r) in order {
+        match r {
+            Ok((x0, sl)) if sl.len() == 2 => s.push_str(&format!(
+                "{:<6} {:<13.6e} {:<18} {}\n",
+                param.name(),
+                x0,
+                pair(sl[0].dlnk_dlnx, sl[1].dlnk_dlnx),
+                pair(sl[0].dlng_dlnx, sl[1].dlng_dlnx)
+            )),
+            Ok(_) => {}
+            Err(e) => s.push_str(&format!("{:<6} –  {e}\n", param.name())),
+        }
+    }
+    s
+}
+
 /// A plain-text table of `slopes` for `param` at `x0`.
 pub fn table(param: Param, x0: f64, slopes: &[Slope]) -> String {
     let mut s = format!(

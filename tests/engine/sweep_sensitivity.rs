@@ -75,3 +75,45 @@ fn unusable_parameters_exit_2_with_one_line() {
         assert_eq!(err.trim().lines().count(), 1, "{args:?}: {err}");
     }
 }
+
+/// `cempack sweep ARGS --jsonl` (default scenario with c0 = 0): one JSON value per line.
+fn jsonl(args: &[&str]) -> Vec<serde_json::Value> {
+    let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
+        .arg("sweep")
+        .args(args)
+        .args(["--c0", "0", "--jsonl"])
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    String::from_utf8(o.stdout)
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect()
+}
+
+#[test]
+fn all_parameters_are_ranked_with_the_single_parameter_numbers_and_reasons() {
+    let all = jsonl(&["--param", "all", "--sensitivity", "5"]);
+    // Bridging: a, h0, gc, nuc with two steps each; c0 = 0 has no log slope, and says why.
+    let names: Vec<&str> = all.iter().filter_map(|v| v["param"].as_str()).collect();
+    assert_eq!(
+        names,
+        ["a", "a", "h0", "h0", "gc", "gc", "nuc", "nuc", "c0"]
+    );
+    let c0 = all.last().unwrap();
+    assert!(
+        c0["error"].as_str().unwrap().contains("base value > 0"),
+        "{c0}"
+    );
+    // The same numbers as the parameter's own run.
+    let gc = jsonl(&["--param", "gc", "--sensitivity", "5"]);
+    let mine: Vec<&serde_json::Value> = all.iter().filter(|v| v["param"] == "gc").collect();
+    for (a, b) in mine.iter().zip(&gc) {
+        for k in ["dlnk_dlnx", "dlng_dlnx", "x_lo", "x_hi"] {
+            let (x, y) = (a[k].as_f64().unwrap(), b[k].as_f64().unwrap());
+            assert!((x - y).abs() <= 1e-9 * y.abs().max(1.0), "{k}: {x} vs {y}");
+        }
+    }
+    assert_eq!(mine[0]["x0"].as_f64(), Some(3.55e9));
+}
