@@ -267,8 +267,8 @@ pub fn rings_for_tolerance(tol: f64) -> (usize, usize) {
 /// extrapolation k = (4 k_N - k_{N/2})/3 (the error is O(N⁻²), see the convergence table).
 ///
 /// Gap bonds use one mesh for every (β, γ), so its influence matrices are built once here;
-/// contact bonds need a breakpoint at δ, so each solve builds its mesh (≈ N² elliptic
-/// integrals).
+/// contact bonds need a breakpoint at δ, so each bond builds its meshes (≈ N² elliptic
+/// integrals), once for its normal and tangential problems ([`BondModel::ratios`]).
 #[derive(Clone, Debug)]
 pub struct SlabModel {
     /// Number of rings N of the fine gap mesh.
@@ -312,28 +312,40 @@ impl SlabModel {
 
     /// k/k^R for β (β_n or β_t, clamped at 0) and `shape`, dimensionless.
     pub fn ratio(&self, beta: f64, shape: Shape) -> f64 {
-        let beta = beta.max(0.0);
-        let (fine, coarse) = match shape {
-            Shape::Delta(d) if d >= 1.0 => return 1.0,
-            Shape::Delta(d) if d > 0.0 => {
-                let f = SlabSolver::with_mesh(Mesh::contact(self.contact_rings, d, Q))
-                    .ratio(beta, shape);
-                if !self.richardson {
-                    return f;
-                }
-                let c = SlabSolver::with_mesh(Mesh::contact(self.contact_rings / 2, d, Q))
-                    .ratio(beta, shape);
-                (f, c)
-            }
-            _ => {
-                let f = self.fine.ratio(beta, shape);
-                if !self.richardson {
-                    return f;
-                }
-                (f, self.coarse.ratio(beta, shape))
-            }
+        self.ratios_at(&[beta], shape)[0]
+    }
+
+    /// k/k^R for each β of `betas` at one `shape`, dimensionless: a contact's meshes (the
+    /// costly part, ≈ N² elliptic integrals each) are built once for all of them, so the
+    /// normal and tangential problems of one bond share them. Each value equals
+    /// [`SlabModel::ratio`] of its β bit for bit.
+    fn ratios_at(&self, betas: &[f64], shape: Shape) -> Vec<f64> {
+        let solve = |fine: &SlabSolver, coarse: &SlabSolver| -> Vec<f64> {
+            betas
+                .iter()
+                .map(|&b| {
+                    let b = b.max(0.0);
+                    let f = fine.ratio(b, shape);
+                    if self.richardson {
+                        (4.0 * f - coarse.ratio(b, shape)) / 3.0
+                    } else {
+                        f
+                    }
+                })
+                .collect()
         };
-        (4.0 * fine - coarse) / 3.0
+        match shape {
+            Shape::Delta(d) if d >= 1.0 => vec![1.0; betas.len()],
+            Shape::Delta(d) if d > 0.0 => {
+                let fine = SlabSolver::with_mesh(Mesh::contact(self.contact_rings, d, Q));
+                if !self.richardson {
+                    return solve(&fine, &fine);
+                }
+                let coarse = SlabSolver::with_mesh(Mesh::contact(self.contact_rings / 2, d, Q));
+                solve(&fine, &coarse)
+            }
+            _ => solve(&self.fine, &self.coarse),
+        }
     }
 }
 
@@ -341,23 +353,7 @@ impl SlabModel {
     /// k/k^R for every β of `betas` at one contact shape δ (builds the δ mesh once), or for a
     /// gap bond with γ = 0 when δ = 0. Used to tabulate ([`super::table`]).
     pub fn column(&self, delta: f64, betas: impl Iterator<Item = f64>) -> Vec<f64> {
-        let shape = Shape::Delta(delta);
-        if delta <= 0.0 || delta >= 1.0 {
-            return betas.map(|b| self.ratio(b, shape)).collect();
-        }
-        let fine = SlabSolver::with_mesh(Mesh::contact(self.contact_rings, delta, Q));
-        let coarse = SlabSolver::with_mesh(Mesh::contact(self.contact_rings / 2, delta, Q));
-        betas
-            .map(|b| {
-                let b = b.max(0.0);
-                let f = fine.ratio(b, shape);
-                if self.richardson {
-                    (4.0 * f - coarse.ratio(b, shape)) / 3.0
-                } else {
-                    f
-                }
-            })
-            .collect()
+        self.ratios_at(&betas.collect::<Vec<_>>(), Shape::Delta(delta))
     }
 }
 
@@ -389,5 +385,13 @@ impl BondModel for SlabModel {
     }
     fn tangential_ratio(&self, beta_t: f64, shape: Shape) -> Ratio {
         self.normal_ratio(beta_t, shape)
+    }
+    fn ratios(&self, beta_n: f64, beta_t: f64, shape: Shape) -> (Ratio, Ratio) {
+        let k = self.ratios_at(&[beta_n, beta_t], shape);
+        let r = |value, beta| Ratio {
+            value,
+            extrapolated: slab_extrapolates(beta, shape),
+        };
+        (r(k[0], beta_n), r(k[1], beta_t))
     }
 }

@@ -169,7 +169,7 @@ pub static CHOICES: &[Entry] = &[
         definition: "how a bond's stiffness follows its geometry: Appendix A fits, the bond problem solved (slab), or its table",
         formula: "k_n, k_t from β_n, β_t and the gap (eqs. 4–12)",
         reference: "section 2.2, Appendix A, Fig. 3",
-        validity: "fit = the paper's numbers; slab/table = the solved bond problem (docs/bond-model.md)",
+        validity: "fit = the paper's numbers; slab/table = the solved bond problem (docs/bond-model.md); the table's k_n, k_t lie within 5e-4 of the slab's; the application shows slab bonds at its final level, table bonds before it and on the curve",
         range: None,
     },
 ];

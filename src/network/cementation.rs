@@ -23,7 +23,9 @@ use crate::bond::{self, BondGeometry, BondModel};
 use crate::error::{Error, Result};
 use crate::material::Materials;
 use crate::pack::{NeighborList, Pack};
+use rayon::prelude::*;
 use std::collections::HashMap;
+use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 
 mod curve;
@@ -190,6 +192,21 @@ impl NetworkBuilder {
         model: &dyn BondModel,
         c0: f64,
     ) -> Result<(BondNetwork, NetworkStats)> {
+        self.build_cancellable(morphology, materials, model, c0, None)
+    }
+
+    /// [`NetworkBuilder::build`] with the bond stiffnesses computed on every thread of the
+    /// rayon pool, [`STIFFNESS_BATCH`] bonds at a time; `cancel` is polled before each batch
+    /// and a raised flag returns [`Error::Cancelled`] (the slab model takes seconds per
+    /// network: a superseded build stops within one batch).
+    pub fn build_cancellable(
+        &mut self,
+        morphology: Morphology,
+        materials: &Materials,
+        model: &dyn BondModel,
+        c0: f64,
+        cancel: Option<&AtomicBool>,
+    ) -> Result<(BondNetwork, NetworkStats)> {
         let t0 = Instant::now();
         materials.validate()?;
         if !(c0.is_finite() && c0 >= 0.0) {
@@ -200,15 +217,8 @@ impl NetworkBuilder {
         }
         let g = self.geometry.as_ref().expect("geometry just built");
         let mut bonds = g.bonds.clone();
-        let mut n_extrapolated = 0;
-        let mut n_b_exceeds_a = 0;
-        for (b, &a) in bonds.iter_mut().zip(&g.radii) {
-            let s = bond::bond_stiffness(model, materials, a, b.geometry, c0);
-            (b.a, b.kn, b.kt, b.kr, b.kp) = (s.a, s.kn, s.kt, s.kr, s.kp);
-            b.extrapolated = s.extrapolated;
-            n_extrapolated += s.extrapolated as usize;
-            n_b_exceeds_a += (s.a > a) as usize;
-        }
+        let (n_extrapolated, n_b_exceeds_a) =
+            fill_stiffnesses(&mut bonds, &g.radii, model, materials, c0, cancel)?;
         let net = BondNetwork {
             n_grains: self.n_grains,
             cell: self.cell,
@@ -393,6 +403,43 @@ impl NetworkBuilder {
             saturation_b_direct,
         })
     }
+}
+
+/// Bonds per task of the stiffness stage ([`NetworkBuilder::build_cancellable`]): the unit
+/// of parallel work and of cancellation. A slab contact bond takes ≈ 0.2 ms (two dense
+/// ring meshes of 64 and 32 rings), so a slab batch is ≈ 15 ms; a fit or table batch a
+/// few microseconds.
+pub const STIFFNESS_BATCH: usize = 64;
+
+/// Fill the stiffnesses of `bonds` (nominal cement radii `radii`, in R) from `model`, in
+/// parallel batches; returns (bonds extrapolated, bonds whose Hertz radius exceeds the
+/// cement radius). Each bond's values do not depend on the batching or the threads.
+fn fill_stiffnesses(
+    bonds: &mut [Bond],
+    radii: &[f64],
+    model: &dyn BondModel,
+    materials: &Materials,
+    c0: f64,
+    cancel: Option<&AtomicBool>,
+) -> Result<(usize, usize)> {
+    bonds
+        .par_chunks_mut(STIFFNESS_BATCH)
+        .zip(radii.par_chunks(STIFFNESS_BATCH))
+        .map(|(bonds, radii)| {
+            if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+                return Err(Error::Cancelled);
+            }
+            let (mut n_extrapolated, mut n_b_exceeds_a) = (0, 0);
+            for (b, &a) in bonds.iter_mut().zip(radii) {
+                let s = bond::bond_stiffness(model, materials, a, b.geometry, c0);
+                (b.a, b.kn, b.kt, b.kr, b.kp) = (s.a, s.kn, s.kt, s.kr, s.kp);
+                b.extrapolated = s.extrapolated;
+                n_extrapolated += s.extrapolated as usize;
+                n_b_exceeds_a += (s.a > a) as usize;
+            }
+            Ok((n_extrapolated, n_b_exceeds_a))
+        })
+        .try_reduce(|| (0, 0), |x, y| Ok((x.0 + y.0, x.1 + y.1)))
 }
 
 /// Build the network of `morphology` on `pack` (one-shot form of [`NetworkBuilder`]).

@@ -107,8 +107,13 @@ struct PackEntry {
 
 impl PackEntry {
     /// The network of `sc` on this pack: the cached one when only c0 moved (its angular
-    /// stiffnesses rescaled, eq. 13) or nothing did, else a new build.
-    fn network_for(&mut self, sc: &Scenario) -> crate::Result<&CachedNetwork> {
+    /// stiffnesses rescaled, eq. 13) or nothing did, else a new build, which `cancel`
+    /// stops between batches of bonds ([`NetworkBuilder::build_cancellable`]).
+    fn network_for(
+        &mut self,
+        sc: &Scenario,
+        cancel: Option<&AtomicBool>,
+    ) -> crate::Result<&CachedNetwork> {
         let t_net = std::time::Instant::now();
         match self.network.as_mut() {
             Some(c)
@@ -124,9 +129,13 @@ impl PackEntry {
             }
             _ => {
                 let model = sc.model.build();
-                let (net, stats) =
-                    self.builder
-                        .build(sc.morphology, &sc.materials, model.as_ref(), sc.c0)?;
+                let (net, stats) = self.builder.build_cancellable(
+                    sc.morphology,
+                    &sc.materials,
+                    model.as_ref(),
+                    sc.c0,
+                    cancel,
+                )?;
                 self.network = Some(CachedNetwork {
                     morphology: sc.morphology,
                     materials: sc.materials,
@@ -201,8 +210,9 @@ impl Engine {
         }
     }
 
-    /// Evaluate `scenario` at `level`; `cancel` is polled between solver iterations and a
-    /// raised flag returns [`crate::Error::Cancelled`].
+    /// Evaluate `scenario` at `level`; `cancel` is polled between batches of bond
+    /// stiffnesses and between solver iterations, and a raised flag returns
+    /// [`crate::Error::Cancelled`].
     pub fn evaluate(
         &mut self,
         scenario: &Scenario,
@@ -307,7 +317,7 @@ impl Engine {
         scenario.validate()?;
         let e = self.entry(&scenario.source, sample)?;
         let (pack, neighbors) = (e.pack.clone(), e.neighbors.clone());
-        let c = e.network_for(scenario)?;
+        let c = e.network_for(scenario, None)?;
         Ok(NetworkView {
             pack,
             neighbors,
@@ -338,7 +348,7 @@ impl Engine {
     ) -> crate::Result<(SampleValues, Option<SolverReport>, Vec<String>)> {
         let opts = tol.map(|t| self.solve_options(t));
         let e = self.entry(&sc.source, sample)?;
-        let cached = e.network_for(sc)?;
+        let cached = e.network_for(sc, cancel)?;
         let (net, stats) = (cached.net.clone(), cached.stats.clone());
         let scales = e.scales(sc);
         let pa = |m: f64| scales.modulus_pa(m);
@@ -441,9 +451,13 @@ impl PackEntry {
             // Fig. 14's reference: the same bond model with the stiff cement.
             let stiff = sc.materials.with_stiff_cement();
             let model = sc.model.build();
-            let (sn, _) = self
-                .builder
-                .build(sc.morphology, &stiff, model.as_ref(), sc.c0)?;
+            let (sn, _) = self.builder.build_cancellable(
+                sc.morphology,
+                &stiff,
+                model.as_ref(),
+                sc.c0,
+                cancel,
+            )?;
             let s = solver::solve(&sn, opts, None, cancel)?;
             v.bulk_stiff_cement_pa = Some(pa(s.iso.bulk));
             v.shear_stiff_cement_pa = Some(pa(s.iso.shear));

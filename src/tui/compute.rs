@@ -167,7 +167,7 @@ pub struct Outcome {
 /// The engine as seen by the worker thread.
 pub trait Compute: Send {
     /// Evaluate `scenario` at `level`. Must return `Err(Error::Cancelled)` soon after
-    /// `cancel` becomes true (between solver iterations).
+    /// `cancel` becomes true (between batches of bonds and between solver iterations).
     fn evaluate(
         &mut self,
         scenario: &Scenario,

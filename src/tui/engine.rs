@@ -1,8 +1,14 @@
 //! The real engine behind [`Compute`]: the app is a thin client of
 //! [`crate::scenario::Engine`] (packs, neighbour lists and network topology cached, warm
-//! starts, the uncemented reference, cancellation between solver iterations). Each level
-//! is one engine evaluation at a [`Fidelity`]; its typed report becomes the app's outcome
-//! ([`super::engine_json`]), so the numbers on screen are the CLI's numbers.
+//! starts, the uncemented reference, cancellation between batches of bonds and between
+//! solver iterations). Each level is one engine evaluation at a [`Fidelity`]; its typed
+//! report becomes the app's outcome ([`super::engine_json`]), so the numbers on screen are
+//! the CLI's numbers.
+//!
+//! Slab bonds: the slab problem is solved per bond (seconds per network), so a slab
+//! scenario's instant and one-sample levels and its curve points use the shipped table of
+//! the slab ([`bond_model_at`]); only the full level solves the slab, and the note says
+//! which model produced each level.
 //!
 //! The pictures come from the same engine: [`Engine::network`] returns the network the
 //! instant evaluation just built (cached with its pack), with its pack and neighbour list
@@ -13,6 +19,7 @@ use super::engine_json::outcome_of;
 use super::engine_pictures as pictures;
 use crate::Result;
 use crate::assets;
+use crate::bond::BondModelKind;
 use crate::network::NetworkStats;
 use crate::pack::Pack;
 use crate::scenario::{Engine, Fidelity, Samples, Scenario};
@@ -34,8 +41,13 @@ impl EngineCompute {
     }
 
     /// The scenario and fidelity of one level: the first two levels use the first sample
-    /// only, the full level every requested sample.
+    /// only, the full level every requested sample; the bond model is
+    /// [`bond_model_at`] the level.
     fn plan(s: &Scenario, level: Level) -> (Scenario, Fidelity) {
+        let s = &Scenario {
+            model: bond_model_at(s.model, level),
+            ..s.clone()
+        };
         let one = Scenario {
             samples: Samples::One(s.first_sample()),
             ..s.clone()
@@ -81,6 +93,28 @@ impl EngineCompute {
     }
 }
 
+/// The bond model that computes `level` of a scenario with bond model `model`: the slab
+/// at the full level only; below it (and for the curve points, solved at
+/// [`Level::OneSample`]) the slab's shipped table ([`BondModelKind::Table`]), whose
+/// k_n, k_t lie within 5e-4 relative of the slab's (largest error 4.6e-4 over 4000
+/// random (β, γ or δ) points, mean 6e-6; `tests/engine/bond_table.rs` checks ≤ 1e-3).
+/// Fit and table scenarios use their model at every level.
+pub fn bond_model_at(model: BondModelKind, level: Level) -> BondModelKind {
+    match (model, level) {
+        (BondModelKind::Slab, Level::Instant | Level::OneSample) => BondModelKind::Table,
+        (m, _) => m,
+    }
+}
+
+/// The first words of a slab scenario's note at `level`: which model produced it.
+fn model_note(model: BondModelKind, level: Level) -> Option<&'static str> {
+    match (model, bond_model_at(model, level)) {
+        (BondModelKind::Slab, BondModelKind::Slab) => Some("slab bonds"),
+        (BondModelKind::Slab, _) => Some("table bonds (slab at the final level)"),
+        _ => None,
+    }
+}
+
 fn describe(p: &Pack, st: &NetworkStats) -> String {
     format!(
         "{} N={} Φ {:.3} P {} kPa x0 {:.1}%",
@@ -99,6 +133,17 @@ impl Compute for EngineCompute {
         let mut out = outcome_of(&report);
         if level == Level::Instant {
             self.pictures(&sc, &mut out)?;
+        }
+        if let Some(m) = model_note(s.model, level) {
+            out.note = if out.note.is_empty() {
+                m.to_string()
+            } else {
+                format!("{m} · {}", out.note)
+            };
+            // An export of this level says so too.
+            if let Some(r) = out.report.as_mut() {
+                r.notes.push(m.to_string());
+            }
         }
         Ok(out)
     }

@@ -199,23 +199,26 @@ fn title_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     frame.render_widget(Paragraph::new(line), area);
 }
 
-/// What the worker is doing: the stage, the bond model when it is a slow one, how long.
+/// What the worker is doing: the stage, the bond model of that stage when it is not the
+/// fit ([`super::engine::bond_model_at`]: a slab scenario runs table bonds below the full
+/// level), how long.
 pub fn progress(app: &App) -> String {
     let Some(r) = &app.running else {
         return "refining".into();
     };
     let secs = r.since.elapsed().as_secs();
-    let model = match app.scenario.model {
+    let model = |l| match super::engine::bond_model_at(app.scenario.model, l) {
         crate::bond::BondModelKind::Fit => String::new(),
         m => format!(" ({} bonds)", m.name()),
     };
     let stage = match r.stage {
         Stage::Level(l) => format!(
-            "level {}/3 {}{model}",
+            "level {}/3 {}{}",
             Level::ALL.iter().position(|x| *x == l).unwrap_or(0) + 1,
-            l.tag()
+            l.tag(),
+            model(l)
         ),
-        Stage::Curve(i, n) => format!("curve point {}/{n}", i + 1),
+        Stage::Curve(i, n) => format!("curve point {}/{n}{}", i + 1, model(Level::OneSample)),
     };
     if secs >= 1 {
         format!("{stage}, {secs} s")
