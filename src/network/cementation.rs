@@ -406,9 +406,9 @@ impl NetworkBuilder {
 }
 
 /// Bonds per task of the stiffness stage ([`NetworkBuilder::build_cancellable`]): the unit
-/// of parallel work and of cancellation. A slab contact bond takes ≈ 0.2 ms (two dense
-/// ring meshes of 64 and 32 rings), so a slab batch is ≈ 15 ms; a fit or table batch a
-/// few microseconds.
+/// of parallel work and of cancellation. A slab bond takes 0.2–0.3 ms of one core (a
+/// contact builds ring meshes of 64 and 32 rings and solves both on them), so a slab batch
+/// is 15–20 ms; a fit or table batch a few microseconds.
 pub const STIFFNESS_BATCH: usize = 64;
 
 /// Fill the stiffnesses of `bonds` (nominal cement radii `radii`, in R) from `model`, in

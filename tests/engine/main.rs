@@ -24,6 +24,7 @@ mod quantities_doc;
 mod regression_grain_modulus_scales_moduli;
 mod saturation_union;
 mod scenario_engine;
+mod slab_network;
 mod stiff_cement_reference;
 mod sweep_rows;
 mod sweep_sensitivity;

@@ -10,6 +10,7 @@ mod tui_keymap;
 mod tui_lessons;
 mod tui_mouse;
 mod tui_presets;
+mod tui_slab;
 mod tui_support;
 mod tui_update;
 mod tui_views;
