@@ -4,7 +4,8 @@
 //! - key press → redraw: keymap + `update` + `view` into an 80×24 TestBackend (≤ 16 ms);
 //! - instant level after a slider move: submit → the worker's instant result (≤ 20 ms);
 //! - one-sample update after a slider move: submit → the one-sample result (p50 ≤ 40 ms,
-//!   N = 4000), with fit, table (≤ 1.3 × fit) and slab bonds (≤ 3 s);
+//!   N = 4000), with fit, table (≤ 1.3 × fit) and slab bonds (the one-sample level on the
+//!   slab's table, ≤ 1.3 × fit; the slab at the full level, ≤ 3 s);
 //! - a state switch between two shipped states → one-sample level (≤ 150 ms);
 //! - all 5 samples of a state → full level after a slider move (≤ 600 ms);
 //! - a near-isostatic network without angular stiffness (state 6, h0 0, c0 0, ≤ 500 ms);
@@ -279,7 +280,14 @@ fn main() {
             |g| alpha_move(slab.clone(), g),
             &[inst, one, full],
         ),
-        &[(full, "slab bonds: one sample's result at 1e-8", "≤ 3 s")],
+        &[
+            (
+                one,
+                "slab bonds: one-sample level (table bonds)",
+                "≤ 1.3 × fit",
+            ),
+            (full, "slab bonds: one sample's result at 1e-8", "≤ 3 s"),
+        ],
     );
     // Near-isostatic network without angular stiffness: state 6, h0 = 0, c0 = 0.
     let mut iso = Scenario {
