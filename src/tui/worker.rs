@@ -2,7 +2,8 @@
 //! latest job only (gitui's `AsyncSingleJob`).
 //!
 //! - [`Worker::submit`] overwrites the queued job (latest wins) and raises the cancel flag
-//!   of a running one, which the engine checks between solver iterations.
+//!   of a running one, which the engine checks between batches of bond stiffnesses and between
+//!   solver iterations.
 //! - Each job runs the refinement [`Level`]s in order, then the curve points along the
 //!   active slider, then the sensitivity points, and sends one [`Msg`] per result,
 //!   tagged with the job's generation so that the app drops stale ones.

@@ -11,6 +11,7 @@ mod tui_lessons;
 mod tui_mouse;
 mod tui_presets;
 mod tui_sensitivity;
+mod tui_slab;
 mod tui_support;
 mod tui_update;
 mod tui_views;
