@@ -37,8 +37,8 @@ pub struct Cli {
     /// $XDG_DATA_HOME/cempack/presets, else ~/.local/share/cempack/presets).
     #[arg(long, value_name = "DIR")]
     pub preset_dir: Option<std::path::PathBuf>,
-    /// Without a subcommand: where the application's `x` writes its `cempack-export-<n>`
-    /// folders (default: the working directory).
+    /// Without a subcommand: the folder the application's `x` offers for its
+    /// `cempack-export-<n>` folders (default: the working directory).
     #[arg(long, value_name = "DIR")]
     pub export_dir: Option<std::path::PathBuf>,
     /// Without a subcommand: open the application on this pack (native or LAMMPS dump).

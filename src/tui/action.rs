@@ -2,6 +2,7 @@
 //! [`Action`]s by the keymap, the worker's results and the outcome of file operations
 //! arrive as actions too, and [`super::update::update`] is the only place that reacts.
 
+use super::lessons::Lesson;
 use super::presets::Item;
 use super::worker::Msg;
 use crate::scenario::Scenario;
@@ -75,6 +76,10 @@ pub enum Action {
     SelectAndSet(usize, f64),
     /// Set the selected slider at this fraction (0–1) of its bar (mouse drag).
     SetFraction(f64),
+    /// Put the results cursor on this (row, column) cell (click on a result).
+    SelectResult(usize, usize),
+    /// Scroll the help overlay by a line or a column.
+    Scroll(Step),
     /// Show this picture (click on its tab).
     ShowPicture(super::app::Picture),
     /// Answer "yes" to a question (replace the preset).
@@ -101,8 +106,13 @@ pub enum Action {
     LessonNext,
     /// Previous step of the lesson (previous lesson in the list).
     LessonPrev,
-    /// Export the scenario, its report and the picture into a new folder.
+    /// Ask for the folder to export into (the export itself follows on Enter).
     Export,
     /// The export folder was written; what it lacks (empty when complete).
     Exported(PathBuf, String),
+    /// The runtime read the user's lesson folder: the lessons that passed the check, by
+    /// file name, and the one-line errors of those that did not.
+    LessonsListed(Vec<(String, Lesson)>, Vec<String>),
+    /// A lesson file opened from the lesson list passed the check.
+    LessonLoaded(PathBuf, Box<Lesson>),
 }

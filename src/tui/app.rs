@@ -63,6 +63,8 @@ pub enum Mode {
     },
     /// Typing a preset name to save as (`fresh` as for [`Mode::Edit`]).
     SaveAs { buffer: String, fresh: bool },
+    /// Typing the folder an export is written into (`fresh` as for [`Mode::Edit`]).
+    ExportTo { buffer: String, fresh: bool },
     /// Asking whether to replace the existing user preset `name` (y / n).
     ConfirmOverwrite { name: String },
     /// Choosing a preset to open; `None` while the directory is being listed.
@@ -78,8 +80,10 @@ impl Mode {
     /// The keymap context of this mode.
     pub fn context(&self) -> Context {
         match self {
-            Mode::Normal | Mode::Help | Mode::Explain => Context::Main,
-            Mode::Edit { .. } | Mode::SaveAs { .. } => Context::Prompt,
+            Mode::Normal | Mode::Explain => Context::Main,
+            Mode::Help => Context::Help,
+            Mode::Edit { .. } | Mode::SaveAs { .. } | Mode::ExportTo { .. } => Context::Prompt,
+            Mode::Lesson(st) if st.prompt.is_some() => Context::Prompt,
             Mode::ConfirmOverwrite { .. } => Context::Confirm,
             Mode::Open { .. } => Context::List,
             Mode::Lesson(_) => Context::Lesson,
@@ -182,8 +186,10 @@ pub struct App {
     pub curve_y: super::charts::CurveY,
     /// The picture fills the screen (`f`).
     pub full_picture: bool,
-    /// Where `x` makes its `cempack-export-<n>` folders.
+    /// Where `x` makes its `cempack-export-<n>` folders (the export prompt's default).
     pub export_dir: PathBuf,
+    /// First line of the help overlay shown (it scrolls when the terminal is too small).
+    pub help_scroll: usize,
 }
 
 impl App {
@@ -225,6 +231,7 @@ impl App {
             curve_y: super::charts::CurveY::Moduli,
             full_picture: false,
             export_dir: PathBuf::from("."),
+            help_scroll: 0,
         }
     }
 

@@ -1,7 +1,8 @@
 //! Export (`x`): the current scenario's report (JSON as `cempack solve --json`, and CSV with
 //! the catalogue's units in the header), the current picture's data (CSV with units), an
 //! SVG of the picture drawn by the plotting code of `cempack figures`, and the scenario as
-//! a preset, all in one new folder `cempack-export-<n>` (never an existing one).
+//! a preset, all in one new folder `cempack-export-<n>` (never an existing one) in the
+//! folder the user confirms at the prompt (pre-filled with `--export-dir`, default `.`).
 //!
 //! [`job`] gathers everything from the application state (pure); [`write`] does the I/O
 //! for the runtime.
@@ -290,8 +291,16 @@ fn flatten(prefix: &str, v: &Value, out: &mut Vec<(String, String)>) {
 
 /// A new folder `parent/cempack-export-<n>` (the first free n from 1): made with
 /// `create_dir`, which fails on an existing folder, so nothing is ever overwritten.
+/// `parent` must be an existing folder: a mistyped path is refused, never created.
 pub fn new_folder(parent: &Path) -> Result<PathBuf> {
-    std::fs::create_dir_all(parent).map_err(|e| Error::io(parent.display(), e))?;
+    if !parent.is_dir() {
+        let why = if parent.exists() {
+            "not a folder: choose a folder to export into"
+        } else {
+            "no such folder: choose an existing folder to export into"
+        };
+        return Err(Error::io(parent.display(), why));
+    }
     for n in 1..10_000 {
         let p = parent.join(format!("{FOLDER_PREFIX}{n}"));
         match std::fs::create_dir(&p) {

@@ -17,6 +17,8 @@ pub enum Context {
     Confirm,
     /// A lesson and the list of lessons.
     Lesson,
+    /// The `?` help overlay.
+    Help,
     /// Everywhere (also over the help overlay).
     Global,
 }
@@ -63,6 +65,8 @@ pub enum Bound {
     LessonNext,
     LessonPrev,
     Export,
+    /// Scroll the help overlay: a line (`Fine`) or a column (`Coarse`).
+    Scroll(Step),
 }
 
 /// One row of the keymap.
@@ -269,7 +273,7 @@ pub const BINDINGS: &[Binding] = &[
         Main,
         &[Code(K::Esc)],
         Bound::Cancel,
-        "close the help overlay",
+        "close pane / leave results",
         None,
     ),
     b(Prompt, &[AnyChar], Bound::Char, "type", None),
@@ -371,6 +375,41 @@ pub const BINDINGS: &[Binding] = &[
         "leave, keep the scenario",
         Some("leave"),
     ),
+    b(
+        Help,
+        &[Code(K::Up), Code(K::Char('k'))],
+        Bound::Scroll(Step::Fine(-1)),
+        "scroll up a line",
+        None,
+    ),
+    b(
+        Help,
+        &[Code(K::Down), Code(K::Char('j'))],
+        Bound::Scroll(Step::Fine(1)),
+        "scroll down a line",
+        Some("scroll"),
+    ),
+    b(
+        Help,
+        &[Code(K::PageUp), Code(K::Left)],
+        Bound::Scroll(Step::Coarse(-1)),
+        "scroll up a column",
+        None,
+    ),
+    b(
+        Help,
+        &[Code(K::PageDown), Code(K::Right)],
+        Bound::Scroll(Step::Coarse(1)),
+        "scroll down a column",
+        Some("page"),
+    ),
+    b(
+        Help,
+        &[Code(K::Char('?')), Code(K::Esc), Code(K::Char('q'))],
+        Bound::ToggleHelp,
+        "close the help",
+        Some("close"),
+    ),
 ];
 
 const fn b(
@@ -421,6 +460,7 @@ impl Bound {
             Bound::LessonNext => Action::LessonNext,
             Bound::LessonPrev => Action::LessonPrev,
             Bound::Export => Action::Export,
+            Bound::Scroll(s) => Action::Scroll(s),
         }
     }
 }
@@ -507,7 +547,7 @@ pub fn footer(context: Context) -> Vec<(String, &'static str)> {
 /// Footer key label: for arrow pairs show both directions (↑↓, ←→).
 fn footer_keys(bd: &Binding) -> String {
     match bd.action {
-        Bound::SelectNext => "↑↓".into(),
+        Bound::SelectNext | Bound::Scroll(Step::Fine(_)) => "↑↓".into(),
         Bound::Adjust(Step::Fine(_)) => "←→".into(),
         Bound::Adjust(Step::Coarse(_)) => "+-".into(),
         _ => bd.keys[0].label(),
@@ -522,6 +562,7 @@ pub fn context_name(c: Context) -> &'static str {
         Context::List => "preset list",
         Context::Confirm => "questions",
         Context::Lesson => "lessons",
+        Context::Help => "help overlay",
         Context::Global => "everywhere",
     }
 }
@@ -535,16 +576,18 @@ pub const MOUSE: &[(&str, &str)] = &[
     ("drag", "move the selected slider along its bar"),
     ("wheel", "adjust the selected control (fine step)"),
     ("click a tab", "show that picture"),
+    ("click a result", "select it (then i explains it)"),
 ];
 
 /// The contexts of the keys table, in its order.
-const TABLE_CONTEXTS: [Context; 6] = [
+const TABLE_CONTEXTS: [Context; 7] = [
     Context::Global,
     Context::Main,
     Context::Prompt,
     Context::List,
     Context::Confirm,
     Context::Lesson,
+    Context::Help,
 ];
 
 /// The whole keymap as a markdown table, two bindings to a row (where, then keys and

@@ -310,6 +310,46 @@ pub fn load(path: &std::path::Path) -> Result<Lesson> {
     parse(&text, &path.display().to_string())
 }
 
+/// The user's lesson folder: `lessons/` beside the user's preset folder (for the default
+/// `$XDG_DATA_HOME/cempack/presets`, `$XDG_DATA_HOME/cempack/lessons`).
+pub fn user_dir(presets_dir: &std::path::Path) -> std::path::PathBuf {
+    presets_dir
+        .parent()
+        .unwrap_or(std::path::Path::new(""))
+        .join("lessons")
+}
+
+/// The lessons in `dir` (none when it does not exist): every `*.ron` file by name, each
+/// checked as `cempack lesson check` does; a copy of a shipped lesson is left out. Returns
+/// the lessons that pass, with their file names, and the one-line errors of the others.
+pub fn user(dir: &std::path::Path) -> (Vec<(String, Lesson)>, Vec<String>) {
+    let Ok(entries) = std::fs::read_dir(dir) else {
+        return (Vec::new(), Vec::new());
+    };
+    let mut paths: Vec<_> = entries
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.extension().is_some_and(|x| x == "ron") && p.is_file())
+        .collect();
+    paths.sort();
+    let shipped = shipped();
+    let (mut good, mut bad) = (Vec::new(), Vec::new());
+    for p in paths {
+        match load(&p) {
+            Ok(l) if shipped.contains(&l) => {}
+            Ok(l) => good.push((
+                p.file_name()
+                    .unwrap_or_default()
+                    .to_string_lossy()
+                    .into_owned(),
+                l,
+            )),
+            Err(e) => bad.push(e.to_string()),
+        }
+    }
+    (good, bad)
+}
+
 /// The shipped lessons, parsed (a shipped lesson that does not parse is a build defect the
 /// tests catch; it is skipped here).
 pub fn shipped() -> Vec<Lesson> {

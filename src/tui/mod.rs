@@ -308,6 +308,14 @@ pub fn run_file_effect(presets_dir: &std::path::Path, e: Effect) -> Action {
             Ok((dir, missing)) => Action::Exported(dir, missing),
             Err(e) => Action::FileError(e.to_string()),
         },
+        Effect::ListLessons(dir) => {
+            let (found, errors) = lessons::user(&dir);
+            Action::LessonsListed(found, errors)
+        }
+        Effect::LoadLesson(path) => match lessons::load(&path) {
+            Ok(l) => Action::LessonLoaded(path, Box::new(l)),
+            Err(e) => Action::FileError(e.to_string()),
+        },
         Effect::Solve(_) => Action::FileError("internal: solve is not a file effect".into()),
     }
 }

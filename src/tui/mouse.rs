@@ -1,5 +1,6 @@
 //! Mouse input: a click selects a control, a click or drag on a slider's bar sets its
-//! value, the wheel adjusts the selected control, a click on a picture tab shows it.
+//! value, the wheel adjusts the selected control, a click on a picture tab shows it, a
+//! click on a result puts the results cursor there (as `v` and the arrows do).
 //!
 //! The geometry is the layout of [`super::view::view`] (title line, panels of
 //! [`super::view::TOP_ROWS`] rows, slider bar after the label and value columns, tabs on
@@ -66,8 +67,11 @@ pub fn action_for(app: &App, ev: &MouseEvent) -> Option<Action> {
                     .map(|(p, _, _)| Action::ShowPicture(p));
             }
             let left = controls_width(w);
-            if x >= left || app.full_picture {
+            if app.full_picture {
                 return None;
+            }
+            if x >= left {
+                return result_at(app, x, y).map(|(r, c)| Action::SelectResult(r, c));
             }
             let rows = control_rows(app);
             let i = rows.iter().position(|(_, r)| *r == y)?;
@@ -90,6 +94,25 @@ pub fn action_for(app: &App, ev: &MouseEvent) -> Option<Action> {
         }
         _ => None,
     }
+}
+
+/// Screen row of the first results row (title line, panel rule, pack line).
+pub const RESULTS_Y: u16 = 3;
+
+/// The results cell (row, column of the table) under screen position (`x`, `y`).
+pub fn result_at(app: &App, x: u16, y: u16) -> Option<(usize, usize)> {
+    let (w, _) = app.size?;
+    // The results panel starts after the controls and a one-column gap.
+    let left = controls_width(w) + 1;
+    let r = usize::from(y.checked_sub(RESULTS_Y)?);
+    if x < left || r >= super::quantities::ROWS.len() {
+        return None;
+    }
+    let dx = x - left;
+    super::panels::cell_spans(app, r, usize::from(w - left))
+        .into_iter()
+        .find(|(_, a, b)| (*a..*b).contains(&dx))
+        .map(|(c, _, _)| (r, c))
 }
 
 /// Where `x` falls along the bar of slider `c` (0–1), or `None` off the bar or for a

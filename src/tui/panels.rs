@@ -221,16 +221,46 @@ pub fn cell_text(v: Val, base: Against, detail: Detail) -> String {
     }
 }
 
-/// One results row of the table at `detail`.
+/// One results row of the table at `detail`, with the results cursor's cell marked.
 fn table_row<'a>(app: &'a App, r: usize, detail: Detail, th: Theme) -> Row<'a> {
+    let marked = app.result_cursor.filter(|(cr, _)| *cr == r).map(|(_, c)| c);
+    table_row_marking(app, r, detail, th, marked)
+}
+
+/// One results row of the table at `detail`, with cell `marked` marked.
+fn table_row_marking<'a>(
+    app: &'a App,
+    r: usize,
+    detail: Detail,
+    th: Theme,
+    marked: Option<usize>,
+) -> Row<'a> {
     let mut row = Row::new(app);
     for (c, q) in quantities::ROWS[r].iter().enumerate() {
-        row = row.cell(q, detail, app.result_cursor == Some((r, c)));
+        row = row.cell(q, detail, marked == Some(c));
     }
     if quantities::ROWS[r][0].is_dvorkin_nur() && validity::dvorkin_nur(&app.scenario).is_some() {
         row = row.styled(" outside validity".into(), th.error());
     }
     row
+}
+
+/// Where the cells of results row `r` lie when the panel is `width` columns wide: (column
+/// of the row, first and one-past-last screen column relative to the panel), as
+/// [`results`] draws them; cells cut off by the width are left out (mouse clicks).
+pub fn cell_spans(app: &App, r: usize, width: usize) -> Vec<(usize, u16, u16)> {
+    let th = Theme::of(app);
+    let detail = detail_for(app, r, width, th);
+    let chars = |s: &[Span]| s.iter().map(|s| s.content.chars().count()).sum::<usize>();
+    (0..quantities::ROWS[r].len())
+        .filter_map(|c| {
+            let row = table_row_marking(app, r, detail, th, Some(c));
+            let i = row.selected?;
+            let x0 = chars(&row.spans[..i]);
+            let x1 = (x0 + chars(&row.spans[i..=i])).min(width);
+            (x0 < x1).then_some((c, x0 as u16, x1 as u16))
+        })
+        .collect()
 }
 
 /// The richest detail at which results row `r` fits `width` (with room for its level

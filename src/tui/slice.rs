@@ -1,21 +1,47 @@
 //! A slice of the pack on a ratatui Canvas: the grains cut by a horizontal plane as
-//! circles, the bonds between grains near the plane as segments.
+//! circles, the bonds between grains near the plane as segments. With a pinned baseline
+//! its bonds are overlaid as dim dots where the current picture leaves the cell blank, and
+//! a key line says which glyph is which (readable without colour).
 
 use super::app::App;
 use super::charts::{header, unavailable};
-use super::format::sig;
+use super::format::{fit, sig};
 use super::view::Theme;
 use ratatui::Frame;
-use ratatui::layout::Rect;
+use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Color;
 use ratatui::symbols::Marker;
+use ratatui::text::Line;
+use ratatui::widgets::Paragraph;
 use ratatui::widgets::canvas::{Canvas, Circle, Line as CLine};
+
+/// The glyph of the pinned baseline's bonds.
+pub const PINNED_BOND: &str = "·";
 
 /// Draw the slice.
 pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
     let Some((s, level, fresh)) = app.picture_data(|p| p.slice.as_ref()) else {
         header(frame, head, th, "slice of the pack".into(), None);
         return unavailable(frame, body, th, "pack slice not available from the engine");
+    };
+    let pinned = app
+        .baseline
+        .as_ref()
+        .and_then(|b| b.picture(|p| p.slice.as_ref()));
+    let body = match pinned {
+        Some(p) => {
+            let [key, rest] =
+                Layout::vertical([Constraint::Length(1), Constraint::Min(1)]).areas(body);
+            let text = format!(
+                "key: ⠉⠒ bonds now ({}), {PINNED_BOND}{PINNED_BOND} pinned bonds ({}, dim) where they differ",
+                s.bonds.len(),
+                p.bonds.len()
+            );
+            let line = Line::styled(fit(&text, key.width as usize), th.dim());
+            frame.render_widget(Paragraph::new(line), key);
+            rest
+        }
+        None => body,
     };
     // Terminal cells are about twice as tall as wide: a strip of the cell's full width and
     // of height L·(2 rows / cols) keeps circles round.
@@ -37,7 +63,6 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         ),
         Some((level, fresh)),
     );
-    let area = body;
     let (grain_c, bond_c) = if th.colour {
         (Color::Gray, Color::Yellow)
     } else {
@@ -56,5 +81,55 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
                 ctx.draw(&CLine::new(b[0], b[1], b[2], b[3], bond_c));
             }
         });
-    frame.render_widget(canvas, area);
+    frame.render_widget(canvas, body);
+    if let Some(p) = pinned {
+        // A bond both scenarios have is drawn once, as the current one.
+        let differ: Vec<[f64; 4]> = p
+            .bonds
+            .iter()
+            .filter(|b| !s.bonds.contains(b))
+            .copied()
+            .collect();
+        overlay(frame, body, ([0.0, cell], [y0, y1]), &differ, th);
+    }
+}
+
+/// Dots along `bonds` (segments in the canvas's coordinates `bounds`) in the cells of
+/// `area` that the canvas left blank: where a current bond or grain is drawn it stays.
+fn overlay(
+    frame: &mut Frame,
+    area: Rect,
+    (xb, yb): ([f64; 2], [f64; 2]),
+    bonds: &[[f64; 4]],
+    th: Theme,
+) {
+    let (w, h) = (f64::from(area.width), f64::from(area.height));
+    // The canvas's own mapping onto its grid of 2×4 braille dots per cell.
+    let at = |x: f64, y: f64| -> Option<(u16, u16)> {
+        let fx = (x - xb[0]) / (xb[1] - xb[0]);
+        let fy = (yb[1] - y) / (yb[1] - yb[0]);
+        if !(0.0..=1.0).contains(&fx) || !(0.0..=1.0).contains(&fy) {
+            return None;
+        }
+        let col = (fx * (2.0 * w - 1.0)) as u16 / 2;
+        let row = (fy * (4.0 * h - 1.0)) as u16 / 4;
+        Some((area.x + col, area.y + row))
+    };
+    let buf = frame.buffer_mut();
+    for b in bonds {
+        let cells =
+            (b[2] - b[0]).abs() / (xb[1] - xb[0]) * w + (b[3] - b[1]).abs() / (yb[1] - yb[0]) * h;
+        let n = (2.0 * cells).ceil().max(1.0) as usize;
+        for i in 0..=n {
+            let t = i as f64 / n as f64;
+            let Some(pos) = at(b[0] + t * (b[2] - b[0]), b[1] + t * (b[3] - b[1])) else {
+                continue;
+            };
+            if let Some(c) = buf.cell_mut(pos)
+                && c.symbol() == " "
+            {
+                c.set_symbol(PINNED_BOND).set_style(th.dim());
+            }
+        }
+    }
 }

@@ -35,6 +35,10 @@ pub enum Effect {
     ListPresets,
     /// Write an export folder.
     Export(Box<super::export::ExportJob>),
+    /// List and check the lessons in the user's lesson folder.
+    ListLessons(PathBuf),
+    /// Read and check a lesson file.
+    LoadLesson(PathBuf),
 }
 
 /// Apply `action` to `app`; returns the effects to run.
@@ -83,6 +87,8 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             say(app, format!("exported to {}{lacks}", path.display()), false);
             vec![]
         }
+        Action::LessonsListed(found, errors) => super::lesson_mode::listed(app, found, errors),
+        Action::LessonLoaded(path, lesson) => super::lesson_mode::loaded(app, path, *lesson),
         Action::AskOverwrite(name) => {
             app.mode = Mode::ConfirmOverwrite { name };
             vec![]
@@ -101,8 +107,10 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
         _ if app.too_small() => vec![],
         other => match app.mode.clone() {
             Mode::Help => {
-                if matches!(other, Action::ToggleHelp | Action::Cancel) {
-                    app.mode = Mode::Normal;
+                match other {
+                    Action::ToggleHelp | Action::Cancel => app.mode = Mode::Normal,
+                    Action::Scroll(step) => super::help::scroll(app, step),
+                    _ => {}
                 }
                 vec![]
             }
@@ -113,7 +121,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
                 vec![]
             }
             Mode::Normal => normal(app, other),
-            Mode::Edit { .. } | Mode::SaveAs { .. } => prompt(app, other),
+            Mode::Edit { .. } | Mode::SaveAs { .. } | Mode::ExportTo { .. } => prompt(app, other),
             Mode::ConfirmOverwrite { name } => confirm_overwrite(app, other, name),
             Mode::Open { .. } => list(app, other),
             Mode::Lesson(_) => super::lesson_mode::update(app, other),
@@ -181,7 +189,14 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
         Action::Unpin => super::compare::unpin(app),
         Action::CycleCurveY => app.curve_y = app.curve_y.next(),
         Action::ToggleFullPicture => app.full_picture = !app.full_picture,
-        Action::ToggleHelp => app.mode = Mode::Help,
+        Action::ToggleHelp => {
+            app.mode = Mode::Help;
+            app.help_scroll = 0;
+        }
+        Action::SelectResult(r, c) => {
+            let (r, c, _) = super::quantities::cell(r, c);
+            app.result_cursor = Some((r, c));
+        }
         Action::ToggleExplain => app.mode = Mode::Explain,
         // No wrap-around: from the first row, ↑ stays there.
         Action::SelectPrev => app.selected = app.selected.saturating_sub(1),
@@ -227,8 +242,10 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
         }
         Action::OpenLessons => return super::lesson_mode::open(app),
         Action::Export => {
-            let job = super::export::job(app, &app.export_dir);
-            return vec![Effect::Export(Box::new(job))];
+            app.mode = Mode::ExportTo {
+                buffer: app.export_dir.display().to_string(),
+                fresh: true,
+            }
         }
         _ => {}
     }
@@ -333,8 +350,14 @@ fn adjust(app: &mut App, step: Step) -> Vec<Effect> {
 }
 
 fn prompt(app: &mut App, action: Action) -> Vec<Effect> {
+    let max = match app.mode {
+        Mode::ExportTo { .. } => MAX_PATH,
+        _ => MAX_TYPED,
+    };
     let (buffer, fresh) = match &mut app.mode {
-        Mode::Edit { buffer, fresh, .. } | Mode::SaveAs { buffer, fresh } => (buffer, fresh),
+        Mode::Edit { buffer, fresh, .. }
+        | Mode::SaveAs { buffer, fresh }
+        | Mode::ExportTo { buffer, fresh } => (buffer, fresh),
         _ => return vec![],
     };
     match action {
@@ -344,7 +367,7 @@ fn prompt(app: &mut App, action: Action) -> Vec<Effect> {
             if std::mem::take(fresh) {
                 buffer.clear();
             }
-            if !c.is_control() && buffer.chars().count() < MAX_TYPED {
+            if !c.is_control() && buffer.chars().count() < max {
                 buffer.push(c);
             }
         }
@@ -364,6 +387,8 @@ fn prompt(app: &mut App, action: Action) -> Vec<Effect> {
 
 /// Longest text a prompt takes.
 pub const MAX_TYPED: usize = 40;
+/// Longest path a folder or file prompt takes.
+pub const MAX_PATH: usize = 240;
 
 fn confirm_prompt(app: &mut App) -> Vec<Effect> {
     match std::mem::replace(&mut app.mode, Mode::Normal) {
@@ -381,6 +406,7 @@ fn confirm_prompt(app: &mut App) -> Vec<Effect> {
             vec![]
         }
         Mode::SaveAs { buffer, .. } => save_as(app, buffer),
+        Mode::ExportTo { buffer, .. } => export_to(app, buffer),
         other => {
             app.mode = other;
             vec![]
@@ -403,6 +429,22 @@ fn save_as(app: &mut App, buffer: String) -> Vec<Effect> {
         return vec![];
     }
     vec![save_effect(app, &name, false)]
+}
+
+/// Enter in the export prompt: export into the typed folder, which becomes the default.
+fn export_to(app: &mut App, buffer: String) -> Vec<Effect> {
+    let typed = buffer.trim();
+    if typed.is_empty() {
+        say(app, "export: type the folder to export into".into(), true);
+        app.mode = Mode::ExportTo {
+            buffer,
+            fresh: false,
+        };
+        return vec![];
+    }
+    app.export_dir = PathBuf::from(typed);
+    let job = super::export::job(app, &app.export_dir);
+    vec![Effect::Export(Box::new(job))]
 }
 
 fn save_effect(app: &App, name: &str, overwrite: bool) -> Effect {

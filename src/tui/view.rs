@@ -108,7 +108,7 @@ pub fn view(app: &App, frame: &mut Frame) {
     status_line(app, frame, status, th);
     footer_line(app, frame, footer, th);
     match &app.mode {
-        Mode::Help => super::help::draw(frame, area, th),
+        Mode::Help => super::help::draw(frame, area, th, app.help_scroll),
         Mode::Explain => explain(app, frame, area, th),
         Mode::Edit {
             control,
@@ -135,6 +135,14 @@ pub fn view(app: &App, frame: &mut Frame) {
                 "in {}; letters, digits, - _ .",
                 super::format::fit(&app.presets_dir.display().to_string(), 30)
             ),
+        ),
+        Mode::ExportTo { buffer, fresh } => prompt(
+            frame,
+            area,
+            th,
+            "export into ",
+            (buffer, *fresh),
+            "a new cempack-export-<n> folder is made there; Esc cancels",
         ),
         Mode::ConfirmOverwrite { name } => prompt(
             frame,
@@ -323,6 +331,17 @@ fn prompt(
     hint: &str,
 ) {
     let rect = area.centered(Constraint::Length(60), Constraint::Length(4));
+    // A long text (a path) shows its end, where the typing happens.
+    let room = 57usize.saturating_sub(label.chars().count());
+    let n = buffer.chars().count();
+    let shown: String = if n > room {
+        std::iter::once('…')
+            .chain(buffer.chars().skip(n + 1 - room))
+            .collect()
+    } else {
+        buffer.to_string()
+    };
+    let buffer = shown.as_str();
     let text = if selected {
         Span::styled(buffer.to_string(), th.selected())
     } else {

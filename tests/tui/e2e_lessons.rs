@@ -1,5 +1,5 @@
 //! End-to-end sessions of the real binary under tmux for the lessons (`L`, a lesson walked
-//! forward and back, Esc) and the export (`x`: the folder's files exist and parse).
+//! forward and back, Esc) and the export (`x` and its folder prompt: the folder's files exist and parse).
 
 use crate::e2e_tui::Session;
 
@@ -41,6 +41,8 @@ fn export_writes_a_folder_whose_files_parse() {
     s.wait_for(" final");
     s.keys(&["Tab"]);
     s.keys(&["x"]);
+    s.wait_for("export into .");
+    s.keys(&["Enter"]);
     s.wait_for("exported to ./cempack-export-1");
     let dir = d.path().join("cempack-export-1");
     let json: serde_json::Value =
@@ -66,6 +68,8 @@ fn export_writes_a_folder_whose_files_parse() {
     );
     cempack::preset::load(&dir.join("preset.ron")).unwrap();
     s.keys(&["x"]);
+    s.wait_for("export into .");
+    s.keys(&["Enter"]);
     s.wait_for("exported to ./cempack-export-2");
     s.quit_and_check_restored(&["q"], 0);
 }

@@ -53,12 +53,19 @@ fn fill(app: &mut App, scale: f64) {
     deliver(app, Reply::Done);
 }
 
+/// A bond across the middle of the slice, where the 80×24 strip shows it.
+const MIDDLE_BOND: [f64; 4] = [1.0, 4.8, 9.0, 5.3];
+
 /// A final app, pinned, then switched to the table bond model whose K and G are 10 %
-/// higher (synthetic): the curve runs along a/R for both.
+/// higher (synthetic): the curve runs along a/R for both. The pinned slice has one bond
+/// more than the current one ([`MIDDLE_BOND`]).
 fn compared() -> App {
     let mut app = app_in(std::path::Path::new("presets"));
     resubmit(&mut app);
     fill(&mut app, 1.0);
+    for (_, o) in app.results.iter_mut().flatten() {
+        o.pictures.slice.as_mut().unwrap().bonds.push(MIDDLE_BOND);
+    }
     press(&mut app, KeyCode::Char('p'));
     select(&mut app, Control::Model);
     press(&mut app, KeyCode::Right);
@@ -242,6 +249,33 @@ fn f_shows_the_picture_full_screen_and_back() {
     assert_eq!(app.picture, Picture::ZofH);
     press(&mut app, KeyCode::Char('f'));
     assert!(render(&app, 80, 24).contains(" controls "));
+}
+
+#[test]
+fn the_slice_overlays_the_pinned_bonds_with_a_key() {
+    let mut app = compared();
+    app.picture = Picture::Slice;
+    for (w, h) in [(80, 24), (160, 48)] {
+        let s = render(&app, w, h);
+        let key = s
+            .lines()
+            .find(|l| l.starts_with("key:"))
+            .unwrap_or_else(|| panic!("no key line:\n{s}"));
+        assert!(
+            key.contains("bonds now (2)") && key.contains("· pinned bonds (3"),
+            "{key}"
+        );
+        // The pinned bond the current slice lacks is drawn in its own glyph (no colour
+        // here: NO_COLOR), a dot per cell along it.
+        let dots = s.matches(cempack::tui::slice::PINNED_BOND).count();
+        assert!(dots >= usize::from(w) / 4, "{dots} dots at {w}×{h}:\n{s}");
+        // Without a baseline: no key, no dots.
+        let mut none = compared();
+        none.picture = Picture::Slice;
+        none.baseline = None;
+        let plain = render(&none, w, h);
+        assert!(!plain.contains("key:") && !plain.contains('·'), "{plain}");
+    }
 }
 
 /// Snapshot name of a picture.

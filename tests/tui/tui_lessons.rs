@@ -199,7 +199,8 @@ fn walking_a_lesson_sets_each_steps_scenario_and_picture() {
     let d = tempfile::tempdir().unwrap();
     let mut app = app_in(d.path());
     let before = app.scenario.clone();
-    assert!(press(&mut app, KeyCode::Char('L')).is_empty());
+    let e = press(&mut app, KeyCode::Char('L'));
+    assert!(matches!(e.as_slice(), [Effect::ListLessons(_)]), "{e:?}");
     let Mode::Lesson(st) = &app.mode else {
         panic!("{:?}", app.mode)
     };
@@ -316,6 +317,7 @@ fn report() -> Report {
 fn app_with_results(dir: &std::path::Path) -> cempack::tui::App {
     let mut app = app_in(dir);
     app.export_dir = dir.join("out");
+    std::fs::create_dir(&app.export_dir).unwrap();
     cempack::tui::update::resubmit(&mut app);
     let mut o = outcome(Level::OneSample);
     o.report = Some(Box::new(report()));
@@ -323,8 +325,14 @@ fn app_with_results(dir: &std::path::Path) -> cempack::tui::App {
     app
 }
 
+/// `x`, then Enter at the folder prompt (its default): the export effect.
+fn x_enter(app: &mut cempack::tui::App) -> Vec<Effect> {
+    assert!(press(app, KeyCode::Char('x')).is_empty());
+    press(app, KeyCode::Enter)
+}
+
 fn export(app: &mut cempack::tui::App) -> std::path::PathBuf {
-    let mut e = press(app, KeyCode::Char('x'));
+    let mut e = x_enter(app);
     assert_eq!(e.len(), 1);
     let answer = cempack::tui::run_file_effect(&app.presets_dir.clone(), e.pop().unwrap());
     let Action::Exported(path, _) = &answer else {
@@ -385,7 +393,7 @@ fn export_of_the_slice_says_it_has_no_svg() {
     let d = tempfile::tempdir().unwrap();
     let mut app = app_with_results(d.path());
     app.picture = Picture::Slice;
-    let mut e = press(&mut app, KeyCode::Char('x'));
+    let mut e = x_enter(&mut app);
     let answer = cempack::tui::run_file_effect(d.path(), e.pop().unwrap());
     let Action::Exported(dir, missing) = &answer else {
         panic!("{answer:?}")
@@ -403,7 +411,7 @@ fn export_never_takes_a_report_of_another_scenario() {
     let mut app = app_with_results(d.path());
     // A new scenario: the old report is stale and is not exported as this one's.
     press(&mut app, KeyCode::Char('r'));
-    let mut e = press(&mut app, KeyCode::Char('x'));
+    let mut e = x_enter(&mut app);
     let answer = cempack::tui::run_file_effect(d.path(), e.pop().unwrap());
     let Action::Exported(dir, missing) = &answer else {
         panic!("{answer:?}")
@@ -411,4 +419,203 @@ fn export_never_takes_a_report_of_another_scenario() {
     assert!(missing.contains("no report yet"), "{missing}");
     assert!(!dir.join("report.json").exists());
     assert!(dir.join("preset.ron").exists());
+}
+
+/// The one-line error the runtime answers to the export effects of `e`, shown by `update`.
+fn export_error(app: &mut cempack::tui::App, mut e: Vec<Effect>) -> String {
+    assert_eq!(e.len(), 1, "{e:?}");
+    let answer = cempack::tui::run_file_effect(&app.presets_dir.clone(), e.pop().unwrap());
+    assert!(matches!(answer, Action::FileError(_)), "{answer:?}");
+    update(app, answer);
+    let st = app.status.clone().unwrap();
+    assert!(st.error && !st.text.contains('\n'), "{st:?}");
+    st.text
+}
+
+#[test]
+fn x_asks_for_the_folder_prefilled_and_selected() {
+    let d = tempfile::tempdir().unwrap();
+    let mut app = app_with_results(d.path());
+    let out = app.export_dir.clone();
+    press(&mut app, KeyCode::Char('x'));
+    assert_eq!(
+        app.mode,
+        Mode::ExportTo {
+            buffer: out.display().to_string(),
+            fresh: true
+        }
+    );
+    assert!(render(&app, 80, 24).contains("export into "));
+    // Esc cancels: nothing is written.
+    assert!(press(&mut app, KeyCode::Esc).is_empty());
+    assert_eq!(app.mode, Mode::Normal);
+    assert_eq!(std::fs::read_dir(&out).unwrap().count(), 0);
+    // Typing replaces the selected default; a folder that does not exist is refused
+    // with the path, and nothing is created.
+    press(&mut app, KeyCode::Char('x'));
+    let missing = d.path().join("nowhere");
+    for c in missing.display().to_string().chars() {
+        press(&mut app, KeyCode::Char(c));
+    }
+    let e = press(&mut app, KeyCode::Enter);
+    let m = export_error(&mut app, e);
+    assert!(
+        m.contains(&missing.display().to_string()) && m.contains("no such folder"),
+        "{m}"
+    );
+    assert!(!missing.exists());
+    // The refused folder is the next default; a file is not a folder either.
+    let file = d.path().join("a-file");
+    std::fs::write(&file, "x").unwrap();
+    press(&mut app, KeyCode::Char('x'));
+    let Mode::ExportTo { buffer, .. } = &app.mode else {
+        panic!("{:?}", app.mode)
+    };
+    assert_eq!(buffer, &missing.display().to_string());
+    for c in file.display().to_string().chars() {
+        press(&mut app, KeyCode::Char(c));
+    }
+    let e = press(&mut app, KeyCode::Enter);
+    let m = export_error(&mut app, e);
+    assert!(m.contains("a-file") && m.contains("not a folder"), "{m}");
+    // A folder typed over the default receives the export; the status names the path.
+    let other = d.path().join("other");
+    std::fs::create_dir(&other).unwrap();
+    press(&mut app, KeyCode::Char('x'));
+    for c in other.display().to_string().chars() {
+        press(&mut app, KeyCode::Char(c));
+    }
+    let mut e = press(&mut app, KeyCode::Enter);
+    let answer = cempack::tui::run_file_effect(&app.presets_dir.clone(), e.pop().unwrap());
+    update(&mut app, answer);
+    let want = other.join("cempack-export-1");
+    assert!(want.join("preset.ron").exists());
+    let st = app.status.clone().unwrap();
+    assert!(
+        !st.error && st.text.contains(&want.display().to_string()),
+        "{st:?}"
+    );
+    // An emptied prompt says what it needs and stays open.
+    press(&mut app, KeyCode::Char('x'));
+    press(&mut app, KeyCode::Backspace);
+    assert!(press(&mut app, KeyCode::Enter).is_empty());
+    assert!(matches!(app.mode, Mode::ExportTo { .. }));
+    assert!(app.status.as_ref().unwrap().error);
+}
+
+/// The lesson list with the runtime's answers applied (the user's lesson folder listed).
+fn open_lessons(app: &mut cempack::tui::App) {
+    let e = press(app, KeyCode::Char('L'));
+    for eff in e {
+        let a = cempack::tui::run_file_effect(&app.presets_dir.clone(), eff);
+        update(app, a);
+    }
+}
+
+fn lesson_state(app: &cempack::tui::App) -> &cempack::tui::lesson_mode::LessonState {
+    let Mode::Lesson(st) = &app.mode else {
+        panic!("{:?}", app.mode)
+    };
+    st
+}
+
+/// Type `path` into the lesson file prompt (from the list) and answer its effect.
+fn open_lesson_file(app: &mut cempack::tui::App, path: &std::path::Path) -> Action {
+    let n = lesson_state(app).lessons.len();
+    while lesson_state(app).cursor < n {
+        press(app, KeyCode::Down);
+    }
+    assert!(press(app, KeyCode::Enter).is_empty());
+    let (buf, fresh) = lesson_state(app).prompt.clone().expect("path prompt");
+    assert!(fresh, "the pre-filled path is selected");
+    assert!(buf.ends_with(std::path::MAIN_SEPARATOR), "{buf}");
+    assert_eq!(app.mode.context(), cempack::tui::keymap::Context::Prompt);
+    for c in path.display().to_string().chars() {
+        press(app, KeyCode::Char(c));
+    }
+    let mut e = press(app, KeyCode::Enter);
+    assert!(
+        matches!(e.as_slice(), [Effect::LoadLesson(p)] if p == path),
+        "{e:?}"
+    );
+    let answer = cempack::tui::run_file_effect(&app.presets_dir.clone(), e.pop().unwrap());
+    update(app, answer);
+    let st = app.status.clone().unwrap();
+    if st.error {
+        Action::FileError(st.text)
+    } else {
+        Action::Tick
+    }
+}
+
+#[test]
+fn a_lesson_file_opens_from_the_list_and_a_bad_one_says_where() {
+    let d = tempfile::tempdir().unwrap();
+    let presets = d.path().join("presets");
+    let mut app = app_in(&presets);
+    open_lessons(&mut app);
+    let n = SHIPPED.len();
+    assert_eq!(lesson_state(&app).lessons.len(), n);
+    let s = render(&app, 80, 24);
+    assert!(s.contains("open a lesson file…"), "{s}");
+    // A good file: checked, added to the list, selected; Enter starts it.
+    let good = d.path().join("mine.ron");
+    std::fs::write(&good, SMALL).unwrap();
+    assert!(matches!(open_lesson_file(&mut app, &good), Action::Tick));
+    let st = lesson_state(&app);
+    assert_eq!((st.lessons.len(), st.cursor), (n + 1, n));
+    assert_eq!(st.origins[n], "file");
+    let e = press(&mut app, KeyCode::Enter);
+    assert!(matches!(e.as_slice(), [Effect::Solve(_)]), "{e:?}");
+    assert_eq!(app.scenario.c0, 0.5);
+    press(&mut app, KeyCode::Esc);
+    // A bad file: the checker's one-line error with the place; the app goes on, in the list.
+    open_lessons(&mut app);
+    let bad = d.path().join("bad.ron");
+    std::fs::write(&bad, SMALL.replace("c0: 0.5", "c0: -1.0")).unwrap();
+    let Action::FileError(m) = open_lesson_file(&mut app, &bad) else {
+        panic!("bad lesson accepted")
+    };
+    let want = lessons::load(&bad).unwrap_err().to_string();
+    assert_eq!(m, want);
+    assert!(
+        m.contains("bad.ron") && m.contains("step 1") && m.contains("c0"),
+        "{m}"
+    );
+    assert_eq!(lesson_state(&app).lessons.len(), n);
+    assert!(render(&app, 80, 24).contains("open a lesson file…"));
+    // A file that does not exist: the same, with its path.
+    let Action::FileError(m) = open_lesson_file(&mut app, &d.path().join("none.ron")) else {
+        panic!()
+    };
+    assert!(m.contains("none.ron"), "{m}");
+    // Esc in the prompt goes back to the list.
+    press(&mut app, KeyCode::Enter);
+    press(&mut app, KeyCode::Esc);
+    assert!(lesson_state(&app).prompt.is_none());
+}
+
+#[test]
+fn lessons_beside_the_user_presets_are_listed_as_user() {
+    let d = tempfile::tempdir().unwrap();
+    let presets = d.path().join("presets");
+    let dir = d.path().join("lessons");
+    std::fs::create_dir(&dir).unwrap();
+    assert_eq!(lessons::user_dir(&presets), dir);
+    std::fs::write(dir.join("a.ron"), SMALL).unwrap();
+    std::fs::write(dir.join("b.ron"), "(title: ").unwrap();
+    std::fs::write(dir.join("notes.txt"), "not a lesson").unwrap();
+    // A copy of a shipped lesson is not listed twice.
+    std::fs::write(dir.join("c.ron"), SHIPPED[0].1).unwrap();
+    let mut app = app_in(&presets);
+    open_lessons(&mut app);
+    let st = lesson_state(&app);
+    assert_eq!(st.lessons.len(), SHIPPED.len() + 1);
+    assert_eq!(st.lessons.last().unwrap().title, "t");
+    assert_eq!(st.origins.last(), Some(&"user"));
+    let s = render(&app, 80, 24);
+    assert!(s.lines().any(|l| l.starts_with("t  user")), "{s}");
+    // The broken one is named in the status line, with its place.
+    let status = app.status.clone().unwrap();
+    assert!(status.error && status.text.contains("b.ron:"), "{status:?}");
 }

@@ -128,3 +128,101 @@ fn the_mouse_does_nothing_while_too_small_or_in_a_prompt() {
     mouse(&mut app, MouseEventKind::ScrollUp, 3, 3);
     assert_eq!(app.scenario, cempack::scenario::Scenario::default());
 }
+
+/// The screen column of the first `needle` on screen row `y` at 80×24.
+fn column_of(app: &App, y: u16, needle: &str) -> u16 {
+    let s = render(app, 80, 24);
+    let line = s.lines().nth(y as usize).unwrap();
+    let at = line
+        .find(needle)
+        .unwrap_or_else(|| panic!("{needle:?} not on row {y}:\n{s}"));
+    line[..at].chars().count() as u16
+}
+
+/// An 80×24 app with every level of the synthetic outcome.
+fn app80_with_results() -> App {
+    let mut app = app80();
+    cempack::tui::update::resubmit(&mut app);
+    for l in cempack::tui::compute::Level::ALL {
+        deliver(
+            &mut app,
+            cempack::tui::worker::Reply::Level(l, Box::new(outcome(l))),
+        );
+    }
+    app
+}
+
+#[test]
+fn a_click_on_a_result_selects_it_and_i_explains_it() {
+    use cempack::tui::app::Mode;
+    use cempack::tui::mouse::RESULTS_Y;
+    let mut app = app80_with_results();
+    // Row 3 of the table is K, G (MPa): a click on the G cell's value.
+    let y = RESULTS_Y + 3;
+    let x = column_of(&app, y, "G 750") + 3;
+    let e = mouse(&mut app, LEFT, x, y);
+    assert!(e.is_empty());
+    assert_eq!(app.result_cursor, Some((3, 1)));
+    // The same selection `v` and the arrows give: the cell is marked, no control is.
+    let mut by_keys = app80_with_results();
+    update(&mut by_keys, cempack::tui::Action::FocusResults);
+    for _ in 0..3 {
+        update(&mut by_keys, cempack::tui::Action::SelectNext);
+    }
+    update(
+        &mut by_keys,
+        cempack::tui::Action::Adjust(cempack::tui::action::Step::Fine(1)),
+    );
+    assert_eq!(by_keys.result_cursor, app.result_cursor);
+    assert!(!render(&app, 80, 24).contains("▶ "));
+    // The label's first letter of the row's first cell selects that cell.
+    let x = column_of(&app, y, "K 1200");
+    mouse(&mut app, LEFT, x, y);
+    assert_eq!(app.result_cursor, Some((3, 0)));
+    // A third-column cell: ν* on the velocities row.
+    let y5 = RESULTS_Y + 5;
+    let x5 = column_of(&app, y5, "ν*") + 1;
+    mouse(&mut app, LEFT, x5, y5);
+    assert_eq!(app.result_cursor, Some((5, 2)));
+    // `i` explains the cell clicked.
+    let a = act(&app, crossterm::event::KeyCode::Char('i'));
+    update(&mut app, a);
+    assert_eq!(app.mode, Mode::Explain);
+    let s = render(&app, 80, 24);
+    assert!(s.contains("ν* — i or Esc to close"), "{s}");
+    update(&mut app, cempack::tui::Action::Cancel);
+    // Blank space between cells, the level tag and the pack line select nothing.
+    let before = app.result_cursor;
+    mouse(&mut app, LEFT, 79, y);
+    mouse(&mut app, LEFT, 40, RESULTS_Y - 1);
+    assert_eq!(app.result_cursor, before);
+    // A click on a control gives the cursor back to the controls.
+    let c0 = row_of(&app, Control::C0);
+    mouse(&mut app, LEFT, 3, c0);
+    assert_eq!(app.result_cursor, None);
+    assert_eq!(app.selected_control(), Control::C0);
+}
+
+#[test]
+fn a_click_on_a_result_does_nothing_in_a_prompt_or_too_small() {
+    use cempack::tui::app::Mode;
+    use cempack::tui::mouse::RESULTS_Y;
+    let mut app = app80_with_results();
+    let y = RESULTS_Y + 3;
+    let x = column_of(&app, y, "G 750") + 3;
+    app.mode = Mode::Edit {
+        control: Control::C0,
+        buffer: "1".into(),
+        fresh: true,
+    };
+    mouse(&mut app, LEFT, x, y);
+    assert_eq!(app.result_cursor, None);
+    app.mode = Mode::Normal;
+    app.size = Some((79, 24));
+    mouse(&mut app, LEFT, x, y);
+    assert_eq!(app.result_cursor, None);
+    // Back at 80×24 the same click selects the cell.
+    app.size = Some((80, 24));
+    mouse(&mut app, LEFT, x, y);
+    assert_eq!(app.result_cursor, Some((3, 1)));
+}

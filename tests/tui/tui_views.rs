@@ -91,6 +91,66 @@ fn help_overlay_fits_80x24() {
     insta::assert_snapshot!(screen(&app, 80, 24));
 }
 
+/// At 80×24 the overlay holds fewer lines than the keymap has: it says "more ↓" and
+/// scrolls (PgDn a column, ↓ a line) until every binding has been on screen.
+#[test]
+fn every_binding_is_reachable_in_the_help_at_80x24() {
+    use cempack::tui::keymap::BINDINGS;
+    let mut app = full_app();
+    app.size = Some((80, 24));
+    update(&mut app, cempack::tui::Action::ToggleHelp);
+    assert_eq!(app.mode, Mode::Help);
+    let first = render(&app, 80, 24);
+    assert!(
+        first.contains("more ↓") && !first.contains("more ↑"),
+        "{first}"
+    );
+    let press = |app: &mut App, code| {
+        let a = act(app, code);
+        update(app, a);
+    };
+    let mut seen = first.clone();
+    let mut last = first;
+    for _ in 0..10 {
+        press(&mut app, crossterm::event::KeyCode::PageDown);
+        last = render(&app, 80, 24);
+        seen.push_str(&last);
+    }
+    assert!(
+        last.contains("more ↑") && !last.contains("more ↓"),
+        "{last}"
+    );
+    for b in BINDINGS {
+        assert!(seen.contains(b.help), "never shown: {:?}", b.help);
+        assert!(
+            seen.contains(&b.keys_label()),
+            "never shown: {}",
+            b.keys_label()
+        );
+    }
+    assert!(seen.contains("result tags") && seen.contains("previous scenario"));
+    // ↑ goes back a line, PgUp a column, and the top has no "more ↑".
+    let end = app.help_scroll;
+    press(&mut app, crossterm::event::KeyCode::Up);
+    assert_eq!(app.help_scroll, end - 1);
+    for _ in 0..10 {
+        press(&mut app, crossterm::event::KeyCode::PageUp);
+    }
+    assert_eq!(app.help_scroll, 0);
+    assert!(!render(&app, 80, 24).contains("more ↑"));
+    // The scroll starts at the top each time the overlay opens.
+    press(&mut app, crossterm::event::KeyCode::PageDown);
+    press(&mut app, crossterm::event::KeyCode::Esc);
+    assert_eq!(app.mode, Mode::Normal);
+    press(&mut app, crossterm::event::KeyCode::Char('?'));
+    assert_eq!(app.help_scroll, 0);
+    // Where everything fits, nothing scrolls.
+    app.size = Some((160, 48));
+    press(&mut app, crossterm::event::KeyCode::PageDown);
+    assert_eq!(app.help_scroll, 0);
+    assert!(!render(&app, 160, 48).contains("more ↓"));
+}
+
 #[test]
 fn coating_and_a_prompt() {
     let mut app = full_app();
