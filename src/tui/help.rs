@@ -90,6 +90,23 @@ fn window(all: Vec<Line<'static>>, offset: usize, slots: usize, th: Theme) -> Ve
     out
 }
 
+/// `?`: open the overlay at its top.
+pub fn open(app: &mut App) {
+    app.mode = super::app::Mode::Help;
+    app.help_scroll = 0;
+}
+
+/// An action while the overlay is shown: scroll, or close.
+pub fn update(app: &mut App, action: super::action::Action) -> Vec<super::update::Effect> {
+    use super::action::Action;
+    match action {
+        Action::ToggleHelp | Action::Cancel => app.mode = super::app::Mode::Normal,
+        Action::Scroll(step) => scroll(app, step),
+        _ => {}
+    }
+    vec![]
+}
+
 /// Scroll the overlay by `step` (a line, or a column's height), within what the terminal
 /// size of `app` hides.
 pub fn scroll(app: &mut App, step: Step) {

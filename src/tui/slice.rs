@@ -29,18 +29,7 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         .as_ref()
         .and_then(|b| b.picture(|p| p.slice.as_ref()));
     let body = match pinned {
-        Some(p) => {
-            let [key, rest] =
-                Layout::vertical([Constraint::Length(1), Constraint::Min(1)]).areas(body);
-            let text = format!(
-                "key: ⠉⠒ bonds now ({}), {PINNED_BOND}{PINNED_BOND} pinned bonds ({}, dim) where they differ",
-                s.bonds.len(),
-                p.bonds.len()
-            );
-            let line = Line::styled(fit(&text, key.width as usize), th.dim());
-            frame.render_widget(Paragraph::new(line), key);
-            rest
-        }
+        Some(p) => key_line(frame, body, (s.bonds.len(), p.bonds.len()), th),
         None => body,
     };
     // Terminal cells are about twice as tall as wide: a strip of the cell's full width and
@@ -92,6 +81,18 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
             .collect();
         overlay(frame, body, ([0.0, cell], [y0, y1]), &differ, th);
     }
+}
+
+/// The key to the glyphs on the first line of `body` (`n` bonds now, `pinned` pinned);
+/// returns the rest of `body`.
+fn key_line(frame: &mut Frame, body: Rect, (n, pinned): (usize, usize), th: Theme) -> Rect {
+    let [key, rest] = Layout::vertical([Constraint::Length(1), Constraint::Min(1)]).areas(body);
+    let text = format!(
+        "key: ⠉⠒ bonds now ({n}), {PINNED_BOND}{PINNED_BOND} pinned bonds ({pinned}, dim) where they differ"
+    );
+    let line = Line::styled(fit(&text, key.width as usize), th.dim());
+    frame.render_widget(Paragraph::new(line), key);
+    rest
 }
 
 /// Dots along `bonds` (segments in the canvas's coordinates `bounds`) in the cells of

@@ -106,14 +106,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
         // Nothing acts while the screen only says "terminal too small".
         _ if app.too_small() => vec![],
         other => match app.mode.clone() {
-            Mode::Help => {
-                match other {
-                    Action::ToggleHelp | Action::Cancel => app.mode = Mode::Normal,
-                    Action::Scroll(step) => super::help::scroll(app, step),
-                    _ => {}
-                }
-                vec![]
-            }
+            Mode::Help => super::help::update(app, other),
             Mode::Explain => {
                 if matches!(other, Action::ToggleExplain | Action::Cancel) {
                     app.mode = Mode::Normal;
@@ -189,14 +182,9 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
         Action::Unpin => super::compare::unpin(app),
         Action::CycleCurveY => app.curve_y = app.curve_y.next(),
         Action::ToggleFullPicture => app.full_picture = !app.full_picture,
-        Action::ToggleHelp => {
-            app.mode = Mode::Help;
-            app.help_scroll = 0;
-        }
-        Action::SelectResult(r, c) => {
-            let (r, c, _) = super::quantities::cell(r, c);
-            app.result_cursor = Some((r, c));
-        }
+        Action::ToggleHelp => super::help::open(app),
+        // The mouse gives a cell of the table (`super::mouse::result_at`).
+        Action::SelectResult(r, c) => app.result_cursor = Some((r, c)),
         Action::ToggleExplain => app.mode = Mode::Explain,
         // No wrap-around: from the first row, ↑ stays there.
         Action::SelectPrev => app.selected = app.selected.saturating_sub(1),
