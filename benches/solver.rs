@@ -12,10 +12,10 @@
 use cempack::network::{BondNetwork, NetworkBuilder};
 use cempack::pack::{NeighborList, neighbors::DEFAULT_CAP};
 use cempack::scenario::Scenario;
-use cempack::solver::assembly::System;
-use cempack::solver::kernel::Isa;
-use cempack::solver::operator::Operator;
-use cempack::solver::pcg::{self, BlockJacobi};
+use cempack::solver::parts::Isa;
+use cempack::solver::parts::Operator;
+use cempack::solver::parts::System;
+use cempack::solver::parts::{self, BlockJacobi};
 use cempack::solver::{SolveOptions, solve};
 use std::alloc::{GlobalAlloc, Layout, System as SystemAlloc};
 use std::sync::atomic::{AtomicUsize, Ordering};
@@ -119,7 +119,7 @@ fn pcg(sys: &System, isa: Isa, threads: usize) -> usize {
     let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
     let mut x = vec![[0.0; 36]; sys.n()];
     let o = SolveOptions::default();
-    pcg::solve(&op, &pre, &sys.rhs, &sys.load_scale, &mut x, &o, None)
+    parts::pcg(&op, &pre, &sys.rhs, &sys.load_scale, &mut x, &o, None)
         .unwrap()
         .iterations
 }

@@ -4,11 +4,11 @@ use super::{default_network, row, stats, time};
 use cempack::network::NetworkBuilder;
 use cempack::pack::{NeighborList, neighbors::DEFAULT_CAP};
 use cempack::scenario::Scenario;
-use cempack::solver::assembly::System;
-use cempack::solver::deflation::Deflation;
-use cempack::solver::operator::Operator;
-use cempack::solver::pcg::BlockJacobi;
-use cempack::solver::sgs::Sgs;
+use cempack::solver::parts::BlockJacobi;
+use cempack::solver::parts::Deflation;
+use cempack::solver::parts::Operator;
+use cempack::solver::parts::Sgs;
+use cempack::solver::parts::System;
 use cempack::solver::{SolveOptions, solve};
 use std::time::Instant;
 
@@ -98,10 +98,10 @@ pub fn precond_rows(quick: bool) {
             row(
                 &format!("Coarse::new, {m}³ aggregates"),
                 time(reps * 3, || {
-                    std::hint::black_box(cempack::solver::coarse::Coarse::new(&op, cell, Some(m)));
+                    std::hint::black_box(cempack::solver::parts::Coarse::new(&op, cell, Some(m)));
                 }),
             );
-            let c = cempack::solver::coarse::Coarse::new(&op, cell, Some(m)).unwrap();
+            let c = cempack::solver::parts::Coarse::new(&op, cell, Some(m)).unwrap();
             let mut z = sys.rhs.clone();
             row(
                 &format!("restrict + solve + prolong ×10, {m}³"),
@@ -148,7 +148,7 @@ pub fn precond_rows(quick: bool) {
                 }
             }),
         );
-        let c = cempack::solver::coarse::Coarse::new(&op, cell, None).unwrap();
+        let c = cempack::solver::parts::Coarse::new(&op, cell, None).unwrap();
         row(
             "Deflation::new (default grid, Coarse given)",
             time(reps * 3, || {

@@ -32,7 +32,7 @@
 // Index loops over the 6 strain columns and 6 dofs mirror the formulas.
 #![allow(clippy::needless_range_loop)]
 
-pub use super::aggregates::{AGGREGATE_TARGET, Layout, MAX_BOXES, default_boxes};
+pub use super::aggregates::Layout;
 use super::assembly::Block;
 use super::kernel::BondOp;
 use super::operator::Operator;

@@ -6,25 +6,47 @@
 //! (default) and [`direct`]; tensor reading: [`tensor`]; floppy modes and percolation:
 //! [`floppy`].
 
-pub mod aggregates;
-pub mod assembly;
-pub mod blockmatrix;
-pub mod coarse;
-pub mod deflation;
-pub mod direct;
-pub mod export;
-pub mod floppy;
-pub mod kernel;
-pub mod operator;
-pub mod passes;
-pub mod pcg;
-pub mod pcg_sgs;
-pub mod precond;
-pub mod sgs;
+pub(crate) mod aggregates;
+pub(crate) mod assembly;
+pub(crate) mod blockmatrix;
+pub(crate) mod coarse;
+pub(crate) mod deflation;
+pub(crate) mod direct;
+pub(crate) mod export;
+pub(crate) mod floppy;
+pub(crate) mod kernel;
+pub(crate) mod operator;
+pub(crate) mod passes;
+pub(crate) mod pcg;
+pub(crate) mod pcg_sgs;
+pub(crate) mod precond;
+pub(crate) mod sgs;
 mod solution;
-pub mod tensor;
-pub mod topology;
-pub mod warm;
+pub(crate) mod tensor;
+pub(crate) mod topology;
+pub(crate) mod warm;
+
+pub use export::{ExportInfo, export};
+pub use tensor::{Isotropic, Voigt};
+pub use topology::Topology;
+
+/// The solver's building blocks, public only for the integration tests (`tests/solver/`)
+/// and the benchmarks (`benches/solver.rs`, `benches/solver_parts/`), which check and time
+/// the kernels one by one against independent references. Clients call [`solve`] (or
+/// [`solve_reusing`]); nothing here is a stable API.
+pub mod parts {
+    pub use super::assembly::{Block, Element, System, unit_strain};
+    pub use super::coarse::Coarse;
+    pub use super::deflation::Deflation;
+    pub use super::kernel::Isa;
+    pub use super::operator::Operator;
+    pub use super::pcg::{PcgOutcome, solve as pcg, solve_with as pcg_with};
+    pub use super::pcg_sgs::solve as pcg_sgs;
+    pub use super::precond::{BlockJacobi, apply_block};
+    pub use super::sgs::Sgs;
+    pub use super::tensor::{isotropic, permute};
+    pub use super::warm::{converged_start, galerkin_start};
+}
 
 use crate::error::{Error, Result};
 use crate::network::BondNetwork;
@@ -34,7 +56,6 @@ use solution::zero_solution;
 pub use solution::{Solution, SolverReport};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
-use topology::Topology;
 
 /// Which linear solver to use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
@@ -159,7 +180,7 @@ pub struct SolveOptions {
     #[serde(default)]
     pub preconditioner: Preconditioner,
     /// Aggregate grid of the two-level preconditioner: boxes a side (0 = from N, see
-    /// [`coarse::default_boxes`]).
+    /// [`aggregates::default_boxes`]).
     #[serde(default)]
     pub coarse_boxes: usize,
 }

@@ -32,7 +32,7 @@ use super::{SolveOptions, Translations};
 use crate::error::{Error, Result};
 use std::sync::atomic::{AtomicBool, Ordering};
 
-pub use super::precond::{BlockJacobi, FLOPPY_EIG_REL};
+pub use super::precond::BlockJacobi;
 
 /// Right-hand sides below this fraction of their uncancelled load scale are round-off.
 pub const RHS_ROUNDOFF: f64 = 1e-12;

@@ -231,3 +231,30 @@ fn modules_import_only_what_the_architecture_table_allows() {
         offenders.join("\n")
     );
 }
+
+/// The solver's kernels stay crate-private: the only public module of `solver` is the
+/// test and bench surface `parts` that ARCHITECTURE.md documents.
+#[test]
+fn solver_kernels_are_crate_private_but_for_the_documented_surface() {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let text = std::fs::read_to_string(root.join("src/solver/mod.rs")).expect("read solver");
+    let public: Vec<String> = text
+        .lines()
+        .filter_map(|l| l.trim_start().strip_prefix("pub mod "))
+        .map(ident)
+        .collect();
+    assert_eq!(public, ["parts"], "public modules of solver");
+    let crate_private = text
+        .lines()
+        .filter(|l| l.trim_start().starts_with("pub(crate) mod "))
+        .count();
+    assert!(
+        crate_private >= 10,
+        "solver kernels not found: {crate_private}"
+    );
+    let doc = std::fs::read_to_string(root.join("ARCHITECTURE.md")).expect("read doc");
+    assert!(
+        doc.contains("`solver::parts`"),
+        "ARCHITECTURE.md does not document the solver's test and bench surface"
+    );
+}

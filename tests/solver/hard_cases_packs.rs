@@ -12,7 +12,7 @@ use cempack::material::Materials;
 use cempack::network::{BondNetwork, Morphology, NetworkBuilder, NetworkStats};
 use cempack::pack::{NeighborList, Pack, neighbors::DEFAULT_CAP};
 use cempack::scenario::{Engine, Fidelity, References, Report, Scenario};
-use cempack::solver::tensor::isotropic;
+use cempack::solver::parts::isotropic;
 use cempack::solver::{Solution, SolveOptions, Translations, solve};
 use std::time::Instant;
 

@@ -8,8 +8,8 @@
 use crate::solver_support::{fcc_positions, min_image};
 use cempack::bond::BondGeometry;
 use cempack::network::{Bond, BondNetwork};
-use cempack::solver::assembly::{Block, System};
-use cempack::solver::operator::Operator;
+use cempack::solver::parts::Operator;
+use cempack::solver::parts::{Block, System};
 use cempack::solver::{self, SolveOptions};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -126,7 +126,7 @@ fn norm(x: &[f64]) -> f64 {
 fn export(net: &BondNetwork) -> (tempfile::TempDir, serde_json::Value) {
     let dir = tempfile::tempdir().unwrap();
     let about = serde_json::json!({"what": "test network"});
-    solver::export::export(net, dir.path(), about, 1e-3, 7e10).unwrap();
+    solver::export(net, dir.path(), about, 1e-3, 7e10).unwrap();
     let meta = std::fs::read_to_string(dir.path().join("meta.json")).unwrap();
     (dir, serde_json::from_str(&meta).unwrap())
 }

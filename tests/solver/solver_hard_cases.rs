@@ -3,7 +3,7 @@
 
 use crate::solver_support;
 
-use cempack::solver::tensor::isotropic;
+use cempack::solver::parts::isotropic;
 use cempack::solver::{Method, SolveOptions, solve};
 use solver_support::*;
 

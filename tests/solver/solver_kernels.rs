@@ -4,10 +4,10 @@
 
 use crate::solver_support;
 
-use cempack::solver::assembly::System;
-use cempack::solver::kernel::Isa;
-use cempack::solver::operator::Operator;
-use cempack::solver::precond::BlockJacobi;
+use cempack::solver::parts::BlockJacobi;
+use cempack::solver::parts::Isa;
+use cempack::solver::parts::Operator;
+use cempack::solver::parts::System;
 use cempack::solver::{SolveOptions, solve};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;

@@ -4,7 +4,7 @@
 
 use crate::solver_support;
 
-use cempack::solver::assembly::{System, unit_strain};
+use cempack::solver::parts::{System, unit_strain};
 use cempack::solver::{Method, SolveOptions, solve};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -181,7 +181,7 @@ fn tensor_from_stresses_equals_relaxed_energy() {
 /// and without shift, on a network with all four stiffnesses and a self-image bond.
 #[test]
 fn matrix_free_operator_equals_the_assembled_matrix() {
-    use cempack::solver::operator::Operator;
+    use cempack::solver::parts::Operator;
     let mut net = random_network(2, 0.4, 0.8, 1.0, 4);
     let cell = net.cell;
     let g = net.bonds[0].i;

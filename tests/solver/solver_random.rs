@@ -6,7 +6,7 @@
 use crate::solver_support;
 
 use cempack::Error;
-use cempack::solver::tensor::{isotropic, permute};
+use cempack::solver::parts::{isotropic, permute};
 use cempack::solver::{Method, SolveOptions, Translations, solve};
 use solver_support::*;
 use std::sync::atomic::AtomicBool;
@@ -183,9 +183,9 @@ fn a_raised_cancel_flag_stops_the_solve() {
 /// The energy functional ½xᵀKx − xᵀb of each strain column (its minimiser is the solution;
 /// E(x) − E(x*) = ½‖x − x*‖²_K is the energy error that PCG reduces).
 fn energies(
-    op: &cempack::solver::operator::Operator,
-    b: &[cempack::solver::assembly::Block],
-    x: &[cempack::solver::assembly::Block],
+    op: &cempack::solver::parts::Operator,
+    b: &[cempack::solver::parts::Block],
+    x: &[cempack::solver::parts::Block],
 ) -> [f64; 6] {
     let mut kx = vec![[0.0; 36]; x.len()];
     op.apply(x, &mut kx);
@@ -216,9 +216,9 @@ fn moved_network(net: &cempack::network::BondNetwork, t: f64) -> cempack::networ
 /// solutions along a path it starts markedly closer than with one (it extrapolates).
 #[test]
 fn galerkin_warm_start_lowers_the_starting_energy() {
-    use cempack::solver::assembly::System;
-    use cempack::solver::operator::Operator;
-    use cempack::solver::warm::galerkin_start;
+    use cempack::solver::parts::Operator;
+    use cempack::solver::parts::System;
+    use cempack::solver::parts::galerkin_start;
     let net = random_network(3, 0.5, 0.7, 1.0, 4);
     let path: Vec<_> = (0..4).map(|t| moved_network(&net, t as f64)).collect();
     let o = SolveOptions {

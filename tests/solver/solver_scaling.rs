@@ -59,9 +59,9 @@ fn pcg_scales_to_32000_grains() {
 #[test]
 #[ignore]
 fn pcg_kernel_costs() {
-    use cempack::solver::assembly::System;
-    use cempack::solver::operator::Operator;
-    use cempack::solver::pcg::BlockJacobi;
+    use cempack::solver::parts::BlockJacobi;
+    use cempack::solver::parts::Operator;
+    use cempack::solver::parts::System;
     let net = lammps_bridging(0.2, 0.02, 1.0);
     let t = Instant::now();
     let sys = System::assemble(&net);

@@ -4,9 +4,9 @@
 
 use crate::solver_support;
 
-use cempack::solver::assembly::{Block, System};
-use cempack::solver::coarse::Coarse;
-use cempack::solver::operator::Operator;
+use cempack::solver::parts::Coarse;
+use cempack::solver::parts::Operator;
+use cempack::solver::parts::{Block, System};
 use cempack::solver::{Preconditioner, SolveOptions, Translations, solve};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -94,10 +94,10 @@ fn coarse_matrix_is_the_galerkin_product_of_the_operator() {
 /// from the bond data) with the same block inverses. Also symmetric: (S r₁)·r₂ = r₁·(S r₂).
 #[test]
 fn sgs_sweeps_match_the_assembled_matrix() {
-    use cempack::solver::kernel::Isa;
-    use cempack::solver::pcg::BlockJacobi;
-    use cempack::solver::precond::apply_block;
-    use cempack::solver::sgs::Sgs;
+    use cempack::solver::parts::BlockJacobi;
+    use cempack::solver::parts::Isa;
+    use cempack::solver::parts::Sgs;
+    use cempack::solver::parts::apply_block;
     for (c0, keep, seed) in [(1.0, 0.8, 31), (0.0, 0.6, 32)] {
         let net = random_network(3, 0.5, keep, c0, seed);
         let sys = System::assemble(&net);
@@ -167,7 +167,7 @@ fn sgs_sweeps_match_the_assembled_matrix() {
 /// shift in K; were a crossing bond missed or a rigid mode wrong, the two would differ.
 #[test]
 fn deflation_coarse_product_is_the_restricted_operator() {
-    use cempack::solver::deflation::Deflation;
+    use cempack::solver::parts::Deflation;
     for (c0, boxes, shift) in [(1.0, 2, 0.0), (0.3, 3, 0.0), (1.0, 3, 1e-3)] {
         let net = random_network(4, 0.5, 0.8, c0, 41);
         let sys = System::loads(&net);
@@ -260,9 +260,9 @@ fn tiny_cell_with_self_bonds_gives_the_direct_tensor() {
 /// order), with a wrong one it is not (the argument is used), for both PCG loops.
 #[test]
 fn supplied_initial_product_replaces_the_first_one() {
-    use cempack::solver::deflation::Deflation;
-    use cempack::solver::pcg::{self, BlockJacobi};
-    use cempack::solver::{pcg_sgs, sgs::Sgs};
+    use cempack::solver::parts::Deflation;
+    use cempack::solver::parts::Sgs;
+    use cempack::solver::parts::{self, BlockJacobi};
     let net = random_network(4, 0.5, 0.8, 1.0, 51);
     let sys = System::loads(&net);
     let op = Operator::new(sys.n(), &sys.elements, 0.0);
@@ -278,9 +278,9 @@ fn supplied_initial_product_replaces_the_first_one() {
     let run = |k: Option<&[Block]>, deflated: bool| {
         let mut x = x0.clone();
         let out = if deflated {
-            pcg_sgs::solve(&op, &pre, &s, Some(&d), b, ls, &mut x, k, &o, None)
+            parts::pcg_sgs(&op, &pre, &s, Some(&d), b, ls, &mut x, k, &o, None)
         } else {
-            pcg::solve_with(&op, &pre, None, b, ls, &mut x, k, &o, None)
+            parts::pcg_with(&op, &pre, None, b, ls, &mut x, k, &o, None)
         };
         (x, out.unwrap().iterations)
     };
@@ -474,8 +474,8 @@ fn solve_command_reports_the_preconditioner() {
 /// with one bond less is detected and gets its own topology (again the uncached result).
 #[test]
 fn reused_topology_gives_the_uncached_result() {
+    use cempack::solver::Topology;
     use cempack::solver::solve_reusing;
-    use cempack::solver::topology::Topology;
     let a = random_network(4, 0.5, 0.8, 1.0, 21);
     let mut b = a.clone();
     for (k, bd) in b.bonds.iter_mut().enumerate() {

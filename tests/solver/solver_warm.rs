@@ -10,9 +10,9 @@
 use crate::solver_support;
 
 use cempack::scenario::{Engine, Fidelity, References, Scenario};
-use cempack::solver::assembly::System;
-use cempack::solver::operator::Operator;
-use cempack::solver::warm::{converged_start, galerkin_start};
+use cempack::solver::parts::Operator;
+use cempack::solver::parts::System;
+use cempack::solver::parts::{converged_start, galerkin_start};
 use cempack::solver::{SolveOptions, solve};
 use solver_support::random_network;
 
