@@ -1,4 +1,5 @@
-//! The scenario flags shared by `solve`, `network` and `sweep` (a clap `flatten` struct):
+//! The scenario flags shared by `solve`, `network`, `sweep` and the application launcher
+//! (`cempack` without a subcommand; a clap `flatten` struct):
 //! a preset (optional), then flags that override its fields. What to compute on top of the
 //! scenario (tolerance, references) is [`ComputeArgs`], shared by `solve` and `sweep`.
 
@@ -103,33 +104,49 @@ impl From<ModelArg> for BondModelKind {
 /// The validated scenario described by the arguments (preset, then scenario flags, then
 /// what to compute).
 pub fn scenario_of(a: &ScenarioArgs, c: &ComputeArgs) -> Result<Scenario> {
-    let mut s = match &a.preset {
+    let base = match &a.preset {
         Some(p) => crate::preset::load(p)?.scenario,
         None => Scenario::default(),
     };
-    apply_source(a, &mut s)?;
-    apply_morphology(a, &mut s)?;
-    if let Some(m) = a.model {
-        s.model = m.into();
-    }
-    if let Some(v) = a.grain_e {
-        s.materials.grain.young_pa = v;
-    }
-    if let Some(v) = a.grain_nu {
-        s.materials.grain.poisson = v;
-    }
-    if let Some(v) = a.cement_g {
-        s.materials.cement.shear_pa = v;
-    }
-    if let Some(v) = a.cement_nu {
-        s.materials.cement.poisson = v;
-    }
-    if let Some(v) = a.c0 {
-        s.c0 = v;
-    }
+    let mut s = a.override_fields(base)?;
     c.apply(&mut s);
     s.validate()?;
     Ok(s)
+}
+
+/// `base` (the scenario of the preset the caller resolved) with the scenario flags applied,
+/// validated.
+pub fn scenario_from(a: &ScenarioArgs, base: Scenario) -> Result<Scenario> {
+    let s = a.override_fields(base)?;
+    s.validate()?;
+    Ok(s)
+}
+
+impl ScenarioArgs {
+    /// `s` with the fields the flags give replaced (not validated).
+    fn override_fields(&self, mut s: Scenario) -> Result<Scenario> {
+        apply_source(self, &mut s)?;
+        apply_morphology(self, &mut s)?;
+        if let Some(m) = self.model {
+            s.model = m.into();
+        }
+        if let Some(v) = self.grain_e {
+            s.materials.grain.young_pa = v;
+        }
+        if let Some(v) = self.grain_nu {
+            s.materials.grain.poisson = v;
+        }
+        if let Some(v) = self.cement_g {
+            s.materials.cement.shear_pa = v;
+        }
+        if let Some(v) = self.cement_nu {
+            s.materials.cement.poisson = v;
+        }
+        if let Some(v) = self.c0 {
+            s.c0 = v;
+        }
+        Ok(s)
+    }
 }
 
 /// `--state`, `--pack`, `--sample`, `--samples`.

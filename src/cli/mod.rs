@@ -25,14 +25,19 @@ pub mod table;
 
 /// cempack: elasticity of cemented granular packs (Theocharis, Roux, Langlois 2020).
 #[derive(Debug, Parser)]
-#[command(name = "cempack", version, about)]
+#[command(
+    name = "cempack",
+    version,
+    about,
+    args_conflicts_with_subcommands = true
+)]
 pub struct Cli {
     #[command(subcommand)]
     pub command: Option<Command>,
-    /// Without a subcommand: open the application on this preset (a RON file, or the name
-    /// of a shipped preset such as `default`).
-    #[arg(long, value_name = "FILE")]
-    pub preset: Option<std::path::PathBuf>,
+    /// Without a subcommand: the scenario the application opens on, the same flags as
+    /// `solve` (a preset, then flags that override its fields).
+    #[command(flatten)]
+    pub scenario: args::ScenarioArgs,
     /// Without a subcommand: where the application saves and lists your presets (default
     /// $XDG_DATA_HOME/cempack/presets, else ~/.local/share/cempack/presets).
     #[arg(long, value_name = "DIR")]
@@ -41,13 +46,10 @@ pub struct Cli {
     /// folders (default: the working directory).
     #[arg(long, value_name = "DIR")]
     pub export_dir: Option<std::path::PathBuf>,
-    /// Without a subcommand: open the application on this pack (native or LAMMPS dump).
-    #[arg(long, value_name = "FILE")]
-    pub pack: Option<std::path::PathBuf>,
 }
 
 /// Subcommands. Without one, cempack opens the terminal application (or, with no
-/// terminal, prints a headless solve of the default preset).
+/// terminal, prints a headless solve) on the scenario of the scenario flags.
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Stiffness of one cement bond (paper section 2, Appendix A).
@@ -93,6 +95,13 @@ pub enum Command {
 pub fn command() -> clap::Command {
     use clap::CommandFactory;
     Cli::command()
+        // The launcher resolves a preset as the application does: a file or a shipped name.
+        .mut_arg("preset", |a| {
+            a.help(
+                "Open the application on this preset (a RON file, or the name of a shipped \
+                 preset such as `default`); the scenario flags override its fields",
+            )
+        })
         .allow_negative_numbers(true)
         .mut_subcommands(|s| s.allow_negative_numbers(true))
 }
@@ -165,15 +174,27 @@ pub fn run(cli: Cli) -> crate::Result<()> {
         Some(Command::Catalogue(a)) => catalogue::run(a),
         Some(Command::Table(a)) => table::run(a),
         Some(Command::Lesson(a)) => lesson::run(a),
-        None => crate::tui::launch(
-            cli.preset.as_deref(),
-            cli.pack.as_deref(),
-            crate::tui::Options {
-                preset_dir: cli.preset_dir,
-                export_dir: cli.export_dir,
-            },
-        ),
+        None => launch(cli),
     }
+}
+
+/// `cempack` without a subcommand: the application (or, without a terminal, its headless
+/// solve) on the preset (a file or a shipped preset's name, else the embedded default) with
+/// the scenario flags applied, validated like every other command's scenario.
+fn launch(cli: Cli) -> crate::Result<()> {
+    let a = &cli.scenario;
+    let base = crate::tui::initial_scenario(a.preset.as_deref(), a.pack.as_deref())?;
+    let scenario = args::scenario_from(a, base)?;
+    let name = a
+        .preset
+        .as_deref()
+        .and_then(|p| p.file_stem())
+        .map(|s| s.to_string_lossy().into_owned());
+    let options = crate::tui::Options {
+        preset_dir: cli.preset_dir,
+        export_dir: cli.export_dir,
+    };
+    crate::tui::launch(scenario, name, options)
 }
 
 /// Print `value` as one line of compact JSON on stdout (the `--json` output of a command).

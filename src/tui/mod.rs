@@ -352,21 +352,14 @@ pub fn initial_scenario(
     Ok(s)
 }
 
-/// `cempack` without a subcommand: the application when stdin and stdout are a terminal
-/// that can draw it (not `TERM=dumb`, which has no cursor addressing), else a headless
-/// solve of the scenario and a hint saying why.
-pub fn launch(
-    preset: Option<&std::path::Path>,
-    pack: Option<&std::path::Path>,
-    options: Options,
-) -> Result<()> {
+/// `cempack` without a subcommand: the application on `scenario` (opened from the preset
+/// called `name`, if any) when stdin and stdout are a terminal that can draw it (not
+/// `TERM=dumb`, which has no cursor addressing), else a headless solve of the scenario and
+/// a hint saying why.
+pub fn launch(scenario: Scenario, name: Option<String>, options: Options) -> Result<()> {
     use std::io::IsTerminal;
-    let scenario = initial_scenario(preset, pack)?;
     let dumb = std::env::var("TERM").is_ok_and(|t| t == "dumb");
     if std::io::stdout().is_terminal() && std::io::stdin().is_terminal() && !dumb {
-        let name = preset
-            .and_then(|p| p.file_stem())
-            .map(|s| s.to_string_lossy().into_owned());
         let dir = options.preset_dir.unwrap_or_else(presets::default_dir);
         run(scenario, dir, name, options.export_dir)
     } else {

@@ -13,6 +13,7 @@ mod fault_generate_kill;
 mod fault_preset_save;
 mod figures_smoke;
 mod json_contract;
+mod launcher_cli;
 mod network_cli;
 mod readme_keys;
 mod reproduction_numbers;

@@ -2,7 +2,8 @@
 //! accepted and a value just outside refused with the same one-line message by the library
 //! entry points (`catalogue::check`, `Scenario::validate`: the terminal application's typed
 //! values), `cempack preset check`, `cempack solve --preset`, `cempack solve` flags and
-//! `cempack sweep`.
+//! `cempack sweep`; the application launcher (`cempack` without a subcommand, with a preset
+//! or the scenario flags) refuses a value just outside with the same message.
 
 use cempack::catalogue::{self, PARAMETERS};
 use cempack::network::Morphology;
@@ -182,6 +183,30 @@ fn verdicts(dir: &std::path::Path, id: &str, v: f64) -> Vec<(String, bool, Strin
     out
 }
 
+/// The launcher's verdicts on `id = v` through `--preset` and through its scenario flag.
+/// Only for refused values: an accepted scenario opens the application (here, without a
+/// terminal, a headless solve at every level).
+fn launcher_verdicts(dir: &std::path::Path, id: &str, v: f64) -> Vec<(String, bool, String)> {
+    std::fs::write(dir.join("p.ron"), preset_text(id, v)).unwrap();
+    let (ok, m) = run(dir, &["--preset", "p.ron"]);
+    let mut out = vec![("cempack --preset".to_string(), ok, m)];
+    let text = if id == "state" {
+        format!("{}", v as i64)
+    } else {
+        format!("{v}")
+    };
+    // The launcher takes the scenario flags, not `--tol` (what to compute).
+    if let Some(f) = flags(id).0.filter(|_| id != "tol") {
+        let mut args = vec![f, text.as_str()];
+        if id == "delta" {
+            args.push("--coating");
+        }
+        let (ok, m) = run(dir, &args);
+        out.push((format!("cempack {f}"), ok, m));
+    }
+    out
+}
+
 #[test]
 fn every_range_is_enforced_with_one_message_on_every_path() {
     let dir = tempfile::tempdir().unwrap();
@@ -193,7 +218,9 @@ fn every_range_is_enforced_with_one_message_on_every_path() {
             }
             let want = catalogue::check(e.id, outside).unwrap_err().to_string();
             assert!(want.contains(&catalogue::range_text(e)), "{want}");
-            for (path, ok, m) in verdicts(dir.path(), e.id, outside) {
+            let mut refusals = verdicts(dir.path(), e.id, outside);
+            refusals.extend(launcher_verdicts(dir.path(), e.id, outside));
+            for (path, ok, m) in refusals {
                 assert!(!ok, "{path}: {} = {outside} accepted", e.id);
                 assert_eq!(m, want, "{path}: {} = {outside}", e.id);
             }
