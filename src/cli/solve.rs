@@ -2,7 +2,7 @@
 
 use super::args::{ComputeArgs, ScenarioArgs, scenario_of};
 use crate::error::{Error, Result};
-use crate::scenario::{Engine, Fidelity, Report, Scenario};
+use crate::scenario::{Engine, Fidelity, Report, SampleValues, Scenario};
 use crate::solver::Preconditioner;
 use clap::Args;
 use std::path::PathBuf;
@@ -120,6 +120,26 @@ fn print_report(s: &Scenario, r: &Report) {
         ratio(v.g_over_k),
         ratio(v.anisotropy)
     );
+    print_estimates(v);
+    print_references(v);
+    println!(
+        "Vp = {} m/s, Vs = {} m/s",
+        v.vp_m_s.map_or("—".into(), |x| format!("{x:.0}")),
+        v.vs_m_s.map_or("—".into(), |x| format!("{x:.0}"))
+    );
+    if let Some(sr) = &r.solver {
+        println!(
+            "solver: {} — {} iterations, relative residual {:.1e}, {:.0} ms, {} grains, {} bonds",
+            sr.method, sr.iterations, sr.rel_residual, sr.time_ms, sr.n_grains, sr.n_bonds
+        );
+    }
+    for n in &r.notes {
+        println!("note: {n}");
+    }
+}
+
+/// The bounds and estimates of `v`: Voigt, Reuss, Dvorkin-Nur, the uncemented pack.
+fn print_estimates(v: &SampleValues) {
     println!(
         "Voigt K^V = {}, G^V = {}  (K/K^V = {}, G/G^V = {});  Reuss K^R = {} (K^R/K = {})",
         gpa(v.bulk_voigt_pa),
@@ -143,6 +163,11 @@ fn print_report(s: &Scenario, r: &Report) {
         ratio(v.k_over_k0),
         ratio(v.g_over_g0)
     );
+}
+
+/// The optional references of `v` that were computed (stiff cement, rigid punch, union
+/// saturation, c0 sensitivity).
+fn print_references(v: &SampleValues) {
     if v.bulk_stiff_cement_pa.is_some() {
         println!(
             "stiff cement (G_c = G_g): K = {}, G = {}",
@@ -169,19 +194,5 @@ fn print_report(s: &Scenario, r: &Report) {
             ratio(v.k1_over_k0c),
             ratio(v.g1_over_g0c)
         );
-    }
-    println!(
-        "Vp = {} m/s, Vs = {} m/s",
-        v.vp_m_s.map_or("—".into(), |x| format!("{x:.0}")),
-        v.vs_m_s.map_or("—".into(), |x| format!("{x:.0}"))
-    );
-    if let Some(sr) = &r.solver {
-        println!(
-            "solver: {} — {} iterations, relative residual {:.1e}, {:.0} ms, {} grains, {} bonds",
-            sr.method, sr.iterations, sr.rel_residual, sr.time_ms, sr.n_grains, sr.n_bonds
-        );
-    }
-    for n in &r.notes {
-        println!("note: {n}");
     }
 }

@@ -155,62 +155,12 @@ impl ContactLaw {
         // Damping: c = 2 ζ sqrt(m* K_N), m* = 1/2.
         let c = 2.0 * self.damping * (0.5 * kn).sqrt();
         let fnorm = (fel - c * vn).max(0.0);
-        let mut ft = [0.0; 3];
-        if self.friction > 0.0 {
-            let kt = self.kt_over_kn * kn;
-            // Rotate the stored force into the current tangent plane, keeping its magnitude.
-            // As LAMMPS, only when the normal component is not negligible (relative size
-            // FRAME_EPS): in a static pack the normal does not turn and this is skipped.
-            let mut f = hist.ft;
-            let old2 = dot(f, f);
-            if old2 > 0.0 {
-                let fn_ = dot(f, n);
-                if fn_ * fn_ > FRAME_EPS2 * old2 {
-                    for k in 0..3 {
-                        f[k] -= fn_ * n[k];
-                    }
-                    let new2 = dot(f, f);
-                    if new2 > 0.0 {
-                        let s = (old2 / new2).sqrt();
-                        for x in &mut f {
-                            *x *= s;
-                        }
-                    }
-                }
-                // Contact shrinks: rescale the elastic force with the stiffness.
-                if kt < hist.kt {
-                    let s = kt / hist.kt;
-                    for x in &mut f {
-                        *x *= s;
-                    }
-                }
-            }
-            let wn = cross(s.wsum, n);
-            let mut vt = [s.dv[0] - wn[0], s.dv[1] - wn[1], s.dv[2] - wn[2]];
-            let vtn = dot(vt, n);
-            for k in 0..3 {
-                vt[k] -= vtn * n[k];
-                f[k] -= kt * vt[k] * dt;
-            }
-            let cap = self.friction * fel;
-            // Viscous tangential force (zero unless `tangential_damping` > 0).
-            let eta_t = self.tangential_damping * c;
-            let fd = [-eta_t * vt[0], -eta_t * vt[1], -eta_t * vt[2]];
-            let mut tot = [f[0] + fd[0], f[1] + fd[1], f[2] + fd[2]];
-            let m2 = dot(tot, tot);
-            if m2 > cap * cap {
-                let s = cap / m2.sqrt();
-                for k in 0..3 {
-                    tot[k] *= s;
-                    f[k] = tot[k] - fd[k];
-                }
-            }
-            hist.ft = f;
-            hist.kt = kt;
-            ft = tot;
+        let ft = if self.friction > 0.0 {
+            self.tangential(s, n, kn, fel, c, dt, hist)
         } else {
             *hist = History::default();
-        }
+            [0.0; 3]
+        };
         let f = [
             fnorm * n[0] + ft[0],
             fnorm * n[1] + ft[1],
@@ -224,5 +174,74 @@ impl ContactLaw {
             virial: dot(f, s.r),
             f_n: fel,
         }
+    }
+
+    /// The tangential force of a pair in contact (normal `n`, normal stiffness `kn`, elastic
+    /// normal force `fel`, normal damping coefficient `c`), updating its `hist`: the stored
+    /// force turned into the current tangent plane, plus K_T v_t dt, plus viscous damping,
+    /// capped by Coulomb friction.
+    #[inline(always)]
+    #[allow(clippy::too_many_arguments)]
+    fn tangential(
+        &self,
+        s: &PairState,
+        n: [f64; 3],
+        kn: f64,
+        fel: f64,
+        c: f64,
+        dt: f64,
+        hist: &mut History,
+    ) -> [f64; 3] {
+        let kt = self.kt_over_kn * kn;
+        // Rotate the stored force into the current tangent plane, keeping its magnitude.
+        // As LAMMPS, only when the normal component is not negligible (relative size
+        // FRAME_EPS): in a static pack the normal does not turn and this is skipped.
+        let mut f = hist.ft;
+        let old2 = dot(f, f);
+        if old2 > 0.0 {
+            let fn_ = dot(f, n);
+            if fn_ * fn_ > FRAME_EPS2 * old2 {
+                for k in 0..3 {
+                    f[k] -= fn_ * n[k];
+                }
+                let new2 = dot(f, f);
+                if new2 > 0.0 {
+                    let s = (old2 / new2).sqrt();
+                    for x in &mut f {
+                        *x *= s;
+                    }
+                }
+            }
+            // Contact shrinks: rescale the elastic force with the stiffness.
+            if kt < hist.kt {
+                let s = kt / hist.kt;
+                for x in &mut f {
+                    *x *= s;
+                }
+            }
+        }
+        let wn = cross(s.wsum, n);
+        let mut vt = [s.dv[0] - wn[0], s.dv[1] - wn[1], s.dv[2] - wn[2]];
+        let vtn = dot(vt, n);
+        for k in 0..3 {
+            vt[k] -= vtn * n[k];
+            f[k] -= kt * vt[k] * dt;
+        }
+        let cap = self.friction * fel;
+        // Viscous tangential force (zero unless `tangential_damping` > 0).
+        let eta_t = self.tangential_damping * c;
+        let fd = [-eta_t * vt[0], -eta_t * vt[1], -eta_t * vt[2]];
+        let mut tot = [f[0] + fd[0], f[1] + fd[1], f[2] + fd[2]];
+        let m2 = dot(tot, tot);
+        if m2 > cap * cap {
+            let s = cap / m2.sqrt();
+            for k in 0..3 {
+                tot[k] *= s;
+                f[k] = tot[k] - fd[k];
+            }
+        }
+        hist.ft = f;
+        hist.kt = kt;
+        tot
     }
 }

@@ -171,58 +171,79 @@ pub fn compute(sets: &[PackSet], quick: bool, needs: &Needs) -> Result<Vec<Famil
     // Per (pack, sample): per series, per value, a Point.
     let solved: Vec<Result<Vec<Vec<Point>>>> = work
         .par_iter()
-        .map(|&(p, sample)| {
-            let set = &sets[p];
-            let rigid = needs.rigid_packs.contains(&p);
-            let mut engine = Engine::new();
-            let level = Fidelity::OneSample { tol: GRID_TOL };
-            let mut out = Vec::new();
-            for (kind, values) in &sv {
-                let mut row = Vec::new();
-                for &v in values {
-                    let r = rigid && matches!(kind, Kind::Bridging { .. });
-                    let s = scenario(set, sample, kind.morphology(v), 1.0, r);
-                    let base = to_map(&engine.evaluate(&s, level, None)?)?;
-                    row.push(Point {
-                        value: v,
-                        base,
-                        c0_zero: None,
-                        slab: None,
-                        slab_c0_zero: None,
-                    });
-                }
-                out.push(row);
-            }
-            if needs.c0_zero {
-                for ((kind, values), row) in sv.iter().zip(out.iter_mut()) {
-                    for (&v, pt) in values.iter().zip(row.iter_mut()) {
-                        let s = scenario(set, sample, kind.morphology(v), 0.0, false);
-                        pt.c0_zero = Some(to_map(&engine.evaluate(&s, level, None)?)?);
-                    }
-                }
-            }
-            if needs.slab_packs.contains(&p) {
-                let slab = |m, c0, rigid| Scenario {
-                    model: BondModelKind::Table,
-                    ..scenario(set, sample, m, c0, rigid)
-                };
-                for ((kind, values), row) in sv.iter().zip(out.iter_mut()) {
-                    let r = matches!(kind, Kind::Bridging { .. });
-                    for (&v, pt) in values.iter().zip(row.iter_mut()) {
-                        let s = slab(kind.morphology(v), 1.0, r);
-                        pt.slab = Some(to_map(&engine.evaluate(&s, level, None)?)?);
-                    }
-                }
-                for ((kind, values), row) in sv.iter().zip(out.iter_mut()) {
-                    for (&v, pt) in values.iter().zip(row.iter_mut()) {
-                        let s = slab(kind.morphology(v), 0.0, false);
-                        pt.slab_c0_zero = Some(to_map(&engine.evaluate(&s, level, None)?)?);
-                    }
-                }
-            }
-            Ok(out)
-        })
+        .map(|&(p, sample)| solve_sample(&sets[p], p, sample, &sv, needs))
         .collect();
+    families(sets, &work, solved, &sv)
+}
+
+/// Every point of the grid `sv` on one sample of one pack (`p`, its index in the grid's
+/// sets): the base solve, then the c0 = 0 and slab-bond solves `needs` asks for, in that
+/// order on one engine (each solve warm-starts from the previous one).
+fn solve_sample(
+    set: &PackSet,
+    p: usize,
+    sample: usize,
+    sv: &[(Kind, Vec<f64>)],
+    needs: &Needs,
+) -> Result<Vec<Vec<Point>>> {
+    let rigid = needs.rigid_packs.contains(&p);
+    let mut engine = Engine::new();
+    let level = Fidelity::OneSample { tol: GRID_TOL };
+    let mut out = Vec::new();
+    for (kind, values) in sv {
+        let mut row = Vec::new();
+        for &v in values {
+            let r = rigid && matches!(kind, Kind::Bridging { .. });
+            let s = scenario(set, sample, kind.morphology(v), 1.0, r);
+            let base = to_map(&engine.evaluate(&s, level, None)?)?;
+            row.push(Point {
+                value: v,
+                base,
+                c0_zero: None,
+                slab: None,
+                slab_c0_zero: None,
+            });
+        }
+        out.push(row);
+    }
+    if needs.c0_zero {
+        for ((kind, values), row) in sv.iter().zip(out.iter_mut()) {
+            for (&v, pt) in values.iter().zip(row.iter_mut()) {
+                let s = scenario(set, sample, kind.morphology(v), 0.0, false);
+                pt.c0_zero = Some(to_map(&engine.evaluate(&s, level, None)?)?);
+            }
+        }
+    }
+    if needs.slab_packs.contains(&p) {
+        let slab = |m, c0, rigid| Scenario {
+            model: BondModelKind::Table,
+            ..scenario(set, sample, m, c0, rigid)
+        };
+        for ((kind, values), row) in sv.iter().zip(out.iter_mut()) {
+            let r = matches!(kind, Kind::Bridging { .. });
+            for (&v, pt) in values.iter().zip(row.iter_mut()) {
+                let s = slab(kind.morphology(v), 1.0, r);
+                pt.slab = Some(to_map(&engine.evaluate(&s, level, None)?)?);
+            }
+        }
+        for ((kind, values), row) in sv.iter().zip(out.iter_mut()) {
+            for (&v, pt) in values.iter().zip(row.iter_mut()) {
+                let s = slab(kind.morphology(v), 0.0, false);
+                pt.slab_c0_zero = Some(to_map(&engine.evaluate(&s, level, None)?)?);
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The solved points of each (pack, sample) of `work` gathered into one family per pack and
+/// series, the samples of a point side by side.
+fn families(
+    sets: &[PackSet],
+    work: &[(usize, usize)],
+    solved: Vec<Result<Vec<Vec<Point>>>>,
+    sv: &[(Kind, Vec<f64>)],
+) -> Result<Vec<Family>> {
     let mut fams: Vec<Family> = Vec::new();
     for (&(p, _), res) in work.iter().zip(solved) {
         let per_series = res?;

@@ -90,6 +90,17 @@ pub fn fig10(fams: &[&Family], note: &str) -> Figure {
             p.series.push(ser);
         }
     }
+    Figure {
+        id: "fig10".into(),
+        caption: fig10_caption(fams, note),
+        panels: vec![pk, pg, rk, rg],
+        cols: 2,
+        legend: Vec::new(),
+    }
+}
+
+/// The caption of Fig. 10: the bond models shown and the ranges of the moduli and ratios.
+fn fig10_caption(fams: &[&Family], note: &str) -> String {
     let has_slab = fams
         .iter()
         .any(|f| f.points.iter().flatten().any(|p| p.slab.is_some()));
@@ -107,17 +118,11 @@ pub fn fig10(fams: &[&Family], note: &str) -> Figure {
     let (g0lo, g0hi) = range(fams, &gpa("shear_uncemented_pa"));
     let (rk0, rk1) = range(fams, &b("k_over_k0"));
     let (rg0, rg1) = range(fams, &b("g_over_g0"));
-    Figure {
-        id: "fig10".into(),
-        caption: format!(
-            "Fig. 10 — {HYDRATE}, c0 = 1. {models} {note} Uncemented K0 {k0lo:.3}–{k0hi:.3} GPa, G0 \
-             {g0lo:.3}–{g0hi:.3} GPa (Hertz-Mindlin contacts, same solver); K/K0 {rk0:.1}–{rk1:.1}, \
-             G/G0 {rg0:.1}–{rg1:.1}."
-        ),
-        panels: vec![pk, pg, rk, rg],
-        cols: 2,
-        legend: Vec::new(),
-    }
+    format!(
+        "Fig. 10 — {HYDRATE}, c0 = 1. {models} {note} Uncemented K0 {k0lo:.3}–{k0hi:.3} GPa, G0 \
+         {g0lo:.3}–{g0hi:.3} GPa (Hertz-Mindlin contacts, same solver); K/K0 {rk0:.1}–{rk1:.1}, \
+         G/G0 {rg0:.1}–{rg1:.1}."
+    )
 }
 
 /// Fig. 11: K and G vs S, bridging, colour = pack, marker = h0.
@@ -168,72 +173,93 @@ fn mean_at(fam: &Family, i: usize, f: &dyn Fn(&Point) -> f64) -> f64 {
 /// Dvorkin-Nur (scheme 2, coating) with C = z_min (the contact z* before cementation,
 /// z_c/(1 − x0)) and C = z_max (z* at the largest Δ), and DN with the network's own z*(S).
 pub fn fig18(fams: &[&Family], note: &str) -> Figure {
-    let m = Materials::HYDRATE;
-    let mut panels = Vec::new();
-    for fam in fams.iter().filter(|f| f.kind == Kind::Coating) {
-        let n = fam.points.len();
-        if n == 0 {
-            continue;
-        }
-        let zmin = mean_at(fam, 0, &|p| {
-            get(&p.base, "z_c") / (1.0 - get(&p.base, "x0"))
-        });
-        let zmax = mean_at(fam, n - 1, &b("z_star"));
-        let phi = mean_at(fam, 0, &b("phi"));
-        // The paper's DN for coating (Appendix B, end): a₀ of eq. (15) from Δ, S ≈ S₀. The
-        // lines run over a fine Δ grid and are drawn at the exact S of that Δ (S/S₀
-        // interpolated between the grid's Δ, as the data points are drawn at the exact S).
-        let s_over_s0: Vec<(f64, f64)> = (0..n)
-            .map(|i| {
-                let r = mean_at(fam, i, &|p| {
-                    get(&p.base, "saturation") / get(&p.base, "saturation_appendix_b")
-                });
-                (fam.values[i], r)
-            })
-            .collect();
-        let dmax = fam.values[n - 1];
-        let dn_line = |z: f64, shear: bool| -> Vec<(f64, f64)> {
-            (1..=DN_LINE_POINTS)
-                .filter_map(|k| {
-                    let d = dmax * (k as f64 / DN_LINE_POINTS as f64).powi(2);
-                    let s = appendix_b_coating(phi, d) * interpolate(&s_over_s0, d);
-                    let a0 = coating_radius_contact(d);
-                    let r = dvorkin_nur_at_alpha(&m, 1.0 - phi, z, a0).ok()?;
-                    Some((s, 1e-9 * if shear { r.shear_pa } else { r.bulk_pa }))
-                })
-                .collect()
-        };
-        for (what, key, shear) in [("bulk", "bulk_pa", false), ("shear", "shear_pa", true)] {
-            let mut num = super::moduli::series(fam, &b("saturation"), &gpa(key), false);
-            num.label = "numerical".into();
-            num.color = Some(0);
-            num.shape = Marker::Circle;
-            let dn_key = if shear { "shear_dn_pa" } else { "bulk_dn_pa" };
-            let mut own = super::moduli::series(fam, &b("saturation"), &gpa(dn_key), false);
-            own.label = "DN, C = z*(S) of the network".into();
-            own.color = Some(3);
-            own.shape = Marker::Cross;
-            own.err = None;
-            panels.push(Panel {
-                title: format!(
-                    "{} — {what} (z_min {zmin:.2}, z_max {zmax:.2})",
-                    fam.pack_label
-                ),
-                x_label: "S".into(),
-                y_label: if shear { "G (GPa)" } else { "K (GPa)" }.into(),
-                series: vec![
-                    num,
-                    Series::line(format!("DN, C = z_max = {zmax:.2}"), dn_line(zmax, shear))
-                        .colored(1),
-                    Series::line(format!("DN, C = z_min = {zmin:.2}"), dn_line(zmin, shear))
-                        .colored(2),
-                    own,
-                ],
-                log_x: false,
-            });
-        }
+    let panels = fams
+        .iter()
+        .filter(|f| f.kind == Kind::Coating && !f.points.is_empty())
+        .flat_map(|fam| coating_panels(fam))
+        .collect();
+    let legend = fig18_legend();
+    Figure {
+        id: "fig18".into(),
+        caption: format!(
+            "Fig. 18 — grain coating, {CAP}, c0 = 1, against Dvorkin-Nur (1996) with porosity \
+             1 − Φ of the pack and, as in the paper, S ≈ S₀ with the bond radius a₀ of eq. (15); \
+             data and lines at the exact S. z_min = z_c/(1 − x0), z_max = z* at the largest Δ \
+             (values in the panel titles). {note}"
+        ),
+        panels,
+        cols: 2,
+        legend,
     }
-    let legend = vec![
+}
+
+/// The bulk and shear panels of Fig. 18 on one coating family (not empty): the numerical
+/// points, DN with C = z_max and C = z_min, DN with the network's z*(S).
+fn coating_panels(fam: &Family) -> Vec<Panel> {
+    let m = Materials::HYDRATE;
+    let n = fam.points.len();
+    let mut panels = Vec::new();
+    let zmin = mean_at(fam, 0, &|p| {
+        get(&p.base, "z_c") / (1.0 - get(&p.base, "x0"))
+    });
+    let zmax = mean_at(fam, n - 1, &b("z_star"));
+    let phi = mean_at(fam, 0, &b("phi"));
+    // The paper's DN for coating (Appendix B, end): a₀ of eq. (15) from Δ, S ≈ S₀. The
+    // lines run over a fine Δ grid and are drawn at the exact S of that Δ (S/S₀
+    // interpolated between the grid's Δ, as the data points are drawn at the exact S).
+    let s_over_s0: Vec<(f64, f64)> = (0..n)
+        .map(|i| {
+            let r = mean_at(fam, i, &|p| {
+                get(&p.base, "saturation") / get(&p.base, "saturation_appendix_b")
+            });
+            (fam.values[i], r)
+        })
+        .collect();
+    let dmax = fam.values[n - 1];
+    let dn_line = |z: f64, shear: bool| -> Vec<(f64, f64)> {
+        (1..=DN_LINE_POINTS)
+            .filter_map(|k| {
+                let d = dmax * (k as f64 / DN_LINE_POINTS as f64).powi(2);
+                let s = appendix_b_coating(phi, d) * interpolate(&s_over_s0, d);
+                let a0 = coating_radius_contact(d);
+                let r = dvorkin_nur_at_alpha(&m, 1.0 - phi, z, a0).ok()?;
+                Some((s, 1e-9 * if shear { r.shear_pa } else { r.bulk_pa }))
+            })
+            .collect()
+    };
+    for (what, key, shear) in [("bulk", "bulk_pa", false), ("shear", "shear_pa", true)] {
+        let mut num = super::moduli::series(fam, &b("saturation"), &gpa(key), false);
+        num.label = "numerical".into();
+        num.color = Some(0);
+        num.shape = Marker::Circle;
+        let dn_key = if shear { "shear_dn_pa" } else { "bulk_dn_pa" };
+        let mut own = super::moduli::series(fam, &b("saturation"), &gpa(dn_key), false);
+        own.label = "DN, C = z*(S) of the network".into();
+        own.color = Some(3);
+        own.shape = Marker::Cross;
+        own.err = None;
+        panels.push(Panel {
+            title: format!(
+                "{} — {what} (z_min {zmin:.2}, z_max {zmax:.2})",
+                fam.pack_label
+            ),
+            x_label: "S".into(),
+            y_label: if shear { "G (GPa)" } else { "K (GPa)" }.into(),
+            series: vec![
+                num,
+                Series::line(format!("DN, C = z_max = {zmax:.2}"), dn_line(zmax, shear)).colored(1),
+                Series::line(format!("DN, C = z_min = {zmin:.2}"), dn_line(zmin, shear)).colored(2),
+                own,
+            ],
+            log_x: false,
+        });
+    }
+    panels
+}
+
+/// The legend of Fig. 18.
+fn fig18_legend() -> Vec<LegendEntry> {
+    vec![
         LegendEntry {
             label: "numerical (c0 = 1)".into(),
             color: Some(0),
@@ -258,17 +284,5 @@ pub fn fig18(fams: &[&Family], note: &str) -> Figure {
             shape: Some(Marker::Cross),
             line: false,
         },
-    ];
-    Figure {
-        id: "fig18".into(),
-        caption: format!(
-            "Fig. 18 — grain coating, {CAP}, c0 = 1, against Dvorkin-Nur (1996) with porosity \
-             1 − Φ of the pack and, as in the paper, S ≈ S₀ with the bond radius a₀ of eq. (15); \
-             data and lines at the exact S. z_min = z_c/(1 − x0), z_max = z* at the largest Δ \
-             (values in the panel titles). {note}"
-        ),
-        panels,
-        cols: 2,
-        legend,
-    }
+    ]
 }

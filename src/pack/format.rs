@@ -88,8 +88,9 @@ pub fn is_native(bytes: &[u8]) -> bool {
     bytes.len() >= MAGIC.len() && &bytes[..MAGIC.len()] == MAGIC
 }
 
-/// Decode and validate a native pack; `place` names the source in errors (e.g. the path).
-pub fn decode_from(bytes: &[u8], place: &str) -> Result<Pack> {
+/// The header of a native pack checked (magic, version, flags, plausible sizes that add up
+/// to the file's length, checksum): its grain, contact and metadata byte counts.
+fn check_header(bytes: &[u8], place: &str) -> Result<(u32, u32, u32)> {
     let bad = |why: String| Error::format(place, why);
     if !is_native(bytes) {
         return Err(bad("not a cempack pack (bad magic)".into()));
@@ -146,6 +147,14 @@ pub fn decode_from(bytes: &[u8], place: &str) -> Result<Pack> {
             "checksum mismatch (stored {stored:#010x}, computed {crc:#010x}): file corrupted"
         )));
     }
+    Ok((n, c, m))
+}
+
+/// Decode and validate a native pack; `place` names the source in errors (e.g. the path).
+pub fn decode_from(bytes: &[u8], place: &str) -> Result<Pack> {
+    let bad = |why: String| Error::format(place, why);
+    let (n, c, m) = check_header(bytes, place)?;
+    let u32_at = |o: usize| u32::from_le_bytes(bytes[o..o + 4].try_into().expect("4 bytes"));
     let f64_at = |o: usize| f64::from_le_bytes(bytes[o..o + 8].try_into().expect("8 bytes"));
     let cell = f64_at(28);
     let meta_end = HEADER + m as usize;

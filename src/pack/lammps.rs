@@ -149,16 +149,19 @@ fn parse_box<'a>(
 
 type Atoms = (Vec<u64>, Vec<[f64; 3]>, Vec<f64>);
 
-fn parse_atoms<'a>(
-    cols: &str,
-    n: usize,
-    b: [(f64, f64); 3],
-    ln: usize,
-    rest_bytes: usize,
-    lines: &mut Lines<'a>,
-    at: &dyn Fn(usize, String) -> Error,
-) -> Result<Atoms> {
-    let cols: Vec<&str> = cols.split_whitespace().collect();
+/// Where the atom lines keep each value: column indices of the `ITEM: ATOMS` header.
+struct Columns {
+    id: usize,
+    /// x, y, z (or xs, ys, zs when `scaled`: fractions of the box).
+    pos: [usize; 3],
+    scaled: bool,
+    /// radius (or diameter when `diameter`).
+    rad: usize,
+    diameter: bool,
+}
+
+/// The [`Columns`] of the header columns `cols` (line `ln`).
+fn columns(cols: &[&str], ln: usize, at: &dyn Fn(usize, String) -> Error) -> Result<Columns> {
     let find = |names: &[&str]| {
         names
             .iter()
@@ -184,6 +187,32 @@ fn parse_atoms<'a>(
         (None, Some(d)) => (d, true),
         _ => return Err(at(ln, "missing column `radius` (or `diameter`)".into())),
     };
+    Ok(Columns {
+        id,
+        pos,
+        scaled,
+        rad,
+        diameter,
+    })
+}
+
+fn parse_atoms<'a>(
+    cols: &str,
+    n: usize,
+    b: [(f64, f64); 3],
+    ln: usize,
+    rest_bytes: usize,
+    lines: &mut Lines<'a>,
+    at: &dyn Fn(usize, String) -> Error,
+) -> Result<Atoms> {
+    let cols: Vec<&str> = cols.split_whitespace().collect();
+    let Columns {
+        id,
+        pos,
+        scaled,
+        rad,
+        diameter,
+    } = columns(&cols, ln, at)?;
     if n > 100_000_000 {
         return Err(at(ln, format!("implausible atom count {n}")));
     }

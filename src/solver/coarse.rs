@@ -75,90 +75,15 @@ impl Coarse {
     pub fn with_layout(a: &Operator, layout: &Layout) -> Option<Coarse> {
         assert_eq!(layout.agg.len(), a.n, "coarse layout of another network");
         let Layout { agg, offset, count } = layout.clone();
-        let n_agg = count.len();
-        let nc = 6 * n_agg;
-        let mut kc = Mat::<f64>::zeros(nc, nc);
-        for b in &a.bonds {
-            let (gi, gj) = (agg[b.i as usize] as usize, agg[b.j as usize] as usize);
-            if inside(b, &agg, &offset) {
-                continue;
-            }
-            add_bond(
-                &mut kc,
-                b,
-                gi,
-                gj,
-                &offset[b.i as usize],
-                &offset[b.j as usize],
-            );
-        }
-        if a.shift != 0.0 {
-            // Pᵀ (s I) P = s Σ_g [[I, 0], [0, I + |d|² I − d dᵀ]] (Σ d_g = 0 per aggregate).
-            for (g, d) in agg.iter().zip(&offset) {
-                let o = 6 * *g as usize;
-                let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-                for r in 0..3 {
-                    kc[(o + r, o + r)] += a.shift;
-                    for c in 0..3 {
-                        let id = if r == c { 1.0 + d2 } else { 0.0 };
-                        kc[(o + 3 + r, o + 3 + c)] += a.shift * (id - d[r] * d[c]);
-                    }
-                }
-            }
-        }
-        let scale: Vec<f64> = (0..nc)
-            .map(|k| {
-                let d = kc[(k, k)];
-                if d > 0.0 && d.is_finite() {
-                    1.0 / d.sqrt()
-                } else {
-                    0.0
-                }
-            })
-            .collect();
-        let mut shift = COARSE_SHIFT;
-        loop {
-            let mut l = Mat::<f64>::from_fn(nc, nc, |r, c| {
-                let v = if r >= c {
-                    kc[(r, c)] * scale[r] * scale[c]
-                } else {
-                    0.0
-                };
-                if r == c { v + shift } else { v }
-            });
-            let mut mem = faer::dyn_stack::MemBuffer::new(
-                faer::linalg::cholesky::llt::factor::cholesky_in_place_scratch::<f64>(
-                    nc,
-                    Par::Seq,
-                    Default::default(),
-                ),
-            );
-            let stack = faer::dyn_stack::MemStack::new(&mut mem);
-            let reg = LltRegularization {
-                dynamic_regularization_delta: 0.0,
-                dynamic_regularization_epsilon: 0.0,
-            };
-            if cholesky_in_place(l.as_mut(), reg, Par::Seq, stack, Default::default()).is_ok() {
-                for c in 0..nc {
-                    for r in 0..c {
-                        l[(r, c)] = 0.0;
-                    }
-                }
-                return Some(Coarse {
-                    agg,
-                    offset,
-                    count,
-                    scale,
-                    l,
-                });
-            }
-            // Round-off made a pivot non-positive: a larger shift (still a valid
-            // preconditioner, only a weaker coarse correction of near-null modes).
-            shift *= 100.0;
-            if shift > 1e-2 {
-                return None;
-            }
-        }
+        let kc = coarse_matrix(a, &agg, &offset, count.len());
+        let (scale, l) = factor_scaled(&kc)?;
+        Some(Coarse {
+            agg,
+            offset,
+            count,
+            scale,
+            l,
+        })
     }
 
     /// Number of aggregates.
@@ -342,6 +267,95 @@ fn add_bond(kc: &mut Mat<f64>, b: &BondOp, gi: usize, gj: usize, di: &[f64; 3], 
                     kc[(oa + 3 + r, ob + 3 + c)] += xty + ss * dt[r][c];
                 }
             }
+        }
+    }
+}
+
+/// The coarse matrix K_c = Pᵀ K P (6 dofs (t, ω) per aggregate) of operator `a` on the
+/// aggregates `agg` with the grains' offsets from their aggregate's centre.
+fn coarse_matrix(a: &Operator, agg: &[u32], offset: &[[f64; 3]], n_agg: usize) -> Mat<f64> {
+    let nc = 6 * n_agg;
+    let mut kc = Mat::<f64>::zeros(nc, nc);
+    for b in &a.bonds {
+        let (gi, gj) = (agg[b.i as usize] as usize, agg[b.j as usize] as usize);
+        if inside(b, agg, offset) {
+            continue;
+        }
+        add_bond(
+            &mut kc,
+            b,
+            gi,
+            gj,
+            &offset[b.i as usize],
+            &offset[b.j as usize],
+        );
+    }
+    if a.shift != 0.0 {
+        // Pᵀ (s I) P = s Σ_g [[I, 0], [0, I + |d|² I − d dᵀ]] (Σ d_g = 0 per aggregate).
+        for (g, d) in agg.iter().zip(offset) {
+            let o = 6 * *g as usize;
+            let d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+            for r in 0..3 {
+                kc[(o + r, o + r)] += a.shift;
+                for c in 0..3 {
+                    let id = if r == c { 1.0 + d2 } else { 0.0 };
+                    kc[(o + 3 + r, o + 3 + c)] += a.shift * (id - d[r] * d[c]);
+                }
+            }
+        }
+    }
+    kc
+}
+
+/// The Cholesky factor of K_c scaled to unit diagonal, with the diagonal scaling: the
+/// smallest shift from [`COARSE_SHIFT`] (×100 per failure, at most 1e-2) that factors.
+fn factor_scaled(kc: &Mat<f64>) -> Option<(Vec<f64>, Mat<f64>)> {
+    let nc = kc.nrows();
+    let scale: Vec<f64> = (0..nc)
+        .map(|k| {
+            let d = kc[(k, k)];
+            if d > 0.0 && d.is_finite() {
+                1.0 / d.sqrt()
+            } else {
+                0.0
+            }
+        })
+        .collect();
+    let mut shift = COARSE_SHIFT;
+    loop {
+        let mut l = Mat::<f64>::from_fn(nc, nc, |r, c| {
+            let v = if r >= c {
+                kc[(r, c)] * scale[r] * scale[c]
+            } else {
+                0.0
+            };
+            if r == c { v + shift } else { v }
+        });
+        let mut mem = faer::dyn_stack::MemBuffer::new(
+            faer::linalg::cholesky::llt::factor::cholesky_in_place_scratch::<f64>(
+                nc,
+                Par::Seq,
+                Default::default(),
+            ),
+        );
+        let stack = faer::dyn_stack::MemStack::new(&mut mem);
+        let reg = LltRegularization {
+            dynamic_regularization_delta: 0.0,
+            dynamic_regularization_epsilon: 0.0,
+        };
+        if cholesky_in_place(l.as_mut(), reg, Par::Seq, stack, Default::default()).is_ok() {
+            for c in 0..nc {
+                for r in 0..c {
+                    l[(r, c)] = 0.0;
+                }
+            }
+            return Some((scale, l));
+        }
+        // Round-off made a pivot non-positive: a larger shift (still a valid
+        // preconditioner, only a weaker coarse correction of near-null modes).
+        shift *= 100.0;
+        if shift > 1e-2 {
+            return None;
         }
     }
 }

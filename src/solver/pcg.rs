@@ -186,69 +186,15 @@ pub fn solve_with(
     let mut ap = vec![[0.0; 36]; n];
     let mut active: [bool; 6] = rel(&dots(&r, &r)).map(|e| e > opts.tol);
     let cuts = a.cuts();
+    let split = (cuts.len() == 2).then(|| cuts[1].0);
     let mut it = 0;
     while active.iter().any(|&a| a) && it < opts.max_iter {
         it += 1;
         // Pass 1.
         let alpha = product_and_steps(a, &p, &mut ap, false, how, &rz, &mut active, cancel)?;
         // Pass 2 (with the restriction rc = Pᵀ r of the two-level preconditioner).
-        let mut rc = coarse.map(|c| c.zeros());
         let rows = coarse.map(|c| c.rows());
-        let mut s = if cuts.len() == 2 {
-            let m = cuts[1].0;
-            let (x0, x1) = x.split_at_mut(m);
-            let (r0, r1) = r.split_at_mut(m);
-            let (z0, z1) = z.split_at_mut(m);
-            let mut rc1 = coarse.map(|c| c.zeros());
-            let (rows0, rows1) = match rows {
-                Some(rw) => {
-                    let (a, b) = rw.split_at(m);
-                    (Some(a), Some(b))
-                }
-                None => (None, None),
-            };
-            let u0 = Update {
-                x: x0,
-                r: r0,
-                z: z0,
-                p: &p[..m],
-                ap: &ap[..m],
-                inv: &pre.inv[..m],
-                coarse: rows0.zip(rc.as_deref_mut()),
-            };
-            let u1 = Update {
-                x: x1,
-                r: r1,
-                z: z1,
-                p: &p[m..],
-                ap: &ap[m..],
-                inv: &pre.inv[m..],
-                coarse: rows1.zip(rc1.as_deref_mut()),
-            };
-            let (s0, s1) = rayon::join(
-                || passes::update(a.isa, &alpha, u0),
-                || passes::update(a.isa, &alpha, u1),
-            );
-            if let (Some(c0), Some(c1)) = (rc.as_mut(), rc1.as_ref()) {
-                for (u, v) in c0.iter_mut().zip(c1) {
-                    for k in 0..36 {
-                        u[k] += v[k];
-                    }
-                }
-            }
-            s0.plus(s1)
-        } else {
-            let u = Update {
-                x,
-                r: &mut r,
-                z: &mut z,
-                p: &p,
-                ap: &ap,
-                inv: &pre.inv,
-                coarse: rows.zip(rc.as_deref_mut()),
-            };
-            passes::update(a.isa, &alpha, u)
-        };
+        let (mut s, rc) = update_pass(a, pre, coarse, split, &alpha, x, &mut r, &mut z, &p, &ap);
         // Coarse solve: r·(P y) = rcᵀ y and Σ (P y) on the translations enter the sums now;
         // P y itself is added in pass 3 (or here, when the pinning needs z₀).
         let yc = match (coarse, rc) {
@@ -265,27 +211,115 @@ pub fn solve_with(
         };
         let (shift, beta) = close(&mut s, how, &r, &mut z, &bnorm, &rz, &mut active, opts.tol);
         // Pass 3.
-        let pro = rows.zip(yc.as_deref());
-        if cuts.len() == 2 {
-            let m = cuts[1].0;
-            let (p0, p1) = p.split_at_mut(m);
-            let (pro0, pro1) = match pro {
-                Some((rw, y)) => {
-                    let (a, b) = rw.split_at(m);
-                    (Some((a, y)), Some((b, y)))
-                }
-                None => (None, None),
-            };
-            rayon::join(
-                || passes::direction(a.isa, &beta, &shift, p0, &z[..m], pro0),
-                || passes::direction(a.isa, &beta, &shift, p1, &z[m..], pro1),
-            );
-        } else {
-            passes::direction(a.isa, &beta, &shift, &mut p, &z, pro);
-        }
+        direction_pass(a, split, &beta, &shift, &mut p, &z, rows.zip(yc.as_deref()));
         rz = s.rz;
     }
     Ok(finish(a, &bm, &bnorm, x, it, opts, pre.floppy_modes))
+}
+
+/// Pass 2 of one iteration: x += α p, r −= α a, z = D⁺ r and the sums, over the rows in one
+/// piece or (`split` = the first row of the second part) in two on two threads, with the
+/// coarse restriction rc = Pᵀ r when `coarse` is given (returned).
+#[inline]
+#[allow(clippy::too_many_arguments)]
+fn update_pass(
+    a: &Operator,
+    pre: &BlockJacobi,
+    coarse: Option<&Coarse>,
+    split: Option<usize>,
+    alpha: &[f64; 6],
+    x: &mut [Block],
+    r: &mut [Block],
+    z: &mut [Block],
+    p: &[Block],
+    ap: &[Block],
+) -> (Sums, Option<CoarseVec>) {
+    let mut rc = coarse.map(|c| c.zeros());
+    let rows = coarse.map(|c| c.rows());
+    let s = if let Some(m) = split {
+        let (x0, x1) = x.split_at_mut(m);
+        let (r0, r1) = r.split_at_mut(m);
+        let (z0, z1) = z.split_at_mut(m);
+        let mut rc1 = coarse.map(|c| c.zeros());
+        let (rows0, rows1) = match rows {
+            Some(rw) => {
+                let (a, b) = rw.split_at(m);
+                (Some(a), Some(b))
+            }
+            None => (None, None),
+        };
+        let u0 = Update {
+            x: x0,
+            r: r0,
+            z: z0,
+            p: &p[..m],
+            ap: &ap[..m],
+            inv: &pre.inv[..m],
+            coarse: rows0.zip(rc.as_deref_mut()),
+        };
+        let u1 = Update {
+            x: x1,
+            r: r1,
+            z: z1,
+            p: &p[m..],
+            ap: &ap[m..],
+            inv: &pre.inv[m..],
+            coarse: rows1.zip(rc1.as_deref_mut()),
+        };
+        let (s0, s1) = rayon::join(
+            || passes::update(a.isa, alpha, u0),
+            || passes::update(a.isa, alpha, u1),
+        );
+        if let (Some(c0), Some(c1)) = (rc.as_mut(), rc1.as_ref()) {
+            for (u, v) in c0.iter_mut().zip(c1) {
+                for k in 0..36 {
+                    u[k] += v[k];
+                }
+            }
+        }
+        s0.plus(s1)
+    } else {
+        let u = Update {
+            x,
+            r,
+            z,
+            p,
+            ap,
+            inv: &pre.inv,
+            coarse: rows.zip(rc.as_deref_mut()),
+        };
+        passes::update(a.isa, alpha, u)
+    };
+    (s, rc)
+}
+
+/// Pass 3 of one iteration: p = (z + P y − z̄) + β p, over the rows as in [`update_pass`].
+#[inline]
+fn direction_pass(
+    a: &Operator,
+    split: Option<usize>,
+    beta: &[f64; 6],
+    shift: &[f64; 18],
+    p: &mut [Block],
+    z: &[Block],
+    pro: passes::Prolong<'_>,
+) {
+    if let Some(m) = split {
+        let (p0, p1) = p.split_at_mut(m);
+        let (pro0, pro1) = match pro {
+            Some((rw, y)) => {
+                let (a, b) = rw.split_at(m);
+                (Some((a, y)), Some((b, y)))
+            }
+            None => (None, None),
+        };
+        rayon::join(
+            || passes::direction(a.isa, beta, shift, p0, &z[..m], pro0),
+            || passes::direction(a.isa, beta, shift, p1, &z[m..], pro1),
+        );
+    } else {
+        passes::direction(a.isa, beta, shift, p, z, pro);
+    }
 }
 
 /// The start shared by the PCG loops: `x` moved into the handled subspace (pinning:

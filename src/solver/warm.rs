@@ -41,7 +41,6 @@ pub fn galerkin_start<S: AsRef<[Block]>>(
         return None;
     }
     let n = a.n;
-    let nc = 6 * m;
     let ks: Vec<Vec<Block>> = starts
         .iter()
         .map(|s| {
@@ -54,6 +53,24 @@ pub fn galerkin_start<S: AsRef<[Block]>>(
     let mut gb = vec![[[0.0f64; 6]; 6]; m * m];
     let mut fb = vec![[[0.0f64; 6]; 6]; m];
     gram(a.isa, &starts, &ks, b, &mut gb, &mut fb);
+    let (g, f) = gram_matrices(&gb, &fb, m);
+    let c = energy_minimiser(g, f)?;
+    let cb: Vec<[[f64; 6]; 6]> = (0..m)
+        .map(|k| std::array::from_fn(|p| std::array::from_fn(|q| c[(6 * k + p, q)])))
+        .collect();
+    let mut kx = vec![[0.0; 36]; n];
+    combine(a.isa, &starts, &ks, &cb, x, &mut kx);
+    Some(kx)
+}
+
+/// The dense Galerkin problem of [`galerkin_start`] from its 6×6 blocks: G (6m × 6m, upper
+/// triangle filled) and F = Sᵀ B (6m × 6).
+fn gram_matrices(
+    gb: &[[[f64; 6]; 6]],
+    fb: &[[[f64; 6]; 6]],
+    m: usize,
+) -> (nalgebra::DMatrix<f64>, nalgebra::DMatrix<f64>) {
+    let nc = 6 * m;
     let mut g = nalgebra::DMatrix::<f64>::zeros(nc, nc);
     let mut f = nalgebra::DMatrix::<f64>::zeros(nc, 6);
     for k in 0..m {
@@ -68,6 +85,17 @@ pub fn galerkin_start<S: AsRef<[Block]>>(
             }
         }
     }
+    (g, f)
+}
+
+/// C minimising the energy error, G C = F, by the pseudo-inverse of G symmetrised and
+/// scaled to unit diagonal (eigenvalues below [`GALERKIN_EIG_REL`] × the largest dropped).
+/// `None` when nothing in the span carries energy.
+fn energy_minimiser(
+    mut g: nalgebra::DMatrix<f64>,
+    mut f: nalgebra::DMatrix<f64>,
+) -> Option<nalgebra::DMatrix<f64>> {
+    let nc = g.nrows();
     // Symmetrise (upper triangle accumulated; K is symmetric) and scale to unit diagonal.
     let mut scale = vec![0.0; nc];
     for i in 0..nc {
@@ -109,12 +137,7 @@ pub fn galerkin_start<S: AsRef<[Block]>>(
             c[(i, q)] *= scale[i];
         }
     }
-    let cb: Vec<[[f64; 6]; 6]> = (0..m)
-        .map(|k| std::array::from_fn(|p| std::array::from_fn(|q| c[(6 * k + p, q)])))
-        .collect();
-    let mut kx = vec![[0.0; 36]; n];
-    combine(a.isa, &starts, &ks, &cb, x, &mut kx);
-    Some(kx)
+    Some(c)
 }
 
 /// The outcome of a solve that needs no PCG iteration: when the start `x` (with
