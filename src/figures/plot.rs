@@ -11,6 +11,10 @@ use std::sync::Once;
 pub use super::legend::{LegendEntry, PANEL_H, PANEL_W};
 use super::legend::{draw_caption, draw_legend};
 
+mod panel;
+pub(super) use panel::draw_marker;
+use panel::draw_panel;
+
 static FONT: &[u8] = include_bytes!("../../assets/fonts/DejaVuSans.ttf");
 
 fn register_font() {
@@ -197,25 +201,6 @@ pub fn data_csv(fig: &Figure) -> String {
     out
 }
 
-fn bounds(v: impl Iterator<Item = f64>) -> (f64, f64) {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for x in v.filter(|x| x.is_finite()) {
-        lo = lo.min(x);
-        hi = hi.max(x);
-    }
-    if !lo.is_finite() {
-        return (0.0, 1.0);
-    }
-    if hi - lo < 1e-12 * (1.0 + hi.abs()) {
-        return (
-            lo - 0.5 * (1.0 + lo.abs()) * 0.1,
-            hi + 0.5 * (1.0 + hi.abs()) * 0.1,
-        );
-    }
-    let pad = 0.05 * (hi - lo);
-    (lo - pad, hi + pad)
-}
-
 /// Ten well-separated colours (matplotlib's "tab10"), cycled.
 const PALETTE: [(u8, u8, u8); 10] = [
     (31, 119, 180),
@@ -265,166 +250,4 @@ where
     }
     root.present().map_err(e)?;
     Ok(())
-}
-
-/// One marker at pixel position `p` of a drawing area.
-pub(super) fn draw_marker<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    m: Marker,
-    p: (i32, i32),
-    c: RGBAColor,
-) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    let (x, y) = p;
-    match m {
-        Marker::Circle => area.draw(&Circle::new(p, 4, c.filled())),
-        Marker::Square => area.draw(&Rectangle::new(
-            [(x - 3, y - 3), (x + 3, y + 3)],
-            c.filled(),
-        )),
-        Marker::Triangle => area.draw(&TriangleMarker::new(p, 5, c.filled())),
-        Marker::Diamond => area.draw(&Polygon::new(
-            vec![(x, y - 5), (x + 4, y), (x, y + 5), (x - 4, y)],
-            c.filled(),
-        )),
-        Marker::Cross => area.draw(&Cross::new(p, 4, c.stroke_width(2))),
-        Marker::CircleOpen => area.draw(&Circle::new(p, 4, c.stroke_width(2))),
-        Marker::SquareOpen => area.draw(&Rectangle::new(
-            [(x - 3, y - 3), (x + 3, y + 3)],
-            c.stroke_width(2),
-        )),
-        Marker::TriangleOpen => area.draw(&TriangleMarker::new(p, 5, c.stroke_width(2))),
-    }
-}
-
-fn draw_panel<DB: DrawingBackend>(
-    area: &DrawingArea<DB, Shift>,
-    p: &Panel,
-) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
-    let tx = |x: f64| if p.log_x { x.log10() } else { x };
-    let all = || p.series.iter().flat_map(|s| s.points.iter());
-    let (x0, x1) = bounds(all().filter(|q| !p.log_x || q.0 > 0.0).map(|q| tx(q.0)));
-    let ys = p.series.iter().flat_map(|s| {
-        s.points.iter().enumerate().flat_map(move |(i, q)| {
-            let e = s
-                .err
-                .as_ref()
-                .and_then(|e| e.get(i))
-                .copied()
-                .unwrap_or(0.0);
-            [q.1 - e, q.1 + e]
-        })
-    });
-    let (y0, y1) = bounds(ys);
-    let mut chart = ChartBuilder::on(area)
-        .caption(&p.title, ("sans-serif", 16))
-        .margin(10)
-        .x_label_area_size(40)
-        .y_label_area_size(60)
-        .build_cartesian_2d(x0..x1, y0..y1)?;
-    let log_x = p.log_x;
-    let fmt_x = move |v: &f64| {
-        let x = if log_x { 10f64.powf(*v) } else { *v };
-        format_sig(x)
-    };
-    chart
-        .configure_mesh()
-        .x_desc(&p.x_label)
-        .y_desc(&p.y_label)
-        .x_label_formatter(&fmt_x)
-        .y_label_formatter(&|v| format_sig(*v))
-        .light_line_style(WHITE.mix(0.0))
-        .draw()?;
-    for (k, s) in p.series.iter().enumerate() {
-        let color = color_of(Some(s.color.unwrap_or(k)));
-        let pts: Vec<(f64, f64)> = s
-            .points
-            .iter()
-            .filter(|q| q.1.is_finite() && (!p.log_x || q.0 > 0.0))
-            .map(|q| (tx(q.0), q.1))
-            .collect();
-        if !s.markers {
-            chart.draw_series(LineSeries::new(pts.clone(), color.stroke_width(2)))?;
-        } else {
-            if s.joined {
-                chart.draw_series(LineSeries::new(pts.clone(), color.stroke_width(1)))?;
-            }
-            let st = color.filled();
-            match s.shape {
-                Marker::Circle => {
-                    chart.draw_series(pts.iter().map(|&q| Circle::new(q, 4, st)))?;
-                }
-                Marker::Square => {
-                    chart
-                        .draw_series(pts.iter().map(|&q| {
-                            EmptyElement::at(q) + Rectangle::new([(-3, -3), (3, 3)], st)
-                        }))?;
-                }
-                Marker::Triangle => {
-                    chart.draw_series(pts.iter().map(|&q| TriangleMarker::new(q, 5, st)))?;
-                }
-                Marker::Diamond => {
-                    chart.draw_series(pts.iter().map(|&q| {
-                        EmptyElement::at(q)
-                            + Polygon::new(vec![(0, -5), (4, 0), (0, 5), (-4, 0)], st)
-                    }))?;
-                }
-                Marker::Cross => {
-                    let cs = color.stroke_width(2);
-                    chart.draw_series(pts.iter().map(|&q| Cross::new(q, 4, cs)))?;
-                }
-                Marker::CircleOpen => {
-                    let cs = color.stroke_width(2);
-                    chart.draw_series(pts.iter().map(|&q| Circle::new(q, 4, cs)))?;
-                }
-                Marker::SquareOpen => {
-                    let cs = color.stroke_width(2);
-                    chart
-                        .draw_series(pts.iter().map(|&q| {
-                            EmptyElement::at(q) + Rectangle::new([(-3, -3), (3, 3)], cs)
-                        }))?;
-                }
-                Marker::TriangleOpen => {
-                    let cs = color.stroke_width(2);
-                    chart.draw_series(pts.iter().map(|&q| TriangleMarker::new(q, 5, cs)))?;
-                }
-            }
-        }
-        if let Some(err) = &s.err {
-            chart.draw_series(
-                s.points
-                    .iter()
-                    .zip(err)
-                    .filter(|(q, _)| q.1.is_finite())
-                    .map(|(q, e)| {
-                        ErrorBar::new_vertical(
-                            tx(q.0),
-                            q.1 - e,
-                            q.1,
-                            q.1 + e,
-                            color.stroke_width(1),
-                            6,
-                        )
-                    }),
-            )?;
-        }
-    }
-    Ok(())
-}
-
-/// A tick label with at most 3 significant digits.
-fn format_sig(x: f64) -> String {
-    if x == 0.0 {
-        return "0".into();
-    }
-    let a = x.abs();
-    if !(1e-3..1e5).contains(&a) {
-        return format!("{x:.1e}");
-    }
-    let s = format!("{x:.3}");
-    let s = s.trim_end_matches('0').trim_end_matches('.').to_string();
-    if s.is_empty() || s == "-" {
-        "0".into()
-    } else {
-        s
-    }
 }

@@ -23,30 +23,15 @@ use crate::bond::{self, BondGeometry, BondModel};
 use crate::error::{Error, Result};
 use crate::material::Materials;
 use crate::pack::{NeighborList, Pack};
-use std::collections::HashMap;
 use std::time::Instant;
 
+mod candidates;
 mod curve;
+use candidates::Candidate;
 pub use curve::CurvePoint;
 
 /// Largest coating thickness Δ accepted, in R (pairwise saturation exact below 0.155 R).
 pub const MAX_DELTA: f64 = 0.15;
-
-/// One pair that may be bonded.
-#[derive(Clone, Copy, Debug)]
-struct Candidate {
-    i: u32,
-    j: u32,
-    /// Surface gap, R; 0 for contacts (they are all "within range").
-    gap: f64,
-    /// Centre distance |r|, R.
-    r: f64,
-    branch: [f64; 3],
-    /// Hertz radius of a contact, R; None for a gap pair.
-    b: Option<f64>,
-    f_n: f64,
-    f_t: [f64; 3],
-}
 
 /// The geometry of one morphology: everything but the stiffnesses.
 #[derive(Clone, Debug)]
@@ -103,46 +88,7 @@ impl NetworkBuilder {
                 &format!("neighbour list is for a different pack (N = {})", pack.n()),
             ));
         }
-        let listed: HashMap<(u32, u32), usize> = pack
-            .contacts
-            .iter()
-            .enumerate()
-            .map(|(k, c)| ((c.i, c.j), k))
-            .collect();
-        let mut cands: Vec<Candidate> = neighbors
-            .pairs
-            .iter()
-            .map(|p| {
-                let r = p.gap + 2.0;
-                let mut c = Candidate {
-                    i: p.i,
-                    j: p.j,
-                    gap: p.gap,
-                    r,
-                    branch: p.branch,
-                    b: None,
-                    f_n: 0.0,
-                    f_t: [0.0; 3],
-                };
-                if let Some(&k) = listed.get(&(p.i, p.j)) {
-                    let ct = pack.contacts[k];
-                    c.b = Some(bond::hertz_radius_from_force(ct.f_n));
-                    (c.f_n, c.f_t) = (ct.f_n, ct.f_t);
-                } else if p.gap <= 0.0 {
-                    c.b = Some(bond::hertz_radius_from_overlap(-p.gap));
-                }
-                if c.b.is_some() {
-                    c.gap = 0.0;
-                }
-                c
-            })
-            .collect();
-        // Contacts first (gap set to 0), then gaps increasing: a stable sort keeps the order.
-        cands.sort_by(|p, q| {
-            p.gap
-                .total_cmp(&q.gap)
-                .then(q.b.is_some().cmp(&p.b.is_some()))
-        });
+        let cands = candidates::sorted(pack, neighbors);
         let n_contacts = cands.iter().take_while(|c| c.b.is_some()).count();
         let force_edges: Vec<(u32, u32)> = pack
             .contacts
