@@ -16,6 +16,7 @@ pub(crate) mod export;
 pub(crate) mod floppy;
 pub(crate) mod kernel;
 pub(crate) mod operator;
+mod options;
 pub(crate) mod passes;
 pub(crate) mod pcg;
 pub(crate) mod pcg_sgs;
@@ -48,171 +49,18 @@ pub mod parts {
     pub use super::warm::{converged_start, galerkin_start};
 }
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::network::BondNetwork;
 use assembly::{Block, System};
-use serde::{Deserialize, Serialize};
+use options::validate;
+pub use options::{
+    MAX_WARM_HISTORY, MIN_TOL, Method, Preconditioner, SolveOptions, Translations, WARM_HISTORY,
+    check_tol,
+};
 use solution::zero_solution;
 pub use solution::{Solution, SolverReport};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
-
-/// Which linear solver to use.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum Method {
-    /// Preconditioned conjugate gradients ([`pcg`]; preconditioner
-    /// [`SolveOptions::preconditioner`]).
-    #[default]
-    Pcg,
-    /// Sparse Cholesky (faer) with pinning and a tiny shift ([`direct`]).
-    Direct,
-}
-
-impl Method {
-    /// Lowercase name, as in reports.
-    pub fn name(self) -> &'static str {
-        match self {
-            Method::Pcg => "pcg",
-            Method::Direct => "direct-cholesky",
-        }
-    }
-}
-
-/// Preconditioner of the PCG path.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "kebab-case")]
-pub enum Preconditioner {
-    /// [`Preconditioner::DeflatedSgs`] when the bonds carry angular stiffness (c0 > 0),
-    /// [`Preconditioner::Sgs`] otherwise: with k_r = k_p = 0 the slow modes are the grains'
-    /// soft rolling mechanisms, which rigid aggregates hardly represent (near-isostatic
-    /// pack: 345 → 342 iterations), so the coarse level does not pay for itself (measured
-    /// in benches/solver.rs `-- --precond`).
-    #[default]
-    Auto,
-    /// The (pseudo-)inverse of each grain's 6×6 diagonal block ([`precond`]).
-    BlockJacobi,
-    /// Block-Jacobi plus a coarse correction with the rigid-body modes of grain aggregates
-    /// ([`coarse`]).
-    TwoLevel,
-    /// Block symmetric Gauss–Seidel ([`sgs`]).
-    Sgs,
-    /// Block symmetric Gauss–Seidel deflated by the rigid-body modes of grain aggregates
-    /// ([`deflation`]); SGS alone with [`Translations::Pin`].
-    DeflatedSgs,
-}
-
-impl Preconditioner {
-    /// Every preconditioner, in the order of [`Preconditioner::name`]'s list.
-    pub const ALL: [Preconditioner; 5] = [
-        Preconditioner::Auto,
-        Preconditioner::BlockJacobi,
-        Preconditioner::TwoLevel,
-        Preconditioner::Sgs,
-        Preconditioner::DeflatedSgs,
-    ];
-
-    /// Name in reports and on the command line: "auto", "block-jacobi", "two-level", "sgs"
-    /// or "deflated-sgs".
-    pub fn name(self) -> &'static str {
-        match self {
-            Preconditioner::Auto => "auto",
-            Preconditioner::BlockJacobi => "block-jacobi",
-            Preconditioner::TwoLevel => "two-level",
-            Preconditioner::Sgs => "sgs",
-            Preconditioner::DeflatedSgs => "deflated-sgs",
-        }
-    }
-
-    /// The preconditioner called `name` ([`Preconditioner::name`]).
-    pub fn from_name(name: &str) -> Option<Preconditioner> {
-        Preconditioner::ALL.into_iter().find(|p| p.name() == name)
-    }
-
-    /// The preconditioner [`Preconditioner::Auto`] stands for on `elements`.
-    pub fn resolve(self, elements: &[assembly::Element]) -> Preconditioner {
-        match self {
-            Preconditioner::Auto => {
-                if elements.iter().any(|e| e.kr > 0.0 || e.kp > 0.0) {
-                    Preconditioner::DeflatedSgs
-                } else {
-                    Preconditioner::Sgs
-                }
-            }
-            p => p,
-        }
-    }
-}
-
-/// How the 3 free global translations are removed (PCG; the direct path always pins).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
-#[serde(rename_all = "lowercase")]
-pub enum Translations {
-    /// Subtract the mean translation from every preconditioned residual.
-    #[default]
-    Project,
-    /// Fix the translations of the first kept grain.
-    Pin,
-}
-
-/// Solver settings.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct SolveOptions {
-    pub method: Method,
-    /// Relative residual ‖b − Kx‖/‖b‖ to reach on every strain column, dimensionless.
-    pub tol: f64,
-    /// Iteration cap of PCG.
-    pub max_iter: usize,
-    pub translations: Translations,
-    /// Relative Tikhonov shift s: s·mean(diag K) is added to the diagonal (dimensionless).
-    /// PCG needs none (0 by default); the direct path uses [`direct::DEFAULT_SHIFT`] if 0.
-    pub shift: f64,
-    /// Threads of the PCG loop: 1, or 2 for the row split of [`operator`] (deterministic:
-    /// the same partial sums in the same order every run).
-    #[serde(default = "one")]
-    pub threads: usize,
-    /// Warm start (PCG, when a previous solution is given): 0 starts from the previous
-    /// solution as it is ("plain"); m ≥ 1 starts from the best combination of the last m
-    /// solutions ([`warm::galerkin_start`]). At most [`MAX_WARM_HISTORY`].
-    #[serde(default = "default_history")]
-    pub warm_history: usize,
-    /// Preconditioner of PCG.
-    #[serde(default)]
-    pub preconditioner: Preconditioner,
-    /// Aggregate grid of the two-level preconditioner: boxes a side (0 = from N, see
-    /// [`aggregates::default_boxes`]).
-    #[serde(default)]
-    pub coarse_boxes: usize,
-}
-
-/// Previous solutions the default warm start combines.
-pub const WARM_HISTORY: usize = 3;
-/// Largest accepted [`SolveOptions::warm_history`].
-pub const MAX_WARM_HISTORY: usize = 8;
-
-fn one() -> usize {
-    1
-}
-
-fn default_history() -> usize {
-    WARM_HISTORY
-}
-
-impl Default for SolveOptions {
-    fn default() -> Self {
-        SolveOptions {
-            method: Method::Pcg,
-            tol: 1e-8,
-            max_iter: 5_000,
-            translations: Translations::Project,
-            shift: 0.0,
-            threads: 1,
-            warm_history: WARM_HISTORY,
-            preconditioner: Preconditioner::default(),
-            coarse_boxes: 0,
-        }
-    }
-}
 
 /// Solve the 6 strain problems on `net` and read the elastic tensor.
 ///
@@ -476,46 +324,4 @@ fn restarted(
     }
     out.converged = out.rel_residual <= opts.tol;
     Ok(out)
-}
-
-/// Smallest accepted relative residual tolerance, dimensionless. A column's residual is
-/// measured against ‖b‖ floored at [`pcg::RHS_ROUNDOFF`] × load scale / tol (so that a load
-/// cancelling to round-off counts as zero); from tol = 1e-10 down that floor is at most 1 % of
-/// the load scale, below it the floor could exceed ‖b‖ and the reported "relative" residual
-/// would understate ‖b − Kx‖/‖b‖ (at tol 1e-16 it printed 1e-17 for a solve that stopped at
-/// round-off).
-pub const MIN_TOL: f64 = 1e-10;
-
-/// Check a relative residual tolerance: [`MIN_TOL`] ≤ tol < 1.
-pub fn check_tol(tol: f64) -> Result<()> {
-    if (MIN_TOL..1.0).contains(&tol) {
-        Ok(())
-    } else {
-        Err(Error::param(
-            "tol",
-            tol,
-            "must lie in [1e-10, 1) (below 1e-10 the residual reaches the round-off floor)",
-        ))
-    }
-}
-
-fn validate(opts: &SolveOptions) -> Result<()> {
-    check_tol(opts.tol)?;
-    if !(opts.shift >= 0.0 && opts.shift < 1.0) {
-        return Err(Error::param("shift", opts.shift, "must lie in [0, 1)"));
-    }
-    if !(1..=2).contains(&opts.threads) {
-        return Err(Error::param("threads", opts.threads, "must be 1 or 2"));
-    }
-    if opts.warm_history > MAX_WARM_HISTORY {
-        return Err(Error::param(
-            "warm-history",
-            opts.warm_history,
-            "must be at most 8",
-        ));
-    }
-    if opts.max_iter == 0 {
-        return Err(Error::param("max-iter", 0, "must be ≥ 1"));
-    }
-    Ok(())
 }
