@@ -109,22 +109,10 @@ fn path_prompt(st: &mut LessonState, action: Action) -> Result<Vec<Effect>, Stri
     let Some((buffer, fresh)) = &mut st.prompt else {
         return Ok(vec![]);
     };
+    if super::update::edit_text(buffer, fresh, &action, super::update::MAX_PATH) {
+        return Ok(vec![]);
+    }
     match action {
-        Action::Char(c) => {
-            if std::mem::take(fresh) {
-                buffer.clear();
-            }
-            if !c.is_control() && buffer.chars().count() < super::update::MAX_PATH {
-                buffer.push(c);
-            }
-        }
-        Action::Backspace => {
-            if std::mem::take(fresh) {
-                buffer.clear();
-            } else {
-                buffer.pop();
-            }
-        }
         Action::Cancel => st.prompt = None,
         Action::Confirm => {
             let path = buffer.trim().to_string();

@@ -41,6 +41,33 @@ pub enum Effect {
     LoadLesson(PathBuf),
 }
 
+/// Typing into a prompt's `buffer` (at most `max` characters): a character is added, or
+/// Backspace removes one; while `fresh` (the pre-filled text is selected) either first
+/// clears it. Every printable character is kept, so that a refusal can show what was
+/// typed. True when `action` was one of those keys.
+pub fn edit_text(buffer: &mut String, fresh: &mut bool, action: &Action, max: usize) -> bool {
+    match action {
+        Action::Char(c) => {
+            if std::mem::take(fresh) {
+                buffer.clear();
+            }
+            if !c.is_control() && buffer.chars().count() < max {
+                buffer.push(*c);
+            }
+            true
+        }
+        Action::Backspace => {
+            if std::mem::take(fresh) {
+                buffer.clear();
+            } else {
+                buffer.pop();
+            }
+            true
+        }
+        _ => false,
+    }
+}
+
 /// Apply `action` to `app`; returns the effects to run.
 pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
     match action {
@@ -63,6 +90,23 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             app.size = Some((w, h));
             vec![]
         }
+        result @ (Action::PresetsListed(_)
+        | Action::PresetLoaded(..)
+        | Action::PresetSaved(_)
+        | Action::Exported(..)
+        | Action::LessonsListed(..)
+        | Action::LessonLoaded(..)
+        | Action::AskOverwrite(_)
+        | Action::FileError(_)) => file_result(app, result),
+        // Nothing acts while the screen only says "terminal too small".
+        _ if app.too_small() => vec![],
+        other => by_mode(app, other),
+    }
+}
+
+/// The result of a file effect (presets, export, lessons) coming back.
+fn file_result(app: &mut App, action: Action) -> Vec<Effect> {
+    match action {
         Action::PresetsListed(items) => {
             if let Mode::Open { items: it, cursor } = &mut app.mode {
                 *cursor = 0;
@@ -103,22 +147,25 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             say(app, m, true);
             vec![]
         }
-        // Nothing acts while the screen only says "terminal too small".
-        _ if app.too_small() => vec![],
-        other => match app.mode.clone() {
-            Mode::Help => super::help::update(app, other),
-            Mode::Explain => {
-                if matches!(other, Action::ToggleExplain | Action::Cancel) {
-                    app.mode = Mode::Normal;
-                }
-                vec![]
+        _ => vec![],
+    }
+}
+
+/// A key's action in the current mode.
+fn by_mode(app: &mut App, action: Action) -> Vec<Effect> {
+    match app.mode.clone() {
+        Mode::Help => super::help::update(app, action),
+        Mode::Explain => {
+            if matches!(action, Action::ToggleExplain | Action::Cancel) {
+                app.mode = Mode::Normal;
             }
-            Mode::Normal => normal(app, other),
-            Mode::Edit { .. } | Mode::SaveAs { .. } | Mode::ExportTo { .. } => prompt(app, other),
-            Mode::ConfirmOverwrite { name } => confirm_overwrite(app, other, name),
-            Mode::Open { .. } => list(app, other),
-            Mode::Lesson(_) => super::lesson_mode::update(app, other),
-        },
+            vec![]
+        }
+        Mode::Normal => normal(app, action),
+        Mode::Edit { .. } | Mode::SaveAs { .. } | Mode::ExportTo { .. } => prompt(app, action),
+        Mode::ConfirmOverwrite { name } => confirm_overwrite(app, action, name),
+        Mode::Open { .. } => list(app, action),
+        Mode::Lesson(_) => super::lesson_mode::update(app, action),
     }
 }
 
@@ -356,24 +403,10 @@ fn prompt(app: &mut App, action: Action) -> Vec<Effect> {
         | Mode::ExportTo { buffer, fresh } => (buffer, fresh),
         _ => return vec![],
     };
+    if edit_text(buffer, fresh, &action, max) {
+        return vec![];
+    }
     match action {
-        Action::Char(c) => {
-            // Every printable character is kept, so that a refusal can show what was
-            // typed; the selected pre-filled text is replaced by the first one.
-            if std::mem::take(fresh) {
-                buffer.clear();
-            }
-            if !c.is_control() && buffer.chars().count() < max {
-                buffer.push(c);
-            }
-        }
-        Action::Backspace => {
-            if std::mem::take(fresh) {
-                buffer.clear();
-            } else {
-                buffer.pop();
-            }
-        }
         Action::Cancel => app.mode = Mode::Normal,
         Action::Confirm => return confirm_prompt(app),
         _ => {}

@@ -107,6 +107,12 @@ pub fn view(app: &App, frame: &mut Frame) {
     charts::pictures(app, frame, pictures, th);
     status_line(app, frame, status, th);
     footer_line(app, frame, footer, th);
+    overlay(app, frame, area, controls, th);
+}
+
+/// What the mode draws over the screen: help, explain pane, a prompt, the preset list or
+/// the lesson pane (over the controls, `controls`).
+fn overlay(app: &App, frame: &mut Frame, area: Rect, controls: Rect, th: Theme) {
     match &app.mode {
         Mode::Help => super::help::draw(frame, area, th, app.help_scroll),
         Mode::Explain => explain(app, frame, area, th),
