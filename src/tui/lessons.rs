@@ -46,6 +46,10 @@ pub const SHIPPED: &[(&str, &str)] = &[
         "pressure-history.ron",
         include_str!("../../lessons/pressure-history.ron"),
     ),
+    (
+        "sensitivity.ron",
+        include_str!("../../lessons/sensitivity.ron"),
+    ),
 ];
 
 /// Longest step text and question, in characters: a step fits the lesson pane at 80×24.
