@@ -98,7 +98,7 @@ fn state_dirs() -> Vec<PathBuf> {
     v
 }
 
-/// The first existing file of `state`/`sample` in [`state_dirs`].
+/// The first existing file of `state`/`sample` in `state_dirs`.
 pub fn state_path(state: u8, sample: usize) -> Option<PathBuf> {
     state_dirs()
         .into_iter()
@@ -140,7 +140,7 @@ pub fn state_pack(state: u8, sample: usize) -> Result<Pack> {
     }
 }
 
-/// Sample indices of `state` that are embedded or found in [`state_dirs`] (empty for an
+/// Sample indices of `state` that are embedded or found in `state_dirs` (empty for an
 /// invalid state).
 pub fn available_samples(state: u8) -> Vec<usize> {
     if check_state(state).is_err() {

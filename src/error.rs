@@ -56,5 +56,5 @@ impl Error {
     }
 }
 
-/// Result with the engine's [`Error`].
+/// Result with the engine's [`Error`](enum@Error).
 pub type Result<T> = std::result::Result<T, Error>;

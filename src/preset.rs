@@ -51,7 +51,7 @@ impl Preset {
     }
 }
 
-/// Parse preset text; `origin` names the source in errors (a path, or e.g. "<embedded>").
+/// Parse preset text; `origin` names the source in errors (a path, or e.g. "`<embedded>`").
 ///
 /// Every error names `origin:line:col`: syntax and type errors where RON found them, an
 /// unsupported version at the `version` field, an out-of-range value at its field.

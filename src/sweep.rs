@@ -234,7 +234,7 @@ pub fn run(
 }
 
 /// One output row: the sweep columns (`param`, `value`, the scenario's morphology and
-/// materials) followed by the flattened report ([`rows::flatten`]).
+/// materials) followed by the flattened report (`rows::flatten`).
 pub fn row(job: &Job, report: &Value) -> Map<String, Value> {
     let mut m = Map::new();
     m.insert("sweep_param".into(), Value::from(job.param.name()));

@@ -166,7 +166,7 @@ impl<C: Copy> NetworkStats<C> {
     }
 
     /// Every numeric value with its JSON key, counts through `count` (`None`: not defined
-    /// for this network). The key order is the field order; [`NetworkStats::map_scalars`]
+    /// for this network). The key order is the field order; `NetworkStats::map_scalars`
     /// takes the values back in the same order.
     pub fn scalars(&self, count: impl Fn(C) -> f64) -> Vec<(&'static str, Option<f64>)> {
         let c = |x: C| Some(count(x));

@@ -4,8 +4,8 @@
 //! Everything in a scenario is SI or dimensionless at this edge, as a user types it.
 //!
 //! Modules: the scenario types and their validation (here), the evaluator with its caches
-//! and warm starts ([`engine`]) with its bounded pack cache ([`cache`]), the estimates
-//! written into a report ([`estimates`]).
+//! and warm starts (`engine`) with its bounded pack cache (`cache`), the estimates
+//! written into a report (`estimates`).
 
 mod cache;
 mod engine;

@@ -133,7 +133,7 @@ impl Element {
 /// Rows are the kept grains in breadth-first order of the bond graph (from the first kept
 /// grain, neighbours in index order): neighbouring grains get nearby rows, which keeps the
 /// operator's memory accesses local and lets it cut the rows into two compact halves
-/// ([`super::operator`]). `grain_of` maps rows back to pack grains.
+/// (`super::operator`). `grain_of` maps rows back to pack grains.
 #[derive(Clone, Debug)]
 pub struct System {
     /// `grain_of[row]`: pack index of the kept grain on this block row.
@@ -178,7 +178,7 @@ impl System {
     }
 
     /// [`System::loads`] with the row order given (`grain_of[row]`, the breadth-first order
-    /// of [`breadth_first_rows`] of a network with the same bonds).
+    /// of `breadth_first_rows` of a network with the same bonds).
     pub fn loads_with_rows(net: &BondNetwork, grain_of: Vec<usize>) -> System {
         let mut row_of = vec![usize::MAX; net.n_grains];
         for (row, &g) in grain_of.iter().enumerate() {

@@ -65,7 +65,7 @@ pub struct Coarse {
 pub type CoarseVec = Vec<Block>;
 
 impl Coarse {
-    /// Build the coarse level of operator `a` (see [`Layout::new`] for the arguments).
+    /// Build the coarse level of operator `a` (see `Layout::new` for the arguments).
     pub fn new(a: &Operator, cell: f64, boxes: Option<usize>) -> Option<Coarse> {
         Coarse::with_layout(a, &Layout::new(a, cell, boxes)?)
     }
@@ -91,7 +91,7 @@ impl Coarse {
         self.count.len()
     }
 
-    /// The aggregate and offset of every row (for the passes of [`super::pcg`] that fuse
+    /// The aggregate and offset of every row (for the passes of `super::pcg` that fuse
     /// the restriction and the prolongation into their loops).
     pub fn rows(&self) -> Rows<'_> {
         Rows {

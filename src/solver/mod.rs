@@ -2,9 +2,9 @@
 //! matrix, iterative and direct solvers for the 6 macroscopic strains, the 6×6 tensor and its
 //! isotropic reading.
 //!
-//! Entry point: [`solve`]. Mechanics and conventions: [`assembly`]; solvers: [`pcg`]
-//! (default) and [`direct`]; tensor reading: [`tensor`]; floppy modes and percolation:
-//! [`floppy`].
+//! Entry point: [`solve`]. Mechanics and conventions: `assembly`; solvers: `pcg`
+//! (default) and `direct`; tensor reading: `tensor`; floppy modes and percolation:
+//! `floppy` (crate-private modules; [`parts`] re-exports what tests and benches use).
 
 pub(crate) mod aggregates;
 pub(crate) mod assembly;
@@ -65,7 +65,7 @@ use std::time::Instant;
 /// Solve the 6 strain problems on `net` and read the elastic tensor.
 ///
 /// `warm`: a previous solution on the same pack (any parameters) to start PCG from.
-/// `cancel`: polled between PCG iterations → [`Error::Cancelled`].
+/// `cancel`: polled between PCG iterations → `Error::Cancelled`.
 /// An empty or non-percolating network gives C = 0 with the reason in `report.note`.
 pub fn solve(
     net: &BondNetwork,

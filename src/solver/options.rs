@@ -8,11 +8,11 @@ use serde::{Deserialize, Serialize};
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum Method {
-    /// Preconditioned conjugate gradients ([`super::pcg`]; preconditioner
+    /// Preconditioned conjugate gradients (`super::pcg`; preconditioner
     /// [`SolveOptions::preconditioner`]).
     #[default]
     Pcg,
-    /// Sparse Cholesky (faer) with pinning and a tiny shift ([`super::direct`]).
+    /// Sparse Cholesky (faer) with pinning and a tiny shift (`super::direct`).
     Direct,
 }
 
@@ -37,15 +37,15 @@ pub enum Preconditioner {
     /// in benches/solver.rs `-- --precond`).
     #[default]
     Auto,
-    /// The (pseudo-)inverse of each grain's 6×6 diagonal block ([`super::precond`]).
+    /// The (pseudo-)inverse of each grain's 6×6 diagonal block (`super::precond`).
     BlockJacobi,
     /// Block-Jacobi plus a coarse correction with the rigid-body modes of grain aggregates
-    /// ([`super::coarse`]).
+    /// (`super::coarse`).
     TwoLevel,
-    /// Block symmetric Gauss–Seidel ([`super::sgs`]).
+    /// Block symmetric Gauss–Seidel (`super::sgs`).
     Sgs,
     /// Block symmetric Gauss–Seidel deflated by the rigid-body modes of grain aggregates
-    /// ([`super::deflation`]); SGS alone with [`Translations::Pin`].
+    /// (`super::deflation`); SGS alone with [`Translations::Pin`].
     DeflatedSgs,
 }
 
@@ -112,9 +112,9 @@ pub struct SolveOptions {
     pub max_iter: usize,
     pub translations: Translations,
     /// Relative Tikhonov shift s: s·mean(diag K) is added to the diagonal (dimensionless).
-    /// PCG needs none (0 by default); the direct path uses [`super::direct::DEFAULT_SHIFT`] if 0.
+    /// PCG needs none (0 by default); the direct path uses `super::direct::DEFAULT_SHIFT` if 0.
     pub shift: f64,
-    /// Threads of the PCG loop: 1, or 2 for the row split of [`super::operator`] (deterministic:
+    /// Threads of the PCG loop: 1, or 2 for the row split of `super::operator` (deterministic:
     /// the same partial sums in the same order every run).
     #[serde(default = "one")]
     pub threads: usize,
@@ -127,7 +127,7 @@ pub struct SolveOptions {
     #[serde(default)]
     pub preconditioner: Preconditioner,
     /// Aggregate grid of the two-level preconditioner: boxes a side (0 = from N, see
-    /// [`super::aggregates::default_boxes`]).
+    /// `super::aggregates::default_boxes`).
     #[serde(default)]
     pub coarse_boxes: usize,
 }
@@ -162,7 +162,7 @@ impl Default for SolveOptions {
 }
 
 /// Smallest accepted relative residual tolerance, dimensionless. A column's residual is
-/// measured against ‖b‖ floored at [`super::pcg::RHS_ROUNDOFF`] × load scale / tol (so that a load
+/// measured against ‖b‖ floored at `super::pcg::RHS_ROUNDOFF` × load scale / tol (so that a load
 /// cancelling to round-off counts as zero); from tol = 1e-10 down that floor is at most 1 % of
 /// the load scale, below it the floor could exceed ‖b‖ and the reported "relative" residual
 /// would understate ‖b − Kx‖/‖b‖ (at tol 1e-16 it printed 1e-17 for a solve that stopped at

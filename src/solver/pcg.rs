@@ -42,7 +42,7 @@ pub const RHS_ROUNDOFF: f64 = 1e-12;
 pub struct PcgOutcome {
     pub iterations: usize,
     /// Largest relative residual ‖b − Kx‖/‖b‖ over the 6 columns (recomputed at the end;
-    /// ‖b‖ floored at [`RHS_ROUNDOFF`] × load scale / tol).
+    /// ‖b‖ floored at `RHS_ROUNDOFF` × load scale / tol).
     pub rel_residual: f64,
     pub converged: bool,
     pub floppy_modes: usize,

@@ -32,7 +32,7 @@ pub struct SolverReport {
 /// Moduli of one network.
 #[derive(Clone, Debug)]
 pub struct Solution {
-    /// Elastic tensor, Voigt 6×6, in Ẽ_g ([`tensor`] conventions).
+    /// Elastic tensor, Voigt 6×6, in Ẽ_g (`tensor` conventions).
     pub tensor: Voigt,
     /// Isotropic projection of `tensor` (K, G in Ẽ_g).
     pub iso: Isotropic,
@@ -43,7 +43,7 @@ pub struct Solution {
     pub grain_of: Vec<usize>,
     pub x: Vec<Block>,
     /// Earlier solutions (newest first, in this solution's rows) kept for the next warm
-    /// start: at most [`SolveOptions::warm_history`] − 1 of them.
+    /// start: at most `SolveOptions::warm_history` − 1 of them.
     pub history: Vec<Vec<Block>>,
 }
 

@@ -103,7 +103,7 @@ pub fn isotropic(c: &Voigt) -> Isotropic {
     }
 }
 
-/// C with its axes permuted: x'_a = x_{perm[a]}. Used by the permutation invariance tests.
+/// C with its axes permuted: x'_a = x_{perm\[a\]}. Used by the permutation invariance tests.
 pub fn permute(c: &Voigt, perm: [usize; 3]) -> Voigt {
     let pair = |m: usize| -> (usize, usize) {
         match m {

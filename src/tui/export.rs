@@ -4,7 +4,7 @@
 //! a preset, all in one new folder `cempack-export-<n>` (never an existing one) in the
 //! folder the user confirms at the prompt (pre-filled with `--export-dir`, default `.`).
 //!
-//! [`job`] gathers everything from the application state (pure); [`write`] does the I/O
+//! [`job`] gathers everything from the application state (pure); [`write`](fn@write) does the I/O
 //! for the runtime.
 
 use super::app::{App, Picture};
