@@ -317,12 +317,24 @@ impl Ladder {
     }
 
     /// Fit bonds on `source` at PCG 1e-8 on a fresh engine; `n` grains, else the pack's.
+    /// Timed as the base pack's rows are: a cold solve (no warm start) with the solver's
+    /// set-up for this network (ordering, aggregates) already made, so that sizes compare
+    /// like with like; the first solve, set-up included, gets a row of its own.
     fn size_row(&mut self, label: String, source: PackSource, n: Option<usize>) -> Result<()> {
         let s = self.fit_on(source);
         let mut e = Engine::new();
         let (_, inst) = timed(&mut e, &s, Fidelity::Instant, true)?;
-        let (t, r) = timed(&mut e, &s, Fidelity::OneSample { tol: 1e-8 }, true)?;
-        self.push_moduli(label, n.unwrap_or_else(|| n_grains(&inst)), t, &r);
+        let n = n.unwrap_or_else(|| n_grains(&inst));
+        let tol = Fidelity::OneSample { tol: 1e-8 };
+        let (t_first, r_first) = timed(&mut e, &s, tol, true)?;
+        let (t, r) = timed(&mut e, &s, tol, true)?;
+        self.push_moduli(
+            format!("{label}, first solve (set-up included)"),
+            n,
+            t_first,
+            &r_first,
+        );
+        self.push_moduli(label, n, t, &r);
         Ok(())
     }
 
