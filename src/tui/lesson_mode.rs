@@ -212,6 +212,33 @@ pub fn look_text(lesson: &Lesson, k: usize) -> String {
 
 /// The list of lessons: titles (with their origin unless shipped), the "open a file…"
 /// entry, then the selection's reference, or the path prompt.
+/// The list's `lines` cut to the pane `area` (below its title rule): the first `entries`
+/// lines are the entries, the rest the selected entry's details, which always show; the
+/// entries scroll so that the one at `cursor` is in view.
+fn window(
+    mut lines: Vec<Line<'static>>,
+    entries: usize,
+    cursor: usize,
+    area: Rect,
+) -> Vec<Line<'static>> {
+    let width = usize::from(area.width.max(1));
+    let details = lines.split_off(entries.min(lines.len()));
+    // Rows the details take once wrapped.
+    let detail_rows: usize = details
+        .iter()
+        .map(|l| l.width().max(1).div_ceil(width))
+        .sum();
+    let room = usize::from(area.height)
+        .saturating_sub(1 + detail_rows)
+        .max(1);
+    let start = (cursor + 1)
+        .saturating_sub(room)
+        .min(entries.saturating_sub(room));
+    let mut out: Vec<Line<'static>> = lines.into_iter().skip(start).take(room).collect();
+    out.extend(details);
+    out
+}
+
 fn list_lines(st: &LessonState, th: Theme) -> Vec<Line<'static>> {
     let entry = |i: usize, text: String, origin: &str| {
         let here = i == st.cursor;
@@ -267,7 +294,10 @@ pub fn draw(st: &LessonState, frame: &mut Frame, area: Rect, th: Theme) {
     frame.render_widget(Clear, area);
     let bold = Style::new().add_modifier(Modifier::BOLD);
     let (title, lines) = match st.step {
-        None => (" lessons ".to_string(), list_lines(st, th)),
+        None => (
+            " lessons ".to_string(),
+            window(list_lines(st, th), st.lessons.len() + 1, st.cursor, area),
+        ),
         Some(k) => {
             let l = st.lesson();
             let step = &l.steps[k];

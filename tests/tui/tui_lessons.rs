@@ -619,3 +619,37 @@ fn lessons_beside_the_user_presets_are_listed_as_user() {
     let status = app.status.clone().unwrap();
     assert!(status.error && status.text.contains("b.ron:"), "{status:?}");
 }
+
+#[test]
+fn a_long_lesson_list_scrolls_to_keep_the_cursor_in_view() {
+    let d = tempfile::tempdir().unwrap();
+    let presets = d.path().join("presets");
+    let dir = d.path().join("lessons");
+    std::fs::create_dir(&dir).unwrap();
+    for i in 0..8 {
+        let text = SMALL.replace("title: \"t\"", &format!("title: \"mine {i}\""));
+        std::fs::write(dir.join(format!("m{i}.ron")), text).unwrap();
+    }
+    let mut app = app_in(&presets);
+    open_lessons(&mut app);
+    let n = lesson_state(&app).lessons.len();
+    assert_eq!(n, SHIPPED.len() + 8);
+    // At the top: the first lesson shows, the last user lesson does not fit.
+    let s = render(&app, 80, 24);
+    assert!(
+        s.contains(&format!("▶ {}", lesson_state(&app).lessons[0].title)),
+        "{s}"
+    );
+    assert!(!s.contains("mine 7"), "{s}");
+    // Down to "open a lesson file…": it and its hint are in view, the first lesson is not.
+    for _ in 0..n {
+        press(&mut app, KeyCode::Down);
+    }
+    let s = render(&app, 80, 24);
+    assert!(
+        s.contains("▶ open a lesson file…") && s.contains("mine 7"),
+        "{s}"
+    );
+    assert!(s.contains("Enter asks for the path"), "{s}");
+    assert!(!s.contains(&lesson_state(&app).lessons[0].title), "{s}");
+}
