@@ -63,6 +63,15 @@ pub struct Slope {
     pub dlng_dlnx: f64,
 }
 
+impl Slope {
+    /// The larger of |d ln K/d ln x| and |d ln G/d ln x|: what the rankings sort by
+    /// (−1 when not finite, so such a slope ranks last).
+    pub fn magnitude(&self) -> f64 {
+        let m = self.dlnk_dlnx.abs().max(self.dlng_dlnx.abs());
+        if m.is_finite() { m } else { -1.0 }
+    }
+}
+
 fn modulus(r: &Value, key: &str) -> Result<f64> {
     r.get(key)
         .and_then(Value::as_f64)
@@ -135,10 +144,7 @@ pub type Ranked = (Param, std::result::Result<(f64, Vec<Slope>), String>);
 /// |d ln G/d ln x| at step h (those without a slope last, with the reason).
 pub fn ranking_table(pct: f64, rows: &[Ranked]) -> String {
     let size = |r: &Ranked| match &r.1 {
-        Ok((_, sl)) => sl.first().map_or(-1.0, |s| {
-            let m = s.dlnk_dlnx.abs().max(s.dlng_dlnx.abs());
-            if m.is_finite() { m } else { -1.0 }
-        }),
+        Ok((_, sl)) => sl.first().map_or(-1.0, Slope::magnitude),
         Err(_) => -1.0,
     };
     let mut order: Vec<&Ranked> = rows.iter().collect();

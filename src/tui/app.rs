@@ -10,8 +10,9 @@ use crate::scenario::{PackSource, Scenario};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-/// The pictures of the lower panel, in Tab order.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+/// The pictures of the lower panel, in Tab order (lessons name them by these variant
+/// names).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
 pub enum Picture {
     /// K and G against saturation along the active slider.
     Curve,

@@ -182,7 +182,7 @@ fn go(app: &mut App, k: usize) -> Vec<Effect> {
     let lesson = st.lesson();
     let scenario = lesson.scenario_at(&st.base, k);
     if let Some(p) = lesson.steps[k].look.picture {
-        app.picture = p.picture();
+        app.picture = p;
     }
     if scenario == app.scenario {
         return vec![];
@@ -205,7 +205,7 @@ pub fn look_text(lesson: &Lesson, k: usize) -> String {
         })
         .collect();
     if let Some(p) = look.picture {
-        parts.push(format!("picture {}", p.picture().title()));
+        parts.push(format!("picture {}", p.title()));
     }
     parts.join(", ")
 }

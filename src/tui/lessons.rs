@@ -102,38 +102,12 @@ pub struct Change {
     pub cement_poisson: Option<f64>,
 }
 
-/// A picture of the lower panel (the application's Tab order).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-pub enum Pic {
-    Curve,
-    ZofH,
-    Histogram,
-    Slice,
-    Pressure,
-    Sensitivity,
-}
-
-impl Pic {
-    /// The application's picture.
-    pub fn picture(self) -> super::app::Picture {
-        use super::app::Picture as P;
-        match self {
-            Pic::Curve => P::Curve,
-            Pic::ZofH => P::ZofH,
-            Pic::Histogram => P::Histogram,
-            Pic::Slice => P::Slice,
-            Pic::Pressure => P::Pressure,
-            Pic::Sensitivity => P::Sensitivity,
-        }
-    }
-}
-
 /// What to look at: a picture (shown when the step opens) and result rows, by their
 /// catalogue id (the JSON key of `cempack solve --json`).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct Look {
-    pub picture: Option<Pic>,
+    pub picture: Option<super::app::Picture>,
     pub rows: Vec<String>,
 }
 

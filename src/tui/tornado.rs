@@ -74,12 +74,7 @@ fn ranked(entries: &[Entry]) -> Vec<(&Entry, Option<Slope>, bool)> {
             State::Failed(_) => (e, None, true),
         })
         .collect();
-    let size = |s: &Option<Slope>| {
-        s.as_ref().map_or(-1.0, |s| {
-            let m = s.dlnk_dlnx.abs().max(s.dlng_dlnx.abs());
-            if m.is_finite() { m } else { -1.0 }
-        })
-    };
+    let size = |s: &Option<Slope>| s.as_ref().map_or(-1.0, Slope::magnitude);
     v.sort_by(|a, b| size(&b.1).total_cmp(&size(&a.1)));
     v
 }
