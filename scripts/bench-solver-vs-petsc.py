@@ -8,12 +8,15 @@ the rigid-body near-nullspace of a scenario; this script solves that system with
   size 6, the 3 translations as the null space; options printed), one set-up, 6 solves;
 - pyamg: smoothed aggregation on 6×6 blocks with the rigid-body modes as B, CG accelerated;
 - cempack: `cempack solve --json` on the same scenario (its solver time: set-up and the 6
-  strains solved together, from the network's bond list);
+  strains solved together, from the network's bond list), on both cores (`--threads 2`,
+  the default on a two-core machine) and on one (`--threads 1`);
 
 all to the relative residual ||b - K x|| / ||b|| ≤ 1e-8 per strain, repeats alternating
 between the three, and prints the median times, their ratio to cempack and the iterations,
 with K and G from each solution (they must agree). `--markdown` prints the table for
-docs/benchmarks.md. Every solver runs on one thread.
+docs/benchmarks.md. PETSc and pyamg run on one process with one thread, as a PETSc user
+on this machine would run them without MPI; ratios are to cempack on two threads, and the
+last lines give cempack's time over PETSc's for both thread counts.
 
     scripts/install-bench-deps.sh                       # once: Debian's petsc4py, pyamg
     /usr/bin/python3 scripts/bench-solver-vs-petsc.py   # default scenario, 5 repeats
@@ -184,9 +187,10 @@ def run_pyamg(meta, k, b, rbm):
     return {"time_s": time.perf_counter() - t0, "setup_s": t_setup, "iterations": its, "x": x}
 
 
-def run_cempack(exe, args):
+def run_cempack(exe, args, threads):
     t0 = time.perf_counter()
-    out = subprocess.run([exe, "solve", "--json", "--no-uncemented", *args], check=True,
+    out = subprocess.run([exe, "solve", "--json", "--no-uncemented", "--threads", str(threads), *args],
+                         check=True,
                          capture_output=True, text=True).stdout
     wall = time.perf_counter() - t0
     r = json.loads(out)
@@ -224,7 +228,8 @@ def main():
     subprocess.run([exe, "solve", "--no-uncemented", "--export-matrix", d, *a.solve_args], check=True,
                    capture_output=True)
     meta, k, b, rbm = load_problem(d)
-    runners = {"cempack": lambda: run_cempack(exe, a.solve_args)}
+    runners = {"cempack": lambda: run_cempack(exe, a.solve_args, 2),
+               "cempack-1": lambda: run_cempack(exe, a.solve_args, 1)}
     if not any(m.startswith("petsc4py") for m in missing):
         runners["petsc"] = lambda: run_petsc(meta, k, b, rbm)
     if not any(m.startswith("pyamg") for m in missing):
@@ -241,7 +246,7 @@ def main():
 
 def summary(meta, k, b, name, rs):
     last = rs[-1]
-    if name == "cempack":
+    if name.startswith("cempack"):
         kg, res = (last["bulk_pa"], last["shear_pa"]), last["rel_residual"]
     else:
         kg, res = moduli(meta, b, last["x"]), rel_residual(k, b, last["x"])
@@ -256,7 +261,8 @@ def summary(meta, k, b, name, rs):
 
 
 LABELS = {
-    "cempack": "cempack `solve` (6 strains together; solver time)",
+    "cempack": "cempack `solve` (6 strains together; solver time), 2 threads",
+    "cempack-1": "cempack `solve --threads 1`",
     "petsc": "PETSc {v} CG + GAMG (options below)",
     "pyamg": "pyamg {v} smoothed aggregation + CG, rigid-body B, 6×6 blocks",
 }
@@ -284,7 +290,8 @@ def report(a, meta, k, b, results, missing):
             f"{meta['nnz_lower']} entries (lower triangle); source {sc['source']}, sample "
             f"{sc['sample']}, {sc['morphology']}, model {sc['model']}, c0 {sc['c0']}; "
             f"relative residual {TOL:g}; {a.repeats} alternating repeats, medians; "
-            f"load average {load:.2f} at the end; one thread each")
+            f"load average {load:.2f} at the end; cempack on 2 threads and on 1, PETSc and pyamg "
+            f"on one process with one thread")
     if a.markdown:
         print(head + "\n")
         print("| solver | set-up + solve (s) | set-up (s) | time / cempack | iterations | K (GPa) | G (GPa) | rel. residual |")
@@ -303,6 +310,9 @@ def report(a, meta, k, b, results, missing):
                   f"K {row[5]} GPa, G {row[6]} GPa, residual {row[7]}; times "
                   + ", ".join(f"{t:.3f}" for t in v["times"]))
     if "petsc" in s:
+        for n, t in (("cempack", "2 threads"), ("cempack-1", "1 thread")):
+            print(("\n" if a.markdown else "") + f"cempack ({t}) / PETSc time: "
+                  f"{s[n]['time'] / s['petsc']['time']:.3f}")
         opts = " ".join(f"-{key} {v}" for key, v in PETSC_OPTIONS.items())
         print(("\n" if a.markdown else "") + f"PETSc options: {opts}; block size 6, "
               "near-nullspace = the 6 rigid-body modes (orthonormalised), null space = the 3 translations")

@@ -23,6 +23,10 @@ pub struct SolveArgs {
     /// stiffness, else sgs), block-jacobi, two-level, sgs or deflated-sgs.
     #[arg(long, value_name = "NAME")]
     pub precond: Option<String>,
+    /// Threads of the solve, 1 or 2 (default: 2 on a machine with two or more cores;
+    /// results agree to round-off).
+    #[arg(long, value_name = "N")]
+    pub threads: Option<usize>,
     /// Estimates only (network statistics, Voigt, Reuss, Dvorkin-Nur): no solve.
     #[arg(long)]
     pub instant: bool,
@@ -55,6 +59,10 @@ pub fn run(a: SolveArgs) -> Result<()> {
     let mut engine = Engine::new();
     if let Some(p) = &a.precond {
         engine.set_preconditioner(parse_precond(p)?);
+    }
+    if let Some(t) = a.threads {
+        crate::catalogue::check("threads", t as f64)?;
+        engine.set_threads(t);
     }
     let r = engine.evaluate(&s, level, None)?;
     if a.json {

@@ -174,7 +174,7 @@ impl Default for Engine {
             packs: Lru::new(PACK_CACHE_CAPACITY),
             warm_history: solver::WARM_HISTORY,
             preconditioner: solver::Preconditioner::default(),
-            threads: 1,
+            threads: solver::default_threads(),
         }
     }
 }
@@ -196,8 +196,9 @@ impl Engine {
         self.preconditioner = p;
     }
 
-    /// Threads of later PCG solves (default 1; 2 splits the operator's rows, with the same
-    /// result). For measurements; out-of-range values are rejected by the next solve.
+    /// Threads of later PCG solves (default [`solver::default_threads`]: 2 on a machine
+    /// with two cores, 1 inside a parallel job; results agree to round-off). For
+    /// measurements; out-of-range values are rejected by the next solve.
     pub fn set_threads(&mut self, threads: usize) {
         self.threads = threads;
     }

@@ -16,8 +16,8 @@
 //! One coarse solve per iteration, as the additive two-level preconditioner.
 //!
 //! Iterations to 1e-8 on the default pack (4³ aggregates; benches/solver.rs `-- --precond`):
-//! block-Jacobi 113, additive two-level 72, SGS 48, deflated SGS 30 (c0 = 1); 263, 242,
-//! 121, 101 (c0 = 0).
+//! block-Jacobi 113, additive two-level 73, SGS 49, deflated SGS 31 (c0 = 1); 263, 241,
+//! 122, 101 (c0 = 0).
 
 // Index loops over the 6 strain columns and 6 dofs mirror the formulas.
 #![allow(clippy::needless_range_loop)]
@@ -26,6 +26,7 @@ use super::assembly::Block;
 use super::coarse::{Coarse, CoarseVec, inside, prolong_row_add, restrict_row};
 use super::kernel::{BondOp, add_bond_pair};
 use super::operator::Operator;
+use super::sgs::RowsOf;
 
 /// The coarse level and the bonds that cross an aggregate boundary.
 #[derive(Clone, Debug)]
@@ -72,17 +73,17 @@ impl Deflation {
     /// vy += (P₀ᵀ K y) share of row `g`: its crossing bonds to rows ≥ g (whose y must be
     /// final) and the shift term. Summed over all rows: vy += P₀ᵀ K y.
     #[inline(always)]
-    pub fn add_row<const F: bool>(&self, g: usize, y: &[Block], vy: &mut [Block]) {
+    pub fn add_row<const F: bool, Y: RowsOf + ?Sized>(&self, g: usize, y: &Y, vy: &mut [Block]) {
         let rows = self.coarse.rows();
         for b in &self.cross[self.ptr[g]..self.ptr[g + 1]] {
             let (i, j) = (b.i as usize, b.j as usize);
             let (mut fi, mut fj) = ([0.0; 36], [0.0; 36]);
-            add_bond_pair::<F>(b, &y[i], &y[j], &mut fi, &mut fj);
+            add_bond_pair::<F>(b, y.row(i), y.row(j), &mut fi, &mut fj);
             restrict_row(&mut vy[rows.agg[i] as usize], &rows.offset[i], &fi);
             restrict_row(&mut vy[rows.agg[j] as usize], &rows.offset[j], &fj);
         }
         if self.shift != 0.0 {
-            let sy = y[g].map(|v| self.shift * v);
+            let sy = y.row(g).map(|v| self.shift * v);
             restrict_row(&mut vy[rows.agg[g] as usize], &rows.offset[g], &sy);
         }
     }
@@ -120,7 +121,7 @@ impl Deflation {
     pub fn coarse_of_k(&self, y: &[Block]) -> CoarseVec {
         let mut out = self.coarse.zeros();
         for g in 0..y.len() {
-            self.add_row::<false>(g, y, &mut out);
+            self.add_row::<false, _>(g, y, &mut out);
         }
         out
     }

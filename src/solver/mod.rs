@@ -12,6 +12,7 @@ pub(crate) mod blockmatrix;
 pub(crate) mod coarse;
 pub(crate) mod deflation;
 pub(crate) mod direct;
+pub(crate) mod duo;
 pub(crate) mod export;
 pub(crate) mod floppy;
 pub(crate) mod kernel;
@@ -23,6 +24,7 @@ pub(crate) mod pcg_sgs;
 pub(crate) mod precond;
 pub(crate) mod sgs;
 mod solution;
+pub(crate) mod split;
 pub(crate) mod tensor;
 pub(crate) mod topology;
 pub(crate) mod warm;
@@ -54,8 +56,8 @@ use crate::network::BondNetwork;
 use assembly::{Block, System};
 use options::validate;
 pub use options::{
-    MAX_WARM_HISTORY, MIN_TOL, Method, Preconditioner, SolveOptions, Translations, WARM_HISTORY,
-    check_tol,
+    MAX_THREADS, MAX_WARM_HISTORY, MIN_TOL, Method, Preconditioner, SolveOptions, Translations,
+    WARM_HISTORY, check_tol, default_threads,
 };
 use solution::zero_solution;
 pub use solution::{Solution, SolverReport};
@@ -117,6 +119,9 @@ pub fn solve_reusing(
         None => vec![[0.0; 36]; n],
     };
     let (outcome, used) = match opts.method {
+        Method::Pcg if opts.threads >= 2 => {
+            duo::scope(|| pcg_path(&sys, topo, opts, &starts, &mut x, cancel))?
+        }
         Method::Pcg => pcg_path(&sys, topo, opts, &starts, &mut x, cancel)?,
         Method::Direct => {
             let (o, xd) = direct_path(&mut sys, opts)?;
@@ -178,7 +183,7 @@ fn pcg_path(
             Some(_) => Preconditioner::DeflatedSgs,
             None => Preconditioner::Sgs,
         };
-        let s = sgs::Sgs::new(&op);
+        let s = sgs::Sgs::with_parts(&op, topo.parts);
         let d = defl.as_ref();
         let o = restarted(
             opts,

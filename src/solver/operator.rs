@@ -168,7 +168,7 @@ impl Operator {
             [p] => part(p, y),
             [p0, p1] => {
                 let (y0, y1) = y.split_at_mut(p1.lo);
-                let (e0, e1) = rayon::join(|| part(p0, y0), || part(p1, y1));
+                let (e0, e1) = super::duo::join(|| part(p0, y0), || part(p1, y1));
                 std::array::from_fn(|q| e0[q] + e1[q])
             }
             _ => unreachable!("one or two parts"),

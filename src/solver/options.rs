@@ -4,6 +4,21 @@
 use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
 
+/// Most threads one solve uses (the kernels split their work in two).
+pub const MAX_THREADS: usize = 2;
+
+/// Threads for a solve started on the calling thread: [`MAX_THREADS`] when the machine has
+/// that many cores and the caller is not itself one of several parallel jobs (a rayon
+/// worker: sweeps and figure grids already keep every core busy), else 1.
+pub fn default_threads() -> usize {
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    if rayon::current_thread_index().is_some() {
+        1
+    } else {
+        cores.min(MAX_THREADS)
+    }
+}
+
 /// Which linear solver to use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
@@ -33,7 +48,7 @@ pub enum Preconditioner {
     /// [`Preconditioner::DeflatedSgs`] when the bonds carry angular stiffness (c0 > 0),
     /// [`Preconditioner::Sgs`] otherwise: with k_r = k_p = 0 the slow modes are the grains'
     /// soft rolling mechanisms, which rigid aggregates hardly represent (near-isostatic
-    /// pack: 345 → 342 iterations), so the coarse level does not pay for itself (measured
+    /// pack: 346 → 343 iterations), so the coarse level does not pay for itself (measured
     /// in benches/solver.rs `-- --precond`).
     #[default]
     Auto,
@@ -114,8 +129,9 @@ pub struct SolveOptions {
     /// Relative Tikhonov shift s: s·mean(diag K) is added to the diagonal (dimensionless).
     /// PCG needs none (0 by default); the direct path uses `super::direct::DEFAULT_SHIFT` if 0.
     pub shift: f64,
-    /// Threads of the PCG loop: 1, or 2 for the row split of `super::operator` (deterministic:
-    /// the same partial sums in the same order every run).
+    /// Threads of the PCG loop: 1, or 2 for the row split of `super::operator` and the
+    /// sweep parts of `super::split` (deterministic: the same partial sums in the same
+    /// order every run; 1 and 2 agree up to the order of additions).
     #[serde(default = "one")]
     pub threads: usize,
     /// Warm start (PCG, when a previous solution is given): 0 starts from the previous
@@ -187,9 +203,7 @@ pub(super) fn validate(opts: &SolveOptions) -> Result<()> {
     if !(opts.shift >= 0.0 && opts.shift < 1.0) {
         return Err(Error::param("shift", opts.shift, "must lie in [0, 1)"));
     }
-    if !(1..=2).contains(&opts.threads) {
-        return Err(Error::param("threads", opts.threads, "must be 1 or 2"));
-    }
+    crate::catalogue::check("threads", opts.threads as f64)?;
     if opts.warm_history > MAX_WARM_HISTORY {
         return Err(Error::param(
             "warm-history",

@@ -266,7 +266,7 @@ fn update_pass(
             inv: &pre.inv[m..],
             coarse: rows1.zip(rc1.as_deref_mut()),
         };
-        let (s0, s1) = rayon::join(
+        let (s0, s1) = super::duo::join(
             || passes::update(a.isa, alpha, u0),
             || passes::update(a.isa, alpha, u1),
         );
@@ -313,7 +313,7 @@ fn direction_pass(
             }
             None => (None, None),
         };
-        rayon::join(
+        super::duo::join(
             || passes::direction(a.isa, beta, shift, p0, &z[..m], pro0),
             || passes::direction(a.isa, beta, shift, p1, &z[m..], pro1),
         );

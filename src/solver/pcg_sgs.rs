@@ -50,8 +50,16 @@ fn precondition(
         inv,
         coarse: defl.map(|d| d.coarse.rows()).zip(rc.as_deref_mut()),
     };
-    let rr = sgs::forward(a.isa, s, fw, z);
-    let mut sums = sgs::backward(a.isa, s, r, inv, defl.zip(vy.as_deref_mut()), z);
+    let rr = sgs::forward(a.isa, a.threads(), s, fw, z);
+    let mut sums = sgs::backward(
+        a.isa,
+        a.threads(),
+        s,
+        r,
+        inv,
+        defl.zip(vy.as_deref_mut()),
+        z,
+    );
     sums.rr = rr;
     let e = match (defl, rc, vy) {
         (Some(d), Some(rc), Some(vy)) => {

@@ -2,7 +2,7 @@
 //!
 //! A G_c, ν_c, c0 or bond-model move keeps the bonds (which grain pairs, their branch
 //! vectors, the kept grains): the network builder already reuses the geometry and pruning
-//! ([`crate::network::NetworkBuilder`]); here the solver keeps the breadth-first row order,
+//! ([`crate::network::NetworkBuilder`]); here the solver keeps the row order (and its sweep parts),
 //! the percolation rank and the coarse aggregates of the two-level preconditioner
 //! ([`super::coarse::Layout`]). An a, h0 or Δ move changes the bonds, and everything is
 //! rebuilt. The key is the exact list of kept bonds (grain pairs and branch vectors, bit for
@@ -19,8 +19,11 @@ pub struct Topology {
     cell: u64,
     kept: Vec<bool>,
     bonds: Vec<(u32, u32, [u64; 3])>,
-    /// Pack grain of each row (breadth-first order).
+    /// Pack grain of each row (breadth-first order within the parts of
+    /// `solver::split`).
     pub grain_of: Vec<usize>,
+    /// Ends of the sweep parts A', B and S₁ (`solver::split`).
+    pub parts: [usize; 3],
     /// Directions in which the network wraps the cell (0–3).
     pub dims: usize,
     /// Coarse aggregates, by the grid they were made for (`None`: the default grid).
@@ -30,12 +33,15 @@ pub struct Topology {
 impl Topology {
     /// The topology of `net`.
     pub fn of(net: &BondNetwork) -> Topology {
+        let (grain_of, parts) =
+            super::split::sweep_order(net, super::assembly::breadth_first_rows(net));
         Topology {
             n_grains: net.n_grains,
             cell: net.cell.to_bits(),
             kept: net.kept.clone(),
             bonds: key(net).collect(),
-            grain_of: super::assembly::breadth_first_rows(net),
+            grain_of,
+            parts,
             dims: super::floppy::percolation_dims(net),
             layouts: Vec::new(),
         }

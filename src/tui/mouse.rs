@@ -1,6 +1,7 @@
 //! Mouse input: a click selects a control, a click or drag on a slider's bar sets its
-//! value, the wheel adjusts the selected control, a click on a picture tab shows it, a
-//! click on a result puts the results cursor there (as `v` and the arrows do).
+//! value, the wheel adjusts the selected control (or scrolls the help overlay), a click on
+//! a picture tab shows it, a click on a result puts the results cursor there (as `v` and
+//! the arrows do).
 //!
 //! The geometry is the layout of [`super::view::view`] (title line, panels of
 //! [`super::view::TOP_ROWS`] rows, slider bar after the label and value columns, tabs on
@@ -48,8 +49,16 @@ pub fn tab_spans(app: &App) -> Vec<(Picture, u16, u16)> {
     out
 }
 
-/// The action for mouse event `ev`, or `None`. Only the main screen takes the mouse.
+/// The action for mouse event `ev`, or `None`. The main screen takes the mouse; the help
+/// overlay takes the wheel (it scrolls the overlay, as ↑ ↓ do).
 pub fn action_for(app: &App, ev: &MouseEvent) -> Option<Action> {
+    if app.mode == Mode::Help {
+        return match ev.kind {
+            MouseEventKind::ScrollUp => Some(Action::Scroll(Step::Fine(-1))),
+            MouseEventKind::ScrollDown => Some(Action::Scroll(Step::Fine(1))),
+            _ => None,
+        };
+    }
     if app.mode != Mode::Normal || app.too_small() {
         return None;
     }

@@ -6,6 +6,7 @@ mod matrix_export;
 mod solver_hard_cases;
 mod solver_kernels;
 mod solver_lattice;
+mod solver_parallel;
 mod solver_random;
 mod solver_residual;
 mod solver_scaling;

@@ -226,3 +226,20 @@ fn a_click_on_a_result_does_nothing_in_a_prompt_or_too_small() {
     mouse(&mut app, LEFT, x, y);
     assert_eq!(app.result_cursor, Some((3, 1)));
 }
+
+/// In the help overlay the wheel scrolls the overlay, as ↓ and ↑ do, and changes no value.
+#[test]
+fn the_wheel_scrolls_the_help_overlay() {
+    let mut app = app80();
+    let before = app.scenario.clone();
+    update(&mut app, cempack::tui::action::Action::ToggleHelp);
+    assert_eq!(app.mode, cempack::tui::app::Mode::Help);
+    mouse(&mut app, MouseEventKind::ScrollDown, 40, 12);
+    mouse(&mut app, MouseEventKind::ScrollDown, 40, 12);
+    assert_eq!(app.help_scroll, 2);
+    mouse(&mut app, MouseEventKind::ScrollUp, 40, 12);
+    assert_eq!(app.help_scroll, 1);
+    assert!(mouse(&mut app, LEFT, 40, 12).is_empty());
+    assert_eq!(app.mode, cempack::tui::app::Mode::Help);
+    assert_eq!(app.scenario, before);
+}
