@@ -223,16 +223,33 @@ fn main() {
             times[k].clone(),
         );
     }
-    let o = SolveOptions::default();
-    let first = solve(&net, &o, None, None).unwrap();
-    row(
-        &format!(
-            "solver::solve, cold, 1e-8 (everything; default {}, {} it.)",
-            first.report.method, first.report.iterations
-        ),
-        time(reps, || {
-            std::hint::black_box(solve(&net, &o, None, None).unwrap());
-        }),
+    // Whole cold solves on one thread and on two, interleaved.
+    let opts = [1, 2].map(|threads| SolveOptions {
+        threads,
+        ..SolveOptions::default()
+    });
+    let first = solve(&net, &opts[0], None, None).unwrap();
+    let mut times = [Vec::new(), Vec::new()];
+    for _ in 0..reps {
+        for (o, t) in opts.iter().zip(times.iter_mut()) {
+            let t0 = Instant::now();
+            std::hint::black_box(solve(&net, o, None, None).unwrap());
+            t.push(t0.elapsed().as_secs_f64() * 1e3);
+        }
+    }
+    let medians = times.clone().map(|t| stats(t).0);
+    for (o, t) in opts.iter().zip(times) {
+        row(
+            &format!(
+                "solver::solve, cold, 1e-8 (everything; default {}, {} it.), {} thread(s)",
+                first.report.method, first.report.iterations, o.threads
+            ),
+            t,
+        );
+    }
+    println!(
+        "| solver::solve, cold: 2 threads / 1 thread (medians of the interleaved runs) | {:.3} | | {reps} |",
+        medians[1] / medians[0]
     );
     slider::slider_updates(reps);
     println!("load average after: {}", load().trim());

@@ -68,16 +68,6 @@ pub static PARAMETERS: &[Entry] = &[
         range: range(crate::solver::MIN_TOL, 1.0, true, false),
     },
     Entry {
-        id: "threads",
-        symbol: "threads",
-        unit: "1",
-        definition: "threads of one moduli solve (the kernels split their rows in two)",
-        formula: "",
-        reference: "",
-        validity: "default: 2 on a machine with two or more cores; results agree to round-off",
-        range: range(1.0, crate::solver::MAX_THREADS as f64, true, true),
-    },
-    Entry {
         id: "state",
         symbol: "state",
         unit: "1",

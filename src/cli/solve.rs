@@ -61,7 +61,7 @@ pub fn run(a: SolveArgs) -> Result<()> {
         engine.set_preconditioner(parse_precond(p)?);
     }
     if let Some(t) = a.threads {
-        crate::catalogue::check("threads", t as f64)?;
+        crate::solver::check_threads(t)?;
         engine.set_threads(t);
     }
     let r = engine.evaluate(&s, level, None)?;

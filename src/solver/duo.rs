@@ -38,15 +38,18 @@ thread_local! {
     static CURRENT: Cell<*const Shared> = const { Cell::new(std::ptr::null()) };
 }
 
-/// Run `f` with a spinning second thread serving its [`join`]s.
-pub fn scope<R>(f: impl FnOnce() -> R) -> R {
+/// Run `f` with a spinning second thread serving its [`join`]s. Both run on the rayon
+/// pool (the caller waits): the second thread is the pool's other worker rather than a
+/// new one, so no third thread competes for two cores.
+pub fn scope<R: Send>(f: impl FnOnce() -> R + Send) -> R {
     let shared = Shared {
         state: AtomicU8::new(IDLE),
         task: UnsafeCell::new(None),
         panic: UnsafeCell::new(None),
     };
-    std::thread::scope(|s| {
-        s.spawn(|| serve(&shared));
+    rayon::scope(|s| {
+        let shared = &shared;
+        s.spawn(move |_| serve(shared));
         struct Quit<'a>(&'a Shared, *const Shared);
         impl Drop for Quit<'_> {
             fn drop(&mut self) {
@@ -54,7 +57,7 @@ pub fn scope<R>(f: impl FnOnce() -> R) -> R {
                 self.0.state.store(QUIT, Ordering::Release);
             }
         }
-        let _quit = Quit(&shared, CURRENT.replace(&shared));
+        let _quit = Quit(shared, CURRENT.replace(shared));
         f()
     })
 }

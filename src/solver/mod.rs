@@ -57,7 +57,7 @@ use assembly::{Block, System};
 use options::validate;
 pub use options::{
     MAX_THREADS, MAX_WARM_HISTORY, MIN_TOL, Method, Preconditioner, SolveOptions, Translations,
-    WARM_HISTORY, check_tol, default_threads,
+    WARM_HISTORY, check_threads, check_tol, default_threads,
 };
 use solution::zero_solution;
 pub use solution::{Solution, SolverReport};

@@ -19,6 +19,19 @@ pub fn default_threads() -> usize {
     }
 }
 
+/// Check a thread count for [`SolveOptions::threads`]: 1 to [`MAX_THREADS`].
+pub fn check_threads(threads: usize) -> Result<()> {
+    if (1..=MAX_THREADS).contains(&threads) {
+        Ok(())
+    } else {
+        Err(Error::param(
+            "threads",
+            threads,
+            &format!("must lie in [1, {MAX_THREADS}]"),
+        ))
+    }
+}
+
 /// Which linear solver to use.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
@@ -203,7 +216,7 @@ pub(super) fn validate(opts: &SolveOptions) -> Result<()> {
     if !(opts.shift >= 0.0 && opts.shift < 1.0) {
         return Err(Error::param("shift", opts.shift, "must lie in [0, 1)"));
     }
-    crate::catalogue::check("threads", opts.threads as f64)?;
+    check_threads(opts.threads)?;
     if opts.warm_history > MAX_WARM_HISTORY {
         return Err(Error::param(
             "warm-history",

@@ -117,6 +117,16 @@ fn solve_tolerance_must_lie_in_zero_one() {
     cli(&["solve", "--tol", "1e-16"], &["tol = ", "1e-10"]);
 }
 
+/// `--threads` takes 1 or 2, also with `--instant` (nothing to solve, still checked).
+#[test]
+fn solve_threads_must_be_one_or_two() {
+    cli(
+        &["solve", "--instant", "--threads", "3"],
+        &["threads = 3", "[1, 2]"],
+    );
+    cli(&["solve", "--threads", "0"], &["threads = 0", "[1, 2]"]);
+}
+
 /// `--model` is one typed flag of the shared scenario flags: the same refusal, listing the
 /// models, from every command that takes it.
 #[test]
