@@ -270,13 +270,16 @@ fn footer_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
 }
 
 /// The lines of the explain pane for `control`: its catalogue entry (what it is, formula,
-/// the paper's reference, unit, allowed range, validity) and its current value.
+/// the paper's reference, unit, allowed range, validity), its current value and its
+/// slopes (the sensitivity column's numbers).
 pub fn explain_lines(app: &App, control: super::controls::Control) -> Vec<(String, String)> {
     let mut rows = vec![("value".to_string(), control.display(&app.scenario))];
-    if let Some(t) = super::sensitivity::explain(app.sensitivity.as_ref(), control) {
-        rows.push(("slope".to_string(), t));
-    }
+    // The slope comes last: its text is long, and on a small terminal the catalogue's
+    // facts (what, allowed range) must not be pushed out of the pane by it.
+    let slope = super::sensitivity::explain(app.sensitivity.as_ref(), control)
+        .map(|t| ("slope".to_string(), t));
     let Some(e) = crate::catalogue::entry(control.catalogue_id()) else {
+        rows.extend(slope);
         return rows;
     };
     let unit = match e.unit {
@@ -300,6 +303,7 @@ pub fn explain_lines(app: &App, control: super::controls::Control) -> Vec<(Strin
             rows.push((k.to_string(), v));
         }
     }
+    rows.extend(slope);
     rows.insert(0, ("".to_string(), format!("{} ({})", e.symbol, e.id)));
     rows
 }
