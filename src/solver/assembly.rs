@@ -177,8 +177,9 @@ impl System {
         System::loads_with_rows(net, breadth_first_rows(net))
     }
 
-    /// [`System::loads`] with the row order given (`grain_of[row]`, the breadth-first order
-    /// of `breadth_first_rows` of a network with the same bonds).
+    /// [`System::loads`] with the row order given (`grain_of[row]`: the order of
+    /// [`super::Topology`] for a network with the same bonds, breadth-first within the
+    /// sweep parts of `solver::split`).
     pub fn loads_with_rows(net: &BondNetwork, grain_of: Vec<usize>) -> System {
         let mut row_of = vec![usize::MAX; net.n_grains];
         for (row, &g) in grain_of.iter().enumerate() {

@@ -8,7 +8,8 @@
 //!
 //! # Threads
 //! With `threads = 2` the rows are cut into two contiguous halves (the rows are in
-//! breadth-first order, so each half is a compact region of the pack). Each half owns its
+//! breadth-first order within the sweep parts of `solver::split`, so each half is made of
+//! compact regions of the pack). Each half owns its
 //! rows of y: bonds inside a half are applied by that half's thread, a bond that crosses
 //! is evaluated by both threads and each writes only its own end. Every entry of y is
 //! therefore summed by one thread in a fixed order: the result does not depend on thread
