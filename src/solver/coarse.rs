@@ -213,6 +213,16 @@ pub fn inside(b: &BondOp, agg: &[u32], offset: &[[f64; 3]]) -> bool {
     (0..3).all(|k| (dj[k] - di[k] - 2.0 * b.l * b.n[k]).abs() <= 1e-9 * (1.0 + b.l))
 }
 
+/// u += v, aggregate by aggregate: the two halves' shares of one coarse vector, added in
+/// a fixed order.
+pub fn add_coarse(u: &mut [Block], v: &[Block]) {
+    for (u, v) in u.iter_mut().zip(v) {
+        for k in 0..36 {
+            u[k] += v[k];
+        }
+    }
+}
+
 /// Per-column dot products of two coarse vectors (rcᵀ y = rᵀ P y).
 pub fn coarse_dots(a: &CoarseVec, b: &CoarseVec) -> [f64; 6] {
     let mut s = [0.0; 6];

@@ -1,13 +1,14 @@
-//! Two threads for the length of one solve: the caller and a second thread that waits by spinning.
+//! Two threads for the length of one solve: the caller and a second thread that waits by
+//! spinning.
 //!
 //! A PCG iteration hands work to a second thread four times (the operator, the two sweeps,
 //! a vector pass), each a fraction of a millisecond. A thread-pool worker that has gone to
 //! sleep between two of them takes longer to wake than some of those pieces take to run,
 //! so inside [`scope`] the second thread never sleeps: it spins (yielding now and then)
-//! until the scope ends, and [`join`] hands it one closure at a time. A closure the second thread
-//! has not started when the caller is done with its own share is taken back and run by
-//! the caller (a host that deschedules the second thread costs no more than one thread). Outside
-//! a scope, [`join`] is `rayon::join`.
+//! until the scope ends, and [`join`] hands it one closure at a time. A closure the second
+//! thread has not started when the caller is done with its own share is taken back and run
+//! by the caller (a host that deschedules the second thread costs no more than one thread).
+//! Outside a scope, [`join`] is `rayon::join`.
 
 use std::any::Any;
 use std::cell::{Cell, UnsafeCell};
@@ -29,9 +30,9 @@ struct Shared {
 }
 
 // SAFETY: `task` is written by the owner only while the state is IDLE, and taken by
-// whichever of the two moved the state from POSTED (to RUNNING: the second thread; back to IDLE:
-// the owner), acquire/release on `state`; `panic` is written by the second thread before it
-// publishes DONE and read by the owner after it saw DONE.
+// whichever of the two moved the state from POSTED (to RUNNING: the second thread; back
+// to IDLE: the owner), acquire/release on `state`; `panic` is written by the second thread
+// before it publishes DONE and read by the owner after it saw DONE.
 unsafe impl Sync for Shared {}
 
 thread_local! {

@@ -25,7 +25,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::assembly::Block;
-use super::coarse::{Coarse, CoarseVec, coarse_dots};
+use super::coarse::{Coarse, CoarseVec, add_coarse, coarse_dots};
 use super::operator::Operator;
 use super::passes::{self, Sums, Update};
 use super::{SolveOptions, Translations};
@@ -271,11 +271,7 @@ fn update_pass(
             || passes::update(a.isa, alpha, u1),
         );
         if let (Some(c0), Some(c1)) = (rc.as_mut(), rc1.as_ref()) {
-            for (u, v) in c0.iter_mut().zip(c1) {
-                for k in 0..36 {
-                    u[k] += v[k];
-                }
-            }
+            add_coarse(c0, c1);
         }
         s0.plus(s1)
     } else {

@@ -31,7 +31,7 @@
 #![allow(clippy::needless_range_loop)]
 
 use super::assembly::Block;
-use super::coarse::{Rows, restrict_row};
+use super::coarse::{Rows, add_coarse, restrict_row};
 use super::deflation::Deflation;
 use super::kernel::{BondOp, Isa, add_coupling_ij, add_coupling_ji};
 use super::operator::Operator;
@@ -310,22 +310,6 @@ fn add6(a: [f64; 6], b: [f64; 6]) -> [f64; 6] {
     std::array::from_fn(|q| a[q] + b[q])
 }
 
-/// u += v, block by block.
-fn add_blocks(u: &mut [Block], v: &[Block]) {
-    for (u, v) in u.iter_mut().zip(v) {
-        for k in 0..36 {
-            u[k] += v[k];
-        }
-    }
-}
-
-fn split_opt<T, U>(o: Option<(T, U)>) -> (Option<T>, Option<U>) {
-    match o {
-        Some((t, u)) => (Some(t), Some(u)),
-        None => (None, None),
-    }
-}
-
 /// The forward sweep w = (D + L)⁻¹ r (after the fused step), returning r·r per column:
 /// A' ∥ B, then S₁ ∥ S₂, on `threads` (1 or 2).
 pub fn forward(isa: Isa, threads: usize, s: &Sgs, f: Forward<'_>, w: &mut [Block]) -> [f64; 6] {
@@ -347,16 +331,17 @@ pub fn forward(isa: Isa, threads: usize, s: &Sgs, f: Forward<'_>, w: &mut [Block
         return forward_part(isa, s, part, &mut View::alone(w, 0));
     }
     let [ca, cb, cs] = s.cut;
-    let (rows, mut rc) = split_opt(coarse);
+    let (rows, mut rc) = coarse.unzip();
     let mut rc2 = rc.as_ref().map(|v| vec![[0.0; 36]; v.len()]);
     // The step's vectors and r, cut at the three ends.
-    let (st_ab, st_s) = split_opt(step.map(|st| st.split_at(cb)));
-    let (st_a, st_b) = split_opt(st_ab.map(|st| st.split_at(ca)));
-    let (st_s1, st_s2) = split_opt(st_s.map(|st| st.split_at(cs - cb)));
+    let (st_ab, st_s) = step.map(|st| st.split_at(cb)).unzip();
+    let (st_a, st_b) = st_ab.map(|st| st.split_at(ca)).unzip();
+    let (st_s1, st_s2) = st_s.map(|st| st.split_at(cs - cb)).unzip();
     let (r_ab, r_s) = r.split_at_mut(cb);
     let (r_a, r_b) = r_ab.split_at_mut(ca);
     let (r_s1, r_s2) = r_s.split_at_mut(cs - cb);
     let (w_ab, w_s) = w.split_at_mut(cb);
+    // One closure per pair of parts: each pair borrows the coarse vectors anew.
     let (rr_a, rr_b) = {
         let (w_a, w_b) = w_ab.split_at_mut(ca);
         let part = |rows, step, r, coarse| FwPart {
@@ -398,7 +383,7 @@ pub fn forward(isa: Isa, threads: usize, s: &Sgs, f: Forward<'_>, w: &mut [Block
         || forward_part(isa, s, p2, &mut v2),
     );
     if let (Some(rc), Some(rc2)) = (rc, rc2) {
-        add_blocks(rc, &rc2);
+        add_coarse(rc, &rc2);
     }
     add6(add6(rr_a, rr_1), add6(rr_b, rr_2))
 }
@@ -477,7 +462,7 @@ pub fn backward(
     z: &mut [Block],
 ) -> Sums {
     let n = z.len();
-    let (d, mut vy) = split_opt(defl);
+    let (d, mut vy) = defl.unzip();
     if !s.is_split() {
         let mut view = View::alone(z, 0);
         return backward_part(isa, s, 0..n, (r, inv), d.zip(vy), &mut view);
@@ -511,7 +496,7 @@ pub fn backward(
         || backward_part(isa, s, ca..cb, (r, inv), db, &mut vb),
     );
     if let (Some(vy), Some(vy2)) = (vy, vy2) {
-        add_blocks(vy, &vy2);
+        add_coarse(vy, &vy2);
     }
     sums_1.plus(sums_a).plus(sums_2.plus(sums_b))
 }
