@@ -11,13 +11,14 @@
 
 use cempack::network::{BondNetwork, NetworkBuilder};
 use cempack::pack::{NeighborList, neighbors::DEFAULT_CAP};
+use cempack::scenario::ProgramAllocator;
 use cempack::scenario::Scenario;
 use cempack::solver::parts::Isa;
 use cempack::solver::parts::Operator;
 use cempack::solver::parts::System;
 use cempack::solver::parts::{self, BlockJacobi};
 use cempack::solver::{SolveOptions, solve};
-use std::alloc::{GlobalAlloc, Layout, System as SystemAlloc};
+use std::alloc::{GlobalAlloc, Layout};
 use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
@@ -38,28 +39,28 @@ fn grew(by: usize) {
     PEAK.fetch_max(now, Ordering::Relaxed);
 }
 
-// SAFETY: every call is forwarded to the system allocator unchanged; only counters move.
+// SAFETY: every call is forwarded to the program's allocator unchanged; only counters move.
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        let p = unsafe { SystemAlloc.alloc(l) };
+        let p = unsafe { ProgramAllocator.alloc(l) };
         if !p.is_null() {
             grew(l.size());
         }
         p
     }
     unsafe fn alloc_zeroed(&self, l: Layout) -> *mut u8 {
-        let p = unsafe { SystemAlloc.alloc_zeroed(l) };
+        let p = unsafe { ProgramAllocator.alloc_zeroed(l) };
         if !p.is_null() {
             grew(l.size());
         }
         p
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        unsafe { SystemAlloc.dealloc(p, l) };
+        unsafe { ProgramAllocator.dealloc(p, l) };
         CURRENT.fetch_sub(l.size(), Ordering::Relaxed);
     }
     unsafe fn realloc(&self, p: *mut u8, l: Layout, new: usize) -> *mut u8 {
-        let q = unsafe { SystemAlloc.realloc(p, l, new) };
+        let q = unsafe { ProgramAllocator.realloc(p, l, new) };
         if !q.is_null() {
             CURRENT.fetch_sub(l.size(), Ordering::Relaxed);
             grew(new);
@@ -125,7 +126,6 @@ fn pcg(sys: &System, isa: Isa, threads: usize) -> usize {
 }
 
 fn main() {
-    cempack::scenario::keep_freed_memory();
     if std::env::args().any(|a| a == "--memory") {
         memory_rows();
         return;

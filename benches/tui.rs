@@ -254,8 +254,11 @@ fn idle_cpu(secs: u64) -> Result<(f64, f64), String> {
     result
 }
 
+// The binary's allocator, so the latencies are the application's.
+#[global_allocator]
+static ALLOC: cempack::scenario::ProgramAllocator = cempack::scenario::ProgramAllocator;
+
 fn main() {
-    cempack::scenario::keep_freed_memory();
     let quick = std::env::args().any(|a| a == "--quick");
     let reps = if quick { 50 } else { 500 };
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();

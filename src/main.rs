@@ -1,8 +1,11 @@
 use std::process::ExitCode;
 
+// Fewer page faults and freed memory reused: see `ProgramAllocator`.
+#[global_allocator]
+static ALLOC: cempack::scenario::ProgramAllocator = cempack::scenario::ProgramAllocator;
+
 fn main() -> ExitCode {
     restore_default_sigpipe();
-    cempack::scenario::keep_freed_memory();
     let cli = match cempack::cli::parse_args(std::env::args_os()) {
         Ok(cli) => cli,
         // --help and --version print (to stdout) and exit 0; clap does that.

@@ -136,15 +136,15 @@ pub fn precond_rows(quick: bool) {
         row(
             "Sgs::new",
             time(reps * 3, || {
-                std::hint::black_box(Sgs::new(&op));
+                std::hint::black_box(Sgs::new(&op, &pre.inv));
             }),
         );
-        let sgs = Sgs::new(&op);
+        let sgs = Sgs::new(&op, &pre.inv);
         row(
             "SGS sweeps ×10 (forward + backward)",
             time(reps * 3, || {
                 for _ in 0..10 {
-                    sgs.apply(op.isa, &pre.inv, &sys.rhs, &mut y);
+                    sgs.apply(op.isa, &sys.rhs, &mut y);
                 }
             }),
         );

@@ -19,7 +19,7 @@ use std::sync::atomic::AtomicBool;
 
 mod memory;
 mod references;
-pub use memory::keep_freed_memory;
+pub use memory::ProgramAllocator;
 
 /// How much to compute.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]

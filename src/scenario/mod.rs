@@ -12,7 +12,7 @@ mod engine;
 mod estimates;
 pub mod report;
 
-pub use engine::{Engine, Fidelity, NetworkView, evaluate, keep_freed_memory};
+pub use engine::{Engine, Fidelity, NetworkView, ProgramAllocator, evaluate};
 pub use report::{Count, Report, SampleValues, Spread, Stat};
 
 use crate::bond::BondModelKind;

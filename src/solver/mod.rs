@@ -183,7 +183,7 @@ fn pcg_path(
             Some(_) => Preconditioner::DeflatedSgs,
             None => Preconditioner::Sgs,
         };
-        let s = sgs::Sgs::with_parts(&op, topo.parts);
+        let s = sgs::Sgs::with_parts(&op, &pre.inv, topo.parts);
         let d = defl.as_ref();
         let o = restarted(
             opts,

@@ -35,7 +35,6 @@ use std::sync::atomic::AtomicBool;
 /// solution e, whose prolongation P₀ e the caller adds.
 fn precondition(
     a: &Operator,
-    inv: &[Block],
     s: &Sgs,
     defl: Option<&Deflation>,
     step: Option<Step<'_>>,
@@ -47,19 +46,10 @@ fn precondition(
     let fw = Forward {
         step,
         r,
-        inv,
         coarse: defl.map(|d| d.coarse.rows()).zip(rc.as_deref_mut()),
     };
     let rr = sgs::forward(a.isa, a.threads(), s, fw, z);
-    let mut sums = sgs::backward(
-        a.isa,
-        a.threads(),
-        s,
-        r,
-        inv,
-        defl.zip(vy.as_deref_mut()),
-        z,
-    );
+    let mut sums = sgs::backward(a.isa, a.threads(), s, r, defl.zip(vy.as_deref_mut()), z);
     sums.rr = rr;
     let e = match (defl, rc, vy) {
         (Some(d), Some(rc), Some(vy)) => {
@@ -116,7 +106,7 @@ pub fn solve(
         d.sub_k_prolonged(&e, &mut r);
     }
     let mut z = vec![[0.0; 36]; n];
-    let (_, e) = precondition(a, &pre.inv, s, defl, None, &mut r, &mut z);
+    let (_, e) = precondition(a, s, defl, None, &mut r, &mut z);
     if let (Some(d), Some(e)) = (defl, e) {
         d.coarse.prolong_add(&e, &mut z);
     }
@@ -137,7 +127,7 @@ pub fn solve(
             p: &p,
             ap: &mut ap,
         };
-        let (mut s, e) = precondition(a, &pre.inv, s, defl, Some(step), &mut r, &mut z);
+        let (mut s, e) = precondition(a, s, defl, Some(step), &mut r, &mut z);
         let (shift, beta) = close(&mut s, how, &r, &mut z, &bnorm, &rz, &mut active, opts.tol);
         passes::direction(a.isa, &beta, &shift, &mut p, &z, rows.zip(e.as_deref()));
         rz = s.rz;

@@ -36,36 +36,105 @@ use super::deflation::Deflation;
 use super::kernel::{BondOp, Isa, add_coupling_ij, add_coupling_ji};
 use super::operator::Operator;
 use super::passes::Sums;
-use super::precond::apply_block;
 use super::split::MIN_SPLIT_ROWS;
 
-/// The couplings of the two sweeps.
+/// The couplings and block inverses of the two sweeps, stored in single precision.
 #[derive(Clone, Debug)]
 pub struct Sgs {
     /// Bonds with i < j sorted by (j, i): row g's lower couplings are
-    /// `lower[lower_ptr[g]..lower_ptr[g + 1]]`.
-    lower: Vec<BondOp>,
+    /// `lower[lower_ptr[g]..lower_ptr[g + 1]]`, each naming row i.
+    lower: Vec<Coupling>,
     lower_ptr: Vec<usize>,
-    /// Bonds with i < j sorted by (i, j): row g's upper couplings.
-    upper: Vec<BondOp>,
+    /// Bonds with i < j sorted by (i, j): row g's upper couplings, each naming row j.
+    upper: Vec<Coupling>,
     upper_ptr: Vec<usize>,
+    /// D_g⁺ of each row, rounded to single precision.
+    inv: Vec<[f32; 36]>,
     /// Ends of the parts A', B and S₁ (`solver::split`); all n when the rows are one part.
     cut: [usize; 3],
 }
 
-fn by_row(n: usize, bonds: Vec<BondOp>, row: impl Fn(&BondOp) -> u32) -> (Vec<BondOp>, Vec<usize>) {
+/// One bond as a coupling of the sweeps: the row at its other end, its unit normal, lever
+/// arm ℓ (R) and stiffnesses k_n, k_t (Ẽ_g R), k_r, k_p (Ẽ_g R³), rounded to single
+/// precision.
+///
+/// Why single precision: the sweeps are the preconditioner, not the operator. Both sweeps
+/// read the same rounded couplings and inverses, so the preconditioner is still
+/// z = (D̃ + L̃ᵀ)⁻¹ D̃ (D̃ + L̃)⁻¹ r, symmetric and positive (semi-)definite, for a matrix
+/// within a relative 6e-8 of K; the residual and the operator stay in double precision, so
+/// the converged solution is that of K. It halves the bytes the sweeps stream (36 against
+/// 72 per bond, 144 against 288 per block inverse).
+#[derive(Clone, Copy, Debug, Default)]
+struct Coupling {
+    other: u32,
+    n: [f32; 3],
+    l: f32,
+    k: [f32; 4],
+}
+
+impl Coupling {
+    fn of(b: &BondOp, other: u32) -> Coupling {
+        Coupling {
+            other,
+            n: b.n.map(|v| v as f32),
+            l: b.l as f32,
+            k: [b.kn, b.kt, b.kr, b.kp].map(|v| v as f32),
+        }
+    }
+
+    /// The bond in the kernels' double-precision form, both ends named by `other`.
+    #[inline(always)]
+    fn widen(&self) -> BondOp {
+        let k = self.k.map(f64::from);
+        BondOp {
+            i: self.other,
+            j: self.other,
+            n: self.n.map(f64::from),
+            l: f64::from(self.l),
+            kn: k[0],
+            kt: k[1],
+            kr: k[2],
+            kp: k[3],
+        }
+    }
+}
+
+/// m · r for one grain with a single-precision block m (6×6 times 6 columns, in double).
+#[inline(always)]
+fn apply_single(m: &[f32; 36], rg: &Block) -> Block {
+    let mut acc = [0.0; 36];
+    for d in 0..6 {
+        for e in 0..6 {
+            let s = f64::from(m[d * 6 + e]);
+            for q in 0..6 {
+                acc[d * 6 + q] += s * rg[e * 6 + q];
+            }
+        }
+    }
+    acc
+}
+
+/// The bonds with i < j as couplings counting-sorted by `row` (which keeps the (i, j)
+/// order inside a row), each naming the row `other`; with the row pointers.
+fn by_row(
+    n: usize,
+    bonds: &[BondOp],
+    row: impl Fn(&BondOp) -> u32,
+    other: impl Fn(&BondOp) -> u32,
+) -> (Vec<Coupling>, Vec<usize>) {
+    let off = || bonds.iter().filter(|b| b.i < b.j);
     let mut ptr = vec![0usize; n + 1];
-    for b in &bonds {
+    for b in off() {
         ptr[row(b) as usize + 1] += 1;
     }
     for g in 0..n {
         ptr[g + 1] += ptr[g];
     }
     let mut next = ptr.clone();
-    let mut out = bonds.clone();
-    for b in bonds {
-        let k = &mut next[row(&b) as usize];
-        out[*k] = b;
+    let mut out = vec![Coupling::default(); ptr[n]];
+    for b in off() {
+        let k = &mut next[row(b) as usize];
+        out[*k] = Coupling::of(b, other(b));
         *k += 1;
     }
     (out, ptr)
@@ -84,32 +153,32 @@ fn uncoupled(n: usize, bonds: &[BondOp], parts: [usize; 3]) -> bool {
 }
 
 impl Sgs {
-    /// The sweep couplings of operator `a` (its bonds are sorted by (i, j), i ≤ j), all
-    /// rows one part.
-    pub fn new(a: &Operator) -> Sgs {
-        Sgs::with_parts(a, [a.n; 3])
+    /// The sweeps of operator `a` (its bonds are sorted by (i, j), i ≤ j) with the block
+    /// inverses `inv` (`BlockJacobi::inv`), all rows one part.
+    pub fn new(a: &Operator, inv: &[Block]) -> Sgs {
+        Sgs::with_parts(a, inv, [a.n; 3])
     }
 
     /// [`Sgs::new`] with the rows in the parts A' = `0..parts[0]`, B = `parts[0]..parts[1]`,
     /// S₁ = `parts[1]..parts[2]` and S₂ = the rest (`solver::split`). Parts
     /// that are coupled after all (rows not in that order), or too small to split, are
     /// swept as one.
-    pub fn with_parts(a: &Operator, parts: [usize; 3]) -> Sgs {
+    pub fn with_parts(a: &Operator, inv: &[Block], parts: [usize; 3]) -> Sgs {
         let n = a.n;
+        assert_eq!(inv.len(), n, "block inverses of another operator");
         let cut = if n >= MIN_SPLIT_ROWS && uncoupled(n, &a.bonds, parts) {
             parts
         } else {
             [n; 3]
         };
-        let off: Vec<BondOp> = a.bonds.iter().filter(|b| b.i < b.j).copied().collect();
-        // A counting sort by row keeps the (i, j) order inside each row.
-        let (lower, lower_ptr) = by_row(n, off.clone(), |b| b.j);
-        let (upper, upper_ptr) = by_row(n, off, |b| b.i);
+        let (lower, lower_ptr) = by_row(n, &a.bonds, |b| b.j, |b| b.i);
+        let (upper, upper_ptr) = by_row(n, &a.bonds, |b| b.i, |b| b.j);
         Sgs {
             lower,
             lower_ptr,
             upper,
             upper_ptr,
+            inv: inv.iter().map(|m| m.map(|v| v as f32)).collect(),
             cut,
         }
     }
@@ -119,29 +188,21 @@ impl Sgs {
         self.cut[0] < self.cut[1]
     }
 
-    /// z = SGS(r) with the block inverses `inv` (no fused updates; for tests and the start).
-    pub fn apply(&self, isa: Isa, inv: &[Block], r: &[Block], z: &mut [Block]) {
-        self.apply_with(isa, 1, inv, r, z);
+    /// z = SGS(r) (no fused updates; for tests and the start).
+    pub fn apply(&self, isa: Isa, r: &[Block], z: &mut [Block]) {
+        self.apply_with(isa, 1, r, z);
     }
 
     /// [`Sgs::apply`] on `threads` (1 or 2) threads.
-    pub fn apply_with(
-        &self,
-        isa: Isa,
-        threads: usize,
-        inv: &[Block],
-        r: &[Block],
-        z: &mut [Block],
-    ) {
+    pub fn apply_with(&self, isa: Isa, threads: usize, r: &[Block], z: &mut [Block]) {
         let mut r = r.to_vec();
         let fw = Forward {
             step: None,
             r: &mut r,
-            inv,
             coarse: None,
         };
         forward(isa, threads, self, fw, z);
-        backward(isa, threads, self, &r, inv, None, z);
+        backward(isa, threads, self, &r, None, z);
     }
 }
 
@@ -171,7 +232,6 @@ impl<'a> Step<'a> {
 pub struct Forward<'a> {
     pub step: Option<Step<'a>>,
     pub r: &'a mut [Block],
-    pub inv: &'a [Block],
     pub coarse: Option<(Rows<'a>, &'a mut [Block])>,
 }
 
@@ -218,12 +278,11 @@ impl RowsOf for View<'_> {
 }
 
 /// One part of the forward sweep: rows `rows`; `step`'s vectors and `r` start at the
-/// part's first row; `inv` and the coarse rows are indexed by row.
+/// part's first row; the coarse rows are indexed by row.
 struct FwPart<'a, 'b> {
     rows: std::ops::Range<usize>,
     step: Option<Step<'a>>,
     r: &'a mut [Block],
-    inv: &'a [Block],
     coarse: Option<(Rows<'a>, &'b mut [Block])>,
 }
 
@@ -233,7 +292,6 @@ fn forward_impl<const F: bool>(s: &Sgs, f: FwPart<'_, '_>, w: &mut View<'_>) -> 
         rows,
         mut step,
         r,
-        inv,
         mut coarse,
     } = f;
     let base = rows.start;
@@ -266,13 +324,13 @@ fn forward_impl<const F: bool>(s: &Sgs, f: FwPart<'_, '_>, w: &mut View<'_>) -> 
             restrict_row(&mut rc[rows.agg[g] as usize], &rows.offset[g], rg);
         }
         let mut acc = [0.0; 36];
-        for b in &s.lower[s.lower_ptr[g]..s.lower_ptr[g + 1]] {
-            add_coupling_ji::<F>(b, w.row(b.i as usize), &mut acc);
+        for c in &s.lower[s.lower_ptr[g]..s.lower_ptr[g + 1]] {
+            add_coupling_ji::<F>(&c.widen(), w.row(c.other as usize), &mut acc);
         }
         for k in 0..36 {
             acc[k] = rg[k] - acc[k];
         }
-        w.own[g - w.base] = apply_block(&inv[g], &acc);
+        w.own[g - w.base] = apply_single(&s.inv[g], &acc);
     }
     rr
 }
@@ -314,18 +372,12 @@ fn add6(a: [f64; 6], b: [f64; 6]) -> [f64; 6] {
 /// A' ∥ B, then S₁ ∥ S₂, on `threads` (1 or 2).
 pub fn forward(isa: Isa, threads: usize, s: &Sgs, f: Forward<'_>, w: &mut [Block]) -> [f64; 6] {
     let n = w.len();
-    let Forward {
-        step,
-        r,
-        inv,
-        coarse,
-    } = f;
+    let Forward { step, r, coarse } = f;
     if !s.is_split() {
         let part = FwPart {
             rows: 0..n,
             step,
             r,
-            inv,
             coarse,
         };
         return forward_part(isa, s, part, &mut View::alone(w, 0));
@@ -348,7 +400,6 @@ pub fn forward(isa: Isa, threads: usize, s: &Sgs, f: Forward<'_>, w: &mut [Block
             rows,
             step,
             r,
-            inv,
             coarse,
         };
         let pa = part(0..ca, st_a, r_a, rows.zip(rc.as_deref_mut()));
@@ -371,7 +422,6 @@ pub fn forward(isa: Isa, threads: usize, s: &Sgs, f: Forward<'_>, w: &mut [Block
         rows,
         step,
         r,
-        inv,
         coarse,
     };
     let p1 = part(cb..cs, st_s1, r_s1, rows.zip(rc.as_deref_mut()));
@@ -396,17 +446,16 @@ fn backward_impl<const F: bool>(
     s: &Sgs,
     rows: std::ops::Range<usize>,
     r: &[Block],
-    inv: &[Block],
     mut defl: Defl<'_>,
     z: &mut View<'_>,
 ) -> Sums {
     let mut sums = Sums::default();
     for g in rows.rev() {
         let mut acc = [0.0; 36];
-        for b in &s.upper[s.upper_ptr[g]..s.upper_ptr[g + 1]] {
-            add_coupling_ij::<F>(b, z.row(b.j as usize), &mut acc);
+        for c in &s.upper[s.upper_ptr[g]..s.upper_ptr[g + 1]] {
+            add_coupling_ij::<F>(&c.widen(), z.row(c.other as usize), &mut acc);
         }
-        let c = apply_block(&inv[g], &acc);
+        let c = apply_single(&s.inv[g], &acc);
         let zg = &mut z.own[g - z.base];
         for k in 0..36 {
             zg[k] -= c[k];
@@ -425,28 +474,27 @@ fn backward_avx2(
     s: &Sgs,
     rows: std::ops::Range<usize>,
     r: &[Block],
-    inv: &[Block],
     defl: Defl<'_>,
     z: &mut View<'_>,
 ) -> Sums {
-    backward_impl::<true>(s, rows, r, inv, defl, z)
+    backward_impl::<true>(s, rows, r, defl, z)
 }
 
 fn backward_part(
     isa: Isa,
     s: &Sgs,
     rows: std::ops::Range<usize>,
-    (r, inv): (&[Block], &[Block]),
+    r: &[Block],
     defl: Defl<'_>,
     z: &mut View<'_>,
 ) -> Sums {
     #[cfg(target_arch = "x86_64")]
     if isa.is_avx2_fma() {
         // SAFETY: `is_avx2_fma` checked the CPU features at run time.
-        return unsafe { backward_avx2(s, rows, r, inv, defl, z) };
+        return unsafe { backward_avx2(s, rows, r, defl, z) };
     }
     let _ = isa;
-    backward_impl::<false>(s, rows, r, inv, defl, z)
+    backward_impl::<false>(s, rows, r, defl, z)
 }
 
 /// The backward sweep z = (D + Lᵀ)⁻¹ D w in place (`z` holds w on entry), with the sums
@@ -457,7 +505,6 @@ pub fn backward(
     threads: usize,
     s: &Sgs,
     r: &[Block],
-    inv: &[Block],
     defl: Defl<'_>,
     z: &mut [Block],
 ) -> Sums {
@@ -465,7 +512,7 @@ pub fn backward(
     let (d, mut vy) = defl.unzip();
     if !s.is_split() {
         let mut view = View::alone(z, 0);
-        return backward_part(isa, s, 0..n, (r, inv), d.zip(vy), &mut view);
+        return backward_part(isa, s, 0..n, r, d.zip(vy), &mut view);
     }
     let [ca, cb, cs] = s.cut;
     let mut vy2 = vy.as_ref().map(|v| vec![[0.0; 36]; v.len()]);
@@ -476,8 +523,8 @@ pub fn backward(
         let (d1, d2) = (d.zip(vy.as_deref_mut()), d.zip(vy2.as_deref_mut()));
         both(
             threads,
-            || backward_part(isa, s, cb..cs, (r, inv), d1, &mut v1),
-            || backward_part(isa, s, cs..n, (r, inv), d2, &mut v2),
+            || backward_part(isa, s, cb..cs, r, d1, &mut v1),
+            || backward_part(isa, s, cs..n, r, d2, &mut v2),
         )
     };
     let done: &[Block] = z_s;
@@ -492,8 +539,8 @@ pub fn backward(
     let (da, db) = (d.zip(vy.as_deref_mut()), d.zip(vy2.as_deref_mut()));
     let (sums_a, sums_b) = both(
         threads,
-        || backward_part(isa, s, 0..ca, (r, inv), da, &mut va),
-        || backward_part(isa, s, ca..cb, (r, inv), db, &mut vb),
+        || backward_part(isa, s, 0..ca, r, da, &mut va),
+        || backward_part(isa, s, ca..cb, r, db, &mut vb),
     );
     if let (Some(vy), Some(vy2)) = (vy, vy2) {
         add_coarse(vy, &vy2);

@@ -65,15 +65,15 @@ fn the_split_sweep_is_the_one_part_sweep_bit_for_bit() {
     let (topo, sys) = pack_system(1.0);
     let op = Operator::new(sys.n(), &sys.elements, 0.0);
     let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
-    let whole = Sgs::new(&op);
-    let split = Sgs::with_parts(&op, topo.parts);
+    let whole = Sgs::new(&op, &pre.inv);
+    let split = Sgs::with_parts(&op, &pre.inv, topo.parts);
     assert!(split.is_split() && !whole.is_split());
     let r = random_vectors(sys.n(), 7);
     let mut z0 = vec![[0.0; 36]; sys.n()];
-    whole.apply(Isa::detect(), &pre.inv, &r, &mut z0);
+    whole.apply(Isa::detect(), &r, &mut z0);
     for threads in [1, 2] {
         let mut z = vec![[f64::NAN; 36]; sys.n()];
-        split.apply_with(Isa::detect(), threads, &pre.inv, &r, &mut z);
+        split.apply_with(Isa::detect(), threads, &r, &mut z);
         assert!(
             z.iter()
                 .flatten()
@@ -92,7 +92,8 @@ fn parts_that_are_coupled_are_swept_as_one() {
     let sys = System::loads(&net);
     let op = Operator::new(sys.n(), &sys.elements, 0.0);
     let n = sys.n();
-    let s = Sgs::with_parts(&op, [n / 3, 2 * n / 3, 5 * n / 6]);
+    let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
+    let s = Sgs::with_parts(&op, &pre.inv, [n / 3, 2 * n / 3, 5 * n / 6]);
     assert!(!s.is_split());
 }
 

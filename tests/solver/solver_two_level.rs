@@ -91,7 +91,9 @@ fn coarse_matrix_is_the_galerkin_product_of_the_operator() {
 
 /// The matrix-free SGS sweeps are (D + Lᵀ)⁻¹ D (D + L)⁻¹ r of the assembled matrix: the
 /// reference below sweeps the assembled blocks (System::assemble, an independent code path
-/// from the bond data) with the same block inverses. Also symmetric: (S r₁)·r₂ = r₁·(S r₂).
+/// from the bond data) with the same block inverses, in double precision. The sweeps store
+/// their couplings and inverses in single precision, so they agree to a few units of its
+/// round-off (2⁻²⁴ ≈ 6e-8). Also symmetric to double round-off: (S r₁)·r₂ = r₁·(S r₂).
 #[test]
 fn sgs_sweeps_match_the_assembled_matrix() {
     use cempack::solver::parts::BlockJacobi;
@@ -104,7 +106,7 @@ fn sgs_sweeps_match_the_assembled_matrix() {
         let m = sys.matrix();
         let op = Operator::new(sys.n(), &sys.elements, 0.0);
         let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
-        let s = Sgs::new(&op);
+        let s = Sgs::new(&op, &pre.inv);
         let r = random_vectors(sys.n(), seed);
         let n = sys.n();
         // Reference sweeps on the assembled blocks.
@@ -140,7 +142,7 @@ fn sgs_sweeps_match_the_assembled_matrix() {
         }
         for isa in [Isa::Portable, Isa::detect()] {
             let mut z = vec![[0.0; 36]; n];
-            s.apply(isa, &pre.inv, &r, &mut z);
+            s.apply(isa, &r, &mut z);
             let diff: Vec<Block> = z
                 .iter()
                 .zip(&w)
@@ -148,15 +150,15 @@ fn sgs_sweeps_match_the_assembled_matrix() {
                 .collect();
             let e = (dot(&diff, &diff) / dot(&w, &w)).sqrt();
             assert!(
-                e < 1e-12,
+                e < 1e-6,
                 "c0 {c0}, {}: relative difference {e:e}",
                 isa.name()
             );
         }
         let r2 = random_vectors(n, seed + 100);
         let (mut z1, mut z2) = (vec![[0.0; 36]; n], vec![[0.0; 36]; n]);
-        s.apply(Isa::detect(), &pre.inv, &r, &mut z1);
-        s.apply(Isa::detect(), &pre.inv, &r2, &mut z2);
+        s.apply(Isa::detect(), &r, &mut z1);
+        s.apply(Isa::detect(), &r2, &mut z2);
         let (a, b) = (dot(&z1, &r2), dot(&r, &z2));
         assert!(rel(a, b) < 1e-10, "c0 {c0}: SGS not symmetric, {a} vs {b}");
     }
@@ -267,7 +269,7 @@ fn supplied_initial_product_replaces_the_first_one() {
     let sys = System::loads(&net);
     let op = Operator::new(sys.n(), &sys.elements, 0.0);
     let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
-    let s = Sgs::new(&op);
+    let s = Sgs::new(&op, &pre.inv);
     let d = Deflation::new(&op, Coarse::new(&op, sys.volume.cbrt(), Some(2)).unwrap());
     let x0 = random_vectors(sys.n(), 52);
     let mut kx0 = vec![[0.0; 36]; sys.n()];
