@@ -258,9 +258,29 @@ impl System {
     /// volume-averaged stress σ = (1/V) Σ t ⊗ r of strain n (t = D_u δu the bond force),
     /// read in Voigt component m.
     pub fn tensor(&self, x: &[Block]) -> [[f64; 6]; 6] {
+        self.tensor_on(x, 1)
+    }
+
+    /// [`System::tensor`] with the bonds in two halves on two threads when `threads` ≥ 2
+    /// (the halves' sums added in a fixed order).
+    pub fn tensor_on(&self, x: &[Block], threads: usize) -> [[f64; 6]; 6] {
+        let half = |es: &[Element]| Self::stress_sums(es, x);
+        let c = if threads >= 2 && self.elements.len() >= 2048 {
+            let (a, b) = self.elements.split_at(self.elements.len() / 2);
+            let (ca, cb) = super::duo::join(|| half(a), || half(b));
+            std::array::from_fn(|m| std::array::from_fn(|n| ca[m][n] + cb[m][n]))
+        } else {
+            half(&self.elements)
+        };
+        c.map(|row| row.map(|v| v / self.volume))
+    }
+
+    /// Σ over `elements` of the work of their forces under each pair of unit strains (the
+    /// tensor before the division by the volume).
+    fn stress_sums(elements: &[Element], x: &[Block]) -> [[f64; 6]; 6] {
         let strains: [[[f64; 3]; 3]; 6] = std::array::from_fn(unit_strain);
         let mut c = [[0.0; 6]; 6];
-        for e in &self.elements {
+        for e in elements {
             let aff: [[f64; 3]; 6] = std::array::from_fn(|m| e.affine3(&strains[m]));
             let (xi, xj) = (&x[e.i], &x[e.j]);
             for n in 0..6 {
@@ -273,7 +293,7 @@ impl System {
                 }
             }
         }
-        c.map(|row| row.map(|v| v / self.volume))
+        c
     }
     /// Energy W of the bonds for fluctuation `x` (one vector: 6 dofs per grain) under strain
     /// `eps`, in Ẽ_g R³. Used by the finite-difference checks.

@@ -22,7 +22,7 @@
 use super::assembly::Block;
 
 /// Compact bond record for the operator: rows, unit normal, lever arm, stiffnesses.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 pub struct BondOp {
     pub i: u32,
     pub j: u32,

@@ -92,7 +92,7 @@ pub fn solve_reusing(
     let t0 = Instant::now();
     validate(opts)?;
     if !topo.as_ref().is_some_and(|t| t.matches(net)) {
-        *topo = Some(Topology::of(net));
+        *topo = Some(Topology::on(net, opts.threads));
     }
     let topo = topo.as_mut().expect("just set");
     let dims = topo.dims;
@@ -148,8 +148,27 @@ fn pcg_path(
     x: &mut [Block],
     cancel: Option<&AtomicBool>,
 ) -> Result<(pcg::PcgOutcome, Preconditioner)> {
-    let (op, pre) = operator_of(sys, opts);
+    let (op, diag) = operator_of(sys, opts);
     let kind = opts.preconditioner.resolve(&sys.elements);
+    let coarse_of = |topo: &mut Topology| match kind {
+        Preconditioner::TwoLevel | Preconditioner::DeflatedSgs => {
+            let boxes = (opts.coarse_boxes > 0).then_some(opts.coarse_boxes);
+            let layout = topo.layout(&op, sys.volume.cbrt(), boxes);
+            layout.and_then(|l| coarse::Coarse::with_layout(&op, l))
+        }
+        _ => None,
+    };
+    // Without a warm start nothing can skip the preconditioner's set-up (below), so the
+    // coarse level is built on the other thread while this one inverts the diagonal blocks.
+    let (pre, early) = if starts.is_empty() && opts.threads >= 2 {
+        let (pre, c) = duo::join(
+            || precond::BlockJacobi::from_blocks(&diag),
+            || coarse_of(topo),
+        );
+        (pre, Some(c))
+    } else {
+        (precond::BlockJacobi::from_blocks(&diag), None)
+    };
     // The Galerkin start returns K x; at an already solved point it meets the tolerance by
     // itself and PCG (and its preconditioner's set-up) is skipped.
     let kx = match opts.warm_history {
@@ -167,14 +186,7 @@ fn pcg_path(
     let kx0 = kx
         .as_deref()
         .filter(|_| op.shift == 0.0 && opts.translations == Translations::Project);
-    let coarse = match kind {
-        Preconditioner::TwoLevel | Preconditioner::DeflatedSgs => {
-            let boxes = (opts.coarse_boxes > 0).then_some(opts.coarse_boxes);
-            let layout = topo.layout(&op, sys.volume.cbrt(), boxes);
-            layout.and_then(|l| coarse::Coarse::with_layout(&op, l))
-        }
-        _ => None,
-    };
+    let coarse = early.unwrap_or_else(|| coarse_of(topo));
     if matches!(kind, Preconditioner::Sgs | Preconditioner::DeflatedSgs) {
         let defl = coarse
             .filter(|_| opts.translations == Translations::Project)
@@ -208,9 +220,9 @@ fn pcg_path(
     }
 }
 
-/// The matrix-free operator of `sys` (with the Tikhonov shift of `opts`, if any) and the
-/// block-Jacobi preconditioner of its (shifted) diagonal blocks.
-fn operator_of(sys: &System, opts: &SolveOptions) -> (operator::Operator, precond::BlockJacobi) {
+/// The matrix-free operator of `sys` (with the Tikhonov shift of `opts`, if any) and its
+/// (shifted) diagonal blocks.
+fn operator_of(sys: &System, opts: &SolveOptions) -> (operator::Operator, Vec<Block>) {
     let mut op = operator::Operator::with(
         sys.n(),
         &sys.elements,
@@ -227,8 +239,7 @@ fn operator_of(sys: &System, opts: &SolveOptions) -> (operator::Operator, precon
             }
         }
     }
-    let pre = precond::BlockJacobi::from_blocks(&diag);
-    (op, pre)
+    (op, diag)
 }
 
 /// The sparse Cholesky solve of the assembled `sys` and its solution (shift of `opts`, else
@@ -266,7 +277,7 @@ fn finish(
     used: Preconditioner,
     t0: Instant,
 ) -> Solution {
-    let c = tensor::symmetrise(&sys.tensor(&x));
+    let c = tensor::symmetrise(&sys.tensor_on(&x, opts.threads));
     let note = (dims < 3).then(|| {
         format!(
             "the bond network wraps the cell in {dims} direction(s) only: the tensor is degenerate"

@@ -46,6 +46,40 @@ pub struct Operator {
     parts: Vec<Part>,
 }
 
+/// The elements as bonds (i ≤ j, n from i to j) in the stable (i, j) order, so that the
+/// scatter walks memory mostly forward: a counting sort by i, then each row's few bonds by
+/// j (a comparison sort of the 72-byte records was most of the operator's set-up).
+fn sorted_bonds(n: usize, elements: &[Element]) -> Vec<BondOp> {
+    let row = |e: &Element| e.i.min(e.j);
+    let mut start = vec![0usize; n + 1];
+    for e in elements {
+        start[row(e) + 1] += 1;
+    }
+    for g in 0..n {
+        start[g + 1] += start[g];
+    }
+    let mut next = start.clone();
+    let mut bonds = vec![BondOp::default(); elements.len()];
+    for e in elements {
+        let k = &mut next[row(e)];
+        bonds[*k] = BondOp {
+            i: e.i.min(e.j) as u32,
+            j: e.i.max(e.j) as u32,
+            n: if e.i < e.j { e.n } else { e.n.map(|v| -v) },
+            l: e.l,
+            kn: e.kn,
+            kt: e.kt,
+            kr: e.kr,
+            kp: e.kp,
+        };
+        *k += 1;
+    }
+    for w in start.windows(2) {
+        bonds[w[0]..w[1]].sort_by_key(|b| b.j);
+    }
+    bonds
+}
+
 impl Operator {
     /// Operator of `elements` on `n` grains, one thread, best instruction set.
     pub fn new(n: usize, elements: &[Element], shift: f64) -> Operator {
@@ -55,21 +89,7 @@ impl Operator {
     /// Operator with an explicit instruction set and thread count (1 or 2; more is
     /// treated as 2, and small systems use 1).
     pub fn with(n: usize, elements: &[Element], shift: f64, isa: Isa, threads: usize) -> Operator {
-        let mut bonds: Vec<BondOp> = elements
-            .iter()
-            .map(|e| BondOp {
-                i: e.i.min(e.j) as u32,
-                j: e.i.max(e.j) as u32,
-                n: if e.i < e.j { e.n } else { e.n.map(|v| -v) },
-                l: e.l,
-                kn: e.kn,
-                kt: e.kt,
-                kr: e.kr,
-                kp: e.kp,
-            })
-            .collect();
-        // Bonds sorted by first grain: the scatter then walks memory mostly forward.
-        bonds.sort_by_key(|b| (b.i, b.j));
+        let bonds = sorted_bonds(n, elements);
         let cuts: Vec<usize> = if threads >= 2 && n >= 512 {
             vec![0, n / 2, n]
         } else {

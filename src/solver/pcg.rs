@@ -105,6 +105,8 @@ pub(super) fn start_residual(
             assert_eq!(kx.len(), a.n, "pcg: K x0 has the wrong length");
             kx.to_vec()
         }
+        // K 0 = 0: a cold start skips the product.
+        None if x.iter().flatten().all(|&v| v == 0.0) => vec![[0.0; 36]; a.n],
         None => {
             let mut r = vec![[0.0; 36]; a.n];
             a.apply(x, &mut r);

@@ -33,8 +33,19 @@ pub struct Topology {
 impl Topology {
     /// The topology of `net`.
     pub fn of(net: &BondNetwork) -> Topology {
-        let (grain_of, parts) =
-            super::split::sweep_order(net, super::assembly::breadth_first_rows(net));
+        Topology::on(net, 1)
+    }
+
+    /// [`Topology::of`], with the row order and the percolation rank (independent walks
+    /// of the bond graph) built side by side when `threads` ≥ 2.
+    pub fn on(net: &BondNetwork, threads: usize) -> Topology {
+        let order = || super::split::sweep_order(net, super::assembly::breadth_first_rows(net));
+        let rank = || super::floppy::percolation_dims(net);
+        let ((grain_of, parts), dims) = if threads >= 2 {
+            super::duo::join(order, rank)
+        } else {
+            (order(), rank())
+        };
         Topology {
             n_grains: net.n_grains,
             cell: net.cell.to_bits(),
@@ -42,7 +53,7 @@ impl Topology {
             bonds: key(net).collect(),
             grain_of,
             parts,
-            dims: super::floppy::percolation_dims(net),
+            dims,
             layouts: Vec::new(),
         }
     }
