@@ -123,6 +123,10 @@ pub fn update(isa: Isa, alpha: &[f64; 6], u: Update<'_>) -> Sums {
 /// The rows' aggregates and the coarse solution to prolong in pass 3.
 pub type Prolong<'a> = Option<(Rows<'a>, &'a [Block])>;
 
+/// The iteration's step lengths α and the iterate x, for x += α p in pass 3 (before p is
+/// overwritten), when the earlier passes did not take the step.
+pub type XStep<'a> = Option<(&'a [f64; 6], &'a mut [Block])>;
+
 #[inline(always)]
 fn direction_impl(
     beta: &[f64; 6],
@@ -130,8 +134,17 @@ fn direction_impl(
     p: &mut [Block],
     z: &[Block],
     coarse: Prolong<'_>,
+    mut xs: XStep<'_>,
 ) {
     for (g, (pg, zg)) in p.iter_mut().zip(z).enumerate() {
+        if let Some((alpha, x)) = xs.as_mut() {
+            let xg = &mut x[g];
+            for d in 0..6 {
+                for q in 0..6 {
+                    xg[d * 6 + q] += alpha[q] * pg[d * 6 + q];
+                }
+            }
+        }
         let mut zg = *zg;
         if let Some((rows, y)) = coarse {
             prolong_row_add(&mut zg, &rows.offset[g], &y[rows.agg[g] as usize]);
@@ -159,11 +172,12 @@ fn direction_avx2(
     p: &mut [Block],
     z: &[Block],
     coarse: Prolong<'_>,
+    xs: XStep<'_>,
 ) {
-    direction_impl(beta, shift, p, z, coarse)
+    direction_impl(beta, shift, p, z, coarse, xs)
 }
 
-/// Pass 3 with the instruction set `isa`.
+/// Pass 3 with the instruction set `isa`: x += α p first when `xs` is given.
 pub fn direction(
     isa: Isa,
     beta: &[f64; 6],
@@ -171,12 +185,13 @@ pub fn direction(
     p: &mut [Block],
     z: &[Block],
     coarse: Prolong<'_>,
+    xs: XStep<'_>,
 ) {
     #[cfg(target_arch = "x86_64")]
     if isa.is_avx2_fma() {
         // SAFETY: `is_avx2_fma` checked the CPU features at run time.
-        return unsafe { direction_avx2(beta, shift, p, z, coarse) };
+        return unsafe { direction_avx2(beta, shift, p, z, coarse, xs) };
     }
     let _ = isa;
-    direction_impl(beta, shift, p, z, coarse)
+    direction_impl(beta, shift, p, z, coarse, xs)
 }

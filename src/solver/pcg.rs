@@ -213,7 +213,16 @@ pub fn solve_with(
         };
         let (shift, beta) = close(&mut s, how, &r, &mut z, &bnorm, &rz, &mut active, opts.tol);
         // Pass 3.
-        direction_pass(a, split, &beta, &shift, &mut p, &z, rows.zip(yc.as_deref()));
+        direction_pass(
+            a,
+            split,
+            &beta,
+            &shift,
+            &mut p,
+            &z,
+            rows.zip(yc.as_deref()),
+            None,
+        );
         rz = s.rz;
     }
     Ok(finish(a, &bm, &bnorm, x, it, opts, pre.floppy_modes))
@@ -291,9 +300,11 @@ fn update_pass(
     (s, rc)
 }
 
-/// Pass 3 of one iteration: p = (z + P y − z̄) + β p, over the rows as in [`update_pass`].
+/// Pass 3 of one iteration: (x += α p, when `xs` is given, then) p = (z + P y − z̄) + β p,
+/// over the rows as in [`update_pass`].
 #[inline]
-fn direction_pass(
+#[allow(clippy::too_many_arguments)]
+pub(super) fn direction_pass(
     a: &Operator,
     split: Option<usize>,
     beta: &[f64; 6],
@@ -301,6 +312,7 @@ fn direction_pass(
     p: &mut [Block],
     z: &[Block],
     pro: passes::Prolong<'_>,
+    xs: passes::XStep<'_>,
 ) {
     if let Some(m) = split {
         let (p0, p1) = p.split_at_mut(m);
@@ -311,12 +323,19 @@ fn direction_pass(
             }
             None => (None, None),
         };
+        let (xs0, xs1) = match xs {
+            Some((alpha, x)) => {
+                let (x0, x1) = x.split_at_mut(m);
+                (Some((alpha, x0)), Some((alpha, x1)))
+            }
+            None => (None, None),
+        };
         super::duo::join(
-            || passes::direction(a.isa, beta, shift, p0, &z[..m], pro0),
-            || passes::direction(a.isa, beta, shift, p1, &z[m..], pro1),
+            || passes::direction(a.isa, beta, shift, p0, &z[..m], pro0, xs0),
+            || passes::direction(a.isa, beta, shift, p1, &z[m..], pro1, xs1),
         );
     } else {
-        passes::direction(a.isa, beta, shift, p, z, pro);
+        passes::direction(a.isa, beta, shift, p, z, pro, xs);
     }
 }
 

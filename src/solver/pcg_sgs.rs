@@ -3,10 +3,11 @@
 //!
 //! # Passes per iteration
 //! 1. a = K p with pᵀ K p (the operator, one or two threads);
-//! 2. forward sweep: x += α p, r −= α a, r·r, P₀ᵀ r and w = (D + L)⁻¹ r row by row;
+//! 2. forward sweep: r −= α a, r·r, P₀ᵀ r and w = (D + L)⁻¹ r row by row;
 //! 3. backward sweep: y = (D + Lᵀ)⁻¹ D w in place, r·y, Σ y, Σ r and P₀ᵀ K y;
 //! 4. coarse solve e = K_c⁻¹ (P₀ᵀ r − P₀ᵀ K y), with r·(P₀ e) = (P₀ᵀ r)·e;
-//! 5. p = (y + P₀ e − z̄) + β p ([`super::passes::direction`]).
+//! 5. x += α p, then p = (y + P₀ e − z̄) + β p ([`super::passes::direction`]), the rows
+//!    in two halves on two threads.
 //!
 //! The global translations are handled as in [`super::pcg`]. With pinned translations the
 //! deflation is not used (its coarse matrix would have to be that of the pinned operator):
@@ -19,10 +20,10 @@ use super::assembly::Block;
 use super::coarse::{CoarseVec, coarse_dots};
 use super::deflation::Deflation;
 use super::operator::Operator;
-use super::passes::{self, Sums};
+use super::passes::Sums;
 use super::pcg::{
-    PcgOutcome, close, constrain, dots, finish, prepare, product_and_steps, relative,
-    start_residual,
+    PcgOutcome, close, constrain, direction_pass, dots, finish, prepare, product_and_steps,
+    relative, start_residual,
 };
 use super::precond::BlockJacobi;
 use super::sgs::{self, Forward, Sgs, Step};
@@ -116,6 +117,8 @@ pub fn solve(
     let mut ap = vec![[0.0; 36]; n];
     let mut active: [bool; 6] = rel(&dots(&r, &r)).map(|e| e > opts.tol);
     let rows = defl.map(|d| d.coarse.rows());
+    let cuts = a.cuts();
+    let split = (cuts.len() == 2).then(|| cuts[1].0);
     let mut it = 0;
     while active.iter().any(|&a| a) && it < opts.max_iter {
         it += 1;
@@ -123,13 +126,21 @@ pub fn solve(
         let alpha = product_and_steps(a, &p, &mut ap, true, how, &rz, &mut active, cancel)?;
         let step = Step {
             alpha: &alpha,
-            x: &mut *x,
-            p: &p,
             ap: &mut ap,
         };
         let (mut s, e) = precondition(a, s, defl, Some(step), &mut r, &mut z);
         let (shift, beta) = close(&mut s, how, &r, &mut z, &bnorm, &rz, &mut active, opts.tol);
-        passes::direction(a.isa, &beta, &shift, &mut p, &z, rows.zip(e.as_deref()));
+        let pro = rows.zip(e.as_deref());
+        direction_pass(
+            a,
+            split,
+            &beta,
+            &shift,
+            &mut p,
+            &z,
+            pro,
+            Some((&alpha, &mut *x)),
+        );
         rz = s.rz;
     }
     Ok(finish(a, &bm, &bnorm, x, it, opts, pre.floppy_modes))

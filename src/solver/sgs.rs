@@ -36,6 +36,7 @@ use super::deflation::Deflation;
 use super::kernel::{BondOp, Isa, add_coupling_ij, add_coupling_ji};
 use super::operator::Operator;
 use super::passes::Sums;
+use super::precond::apply_block;
 use super::split::MIN_SPLIT_ROWS;
 
 /// The couplings and block inverses of the two sweeps, stored in single precision.
@@ -99,19 +100,12 @@ impl Coupling {
     }
 }
 
-/// m · r for one grain with a single-precision block m (6×6 times 6 columns, in double).
+/// m · r for one grain with a single-precision block m (6×6 times 6 columns, in double):
+/// m widened first (four lanes at a time), then the double-precision product.
 #[inline(always)]
 fn apply_single(m: &[f32; 36], rg: &Block) -> Block {
-    let mut acc = [0.0; 36];
-    for d in 0..6 {
-        for e in 0..6 {
-            let s = f64::from(m[d * 6 + e]);
-            for q in 0..6 {
-                acc[d * 6 + q] += s * rg[e * 6 + q];
-            }
-        }
-    }
-    acc
+    let m: Block = std::array::from_fn(|k| f64::from(m[k]));
+    apply_block(&m, rg)
 }
 
 /// The bonds with i < j as couplings counting-sorted by `row` (which keeps the (i, j)
@@ -206,24 +200,20 @@ impl Sgs {
     }
 }
 
-/// x += α p, r −= α a, fused into the forward sweep, which then zeroes a (for the next
-/// [`Operator::add_energy`]).
+/// r −= α a (a = K p), fused into the forward sweep, which then zeroes a (for the next
+/// [`Operator::add_energy`]). The step's x += α p is left to the direction pass, which
+/// reads p anyway ([`super::passes::direction`]).
 pub struct Step<'a> {
     pub alpha: &'a [f64; 6],
-    pub x: &'a mut [Block],
-    pub p: &'a [Block],
     pub ap: &'a mut [Block],
 }
 
 impl<'a> Step<'a> {
     /// The rows before `m` and from `m`.
     fn split_at(self, m: usize) -> (Step<'a>, Step<'a>) {
-        let (x0, x1) = self.x.split_at_mut(m);
-        let (p0, p1) = self.p.split_at(m);
         let (a0, a1) = self.ap.split_at_mut(m);
         let alpha = self.alpha;
-        let step = |x, p, ap| Step { alpha, x, p, ap };
-        (step(x0, p0, a0), step(x1, p1, a1))
+        (Step { alpha, ap: a0 }, Step { alpha, ap: a1 })
     }
 }
 
@@ -300,11 +290,10 @@ fn forward_impl<const F: bool>(s: &Sgs, f: FwPart<'_, '_>, w: &mut View<'_>) -> 
         let l = g - base;
         // r·r from the values just updated (not reloaded after the stores).
         if let Some(st) = step.as_mut() {
-            let (xg, rg, pg, ag) = (&mut st.x[l], &mut r[l], &st.p[l], &mut st.ap[l]);
+            let (rg, ag) = (&mut r[l], &mut st.ap[l]);
             for d in 0..6 {
                 for q in 0..6 {
                     let k = d * 6 + q;
-                    xg[k] += st.alpha[q] * pg[k];
                     let v = rg[k] - st.alpha[q] * ag[k];
                     rg[k] = v;
                     rr[q] += v * v;
