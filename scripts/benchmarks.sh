@@ -43,6 +43,15 @@ if [ $SUITES_ONLY = 1 ]; then
   [ -f "$RAW/machine.env" ] || { echo "error: scripts/benchmarks.sh: --suites-only needs the raw outputs of a full run in $RAW" >&2; exit 2; }
 fi
 
+# A fixed CPU-bound reference (10^7 float additions in Python), in seconds: the load
+# average misses a host whose cores are shared with other machines, this does not.
+host_loop() {
+  python3 -c 'import time
+t = time.perf_counter(); s = 0.0
+for i in range(10**7): s += i * 1e-9
+print(f"{time.perf_counter() - t:.2f}")' 2>/dev/null || echo unknown
+}
+
 if [ $SUITES_ONLY = 0 ]; then
 rm -rf "$RAW" && mkdir -p "$RAW"
 # The machine and the load before anything runs.
@@ -51,6 +60,7 @@ rm -rf "$RAW" && mkdir -p "$RAW"
   echo "cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2- | sed 's/^ *//' || uname -m)"
   echo "cores=$(nproc)"
   echo "load=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)"
+  echo "host_loop=$(host_loop)"
   echo "rustc=$(rustc --version)"
   echo "commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet 2>/dev/null || echo ' (with uncommitted changes)')"
   echo "quick=$QUICK"
@@ -142,7 +152,10 @@ clean_clone_time() { # $1 = name, $2... = command
 [ $TEST_TIME = 1 ] && clean_clone_time test-time cargo test
 [ $CI_TIME = 1 ] && clean_clone_time ci-time .ci/run
 
-[ $SUITES_ONLY = 0 ] && echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)" >> "$RAW/machine.env"
+if [ $SUITES_ONLY = 0 ]; then
+  echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)" >> "$RAW/machine.env"
+  echo "host_loop_end=$(host_loop)" >> "$RAW/machine.env"
+fi
 python3 scripts/benchmarks_render.py "$RAW" "$TARGET/criterion" > "$OUT.tmp"
 mv "$OUT.tmp" "$OUT"
 echo "benchmarks: wrote $OUT" >&2

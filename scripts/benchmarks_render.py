@@ -220,6 +220,10 @@ def main():
     out.append(f"| cores | {esc(m.get('cores', '?'))} |")
     out.append(f"| load average (1, 5, 15 min) at the start | {esc(m.get('load', '?'))} |")
     out.append(f"| load average at the end | {esc(m.get('load_end', '?'))} |")
+    if "host_loop" in m:
+        out.append("| reference loop (10⁷ Python float additions; slower when the host's cores are"
+                   f" shared), start / end | {esc(m.get('host_loop', '?'))} s / "
+                   f"{esc(m.get('host_loop_end', '?'))} s |")
     out.append(f"| toolchain | {esc(m.get('rustc', '?'))} |")
     kernel = solver_kernel(raw)
     if kernel:
