@@ -10,6 +10,7 @@ pub(crate) mod aggregates;
 pub(crate) mod assembly;
 pub(crate) mod blockmatrix;
 pub(crate) mod coarse;
+mod couplings;
 pub(crate) mod deflation;
 pub(crate) mod direct;
 pub(crate) mod duo;
