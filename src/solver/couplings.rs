@@ -10,6 +10,7 @@
 
 use super::assembly::Block;
 use super::kernel::BondOp;
+use super::operator::by_row_stable;
 use super::precond::apply_block;
 
 /// One bond as a coupling of the sweeps: the row at its other end, its unit normal, lever
@@ -66,20 +67,6 @@ pub fn by_row(
     row: impl Fn(&BondOp) -> u32,
     other: impl Fn(&BondOp) -> u32,
 ) -> (Vec<Coupling>, Vec<usize>) {
-    let off = || bonds.iter().filter(|b| b.i < b.j);
-    let mut ptr = vec![0usize; n + 1];
-    for b in off() {
-        ptr[row(b) as usize + 1] += 1;
-    }
-    for g in 0..n {
-        ptr[g + 1] += ptr[g];
-    }
-    let mut next = ptr.clone();
-    let mut out = vec![Coupling::default(); ptr[n]];
-    for b in off() {
-        let k = &mut next[row(b) as usize];
-        out[*k] = Coupling::of(b, other(b));
-        *k += 1;
-    }
-    (out, ptr)
+    let off = bonds.iter().filter(|b| b.i < b.j);
+    by_row_stable(n, off, |b| row(b) as usize, |b| Coupling::of(b, other(b)))
 }

@@ -46,34 +46,46 @@ pub struct Operator {
     parts: Vec<Part>,
 }
 
-/// The elements as bonds (i ≤ j, n from i to j) in the stable (i, j) order, so that the
-/// scatter walks memory mostly forward: a counting sort by i, then each row's few bonds by
-/// j (a comparison sort of the 72-byte records was most of the operator's set-up).
-fn sorted_bonds(n: usize, elements: &[Element]) -> Vec<BondOp> {
-    let row = |e: &Element| e.i.min(e.j);
+/// `make(s)` for each of `items`, grouped by `row(s)` < `n` in a stable counting sort, with
+/// the row starts: row g's records are `out[start[g]..start[g + 1]]`, in `items`' order.
+pub fn by_row_stable<'a, S: 'a, T: Clone + Default>(
+    n: usize,
+    items: impl Iterator<Item = &'a S> + Clone,
+    row: impl Fn(&S) -> usize,
+    make: impl Fn(&S) -> T,
+) -> (Vec<T>, Vec<usize>) {
     let mut start = vec![0usize; n + 1];
-    for e in elements {
-        start[row(e) + 1] += 1;
+    for s in items.clone() {
+        start[row(s) + 1] += 1;
     }
     for g in 0..n {
         start[g + 1] += start[g];
     }
     let mut next = start.clone();
-    let mut bonds = vec![BondOp::default(); elements.len()];
-    for e in elements {
-        let k = &mut next[row(e)];
-        bonds[*k] = BondOp {
-            i: e.i.min(e.j) as u32,
-            j: e.i.max(e.j) as u32,
-            n: if e.i < e.j { e.n } else { e.n.map(|v| -v) },
-            l: e.l,
-            kn: e.kn,
-            kt: e.kt,
-            kr: e.kr,
-            kp: e.kp,
-        };
+    let mut out = vec![T::default(); start[n]];
+    for s in items {
+        let k = &mut next[row(s)];
+        out[*k] = make(s);
         *k += 1;
     }
+    (out, start)
+}
+
+/// The elements as bonds (i ≤ j, n from i to j) in the stable (i, j) order, so that the
+/// scatter walks memory mostly forward: a counting sort by i, then each row's few bonds by
+/// j (a comparison sort of the 72-byte records was most of the operator's set-up).
+fn sorted_bonds(n: usize, elements: &[Element]) -> Vec<BondOp> {
+    let bond = |e: &Element| BondOp {
+        i: e.i.min(e.j) as u32,
+        j: e.i.max(e.j) as u32,
+        n: if e.i < e.j { e.n } else { e.n.map(|v| -v) },
+        l: e.l,
+        kn: e.kn,
+        kt: e.kt,
+        kr: e.kr,
+        kp: e.kp,
+    };
+    let (mut bonds, start) = by_row_stable(n, elements.iter(), |e| e.i.min(e.j), bond);
     for w in start.windows(2) {
         bonds[w[0]..w[1]].sort_by_key(|b| b.j);
     }
@@ -126,9 +138,10 @@ impl Operator {
         self.parts.len()
     }
 
-    /// Row ranges of the parts (the PCG vector passes use the same split).
-    pub fn cuts(&self) -> Vec<(usize, usize)> {
-        self.parts.iter().map(|p| (p.lo, p.hi)).collect()
+    /// The first row of the second part when the rows are in two (the PCG vector passes
+    /// split there too); `None` on one thread.
+    pub fn split_row(&self) -> Option<usize> {
+        (self.parts.len() == 2).then(|| self.parts[1].lo)
     }
 
     /// y = K x for the 6 columns (layout `[dof * 6 + strain]` per grain).

@@ -187,8 +187,6 @@ pub fn solve_with(
     let mut rz = dots(&r, &z);
     let mut ap = vec![[0.0; 36]; n];
     let mut active: [bool; 6] = rel(&dots(&r, &r)).map(|e| e > opts.tol);
-    let cuts = a.cuts();
-    let split = (cuts.len() == 2).then(|| cuts[1].0);
     let mut it = 0;
     while active.iter().any(|&a| a) && it < opts.max_iter {
         it += 1;
@@ -196,7 +194,7 @@ pub fn solve_with(
         let alpha = product_and_steps(a, &p, &mut ap, false, how, &rz, &mut active, cancel)?;
         // Pass 2 (with the restriction rc = Pᵀ r of the two-level preconditioner).
         let rows = coarse.map(|c| c.rows());
-        let (mut s, rc) = update_pass(a, pre, coarse, split, &alpha, x, &mut r, &mut z, &p, &ap);
+        let (mut s, rc) = update_pass(a, pre, coarse, &alpha, x, &mut r, &mut z, &p, &ap);
         // Coarse solve: r·(P y) = rcᵀ y and Σ (P y) on the translations enter the sums now;
         // P y itself is added in pass 3 (or here, when the pinning needs z₀).
         let yc = match (coarse, rc) {
@@ -213,23 +211,14 @@ pub fn solve_with(
         };
         let (shift, beta) = close(&mut s, how, &r, &mut z, &bnorm, &rz, &mut active, opts.tol);
         // Pass 3.
-        direction_pass(
-            a,
-            split,
-            &beta,
-            &shift,
-            &mut p,
-            &z,
-            rows.zip(yc.as_deref()),
-            None,
-        );
+        direction_pass(a, &beta, &shift, &mut p, &z, rows.zip(yc.as_deref()), None);
         rz = s.rz;
     }
     Ok(finish(a, &bm, &bnorm, x, it, opts, pre.floppy_modes))
 }
 
 /// Pass 2 of one iteration: x += α p, r −= α a, z = D⁺ r and the sums, over the rows in one
-/// piece or (`split` = the first row of the second part) in two on two threads, with the
+/// piece or (at [`Operator::split_row`]) in two on two threads, with the
 /// coarse restriction rc = Pᵀ r when `coarse` is given (returned).
 #[inline]
 #[allow(clippy::too_many_arguments)]
@@ -237,7 +226,6 @@ fn update_pass(
     a: &Operator,
     pre: &BlockJacobi,
     coarse: Option<&Coarse>,
-    split: Option<usize>,
     alpha: &[f64; 6],
     x: &mut [Block],
     r: &mut [Block],
@@ -247,7 +235,7 @@ fn update_pass(
 ) -> (Sums, Option<CoarseVec>) {
     let mut rc = coarse.map(|c| c.zeros());
     let rows = coarse.map(|c| c.rows());
-    let s = if let Some(m) = split {
+    let s = if let Some(m) = a.split_row() {
         let (x0, x1) = x.split_at_mut(m);
         let (r0, r1) = r.split_at_mut(m);
         let (z0, z1) = z.split_at_mut(m);
@@ -303,10 +291,8 @@ fn update_pass(
 /// Pass 3 of one iteration: (x += α p, when `xs` is given, then) p = (z + P y − z̄) + β p,
 /// over the rows as in [`update_pass`].
 #[inline]
-#[allow(clippy::too_many_arguments)]
 pub(super) fn direction_pass(
     a: &Operator,
-    split: Option<usize>,
     beta: &[f64; 6],
     shift: &[f64; 18],
     p: &mut [Block],
@@ -314,7 +300,7 @@ pub(super) fn direction_pass(
     pro: passes::Prolong<'_>,
     xs: passes::XStep<'_>,
 ) {
-    if let Some(m) = split {
+    if let Some(m) = a.split_row() {
         let (p0, p1) = p.split_at_mut(m);
         let (pro0, pro1) = match pro {
             Some((rw, y)) => {

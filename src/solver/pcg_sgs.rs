@@ -117,8 +117,6 @@ pub fn solve(
     let mut ap = vec![[0.0; 36]; n];
     let mut active: [bool; 6] = rel(&dots(&r, &r)).map(|e| e > opts.tol);
     let rows = defl.map(|d| d.coarse.rows());
-    let cuts = a.cuts();
-    let split = (cuts.len() == 2).then(|| cuts[1].0);
     let mut it = 0;
     while active.iter().any(|&a| a) && it < opts.max_iter {
         it += 1;
@@ -131,16 +129,7 @@ pub fn solve(
         let (mut s, e) = precondition(a, s, defl, Some(step), &mut r, &mut z);
         let (shift, beta) = close(&mut s, how, &r, &mut z, &bnorm, &rz, &mut active, opts.tol);
         let pro = rows.zip(e.as_deref());
-        direction_pass(
-            a,
-            split,
-            &beta,
-            &shift,
-            &mut p,
-            &z,
-            pro,
-            Some((&alpha, &mut *x)),
-        );
+        direction_pass(a, &beta, &shift, &mut p, &z, pro, Some((&alpha, &mut *x)));
         rz = s.rz;
     }
     Ok(finish(a, &bm, &bnorm, x, it, opts, pre.floppy_modes))
