@@ -3,7 +3,7 @@
 use super::args::{ComputeArgs, ScenarioArgs, scenario_of};
 use crate::error::{Error, Result};
 use crate::scenario::{Engine, Fidelity, Report, SampleValues, Scenario};
-use crate::solver::Preconditioner;
+use crate::solver::{Krylov, Preconditioner};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -23,6 +23,11 @@ pub struct SolveArgs {
     /// stiffness, else sgs), block-jacobi, two-level, sgs or deflated-sgs.
     #[arg(long, value_name = "NAME")]
     pub precond: Option<String>,
+    /// PCG over the 6 strains: auto (default: block with sgs, else columns), columns (six
+    /// recurrences sharing each product) or block (block CG, one Krylov space; sgs and
+    /// deflated-sgs without a shift only).
+    #[arg(long, value_name = "NAME")]
+    pub krylov: Option<String>,
     /// Threads of the solve, 1 or 2 (default: 2 on a machine with two or more cores;
     /// results agree to round-off).
     #[arg(long, value_name = "N")]
@@ -60,6 +65,9 @@ pub fn run(a: SolveArgs) -> Result<()> {
     if let Some(p) = &a.precond {
         engine.set_preconditioner(parse_precond(p)?);
     }
+    if let Some(k) = &a.krylov {
+        engine.set_krylov(parse_krylov(k)?);
+    }
     if let Some(t) = a.threads {
         crate::solver::check_threads(t)?;
         engine.set_threads(t);
@@ -80,6 +88,14 @@ pub fn parse_precond(p: &str) -> Result<Preconditioner> {
     Preconditioner::from_name(p).ok_or_else(|| {
         let names: Vec<&str> = Preconditioner::ALL.iter().map(|q| q.name()).collect();
         Error::param("precond", p, &format!("one of {}", names.join(", ")))
+    })
+}
+
+/// `--krylov` value: one of the names of [`Krylov::name`].
+pub fn parse_krylov(k: &str) -> Result<Krylov> {
+    Krylov::from_name(k).ok_or_else(|| {
+        let names: Vec<&str> = Krylov::ALL.iter().map(|q| q.name()).collect();
+        Error::param("krylov", k, &format!("one of {}", names.join(", ")))
     })
 }
 

@@ -164,6 +164,8 @@ pub struct Engine {
     warm_history: usize,
     /// PCG preconditioner of every solve ([`SolveOptions::preconditioner`]).
     preconditioner: solver::Preconditioner,
+    /// Per-column or block CG of every solve ([`SolveOptions::krylov`]).
+    krylov: solver::Krylov,
     /// Threads of every PCG solve ([`SolveOptions::threads`]: 1 or 2).
     threads: usize,
 }
@@ -174,6 +176,7 @@ impl Default for Engine {
             packs: Lru::new(PACK_CACHE_CAPACITY),
             warm_history: solver::WARM_HISTORY,
             preconditioner: solver::Preconditioner::default(),
+            krylov: solver::Krylov::default(),
             threads: solver::default_threads(),
         }
     }
@@ -194,6 +197,11 @@ impl Engine {
     /// Choose the PCG preconditioner of later solves (default [`solver::Preconditioner::Auto`]).
     pub fn set_preconditioner(&mut self, p: solver::Preconditioner) {
         self.preconditioner = p;
+    }
+
+    /// Choose per-column or block CG for later solves (default [`solver::Krylov::Auto`]).
+    pub fn set_krylov(&mut self, k: solver::Krylov) {
+        self.krylov = k;
     }
 
     /// Threads of later PCG solves (default [`solver::default_threads`]: 2 on a machine
@@ -337,6 +345,7 @@ impl Engine {
             tol,
             warm_history: self.warm_history,
             preconditioner: self.preconditioner,
+            krylov: self.krylov,
             threads: self.threads,
             ..SolveOptions::default()
         }

@@ -21,6 +21,7 @@ pub(crate) mod operator;
 mod options;
 pub(crate) mod passes;
 pub(crate) mod pcg;
+pub(crate) mod pcg_block;
 pub(crate) mod pcg_sgs;
 pub(crate) mod precond;
 pub(crate) mod sgs;
@@ -45,6 +46,7 @@ pub mod parts {
     pub use super::kernel::Isa;
     pub use super::operator::Operator;
     pub use super::pcg::{PcgOutcome, solve as pcg, solve_with as pcg_with};
+    pub use super::pcg_block::{Gram, solve as pcg_block, solve_scaled};
     pub use super::pcg_sgs::solve as pcg_sgs;
     pub use super::precond::{BlockJacobi, apply_block};
     pub use super::sgs::Sgs;
@@ -57,8 +59,8 @@ use crate::network::BondNetwork;
 use assembly::{Block, System};
 use options::validate;
 pub use options::{
-    MAX_THREADS, MAX_WARM_HISTORY, MIN_TOL, Method, Preconditioner, SolveOptions, Translations,
-    WARM_HISTORY, check_threads, check_tol, default_threads,
+    Krylov, MAX_THREADS, MAX_WARM_HISTORY, MIN_TOL, Method, Preconditioner, SolveOptions,
+    Translations, WARM_HISTORY, check_threads, check_tol, default_threads,
 };
 use solution::zero_solution;
 pub use solution::{Solution, SolverReport};
@@ -198,10 +200,17 @@ fn pcg_path(
         };
         let s = sgs::Sgs::with_parts(&op, &pre.inv, topo.parts);
         let d = defl.as_ref();
+        let block = opts.block_krylov(used);
         let o = restarted(
             opts,
             kx0,
-            |o, x, kx0| pcg_sgs::solve(&op, &pre, &s, d, rhs, ls, x, kx0, o, cancel),
+            |o, x, kx0| {
+                if block {
+                    pcg_block::solve(&op, &pre, &s, d, rhs, ls, x, kx0, o, cancel)
+                } else {
+                    pcg_sgs::solve(&op, &pre, &s, d, rhs, ls, x, kx0, o, cancel)
+                }
+            },
             x,
         )?;
         Ok((o, used))
@@ -289,6 +298,9 @@ fn finish(
         tensor: c,
         report: SolverReport {
             method: match opts.method {
+                Method::Pcg if opts.block_krylov(used) => {
+                    format!("block-pcg-{}", used.name())
+                }
                 Method::Pcg => format!("pcg-{}", used.name()),
                 Method::Direct => opts.method.name().to_string(),
             },

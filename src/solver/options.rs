@@ -119,6 +119,62 @@ impl Preconditioner {
     }
 }
 
+/// How the PCG iterations treat the 6 strain columns.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "lowercase")]
+pub enum Krylov {
+    /// [`Krylov::Block`] with SGS alone (no coarse level: the bonds have no angular
+    /// stiffness), where it cuts the iterations most (default pack with c0 = 0: 122 → 65;
+    /// near-isostatic state 6: 276 → 177); [`Krylov::Columns`] otherwise (deflated SGS on
+    /// the default network: 31 → 29 iterations, but each costs the 6×6 products more).
+    #[default]
+    Auto,
+    /// Six CG recurrences sharing each product, each column stopping on its own
+    /// (`super::pcg`, `super::pcg_sgs`).
+    Columns,
+    /// Block CG, one Krylov space for the 6 columns (`super::pcg_block`), with the SGS
+    /// preconditioners and no Tikhonov shift ([`SolveOptions::block_krylov`]); block-Jacobi,
+    /// two-level and shifted solves always run per column.
+    Block,
+}
+
+impl Krylov {
+    /// Every choice, in the order of [`Krylov::name`]'s list.
+    pub const ALL: [Krylov; 3] = [Krylov::Auto, Krylov::Columns, Krylov::Block];
+
+    /// Name on the command line: "auto", "columns" or "block".
+    pub fn name(self) -> &'static str {
+        match self {
+            Krylov::Auto => "auto",
+            Krylov::Columns => "columns",
+            Krylov::Block => "block",
+        }
+    }
+
+    /// The choice called `name` ([`Krylov::name`]).
+    pub fn from_name(name: &str) -> Option<Krylov> {
+        Krylov::ALL.into_iter().find(|k| k.name() == name)
+    }
+}
+
+impl SolveOptions {
+    /// Whether a PCG solve with the preconditioner `used` (resolved) runs block CG. Never
+    /// with a Tikhonov shift: the shifted floppy modes are eigenvalues ~1e-12 of the
+    /// largest, and the block recurrence, which shares every direction among the 6
+    /// columns, loses its accuracy on them (a random network with spinning grains, shift
+    /// 1e-12: true residual 3e-2 after 5000 iterations, against 3e-10 per column).
+    pub fn block_krylov(&self, used: Preconditioner) -> bool {
+        self.shift == 0.0
+            && match self.krylov {
+                Krylov::Auto => used == Preconditioner::Sgs,
+                Krylov::Columns => false,
+                Krylov::Block => {
+                    matches!(used, Preconditioner::Sgs | Preconditioner::DeflatedSgs)
+                }
+            }
+    }
+}
+
 /// How the 3 free global translations are removed (PCG; the direct path always pins).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize, Default)]
 #[serde(rename_all = "lowercase")]
@@ -159,6 +215,9 @@ pub struct SolveOptions {
     /// `super::aggregates::default_boxes`).
     #[serde(default)]
     pub coarse_boxes: usize,
+    /// Per-column or block CG over the 6 strains.
+    #[serde(default)]
+    pub krylov: Krylov,
 }
 
 /// Previous solutions the default warm start combines.
@@ -186,6 +245,7 @@ impl Default for SolveOptions {
             warm_history: WARM_HISTORY,
             preconditioner: Preconditioner::default(),
             coarse_boxes: 0,
+            krylov: Krylov::Auto,
         }
     }
 }

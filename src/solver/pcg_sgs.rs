@@ -34,7 +34,7 @@ use std::sync::atomic::AtomicBool;
 /// z = M⁻¹ r (after the fused step, when given): the sweeps, then the coarse solve of the
 /// deflation. Returns the sums (with the coarse shares of r·z and Σ z added) and the coarse
 /// solution e, whose prolongation P₀ e the caller adds.
-fn precondition(
+pub(super) fn precondition(
     a: &Operator,
     s: &Sgs,
     defl: Option<&Deflation>,
@@ -75,6 +75,36 @@ fn precondition(
     (sums, e)
 }
 
+/// The first residual r = b − K x and z = M⁻¹ r (translations handled as `how` says), from
+/// `x` (`kx0`: K x for it, when the caller has it). With the deflation, the A-DEF2 start
+/// first moves x by Q (b − K x), so that P₀ᵀ r = 0.
+pub(super) fn start(
+    a: &Operator,
+    s: &Sgs,
+    defl: Option<&Deflation>,
+    b: &[Block],
+    x: &mut [Block],
+    kx0: Option<&[Block]>,
+    how: Translations,
+) -> (Vec<Block>, Vec<Block>) {
+    let mut r = start_residual(a, b, x, kx0, how);
+    if let Some(d) = defl {
+        // r −= K P₀ e from the bonds that cross an aggregate boundary (the only ones P₀ e
+        // deforms).
+        let mut e = d.coarse.restrict(&r);
+        d.coarse.solve(&mut e);
+        d.coarse.prolong_add(&e, x);
+        d.sub_k_prolonged(&e, &mut r);
+    }
+    let mut z = vec![[0.0; 36]; a.n];
+    let (_, e) = precondition(a, s, defl, None, &mut r, &mut z);
+    if let (Some(d), Some(e)) = (defl, e) {
+        d.coarse.prolong_add(&e, &mut z);
+    }
+    constrain(&mut z, how);
+    (r, z)
+}
+
 /// Solve K X = B for the 6 columns of `b` by PCG with the SGS preconditioner of `sgs`
 /// (block inverses `pre`), deflated by `defl` when given, starting from `x` (`kx0`: K x
 /// for it, when the caller has it); `cancel` is polled between iterations. The outcome as
@@ -97,21 +127,7 @@ pub fn solve(
     let defl = defl.filter(|_| how == Translations::Project);
     let (bm, bnorm, kx0) = prepare(a, b, load_scale, x, kx0, opts);
     let rel = |rr: &[f64; 6]| relative(&bnorm, rr);
-    let mut r = start_residual(a, &bm, x, kx0, how);
-    if let Some(d) = defl {
-        // A-DEF2 start: x += Q (b − K x), so that P₀ᵀ r = 0; r −= K P₀ e from the bonds that
-        // cross an aggregate boundary (the only ones P₀ e deforms).
-        let mut e = d.coarse.restrict(&r);
-        d.coarse.solve(&mut e);
-        d.coarse.prolong_add(&e, x);
-        d.sub_k_prolonged(&e, &mut r);
-    }
-    let mut z = vec![[0.0; 36]; n];
-    let (_, e) = precondition(a, s, defl, None, &mut r, &mut z);
-    if let (Some(d), Some(e)) = (defl, e) {
-        d.coarse.prolong_add(&e, &mut z);
-    }
-    constrain(&mut z, how);
+    let (mut r, mut z) = start(a, s, defl, &bm, x, kx0, how);
     let mut p = z.clone();
     let mut rz = dots(&r, &z);
     let mut ap = vec![[0.0; 36]; n];

@@ -10,7 +10,9 @@ use std::time::Instant;
 /// What the solver did: the `solver` object of `cempack solve --json`.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct SolverReport {
-    /// "pcg-two-level", "pcg-block-jacobi", "direct-cholesky" or "none" (nothing to solve).
+    /// "pcg-" and the preconditioner's name ("pcg-deflated-sgs", "pcg-sgs", "pcg-two-level",
+    /// "pcg-block-jacobi"), "block-pcg-sgs" or "block-pcg-deflated-sgs" (block CG over the
+    /// 6 strains), "direct-cholesky" or "none" (nothing to solve).
     pub method: String,
     pub iterations: usize,
     /// Largest true relative residual over the 6 strains, dimensionless.

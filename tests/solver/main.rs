@@ -3,6 +3,7 @@
 
 mod hard_cases_packs;
 mod matrix_export;
+mod solver_block;
 mod solver_hard_cases;
 mod solver_kernels;
 mod solver_lattice;

@@ -6,7 +6,7 @@
 use crate::solver_support;
 
 use cempack::solver::parts::{Block, BlockJacobi, Isa, Operator, Sgs, System};
-use cempack::solver::{Preconditioner, SolveOptions, Topology, solve};
+use cempack::solver::{SolveOptions, Topology, solve};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use solver_support::*;
@@ -113,11 +113,11 @@ fn a_solve_gives_the_same_numbers_on_one_thread_and_two() {
         };
         let (one, two) = (run(1), run(2));
         let want = if c0 > 0.0 {
-            Preconditioner::DeflatedSgs
+            "pcg-deflated-sgs"
         } else {
-            Preconditioner::Sgs
+            "block-pcg-sgs"
         };
-        assert_eq!(one.report.method, format!("pcg-{}", want.name()));
+        assert_eq!(one.report.method, want);
         assert!(one.report.converged && two.report.converged);
         assert_eq!(one.report.iterations, two.report.iterations, "c0 {c0}");
         let scale = one

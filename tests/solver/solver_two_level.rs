@@ -7,7 +7,7 @@ use crate::solver_support;
 use cempack::solver::parts::Coarse;
 use cempack::solver::parts::Operator;
 use cempack::solver::parts::{Block, System};
-use cempack::solver::{Preconditioner, SolveOptions, Translations, solve};
+use cempack::solver::{Krylov, Preconditioner, SolveOptions, Translations, solve};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use solver_support::*;
@@ -313,19 +313,45 @@ fn two_level_and_block_jacobi_give_the_same_moduli() {
                 "pcg-two-level",
             ),
             (Preconditioner::TwoLevel, Translations::Pin, "pcg-two-level"),
-            (Preconditioner::Sgs, Translations::Project, "pcg-sgs"),
-            (Preconditioner::Sgs, Translations::Pin, "pcg-sgs"),
+            // SGS alone runs block CG by default.
+            (Preconditioner::Sgs, Translations::Project, "block-pcg-sgs"),
+            (Preconditioner::Sgs, Translations::Pin, "block-pcg-sgs"),
             (
                 Preconditioner::DeflatedSgs,
                 Translations::Project,
                 "pcg-deflated-sgs",
             ),
             // The deflation needs the projected translations: SGS alone when pinned.
-            (Preconditioner::DeflatedSgs, Translations::Pin, "pcg-sgs"),
+            (
+                Preconditioner::DeflatedSgs,
+                Translations::Pin,
+                "block-pcg-sgs",
+            ),
         ];
-        for (p, how, method) in cases {
+        let forced = [
+            (Krylov::Columns, Translations::Project, "pcg-sgs"),
+            (Krylov::Columns, Translations::Pin, "pcg-sgs"),
+            (
+                Krylov::Block,
+                Translations::Project,
+                "block-pcg-deflated-sgs",
+            ),
+            (Krylov::Block, Translations::Pin, "block-pcg-sgs"),
+        ];
+        let cases = cases
+            .into_iter()
+            .map(|(p, how, m)| (p, Krylov::Auto, how, m));
+        let forced = forced.into_iter().map(|(k, how, m)| {
+            let p = match k {
+                Krylov::Columns => Preconditioner::Sgs,
+                _ => Preconditioner::DeflatedSgs,
+            };
+            (p, k, how, m)
+        });
+        for (p, krylov, how, method) in cases.chain(forced) {
             let o = SolveOptions {
                 translations: how,
+                krylov,
                 ..with(p)
             };
             let tl = solve(&net, &o, None, None).unwrap();
@@ -344,7 +370,8 @@ fn two_level_and_block_jacobi_give_the_same_moduli() {
 }
 
 /// The automatic choice: deflated SGS when the bonds carry angular stiffness, SGS alone when
-/// they carry none (c0 = 0), as measured in benches/solver.rs `-- --precond`.
+/// they carry none (c0 = 0), as measured in benches/solver.rs `-- --precond`; with SGS alone
+/// the 6 strains run block CG.
 #[test]
 fn auto_deflates_only_with_angular_stiffness() {
     let auto = SolveOptions::default();
@@ -352,7 +379,7 @@ fn auto_deflates_only_with_angular_stiffness() {
     let s1 = solve(&random_network(3, 0.5, 0.8, 1.0, 5), &auto, None, None).unwrap();
     assert_eq!(s1.report.method, "pcg-deflated-sgs");
     let s0 = solve(&random_network(3, 0.5, 0.8, 0.0, 5), &auto, None, None).unwrap();
-    assert_eq!(s0.report.method, "pcg-sgs");
+    assert_eq!(s0.report.method, "block-pcg-sgs");
 }
 
 /// Every preconditioner's name parses back to it (the CLI uses the same list).
@@ -442,7 +469,7 @@ fn solve_command_reports_the_preconditioner() {
     for (p, method) in [
         ("block-jacobi", "pcg-block-jacobi"),
         ("two-level", "pcg-two-level"),
-        ("sgs", "pcg-sgs"),
+        ("sgs", "block-pcg-sgs"),
         ("deflated-sgs", "pcg-deflated-sgs"),
         ("auto", "pcg-deflated-sgs"),
     ] {

@@ -1,0 +1,217 @@
+//! Block CG over the 6 strain columns (`solver::pcg_block`): the same moduli as the
+//! per-column loop, fewer iterations where the spectrum has many small eigenvalues (c0 = 0),
+//! a guarded 6×6 solve, and the fall-back to per-column CG when the block loses rank.
+
+use crate::solver_support::*;
+use cempack::solver::parts::{self, Block, BlockJacobi, Gram, Operator, Sgs, System, solve_scaled};
+use cempack::solver::{Krylov, SolveOptions, solve};
+use std::sync::atomic::AtomicBool;
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+fn with(krylov: Krylov, tol: f64) -> SolveOptions {
+    SolveOptions {
+        krylov,
+        tol,
+        ..SolveOptions::default()
+    }
+}
+
+/// The scaled 6×6 solve returns M⁻¹ B on the masked columns (zero elsewhere) and refuses a
+/// singular or indefinite M.
+#[test]
+fn the_guarded_gram_solve_solves_and_refuses_singular_matrices() {
+    // An SPD matrix with entries of very different scales (the scaling makes it benign).
+    let scale: [f64; 6] = [1.0, 1e6, 1e-4, 3.0, 1e3, 0.5];
+    let m: Gram = std::array::from_fn(|i| {
+        std::array::from_fn(|j| {
+            let base = if i == j {
+                4.0
+            } else {
+                1.0 / (1.0 + (i + j) as f64)
+            };
+            base * (scale[i] * scale[j]).sqrt()
+        })
+    });
+    let b: Gram = std::array::from_fn(|i| std::array::from_fn(|j| (i * 6 + j) as f64 - 17.0));
+    let all = [true; 6];
+    let x = solve_scaled(&m, &b, &all).expect("SPD");
+    for i in 0..6 {
+        for j in 0..6 {
+            let mx: f64 = (0..6).map(|k| m[i][k] * x[k][j]).sum();
+            assert!(
+                (mx - b[i][j]).abs() <= 1e-9 * b[i][j].abs().max(1.0),
+                "({i},{j})"
+            );
+        }
+    }
+    // Column 2 out of the block: its row and column of the result are zero and the rest
+    // solves the 5×5 system.
+    let mut mask = all;
+    mask[2] = false;
+    let x5 = solve_scaled(&m, &b, &mask).expect("SPD");
+    assert!(x5[2].iter().all(|&v| v == 0.0));
+    assert!(x5.iter().all(|row| row[2] == 0.0));
+    for i in (0..6).filter(|&i| i != 2) {
+        for j in (0..6).filter(|&j| j != 2) {
+            let mx: f64 = (0..6).filter(|&k| k != 2).map(|k| m[i][k] * x5[k][j]).sum();
+            assert!((mx - b[i][j]).abs() <= 1e-9 * b[i][j].abs().max(1.0));
+        }
+    }
+    // Two equal rows and columns: singular.
+    let mut sing = m;
+    for k in 0..6 {
+        sing[1][k] = m[0][k] * (scale[1] / scale[0]).sqrt();
+        sing[k][1] = sing[1][k];
+    }
+    sing[1][1] = m[0][0] * scale[1] / scale[0];
+    assert!(solve_scaled(&sing, &b, &all).is_none());
+    // Not positive, or not finite.
+    let mut neg = m;
+    neg[3][3] = -1.0;
+    assert!(solve_scaled(&neg, &b, &all).is_none());
+    let mut nan = m;
+    nan[0][5] = f64::NAN;
+    nan[5][0] = f64::NAN;
+    assert!(solve_scaled(&nan, &b, &all).is_none());
+}
+
+/// Block and per-column CG give the same moduli on the embedded pack with and without
+/// angular stiffness; with c0 = 0 (SGS alone, the automatic block case) block CG needs far
+/// fewer iterations (measured 65 against 122).
+#[test]
+fn block_cg_gives_the_moduli_of_the_column_loop_in_fewer_iterations_without_c0() {
+    for c0 in [0.0, 1.0] {
+        let net = lammps_bridging(0.2, 0.01, c0);
+        let cols = solve(&net, &with(Krylov::Columns, 1e-10), None, None).unwrap();
+        let block = solve(&net, &with(Krylov::Block, 1e-10), None, None).unwrap();
+        assert!(block.report.method.starts_with("block-pcg-"));
+        assert!(!cols.report.method.starts_with("block-"));
+        assert!(block.report.converged && block.report.rel_residual <= 1e-10);
+        assert!(
+            rel(block.iso.bulk, cols.iso.bulk) < 1e-8
+                && rel(block.iso.shear, cols.iso.shear) < 1e-8,
+            "c0 {c0}: K {} vs {}, G {} vs {}",
+            block.iso.bulk,
+            cols.iso.bulk,
+            block.iso.shear,
+            cols.iso.shear
+        );
+        let (ib, ic) = (block.report.iterations, cols.report.iterations);
+        if c0 == 0.0 {
+            assert!(
+                (ib as f64) < 0.75 * ic as f64,
+                "c0 0: block {ib} vs columns {ic} iterations"
+            );
+            let auto = solve(&net, &with(Krylov::Auto, 1e-10), None, None).unwrap();
+            assert_eq!(auto.report.method, "block-pcg-sgs");
+            assert_eq!(auto.report.iterations, ib);
+        } else {
+            assert!(ib <= ic, "c0 1: block {ib} vs columns {ic} iterations");
+        }
+    }
+}
+
+/// Two equal right-hand sides make the block directions rank-deficient at the first step:
+/// the solve falls back to per-column CG and converges; a cancelled solve stops with
+/// `Cancelled`.
+#[test]
+fn a_rank_deficient_block_falls_back_to_the_column_loop() {
+    let net = random_network(4, 0.5, 0.8, 0.0, 61);
+    let sys = System::loads(&net);
+    let op = Operator::new(sys.n(), &sys.elements, 0.0);
+    let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
+    let s = Sgs::new(&op, &pre.inv);
+    let mut b: Vec<Block> = sys.rhs.clone();
+    for g in b.iter_mut() {
+        for d in 0..6 {
+            g[d * 6 + 1] = g[d * 6];
+        }
+    }
+    let mut ls = sys.load_scale;
+    ls[1] = ls[0];
+    let o = with(Krylov::Block, 1e-10);
+    let mut xb = vec![[0.0; 36]; sys.n()];
+    let ob = parts::pcg_block(&op, &pre, &s, None, &b, &ls, &mut xb, None, &o, None).unwrap();
+    assert!(ob.converged && ob.rel_residual <= 1e-10, "{ob:?}");
+    // The breakdown came before the first block step: the rest is the column loop from the
+    // same start, bit for bit.
+    let mut xc = vec![[0.0; 36]; sys.n()];
+    let oc = parts::pcg_sgs(&op, &pre, &s, None, &b, &ls, &mut xc, None, &o, None).unwrap();
+    assert_eq!(ob.iterations, oc.iterations);
+    assert_eq!(xb, xc);
+    let stop = AtomicBool::new(true);
+    let mut x = vec![[0.0; 36]; sys.n()];
+    let r = parts::pcg_block(
+        &op,
+        &pre,
+        &s,
+        None,
+        &sys.rhs,
+        &sys.load_scale,
+        &mut x,
+        None,
+        &o,
+        Some(&stop),
+    );
+    assert!(matches!(r, Err(cempack::error::Error::Cancelled)));
+}
+
+/// `--krylov` picks the loop and the report names it; an unknown name is a one-line error.
+#[test]
+fn solve_command_reports_the_krylov_choice() {
+    let run = |k: &str| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_cempack"))
+            .args([
+                "solve",
+                "--json",
+                "--no-uncemented",
+                "--tol",
+                "1e-4",
+                "--c0",
+                "0",
+                "--krylov",
+                k,
+            ])
+            .output()
+            .unwrap()
+    };
+    for (k, method) in [
+        ("auto", "block-pcg-sgs"),
+        ("columns", "pcg-sgs"),
+        ("block", "block-pcg-sgs"),
+    ] {
+        let out = run(k);
+        assert!(
+            out.status.success(),
+            "{k}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
+        assert_eq!(v["solver"]["method"], method, "--krylov {k}");
+    }
+    let bad = run("gmres");
+    assert_eq!(bad.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&bad.stderr);
+    assert_eq!(err.trim().lines().count(), 1, "{err}");
+    assert!(err.contains("krylov") && err.contains("columns"), "{err}");
+}
+
+/// A Tikhonov shift keeps the columns even when block CG is asked for (the report says
+/// so): on the shifted floppy modes the block recurrence loses its accuracy.
+#[test]
+fn a_shifted_solve_runs_per_column() {
+    let net = random_network(3, 0.6, 0.55, 0.0, 5);
+    let o = SolveOptions {
+        shift: 1e-9,
+        ..with(Krylov::Block, 1e-10)
+    };
+    let s = solve(&net, &o, None, None).unwrap();
+    assert_eq!(s.report.method, "pcg-sgs");
+    assert!(s.report.converged);
+    let unshifted = solve(&net, &with(Krylov::Block, 1e-10), None, None).unwrap();
+    assert_eq!(unshifted.report.method, "block-pcg-sgs");
+    assert!(rel(s.iso.bulk, unshifted.iso.bulk) < 1e-6);
+}
