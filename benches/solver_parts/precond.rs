@@ -136,10 +136,10 @@ pub fn precond_rows(quick: bool) {
         row(
             "Sgs::new",
             time(reps * 3, || {
-                std::hint::black_box(Sgs::new(&op, &pre.inv));
+                std::hint::black_box(Sgs::new(&op, &pre));
             }),
         );
-        let sgs = Sgs::new(&op, &pre.inv);
+        let sgs = Sgs::new(&op, &pre);
         row(
             "SGS sweeps ×10 (forward + backward)",
             time(reps * 3, || {

@@ -25,7 +25,7 @@ pub struct SolveArgs {
     pub precond: Option<String>,
     /// PCG over the 6 strains: auto (default: block with sgs, else columns), columns (six
     /// recurrences sharing each product) or block (block CG, one Krylov space; sgs and
-    /// deflated-sgs without a shift only).
+    /// deflated-sgs only).
     #[arg(long, value_name = "NAME")]
     pub krylov: Option<String>,
     /// Threads of the solve, 1 or 2 (default: 2 on a machine with two or more cores;

@@ -198,7 +198,7 @@ fn pcg_path(
             Some(_) => Preconditioner::DeflatedSgs,
             None => Preconditioner::Sgs,
         };
-        let s = sgs::Sgs::with_parts(&op, &pre.inv, topo.parts);
+        let s = sgs::Sgs::with_parts(&op, &pre, topo.parts);
         let d = defl.as_ref();
         let block = opts.block_krylov(used);
         let o = restarted(

@@ -124,17 +124,18 @@ impl Preconditioner {
 #[serde(rename_all = "lowercase")]
 pub enum Krylov {
     /// [`Krylov::Block`] with SGS alone (no coarse level: the bonds have no angular
-    /// stiffness), where it cuts the iterations most (default pack with c0 = 0: 122 → 65;
-    /// near-isostatic state 6: 276 → 177); [`Krylov::Columns`] otherwise (deflated SGS on
-    /// the default network: 31 → 29 iterations, but each costs the 6×6 products more).
+    /// stiffness) and projected translations, where it cuts the iterations most (default
+    /// pack with c0 = 0: 122 → 65; near-isostatic state 6: 276 → 177);
+    /// [`Krylov::Columns`] otherwise (deflated SGS on the default network: 31 → 29
+    /// iterations, but each costs the 6×6 products more; pinned translations on the
+    /// re-pruned near-isostatic pack: 494 → 520).
     #[default]
     Auto,
     /// Six CG recurrences sharing each product, each column stopping on its own
     /// (`super::pcg`, `super::pcg_sgs`).
     Columns,
     /// Block CG, one Krylov space for the 6 columns (`super::pcg_block`), with the SGS
-    /// preconditioners and no Tikhonov shift ([`SolveOptions::block_krylov`]); block-Jacobi,
-    /// two-level and shifted solves always run per column.
+    /// preconditioners; block-Jacobi and two-level always run per column.
     Block,
 }
 
@@ -158,20 +159,15 @@ impl Krylov {
 }
 
 impl SolveOptions {
-    /// Whether a PCG solve with the preconditioner `used` (resolved) runs block CG. Never
-    /// with a Tikhonov shift: the shifted floppy modes are eigenvalues ~1e-12 of the
-    /// largest, and the block recurrence, which shares every direction among the 6
-    /// columns, loses its accuracy on them (a random network with spinning grains, shift
-    /// 1e-12: true residual 3e-2 after 5000 iterations, against 3e-10 per column).
+    /// Whether a PCG solve with the preconditioner `used` (resolved) runs block CG.
     pub fn block_krylov(&self, used: Preconditioner) -> bool {
-        self.shift == 0.0
-            && match self.krylov {
-                Krylov::Auto => used == Preconditioner::Sgs,
-                Krylov::Columns => false,
-                Krylov::Block => {
-                    matches!(used, Preconditioner::Sgs | Preconditioner::DeflatedSgs)
-                }
+        match self.krylov {
+            Krylov::Auto => {
+                used == Preconditioner::Sgs && self.translations == Translations::Project
             }
+            Krylov::Columns => false,
+            Krylov::Block => matches!(used, Preconditioner::Sgs | Preconditioner::DeflatedSgs),
+        }
     }
 }
 

@@ -34,10 +34,6 @@
 //! scaling to unit diagonal; a Cholesky pivot below [`BREAKDOWN_PIVOT`] ends the block
 //! recurrence and the solve continues per column ([`super::pcg_sgs::solve`]) from the
 //! current iterate. Columns already converged at the start stay out of the block.
-//!
-//! With a Tikhonov shift the floppy modes become eigenvalues ~1e-12 of the largest, and the
-//! block recurrence, sharing every direction among the columns, loses its accuracy on them:
-//! such solves run per column ([`super::SolveOptions::block_krylov`]).
 
 // Index loops over the 6 strain columns and 6 dofs mirror the formulas.
 #![allow(clippy::needless_range_loop)]

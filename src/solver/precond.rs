@@ -36,6 +36,9 @@ pub struct BlockJacobi {
     pub floppy_modes: usize,
     /// Blocks that needed the eigen-decomposition.
     pub eigen_blocks: usize,
+    /// The largest tr(K_gg) · tr(K_gg⁺) over the blocks: at least the largest condition
+    /// number λ_max/λ_min (kept modes) of a block and at most 36 times it, dimensionless.
+    pub condition: f64,
 }
 
 impl BlockJacobi {
@@ -49,15 +52,18 @@ impl BlockJacobi {
     pub fn from_blocks(blocks: &[Block]) -> BlockJacobi {
         let mut floppy = 0;
         let mut eigen_blocks = 0;
+        let mut condition: f64 = 0.0;
+        let trace = |m: &Block| (0..6).map(|k| m[k * 7]).sum::<f64>();
         let inv = blocks
             .iter()
             .map(|m| {
-                if let Some(i) = cholesky_inverse(m) {
-                    return i;
-                }
-                eigen_blocks += 1;
-                let (i, f) = pseudo_inverse(m);
-                floppy += f;
+                let i = cholesky_inverse(m).unwrap_or_else(|| {
+                    eigen_blocks += 1;
+                    let (i, f) = pseudo_inverse(m);
+                    floppy += f;
+                    i
+                });
+                condition = condition.max(trace(m) * trace(&i));
                 i
             })
             .collect();
@@ -65,6 +71,7 @@ impl BlockJacobi {
             inv,
             floppy_modes: floppy,
             eigen_blocks,
+            condition,
         }
     }
 

@@ -37,10 +37,11 @@ use super::deflation::Deflation;
 use super::kernel::{BondOp, Isa, add_coupling_ij, add_coupling_ji};
 use super::operator::Operator;
 use super::passes::Sums;
+use super::precond::{BlockJacobi, apply_block};
 use super::split::MIN_SPLIT_ROWS;
 
 /// The couplings and block inverses of the two sweeps, stored in single precision
-/// (`solver::couplings`).
+/// (`solver::couplings`; the inverses in double when they are too ill-conditioned).
 #[derive(Clone, Debug)]
 pub struct Sgs {
     /// Bonds with i < j sorted by (j, i): row g's lower couplings are
@@ -50,10 +51,25 @@ pub struct Sgs {
     /// Bonds with i < j sorted by (i, j): row g's upper couplings, each naming row j.
     upper: Vec<Coupling>,
     upper_ptr: Vec<usize>,
-    /// D_g⁺ of each row, rounded to single precision.
-    inv: Vec<[f32; 36]>,
+    /// D_g⁺ of each row, rounded to single precision unless a block is too ill-conditioned
+    /// for it ([`SINGLE_MAX_CONDITION`]).
+    inv: Inverses,
     /// Ends of the parts A', B and S₁ (`solver::split`); all n when the rows are one part.
     cut: [usize; 3],
+}
+
+/// Largest [`BlockJacobi::condition`] whose block inverses the sweeps round to single
+/// precision. Rounding perturbs each entry of D_g⁺ by 6e-8 of it, which keeps D_g⁺ positive
+/// definite only while its condition number stays below about 3e6; a Tikhonov shift of
+/// 1e-12 makes the floppy modes' blocks 1e12-conditioned, and the sweeps then keep the
+/// inverses in double precision (the couplings stay single: each is one bond's stiffness).
+pub const SINGLE_MAX_CONDITION: f64 = 1e5;
+
+/// The sweeps' block inverses in the precision their conditioning allows.
+#[derive(Clone, Debug)]
+enum Inverses {
+    Single(Vec<[f32; 36]>),
+    Double(Vec<Block>),
 }
 
 /// Whether `parts` (ends of A', B, S₁) are non-empty parts of `n` rows with no bond
@@ -70,17 +86,18 @@ fn uncoupled(n: usize, bonds: &[BondOp], parts: [usize; 3]) -> bool {
 
 impl Sgs {
     /// The sweeps of operator `a` (its bonds are sorted by (i, j), i ≤ j) with the block
-    /// inverses `inv` (`BlockJacobi::inv`), all rows one part.
-    pub fn new(a: &Operator, inv: &[Block]) -> Sgs {
-        Sgs::with_parts(a, inv, [a.n; 3])
+    /// inverses of `pre`, all rows one part.
+    pub fn new(a: &Operator, pre: &BlockJacobi) -> Sgs {
+        Sgs::with_parts(a, pre, [a.n; 3])
     }
 
     /// [`Sgs::new`] with the rows in the parts A' = `0..parts[0]`, B = `parts[0]..parts[1]`,
     /// S₁ = `parts[1]..parts[2]` and S₂ = the rest (`solver::split`). Parts
     /// that are coupled after all (rows not in that order), or too small to split, are
     /// swept as one.
-    pub fn with_parts(a: &Operator, inv: &[Block], parts: [usize; 3]) -> Sgs {
+    pub fn with_parts(a: &Operator, pre: &BlockJacobi, parts: [usize; 3]) -> Sgs {
         let n = a.n;
+        let inv = &pre.inv;
         assert_eq!(inv.len(), n, "block inverses of another operator");
         let cut = if n >= MIN_SPLIT_ROWS && uncoupled(n, &a.bonds, parts) {
             parts
@@ -94,8 +111,26 @@ impl Sgs {
             lower_ptr,
             upper,
             upper_ptr,
-            inv: inv.iter().map(|m| m.map(|v| v as f32)).collect(),
+            inv: if pre.condition <= SINGLE_MAX_CONDITION {
+                Inverses::Single(inv.iter().map(|m| m.map(|v| v as f32)).collect())
+            } else {
+                Inverses::Double(inv.clone())
+            },
             cut,
+        }
+    }
+
+    /// Whether the block inverses are stored in single precision.
+    pub fn is_single(&self) -> bool {
+        matches!(self.inv, Inverses::Single(_))
+    }
+
+    /// D_g⁺ · acc for row g.
+    #[inline(always)]
+    fn apply_inv(&self, g: usize, acc: &Block) -> Block {
+        match &self.inv {
+            Inverses::Single(v) => apply_single(&v[g], acc),
+            Inverses::Double(v) => apply_block(&v[g], acc),
         }
     }
 
@@ -241,7 +276,7 @@ fn forward_impl<const F: bool>(s: &Sgs, f: FwPart<'_, '_>, w: &mut View<'_>) -> 
         for k in 0..36 {
             acc[k] = rg[k] - acc[k];
         }
-        w.own[g - w.base] = apply_single(&s.inv[g], &acc);
+        w.own[g - w.base] = s.apply_inv(g, &acc);
     }
     rr
 }
@@ -366,7 +401,7 @@ fn backward_impl<const F: bool>(
         for c in &s.upper[s.upper_ptr[g]..s.upper_ptr[g + 1]] {
             add_coupling_ij::<F>(&c.widen(), z.row(c.other as usize), &mut acc);
         }
-        let c = apply_single(&s.inv[g], &acc);
+        let c = s.apply_inv(g, &acc);
         let zg = &mut z.own[g - z.base];
         for k in 0..36 {
             zg[k] -= c[k];

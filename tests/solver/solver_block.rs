@@ -123,7 +123,7 @@ fn a_rank_deficient_block_falls_back_to_the_column_loop() {
     let sys = System::loads(&net);
     let op = Operator::new(sys.n(), &sys.elements, 0.0);
     let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
-    let s = Sgs::new(&op, &pre.inv);
+    let s = Sgs::new(&op, &pre);
     let mut b: Vec<Block> = sys.rhs.clone();
     for g in b.iter_mut() {
         for d in 0..6 {
@@ -199,19 +199,58 @@ fn solve_command_reports_the_krylov_choice() {
     assert!(err.contains("krylov") && err.contains("columns"), "{err}");
 }
 
-/// A Tikhonov shift keeps the columns even when block CG is asked for (the report says
-/// so): on the shifted floppy modes the block recurrence loses its accuracy.
+/// A Tikhonov shift of 1e-12 turns the floppy modes of spinning 2-bond grains into
+/// 1e12-conditioned diagonal blocks: the sweeps then keep their inverses in double
+/// precision (single-precision rounding would make them indefinite), and block and
+/// per-column CG converge to the unshifted moduli.
 #[test]
-fn a_shifted_solve_runs_per_column() {
+fn a_tiny_shift_keeps_the_sweeps_inverses_in_double_precision() {
     let net = random_network(3, 0.6, 0.55, 0.0, 5);
-    let o = SolveOptions {
-        shift: 1e-9,
-        ..with(Krylov::Block, 1e-10)
-    };
-    let s = solve(&net, &o, None, None).unwrap();
-    assert_eq!(s.report.method, "pcg-sgs");
-    assert!(s.report.converged);
-    let unshifted = solve(&net, &with(Krylov::Block, 1e-10), None, None).unwrap();
-    assert_eq!(unshifted.report.method, "block-pcg-sgs");
-    assert!(rel(s.iso.bulk, unshifted.iso.bulk) < 1e-6);
+    let sys = System::loads(&net);
+    let op = Operator::new(sys.n(), &sys.elements, 0.0);
+    let diag = op.diagonal_blocks();
+    let plain = BlockJacobi::from_blocks(&diag);
+    assert!(
+        plain.floppy_modes > 0,
+        "this network has spinning 2-bond grains"
+    );
+    assert!(Sgs::new(&op, &plain).is_single());
+    let mean = diag
+        .iter()
+        .map(|d| (0..6).map(|k| d[k * 7]).sum::<f64>())
+        .sum::<f64>()
+        / (6 * diag.len()) as f64;
+    let shifted: Vec<Block> = diag
+        .iter()
+        .map(|d| {
+            let mut d = *d;
+            for k in 0..6 {
+                d[k * 7] += 1e-12 * mean;
+            }
+            d
+        })
+        .collect();
+    let pre = BlockJacobi::from_blocks(&shifted);
+    assert_eq!(pre.floppy_modes, 0);
+    assert!(
+        !Sgs::new(&op, &pre).is_single(),
+        "condition {:e}",
+        pre.condition
+    );
+    let reference = solve(&net, &with(Krylov::Columns, 1e-10), None, None).unwrap();
+    for k in [Krylov::Columns, Krylov::Block] {
+        let o = SolveOptions {
+            shift: 1e-12,
+            ..with(k, 1e-10)
+        };
+        let s = solve(&net, &o, None, None).unwrap();
+        assert!(s.report.converged, "{k:?}: {:?}", s.report);
+        assert!(
+            s.report.iterations < 100,
+            "{k:?}: {} iterations",
+            s.report.iterations
+        );
+        assert!(rel(s.iso.bulk, reference.iso.bulk) < 1e-8, "{k:?}: K");
+        assert!(rel(s.iso.shear, reference.iso.shear) < 1e-8, "{k:?}: G");
+    }
 }

@@ -65,8 +65,8 @@ fn the_split_sweep_is_the_one_part_sweep_bit_for_bit() {
     let (topo, sys) = pack_system(1.0);
     let op = Operator::new(sys.n(), &sys.elements, 0.0);
     let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
-    let whole = Sgs::new(&op, &pre.inv);
-    let split = Sgs::with_parts(&op, &pre.inv, topo.parts);
+    let whole = Sgs::new(&op, &pre);
+    let split = Sgs::with_parts(&op, &pre, topo.parts);
     assert!(split.is_split() && !whole.is_split());
     let r = random_vectors(sys.n(), 7);
     let mut z0 = vec![[0.0; 36]; sys.n()];
@@ -93,7 +93,7 @@ fn parts_that_are_coupled_are_swept_as_one() {
     let op = Operator::new(sys.n(), &sys.elements, 0.0);
     let n = sys.n();
     let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
-    let s = Sgs::with_parts(&op, &pre.inv, [n / 3, 2 * n / 3, 5 * n / 6]);
+    let s = Sgs::with_parts(&op, &pre, [n / 3, 2 * n / 3, 5 * n / 6]);
     assert!(!s.is_split());
 }
 

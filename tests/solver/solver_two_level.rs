@@ -106,7 +106,7 @@ fn sgs_sweeps_match_the_assembled_matrix() {
         let m = sys.matrix();
         let op = Operator::new(sys.n(), &sys.elements, 0.0);
         let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
-        let s = Sgs::new(&op, &pre.inv);
+        let s = Sgs::new(&op, &pre);
         let r = random_vectors(sys.n(), seed);
         let n = sys.n();
         // Reference sweeps on the assembled blocks.
@@ -269,7 +269,7 @@ fn supplied_initial_product_replaces_the_first_one() {
     let sys = System::loads(&net);
     let op = Operator::new(sys.n(), &sys.elements, 0.0);
     let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
-    let s = Sgs::new(&op, &pre.inv);
+    let s = Sgs::new(&op, &pre);
     let d = Deflation::new(&op, Coarse::new(&op, sys.volume.cbrt(), Some(2)).unwrap());
     let x0 = random_vectors(sys.n(), 52);
     let mut kx0 = vec![[0.0; 36]; sys.n()];
@@ -299,7 +299,8 @@ fn supplied_initial_product_replaces_the_first_one() {
 /// Two-level, SGS, deflated SGS and block-Jacobi PCG give the same moduli (1e-10 residual:
 /// agreement to 1e-8) on disordered networks with and without angular stiffness (c0 = 0:
 /// spinning 2-bond grains, floppy modes), with the translations projected or pinned; the
-/// report names the preconditioner used.
+/// report names the preconditioner used; block CG (automatic with SGS alone, or forced)
+/// gives the same moduli too.
 #[test]
 fn two_level_and_block_jacobi_give_the_same_moduli() {
     for (seed, c0, keep) in [(1, 1.0, 0.8), (2, 0.0, 0.8), (3, 0.0, 0.6)] {
@@ -313,20 +314,16 @@ fn two_level_and_block_jacobi_give_the_same_moduli() {
                 "pcg-two-level",
             ),
             (Preconditioner::TwoLevel, Translations::Pin, "pcg-two-level"),
-            // SGS alone runs block CG by default.
+            // SGS alone runs block CG by default, with projected translations.
             (Preconditioner::Sgs, Translations::Project, "block-pcg-sgs"),
-            (Preconditioner::Sgs, Translations::Pin, "block-pcg-sgs"),
+            (Preconditioner::Sgs, Translations::Pin, "pcg-sgs"),
             (
                 Preconditioner::DeflatedSgs,
                 Translations::Project,
                 "pcg-deflated-sgs",
             ),
             // The deflation needs the projected translations: SGS alone when pinned.
-            (
-                Preconditioner::DeflatedSgs,
-                Translations::Pin,
-                "block-pcg-sgs",
-            ),
+            (Preconditioner::DeflatedSgs, Translations::Pin, "pcg-sgs"),
         ];
         let forced = [
             (Krylov::Columns, Translations::Project, "pcg-sgs"),
