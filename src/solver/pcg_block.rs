@@ -337,6 +337,17 @@ pub fn solve(
     let how = opts.translations;
     let defl = defl.filter(|_| how == Translations::Project);
     let (bm, bnorm, kx0) = prepare(a, b, load_scale, x, kx0, opts);
+    // After a breakdown: the rest per column from the current iterate, the iterations
+    // adding up.
+    let per_column = |x: &mut [Block], done: usize| {
+        let left = SolveOptions {
+            max_iter: opts.max_iter.saturating_sub(done),
+            ..*opts
+        };
+        let mut out = pcg_sgs::solve(a, pre, s, defl, b, load_scale, x, None, &left, cancel)?;
+        out.iterations += done;
+        Ok(out)
+    };
     let (mut r, mut z) = start(a, s, defl, &bm, x, kx0, how);
     let mask: Mask = relative(&bnorm, &dots(&r, &r)).map(|e| e > opts.tol);
     // z is already constrained: no shift.
@@ -355,7 +366,7 @@ pub fn solve(
         a.apply(&p, &mut ap);
         let pq = gram_on(a, &p, &ap);
         let Some(alpha) = solve_scaled(&pq, &rz, &mask) else {
-            return per_column(a, pre, s, defl, b, load_scale, x, opts, cancel, it - 1);
+            return per_column(x, it - 1);
         };
         let e = relative(&bnorm, &step_on(a, &alpha, &mut r, &ap));
         done = (0..6).all(|q| !mask[q] || e[q] <= opts.tol);
@@ -370,34 +381,10 @@ pub fn solve(
         let rz_new = close_on(a, &sums.zsum, how, &mask, &mut z, &r);
         let Some(beta) = solve_scaled(&rz, &rz_new, &mask) else {
             direction_on(a, &alpha, None, x, &mut p, &z);
-            return per_column(a, pre, s, defl, b, load_scale, x, opts, cancel, it);
+            return per_column(x, it);
         };
         direction_on(a, &alpha, Some(&beta), x, &mut p, &z);
         rz = rz_new;
     }
     Ok(finish(a, &bm, &bnorm, x, it, opts, pre.floppy_modes))
-}
-
-/// The rest of the solve per column after a breakdown, from the current iterate; the
-/// iterations add up.
-#[allow(clippy::too_many_arguments)]
-fn per_column(
-    a: &Operator,
-    pre: &BlockJacobi,
-    s: &Sgs,
-    defl: Option<&Deflation>,
-    b: &[Block],
-    load_scale: &[f64; 6],
-    x: &mut [Block],
-    opts: &SolveOptions,
-    cancel: Option<&AtomicBool>,
-    done: usize,
-) -> Result<PcgOutcome> {
-    let left = SolveOptions {
-        max_iter: opts.max_iter.saturating_sub(done),
-        ..*opts
-    };
-    let mut out = pcg_sgs::solve(a, pre, s, defl, b, load_scale, x, None, &left, cancel)?;
-    out.iterations += done;
-    Ok(out)
 }

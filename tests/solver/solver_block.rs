@@ -162,39 +162,16 @@ fn a_rank_deficient_block_falls_back_to_the_column_loop() {
 /// `--krylov` picks the loop and the report names it; an unknown name is a one-line error.
 #[test]
 fn solve_command_reports_the_krylov_choice() {
-    let run = |k: &str| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_cempack"))
-            .args([
-                "solve",
-                "--json",
-                "--no-uncemented",
-                "--tol",
-                "1e-4",
-                "--c0",
-                "0",
-                "--krylov",
-                k,
-            ])
-            .output()
-            .unwrap()
-    };
     for (k, method) in [
         ("auto", "block-pcg-sgs"),
         ("columns", "pcg-sgs"),
         ("block", "block-pcg-sgs"),
     ] {
-        let out = run(k);
-        assert!(
-            out.status.success(),
-            "{k}: {}",
-            String::from_utf8_lossy(&out.stderr)
-        );
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-        assert_eq!(v["solver"]["method"], method, "--krylov {k}");
+        let m = solve_method(&["--c0", "0", "--krylov", k]).unwrap();
+        assert_eq!(m, method, "--krylov {k}");
     }
-    let bad = run("gmres");
-    assert_eq!(bad.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&bad.stderr);
+    let (code, err) = solve_method(&["--krylov", "gmres"]).unwrap_err();
+    assert_eq!(code, Some(2));
     assert_eq!(err.trim().lines().count(), 1, "{err}");
     assert!(err.contains("krylov") && err.contains("columns"), "{err}");
 }

@@ -449,20 +449,6 @@ fn two_level_needs_fewer_iterations_on_the_embedded_pack() {
 /// the one used, and an unknown name is a one-line error with exit status 2.
 #[test]
 fn solve_command_reports_the_preconditioner() {
-    let run = |p: &str| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_cempack"))
-            .args([
-                "solve",
-                "--json",
-                "--no-uncemented",
-                "--tol",
-                "1e-4",
-                "--precond",
-                p,
-            ])
-            .output()
-            .unwrap()
-    };
     for (p, method) in [
         ("block-jacobi", "pcg-block-jacobi"),
         ("two-level", "pcg-two-level"),
@@ -470,18 +456,14 @@ fn solve_command_reports_the_preconditioner() {
         ("deflated-sgs", "pcg-deflated-sgs"),
         ("auto", "pcg-deflated-sgs"),
     ] {
-        let out = run(p);
-        assert!(
-            out.status.success(),
-            "{p}: {}",
-            String::from_utf8_lossy(&out.stderr)
+        assert_eq!(
+            solve_method(&["--precond", p]).unwrap(),
+            method,
+            "--precond {p}"
         );
-        let v: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-        assert_eq!(v["solver"]["method"], method, "--precond {p}");
     }
-    let bad = run("ilu");
-    assert_eq!(bad.status.code(), Some(2));
-    let err = String::from_utf8_lossy(&bad.stderr);
+    let (code, err) = solve_method(&["--precond", "ilu"]).unwrap_err();
+    assert_eq!(code, Some(2));
     assert!(
         err.contains("precond") && err.trim().lines().count() == 1,
         "{err}"

@@ -334,3 +334,21 @@ pub fn thinned_below(net: &BondNetwork, z_max: f64) -> BondNetwork {
         .find(|n| n.z_star() < z_max)
         .expect("some removal fraction brings z* below the limit")
 }
+
+/// `cempack solve --json --no-uncemented --tol 1e-4` with `args`: the report's solver
+/// method, or the exit code and the error output.
+pub fn solve_method(args: &[&str]) -> Result<String, (Option<i32>, String)> {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_cempack"))
+        .args(["solve", "--json", "--no-uncemented", "--tol", "1e-4"])
+        .args(args)
+        .output()
+        .expect("run cempack");
+    if !out.status.success() {
+        return Err((
+            out.status.code(),
+            String::from_utf8_lossy(&out.stderr).into(),
+        ));
+    }
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON report");
+    Ok(v["solver"]["method"].as_str().expect("method").to_string())
+}
