@@ -7,11 +7,54 @@
 //! within a relative 6e-8 of K; the residual and the operator stay in double precision, so
 //! the converged solution is that of K. It halves the bytes the sweeps stream (36 against
 //! 72 per bond, 144 against 288 per block inverse).
+//!
+//! Rounding perturbs each entry of D_g⁺ by up to 6e-8 of it, which keeps D_g⁺ positive
+//! definite only while its condition number stays below about 3e6. A Tikhonov shift of
+//! 1e-12 makes the blocks of floppy grains 1e12-conditioned; the inverses then stay in
+//! double precision ([`SINGLE_MAX_CONDITION`]). The couplings stay single either way: each
+//! is one bond's stiffness.
 
 use super::assembly::Block;
 use super::kernel::BondOp;
 use super::operator::by_row_stable;
-use super::precond::apply_block;
+use super::precond::{BlockJacobi, apply_block};
+
+/// Largest [`BlockJacobi::condition`] (an upper bound of the blocks' condition numbers,
+/// within 36×) whose block inverses the sweeps round to single precision; normal networks
+/// have 80–220.
+pub const SINGLE_MAX_CONDITION: f64 = 1e5;
+
+/// The sweeps' block inverses D_g⁺ in the precision their conditioning allows.
+#[derive(Clone, Debug)]
+pub enum Inverses {
+    Single(Vec<[f32; 36]>),
+    Double(Vec<Block>),
+}
+
+impl Inverses {
+    /// The inverses of `pre`, rounded to single precision when
+    /// [`BlockJacobi::condition`] ≤ [`SINGLE_MAX_CONDITION`].
+    pub fn of(pre: &BlockJacobi) -> Inverses {
+        if pre.condition <= SINGLE_MAX_CONDITION {
+            Inverses::Single(pre.inv.iter().map(|m| m.map(|v| v as f32)).collect())
+        } else {
+            Inverses::Double(pre.inv.clone())
+        }
+    }
+
+    pub fn is_single(&self) -> bool {
+        matches!(self, Inverses::Single(_))
+    }
+
+    /// D_g⁺ · acc for row g.
+    #[inline(always)]
+    pub fn apply(&self, g: usize, acc: &Block) -> Block {
+        match self {
+            Inverses::Single(v) => apply_single(&v[g], acc),
+            Inverses::Double(v) => apply_block(&v[g], acc),
+        }
+    }
+}
 
 /// One bond as a coupling of the sweeps: the row at its other end, its unit normal, lever
 /// arm ℓ (R) and stiffnesses k_n, k_t (Ẽ_g R), k_r, k_p (Ẽ_g R³), rounded to single

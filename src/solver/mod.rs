@@ -23,6 +23,7 @@ pub(crate) mod passes;
 pub(crate) mod pcg;
 pub(crate) mod pcg_block;
 pub(crate) mod pcg_sgs;
+pub(crate) mod pcg_shared;
 pub(crate) mod precond;
 pub(crate) mod sgs;
 mod solution;

@@ -21,9 +21,10 @@ use super::coarse::{CoarseVec, coarse_dots};
 use super::deflation::Deflation;
 use super::operator::Operator;
 use super::passes::Sums;
-use super::pcg::{
-    PcgOutcome, close, constrain, direction_pass, dots, finish, prepare, product_and_steps,
-    relative, start_residual,
+use super::pcg::direction_pass;
+use super::pcg_shared::{
+    PcgOutcome, close, constrain, dots, finish, prepare, product_and_steps, relative,
+    start_residual,
 };
 use super::precond::BlockJacobi;
 use super::sgs::{self, Forward, Sgs, Step};

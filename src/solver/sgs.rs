@@ -32,12 +32,12 @@
 
 use super::assembly::Block;
 use super::coarse::{Rows, add_coarse, restrict_row};
-use super::couplings::{Coupling, apply_single, by_row};
+use super::couplings::{Coupling, Inverses, by_row};
 use super::deflation::Deflation;
 use super::kernel::{BondOp, Isa, add_coupling_ij, add_coupling_ji};
 use super::operator::Operator;
 use super::passes::Sums;
-use super::precond::{BlockJacobi, apply_block};
+use super::precond::BlockJacobi;
 use super::split::MIN_SPLIT_ROWS;
 
 /// The couplings and block inverses of the two sweeps, stored in single precision
@@ -52,24 +52,10 @@ pub struct Sgs {
     upper: Vec<Coupling>,
     upper_ptr: Vec<usize>,
     /// D_g⁺ of each row, rounded to single precision unless a block is too ill-conditioned
-    /// for it ([`SINGLE_MAX_CONDITION`]).
+    /// for it (`solver::couplings`).
     inv: Inverses,
     /// Ends of the parts A', B and S₁ (`solver::split`); all n when the rows are one part.
     cut: [usize; 3],
-}
-
-/// Largest [`BlockJacobi::condition`] whose block inverses the sweeps round to single
-/// precision. Rounding perturbs each entry of D_g⁺ by 6e-8 of it, which keeps D_g⁺ positive
-/// definite only while its condition number stays below about 3e6; a Tikhonov shift of
-/// 1e-12 makes the floppy modes' blocks 1e12-conditioned, and the sweeps then keep the
-/// inverses in double precision (the couplings stay single: each is one bond's stiffness).
-pub const SINGLE_MAX_CONDITION: f64 = 1e5;
-
-/// The sweeps' block inverses in the precision their conditioning allows.
-#[derive(Clone, Debug)]
-enum Inverses {
-    Single(Vec<[f32; 36]>),
-    Double(Vec<Block>),
 }
 
 /// Whether `parts` (ends of A', B, S₁) are non-empty parts of `n` rows with no bond
@@ -111,27 +97,14 @@ impl Sgs {
             lower_ptr,
             upper,
             upper_ptr,
-            inv: if pre.condition <= SINGLE_MAX_CONDITION {
-                Inverses::Single(inv.iter().map(|m| m.map(|v| v as f32)).collect())
-            } else {
-                Inverses::Double(inv.clone())
-            },
+            inv: Inverses::of(pre),
             cut,
         }
     }
 
     /// Whether the block inverses are stored in single precision.
     pub fn is_single(&self) -> bool {
-        matches!(self.inv, Inverses::Single(_))
-    }
-
-    /// D_g⁺ · acc for row g.
-    #[inline(always)]
-    fn apply_inv(&self, g: usize, acc: &Block) -> Block {
-        match &self.inv {
-            Inverses::Single(v) => apply_single(&v[g], acc),
-            Inverses::Double(v) => apply_block(&v[g], acc),
-        }
+        self.inv.is_single()
     }
 
     /// Whether the sweeps run in parts, two at a time.
@@ -276,7 +249,7 @@ fn forward_impl<const F: bool>(s: &Sgs, f: FwPart<'_, '_>, w: &mut View<'_>) -> 
         for k in 0..36 {
             acc[k] = rg[k] - acc[k];
         }
-        w.own[g - w.base] = s.apply_inv(g, &acc);
+        w.own[g - w.base] = s.inv.apply(g, &acc);
     }
     rr
 }
@@ -401,7 +374,7 @@ fn backward_impl<const F: bool>(
         for c in &s.upper[s.upper_ptr[g]..s.upper_ptr[g + 1]] {
             add_coupling_ij::<F>(&c.widen(), z.row(c.other as usize), &mut acc);
         }
-        let c = s.apply_inv(g, &acc);
+        let c = s.inv.apply(g, &acc);
         let zg = &mut z.own[g - z.base];
         for k in 0..36 {
             zg[k] -= c[k];

@@ -8,7 +8,7 @@
 use super::assembly::Block;
 use super::kernel::Isa;
 use super::operator::Operator;
-use super::pcg::{PcgOutcome, reference_norms, relative};
+use super::pcg_shared::{PcgOutcome, reference_norms, relative};
 use super::{SolveOptions, Translations};
 
 /// Relative eigenvalue below which a direction of the warm-start Gram matrix is dropped
@@ -144,7 +144,7 @@ fn energy_minimiser(
 /// `kx` = K x from [`galerkin_start`]) already meets `opts.tol` on every strain column,
 /// its true residual B − K x is recomputed with one product and, if it meets the
 /// tolerance too, returned as a 0-iteration outcome (the same measure as
-/// [`super::pcg::solve_with`]'s final residual: ‖b‖ floored at `super::pcg::RHS_ROUNDOFF` × load
+/// [`super::pcg::solve_with`]'s final residual: ‖b‖ floored at `super::pcg_shared::RHS_ROUNDOFF` × load
 /// scale / tol). `None`: PCG has to run. Only with [`Translations::Project`] (pinning
 /// also shifts the start, which PCG does).
 pub fn converged_start(
