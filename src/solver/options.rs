@@ -247,11 +247,11 @@ impl Default for SolveOptions {
 }
 
 /// Smallest accepted relative residual tolerance, dimensionless. A column's residual is
-/// measured against ‖b‖ floored at `super::pcg_shared::RHS_ROUNDOFF` × load scale / tol (so that a load
-/// cancelling to round-off counts as zero); from tol = 1e-10 down that floor is at most 1 % of
-/// the load scale, below it the floor could exceed ‖b‖ and the reported "relative" residual
-/// would understate ‖b − Kx‖/‖b‖ (at tol 1e-16 it printed 1e-17 for a solve that stopped at
-/// round-off).
+/// measured against ‖b‖ floored at `super::pcg_shared::RHS_ROUNDOFF` × load scale / tol (so
+/// that a load cancelling to round-off counts as zero); from tol = 1e-10 down that floor is
+/// at most 1 % of the load scale, below it the floor could exceed ‖b‖ and the reported
+/// "relative" residual would understate ‖b − Kx‖/‖b‖ (at tol 1e-16 it printed 1e-17 for a
+/// solve that stopped at round-off).
 pub const MIN_TOL: f64 = 1e-10;
 
 /// Check a relative residual tolerance: [`MIN_TOL`] ≤ tol < 1.

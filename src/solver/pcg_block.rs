@@ -43,13 +43,15 @@ use super::deflation::Deflation;
 use super::kernel::Isa;
 use super::operator::Operator;
 use super::pcg_sgs::{self, precondition, start};
-use super::pcg_shared::{PcgOutcome, constrain, dots, finish, prepare, relative};
+use super::pcg_shared::{
+    PcgOutcome, constrain, dots, finish, mean_translation, poll, prepare, relative,
+};
 use super::precond::BlockJacobi;
 use super::sgs::Sgs;
 use super::{SolveOptions, Translations};
-use crate::error::{Error, Result};
+use crate::error::Result;
 use nalgebra::Matrix6;
-use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::atomic::AtomicBool;
 
 /// Smallest accepted Cholesky pivot of a 6×6 Gram matrix scaled to unit diagonal (the
 /// reciprocal of about its condition number): below it the block directions are taken
@@ -252,7 +254,7 @@ fn close_on(
     r: &[Block],
 ) -> Gram {
     let shift = match how {
-        Translations::Project => zsum.map(|v| v / z.len() as f64),
+        Translations::Project => mean_translation(zsum, z.len()),
         Translations::Pin => {
             constrain(z, how);
             [0.0; 18]
@@ -357,11 +359,7 @@ pub fn solve(
     let mut it = 0;
     let mut done = !mask.iter().any(|&m| m);
     while !done && it < opts.max_iter {
-        if let Some(c) = cancel
-            && c.load(Ordering::Relaxed)
-        {
-            return Err(Error::Cancelled);
-        }
+        poll(cancel)?;
         it += 1;
         a.apply(&p, &mut ap);
         let pq = gram_on(a, &p, &ap);

@@ -146,10 +146,25 @@ pub(super) fn reference_norms(b: &[Block], load_scale: &[f64; 6], tol: f64) -> [
     bnorm
 }
 
+/// `Cancelled` once `cancel` is set: the poll at the start of every PCG iteration.
+pub(super) fn poll(cancel: Option<&AtomicBool>) -> Result<()> {
+    match cancel {
+        Some(c) if c.load(Ordering::Relaxed) => Err(Error::Cancelled),
+        _ => Ok(()),
+    }
+}
+
+/// The mean z̄ = Σ z / n of each translation entry (dof 0..3 × 6 columns) from the sums
+/// `zsum`, which the projection of the translations subtracts from z.
+pub(super) fn mean_translation(zsum: &[f64; 18], n: usize) -> [f64; 18] {
+    let inv_n = 1.0 / n as f64;
+    zsum.map(|v| v * inv_n)
+}
+
 /// The start of an iteration shared by the PCG loops: the cancellation poll, a = K p
-/// (added to `ap` when the caller has `zeroed` it; constrained; pinning: p vanishes on the pinned entries, so pᵀ a is unchanged) and the
-/// step lengths α = r·z / pᵀ K p per active column (a column whose pᵀ K p is not positive
-/// stops).
+/// (added to `ap` when the caller has `zeroed` it; constrained; pinning: p vanishes on the
+/// pinned entries, so pᵀ a is unchanged) and the step lengths α = r·z / pᵀ K p per active
+/// column (a column whose pᵀ K p is not positive stops).
 #[allow(clippy::too_many_arguments)]
 pub(super) fn product_and_steps(
     a: &Operator,
@@ -161,11 +176,7 @@ pub(super) fn product_and_steps(
     active: &mut [bool; 6],
     cancel: Option<&AtomicBool>,
 ) -> Result<[f64; 6]> {
-    if let Some(c) = cancel
-        && c.load(Ordering::Relaxed)
-    {
-        return Err(Error::Cancelled);
-    }
+    poll(cancel)?;
     let pap = if zeroed {
         a.add_energy(p, ap)
     } else {
@@ -204,9 +215,8 @@ pub(super) fn close(
     let mut shift = [0.0; 18];
     match how {
         Translations::Project => {
-            let inv_n = 1.0 / z.len() as f64;
+            shift = mean_translation(&s.zsum, z.len());
             for k in 0..18 {
-                shift[k] = s.zsum[k] * inv_n;
                 s.rz[k % 6] -= shift[k] * s.rsum[k];
             }
         }

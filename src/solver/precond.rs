@@ -53,7 +53,6 @@ impl BlockJacobi {
         let mut floppy = 0;
         let mut eigen_blocks = 0;
         let mut condition: f64 = 0.0;
-        let trace = |m: &Block| (0..6).map(|k| m[k * 7]).sum::<f64>();
         let inv = blocks
             .iter()
             .map(|m| {
@@ -98,9 +97,14 @@ pub fn apply_block(m: &Block, rg: &Block) -> Block {
     acc
 }
 
+/// The trace of a 6×6 block.
+fn trace(m: &Block) -> f64 {
+    (0..6).map(|k| m[k * 7]).sum()
+}
+
 /// Inverse through Cholesky, or `None` when a pivot is below the acceptance threshold.
 fn cholesky_inverse(m: &Block) -> Option<Block> {
-    let tr: f64 = (0..6).map(|k| m[k * 7]).sum();
+    let tr = trace(m);
     if !(tr > 0.0 && tr.is_finite()) {
         return None;
     }

@@ -83,8 +83,7 @@ impl Sgs {
     /// swept as one.
     pub fn with_parts(a: &Operator, pre: &BlockJacobi, parts: [usize; 3]) -> Sgs {
         let n = a.n;
-        let inv = &pre.inv;
-        assert_eq!(inv.len(), n, "block inverses of another operator");
+        assert_eq!(pre.inv.len(), n, "block inverses of another operator");
         let cut = if n >= MIN_SPLIT_ROWS && uncoupled(n, &a.bonds, parts) {
             parts
         } else {
