@@ -11,6 +11,8 @@
 pub mod action;
 pub mod app;
 pub mod charts;
+mod charts_curve;
+mod charts_dist;
 pub mod compare;
 pub mod compute;
 pub mod controls;
@@ -34,6 +36,8 @@ pub mod sensitivity;
 pub mod slice;
 pub mod tornado;
 pub mod update;
+mod update_prompt;
+mod update_worker;
 pub mod validity;
 pub mod view;
 pub mod worker;

@@ -1,20 +1,21 @@
 //! The pure state transition: `update(&mut App, Action) -> Vec<Effect>`. No I/O here:
 //! whatever needs the outside world (a solve, a file) is returned as an [`Effect`] for
 //! the runtime (`super::run`) to carry out, which answers with another [`Action`].
+//! Here: the dispatch, the normal mode and the status line; the prompts and file results
+//! are in `update_prompt`, the solve jobs and the worker's replies in `update_worker`.
 
 use super::action::{Action, Step};
-use super::app::{App, Curve, Mode, Picture, Running, STATUS_TTL, Status};
-use super::compute::Level;
+use super::app::{App, Mode, Picture, STATUS_TTL, Status};
 use super::controls::{self, Control};
-use super::format;
 use super::presets::{self, Origin};
-use super::worker::{Job, Reply};
+pub use super::update_prompt::{MAX_PATH, MAX_TYPED, edit_text, typed_value};
+use super::update_prompt::{confirm_overwrite, file_result, list, prompt};
+use super::update_worker::on_reply;
+pub use super::update_worker::{CURVE_POINTS, resubmit};
+use super::worker::Job;
 use crate::scenario::{PackSource, Scenario};
 use std::path::PathBuf;
 use std::time::Instant;
-
-/// Number of points of the K, G vs S curve along a slider.
-pub const CURVE_POINTS: usize = 9;
 
 /// Work for the runtime.
 #[derive(Debug)]
@@ -39,33 +40,6 @@ pub enum Effect {
     ListLessons(PathBuf),
     /// Read and check a lesson file.
     LoadLesson(PathBuf),
-}
-
-/// Typing into a prompt's `buffer` (at most `max` characters): a character is added, or
-/// Backspace removes one; while `fresh` (the pre-filled text is selected) either first
-/// clears it. Every printable character is kept, so that a refusal can show what was
-/// typed. True when `action` was one of those keys.
-pub fn edit_text(buffer: &mut String, fresh: &mut bool, action: &Action, max: usize) -> bool {
-    match action {
-        Action::Char(c) => {
-            if std::mem::take(fresh) {
-                buffer.clear();
-            }
-            if !c.is_control() && buffer.chars().count() < max {
-                buffer.push(*c);
-            }
-            true
-        }
-        Action::Backspace => {
-            if std::mem::take(fresh) {
-                buffer.clear();
-            } else {
-                buffer.pop();
-            }
-            true
-        }
-        _ => false,
-    }
 }
 
 /// Apply `action` to `app`; returns the effects to run.
@@ -104,53 +78,6 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
     }
 }
 
-/// The result of a file effect (presets, export, lessons) coming back.
-fn file_result(app: &mut App, action: Action) -> Vec<Effect> {
-    match action {
-        Action::PresetsListed(items) => {
-            if let Mode::Open { items: it, cursor } = &mut app.mode {
-                *cursor = 0;
-                *it = Some(items);
-            }
-            vec![]
-        }
-        Action::PresetLoaded(name, scenario) => opened(app, name, *scenario),
-        Action::PresetSaved(path) => {
-            app.preset_name = file_stem(&path);
-            app.saved = Some(app.scenario.clone());
-            app.mode = Mode::Normal;
-            say(app, format!("saved {}", path.display()), false);
-            vec![]
-        }
-        Action::Exported(path, missing) => {
-            let lacks = if missing.is_empty() {
-                String::new()
-            } else {
-                format!(" ({missing})")
-            };
-            say(app, format!("exported to {}{lacks}", path.display()), false);
-            vec![]
-        }
-        Action::LessonsListed(found, errors) => super::lesson_mode::listed(app, found, errors),
-        Action::LessonLoaded(path, lesson) => super::lesson_mode::loaded(app, path, *lesson),
-        Action::AskOverwrite(name) => {
-            app.mode = Mode::ConfirmOverwrite { name };
-            vec![]
-        }
-        Action::FileError(m) => {
-            if matches!(
-                app.mode,
-                Mode::Open { items: None, .. } | Mode::ConfirmOverwrite { .. }
-            ) {
-                app.mode = Mode::Normal;
-            }
-            say(app, m, true);
-            vec![]
-        }
-        _ => vec![],
-    }
-}
-
 /// A key's action in the current mode.
 fn by_mode(app: &mut App, action: Action) -> Vec<Effect> {
     match app.mode.clone() {
@@ -169,25 +96,6 @@ fn by_mode(app: &mut App, action: Action) -> Vec<Effect> {
     }
 }
 
-fn opened(app: &mut App, name: String, scenario: Scenario) -> Vec<Effect> {
-    let keep = app.selected_control();
-    app.scenario = scenario;
-    if let PackSource::File(_) = &app.scenario.source
-        && !app.sources.contains(&app.scenario.source)
-    {
-        app.sources.insert(0, app.scenario.source.clone());
-    }
-    // "name.ron (shipped)" or a path: the preset's name is the file stem.
-    let file = name.strip_suffix(" (shipped)").unwrap_or(&name);
-    app.preset_name = file_stem(std::path::Path::new(file));
-    app.saved = Some(app.scenario.clone());
-    app.other_morphology = None;
-    app.mode = Mode::Normal;
-    select_or(app, keep, 0);
-    say(app, format!("opened {name}"), false);
-    vec![resubmit(app)]
-}
-
 /// Clear a status message older than [`STATUS_TTL`] at `now`.
 pub fn expire_status(app: &mut App, now: Instant) {
     if app
@@ -197,28 +105,6 @@ pub fn expire_status(app: &mut App, now: Instant) {
     {
         app.status = None;
     }
-}
-
-/// Build the job for the current scenario (new generation) and mark the app refining.
-pub fn resubmit(app: &mut App) -> Effect {
-    app.generation += 1;
-    app.failures.clear();
-    app.refining = true;
-    let curve = refresh_curve(app);
-    let (plan, sensitivity) = super::sensitivity::Sensitivity::plan(
-        &app.scenario,
-        &app.controls(),
-        app.generation,
-        app.sensitivity.as_ref(),
-    );
-    app.sensitivity = Some(plan);
-    Effect::Solve(Box::new(Job {
-        generation: app.generation,
-        scenario: app.scenario.clone(),
-        levels: Level::ALL.to_vec(),
-        curve,
-        sensitivity,
-    }))
 }
 
 fn normal(app: &mut App, action: Action) -> Vec<Effect> {
@@ -347,7 +233,7 @@ fn toggle_morphology(app: &mut App) -> Vec<Effect> {
 }
 
 /// Select control `c` if shown, else row `fallback` (clamped).
-fn select_or(app: &mut App, c: Control, fallback: usize) {
+pub(super) fn select_or(app: &mut App, c: Control, fallback: usize) {
     let v = app.controls();
     app.selected = v
         .iter()
@@ -392,257 +278,6 @@ fn adjust(app: &mut App, step: Step) -> Vec<Effect> {
     }
 }
 
-fn prompt(app: &mut App, action: Action) -> Vec<Effect> {
-    let max = match app.mode {
-        Mode::ExportTo { .. } => MAX_PATH,
-        _ => MAX_TYPED,
-    };
-    let (buffer, fresh) = match &mut app.mode {
-        Mode::Edit { buffer, fresh, .. }
-        | Mode::SaveAs { buffer, fresh }
-        | Mode::ExportTo { buffer, fresh } => (buffer, fresh),
-        _ => return vec![],
-    };
-    if edit_text(buffer, fresh, &action, max) {
-        return vec![];
-    }
-    match action {
-        Action::Cancel => app.mode = Mode::Normal,
-        Action::Confirm => return confirm_prompt(app),
-        _ => {}
-    }
-    vec![]
-}
-
-/// Longest text a prompt takes.
-pub const MAX_TYPED: usize = 40;
-/// Longest path a folder or file prompt takes.
-pub const MAX_PATH: usize = 240;
-
-fn confirm_prompt(app: &mut App) -> Vec<Effect> {
-    match std::mem::replace(&mut app.mode, Mode::Normal) {
-        Mode::Edit {
-            control, buffer, ..
-        } => {
-            match typed_value(control, &buffer, &app.scenario) {
-                Ok(v) => {
-                    if control.set_raw(&mut app.scenario, v) {
-                        return vec![resubmit(app)];
-                    }
-                }
-                Err(m) => say(app, m, true),
-            }
-            vec![]
-        }
-        Mode::SaveAs { buffer, .. } => save_as(app, buffer),
-        Mode::ExportTo { buffer, .. } => export_to(app, buffer),
-        other => {
-            app.mode = other;
-            vec![]
-        }
-    }
-}
-
-fn save_as(app: &mut App, buffer: String) -> Vec<Effect> {
-    let name = buffer.trim().trim_end_matches(".ron").to_string();
-    let problem = presets::name_problem(&name).or_else(|| {
-        presets::is_shipped(&name)
-            .then(|| format!("{name} is a shipped preset (read-only): choose another name"))
-    });
-    if let Some(m) = problem {
-        say(app, m, true);
-        app.mode = Mode::SaveAs {
-            buffer,
-            fresh: false,
-        };
-        return vec![];
-    }
-    vec![save_effect(app, &name, false)]
-}
-
-/// Enter in the export prompt: export into the typed folder, which becomes the default.
-fn export_to(app: &mut App, buffer: String) -> Vec<Effect> {
-    let typed = buffer.trim();
-    if typed.is_empty() {
-        say(app, "export: type the folder to export into".into(), true);
-        app.mode = Mode::ExportTo {
-            buffer,
-            fresh: false,
-        };
-        return vec![];
-    }
-    app.export_dir = PathBuf::from(typed);
-    let job = super::export::job(app, &app.export_dir);
-    vec![Effect::Export(Box::new(job))]
-}
-
-fn save_effect(app: &App, name: &str, overwrite: bool) -> Effect {
-    Effect::SavePreset {
-        path: app.presets_dir.join(format!("{name}.ron")),
-        scenario: Box::new(app.scenario.clone()),
-        description: app.description.clone(),
-        overwrite,
-    }
-}
-
-fn confirm_overwrite(app: &mut App, action: Action, name: String) -> Vec<Effect> {
-    match action {
-        Action::Yes => {
-            app.mode = Mode::Normal;
-            vec![save_effect(app, &name, true)]
-        }
-        Action::No | Action::Cancel => {
-            app.mode = Mode::SaveAs {
-                buffer: name,
-                fresh: true,
-            };
-            vec![]
-        }
-        _ => vec![],
-    }
-}
-
-/// The value typed for `control`, or the one-line refusal (fits 80 columns). A comma is
-/// read as the decimal mark; the range is the engine's ([`Scenario::validate`] on the
-/// scenario with the value set).
-pub fn typed_value(control: Control, typed: &str, scenario: &Scenario) -> Result<f64, String> {
-    let t = typed.trim();
-    let shown = format::fit(t, 14);
-    let label = control.label();
-    let refuse = |why: &str| Err(format::fit(&format!("{label} = {shown:?}: {why}"), 80));
-    let commas = t.matches(',').count();
-    if commas > 1 || (commas == 1 && t.contains('.')) {
-        return refuse("one decimal mark please (1.5 or 1,5)");
-    }
-    let Some(v) = t
-        .replace(',', ".")
-        .parse::<f64>()
-        .ok()
-        .filter(|v| v.is_finite())
-    else {
-        return refuse("not a number");
-    };
-    let mut s = scenario.clone();
-    if !control.set_raw(&mut s, v) {
-        return refuse("not a slider");
-    }
-    match s.validate() {
-        Ok(()) => Ok(v),
-        Err(crate::Error::Param { why, .. }) => Err(format::fit(
-            &format!("{label} = {shown}: out of range, {why}"),
-            80,
-        )),
-        Err(e) => Err(format::fit(&format!("{label} = {shown}: {e}"), 80)),
-    }
-}
-
-fn list(app: &mut App, action: Action) -> Vec<Effect> {
-    let Mode::Open { items, cursor } = &mut app.mode else {
-        return vec![];
-    };
-    let n = items.as_ref().map_or(0, Vec::len);
-    match action {
-        Action::SelectPrev if n > 0 => *cursor = cursor.saturating_sub(1),
-        Action::SelectNext if n > 0 => *cursor = (*cursor + 1).min(n - 1),
-        Action::Cancel => app.mode = Mode::Normal,
-        Action::Confirm => {
-            if let Some(item) = items.as_ref().and_then(|v| v.get(*cursor)) {
-                let origin = if item.shipped {
-                    Origin::Shipped(item.name.clone())
-                } else {
-                    Origin::File(app.presets_dir.join(&item.name))
-                };
-                return vec![Effect::LoadPreset(origin)];
-            }
-        }
-        _ => {}
-    }
-    vec![]
-}
-
-fn on_reply(app: &mut App, generation: u64, reply: Reply) {
-    if let Some(b) = &mut app.baseline {
-        b.on_reply(generation, &reply, app.curve.as_ref());
-    }
-    match reply {
-        Reply::CurvePoint(i, out) => {
-            if let Some(c) = &mut app.curve
-                && c.generation == generation
-                && i < c.points.len()
-            {
-                c.points[i] = Some(out.numbers);
-            }
-        }
-        _ if generation != app.generation => {} // stale: a newer job superseded it
-        Reply::SensitivityPoint(i, r) => {
-            if let Some(sens) = &mut app.sensitivity
-                && sens.generation == generation
-            {
-                sens.on_point(i, r);
-            }
-        }
-        Reply::Started(stage) => {
-            app.running = Some(Running {
-                stage,
-                since: Instant::now(),
-            })
-        }
-        Reply::Level(level, out) => app.results[level as usize] = Some((generation, out)),
-        Reply::Failed(level, m) => app.failures.push((level, m)),
-        Reply::Done => {
-            app.refining = false;
-            app.running = None;
-        }
-    }
-}
-
-/// Keep or rebuild the curve for the current scenario; returns the points to solve.
-fn refresh_curve(app: &mut App) -> Vec<(usize, Scenario)> {
-    let visible = app.controls();
-    let sel = app.selected_control();
-    let control = if sel.range().is_some() {
-        sel
-    } else {
-        match &app.curve {
-            Some(c) if visible.contains(&c.control) => c.control,
-            _ => visible
-                .iter()
-                .copied()
-                .find(|c| matches!(c, Control::Alpha | Control::Delta))
-                .unwrap_or(Control::CementShear),
-        }
-    };
-    let range = control.range().expect("curve controls are sliders");
-    let mut key = app.scenario.clone();
-    control.set(&mut key, range.min);
-    let keep = matches!(&app.curve, Some(c) if c.control == control && c.key == key);
-    if !keep {
-        let xs = (0..CURVE_POINTS)
-            .map(|i| range.at(i as f64 / (CURVE_POINTS - 1) as f64))
-            .collect();
-        app.curve = Some(Curve {
-            control,
-            key,
-            xs,
-            points: vec![None; CURVE_POINTS],
-            generation: 0,
-        });
-    }
-    let curve = app.curve.as_mut().expect("curve set above");
-    curve.generation = app.generation;
-    curve
-        .points
-        .iter()
-        .enumerate()
-        .filter(|(_, p)| p.is_none())
-        .map(|(i, _)| {
-            let mut s = curve.key.clone();
-            control.set(&mut s, curve.xs[i]);
-            (i, s)
-        })
-        .collect()
-}
-
 fn cycle_picture(p: Picture, dir: i8) -> Picture {
     let all = Picture::ALL;
     let i = all.iter().position(|x| *x == p).unwrap_or(0) as i64 + i64::from(dir);
@@ -664,8 +299,4 @@ fn say_state(app: &mut App) {
     {
         say(app, format!("state {n} is not shipped yet (assets/)"), true);
     }
-}
-
-fn file_stem(p: &std::path::Path) -> Option<String> {
-    p.file_stem().map(|s| s.to_string_lossy().into_owned())
 }
