@@ -165,13 +165,10 @@ fn pcg_path(
     // Without a warm start nothing can skip the preconditioner's set-up (below), so the
     // coarse level is built on the other thread while this one inverts the diagonal blocks.
     let (pre, early) = if starts.is_empty() && opts.threads >= 2 {
-        let (pre, c) = duo::join(
-            || precond::BlockJacobi::from_blocks(&diag),
-            || coarse_of(topo),
-        );
+        let (pre, c) = duo::join(|| precond::BlockJacobi::inverting(diag), || coarse_of(topo));
         (pre, Some(c))
     } else {
-        (precond::BlockJacobi::from_blocks(&diag), None)
+        (precond::BlockJacobi::inverting(diag), None)
     };
     // The Galerkin start returns K x; at an already solved point it meets the tolerance by
     // itself and PCG (and its preconditioner's set-up) is skipped.
@@ -200,6 +197,10 @@ fn pcg_path(
             None => Preconditioner::Sgs,
         };
         let s = sgs::Sgs::with_parts(&op, &pre, topo.parts);
+        // The sweeps have their own (single-precision) copy of the inverses: the double
+        // ones are freed before the loop allocates its vectors, which then reuse their
+        // pages instead of touching fresh ones.
+        drop(pre);
         let d = defl.as_ref();
         let block = opts.block_krylov(used);
         let o = restarted(
@@ -207,9 +208,9 @@ fn pcg_path(
             kx0,
             |o, x, kx0| {
                 if block {
-                    pcg_block::solve(&op, &pre, &s, d, rhs, ls, x, kx0, o, cancel)
+                    pcg_block::solve(&op, &s, d, rhs, ls, x, kx0, o, cancel)
                 } else {
-                    pcg_sgs::solve(&op, &pre, &s, d, rhs, ls, x, kx0, o, cancel)
+                    pcg_sgs::solve(&op, &s, d, rhs, ls, x, kx0, o, cancel)
                 }
             },
             x,

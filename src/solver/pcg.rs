@@ -128,7 +128,8 @@ pub fn solve_with(
         direction_pass(a, &beta, &shift, &mut p, &z, rows.zip(yc.as_deref()), None);
         rz = s.rz;
     }
-    Ok(finish(a, &bm, &bnorm, x, it, opts, pre.floppy_modes))
+    let floppy = pre.floppy_modes;
+    Ok(finish(a, &bm, &bnorm, x, it, opts, floppy, &mut ap))
 }
 
 /// Pass 2 of one iteration: x += α p, r −= α a, z = D⁺ r and the sums, over the rows in one

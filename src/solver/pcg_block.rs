@@ -46,7 +46,6 @@ use super::pcg_sgs::{self, precondition, start};
 use super::pcg_shared::{
     PcgOutcome, constrain, dots, finish, mean_translation, poll, prepare, relative,
 };
-use super::precond::BlockJacobi;
 use super::sgs::Sgs;
 use super::{SolveOptions, Translations};
 use crate::error::Result;
@@ -326,7 +325,6 @@ pub fn solve_scaled(m: &Gram, rhs: &Gram, mask: &Mask) -> Option<Gram> {
 #[allow(clippy::too_many_arguments)]
 pub fn solve(
     a: &Operator,
-    pre: &BlockJacobi,
     s: &Sgs,
     defl: Option<&Deflation>,
     b: &[Block],
@@ -346,7 +344,7 @@ pub fn solve(
             max_iter: opts.max_iter.saturating_sub(done),
             ..*opts
         };
-        let mut out = pcg_sgs::solve(a, pre, s, defl, b, load_scale, x, None, &left, cancel)?;
+        let mut out = pcg_sgs::solve(a, s, defl, b, load_scale, x, None, &left, cancel)?;
         out.iterations += done;
         Ok(out)
     };
@@ -384,5 +382,5 @@ pub fn solve(
         direction_on(a, &alpha, Some(&beta), x, &mut p, &z);
         rz = rz_new;
     }
-    Ok(finish(a, &bm, &bnorm, x, it, opts, pre.floppy_modes))
+    Ok(finish(a, &bm, &bnorm, x, it, opts, s.floppy_modes, &mut ap))
 }

@@ -26,7 +26,6 @@ use super::pcg_shared::{
     PcgOutcome, close, constrain, dots, finish, prepare, product_and_steps, relative,
     start_residual,
 };
-use super::precond::BlockJacobi;
 use super::sgs::{self, Forward, Sgs, Step};
 use super::{SolveOptions, Translations};
 use crate::error::Result;
@@ -106,14 +105,12 @@ pub(super) fn start(
     (r, z)
 }
 
-/// Solve K X = B for the 6 columns of `b` by PCG with the SGS preconditioner of `sgs`
-/// (block inverses `pre`), deflated by `defl` when given, starting from `x` (`kx0`: K x
-/// for it, when the caller has it); `cancel` is polled between iterations. The outcome as
-/// [`super::pcg::solve`].
+/// Solve K X = B for the 6 columns of `b` by PCG with the SGS preconditioner `s`,
+/// deflated by `defl` when given, starting from `x` (`kx0`: K x for it, when the caller
+/// has it); `cancel` is polled between iterations. The outcome as [`super::pcg::solve`].
 #[allow(clippy::too_many_arguments)]
 pub fn solve(
     a: &Operator,
-    pre: &BlockJacobi,
     s: &Sgs,
     defl: Option<&Deflation>,
     b: &[Block],
@@ -125,6 +122,7 @@ pub fn solve(
 ) -> Result<PcgOutcome> {
     let n = a.n;
     let how = opts.translations;
+    let floppy = s.floppy_modes;
     let defl = defl.filter(|_| how == Translations::Project);
     let (bm, bnorm, kx0) = prepare(a, b, load_scale, x, kx0, opts);
     let rel = |rr: &[f64; 6]| relative(&bnorm, rr);
@@ -149,5 +147,5 @@ pub fn solve(
         direction_pass(a, &beta, &shift, &mut p, &z, pro, Some((&alpha, &mut *x)));
         rz = s.rz;
     }
-    Ok(finish(a, &bm, &bnorm, x, it, opts, pre.floppy_modes))
+    Ok(finish(a, &bm, &bnorm, x, it, opts, floppy, &mut ap))
 }

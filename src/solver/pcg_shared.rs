@@ -11,6 +11,7 @@ use super::operator::Operator;
 use super::passes::Sums;
 use super::{SolveOptions, Translations};
 use crate::error::{Error, Result};
+use std::borrow::Cow;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Right-hand sides below this fraction of their uncancelled load scale are round-off.
@@ -65,9 +66,22 @@ pub(super) fn constrain(v: &mut [Block], how: Translations) {
     }
 }
 
-/// b − K x, constrained.
-pub(super) fn residual(a: &Operator, b: &[Block], x: &[Block], how: Translations) -> Vec<Block> {
-    start_residual(a, b, x, None, how)
+/// r = b − K x, constrained, into the caller's `r` (a vector the caller no longer needs:
+/// no fresh memory to touch).
+pub(super) fn residual_into(
+    a: &Operator,
+    b: &[Block],
+    x: &[Block],
+    how: Translations,
+    r: &mut [Block],
+) {
+    // K 0 = 0: a cold start skips the product.
+    if x.iter().flatten().all(|&v| v == 0.0) {
+        r.fill([0.0; 36]);
+    } else {
+        a.apply(x, r);
+    }
+    subtract_from(b, r, how);
 }
 
 /// b − K x, constrained, with K x taken from `kx` when given (the product the caller
@@ -79,28 +93,31 @@ pub(super) fn start_residual(
     kx: Option<&[Block]>,
     how: Translations,
 ) -> Vec<Block> {
-    let mut r = match kx {
+    match kx {
         Some(kx) => {
             assert_eq!(kx.len(), a.n, "pcg: K x0 has the wrong length");
-            kx.to_vec()
-        }
-        // K 0 = 0: a cold start skips the product.
-        None if x.iter().flatten().all(|&v| v == 0.0) => vec![[0.0; 36]; a.n],
-        None => {
-            let mut r = vec![[0.0; 36]; a.n];
-            a.apply(x, &mut r);
+            let mut r = kx.to_vec();
+            subtract_from(b, &mut r, how);
             r
         }
-    };
-    for (rg, bg) in r.iter_mut().zip(b) {
+        None => {
+            let mut r = vec![[0.0; 36]; a.n];
+            residual_into(a, b, x, how, &mut r);
+            r
+        }
+    }
+}
+
+/// kx := b − kx, constrained.
+fn subtract_from(b: &[Block], kx: &mut [Block], how: Translations) {
+    for (rg, bg) in kx.iter_mut().zip(b) {
         for k in 0..36 {
             rg[k] = bg[k] - rg[k];
         }
     }
     if how == Translations::Pin {
-        constrain(&mut r, how);
+        constrain(kx, how);
     }
-    r
 }
 
 /// The start shared by the PCG loops: `x` moved into the handled subspace (pinning:
@@ -109,15 +126,16 @@ pub(super) fn start_residual(
 /// round-off level of the right-hand side (RHS_ROUNDOFF × load scale) counts as converged:
 /// a load that cancels at every grain, as in an affine lattice, is zero, not noise to chase.
 /// The given K x0 is kept unless that move changed it (a shifted operator: K t = s t for a
-/// translation t; the bonds alone give exactly 0).
-pub(super) fn prepare<'k>(
+/// translation t; the bonds alone give exactly 0). Projected translations leave b as it
+/// is, so it is borrowed, not copied.
+pub(super) fn prepare<'b, 'k>(
     a: &Operator,
-    b: &[Block],
+    b: &'b [Block],
     load_scale: &[f64; 6],
     x: &mut [Block],
     kx0: Option<&'k [Block]>,
     opts: &SolveOptions,
-) -> (Vec<Block>, [f64; 6], Option<&'k [Block]>) {
+) -> (Cow<'b, [Block]>, [f64; 6], Option<&'k [Block]>) {
     let how = opts.translations;
     let kx0 = kx0.filter(|_| how == Translations::Project || a.shift == 0.0);
     if how == Translations::Pin && !x.is_empty() {
@@ -128,10 +146,14 @@ pub(super) fn prepare<'k>(
             }
         }
     }
-    let mut bm = b.to_vec();
-    if how == Translations::Pin {
-        constrain(&mut bm, how);
-    }
+    let bm = match how {
+        Translations::Project => Cow::Borrowed(b),
+        Translations::Pin => {
+            let mut bm = b.to_vec();
+            constrain(&mut bm, how);
+            Cow::Owned(bm)
+        }
+    };
     let bnorm = reference_norms(&bm, load_scale, opts.tol);
     (bm, bnorm, kx0)
 }
@@ -253,7 +275,9 @@ pub(super) fn relative(bnorm: &[f64; 6], rr: &[f64; 6]) -> [f64; 6] {
     })
 }
 
-/// The outcome, with the true residual of the final iterate.
+/// The outcome, with the true residual of the final iterate, formed in `scratch` (a
+/// vector of the loop that is dead by now).
+#[allow(clippy::too_many_arguments)]
 pub(super) fn finish(
     a: &Operator,
     bm: &[Block],
@@ -262,9 +286,11 @@ pub(super) fn finish(
     it: usize,
     opts: &SolveOptions,
     floppy_modes: usize,
+    scratch: &mut [Block],
 ) -> PcgOutcome {
-    let r = residual(a, bm, x, opts.translations);
-    let worst = relative(bnorm, &dots(&r, &r))
+    let r = scratch;
+    residual_into(a, bm, x, opts.translations, r);
+    let worst = relative(bnorm, &dots(r, r))
         .iter()
         .cloned()
         .fold(0.0, f64::max);

@@ -44,30 +44,32 @@ pub struct BlockJacobi {
 impl BlockJacobi {
     /// Pseudo-invert every diagonal block of the assembled matrix `a`.
     pub fn new(a: &BlockMatrix) -> BlockJacobi {
-        let blocks: Vec<Block> = a.diag.iter().map(|&p| a.val[p]).collect();
-        BlockJacobi::from_blocks(&blocks)
+        BlockJacobi::inverting(a.diag.iter().map(|&p| a.val[p]).collect())
     }
 
     /// Pseudo-invert the given diagonal blocks.
     pub fn from_blocks(blocks: &[Block]) -> BlockJacobi {
+        BlockJacobi::inverting(blocks.to_vec())
+    }
+
+    /// Pseudo-invert the diagonal blocks in place: the inverses take over the blocks'
+    /// storage, so the set-up allocates (and the first touch zeroes) no second vector.
+    pub fn inverting(mut blocks: Vec<Block>) -> BlockJacobi {
         let mut floppy = 0;
         let mut eigen_blocks = 0;
         let mut condition: f64 = 0.0;
-        let inv = blocks
-            .iter()
-            .map(|m| {
-                let i = cholesky_inverse(m).unwrap_or_else(|| {
-                    eigen_blocks += 1;
-                    let (i, f) = pseudo_inverse(m);
-                    floppy += f;
-                    i
-                });
-                condition = condition.max(trace(m) * trace(&i));
+        for m in blocks.iter_mut() {
+            let i = cholesky_inverse(m).unwrap_or_else(|| {
+                eigen_blocks += 1;
+                let (i, f) = pseudo_inverse(m);
+                floppy += f;
                 i
-            })
-            .collect();
+            });
+            condition = condition.max(trace(m) * trace(&i));
+            *m = i;
+        }
         BlockJacobi {
-            inv,
+            inv: blocks,
             floppy_modes: floppy,
             eigen_blocks,
             condition,

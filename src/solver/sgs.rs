@@ -56,6 +56,8 @@ pub struct Sgs {
     inv: Inverses,
     /// Ends of the parts A', B and S₁ (`solver::split`); all n when the rows are one part.
     cut: [usize; 3],
+    /// Single-grain modes the pseudo-inverses dropped ([`BlockJacobi::floppy_modes`]).
+    pub floppy_modes: usize,
 }
 
 /// Whether `parts` (ends of A', B, S₁) are non-empty parts of `n` rows with no bond
@@ -98,6 +100,7 @@ impl Sgs {
             upper_ptr,
             inv: Inverses::of(pre),
             cut,
+            floppy_modes: pre.floppy_modes,
         }
     }
 

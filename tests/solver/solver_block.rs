@@ -134,19 +134,18 @@ fn a_rank_deficient_block_falls_back_to_the_column_loop() {
     ls[1] = ls[0];
     let o = with(Krylov::Block, 1e-10);
     let mut xb = vec![[0.0; 36]; sys.n()];
-    let ob = parts::pcg_block(&op, &pre, &s, None, &b, &ls, &mut xb, None, &o, None).unwrap();
+    let ob = parts::pcg_block(&op, &s, None, &b, &ls, &mut xb, None, &o, None).unwrap();
     assert!(ob.converged && ob.rel_residual <= 1e-10, "{ob:?}");
     // The breakdown came before the first block step: the rest is the column loop from the
     // same start, bit for bit.
     let mut xc = vec![[0.0; 36]; sys.n()];
-    let oc = parts::pcg_sgs(&op, &pre, &s, None, &b, &ls, &mut xc, None, &o, None).unwrap();
+    let oc = parts::pcg_sgs(&op, &s, None, &b, &ls, &mut xc, None, &o, None).unwrap();
     assert_eq!(ob.iterations, oc.iterations);
     assert_eq!(xb, xc);
     let stop = AtomicBool::new(true);
     let mut x = vec![[0.0; 36]; sys.n()];
     let r = parts::pcg_block(
         &op,
-        &pre,
         &s,
         None,
         &sys.rhs,

@@ -280,7 +280,7 @@ fn supplied_initial_product_replaces_the_first_one() {
     let run = |k: Option<&[Block]>, deflated: bool| {
         let mut x = x0.clone();
         let out = if deflated {
-            parts::pcg_sgs(&op, &pre, &s, Some(&d), b, ls, &mut x, k, &o, None)
+            parts::pcg_sgs(&op, &s, Some(&d), b, ls, &mut x, k, &o, None)
         } else {
             parts::pcg_with(&op, &pre, None, b, ls, &mut x, k, &o, None)
         };
