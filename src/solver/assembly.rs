@@ -185,25 +185,28 @@ impl System {
         for (row, &g) in grain_of.iter().enumerate() {
             row_of[g] = row;
         }
-        let elements: Vec<Element> = net
-            .bonds
-            .iter()
-            .filter(|b| net.kept[b.i as usize] && net.kept[b.j as usize])
-            .map(|b| {
-                let len = b.branch.iter().map(|x| x * x).sum::<f64>().sqrt();
-                Element {
-                    i: row_of[b.i as usize],
-                    j: row_of[b.j as usize],
-                    r: b.branch,
-                    n: b.branch.map(|x| x / len),
-                    l: 0.5 * len,
-                    kn: b.kn,
-                    kt: b.kt,
-                    kr: b.kr,
-                    kp: b.kp,
-                }
-            })
-            .collect();
+        // Counted first, so that the list is allocated once at its size rather than grown
+        // by doubling (each step a fresh, larger block to touch).
+        let kept = || {
+            net.bonds
+                .iter()
+                .filter(|b| net.kept[b.i as usize] && net.kept[b.j as usize])
+        };
+        let mut elements = Vec::with_capacity(kept().count());
+        elements.extend(kept().map(|b| {
+            let len = b.branch.iter().map(|x| x * x).sum::<f64>().sqrt();
+            Element {
+                i: row_of[b.i as usize],
+                j: row_of[b.j as usize],
+                r: b.branch,
+                n: b.branch.map(|x| x / len),
+                l: 0.5 * len,
+                kn: b.kn,
+                kt: b.kt,
+                kr: b.kr,
+                kp: b.kp,
+            }
+        }));
         let mut sys = System {
             rhs: vec![[0.0; 36]; grain_of.len()],
             grain_of,

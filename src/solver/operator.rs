@@ -21,16 +21,24 @@
 use super::assembly::{Block, Element};
 pub use super::kernel::BondOp;
 use super::kernel::{Ends, Isa, add_bond_forces};
+use std::ops::Range;
 
 /// The bonds one thread applies: rows `lo..hi`.
 #[derive(Clone, Debug)]
 struct Part {
     lo: usize,
     hi: usize,
-    inner: Vec<BondOp>,
+    inner: List,
     /// Crossing bonds whose i (resp. j) end lies in this part.
-    as_i: Vec<BondOp>,
-    as_j: Vec<BondOp>,
+    as_i: List,
+    as_j: List,
+}
+
+/// Where a part's bonds are: a range of [`Operator::bonds`] or of the operator's `split`.
+#[derive(Clone, Debug)]
+enum List {
+    Bonds(Range<usize>),
+    Split(Range<usize>),
 }
 
 /// The matrix-free stiffness operator of a network, plus an optional diagonal shift.
@@ -43,6 +51,10 @@ pub struct Operator {
     pub shift: f64,
     /// Instruction set of the bond kernel.
     pub isa: Isa,
+    /// On two threads, the first half's bonds in the order of its lists: those inside
+    /// it, then those that cross to the second half. The other lists are ranges of
+    /// `bonds` (on one thread all of it), not copies.
+    split: Vec<BondOp>,
     parts: Vec<Part>,
 }
 
@@ -102,34 +114,61 @@ impl Operator {
     /// treated as 2, and small systems use 1).
     pub fn with(n: usize, elements: &[Element], shift: f64, isa: Isa, threads: usize) -> Operator {
         let bonds = sorted_bonds(n, elements);
-        let cuts: Vec<usize> = if threads >= 2 && n >= 512 {
-            vec![0, n / 2, n]
-        } else {
-            vec![0, n]
-        };
-        let parts = cuts
-            .windows(2)
-            .map(|w| {
-                let (lo, hi) = (w[0], w[1]);
-                let inside = |r: u32| (lo..hi).contains(&(r as usize));
-                let pick = |f: &dyn Fn(&BondOp) -> bool| -> Vec<BondOp> {
-                    bonds.iter().filter(|b| f(b)).copied().collect()
-                };
+        let nb = bonds.len();
+        let (split, parts) = if threads >= 2 && n >= 512 {
+            // Bonds have i ≤ j and are sorted by i: those from the first half (i < m) come
+            // first, and every later one lies inside the second half, which applies them
+            // from `bonds` itself. No bond goes from the second half to the first.
+            let m = n / 2;
+            let k = bonds.partition_point(|b| (b.i as usize) < m);
+            let first = &bonds[..k];
+            let inside = |b: &&BondOp| (b.j as usize) < m;
+            let mut split = Vec::with_capacity(k);
+            split.extend(first.iter().filter(inside));
+            let c = split.len();
+            split.extend(first.iter().filter(|b| !inside(b)));
+            let parts = vec![
                 Part {
-                    lo,
-                    hi,
-                    inner: pick(&|b| inside(b.i) && inside(b.j)),
-                    as_i: pick(&|b| inside(b.i) && !inside(b.j)),
-                    as_j: pick(&|b| !inside(b.i) && inside(b.j)),
-                }
-            })
-            .collect();
+                    lo: 0,
+                    hi: m,
+                    inner: List::Split(0..c),
+                    as_i: List::Split(c..k),
+                    as_j: List::Bonds(0..0),
+                },
+                Part {
+                    lo: m,
+                    hi: n,
+                    inner: List::Bonds(k..nb),
+                    as_i: List::Bonds(0..0),
+                    as_j: List::Split(c..k),
+                },
+            ];
+            (split, parts)
+        } else {
+            let whole = Part {
+                lo: 0,
+                hi: n,
+                inner: List::Bonds(0..nb),
+                as_i: List::Bonds(0..0),
+                as_j: List::Bonds(0..0),
+            };
+            (Vec::new(), vec![whole])
+        };
         Operator {
             n,
             bonds,
             shift,
             isa,
+            split,
             parts,
+        }
+    }
+
+    /// The bonds of `list`.
+    fn list(&self, list: &List) -> &[BondOp] {
+        match list {
+            List::Bonds(r) => &self.bonds[r.clone()],
+            List::Split(r) => &self.split[r.clone()],
         }
     }
 
@@ -187,9 +226,9 @@ impl Operator {
                 }
             }
             for (list, ends) in [
-                (&p.inner, Ends::Both),
-                (&p.as_i, Ends::OnlyI),
-                (&p.as_j, Ends::OnlyJ),
+                (self.list(&p.inner), Ends::Both),
+                (self.list(&p.as_i), Ends::OnlyI),
+                (self.list(&p.as_j), Ends::OnlyJ),
             ] {
                 let s = add_bond_forces(self.isa, energy, list, ends, x, yp, p.lo);
                 for q in 0..6 {
