@@ -45,11 +45,6 @@ use faer::{Mat, Par};
 /// Relative shift of the diagonally scaled coarse matrix (see the module docs).
 pub const COARSE_SHIFT: f64 = 1e-8;
 
-/// Coarse unknowns from which a two-thread operator splits each coarse solve's 6 columns
-/// over its two threads. Below it the factor (8 n_c² bytes) stays in cache and the hand-off
-/// costs more than half a solve.
-pub const SPLIT_SOLVE_MIN: usize = 768;
-
 /// The coarse level: aggregates, offsets and the factored coarse matrix.
 #[derive(Clone, Debug)]
 pub struct Coarse {
@@ -63,8 +58,6 @@ pub struct Coarse {
     scale: Vec<f64>,
     /// Lower Cholesky factor of S K_c S + ε I.
     l: Mat<f64>,
-    /// Solve strains 0–2 and 3–5 on the operator's two threads ([`SPLIT_SOLVE_MIN`]).
-    split: bool,
 }
 
 /// Coarse right-hand side or solution: one 6×6 block per aggregate, `[dof * 6 + strain]`
@@ -88,7 +81,6 @@ impl Coarse {
             agg,
             offset,
             count,
-            split: a.threads() >= 2 && scale.len() >= SPLIT_SOLVE_MIN,
             scale,
             l,
         })
@@ -126,18 +118,8 @@ impl Coarse {
     pub fn solve(&self, rc: &mut CoarseVec) {
         let nc = self.scale.len();
         let mut m = Mat::<f64>::from_fn(nc, 6, |k, q| rc[k / 6][(k % 6) * 6 + q] * self.scale[k]);
-        let l = self.l.as_ref();
-        let both = |mut y: faer::MatMut<'_, f64>| {
-            solve_lower_triangular_in_place(l, y.as_mut(), Par::Seq);
-            solve_upper_triangular_in_place(l.transpose(), y, Par::Seq);
-        };
-        if self.split {
-            // Each column's solve is independent: the split changes no digit.
-            let (y0, y1) = m.as_mut().split_at_col_mut(3);
-            super::duo::join(|| both(y0), || both(y1));
-        } else {
-            both(m.as_mut());
-        }
+        solve_lower_triangular_in_place(self.l.as_ref(), m.as_mut(), Par::Seq);
+        solve_upper_triangular_in_place(self.l.transpose(), m.as_mut(), Par::Seq);
         for k in 0..nc {
             for q in 0..6 {
                 rc[k / 6][(k % 6) * 6 + q] = m[(k, q)] * self.scale[k];
