@@ -70,6 +70,13 @@ pub struct Element {
 /// A 6×6 block, row-major.
 pub type Block = [f64; 36];
 
+/// The unit normal r/|r| and the lever arm ℓ = |r|/2 (in R) of a bond of branch vector `r`
+/// (in R).
+pub(crate) fn normal_and_lever(r: [f64; 3]) -> ([f64; 3], f64) {
+    let len = r.iter().map(|x| x * x).sum::<f64>().sqrt();
+    (r.map(|x| x / len), 0.5 * len)
+}
+
 impl Element {
     /// The 6×6 local constitutive matrix D = diag(D_u, D_θ) (eqs. 1–3).
     pub fn d_matrix(&self) -> Block {
@@ -185,28 +192,25 @@ impl System {
         for (row, &g) in grain_of.iter().enumerate() {
             row_of[g] = row;
         }
-        // Counted first, so that the list is allocated once at its size rather than grown
-        // by doubling (each step a fresh, larger block to touch).
         let kept = || {
             net.bonds
                 .iter()
                 .filter(|b| net.kept[b.i as usize] && net.kept[b.j as usize])
         };
-        let mut elements = Vec::with_capacity(kept().count());
-        elements.extend(kept().map(|b| {
-            let len = b.branch.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let elements = super::counted(kept, |b| {
+            let (n, l) = normal_and_lever(b.branch);
             Element {
                 i: row_of[b.i as usize],
                 j: row_of[b.j as usize],
                 r: b.branch,
-                n: b.branch.map(|x| x / len),
-                l: 0.5 * len,
+                n,
+                l,
                 kn: b.kn,
                 kt: b.kt,
                 kr: b.kr,
                 kp: b.kp,
             }
-        }));
+        });
         let mut sys = System {
             rhs: vec![[0.0; 36]; grain_of.len()],
             grain_of,

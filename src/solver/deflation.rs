@@ -43,11 +43,9 @@ impl Deflation {
     /// The deflation of operator `a` on the aggregates of `coarse` (made for `a`).
     pub fn new(a: &Operator, coarse: Coarse) -> Deflation {
         let rows = coarse.rows();
-        // a.bonds is sorted by (i, j): the filtered list keeps that order. Counted first,
-        // so that the list is allocated once at its size rather than grown by doubling.
+        // a.bonds is sorted by (i, j): the filtered list keeps that order.
         let crossing = || a.bonds.iter().filter(|b| !inside(b, rows.agg, rows.offset));
-        let mut cross = Vec::with_capacity(crossing().count());
-        cross.extend(crossing().copied());
+        let cross = super::counted(crossing, |b| *b);
         let mut ptr = vec![0usize; a.n + 1];
         for b in &cross {
             ptr[b.i as usize + 1] += 1;

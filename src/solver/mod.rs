@@ -68,6 +68,18 @@ pub use solution::{Solution, SolverReport};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
 
+/// `f` of each item of `items()`, in a vector allocated once at their count: `items` is
+/// walked twice, to count (without `f`) and to fill, rather than the vector grown by
+/// doubling (each step a fresh, larger block whose pages the first touch zeroes).
+pub(crate) fn counted<I: Iterator, T>(
+    items: impl Fn() -> I,
+    f: impl FnMut(I::Item) -> T,
+) -> Vec<T> {
+    let mut v = Vec::with_capacity(items().count());
+    v.extend(items().map(f));
+    v
+}
+
 /// Solve the 6 strain problems on `net` and read the elastic tensor.
 ///
 /// `warm`: a previous solution on the same pack (any parameters) to start PCG from.

@@ -18,6 +18,7 @@
 //! ([`super::sgs::Sgs::with_parts`]).
 
 use super::aggregates::tree_positions;
+use super::assembly::normal_and_lever;
 use super::kernel::BondOp;
 use crate::network::BondNetwork;
 
@@ -37,27 +38,24 @@ pub fn sweep_order(net: &BondNetwork, bfs: Vec<usize>) -> (Vec<usize>, [usize; 3
     for (row, &g) in bfs.iter().enumerate() {
         row_of[g] = row as u32;
     }
-    // Counted first, so that the list is allocated once at its size rather than grown by
-    // doubling (each step a fresh, larger block to touch).
     let kept = || {
         net.bonds
             .iter()
             .filter(|b| row_of[b.i as usize] != u32::MAX && row_of[b.j as usize] != u32::MAX)
     };
-    let mut bonds = Vec::with_capacity(kept().count());
-    bonds.extend(kept().map(|b| {
-        let len = b.branch.iter().map(|x| x * x).sum::<f64>().sqrt();
+    let bonds = super::counted(kept, |b| {
+        let (n, l) = normal_and_lever(b.branch);
         BondOp {
             i: row_of[b.i as usize],
             j: row_of[b.j as usize],
-            n: b.branch.map(|x| x / len),
-            l: 0.5 * len,
+            n,
+            l,
             kn: 0.0,
             kt: 0.0,
             kr: 0.0,
             kp: 0.0,
         }
-    }));
+    });
     let x: Vec<f64> = tree_positions(n, &bonds)
         .iter()
         .map(|p| p[0].rem_euclid(net.cell))

@@ -3,6 +3,7 @@
 
 use super::app::App;
 use super::charts::{bounds, header, labels, line_ds, unavailable};
+use super::compute::Pictures;
 use super::panels::sig;
 use super::view::Theme;
 use crate::network::Morphology;
@@ -39,11 +40,7 @@ pub(super) fn z_of_h(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: T
         ),
         Some((level, fresh)),
     );
-    let base: &[(f64, f64)] = app
-        .baseline
-        .as_ref()
-        .and_then(|b| b.picture(|p| p.z_of_h.as_ref()))
-        .map_or(&[][..], |v| v.as_slice());
+    let base = pinned_points(app, |p| p.z_of_h.as_ref());
     let xb = bounds(pts.iter().chain(base).map(|p| p.0).chain([mark]));
     // z starts near the uncemented coordination, not at 0: the axis spans the data.
     let yd = bounds(pts.iter().chain(base).map(|p| p.1));
@@ -79,6 +76,14 @@ fn pinned_label(app: &App) -> &'static str {
     } else {
         ""
     }
+}
+
+/// The pinned baseline's points of the curve `pick` chooses (none without a baseline).
+fn pinned_points(app: &App, pick: impl Fn(&Pictures) -> Option<&Vec<(f64, f64)>>) -> &[(f64, f64)] {
+    app.baseline
+        .as_ref()
+        .and_then(|b| b.picture(pick))
+        .map_or(&[][..], |v| v.as_slice())
 }
 
 /// The pinned baseline's histogram, summed up for the header.
@@ -194,11 +199,7 @@ pub(super) fn pressure(app: &App, frame: &mut Frame, head: Rect, body: Rect, th:
         ),
         Some((level, fresh)),
     );
-    let base: &[(f64, f64)] = app
-        .baseline
-        .as_ref()
-        .and_then(|b| b.picture(|p| p.pressure.as_ref()))
-        .map_or(&[][..], |v| v.as_slice());
+    let base = pinned_points(app, |p| p.pressure.as_ref());
     let xb = [0.0, 1.0];
     let yb = [0.0, bounds(pts.iter().chain(base).map(|p| p.1))[1] * 1.05];
     let ds = vec![
