@@ -9,9 +9,9 @@
 //!
 //! Run: `cargo bench --bench solver` (add `-- --quick` for fewer repetitions).
 
+use cempack::alloc::ProgramAllocator;
 use cempack::network::{BondNetwork, NetworkBuilder};
 use cempack::pack::{NeighborList, neighbors::DEFAULT_CAP};
-use cempack::scenario::ProgramAllocator;
 use cempack::scenario::Scenario;
 use cempack::solver::parts::Isa;
 use cempack::solver::parts::Operator;
@@ -261,7 +261,8 @@ fn main() {
 /// `Engine` evaluation on a fresh engine (pack load, neighbour list, network, estimates,
 /// the solve and the uncemented reference).
 fn memory_rows() {
-    use cempack::cli::bench::{bench_pack_path, replicate};
+    use cempack::cli::bench::bench_pack_path;
+    use cempack::pack::replicate;
     use cempack::scenario::{Engine, Fidelity, PackSource};
     let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     println!("load average: {}", load.trim());

@@ -17,13 +17,13 @@
 
 use cempack::bond::BondModelKind;
 use cempack::scenario::{PackSource, Samples, Scenario};
-use cempack::tui::app::App;
-use cempack::tui::compute::{Compute, Level};
-use cempack::tui::controls::Control;
-use cempack::tui::engine::EngineCompute;
-use cempack::tui::keymap::{Context, action_for};
+use cempack::tui::state::app::App;
+use cempack::tui::state::controls::Control;
+use cempack::tui::update::keymap::{Context, action_for};
 use cempack::tui::update::{Effect, resubmit, update};
 use cempack::tui::view;
+use cempack::tui::worker::compute::{Compute, Level};
+use cempack::tui::worker::engine::EngineCompute;
 use cempack::tui::worker::{Job, Msg, Reply, Worker};
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use ratatui::Terminal;
@@ -118,7 +118,7 @@ fn levels_of(
 /// submission until every slider's sensitivity is solved. The first job (which also solves
 /// the whole curve) is left out.
 fn sensitivity_after_stop(reps: usize) -> Result<Vec<f64>, String> {
-    use cempack::tui::action::{Action, Step};
+    use cempack::tui::state::action::{Action, Step};
     let mut app = App::new(Scenario::default(), vec![], "presets".into());
     app.selected = app
         .controls()
@@ -256,7 +256,7 @@ fn idle_cpu(secs: u64) -> Result<(f64, f64), String> {
 
 // The binary's allocator, so the latencies are the application's.
 #[global_allocator]
-static ALLOC: cempack::scenario::ProgramAllocator = cempack::scenario::ProgramAllocator;
+static ALLOC: cempack::alloc::ProgramAllocator = cempack::alloc::ProgramAllocator;
 
 fn main() {
     let quick = std::env::args().any(|a| a == "--quick");

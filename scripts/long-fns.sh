@@ -4,7 +4,7 @@
 # function's closing brace alone on a line at the indentation of its `fn`).
 limit=${1:-80}
 cd "$(dirname "$0")/.." || exit 1
-find src/ -name '*.rs' | sort | while read -r f; do
+find src/ crates/*/src/ -name '*.rs' | sort | while read -r f; do
     awk -v file="$f" -v limit="$limit" '
         function indent(s) { match(s, /^ */); return RLENGTH }
         {

@@ -2,7 +2,7 @@ use std::process::ExitCode;
 
 // Fewer page faults and freed memory reused: see `ProgramAllocator`.
 #[global_allocator]
-static ALLOC: cempack::scenario::ProgramAllocator = cempack::scenario::ProgramAllocator;
+static ALLOC: cempack::alloc::ProgramAllocator = cempack::alloc::ProgramAllocator;
 
 fn main() -> ExitCode {
     restore_default_sigpipe();

@@ -2,14 +2,14 @@
 //! every mutation), and a second time with the trailing CRC-32 recomputed, so that the
 //! fuzzer reaches the header, metadata and physics checks behind the checksum.
 #![no_main]
-use cempack::pack::format;
+use cempack_engine::pack::format;
 use libfuzzer_sys::fuzz_target;
 
 fn check(bytes: &[u8]) {
     match format::decode_from(bytes, "fuzz.cpk") {
         Ok(p) => {
             // A pack that decodes is valid and re-encodes to the same bytes.
-            cempack::pack::validate(&p).expect("decoded packs are valid");
+            cempack_engine::pack::validate(&p).expect("decoded packs are valid");
             let again = format::encode(&p).expect("a valid pack encodes");
             assert_eq!(format::decode(&again).expect("re-decodes"), p);
         }

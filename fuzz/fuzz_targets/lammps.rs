@@ -1,7 +1,7 @@
 //! LAMMPS text dump reader: any text imports into a valid pack or gives an error naming
 //! the file (and the line where there is one).
 #![no_main]
-use cempack::pack::lammps::{ImportOptions, import};
+use cempack_engine::pack::lammps::{ImportOptions, import};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
@@ -9,7 +9,7 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     match import(text, "fuzz.dump", &ImportOptions::default()) {
-        Ok(p) => cempack::pack::validate(&p).expect("imported packs are valid"),
+        Ok(p) => cempack_engine::pack::validate(&p).expect("imported packs are valid"),
         Err(e) => assert!(e.to_string().starts_with("fuzz.dump"), "{e}"),
     }
 });

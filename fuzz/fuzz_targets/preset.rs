@@ -7,12 +7,12 @@ fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
-    match cempack::preset::parse(text, "fuzz.ron") {
+    match cempack_engine::preset::parse(text, "fuzz.ron") {
         Ok(p) => {
             // What parses must validate and survive a round trip through the writer.
             p.scenario.validate().expect("parsed presets are valid");
-            let again = cempack::preset::to_text(&p).expect("a valid preset prints");
-            let q = cempack::preset::parse(&again, "again.ron").expect("printed presets parse");
+            let again = cempack_engine::preset::to_text(&p).expect("a valid preset prints");
+            let q = cempack_engine::preset::parse(&again, "again.ron").expect("printed presets parse");
             assert_eq!(q.version, p.version);
             assert_eq!(q.scenario, p.scenario, "the round trip changed the scenario");
             assert_eq!(q.description, p.description);

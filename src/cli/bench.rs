@@ -20,7 +20,8 @@ use serde::Serialize;
 use std::time::Instant;
 
 mod packs;
-pub use packs::{bench_pack_file, bench_pack_path, replicate};
+use crate::pack::replicate;
+pub use packs::{bench_pack_file, bench_pack_path};
 
 /// Print the speed-against-error table of the moduli engine.
 #[derive(Debug, Args)]

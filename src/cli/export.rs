@@ -7,14 +7,14 @@ use std::path::Path;
 
 /// Build the network of `s` (its sample, or the first shipped one for `--samples all`) and
 /// write its moduli problem into `dir`. Returns the summary written to `meta.json`.
-pub fn export_matrix(s: &Scenario, dir: &Path) -> Result<crate::solver::export::ExportInfo> {
+pub fn export_matrix(s: &Scenario, dir: &Path) -> Result<crate::solver::ExportInfo> {
     let sample = s.first_sample();
     let view = crate::scenario::Engine::new().network(s, sample)?;
     let (pack, net) = (&view.pack, &view.network);
     let mut about =
         serde_json::to_value(s).map_err(|e| Error::Numerical(format!("cannot write JSON: {e}")))?;
     about["sample"] = serde_json::json!(sample);
-    crate::solver::export::export(
+    crate::solver::export(
         net,
         dir,
         about,

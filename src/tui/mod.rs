@@ -1,6 +1,6 @@
 //! The interactive terminal application: a thin client of [`crate::scenario`].
 //!
-//! Data flows one way: key → [`Action`] (via the [`keymap`] table) → [`update()`] (pure)
+//! Data flows one way: key → [`Action`] (via the [`keymap`](update::keymap) table) → [`update()`] (pure)
 //! → maybe an [`Effect`] (a job for the [`worker`], a preset file) → a result [`Action`]
 //! → [`view()`]. The runtime below owns the terminal and the channels and does the I/O.
 //!
@@ -8,42 +8,16 @@
 //! mode) and panics in the UI thread (panic hook). Panics in the worker are caught there
 //! and shown in the status line; the hook leaves the terminal alone for them.
 
-pub mod action;
-pub mod app;
-pub mod charts;
-mod charts_curve;
-mod charts_dist;
-pub mod compare;
-pub mod compute;
-pub mod controls;
-pub mod engine;
-pub mod engine_json;
-pub mod engine_pictures;
-pub mod engine_samples;
-pub mod explain;
-pub mod export;
-pub mod format;
-pub mod headless;
-pub mod help;
-pub mod keymap;
-pub mod lesson_mode;
+pub mod io;
 pub mod lessons;
-pub mod mouse;
-pub mod panels;
-pub mod presets;
-pub mod quantities;
-pub mod sensitivity;
-pub mod slice;
-pub mod tornado;
+pub mod pictures;
+pub mod state;
 pub mod update;
-mod update_prompt;
-mod update_worker;
-pub mod validity;
 pub mod view;
 pub mod worker;
 
-pub use action::Action;
-pub use app::App;
+pub use state::action::Action;
+pub use state::app::App;
 pub use update::{Effect, update};
 pub use view::view;
 
@@ -80,14 +54,14 @@ pub fn run(
     name: Option<String>,
     export_dir: Option<PathBuf>,
 ) -> Result<()> {
-    let mut app = App::new(scenario, engine::shipped_states(), presets_dir);
+    let mut app = App::new(scenario, worker::engine::shipped_states(), presets_dir);
     if let Some(d) = export_dir {
         app.export_dir = d;
     }
     app.colour = colour_allowed();
     app.saved = name.as_ref().map(|_| app.scenario.clone());
     app.preset_name = name;
-    app.sample_sets = engine_samples::sample_sets();
+    app.sample_sets = worker::samples::sample_sets();
     install_panic_hook();
     let mut terminal = init_terminal()?;
     let out = event_loop(&mut terminal, &mut app);
@@ -216,22 +190,22 @@ fn test_panic(what: &str) -> bool {
 
 struct PanickingEngine;
 
-impl compute::Compute for PanickingEngine {
+impl worker::compute::Compute for PanickingEngine {
     fn evaluate(
         &mut self,
         _: &Scenario,
-        _: compute::Level,
+        _: worker::compute::Level,
         _: &std::sync::atomic::AtomicBool,
-    ) -> Result<compute::Outcome> {
+    ) -> Result<worker::compute::Outcome> {
         panic!("injected by {TEST_PANIC}=worker");
     }
 }
 
-fn engine_for_run() -> Box<dyn compute::Compute> {
+fn engine_for_run() -> Box<dyn worker::compute::Compute> {
     if test_panic("worker") {
         Box::new(PanickingEngine)
     } else {
-        Box::new(engine::EngineCompute::new())
+        Box::new(worker::engine::EngineCompute::new())
     }
 }
 
@@ -242,9 +216,9 @@ fn handle_input(app: &mut App, input: Input, worker: &Worker) -> Result<bool> {
     }
     let action = match input {
         Input::Worker(m) => Some(Action::Worker(m)),
-        Input::Term(Event::Key(k)) => keymap::action_for(app.mode.context(), &k),
+        Input::Term(Event::Key(k)) => update::keymap::action_for(app.mode.context(), &k),
         Input::Term(Event::Resize(w, h)) => Some(Action::Resize(w, h)),
-        Input::Term(Event::Mouse(m)) => mouse::action_for(app, &m),
+        Input::Term(Event::Mouse(m)) => update::mouse::action_for(app, &m),
         Input::Term(_) => None,
         Input::Closed(m) => return Err(crate::Error::io("terminal input", m)),
     };
@@ -291,26 +265,26 @@ pub fn run_file_effect(presets_dir: &std::path::Path, e: Effect) -> Action {
                     .unwrap_or_default();
                 return Action::AskOverwrite(name);
             }
-            match presets::save(&path, &scenario, &description) {
+            match io::presets::save(&path, &scenario, &description) {
                 Ok(()) => Action::PresetSaved(path),
                 Err(e) => Action::FileError(e.to_string()),
             }
         }
-        Effect::LoadPreset(origin) => match presets::open(&origin) {
+        Effect::LoadPreset(origin) => match io::presets::open(&origin) {
             Ok(s) => {
                 let name = match &origin {
-                    presets::Origin::Shipped(n) => format!("{n} (shipped)"),
-                    presets::Origin::File(p) => p.display().to_string(),
+                    io::presets::Origin::Shipped(n) => format!("{n} (shipped)"),
+                    io::presets::Origin::File(p) => p.display().to_string(),
                 };
                 Action::PresetLoaded(name, Box::new(s))
             }
             Err(e) => Action::FileError(e.to_string()),
         },
-        Effect::ListPresets => match presets::list(presets_dir) {
+        Effect::ListPresets => match io::presets::list(presets_dir) {
             Ok(v) => Action::PresetsListed(v),
             Err(e) => Action::FileError(e.to_string()),
         },
-        Effect::Export(job) => match export::write(&job) {
+        Effect::Export(job) => match io::export::write(&job) {
             Ok((dir, missing)) => Action::Exported(dir, missing),
             Err(e) => Action::FileError(e.to_string()),
         },
@@ -332,7 +306,7 @@ pub const DEFAULT_PRESET: &str = include_str!("../../presets/default.ron");
 /// Options of the application beyond the scenario.
 #[derive(Clone, Debug, Default)]
 pub struct Options {
-    /// Directory of the user's presets (default [`presets::default_dir`]).
+    /// Directory of the user's presets (default [`io::presets::default_dir`]).
     pub preset_dir: Option<PathBuf>,
     /// Where `x` makes its export folders (default: the working directory).
     pub export_dir: Option<PathBuf>,
@@ -345,11 +319,13 @@ pub fn initial_scenario(
     pack: Option<&std::path::Path>,
 ) -> Result<Scenario> {
     let mut s = match preset {
-        Some(p) if !p.exists() && presets::is_shipped(&p.to_string_lossy()) => {
-            presets::open(&presets::Origin::Shipped(p.to_string_lossy().into_owned()))?
+        Some(p) if !p.exists() && io::presets::is_shipped(&p.to_string_lossy()) => {
+            io::presets::open(&io::presets::Origin::Shipped(
+                p.to_string_lossy().into_owned(),
+            ))?
         }
-        Some(p) => presets::load(p)?,
-        None => presets::parse(DEFAULT_PRESET, "presets/default.ron (embedded)")?,
+        Some(p) => io::presets::load(p)?,
+        None => io::presets::parse(DEFAULT_PRESET, "presets/default.ron (embedded)")?,
     };
     if let Some(p) = pack {
         if p.is_dir() {
@@ -374,17 +350,17 @@ pub fn launch(scenario: Scenario, name: Option<String>, options: Options) -> Res
     use std::io::IsTerminal;
     let dumb = std::env::var("TERM").is_ok_and(|t| t == "dumb");
     if std::io::stdout().is_terminal() && std::io::stdin().is_terminal() && !dumb {
-        let dir = options.preset_dir.unwrap_or_else(presets::default_dir);
+        let dir = options.preset_dir.unwrap_or_else(io::presets::default_dir);
         run(scenario, dir, name, options.export_dir)
     } else {
-        let mut engine = engine::EngineCompute::new();
-        print!("{}", headless::report(&mut engine, &scenario));
+        let mut engine = worker::engine::EngineCompute::new();
+        print!("{}", io::headless::report(&mut engine, &scenario));
         println!(
             "{}",
             if dumb {
-                headless::HINT_DUMB
+                io::headless::HINT_DUMB
             } else {
-                headless::HINT
+                io::headless::HINT
             }
         );
         Ok(())

@@ -1,8 +1,8 @@
-//! The engine never depends on a user interface:
-//! every module of the library except `cli` and `tui` must be free of ratatui, crossterm
-//! and clap, and must not print (no `println!`, `eprintln!`, indicatif), so that the TUI and
-//! the CLI stay thin clients of one engine API; every module imports only what
-//! ARCHITECTURE.md's table allows it.
+//! The engine never depends on a user interface: the engine crate (`crates/engine`) cannot
+//! name the application's crates (its manifest does not list them); on top of that its
+//! sources must be free of ratatui, crossterm and clap, and must not print (no `println!`,
+//! `eprintln!`, indicatif), so that the TUI and the CLI stay thin clients of one engine API;
+//! every module of either crate imports only what ARCHITECTURE.md's table allows it.
 
 use std::path::{Path, PathBuf};
 
@@ -17,24 +17,22 @@ fn rust_files(dir: &Path, out: &mut Vec<PathBuf>) {
     }
 }
 
-/// Every line of the engine modules' sources (all of src/ but the clients `cli`, `tui` and
-/// `main`), comments skipped, as (file, line number, line).
+/// The engine crate's sources.
+fn engine_src() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("crates/engine/src")
+}
+
+/// The application's sources (the top-level package).
+fn app_src() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("src")
+}
+
+/// Every line of the engine crate's sources, comments skipped, as (file, line number, line).
 fn engine_lines() -> Vec<(PathBuf, usize, String)> {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
     let mut files = Vec::new();
-    rust_files(&src, &mut files);
-    let clients = [
-        src.join("cli"),
-        src.join("tui"),
-        src.join("cli.rs"),
-        src.join("tui.rs"),
-        src.join("main.rs"),
-    ];
+    rust_files(&engine_src(), &mut files);
     let mut lines = Vec::new();
-    for f in files
-        .iter()
-        .filter(|f| !clients.iter().any(|c| f.starts_with(c)))
-    {
+    for f in &files {
         let text = std::fs::read_to_string(f).expect("read source");
         for (n, line) in text.lines().enumerate() {
             if !line.trim_start().starts_with("//") {
@@ -184,26 +182,32 @@ fn crate_paths(text: &str) -> Vec<(usize, String)> {
 /// (`error`, re-exported as `crate::Error` / `crate::Result`, is open to every module).
 #[test]
 fn modules_import_only_what_the_architecture_table_allows() {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("src");
     let table = allowed_imports();
     assert!(table.len() >= 15, "module table not found: {table:?}");
     let mut offenders = Vec::new();
     let mut files = Vec::new();
-    rust_files(&src, &mut files);
+    rust_files(&engine_src(), &mut files);
+    rust_files(&app_src(), &mut files);
     for f in &files {
-        let rel = f.strip_prefix(&src).expect("under src");
+        let src = if f.starts_with(engine_src()) {
+            engine_src()
+        } else {
+            app_src()
+        };
+        let rel = f.strip_prefix(&src).expect("under a crate's src/");
         let first = rel.components().next().expect("a path");
         let module = first
             .as_os_str()
             .to_string_lossy()
             .trim_end_matches(".rs")
             .to_string();
-        if module == "lib" || module == "main" {
+        if module == "lib" || module == "main" || module == "alloc" {
             continue;
         }
         let Some((_, allowed)) = table.iter().find(|(m, _)| *m == module) else {
             offenders.push(format!(
-                "src/{module}: not in ARCHITECTURE.md's module table"
+                "{}: module `{module}` is not in ARCHITECTURE.md's module table",
+                src.display()
             ));
             continue;
         };
@@ -219,10 +223,12 @@ fn modules_import_only_what_the_architecture_table_allows() {
         }
     }
     for (m, _) in &table {
-        let exists = src.join(format!("{m}.rs")).exists() || src.join(m).is_dir();
+        let exists = [engine_src(), app_src()]
+            .iter()
+            .any(|src| src.join(format!("{m}.rs")).exists() || src.join(m).is_dir());
         assert!(
             exists,
-            "ARCHITECTURE.md lists `{m}`, which is not a module of src/"
+            "ARCHITECTURE.md lists `{m}`, which is not a module of either crate"
         );
     }
     assert!(
@@ -237,7 +243,7 @@ fn modules_import_only_what_the_architecture_table_allows() {
 #[test]
 fn solver_kernels_are_crate_private_but_for_the_documented_surface() {
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
-    let text = std::fs::read_to_string(root.join("src/solver/mod.rs")).expect("read solver");
+    let text = std::fs::read_to_string(engine_src().join("solver/mod.rs")).expect("read solver");
     let public: Vec<String> = text
         .lines()
         .filter_map(|l| l.trim_start().strip_prefix("pub mod "))
@@ -257,4 +263,55 @@ fn solver_kernels_are_crate_private_but_for_the_documented_surface() {
         doc.contains("`solver::parts`"),
         "ARCHITECTURE.md does not document the solver's test and bench surface"
     );
+}
+
+/// The engine crate's normal dependencies, as `cargo tree` resolves them from the lock file,
+/// hold no user-interface crate and no allocator: a program (or the Python extension) that
+/// links the engine pulls in none of them.
+#[test]
+fn engine_crate_depends_on_no_interface_crate() {
+    let out = std::process::Command::new(env!("CARGO"))
+        .args([
+            "tree",
+            "--offline",
+            "--locked",
+            "-p",
+            "cempack-engine",
+            "-e",
+            "normal",
+            "--prefix",
+            "none",
+            "--format",
+            "{p}",
+        ])
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("run cargo tree");
+    assert!(
+        out.status.success(),
+        "cargo tree failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let tree = String::from_utf8_lossy(&out.stdout);
+    let crates: Vec<&str> = tree
+        .lines()
+        .filter_map(|l| l.split_whitespace().next())
+        .collect();
+    assert!(
+        crates.contains(&"cempack-engine") && crates.contains(&"faer"),
+        "unexpected cargo tree output:\n{tree}"
+    );
+    for ui in [
+        "clap",
+        "ratatui",
+        "crossterm",
+        "plotters",
+        "indicatif",
+        "mimalloc",
+    ] {
+        assert!(
+            !crates.contains(&ui),
+            "the engine crate depends on {ui}:\n{tree}"
+        );
+    }
 }

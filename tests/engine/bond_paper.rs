@@ -13,7 +13,7 @@ fn hydrate_and_stiff_lambdas() {
     assert!((h.lambda_n() - 0.103).abs() < 5e-4);
     assert!((h.lambda_t_eff() - 0.0357).abs() < 5e-5);
     // Stiff cement (G_c = G_g, ν_c = 0.125): Λ_t(1-ν_g/2) ≈ 0.27 and Λ_n ≈ 0.52 as stated;
-    // with ν_c = ν_g eq. (5) gives Λ_n 0.78 instead (src/material.rs, docs/bond-model.md).
+    // with ν_c = ν_g eq. (5) gives Λ_n 0.78 instead (crates/engine/src/material.rs, docs/bond-model.md).
     let s = Materials::stiff_cement();
     assert!((s.lambda_t_eff() - 0.27).abs() < 5e-3);
     assert!((s.lambda_n() - 0.52).abs() < 5e-3);

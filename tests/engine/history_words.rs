@@ -1,6 +1,6 @@
 //! The product's files speak to users about the product as it is: no development history.
 //! This test reads README.md, REPRODUCTION.md, docs/, assets/README.md (and the other
-//! README files under assets/), src/, tests/ and benches/ and lists, as `file:line: why`,
+//! README files under assets/), src/, crates/, tests/ and benches/ and lists, as `file:line: why`,
 //! every line that names a work session, an issue number, a person of the development team,
 //! a time of day, a machine-load narrative, a path outside the repository, or a commit hash.
 //! History belongs in CHANGELOG.md and the commit messages, measurements with their
@@ -16,6 +16,7 @@ const ROOTS: &[&str] = &[
     "docs",
     "assets",
     "src",
+    "crates",
     "tests",
     "benches",
 ];

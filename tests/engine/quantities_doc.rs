@@ -1,4 +1,4 @@
-//! docs/quantities.md is generated from the catalogue (`src/catalogue/entries.rs`); this fails when
+//! docs/quantities.md is generated from the catalogue (`crates/engine/src/catalogue/entries.rs`); this fails when
 //! the committed file is stale.
 
 #[test]
@@ -26,6 +26,6 @@ fn every_reported_value_is_in_the_catalogue() {
         .collect();
     assert!(
         missing.is_empty(),
-        "not in src/catalogue/entries.rs: {missing:?}"
+        "not in crates/engine/src/catalogue/entries.rs: {missing:?}"
     );
 }

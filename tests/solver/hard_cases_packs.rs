@@ -397,7 +397,7 @@ fn replicated_pack_of_32000_grains_has_the_same_moduli() {
     let dir = tempfile::tempdir().unwrap();
     let pack = cempack::assets::default_pack();
     let path = dir.path().join("rep2.cpk");
-    cempack::pack::save(&cempack::cli::bench::replicate(&pack, 2), &path).unwrap();
+    cempack::pack::save(&cempack::pack::replicate(&pack, 2), &path).unwrap();
     let small = timed("N = 4000", &Scenario::default());
     let big = timed(
         "N = 32000",

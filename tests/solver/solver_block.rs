@@ -1,4 +1,4 @@
-//! Block CG over the 6 strain columns (`solver::pcg_block`): the same moduli as the
+//! Block CG over the 6 strain columns (`solver::pcg::block`): the same moduli as the
 //! per-column loop, fewer iterations where the spectrum has many small eigenvalues (c0 = 0),
 //! a guarded 6×6 solve, and the fall-back to per-column CG when the block loses rank.
 

@@ -3,12 +3,12 @@
 //! snapshots of every picture with a pinned baseline at 80×24 and 160×48.
 
 use crate::tui_support::*;
-use cempack::tui::app::{App, Picture};
-use cempack::tui::charts::CurveY;
-use cempack::tui::compute::{Level, Outcome, Val};
-use cempack::tui::controls::Control;
+use cempack::tui::pictures::CurveY;
+use cempack::tui::state::app::{App, Picture};
+use cempack::tui::state::controls::Control;
 use cempack::tui::update::{resubmit, update};
 use cempack::tui::worker::Reply;
+use cempack::tui::worker::compute::{Level, Outcome, Val};
 use crossterm::event::KeyCode;
 
 fn press(app: &mut App, code: KeyCode) {
@@ -217,7 +217,7 @@ fn y_cycles_the_curves_quantity_and_the_titles_follow() {
     let s = render(&app, 80, 24);
     assert!(s.contains("Vp,Vs vs S") && s.contains("m/s"), "{s}");
     // Vp of the synthetic points is 1650 m/s everywhere: the axis reaches just above.
-    let top = cempack::tui::format::sig(1650.0 * 1.05);
+    let top = cempack::tui::view::format::sig(1650.0 * 1.05);
     assert!(s.contains(&top), "{top} at the top of the axis:\n{s}");
 }
 
@@ -244,7 +244,7 @@ fn f_shows_the_picture_full_screen_and_back() {
         row: 1,
         modifiers: crossterm::event::KeyModifiers::NONE,
     };
-    let a = cempack::tui::mouse::action_for(&app, &click).expect("a tab");
+    let a = cempack::tui::update::mouse::action_for(&app, &click).expect("a tab");
     update(&mut app, a);
     assert_eq!(app.picture, Picture::ZofH);
     press(&mut app, KeyCode::Char('f'));
@@ -267,7 +267,9 @@ fn the_slice_overlays_the_pinned_bonds_with_a_key() {
         );
         // The pinned bond the current slice lacks is drawn in its own glyph (no colour
         // here: NO_COLOR), a dot per cell along it.
-        let dots = s.matches(cempack::tui::slice::PINNED_BOND).count();
+        let dots = s
+            .matches(cempack::tui::pictures::slice::PINNED_BOND)
+            .count();
         assert!(dots >= usize::from(w) / 4, "{dots} dots at {w}×{h}:\n{s}");
         // Without a baseline: no key, no dots.
         let mut none = compared();

@@ -6,14 +6,14 @@ use crate::tui_support;
 
 use cempack::network::Morphology;
 use cempack::scenario::{PackSource, Samples, Scenario};
-use cempack::tui::action::Action;
-use cempack::tui::app::{App, Mode, Picture, STATUS_TTL, Stage};
-use cempack::tui::compute::{Level, Val};
-use cempack::tui::controls::Control;
-use cempack::tui::presets::{self, Item, Origin};
+use cempack::tui::io::presets::{self, Item, Origin};
 use cempack::tui::run_file_effect;
+use cempack::tui::state::action::Action;
+use cempack::tui::state::app::{App, Mode, Picture, STATUS_TTL, Stage};
+use cempack::tui::state::controls::Control;
 use cempack::tui::update::{Effect, expire_status, resubmit, update};
 use cempack::tui::worker::Reply;
+use cempack::tui::worker::compute::{Level, Val};
 use crossterm::event::KeyCode;
 use tui_support::*;
 

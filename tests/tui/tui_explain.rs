@@ -3,8 +3,8 @@
 
 use crate::tui_support::*;
 use cempack::network::Morphology;
-use cempack::tui::app::Mode;
-use cempack::tui::controls::Control;
+use cempack::tui::state::app::Mode;
+use cempack::tui::state::controls::Control;
 use cempack::tui::update::update;
 use cempack::tui::view::explain_lines;
 use crossterm::event::KeyCode;
@@ -81,15 +81,15 @@ fn the_pane_for_h0_shows_its_meaning_range_and_reference_at_80x24() {
 
 // Result rows: `v` puts the cursor on the results table, `i` explains the cell under it.
 
-fn full(app: &mut cempack::tui::app::App) {
+fn full(app: &mut cempack::tui::state::app::App) {
     cempack::tui::update::resubmit(app);
-    for l in cempack::tui::compute::Level::ALL {
+    for l in cempack::tui::worker::compute::Level::ALL {
         deliver(app, Reply::Level(l, Box::new(outcome(l))));
     }
     deliver(app, Reply::Done);
 }
 
-use cempack::tui::quantities::{ROWS, cell};
+use cempack::tui::state::quantities::{ROWS, cell};
 use cempack::tui::worker::Reply;
 
 #[test]
@@ -104,7 +104,7 @@ fn every_result_cell_has_a_catalogue_entry_and_a_value_in_the_pane() {
                 .unwrap_or_else(|| panic!("{}: no catalogue entry {}", q.label, q.id));
             assert!(!e.definition.is_empty(), "{}", q.id);
             app.result_cursor = Some((r, c));
-            let rows = cempack::tui::explain::quantity_lines(&app, cell(r, c).2);
+            let rows = cempack::tui::view::explain::quantity_lines(&app, cell(r, c).2);
             assert!(rows.iter().any(|(k, v)| k == "what" && v == e.definition));
             let value = &rows.iter().find(|(k, _)| k == "value").unwrap().1;
             assert!(
@@ -167,9 +167,9 @@ fn the_pane_says_where_a_value_stands_against_its_validity() {
             .find_map(|(r, row)| row.iter().position(|q| q.id == id).map(|c| (r, c)))
             .unwrap()
     };
-    let validity = |app: &cempack::tui::app::App, id: &str| {
+    let validity = |app: &cempack::tui::state::app::App, id: &str| {
         let (r, c) = at(id);
-        cempack::tui::explain::quantity_lines(app, cell(r, c).2)
+        cempack::tui::view::explain::quantity_lines(app, cell(r, c).2)
             .into_iter()
             .find(|(k, _)| k == "validity")
             .map(|(_, v)| v)
@@ -188,12 +188,12 @@ fn the_pane_says_where_a_value_stands_against_its_validity() {
     );
     assert!(!validity(&app, "bulk_pa").contains("extrapolated"));
     // Extrapolated bonds are counted on the quantities computed from the bonds.
-    let mut o = outcome(cempack::tui::compute::Level::Full);
-    o.numbers.n_extrapolated = Some(cempack::tui::compute::Val::one(1.0));
-    o.numbers.n_bonds = Some(cempack::tui::compute::Val::one(10200.0));
+    let mut o = outcome(cempack::tui::worker::compute::Level::Full);
+    o.numbers.n_extrapolated = Some(cempack::tui::worker::compute::Val::one(1.0));
+    o.numbers.n_bonds = Some(cempack::tui::worker::compute::Val::one(10200.0));
     deliver(
         &mut app,
-        Reply::Level(cempack::tui::compute::Level::Full, Box::new(o)),
+        Reply::Level(cempack::tui::worker::compute::Level::Full, Box::new(o)),
     );
     let v = validity(&app, "bulk_pa");
     assert!(v.contains("1 bond of 10200 lies outside"), "{v}");

@@ -2,8 +2,8 @@
 //! overlay: every binding must be reachable, shown in help, and unambiguous.
 
 use crate::tui_support::render;
-use cempack::tui::app::{App, Mode};
-use cempack::tui::keymap::{BINDINGS, Context, Key, action_for, footer};
+use cempack::tui::state::app::{App, Mode};
+use cempack::tui::update::keymap::{BINDINGS, Context, Key, action_for, footer};
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 fn event(k: Key) -> KeyEvent {
@@ -97,7 +97,7 @@ fn releases_are_ignored() {
 /// The README's keys table comes from the keymap: every binding's help and keys appear.
 #[test]
 fn markdown_table_lists_every_binding() {
-    let t = cempack::tui::keymap::markdown_table();
+    let t = cempack::tui::update::keymap::markdown_table();
     assert!(
         t.starts_with("| where | keys | does | keys | does |"),
         "{t}"
@@ -109,7 +109,10 @@ fn markdown_table_lists_every_binding() {
         }
     }
     // Two bindings to a row, never two contexts in one row.
-    assert_eq!(t.lines().count(), cempack::tui::keymap::markdown_rows() + 2);
+    assert_eq!(
+        t.lines().count(),
+        cempack::tui::update::keymap::markdown_rows() + 2
+    );
     assert!(
         t.lines().count() < BINDINGS.len(),
         "the table is compact enough for the README"

@@ -4,12 +4,12 @@
 
 use crate::tui_support::*;
 use cempack::scenario::{Engine, Fidelity, Report, SampleValues, Samples, Scenario, Spread};
-use cempack::tui::action::Action;
-use cempack::tui::app::{Mode, Picture};
-use cempack::tui::compute::Level;
 use cempack::tui::lessons::{self, Claim, SHIPPED};
+use cempack::tui::state::action::Action;
+use cempack::tui::state::app::{Mode, Picture};
 use cempack::tui::update::{Effect, update};
 use cempack::tui::worker::Reply;
+use cempack::tui::worker::compute::Level;
 use crossterm::event::KeyCode;
 
 fn press(app: &mut cempack::tui::App, code: KeyCode) -> Vec<Effect> {
@@ -233,11 +233,12 @@ fn walking_a_lesson_sets_each_steps_scenario_and_picture() {
     // Slider keys do not act inside a lesson; Esc leaves with the scenario kept.
     let kept = app.scenario.clone();
     assert!(
-        cempack::tui::keymap::action_for(app.mode.context(), &key(KeyCode::Char('l'))).is_none()
+        cempack::tui::update::keymap::action_for(app.mode.context(), &key(KeyCode::Char('l')))
+            .is_none()
     );
     update(
         &mut app,
-        Action::Adjust(cempack::tui::action::Step::Fine(1)),
+        Action::Adjust(cempack::tui::state::action::Step::Fine(1)),
     );
     assert_eq!(app.scenario, kept);
     press(&mut app, KeyCode::Esc);
@@ -282,7 +283,7 @@ fn every_lesson_step_fits_at_80x24() {
             let screen = render(&app, 80, 24);
             let q = &l.steps[k].question;
             let last = q.split_whitespace().last().unwrap();
-            let look = cempack::tui::lesson_mode::look_text(l, k);
+            let look = cempack::tui::lessons::mode::look_text(l, k);
             let look_start: String = look.chars().take(10).collect();
             assert!(
                 screen.contains(last) && screen.contains(&format!("look: {look_start}")),
@@ -512,7 +513,7 @@ fn open_lessons(app: &mut cempack::tui::App) {
     }
 }
 
-fn lesson_state(app: &cempack::tui::App) -> &cempack::tui::lesson_mode::LessonState {
+fn lesson_state(app: &cempack::tui::App) -> &cempack::tui::lessons::mode::LessonState {
     let Mode::Lesson(st) = &app.mode else {
         panic!("{:?}", app.mode)
     };
@@ -529,7 +530,10 @@ fn open_lesson_file(app: &mut cempack::tui::App, path: &std::path::Path) -> Acti
     let (buf, fresh) = lesson_state(app).prompt.clone().expect("path prompt");
     assert!(fresh, "the pre-filled path is selected");
     assert!(buf.ends_with(std::path::MAIN_SEPARATOR), "{buf}");
-    assert_eq!(app.mode.context(), cempack::tui::keymap::Context::Prompt);
+    assert_eq!(
+        app.mode.context(),
+        cempack::tui::update::keymap::Context::Prompt
+    );
     for c in path.display().to_string().chars() {
         press(app, KeyCode::Char(c));
     }

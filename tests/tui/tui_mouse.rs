@@ -3,9 +3,9 @@
 
 use crate::tui_support;
 
-use cempack::tui::app::{App, Picture};
-use cempack::tui::controls::Control;
-use cempack::tui::mouse::{self, BAR_X, control_rows, controls_width, tab_spans};
+use cempack::tui::state::app::{App, Picture};
+use cempack::tui::state::controls::Control;
+use cempack::tui::update::mouse::{self, BAR_X, control_rows, controls_width, tab_spans};
 use cempack::tui::update::{Effect, update};
 use crossterm::event::{KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
 use tui_support::*;
@@ -63,7 +63,7 @@ fn a_click_selects_the_control_under_it() {
 fn click_and_drag_on_a_bar_set_the_slider() {
     let mut app = app80();
     let y = row_of(&app, Control::C0);
-    let bar_w = cempack::tui::panels::bar_width(controls_width(80).into()) as u16;
+    let bar_w = cempack::tui::view::panels::bar_width(controls_width(80).into()) as u16;
     // The bar's last cell is the top of the range (c0 = 2).
     let e = mouse(&mut app, LEFT, BAR_X + bar_w - 1, y);
     assert_eq!(app.selected_control(), Control::C0);
@@ -124,7 +124,7 @@ fn the_mouse_does_nothing_while_too_small_or_in_a_prompt() {
     mouse(&mut app, LEFT, 3, y);
     assert_eq!(app.selected, 0);
     app.size = Some((80, 24));
-    app.mode = cempack::tui::app::Mode::Help;
+    app.mode = cempack::tui::state::app::Mode::Help;
     mouse(&mut app, MouseEventKind::ScrollUp, 3, 3);
     assert_eq!(app.scenario, cempack::scenario::Scenario::default());
 }
@@ -143,7 +143,7 @@ fn column_of(app: &App, y: u16, needle: &str) -> u16 {
 fn app80_with_results() -> App {
     let mut app = app80();
     cempack::tui::update::resubmit(&mut app);
-    for l in cempack::tui::compute::Level::ALL {
+    for l in cempack::tui::worker::compute::Level::ALL {
         deliver(
             &mut app,
             cempack::tui::worker::Reply::Level(l, Box::new(outcome(l))),
@@ -154,8 +154,8 @@ fn app80_with_results() -> App {
 
 #[test]
 fn a_click_on_a_result_selects_it_and_i_explains_it() {
-    use cempack::tui::app::Mode;
-    use cempack::tui::mouse::RESULTS_Y;
+    use cempack::tui::state::app::Mode;
+    use cempack::tui::update::mouse::RESULTS_Y;
     let mut app = app80_with_results();
     // Row 3 of the table is K, G (MPa): a click on the G cell's value.
     let y = RESULTS_Y + 3;
@@ -171,7 +171,7 @@ fn a_click_on_a_result_selects_it_and_i_explains_it() {
     }
     update(
         &mut by_keys,
-        cempack::tui::Action::Adjust(cempack::tui::action::Step::Fine(1)),
+        cempack::tui::Action::Adjust(cempack::tui::state::action::Step::Fine(1)),
     );
     assert_eq!(by_keys.result_cursor, app.result_cursor);
     assert!(!render(&app, 80, 24).contains("▶ "));
@@ -205,8 +205,8 @@ fn a_click_on_a_result_selects_it_and_i_explains_it() {
 
 #[test]
 fn a_click_on_a_result_does_nothing_in_a_prompt_or_too_small() {
-    use cempack::tui::app::Mode;
-    use cempack::tui::mouse::RESULTS_Y;
+    use cempack::tui::state::app::Mode;
+    use cempack::tui::update::mouse::RESULTS_Y;
     let mut app = app80_with_results();
     let y = RESULTS_Y + 3;
     let x = column_of(&app, y, "G 750") + 3;
@@ -232,14 +232,14 @@ fn a_click_on_a_result_does_nothing_in_a_prompt_or_too_small() {
 fn the_wheel_scrolls_the_help_overlay() {
     let mut app = app80();
     let before = app.scenario.clone();
-    update(&mut app, cempack::tui::action::Action::ToggleHelp);
-    assert_eq!(app.mode, cempack::tui::app::Mode::Help);
+    update(&mut app, cempack::tui::state::action::Action::ToggleHelp);
+    assert_eq!(app.mode, cempack::tui::state::app::Mode::Help);
     mouse(&mut app, MouseEventKind::ScrollDown, 40, 12);
     mouse(&mut app, MouseEventKind::ScrollDown, 40, 12);
     assert_eq!(app.help_scroll, 2);
     mouse(&mut app, MouseEventKind::ScrollUp, 40, 12);
     assert_eq!(app.help_scroll, 1);
     assert!(mouse(&mut app, LEFT, 40, 12).is_empty());
-    assert_eq!(app.mode, cempack::tui::app::Mode::Help);
+    assert_eq!(app.mode, cempack::tui::state::app::Mode::Help);
     assert_eq!(app.scenario, before);
 }

@@ -4,7 +4,7 @@
 
 use cempack::material::Materials;
 use cempack::scenario::{PackSource, Scenario};
-use cempack::tui::presets;
+use cempack::tui::io::presets;
 use std::path::Path;
 
 fn shipped() -> Vec<(String, Scenario)> {
@@ -97,8 +97,8 @@ fn shipped_presets_cover_the_papers_cases() {
 #[test]
 #[ignore]
 fn every_shipped_preset_solves_with_the_real_engine() {
-    use cempack::tui::compute::{Compute, Level};
-    use cempack::tui::engine::{EngineCompute, shipped_states};
+    use cempack::tui::worker::compute::{Compute, Level};
+    use cempack::tui::worker::engine::{EngineCompute, shipped_states};
     let on_disk = shipped_states();
     let mut engine = EngineCompute::new();
     let cancel = std::sync::atomic::AtomicBool::new(false);

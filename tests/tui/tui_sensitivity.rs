@@ -4,12 +4,12 @@
 //! zero says why it has no slope.
 
 use crate::tui_support::*;
-use cempack::tui::app::Picture;
-use cempack::tui::compute::{Compute, Level};
-use cempack::tui::controls::Control;
-use cempack::tui::engine::EngineCompute;
-use cempack::tui::sensitivity::{STEP_PCT, State};
+use cempack::tui::state::app::Picture;
+use cempack::tui::state::controls::Control;
 use cempack::tui::update::{Effect, resubmit};
+use cempack::tui::worker::compute::{Compute, Level};
+use cempack::tui::worker::engine::EngineCompute;
+use cempack::tui::worker::sensitivity::{STEP_PCT, State};
 use cempack::tui::worker::{Job, Reply};
 use std::sync::atomic::AtomicBool;
 
@@ -123,7 +123,7 @@ fn superseded_points_are_dropped_and_the_previous_slopes_stay_dimmed() {
     let generation = old;
     cempack::tui::update(
         &mut app,
-        cempack::tui::action::Action::Worker(cempack::tui::worker::Msg {
+        cempack::tui::state::action::Action::Worker(cempack::tui::worker::Msg {
             generation,
             reply: Reply::SensitivityPoint(0, Ok((1.0, 1.0))),
         }),
@@ -133,7 +133,7 @@ fn superseded_points_are_dropped_and_the_previous_slopes_stay_dimmed() {
     let s = render(&app, 80, 24);
     let row = controls_row(&s, "a/R");
     assert!(
-        row.ends_with(&cempack::tui::sensitivity::short(a.dlnk_dlnx)),
+        row.ends_with(&cempack::tui::worker::sensitivity::short(a.dlnk_dlnx)),
         "{row}"
     );
 }

@@ -5,8 +5,8 @@
 use cempack::bond::BondModelKind;
 use cempack::pack::{self, lattice};
 use cempack::scenario::{PackSource, Samples, Scenario};
-use cempack::tui::compute::{Compute, Level, Outcome};
-use cempack::tui::engine::EngineCompute;
+use cempack::tui::worker::compute::{Compute, Level, Outcome};
+use cempack::tui::worker::engine::EngineCompute;
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::path::Path;

@@ -4,11 +4,11 @@
 use crate::tui_support;
 
 use cempack::network::Morphology;
-use cempack::tui::action::Action;
-use cempack::tui::app::{Mode, Picture};
-use cempack::tui::compute::Level;
-use cempack::tui::controls::Control;
+use cempack::tui::state::action::Action;
+use cempack::tui::state::app::{Mode, Picture};
+use cempack::tui::state::controls::Control;
 use cempack::tui::update::{CURVE_POINTS, Effect, resubmit, update};
+use cempack::tui::worker::compute::Level;
 use cempack::tui::worker::{Msg, Reply};
 use crossterm::event::KeyCode;
 use tui_support::*;
@@ -257,7 +257,7 @@ fn curve_is_kept_when_only_its_own_slider_moves() {
     let g = app.generation;
     for (i, _) in &job.curve {
         let mut o = outcome(Level::OneSample);
-        o.numbers.saturation = Some(cempack::tui::compute::Val::one(0.01 * *i as f64));
+        o.numbers.saturation = Some(cempack::tui::worker::compute::Val::one(0.01 * *i as f64));
         update(
             &mut app,
             Action::Worker(Msg {
@@ -334,7 +334,7 @@ fn save_and_open_prompts_produce_file_effects() {
         Action::PresetsListed(
             ["a.ron", "mine.ron"]
                 .iter()
-                .map(|n| cempack::tui::presets::Item {
+                .map(|n| cempack::tui::io::presets::Item {
                     name: n.to_string(),
                     shipped: false,
                 })
@@ -344,7 +344,7 @@ fn save_and_open_prompts_produce_file_effects() {
     press(&mut app, KeyCode::Down);
     let e = press(&mut app, KeyCode::Enter);
     match &e[..] {
-        [Effect::LoadPreset(cempack::tui::presets::Origin::File(p))] => {
+        [Effect::LoadPreset(cempack::tui::io::presets::Origin::File(p))] => {
             assert_eq!(p, &d.path().join("mine.ron"))
         }
         other => panic!("{other:?}"),

@@ -4,11 +4,11 @@
 
 use crate::tui_support;
 
-use cempack::tui::app::{App, Mode, Picture};
-use cempack::tui::compute::Level;
+use cempack::tui::state::app::{App, Mode, Picture};
 use cempack::tui::update::{resubmit, update};
 use cempack::tui::view;
 use cempack::tui::worker::Reply;
+use cempack::tui::worker::compute::Level;
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
 use ratatui::style::Modifier;
@@ -25,9 +25,13 @@ fn full_app() -> App {
     for i in 0..n {
         let mut o = outcome(Level::OneSample);
         let f = i as f64 / (n - 1) as f64;
-        o.numbers.saturation = Some(cempack::tui::compute::Val::one(0.005 + 0.1 * f * f));
-        o.numbers.bulk_pa = Some(cempack::tui::compute::Val::one((0.3 + 2.0 * f) * 1e9));
-        o.numbers.shear_pa = Some(cempack::tui::compute::Val::one((0.2 + 1.5 * f) * 1e9));
+        o.numbers.saturation = Some(cempack::tui::worker::compute::Val::one(0.005 + 0.1 * f * f));
+        o.numbers.bulk_pa = Some(cempack::tui::worker::compute::Val::one(
+            (0.3 + 2.0 * f) * 1e9,
+        ));
+        o.numbers.shear_pa = Some(cempack::tui::worker::compute::Val::one(
+            (0.2 + 1.5 * f) * 1e9,
+        ));
         deliver(&mut app, Reply::CurvePoint(i, Box::new(o)));
     }
     fill_sensitivity(&mut app);
@@ -96,7 +100,7 @@ fn help_overlay_fits_80x24() {
 /// scrolls (PgDn a column, ↓ a line) until every binding has been on screen.
 #[test]
 fn every_binding_is_reachable_in_the_help_at_80x24() {
-    use cempack::tui::keymap::BINDINGS;
+    use cempack::tui::update::keymap::BINDINGS;
     let mut app = full_app();
     app.size = Some((80, 24));
     update(&mut app, cempack::tui::Action::ToggleHelp);
@@ -157,7 +161,7 @@ fn coating_and_a_prompt() {
     let mut app = full_app();
     update(&mut app, cempack::tui::Action::ToggleMorphology);
     app.mode = Mode::Edit {
-        control: cempack::tui::controls::Control::Delta,
+        control: cempack::tui::state::controls::Control::Delta,
         buffer: "0.02".into(),
         fresh: true,
     };
@@ -214,12 +218,14 @@ fn curve_along_a_slider_that_keeps_s_is_drawn_against_the_slider() {
     app.selected = app
         .controls()
         .iter()
-        .position(|c| *c == cempack::tui::controls::Control::CementShear)
+        .position(|c| *c == cempack::tui::state::controls::Control::CementShear)
         .unwrap();
     resubmit(&mut app);
     for i in 0..app.curve.as_ref().unwrap().points.len() {
         let mut o = outcome(Level::OneSample);
-        o.numbers.bulk_pa = Some(cempack::tui::compute::Val::one((0.5 + i as f64) * 1e8));
+        o.numbers.bulk_pa = Some(cempack::tui::worker::compute::Val::one(
+            (0.5 + i as f64) * 1e8,
+        ));
         deliver(&mut app, Reply::CurvePoint(i, Box::new(o)));
     }
     let s = screen(&app, 80, 24);

@@ -6,7 +6,7 @@ use crate::tui_support;
 
 use cempack::Error;
 use cempack::scenario::Scenario;
-use cempack::tui::compute::{Compute, Level, Outcome};
+use cempack::tui::worker::compute::{Compute, Level, Outcome};
 use cempack::tui::worker::{Job, Msg, Reply, Worker};
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::sync::mpsc;

@@ -3,10 +3,10 @@
 #![allow(dead_code)]
 
 use cempack::scenario::Scenario;
-use cempack::tui::action::Action;
-use cempack::tui::app::App;
-use cempack::tui::compute::{Histogram, Level, Numbers, Outcome, Pictures, Slice, Val};
-use cempack::tui::keymap::{self};
+use cempack::tui::state::action::Action;
+use cempack::tui::state::app::App;
+use cempack::tui::update::keymap::{self};
+use cempack::tui::worker::compute::{Histogram, Level, Numbers, Outcome, Pictures, Slice, Val};
 use cempack::tui::worker::{Msg, Reply};
 use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 

@@ -1,0 +1,406 @@
+//! The evaluator behind every client: [`Engine`] caches packs, neighbour lists, network
+//! topology, the uncemented reference and previous solutions (warm starts), and turns a
+//! [`Scenario`] into a [`Report`] at a [`Fidelity`].
+
+use super::cache::{Lru, PACK_CACHE_CAPACITY};
+use super::estimates::estimates_into;
+use super::report::{self, Count, Spread};
+use super::{PackSource, Report, SampleValues, Samples, Scenario};
+use crate::bond::BondModelKind;
+use crate::estimates;
+use crate::material::Materials;
+use crate::network::{BondNetwork, CurvePoint, Morphology, NetworkBuilder, NetworkStats};
+use crate::pack::{NeighborList, Pack, neighbors::DEFAULT_CAP};
+use crate::solver::{self, Solution, SolveOptions, SolverReport};
+use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+use std::sync::Arc;
+use std::sync::atomic::AtomicBool;
+
+mod references;
+
+/// How much to compute.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Fidelity {
+    /// Network statistics and the Voigt, Reuss and Dvorkin-Nur estimates only (no solve).
+    Instant,
+    /// The moduli of the scenario's sample, PCG to relative residual `tol`.
+    OneSample { tol: f64 },
+    /// The moduli of every available sample (means and standard deviations).
+    AllSamples { tol: f64 },
+}
+
+impl Fidelity {
+    /// The fidelity of a complete evaluation of `s` (`cempack solve`, sweeps, figures):
+    /// every sample when the scenario asks for them, else its sample, at its tolerance.
+    pub fn of(s: &Scenario) -> Fidelity {
+        if s.samples == Samples::All {
+            Fidelity::AllSamples { tol: s.tol }
+        } else {
+            Fidelity::OneSample { tol: s.tol }
+        }
+    }
+
+    /// "instant", "one-sample" or "all-samples".
+    pub fn name(self) -> &'static str {
+        match self {
+            Fidelity::Instant => "instant",
+            Fidelity::OneSample { .. } => "one-sample",
+            Fidelity::AllSamples { .. } => "all-samples",
+        }
+    }
+}
+
+/// Evaluate `scenario` once (no caches kept). See [`Engine::evaluate`].
+pub fn evaluate(
+    scenario: &Scenario,
+    level: Fidelity,
+    cancel: Option<&AtomicBool>,
+) -> crate::Result<Report> {
+    Engine::new().evaluate(scenario, level, cancel)
+}
+
+/// The last network built on a pack and what it was built for.
+struct CachedNetwork {
+    morphology: Morphology,
+    materials: Materials,
+    model: BondModelKind,
+    c0: f64,
+    net: Arc<BondNetwork>,
+    stats: NetworkStats,
+}
+
+/// A built network and what its pictures need: [`Engine::network`].
+#[derive(Clone, Debug)]
+pub struct NetworkView {
+    /// The pack before cementation.
+    pub pack: Arc<Pack>,
+    /// Its neighbour list (gaps up to the default cap), for z(h) curves (Fig. 5a).
+    pub neighbors: Arc<NeighborList>,
+    /// The pruned bond network of the scenario.
+    pub network: Arc<BondNetwork>,
+    /// Its statistics (the `cempack network --json` keys).
+    pub stats: NetworkStats,
+}
+
+/// The key of a cached pack: its source and sample.
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+struct PackKey {
+    source: PackSource,
+    sample: usize,
+}
+
+/// Everything cached for one pack (one sample of one source).
+struct PackEntry {
+    pack: Arc<Pack>,
+    neighbors: Arc<NeighborList>,
+    builder: NetworkBuilder,
+    /// The last network: a move of c0 alone only rescales its angular stiffnesses
+    /// ([`BondNetwork::set_c0`]); any other move rebuilds it (the builder keeps the
+    /// geometry).
+    network: Option<CachedNetwork>,
+    /// Previous cemented solution, for warm starts.
+    warm: Option<Solution>,
+    /// Topology of the previous cemented network (reused when only stiffnesses moved).
+    topology: Option<solver::topology::Topology>,
+    /// Uncemented K0, G0 (Ẽ_g) keyed by the grain material (they depend on nothing else).
+    uncemented: HashMap<(u64, u64), (f64, f64)>,
+}
+
+impl PackEntry {
+    /// The network of `sc` on this pack: the cached one when only c0 moved (its angular
+    /// stiffnesses rescaled, eq. 13) or nothing did, else a new build, which `cancel`
+    /// stops between batches of bonds ([`NetworkBuilder::build_cancellable`]).
+    fn network_for(
+        &mut self,
+        sc: &Scenario,
+        cancel: Option<&AtomicBool>,
+    ) -> crate::Result<&CachedNetwork> {
+        let t_net = std::time::Instant::now();
+        match self.network.as_mut() {
+            Some(c)
+                if c.morphology == sc.morphology
+                    && c.materials == sc.materials
+                    && c.model == sc.model =>
+            {
+                if c.c0.to_bits() != sc.c0.to_bits() {
+                    Arc::make_mut(&mut c.net).set_c0(sc.c0);
+                    c.c0 = sc.c0;
+                }
+                c.stats.time_ms = t_net.elapsed().as_secs_f64() * 1e3;
+            }
+            _ => {
+                let model = sc.model.build();
+                let (net, stats) = self.builder.build_cancellable(
+                    sc.morphology,
+                    &sc.materials,
+                    model.as_ref(),
+                    sc.c0,
+                    cancel,
+                )?;
+                self.network = Some(CachedNetwork {
+                    morphology: sc.morphology,
+                    materials: sc.materials,
+                    model: sc.model,
+                    c0: sc.c0,
+                    net: Arc::new(net),
+                    stats,
+                });
+            }
+        }
+        Ok(self.network.as_ref().expect("just set"))
+    }
+}
+
+/// A reusable evaluator: caches loaded packs, their neighbour lists and network topology,
+/// the uncemented reference and the previous solution (warm start). The TUI's worker thread
+/// owns one; a CLI call uses [`evaluate`].
+pub struct Engine {
+    /// The last [`PACK_CACHE_CAPACITY`] packs used, least recently used evicted first.
+    packs: Lru<PackKey, PackEntry>,
+    /// Previous solutions combined by the warm start ([`SolveOptions::warm_history`]).
+    warm_history: usize,
+    /// PCG preconditioner of every solve ([`SolveOptions::preconditioner`]).
+    preconditioner: solver::Preconditioner,
+    /// Per-column or block CG of every solve ([`SolveOptions::krylov`]).
+    krylov: solver::Krylov,
+    /// Threads of every PCG solve ([`SolveOptions::threads`]: 1 or 2).
+    threads: usize,
+}
+
+impl Default for Engine {
+    fn default() -> Self {
+        Engine {
+            packs: Lru::new(PACK_CACHE_CAPACITY),
+            warm_history: solver::WARM_HISTORY,
+            preconditioner: solver::Preconditioner::default(),
+            krylov: solver::Krylov::default(),
+            threads: solver::default_threads(),
+        }
+    }
+}
+
+impl Engine {
+    pub fn new() -> Engine {
+        Engine::default()
+    }
+
+    /// Choose the warm start of later solves: 0 = the previous solution as it is, m ≥ 1 =
+    /// the best combination of the last m solutions (default [`solver::WARM_HISTORY`]).
+    /// For measurements; out-of-range values are rejected by the next solve.
+    pub fn set_warm_history(&mut self, m: usize) {
+        self.warm_history = m;
+    }
+
+    /// Choose the PCG preconditioner of later solves (default [`solver::Preconditioner::Auto`]).
+    pub fn set_preconditioner(&mut self, p: solver::Preconditioner) {
+        self.preconditioner = p;
+    }
+
+    /// Choose per-column or block CG for later solves (default [`solver::Krylov::Auto`]).
+    pub fn set_krylov(&mut self, k: solver::Krylov) {
+        self.krylov = k;
+    }
+
+    /// Threads of later PCG solves (default [`solver::default_threads`]: 2 on a machine
+    /// with two cores, 1 inside a parallel job; results agree to round-off). For
+    /// measurements; out-of-range values are rejected by the next solve.
+    pub fn set_threads(&mut self, threads: usize) {
+        self.threads = threads;
+    }
+
+    /// Forget every cache.
+    pub fn clear(&mut self) {
+        self.packs.clear();
+    }
+
+    /// Drop the previous solutions (the next solves start cold); packs stay cached.
+    pub fn forget_solutions(&mut self) {
+        for e in self.packs.values_mut() {
+            e.warm = None;
+        }
+    }
+
+    /// Evaluate `scenario` at `level`; `cancel` is polled between batches of bond
+    /// stiffnesses and between solver iterations, and a raised flag returns
+    /// [`crate::Error::Cancelled`].
+    pub fn evaluate(
+        &mut self,
+        scenario: &Scenario,
+        level: Fidelity,
+        cancel: Option<&AtomicBool>,
+    ) -> crate::Result<Report> {
+        scenario.validate()?;
+        let samples = self.samples_of(scenario, level);
+        let tol = match level {
+            Fidelity::Instant => None,
+            Fidelity::OneSample { tol } | Fidelity::AllSamples { tol } => Some(tol),
+        };
+        if let Some(t) = tol {
+            crate::catalogue::check("tol", t)?;
+        }
+        let mut values = Vec::new();
+        let mut notes = Vec::new();
+        let mut solver_total: Option<SolverReport> = None;
+        for &s in &samples {
+            let (v, rep, mut n) = self.one_sample(scenario, s, tol, cancel)?;
+            values.push(v);
+            notes.append(&mut n);
+            if let Some(r) = rep {
+                solver_total = Some(match solver_total {
+                    None => r,
+                    Some(mut t) => {
+                        t.iterations += r.iterations;
+                        t.time_ms += r.time_ms;
+                        t.rel_residual = t.rel_residual.max(r.rel_residual);
+                        t.converged &= r.converged;
+                        t
+                    }
+                });
+            }
+        }
+        notes.sort();
+        notes.dedup();
+        let (mean, std) = if values.len() == 1 {
+            (values[0].clone(), Spread::default())
+        } else {
+            report::aggregate(&values)
+        };
+        Ok(Report {
+            values: mean,
+            std,
+            fidelity: level.name().to_string(),
+            n_samples: samples.len(),
+            samples,
+            solver: solver_total,
+            per_sample: if values.len() > 1 { values } else { Vec::new() },
+            notes,
+        })
+    }
+
+    fn samples_of(&self, scenario: &Scenario, level: Fidelity) -> Vec<usize> {
+        let all = scenario.source.available_samples();
+        let one = scenario.first_sample();
+        match (level, scenario.samples) {
+            (Fidelity::AllSamples { .. }, _) | (_, Samples::All) if !all.is_empty() => all,
+            _ => vec![one],
+        }
+    }
+
+    fn entry(&mut self, source: &PackSource, sample: usize) -> crate::Result<&mut PackEntry> {
+        let key = PackKey {
+            source: source.clone(),
+            sample,
+        };
+        self.packs.get_or_try_insert(key, || {
+            let pack = source.load(sample)?;
+            let nl = NeighborList::build(&pack, DEFAULT_CAP)?;
+            let builder = NetworkBuilder::new(&pack, &nl)?;
+            Ok(PackEntry {
+                pack: Arc::new(pack),
+                neighbors: Arc::new(nl),
+                builder,
+                network: None,
+                warm: None,
+                topology: None,
+                uncemented: HashMap::new(),
+            })
+        })
+    }
+
+    /// Fig. 5's points on sample `sample` of `source`: for each bonding range h0 (in d; 2Δ
+    /// for coating) the coordination before pruning, and z, x₁, z* after it (topology
+    /// only), from the cached pack ([`NetworkBuilder::z_x1_curve`]).
+    pub fn z_x1_curve(
+        &mut self,
+        source: &PackSource,
+        sample: usize,
+        h0_d: &[f64],
+    ) -> crate::Result<Vec<CurvePoint>> {
+        Ok(self.entry(source, sample)?.builder.z_x1_curve(h0_d))
+    }
+
+    /// The network of `scenario` on sample `sample` of its source, with its pack, neighbour
+    /// list and statistics: what `cempack network`, the figures of the network (Figs. 5, 7,
+    /// 8) and the terminal application's pictures show. Built once and cached with the
+    /// pack: evaluating the same scenario afterwards (or before) does not rebuild it.
+    pub fn network(&mut self, scenario: &Scenario, sample: usize) -> crate::Result<NetworkView> {
+        scenario.validate()?;
+        let e = self.entry(&scenario.source, sample)?;
+        let (pack, neighbors) = (e.pack.clone(), e.neighbors.clone());
+        let c = e.network_for(scenario, None)?;
+        Ok(NetworkView {
+            pack,
+            neighbors,
+            network: c.net.clone(),
+            stats: c.stats.clone(),
+        })
+    }
+
+    /// The options of every solve of this engine at tolerance `tol`.
+    fn solve_options(&self, tol: f64) -> SolveOptions {
+        SolveOptions {
+            tol,
+            warm_history: self.warm_history,
+            preconditioner: self.preconditioner,
+            krylov: self.krylov,
+            threads: self.threads,
+            ..SolveOptions::default()
+        }
+    }
+
+    /// The values of `sc` on one sample: network statistics and estimates, and with `tol`
+    /// the moduli and the references asked for; the solver's report and the notes.
+    fn one_sample(
+        &mut self,
+        sc: &Scenario,
+        sample: usize,
+        tol: Option<f64>,
+        cancel: Option<&AtomicBool>,
+    ) -> crate::Result<(SampleValues, Option<SolverReport>, Vec<String>)> {
+        let opts = tol.map(|t| self.solve_options(t));
+        let e = self.entry(&sc.source, sample)?;
+        let cached = e.network_for(sc, cancel)?;
+        let (net, stats) = (cached.net.clone(), cached.stats.clone());
+        let scales = e.scales(sc);
+        let pa = |m: f64| scales.modulus_pa(m);
+        let mut notes = Vec::new();
+        let mut v = SampleValues {
+            network: stats.clone().map_counts(Count::Exact),
+            ..SampleValues::default()
+        };
+        estimates_into(&mut v, &net, &stats, sc, &mut notes, pa);
+        let mut rep = None;
+        if let Some(opts) = &opts {
+            let sol = e.solve_cemented(&net, opts, cancel, &mut notes)?;
+            v.bulk_pa = Some(pa(sol.iso.bulk));
+            v.shear_pa = Some(pa(sol.iso.shear));
+            v.poisson = Some(sol.iso.poisson);
+            v.anisotropy = Some(sol.iso.anisotropy);
+            v.elastic_tensor_pa = Some(sol.tensor.map(|r| r.map(pa)));
+            rep = Some(sol.report.clone());
+            e.warm = Some(sol);
+            e.references(sc, &net, opts, cancel, &mut v, &mut notes)?;
+        }
+        if sc.references.saturation_union
+            && let Some(u) = e.builder.saturation_union()
+        {
+            v.saturation_union = Some(u.saturation);
+            v.saturation_union_error = Some(u.std_error);
+        }
+        let density = estimates::dry_density(
+            1.0 - stats.phi,
+            stats.saturation.clamp(0.0, 1.0),
+            sc.materials.grain.density_kg_m3,
+            sc.materials.cement.density_kg_m3,
+        );
+        report::derive(&mut v, density);
+        if stats.n_extrapolated > 0 {
+            notes.push(format!(
+                "{} bonds lie outside the bond model's validity range (extrapolated)",
+                stats.n_extrapolated
+            ));
+        }
+        Ok((v, rep, notes))
+    }
+}

@@ -1,0 +1,198 @@
+//! The engine's one entry point for clients (CLI `solve`, the TUI, sweeps): a [`Scenario`]
+//! in, a [`Report`] out. Presets are scenarios saved as RON (see `preset`).
+//!
+//! Everything in a scenario is SI or dimensionless at this edge, as a user types it.
+//!
+//! Modules: the scenario types and their validation (here), the evaluator with its caches
+//! and warm starts (`engine`) with its bounded pack cache (`cache`), the estimates
+//! written into a report (`estimates`).
+
+mod cache;
+mod engine;
+mod estimates;
+pub mod report;
+
+pub use engine::{Engine, Fidelity, NetworkView, evaluate};
+pub use report::{Count, Report, SampleValues, Spread, Stat};
+
+use crate::bond::BondModelKind;
+use crate::material::Materials;
+use crate::network::Morphology;
+use serde::{Deserialize, Serialize};
+use std::path::PathBuf;
+
+/// The default bridging morphology: α = a/R = 0.2, h0 = 0.01 d (also the bridging
+/// parameters a coating scenario takes when switched to bridging).
+pub const DEFAULT_BRIDGING: Morphology = Morphology::Bridging {
+    alpha: 0.2,
+    h0_d: 0.01,
+};
+
+/// Current scenario/preset format version.
+pub const SCENARIO_VERSION: u32 = 1;
+
+/// Which pack(s) to cement.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum PackSource {
+    /// The pack embedded in the binary (works from any directory).
+    Embedded,
+    /// One of the paper's initial states 1–8 shipped in `assets/` (Tables 1, 2).
+    State(u8),
+    /// A pack file: native format or a LAMMPS text dump.
+    File(PathBuf),
+}
+
+impl PackSource {
+    /// Load sample `sample` of this source (files and the embedded pack have only sample 0,
+    /// which any index reads).
+    pub fn load(&self, sample: usize) -> crate::Result<crate::pack::Pack> {
+        match self {
+            PackSource::Embedded => Ok(crate::assets::default_pack()),
+            PackSource::State(s) => crate::assets::state_pack(*s, sample),
+            PackSource::File(p) => crate::pack::load(p),
+        }
+    }
+
+    /// The sample indices available for this source (all shipped samples of a state; 0
+    /// otherwise).
+    pub fn available_samples(&self) -> Vec<usize> {
+        match self {
+            PackSource::State(s) => crate::assets::available_samples(*s),
+            _ => vec![0],
+        }
+    }
+}
+
+/// Which samples of a state to use.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub enum Samples {
+    /// One sample, by index (0-based).
+    One(usize),
+    /// Every shipped sample; results are means with standard deviations.
+    All,
+}
+
+/// Optional reference computations of a [`Scenario`] (each costs one more solve per sample).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct References {
+    /// Uncemented reference K0, G0: the same solver on the force-carrying contact network
+    /// with Hertz-Mindlin stiffnesses (k_n = Ẽ_g b, k_t = E*_g b, no angular stiffness).
+    pub uncemented: bool,
+    /// Stiff-cement reference K^rigid, G^rigid of Fig. 14: the same network and bond model
+    /// with a cement as stiff as the grain ([`Materials::with_stiff_cement`]: G_c = G_g,
+    /// ν_c = 0.125). A preset's `rigid: true` means this reference (docs/bond-model.md).
+    pub rigid: bool,
+    /// Rigid-punch reference: the same network with k_n = Ẽ_g a, k_t = E*_g a (eqs. 7, 11;
+    /// [`crate::bond::rigid_punch`]), the β → 0 limit of every bond model.
+    pub rigid_punch: bool,
+    /// c0 sensitivity K1/K0c, G1/G0c: the same network with c0 = 1 and with c0 = 0.
+    pub c0_sensitivity: bool,
+    /// The true cement volume of bridging (the union of overlapping bridges,
+    /// [`crate::network::NetworkBuilder::saturation_union`]) as `saturation_union`.
+    pub saturation_union: bool,
+}
+
+impl Default for References {
+    /// The uncemented reference only.
+    fn default() -> Self {
+        References {
+            uncemented: true,
+            rigid: false,
+            rigid_punch: false,
+            c0_sensitivity: false,
+            saturation_union: false,
+        }
+    }
+}
+
+/// A complete description of one computation. Every field may be omitted in a preset and
+/// then takes its value from [`Scenario::default`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct Scenario {
+    /// Pack(s) before cementation.
+    pub source: PackSource,
+    /// Samples to use when the source has several.
+    pub samples: Samples,
+    /// Cement placement and its geometric parameters.
+    pub morphology: Morphology,
+    /// Grain and cement.
+    pub materials: Materials,
+    /// Bond stiffness model.
+    pub model: BondModelKind,
+    /// Angular stiffness coefficient c0 (eq. 13), dimensionless (paper default 1).
+    pub c0: f64,
+    /// Relative residual tolerance of the moduli solve, dimensionless.
+    pub tol: f64,
+    /// Optional reference computations.
+    pub references: References,
+}
+
+impl Default for Scenario {
+    /// Hydrate bridging, α = 0.2, h0 = 0.01 d, fit bonds, c0 = 1, on the embedded pack.
+    fn default() -> Self {
+        Scenario {
+            source: PackSource::Embedded,
+            samples: Samples::One(0),
+            morphology: DEFAULT_BRIDGING,
+            materials: Materials::HYDRATE,
+            model: BondModelKind::Fit,
+            c0: 1.0,
+            tol: 1e-8,
+            references: References::default(),
+        }
+    }
+}
+
+impl Scenario {
+    /// Check every parameter a user can type against its range in [`crate::catalogue`]
+    /// (names as in the CLI and presets): the one validator of CLI flags, presets, sweeps
+    /// and the terminal application. The limits are the ones the network builder needs
+    /// (h0 ≤ 0.2 d and Δ ≤ 0.15 R: the neighbour list's reach), so a scenario accepted
+    /// here builds.
+    pub fn validate(&self) -> crate::Result<()> {
+        for (id, v) in self.parameters() {
+            crate::catalogue::check(id, v)?;
+        }
+        Ok(())
+    }
+
+    /// The sample a one-sample evaluation uses: the chosen one, or the first shipped
+    /// sample when every sample is asked for.
+    pub fn first_sample(&self) -> usize {
+        match self.samples {
+            Samples::One(k) => k,
+            Samples::All => self
+                .source
+                .available_samples()
+                .first()
+                .copied()
+                .unwrap_or(0),
+        }
+    }
+
+    /// Every checked parameter of the scenario with its catalogue id, in the order they are
+    /// checked (materials, c0, tol, morphology, state).
+    pub fn parameters(&self) -> Vec<(&'static str, f64)> {
+        let (g, c) = (&self.materials.grain, &self.materials.cement);
+        let mut p = vec![
+            ("grain-e", g.young_pa),
+            ("grain-nu", g.poisson),
+            ("grain-density", g.density_kg_m3),
+            ("cement-g", c.shear_pa),
+            ("cement-nu", c.poisson),
+            ("cement-density", c.density_kg_m3),
+            ("c0", self.c0),
+            ("tol", self.tol),
+        ];
+        match self.morphology {
+            Morphology::Bridging { alpha, h0_d } => p.extend([("alpha", alpha), ("h0", h0_d)]),
+            Morphology::Coating { delta } => p.push(("delta", delta)),
+        }
+        if let PackSource::State(s) = self.source {
+            p.push(("state", f64::from(s)));
+        }
+        p
+    }
+}

@@ -1,0 +1,347 @@
+//! Application state. [`crate::tui::update::update`] is the only code that changes it, and
+//! [`crate::tui::view::view`] draws it; nothing in here does I/O.
+
+use crate::network::Morphology;
+use crate::scenario::{PackSource, Scenario};
+use crate::tui::io::presets::Item;
+use crate::tui::state::controls::Control;
+use crate::tui::update::keymap::Context;
+use crate::tui::worker::compute::{Level, Numbers, Outcome, Pictures, Val};
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+/// The pictures of the lower panel, in Tab order (lessons name them by these variant
+/// names).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+pub enum Picture {
+    /// K and G against saturation along the active slider.
+    Curve,
+    /// z(h) with the current bonding range marked (Fig. 5).
+    ZofH,
+    /// Histogram of k_n over the bonds.
+    Histogram,
+    /// A slice of the pack with grains and bonds.
+    Slice,
+    /// Pressure under one bond (slab model).
+    Pressure,
+    /// The sliders ranked by d ln K/d ln x and d ln G/d ln x (a tornado chart).
+    Sensitivity,
+}
+
+impl Picture {
+    pub const ALL: [Picture; 6] = [
+        Picture::Curve,
+        Picture::ZofH,
+        Picture::Histogram,
+        Picture::Slice,
+        Picture::Pressure,
+        Picture::Sensitivity,
+    ];
+    /// Tab title.
+    pub fn title(self) -> &'static str {
+        match self {
+            Picture::Curve => "K,G vs S",
+            Picture::ZofH => "z(h)",
+            Picture::Histogram => "k_n hist",
+            Picture::Slice => "slice",
+            Picture::Pressure => "p(r) bond",
+            Picture::Sensitivity => "sensitivity",
+        }
+    }
+}
+
+/// What the keyboard is talking to.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Mode {
+    /// The main screen.
+    Normal,
+    /// The `?` overlay.
+    Help,
+    /// The `i` pane: the catalogue entry of the selected control or result.
+    Explain,
+    /// Typing a value for a slider. `fresh`: the pre-filled text is selected, so the
+    /// first typed character replaces it (Backspace clears it).
+    Edit {
+        control: Control,
+        buffer: String,
+        fresh: bool,
+    },
+    /// Typing a preset name to save as (`fresh` as for [`Mode::Edit`]).
+    SaveAs { buffer: String, fresh: bool },
+    /// Typing the folder an export is written into (`fresh` as for [`Mode::Edit`]).
+    ExportTo { buffer: String, fresh: bool },
+    /// Asking whether to replace the existing user preset `name` (y / n).
+    ConfirmOverwrite { name: String },
+    /// Choosing a preset to open; `None` while the directory is being listed.
+    Open {
+        items: Option<Vec<Item>>,
+        cursor: usize,
+    },
+    /// Choosing or walking a lesson (`L`).
+    Lesson(Box<crate::tui::lessons::mode::LessonState>),
+}
+
+impl Mode {
+    /// The keymap context of this mode.
+    pub fn context(&self) -> Context {
+        match self {
+            Mode::Normal | Mode::Explain => Context::Main,
+            Mode::Help => Context::Help,
+            Mode::Edit { .. } | Mode::SaveAs { .. } | Mode::ExportTo { .. } => Context::Prompt,
+            Mode::Lesson(st) if st.prompt.is_some() => Context::Prompt,
+            Mode::ConfirmOverwrite { .. } => Context::Confirm,
+            Mode::Open { .. } => Context::List,
+            Mode::Lesson(_) => Context::Lesson,
+        }
+    }
+}
+
+/// The K, G vs S curve along one slider, filled progressively.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Curve {
+    /// The slider the curve runs along.
+    pub control: Control,
+    /// The scenario with the slider's value normalised: the curve is valid while this
+    /// does not change.
+    pub key: Scenario,
+    /// Slider values of the points (screen unit).
+    pub xs: Vec<f64>,
+    /// The numbers of each point once solved (S, K, G, …: the y quantity is chosen
+    /// when drawing).
+    pub points: Vec<Option<Numbers>>,
+    /// Generation of the job computing the points.
+    pub generation: u64,
+}
+
+/// One message line under the results; it gives way to the solver line after
+/// [`STATUS_TTL`].
+#[derive(Clone, Debug, PartialEq)]
+pub struct Status {
+    pub text: String,
+    pub error: bool,
+    /// When the message was said.
+    pub at: Instant,
+}
+
+/// How long a status message stays before the solver line comes back.
+pub const STATUS_TTL: Duration = Duration::from_secs(4);
+
+/// What the worker is computing right now (progress line).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Running {
+    /// The stage: a refinement level, or the curve.
+    pub stage: Stage,
+    /// When the stage started.
+    pub since: Instant,
+}
+
+pub use crate::tui::worker::Stage;
+
+/// The whole application state.
+#[derive(Clone, Debug)]
+pub struct App {
+    /// The scenario being explored.
+    pub scenario: Scenario,
+    /// Index into [`Control::visible`] of the selected control.
+    pub selected: usize,
+    pub mode: Mode,
+    pub picture: Picture,
+    /// Generation of the latest job sent to the worker.
+    pub generation: u64,
+    /// Best outcome per level, with the generation that produced it.
+    pub results: [Option<(u64, Box<Outcome>)>; 3],
+    /// Levels that failed for the current generation, with the message.
+    pub failures: Vec<(Level, String)>,
+    /// True from submitting a job until its `Done` arrives.
+    pub refining: bool,
+    /// Spinner frame (advanced by ticks while refining).
+    pub spinner: usize,
+    pub curve: Option<Curve>,
+    pub status: Option<Status>,
+    /// Pack sources offered by the state control, in order.
+    pub sources: Vec<PackSource>,
+    /// States 1–8 that are shipped (others are shown as unavailable).
+    pub shipped_states: Vec<u8>,
+    /// Directory of presets (s / o).
+    pub presets_dir: PathBuf,
+    /// File name of the last preset saved or opened.
+    pub preset_name: Option<String>,
+    /// Parameters of the other morphology, restored when switching back.
+    pub other_morphology: Option<Morphology>,
+    /// Colour allowed (false under NO_COLOR): selection is then reverse/bold only.
+    pub colour: bool,
+    /// Set by `Quit`; the runtime leaves its loop.
+    pub quit: bool,
+    /// Terminal size (columns, rows) when known; keys are ignored while it is below the
+    /// supported minimum (the screen only says "too small" then).
+    pub size: Option<(u16, u16)>,
+    /// The scenario as last opened or saved: the title marks "modified" when it differs.
+    pub saved: Option<Scenario>,
+    /// Description written into saved presets.
+    pub description: String,
+    /// Sample indices shipped per state (1–8); other sources have sample 0 only.
+    pub sample_sets: Vec<(u8, Vec<usize>)>,
+    /// What the worker is computing (for the progress line).
+    pub running: Option<Running>,
+    /// Cursor (row, column) in the results table while the results have the focus (`v`).
+    pub result_cursor: Option<(usize, usize)>,
+    /// The pinned scenario compared against (`p`, `P`).
+    pub baseline: Option<Box<crate::tui::state::compare::Baseline>>,
+    /// The y quantity of the curve picture (`y`).
+    pub curve_y: crate::tui::pictures::CurveY,
+    /// The picture fills the screen (`f`).
+    pub full_picture: bool,
+    /// Where `x` makes its `cempack-export-<n>` folders (the export prompt's default).
+    pub export_dir: PathBuf,
+    /// d ln K/d ln x, d ln G/d ln x of each slider at the current point, filled once the
+    /// user stops moving.
+    pub sensitivity: Option<crate::tui::worker::sensitivity::Sensitivity>,
+    /// First line of the help overlay shown (it scrolls when the terminal is too small).
+    pub help_scroll: usize,
+}
+
+impl App {
+    /// A new app on `scenario`; `shipped_states` are the states 1–8 the engine has.
+    pub fn new(scenario: Scenario, shipped_states: Vec<u8>, presets_dir: PathBuf) -> App {
+        // Every state is offered; those not shipped are marked unavailable and the
+        // engine says so when asked for them.
+        let mut sources = vec![PackSource::Embedded];
+        if let PackSource::File(_) = &scenario.source {
+            sources.insert(0, scenario.source.clone());
+        }
+        sources.extend((1..=8).map(PackSource::State));
+        App {
+            scenario,
+            selected: 0,
+            mode: Mode::Normal,
+            picture: Picture::Curve,
+            generation: 0,
+            results: [None, None, None],
+            failures: Vec::new(),
+            refining: false,
+            spinner: 0,
+            curve: None,
+            status: None,
+            sources,
+            shipped_states,
+            presets_dir,
+            preset_name: None,
+            other_morphology: None,
+            colour: true,
+            quit: false,
+            size: None,
+            saved: None,
+            description: "saved from the cempack application".into(),
+            sample_sets: Vec::new(),
+            running: None,
+            result_cursor: None,
+            baseline: None,
+            curve_y: crate::tui::pictures::CurveY::Moduli,
+            full_picture: false,
+            export_dir: PathBuf::from("."),
+            sensitivity: None,
+            help_scroll: 0,
+        }
+    }
+
+    /// The visible controls, in panel order.
+    pub fn controls(&self) -> Vec<Control> {
+        Control::visible(&self.scenario)
+    }
+
+    /// The selected control.
+    pub fn selected_control(&self) -> Control {
+        let c = self.controls();
+        c[self.selected.min(c.len() - 1)]
+    }
+
+    /// The best outcome for the current generation: (level, outcome, fresh). Falls back
+    /// to the best outcome of an older generation (`fresh` = false) while refining.
+    pub fn best(&self) -> Option<(Level, &Outcome, bool)> {
+        self.pick(|_| true)
+    }
+
+    /// The best value of one number: (value, level, fresh).
+    pub fn number(&self, f: impl Fn(&Numbers) -> Option<Val>) -> Option<(Val, Level, bool)> {
+        self.pick(|o| f(&o.numbers).is_some())
+            .and_then(|(l, o, fresh)| f(&o.numbers).map(|v| (v, l, fresh)))
+    }
+
+    /// The best values of two numbers taken from one outcome (one generation and level),
+    /// so that a ratio never mixes scenarios: (a, b, level, fresh).
+    pub fn pair(
+        &self,
+        a: impl Fn(&Numbers) -> Option<Val>,
+        b: impl Fn(&Numbers) -> Option<Val>,
+    ) -> Option<(Val, Val, Level, bool)> {
+        self.pick(|o| a(&o.numbers).is_some() && b(&o.numbers).is_some())
+            .and_then(|(l, o, fresh)| Some((a(&o.numbers)?, b(&o.numbers)?, l, fresh)))
+    }
+
+    /// The best value of a results cell, from one outcome: (value in the cell's unit,
+    /// level, fresh).
+    pub fn value_of(
+        &self,
+        q: &crate::tui::state::quantities::Quantity,
+    ) -> Option<(Val, Level, bool)> {
+        self.pick(|o| q.present(&o.numbers))
+            .and_then(|(l, o, fresh)| q.of(&o.numbers).map(|v| (v, l, fresh)))
+    }
+
+    /// True while the terminal is smaller than the layout supports.
+    pub fn too_small(&self) -> bool {
+        self.size.is_some_and(|(w, h)| {
+            w < crate::tui::view::MIN_WIDTH || h < crate::tui::view::MIN_HEIGHT
+        })
+    }
+
+    /// True when the scenario differs from the one last opened or saved.
+    pub fn modified(&self) -> bool {
+        self.saved.as_ref().is_some_and(|s| *s != self.scenario)
+    }
+
+    /// Sample indices the current source offers (at least sample 0).
+    pub fn samples_offered(&self) -> Vec<usize> {
+        let set = match self.scenario.source {
+            PackSource::State(n) => self
+                .sample_sets
+                .iter()
+                .find(|(s, _)| *s == n)
+                .map(|(_, v)| v.clone()),
+            _ => None,
+        };
+        set.filter(|v| !v.is_empty()).unwrap_or_else(|| vec![0])
+    }
+
+    /// The best available picture data: (data, level, fresh).
+    pub fn picture_data<T>(
+        &self,
+        f: impl Fn(&Pictures) -> Option<&T>,
+    ) -> Option<(&T, Level, bool)> {
+        self.pick(|o| f(&o.pictures).is_some())
+            .and_then(|(l, o, fresh)| f(&o.pictures).map(|v| (v, l, fresh)))
+    }
+
+    fn pick(&self, want: impl Fn(&Outcome) -> bool) -> Option<(Level, &Outcome, bool)> {
+        // Highest level of the current generation first; else the most recent stale one.
+        let mut stale: Option<(u64, usize, &Outcome)> = None;
+        for i in (0..3).rev() {
+            if let Some((g, o)) = &self.results[i]
+                && want(o)
+            {
+                if *g == self.generation {
+                    return Some((Level::ALL[i], o, true));
+                }
+                if stale.is_none_or(|(sg, _, _)| *g > sg) {
+                    stale = Some((*g, i, o));
+                }
+            }
+        }
+        stale.map(|(_, i, o)| (Level::ALL[i], o, false))
+    }
+
+    /// True when the current generation's full level has arrived (numbers are final).
+    pub fn is_final(&self) -> bool {
+        matches!(&self.results[2], Some((g, _)) if *g == self.generation)
+    }
+}

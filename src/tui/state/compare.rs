@@ -1,0 +1,211 @@
+//! Pin and compare: `p` keeps the current scenario's results (its curve and its
+//! sensitivities) as the baseline, `P` forgets it. The results panel then shows each value
+//! beside the baseline's and their difference Δ %, the pictures overlay the baseline's
+//! curves (the sensitivity picture its slopes) and the title says what differs ("state 4 vs state 1", "slab vs fit", "a/R 0.35 vs 0.20").
+//!
+//! Both sides of a Δ come from one generation each: the current value from one outcome
+//! (as every number on screen), the baseline's from the outcomes of the pinned generation
+//! only, at the same level when the baseline has it.
+
+use crate::scenario::Scenario;
+use crate::tui::state::app::{App, Curve};
+use crate::tui::state::controls::Control;
+use crate::tui::state::quantities::Quantity;
+use crate::tui::worker::Reply;
+use crate::tui::worker::compute::{Level, Numbers, Outcome, Pictures, Val};
+
+/// The pinned scenario and what was computed for it.
+#[derive(Clone, Debug)]
+pub struct Baseline {
+    pub scenario: Scenario,
+    /// The generation whose results these are; later results of it are taken too.
+    pub generation: u64,
+    /// Outcome per level (of `generation` only).
+    pub results: [Option<Box<Outcome>>; 3],
+    /// The curve as it was (points still arriving for it are added).
+    pub curve: Option<Curve>,
+    /// The sliders' sensitivities of the pinned generation (points still arriving for it
+    /// are added).
+    pub sensitivity: Option<crate::tui::worker::sensitivity::Sensitivity>,
+}
+
+impl Baseline {
+    /// The baseline of `app`'s current scenario: the current generation's results only
+    /// (a stale result belongs to another scenario).
+    pub fn of(app: &App) -> Baseline {
+        let mut results: [Option<Box<Outcome>>; 3] = [None, None, None];
+        for (i, r) in app.results.iter().enumerate() {
+            if let Some((g, o)) = r
+                && *g == app.generation
+            {
+                results[i] = Some(o.clone());
+            }
+        }
+        Baseline {
+            scenario: app.scenario.clone(),
+            generation: app.generation,
+            results,
+            curve: app.curve.clone(),
+            sensitivity: app
+                .sensitivity
+                .clone()
+                .filter(|s| s.generation == app.generation),
+        }
+    }
+
+    /// Take a worker reply that belongs to the pinned generation, or a curve point of the
+    /// same curve (`current` is the app's curve, which the point belongs to).
+    pub fn on_reply(&mut self, generation: u64, reply: &Reply, current: Option<&Curve>) {
+        match reply {
+            Reply::Level(l, out) if generation == self.generation => {
+                self.results[*l as usize] = Some(out.clone());
+            }
+            Reply::SensitivityPoint(i, r) if generation == self.generation => {
+                if let Some(s) = &mut self.sensitivity {
+                    s.on_point(*i, r.clone());
+                }
+            }
+            Reply::CurvePoint(i, out) => {
+                if let (Some(b), Some(c)) = (&mut self.curve, current)
+                    && c.generation == generation
+                    && b.control == c.control
+                    && b.key == c.key
+                    && *i < b.points.len()
+                {
+                    b.points[*i] = Some(out.numbers.clone());
+                }
+            }
+            _ => {}
+        }
+    }
+
+    /// The baseline's numbers at `level` if it has them, else its best level that holds
+    /// what `want` needs.
+    pub fn numbers(&self, level: Level, want: impl Fn(&Numbers) -> bool) -> Option<&Numbers> {
+        let at = self.results[level as usize]
+            .as_ref()
+            .map(|o| &o.numbers)
+            .filter(|n| want(n));
+        at.or_else(|| {
+            self.results
+                .iter()
+                .rev()
+                .flatten()
+                .map(|o| &o.numbers)
+                .find(|n| want(n))
+        })
+    }
+
+    /// The first of the baseline's outcomes that holds a picture.
+    pub fn picture<T>(&self, f: impl Fn(&Pictures) -> Option<&T>) -> Option<&T> {
+        self.results.iter().flatten().find_map(|o| f(&o.pictures))
+    }
+
+    /// The baseline's value of cell `q` (printed unit), preferring `level`.
+    pub fn value(&self, q: &Quantity, level: Level) -> Option<Val> {
+        self.numbers(level, |n| q.present(n)).and_then(|n| q.of(n))
+    }
+}
+
+/// `p`: pin the current scenario.
+pub fn pin(app: &mut App) {
+    app.baseline = Some(Box::new(Baseline::of(app)));
+    crate::tui::update::say(app, "pinned: P clears it".into(), false);
+}
+
+/// `P`: forget the baseline.
+pub fn unpin(app: &mut App) {
+    if app.baseline.take().is_some() {
+        crate::tui::update::say(app, "baseline cleared".into(), false);
+    }
+}
+
+/// Δ % of `cur` against `base`, signed (`+5.3%`, `−12%`); "Δ –" without a finite one.
+pub fn delta(cur: f64, base: f64) -> String {
+    if base == 0.0 || !cur.is_finite() || !base.is_finite() {
+        return if cur == base {
+            "+0%".into()
+        } else {
+            "Δ –".into()
+        };
+    }
+    let d = 100.0 * (cur - base) / base.abs();
+    let text = if d.abs() >= 99.95 {
+        format!("{:.0}%", d.abs())
+    } else {
+        format!("{:.1}%", d.abs())
+    };
+    let sign = if text.trim_end_matches('%').parse::<f64>() == Ok(0.0) {
+        "±"
+    } else if d < 0.0 {
+        "−"
+    } else {
+        "+"
+    };
+    format!("{sign}{text}")
+}
+
+/// What differs between the current scenario `cur` and the baseline `base`, control by
+/// control ("state 4 vs state 1, a/R 0.35 vs 0.20"); "same scenario" when nothing does.
+pub fn differences(cur: &Scenario, base: &Scenario) -> String {
+    if cur == base {
+        return "same scenario".into();
+    }
+    let morph_differs = Control::Morphology.display(cur) != Control::Morphology.display(base);
+    let mut parts = Vec::new();
+    for c in Control::visible(cur) {
+        if morph_differs && matches!(c, Control::Alpha | Control::H0 | Control::Delta) {
+            continue;
+        }
+        let (a, b) = (c.display(cur), c.display(base));
+        if a == b {
+            continue;
+        }
+        parts.push(match c {
+            // Their values name themselves: "state 4", "all", "coating", "slab".
+            Control::State
+            | Control::Samples
+            | Control::Morphology
+            | Control::Model
+            | Control::Grain => format!("{a} vs {b}"),
+            _ => format!("{} {a} vs {b}", c.short_label()),
+        });
+    }
+    if parts.is_empty() {
+        "other settings differ".into()
+    } else {
+        parts.join(", ")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn deltas_are_signed_percentages() {
+        assert_eq!(delta(105.0, 100.0), "+5.0%");
+        assert_eq!(delta(88.0, 100.0), "−12.0%");
+        assert_eq!(delta(300.0, 100.0), "+200%");
+        assert_eq!(delta(100.0, 100.0), "±0.0%");
+        assert_eq!(delta(1.0, 0.0), "Δ –");
+    }
+
+    #[test]
+    fn differences_name_the_changed_controls() {
+        let base = Scenario::default();
+        let mut cur = base.clone();
+        assert_eq!(differences(&cur, &base), "same scenario");
+        cur.source = crate::scenario::PackSource::State(4);
+        cur.model = crate::bond::BondModelKind::Slab;
+        let d = differences(&cur, &base);
+        assert!(
+            d.contains("state 4 vs embedded") && d.contains("slab vs fit"),
+            "{d}"
+        );
+        cur.tol = base.tol * 0.5;
+        cur.source = base.source.clone();
+        cur.model = base.model;
+        assert_eq!(differences(&cur, &base), "other settings differ");
+    }
+}

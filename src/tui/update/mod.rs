@@ -1,0 +1,307 @@
+//! The pure state transition: `update(&mut App, Action) -> Vec<Effect>`. No I/O here:
+//! whatever needs the outside world (a solve, a file) is returned as an [`Effect`] for
+//! the runtime (`crate::tui::run`) to carry out, which answers with another [`Action`].
+//! Here: the dispatch, the normal mode and the status line; the prompts and file results
+//! are in `prompt`, the solve jobs and the worker's replies in `worker`.
+
+pub mod keymap;
+pub mod mouse;
+pub mod prompt;
+pub mod worker;
+
+use crate::scenario::{PackSource, Scenario};
+use crate::tui::io::presets::{self, Origin};
+use crate::tui::state::action::{Action, Step};
+use crate::tui::state::app::{App, Mode, Picture, STATUS_TTL, Status};
+use crate::tui::state::controls::{self, Control};
+pub use crate::tui::update::prompt::{MAX_PATH, MAX_TYPED, edit_text, typed_value};
+use crate::tui::update::prompt::{confirm_overwrite, file_result, list, prompt};
+use crate::tui::update::worker::on_reply;
+pub use crate::tui::update::worker::{CURVE_POINTS, resubmit};
+use crate::tui::worker::Job;
+use std::path::PathBuf;
+use std::time::Instant;
+
+/// Work for the runtime.
+#[derive(Debug)]
+pub enum Effect {
+    /// Send this job to the worker (latest wins).
+    Solve(Box<Job>),
+    /// Write the scenario as a preset at `path` (atomically). Without `overwrite`, an
+    /// existing file is not replaced: the runtime answers [`Action::AskOverwrite`].
+    SavePreset {
+        path: PathBuf,
+        scenario: Box<Scenario>,
+        description: String,
+        overwrite: bool,
+    },
+    /// Read a preset.
+    LoadPreset(Origin),
+    /// List the shipped presets and the user's preset directory.
+    ListPresets,
+    /// Write an export folder.
+    Export(Box<crate::tui::io::export::ExportJob>),
+    /// List and check the lessons in the user's lesson folder.
+    ListLessons(PathBuf),
+    /// Read and check a lesson file.
+    LoadLesson(PathBuf),
+}
+
+/// Apply `action` to `app`; returns the effects to run.
+pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
+    match action {
+        Action::Quit => {
+            app.quit = true;
+            vec![]
+        }
+        Action::Worker(msg) => {
+            on_reply(app, msg.generation, msg.reply);
+            vec![]
+        }
+        Action::Tick => {
+            if app.refining {
+                app.spinner = app.spinner.wrapping_add(1);
+            }
+            expire_status(app, Instant::now());
+            vec![]
+        }
+        Action::Resize(w, h) => {
+            app.size = Some((w, h));
+            vec![]
+        }
+        result @ (Action::PresetsListed(_)
+        | Action::PresetLoaded(..)
+        | Action::PresetSaved(_)
+        | Action::Exported(..)
+        | Action::LessonsListed(..)
+        | Action::LessonLoaded(..)
+        | Action::AskOverwrite(_)
+        | Action::FileError(_)) => file_result(app, result),
+        // Nothing acts while the screen only says "terminal too small".
+        _ if app.too_small() => vec![],
+        other => by_mode(app, other),
+    }
+}
+
+/// A key's action in the current mode.
+fn by_mode(app: &mut App, action: Action) -> Vec<Effect> {
+    match app.mode.clone() {
+        Mode::Help => crate::tui::view::help::update(app, action),
+        Mode::Explain => {
+            if matches!(action, Action::ToggleExplain | Action::Cancel) {
+                app.mode = Mode::Normal;
+            }
+            vec![]
+        }
+        Mode::Normal => normal(app, action),
+        Mode::Edit { .. } | Mode::SaveAs { .. } | Mode::ExportTo { .. } => prompt(app, action),
+        Mode::ConfirmOverwrite { name } => confirm_overwrite(app, action, name),
+        Mode::Open { .. } => list(app, action),
+        Mode::Lesson(_) => crate::tui::lessons::mode::update(app, action),
+    }
+}
+
+/// Clear a status message older than [`STATUS_TTL`] at `now`.
+pub fn expire_status(app: &mut App, now: Instant) {
+    if app
+        .status
+        .as_ref()
+        .is_some_and(|s| now.saturating_duration_since(s.at) >= STATUS_TTL)
+    {
+        app.status = None;
+    }
+}
+
+fn normal(app: &mut App, action: Action) -> Vec<Effect> {
+    let n = app.controls().len();
+    if crate::tui::state::quantities::steer(&mut app.result_cursor, &action) {
+        return vec![];
+    }
+    if matches!(action, Action::SelectControl(_) | Action::SelectAndSet(..)) {
+        app.result_cursor = None;
+    }
+    match action {
+        Action::FocusResults => {
+            app.result_cursor = app.result_cursor.xor(Some((0, 0)));
+        }
+        Action::Pin => crate::tui::state::compare::pin(app),
+        Action::Unpin => crate::tui::state::compare::unpin(app),
+        Action::CycleCurveY => app.curve_y = app.curve_y.next(),
+        Action::ToggleFullPicture => app.full_picture = !app.full_picture,
+        Action::ToggleHelp => crate::tui::view::help::open(app),
+        // The mouse gives a cell of the table (`crate::tui::update::mouse::result_at`).
+        Action::SelectResult(r, c) => app.result_cursor = Some((r, c)),
+        Action::ToggleExplain => app.mode = Mode::Explain,
+        // No wrap-around: from the first row, ↑ stays there.
+        Action::SelectPrev => app.selected = app.selected.saturating_sub(1),
+        Action::SelectNext => app.selected = (app.selected + 1).min(n - 1),
+        Action::Adjust(step) => return adjust(app, step),
+        Action::ToggleMorphology => return toggle_morphology(app),
+        Action::SelectControl(i) => app.selected = i.min(n - 1),
+        Action::SelectAndSet(i, f) => {
+            app.selected = i.min(n - 1);
+            return set_fraction(app, f);
+        }
+        Action::SetFraction(f) => return set_fraction(app, f),
+        Action::ShowPicture(p) => app.picture = p,
+        Action::NextPicture => app.picture = cycle_picture(app.picture, 1),
+        Action::PrevPicture => app.picture = cycle_picture(app.picture, -1),
+        Action::BeginEdit => begin_edit(app),
+        Action::SavePrompt => {
+            let name = app
+                .preset_name
+                .clone()
+                .unwrap_or_else(|| "my-scenario".into());
+            // A shipped preset is read-only: offer a copy's name.
+            let buffer = if presets::is_shipped(&name) {
+                format!("my-{name}")
+            } else {
+                name
+            };
+            app.mode = Mode::SaveAs {
+                buffer,
+                fresh: true,
+            }
+        }
+        Action::OpenPrompt => {
+            app.mode = Mode::Open {
+                items: None,
+                cursor: 0,
+            };
+            return vec![Effect::ListPresets];
+        }
+        Action::Recompute => {
+            app.curve = None;
+            return vec![resubmit(app)];
+        }
+        Action::OpenLessons => return crate::tui::lessons::mode::open(app),
+        Action::Export => {
+            app.mode = Mode::ExportTo {
+                buffer: app.export_dir.display().to_string(),
+                fresh: true,
+            }
+        }
+        _ => {}
+    }
+    vec![]
+}
+
+/// Set the selected slider at fraction `f` of its bar, on its step grid.
+fn set_fraction(app: &mut App, f: f64) -> Vec<Effect> {
+    let c = app.selected_control();
+    let Some(r) = c.range() else { return vec![] };
+    let v = r.snap(r.at(f.clamp(0.0, 1.0)));
+    if c.value(&app.scenario) == Some(v) || !c.set(&mut app.scenario, v) {
+        return vec![];
+    }
+    vec![resubmit(app)]
+}
+
+/// `e`/Enter: a slider opens the value prompt with its text selected; a choice is not
+/// changed (that takes ←/→), a hint says so.
+fn begin_edit(app: &mut App) {
+    let c = app.selected_control();
+    if c.range().is_some() && c.value(&app.scenario).is_some() {
+        app.mode = Mode::Edit {
+            control: c,
+            buffer: c.display(&app.scenario),
+            fresh: true,
+        };
+    } else {
+        say(
+            app,
+            format!("{} is a choice: ←/→ change it", c.label()),
+            false,
+        );
+    }
+}
+
+/// Switch bridging ↔ coating. The selection stays on the same control when it is still
+/// shown, else moves to the new morphology's geometric slider (never onto another row
+/// by index).
+fn toggle_morphology(app: &mut App) -> Vec<Effect> {
+    let keep = app.selected_control();
+    let here = app.scenario.morphology;
+    controls::toggle_morphology(&mut app.scenario, app.other_morphology);
+    app.other_morphology = Some(here);
+    let geometric = match app.scenario.morphology {
+        crate::network::Morphology::Bridging { .. } => Control::Alpha,
+        crate::network::Morphology::Coating { .. } => Control::Delta,
+    };
+    let target = if app.controls().contains(&keep) {
+        keep
+    } else {
+        geometric
+    };
+    select_or(app, target, 0);
+    vec![resubmit(app)]
+}
+
+/// Select control `c` if shown, else row `fallback` (clamped).
+pub(super) fn select_or(app: &mut App, c: Control, fallback: usize) {
+    let v = app.controls();
+    app.selected = v
+        .iter()
+        .position(|x| *x == c)
+        .unwrap_or(fallback.min(v.len() - 1));
+}
+
+fn adjust(app: &mut App, step: Step) -> Vec<Effect> {
+    let c = app.selected_control();
+    let changed = if let Some(r) = c.range() {
+        let v = c.value(&app.scenario).unwrap_or(r.min);
+        let nv = r.step(v, step);
+        nv != v && c.set(&mut app.scenario, nv)
+    } else {
+        let dir = match step {
+            Step::Fine(d) | Step::Coarse(d) => d,
+            Step::Min | Step::Max => return vec![],
+        };
+        if c == Control::Morphology {
+            return toggle_morphology(app);
+        }
+        let samples = app.samples_offered();
+        let changed = c.cycle(&mut app.scenario, dir, &app.sources, &samples);
+        if c == Control::State {
+            // A sample the new state does not ship falls back to its first one.
+            let offered = app.samples_offered();
+            if let crate::scenario::Samples::One(i) = app.scenario.samples
+                && !offered.contains(&i)
+            {
+                app.scenario.samples = crate::scenario::Samples::One(offered[0]);
+            }
+        }
+        changed
+    };
+    if changed {
+        if c == Control::State {
+            say_state(app);
+        }
+        vec![resubmit(app)]
+    } else {
+        vec![]
+    }
+}
+
+fn cycle_picture(p: Picture, dir: i8) -> Picture {
+    let all = Picture::ALL;
+    let i = all.iter().position(|x| *x == p).unwrap_or(0) as i64 + i64::from(dir);
+    all[i.rem_euclid(all.len() as i64) as usize]
+}
+
+/// Show a status message (it expires after [`STATUS_TTL`]).
+pub fn say(app: &mut App, text: String, error: bool) {
+    app.status = Some(Status {
+        text,
+        error,
+        at: Instant::now(),
+    });
+}
+
+fn say_state(app: &mut App) {
+    if let PackSource::State(n) = app.scenario.source
+        && !app.shipped_states.contains(&n)
+    {
+        say(app, format!("state {n} is not shipped yet (assets/)"), true);
+    }
+}

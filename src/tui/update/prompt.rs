@@ -1,0 +1,278 @@
+//! The prompts (a typed value, save as, export to, confirm overwrite), the preset list
+//! and the results of file effects (presets, export, lessons) coming back.
+
+use crate::scenario::{PackSource, Scenario};
+use crate::tui::io::presets::{self, Origin};
+use crate::tui::state::action::Action;
+use crate::tui::state::app::{App, Mode};
+use crate::tui::state::controls::Control;
+use crate::tui::update::{Effect, resubmit, say, select_or};
+use crate::tui::view::format;
+use std::path::PathBuf;
+
+/// Typing into a prompt's `buffer` (at most `max` characters): a character is added, or
+/// Backspace removes one; while `fresh` (the pre-filled text is selected) either first
+/// clears it. Every printable character is kept, so that a refusal can show what was
+/// typed. True when `action` was one of those keys.
+pub fn edit_text(buffer: &mut String, fresh: &mut bool, action: &Action, max: usize) -> bool {
+    match action {
+        Action::Char(c) => {
+            if std::mem::take(fresh) {
+                buffer.clear();
+            }
+            if !c.is_control() && buffer.chars().count() < max {
+                buffer.push(*c);
+            }
+            true
+        }
+        Action::Backspace => {
+            if std::mem::take(fresh) {
+                buffer.clear();
+            } else {
+                buffer.pop();
+            }
+            true
+        }
+        _ => false,
+    }
+}
+
+/// The result of a file effect (presets, export, lessons) coming back.
+pub(super) fn file_result(app: &mut App, action: Action) -> Vec<Effect> {
+    match action {
+        Action::PresetsListed(items) => {
+            if let Mode::Open { items: it, cursor } = &mut app.mode {
+                *cursor = 0;
+                *it = Some(items);
+            }
+            vec![]
+        }
+        Action::PresetLoaded(name, scenario) => opened(app, name, *scenario),
+        Action::PresetSaved(path) => {
+            app.preset_name = file_stem(&path);
+            app.saved = Some(app.scenario.clone());
+            app.mode = Mode::Normal;
+            say(app, format!("saved {}", path.display()), false);
+            vec![]
+        }
+        Action::Exported(path, missing) => {
+            let lacks = if missing.is_empty() {
+                String::new()
+            } else {
+                format!(" ({missing})")
+            };
+            say(app, format!("exported to {}{lacks}", path.display()), false);
+            vec![]
+        }
+        Action::LessonsListed(found, errors) => {
+            crate::tui::lessons::mode::listed(app, found, errors)
+        }
+        Action::LessonLoaded(path, lesson) => crate::tui::lessons::mode::loaded(app, path, *lesson),
+        Action::AskOverwrite(name) => {
+            app.mode = Mode::ConfirmOverwrite { name };
+            vec![]
+        }
+        Action::FileError(m) => {
+            if matches!(
+                app.mode,
+                Mode::Open { items: None, .. } | Mode::ConfirmOverwrite { .. }
+            ) {
+                app.mode = Mode::Normal;
+            }
+            say(app, m, true);
+            vec![]
+        }
+        _ => vec![],
+    }
+}
+
+fn opened(app: &mut App, name: String, scenario: Scenario) -> Vec<Effect> {
+    let keep = app.selected_control();
+    app.scenario = scenario;
+    if let PackSource::File(_) = &app.scenario.source
+        && !app.sources.contains(&app.scenario.source)
+    {
+        app.sources.insert(0, app.scenario.source.clone());
+    }
+    // "name.ron (shipped)" or a path: the preset's name is the file stem.
+    let file = name.strip_suffix(" (shipped)").unwrap_or(&name);
+    app.preset_name = file_stem(std::path::Path::new(file));
+    app.saved = Some(app.scenario.clone());
+    app.other_morphology = None;
+    app.mode = Mode::Normal;
+    select_or(app, keep, 0);
+    say(app, format!("opened {name}"), false);
+    vec![resubmit(app)]
+}
+
+pub(super) fn prompt(app: &mut App, action: Action) -> Vec<Effect> {
+    let max = match app.mode {
+        Mode::ExportTo { .. } => MAX_PATH,
+        _ => MAX_TYPED,
+    };
+    let (buffer, fresh) = match &mut app.mode {
+        Mode::Edit { buffer, fresh, .. }
+        | Mode::SaveAs { buffer, fresh }
+        | Mode::ExportTo { buffer, fresh } => (buffer, fresh),
+        _ => return vec![],
+    };
+    if edit_text(buffer, fresh, &action, max) {
+        return vec![];
+    }
+    match action {
+        Action::Cancel => app.mode = Mode::Normal,
+        Action::Confirm => return confirm_prompt(app),
+        _ => {}
+    }
+    vec![]
+}
+
+/// Longest text a prompt takes.
+pub const MAX_TYPED: usize = 40;
+/// Longest path a folder or file prompt takes.
+pub const MAX_PATH: usize = 240;
+
+fn confirm_prompt(app: &mut App) -> Vec<Effect> {
+    match std::mem::replace(&mut app.mode, Mode::Normal) {
+        Mode::Edit {
+            control, buffer, ..
+        } => {
+            match typed_value(control, &buffer, &app.scenario) {
+                Ok(v) => {
+                    if control.set_raw(&mut app.scenario, v) {
+                        return vec![resubmit(app)];
+                    }
+                }
+                Err(m) => say(app, m, true),
+            }
+            vec![]
+        }
+        Mode::SaveAs { buffer, .. } => save_as(app, buffer),
+        Mode::ExportTo { buffer, .. } => export_to(app, buffer),
+        other => {
+            app.mode = other;
+            vec![]
+        }
+    }
+}
+
+fn save_as(app: &mut App, buffer: String) -> Vec<Effect> {
+    let name = buffer.trim().trim_end_matches(".ron").to_string();
+    let problem = presets::name_problem(&name).or_else(|| {
+        presets::is_shipped(&name)
+            .then(|| format!("{name} is a shipped preset (read-only): choose another name"))
+    });
+    if let Some(m) = problem {
+        say(app, m, true);
+        app.mode = Mode::SaveAs {
+            buffer,
+            fresh: false,
+        };
+        return vec![];
+    }
+    vec![save_effect(app, &name, false)]
+}
+
+/// Enter in the export prompt: export into the typed folder, which becomes the default.
+fn export_to(app: &mut App, buffer: String) -> Vec<Effect> {
+    let typed = buffer.trim();
+    if typed.is_empty() {
+        say(app, "export: type the folder to export into".into(), true);
+        app.mode = Mode::ExportTo {
+            buffer,
+            fresh: false,
+        };
+        return vec![];
+    }
+    app.export_dir = PathBuf::from(typed);
+    let job = crate::tui::io::export::job(app, &app.export_dir);
+    vec![Effect::Export(Box::new(job))]
+}
+
+fn save_effect(app: &App, name: &str, overwrite: bool) -> Effect {
+    Effect::SavePreset {
+        path: app.presets_dir.join(format!("{name}.ron")),
+        scenario: Box::new(app.scenario.clone()),
+        description: app.description.clone(),
+        overwrite,
+    }
+}
+
+pub(super) fn confirm_overwrite(app: &mut App, action: Action, name: String) -> Vec<Effect> {
+    match action {
+        Action::Yes => {
+            app.mode = Mode::Normal;
+            vec![save_effect(app, &name, true)]
+        }
+        Action::No | Action::Cancel => {
+            app.mode = Mode::SaveAs {
+                buffer: name,
+                fresh: true,
+            };
+            vec![]
+        }
+        _ => vec![],
+    }
+}
+
+/// The value typed for `control`, or the one-line refusal (fits 80 columns). A comma is
+/// read as the decimal mark; the range is the engine's ([`Scenario::validate`] on the
+/// scenario with the value set).
+pub fn typed_value(control: Control, typed: &str, scenario: &Scenario) -> Result<f64, String> {
+    let t = typed.trim();
+    let shown = format::fit(t, 14);
+    let label = control.label();
+    let refuse = |why: &str| Err(format::fit(&format!("{label} = {shown:?}: {why}"), 80));
+    let commas = t.matches(',').count();
+    if commas > 1 || (commas == 1 && t.contains('.')) {
+        return refuse("one decimal mark please (1.5 or 1,5)");
+    }
+    let Some(v) = t
+        .replace(',', ".")
+        .parse::<f64>()
+        .ok()
+        .filter(|v| v.is_finite())
+    else {
+        return refuse("not a number");
+    };
+    let mut s = scenario.clone();
+    if !control.set_raw(&mut s, v) {
+        return refuse("not a slider");
+    }
+    match s.validate() {
+        Ok(()) => Ok(v),
+        Err(crate::Error::Param { why, .. }) => Err(format::fit(
+            &format!("{label} = {shown}: out of range, {why}"),
+            80,
+        )),
+        Err(e) => Err(format::fit(&format!("{label} = {shown}: {e}"), 80)),
+    }
+}
+
+pub(super) fn list(app: &mut App, action: Action) -> Vec<Effect> {
+    let Mode::Open { items, cursor } = &mut app.mode else {
+        return vec![];
+    };
+    let n = items.as_ref().map_or(0, Vec::len);
+    match action {
+        Action::SelectPrev if n > 0 => *cursor = cursor.saturating_sub(1),
+        Action::SelectNext if n > 0 => *cursor = (*cursor + 1).min(n - 1),
+        Action::Cancel => app.mode = Mode::Normal,
+        Action::Confirm => {
+            if let Some(item) = items.as_ref().and_then(|v| v.get(*cursor)) {
+                let origin = if item.shipped {
+                    Origin::Shipped(item.name.clone())
+                } else {
+                    Origin::File(app.presets_dir.join(&item.name))
+                };
+                return vec![Effect::LoadPreset(origin)];
+            }
+        }
+        _ => {}
+    }
+    vec![]
+}
+
+fn file_stem(p: &std::path::Path) -> Option<String> {
+    p.file_stem().map(|s| s.to_string_lossy().into_owned())
+}

@@ -1,0 +1,154 @@
+//! The explain pane's text for a results cell: its catalogue entry (what it is, the
+//! formula, the paper's equation or figure, the unit), the current value with the level
+//! and the samples behind it, the pinned baseline's value, and where the value stands
+//! against its validity (Dvorkin-Nur's calibration, pruned grains, extrapolated bonds).
+
+use crate::tui::state::app::App;
+use crate::tui::state::quantities::Quantity;
+use crate::tui::worker::compute::{Level, Numbers};
+
+/// Rows (key, text) of the pane for results cell `q`.
+pub fn quantity_lines(app: &App, q: &Quantity) -> Vec<(String, String)> {
+    let e = crate::catalogue::entry(q.id);
+    let mut rows = vec![(
+        String::new(),
+        format!("{} ({})", e.map_or(q.label, |e| e.symbol), q.id),
+    )];
+    rows.push(("value".into(), value_text(app, q)));
+    if let Some(b) = &app.baseline {
+        let level = app.value_of(q).map_or(Level::Full, |(_, l, _)| l);
+        let text = match (b.value(q, level), app.value_of(q)) {
+            (Some(bv), Some((v, _, fresh))) => format!(
+                "{}{} · Δ {}",
+                crate::tui::view::format::pm(bv.v, bv.std),
+                unit_suffix(q),
+                // A stale value is of an earlier scenario, not the one compared.
+                if fresh {
+                    crate::tui::state::compare::delta(v.v, bv.v)
+                } else {
+                    "… (waiting for this scenario's value)".into()
+                }
+            ),
+            (Some(bv), None) => {
+                format!("{}{}", crate::tui::view::format::sig(bv.v), unit_suffix(q))
+            }
+            (None, _) => "– (not computed for the pinned scenario)".into(),
+        };
+        rows.push(("pinned".into(), text));
+    }
+    if let Some(e) = e {
+        let unit = match (e.unit, q.unit) {
+            ("1" | "", _) => "dimensionless".to_string(),
+            (u, s) if s.is_empty() || s == u => u.to_string(),
+            (u, s) => format!("{u} (shown in {s})"),
+        };
+        for (k, v) in [
+            ("what", e.definition.to_string()),
+            ("formula", e.formula.to_string()),
+            ("paper", e.reference.to_string()),
+            ("unit", unit),
+        ] {
+            if !v.is_empty() {
+                rows.push((k.into(), v));
+            }
+        }
+    }
+    let validity = validity_text(app, q, e.map_or("", |e| e.validity));
+    if !validity.is_empty() {
+        rows.push(("validity".into(), validity));
+    }
+    rows
+}
+
+fn unit_suffix(q: &Quantity) -> String {
+    if q.unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {}", q.unit)
+    }
+}
+
+/// `1200±24 MPa · full level, 5 samples`, or why there is no value yet.
+fn value_text(app: &App, q: &Quantity) -> String {
+    let Some((v, level, fresh)) = app.value_of(q) else {
+        return "– (not computed yet)".into();
+    };
+    let samples = app
+        .best()
+        .filter(|(l, _, f)| *l == level && *f == fresh)
+        .map(|(_, o, _)| o.samples)
+        .unwrap_or(1);
+    let spread = if v.std.is_some() {
+        format!(", ± = spread over {samples} samples")
+    } else {
+        String::new()
+    };
+    format!(
+        "{}{} · {}{}{}",
+        crate::tui::view::format::pm(v.v, v.std),
+        unit_suffix(q),
+        level.describe(),
+        spread,
+        if fresh { "" } else { " (previous scenario)" }
+    )
+}
+
+/// The catalogue's validity note with what applies to the current scenario.
+fn validity_text(app: &App, q: &Quantity, note: &str) -> String {
+    let mut parts: Vec<String> = Vec::new();
+    if q.is_dvorkin_nur() {
+        parts.push(
+            match crate::tui::worker::validity::dvorkin_nur(&app.scenario) {
+                Some(why) => format!("OUTSIDE its calibration here: {why}"),
+                None => "inside its calibration here (cement at contacts, Λn ≥ 0.05)".into(),
+            },
+        );
+    }
+    let numbers = app.best().map(|(_, o, _)| &o.numbers);
+    if q.id == "x1"
+        && let Some(x) = numbers.and_then(|n| n.x1)
+    {
+        parts.push(format!(
+            "x1 = fraction of grains pruned: {} % of the grains carry no load",
+            crate::tui::view::format::sig(100.0 * x.v)
+        ));
+    }
+    if depends_on_bonds(q)
+        && let Some(text) = numbers.and_then(extrapolated)
+    {
+        parts.push(text);
+    }
+    if !note.is_empty() {
+        parts.push(note.to_string());
+    }
+    parts.join("; ")
+}
+
+/// True for the quantities computed from the bond stiffnesses.
+fn depends_on_bonds(q: &Quantity) -> bool {
+    !matches!(q.id, "z" | "z_star" | "x1" | "saturation")
+}
+
+/// "n of N bonds lie outside the fits' range (extrapolated)", when there are any.
+fn extrapolated(n: &Numbers) -> Option<String> {
+    let x = n.n_extrapolated?.v;
+    if x <= 0.0 {
+        return None;
+    }
+    let of = n.n_bonds.map_or(String::new(), |b| {
+        format!(" of {}", crate::tui::view::format::sig(b.v))
+    });
+    let count = if x.fract() == 0.0 {
+        format!("{x:.0}")
+    } else {
+        crate::tui::view::format::sig(x)
+    };
+    let (noun, verb) = if count == "1" {
+        ("bond", "lies")
+    } else {
+        ("bonds", "lie")
+    };
+    Some(format!(
+        "{count} {noun}{of} {verb} outside the bond model's fitted range (stiffness extrapolated)"
+    ))
+}

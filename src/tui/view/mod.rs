@@ -1,0 +1,432 @@
+//! `view(&App, &mut Frame)`: the screen as a pure function of the state. Layout, the
+//! title and footer lines, the too-small guard and prompts live here (the help overlay in
+//! `help`, the lesson pane in `crate::tui::lessons::mode`);
+//! the panels are in `panels`, the pictures in `charts` and `slice`.
+
+pub mod explain;
+pub mod format;
+pub mod help;
+pub mod panels;
+
+use crate::tui::pictures as charts;
+use crate::tui::state::app::{App, Mode, Stage};
+use crate::tui::update::keymap;
+use crate::tui::worker::compute::Level;
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Layout, Rect};
+use ratatui::style::{Color, Modifier, Style};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Clear, List, ListItem, ListState, Paragraph, Wrap};
+
+/// Smallest terminal the layout supports.
+pub const MIN_WIDTH: u16 = 80;
+pub const MIN_HEIGHT: u16 = 24;
+/// Rows of the controls and results panels (title rule + 11 lines).
+pub const TOP_ROWS: u16 = 12;
+
+/// Styles, with colour only when allowed (NO_COLOR): selection is always reverse + bold.
+#[derive(Clone, Copy, Debug)]
+pub struct Theme {
+    pub colour: bool,
+}
+
+impl Theme {
+    pub fn of(app: &App) -> Theme {
+        Theme { colour: app.colour }
+    }
+    fn fg(self, c: Color) -> Style {
+        if self.colour {
+            Style::new().fg(c)
+        } else {
+            Style::new()
+        }
+    }
+    /// The selected row or tab.
+    pub fn selected(self) -> Style {
+        Style::new().add_modifier(Modifier::REVERSED | Modifier::BOLD)
+    }
+    /// Titles and labels worth seeing first.
+    pub fn accent(self) -> Style {
+        self.fg(Color::Cyan).add_modifier(Modifier::BOLD)
+    }
+    /// Secondary or stale text.
+    pub fn dim(self) -> Style {
+        if self.colour {
+            Style::new().fg(Color::DarkGray)
+        } else {
+            Style::new().add_modifier(Modifier::DIM)
+        }
+    }
+    /// Errors.
+    pub fn error(self) -> Style {
+        self.fg(Color::Red).add_modifier(Modifier::BOLD)
+    }
+    /// Final numbers.
+    pub fn good(self) -> Style {
+        self.fg(Color::Green)
+    }
+    /// Bulk modulus series.
+    pub fn bulk(self) -> Style {
+        self.fg(Color::Yellow)
+    }
+    /// Shear modulus series.
+    pub fn shear(self) -> Style {
+        self.fg(Color::Magenta)
+    }
+}
+
+/// Spinner frames while refining.
+const SPINNER: [&str; 4] = ["|", "/", "-", "\\"];
+
+/// Draw the whole screen.
+pub fn view(app: &App, frame: &mut Frame) {
+    let area = frame.area();
+    let th = Theme::of(app);
+    if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
+        too_small(frame, area, th);
+        return;
+    }
+    // The panels have a title rule but no box, so that the picture keeps most of the
+    // height at 80×24; full screen (`f`) the picture takes the panels' rows too.
+    let top_rows = if app.full_picture { 0 } else { TOP_ROWS };
+    let [title, top, pictures, status, footer] = Layout::vertical([
+        Constraint::Length(1),
+        Constraint::Length(top_rows),
+        Constraint::Min(8),
+        Constraint::Length(1),
+        Constraint::Length(1),
+    ])
+    .areas(area);
+    let left_w = (area.width / 3).clamp(33, 48);
+    let [controls, _, results] = Layout::horizontal([
+        Constraint::Length(left_w),
+        Constraint::Length(1),
+        Constraint::Min(40),
+    ])
+    .areas(top);
+    title_line(app, frame, title, th);
+    if !app.full_picture {
+        panels::controls(app, frame, controls, th);
+        panels::results(app, frame, results, th);
+    }
+    charts::pictures(app, frame, pictures, th);
+    status_line(app, frame, status, th);
+    footer_line(app, frame, footer, th);
+    overlay(app, frame, area, controls, th);
+}
+
+/// What the mode draws over the screen: help, explain pane, a prompt, the preset list or
+/// the lesson pane (over the controls, `controls`).
+fn overlay(app: &App, frame: &mut Frame, area: Rect, controls: Rect, th: Theme) {
+    match &app.mode {
+        Mode::Help => crate::tui::view::help::draw(frame, area, th, app.help_scroll),
+        Mode::Explain => explain(app, frame, area, th),
+        Mode::Edit {
+            control,
+            buffer,
+            fresh,
+        } => prompt(
+            frame,
+            area,
+            th,
+            &format!("{} = ", control.label()),
+            (buffer, *fresh),
+            &control
+                .range()
+                .map(|r| format!("slider {} – {}; 1.5 or 1,5; typing replaces", r.min, r.max))
+                .unwrap_or_default(),
+        ),
+        Mode::SaveAs { buffer, fresh } => prompt(
+            frame,
+            area,
+            th,
+            "save as ",
+            (buffer, *fresh),
+            &format!(
+                "in {}; letters, digits, - _ .",
+                crate::tui::view::format::fit(&app.presets_dir.display().to_string(), 30)
+            ),
+        ),
+        Mode::ExportTo { buffer, fresh } => prompt(
+            frame,
+            area,
+            th,
+            "export into ",
+            (buffer, *fresh),
+            "a new cempack-export-<n> folder is made there; Esc cancels",
+        ),
+        Mode::ConfirmOverwrite { name } => prompt(
+            frame,
+            area,
+            th,
+            &format!("{name}.ron exists: replace it? "),
+            ("y/n", false),
+            "y replaces it, n or Esc goes back to the name",
+        ),
+        Mode::Open { items, cursor } => open_list(app, frame, area, th, items.as_deref(), *cursor),
+        Mode::Lesson(st) => crate::tui::lessons::mode::draw(st, frame, controls, th),
+        Mode::Normal => {}
+    }
+}
+
+fn too_small(frame: &mut Frame, area: Rect, th: Theme) {
+    let msg = vec![
+        Line::styled("Terminal too small", th.error()),
+        Line::raw(format!(
+            "{}×{} — cempack needs at least {MIN_WIDTH}×{MIN_HEIGHT}",
+            area.width, area.height
+        )),
+        Line::raw("enlarge the window (keys wait until then), or press q to quit"),
+    ];
+    frame.render_widget(Paragraph::new(msg).wrap(Wrap { trim: true }), area);
+}
+
+fn title_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
+    let preset = app.preset_name.as_deref().unwrap_or("(unsaved)");
+    let state = if app.refining {
+        Span::styled(
+            format!(
+                " {} {}",
+                SPINNER[app.spinner % SPINNER.len()],
+                progress(app)
+            ),
+            th.accent(),
+        )
+    } else if !app.failures.is_empty() {
+        Span::styled(" error", th.error())
+    } else if app.is_final() {
+        Span::styled(" final", th.good())
+    } else {
+        Span::styled(" idle", th.dim())
+    };
+    let modified = if app.modified() { " (modified)" } else { "" };
+    let mut spans = vec![
+        Span::styled("cempack", th.accent()),
+        Span::raw(format!("  preset {preset}{modified}  ")),
+        state,
+    ];
+    if let Some(b) = &app.baseline {
+        let used: usize = spans.iter().map(|s| s.content.chars().count()).sum();
+        let diff = crate::tui::state::compare::differences(&app.scenario, &b.scenario);
+        let room = (area.width as usize).saturating_sub(used + 2);
+        spans.push(Span::styled(
+            format!(
+                "  {}",
+                crate::tui::view::format::fit(&format!("pinned: {diff}"), room)
+            ),
+            th.bulk(),
+        ));
+    }
+    let line = Line::from(spans);
+    frame.render_widget(Paragraph::new(line), area);
+}
+
+/// What the worker is doing: the stage, the bond model of that stage when it is not the
+/// fit ([`crate::tui::worker::engine::bond_model_at`]: a slab scenario runs table bonds below the full
+/// level), how long.
+pub fn progress(app: &App) -> String {
+    let Some(r) = &app.running else {
+        return "refining".into();
+    };
+    let secs = r.since.elapsed().as_secs();
+    let model = |l| match crate::tui::worker::engine::bond_model_at(app.scenario.model, l) {
+        crate::bond::BondModelKind::Fit => String::new(),
+        m => format!(" ({} bonds)", m.name()),
+    };
+    let stage = match r.stage {
+        Stage::Level(l) => format!(
+            "level {}/3 {}{}",
+            Level::ALL.iter().position(|x| *x == l).unwrap_or(0) + 1,
+            l.tag(),
+            model(l)
+        ),
+        Stage::Curve(i, n) => format!("curve point {}/{n}{}", i + 1, model(Level::OneSample)),
+        // The sensitivity points of a slab scenario use its table, as the curve does.
+        Stage::Sensitivity(i, n) => {
+            format!("sensitivity point {}/{n}{}", i + 1, model(Level::OneSample))
+        }
+    };
+    if secs >= 1 {
+        format!("{stage}, {secs} s")
+    } else {
+        stage
+    }
+}
+
+fn status_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
+    let w = area.width as usize;
+    let line = match &app.status {
+        Some(s) if s.error => Line::styled(crate::tui::view::format::fit(&s.text, w), th.error()),
+        Some(s) => Line::raw(crate::tui::view::format::fit(&s.text, w)),
+        None => Line::styled(
+            app.best()
+                .map(|(_, o, _)| {
+                    crate::tui::view::format::fit(&crate::tui::view::format::grammar(&o.note), w)
+                })
+                .unwrap_or_default(),
+            th.dim(),
+        ),
+    };
+    frame.render_widget(Paragraph::new(line), area);
+}
+
+fn footer_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
+    let mut spans = Vec::new();
+    for (keys, hint) in keymap::footer(app.mode.context()) {
+        spans.push(Span::styled(keys, th.selected()));
+        spans.push(Span::raw(format!(" {hint} ")));
+    }
+    frame.render_widget(Paragraph::new(Line::from(spans)), area);
+}
+
+/// The lines of the explain pane for `control`: its catalogue entry (what it is, formula,
+/// the paper's reference, unit, allowed range, validity), its current value and its
+/// slopes (the sensitivity column's numbers).
+pub fn explain_lines(
+    app: &App,
+    control: crate::tui::state::controls::Control,
+) -> Vec<(String, String)> {
+    let mut rows = vec![("value".to_string(), control.display(&app.scenario))];
+    // The slope comes last: its text is long, and on a small terminal the catalogue's
+    // facts (what, allowed range) must not be pushed out of the pane by it.
+    let slope = crate::tui::worker::sensitivity::explain(app.sensitivity.as_ref(), control)
+        .map(|t| ("slope".to_string(), t));
+    let Some(e) = crate::catalogue::entry(control.catalogue_id()) else {
+        rows.extend(slope);
+        return rows;
+    };
+    let unit = match e.unit {
+        "" => "—".to_string(),
+        "1" => "dimensionless".to_string(),
+        u => u.to_string(),
+    };
+    let range = match crate::catalogue::range_text(e) {
+        r if r.is_empty() => "—".to_string(),
+        r => r,
+    };
+    for (k, v) in [
+        ("what", e.definition.to_string()),
+        ("formula", e.formula.to_string()),
+        ("paper", e.reference.to_string()),
+        ("unit", unit),
+        ("allowed", range),
+        ("validity", e.validity.to_string()),
+    ] {
+        if !v.is_empty() {
+            rows.push((k.to_string(), v));
+        }
+    }
+    rows.extend(slope);
+    rows.insert(0, ("".to_string(), format!("{} ({})", e.symbol, e.id)));
+    rows
+}
+
+/// The explain pane over the screen (fits 80×24; long lines wrap).
+fn explain(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
+    let rect = area.centered(Constraint::Length(78), Constraint::Length(16));
+    let (label, rows) = match app.result_cursor {
+        Some((r, c)) => {
+            let (_, _, q) = crate::tui::state::quantities::cell(r, c);
+            (q.label, crate::tui::view::explain::quantity_lines(app, q))
+        }
+        None => {
+            let control = app.selected_control();
+            (control.label(), explain_lines(app, control))
+        }
+    };
+    let lines: Vec<Line> = rows
+        .into_iter()
+        .map(|(k, v)| {
+            Line::from(vec![
+                Span::styled(format!("{k:<9}"), th.accent()),
+                Span::raw(v),
+            ])
+        })
+        .collect();
+    frame.render_widget(Clear, rect);
+    let block = Block::bordered().title(format!(" {label} — i or Esc to close "));
+    let inner = block.inner(rect);
+    frame.render_widget(block, rect);
+    frame.render_widget(
+        Paragraph::new(lines).wrap(ratatui::widgets::Wrap { trim: true }),
+        inner,
+    );
+}
+
+/// A one-line prompt: `label`, the typed text (reverse video when it is selected: the
+/// next key replaces it) and a hint.
+fn prompt(
+    frame: &mut Frame,
+    area: Rect,
+    th: Theme,
+    label: &str,
+    (buffer, selected): (&str, bool),
+    hint: &str,
+) {
+    let rect = area.centered(Constraint::Length(60), Constraint::Length(4));
+    // A long text (a path) shows its end, where the typing happens.
+    let room = 57usize.saturating_sub(label.chars().count());
+    let n = buffer.chars().count();
+    let shown: String = if n > room {
+        std::iter::once('…')
+            .chain(buffer.chars().skip(n + 1 - room))
+            .collect()
+    } else {
+        buffer.to_string()
+    };
+    let buffer = shown.as_str();
+    let text = if selected {
+        Span::styled(buffer.to_string(), th.selected())
+    } else {
+        Span::styled(
+            format!("{buffer}_"),
+            Style::new().add_modifier(Modifier::BOLD),
+        )
+    };
+    let lines = vec![
+        Line::from(vec![Span::raw(label.to_string()), text]),
+        Line::styled(hint.to_string(), th.dim()),
+    ];
+    frame.render_widget(Clear, rect);
+    frame.render_widget(Paragraph::new(lines).block(Block::bordered()), rect);
+}
+
+fn open_list(
+    app: &App,
+    frame: &mut Frame,
+    area: Rect,
+    th: Theme,
+    items: Option<&[crate::tui::io::presets::Item]>,
+    cursor: usize,
+) {
+    let rect = area.centered(Constraint::Length(60), Constraint::Length(16));
+    frame.render_widget(Clear, rect);
+    let dir = crate::tui::view::format::fit(&app.presets_dir.display().to_string(), 40);
+    let block = Block::bordered()
+        .title(" open a preset ")
+        .title_bottom(format!(" yours: {dir} "));
+    match items {
+        None => frame.render_widget(Paragraph::new("listing…").block(block), rect),
+        Some([]) => frame.render_widget(
+            Paragraph::new(Line::styled("no presets", th.dim())).block(block),
+            rect,
+        ),
+        Some(items) => {
+            let list = List::new(items.iter().map(|it| {
+                if it.shipped {
+                    ListItem::new(Line::from(vec![
+                        Span::raw(it.name.clone()),
+                        Span::styled("  shipped, read-only", th.dim()),
+                    ]))
+                } else {
+                    ListItem::new(it.name.clone())
+                }
+            }))
+            .block(block)
+            .highlight_style(th.selected())
+            .highlight_symbol("> ");
+            let mut st = ListState::default().with_selected(Some(cursor));
+            frame.render_stateful_widget(list, rect, &mut st);
+        }
+    }
+}
