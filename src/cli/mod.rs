@@ -13,6 +13,7 @@ pub mod dem_bench;
 pub mod dn;
 pub mod export;
 pub mod figures;
+pub mod forces;
 pub mod generate;
 pub mod import;
 pub mod lesson;

@@ -18,6 +18,8 @@ pub struct NetworkArgs {
     /// Print the statistics as JSON.
     #[arg(long)]
     pub json: bool,
+    #[command(flatten)]
+    pub export: super::forces::Export3dArgs,
 }
 
 /// h0/d of the `--z-curve` points: 0 to 0.1 in steps of 0.005.
@@ -28,12 +30,14 @@ fn z_curve_h0() -> Vec<f64> {
 /// Run `cempack network`.
 pub fn run(a: NetworkArgs) -> Result<()> {
     let s = scenario_of(&a.scenario, &ComputeArgs::default())?;
+    a.export.check()?;
     // One sample: the chosen one, else the first (a preset may ask for all of them).
     let sample = s.first_sample();
     let mut engine = Engine::new();
     let t0 = std::time::Instant::now();
     let mut view = engine.network(&s, sample)?;
     view.stats.time_ms = t0.elapsed().as_secs_f64() * 1e3;
+    super::forces::export_network(&a.export, &view, &s)?;
     let curve = if a.z_curve {
         Some(engine.z_x1_curve(&s.source, sample, &z_curve_h0())?)
     } else {

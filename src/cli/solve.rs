@@ -42,11 +42,14 @@ pub struct SolveArgs {
     /// Market) with meta.json into this directory, then solve as usual.
     #[arg(long, value_name = "DIR")]
     pub export_matrix: Option<PathBuf>,
+    #[command(flatten)]
+    pub forces: super::forces::ForceArgs,
 }
 
 /// Run `cempack solve`.
 pub fn run(a: SolveArgs) -> Result<()> {
     let s = scenario_of(&a.scenario, &a.compute)?;
+    let load = a.forces.load()?;
     if let Some(dir) = &a.export_matrix {
         let info = super::export::export_matrix(&s, dir)?;
         eprintln!(
@@ -72,6 +75,7 @@ pub fn run(a: SolveArgs) -> Result<()> {
         crate::solver::check_threads(t)?;
         engine.set_threads(t);
     }
+    engine.set_bond_forces(load);
     let r = engine.evaluate(&s, level, None)?;
     if a.json {
         let t = serde_json::to_string_pretty(&r)
@@ -79,6 +83,9 @@ pub fn run(a: SolveArgs) -> Result<()> {
         println!("{t}");
     } else {
         print_report(&s, &r);
+    }
+    if let Some(load) = load {
+        super::forces::write_outputs(&a.forces, load, &mut engine, &s)?;
     }
     Ok(())
 }
@@ -157,6 +164,7 @@ fn print_report(s: &Scenario, r: &Report) {
             sr.method, sr.iterations, sr.rel_residual, sr.time_ms, sr.n_grains, sr.n_bonds
         );
     }
+    super::forces::print_stats(r);
     for n in &r.notes {
         println!("note: {n}");
     }

@@ -12,6 +12,7 @@ mod dn_saturation;
 mod estimates_bounds;
 mod estimates_dn;
 mod history_words;
+mod mechanics_forces;
 mod network_geometry;
 mod network_pack;
 mod network_timing;

@@ -312,6 +312,7 @@ fn report() -> Report {
         solver: None,
         per_sample: Vec::new(),
         notes: vec!["a note, with a comma".into()],
+        bond_forces: None,
     }
 }
 

@@ -16,6 +16,7 @@ pub mod dem;
 pub mod error;
 pub mod estimates;
 pub mod material;
+pub mod mechanics;
 pub mod network;
 pub mod pack;
 pub mod preset;

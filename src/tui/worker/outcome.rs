@@ -96,6 +96,7 @@ mod tests {
             }),
             per_sample: Vec::new(),
             notes: vec!["3 bonds extrapolated".into()],
+            bond_forces: None,
         };
         let o = outcome_of(&r);
         let n = &o.numbers;

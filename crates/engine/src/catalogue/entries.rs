@@ -787,4 +787,274 @@ pub static QUANTITIES: &[Entry] = &[
         "Dvorkin & Nur, Geophysics 61(5), 1996",
         ""
     ),
+    q!(
+        "bond_forces",
+        "f",
+        "N per unit strain",
+        "statistics of the bond forces under one macroscopic strain (`--bond-forces LOAD`): the cemented bonds and the uncemented contacts",
+        "F = −D_u δu, δu = ε r + ũ_j − ũ_i + ℓ n × (θ_i + θ_j)",
+        "section 3.4, eqs. 1–3",
+        "forces are per unit strain of the load (`--bond-forces`: isotropic ε = −I/3, shear ε_xx = ½, ε_yy = −½, or a unit Voigt strain)"
+    ),
+    q!(
+        "mean_abs_f_n_n",
+        "⟨|f_n|⟩",
+        "N per unit strain",
+        "mean magnitude of the normal bond force",
+        "⟨|F·n|⟩",
+        "section 3.4",
+        "forces are per unit strain of the load (`--bond-forces`: isotropic ε = −I/3, shear ε_xx = ½, ε_yy = −½, or a unit Voigt strain)"
+    ),
+    q!(
+        "max_f_n_over_mean",
+        "max f/⟨f⟩",
+        "1",
+        "largest normal force over the mean",
+        "max |f_n| / ⟨|f_n|⟩",
+        "",
+        ""
+    ),
+    q!(
+        "tension_fraction",
+        "x_tens",
+        "1",
+        "fraction of bonds in tension (f_n < 0)",
+        "",
+        "",
+        "for the uncemented contacts an unloading increment: the contact stays closed while the strain is small"
+    ),
+    q!(
+        "top10_share",
+        "s₁₀",
+        "1",
+        "share of Σ|f_n| carried by the 10 % strongest bonds",
+        "Σ_top 10 % |f_n| / Σ |f_n|",
+        "",
+        "0.1 when every bond carries the same force"
+    ),
+    q!(
+        "f_t_over_f_n",
+        "⟨|f_t|⟩/⟨|f_n|⟩",
+        "1",
+        "mean tangential over mean normal bond force",
+        "",
+        "",
+        ""
+    ),
+    q!(
+        "mean_twist_nm",
+        "⟨|M_p|⟩",
+        "N·m per unit strain",
+        "mean twisting (pivoting) moment of the bonds",
+        "M_p = −k_p (Δθ·n)",
+        "eq. 13",
+        "forces are per unit strain of the load (`--bond-forces`: isotropic ε = −I/3, shear ε_xx = ½, ε_yy = −½, or a unit Voigt strain)"
+    ),
+    q!(
+        "mean_roll_nm",
+        "⟨|M_r|⟩",
+        "N·m per unit strain",
+        "mean rolling moment of the bonds",
+        "M_r = −k_r (Δθ − (Δθ·n) n)",
+        "eq. 13",
+        "forces are per unit strain of the load (`--bond-forces`: isotropic ε = −I/3, shear ε_xx = ½, ε_yy = −½, or a unit Voigt strain)"
+    ),
+    q!(
+        "load_stress_pa",
+        "σ_load",
+        "Pa per unit strain",
+        "the load's conjugate stress carried by the bond forces: its modulus",
+        "σ = (1/V) Σ r ⊗ F; p = −tr σ/3, τ = (σ_xx − σ_yy)/2 or σ_m",
+        "section 3.4",
+        "p = K, τ = G for an isotropic tensor"
+    ),
+    q!(
+        "max_imbalance",
+        "max |ΣF|/⟨|f_n|⟩",
+        "1",
+        "largest net bond force on a grain over the mean normal force: the equilibrium residual",
+        "",
+        "",
+        "of the order of the solver's tolerance"
+    ),
+    q!(
+        "f_n_histogram",
+        "P(f/⟨f⟩)",
+        "1",
+        "counts of f_n/⟨|f_n|⟩ in bins of width 0.25 (tension below 0)",
+        "P = count / (n_bonds × 0.25)",
+        "",
+        ""
+    ),
+    q!(
+        "bond_i",
+        "i",
+        "1",
+        "first grain of a bond (pack index, 0-based)",
+        "",
+        "",
+        ""
+    ),
+    q!(
+        "bond_j",
+        "j",
+        "1",
+        "second grain of a bond (pack index, 0-based)",
+        "",
+        "",
+        ""
+    ),
+    q!(
+        "branch_x_m",
+        "r_x",
+        "m",
+        "branch vector from grain i to the nearest image of grain j, x",
+        "",
+        "section 3.4",
+        ""
+    ),
+    q!(
+        "branch_y_m",
+        "r_y",
+        "m",
+        "branch vector, y",
+        "",
+        "section 3.4",
+        ""
+    ),
+    q!(
+        "branch_z_m",
+        "r_z",
+        "m",
+        "branch vector, z",
+        "",
+        "section 3.4",
+        ""
+    ),
+    q!(
+        "gap_m",
+        "h",
+        "m",
+        "surface gap of the bond's grains before cementation (negative: overlap of a contact)",
+        "h = |r| − 2R",
+        "section 2.1",
+        ""
+    ),
+    q!(
+        "bond_a_m",
+        "a",
+        "m",
+        "radius over which the bond acts",
+        "",
+        "section 2.1",
+        ""
+    ),
+    q!(
+        "bond_kn_n_m",
+        "k_n",
+        "N/m",
+        "normal stiffness of the bond",
+        "",
+        "eqs. 4–7",
+        ""
+    ),
+    q!(
+        "bond_kt_n_m",
+        "k_t",
+        "N/m",
+        "tangential stiffness of the bond",
+        "",
+        "eqs. 8–11",
+        ""
+    ),
+    q!(
+        "bond_kr_nm_rad",
+        "k_r",
+        "N·m/rad",
+        "rolling stiffness of the bond",
+        "k_r = c0 a² k_n",
+        "eq. 13",
+        ""
+    ),
+    q!(
+        "bond_kp_nm_rad",
+        "k_p",
+        "N·m/rad",
+        "pivoting stiffness of the bond",
+        "k_p = c0 a² k_t",
+        "eq. 13",
+        ""
+    ),
+    q!(
+        "bond_f_n_n",
+        "f_n",
+        "N per unit strain",
+        "normal force of the bond on grain j, positive in compression",
+        "f_n = F·n",
+        "section 3.4",
+        "forces are per unit strain of the load (`--bond-forces`: isotropic ε = −I/3, shear ε_xx = ½, ε_yy = −½, or a unit Voigt strain)"
+    ),
+    q!(
+        "bond_f_t_n",
+        "|f_t|",
+        "N per unit strain",
+        "magnitude of the tangential force",
+        "f_t = F − f_n n",
+        "section 3.4",
+        "forces are per unit strain of the load (`--bond-forces`: isotropic ε = −I/3, shear ε_xx = ½, ε_yy = −½, or a unit Voigt strain)"
+    ),
+    q!(
+        "bond_f_tx_n",
+        "f_t,x",
+        "N per unit strain",
+        "tangential force on grain j, x",
+        "",
+        "section 3.4",
+        "forces are per unit strain of the load (`--bond-forces`: isotropic ε = −I/3, shear ε_xx = ½, ε_yy = −½, or a unit Voigt strain)"
+    ),
+    q!(
+        "bond_f_ty_n",
+        "f_t,y",
+        "N per unit strain",
+        "tangential force on grain j, y",
+        "",
+        "section 3.4",
+        "forces are per unit strain of the load (`--bond-forces`: isotropic ε = −I/3, shear ε_xx = ½, ε_yy = −½, or a unit Voigt strain)"
+    ),
+    q!(
+        "bond_f_tz_n",
+        "f_t,z",
+        "N per unit strain",
+        "tangential force on grain j, z",
+        "",
+        "section 3.4",
+        "forces are per unit strain of the load (`--bond-forces`: isotropic ε = −I/3, shear ε_xx = ½, ε_yy = −½, or a unit Voigt strain)"
+    ),
+    q!(
+        "bond_m_twist_nm",
+        "M_p",
+        "N·m per unit strain",
+        "twisting moment of the bond on grain j (signed, about n)",
+        "M_p = −k_p (Δθ·n)",
+        "eq. 13",
+        "forces are per unit strain of the load (`--bond-forces`: isotropic ε = −I/3, shear ε_xx = ½, ε_yy = −½, or a unit Voigt strain)"
+    ),
+    q!(
+        "bond_m_roll_nm",
+        "|M_r|",
+        "N·m per unit strain",
+        "magnitude of the rolling moment",
+        "M_r = −k_r (Δθ − (Δθ·n) n)",
+        "eq. 13",
+        "forces are per unit strain of the load (`--bond-forces`: isotropic ε = −I/3, shear ε_xx = ½, ε_yy = −½, or a unit Voigt strain)"
+    ),
+    q!(
+        "bond_tension",
+        "tension",
+        "1",
+        "1 if the bond is in tension (f_n < 0), else 0",
+        "",
+        "",
+        ""
+    ),
 ];

@@ -17,7 +17,10 @@ use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
+mod forces;
 mod references;
+
+pub use forces::{ForceSet, ForceView};
 
 /// How much to compute.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -105,6 +108,11 @@ struct PackEntry {
     topology: Option<solver::topology::Topology>,
     /// Uncemented K0, G0 (Ẽ_g) keyed by the grain material (they depend on nothing else).
     uncemented: HashMap<(u64, u64), (f64, f64)>,
+    /// The network `warm` is the solution of, and the tolerance it was solved to: the bond
+    /// forces read that solution only while it is current (`forces`).
+    solved: Option<(Arc<BondNetwork>, f64)>,
+    /// The last uncemented solve, for the forces of the uncemented contacts.
+    uncemented_solution: Option<forces::UncementedSolve>,
 }
 
 impl PackEntry {
@@ -166,6 +174,9 @@ pub struct Engine {
     krylov: solver::Krylov,
     /// Threads of every PCG solve ([`SolveOptions::threads`]: 1 or 2).
     threads: usize,
+    /// The load whose bond-force statistics every evaluation adds to its report
+    /// ([`Engine::set_bond_forces`]); none by default.
+    bond_forces: Option<crate::mechanics::Load>,
 }
 
 impl Default for Engine {
@@ -176,6 +187,7 @@ impl Default for Engine {
             preconditioner: solver::Preconditioner::default(),
             krylov: solver::Krylov::default(),
             threads: solver::default_threads(),
+            bond_forces: None,
         }
     }
 }
@@ -239,6 +251,10 @@ impl Engine {
         if let Some(t) = tol {
             crate::catalogue::check("tol", t)?;
         }
+        let request = match self.bond_forces {
+            Some(_) => Some(forces::force_request(&samples, tol)?),
+            None => None,
+        };
         let mut values = Vec::new();
         let mut notes = Vec::new();
         let mut solver_total: Option<SolverReport> = None;
@@ -266,7 +282,12 @@ impl Engine {
         } else {
             report::aggregate(&values)
         };
+        let bond_forces = match (self.bond_forces, request) {
+            (Some(load), Some(at)) => Some(self.force_report(scenario, at, load, cancel)?),
+            _ => None,
+        };
         Ok(Report {
+            bond_forces,
             values: mean,
             std,
             fidelity: level.name().to_string(),
@@ -304,6 +325,8 @@ impl Engine {
                 warm: None,
                 topology: None,
                 uncemented: HashMap::new(),
+                solved: None,
+                uncemented_solution: None,
             })
         })
     }
@@ -380,6 +403,7 @@ impl Engine {
             v.elastic_tensor_pa = Some(sol.tensor.map(|r| r.map(pa)));
             rep = Some(sol.report.clone());
             e.warm = Some(sol);
+            e.solved = Some((net.clone(), opts.tol));
             e.references(sc, &net, opts, cancel, &mut v, &mut notes)?;
         }
         if sc.references.saturation_union

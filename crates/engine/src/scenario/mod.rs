@@ -12,7 +12,7 @@ mod engine;
 mod estimates;
 pub mod report;
 
-pub use engine::{Engine, Fidelity, NetworkView, evaluate};
+pub use engine::{Engine, Fidelity, ForceSet, ForceView, NetworkView, evaluate};
 pub use report::{Count, Report, SampleValues, Spread, Stat};
 
 use crate::bond::BondModelKind;

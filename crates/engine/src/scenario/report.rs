@@ -267,6 +267,10 @@ pub struct Report {
     pub per_sample: Vec<SampleValues>,
     /// Explanations (zero moduli, extrapolated bonds, non-convergence, …).
     pub notes: Vec<String>,
+    /// Statistics of the bond forces under one load, when asked for
+    /// ([`super::Engine::set_bond_forces`]): per unit strain of the load, in N.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub bond_forces: Option<crate::mechanics::ForceReport>,
 }
 
 /// Mean and statistics of every numeric value over `samples` (a value undefined in any

@@ -125,8 +125,15 @@ impl PackEntry {
         if let Some(n) = &s0.report.note {
             notes.push(format!("uncemented reference: {n}"));
         }
-        self.uncemented.insert(key, (s0.iso.bulk, s0.iso.shear));
-        Ok((s0.iso.bulk, s0.iso.shear))
+        let kg = (s0.iso.bulk, s0.iso.shear);
+        self.uncemented.insert(key, kg);
+        self.uncemented_solution = Some(super::forces::UncementedSolve {
+            key,
+            net: std::sync::Arc::new(cn),
+            sol: s0,
+            tol: opts.tol,
+        });
+        Ok(kg)
     }
 }
 
