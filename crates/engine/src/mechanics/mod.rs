@@ -173,11 +173,7 @@ mod tests {
         for l in Load::ALL {
             assert_eq!(Load::parse("bond-forces", l.name()).unwrap(), l);
             let e = l.strain();
-            for a in 0..3 {
-                for b in 0..3 {
-                    assert_eq!(e[a][b], e[b][a]);
-                }
-            }
+            assert!((0..9).all(|k| e[k / 3][k % 3] == e[k % 3][k / 3]), "{l:?}");
         }
         let err = Load::parse("bond-forces", "twist").unwrap_err().to_string();
         assert!(
