@@ -7,6 +7,8 @@ mod bond_report;
 mod bond_slab;
 mod bond_table;
 mod bond_table_shipped;
+#[path = "../common/busy.rs"]
+mod busy;
 mod cli_json;
 mod dn_saturation;
 mod estimates_bounds;

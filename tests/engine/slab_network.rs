@@ -68,6 +68,7 @@ fn a_slab_network_build_stops_within_a_batch_of_bonds_after_cancel() {
         "{:?}",
         r.map(|r| r.values.network.n_bonds)
     );
-    // A batch is 64 bonds (milliseconds); a second leaves room for a loaded machine.
-    assert!(after < Duration::from_secs(1), "{after:?}");
+    // A batch is 64 bonds (milliseconds); a second (on an idle machine) leaves room.
+    let limit = crate::busy::bound(Duration::from_secs(1));
+    assert!(after < limit, "{after:?} (limit {limit:?})");
 }

@@ -8,7 +8,9 @@ use std::process::Command;
 use std::time::{Duration, Instant};
 
 const BIN: &str = env!("CARGO_BIN_EXE_cempack");
-/// Generous: the binary starts in milliseconds, but CI machines are loaded.
+/// How long one wait may take on an idle machine (stretched on a busy one,
+/// [`crate::busy::bound`]): the binary starts in milliseconds and a full result takes about a
+/// second, so only a hang or a missing screen trips it.
 const DEADLINE: Duration = Duration::from_secs(20);
 
 /// Whether tmux can be run; prints why a test is skipped when not, and panics instead
@@ -96,15 +98,15 @@ impl Session {
     }
     /// Poll until `pred(screen)` holds; panic with the last screen at the deadline.
     pub(crate) fn wait(&self, what: &str, pred: impl Fn(&str) -> bool) -> String {
-        let t = Instant::now();
+        let (t, limit) = (Instant::now(), crate::busy::bound(DEADLINE));
         loop {
             let s = self.screen();
             if pred(&s) {
                 return s;
             }
             assert!(
-                t.elapsed() < DEADLINE,
-                "timed out waiting for {what}; screen:\n{s}"
+                t.elapsed() < limit,
+                "timed out waiting for {what} ({limit:?}); screen:\n{s}"
             );
             std::thread::sleep(Duration::from_millis(40));
         }

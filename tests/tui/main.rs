@@ -1,6 +1,8 @@
 //! The terminal application: key map, presets, state updates, rendered views (insta
 //! snapshots in `snapshots/`), the background worker and end-to-end sessions under tmux.
 
+#[path = "../common/busy.rs"]
+mod busy;
 mod e2e_lessons;
 mod e2e_tui;
 mod tui_compare;
