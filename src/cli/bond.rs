@@ -3,6 +3,7 @@
 use crate::bond::{BondModelKind, Shape, c0_rigid};
 use crate::error::{Error, Result};
 use crate::material::{Cement, Grain, Materials};
+use crate::scenario::Scenario;
 use clap::Args;
 
 /// Grain and cement flags shared by `bond` and `dn` (SI; defaults: the paper's hydrate case).
@@ -54,16 +55,23 @@ pub struct BondArgs {
     /// Bond radius α = a/R (> 0).
     #[arg(long, allow_negative_numbers = true)]
     pub alpha: f64,
-    /// Gap bond: γ = h_m R/a² ≥ 0 (exclusive with --delta).
+    /// Gap bond: γ = h_m R/a² ≥ 0 (exclusive with --b-over-a).
     #[arg(long, allow_negative_numbers = true)]
     pub gamma: Option<f64>,
-    /// Precompressed contact: δ = b/a in [0, 1] (exclusive with --gamma).
-    #[arg(long, allow_negative_numbers = true)]
+    /// Precompressed contact: δ = b/a in [0, 1], the Hertz contact radius b over the bond
+    /// radius a (Appendix A's δ; exclusive with --gamma).
+    #[arg(long, allow_negative_numbers = true, value_name = "B_OVER_A")]
+    pub b_over_a: Option<f64>,
+    /// Deprecated spelling of --b-over-a (δ = b/a); everywhere else --delta is the coating
+    /// thickness Δ/R. Still accepted, with a warning on stderr.
+    #[arg(long, allow_negative_numbers = true, value_name = "B_OVER_A")]
     pub delta: Option<f64>,
     /// Bond model: fit, slab or table.
     #[arg(long, default_value = "fit")]
     pub model: String,
-    /// Angular coefficient c0 of eq. (13); default: the rigid limit (4-2ν_g)/3.
+    /// Angular coefficient c0 of eq. (13), k_r = c0 a² k_n [default: 1, as in solve, network
+    /// and the paper's moduli]; the rigid-punch value (4−2ν_g)/3 of eq. (12) is printed beside
+    /// it as c0_rigid.
     #[arg(long, allow_negative_numbers = true)]
     pub c0: Option<f64>,
     #[command(flatten)]
@@ -79,8 +87,11 @@ pub struct BondReport {
     pub model: &'static str,
     pub alpha: f64,
     pub gamma: Option<f64>,
+    /// δ = b/a of a precompressed contact (the value of --b-over-a).
     pub delta: Option<f64>,
     pub c0: f64,
+    /// Rigid-punch angular coefficient (4−2ν_g)/3 (eq. 12), for comparison with `c0`.
+    pub c0_rigid: f64,
     pub lambda_n: f64,
     pub lambda_t_eff: f64,
     pub beta_n: f64,
@@ -114,19 +125,29 @@ pub fn compute(args: &BondArgs) -> Result<BondReport> {
     }
     let kind = BondModelKind::parse(&args.model)
         .ok_or_else(|| Error::param("model", &args.model, "must be fit, slab or table"))?;
-    let shape = match (args.gamma, args.delta) {
+    let b_over_a = match (args.b_over_a, args.delta) {
+        (Some(_), Some(_)) => {
+            return Err(Error::param(
+                "delta",
+                "and --b-over-a",
+                "--delta is the old spelling of --b-over-a: give one of them",
+            ));
+        }
+        (x, y) => x.or(y),
+    };
+    let shape = match (args.gamma, b_over_a) {
         (Some(_), Some(_)) => {
             return Err(Error::param(
                 "gamma",
-                "and --delta",
-                "give only one of --gamma and --delta",
+                "and --b-over-a",
+                "give only one of --gamma and --b-over-a",
             ));
         }
         (None, None) => {
             return Err(Error::param(
-                "gamma/delta",
+                "gamma/b-over-a",
                 "none",
-                "give --gamma G or --delta D",
+                "give --gamma G (gap bond) or --b-over-a D (precompressed contact)",
             ));
         }
         (Some(g), None) => {
@@ -141,19 +162,19 @@ pub fn compute(args: &BondArgs) -> Result<BondReport> {
             Shape::Gamma(g)
         }
         (None, Some(d)) => {
-            let d = finite("delta", d)?;
+            let d = finite("b-over-a", d)?;
             if !(0.0..=1.0).contains(&d) {
                 return Err(Error::param(
-                    "delta",
+                    "b-over-a",
                     d,
-                    "δ = b/a must lie in [0, 1] (b > a is a rigid punch of radius b: use --alpha b/R --delta 1)",
+                    "δ = b/a must lie in [0, 1] (b > a is a rigid punch of radius b: use --alpha b/R --b-over-a 1)",
                 ));
             }
             Shape::Delta(d)
         }
     };
     let m = args.materials.materials()?;
-    let c0 = finite("c0", args.c0.unwrap_or_else(|| c0_rigid(m.grain.poisson)))?;
+    let c0 = finite("c0", args.c0.unwrap_or(Scenario::default().c0))?;
     if c0 < 0.0 {
         return Err(Error::param("c0", c0, "must be ≥ 0"));
     }
@@ -165,8 +186,9 @@ pub fn compute(args: &BondArgs) -> Result<BondReport> {
         model: kind.name(),
         alpha,
         gamma: args.gamma,
-        delta: args.delta,
+        delta: b_over_a,
         c0,
+        c0_rigid: c0_rigid(m.grain.poisson),
         lambda_n: m.lambda_n(),
         lambda_t_eff: m.lambda_t_eff(),
         beta_n,
@@ -183,6 +205,12 @@ pub fn compute(args: &BondArgs) -> Result<BondReport> {
 /// Run `cempack bond`.
 pub fn run(args: BondArgs) -> Result<()> {
     let r = compute(&args)?;
+    if args.delta.is_some() {
+        eprintln!(
+            "warning: `cempack bond --delta` is deprecated: use --b-over-a (δ = b/a); \
+             elsewhere --delta is the coating thickness Δ/R"
+        );
+    }
     if args.json {
         return super::print_json(&r);
     }
@@ -203,6 +231,7 @@ pub fn run(args: BondArgs) -> Result<()> {
         ("k_t/k_t^R", format!("{:.6}", r.kt_over_ktr)),
         ("k_t/k_n", format!("{:.6}", r.kt_over_kn)),
         ("k_r/(k_n a²) = c0", format!("{:.6}", r.kr_over_kn_a2)),
+        ("c0 rigid (4-2ν_g)/3", format!("{:.6}", r.c0_rigid)),
         ("k_n/R (N/m²)", format!("{:.6e}", r.kn_over_r_pa)),
         (
             "extrapolated",

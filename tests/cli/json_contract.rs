@@ -304,6 +304,7 @@ const BOND: &[&str] = &[
     "beta_n",
     "beta_t",
     "c0",
+    "c0_rigid",
     "delta",
     "extrapolated",
     "gamma",
@@ -321,8 +322,8 @@ const BOND: &[&str] = &[
 fn bond_json_keys() {
     let v = cempack_json(&["bond", "--alpha", "0.2", "--gamma", "0.5", "--json"]);
     assert_keys("bond --gamma --json", &v, BOND);
-    let v = cempack_json(&["bond", "--alpha", "0.2", "--delta", "0.5", "--json"]);
-    assert_keys("bond --delta --json", &v, BOND);
+    let v = cempack_json(&["bond", "--alpha", "0.2", "--b-over-a", "0.5", "--json"]);
+    assert_keys("bond --b-over-a --json", &v, BOND);
 }
 
 const DN: &[&str] = &[
