@@ -34,7 +34,7 @@ pub static PARAMETERS: &[Entry] = &[
         definition: "bonding range of bridging cementation: pairs with gap h < h0 are bonded",
         formula: "bond if h < h0",
         reference: "section 2.1, Fig. 5",
-        validity: "paper range 0–0.1 d; the neighbour list holds gaps up to 0.2 d",
+        validity: "the paper states no largest h0 (its Fig. 10 remark concerns h0 > 0.1 d); the neighbour list holds gaps up to 0.2 d",
         range: range(0.0, MAX_H0_D, true, true),
     },
     Entry {
