@@ -3,10 +3,13 @@
 REPRODUCTION.md compares with the paper's text. Standard library only.
 
     python3 docs/figures/summarise.py docs/figures/grid.csv
+    python3 docs/figures/summarise.py --run docs/figures/grid.csv   # refresh runs.json
 
 grid.csv has one row per pack, sample, cementation series and α or Δ/R. Every number printed
 is a min / max over grid points of a mean over samples (± the standard deviation over the
-samples), or a fit over all rows; nothing is typed in by hand. Moduli in GPa.
+samples), or a fit over all rows; nothing is typed in by hand. Moduli in GPa. The last
+part, the verdict table of REPRODUCTION.md, is printed by verdicts.py beside this file;
+`--run` runs the few solves it needs beyond the grid and stores them in runs.json.
 """
 import csv
 import json
@@ -122,13 +125,18 @@ def fig18_table(rows):
     """Fig. 18: DN (scheme 2) with C = z_min (contact z* of the uncemented pack, z_c/(1 − x0)
     at the smallest Δ) and C = z_max (z* at the largest Δ) over our moduli, per Δ, states 3
     and 4. DN is linear in C, so K_DN(C) = bulk_dn_zc_pa · C / z_c. Means over samples; with
-    slab bonds too where the grid has them."""
+    slab bonds too where the grid has them. Reading (i) is DN fed a₀ of the actual Δ (S₀, the
+    grid's keys); reading (ii) DN fed the measured S, inverted through eqs. (B.6) and (15)
+    (`cempack dn --eq15` at each sample's porosity and S). Returns reading (ii) per point:
+    {(pack, Δ): (K_DN/K, G_DN/G at C = 1, mean a)}, for verdicts.py."""
+    second_reading = {}
     print()
-    print("Fig. 18, DN over ours (K_DN/K with z_min and z_max, G_DN/G with z_min; "
-          "'slab' = the same with slab bonds):")
+    print("Fig. 18, DN over ours (K_DN/K with z_min and z_max, G_DN/G with z_min; (i) DN at a₀ "
+          "of Δ, (ii) DN at a of the measured S; 'slab' = (i) with slab bonds):")
     print()
-    print("| pack | Δ/R | S | K_DN(z_min)/K | K_DN(z_max)/K | G_DN(z_min)/G | slab: K z_min, K z_max, G z_min |")
-    print("|---|---|---|---|---|---|---|")
+    print("| pack | Δ/R | S | (i) K_DN(z_min)/K | (i) K_DN(z_max)/K | (i) G_DN(z_min)/G | "
+          "(ii) K z_min, K z_max, G z_min | slab: K z_min, K z_max, G z_min |")
+    print("|---|---|---|---|---|---|---|---|")
     for p in ("state 4", "state 3"):
         pc = sorted((r for r in rows if r["pack"] == p and r["series"] == "coating"),
                     key=lambda r: r["value"])
@@ -151,14 +159,32 @@ def fig18_table(rows):
 
             fit = (dn("", "bulk_dn_zc_pa", "bulk_pa", zmin), dn("", "bulk_dn_zc_pa", "bulk_pa", zmax),
                    dn("", "shear_dn_zc_pa", "shear_pa", zmin))
+            ii = []
+            for r in rs:
+                try:
+                    o = json.loads(subprocess.run(
+                        [CEMPACK, "dn", "--porosity", repr(1 - r["phi"]), "--coordination", "1",
+                         "--saturation", repr(r["saturation"]), "--scheme", "2", "--eq15",
+                         "--json"], capture_output=True, text=True, check=True).stdout)
+                except (OSError, subprocess.CalledProcessError, ValueError) as e:
+                    print("Fig. 18 reading (ii) skipped (%s: %s)" % (CEMPACK, e))
+                    return second_reading
+                ii.append((o["bulk_pa"] / num(r, "bulk_pa"), o["shear_pa"] / num(r, "shear_pa"),
+                           o["alpha"]))
+            k_ii = mean_std([x[0] for x in ii])[0]
+            g_ii = mean_std([x[1] for x in ii])[0]
+            second_reading[(p, v)] = (k_ii, g_ii, mean_std([x[2] for x in ii])[0])
+            second = "%.3f, %.3f, %.3f" % (k_ii * zmin, k_ii * zmax, g_ii * zmin)
             slab = "—"
             if num(rs[0], "slab.bulk_pa") is not None:
                 slab = ", ".join("%.3f" % x for x in (
                     dn("slab.", "bulk_dn_zc_pa", "bulk_pa", zmin),
                     dn("slab.", "bulk_dn_zc_pa", "bulk_pa", zmax),
                     dn("slab.", "shear_dn_zc_pa", "shear_pa", zmin)))
-            print("| %s (z_min %.2f, z_max %.2f, n = %d) | %g | %.3f | %.3f | %.3f | %.3f | %s |" % (
-                p, zmin, zmax, len(rs), v, m(lambda r: num(r, "saturation")), *fit, slab))
+            print("| %s (z_min %.2f, z_max %.2f, n = %d) | %g | %.3f | %.3f | %.3f | %.3f | %s | %s |"
+                  % (p, zmin, zmax, len(rs), v, m(lambda r: num(r, "saturation")), *fit, second,
+                     slab))
+    return second_reading
 
 
 def interp(pts, x):
@@ -479,18 +505,49 @@ def main():
                       name, label, n, a, b, min(x for x, _ in pts), max(x for x, _ in pts),
                       100 * rms, 100 * max(res)))
     print()
-    dn_bonds(rows)
+    dn_k = dn_bonds(rows)
     figure_csvs(os.path.dirname(os.path.abspath(sys.argv[1] if len(sys.argv) > 1
                                                 else "docs/figures/grid.csv")), rows)
     fig10_table(os.path.dirname(os.path.abspath(sys.argv[1] if len(sys.argv) > 1
                                                 else "docs/figures/grid.csv")), rows)
     fig11_table(rows)
-    fig18_table(rows)
+    dn_ii = fig18_table(rows)
     slab_tables(rows)
     paper_claims(rows, os.path.dirname(os.path.abspath(sys.argv[1] if len(sys.argv) > 1
                                                       else "docs/figures/grid.csv")))
     bond_claims()
     states_claims()
+    page_constants(rows, os.path.dirname(os.path.abspath(
+        sys.argv[1] if len(sys.argv) > 1 else "docs/figures/grid.csv")))
+    import verdicts
+    verdicts.table(sys.modules[__name__], rows, os.path.dirname(os.path.abspath(
+        sys.argv[1] if len(sys.argv) > 1 else "docs/figures/grid.csv")), dn_k, dn_ii)
+
+
+def page_constants(rows, directory):
+    """The inputs REPRODUCTION.md's prose quotes: the grid, the materials, the series of the
+    bond figures (cempack's choice of b/a and h_m: the paper gives no values)."""
+    print()
+    print("Grid and inputs (for the page's prose):")
+    for sr, name in (("bridging", "α"), ("coating", "Δ/R")):
+        v = sorted({r["value"] for r in rows if r["series"].startswith(sr)})
+        print("  %s %s: %s" % (sr, name, ", ".join("%g" % x for x in v)))
+    h0 = sorted({float(r["series"].split("=")[1]) for r in rows
+                 if r["series"].startswith("bridging")})
+    print("  bridging h0/d: %s" % ", ".join("%g" % x for x in h0))
+    gc, nuc, eg, nug = 3.55e9, 0.3, 70e9, 0.3
+    lam_n = 2 * (2 * (1 - nuc) / (1 - 2 * nuc) * gc) / (math.pi * eg / (1 - nug ** 2))
+    print("  hydrate cement G_c %g GPa, ν_c %g; glass grains E_g %g GPa, ν_g %g, G_g = "
+          "E_g/(2(1 + ν_g)) = %.1f GPa" % (gc * 1e-9, nuc, eg * 1e-9, nug,
+                                          eg / (2 * (1 + nug)) * 1e-9))
+    print("  Fig. 7's normalisation in the paper: 2πRM_c = π²Λ_n Ẽ_g R = %.3f Ẽ_g R, "
+          "%.1f %% from ours (Ẽ_g R)" % (math.pi ** 2 * lam_n, 100 * (math.pi ** 2 * lam_n - 1)))
+    for fid in ("fig3", "fig6"):
+        ser = []
+        for _, sr, *_ in fig_csv(directory, fid):
+            if sr and sr not in ser:
+                ser.append(sr)
+        print("  %s series: %s" % (fid, ", ".join(ser)))
 
 
 # Pre-cementation pressure of each state (Tables 1, 2), Pa: κ = (Ẽ_g/P)^(2/3) of eq. (16).
@@ -656,16 +713,16 @@ def bond_claims():
         ("hydrate α 0.06", ["--alpha", "0.06", "--gamma", "0"]),
         ("hydrate α 0.6", ["--alpha", "0.6", "--gamma", "0"]),
         ("hydrate α 0.6 slab", ["--alpha", "0.6", "--gamma", "0", "--model", "slab"]),
-        ("hydrate α 0.6, b/a 0.5", ["--alpha", "0.6", "--delta", "0.5"]),
-        ("hydrate α 0.6, b/a 0.5 slab", ["--alpha", "0.6", "--delta", "0.5", "--model", "slab"]),
+        ("hydrate α 0.6, b/a 0.5", ["--alpha", "0.6", "--b-over-a", "0.5"]),
+        ("hydrate α 0.6, b/a 0.5 slab", ["--alpha", "0.6", "--b-over-a", "0.5", "--model", "slab"]),
         ("hydrate α 0.6, h_m 0.01 d", ["--alpha", "0.6", "--gamma", "0.05556"]),
         ("hydrate α 0.6, h_m 0.01 d slab", ["--alpha", "0.6", "--gamma", "0.05556",
                                             "--model", "slab"]),
         ("hydrate α 0.6, h_m 0.1 d", ["--alpha", "0.6", "--gamma", "0.5556"]),
         ("hydrate α 0.6, h_m 0.1 d slab", ["--alpha", "0.6", "--gamma", "0.5556",
                                            "--model", "slab"]),
-        ("rigid limit α 1e-6", ["--alpha", "1e-6", "--delta", "0"]),
-        ("rigid limit α 1e-6 slab", ["--alpha", "1e-6", "--delta", "0", "--model", "slab"]),
+        ("rigid limit α 1e-6", ["--alpha", "1e-6", "--b-over-a", "0"]),
+        ("rigid limit α 1e-6 slab", ["--alpha", "1e-6", "--b-over-a", "0", "--model", "slab"]),
         ("stiff α 0.06", ["--alpha", "0.06", "--gamma", "0"] + stiff),
         ("stiff α 0.6", ["--alpha", "0.6", "--gamma", "0"] + stiff),
         ("stiff α 0.6 slab", ["--alpha", "0.6", "--gamma", "0", "--model", "slab"] + stiff),
@@ -708,19 +765,26 @@ def dn_bonds(rows):
                                           check=True).stdout)
         except (OSError, subprocess.CalledProcessError, ValueError) as e:
             print("DN bond stiffnesses skipped (%s: %s)" % (CEMPACK, e))
-            return
+            return []
         kn = math.pi * mc * o["s_n"] / eg / r["kn_mean_egr"]
         kt = math.pi * gc * o["s_tau"] / eg / r["kt_mean_egr"]
         out.append((kn, kt, r))
     if not out:
-        return
+        return out
     lo_n, hi_n = min(out, key=lambda t: t[0]), max(out, key=lambda t: t[0])
     lo_t, hi_t = min(out, key=lambda t: t[1]), max(out, key=lambda t: t[1])
     print("DN bond stiffness over ours, coating (%d rows): k_n %.2f (%s) to %.2f (%s); "
           "k_t %.2f (%s) to %.2f (%s)" % (
               len(out), lo_n[0], where(lo_n[2]), hi_n[0], where(hi_n[2]),
               lo_t[1], where(lo_t[2]), hi_t[1], where(hi_t[2])))
+    return out
 
 
 if __name__ == "__main__":
-    main()
+    if "--run" in sys.argv[1:]:
+        sys.argv.remove("--run")
+        import verdicts
+        verdicts.run_commands(CEMPACK, os.path.dirname(os.path.abspath(
+            sys.argv[1] if len(sys.argv) > 1 else "docs/figures/grid.csv")))
+    else:
+        main()
