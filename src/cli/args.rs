@@ -11,7 +11,7 @@ use clap::Args;
 use std::path::PathBuf;
 
 /// The scenario: a preset (optional), then flags that override its fields.
-#[derive(Debug, Default, Args)]
+#[derive(Clone, Debug, Default, Args)]
 pub struct ScenarioArgs {
     /// Start from this preset (RON); flags override its fields.
     #[arg(long, value_name = "FILE")]
@@ -24,7 +24,8 @@ pub struct ScenarioArgs {
     /// `--samples all`: every shipped sample of the state (means and standard deviations).
     #[arg(long, value_name = "all")]
     pub samples: Option<String>,
-    /// A pack file: native .cpk or LAMMPS text dump.
+    /// A pack file: native .cpk or LAMMPS text dump. Its grain material (the file's
+    /// metadata) is used; --grain-e/--grain-nu that differ from it are refused.
     #[arg(long)]
     pub pack: Option<PathBuf>,
     /// Bridging cementation with bond radius α = a/R and range h0 (in d).
@@ -129,6 +130,11 @@ impl ScenarioArgs {
         apply_morphology(self, &mut s)?;
         if let Some(m) = self.model {
             s.model = m.into();
+        }
+        if let Some(p) = &self.pack {
+            // The pack's own grain, so that a modulus the file states is used (grain flags
+            // below may restate it; a different one is refused by the engine).
+            s.materials.grain = PackSource::File(p.clone()).load(0)?.meta.grain;
         }
         if let Some(v) = self.grain_e {
             s.materials.grain.young_pa = v;

@@ -52,6 +52,7 @@ pub fn run(a: ImportArgs) -> Result<()> {
         seed: a.seed,
     };
     let p = lammps::import(&text, &a.dump.display().to_string(), &opts)?;
+    pack::plausibility(&p).map_err(|why| Error::format(a.dump.display(), why))?;
     pack::save(&p, &a.out)?;
     let nl = pack::NeighborList::build(&p, 0.0)?;
     println!(

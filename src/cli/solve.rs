@@ -119,6 +119,14 @@ fn print_report(s: &Scenario, r: &Report) {
         r.samples,
         r.fidelity
     );
+    let (g, c) = (&s.materials.grain, &s.materials.cement);
+    println!(
+        "materials: grain E_g = {} GPa, ν_g = {}; cement G_c = {} GPa, ν_c = {}",
+        g.young_pa / 1e9,
+        g.poisson,
+        c.shear_pa / 1e9,
+        c.poisson
+    );
     println!(
         "network: z = {:.3}, z* = {:.3}, x1 = {:.2} %, saturation {:.4}",
         v.network.z,

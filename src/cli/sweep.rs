@@ -1,8 +1,10 @@
 //! `cempack sweep`: one scenario parameter over a list or range, every point evaluated
 //! (all samples) in parallel, one flat row per point (CSV with units, or JSON lines).
 
+use super::args::ScenarioArgs;
 use crate::error::{Error, Result};
-use crate::scenario::{Samples, Scenario};
+use crate::network::Morphology;
+use crate::scenario::{PackSource, Samples, Scenario};
 use crate::sweep::{self, Job, Param, rows};
 use clap::{ArgGroup, Args};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -79,16 +81,25 @@ pub fn run(a: SweepArgs) -> Result<()> {
     let jobs = match &a.jobs {
         Some(path) => read_jobs(path)?,
         None => {
-            let mut base = super::args::scenario_of(&a.scenario, &a.compute)?;
+            let all = a.param.as_deref() == Some("all") && a.sensitivity.is_some();
+            let param = if all {
+                None
+            } else {
+                Some(Param::parse(a.param.as_deref().unwrap_or(""))?)
+            };
+            let mut base = super::args::scenario_of(&scenario_args(&a, param)?, &a.compute)?;
             if a.one_sample {
                 base.samples = Samples::One(0);
-            } else if a.scenario.sample.is_none() && a.scenario.samples.is_none() {
+            } else if a.scenario.sample.is_none()
+                && a.scenario.samples.is_none()
+                && matches!(base.source, PackSource::State(_))
+            {
                 base.samples = Samples::All;
             }
-            if let (Some(pct), Some("all")) = (a.sensitivity, a.param.as_deref()) {
+            let Some(param) = param else {
+                let pct = a.sensitivity.unwrap_or_default();
                 return run_sensitivity_all(&base, pct, &a);
-            }
-            let param = Param::parse(a.param.as_deref().unwrap_or(""))?;
+            };
             if let Some(pct) = a.sensitivity {
                 return run_sensitivity(&base, param, pct, &a);
             }
@@ -131,6 +142,32 @@ pub fn run(a: SweepArgs) -> Result<()> {
         t0.elapsed().as_secs_f64()
     );
     Ok(())
+}
+
+/// The scenario flags of a sweep of `param`: Δ is a coating parameter, so a sweep of it on
+/// the default scenario (no preset, no morphology flag) or with `--coating` alone runs
+/// coating (each point sets its own Δ). α, h0 and Δ asked of the other morphology are
+/// refused by [`Param::apply`].
+fn scenario_args(a: &SweepArgs, param: Option<Param>) -> Result<ScenarioArgs> {
+    let mut s = a.scenario.clone();
+    let bridging_flags = s.bridging || s.alpha.is_some() || s.h0.is_some();
+    if param == Some(Param::Delta) && s.delta.is_none() && !bridging_flags {
+        let preset_coats = match &s.preset {
+            Some(p) => matches!(
+                crate::preset::load(p)?.scenario.morphology,
+                Morphology::Coating { .. }
+            ),
+            None => false,
+        };
+        if !preset_coats && (s.coating || s.preset.is_none()) {
+            let Morphology::Coating { delta } = crate::scenario::DEFAULT_COATING else {
+                unreachable!("the default coating is a coating")
+            };
+            s.coating = true;
+            s.delta = Some(delta);
+        }
+    }
+    Ok(s)
 }
 
 /// `--sensitivity`: four jobs around the base value, the slope table on stdout.
@@ -280,9 +317,19 @@ fn read_jobs(path: &std::path::Path) -> Result<Vec<Job>> {
         .map(|(n, l)| {
             let j: Job = serde_json::from_str(l)
                 .map_err(|e| Error::format(format!("{}:{}", path.display(), n + 1), e))?;
+            let place = || format!("{}:{}", path.display(), n + 1);
             j.scenario
                 .validate()
-                .map_err(|e| Error::format(format!("{}:{}", path.display(), n + 1), e))?;
+                .map_err(|e| Error::format(place(), e))?;
+            if !j.param.fits(j.scenario.morphology) {
+                return Err(Error::format(
+                    place(),
+                    format!(
+                        "the job sweeps {}, which its scenario's morphology does not have",
+                        j.param.name()
+                    ),
+                ));
+            }
             Ok(j)
         })
         .collect()

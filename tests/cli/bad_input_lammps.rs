@@ -7,8 +7,9 @@
 use crate::bad_input_support;
 use bad_input_support::*;
 
-/// A valid dump: 64 grains of radius 0.5 m on a simple cubic lattice of spacing 1.2 m
-/// (surface gaps 0.2 d) in a periodic 4.8 m box. `edit(id, line)` may change atom lines.
+/// A valid dump: 64 grains of radius 0.6005 m on a simple cubic lattice of spacing 1.2 m
+/// (each touching its 6 neighbours with an overlap of 0.001 m; Φ = 0.525) in a periodic
+/// 4.8 m box. `edit(id, line)` may change atom lines.
 fn dump(header_box: &str, n_header: &str, edit: impl Fn(usize, String) -> String) -> String {
     let mut s = format!(
         "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n{n_header}\nITEM: BOX BOUNDS {header_box}\n"
@@ -23,7 +24,7 @@ fn dump(header_box: &str, n_header: &str, edit: impl Fn(usize, String) -> String
             for k in 0..4 {
                 id += 1;
                 let (x, y, z) = (1.2 * i as f64, 1.2 * j as f64, 1.2 * k as f64);
-                s.push_str(&edit(id, format!("{id} 1 {x} {y} {z} 0.5")));
+                s.push_str(&edit(id, format!("{id} 1 {x} {y} {z} 0.6005")));
                 s.push('\n');
             }
         }
@@ -66,7 +67,7 @@ fn the_good_dump_imports() {
 fn polydisperse_dump_is_refused() {
     let t = dump("pp pp pp", "64", |id, l| {
         if id == 10 {
-            l.replace(" 0.5", " 0.55")
+            l.replace(" 0.6005", " 0.65")
         } else {
             l
         }
@@ -114,7 +115,7 @@ fn truncated_dump_is_refused() {
 fn nan_coordinate_is_refused_at_its_line() {
     let t = dump("pp pp pp", "64", |id, l| {
         if id == 5 {
-            "5 1 nan 0 1.2 0.5".into()
+            "5 1 nan 0 1.2 0.6005".into()
         } else {
             l
         }
@@ -152,14 +153,14 @@ fn huge_atom_count_in_the_header_does_not_allocate() {
 
 #[test]
 fn zero_radius_is_refused() {
-    let t = good().replace(" 0.5\n", " 0\n");
+    let t = good().replace(" 0.6005\n", " 0\n");
     import_refused(t.as_bytes(), &["radius 0 ≤ 0"]);
 }
 
 #[test]
 fn grains_overlapping_far_too_much_are_refused() {
     // Lattice spacing 1.2 with radius 0.62: overlaps of 0.04 m = 0.065 R > 0.05 R.
-    let t = good().replace(" 0.5\n", " 0.62\n");
+    let t = good().replace(" 0.6005\n", " 0.62\n");
     import_refused(t.as_bytes(), &["overlap by", "bound 0.05 R"]);
 }
 
@@ -201,17 +202,13 @@ fn network_refuses_a_bad_dump_with_its_line() {
     );
 }
 
-/// A dump whose box is 10⁶ R wide (two atoms): imports, within the memory limit (the
-/// neighbour grid used to be (L/2R)³ cells).
+/// A dump whose box is 10⁶ R wide (two atoms): read within the memory limit (the neighbour
+/// grid used to be (L/2R)³ cells), then refused as no sphere pack (Φ ≈ 8e-18), exit 2.
 #[test]
-fn two_atoms_in_a_huge_box_import_without_a_grid_bomb() {
+fn two_atoms_in_a_huge_box_are_read_without_a_grid_bomb() {
     let t = "ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS pp pp pp\n\
              0 1e6\n0 1e6\n0 1e6\nITEM: ATOMS id x y z radius\n1 1 1 1 1\n2 5e5 5e5 5e5 1\n";
-    let d = tempfile::tempdir().unwrap();
-    std::fs::write(d.path().join("p.dump"), t).unwrap();
-    let out = run_in(d.path(), &["import", "p.dump", "--out", "p.cpk"]);
-    assert_eq!(out.status.code(), Some(0), "{out:?}");
-    assert!(String::from_utf8_lossy(&out.stdout).contains("2 grains"));
+    import_refused(t.as_bytes(), &["solid fraction"]);
 }
 
 /// The output directory does not exist: the import fails before writing anything.

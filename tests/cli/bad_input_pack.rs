@@ -162,11 +162,11 @@ fn garbled_metadata_json_is_refused() {
     network_on(&b, &["metadata:"]);
 }
 
-/// Two grains in a cell 10⁵ R wide: a valid but absurdly sparse pack. The neighbour search
-/// used to make (L/2R)³ ≈ 10⁹ cells (4 GB; the run died under the address-space limit);
-/// now its cell count is bounded by N, and the network is reported empty.
+/// Two grains in a cell 10⁵ R wide: an absurdly sparse pack. The neighbour search used to
+/// make (L/2R)³ ≈ 10⁹ cells (4 GB; the run died under the address-space limit); now its
+/// cell count is bounded by N, the file is read, and refused as no sphere pack (Φ ≈ 8e-15).
 #[test]
-fn sparse_pack_in_a_huge_cell_does_not_allocate_a_grid() {
+fn sparse_pack_in_a_huge_cell_is_read_without_a_grid_and_refused() {
     let b = encoded_with(|p| {
         p.cell = 1e5;
         p.positions.truncate(2);
@@ -177,13 +177,7 @@ fn sparse_pack_in_a_huge_cell_does_not_allocate_a_grid() {
     std::fs::write(d.path().join("p.cpk"), &b).unwrap();
     let mut args = NETWORK.to_vec();
     args.extend(["--pack", "p.cpk"]);
-    let out = run_in(d.path(), &args);
-    let text = String::from_utf8_lossy(&out.stdout);
-    assert_eq!(out.status.code(), Some(0), "{out:?}");
-    assert!(
-        text.contains("N = 2") && text.contains("kept 0 grains"),
-        "{text}"
-    );
+    refused(&run_in(d.path(), &args), &["p.cpk", "solid fraction"]);
 }
 
 #[test]

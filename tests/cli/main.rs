@@ -15,6 +15,7 @@ mod figures_smoke;
 mod json_contract;
 mod launcher_cli;
 mod network_cli;
+mod no_silent_substitution;
 mod readme_keys;
 mod reproduction_numbers;
 mod sweep_cli;

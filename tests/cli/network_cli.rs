@@ -173,10 +173,11 @@ fn import_writes_a_loadable_pack_and_says_forces_are_normal_only() {
     );
 }
 
-/// A dump without a single overlap (8 grains of radius 0.5 m, simple cubic, spacing 1.2 m,
-/// periodic 2.4 m box): no contact, so P is 0 — printed and stored as +0, never "−0".
+/// A dump without a single overlap (8 grains of radius 0.58 m, simple cubic, spacing 1.2 m,
+/// periodic 2.4 m box, Φ 0.47): no contact, so P is 0, stored as +0, never "−0";
+/// `cempack import` refuses it (nothing to cement under load), naming the reason.
 #[test]
-fn import_without_contacts_reports_a_pressure_of_zero_not_minus_zero() {
+fn a_dump_without_contacts_has_a_pressure_of_plus_zero_and_is_refused() {
     let dir = tempfile::tempdir().unwrap();
     let mut dump =
         String::from("ITEM: TIMESTEP\n0\nITEM: NUMBER OF ATOMS\n8\nITEM: BOX BOUNDS pp pp pp\n");
@@ -188,10 +189,10 @@ fn import_without_contacts_reports_a_pressure_of_zero_not_minus_zero() {
             0.6 * (id & 2) as f64,
             0.3 * (id & 4) as f64,
         );
-        dump.push_str(&format!("{} 1 {x} {y} {z} 0.5\n", id + 1));
+        dump.push_str(&format!("{} 1 {x} {y} {z} 0.58\n", id + 1));
     }
     let src = dir.path().join("gap.dump");
-    std::fs::write(&src, dump).unwrap();
+    std::fs::write(&src, &dump).unwrap();
     let out = dir.path().join("gap.cpk");
     let o = cempack(&[
         "import",
@@ -199,12 +200,11 @@ fn import_without_contacts_reports_a_pressure_of_zero_not_minus_zero() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let text = String::from_utf8_lossy(&o.stdout);
-    assert!(text.contains("0 contacts"), "{text}");
-    assert!(text.contains(", P = 0 Pa\n"), "{text}");
-    assert!(!text.contains("-0"), "{text}");
-    let p = cempack::pack::load(&out).unwrap();
+    assert_eq!(o.status.code(), Some(2));
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(err.contains("no force-carrying contacts"), "{err}");
+    assert!(!out.exists());
+    let p = cempack::pack::lammps::import(&dump, "gap.dump", &Default::default()).unwrap();
     assert!(p.contacts.is_empty());
     assert!(
         p.meta.pressure_pa == 0.0 && p.meta.pressure_pa.is_sign_positive(),

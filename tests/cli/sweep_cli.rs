@@ -61,11 +61,10 @@ fn sweep_rows_equal_the_engine_report_and_jobs_merge() {
         let Morphology::Bridging { alpha, h0_d } = job.scenario.morphology else {
             panic!("a sweep of a is bridging")
         };
+        // The embedded pack is one sample: the sweep solves it as `solve` does.
         let o = run(&[
             "solve",
             "--json",
-            "--samples",
-            "all",
             "--bridging",
             "--alpha",
             &alpha.to_string(),

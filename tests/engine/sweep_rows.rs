@@ -37,9 +37,20 @@ fn params_apply_to_the_scenario_and_bad_values_are_refused() {
             h0_d: 0.01
         }
     );
-    let s = Param::Delta.apply(&base, 0.02).unwrap();
+    // A parameter of the other morphology is refused, never run as that morphology.
+    let e = Param::Delta.apply(&base, 0.02).unwrap_err().to_string();
+    assert!(e.contains("delta") && e.contains("coating"), "{e}");
+    let coating = Scenario {
+        morphology: Morphology::Coating { delta: 0.01 },
+        ..Scenario::default()
+    };
+    let s = Param::Delta.apply(&coating, 0.02).unwrap();
     assert_eq!(s.morphology, Morphology::Coating { delta: 0.02 });
-    let s = Param::H0.apply(&s, 0.05).unwrap();
+    for p in [Param::A, Param::H0] {
+        let e = p.apply(&s, 0.05).unwrap_err().to_string();
+        assert!(e.contains("bridging"), "{e}");
+    }
+    let s = Param::H0.apply(&base, 0.05).unwrap();
     assert_eq!(
         s.morphology,
         Morphology::Bridging {

@@ -61,9 +61,9 @@ fn base_values_come_from_the_scenario() {
 #[test]
 fn unusable_parameters_exit_2_with_one_line() {
     for args in [
-        ["--param", "state", "--sensitivity", "5"],
-        ["--param", "delta", "--sensitivity", "5"],
-        ["--param", "gc", "--sensitivity", "-1"],
+        &["--param", "state", "--sensitivity", "5"][..],
+        &["--param", "delta", "--bridging", "--sensitivity", "5"],
+        &["--param", "gc", "--sensitivity", "-1"],
     ] {
         let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
             .arg("sweep")

@@ -2,9 +2,12 @@
 //! embedded in the binary (so an installed `cempack` works from any directory).
 //!
 //! State files are `assets/states/s{state}_{sample}.cpk` (state 1–8 of Tables 1–2, sample
-//! 0–4), written by the DEM generator. A state sample is read from the first of
-//! `$CEMPACK_ASSETS/states/` and `./assets/states/` that has its file, else from the copy
-//! embedded at build time. Other assets (benchmark packs) are searched along [`asset_dirs`].
+//! 0–4), written by the DEM generator. The states come from one place only: the copies
+//! embedded at build time, or, when `$CEMPACK_ASSETS` is set, the files of
+//! `$CEMPACK_ASSETS/states/` and nothing else. A sample that folder lacks is an error naming
+//! the file, never a fallback to a shipped sample, so that a sample set of one's own is never
+//! mixed with the shipped one; the working directory is not searched. Benchmark packs are
+//! searched along [`asset_dirs`].
 
 use crate::error::{Error, Result};
 use crate::pack::{self, Pack};
@@ -41,7 +44,7 @@ static EMBEDDED_STATES: &[(u8, usize, &[u8])] = embedded_states! {
 /// Where a state sample is read from.
 #[derive(Debug, Clone, PartialEq)]
 pub enum StateSource {
-    /// A file in `$CEMPACK_ASSETS/states/` or `./assets/states/`.
+    /// A file in `$CEMPACK_ASSETS/states/`.
     File(PathBuf),
     /// The copy embedded in the binary.
     Embedded(&'static [u8]),
@@ -60,13 +63,17 @@ pub fn default_pack() -> Pack {
     .clone()
 }
 
-/// Candidate asset directories, in search order.
+/// The folder set by `$CEMPACK_ASSETS` (unset or empty: none).
+pub fn user_assets() -> Option<PathBuf> {
+    std::env::var_os("CEMPACK_ASSETS")
+        .filter(|d| !d.is_empty())
+        .map(PathBuf::from)
+}
+
+/// Candidate directories of the benchmark packs (`bench/`), in search order:
+/// `$CEMPACK_ASSETS`, then the source tree's `assets/`.
 pub fn asset_dirs() -> Vec<PathBuf> {
-    let mut v = Vec::new();
-    if let Some(d) = std::env::var_os("CEMPACK_ASSETS") {
-        v.push(PathBuf::from(d));
-    }
-    v.push(PathBuf::from("assets"));
+    let mut v: Vec<PathBuf> = user_assets().into_iter().collect();
     v.push(PathBuf::from(concat!(
         env!("CARGO_MANIFEST_DIR"),
         "/../../assets"
@@ -91,29 +98,27 @@ fn check_state(state: u8) -> Result<()> {
     }
 }
 
-/// Directories whose `states/` override the embedded state samples, in search order.
-fn state_dirs() -> Vec<PathBuf> {
-    let mut v = Vec::new();
-    if let Some(d) = std::env::var_os("CEMPACK_ASSETS") {
-        v.push(PathBuf::from(d));
-    }
-    v.push(PathBuf::from("assets"));
-    v
-}
-
-/// The first existing file of `state`/`sample` in `state_dirs`.
+/// The file of `state`/`sample` in `$CEMPACK_ASSETS/states/` (whether or not it exists), or
+/// `None` when the variable is unset (the embedded states are used).
 pub fn state_path(state: u8, sample: usize) -> Option<PathBuf> {
-    state_dirs()
-        .into_iter()
-        .map(|d| d.join(state_file(state, sample)))
-        .find(|p| p.is_file())
+    user_assets().map(|d| d.join(state_file(state, sample)))
 }
 
-/// Where `state`/`sample` is read from: a file of [`state_path`], else the embedded copy.
-pub fn state_source(state: u8, sample: usize) -> Option<StateSource> {
-    state_path(state, sample)
-        .map(StateSource::File)
-        .or_else(|| embedded_state(state, sample).map(StateSource::Embedded))
+/// Where `state`/`sample` is read from: with `$CEMPACK_ASSETS` set, its file there (an
+/// error naming the file when it is missing); else the embedded copy (`None` when that
+/// sample is not shipped).
+pub fn state_source(state: u8, sample: usize) -> Result<Option<StateSource>> {
+    match state_path(state, sample) {
+        Some(p) if p.is_file() => Ok(Some(StateSource::File(p))),
+        Some(p) => Err(Error::io(
+            p.display(),
+            format!(
+                "no such file: state {state} sample {sample} is read from CEMPACK_ASSETS \
+                 (the shipped samples are not used while it is set)"
+            ),
+        )),
+        None => Ok(embedded_state(state, sample).map(StateSource::Embedded)),
+    }
 }
 
 /// The bytes of `state`/`sample` embedded in the binary, if it was shipped.
@@ -124,11 +129,16 @@ pub fn embedded_state(state: u8, sample: usize) -> Option<&'static [u8]> {
         .map(|(_, _, b)| *b)
 }
 
-/// Load shipped sample `sample` (0-based) of paper state `state` (1–8).
+/// Load sample `sample` (0-based) of paper state `state` (1–8): from `$CEMPACK_ASSETS/states/`
+/// when that is set, else the shipped copy.
 pub fn state_pack(state: u8, sample: usize) -> Result<Pack> {
     check_state(state)?;
-    match state_source(state, sample) {
-        Some(StateSource::File(p)) => pack::load(&p),
+    match state_source(state, sample)? {
+        Some(StateSource::File(p)) => {
+            let pk = pack::load(&p)?;
+            pack::plausibility(&pk).map_err(|why| Error::format(p.display(), why))?;
+            Ok(pk)
+        }
         Some(StateSource::Embedded(b)) => {
             let name = format!("embedded assets/{}", state_file(state, sample).display());
             pack::format::decode_from(b, &name)
@@ -143,13 +153,36 @@ pub fn state_pack(state: u8, sample: usize) -> Result<Pack> {
     }
 }
 
-/// Sample indices of `state` that are embedded or found in `state_dirs` (empty for an
+/// Sample indices of `state`, in increasing order: the files `s{state}_{k}.cpk` of
+/// `$CEMPACK_ASSETS/states/` when that is set, else the shipped samples (empty for an
 /// invalid state).
 pub fn available_samples(state: u8) -> Vec<usize> {
     if check_state(state).is_err() {
         return Vec::new();
     }
-    (0..20)
-        .filter(|&s| state_source(state, s).is_some())
-        .collect()
+    let Some(dir) = user_assets() else {
+        return EMBEDDED_STATES
+            .iter()
+            .filter(|(s, _, _)| *s == state)
+            .map(|(_, k, _)| *k)
+            .collect();
+    };
+    let prefix = format!("s{state}_");
+    let mut v: Vec<usize> = std::fs::read_dir(dir.join("states"))
+        .into_iter()
+        .flatten()
+        .filter_map(|e| {
+            let e = e.ok()?;
+            let name = e.file_name().into_string().ok()?;
+            let text = name.strip_prefix(&prefix)?.strip_suffix(".cpk")?;
+            // Only canonical indices (`s1_3`, not `s1_03`): each sample has one file name.
+            let k: usize = text
+                .parse()
+                .ok()
+                .filter(|k: &usize| k.to_string() == text)?;
+            e.path().is_file().then_some(k)
+        })
+        .collect();
+    v.sort_unstable();
+    v
 }

@@ -90,35 +90,35 @@ impl Param {
             })
     }
 
-    /// `base` with this parameter set to `v` (validated). α and h0 need a bridging scenario,
-    /// Δ a coating one: a bridging base gets coating with Δ = v (and vice versa, keeping the
-    /// default of the other parameter) so that `--param delta` works on the default scenario.
+    /// `base` with this parameter set to `v` (validated). α and h0 belong to a bridging
+    /// scenario and Δ to a coating one: a parameter that does not belong to the base's
+    /// morphology is refused (sweeping it would silently run the other morphology).
     pub fn apply(self, base: &Scenario, v: f64) -> Result<Scenario> {
         let mut s = base.clone();
-        let (alpha0, h00) = match crate::scenario::DEFAULT_BRIDGING {
-            Morphology::Bridging { alpha, h0_d } => (alpha, h0_d),
-            Morphology::Coating { .. } => unreachable!("the default morphology is bridging"),
+        let wrong = |needs: &str, has: &str| {
+            Error::param(
+                "param",
+                self.name(),
+                &format!(
+                    "belongs to {needs}, but the scenario is {has}: add --{needs} (or sweep a \
+                     parameter of {has})"
+                ),
+            )
         };
-        match self {
-            Param::A => {
-                let h0_d = match s.morphology {
-                    Morphology::Bridging { h0_d, .. } => h0_d,
-                    Morphology::Coating { .. } => h00,
-                };
-                s.morphology = Morphology::Bridging { alpha: v, h0_d };
+        match (self, &mut s.morphology) {
+            (Param::A, Morphology::Bridging { alpha, .. }) => *alpha = v,
+            (Param::H0, Morphology::Bridging { h0_d, .. }) => *h0_d = v,
+            (Param::Delta, Morphology::Coating { delta }) => *delta = v,
+            (Param::A | Param::H0, Morphology::Coating { .. }) => {
+                return Err(wrong("bridging", "coating"));
             }
-            Param::H0 => {
-                let alpha = match s.morphology {
-                    Morphology::Bridging { alpha, .. } => alpha,
-                    Morphology::Coating { .. } => alpha0,
-                };
-                s.morphology = Morphology::Bridging { alpha, h0_d: v };
+            (Param::Delta, Morphology::Bridging { .. }) => {
+                return Err(wrong("coating", "bridging"));
             }
-            Param::Delta => s.morphology = Morphology::Coating { delta: v },
-            Param::Gc => s.materials.cement.shear_pa = v,
-            Param::Nuc => s.materials.cement.poisson = v,
-            Param::C0 => s.c0 = v,
-            Param::State => {
+            (Param::Gc, _) => s.materials.cement.shear_pa = v,
+            (Param::Nuc, _) => s.materials.cement.poisson = v,
+            (Param::C0, _) => s.c0 = v,
+            (Param::State, _) => {
                 crate::catalogue::check("state", v)?;
                 if v.fract() != 0.0 {
                     return Err(Error::param("state", v, "must be a whole number"));
@@ -128,6 +128,16 @@ impl Param {
         }
         s.validate()?;
         Ok(s)
+    }
+
+    /// Whether this parameter belongs to the morphology `m` (α and h0 to bridging, Δ to
+    /// coating; the others to both).
+    pub fn fits(self, m: Morphology) -> bool {
+        match self {
+            Param::A | Param::H0 => matches!(m, Morphology::Bridging { .. }),
+            Param::Delta => matches!(m, Morphology::Coating { .. }),
+            _ => true,
+        }
     }
 }
 

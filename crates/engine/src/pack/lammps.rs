@@ -322,9 +322,31 @@ fn build_pack(
                 .map_or(place.to_string(), |f| f.to_string_lossy().into_owned()),
         },
     };
+    let sorted_ids: Vec<u64> = order.iter().map(|&k| ids[k]).collect();
+    let explain = |p: super::Problem| {
+        let mut why = p.why;
+        for &g in &p.grains {
+            let x = xs[order[g]];
+            if let Some(a) = (0..3).find(|&a| !(b[a].0..b[a].1).contains(&x[a])) {
+                why += &format!(
+                    "; atom {} lies outside the box on {} ({} not in [{}, {}))",
+                    sorted_ids[g],
+                    ["x", "y", "z"][a],
+                    x[a],
+                    b[a].0,
+                    b[a].1
+                );
+            }
+        }
+        if let Some(h) = super::size_hint(pack.solid_fraction()) {
+            why += &format!("; {h}");
+        }
+        bad(why)
+    };
+    super::check_named(&pack, super::GrainNames::Ids(&sorted_ids)).map_err(explain)?;
     pack.contacts = super::hertz_contacts(&pack).map_err(|e| bad(e.to_string()))?;
     pack.meta.pressure_pa = pack.meta.scales().modulus_pa(pack.pressure());
-    super::check(&pack).map_err(bad)?;
+    super::check_named(&pack, super::GrainNames::Ids(&sorted_ids)).map_err(|p| bad(p.why))?;
     Ok(pack)
 }
 

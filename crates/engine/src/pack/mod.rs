@@ -135,23 +135,76 @@ pub fn validate(pack: &Pack) -> Result<()> {
     check(pack).map_err(|why| Error::format("pack", why))
 }
 
+/// How a check's messages name grains: by 0-based index in the pack (`grain 3`), or by the
+/// ids of the file the pack was read from (`atom 17`: a LAMMPS dump's `id` column, grain
+/// k of the pack being the k-th smallest id).
+#[derive(Clone, Copy)]
+pub(crate) enum GrainNames<'a> {
+    Index,
+    Ids(&'a [u64]),
+}
+
+impl GrainNames<'_> {
+    /// `grain 3` or `atom 17`.
+    pub(crate) fn one(self, g: usize) -> String {
+        match self {
+            GrainNames::Index => format!("grain {g}"),
+            GrainNames::Ids(ids) => format!("atom {}", ids[g]),
+        }
+    }
+    /// `grains 3 and 5` or `atoms 17 and 40`.
+    pub(crate) fn two(self, i: usize, j: usize) -> String {
+        match self {
+            GrainNames::Index => format!("grains {i} and {j}"),
+            GrainNames::Ids(ids) => format!("atoms {} and {}", ids[i], ids[j]),
+        }
+    }
+}
+
+/// What is wrong with a pack: the message, and the grains it is about (0-based).
+#[derive(Debug)]
+pub(crate) struct Problem {
+    pub why: String,
+    pub grains: Vec<usize>,
+}
+
+impl From<String> for Problem {
+    fn from(why: String) -> Problem {
+        Problem {
+            why,
+            grains: Vec::new(),
+        }
+    }
+}
+
 /// [`validate`] with a plain message (the caller adds the place).
 pub(crate) fn check(pack: &Pack) -> std::result::Result<(), String> {
+    check_named(pack, GrainNames::Index).map_err(|p| p.why)
+}
+
+/// [`check`], naming grains as `names` says.
+pub(crate) fn check_named(pack: &Pack, names: GrainNames) -> std::result::Result<(), Problem> {
     let l = pack.cell;
     if !(l.is_finite() && l > 0.0) {
-        return Err(format!("cell side L = {l} must be finite and > 0"));
+        return Err(format!("cell side L = {l} must be finite and > 0").into());
     }
     for (g, p) in pack.positions.iter().enumerate() {
         for (k, &x) in p.iter().enumerate() {
             let axis = ["x", "y", "z"][k];
-            if !x.is_finite() {
-                return Err(format!("grain {g}: {axis} = {x} is not finite"));
-            }
-            if !(0.0..l).contains(&x) {
-                return Err(format!(
-                    "grain {g}: {axis} = {x} lies outside the cell [0, {l})"
-                ));
-            }
+            let why = if !x.is_finite() {
+                format!("{}: {axis} = {x} is not finite", names.one(g))
+            } else if !(0.0..l).contains(&x) {
+                format!(
+                    "{}: {axis} = {x} lies outside the cell [0, {l})",
+                    names.one(g)
+                )
+            } else {
+                continue;
+            };
+            return Err(Problem {
+                why,
+                grains: vec![g],
+            });
         }
     }
     let n = pack.n() as u32;
@@ -160,30 +213,89 @@ pub(crate) fn check(pack: &Pack) -> std::result::Result<(), String> {
             return Err(format!(
                 "contact {k}: grains ({}, {}) out of range or not i < j (N = {n})",
                 c.i, c.j
-            ));
+            )
+            .into());
         }
+        let (i, j) = (c.i as usize, c.j as usize);
         if !(c.f_n.is_finite() && c.f_n >= 0.0) || c.f_t.iter().any(|x| !x.is_finite()) {
-            return Err(format!("contact {k}: forces must be finite with F_N ≥ 0"));
+            return Err(format!("contact {k}: forces must be finite with F_N ≥ 0").into());
         }
-        let b = pack.branch(c.i as usize, c.j as usize);
+        let b = pack.branch(i, j);
         let gap = (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt() - 2.0;
         if gap > MAX_CONTACT_GAP {
-            return Err(format!(
-                "contact {k}: grains {} and {} are {gap:.3e} R apart, not touching",
-                c.i, c.j
-            ));
+            return Err(Problem {
+                why: format!(
+                    "contact {k}: {} are {gap:.3e} R apart, not touching",
+                    names.two(i, j)
+                ),
+                grains: vec![i, j],
+            });
         }
     }
     if pack.n() > 1 {
         let nl = NeighborList::build(pack, 0.0).map_err(|e| e.to_string())?;
         if let Some(p) = nl.pairs.first().filter(|p| -p.gap > MAX_OVERLAP) {
-            return Err(format!(
-                "grains {} and {} overlap by {:.4} R (bound {MAX_OVERLAP} R)",
-                p.i, p.j, -p.gap
-            ));
+            let (i, j) = (p.i as usize, p.j as usize);
+            return Err(Problem {
+                why: format!(
+                    "{} overlap by {:.4} R (bound {MAX_OVERLAP} R)",
+                    names.two(i, j),
+                    -p.gap
+                ),
+                grains: vec![i, j],
+            });
         }
     }
     Ok(())
+}
+
+/// Solid fractions Φ a pack of identical spheres may have, dimensionless: random packs lie in
+/// 0.55–0.64 (the paper's states 0.577–0.638), cohesive loose ones lower, an FCC crystal at
+/// 0.7405; below 0.35 or above 0.78 the file is not such a pack (most often its sizes are
+/// read with the wrong meaning: a diameter taken for a radius multiplies Φ by 8).
+pub const PLAUSIBLE_PHI: (f64, f64) = (0.35, 0.78);
+
+/// Whether `pack` can be a mechanically stable pack of the kind the engine models: it has
+/// force-carrying contacts (an unloaded pack has P = 0 and no stiffness to cement) and a
+/// solid fraction within [`PLAUSIBLE_PHI`]. The reason names the quantity and, for Φ off by
+/// a factor of 8, the likely cause (sizes read as diameters instead of radii, or back).
+pub fn plausibility(pack: &Pack) -> std::result::Result<(), String> {
+    let phi = pack.solid_fraction();
+    let (lo, hi) = PLAUSIBLE_PHI;
+    if !(lo..=hi).contains(&phi) {
+        let hint = size_hint(phi).map_or(String::new(), |h| format!("; {h}"));
+        return Err(format!(
+            "solid fraction Φ = {phi:.4} lies far outside the packs of identical spheres \
+             ({lo} to {hi}){hint}"
+        ));
+    }
+    if pack.contacts.is_empty() {
+        return Err(
+            "no force-carrying contacts (pressure 0): not a pack in equilibrium under load".into(),
+        );
+    }
+    Ok(())
+}
+
+/// For a solid fraction `phi` off by a factor of 8 from [`PLAUSIBLE_PHI`], the likely cause:
+/// grain sizes read as diameters when they are radii, or the reverse.
+pub(crate) fn size_hint(phi: f64) -> Option<String> {
+    let ok = |x: f64| (PLAUSIBLE_PHI.0..=PLAUSIBLE_PHI.1).contains(&x);
+    if ok(phi) {
+        None
+    } else if ok(phi * 8.0) {
+        Some(format!(
+            "radii twice as large give Φ = {:.4}: are the sizes radii read as diameters?",
+            phi * 8.0
+        ))
+    } else if ok(phi / 8.0) {
+        Some(format!(
+            "radii half as large give Φ = {:.4}: are the sizes diameters read as radii?",
+            phi / 8.0
+        ))
+    } else {
+        None
+    }
 }
 
 /// Load a pack from `path`, native (`.cpk`, sniffed by its magic) or LAMMPS text dump

@@ -60,6 +60,64 @@ pub fn evaluate(
     Engine::new().evaluate(scenario, level, cancel)
 }
 
+/// The samples `scenario` is evaluated on at `level`: its one sample, or every sample of its
+/// source when it (or the level) asks for all. Every sample needs at least two: a mean over
+/// one pack labelled as a mean over samples is refused, with what the source holds.
+fn samples_of(scenario: &Scenario, level: Fidelity) -> crate::Result<Vec<usize>> {
+    let want_all = matches!(level, Fidelity::AllSamples { .. }) || scenario.samples == Samples::All;
+    if !want_all {
+        return Ok(vec![scenario.first_sample()]);
+    }
+    let all = scenario.source.available_samples();
+    if all.len() >= 2 {
+        return Ok(all);
+    }
+    let why = match &scenario.source {
+        PackSource::Embedded => "the embedded pack is one sample: choose a state".to_string(),
+        PackSource::File(p) => format!(
+            "{} is one pack: a mean over samples needs a state",
+            p.display()
+        ),
+        PackSource::State(s) => match crate::assets::state_path(*s, 0) {
+            Some(p) => format!(
+                "state {s} has {} sample(s) in {} (CEMPACK_ASSETS): a mean needs two or more",
+                all.len(),
+                p.parent().map_or(p.clone(), |d| d.to_path_buf()).display()
+            ),
+            None => format!("state {s} has {} shipped sample(s)", all.len()),
+        },
+    };
+    Err(crate::Error::param("samples", "all", &why))
+}
+
+/// A pack file's metadata names the grain it was made (or imported) with; a scenario on it
+/// must use that grain, so that a modulus the file states is never replaced by a default.
+/// (The shipped states are glass packs whose grain may be varied: their geometry is taken
+/// at the same stiffness number κ, see docs/formats.md.)
+fn check_grain(sc: &Scenario, pack: &Pack) -> crate::Result<()> {
+    let PackSource::File(path) = &sc.source else {
+        return Ok(());
+    };
+    let (want, have) = (pack.meta.grain, sc.materials.grain);
+    if want == have {
+        return Ok(());
+    }
+    Err(crate::Error::format(
+        path.display(),
+        format!(
+            "the pack was made with grain E_g = {} Pa, ν_g = {}, {} kg/m³; the scenario asks \
+             for E_g = {} Pa, ν_g = {}, {} kg/m³: drop the grain flags (the pack's grain is \
+             then used) or re-import the pack with the grain meant",
+            want.young_pa,
+            want.poisson,
+            want.density_kg_m3,
+            have.young_pa,
+            have.poisson,
+            have.density_kg_m3
+        ),
+    ))
+}
+
 /// The last network built on a pack and what it was built for.
 struct CachedNetwork {
     morphology: Morphology,
@@ -231,7 +289,7 @@ impl Engine {
         cancel: Option<&AtomicBool>,
     ) -> crate::Result<Report> {
         scenario.validate()?;
-        let samples = self.samples_of(scenario, level);
+        let samples = samples_of(scenario, level)?;
         let tol = match level {
             Fidelity::Instant => None,
             Fidelity::OneSample { tol } | Fidelity::AllSamples { tol } => Some(tol),
@@ -278,15 +336,6 @@ impl Engine {
         })
     }
 
-    fn samples_of(&self, scenario: &Scenario, level: Fidelity) -> Vec<usize> {
-        let all = scenario.source.available_samples();
-        let one = scenario.first_sample();
-        match (level, scenario.samples) {
-            (Fidelity::AllSamples { .. }, _) | (_, Samples::All) if !all.is_empty() => all,
-            _ => vec![one],
-        }
-    }
-
     fn entry(&mut self, source: &PackSource, sample: usize) -> crate::Result<&mut PackEntry> {
         let key = PackKey {
             source: source.clone(),
@@ -327,6 +376,7 @@ impl Engine {
     pub fn network(&mut self, scenario: &Scenario, sample: usize) -> crate::Result<NetworkView> {
         scenario.validate()?;
         let e = self.entry(&scenario.source, sample)?;
+        check_grain(scenario, &e.pack)?;
         let (pack, neighbors) = (e.pack.clone(), e.neighbors.clone());
         let c = e.network_for(scenario, None)?;
         Ok(NetworkView {
@@ -360,6 +410,7 @@ impl Engine {
     ) -> crate::Result<(SampleValues, Option<SolverReport>, Vec<String>)> {
         let opts = tol.map(|t| self.solve_options(t));
         let e = self.entry(&sc.source, sample)?;
+        check_grain(sc, &e.pack)?;
         let cached = e.network_for(sc, cancel)?;
         let (net, stats) = (cached.net.clone(), cached.stats.clone());
         let scales = e.scales(sc);

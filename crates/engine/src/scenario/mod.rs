@@ -28,6 +28,9 @@ pub const DEFAULT_BRIDGING: Morphology = Morphology::Bridging {
     h0_d: 0.01,
 };
 
+/// The coating a scenario takes when switched to coating without a thickness: Δ = 0.01 R.
+pub const DEFAULT_COATING: Morphology = Morphology::Coating { delta: 0.01 };
+
 /// Current scenario/preset format version.
 pub const SCENARIO_VERSION: u32 = 1;
 
@@ -44,17 +47,24 @@ pub enum PackSource {
 
 impl PackSource {
     /// Load sample `sample` of this source (files and the embedded pack have only sample 0,
-    /// which any index reads).
+    /// which any index reads). A pack file must also be plausible
+    /// ([`crate::pack::plausibility`]: contacts, a solid fraction of a sphere pack), else it
+    /// is refused with the reason.
     pub fn load(&self, sample: usize) -> crate::Result<crate::pack::Pack> {
         match self {
             PackSource::Embedded => Ok(crate::assets::default_pack()),
             PackSource::State(s) => crate::assets::state_pack(*s, sample),
-            PackSource::File(p) => crate::pack::load(p),
+            PackSource::File(p) => {
+                let pack = crate::pack::load(p)?;
+                crate::pack::plausibility(&pack)
+                    .map_err(|why| crate::Error::format(p.display(), why))?;
+                Ok(pack)
+            }
         }
     }
 
-    /// The sample indices available for this source (all shipped samples of a state; 0
-    /// otherwise).
+    /// The sample indices available for this source (the samples of a state, see
+    /// [`crate::assets::available_samples`]; 0 otherwise).
     pub fn available_samples(&self) -> Vec<usize> {
         match self {
             PackSource::State(s) => crate::assets::available_samples(*s),
@@ -68,7 +78,8 @@ impl PackSource {
 pub enum Samples {
     /// One sample, by index (0-based).
     One(usize),
-    /// Every shipped sample; results are means with standard deviations.
+    /// Every sample of the source (at least two); results are means with standard
+    /// deviations.
     All,
 }
 
