@@ -4,10 +4,11 @@
 //! scenario (tolerance, references) is [`ComputeArgs`], shared by `solve` and `sweep`.
 
 use crate::bond::BondModelKind;
+use crate::catalogue::{Belongs, Flag, Param};
 use crate::error::{Error, Result};
 use crate::network::Morphology;
 use crate::scenario::{PackSource, Samples, Scenario};
-use clap::Args;
+use clap::{ArgMatches, Args, FromArgMatches};
 use std::path::PathBuf;
 
 /// The scenario: a preset (optional), then flags that override its fields.
@@ -21,9 +22,9 @@ pub struct ScenarioArgs {
     /// Sample of the state, 0-based.
     #[arg(long)]
     pub sample: Option<usize>,
-    /// `--samples all`: every shipped sample of the state (means and standard deviations).
-    #[arg(long, value_name = "all")]
-    pub samples: Option<String>,
+    /// `--samples all`: every sample of the state (means and standard deviations).
+    #[arg(long, value_enum)]
+    pub samples: Option<SamplesArg>,
     /// A pack file: native .cpk or LAMMPS text dump. Its grain material (the file's
     /// metadata) is used; --grain-e/--grain-nu that differ from it are refused.
     #[arg(long)]
@@ -31,36 +32,24 @@ pub struct ScenarioArgs {
     /// Bridging cementation with bond radius α = a/R and range h0 (in d).
     #[arg(long, conflicts_with = "coating")]
     pub bridging: bool,
-    #[arg(long, help = crate::catalogue::help("alpha"))]
-    pub alpha: Option<f64>,
-    #[arg(long, help = crate::catalogue::help("h0"))]
-    pub h0: Option<f64>,
     /// Grain coating of thickness Δ.
     #[arg(long)]
     pub coating: bool,
-    #[arg(long, help = crate::catalogue::help("delta"))]
-    pub delta: Option<f64>,
     /// Bond stiffness model.
     #[arg(long, value_enum)]
     pub model: Option<ModelArg>,
-    #[arg(long, help = crate::catalogue::help("grain-e"))]
-    pub grain_e: Option<f64>,
-    #[arg(long, help = crate::catalogue::help("grain-nu"))]
-    pub grain_nu: Option<f64>,
-    #[arg(long, help = crate::catalogue::help("cement-g"))]
-    pub cement_g: Option<f64>,
-    #[arg(long, help = crate::catalogue::help("cement-nu"))]
-    pub cement_nu: Option<f64>,
-    #[arg(long, help = crate::catalogue::help("c0"))]
-    pub c0: Option<f64>,
+    /// The parameter flags of the catalogue (`--alpha`, `--h0`, `--delta`, `--cement-g`, …).
+    #[command(flatten)]
+    pub params: ParamFlags<false>,
 }
 
 /// What to compute on the scenario besides the moduli: the solve's tolerance and the
 /// optional references.
 #[derive(Debug, Default, Args)]
 pub struct ComputeArgs {
-    #[arg(long, help = crate::catalogue::help("tol"))]
-    pub tol: Option<f64>,
+    /// The compute flags of the catalogue (`--tol`).
+    #[command(flatten)]
+    pub params: ParamFlags<true>,
     /// Also compute the stiff-cement reference of Fig. 14 (the same bond model with
     /// G_c = G_g, ν_c = 0.125): keys bulk_stiff_cement_pa, shear_stiff_cement_pa.
     #[arg(long)]
@@ -79,6 +68,137 @@ pub struct ComputeArgs {
     /// Skip the uncemented reference.
     #[arg(long)]
     pub no_uncemented: bool,
+}
+
+/// One flag `--{id}` per catalogue parameter of a flag group (the scenario's, or with
+/// `COMPUTE` what to compute): declared from [`crate::catalogue::PARAMETERS`], help text
+/// from [`crate::catalogue::help`]. The values given, in catalogue order.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ParamFlags<const COMPUTE: bool> {
+    pub values: Vec<(Param, f64)>,
+}
+
+impl<const COMPUTE: bool> ParamFlags<COMPUTE> {
+    /// The parameters of this group.
+    fn params() -> impl Iterator<Item = Param> {
+        let group = if COMPUTE {
+            Flag::Compute
+        } else {
+            Flag::Scenario
+        };
+        Param::ALL
+            .into_iter()
+            .filter(move |p| p.def().flag == group)
+    }
+
+    /// The value given for `p`, if any.
+    pub fn get(&self, p: Param) -> Option<f64> {
+        self.values.iter().find(|(q, _)| *q == p).map(|(_, v)| *v)
+    }
+}
+
+impl<const COMPUTE: bool> FromArgMatches for ParamFlags<COMPUTE> {
+    fn from_arg_matches(m: &ArgMatches) -> std::result::Result<Self, clap::Error> {
+        let mut f = ParamFlags::default();
+        f.update_from_arg_matches(m)?;
+        Ok(f)
+    }
+
+    fn update_from_arg_matches(&mut self, m: &ArgMatches) -> std::result::Result<(), clap::Error> {
+        for p in Self::params() {
+            if let Some(v) = m.get_one::<f64>(p.id()) {
+                self.values.retain(|(q, _)| *q != p);
+                self.values.push((p, *v));
+            }
+        }
+        self.values.sort_by_key(|(p, _)| *p);
+        Ok(())
+    }
+}
+
+impl<const COMPUTE: bool> Args for ParamFlags<COMPUTE> {
+    fn augment_args(mut cmd: clap::Command) -> clap::Command {
+        for p in Self::params() {
+            cmd = cmd.arg(
+                clap::Arg::new(p.id())
+                    .long(p.id())
+                    .value_parser(clap::value_parser!(f64))
+                    .allow_negative_numbers(true)
+                    .help(crate::catalogue::help(p.id())),
+            );
+        }
+        cmd
+    }
+
+    fn augment_args_for_update(cmd: clap::Command) -> clap::Command {
+        Self::augment_args(cmd)
+    }
+}
+
+/// A clap [`clap::ValueEnum`] over an engine enum that lists its values (`ALL`) and names
+/// them (`name()`): the command line offers exactly the engine's names, and a wrong one is
+/// clap's one-line error listing them.
+macro_rules! engine_value_enum {
+    ($(#[$doc:meta])* $arg:ident, $ty:ty) => {
+        $(#[$doc])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+        pub struct $arg(pub $ty);
+
+        impl clap::ValueEnum for $arg {
+            fn value_variants<'a>() -> &'a [Self] {
+                static ALL: std::sync::OnceLock<Vec<$arg>> = std::sync::OnceLock::new();
+                ALL.get_or_init(|| <$ty>::ALL.iter().map(|&x| $arg(x)).collect())
+            }
+            fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+                Some(clap::builder::PossibleValue::new(self.0.name()))
+            }
+        }
+    };
+}
+
+engine_value_enum!(
+    /// `--precond` values: [`crate::solver::Preconditioner`] by name.
+    PrecondArg,
+    crate::solver::Preconditioner
+);
+engine_value_enum!(
+    /// `--krylov` values: [`crate::solver::Krylov`] by name.
+    KrylovArg,
+    crate::solver::Krylov
+);
+
+/// `--samples` values.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum SamplesArg {
+    /// Every sample of the state (means and standard deviations).
+    All,
+}
+
+/// `sweep --param` values: a catalogue parameter by its id (older names are aliases), or
+/// `all` (sensitivities of every continuous parameter).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ParamArg {
+    One(Param),
+    All,
+}
+
+impl clap::ValueEnum for ParamArg {
+    fn value_variants<'a>() -> &'a [Self] {
+        static ALL: std::sync::OnceLock<Vec<ParamArg>> = std::sync::OnceLock::new();
+        ALL.get_or_init(|| {
+            let mut v: Vec<ParamArg> = Param::ALL.into_iter().map(ParamArg::One).collect();
+            v.push(ParamArg::All);
+            v
+        })
+    }
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        Some(match self {
+            ParamArg::One(p) => {
+                clap::builder::PossibleValue::new(p.id()).aliases(p.def().aliases.iter().copied())
+            }
+            ParamArg::All => clap::builder::PossibleValue::new("all"),
+        })
+    }
 }
 
 /// `--model` values: the bond models of [`BondModelKind`].
@@ -110,7 +230,7 @@ pub fn scenario_of(a: &ScenarioArgs, c: &ComputeArgs) -> Result<Scenario> {
         None => Scenario::default(),
     };
     let mut s = a.override_fields(base)?;
-    c.apply(&mut s);
+    c.apply(&mut s)?;
     s.validate()?;
     Ok(s)
 }
@@ -124,6 +244,11 @@ pub fn scenario_from(a: &ScenarioArgs, base: Scenario) -> Result<Scenario> {
 }
 
 impl ScenarioArgs {
+    /// The value given for parameter `p` on the command line, if any.
+    pub fn value(&self, p: Param) -> Option<f64> {
+        self.params.get(p)
+    }
+
     /// `s` with the fields the flags give replaced (not validated).
     fn override_fields(&self, mut s: Scenario) -> Result<Scenario> {
         apply_source(self, &mut s)?;
@@ -136,20 +261,8 @@ impl ScenarioArgs {
             // below may restate it; a different one is refused by the engine).
             s.materials.grain = PackSource::File(p.clone()).load(0)?.meta.grain;
         }
-        if let Some(v) = self.grain_e {
-            s.materials.grain.young_pa = v;
-        }
-        if let Some(v) = self.grain_nu {
-            s.materials.grain.poisson = v;
-        }
-        if let Some(v) = self.cement_g {
-            s.materials.cement.shear_pa = v;
-        }
-        if let Some(v) = self.cement_nu {
-            s.materials.cement.poisson = v;
-        }
-        if let Some(v) = self.c0 {
-            s.c0 = v;
+        for &(p, v) in &self.params.values {
+            p.set(&mut s, v)?;
         }
         Ok(s)
     }
@@ -166,45 +279,63 @@ fn apply_source(a: &ScenarioArgs, s: &mut Scenario) -> Result<()> {
     if let Some(k) = a.sample {
         s.samples = Samples::One(k);
     }
-    match a.samples.as_deref() {
-        None => Ok(()),
-        Some("all") => {
-            s.samples = Samples::All;
-            Ok(())
-        }
-        Some(x) => Err(Error::param("samples", x, "the only value is `all`")),
-    }
-}
-
-/// `--coating`/`--delta`, else `--bridging`/`--alpha`/`--h0` (the missing one of α, h0
-/// from the preset's bridging, else from the default).
-fn apply_morphology(a: &ScenarioArgs, s: &mut Scenario) -> Result<()> {
-    if a.coating || a.delta.is_some() {
-        let delta = match (a.delta, s.morphology) {
-            (Some(d), _) => d,
-            (None, Morphology::Coating { delta }) => delta,
-            _ => return Err(Error::param("coating", "", "needs --delta")),
-        };
-        s.morphology = Morphology::Coating { delta };
-    } else if a.bridging || a.alpha.is_some() || a.h0.is_some() {
-        let (a0, h0) = match (s.morphology, crate::scenario::DEFAULT_BRIDGING) {
-            (Morphology::Bridging { alpha, h0_d }, _)
-            | (_, Morphology::Bridging { alpha, h0_d }) => (alpha, h0_d),
-            _ => unreachable!("the default morphology is bridging"),
-        };
-        s.morphology = Morphology::Bridging {
-            alpha: a.alpha.unwrap_or(a0),
-            h0_d: a.h0.unwrap_or(h0),
-        };
+    if a.samples == Some(SamplesArg::All) {
+        s.samples = Samples::All;
     }
     Ok(())
 }
 
+/// The morphology the flags ask for: `--bridging` or a bridging parameter (`--alpha`,
+/// `--h0`), `--coating` or a coating parameter (`--delta`); both at once is refused. A
+/// scenario of the other morphology is switched: to bridging with the default α and h0
+/// (the flags then override them); to coating with the `--delta` given (coating without a
+/// thickness is refused).
+fn apply_morphology(a: &ScenarioArgs, s: &mut Scenario) -> Result<()> {
+    let given = |b: Belongs| {
+        a.params
+            .values
+            .iter()
+            .filter(|(p, _)| p.def().belongs == b)
+            .map(|(p, _)| format!("--{}", p.id()))
+            .collect::<Vec<_>>()
+    };
+    let (mut bridging, mut coating) = (given(Belongs::Bridging), given(Belongs::Coating));
+    if a.bridging {
+        bridging.insert(0, "--bridging".into());
+    }
+    if a.coating {
+        coating.insert(0, "--coating".into());
+    }
+    match (bridging.is_empty(), coating.is_empty()) {
+        (false, false) => Err(Error::param(
+            "morphology",
+            format!("{} {}", bridging.join(" "), coating.join(" ")),
+            &format!(
+                "{} ask for bridging and {} for coating: choose one",
+                bridging.join(", "),
+                coating.join(", ")
+            ),
+        )),
+        (true, false) if !matches!(s.morphology, Morphology::Coating { .. }) => {
+            let delta = a
+                .value(Param::Delta)
+                .ok_or_else(|| Error::param("coating", "", "needs --delta"))?;
+            s.morphology = Morphology::Coating { delta };
+            Ok(())
+        }
+        (false, true) if !matches!(s.morphology, Morphology::Bridging { .. }) => {
+            s.morphology = crate::scenario::DEFAULT_BRIDGING;
+            Ok(())
+        }
+        _ => Ok(()),
+    }
+}
+
 impl ComputeArgs {
     /// Set the tolerance and the references asked for on `s`.
-    fn apply(&self, s: &mut Scenario) {
-        if let Some(v) = self.tol {
-            s.tol = v;
+    fn apply(&self, s: &mut Scenario) -> Result<()> {
+        for &(p, v) in &self.params.values {
+            p.set(s, v)?;
         }
         s.references.rigid |= self.rigid;
         s.references.rigid_punch |= self.rigid_punch;
@@ -213,5 +344,6 @@ impl ComputeArgs {
         if self.no_uncemented {
             s.references.uncemented = false;
         }
+        Ok(())
     }
 }

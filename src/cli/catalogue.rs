@@ -1,7 +1,7 @@
 //! `cempack catalogue`: the quantities and parameters of [`crate::catalogue`], as a table or
 //! as the Markdown of `docs/quantities.md`.
 
-use crate::catalogue::{PARAMETERS, QUANTITIES};
+use crate::catalogue::entries;
 use crate::error::Result;
 use clap::Args;
 
@@ -20,7 +20,7 @@ pub fn run(a: CatalogueArgs) -> Result<()> {
         print!("{}", crate::catalogue::markdown());
         return Ok(());
     }
-    for e in PARAMETERS.iter().chain(QUANTITIES) {
+    for e in entries().filter(|e| !e.unit.is_empty()) {
         let range = e.range.map_or(String::new(), |r| format!(" {r}"));
         println!(
             "{:<30} {:<18} [{}]{range}  {}",

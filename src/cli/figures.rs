@@ -15,8 +15,8 @@ pub struct FiguresArgs {
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Comma-separated subset, e.g. fig3,fig6 (default: all).
-    #[arg(long)]
-    pub only: Option<String>,
+    #[arg(long, value_enum, value_delimiter = ',', ignore_case = true)]
+    pub only: Vec<FigureArg>,
     /// Fewer points per curve (a quick look; the paper's ranges are kept).
     #[arg(long)]
     pub quick: bool,
@@ -26,12 +26,31 @@ pub struct FiguresArgs {
     pub packs: Option<String>,
 }
 
+/// `--only` values: the figure ids of [`figures::ALL`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct FigureArg(pub &'static str);
+
+impl clap::ValueEnum for FigureArg {
+    fn value_variants<'a>() -> &'a [Self] {
+        static ALL: std::sync::OnceLock<Vec<FigureArg>> = std::sync::OnceLock::new();
+        ALL.get_or_init(|| figures::ALL.iter().map(|&id| FigureArg(id)).collect())
+    }
+    fn to_possible_value(&self) -> Option<clap::builder::PossibleValue> {
+        Some(clap::builder::PossibleValue::new(self.0))
+    }
+}
+
 /// Run `cempack figures`.
 pub fn run(a: FiguresArgs) -> Result<()> {
     let t0 = Instant::now();
-    let ids = match &a.only {
-        Some(s) => figures::parse_only(s)?,
-        None => figures::ALL.iter().map(|s| s.to_string()).collect(),
+    let ids: Vec<String> = if a.only.is_empty() {
+        figures::ALL.iter().map(|s| s.to_string()).collect()
+    } else {
+        figures::ALL
+            .iter()
+            .filter(|id| a.only.iter().any(|f| f.0 == **id))
+            .map(|s| s.to_string())
+            .collect()
     };
     let o = Options {
         quick: a.quick,

@@ -19,9 +19,9 @@ use std::time::Instant;
 /// Arguments of `cempack generate`.
 #[derive(Debug, Args)]
 pub struct GenerateArgs {
-    /// Assembly protocol: A, B, C, D or L (paper section 3.1).
-    #[arg(long, default_value = "D")]
-    pub protocol: String,
+    /// Assembly protocol (paper section 3.1).
+    #[arg(long, value_enum, default_value = "D", ignore_case = true)]
+    pub protocol: ProtocolArg,
     /// Number of grains.
     #[arg(long, default_value_t = 4000)]
     pub n: usize,
@@ -137,12 +137,44 @@ pub fn level_path(out: &Path, k: usize, pressure_pa: f64) -> PathBuf {
     out.with_file_name(format!("{stem}_p{pressure_pa:.0}.{ext}"))
 }
 
+/// `--protocol` values: the assembly protocols of [`Protocol`] (section 3.1).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
+pub enum ProtocolArg {
+    /// Compressed with μ = 0, then μ = 0.3 switched on (state 5).
+    #[value(name = "A")]
+    A,
+    /// As A with μ = 0.02 during assembly (state 4).
+    #[value(name = "B")]
+    B,
+    /// Frictionless, dilated, mixed, then compressed with μ = 0.3 (state 3).
+    #[value(name = "C")]
+    C,
+    /// Direct compression from the gas with μ = 0.3 (states 2, 6, 7, 8).
+    #[value(name = "D")]
+    D,
+    /// Compressed with capillary cohesion, dried, then compressed (state 1).
+    #[value(name = "L")]
+    L,
+}
+
+impl From<ProtocolArg> for Protocol {
+    fn from(p: ProtocolArg) -> Protocol {
+        match p {
+            ProtocolArg::A => Protocol::A,
+            ProtocolArg::B => Protocol::B,
+            ProtocolArg::C => Protocol::C,
+            ProtocolArg::D => Protocol::D,
+            ProtocolArg::L => Protocol::L,
+        }
+    }
+}
+
 /// Run `cempack generate`.
 pub fn run(a: GenerateArgs) -> Result<()> {
     if a.emit_jobs {
         return emit_jobs(&a);
     }
-    let protocol: Protocol = a.protocol.parse()?;
+    let protocol: Protocol = a.protocol.into();
     let params = params_of(&a)?;
     let mut path = vec![a.pressure];
     path.extend(&a.path);

@@ -1,9 +1,8 @@
 //! `cempack solve`: elastic moduli of a cemented pack (paper section 3.4).
 
-use super::args::{ComputeArgs, ScenarioArgs, scenario_of};
+use super::args::{ComputeArgs, KrylovArg, PrecondArg, ScenarioArgs, scenario_of};
 use crate::error::{Error, Result};
 use crate::scenario::{Engine, Fidelity, Report, SampleValues, Scenario};
-use crate::solver::{Krylov, Preconditioner};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -21,13 +20,13 @@ pub struct SolveArgs {
     pub compute: ComputeArgs,
     /// PCG preconditioner: auto (default: deflated-sgs when the bonds have angular
     /// stiffness, else sgs), block-jacobi, two-level, sgs or deflated-sgs.
-    #[arg(long, value_name = "NAME")]
-    pub precond: Option<String>,
+    #[arg(long, value_name = "NAME", value_enum)]
+    pub precond: Option<PrecondArg>,
     /// PCG over the 6 strains: auto (default: block with sgs, else columns), columns (six
     /// recurrences sharing each product) or block (block CG, one Krylov space; sgs and
     /// deflated-sgs only).
-    #[arg(long, value_name = "NAME")]
-    pub krylov: Option<String>,
+    #[arg(long, value_name = "NAME", value_enum)]
+    pub krylov: Option<KrylovArg>,
     /// Threads of the solve, 1 or 2 (default: 2 on a machine with two or more cores;
     /// results agree to round-off).
     #[arg(long, value_name = "N")]
@@ -62,11 +61,11 @@ pub fn run(a: SolveArgs) -> Result<()> {
         Fidelity::of(&s)
     };
     let mut engine = Engine::new();
-    if let Some(p) = &a.precond {
-        engine.set_preconditioner(parse_precond(p)?);
+    if let Some(p) = a.precond {
+        engine.set_preconditioner(p.0);
     }
-    if let Some(k) = &a.krylov {
-        engine.set_krylov(parse_krylov(k)?);
+    if let Some(k) = a.krylov {
+        engine.set_krylov(k.0);
     }
     if let Some(t) = a.threads {
         crate::solver::check_threads(t)?;
@@ -81,22 +80,6 @@ pub fn run(a: SolveArgs) -> Result<()> {
         print_report(&s, &r);
     }
     Ok(())
-}
-
-/// `--precond` value: one of the names of [`Preconditioner::name`].
-pub fn parse_precond(p: &str) -> Result<Preconditioner> {
-    Preconditioner::from_name(p).ok_or_else(|| {
-        let names: Vec<&str> = Preconditioner::ALL.iter().map(|q| q.name()).collect();
-        Error::param("precond", p, &format!("one of {}", names.join(", ")))
-    })
-}
-
-/// `--krylov` value: one of the names of [`Krylov::name`].
-pub fn parse_krylov(k: &str) -> Result<Krylov> {
-    Krylov::from_name(k).ok_or_else(|| {
-        let names: Vec<&str> = Krylov::ALL.iter().map(|q| q.name()).collect();
-        Error::param("krylov", k, &format!("one of {}", names.join(", ")))
-    })
 }
 
 fn gpa(x: Option<f64>) -> String {

@@ -1,7 +1,8 @@
 //! `cempack sweep`: one scenario parameter over a list or range, every point evaluated
 //! (all samples) in parallel, one flat row per point (CSV with units, or JSON lines).
 
-use super::args::ScenarioArgs;
+use super::args::{ParamArg, ScenarioArgs};
+use crate::catalogue::Belongs;
 use crate::error::{Error, Result};
 use crate::network::Morphology;
 use crate::scenario::{PackSource, Samples, Scenario};
@@ -15,22 +16,21 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 /// Sweep one parameter of a preset (or of the default scenario) and write one row per value,
 /// each row the full flattened `cempack solve --json` result.
 ///
-/// Units: a = α = a/R, h0 in grain diameters d, delta = Δ/R, gc in Pa, nuc, c0 and state
-/// dimensionless. Examples:
-///   cempack sweep --param a --range 0.06:0.6:10 --log
+/// Parameters are named by their flag, in the flag's unit (docs/quantities.md): alpha = a/R,
+/// h0 in grain diameters d, delta = Δ/R, cement-g in Pa, … (older names a, gc, nuc are
+/// accepted). Examples:
+///   cempack sweep --param alpha --range 0.06:0.6:10 --log
 ///   cempack sweep --param h0 --values 0,0.01,0.05 --jsonl --out h0.jsonl
-///   cempack sweep --param a --values 0.1,0.2 --emit-jobs > jobs.txt   (one job per line)
+///   cempack sweep --param alpha --values 0.1,0.2 --emit-jobs > jobs.txt   (one job per line)
 ///   cempack sweep --jobs jobs.txt --out part1.csv ;  cempack sweep --merge part*.csv
-///   cempack sweep --param gc --sensitivity 5       (d ln K / d ln G_c at the default)
-///   cempack sweep --param all --sensitivity 5      (every continuous parameter, ranked)
+///   cempack sweep --param cement-g --sensitivity 5   (d ln K / d ln G_c at the default)
+///   cempack sweep --param all --sensitivity 5        (every continuous parameter, ranked)
 #[derive(Debug, Args)]
 #[command(group(ArgGroup::new("what").args(["values", "range", "sensitivity"]).requires("param")))]
 #[command(group(ArgGroup::new("mode").args(["param", "jobs", "merge"]).required(true)))]
 pub struct SweepArgs {
-    /// Parameter to sweep: a, h0, delta, gc, nuc, c0 or state; with --sensitivity also
-    /// `all` (every continuous parameter of the scenario, ranked).
-    #[arg(long)]
-    pub param: Option<String>,
+    #[arg(long, value_enum, hide_possible_values = true, help = param_help())]
+    pub param: Option<ParamArg>,
     /// Comma-separated values, e.g. 0.1,0.2,0.4.
     #[arg(long, allow_hyphen_values = true)]
     pub values: Option<String>,
@@ -71,6 +71,23 @@ pub struct SweepArgs {
     pub merge: Vec<PathBuf>,
 }
 
+/// The help of `--param`: the parameters by name (from the catalogue), their aliases, and
+/// `all` for sensitivities.
+fn param_help() -> String {
+    let names: Vec<String> = Param::ALL
+        .iter()
+        .map(|p| match p.def().aliases {
+            [] => p.id().to_string(),
+            al => format!("{} (or {})", p.id(), al.join(", ")),
+        })
+        .collect();
+    format!(
+        "Parameter to sweep, named by its flag: {}; with --sensitivity also `all` (every \
+         continuous parameter of the scenario, ranked)",
+        names.join(", ")
+    )
+}
+
 /// Run `cempack sweep`.
 pub fn run(a: SweepArgs) -> Result<()> {
     if !a.merge.is_empty() {
@@ -81,11 +98,16 @@ pub fn run(a: SweepArgs) -> Result<()> {
     let jobs = match &a.jobs {
         Some(path) => read_jobs(path)?,
         None => {
-            let all = a.param.as_deref() == Some("all") && a.sensitivity.is_some();
-            let param = if all {
-                None
-            } else {
-                Some(Param::parse(a.param.as_deref().unwrap_or(""))?)
+            let param = match (a.param, a.sensitivity) {
+                (Some(ParamArg::One(p)), _) => Some(p),
+                (Some(ParamArg::All), Some(_)) => None,
+                _ => {
+                    return Err(Error::param(
+                        "param",
+                        "all",
+                        "`all` ranks sensitivities: it needs --sensitivity PCT",
+                    ));
+                }
             };
             let mut base = super::args::scenario_of(&scenario_args(&a, param)?, &a.compute)?;
             if a.one_sample {
@@ -133,7 +155,7 @@ pub fn run(a: SweepArgs) -> Result<()> {
         let report = r.map_err(|e| {
             Error::Numerical(format!("sweep {} = {}: {e}", j.param.name(), j.value))
         })?;
-        out_rows.push(sweep::row(j, &report));
+        out_rows.push(rows::row(j, &report));
     }
     write_rows(&out_rows, &a)?;
     eprintln!(
@@ -150,8 +172,12 @@ pub fn run(a: SweepArgs) -> Result<()> {
 /// refused by [`Param::apply`].
 fn scenario_args(a: &SweepArgs, param: Option<Param>) -> Result<ScenarioArgs> {
     let mut s = a.scenario.clone();
-    let bridging_flags = s.bridging || s.alpha.is_some() || s.h0.is_some();
-    if param == Some(Param::Delta) && s.delta.is_none() && !bridging_flags {
+    let bridging_flags = s.bridging
+        || s.params
+            .values
+            .iter()
+            .any(|(p, _)| p.def().belongs == Belongs::Bridging);
+    if param == Some(Param::Delta) && s.value(Param::Delta).is_none() && !bridging_flags {
         let preset_coats = match &s.preset {
             Some(p) => matches!(
                 crate::preset::load(p)?.scenario.morphology,
@@ -164,7 +190,8 @@ fn scenario_args(a: &SweepArgs, param: Option<Param>) -> Result<ScenarioArgs> {
                 unreachable!("the default coating is a coating")
             };
             s.coating = true;
-            s.delta = Some(delta);
+            s.params.values.push((Param::Delta, delta));
+            s.params.values.sort_by_key(|(p, _)| *p);
         }
     }
     Ok(s)
@@ -187,7 +214,7 @@ fn run_sensitivity(base: &Scenario, param: Param, pct: f64, a: &SweepArgs) -> Re
         let rows: Vec<rows::Row> = jobs
             .iter()
             .zip(&reports)
-            .map(|(j, r)| sweep::row(j, r))
+            .map(|(j, r)| rows::row(j, r))
             .collect();
         write_rows(&rows, a)?;
     }
@@ -236,7 +263,7 @@ fn run_sensitivity_all(base: &Scenario, pct: f64, a: &SweepArgs) -> Result<()> {
     let mut ranked: Vec<sens::Ranked> = Vec::new();
     for (param, plan) in planned {
         let r = plan.and_then(|(x0, xs, at)| {
-            let reports: Vec<serde_json::Value> = results[at..at + 4]
+            let reports: Vec<crate::scenario::Report> = results[at..at + 4]
                 .iter()
                 .map(|r| r.as_ref().map_err(|e| e.to_string()).cloned())
                 .collect::<std::result::Result<_, _>>()?;
@@ -280,7 +307,7 @@ fn run_sensitivity_all(base: &Scenario, pct: f64, a: &SweepArgs) -> Result<()> {
 }
 
 /// Evaluate with an indicatif bar on a terminal, plain `done k/n` lines otherwise.
-fn run_with_progress(jobs: &[Job]) -> Vec<Result<serde_json::Value>> {
+fn run_with_progress(jobs: &[Job]) -> Vec<Result<crate::scenario::Report>> {
     let n = jobs.len();
     let tty = std::io::stderr().is_terminal();
     let bar = tty.then(|| {

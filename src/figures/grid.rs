@@ -14,11 +14,12 @@
 
 use super::PackSet;
 use crate::bond::BondModelKind;
-use crate::error::{Error, Result};
+use crate::error::Result;
 use crate::network::Morphology;
-use crate::scenario::{Engine, Fidelity, PackSource, References, Samples, Scenario};
+use crate::scenario::{
+    Engine, Fidelity, PackSource, References, Report, SampleValues, Samples, Scenario,
+};
 use rayon::prelude::*;
-use serde_json::{Map, Value};
 
 /// Relative residual of the grid's solves: moduli to about this relative accuracy (the
 /// energy norm error is quadratic in the residual), well below the 1 % effects plotted.
@@ -87,18 +88,38 @@ pub struct Needs {
     pub slab_packs: Vec<usize>,
 }
 
-/// One sample's results at one grid point: the `cempack solve --json` object with c0 = 1
-/// (with the uncemented reference, and `bulk_rigid_pa` when asked), with c0 = 0, and with
-/// slab bonds (c0 = 1 with the uncemented and, bridging, the rigid reference; and c0 = 0).
+/// One sample's results at one grid point, as typed reports: with c0 = 1 (with the
+/// uncemented reference, and the rigid references when asked), with c0 = 0, and with slab
+/// bonds (c0 = 1 with the uncemented and, bridging, the rigid reference; and c0 = 0).
 #[derive(Clone, Debug)]
 pub struct Point {
     /// The grid value: α (bridging) or Δ/R (coating).
     pub value: f64,
-    pub base: Map<String, Value>,
-    pub c0_zero: Option<Map<String, Value>>,
-    pub slab: Option<Map<String, Value>>,
-    pub slab_c0_zero: Option<Map<String, Value>>,
+    pub base: Report,
+    pub c0_zero: Option<Report>,
+    pub slab: Option<Report>,
+    pub slab_c0_zero: Option<Report>,
 }
+
+/// A value of a report, by field: a renamed field fails to compile instead of blanking a
+/// figure's points. Made with `val!` (a report value) or `net!` (a network statistic).
+pub type Pick = fn(&SampleValues) -> Option<f64>;
+
+/// The [`Pick`] of the report value `field` (an `Option<f64>` field of [`SampleValues`]).
+macro_rules! val {
+    ($field:ident) => {
+        |v: &$crate::scenario::SampleValues| v.$field
+    };
+}
+pub(crate) use val;
+
+/// The [`Pick`] of the network statistic `field` (an `f64` field of the report's network).
+macro_rules! net {
+    ($field:ident) => {
+        |v: &$crate::scenario::SampleValues| Some(v.network.$field)
+    };
+}
+pub(crate) use net;
 
 /// One series of one pack: per grid value, one [`Point`] per sample.
 #[derive(Clone, Debug)]
@@ -153,13 +174,6 @@ fn scenario(set: &PackSet, sample: usize, m: Morphology, c0: f64, rigid: bool) -
     }
 }
 
-fn to_map(r: &crate::scenario::Report) -> Result<Map<String, Value>> {
-    match serde_json::to_value(r) {
-        Ok(Value::Object(m)) => Ok(m),
-        _ => Err(Error::Numerical("a report is not a JSON object".into())),
-    }
-}
-
 /// Solve the grid on every sample of every pack in `sets`.
 pub fn compute(sets: &[PackSet], quick: bool, needs: &Needs) -> Result<Vec<Family>> {
     let sv = series_values(quick);
@@ -195,7 +209,7 @@ fn solve_sample(
         for &v in values {
             let r = rigid && matches!(kind, Kind::Bridging { .. });
             let s = scenario(set, sample, kind.morphology(v), 1.0, r);
-            let base = to_map(&engine.evaluate(&s, level, None)?)?;
+            let base = engine.evaluate(&s, level, None)?;
             row.push(Point {
                 value: v,
                 base,
@@ -210,7 +224,7 @@ fn solve_sample(
         for ((kind, values), row) in sv.iter().zip(out.iter_mut()) {
             for (&v, pt) in values.iter().zip(row.iter_mut()) {
                 let s = scenario(set, sample, kind.morphology(v), 0.0, false);
-                pt.c0_zero = Some(to_map(&engine.evaluate(&s, level, None)?)?);
+                pt.c0_zero = Some(engine.evaluate(&s, level, None)?);
             }
         }
     }
@@ -223,13 +237,13 @@ fn solve_sample(
             let r = matches!(kind, Kind::Bridging { .. });
             for (&v, pt) in values.iter().zip(row.iter_mut()) {
                 let s = slab(kind.morphology(v), 1.0, r);
-                pt.slab = Some(to_map(&engine.evaluate(&s, level, None)?)?);
+                pt.slab = Some(engine.evaluate(&s, level, None)?);
             }
         }
         for ((kind, values), row) in sv.iter().zip(out.iter_mut()) {
             for (&v, pt) in values.iter().zip(row.iter_mut()) {
                 let s = slab(kind.morphology(v), 0.0, false);
-                pt.slab_c0_zero = Some(to_map(&engine.evaluate(&s, level, None)?)?);
+                pt.slab_c0_zero = Some(engine.evaluate(&s, level, None)?);
             }
         }
     }
@@ -275,45 +289,7 @@ fn families(
     Ok(fams)
 }
 
-/// `key` of a report as a number (NaN when absent or null).
-pub fn get(m: &Map<String, Value>, key: &str) -> f64 {
-    m.get(key).and_then(Value::as_f64).unwrap_or(f64::NAN)
-}
-
-/// Every solve of the grid as flat rows (one per pack, sample, series and value): `pack`,
-/// `sample`, `series`, `value` (α or Δ/R), the c0 = 1 report's keys, and the c0 = 0
-/// report's keys prefixed `c0_0.`, the slab-bond reports' prefixed `slab.` (c0 = 1) and
-/// `slab_c0_0.` when computed. The tensor is left out (it is in the `cempack solve --json`
-/// of the same scenario). `sets` are the pack sets of `fams`.
-pub fn rows(fams: &[Family], sets: &[PackSet]) -> Vec<crate::sweep::rows::Row> {
-    use crate::sweep::rows::flatten_into;
-    let mut out = Vec::new();
-    for f in fams {
-        for (value, per_sample) in f.values.iter().zip(&f.points) {
-            for (pt, &sample) in per_sample.iter().zip(&sets[f.pack].samples) {
-                let mut r = Map::new();
-                r.insert("pack".into(), Value::from(f.pack_label.clone()));
-                r.insert("sample".into(), Value::from(sample));
-                r.insert("series".into(), Value::from(f.kind.label()));
-                r.insert("value".into(), Value::from(*value));
-                let strip = |m: &Map<String, Value>| {
-                    let mut m = m.clone();
-                    m.remove("elastic_tensor_pa");
-                    Value::Object(m)
-                };
-                flatten_into("", &strip(&pt.base), &mut r);
-                if let Some(z) = &pt.c0_zero {
-                    flatten_into("c0_0", &strip(z), &mut r);
-                }
-                if let Some(z) = &pt.slab {
-                    flatten_into("slab", &strip(z), &mut r);
-                }
-                if let Some(z) = &pt.slab_c0_zero {
-                    flatten_into("slab_c0_0", &strip(z), &mut r);
-                }
-                out.push(r);
-            }
-        }
-    }
-    out
+/// `pick` of a report as a number (NaN when not computed).
+pub fn get(r: &Report, pick: Pick) -> f64 {
+    pick(&r.values).unwrap_or(f64::NAN)
 }

@@ -10,6 +10,7 @@
 //! every solve goes to `grid.csv`.
 
 pub mod bond;
+pub mod csv;
 pub mod grid;
 pub mod legend;
 pub mod moduli;
@@ -218,25 +219,6 @@ pub struct Written {
     pub caption: String,
 }
 
-/// Check `--only` ids.
-pub fn parse_only(list: &str) -> Result<Vec<String>> {
-    list.split(',')
-        .map(|s| s.trim().to_lowercase())
-        .filter(|s| !s.is_empty())
-        .map(|s| {
-            if ALL.contains(&s.as_str()) {
-                Ok(s)
-            } else {
-                Err(Error::param(
-                    "only",
-                    &s,
-                    &format!("known figures: {}", ALL.join(",")),
-                ))
-            }
-        })
-        .collect()
-}
-
 /// Compute and write the figures `ids` into `out` (created if missing).
 pub fn run(out: &Path, ids: &[String], o: &Options) -> Result<Vec<Written>> {
     std::fs::create_dir_all(out).map_err(|e| Error::io(out.display(), e))?;
@@ -300,12 +282,12 @@ pub fn run(out: &Path, ids: &[String], o: &Options) -> Result<Vec<Written>> {
     Ok(done)
 }
 
-/// Write every solve of the grid to `DIR/grid.csv` ([`grid::rows`]; header `key [unit]`):
+/// Write every solve of the grid to `DIR/grid.csv` ([`csv::grid_rows`]; header `key [unit]`):
 /// the numbers REPRODUCTION.md quotes that no figure plots (K/K0 at its maximum, …).
 fn write_grid(out: &Path, fams: &[grid::Family], sets: &[PackSet]) -> Result<()> {
     let path = out.join("grid.csv");
     let mut buf = Vec::new();
-    crate::sweep::rows::write_csv(&grid::rows(fams, sets), &mut buf)
+    crate::sweep::rows::write_csv(&csv::grid_rows(fams, sets), &mut buf)
         .map_err(|e| Error::io(path.display(), e))?;
     std::fs::write(&path, buf).map_err(|e| Error::io(path.display(), e))
 }

@@ -5,10 +5,10 @@
 //! c0 = 1 and 0), Fig. 17 (K^R/K vs z*). Error bars: standard deviation over a pack's
 //! samples (none with one sample).
 
-use super::grid::{Family, Kind, Point, get, series_values};
+use super::grid::{Family, Kind, Pick, Point, get, net, series_values, val};
 use super::mean_std;
 use super::plot::{LegendEntry, Marker, Panel, Series};
-use serde_json::{Map, Value};
+use crate::scenario::Report;
 
 /// A value of one sample's point.
 pub type Fx<'a> = &'a dyn Fn(&Point) -> f64;
@@ -88,17 +88,17 @@ pub fn legend(fams: &[&Family], quick: bool) -> Vec<LegendEntry> {
 }
 
 /// c0 = 1 value of `key`.
-pub fn b(key: &'static str) -> impl Fn(&Point) -> f64 {
+pub fn b(key: Pick) -> impl Fn(&Point) -> f64 {
     move |p: &Point| get(&p.base, key)
 }
 
 /// c0 = 0 value of `key` (NaN if not computed).
-pub fn z0(key: &'static str) -> impl Fn(&Point) -> f64 {
+pub fn z0(key: Pick) -> impl Fn(&Point) -> f64 {
     move |p: &Point| p.c0_zero.as_ref().map_or(f64::NAN, |m| get(m, key))
 }
 
 /// Slab-bond value of `key` (NaN if not computed).
-pub fn sl(key: &'static str) -> impl Fn(&Point) -> f64 {
+pub fn sl(key: Pick) -> impl Fn(&Point) -> f64 {
     move |p: &Point| p.slab.as_ref().map_or(f64::NAN, |m| get(m, key))
 }
 
@@ -107,13 +107,13 @@ pub fn ratio(f: impl Fn(&Point) -> f64, g: impl Fn(&Point) -> f64) -> impl Fn(&P
     move |p: &Point| f(p) / g(p)
 }
 
-fn kd(m: &Map<String, Value>) -> (f64, f64) {
+fn kd(m: &Report) -> (f64, f64) {
     // K d/<k_n>: K in Pa → Ẽ_g units of the grid's grain, <k_n> in Ẽ_g R, d = 2R.
     let scales = super::grid::grid_scales();
-    let kn = get(m, "kn_mean_egr");
+    let kn = get(m, net!(kn_mean_egr));
     (
-        2.0 * scales.stress_internal(get(m, "bulk_pa")) / kn,
-        2.0 * scales.stress_internal(get(m, "shear_pa")) / kn,
+        2.0 * scales.stress_internal(get(m, val!(bulk_pa))) / kn,
+        2.0 * scales.stress_internal(get(m, val!(shear_pa))) / kn,
     )
 }
 
@@ -187,9 +187,9 @@ pub fn legend_by_ad(fams: &[&Family]) -> Vec<LegendEntry> {
 
 /// Fig. 9: K1/K0 and G1/G0 (c0 = 1 over c0 = 0) vs z*, coloured by a/d as in the paper.
 pub fn fig9(fams: &[&Family], _quick: bool) -> super::plot::Figure {
-    let zs = b("z_star");
-    let k = ratio(b("bulk_pa"), z0("bulk_pa"));
-    let g = ratio(b("shear_pa"), z0("shear_pa"));
+    let zs = b(net!(z_star));
+    let k = ratio(b(val!(bulk_pa)), z0(val!(bulk_pa)));
+    let g = ratio(b(val!(shear_pa)), z0(val!(shear_pa)));
     let pan = |t: &str, y: &str, fy: Fx| Panel {
         title: t.into(),
         x_label: "z*".into(),
@@ -215,7 +215,7 @@ pub fn fig9(fams: &[&Family], _quick: bool) -> super::plot::Figure {
 
 /// Fig. 12: Kd/⟨k_n⟩ and Gd/⟨k_n⟩ vs zΦ.
 pub fn fig12(fams: &[&Family], quick: bool) -> super::plot::Figure {
-    let zphi = |p: &Point| get(&p.base, "z") * get(&p.base, "phi");
+    let zphi = |p: &Point| get(&p.base, net!(z)) * get(&p.base, net!(phi));
     let k = |p: &Point| kd(&p.base).0;
     let g = |p: &Point| kd(&p.base).1;
     super::plot::Figure {
@@ -232,9 +232,9 @@ pub fn fig12(fams: &[&Family], quick: bool) -> super::plot::Figure {
 
 /// Fig. 13: G/K vs zΦ with c0 = 1 (a) and c0 = 0 (b).
 pub fn fig13(fams: &[&Family], quick: bool) -> super::plot::Figure {
-    let zphi = |p: &Point| get(&p.base, "z") * get(&p.base, "phi");
-    let g1 = ratio(b("shear_pa"), b("bulk_pa"));
-    let g0 = ratio(z0("shear_pa"), z0("bulk_pa"));
+    let zphi = |p: &Point| get(&p.base, net!(z)) * get(&p.base, net!(phi));
+    let g1 = ratio(b(val!(shear_pa)), b(val!(bulk_pa)));
+    let g0 = ratio(z0(val!(shear_pa)), z0(val!(bulk_pa)));
     super::plot::Figure {
         id: "fig13".into(),
         caption: format!("Fig. 13 — {CAP}."),
@@ -253,10 +253,10 @@ pub fn fig13(fams: &[&Family], quick: bool) -> super::plot::Figure {
 /// (eqs. 7, 11) as the second reference.
 pub fn fig14(fams: &[&Family], quick: bool, note: &str) -> super::plot::Figure {
     let ad = |p: &Point| p.value / 2.0;
-    let k = ratio(b("bulk_pa"), b("bulk_stiff_cement_pa"));
-    let g = ratio(b("shear_pa"), b("shear_stiff_cement_pa"));
-    let kp = ratio(b("bulk_pa"), b("bulk_rigid_punch_pa"));
-    let gp = ratio(b("shear_pa"), b("shear_rigid_punch_pa"));
+    let k = ratio(b(val!(bulk_pa)), b(val!(bulk_stiff_cement_pa)));
+    let g = ratio(b(val!(shear_pa)), b(val!(shear_stiff_cement_pa)));
+    let kp = ratio(b(val!(bulk_pa)), b(val!(bulk_rigid_punch_pa)));
+    let gp = ratio(b(val!(shear_pa)), b(val!(shear_rigid_punch_pa)));
     let br: Vec<&Family> = fams
         .iter()
         .copied()
@@ -316,7 +316,7 @@ pub fn fig14(fams: &[&Family], quick: bool, note: &str) -> super::plot::Figure {
 /// Figs. 15 (c0 = 1) and 16 (c0 = 0): K/K^V and G/G^V vs z* (the Voigt estimate, eq. 19,
 /// does not depend on c0).
 pub fn fig15_16(fams: &[&Family], quick: bool, c0_zero: bool) -> super::plot::Figure {
-    let zs = b("z_star");
+    let zs = b(net!(z_star));
     let (id, what) = if c0_zero {
         ("fig16", "c0 = 0 (no angular stiffness)")
     } else {
@@ -324,13 +324,13 @@ pub fn fig15_16(fams: &[&Family], quick: bool, c0_zero: bool) -> super::plot::Fi
     };
     let (k, g): (BoxFx, BoxFx) = if c0_zero {
         (
-            Box::new(ratio(z0("bulk_pa"), b("bulk_voigt_pa"))),
-            Box::new(ratio(z0("shear_pa"), b("shear_voigt_pa"))),
+            Box::new(ratio(z0(val!(bulk_pa)), b(val!(bulk_voigt_pa)))),
+            Box::new(ratio(z0(val!(shear_pa)), b(val!(shear_voigt_pa)))),
         )
     } else {
         (
-            Box::new(ratio(b("bulk_pa"), b("bulk_voigt_pa"))),
-            Box::new(ratio(b("shear_pa"), b("shear_voigt_pa"))),
+            Box::new(ratio(b(val!(bulk_pa)), b(val!(bulk_voigt_pa)))),
+            Box::new(ratio(b(val!(shear_pa)), b(val!(shear_voigt_pa)))),
         )
     };
     super::plot::Figure {
@@ -350,8 +350,8 @@ pub fn fig15_16(fams: &[&Family], quick: bool, c0_zero: bool) -> super::plot::Fi
 
 /// Fig. 17: K^R/K vs z*.
 pub fn fig17(fams: &[&Family], quick: bool) -> super::plot::Figure {
-    let zs = b("z_star");
-    let r = ratio(b("bulk_reuss_pa"), b("bulk_pa"));
+    let zs = b(net!(z_star));
+    let r = ratio(b(val!(bulk_reuss_pa)), b(val!(bulk_pa)));
     super::plot::Figure {
         id: "fig17".into(),
         caption: format!(

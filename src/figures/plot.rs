@@ -162,7 +162,7 @@ pub fn render(fig: &Figure, dir: &Path) -> Result<Vec<PathBuf>> {
         let root = BitMapBackend::new(&png, (w, h)).into_drawing_area();
         draw(root, fig).map_err(|e| Error::io(png.display(), e))?;
     }
-    std::fs::write(&csv, data_csv(fig)).map_err(|e| Error::io(csv.display(), e))?;
+    std::fs::write(&csv, super::csv::data_csv(fig)?).map_err(|e| Error::io(csv.display(), e))?;
     Ok(vec![svg, png, csv])
 }
 
@@ -172,33 +172,6 @@ pub fn render_svg(fig: &Figure, path: &Path) -> Result<()> {
     let (w, ph, lh, ch) = fig.layout();
     let root = SVGBackend::new(path, (w, ph + lh + ch)).into_drawing_area();
     draw(root, fig).map_err(|e| Error::io(path.display(), e))
-}
-
-/// The plotted points as CSV: `panel,series,x_label,x,y_label,y,y_std` (units in the
-/// axis labels; y_std empty without error bars). Text fields are quoted.
-pub fn data_csv(fig: &Figure) -> String {
-    let q = |t: &str| format!("\"{}\"", t.replace('"', "\"\""));
-    let mut out = String::from("panel,series,x_label,x,y_label,y,y_std\n");
-    for p in &fig.panels {
-        for s in &p.series {
-            for (i, (x, y)) in s.points.iter().enumerate() {
-                let e = s
-                    .err
-                    .as_ref()
-                    .and_then(|e| e.get(i))
-                    .map(|e| format!("{e:e}"))
-                    .unwrap_or_default();
-                out.push_str(&format!(
-                    "{},{},{},{x:e},{},{y:e},{e}\n",
-                    q(&p.title),
-                    q(&s.label),
-                    q(&p.x_label),
-                    q(&p.y_label)
-                ));
-            }
-        }
-    }
-    out
 }
 
 /// Ten well-separated colours (matplotlib's "tab10"), cycled.

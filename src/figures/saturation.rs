@@ -3,7 +3,7 @@
 //! against the Dvorkin-Nur scheme, docs/saturation.md). S is the pairwise cement volume over
 //! the pore volume (network `saturation`, as the paper's Appendix B). K and G in GPa.
 
-use super::grid::{Family, Kind, Point, get};
+use super::grid::{Family, Kind, Pick, Point, get, net, val};
 use super::mean_std;
 use super::moduli::{CAP, HYDRATE, b, legend, panel, sl};
 use super::plot::{Figure, LegendEntry, Marker, Panel, Series};
@@ -12,14 +12,14 @@ use crate::estimates::dvorkin_nur::dvorkin_nur_at_alpha;
 use crate::material::Materials;
 use crate::network::saturation::appendix_b_coating;
 
-fn gpa(key: &'static str) -> impl Fn(&Point) -> f64 {
+fn gpa(key: Pick) -> impl Fn(&Point) -> f64 {
     move |p: &Point| get(&p.base, key) * 1e-9
 }
 
 /// A boxed value of one sample's point.
 type BoxFx = Box<dyn Fn(&Point) -> f64>;
 
-fn sl_gpa(key: &'static str) -> BoxFx {
+fn sl_gpa(key: Pick) -> BoxFx {
     Box::new(move |p: &Point| sl(key)(p) * 1e-9)
 }
 
@@ -39,8 +39,8 @@ fn range(fams: &[&Family], f: &dyn Fn(&Point) -> f64) -> (f64, f64) {
 /// bonds) and, where the grid has them, the slab-bond points; panels (c), (d) show K/K0 and
 /// G/G0 (the paper's "from 1 to more than 50", section 3.4.2).
 pub fn fig10(fams: &[&Family], note: &str) -> Figure {
-    let s = b("saturation");
-    let (k, g) = (gpa("bulk_pa"), gpa("shear_pa"));
+    let s = b(net!(saturation));
+    let (k, g) = (gpa(val!(bulk_pa)), gpa(val!(shear_pa)));
     let mut pk = panel("(a) bulk", "S", "K (GPa)", fams, &s, &k, true);
     let mut pg = panel("(b) shear", "S", "G (GPa)", fams, &s, &g, true);
     let mut rk = panel(
@@ -49,7 +49,7 @@ pub fn fig10(fams: &[&Family], note: &str) -> Figure {
         "K / K0",
         fams,
         &s,
-        &b("k_over_k0"),
+        &b(val!(k_over_k0)),
         true,
     );
     let mut rg = panel(
@@ -58,16 +58,16 @@ pub fn fig10(fams: &[&Family], note: &str) -> Figure {
         "G / G0",
         fams,
         &s,
-        &b("g_over_g0"),
+        &b(val!(g_over_g0)),
         true,
     );
     // One pack: colour and legend by series; the slab-bond solves (when computed) as
     // unjoined markers in the series' colour.
     let slab: [(&mut Panel, BoxFx); 4] = [
-        (&mut pk, sl_gpa("bulk_pa")),
-        (&mut pg, sl_gpa("shear_pa")),
-        (&mut rk, Box::new(sl("k_over_k0"))),
-        (&mut rg, Box::new(sl("g_over_g0"))),
+        (&mut pk, sl_gpa(val!(bulk_pa))),
+        (&mut pg, sl_gpa(val!(shear_pa))),
+        (&mut rk, Box::new(sl(val!(k_over_k0)))),
+        (&mut rg, Box::new(sl(val!(g_over_g0)))),
     ];
     for (p, fy) in slab {
         for (ser, f) in p.series.iter_mut().zip(fams) {
@@ -104,7 +104,7 @@ fn fig10_caption(fams: &[&Family], note: &str) -> String {
     let has_slab = fams
         .iter()
         .any(|f| f.points.iter().flatten().any(|p| p.slab.is_some()));
-    let (sk0, sk1) = range(fams, &sl("k_over_k0"));
+    let (sk0, sk1) = range(fams, &sl(val!(k_over_k0)));
     let models = if has_slab {
         format!(
             "Joined markers: Appendix A fit bonds; unjoined crosses (circles for coating): slab \
@@ -114,10 +114,10 @@ fn fig10_caption(fams: &[&Family], note: &str) -> String {
     } else {
         "Appendix A fit bonds.".into()
     };
-    let (k0lo, k0hi) = range(fams, &gpa("bulk_uncemented_pa"));
-    let (g0lo, g0hi) = range(fams, &gpa("shear_uncemented_pa"));
-    let (rk0, rk1) = range(fams, &b("k_over_k0"));
-    let (rg0, rg1) = range(fams, &b("g_over_g0"));
+    let (k0lo, k0hi) = range(fams, &gpa(val!(bulk_uncemented_pa)));
+    let (g0lo, g0hi) = range(fams, &gpa(val!(shear_uncemented_pa)));
+    let (rk0, rk1) = range(fams, &b(val!(k_over_k0)));
+    let (rg0, rg1) = range(fams, &b(val!(g_over_g0)));
     format!(
         "Fig. 10 — {HYDRATE}, c0 = 1. {models} {note} Uncemented K0 {k0lo:.3}–{k0hi:.3} GPa, G0 \
          {g0lo:.3}–{g0hi:.3} GPa (Hertz-Mindlin contacts, same solver); K/K0 {rk0:.1}–{rk1:.1}, \
@@ -132,8 +132,8 @@ pub fn fig11(fams: &[&Family], quick: bool, note: &str) -> Figure {
         .copied()
         .filter(|f| matches!(f.kind, Kind::Bridging { .. }))
         .collect();
-    let s = b("saturation");
-    let (k, g) = (gpa("bulk_pa"), gpa("shear_pa"));
+    let s = b(net!(saturation));
+    let (k, g) = (gpa(val!(bulk_pa)), gpa(val!(shear_pa)));
     Figure {
         id: "fig11".into(),
         caption: format!(
@@ -200,17 +200,17 @@ fn coating_panels(fam: &Family) -> Vec<Panel> {
     let n = fam.points.len();
     let mut panels = Vec::new();
     let zmin = mean_at(fam, 0, &|p| {
-        get(&p.base, "z_c") / (1.0 - get(&p.base, "x0"))
+        get(&p.base, net!(z_c)) / (1.0 - get(&p.base, net!(x0)))
     });
-    let zmax = mean_at(fam, n - 1, &b("z_star"));
-    let phi = mean_at(fam, 0, &b("phi"));
+    let zmax = mean_at(fam, n - 1, &b(net!(z_star)));
+    let phi = mean_at(fam, 0, &b(net!(phi)));
     // The paper's DN for coating (Appendix B, end): a₀ of eq. (15) from Δ, S ≈ S₀. The
     // lines run over a fine Δ grid and are drawn at the exact S of that Δ (S/S₀
     // interpolated between the grid's Δ, as the data points are drawn at the exact S).
     let s_over_s0: Vec<(f64, f64)> = (0..n)
         .map(|i| {
             let r = mean_at(fam, i, &|p| {
-                get(&p.base, "saturation") / get(&p.base, "saturation_appendix_b")
+                get(&p.base, net!(saturation)) / get(&p.base, net!(saturation_appendix_b))
             });
             (fam.values[i], r)
         })
@@ -227,13 +227,14 @@ fn coating_panels(fam: &Family) -> Vec<Panel> {
             })
             .collect()
     };
-    for (what, key, shear) in [("bulk", "bulk_pa", false), ("shear", "shear_pa", true)] {
-        let mut num = super::moduli::series(fam, &b("saturation"), &gpa(key), false);
+    let bulk: (&str, Pick, Pick, bool) = ("bulk", val!(bulk_pa), val!(bulk_dn_pa), false);
+    let shear: (&str, Pick, Pick, bool) = ("shear", val!(shear_pa), val!(shear_dn_pa), true);
+    for (what, key, dn_key, shear) in [bulk, shear] {
+        let mut num = super::moduli::series(fam, &b(net!(saturation)), &gpa(key), false);
         num.label = "numerical".into();
         num.color = Some(0);
         num.shape = Marker::Circle;
-        let dn_key = if shear { "shear_dn_pa" } else { "bulk_dn_pa" };
-        let mut own = super::moduli::series(fam, &b("saturation"), &gpa(dn_key), false);
+        let mut own = super::moduli::series(fam, &b(net!(saturation)), &gpa(dn_key), false);
         own.label = "DN, C = z*(S) of the network".into();
         own.color = Some(3);
         own.shape = Marker::Cross;

@@ -62,7 +62,7 @@ fn jobs_and_direct(dir: &Path) -> (PathBuf, Vec<Row>) {
     let sweep = |extra: &[&str]| {
         let mut c = Command::new(BIN);
         c.args(["sweep", "--preset"]).arg(&preset);
-        c.args(["--param", "a", "--values", VALUES]).args(extra);
+        c.args(["--param", "alpha", "--values", VALUES]).args(extra);
         c
     };
     let jobs = dir.join("jobs.txt");

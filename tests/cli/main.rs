@@ -9,6 +9,7 @@ mod bad_input_support;
 mod batch;
 mod bond_cli;
 mod cli_broken_pipe;
+mod cli_doc;
 mod fault_generate_kill;
 mod fault_preset_save;
 mod figures_smoke;

@@ -80,7 +80,7 @@ fn absent_states_say_how_to_make_them() {
         "{e}"
     );
     let e = assets::state_pack(9, 0).unwrap_err().to_string();
-    assert!(e.contains("state") && e.contains("1 to 8"), "{e}");
+    assert_eq!(e, "invalid parameter state = 9: must lie in [1, 8]");
     assert!(assets::available_samples(0).is_empty());
     assert!(assets::embedded_state(2, 19).is_none());
 }

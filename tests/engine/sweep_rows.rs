@@ -2,7 +2,7 @@
 //! JSON-lines round trips, merging.
 
 use cempack::network::Morphology;
-use cempack::scenario::{PackSource, Scenario};
+use cempack::scenario::{PackSource, Report, SampleValues, Scenario};
 use cempack::sweep::{self, Param, rows};
 use serde_json::json;
 
@@ -29,7 +29,7 @@ fn ranges_and_lists_parse() {
 #[test]
 fn params_apply_to_the_scenario_and_bad_values_are_refused() {
     let base = Scenario::default();
-    let s = Param::A.apply(&base, 0.4).unwrap();
+    let s = Param::Alpha.apply(&base, 0.4).unwrap();
     assert_eq!(
         s.morphology,
         Morphology::Bridging {
@@ -46,7 +46,7 @@ fn params_apply_to_the_scenario_and_bad_values_are_refused() {
     };
     let s = Param::Delta.apply(&coating, 0.02).unwrap();
     assert_eq!(s.morphology, Morphology::Coating { delta: 0.02 });
-    for p in [Param::A, Param::H0] {
+    for p in [Param::Alpha, Param::H0] {
         let e = p.apply(&s, 0.05).unwrap_err().to_string();
         assert!(e.contains("bridging"), "{e}");
     }
@@ -59,7 +59,7 @@ fn params_apply_to_the_scenario_and_bad_values_are_refused() {
         }
     );
     assert_eq!(
-        Param::Gc
+        Param::CementG
             .apply(&base, 1e9)
             .unwrap()
             .materials
@@ -73,25 +73,46 @@ fn params_apply_to_the_scenario_and_bad_values_are_refused() {
         PackSource::State(3)
     );
     assert!(Param::State.apply(&base, 2.5).is_err());
-    assert!(Param::A.apply(&base, 1.5).is_err());
-    assert!(Param::Nuc.apply(&base, 0.7).is_err());
-    assert!(Param::parse("alpha").is_err());
-    let jobs = sweep::jobs(&base, Param::A, &[0.1, 0.2]).unwrap();
+    assert!(Param::Alpha.apply(&base, 1.5).is_err());
+    assert!(Param::CementNu.apply(&base, 0.7).is_err());
+    // Sweep names are the flag names; the older short names stay accepted.
+    assert_eq!(Param::parse("alpha").unwrap(), Param::Alpha);
+    assert_eq!(Param::parse("a").unwrap(), Param::Alpha);
+    assert_eq!(Param::parse("gc").unwrap(), Param::CementG);
+    assert_eq!(Param::parse("cement-nu").unwrap(), Param::CementNu);
+    assert!(Param::parse("b").is_err());
+    let jobs = sweep::jobs(&base, Param::Alpha, &[0.1, 0.2]).unwrap();
     assert_eq!(jobs.len(), 2);
     assert!(
-        sweep::jobs(&base, Param::A, &[0.1, -1.0]).is_err(),
+        sweep::jobs(&base, Param::Alpha, &[0.1, -1.0]).is_err(),
         "one bad value refuses all"
     );
 }
 
 #[test]
 fn flatten_csv_and_jsonl_round_trip() {
-    let report = json!({"bulk_pa": 1.5e9, "kn": {"mean": 0.2}, "t": [[1.0, 2.0]], "note": "a, \"b\"", "x": null});
-    let job = &sweep::jobs(&Scenario::default(), Param::A, &[0.3]).unwrap()[0];
-    let row = sweep::row(job, &report);
-    assert_eq!(row["kn.mean"], json!(0.2));
-    assert_eq!(row["t.0.1"], json!(2.0));
+    let report = Report {
+        values: SampleValues {
+            bulk_pa: Some(1.5e9),
+            elastic_tensor_pa: Some([[2.0; 6]; 6]),
+            ..SampleValues::default()
+        },
+        notes: vec!["a, \"b\"".into()],
+        ..Report::default()
+    };
+    let job = &sweep::jobs(&Scenario::default(), Param::Alpha, &[0.3]).unwrap()[0];
+    let mut row = rows::row(job, &report);
+    assert_eq!(row["bulk_pa"], json!(1.5e9));
+    assert_eq!(row["elastic_tensor_pa.0.1"], json!(2.0));
     assert_eq!(row["sweep_value"], json!(0.3));
+    assert_eq!(row["sweep_param"], json!("alpha"));
+    // Nested values flatten with dots; text with commas and quotes survives the CSV.
+    rows::flatten_into(
+        "",
+        &json!({"kn": {"mean": 0.2}, "note": "a, \"b\"", "x": null}),
+        &mut row,
+    );
+    assert_eq!(row["kn.mean"], json!(0.2));
     let mut csv = Vec::new();
     rows::write_csv(std::slice::from_ref(&row), &mut csv).unwrap();
     let text = String::from_utf8(csv).unwrap();
@@ -114,10 +135,19 @@ fn flatten_csv_and_jsonl_round_trip() {
 #[test]
 fn merge_restores_sweep_order_across_formats() {
     let dir = tempfile::tempdir().unwrap();
-    let jobs = sweep::jobs(&Scenario::default(), Param::A, &[0.1, 0.2, 0.3]).unwrap();
+    let jobs = sweep::jobs(&Scenario::default(), Param::Alpha, &[0.1, 0.2, 0.3]).unwrap();
     let r: Vec<rows::Row> = jobs
         .iter()
-        .map(|j| sweep::row(j, &json!({"bulk_pa": j.value * 10.0})))
+        .map(|j| {
+            let r = Report {
+                values: SampleValues {
+                    bulk_pa: Some(j.value * 10.0),
+                    ..SampleValues::default()
+                },
+                ..Report::default()
+            };
+            rows::row(j, &r)
+        })
         .collect();
     let (p1, p2) = (dir.path().join("a.csv"), dir.path().join("b.jsonl"));
     let mut f = std::fs::File::create(&p1).unwrap();

@@ -3,10 +3,9 @@
 //! refused with a one-line error (exit 2).
 
 use cempack::network::Morphology;
-use cempack::scenario::Scenario;
+use cempack::scenario::{Report, SampleValues, Scenario};
 use cempack::sweep::Param;
 use cempack::sweep::sensitivity::{base_value, slopes, values};
-use serde_json::json;
 use std::process::Command;
 
 #[test]
@@ -19,9 +18,16 @@ fn power_law_exponents_are_recovered_at_both_steps() {
     }
     // K = 3 x^1.7, G = 2 x^-0.4: the log-log central difference is exact for a power law
     // (up to rounding, 1e-12).
-    let reports: Vec<_> = xs
+    let reports: Vec<Report> = xs
         .iter()
-        .map(|x: &f64| json!({"bulk_pa": 3.0 * x.powf(1.7), "shear_pa": 2.0 * x.powf(-0.4)}))
+        .map(|x: &f64| Report {
+            values: SampleValues {
+                bulk_pa: Some(3.0 * x.powf(1.7)),
+                shear_pa: Some(2.0 * x.powf(-0.4)),
+                ..SampleValues::default()
+            },
+            ..Report::default()
+        })
         .collect();
     let s = slopes(5.0, &xs, &reports).unwrap();
     assert_eq!(s.len(), 2);
@@ -35,9 +41,9 @@ fn power_law_exponents_are_recovered_at_both_steps() {
 #[test]
 fn base_values_come_from_the_scenario() {
     let s = Scenario::default();
-    assert_eq!(base_value(Param::A, &s).unwrap(), 0.2);
+    assert_eq!(base_value(Param::Alpha, &s).unwrap(), 0.2);
     assert_eq!(base_value(Param::H0, &s).unwrap(), 0.01);
-    assert_eq!(base_value(Param::Gc, &s).unwrap(), 3.55e9);
+    assert_eq!(base_value(Param::CementG, &s).unwrap(), 3.55e9);
     assert_eq!(base_value(Param::C0, &s).unwrap(), 1.0);
     assert!(
         base_value(Param::Delta, &s).is_err(),
@@ -49,7 +55,10 @@ fn base_values_come_from_the_scenario() {
         ..Scenario::default()
     };
     assert_eq!(base_value(Param::Delta, &c).unwrap(), 0.01);
-    assert!(base_value(Param::A, &c).is_err(), "α of a coating scenario");
+    assert!(
+        base_value(Param::Alpha, &c).is_err(),
+        "α of a coating scenario"
+    );
     let zero = Scenario {
         c0: 0.0,
         ..Scenario::default()
@@ -95,20 +104,31 @@ fn jsonl(args: &[&str]) -> Vec<serde_json::Value> {
 #[test]
 fn all_parameters_are_ranked_with_the_single_parameter_numbers_and_reasons() {
     let all = jsonl(&["--param", "all", "--sensitivity", "5"]);
-    // Bridging: a, h0, gc, nuc with two steps each; c0 = 0 has no log slope, and says why.
+    // Bridging: alpha, h0, cement-g, cement-nu with two steps each; c0 = 0 has no log
+    // slope, and says why.
     let names: Vec<&str> = all.iter().filter_map(|v| v["param"].as_str()).collect();
     assert_eq!(
         names,
-        ["a", "a", "h0", "h0", "gc", "gc", "nuc", "nuc", "c0"]
+        [
+            "alpha",
+            "alpha",
+            "h0",
+            "h0",
+            "cement-g",
+            "cement-g",
+            "cement-nu",
+            "cement-nu",
+            "c0"
+        ]
     );
     let c0 = all.last().unwrap();
     assert!(
         c0["error"].as_str().unwrap().contains("base value > 0"),
         "{c0}"
     );
-    // The same numbers as the parameter's own run.
+    // The same numbers as the parameter's own run (named by its older alias here).
     let gc = jsonl(&["--param", "gc", "--sensitivity", "5"]);
-    let mine: Vec<&serde_json::Value> = all.iter().filter(|v| v["param"] == "gc").collect();
+    let mine: Vec<&serde_json::Value> = all.iter().filter(|v| v["param"] == "cement-g").collect();
     for (a, b) in mine.iter().zip(&gc) {
         for k in ["dlnk_dlnx", "dlng_dlnx", "x_lo", "x_hi"] {
             let (x, y) = (a[k].as_f64().unwrap(), b[k].as_f64().unwrap());

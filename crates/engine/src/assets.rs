@@ -86,16 +86,9 @@ pub fn state_file(state: u8, sample: usize) -> PathBuf {
     PathBuf::from("states").join(format!("s{state}_{sample}.cpk"))
 }
 
+/// The state's range, the catalogue's (the one validator).
 fn check_state(state: u8) -> Result<()> {
-    if (1..=N_STATES).contains(&state) {
-        Ok(())
-    } else {
-        Err(Error::param(
-            "state",
-            state,
-            "the paper's states are 1 to 8 (Tables 1, 2)",
-        ))
-    }
+    crate::catalogue::Param::State.check(f64::from(state))
 }
 
 /// The file of `state`/`sample` in `$CEMPACK_ASSETS/states/` (whether or not it exists), or

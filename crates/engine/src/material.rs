@@ -4,7 +4,7 @@
 //! All moduli here are in Pa (SI, as at the edges); the dimensionless groups Λ_n, Λ_t, β_n,
 //! β_t are what the bond model consumes.
 
-use crate::error::{Error, Result};
+use crate::error::Result;
 use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
@@ -74,11 +74,13 @@ impl Grain {
         (self.e_tilde_pa() / p_pa).powf(2.0 / 3.0)
     }
 
-    /// Check E_g > 0, -1 < ν_g < 0.5, density > 0, all finite.
+    /// Check E_g > 0, -1 < ν_g < 0.5, density > 0, all finite: the catalogue's ranges
+    /// ([`crate::catalogue::check`], the one validator and its message).
     pub fn validate(&self) -> Result<()> {
-        check_modulus("grain-e", self.young_pa)?;
-        check_poisson("grain-nu", self.poisson)?;
-        check_density("grain-density", self.density_kg_m3)
+        use crate::catalogue::Param;
+        Param::GrainE.check(self.young_pa)?;
+        Param::GrainNu.check(self.poisson)?;
+        Param::GrainDensity.check(self.density_kg_m3)
     }
 }
 
@@ -103,11 +105,13 @@ impl Cement {
         2.0 * self.shear_pa * (1.0 + self.poisson) / (3.0 * (1.0 - 2.0 * self.poisson))
     }
 
-    /// Check G_c > 0, -1 < ν_c < 0.5, density > 0, all finite.
+    /// Check G_c > 0, -1 < ν_c < 0.5, density > 0, all finite: the catalogue's ranges
+    /// ([`crate::catalogue::check`]).
     pub fn validate(&self) -> Result<()> {
-        check_modulus("cement-g", self.shear_pa)?;
-        check_poisson("cement-nu", self.poisson)?;
-        check_density("cement-density", self.density_kg_m3)
+        use crate::catalogue::Param;
+        Param::CementG.check(self.shear_pa)?;
+        Param::CementNu.check(self.poisson)?;
+        Param::CementDensity.check(self.density_kg_m3)
     }
 }
 
@@ -196,45 +200,6 @@ impl Materials {
     /// E*_g/Ẽ_g: the tangential rigid-punch stiffness in internal units is this times `a`.
     pub fn e_star_over_e_tilde(&self) -> f64 {
         self.grain.e_star_pa() / self.grain.e_tilde_pa()
-    }
-}
-
-fn check_finite(name: &str, v: f64) -> Result<()> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(Error::param(name, v, "must be a finite number"))
-    }
-}
-
-fn check_modulus(name: &str, v: f64) -> Result<()> {
-    check_finite(name, v)?;
-    if v > 0.0 {
-        Ok(())
-    } else {
-        Err(Error::param(name, v, "a modulus must be > 0 Pa"))
-    }
-}
-
-fn check_poisson(name: &str, v: f64) -> Result<()> {
-    check_finite(name, v)?;
-    if v > -1.0 && v < 0.5 {
-        Ok(())
-    } else {
-        Err(Error::param(
-            name,
-            v,
-            "a Poisson ratio must lie in (-1, 0.5)",
-        ))
-    }
-}
-
-fn check_density(name: &str, v: f64) -> Result<()> {
-    check_finite(name, v)?;
-    if v > 0.0 {
-        Ok(())
-    } else {
-        Err(Error::param(name, v, "a density must be > 0 kg/m³"))
     }
 }
 

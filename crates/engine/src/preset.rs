@@ -91,23 +91,10 @@ pub fn parse(text: &str, origin: &str) -> Result<Preset> {
     Ok(p)
 }
 
-/// The RON field path of a parameter named as in [`Scenario::validate`] errors.
+/// The RON field path of a parameter named as in [`Scenario::validate`] errors (its
+/// catalogue entry's), from the `scenario` key on.
 fn field_path(param: &str) -> &'static [&'static str] {
-    match param {
-        "c0" => &["c0"],
-        "tol" => &["tol"],
-        "alpha" => &["alpha"],
-        "h0" => &["h0_d"],
-        "delta" => &["delta"],
-        "state" => &["State"],
-        "grain-e" => &["grain", "young_pa"],
-        "grain-nu" => &["grain", "poisson"],
-        "grain-density" => &["grain", "density_kg_m3"],
-        "cement-g" => &["cement", "shear_pa"],
-        "cement-nu" => &["cement", "poisson"],
-        "cement-density" => &["cement", "density_kg_m3"],
-        _ => &[],
-    }
+    crate::catalogue::Param::find(param).map_or(&[], |p| p.def().preset)
 }
 
 /// 1-based line and column of the last key of `path` in RON `text`: the keys are found in

@@ -1,6 +1,7 @@
 //! Parameter sweeps: one scenario parameter over a list or range of values →
-//! a list of independent [`Job`]s, evaluated in parallel (rayon), each result flattened
-//! into one row of `key → value` (CSV with a units header, or JSON lines).
+//! a list of independent [`Job`]s, evaluated in parallel (rayon) into typed [`Report`]s,
+//! which only the writers of [`rows`] flatten into rows (CSV with a units header, or JSON
+//! lines).
 //!
 //! A job is self-contained (parameter, value, full scenario), so a sweep can be cut into
 //! lines for a batch scheduler (`--emit-jobs`), run anywhere, and joined again
@@ -12,134 +13,13 @@ pub mod rows;
 pub mod sensitivity;
 
 use crate::error::{Error, Result};
-use crate::material::Materials;
-use crate::network::Morphology;
-use crate::scenario::{PackSource, Scenario};
+use crate::scenario::{Report, Scenario};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use serde_json::{Map, Value};
 
-/// A sweepable scenario parameter.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Param {
-    /// Bond radius α = a/R (bridging), dimensionless.
-    A,
-    /// Bonding range h0 (bridging), in units of the diameter d.
-    H0,
-    /// Coating thickness Δ/R (coating), dimensionless.
-    Delta,
-    /// Cement shear modulus G_c, Pa.
-    Gc,
-    /// Cement Poisson ratio ν_c, dimensionless.
-    Nuc,
-    /// Angular stiffness coefficient c0 (eq. 13), dimensionless.
-    C0,
-    /// The paper's initial state 1–8 (Tables 1, 2).
-    State,
-}
-
-impl Param {
-    /// Every parameter, in CLI order.
-    pub const ALL: [Param; 7] = [
-        Param::A,
-        Param::H0,
-        Param::Delta,
-        Param::Gc,
-        Param::Nuc,
-        Param::C0,
-        Param::State,
-    ];
-
-    /// CLI name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Param::A => "a",
-            Param::H0 => "h0",
-            Param::Delta => "delta",
-            Param::Gc => "gc",
-            Param::Nuc => "nuc",
-            Param::C0 => "c0",
-            Param::State => "state",
-        }
-    }
-
-    /// Unit of the parameter's values, as written in CSV headers.
-    pub fn unit(self) -> &'static str {
-        match self {
-            Param::A => "R",
-            Param::H0 => "d",
-            Param::Delta => "R",
-            Param::Gc => "Pa",
-            Param::Nuc | Param::C0 | Param::State => "1",
-        }
-    }
-
-    /// Parse a CLI name.
-    pub fn parse(name: &str) -> Result<Param> {
-        Param::ALL
-            .into_iter()
-            .find(|p| p.name() == name)
-            .ok_or_else(|| {
-                let names: Vec<&str> = Param::ALL.iter().map(|p| p.name()).collect();
-                Error::param(
-                    "param",
-                    name,
-                    &format!("must be one of {}", names.join(", ")),
-                )
-            })
-    }
-
-    /// `base` with this parameter set to `v` (validated). α and h0 belong to a bridging
-    /// scenario and Δ to a coating one: a parameter that does not belong to the base's
-    /// morphology is refused (sweeping it would silently run the other morphology).
-    pub fn apply(self, base: &Scenario, v: f64) -> Result<Scenario> {
-        let mut s = base.clone();
-        let wrong = |needs: &str, has: &str| {
-            Error::param(
-                "param",
-                self.name(),
-                &format!(
-                    "belongs to {needs}, but the scenario is {has}: add --{needs} (or sweep a \
-                     parameter of {has})"
-                ),
-            )
-        };
-        match (self, &mut s.morphology) {
-            (Param::A, Morphology::Bridging { alpha, .. }) => *alpha = v,
-            (Param::H0, Morphology::Bridging { h0_d, .. }) => *h0_d = v,
-            (Param::Delta, Morphology::Coating { delta }) => *delta = v,
-            (Param::A | Param::H0, Morphology::Coating { .. }) => {
-                return Err(wrong("bridging", "coating"));
-            }
-            (Param::Delta, Morphology::Bridging { .. }) => {
-                return Err(wrong("coating", "bridging"));
-            }
-            (Param::Gc, _) => s.materials.cement.shear_pa = v,
-            (Param::Nuc, _) => s.materials.cement.poisson = v,
-            (Param::C0, _) => s.c0 = v,
-            (Param::State, _) => {
-                crate::catalogue::check("state", v)?;
-                if v.fract() != 0.0 {
-                    return Err(Error::param("state", v, "must be a whole number"));
-                }
-                s.source = PackSource::State(v as u8);
-            }
-        }
-        s.validate()?;
-        Ok(s)
-    }
-
-    /// Whether this parameter belongs to the morphology `m` (α and h0 to bridging, Δ to
-    /// coating; the others to both).
-    pub fn fits(self, m: Morphology) -> bool {
-        match self {
-            Param::A | Param::H0 => matches!(m, Morphology::Bridging { .. }),
-            Param::Delta => matches!(m, Morphology::Coating { .. }),
-            _ => true,
-        }
-    }
-}
+/// A sweepable scenario parameter: every parameter of the catalogue, named by its flag
+/// (`alpha`, `h0`, `delta`, `cement-g`, …; older names such as `a` and `gc` are aliases).
+pub use crate::catalogue::Param;
 
 /// Parse `v1,v2,…`.
 pub fn parse_values(text: &str) -> Result<Vec<f64>> {
@@ -223,8 +103,8 @@ pub fn jobs(base: &Scenario, param: Param, values: &[f64]) -> Result<Vec<Job>> {
         .collect()
 }
 
-/// An evaluator: scenario → the `cempack solve --json` object.
-pub type Evaluator = dyn Fn(&Scenario) -> Result<Value> + Sync;
+/// An evaluator: scenario → its typed report.
+pub type Evaluator = dyn Fn(&Scenario) -> Result<Report> + Sync;
 
 /// Evaluate every job in parallel (rayon), results in job order. `done(k)` is called after
 /// each job finishes (from worker threads; `k` is the job index).
@@ -232,7 +112,7 @@ pub fn run(
     jobs: &[Job],
     evaluate: &Evaluator,
     done: &(dyn Fn(usize) + Sync),
-) -> Vec<Result<Value>> {
+) -> Vec<Result<Report>> {
     jobs.par_iter()
         .enumerate()
         .map(|(k, j)| {
@@ -241,32 +121,4 @@ pub fn run(
             r
         })
         .collect()
-}
-
-/// One output row: the sweep columns (`param`, `value`, the scenario's morphology and
-/// materials) followed by the flattened report (`rows::flatten`).
-pub fn row(job: &Job, report: &Value) -> Map<String, Value> {
-    let mut m = Map::new();
-    m.insert("sweep_param".into(), Value::from(job.param.name()));
-    m.insert("sweep_value".into(), Value::from(job.value));
-    let (alpha, h0, delta) = match job.scenario.morphology {
-        Morphology::Bridging { alpha, h0_d } => (Some(alpha), Some(h0_d), None),
-        Morphology::Coating { delta } => (None, None, Some(delta)),
-    };
-    m.insert("in_alpha".into(), alpha.into());
-    m.insert("in_h0_d".into(), h0.into());
-    m.insert("in_delta".into(), delta.into());
-    let Materials { cement, .. } = job.scenario.materials;
-    m.insert("in_gc_pa".into(), cement.shear_pa.into());
-    m.insert("in_nuc".into(), cement.poisson.into());
-    m.insert("in_c0".into(), job.scenario.c0.into());
-    m.insert("in_model".into(), job.scenario.model.name().into());
-    let state = match &job.scenario.source {
-        PackSource::State(s) => Value::from(*s),
-        PackSource::Embedded => Value::from("embedded"),
-        PackSource::File(p) => Value::from(p.display().to_string()),
-    };
-    m.insert("in_source".into(), state);
-    rows::flatten_into("", report, &mut m);
-    m
 }

@@ -1,8 +1,10 @@
-//! The controls of the left panel: what each one changes in the [`Scenario`], its range,
-//! unit, scale and steps. Values are read and written in the unit shown on screen
-//! (GPa for G_c, d for h0, R for a and Δ).
+//! The controls of the left panel. A slider moves one parameter of the catalogue
+//! ([`crate::catalogue::PARAMETERS`]): its label, screen unit and scale, slider ends and
+//! steps, and its typed access to the [`Scenario`] all come from that entry. Values are
+//! read and written in the unit shown on screen (GPa for G_c, d for h0, R for a and Δ).
 
 use crate::bond::BondModelKind;
+use crate::catalogue::Param;
 use crate::material::{Cement, Grain};
 use crate::network::Morphology;
 use crate::scenario::{PackSource, Samples, Scenario};
@@ -35,7 +37,7 @@ pub enum Control {
     Model,
 }
 
-/// How a slider moves.
+/// How a slider moves (the catalogue's [`crate::catalogue::Slider`] of its parameter).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Range {
     pub min: f64,
@@ -47,22 +49,15 @@ pub struct Range {
     pub log: bool,
 }
 
-const fn lin(min: f64, max: f64, fine: f64, coarse: f64) -> Range {
-    Range {
-        min,
-        max,
-        fine,
-        coarse,
-        log: false,
-    }
-}
-const fn log(min: f64, max: f64, fine_per_decade: f64, coarse_per_decade: f64) -> Range {
-    Range {
-        min,
-        max,
-        fine: fine_per_decade,
-        coarse: coarse_per_decade,
-        log: true,
+impl From<crate::catalogue::Slider> for Range {
+    fn from(s: crate::catalogue::Slider) -> Range {
+        Range {
+            min: s.min,
+            max: s.max,
+            fine: s.fine,
+            coarse: s.coarse,
+            log: s.log,
+        }
     }
 }
 
@@ -161,55 +156,73 @@ pub fn grain_name(g: &Grain) -> &'static str {
 }
 
 impl Control {
-    /// Controls shown for `scenario`, in panel order (the morphology decides which
-    /// geometric sliders appear).
+    /// The slider controls, each with the catalogue parameter it moves (every parameter
+    /// with a slider has one; a test checks).
+    pub const SLIDERS: [(Control, Param); 6] = [
+        (Control::Alpha, Param::Alpha),
+        (Control::H0, Param::H0),
+        (Control::Delta, Param::Delta),
+        (Control::CementShear, Param::CementG),
+        (Control::CementPoisson, Param::CementNu),
+        (Control::C0, Param::C0),
+    ];
+
+    /// The catalogue parameter this slider moves (`None` for a choice).
+    pub fn param(self) -> Option<Param> {
+        Control::SLIDERS
+            .iter()
+            .find(|(c, _)| *c == self)
+            .map(|(_, p)| *p)
+    }
+
+    /// The slider of parameter `p`, if it has one.
+    pub fn of(p: Param) -> Option<Control> {
+        Control::SLIDERS
+            .iter()
+            .find(|(_, q)| *q == p)
+            .map(|(c, _)| *c)
+    }
+
+    /// Controls shown for `scenario`, in panel order: the choices of the source and the
+    /// morphology, the sliders of the parameters that belong to its morphology (catalogue
+    /// order), then the advanced choices.
     pub fn visible(scenario: &Scenario) -> Vec<Control> {
         let mut v = vec![Control::State, Control::Samples, Control::Morphology];
-        match scenario.morphology {
-            Morphology::Bridging { .. } => v.extend([Control::Alpha, Control::H0]),
-            Morphology::Coating { .. } => v.push(Control::Delta),
-        }
-        v.extend([
-            Control::CementShear,
-            Control::CementPoisson,
-            Control::C0,
-            Control::Grain,
-            Control::Model,
-        ]);
+        v.extend(
+            Param::ALL
+                .into_iter()
+                .filter(|p| p.fits(scenario.morphology))
+                .filter_map(Control::of),
+        );
+        v.extend([Control::Grain, Control::Model]);
         v
     }
 
     /// Label in the panel.
     pub fn label(self) -> &'static str {
+        if let Some(p) = self.param() {
+            return p.def().screen.label;
+        }
         match self {
             Control::State => "state",
             Control::Samples => "samples",
             Control::Morphology => "morph",
-            Control::Alpha => "a/R",
-            Control::H0 => "h0/d",
-            Control::Delta => "Δ/R",
-            Control::CementShear => "G_c GPa",
-            Control::CementPoisson => "ν_c",
-            Control::C0 => "c0",
             Control::Grain => "grain",
-            Control::Model => "bond",
+            _ => "bond",
         }
     }
 
     /// The id of this control's entry in [`crate::catalogue`] (the explain pane).
     pub fn catalogue_id(self) -> &'static str {
+        if let Some(p) = self.param() {
+            return p.id();
+        }
         match self {
             Control::State => "state",
             Control::Samples => "samples",
             Control::Morphology => "morphology",
-            Control::Alpha => "alpha",
-            Control::H0 => "h0",
-            Control::Delta => "delta",
-            Control::CementShear => "cement-g",
-            Control::CementPoisson => "cement-nu",
-            Control::C0 => "c0",
             Control::Grain => "grain-e",
-            Control::Model => "model",
+            _ => "model",
         }
     }
 
@@ -221,9 +234,11 @@ impl Control {
         }
     }
 
-    /// True for sliders that change the cement volume, hence the saturation S.
+    /// True for sliders that change the cement volume, hence the saturation S (the
+    /// parameters of a morphology: α, h0, Δ).
     pub fn moves_saturation(self) -> bool {
-        matches!(self, Control::Alpha | Control::H0 | Control::Delta)
+        self.param()
+            .is_some_and(|p| p.def().belongs != crate::catalogue::Belongs::Any)
     }
 
     /// True for controls in the advanced section.
@@ -233,29 +248,14 @@ impl Control {
 
     /// The slider range, or `None` for a choice.
     pub fn range(self) -> Option<Range> {
-        Some(match self {
-            Control::Alpha => lin(0.06, 0.6, 0.01, 0.05),
-            Control::H0 => lin(0.0, 0.2, 0.001, 0.01),
-            Control::Delta => log(1e-3, 0.055, 20.0, 4.0),
-            Control::CementShear => log(0.1, 100.0, 20.0, 4.0),
-            Control::CementPoisson => lin(0.0, 0.49, 0.01, 0.05),
-            Control::C0 => lin(0.0, 2.0, 0.05, 0.25),
-            _ => return None,
-        })
+        self.param().and_then(|p| p.def().slider).map(Range::from)
     }
 
     /// Current value of a slider, in its screen unit (`None` for choices or when the
     /// slider does not apply to the morphology).
     pub fn value(self, s: &Scenario) -> Option<f64> {
-        match (self, s.morphology) {
-            (Control::Alpha, Morphology::Bridging { alpha, .. }) => Some(alpha),
-            (Control::H0, Morphology::Bridging { h0_d, .. }) => Some(h0_d),
-            (Control::Delta, Morphology::Coating { delta }) => Some(delta),
-            (Control::CementShear, _) => Some(s.materials.cement.shear_pa / 1e9),
-            (Control::CementPoisson, _) => Some(s.materials.cement.poisson),
-            (Control::C0, _) => Some(s.c0),
-            _ => None,
-        }
+        let p = self.param()?;
+        p.get(s).map(|v| v / p.def().screen.scale)
     }
 
     /// Set a slider to `v` (screen unit, clamped to the range); false if not applicable.
@@ -270,16 +270,10 @@ impl Control {
     /// Set a slider to `v` (screen unit) without clamping to the slider's range: typed
     /// values, which [`Scenario::validate`] judges. False if not applicable.
     pub fn set_raw(self, s: &mut Scenario, v: f64) -> bool {
-        match (self, &mut s.morphology) {
-            (Control::Alpha, Morphology::Bridging { alpha, .. }) => *alpha = v,
-            (Control::H0, Morphology::Bridging { h0_d, .. }) => *h0_d = v,
-            (Control::Delta, Morphology::Coating { delta }) => *delta = v,
-            (Control::CementShear, _) => s.materials.cement.shear_pa = v * 1e9,
-            (Control::CementPoisson, _) => s.materials.cement.poisson = v,
-            (Control::C0, _) => s.c0 = v,
-            _ => return false,
+        match self.param() {
+            Some(p) => p.set(s, v * p.def().screen.scale).is_ok(),
+            None => false,
         }
-        true
     }
 
     /// Text of the value column.

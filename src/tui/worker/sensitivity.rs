@@ -19,17 +19,9 @@ use crate::tui::state::controls::Control;
 /// Relative step h of the central differences, percent (x₀(1 ± h)).
 pub const STEP_PCT: f64 = 5.0;
 
-/// The sweep parameter a slider moves, if it is a continuous one.
+/// The sweep parameter a slider moves, if it is a continuous one (its catalogue entry's).
 pub fn param_of(c: Control) -> Option<Param> {
-    match c {
-        Control::Alpha => Some(Param::A),
-        Control::H0 => Some(Param::H0),
-        Control::Delta => Some(Param::Delta),
-        Control::CementShear => Some(Param::Gc),
-        Control::CementPoisson => Some(Param::Nuc),
-        Control::C0 => Some(Param::C0),
-        _ => None,
-    }
+    c.param()
 }
 
 /// One slider's two points and what became of them.

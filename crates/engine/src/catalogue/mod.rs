@@ -1,16 +1,20 @@
 //! One catalogue of the reported quantities and the scenario parameters: for each, its id
-//! (the JSON key of `cempack solve --json`, or the CLI/preset name of a parameter), the
-//! symbol shown on screen, the unit, a one-line definition, the formula, where the paper
-//! defines it, and validity notes; parameters also carry their valid range.
+//! (the JSON key of `cempack solve --json`, or the CLI flag of a parameter), the symbol
+//! shown on screen, the unit, a one-line definition, the formula, where the paper defines
+//! it, and validity notes. Parameters ([`params`]) also carry their valid range and the
+//! paper's, their typed access to the scenario, flag, preset path, sweep names and slider.
 //!
 //! Everything that names or bounds a value reads it from here: the validator
-//! ([`check`], used by `Scenario::validate`), the `--help` text of the scenario flags
-//! ([`help`]), CSV headers with units ([`header`]), the terminal application's labels and
+//! ([`check`], used by `Scenario::validate` and `Materials::validate`), the scenario flags
+//! and their `--help` text ([`help`]), preset field paths, `sweep --param`, the sensitivity
+//! list, CSV headers with units ([`header`]), the terminal application's sliders, labels and
 //! explain pane, and the generated `docs/quantities.md` ([`markdown`]).
 
 mod entries;
+pub mod params;
 
-pub use entries::{CHOICES, PARAMETERS, QUANTITIES};
+pub use entries::{CHOICES, QUANTITIES};
+pub use params::{Belongs, Flag, PARAMETERS, Param, Parameter, Screen, Slider};
 
 use crate::error::{Error, Result};
 
@@ -102,9 +106,19 @@ pub const N_STATES: u8 = 8;
 pub fn entry(id: &str) -> Option<&'static Entry> {
     PARAMETERS
         .iter()
+        .map(|p| &p.entry)
         .chain(CHOICES)
         .chain(QUANTITIES)
         .find(|e| e.id == id)
+}
+
+/// Every entry: parameters, choices, quantities.
+pub fn entries() -> impl Iterator<Item = &'static Entry> {
+    PARAMETERS
+        .iter()
+        .map(|p| &p.entry)
+        .chain(CHOICES)
+        .chain(QUANTITIES)
 }
 
 /// Check a parameter value against its catalogue range: the one validator of every user
@@ -150,12 +164,20 @@ pub fn help(id: &str) -> String {
         format!(", in {}", e.unit)
     };
     let range = e.range.map_or(String::new(), |r| format!("; allowed {r}"));
+    let paper = match Param::find(id).and_then(|p| p.def().paper) {
+        Some((a, b)) if a == b => format!("; paper {}", number(a)),
+        Some((a, b)) => format!("; paper {}–{}", number(a), number(b)),
+        None => String::new(),
+    };
     let reference = if e.reference.is_empty() {
         String::new()
     } else {
         format!(" ({})", e.reference)
     };
-    format!("{} {}{unit}{range}{reference}", e.symbol, e.definition)
+    format!(
+        "{} {}{unit}{range}{paper}{reference}",
+        e.symbol, e.definition
+    )
 }
 
 /// A CSV column header with the unit: `bulk_pa [Pa]`, `z [1]`; unknown keys stay as they are.
@@ -172,17 +194,23 @@ pub fn header(key: &str) -> String {
 pub fn markdown() -> String {
     let mut s = String::from(
         "# Quantities and parameters\n\n\
-         Generated from `crates/engine/src/catalogue/entries.rs` by `cempack catalogue --markdown > docs/quantities.md`; \
+         Generated from `crates/engine/src/catalogue/` (`params.rs`, `entries.rs`) by `cempack catalogue --markdown > docs/quantities.md`; \
          do not edit by hand. Ids are the JSON keys of `cempack solve --json` and \
          `cempack network --json` (quantities) and the CLI flags / preset names (parameters); \
          averaged reports add `<id>_std`. Internal units: Ẽ_g = E_g/(1 − ν_g²), R the grain \
-         radius, d = 2R.\n\n## Parameters\n\n\
-         | id | symbol | unit | allowed | definition | formula | reference | notes |\n\
-         |---|---|---|---|---|---|---|---|\n",
+         radius, d = 2R. Parameters are flags `--<id>` of `solve`, `sweep` and `network` \
+         (`tol`: `solve` and `sweep`) and `sweep --param` names.\n\n## Parameters\n\n\
+         | id | symbol | unit | allowed | paper | definition | formula | reference | notes |\n\
+         |---|---|---|---|---|---|---|---|---|\n",
     );
-    for e in PARAMETERS {
-        let r = e.range.map_or(String::new(), |r| r.to_string());
-        s += &row(e, &r);
+    for p in PARAMETERS {
+        let r = p.entry.range.map_or(String::new(), |r| r.to_string());
+        let paper = match p.paper {
+            Some((a, b)) if a == b => number(a),
+            Some((a, b)) => format!("{}–{}", number(a), number(b)),
+            None => String::new(),
+        };
+        s += &row(&p.entry, &[r, paper]);
     }
     s += "\n## Choices\n\n\
           | id | definition | formula | reference | notes |\n\
@@ -197,22 +225,21 @@ pub fn markdown() -> String {
           | id | symbol | unit | definition | formula | reference | notes |\n\
           |---|---|---|---|---|---|---|\n";
     for e in QUANTITIES {
-        s += &row(e, "").replacen(" |  |", " |", 1);
+        s += &row(e, &[]);
     }
     s
 }
 
-fn row(e: &Entry, range: &str) -> String {
-    let cells = [
-        format!("`{}`", e.id),
-        e.symbol.into(),
-        e.unit.into(),
-        range.into(),
+/// A table row of `e` with `extra` cells after its unit.
+fn row(e: &Entry, extra: &[String]) -> String {
+    let mut cells = vec![format!("`{}`", e.id), e.symbol.into(), e.unit.into()];
+    cells.extend(extra.iter().cloned());
+    cells.extend([
         e.definition.into(),
         e.formula.into(),
         e.reference.into(),
         e.validity.into(),
-    ];
+    ]);
     let cells: Vec<String> = cells.iter().map(|c| c.replace('|', "\\|")).collect();
     format!("| {} |\n", cells.join(" | "))
 }
@@ -223,19 +250,14 @@ mod tests {
 
     #[test]
     fn ids_are_unique_and_ranges_well_formed() {
-        let mut ids: Vec<&str> = PARAMETERS
-            .iter()
-            .chain(CHOICES)
-            .chain(QUANTITIES)
-            .map(|e| e.id)
-            .collect();
+        let mut ids: Vec<&str> = entries().map(|e| e.id).collect();
         ids.sort();
         let n = ids.len();
         ids.dedup();
         assert_eq!(ids.len(), n, "duplicate ids");
-        for e in PARAMETERS {
-            let r = e.range.expect("every parameter has a range");
-            assert!(r.min < r.max, "{}", e.id);
+        for p in PARAMETERS {
+            let r = p.entry.range.expect("every parameter has a range");
+            assert!(r.min < r.max, "{}", p.entry.id);
         }
         assert!(QUANTITIES.iter().chain(CHOICES).all(|e| e.range.is_none()));
     }

@@ -155,9 +155,7 @@ impl NetworkBuilder {
     ) -> Result<(BondNetwork, NetworkStats)> {
         let t0 = Instant::now();
         materials.validate()?;
-        if !(c0.is_finite() && c0 >= 0.0) {
-            return Err(Error::param("c0", c0, "must be finite and ≥ 0"));
-        }
+        crate::catalogue::Param::C0.check(c0)?;
         if self.geometry.as_ref().map(|g| g.morphology) != Some(morphology) {
             self.geometry = Some(self.geometry_of(morphology)?);
         }
@@ -244,14 +242,16 @@ impl NetworkBuilder {
         })
     }
 
-    /// Bonding range in R and validated parameters of `m`.
+    /// Bonding range in R and validated parameters of `m`: the catalogue's ranges, and a
+    /// range within this builder's neighbour cap (smaller than the catalogue's bound when
+    /// the neighbour list was built with a smaller cap).
     fn range_of(&self, m: Morphology) -> Result<f64> {
+        use crate::catalogue::Param;
         match m {
             Morphology::Bridging { alpha, h0_d } => {
-                if !(alpha.is_finite() && alpha > 0.0 && alpha <= 1.0) {
-                    return Err(Error::param("alpha", alpha, "α = a/R must lie in (0, 1]"));
-                }
-                if !(h0_d.is_finite() && h0_d >= 0.0 && 2.0 * h0_d <= self.cap) {
+                Param::Alpha.check(alpha)?;
+                Param::H0.check(h0_d)?;
+                if 2.0 * h0_d > self.cap {
                     let why = format!(
                         "h0 (in d) must lie in [0, {}] (neighbour cap)",
                         self.cap / 2.0
@@ -261,8 +261,9 @@ impl NetworkBuilder {
                 Ok(2.0 * h0_d)
             }
             Morphology::Coating { delta } => {
+                Param::Delta.check(delta)?;
                 let max = MAX_DELTA.min(self.cap / 2.0);
-                if !(delta.is_finite() && delta >= 0.0 && delta <= max) {
+                if delta > max {
                     let why = format!("Δ (in R) must lie in [0, {max}]");
                     return Err(Error::param("delta", delta, &why));
                 }

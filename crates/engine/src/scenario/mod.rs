@@ -163,8 +163,8 @@ impl Scenario {
     /// (h0 ≤ 0.2 d and Δ ≤ 0.15 R: the neighbour list's reach), so a scenario accepted
     /// here builds.
     pub fn validate(&self) -> crate::Result<()> {
-        for (id, v) in self.parameters() {
-            crate::catalogue::check(id, v)?;
+        for (p, v) in self.parameters() {
+            p.check(v)?;
         }
         Ok(())
     }
@@ -183,27 +183,12 @@ impl Scenario {
         }
     }
 
-    /// Every checked parameter of the scenario with its catalogue id, in the order they are
-    /// checked (materials, c0, tol, morphology, state).
-    pub fn parameters(&self) -> Vec<(&'static str, f64)> {
-        let (g, c) = (&self.materials.grain, &self.materials.cement);
-        let mut p = vec![
-            ("grain-e", g.young_pa),
-            ("grain-nu", g.poisson),
-            ("grain-density", g.density_kg_m3),
-            ("cement-g", c.shear_pa),
-            ("cement-nu", c.poisson),
-            ("cement-density", c.density_kg_m3),
-            ("c0", self.c0),
-            ("tol", self.tol),
-        ];
-        match self.morphology {
-            Morphology::Bridging { alpha, h0_d } => p.extend([("alpha", alpha), ("h0", h0_d)]),
-            Morphology::Coating { delta } => p.push(("delta", delta)),
-        }
-        if let PackSource::State(s) = self.source {
-            p.push(("state", f64::from(s)));
-        }
-        p
+    /// Every parameter the scenario has, with its value, in catalogue order (α and h0 of
+    /// a bridging scenario or Δ of a coating one; the state of a state source).
+    pub fn parameters(&self) -> Vec<(crate::catalogue::Param, f64)> {
+        crate::catalogue::Param::ALL
+            .into_iter()
+            .filter_map(|p| p.get(self).map(|v| (p, v)))
+            .collect()
     }
 }

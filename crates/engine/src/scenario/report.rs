@@ -244,7 +244,7 @@ impl Serialize for Spread {
 }
 
 /// The report of one evaluation.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct Report {
     /// One sample's values, or the means over the samples.
     #[serde(flatten)]

@@ -1,33 +1,27 @@
 //! The evaluator sweeps and figures use: the engine's [`scenario::evaluate`] at the fidelity
 //! `cempack solve` picks for the same scenario (all samples when the scenario asks for
-//! them, else one sample at the scenario's tolerance), as the `cempack solve --json` object.
+//! them, else one sample at the scenario's tolerance), as a typed [`Report`].
 //!
 //! [`scenario::evaluate`]: crate::scenario::evaluate
 
-use crate::error::{Error, Result};
-use crate::scenario::{self, Fidelity, Samples, Scenario};
-use serde_json::{Map, Value};
+use crate::error::Result;
+use crate::scenario::{self, Fidelity, Report, Samples, Scenario};
 
 /// The fidelity `cempack solve` uses for `s`.
 pub fn fidelity(s: &Scenario) -> Fidelity {
     Fidelity::of(s)
 }
 
-/// Evaluate `s`: the `cempack solve --json` object (moduli in Pa).
-pub fn evaluate(s: &Scenario) -> Result<Value> {
-    let r = scenario::evaluate(s, fidelity(s), None)?;
-    serde_json::to_value(&r)
-        .map_err(|e| Error::Numerical(format!("cannot serialise a report: {e}")))
+/// Evaluate `s`: the report of `cempack solve` (moduli in Pa).
+pub fn evaluate(s: &Scenario) -> Result<Report> {
+    scenario::evaluate(s, fidelity(s), None)
 }
 
 /// Evaluate one sample of `s` (figures: one point per sample, error bars from their spread).
-pub fn evaluate_sample(s: &Scenario, sample: usize) -> Result<Map<String, Value>> {
+pub fn evaluate_sample(s: &Scenario, sample: usize) -> Result<Report> {
     let s = Scenario {
         samples: Samples::One(sample),
         ..s.clone()
     };
-    match evaluate(&s)? {
-        Value::Object(m) => Ok(m),
-        _ => Err(Error::Numerical("a report is not a JSON object".into())),
-    }
+    evaluate(&s)
 }

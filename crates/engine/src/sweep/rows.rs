@@ -1,13 +1,48 @@
-//! Flat rows of sweep results: flattening nested JSON, CSV (header `key [unit]`) and JSON
-//! lines, reading both back, and merging files written by separate jobs.
+//! The sweep's file edge: a job and its typed report flattened into one row ([`row`]), CSV
+//! (header `key [unit]`, written and read with the `csv` crate) and JSON lines, reading both
+//! back, and merging files written by separate jobs. Rows exist only here, at the files.
 
+use super::Job;
 use crate::error::{Error, Result};
+use crate::material::Materials;
+use crate::network::Morphology;
+use crate::scenario::{PackSource, Report};
 use serde_json::{Map, Value};
 use std::io::Write;
 use std::path::Path;
 
 /// A flat row: column name → scalar JSON value (number, string, bool or null).
 pub type Row = Map<String, Value>;
+
+/// One output row: the sweep columns (`param`, `value`, the scenario's morphology and
+/// materials) followed by the flattened report ([`flatten_into`]).
+pub fn row(job: &Job, report: &Report) -> Row {
+    let mut m = Map::new();
+    m.insert("sweep_param".into(), Value::from(job.param.name()));
+    m.insert("sweep_value".into(), Value::from(job.value));
+    let (alpha, h0, delta) = match job.scenario.morphology {
+        Morphology::Bridging { alpha, h0_d } => (Some(alpha), Some(h0_d), None),
+        Morphology::Coating { delta } => (None, None, Some(delta)),
+    };
+    m.insert("in_alpha".into(), alpha.into());
+    m.insert("in_h0_d".into(), h0.into());
+    m.insert("in_delta".into(), delta.into());
+    let Materials { cement, .. } = job.scenario.materials;
+    m.insert("in_gc_pa".into(), cement.shear_pa.into());
+    m.insert("in_nuc".into(), cement.poisson.into());
+    m.insert("in_c0".into(), job.scenario.c0.into());
+    m.insert("in_model".into(), job.scenario.model.name().into());
+    let state = match &job.scenario.source {
+        PackSource::State(s) => Value::from(*s),
+        PackSource::Embedded => Value::from("embedded"),
+        PackSource::File(p) => Value::from(p.display().to_string()),
+    };
+    m.insert("in_source".into(), state);
+    // A report always serialises (numbers, strings, arrays); the fallback is never taken.
+    let report = serde_json::to_value(report).unwrap_or(Value::Null);
+    flatten_into("", &report, &mut m);
+    m
+}
 
 /// Flatten `v` into `out`: objects join keys with `.`, arrays use the index
 /// (`elastic_tensor_pa.0.1`, `per_sample.2.bulk_pa`).
@@ -90,18 +125,18 @@ pub fn columns(rows: &[Row]) -> Vec<String> {
     cols
 }
 
+/// The CSV text of a cell: empty for null or missing, strings as they are (the writer
+/// quotes them when needed), numbers in their shortest round-trip form.
 fn cell(v: Option<&Value>) -> String {
     match v {
         None | Some(Value::Null) => String::new(),
-        Some(Value::String(s)) => {
-            if s.contains([',', '"', '\n']) {
-                format!("\"{}\"", s.replace('"', "\"\"").replace('\n', " "))
-            } else {
-                s.clone()
-            }
-        }
+        Some(Value::String(s)) => s.clone(),
         Some(x) => x.to_string(),
     }
+}
+
+fn csv_error(e: csv::Error) -> std::io::Error {
+    std::io::Error::other(e.to_string())
 }
 
 /// Write `rows` as CSV: header `key [unit]`, empty cells for null or missing values.
@@ -116,12 +151,13 @@ pub fn write_csv(rows: &[Row], w: &mut dyn Write) -> std::io::Result<()> {
         .iter()
         .map(|c| format!("{c} [{}]", if is_text(c) { "-" } else { unit_of(c) }))
         .collect();
-    writeln!(w, "{}", header.join(","))?;
+    let mut out = csv::Writer::from_writer(w);
+    out.write_record(&header).map_err(csv_error)?;
     for r in rows {
-        let cells: Vec<String> = cols.iter().map(|c| cell(r.get(c))).collect();
-        writeln!(w, "{}", cells.join(","))?;
+        out.write_record(cols.iter().map(|c| cell(r.get(c))))
+            .map_err(csv_error)?;
     }
-    Ok(())
+    out.flush()
 }
 
 /// Write `rows` as JSON lines (one object per line).
@@ -134,67 +170,75 @@ pub fn write_jsonl(rows: &[Row], w: &mut dyn Write) -> std::io::Result<()> {
 
 /// Split one CSV line (double-quoted cells may contain commas, `""` is a quote).
 pub fn split_csv_line(line: &str) -> Vec<String> {
-    let mut out = Vec::new();
-    let mut cur = String::new();
-    let mut quoted = false;
-    let mut chars = line.chars().peekable();
-    while let Some(c) = chars.next() {
-        match (c, quoted) {
-            ('"', true) if chars.peek() == Some(&'"') => {
-                cur.push('"');
-                chars.next();
-            }
-            ('"', _) => quoted = !quoted,
-            (',', false) => out.push(std::mem::take(&mut cur)),
-            (c, _) => cur.push(c),
-        }
+    let mut r = csv::ReaderBuilder::new()
+        .has_headers(false)
+        .flexible(true)
+        .from_reader(line.as_bytes());
+    match r.records().next() {
+        Some(Ok(rec)) => rec.iter().map(String::from).collect(),
+        _ => vec![String::new()],
     }
-    out.push(cur);
-    out
+}
+
+/// A CSV cell read back: empty is null, a number a number, `true`/`false` a boolean, the
+/// rest text.
+fn value_of(x: &str) -> Value {
+    if x.is_empty() {
+        Value::Null
+    } else if let Ok(f) = x.parse::<f64>() {
+        serde_json::to_value(f).unwrap_or(Value::Null)
+    } else if x == "true" || x == "false" {
+        Value::Bool(x == "true")
+    } else {
+        Value::String(x.to_string())
+    }
 }
 
 /// Parse CSV text written by [`write_csv`]: numbers become numbers, empty cells null,
-/// the unit is stripped from the header names.
+/// the unit is stripped from the header names. Errors name `origin:line`.
 pub fn parse_csv(text: &str, origin: &str) -> Result<Vec<Row>> {
-    let mut lines = text.lines().filter(|l| !l.trim().is_empty());
-    let Some(header) = lines.next() else {
-        return Ok(Vec::new());
+    let mut r = csv::ReaderBuilder::new()
+        .has_headers(true)
+        .flexible(true)
+        .from_reader(text.as_bytes());
+    let at = |line: u64, why: String| Error::format(format!("{origin}:{line}"), why);
+    let cols: Vec<String> = match r.headers() {
+        Ok(h) => h
+            .iter()
+            .map(|h| match h.rfind(" [") {
+                Some(i) => h[..i].to_string(),
+                None => h.to_string(),
+            })
+            .collect(),
+        Err(e) => return Err(at(1, e.to_string())),
     };
-    let cols: Vec<String> = split_csv_line(header)
-        .into_iter()
-        .map(|h| match h.rfind(" [") {
-            Some(i) => h[..i].to_string(),
-            None => h,
-        })
-        .collect();
-    lines
-        .enumerate()
-        .map(|(n, l)| {
-            let cells = split_csv_line(l);
-            if cells.len() != cols.len() {
-                return Err(Error::format(
-                    format!("{origin}:{}", n + 2),
-                    format!("{} cells, the header has {}", cells.len(), cols.len()),
-                ));
-            }
-            Ok(cols
-                .iter()
-                .zip(cells)
-                .map(|(c, x)| {
-                    let v = if x.is_empty() {
-                        Value::Null
-                    } else if let Ok(f) = x.parse::<f64>() {
-                        serde_json::to_value(f).unwrap_or(Value::Null)
-                    } else if x == "true" || x == "false" {
-                        Value::Bool(x == "true")
-                    } else {
-                        Value::String(x)
-                    };
-                    (c.clone(), v)
-                })
-                .collect())
-        })
-        .collect()
+    if cols.iter().all(String::is_empty) {
+        return Ok(Vec::new());
+    }
+    let mut rows = Vec::new();
+    for rec in r.records() {
+        let rec = rec.map_err(|e| {
+            let line = e.position().map_or(0, |p| p.line());
+            at(line, e.to_string())
+        })?;
+        let line = rec.position().map_or(0, |p| p.line());
+        if rec.iter().all(str::is_empty) && rec.len() <= 1 {
+            continue;
+        }
+        if rec.len() != cols.len() {
+            return Err(at(
+                line,
+                format!("{} cells, the header has {}", rec.len(), cols.len()),
+            ));
+        }
+        rows.push(
+            cols.iter()
+                .zip(rec.iter())
+                .map(|(c, x)| (c.clone(), value_of(x)))
+                .collect(),
+        );
+    }
+    Ok(rows)
 }
 
 /// Parse JSON-lines text.

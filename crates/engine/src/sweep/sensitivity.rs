@@ -6,25 +6,23 @@
 
 use super::Param;
 use crate::error::{Error, Result};
-use crate::network::Morphology;
-use crate::scenario::Scenario;
+use crate::scenario::{Report, Scenario};
 use serde::Serialize;
-use serde_json::Value;
 
 /// The value of `param` in `s` (in [`Param::unit`]); an error when `s` does not have it
-/// (α or h0 of a coating scenario, Δ of a bridging one, the state).
+/// (α or h0 of a coating scenario, Δ of a bridging one) or it is not continuous (the state).
 pub fn base_value(param: Param, s: &Scenario) -> Result<f64> {
+    use crate::catalogue::Belongs;
     let no = |why: &str| Error::param("sensitivity", param.name(), why);
-    let v = match (param, s.morphology) {
-        (Param::A, Morphology::Bridging { alpha, .. }) => alpha,
-        (Param::H0, Morphology::Bridging { h0_d, .. }) => h0_d,
-        (Param::Delta, Morphology::Coating { delta }) => delta,
-        (Param::A | Param::H0, _) => return Err(no("needs a bridging scenario")),
-        (Param::Delta, _) => return Err(no("needs a coating scenario")),
-        (Param::Gc, _) => s.materials.cement.shear_pa,
-        (Param::Nuc, _) => s.materials.cement.poisson,
-        (Param::C0, _) => s.c0,
-        (Param::State, _) => return Err(no("is not a continuous parameter")),
+    if param.def().integer {
+        return Err(no("is not a continuous parameter"));
+    }
+    let Some(v) = param.get(s) else {
+        return Err(no(match param.def().belongs {
+            Belongs::Bridging => "needs a bridging scenario",
+            Belongs::Coating => "needs a coating scenario",
+            Belongs::Any => "is not set in this scenario",
+        }));
     };
     if !(v > 0.0 && v.is_finite()) {
         return Err(no(&format!("needs a base value > 0 (it is {v})")));
@@ -72,10 +70,9 @@ impl Slope {
     }
 }
 
-fn modulus(r: &Value, key: &str) -> Result<f64> {
-    r.get(key)
-        .and_then(Value::as_f64)
-        .filter(|v| *v > 0.0)
+/// A modulus of a report (`bulk_pa` or `shear_pa`), which must be there and > 0.
+fn modulus(v: Option<f64>, key: &str) -> Result<f64> {
+    v.filter(|v| *v > 0.0)
         .ok_or_else(|| Error::Numerical(format!("sensitivity: {key} is missing or ≤ 0")))
 }
 
@@ -106,12 +103,16 @@ pub fn slope(step_pct: f64, x_lo: f64, x_hi: f64, lo: (f64, f64), hi: (f64, f64)
 }
 
 /// The slopes at steps h and h/2 from the reports of [`values`] (same order).
-pub fn slopes(pct: f64, xs: &[f64], reports: &[Value]) -> Result<Vec<Slope>> {
+pub fn slopes(pct: f64, xs: &[f64], reports: &[Report]) -> Result<Vec<Slope>> {
     if xs.len() != 4 || reports.len() != 4 {
         return Err(Error::Numerical("sensitivity needs four points".into()));
     }
-    let moduli =
-        |r: &Value| -> Result<(f64, f64)> { Ok((modulus(r, "bulk_pa")?, modulus(r, "shear_pa")?)) };
+    let moduli = |r: &Report| -> Result<(f64, f64)> {
+        Ok((
+            modulus(r.values.bulk_pa, "bulk_pa")?,
+            modulus(r.values.shear_pa, "shear_pa")?,
+        ))
+    };
     let mut v = Vec::new();
     for (i, step) in [(0, pct), (2, pct / 2.0)] {
         v.push(slope(
@@ -125,15 +126,14 @@ pub fn slopes(pct: f64, xs: &[f64], reports: &[Value]) -> Result<Vec<Slope>> {
     Ok(v)
 }
 
-/// The continuous parameters of `s` (the sliders of the application): α and h0 for a
-/// bridging scenario or Δ for a coating one, then G_c, ν_c and c0.
+/// The continuous parameters of `s`: those with a slider in the application (catalogue
+/// order) that belong to its morphology — α and h0 for bridging or Δ for coating, then
+/// G_c, ν_c and c0.
 pub fn params_of(s: &Scenario) -> Vec<Param> {
-    let mut v = match s.morphology {
-        Morphology::Bridging { .. } => vec![Param::A, Param::H0],
-        Morphology::Coating { .. } => vec![Param::Delta],
-    };
-    v.extend([Param::Gc, Param::Nuc, Param::C0]);
-    v
+    Param::ALL
+        .into_iter()
+        .filter(|p| p.def().slider.is_some() && p.fits(s.morphology))
+        .collect()
 }
 
 /// One parameter's line of the ranking: its base value and slopes at h and h/2, or why
@@ -153,19 +153,19 @@ pub fn ranking_table(pct: f64, rows: &[Ranked]) -> String {
         "sensitivities ranked: central differences d ln y / d ln x at ±{pct}% (±{}% in brackets)\n",
         pct / 2.0
     );
-    s.push_str("param  x0            dlnK/dlnx          dlnG/dlnx\n");
+    s.push_str("param      x0            dlnK/dlnx          dlnG/dlnx\n");
     let pair = |a: f64, b: f64| format!("{a:.4} ({b:.4})");
     for (param, r) in order {
         match r {
             Ok((x0, sl)) if sl.len() == 2 => s.push_str(&format!(
-                "{:<6} {:<13.6e} {:<18} {}\n",
+                "{:<10} {:<13.6e} {:<18} {}\n",
                 param.name(),
                 x0,
                 pair(sl[0].dlnk_dlnx, sl[1].dlnk_dlnx),
                 pair(sl[0].dlng_dlnx, sl[1].dlng_dlnx)
             )),
             Ok(_) => {}
-            Err(e) => s.push_str(&format!("{:<6} –  {e}\n", param.name())),
+            Err(e) => s.push_str(&format!("{:<10} –  {e}\n", param.name())),
         }
     }
     s
@@ -173,11 +173,14 @@ pub fn ranking_table(pct: f64, rows: &[Ranked]) -> String {
 
 /// A plain-text table of `slopes` for `param` at `x0`.
 pub fn table(param: Param, x0: f64, slopes: &[Slope]) -> String {
+    let unit = match param.unit() {
+        "1" => String::new(),
+        u => format!(" {u}"),
+    };
     let mut s = format!(
-        "sensitivity to {} at {} = {x0} {}: central differences d ln y / d ln x\n",
+        "sensitivity to {} at {} = {x0}{unit}: central differences d ln y / d ln x\n",
         param.name(),
         param.name(),
-        param.unit()
     );
     s.push_str("step      x-            x+            dlnK/dlnx   dlnG/dlnx\n");
     for sl in slopes {
