@@ -19,15 +19,15 @@ use cempack::bond::BondModelKind;
 use cempack::scenario::{PackSource, Samples, Scenario};
 use cempack::tui::state::app::App;
 use cempack::tui::state::controls::Control;
-use cempack::tui::update::keymap::{Context, action_for};
+use cempack::tui::state::keymap::{Context, action_for};
 use cempack::tui::update::{Effect, resubmit, update};
 use cempack::tui::view;
 use cempack::tui::worker::compute::{Compute, Level};
 use cempack::tui::worker::engine::EngineCompute;
 use cempack::tui::worker::{Job, Msg, Reply, Worker};
-use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use ratatui::Terminal;
 use ratatui::backend::TestBackend;
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 use std::sync::mpsc;
 use std::time::{Duration, Instant};
 
@@ -46,7 +46,7 @@ fn row(name: &str, v: Vec<f64>, target: &str) {
 fn key_to_redraw(reps: usize) -> Vec<f64> {
     let mut app = App::new(Scenario::default(), vec![], "presets".into());
     let _ = resubmit(&mut app);
-    app.selected = app
+    app.view.selected = app
         .controls()
         .iter()
         .position(|c| *c == Control::Alpha)
@@ -120,7 +120,7 @@ fn levels_of(
 fn sensitivity_after_stop(reps: usize) -> Result<Vec<f64>, String> {
     use cempack::tui::state::action::{Action, Step};
     let mut app = App::new(Scenario::default(), vec![], "presets".into());
-    app.selected = app
+    app.view.selected = app
         .controls()
         .iter()
         .position(|c| *c == Control::Alpha)
@@ -137,7 +137,7 @@ fn sensitivity_after_stop(reps: usize) -> Result<Vec<f64>, String> {
             }
         }
         let complete = |app: &App| {
-            app.sensitivity.as_ref().is_some_and(|s| {
+            app.results.sensitivity.as_ref().is_some_and(|s| {
                 let (done, n) = s.progress();
                 done == n
             })
@@ -147,7 +147,7 @@ fn sensitivity_after_stop(reps: usize) -> Result<Vec<f64>, String> {
             let m = rx
                 .recv_timeout(Duration::from_secs(120))
                 .map_err(|e| e.to_string())?;
-            let done = m.generation == app.generation && matches!(m.reply, Reply::Done);
+            let done = m.generation == app.results.generation && matches!(m.reply, Reply::Done);
             update(&mut app, Action::Worker(m));
             if took.is_none() && complete(&app) {
                 took = Some(t.elapsed().as_secs_f64() * 1e3);

@@ -1,6 +1,6 @@
 //! The interactive terminal application: a thin client of [`crate::scenario`].
 //!
-//! Data flows one way: key → [`Action`] (via the [`keymap`](update::keymap) table) → [`update()`] (pure)
+//! Data flows one way: key → [`Action`] (via the [`keymap`](state::keymap) table) → [`update()`] (pure)
 //! → maybe an [`Effect`] (a job for the [`worker`], a preset file) → a result [`Action`]
 //! → [`view()`]. The runtime below owns the terminal and the channels and does the I/O.
 //!
@@ -8,10 +8,12 @@
 //! mode) and panics in the UI thread (panic hook). Panics in the worker are caught there
 //! and shown in the status line; the hook leaves the terminal alone for them.
 
+pub mod format;
 pub mod io;
 pub mod lessons;
 pub mod pictures;
 pub mod state;
+pub mod theme;
 pub mod update;
 pub mod view;
 pub mod worker;
@@ -23,7 +25,7 @@ pub use view::view;
 
 use crate::Result;
 use crate::scenario::Scenario;
-use crossterm::event::{self, Event};
+use ratatui::crossterm::event::{self, Event};
 use std::io::stdout;
 use std::path::PathBuf;
 use std::sync::mpsc::{self, RecvTimeoutError};
@@ -56,12 +58,12 @@ pub fn run(
 ) -> Result<()> {
     let mut app = App::new(scenario, worker::engine::shipped_states(), presets_dir);
     if let Some(d) = export_dir {
-        app.export_dir = d;
+        app.edit.export_dir = d;
     }
-    app.colour = colour_allowed();
-    app.saved = name.as_ref().map(|_| app.scenario.clone());
-    app.preset_name = name;
-    app.sample_sets = worker::samples::sample_sets();
+    app.view.colour = colour_allowed();
+    app.edit.saved = name.as_ref().map(|_| app.edit.scenario.clone());
+    app.edit.preset_name = name;
+    app.edit.sample_sets = worker::samples::sample_sets();
     install_panic_hook();
     let mut terminal = init_terminal()?;
     let out = event_loop(&mut terminal, &mut app);
@@ -71,11 +73,11 @@ pub fn run(
 
 fn init_terminal() -> Result<ratatui::DefaultTerminal> {
     let io = |e: std::io::Error| crate::Error::io("terminal", e);
-    crossterm::terminal::enable_raw_mode().map_err(io)?;
-    if let Err(e) = crossterm::execute!(
+    ratatui::crossterm::terminal::enable_raw_mode().map_err(io)?;
+    if let Err(e) = ratatui::crossterm::execute!(
         stdout(),
-        crossterm::terminal::EnterAlternateScreen,
-        crossterm::event::EnableMouseCapture
+        ratatui::crossterm::terminal::EnterAlternateScreen,
+        ratatui::crossterm::event::EnableMouseCapture
     ) {
         restore_terminal();
         return Err(io(e));
@@ -89,10 +91,10 @@ fn init_terminal() -> Result<ratatui::DefaultTerminal> {
 /// Undo everything `init_terminal` did (mouse capture included, which ratatui's restore
 /// does not undo); safe to call more than once. The panic hook calls it too.
 pub fn restore_terminal() {
-    let _ = crossterm::execute!(
+    let _ = ratatui::crossterm::execute!(
         stdout(),
-        crossterm::event::DisableMouseCapture,
-        crossterm::cursor::Show
+        ratatui::crossterm::event::DisableMouseCapture,
+        ratatui::crossterm::cursor::Show
     );
     ratatui::restore();
 }
@@ -140,13 +142,13 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> Result<
             .map_err(|e| crate::Error::io("terminal", e))
     };
     if let Ok(sz) = terminal.size() {
-        app.size = Some((sz.width, sz.height));
+        app.view.size = Some((sz.width, sz.height));
     }
     draw(terminal, app)?;
-    while !app.quit {
+    while !app.view.quit {
         // Ticks only while something changes on its own: the spinner, a status message
         // waiting to expire.
-        let input = if app.refining || app.status.is_some() {
+        let input = if app.results.refining || app.view.status.is_some() {
             match rx.recv_timeout(TICK) {
                 Ok(i) => Some(i),
                 Err(RecvTimeoutError::Timeout) => None,
@@ -166,11 +168,11 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> Result<
         // one redraw.
         while let Ok(i) = rx.try_recv() {
             changed |= handle_input(app, i, &worker)?;
-            if app.quit {
+            if app.view.quit {
                 break;
             }
         }
-        if changed && !app.quit {
+        if changed && !app.view.quit {
             draw(terminal, app)?;
         }
     }
@@ -216,7 +218,7 @@ fn handle_input(app: &mut App, input: Input, worker: &Worker) -> Result<bool> {
     }
     let action = match input {
         Input::Worker(m) => Some(Action::Worker(m)),
-        Input::Term(Event::Key(k)) => update::keymap::action_for(app.mode.context(), &k),
+        Input::Term(Event::Key(k)) => state::keymap::action_for(app.view.mode.context(), &k),
         Input::Term(Event::Resize(w, h)) => Some(Action::Resize(w, h)),
         Input::Term(Event::Mouse(m)) => update::mouse::action_for(app, &m),
         Input::Term(_) => None,
@@ -243,7 +245,7 @@ pub fn apply(app: &mut App, effects: Vec<Effect>, worker: &Worker) {
                 worker.submit(*job);
                 continue;
             }
-            other => run_file_effect(&app.presets_dir, other),
+            other => run_file_effect(&app.edit.presets_dir, other),
         };
         queue.extend(update(app, follow));
     }

@@ -1,10 +1,10 @@
 //! The README's keys table is the keymap's rendering: the section between
 //! `<!-- keys:start -->` and `<!-- keys:end -->` must equal
-//! `cempack::tui::update::keymap::markdown_table()`, so the guide cannot drift from the application.
+//! `cempack::tui::state::keymap::markdown_table()`, so the guide cannot drift from the application.
 //! After a keymap change, regenerate the section with
 //! `CEMPACK_UPDATE_README=1 cargo test --test cli readme_keys` and review the diff.
 
-use cempack::tui::update::keymap::{BINDINGS, MOUSE, markdown_table};
+use cempack::tui::state::keymap::{BINDINGS, MOUSE, markdown_table};
 use std::path::Path;
 
 const START: &str = "<!-- keys:start -->";
@@ -53,7 +53,7 @@ fn table_has_every_binding_and_key_two_to_a_row() {
     let t = markdown_table();
     assert_eq!(
         t.lines().count(),
-        2 + cempack::tui::update::keymap::markdown_rows()
+        2 + cempack::tui::state::keymap::markdown_rows()
     );
     assert!(2 * (t.lines().count() - 2) >= BINDINGS.len() + MOUSE.len());
     assert!(MOUSE.iter().all(|(g, d)| t.contains(g) && t.contains(d)));

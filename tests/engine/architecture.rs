@@ -2,7 +2,8 @@
 //! name the application's crates (its manifest does not list them); on top of that its
 //! sources must be free of ratatui, crossterm and clap, and must not print (no `println!`,
 //! `eprintln!`, indicatif), so that the TUI and the CLI stay thin clients of one engine API;
-//! every module of either crate imports only what ARCHITECTURE.md's table allows it.
+//! every module of either crate imports only what ARCHITECTURE.md's table allows it, and the
+//! terminal application's parts import one another without a cycle.
 
 use std::path::{Path, PathBuf};
 
@@ -105,8 +106,9 @@ fn allowed_imports() -> Vec<(String, Vec<String>)> {
     let mut rows = Vec::new();
     for line in doc.lines() {
         let cells: Vec<&str> = line.split('|').map(str::trim).collect();
-        // | `module` | role | may import |
-        if cells.len() < 5 || !cells[1].starts_with('`') {
+        // | `module` | role | may import | (the application's parts, `tui::…`, have their
+        // own table: `tui_parts`)
+        if cells.len() < 5 || !cells[1].starts_with('`') || cells[1].starts_with("`tui::") {
             continue;
         }
         let name = cells[1].trim_matches('`').to_string();
@@ -314,4 +316,201 @@ fn engine_crate_depends_on_no_interface_crate() {
             "the engine crate depends on {ui}:\n{tree}"
         );
     }
+}
+
+/// The terminal application's parts, from ARCHITECTURE.md's table of `tui::…` rows: part →
+/// the parts it may import.
+fn tui_parts() -> Vec<(String, Vec<String>)> {
+    let doc =
+        std::fs::read_to_string(Path::new(env!("CARGO_MANIFEST_DIR")).join("ARCHITECTURE.md"))
+            .expect("read ARCHITECTURE.md");
+    let part = |cell: &str| {
+        cell.trim()
+            .trim_matches('`')
+            .strip_prefix("tui::")
+            .map(str::to_string)
+    };
+    doc.lines()
+        .filter_map(|line| {
+            let cells: Vec<&str> = line.split('|').map(str::trim).collect();
+            if cells.len() < 5 {
+                return None;
+            }
+            let name = part(cells[1])?;
+            let allowed = cells[3].split(',').filter_map(part).collect();
+            Some((name, allowed))
+        })
+        .collect()
+}
+
+/// A cycle of `graph` (part → parts it imports) as the parts along it, if there is one.
+fn find_cycle(graph: &[(String, Vec<String>)]) -> Option<Vec<String>> {
+    fn visit(
+        n: &str,
+        graph: &[(String, Vec<String>)],
+        path: &mut Vec<String>,
+        done: &mut Vec<String>,
+    ) -> Option<Vec<String>> {
+        if let Some(i) = path.iter().position(|p| p == n) {
+            let mut cycle = path[i..].to_vec();
+            cycle.push(n.to_string());
+            return Some(cycle);
+        }
+        if done.iter().any(|d| d == n) {
+            return None;
+        }
+        path.push(n.to_string());
+        let next = graph.iter().find(|(p, _)| p == n).map(|(_, e)| e.clone());
+        for m in next.unwrap_or_default() {
+            if let Some(c) = visit(&m, graph, path, done) {
+                return Some(c);
+            }
+        }
+        path.pop();
+        done.push(n.to_string());
+        None
+    }
+    let mut done = Vec::new();
+    graph
+        .iter()
+        .find_map(|(n, _)| visit(n, graph, &mut Vec::new(), &mut done))
+}
+
+#[test]
+fn a_cycle_is_found_where_there_is_one() {
+    let g = |edges: &[(&str, &[&str])]| -> Vec<(String, Vec<String>)> {
+        edges
+            .iter()
+            .map(|(n, e)| (n.to_string(), e.iter().map(|x| x.to_string()).collect()))
+            .collect()
+    };
+    assert_eq!(
+        find_cycle(&g(&[
+            ("a", &["b"]),
+            ("b", &["c"]),
+            ("c", &[]),
+            ("d", &["a", "c"])
+        ])),
+        None
+    );
+    let cycle = find_cycle(&g(&[("a", &["b"]), ("b", &["c"]), ("c", &["a"])])).unwrap();
+    assert_eq!(cycle.first(), cycle.last());
+    assert_eq!(cycle.len(), 4, "{cycle:?}");
+}
+
+/// The parts of the terminal application (its folders and leaf files under `src/tui/`:
+/// state, update, view, worker, io, pictures, lessons, …) import one another only as
+/// ARCHITECTURE.md's part table allows, and that table has no cycle: what the worker
+/// computes never depends on how it is shown, and the state never on the code that
+/// changes or draws it. The runtime (`src/tui/mod.rs`) sits above every part; no part
+/// names it.
+#[test]
+fn the_application_parts_import_one_another_without_a_cycle() {
+    let table = tui_parts();
+    assert!(table.len() >= 7, "part table not found: {table:?}");
+    if let Some(c) = find_cycle(&table) {
+        panic!(
+            "ARCHITECTURE.md's part table has a cycle: {}",
+            c.join(" → ")
+        );
+    }
+    let tui = app_src().join("tui");
+    let mut parts = Vec::new();
+    for entry in std::fs::read_dir(&tui).expect("read src/tui") {
+        let p = entry.expect("dir entry").path();
+        let name = p.file_stem().unwrap().to_string_lossy().to_string();
+        if name != "mod" && (p.is_dir() || p.extension().is_some_and(|e| e == "rs")) {
+            parts.push((name, p));
+        }
+    }
+    parts.sort();
+    let mut offenders = Vec::new();
+    for (name, path) in &parts {
+        let Some((_, allowed)) = table.iter().find(|(p, _)| p == name) else {
+            offenders.push(format!(
+                "src/tui/{name}: not in ARCHITECTURE.md's part table"
+            ));
+            continue;
+        };
+        let mut files = Vec::new();
+        if path.is_dir() {
+            rust_files(path, &mut files);
+        } else {
+            files.push(path.clone());
+        }
+        for f in &files {
+            let text = std::fs::read_to_string(f).expect("read source");
+            for (line, used) in tui_paths(&text) {
+                let ok = used == *name || allowed.contains(&used);
+                if !ok {
+                    let what = if parts.iter().any(|(p, _)| *p == used) {
+                        format!("imports `tui::{used}`")
+                    } else {
+                        format!("names `tui::{used}` of the runtime, above every part")
+                    };
+                    offenders.push(format!("{}:{line}: {what}", f.display()));
+                }
+            }
+            for (n, l) in code_lines(&text) {
+                if l.contains("super::super") {
+                    offenders.push(format!(
+                        "{}:{n}: reaches another part by `super::super` (name it `crate::tui::…`)",
+                        f.display()
+                    ));
+                }
+            }
+        }
+    }
+    for (p, _) in &table {
+        assert!(
+            parts.iter().any(|(name, _)| name == p),
+            "ARCHITECTURE.md lists `tui::{p}`, which is not a part of src/tui/"
+        );
+    }
+    assert!(
+        offenders.is_empty(),
+        "imports outside ARCHITECTURE.md's part table:\n{}",
+        offenders.join("\n")
+    );
+}
+
+/// The lines of `text` with comments cut off, numbered from 1.
+fn code_lines(text: &str) -> Vec<(usize, &str)> {
+    text.lines()
+        .enumerate()
+        .map(|(n, l)| (n + 1, l.find("//").map_or(l, |i| &l[..i])))
+        .collect()
+}
+
+/// The application parts named by `crate::tui::…` paths in `text` (comments skipped), with
+/// the line of each; `crate::tui::{a, b::c}` names a and b.
+fn tui_paths(text: &str) -> Vec<(usize, String)> {
+    let mut out = Vec::new();
+    let code = code_lines(text);
+    for (k, (n, l)) in code.iter().enumerate() {
+        let mut rest = *l;
+        while let Some(i) = rest.find("crate::tui::") {
+            let after = &rest[i + "crate::tui::".len()..];
+            if let Some(g) = after.strip_prefix('{') {
+                let mut group = g.to_string();
+                for (_, more) in code.iter().skip(k + 1) {
+                    if group_names(&group).is_some() {
+                        break;
+                    }
+                    group.push(' ');
+                    group.push_str(more);
+                }
+                out.extend(
+                    group_names(&group)
+                        .unwrap_or_default()
+                        .into_iter()
+                        .map(|p| (*n, p)),
+                );
+                break;
+            }
+            out.push((*n, ident(after)));
+            rest = after;
+        }
+    }
+    out
 }

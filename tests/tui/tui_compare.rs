@@ -3,13 +3,13 @@
 //! snapshots of every picture with a pinned baseline at 80×24 and 160×48.
 
 use crate::tui_support::*;
-use cempack::tui::pictures::CurveY;
 use cempack::tui::state::app::{App, Picture};
 use cempack::tui::state::controls::Control;
+use cempack::tui::state::curve::CurveY;
 use cempack::tui::update::{resubmit, update};
 use cempack::tui::worker::Reply;
-use cempack::tui::worker::compute::{Level, Outcome, Val};
-use crossterm::event::KeyCode;
+use cempack::tui::worker::compute::{Level, Outcome};
+use ratatui::crossterm::event::KeyCode;
 
 fn press(app: &mut App, code: KeyCode) {
     let a = act(app, code);
@@ -17,20 +17,17 @@ fn press(app: &mut App, code: KeyCode) {
 }
 
 fn select(app: &mut App, c: Control) {
-    app.selected = app.controls().iter().position(|x| *x == c).unwrap();
+    app.view.selected = app.controls().iter().position(|x| *x == c).unwrap();
 }
 
 /// The synthetic outcome with K and G multiplied by `scale`.
 fn scaled(level: Level, scale: f64) -> Outcome {
     let mut o = outcome(level);
-    for x in [&mut o.numbers.bulk_pa, &mut o.numbers.shear_pa]
-        .into_iter()
-        .flatten()
-    {
-        *x = Val {
-            v: x.v * scale,
-            std: x.std.map(|s| s * scale),
-        };
+    let r = &mut o.report;
+    for v in std::iter::once(&mut r.values).chain(&mut r.per_sample) {
+        for x in [&mut v.bulk_pa, &mut v.shear_pa].into_iter().flatten() {
+            *x *= scale;
+        }
     }
     o
 }
@@ -41,13 +38,14 @@ fn fill(app: &mut App, scale: f64) {
     for l in Level::ALL {
         deliver(app, Reply::Level(l, Box::new(scaled(l, scale))));
     }
-    let n = app.curve.as_ref().unwrap().points.len();
+    let n = app.results.curve.as_ref().unwrap().points.len();
     for i in 0..n {
         let f = i as f64 / (n - 1) as f64;
         let mut o = scaled(Level::OneSample, scale);
-        o.numbers.saturation = Some(Val::one(0.005 + 0.1 * f * f));
-        o.numbers.bulk_pa = Some(Val::one((0.3 + 2.0 * f) * 1e9 * scale));
-        o.numbers.shear_pa = Some(Val::one((0.2 + 1.5 * f) * 1e9 * scale));
+        let v = &mut o.report.values;
+        v.network.saturation = 0.005 + 0.1 * f * f;
+        v.bulk_pa = Some((0.3 + 2.0 * f) * 1e9 * scale);
+        v.shear_pa = Some((0.2 + 1.5 * f) * 1e9 * scale);
         deliver(app, Reply::CurvePoint(i, Box::new(o)));
     }
     deliver(app, Reply::Done);
@@ -63,7 +61,7 @@ fn compared() -> App {
     let mut app = app_in(std::path::Path::new("presets"));
     resubmit(&mut app);
     fill(&mut app, 1.0);
-    for (_, o) in app.results.iter_mut().flatten() {
+    for (_, o) in app.results.levels.iter_mut().flatten() {
         o.pictures.slice.as_mut().unwrap().bonds.push(MIDDLE_BOND);
     }
     press(&mut app, KeyCode::Char('p'));
@@ -76,7 +74,7 @@ fn compared() -> App {
 #[test]
 fn p_pins_the_results_and_the_panel_shows_the_differences() {
     let app = compared();
-    let b = app.baseline.as_ref().expect("pinned");
+    let b = app.results.baseline.as_ref().expect("pinned");
     assert_eq!(b.scenario.model, cempack::bond::BondModelKind::Fit);
     let s = render(&app, 80, 24);
     assert!(
@@ -100,7 +98,7 @@ fn p_pins_the_results_and_the_panel_shows_the_differences() {
 fn capital_p_clears_the_baseline() {
     let mut app = compared();
     press(&mut app, KeyCode::Char('P'));
-    assert!(app.baseline.is_none());
+    assert!(app.results.baseline.is_none());
     let s = render(&app, 80, 24);
     assert!(
         !s.contains("pinned") && s.contains("K 1320±26  G 825"),
@@ -117,14 +115,14 @@ fn a_baseline_pinned_while_refining_takes_its_own_later_results_only() {
         Reply::Level(Level::Instant, Box::new(outcome(Level::Instant))),
     );
     press(&mut app, KeyCode::Char('p'));
-    let b = app.baseline.as_ref().unwrap();
+    let b = app.results.baseline.as_ref().unwrap();
     assert!(b.results[0].is_some() && b.results[2].is_none());
     // Its full level arrives: the baseline takes it.
     deliver(
         &mut app,
         Reply::Level(Level::Full, Box::new(outcome(Level::Full))),
     );
-    assert!(app.baseline.as_ref().unwrap().results[2].is_some());
+    assert!(app.results.baseline.as_ref().unwrap().results[2].is_some());
     // A newer scenario's results never enter the baseline.
     select(&mut app, Control::C0);
     press(&mut app, KeyCode::Right);
@@ -132,8 +130,14 @@ fn a_baseline_pinned_while_refining_takes_its_own_later_results_only() {
         &mut app,
         Reply::Level(Level::Full, Box::new(scaled(Level::Full, 2.0))),
     );
-    let b = app.baseline.as_ref().unwrap();
-    let k = b.results[2].as_ref().unwrap().numbers.bulk_pa.unwrap().v;
+    let b = app.results.baseline.as_ref().unwrap();
+    let k = b.results[2]
+        .as_ref()
+        .unwrap()
+        .report
+        .values
+        .bulk_pa
+        .unwrap();
     assert_eq!(k, 1.2e9);
     // Pinned before anything of its scenario arrived: nothing stale is kept.
     let mut app = app_in(std::path::Path::new("presets"));
@@ -143,7 +147,8 @@ fn a_baseline_pinned_while_refining_takes_its_own_later_results_only() {
     press(&mut app, KeyCode::Right);
     press(&mut app, KeyCode::Char('p'));
     assert!(
-        app.baseline
+        app.results
+            .baseline
             .as_ref()
             .unwrap()
             .results
@@ -161,7 +166,7 @@ fn a_delta_never_mixes_generations() {
     select(&mut app, Control::C0);
     press(&mut app, KeyCode::Right);
     let mut inst = scaled(Level::Instant, 1.1);
-    inst.numbers.bulk_voigt_pa = Some(Val::one(4.0e9));
+    inst.report.values.bulk_voigt_pa = Some(4.0e9);
     deliver(&mut app, Reply::Level(Level::Instant, Box::new(inst)));
     let s = render(&app, 160, 48);
     // The stale ratio 1320/1900 = 0.695 beside the pinned 0.695, its Δ waiting for
@@ -193,7 +198,7 @@ fn y_cycles_the_curves_quantity_and_the_titles_follow() {
     fill(&mut app, 1.0);
     let mut seen = Vec::new();
     for _ in 0..4 {
-        seen.push(app.curve_y);
+        seen.push(app.view.curve_y);
         press(&mut app, KeyCode::Char('y'));
     }
     assert_eq!(
@@ -205,7 +210,7 @@ fn y_cycles_the_curves_quantity_and_the_titles_follow() {
             CurveY::Velocities
         ]
     );
-    assert_eq!(app.curve_y, CurveY::Moduli, "back to K, G");
+    assert_eq!(app.view.curve_y, CurveY::Moduli, "back to K, G");
     press(&mut app, KeyCode::Char('y'));
     let s = render(&app, 80, 24);
     assert!(
@@ -217,14 +222,14 @@ fn y_cycles_the_curves_quantity_and_the_titles_follow() {
     let s = render(&app, 80, 24);
     assert!(s.contains("Vp,Vs vs S") && s.contains("m/s"), "{s}");
     // Vp of the synthetic points is 1650 m/s everywhere: the axis reaches just above.
-    let top = cempack::tui::view::format::sig(1650.0 * 1.05);
+    let top = cempack::tui::format::sig(1650.0 * 1.05);
     assert!(s.contains(&top), "{top} at the top of the axis:\n{s}");
 }
 
 #[test]
 fn f_shows_the_picture_full_screen_and_back() {
     let mut app = app_in(std::path::Path::new("presets"));
-    app.size = Some((80, 24));
+    app.view.size = Some((80, 24));
     resubmit(&mut app);
     fill(&mut app, 1.0);
     let rows = |s: &str| s.lines().filter(|l| l.contains('│')).count();
@@ -238,15 +243,17 @@ fn f_shows_the_picture_full_screen_and_back() {
         rows(&s)
     );
     // The tabs sit on the second line: a click there picks a picture.
-    let click = crossterm::event::MouseEvent {
-        kind: crossterm::event::MouseEventKind::Down(crossterm::event::MouseButton::Left),
+    let click = ratatui::crossterm::event::MouseEvent {
+        kind: ratatui::crossterm::event::MouseEventKind::Down(
+            ratatui::crossterm::event::MouseButton::Left,
+        ),
         column: 15,
         row: 1,
-        modifiers: crossterm::event::KeyModifiers::NONE,
+        modifiers: ratatui::crossterm::event::KeyModifiers::NONE,
     };
     let a = cempack::tui::update::mouse::action_for(&app, &click).expect("a tab");
     update(&mut app, a);
-    assert_eq!(app.picture, Picture::ZofH);
+    assert_eq!(app.view.picture, Picture::ZofH);
     press(&mut app, KeyCode::Char('f'));
     assert!(render(&app, 80, 24).contains(" controls "));
 }
@@ -254,7 +261,7 @@ fn f_shows_the_picture_full_screen_and_back() {
 #[test]
 fn the_slice_overlays_the_pinned_bonds_with_a_key() {
     let mut app = compared();
-    app.picture = Picture::Slice;
+    app.view.picture = Picture::Slice;
     for (w, h) in [(80, 24), (160, 48)] {
         let s = render(&app, w, h);
         let key = s
@@ -273,8 +280,8 @@ fn the_slice_overlays_the_pinned_bonds_with_a_key() {
         assert!(dots >= usize::from(w) / 4, "{dots} dots at {w}×{h}:\n{s}");
         // Without a baseline: no key, no dots.
         let mut none = compared();
-        none.picture = Picture::Slice;
-        none.baseline = None;
+        none.view.picture = Picture::Slice;
+        none.results.baseline = None;
         let plain = render(&none, w, h);
         assert!(!plain.contains("key:") && !plain.contains('·'), "{plain}");
     }
@@ -289,7 +296,7 @@ fn name(p: Picture) -> String {
 fn every_picture_with_a_baseline_at_80x24_and_160x48() {
     let mut app = compared();
     for p in Picture::ALL {
-        app.picture = p;
+        app.view.picture = p;
         insta::assert_snapshot!(format!("pinned_{}", name(p)), render(&app, 80, 24));
         insta::assert_snapshot!(format!("pinned_160x48_{}", name(p)), render(&app, 160, 48));
     }
@@ -302,13 +309,20 @@ fn the_sensitivity_picture_shows_the_pinned_slopes() {
     fill(&mut app, 1.0);
     fill_sensitivity(&mut app);
     press(&mut app, KeyCode::Char('p'));
-    let pinned = app.generation;
+    let pinned = app.results.generation;
     select(&mut app, Control::C0);
     press(&mut app, KeyCode::Right);
     // The pinned slopes stay with the baseline; the current ones are being solved.
-    let b = app.baseline.as_ref().unwrap().sensitivity.as_ref().unwrap();
+    let b = app
+        .results
+        .baseline
+        .as_ref()
+        .unwrap()
+        .sensitivity
+        .as_ref()
+        .unwrap();
     assert_eq!((b.generation, b.progress()), (pinned, (5, 5)));
-    app.picture = Picture::Sensitivity;
+    app.view.picture = Picture::Sensitivity;
     let s = render(&app, 80, 24);
     assert!(s.contains("(pinned)") && s.contains("0/5"), "{s}");
     fill_sensitivity(&mut app);

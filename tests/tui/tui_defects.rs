@@ -13,8 +13,8 @@ use cempack::tui::state::app::{App, Mode, Picture, STATUS_TTL, Stage};
 use cempack::tui::state::controls::Control;
 use cempack::tui::update::{Effect, expire_status, resubmit, update};
 use cempack::tui::worker::Reply;
-use cempack::tui::worker::compute::{Level, Val};
-use crossterm::event::KeyCode;
+use cempack::tui::worker::compute::Level;
+use ratatui::crossterm::event::KeyCode;
 use tui_support::*;
 
 fn press(app: &mut App, code: KeyCode) -> Vec<Effect> {
@@ -29,7 +29,7 @@ fn typed(app: &mut App, text: &str) {
 }
 
 fn select(app: &mut App, c: Control) {
-    app.selected = app.controls().iter().position(|x| *x == c).unwrap();
+    app.view.selected = app.controls().iter().position(|x| *x == c).unwrap();
 }
 
 fn solves(e: &[Effect]) -> usize {
@@ -79,15 +79,15 @@ fn saving_under_a_shipped_name_is_refused() {
         Action::PresetLoaded("default.ron (shipped)".into(), Box::default()),
     );
     press(&mut app, KeyCode::Char('s'));
-    let Mode::SaveAs { buffer, fresh } = &app.mode else {
-        panic!("{:?}", app.mode)
+    let Mode::SaveAs { buffer, fresh } = &app.view.mode else {
+        panic!("{:?}", app.view.mode)
     };
     assert_eq!(buffer, "my-default", "a shipped name is offered as a copy");
     assert!(*fresh);
     typed(&mut app, "default");
     let e = press(&mut app, KeyCode::Enter);
     assert!(e.is_empty(), "{e:?}");
-    let st = app.status.clone().unwrap();
+    let st = app.view.status.clone().unwrap();
     assert!(st.error && st.text.contains("shipped"), "{st:?}");
 }
 
@@ -111,7 +111,7 @@ fn user_presets_get_the_umask_mode_and_replacing_asks() {
     std::fs::write(&path, format!("// my notes\n// second line\n{text}")).unwrap();
     press(&mut app, KeyCode::Right);
     press(&mut app, KeyCode::Char('s'));
-    assert!(matches!(&app.mode, Mode::SaveAs { buffer, .. } if buffer == "mine"));
+    assert!(matches!(&app.view.mode, Mode::SaveAs { buffer, .. } if buffer == "mine"));
     let mut e = press(&mut app, KeyCode::Enter);
     let ask = run_file_effect(&dir, e.pop().unwrap());
     assert!(
@@ -122,7 +122,7 @@ fn user_presets_get_the_umask_mode_and_replacing_asks() {
     assert!(screen(&app, 80, 24).contains("mine.ron exists: replace it?"));
     // n goes back to the name; y replaces.
     press(&mut app, KeyCode::Char('n'));
-    assert!(matches!(app.mode, Mode::SaveAs { .. }));
+    assert!(matches!(app.view.mode, Mode::SaveAs { .. }));
     let mut e = press(&mut app, KeyCode::Enter);
     update(&mut app, run_file_effect(&dir, e.pop().unwrap()));
     let mut e = press(&mut app, KeyCode::Char('y'));
@@ -133,7 +133,7 @@ fn user_presets_get_the_umask_mode_and_replacing_asks() {
         after.starts_with("// my notes\n// second line\n"),
         "{after}"
     );
-    assert_eq!(presets::load(&path).unwrap(), app.scenario);
+    assert_eq!(presets::load(&path).unwrap(), app.edit.scenario);
 }
 
 #[test]
@@ -164,13 +164,13 @@ fn status_messages_expire_and_the_solver_line_returns() {
     press(&mut app, KeyCode::Enter);
     typed(&mut app, "7");
     press(&mut app, KeyCode::Enter);
-    assert!(app.status.is_some());
+    assert!(app.view.status.is_some());
     assert!(!screen(&app, 80, 24).contains("synthetic full"));
-    let said = app.status.as_ref().unwrap().at;
+    let said = app.view.status.as_ref().unwrap().at;
     expire_status(&mut app, said + STATUS_TTL / 2);
-    assert!(app.status.is_some(), "kept for a while");
+    assert!(app.view.status.is_some(), "kept for a while");
     expire_status(&mut app, said + STATUS_TTL);
-    assert!(app.status.is_none());
+    assert!(app.view.status.is_none());
     assert!(screen(&app, 80, 24).contains("synthetic full"));
 }
 
@@ -185,11 +185,11 @@ fn typing_replaces_the_selected_text_and_a_comma_is_a_decimal_mark() {
     typed(&mut app, "1,5");
     let e = press(&mut app, KeyCode::Enter);
     assert_eq!(solves(&e), 1);
-    assert_eq!(app.scenario.materials.cement.shear_pa, 1.5e9);
+    assert_eq!(app.edit.scenario.materials.cement.shear_pa, 1.5e9);
     // Backspace on the selected text clears it.
     press(&mut app, KeyCode::Char('e'));
     press(&mut app, KeyCode::Backspace);
-    assert!(matches!(&app.mode, Mode::Edit { buffer, .. } if buffer.is_empty()));
+    assert!(matches!(&app.view.mode, Mode::Edit { buffer, .. } if buffer.is_empty()));
 }
 
 #[test]
@@ -202,9 +202,9 @@ fn non_numbers_are_refused_showing_what_was_typed() {
         typed(&mut app, bad);
         let e = press(&mut app, KeyCode::Enter);
         assert_eq!(solves(&e), 0, "{bad}");
-        let st = app.status.clone().unwrap();
+        let st = app.view.status.clone().unwrap();
         assert!(st.error && st.text.contains(bad), "{bad}: {st:?}");
-        assert_eq!(app.scenario.c0, 1.0);
+        assert_eq!(app.edit.scenario.c0, 1.0);
     }
 }
 
@@ -217,7 +217,7 @@ fn huge_values_get_the_engines_range_message_within_80_columns() {
     typed(&mut app, "1e308");
     let e = press(&mut app, KeyCode::Enter);
     assert_eq!(solves(&e), 0);
-    let st = app.status.clone().unwrap();
+    let st = app.view.status.clone().unwrap();
     assert!(
         st.text.contains("out of range") && st.text.contains("1e308"),
         "{st:?}"
@@ -252,22 +252,22 @@ fn enter_on_a_choice_does_not_cycle_it_and_selection_does_not_wrap() {
         Control::Grain,
     ] {
         select(&mut app, c);
-        let before = app.scenario.clone();
+        let before = app.edit.scenario.clone();
         for k in [KeyCode::Enter, KeyCode::Char('e')] {
             let e = press(&mut app, k);
             assert!(e.is_empty(), "{c:?}");
-            assert_eq!(app.scenario, before, "{c:?}");
-            assert_eq!(app.mode, Mode::Normal);
+            assert_eq!(app.edit.scenario, before, "{c:?}");
+            assert_eq!(app.view.mode, Mode::Normal);
         }
-        assert!(app.status.as_ref().unwrap().text.contains("choice"));
+        assert!(app.view.status.as_ref().unwrap().text.contains("choice"));
     }
-    app.selected = 0;
+    app.view.selected = 0;
     press(&mut app, KeyCode::Up);
-    assert_eq!(app.selected, 0);
+    assert_eq!(app.view.selected, 0);
     let last = app.controls().len() - 1;
-    app.selected = last;
+    app.view.selected = last;
     press(&mut app, KeyCode::Down);
-    assert_eq!(app.selected, last);
+    assert_eq!(app.view.selected, last);
 }
 
 // 5. m keeps the selected control (or moves to the geometric slider).
@@ -279,10 +279,10 @@ fn morphology_switch_keeps_the_selected_control() {
     select(&mut app, Control::C0);
     press(&mut app, KeyCode::Char('m'));
     assert_eq!(app.selected_control(), Control::C0);
-    let grain = app.scenario.materials.grain;
+    let grain = app.edit.scenario.materials.grain;
     press(&mut app, KeyCode::Right);
     assert_eq!(
-        app.scenario.materials.grain, grain,
+        app.edit.scenario.materials.grain, grain,
         "→ must not change the grain"
     );
     press(&mut app, KeyCode::Char('m'));
@@ -299,26 +299,16 @@ fn all_samples_rows_fit_80_columns() {
     let mut app = app_in(d.path());
     resubmit(&mut app);
     let mut o = outcome(Level::Full);
-    let n = &mut o.numbers;
-    n.x1 = Some(Val {
-        v: 0.004,
-        std: Some(7.2e-4),
+    set(&mut o, 0.004, Some(7.2e-4), |s, x| s.network.x1 = x);
+    set(&mut o, 0.0313, Some(0.0021), |s, x| {
+        s.network.saturation = x
     });
-    n.saturation = Some(Val {
-        v: 0.0313,
-        std: Some(0.0021),
+    set(&mut o, 0.121, Some(0.0123), |s, x| s.poisson = Some(x));
+    set(&mut o, 0.0912, Some(0.0011), |s, x| {
+        s.network.kn_mean_egr = x
     });
-    n.poisson = Some(Val {
-        v: 0.121,
-        std: Some(0.0123),
-    });
-    n.kn_mean = Some(Val {
-        v: 0.0912,
-        std: Some(0.0011),
-    });
-    n.kt_mean = Some(Val {
-        v: 0.0311,
-        std: Some(0.0005),
+    set(&mut o, 0.0311, Some(0.0005), |s, x| {
+        s.network.kt_mean_egr = x
     });
     o.note =
         "pcg 42 it · 1 bonds lie outside the bond model's validity range (extrapolated)".into();
@@ -340,7 +330,7 @@ fn all_samples_rows_fit_80_columns() {
 fn the_state_8_header_fits() {
     let d = tempfile::tempdir().unwrap();
     let mut app = App::new(Scenario::default(), vec![8], d.path().to_path_buf());
-    app.scenario.source = PackSource::State(8);
+    app.edit.scenario.source = PackSource::State(8);
     let scr = screen(&app, 80, 24);
     assert!(
         scr.contains("state 8 (D, 10.0 MPa) paper Φ 0.606, z*c 5.48"),
@@ -360,7 +350,7 @@ fn a_ratio_never_mixes_two_scenarios() {
     press(&mut app, KeyCode::Down);
     press(&mut app, KeyCode::Right);
     let mut inst = outcome(Level::Instant);
-    inst.numbers.bulk_voigt_pa = Some(Val::one(4.0e9));
+    inst.report.values.bulk_voigt_pa = Some(4.0e9);
     deliver(&mut app, Reply::Level(Level::Instant, Box::new(inst)));
     let scr = screen(&app, 80, 24);
     // Old K 1200 over old Voigt 1900 = 0.632 (stale), never 1200/4000 = 0.300.
@@ -379,7 +369,7 @@ fn dvorkin_nur_is_marked_outside_its_validity() {
         "h0 = 0.01 d"
     );
     let mut app = app_in(d.path());
-    app.scenario.morphology = Morphology::Bridging {
+    app.edit.scenario.morphology = Morphology::Bridging {
         alpha: 0.2,
         h0_d: 0.0,
     };
@@ -395,10 +385,10 @@ fn the_curve_tab_follows_the_x_quantity_and_log_axes() {
     let mut app = app_in(d.path());
     select(&mut app, Control::CementShear);
     resubmit(&mut app);
-    let n = app.curve.as_ref().unwrap().points.len();
+    let n = app.results.curve.as_ref().unwrap().points.len();
     for i in 0..n {
         let mut o = outcome(Level::OneSample);
-        o.numbers.bulk_pa = Some(Val::one((0.5 + i as f64) * 1e8));
+        o.report.values.bulk_pa = Some((0.5 + i as f64) * 1e8);
         deliver(&mut app, Reply::CurvePoint(i, Box::new(o)));
     }
     let scr = screen(&app, 80, 24);
@@ -413,7 +403,7 @@ fn the_curve_tab_follows_the_x_quantity_and_log_axes() {
     resubmit(&mut app);
     for i in 0..n {
         let mut o = outcome(Level::OneSample);
-        o.numbers.saturation = Some(Val::one(3e-5 * 10f64.powf(i as f64 * 0.5)));
+        o.report.values.network.saturation = 3e-5 * 10f64.powf(i as f64 * 0.5);
         deliver(&mut app, Reply::CurvePoint(i, Box::new(o)));
     }
     let scr = screen(&app, 80, 24);
@@ -425,12 +415,13 @@ fn k_and_g_sharing_a_cell_get_one_mark_and_the_legend_is_outside() {
     let d = tempfile::tempdir().unwrap();
     let mut app = app_in(d.path());
     resubmit(&mut app);
-    let n = app.curve.as_ref().unwrap().points.len();
+    let n = app.results.curve.as_ref().unwrap().points.len();
     for i in 0..n {
         let mut o = outcome(Level::OneSample);
-        o.numbers.saturation = Some(Val::one(0.01 * (i + 1) as f64));
-        o.numbers.bulk_pa = Some(Val::one(1e9));
-        o.numbers.shear_pa = Some(Val::one(if i == 0 { 1e9 } else { 0.3e9 }));
+        let v = &mut o.report.values;
+        v.network.saturation = 0.01 * (i + 1) as f64;
+        v.bulk_pa = Some(1e9);
+        v.shear_pa = Some(if i == 0 { 1e9 } else { 0.3e9 });
         deliver(&mut app, Reply::CurvePoint(i, Box::new(o)));
     }
     let scr = screen(&app, 120, 40);
@@ -447,7 +438,7 @@ fn k_and_g_sharing_a_cell_get_one_mark_and_the_legend_is_outside() {
 fn the_picture_keeps_its_height_at_80x24() {
     let d = tempfile::tempdir().unwrap();
     let mut app = with_all_levels(app_in(d.path()));
-    app.picture = Picture::ZofH;
+    app.view.picture = Picture::ZofH;
     let scr = screen(&app, 80, 24);
     // Rows with a y axis bar: the plot's height.
     let rows = scr
@@ -463,7 +454,7 @@ fn the_picture_keeps_its_height_at_80x24() {
 fn the_histogram_has_axes_and_counts() {
     let d = tempfile::tempdir().unwrap();
     let mut app = with_all_levels(app_in(d.path()));
-    app.picture = Picture::Histogram;
+    app.view.picture = Picture::Histogram;
     let scr = screen(&app, 80, 24);
     for want in ["135 bonds", "tallest 40", "count", "k_n/(ẼgR)", "0.160"] {
         assert!(scr.contains(want), "{want}:\n{scr}");
@@ -482,14 +473,14 @@ fn keys_do_nothing_while_the_terminal_is_too_small() {
         let e = press(&mut app, k);
         assert!(e.is_empty(), "{k:?}");
     }
-    assert_eq!(app.scenario, Scenario::default());
-    assert_eq!(app.mode, Mode::Normal);
+    assert_eq!(app.edit.scenario, Scenario::default());
+    assert_eq!(app.view.mode, Mode::Normal);
     update(&mut app, Action::Resize(80, 24));
     assert_eq!(solves(&press(&mut app, KeyCode::Right)), 1);
     // q still quits.
     update(&mut app, Action::Resize(60, 20));
     press(&mut app, KeyCode::Char('q'));
-    assert!(app.quit);
+    assert!(app.view.quit);
 }
 
 // 13. Progress of slow stages.
@@ -498,7 +489,7 @@ fn keys_do_nothing_while_the_terminal_is_too_small() {
 fn the_title_says_which_stage_is_running() {
     let d = tempfile::tempdir().unwrap();
     let mut app = app_in(d.path());
-    app.scenario.model = cempack::bond::BondModelKind::Slab;
+    app.edit.scenario.model = cempack::bond::BondModelKind::Slab;
     resubmit(&mut app);
     // Below the full level (and on the curve) a slab scenario runs the slab's table.
     deliver(&mut app, Reply::Started(Stage::Level(Level::OneSample)));
@@ -510,7 +501,7 @@ fn the_title_says_which_stage_is_running() {
     deliver(&mut app, Reply::Started(Stage::Curve(3, 9)));
     assert!(screen(&app, 80, 24).contains("curve point 4/9 (table bonds)"));
     deliver(&mut app, Reply::Done);
-    assert!(app.running.is_none());
+    assert!(app.results.running.is_none());
 }
 
 // 14. Smaller items.
@@ -519,13 +510,13 @@ fn the_title_says_which_stage_is_running() {
 fn samples_offer_each_shipped_sample_then_all() {
     let d = tempfile::tempdir().unwrap();
     let mut app = App::new(Scenario::default(), vec![4], d.path().to_path_buf());
-    app.sample_sets = vec![(4, vec![0, 1, 2])];
-    app.scenario.source = PackSource::State(4);
+    app.edit.sample_sets = vec![(4, vec![0, 1, 2])];
+    app.edit.scenario.source = PackSource::State(4);
     select(&mut app, Control::Samples);
-    let mut seen = vec![app.scenario.samples];
+    let mut seen = vec![app.edit.scenario.samples];
     for _ in 0..4 {
         press(&mut app, KeyCode::Right);
-        seen.push(app.scenario.samples);
+        seen.push(app.edit.scenario.samples);
     }
     assert_eq!(
         seen,
@@ -538,7 +529,7 @@ fn samples_offer_each_shipped_sample_then_all() {
         ]
     );
     press(&mut app, KeyCode::Left);
-    assert_eq!(app.scenario.samples, Samples::One(2));
+    assert_eq!(app.edit.scenario.samples, Samples::One(2));
 }
 
 #[test]
@@ -564,7 +555,14 @@ fn the_save_prompt_says_what_it_accepts_and_refuses_the_rest() {
     typed(&mut app, "my run");
     let e = press(&mut app, KeyCode::Enter);
     assert!(e.is_empty());
-    assert!(app.status.clone().unwrap().text.contains("' ' not allowed"));
+    assert!(
+        app.view
+            .status
+            .clone()
+            .unwrap()
+            .text
+            .contains("' ' not allowed")
+    );
     let _ = Item {
         name: String::new(),
         shipped: false,

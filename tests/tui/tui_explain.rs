@@ -7,7 +7,7 @@ use cempack::tui::state::app::Mode;
 use cempack::tui::state::controls::Control;
 use cempack::tui::update::update;
 use cempack::tui::view::explain_lines;
-use crossterm::event::KeyCode;
+use ratatui::crossterm::event::KeyCode;
 
 #[test]
 fn i_opens_the_pane_and_i_or_esc_closes_it() {
@@ -15,15 +15,19 @@ fn i_opens_the_pane_and_i_or_esc_closes_it() {
     let mut app = app_in(d.path());
     let a = act(&app, KeyCode::Char('i'));
     update(&mut app, a);
-    assert!(matches!(app.mode, Mode::Explain), "{:?}", app.mode);
+    assert!(
+        matches!(app.view.mode, Mode::Explain),
+        "{:?}",
+        app.view.mode
+    );
     let a = act(&app, KeyCode::Char('i'));
     update(&mut app, a);
-    assert!(matches!(app.mode, Mode::Normal), "{:?}", app.mode);
+    assert!(matches!(app.view.mode, Mode::Normal), "{:?}", app.view.mode);
     let a = act(&app, KeyCode::Char('i'));
     update(&mut app, a);
     let a = act(&app, KeyCode::Esc);
     update(&mut app, a);
-    assert!(matches!(app.mode, Mode::Normal), "{:?}", app.mode);
+    assert!(matches!(app.view.mode, Mode::Normal), "{:?}", app.view.mode);
 }
 
 #[test]
@@ -38,7 +42,7 @@ fn every_control_of_both_morphologies_has_a_catalogue_entry() {
         },
         Morphology::Coating { delta: 0.01 },
     ] {
-        app.scenario.morphology = m;
+        app.edit.scenario.morphology = m;
         for c in app.controls() {
             let e = cempack::catalogue::entry(c.catalogue_id())
                 .unwrap_or_else(|| panic!("{c:?}: no catalogue entry {}", c.catalogue_id()));
@@ -46,7 +50,7 @@ fn every_control_of_both_morphologies_has_a_catalogue_entry() {
             let rows = explain_lines(&app, c);
             assert!(
                 rows.iter()
-                    .any(|(k, v)| k == "value" && *v == c.display(&app.scenario)),
+                    .any(|(k, v)| k == "value" && *v == c.display(&app.edit.scenario)),
                 "{c:?}: the pane shows the current value"
             );
             assert!(rows.iter().any(|(k, _)| k == "what"), "{c:?}: {rows:?}");
@@ -60,8 +64,8 @@ fn every_control_of_both_morphologies_has_a_catalogue_entry() {
 fn the_pane_for_h0_shows_its_meaning_range_and_reference_at_80x24() {
     let d = tempfile::tempdir().unwrap();
     let mut app = app_in(d.path());
-    app.size = Some((80, 24));
-    app.selected = app
+    app.view.size = Some((80, 24));
+    app.view.selected = app
         .controls()
         .iter()
         .position(|c| *c == Control::H0)
@@ -103,7 +107,7 @@ fn every_result_cell_has_a_catalogue_entry_and_a_value_in_the_pane() {
             let e = cempack::catalogue::entry(q.id)
                 .unwrap_or_else(|| panic!("{}: no catalogue entry {}", q.label, q.id));
             assert!(!e.definition.is_empty(), "{}", q.id);
-            app.result_cursor = Some((r, c));
+            app.view.result_cursor = Some((r, c));
             let rows = cempack::tui::view::explain::quantity_lines(&app, cell(r, c).2);
             assert!(rows.iter().any(|(k, v)| k == "what" && v == e.definition));
             let value = &rows.iter().find(|(k, _)| k == "value").unwrap().1;
@@ -124,7 +128,7 @@ fn v_moves_the_cursor_through_the_results_and_back() {
     let d = tempfile::tempdir().unwrap();
     let mut app = app_in(d.path());
     full(&mut app);
-    let before = app.scenario.clone();
+    let before = app.edit.scenario.clone();
     for k in [
         KeyCode::Char('v'),
         KeyCode::Down,
@@ -135,8 +139,11 @@ fn v_moves_the_cursor_through_the_results_and_back() {
         let a = act(&app, k);
         update(&mut app, a);
     }
-    assert_eq!(app.result_cursor, Some((3, 1)), "row K G, cell G");
-    assert_eq!(app.scenario, before, "←/→ move the cursor, not a slider");
+    assert_eq!(app.view.result_cursor, Some((3, 1)), "row K G, cell G");
+    assert_eq!(
+        app.edit.scenario, before,
+        "←/→ move the cursor, not a slider"
+    );
     let s = render(&app, 80, 24);
     assert!(
         !s.contains('▶'),
@@ -152,8 +159,8 @@ fn v_moves_the_cursor_through_the_results_and_back() {
     update(&mut app, a);
     let a = act(&app, KeyCode::Char('v'));
     update(&mut app, a);
-    assert_eq!(app.result_cursor, None);
-    assert!(matches!(app.mode, Mode::Normal));
+    assert_eq!(app.view.result_cursor, None);
+    assert!(matches!(app.view.mode, Mode::Normal));
 }
 
 #[test]
@@ -189,8 +196,8 @@ fn the_pane_says_where_a_value_stands_against_its_validity() {
     assert!(!validity(&app, "bulk_pa").contains("extrapolated"));
     // Extrapolated bonds are counted on the quantities computed from the bonds.
     let mut o = outcome(cempack::tui::worker::compute::Level::Full);
-    o.numbers.n_extrapolated = Some(cempack::tui::worker::compute::Val::one(1.0));
-    o.numbers.n_bonds = Some(cempack::tui::worker::compute::Val::one(10200.0));
+    o.report.values.network.n_extrapolated = cempack::scenario::Count::Mean(1.0);
+    o.report.values.network.n_bonds = cempack::scenario::Count::Mean(10200.0);
     deliver(
         &mut app,
         Reply::Level(cempack::tui::worker::compute::Level::Full, Box::new(o)),
@@ -198,7 +205,7 @@ fn the_pane_says_where_a_value_stands_against_its_validity() {
     let v = validity(&app, "bulk_pa");
     assert!(v.contains("1 bond of 10200 lies outside"), "{v}");
     assert!(!validity(&app, "z").contains("extrapolated"));
-    app.scenario.morphology = Morphology::Bridging {
+    app.edit.scenario.morphology = Morphology::Bridging {
         alpha: 0.2,
         h0_d: 0.0,
     };

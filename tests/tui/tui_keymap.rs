@@ -3,8 +3,8 @@
 
 use crate::tui_support::render;
 use cempack::tui::state::app::{App, Mode};
-use cempack::tui::update::keymap::{BINDINGS, Context, Key, action_for, footer};
-use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use cempack::tui::state::keymap::{BINDINGS, Context, Key, action_for, footer};
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 fn event(k: Key) -> KeyEvent {
     match k {
@@ -17,7 +17,7 @@ fn event(k: Key) -> KeyEvent {
 #[test]
 fn help_overlay_lists_every_binding() {
     let mut app = App::new(Default::default(), vec![], "presets".into());
-    app.mode = Mode::Help;
+    app.view.mode = Mode::Help;
     let screen = render(&app, 100, 50);
     for b in BINDINGS {
         assert!(
@@ -90,14 +90,14 @@ fn footer_shows_the_table_hints() {
 #[test]
 fn releases_are_ignored() {
     let mut ev = KeyEvent::new(KeyCode::Char('q'), KeyModifiers::NONE);
-    ev.kind = crossterm::event::KeyEventKind::Release;
+    ev.kind = ratatui::crossterm::event::KeyEventKind::Release;
     assert!(action_for(Context::Main, &ev).is_none());
 }
 
 /// The README's keys table comes from the keymap: every binding's help and keys appear.
 #[test]
 fn markdown_table_lists_every_binding() {
-    let t = cempack::tui::update::keymap::markdown_table();
+    let t = cempack::tui::state::keymap::markdown_table();
     assert!(
         t.starts_with("| where | keys | does | keys | does |"),
         "{t}"
@@ -111,7 +111,7 @@ fn markdown_table_lists_every_binding() {
     // Two bindings to a row, never two contexts in one row.
     assert_eq!(
         t.lines().count(),
-        cempack::tui::update::keymap::markdown_rows() + 2
+        cempack::tui::state::keymap::markdown_rows() + 2
     );
     assert!(
         t.lines().count() < BINDINGS.len(),

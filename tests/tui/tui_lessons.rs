@@ -3,14 +3,14 @@
 //! is walked at the update level, and an export writes files that parse back.
 
 use crate::tui_support::*;
-use cempack::scenario::{Engine, Fidelity, Report, SampleValues, Samples, Scenario, Spread};
+use cempack::scenario::{Engine, Fidelity, Report, SampleValues, Samples, Scenario};
 use cempack::tui::lessons::{self, Claim, SHIPPED};
 use cempack::tui::state::action::Action;
 use cempack::tui::state::app::{Mode, Picture};
 use cempack::tui::update::{Effect, update};
 use cempack::tui::worker::Reply;
 use cempack::tui::worker::compute::Level;
-use crossterm::event::KeyCode;
+use ratatui::crossterm::event::KeyCode;
 
 fn press(app: &mut cempack::tui::App, code: KeyCode) -> Vec<Effect> {
     let a = act(app, code);
@@ -198,52 +198,52 @@ fn a_false_claim_is_caught() {
 fn walking_a_lesson_sets_each_steps_scenario_and_picture() {
     let d = tempfile::tempdir().unwrap();
     let mut app = app_in(d.path());
-    let before = app.scenario.clone();
+    let before = app.edit.scenario.clone();
     let e = press(&mut app, KeyCode::Char('L'));
     assert!(matches!(e.as_slice(), [Effect::ListLessons(_)]), "{e:?}");
-    let Mode::Lesson(st) = &app.mode else {
-        panic!("{:?}", app.mode)
+    let Mode::Lesson(st) = &app.view.mode else {
+        panic!("{:?}", app.view.mode)
     };
     assert_eq!(st.step, None);
     let lesson = st.lesson().clone();
     // Enter starts the first lesson: step 1's scenario, solved, its picture shown.
     let e = press(&mut app, KeyCode::Enter);
     assert!(matches!(e.as_slice(), [Effect::Solve(_)]), "{e:?}");
-    assert_eq!(app.scenario, lesson.scenario_at(&before, 0));
-    assert_eq!(app.picture, Picture::ZofH);
+    assert_eq!(app.edit.scenario, lesson.scenario_at(&before, 0));
+    assert_eq!(app.view.picture, Picture::ZofH);
     let e = press(&mut app, KeyCode::Right);
     assert!(matches!(e.as_slice(), [Effect::Solve(_)]));
-    assert_eq!(app.scenario, lesson.scenario_at(&before, 1));
-    let Mode::Lesson(st) = &app.mode else {
+    assert_eq!(app.edit.scenario, lesson.scenario_at(&before, 1));
+    let Mode::Lesson(st) = &app.view.mode else {
         panic!()
     };
     assert_eq!(st.step, Some(1));
     // Back: exactly step 1's scenario again.
     press(&mut app, KeyCode::Char('b'));
-    assert_eq!(app.scenario, lesson.scenario_at(&before, 0));
+    assert_eq!(app.edit.scenario, lesson.scenario_at(&before, 0));
     // Past the last step nothing changes and the status says how to leave.
     for _ in 0..lesson.steps.len() + 2 {
         press(&mut app, KeyCode::Char('n'));
     }
     assert_eq!(
-        app.scenario,
+        app.edit.scenario,
         lesson.scenario_at(&before, lesson.steps.len() - 1)
     );
-    assert!(app.status.as_ref().unwrap().text.contains("last step"));
+    assert!(app.view.status.as_ref().unwrap().text.contains("last step"));
     // Slider keys do not act inside a lesson; Esc leaves with the scenario kept.
-    let kept = app.scenario.clone();
+    let kept = app.edit.scenario.clone();
     assert!(
-        cempack::tui::update::keymap::action_for(app.mode.context(), &key(KeyCode::Char('l')))
+        cempack::tui::state::keymap::action_for(app.view.mode.context(), &key(KeyCode::Char('l')))
             .is_none()
     );
     update(
         &mut app,
         Action::Adjust(cempack::tui::state::action::Step::Fine(1)),
     );
-    assert_eq!(app.scenario, kept);
+    assert_eq!(app.edit.scenario, kept);
     press(&mut app, KeyCode::Esc);
-    assert_eq!(app.mode, Mode::Normal);
-    assert_eq!(app.scenario, kept);
+    assert_eq!(app.view.mode, Mode::Normal);
+    assert_eq!(app.edit.scenario, kept);
 }
 
 #[test]
@@ -253,15 +253,15 @@ fn the_lesson_list_moves_and_closes() {
     press(&mut app, KeyCode::Char('L'));
     press(&mut app, KeyCode::Down);
     press(&mut app, KeyCode::Down);
-    let Mode::Lesson(st) = &app.mode else {
+    let Mode::Lesson(st) = &app.view.mode else {
         panic!()
     };
     assert_eq!(st.cursor, 2);
     let screen = render(&app, 80, 24);
     assert!(screen.contains("▶ Voigt overestimates G"), "{screen}");
     press(&mut app, KeyCode::Esc);
-    assert_eq!(app.mode, Mode::Normal);
-    assert_eq!(app.scenario, Scenario::default());
+    assert_eq!(app.view.mode, Mode::Normal);
+    assert_eq!(app.edit.scenario, Scenario::default());
 }
 
 /// Every step of every shipped lesson fits the pane at 80×24: the question's last word
@@ -283,7 +283,7 @@ fn every_lesson_step_fits_at_80x24() {
             let screen = render(&app, 80, 24);
             let q = &l.steps[k].question;
             let last = q.split_whitespace().last().unwrap();
-            let look = cempack::tui::lessons::mode::look_text(l, k);
+            let look = cempack::tui::view::lesson::look_text(l, k);
             let look_start: String = look.chars().take(10).collect();
             assert!(
                 screen.contains(last) && screen.contains(&format!("look: {look_start}")),
@@ -305,23 +305,21 @@ fn report() -> Report {
     };
     Report {
         values,
-        std: Spread::default(),
         fidelity: "one-sample".into(),
         n_samples: 1,
         samples: vec![0],
-        solver: None,
-        per_sample: Vec::new(),
         notes: vec!["a note, with a comma".into()],
+        ..Report::default()
     }
 }
 
 fn app_with_results(dir: &std::path::Path) -> cempack::tui::App {
     let mut app = app_in(dir);
-    app.export_dir = dir.join("out");
-    std::fs::create_dir(&app.export_dir).unwrap();
+    app.edit.export_dir = dir.join("out");
+    std::fs::create_dir(&app.edit.export_dir).unwrap();
     cempack::tui::update::resubmit(&mut app);
     let mut o = outcome(Level::OneSample);
-    o.report = Some(Box::new(report()));
+    o.report = report();
     deliver(&mut app, Reply::Level(Level::OneSample, Box::new(o)));
     app
 }
@@ -335,14 +333,15 @@ fn x_enter(app: &mut cempack::tui::App) -> Vec<Effect> {
 fn export(app: &mut cempack::tui::App) -> std::path::PathBuf {
     let mut e = x_enter(app);
     assert_eq!(e.len(), 1);
-    let answer = cempack::tui::run_file_effect(&app.presets_dir.clone(), e.pop().unwrap());
+    let answer = cempack::tui::run_file_effect(&app.edit.presets_dir.clone(), e.pop().unwrap());
     let Action::Exported(path, _) = &answer else {
         panic!("{answer:?}")
     };
     let path = path.clone();
     update(app, answer);
     assert!(
-        app.status
+        app.view
+            .status
             .as_ref()
             .unwrap()
             .text
@@ -355,7 +354,7 @@ fn export(app: &mut cempack::tui::App) -> std::path::PathBuf {
 fn export_writes_files_that_parse_into_a_new_folder() {
     let d = tempfile::tempdir().unwrap();
     let mut app = app_with_results(d.path());
-    app.picture = Picture::ZofH;
+    app.view.picture = Picture::ZofH;
     let dir = export(&mut app);
     assert_eq!(dir, d.path().join("out/cempack-export-1"));
     let read =
@@ -384,7 +383,7 @@ fn export_writes_files_that_parse_into_a_new_folder() {
     assert_eq!(rows[2], vec![2.0 * 0.005, 4.6 + 30.0 * (2.0 * 0.005)]);
     assert!(read("picture.svg").contains("<svg"));
     let preset = cempack::preset::load(&dir.join("preset.ron")).unwrap();
-    assert_eq!(preset.scenario, app.scenario);
+    assert_eq!(preset.scenario, app.edit.scenario);
     // Never overwrite: the next export makes a new folder.
     assert_eq!(export(&mut app), d.path().join("out/cempack-export-2"));
 }
@@ -393,7 +392,7 @@ fn export_writes_files_that_parse_into_a_new_folder() {
 fn export_of_the_slice_says_it_has_no_svg() {
     let d = tempfile::tempdir().unwrap();
     let mut app = app_with_results(d.path());
-    app.picture = Picture::Slice;
+    app.view.picture = Picture::Slice;
     let mut e = x_enter(&mut app);
     let answer = cempack::tui::run_file_effect(d.path(), e.pop().unwrap());
     let Action::Exported(dir, missing) = &answer else {
@@ -425,10 +424,10 @@ fn export_never_takes_a_report_of_another_scenario() {
 /// The one-line error the runtime answers to the export effects of `e`, shown by `update`.
 fn export_error(app: &mut cempack::tui::App, mut e: Vec<Effect>) -> String {
     assert_eq!(e.len(), 1, "{e:?}");
-    let answer = cempack::tui::run_file_effect(&app.presets_dir.clone(), e.pop().unwrap());
+    let answer = cempack::tui::run_file_effect(&app.edit.presets_dir.clone(), e.pop().unwrap());
     assert!(matches!(answer, Action::FileError(_)), "{answer:?}");
     update(app, answer);
-    let st = app.status.clone().unwrap();
+    let st = app.view.status.clone().unwrap();
     assert!(st.error && !st.text.contains('\n'), "{st:?}");
     st.text
 }
@@ -437,10 +436,10 @@ fn export_error(app: &mut cempack::tui::App, mut e: Vec<Effect>) -> String {
 fn x_asks_for_the_folder_prefilled_and_selected() {
     let d = tempfile::tempdir().unwrap();
     let mut app = app_with_results(d.path());
-    let out = app.export_dir.clone();
+    let out = app.edit.export_dir.clone();
     press(&mut app, KeyCode::Char('x'));
     assert_eq!(
-        app.mode,
+        app.view.mode,
         Mode::ExportTo {
             buffer: out.display().to_string(),
             fresh: true
@@ -449,7 +448,7 @@ fn x_asks_for_the_folder_prefilled_and_selected() {
     assert!(render(&app, 80, 24).contains("export into "));
     // Esc cancels: nothing is written.
     assert!(press(&mut app, KeyCode::Esc).is_empty());
-    assert_eq!(app.mode, Mode::Normal);
+    assert_eq!(app.view.mode, Mode::Normal);
     assert_eq!(std::fs::read_dir(&out).unwrap().count(), 0);
     // Typing replaces the selected default; a folder that does not exist is refused
     // with the path, and nothing is created.
@@ -469,8 +468,8 @@ fn x_asks_for_the_folder_prefilled_and_selected() {
     let file = d.path().join("a-file");
     std::fs::write(&file, "x").unwrap();
     press(&mut app, KeyCode::Char('x'));
-    let Mode::ExportTo { buffer, .. } = &app.mode else {
-        panic!("{:?}", app.mode)
+    let Mode::ExportTo { buffer, .. } = &app.view.mode else {
+        panic!("{:?}", app.view.mode)
     };
     assert_eq!(buffer, &missing.display().to_string());
     for c in file.display().to_string().chars() {
@@ -487,11 +486,11 @@ fn x_asks_for_the_folder_prefilled_and_selected() {
         press(&mut app, KeyCode::Char(c));
     }
     let mut e = press(&mut app, KeyCode::Enter);
-    let answer = cempack::tui::run_file_effect(&app.presets_dir.clone(), e.pop().unwrap());
+    let answer = cempack::tui::run_file_effect(&app.edit.presets_dir.clone(), e.pop().unwrap());
     update(&mut app, answer);
     let want = other.join("cempack-export-1");
     assert!(want.join("preset.ron").exists());
-    let st = app.status.clone().unwrap();
+    let st = app.view.status.clone().unwrap();
     assert!(
         !st.error && st.text.contains(&want.display().to_string()),
         "{st:?}"
@@ -500,22 +499,22 @@ fn x_asks_for_the_folder_prefilled_and_selected() {
     press(&mut app, KeyCode::Char('x'));
     press(&mut app, KeyCode::Backspace);
     assert!(press(&mut app, KeyCode::Enter).is_empty());
-    assert!(matches!(app.mode, Mode::ExportTo { .. }));
-    assert!(app.status.as_ref().unwrap().error);
+    assert!(matches!(app.view.mode, Mode::ExportTo { .. }));
+    assert!(app.view.status.as_ref().unwrap().error);
 }
 
 /// The lesson list with the runtime's answers applied (the user's lesson folder listed).
 fn open_lessons(app: &mut cempack::tui::App) {
     let e = press(app, KeyCode::Char('L'));
     for eff in e {
-        let a = cempack::tui::run_file_effect(&app.presets_dir.clone(), eff);
+        let a = cempack::tui::run_file_effect(&app.edit.presets_dir.clone(), eff);
         update(app, a);
     }
 }
 
-fn lesson_state(app: &cempack::tui::App) -> &cempack::tui::lessons::mode::LessonState {
-    let Mode::Lesson(st) = &app.mode else {
-        panic!("{:?}", app.mode)
+fn lesson_state(app: &cempack::tui::App) -> &cempack::tui::state::lesson::LessonState {
+    let Mode::Lesson(st) = &app.view.mode else {
+        panic!("{:?}", app.view.mode)
     };
     st
 }
@@ -531,8 +530,8 @@ fn open_lesson_file(app: &mut cempack::tui::App, path: &std::path::Path) -> Acti
     assert!(fresh, "the pre-filled path is selected");
     assert!(buf.ends_with(std::path::MAIN_SEPARATOR), "{buf}");
     assert_eq!(
-        app.mode.context(),
-        cempack::tui::update::keymap::Context::Prompt
+        app.view.mode.context(),
+        cempack::tui::state::keymap::Context::Prompt
     );
     for c in path.display().to_string().chars() {
         press(app, KeyCode::Char(c));
@@ -542,9 +541,9 @@ fn open_lesson_file(app: &mut cempack::tui::App, path: &std::path::Path) -> Acti
         matches!(e.as_slice(), [Effect::LoadLesson(p)] if p == path),
         "{e:?}"
     );
-    let answer = cempack::tui::run_file_effect(&app.presets_dir.clone(), e.pop().unwrap());
+    let answer = cempack::tui::run_file_effect(&app.edit.presets_dir.clone(), e.pop().unwrap());
     update(app, answer);
-    let st = app.status.clone().unwrap();
+    let st = app.view.status.clone().unwrap();
     if st.error {
         Action::FileError(st.text)
     } else {
@@ -571,7 +570,7 @@ fn a_lesson_file_opens_from_the_list_and_a_bad_one_says_where() {
     assert_eq!(st.origins[n], "file");
     let e = press(&mut app, KeyCode::Enter);
     assert!(matches!(e.as_slice(), [Effect::Solve(_)]), "{e:?}");
-    assert_eq!(app.scenario.c0, 0.5);
+    assert_eq!(app.edit.scenario.c0, 0.5);
     press(&mut app, KeyCode::Esc);
     // A bad file: the checker's one-line error with the place; the app goes on, in the list.
     open_lessons(&mut app);
@@ -620,7 +619,7 @@ fn lessons_beside_the_user_presets_are_listed_as_user() {
     let s = render(&app, 80, 24);
     assert!(s.lines().any(|l| l.starts_with("t  user")), "{s}");
     // The broken one is named in the status line, with its place.
-    let status = app.status.clone().unwrap();
+    let status = app.view.status.clone().unwrap();
     assert!(status.error && status.text.contains("b.ron:"), "{status:?}");
 }
 

@@ -7,7 +7,7 @@ use cempack::tui::state::app::{App, Picture};
 use cempack::tui::state::controls::Control;
 use cempack::tui::update::mouse::{self, BAR_X, control_rows, controls_width, tab_spans};
 use cempack::tui::update::{Effect, update};
-use crossterm::event::{KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
+use ratatui::crossterm::event::{KeyModifiers, MouseButton, MouseEvent, MouseEventKind};
 use tui_support::*;
 
 fn ev(kind: MouseEventKind, column: u16, row: u16) -> MouseEvent {
@@ -28,7 +28,7 @@ fn mouse(app: &mut App, kind: MouseEventKind, x: u16, y: u16) -> Vec<Effect> {
 
 fn app80() -> App {
     let mut app = app_in(std::path::Path::new("unused"));
-    app.size = Some((80, 24));
+    app.view.size = Some((80, 24));
     app
 }
 
@@ -67,18 +67,18 @@ fn click_and_drag_on_a_bar_set_the_slider() {
     // The bar's last cell is the top of the range (c0 = 2).
     let e = mouse(&mut app, LEFT, BAR_X + bar_w - 1, y);
     assert_eq!(app.selected_control(), Control::C0);
-    assert_eq!(app.scenario.c0, 2.0);
+    assert_eq!(app.edit.scenario.c0, 2.0);
     assert_eq!(e.len(), 1);
     // Dragging to the first cell: c0 = 0, on the step grid.
     mouse(&mut app, MouseEventKind::Drag(MouseButton::Left), BAR_X, y);
-    assert_eq!(app.scenario.c0, 0.0);
+    assert_eq!(app.edit.scenario.c0, 0.0);
     mouse(
         &mut app,
         MouseEventKind::Drag(MouseButton::Left),
         BAR_X + bar_w / 2,
         y,
     );
-    let c0 = app.scenario.c0;
+    let c0 = app.edit.scenario.c0;
     assert!((0.8..=1.2).contains(&c0), "{c0}");
     assert!(
         ((c0 / 0.05).round() * 0.05 - c0).abs() < 1e-12,
@@ -93,16 +93,16 @@ fn the_wheel_adjusts_the_selected_control() {
     mouse(&mut app, LEFT, 3, y);
     mouse(&mut app, MouseEventKind::ScrollUp, 40, 10);
     assert!(
-        (app.scenario.c0 - 1.05).abs() < 1e-12,
+        (app.edit.scenario.c0 - 1.05).abs() < 1e-12,
         "{}",
-        app.scenario.c0
+        app.edit.scenario.c0
     );
     mouse(&mut app, MouseEventKind::ScrollDown, 40, 10);
     mouse(&mut app, MouseEventKind::ScrollDown, 40, 10);
     assert!(
-        (app.scenario.c0 - 0.95).abs() < 1e-12,
+        (app.edit.scenario.c0 - 0.95).abs() < 1e-12,
         "{}",
-        app.scenario.c0
+        app.edit.scenario.c0
     );
 }
 
@@ -111,22 +111,22 @@ fn a_click_on_a_tab_shows_that_picture() {
     let mut app = app80();
     for (p, x0, x1) in tab_spans(&app) {
         mouse(&mut app, LEFT, (x0 + x1) / 2, 13);
-        assert_eq!(app.picture, p);
+        assert_eq!(app.view.picture, p);
     }
-    assert_eq!(app.picture, Picture::Sensitivity);
+    assert_eq!(app.view.picture, Picture::Sensitivity);
 }
 
 #[test]
 fn the_mouse_does_nothing_while_too_small_or_in_a_prompt() {
     let mut app = app80();
-    app.size = Some((60, 20));
+    app.view.size = Some((60, 20));
     let y = row_of(&app, Control::C0);
     mouse(&mut app, LEFT, 3, y);
-    assert_eq!(app.selected, 0);
-    app.size = Some((80, 24));
-    app.mode = cempack::tui::state::app::Mode::Help;
+    assert_eq!(app.view.selected, 0);
+    app.view.size = Some((80, 24));
+    app.view.mode = cempack::tui::state::app::Mode::Help;
     mouse(&mut app, MouseEventKind::ScrollUp, 3, 3);
-    assert_eq!(app.scenario, cempack::scenario::Scenario::default());
+    assert_eq!(app.edit.scenario, cempack::scenario::Scenario::default());
 }
 
 /// The screen column of the first `needle` on screen row `y` at 80×24.
@@ -162,7 +162,7 @@ fn a_click_on_a_result_selects_it_and_i_explains_it() {
     let x = column_of(&app, y, "G 750") + 3;
     let e = mouse(&mut app, LEFT, x, y);
     assert!(e.is_empty());
-    assert_eq!(app.result_cursor, Some((3, 1)));
+    assert_eq!(app.view.result_cursor, Some((3, 1)));
     // The same selection `v` and the arrows give: the cell is marked, no control is.
     let mut by_keys = app80_with_results();
     update(&mut by_keys, cempack::tui::Action::FocusResults);
@@ -173,33 +173,33 @@ fn a_click_on_a_result_selects_it_and_i_explains_it() {
         &mut by_keys,
         cempack::tui::Action::Adjust(cempack::tui::state::action::Step::Fine(1)),
     );
-    assert_eq!(by_keys.result_cursor, app.result_cursor);
+    assert_eq!(by_keys.view.result_cursor, app.view.result_cursor);
     assert!(!render(&app, 80, 24).contains("▶ "));
     // The label's first letter of the row's first cell selects that cell.
     let x = column_of(&app, y, "K 1200");
     mouse(&mut app, LEFT, x, y);
-    assert_eq!(app.result_cursor, Some((3, 0)));
+    assert_eq!(app.view.result_cursor, Some((3, 0)));
     // A third-column cell: ν* on the velocities row.
     let y5 = RESULTS_Y + 5;
     let x5 = column_of(&app, y5, "ν*") + 1;
     mouse(&mut app, LEFT, x5, y5);
-    assert_eq!(app.result_cursor, Some((5, 2)));
+    assert_eq!(app.view.result_cursor, Some((5, 2)));
     // `i` explains the cell clicked.
-    let a = act(&app, crossterm::event::KeyCode::Char('i'));
+    let a = act(&app, ratatui::crossterm::event::KeyCode::Char('i'));
     update(&mut app, a);
-    assert_eq!(app.mode, Mode::Explain);
+    assert_eq!(app.view.mode, Mode::Explain);
     let s = render(&app, 80, 24);
     assert!(s.contains("ν* — i or Esc to close"), "{s}");
     update(&mut app, cempack::tui::Action::Cancel);
     // Blank space between cells, the level tag and the pack line select nothing.
-    let before = app.result_cursor;
+    let before = app.view.result_cursor;
     mouse(&mut app, LEFT, 79, y);
     mouse(&mut app, LEFT, 40, RESULTS_Y - 1);
-    assert_eq!(app.result_cursor, before);
+    assert_eq!(app.view.result_cursor, before);
     // A click on a control gives the cursor back to the controls.
     let c0 = row_of(&app, Control::C0);
     mouse(&mut app, LEFT, 3, c0);
-    assert_eq!(app.result_cursor, None);
+    assert_eq!(app.view.result_cursor, None);
     assert_eq!(app.selected_control(), Control::C0);
 }
 
@@ -210,36 +210,36 @@ fn a_click_on_a_result_does_nothing_in_a_prompt_or_too_small() {
     let mut app = app80_with_results();
     let y = RESULTS_Y + 3;
     let x = column_of(&app, y, "G 750") + 3;
-    app.mode = Mode::Edit {
+    app.view.mode = Mode::Edit {
         control: Control::C0,
         buffer: "1".into(),
         fresh: true,
     };
     mouse(&mut app, LEFT, x, y);
-    assert_eq!(app.result_cursor, None);
-    app.mode = Mode::Normal;
-    app.size = Some((79, 24));
+    assert_eq!(app.view.result_cursor, None);
+    app.view.mode = Mode::Normal;
+    app.view.size = Some((79, 24));
     mouse(&mut app, LEFT, x, y);
-    assert_eq!(app.result_cursor, None);
+    assert_eq!(app.view.result_cursor, None);
     // Back at 80×24 the same click selects the cell.
-    app.size = Some((80, 24));
+    app.view.size = Some((80, 24));
     mouse(&mut app, LEFT, x, y);
-    assert_eq!(app.result_cursor, Some((3, 1)));
+    assert_eq!(app.view.result_cursor, Some((3, 1)));
 }
 
 /// In the help overlay the wheel scrolls the overlay, as ↓ and ↑ do, and changes no value.
 #[test]
 fn the_wheel_scrolls_the_help_overlay() {
     let mut app = app80();
-    let before = app.scenario.clone();
+    let before = app.edit.scenario.clone();
     update(&mut app, cempack::tui::state::action::Action::ToggleHelp);
-    assert_eq!(app.mode, cempack::tui::state::app::Mode::Help);
+    assert_eq!(app.view.mode, cempack::tui::state::app::Mode::Help);
     mouse(&mut app, MouseEventKind::ScrollDown, 40, 12);
     mouse(&mut app, MouseEventKind::ScrollDown, 40, 12);
-    assert_eq!(app.help_scroll, 2);
+    assert_eq!(app.view.help_scroll, 2);
     mouse(&mut app, MouseEventKind::ScrollUp, 40, 12);
-    assert_eq!(app.help_scroll, 1);
+    assert_eq!(app.view.help_scroll, 1);
     assert!(mouse(&mut app, LEFT, 40, 12).is_empty());
-    assert_eq!(app.mode, cempack::tui::state::app::Mode::Help);
-    assert_eq!(app.scenario, before);
+    assert_eq!(app.view.mode, cempack::tui::state::app::Mode::Help);
+    assert_eq!(app.edit.scenario, before);
 }

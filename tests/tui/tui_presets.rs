@@ -117,18 +117,15 @@ fn every_shipped_preset_solves_with_the_real_engine() {
         let o = engine
             .evaluate(&s, Level::OneSample, &cancel)
             .unwrap_or_else(|e| panic!("{name}: {e}"));
-        let n = &o.numbers;
-        let (k, g) = (n.bulk_pa.unwrap().v, n.shear_pa.unwrap().v);
-        let (kv, gv) = (n.bulk_voigt_pa.unwrap().v, n.shear_voigt_pa.unwrap().v);
+        let n = &o.report.values;
+        let (k, g) = (n.bulk_pa.unwrap(), n.shear_pa.unwrap());
+        let (kv, gv) = (n.bulk_voigt_pa.unwrap(), n.shear_voigt_pa.unwrap());
         assert!(k > 0.0 && g > 0.0, "{name}: K = {k}, G = {g}");
         // Voigt is an upper bound; 1e-3 relative covers the loose solver tolerance (1e-4).
         assert!(
             k <= kv * (1.0 + 1e-3) && g <= gv * (1.0 + 1e-3),
             "{name}: K {k} ≤ {kv}, G {g} ≤ {gv}"
         );
-        assert!(
-            n.z.unwrap().v > 0.0 && n.saturation.unwrap().v > 0.0,
-            "{name}"
-        );
+        assert!(n.network.z > 0.0 && n.network.saturation > 0.0, "{name}");
     }
 }

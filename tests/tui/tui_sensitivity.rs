@@ -6,10 +6,10 @@
 use crate::tui_support::*;
 use cempack::tui::state::app::Picture;
 use cempack::tui::state::controls::Control;
+use cempack::tui::state::sensitivity::{STEP_PCT, State};
 use cempack::tui::update::{Effect, resubmit};
 use cempack::tui::worker::compute::{Compute, Level};
 use cempack::tui::worker::engine::EngineCompute;
-use cempack::tui::worker::sensitivity::{STEP_PCT, State};
 use cempack::tui::worker::{Job, Reply};
 use std::sync::atomic::AtomicBool;
 
@@ -65,7 +65,7 @@ fn job_of(e: Effect) -> Job {
 fn the_applications_slopes_equal_sweep_sensitivity() {
     let mut app = app_in(std::path::Path::new("presets"));
     let job = job_of(resubmit(&mut app));
-    let sens = app.sensitivity.clone().unwrap();
+    let sens = app.results.sensitivity.clone().unwrap();
     let mut engine = EngineCompute::new();
     let cancel = AtomicBool::new(false);
     for (control, param) in [(Control::Alpha, "a"), (Control::CementShear, "gc")] {
@@ -76,10 +76,14 @@ fn the_applications_slopes_equal_sweep_sensitivity() {
             .unwrap();
         for (index, sc) in job.sensitivity.iter().filter(|(k, _)| k / 2 == i) {
             let o = engine.evaluate(sc, Level::Full, &cancel).unwrap();
-            let kg = (o.numbers.bulk_pa.unwrap().v, o.numbers.shear_pa.unwrap().v);
+            let kg = (
+                o.report.values.bulk_pa.unwrap(),
+                o.report.values.shear_pa.unwrap(),
+            );
             deliver(&mut app, Reply::SensitivityPoint(*index, Ok(kg)));
         }
         let State::Done(s) = app
+            .results
             .sensitivity
             .as_ref()
             .unwrap()
@@ -106,14 +110,14 @@ fn superseded_points_are_dropped_and_the_previous_slopes_stay_dimmed() {
     let mut app = app_in(std::path::Path::new("presets"));
     resubmit(&mut app);
     fill_sensitivity(&mut app);
-    let before = app.sensitivity.clone().unwrap();
+    let before = app.results.sensitivity.clone().unwrap();
     let State::Done(a) = before.entry(Control::Alpha).unwrap().state() else {
         panic!("alpha solved");
     };
     // A move: new generation, every slope pending with the previous one carried.
-    let old = app.generation;
+    let old = app.results.generation;
     resubmit(&mut app);
-    let now = app.sensitivity.as_ref().unwrap();
+    let now = app.results.sensitivity.as_ref().unwrap();
     assert_eq!(now.progress().0, 0);
     assert_eq!(
         now.entry(Control::Alpha).unwrap().state(),
@@ -128,12 +132,12 @@ fn superseded_points_are_dropped_and_the_previous_slopes_stay_dimmed() {
             reply: Reply::SensitivityPoint(0, Ok((1.0, 1.0))),
         }),
     );
-    assert_eq!(app.sensitivity.as_ref().unwrap().progress().0, 0);
+    assert_eq!(app.results.sensitivity.as_ref().unwrap().progress().0, 0);
     // The column shows the carried slope (dim: the same text) until the new one comes.
     let s = render(&app, 80, 24);
     let row = controls_row(&s, "a/R");
     assert!(
-        row.ends_with(&cempack::tui::worker::sensitivity::short(a.dlnk_dlnx)),
+        row.ends_with(&cempack::tui::format::slope(a.dlnk_dlnx)),
         "{row}"
     );
 }
@@ -147,7 +151,7 @@ fn the_column_and_the_picture_show_the_slopes_ranked() {
     assert!(s.contains("dlnK/dlnx"), "{s}");
     let row = controls_row(&s, "G_c GPa");
     assert!(row.ends_with("+0.35"), "{row}");
-    app.picture = Picture::Sensitivity;
+    app.view.picture = Picture::Sensitivity;
     let s = render(&app, 80, 24);
     // Ranked by the larger of |d ln K| and |d ln G|: a/R (1.1) before c0 (0.8) before G_c.
     let pos = |label: &str| {

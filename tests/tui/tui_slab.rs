@@ -57,18 +57,23 @@ fn slab_instant_level_reports_and_uses_table_bonds() {
         "{}",
         inst.note
     );
-    let notes = &inst.report.as_ref().unwrap().notes;
+    let notes = &inst.report.notes;
     assert!(
         notes.iter().any(|n| n.starts_with("table bonds")),
         "{notes:?}"
     );
-    // The numbers are the table scenario's, bit for bit.
+    // The numbers are the table scenario's, bit for bit (all but the time it took).
     let table = Scenario {
         model: BondModelKind::Table,
         ..s.clone()
     };
     let t = eval(&mut EngineCompute::new(), &table, Level::Instant);
-    assert_eq!(inst.numbers, t.numbers);
+    let untimed = |r: &cempack::scenario::Report| {
+        let mut v = r.values.clone();
+        v.network.time_ms = 0.0;
+        v
+    };
+    assert_eq!(untimed(&inst.report), untimed(&t.report));
     assert!(!t.note.contains("table bonds"), "{}", t.note);
     let one = eval(&mut EngineCompute::new(), &s, Level::OneSample);
     assert!(
@@ -99,15 +104,15 @@ fn slab_full_level_equals_cempack_solve_with_slab_bonds() {
         .unwrap();
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let cli: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    let n = &full.numbers;
+    let n = &full.report.values;
     let gaps = cli["n_gap_bonds"].as_f64().unwrap();
     assert!(gaps > 0.0 && cli["n_contact_bonds"].as_f64().unwrap() > 0.0);
     for (key, warm, cold) in [
-        ("bulk_pa", n.bulk_pa, fresh.numbers.bulk_pa),
-        ("shear_pa", n.shear_pa, fresh.numbers.shear_pa),
+        ("bulk_pa", n.bulk_pa, fresh.report.values.bulk_pa),
+        ("shear_pa", n.shear_pa, fresh.report.values.shear_pa),
     ] {
         let want = cli[key].as_f64().unwrap();
-        let (warm, cold) = (warm.unwrap().v, cold.unwrap().v);
+        let (warm, cold) = (warm.unwrap(), cold.unwrap());
         println!(
             "{key}: app full {warm:e} (cold {cold:e}), cli {want:e}: rel. {:.1e}",
             rel(warm, want)
@@ -120,10 +125,10 @@ fn slab_full_level_equals_cempack_solve_with_slab_bonds() {
         // The table's levels before it: within the table's error (5e-4 per bond) and the
         // one-sample level's loose solver tolerance.
         let t = match key {
-            "bulk_pa" => table_level.numbers.bulk_pa,
-            _ => table_level.numbers.shear_pa,
+            "bulk_pa" => table_level.report.values.bulk_pa,
+            _ => table_level.report.values.shear_pa,
         };
-        let t = t.unwrap().v;
+        let t = t.unwrap();
         assert!(
             rel(t, want) <= 1e-3,
             "{key}: table level {t} vs slab {want}"
@@ -131,7 +136,7 @@ fn slab_full_level_equals_cempack_solve_with_slab_bonds() {
         assert!(t != want, "{key}: the table level is not the slab");
     }
     assert_eq!(
-        n.kn_mean.unwrap().v,
+        n.network.kn_mean_egr,
         cli["kn_mean_egr"].as_f64().unwrap(),
         "slab bonds"
     );

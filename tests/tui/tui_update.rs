@@ -10,7 +10,7 @@ use cempack::tui::state::controls::Control;
 use cempack::tui::update::{CURVE_POINTS, Effect, resubmit, update};
 use cempack::tui::worker::compute::Level;
 use cempack::tui::worker::{Msg, Reply};
-use crossterm::event::KeyCode;
+use ratatui::crossterm::event::KeyCode;
 use tui_support::*;
 
 fn press(app: &mut cempack::tui::App, code: KeyCode) -> Vec<Effect> {
@@ -19,7 +19,7 @@ fn press(app: &mut cempack::tui::App, code: KeyCode) -> Vec<Effect> {
 }
 
 fn select(app: &mut cempack::tui::App, c: Control) {
-    app.selected = app
+    app.view.selected = app
         .controls()
         .iter()
         .position(|x| *x == c)
@@ -44,9 +44,9 @@ fn slider_keys_move_alpha_and_submit_a_new_generation() {
     let e = press(&mut app, KeyCode::Right);
     let jobs = solve_jobs(&e);
     assert_eq!(jobs.len(), 1);
-    assert_eq!(jobs[0].generation, app.generation);
+    assert_eq!(jobs[0].generation, app.results.generation);
     assert_eq!(jobs[0].levels, Level::ALL.to_vec());
-    let Morphology::Bridging { alpha, .. } = app.scenario.morphology else {
+    let Morphology::Bridging { alpha, .. } = app.edit.scenario.morphology else {
         panic!()
     };
     // Fine step of a/R is 0.01: 0.2 → 0.21 (float rounding only).
@@ -55,13 +55,13 @@ fn slider_keys_move_alpha_and_submit_a_new_generation() {
     press(&mut app, KeyCode::Char('+'));
     press(&mut app, KeyCode::PageDown);
     press(&mut app, KeyCode::PageDown);
-    let Morphology::Bridging { alpha, .. } = app.scenario.morphology else {
+    let Morphology::Bridging { alpha, .. } = app.edit.scenario.morphology else {
         panic!()
     };
     assert!((alpha - 0.15).abs() < 1e-12, "{alpha}");
     // Vim keys do the same as arrows.
     press(&mut app, KeyCode::Char('h'));
-    let Morphology::Bridging { alpha, .. } = app.scenario.morphology else {
+    let Morphology::Bridging { alpha, .. } = app.edit.scenario.morphology else {
         panic!()
     };
     assert!((alpha - 0.14).abs() < 1e-12, "{alpha}");
@@ -73,12 +73,12 @@ fn sliders_clamp_at_their_range_and_do_not_resubmit_there() {
     let mut app = app_in(d.path());
     select(&mut app, Control::Alpha);
     press(&mut app, KeyCode::Home);
-    let g = app.generation;
+    let g = app.results.generation;
     let e = press(&mut app, KeyCode::Left);
     assert!(solve_jobs(&e).is_empty(), "no change at the lower end");
-    assert_eq!(app.generation, g);
+    assert_eq!(app.results.generation, g);
     press(&mut app, KeyCode::End);
-    let Morphology::Bridging { alpha, .. } = app.scenario.morphology else {
+    let Morphology::Bridging { alpha, .. } = app.edit.scenario.morphology else {
         panic!()
     };
     assert_eq!(alpha, 0.6);
@@ -89,9 +89,9 @@ fn cement_shear_is_a_log_slider() {
     let d = tempfile::tempdir().unwrap();
     let mut app = app_in(d.path());
     select(&mut app, Control::CementShear);
-    let before = app.scenario.materials.cement.shear_pa;
+    let before = app.edit.scenario.materials.cement.shear_pa;
     press(&mut app, KeyCode::Char('+'));
-    let after = app.scenario.materials.cement.shear_pa;
+    let after = app.edit.scenario.materials.cement.shear_pa;
     // Coarse = 4 steps per decade from the grid point nearest 3.55 GPa (10^(2/4) = 3.16).
     assert!(
         (after / 1e9 - 10f64.powf(0.75)).abs() < 1e-9,
@@ -108,7 +108,7 @@ fn typed_value_is_applied_and_bad_ones_are_refused_with_a_message() {
     select(&mut app, Control::H0);
     press(&mut app, KeyCode::Enter);
     assert!(matches!(
-        app.mode,
+        app.view.mode,
         Mode::Edit {
             control: Control::H0,
             ..
@@ -122,8 +122,8 @@ fn typed_value_is_applied_and_bad_ones_are_refused_with_a_message() {
     }
     let e = press(&mut app, KeyCode::Enter);
     assert_eq!(solve_jobs(&e).len(), 1);
-    assert_eq!(app.mode, Mode::Normal);
-    let Morphology::Bridging { h0_d, .. } = app.scenario.morphology else {
+    assert_eq!(app.view.mode, Mode::Normal);
+    let Morphology::Bridging { h0_d, .. } = app.edit.scenario.morphology else {
         panic!()
     };
     assert_eq!(h0_d, 0.05);
@@ -137,18 +137,18 @@ fn typed_value_is_applied_and_bad_ones_are_refused_with_a_message() {
     }
     let e = press(&mut app, KeyCode::Enter);
     assert!(solve_jobs(&e).is_empty());
-    let st = app.status.clone().expect("status");
+    let st = app.view.status.clone().expect("status");
     assert!(st.error && st.text.contains("out of range"), "{st:?}");
-    let Morphology::Bridging { h0_d, .. } = app.scenario.morphology else {
+    let Morphology::Bridging { h0_d, .. } = app.edit.scenario.morphology else {
         panic!()
     };
     assert_eq!(h0_d, 0.05, "refused value leaves the scenario unchanged");
     // Letters are refused at Enter (showing what was typed); Esc cancels.
     press(&mut app, KeyCode::Char('e'));
     press(&mut app, KeyCode::Char('x'));
-    assert!(matches!(&app.mode, Mode::Edit { buffer, .. } if buffer == "x"));
+    assert!(matches!(&app.view.mode, Mode::Edit { buffer, .. } if buffer == "x"));
     press(&mut app, KeyCode::Esc);
-    assert_eq!(app.mode, Mode::Normal);
+    assert_eq!(app.view.mode, Mode::Normal);
 }
 
 #[test]
@@ -157,18 +157,18 @@ fn morphology_switch_shows_the_right_sliders_and_remembers_the_other() {
     let mut app = app_in(d.path());
     select(&mut app, Control::Alpha);
     press(&mut app, KeyCode::Right);
-    let bridging = app.scenario.morphology;
+    let bridging = app.edit.scenario.morphology;
     let e = press(&mut app, KeyCode::Char('m'));
     assert_eq!(solve_jobs(&e).len(), 1);
     assert!(matches!(
-        app.scenario.morphology,
+        app.edit.scenario.morphology,
         Morphology::Coating { .. }
     ));
     assert!(app.controls().contains(&Control::Delta));
     assert!(!app.controls().contains(&Control::Alpha));
     press(&mut app, KeyCode::Char('m'));
     assert_eq!(
-        app.scenario.morphology, bridging,
+        app.edit.scenario.morphology, bridging,
         "bridging parameters restored"
     );
 }
@@ -180,10 +180,10 @@ fn stale_results_are_dropped_and_levels_fill_in() {
     let Effect::Solve(_) = resubmit(&mut app) else {
         panic!()
     };
-    let old = app.generation;
+    let old = app.results.generation;
     select(&mut app, Control::C0);
     press(&mut app, KeyCode::Left);
-    assert!(app.generation > old);
+    assert!(app.results.generation > old);
     // A result of the superseded job arrives late: dropped.
     update(
         &mut app,
@@ -192,34 +192,37 @@ fn stale_results_are_dropped_and_levels_fill_in() {
             reply: Reply::Level(Level::Full, Box::new(outcome(Level::Full))),
         }),
     );
-    assert!(app.results[2].is_none(), "stale result must be dropped");
+    assert!(
+        app.results.levels[2].is_none(),
+        "stale result must be dropped"
+    );
     deliver(
         &mut app,
         Reply::Level(Level::Instant, Box::new(outcome(Level::Instant))),
     );
-    let (v, l, fresh) = app.number(|n| n.z).expect("z");
+    let (v, l, fresh) = app.number(|v| Some(v.network.z)).expect("z");
     assert_eq!((v.v, l, fresh), (5.1, Level::Instant, true));
     assert!(
-        app.number(|n| n.bulk_pa).is_none(),
+        app.number(|v| v.bulk_pa).is_none(),
         "instant level has no K"
     );
     deliver(
         &mut app,
         Reply::Level(Level::OneSample, Box::new(outcome(Level::OneSample))),
     );
-    assert_eq!(app.number(|n| n.bulk_pa).unwrap().1, Level::OneSample);
+    assert_eq!(app.number(|v| v.bulk_pa).unwrap().1, Level::OneSample);
     assert!(!app.is_final());
     deliver(
         &mut app,
         Reply::Level(Level::Full, Box::new(outcome(Level::Full))),
     );
     assert!(app.is_final());
-    assert!(app.refining);
+    assert!(app.results.refining);
     deliver(&mut app, Reply::Done);
-    assert!(!app.refining);
+    assert!(!app.results.refining);
     // A new move keeps the old numbers visible as stale until new ones come.
     press(&mut app, KeyCode::Left);
-    let (_, l, fresh) = app.number(|n| n.bulk_pa).unwrap();
+    let (_, l, fresh) = app.number(|v| v.bulk_pa).unwrap();
     assert_eq!((l, fresh), (Level::Full, false));
 }
 
@@ -232,13 +235,13 @@ fn worker_failure_is_shown_and_the_app_keeps_going() {
         &mut app,
         Reply::Failed(Level::OneSample, "engine panicked: boom".into()),
     );
-    assert_eq!(app.failures.len(), 1);
-    assert!(app.failures[0].1.contains("boom"));
+    assert_eq!(app.results.failures.len(), 1);
+    assert!(app.results.failures[0].1.contains("boom"));
     // Still responsive: a key press submits a new job and clears the failure list.
     select(&mut app, Control::C0);
     let e = press(&mut app, KeyCode::Left);
     assert_eq!(solve_jobs(&e).len(), 1);
-    assert!(app.failures.is_empty());
+    assert!(app.results.failures.is_empty());
 }
 
 #[test]
@@ -254,10 +257,10 @@ fn curve_is_kept_when_only_its_own_slider_moves() {
         "a new curve needs every point"
     );
     // The curve points vary α over its whole range, nothing else.
-    let g = app.generation;
+    let g = app.results.generation;
     for (i, _) in &job.curve {
         let mut o = outcome(Level::OneSample);
-        o.numbers.saturation = Some(cempack::tui::worker::compute::Val::one(0.01 * *i as f64));
+        o.report.values.network.saturation = 0.01 * *i as f64;
         update(
             &mut app,
             Action::Worker(Msg {
@@ -267,7 +270,8 @@ fn curve_is_kept_when_only_its_own_slider_moves() {
         );
     }
     assert!(
-        app.curve
+        app.results
+            .curve
             .as_ref()
             .unwrap()
             .points
@@ -284,7 +288,10 @@ fn curve_is_kept_when_only_its_own_slider_moves() {
     let e = press(&mut app, KeyCode::Right);
     let job = solve_jobs(&e)[0];
     assert_eq!(job.curve.len(), CURVE_POINTS);
-    assert_eq!(app.curve.as_ref().unwrap().control, Control::CementPoisson);
+    assert_eq!(
+        app.results.curve.as_ref().unwrap().control,
+        Control::CementPoisson
+    );
 }
 
 #[test]
@@ -292,19 +299,19 @@ fn help_overlay_swallows_keys_until_closed() {
     let d = tempfile::tempdir().unwrap();
     let mut app = app_in(d.path());
     press(&mut app, KeyCode::Char('?'));
-    assert_eq!(app.mode, Mode::Help);
-    let sc = app.scenario.clone();
+    assert_eq!(app.view.mode, Mode::Help);
+    let sc = app.edit.scenario.clone();
     let e = press(&mut app, KeyCode::Right);
-    assert!(e.is_empty() && app.scenario == sc);
+    assert!(e.is_empty() && app.edit.scenario == sc);
     press(&mut app, KeyCode::Esc);
-    assert_eq!(app.mode, Mode::Normal);
+    assert_eq!(app.view.mode, Mode::Normal);
     press(&mut app, KeyCode::Tab);
-    assert_eq!(app.picture, Picture::ZofH);
+    assert_eq!(app.view.picture, Picture::ZofH);
     press(&mut app, KeyCode::BackTab);
     press(&mut app, KeyCode::BackTab);
-    assert_eq!(app.picture, Picture::Sensitivity);
+    assert_eq!(app.view.picture, Picture::Sensitivity);
     press(&mut app, KeyCode::Char('q'));
-    assert!(app.quit);
+    assert!(app.view.quit);
 }
 
 #[test]
@@ -312,7 +319,7 @@ fn save_and_open_prompts_produce_file_effects() {
     let d = tempfile::tempdir().unwrap();
     let mut app = app_in(d.path());
     press(&mut app, KeyCode::Char('s'));
-    assert!(matches!(app.mode, Mode::SaveAs { .. }));
+    assert!(matches!(app.view.mode, Mode::SaveAs { .. }));
     for _ in 0..20 {
         press(&mut app, KeyCode::Backspace);
     }
@@ -323,7 +330,7 @@ fn save_and_open_prompts_produce_file_effects() {
     match &e[..] {
         [Effect::SavePreset { path, scenario, .. }] => {
             assert_eq!(path, &d.path().join("mine.ron"));
-            assert_eq!(**scenario, app.scenario);
+            assert_eq!(**scenario, app.edit.scenario);
         }
         other => panic!("{other:?}"),
     }
@@ -358,7 +365,10 @@ fn choosing_a_state_that_is_not_shipped_says_so() {
     select(&mut app, Control::State);
     let e = press(&mut app, KeyCode::Right);
     assert_eq!(solve_jobs(&e).len(), 1);
-    assert_eq!(app.scenario.source, cempack::scenario::PackSource::State(1));
-    let st = app.status.clone().unwrap();
+    assert_eq!(
+        app.edit.scenario.source,
+        cempack::scenario::PackSource::State(1)
+    );
+    let st = app.view.status.clone().unwrap();
     assert!(st.error && st.text.contains("not shipped"), "{st:?}");
 }

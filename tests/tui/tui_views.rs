@@ -21,17 +21,14 @@ fn full_app() -> App {
     for l in Level::ALL {
         deliver(&mut app, Reply::Level(l, Box::new(outcome(l))));
     }
-    let n = app.curve.as_ref().unwrap().points.len();
+    let n = app.results.curve.as_ref().unwrap().points.len();
     for i in 0..n {
         let mut o = outcome(Level::OneSample);
         let f = i as f64 / (n - 1) as f64;
-        o.numbers.saturation = Some(cempack::tui::worker::compute::Val::one(0.005 + 0.1 * f * f));
-        o.numbers.bulk_pa = Some(cempack::tui::worker::compute::Val::one(
-            (0.3 + 2.0 * f) * 1e9,
-        ));
-        o.numbers.shear_pa = Some(cempack::tui::worker::compute::Val::one(
-            (0.2 + 1.5 * f) * 1e9,
-        ));
+        let v = &mut o.report.values;
+        v.network.saturation = 0.005 + 0.1 * f * f;
+        v.bulk_pa = Some((0.3 + 2.0 * f) * 1e9);
+        v.shear_pa = Some((0.2 + 1.5 * f) * 1e9);
         deliver(&mut app, Reply::CurvePoint(i, Box::new(o)));
     }
     fill_sensitivity(&mut app);
@@ -59,7 +56,7 @@ fn main_screen_80x24_final() {
 fn every_picture_at_80x24_and_160x48() {
     let mut app = full_app();
     for p in Picture::ALL {
-        app.picture = p;
+        app.view.picture = p;
         insta::assert_snapshot!(
             format!("picture_{}", p.title().replace([' ', ',', '(', ')'], "_")),
             screen(&app, 80, 24)
@@ -92,7 +89,7 @@ fn too_small_terminal_says_so() {
 #[test]
 fn help_overlay_fits_80x24() {
     let mut app = full_app();
-    app.mode = Mode::Help;
+    app.view.mode = Mode::Help;
     insta::assert_snapshot!(screen(&app, 80, 24));
 }
 
@@ -100,11 +97,11 @@ fn help_overlay_fits_80x24() {
 /// scrolls (PgDn a column, ↓ a line) until every binding has been on screen.
 #[test]
 fn every_binding_is_reachable_in_the_help_at_80x24() {
-    use cempack::tui::update::keymap::BINDINGS;
+    use cempack::tui::state::keymap::BINDINGS;
     let mut app = full_app();
-    app.size = Some((80, 24));
+    app.view.size = Some((80, 24));
     update(&mut app, cempack::tui::Action::ToggleHelp);
-    assert_eq!(app.mode, Mode::Help);
+    assert_eq!(app.view.mode, Mode::Help);
     let first = render(&app, 80, 24);
     assert!(
         first.contains("more ↓") && !first.contains("more ↑"),
@@ -117,7 +114,7 @@ fn every_binding_is_reachable_in_the_help_at_80x24() {
     let mut seen = first.clone();
     let mut last = first;
     for _ in 0..10 {
-        press(&mut app, crossterm::event::KeyCode::PageDown);
+        press(&mut app, ratatui::crossterm::event::KeyCode::PageDown);
         last = render(&app, 80, 24);
         seen.push_str(&last);
     }
@@ -135,24 +132,24 @@ fn every_binding_is_reachable_in_the_help_at_80x24() {
     }
     assert!(seen.contains("result tags") && seen.contains("previous scenario"));
     // ↑ goes back a line, PgUp a column, and the top has no "more ↑".
-    let end = app.help_scroll;
-    press(&mut app, crossterm::event::KeyCode::Up);
-    assert_eq!(app.help_scroll, end - 1);
+    let end = app.view.help_scroll;
+    press(&mut app, ratatui::crossterm::event::KeyCode::Up);
+    assert_eq!(app.view.help_scroll, end - 1);
     for _ in 0..10 {
-        press(&mut app, crossterm::event::KeyCode::PageUp);
+        press(&mut app, ratatui::crossterm::event::KeyCode::PageUp);
     }
-    assert_eq!(app.help_scroll, 0);
+    assert_eq!(app.view.help_scroll, 0);
     assert!(!render(&app, 80, 24).contains("more ↑"));
     // The scroll starts at the top each time the overlay opens.
-    press(&mut app, crossterm::event::KeyCode::PageDown);
-    press(&mut app, crossterm::event::KeyCode::Esc);
-    assert_eq!(app.mode, Mode::Normal);
-    press(&mut app, crossterm::event::KeyCode::Char('?'));
-    assert_eq!(app.help_scroll, 0);
+    press(&mut app, ratatui::crossterm::event::KeyCode::PageDown);
+    press(&mut app, ratatui::crossterm::event::KeyCode::Esc);
+    assert_eq!(app.view.mode, Mode::Normal);
+    press(&mut app, ratatui::crossterm::event::KeyCode::Char('?'));
+    assert_eq!(app.view.help_scroll, 0);
     // Where everything fits, nothing scrolls.
-    app.size = Some((160, 48));
-    press(&mut app, crossterm::event::KeyCode::PageDown);
-    assert_eq!(app.help_scroll, 0);
+    app.view.size = Some((160, 48));
+    press(&mut app, ratatui::crossterm::event::KeyCode::PageDown);
+    assert_eq!(app.view.help_scroll, 0);
     assert!(!render(&app, 160, 48).contains("more ↓"));
 }
 
@@ -160,7 +157,7 @@ fn every_binding_is_reachable_in_the_help_at_80x24() {
 fn coating_and_a_prompt() {
     let mut app = full_app();
     update(&mut app, cempack::tui::Action::ToggleMorphology);
-    app.mode = Mode::Edit {
+    app.view.mode = Mode::Edit {
         control: cempack::tui::state::controls::Control::Delta,
         buffer: "0.02".into(),
         fresh: true,
@@ -172,7 +169,7 @@ fn coating_and_a_prompt() {
 fn selection_is_visible_without_colour() {
     // NO_COLOR: the selected control must be marked by reverse video + bold, no colour.
     let app = full_app();
-    assert!(!app.colour);
+    assert!(!app.view.colour);
     let mut t = Terminal::new(TestBackend::new(80, 24)).unwrap();
     t.draw(|f| view(&app, f)).unwrap();
     let buf = t.backend().buffer();
@@ -215,17 +212,15 @@ fn worker_error_is_shown_in_the_results_panel() {
 #[test]
 fn curve_along_a_slider_that_keeps_s_is_drawn_against_the_slider() {
     let mut app = app_in(std::path::Path::new("presets"));
-    app.selected = app
+    app.view.selected = app
         .controls()
         .iter()
         .position(|c| *c == cempack::tui::state::controls::Control::CementShear)
         .unwrap();
     resubmit(&mut app);
-    for i in 0..app.curve.as_ref().unwrap().points.len() {
+    for i in 0..app.results.curve.as_ref().unwrap().points.len() {
         let mut o = outcome(Level::OneSample);
-        o.numbers.bulk_pa = Some(cempack::tui::worker::compute::Val::one(
-            (0.5 + i as f64) * 1e8,
-        ));
+        o.report.values.bulk_pa = Some((0.5 + i as f64) * 1e8);
         deliver(&mut app, Reply::CurvePoint(i, Box::new(o)));
     }
     let s = screen(&app, 80, 24);

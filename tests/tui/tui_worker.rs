@@ -244,7 +244,10 @@ fn sensitivity_points_come_last_at_the_full_level_with_k_and_g() {
         ]
     );
     let o = tui_support::outcome(Level::Full);
-    let kg = (o.numbers.bulk_pa.unwrap().v, o.numbers.shear_pa.unwrap().v);
+    let kg = (
+        o.report.values.bulk_pa.unwrap(),
+        o.report.values.shear_pa.unwrap(),
+    );
     for m in &msgs {
         if let Reply::SensitivityPoint(_, r) = &m.reply {
             assert_eq!(r, &Ok(kg));

@@ -1,8 +1,9 @@
 //! Without a terminal: solve the scenario once at every level and print the results as
 //! text, with a hint on how to get the interactive application.
 
-use crate::tui::view::panels::sig;
-use crate::tui::worker::compute::{Compute, Level, Numbers, Outcome, Val};
+use crate::scenario::{Report, SampleValues};
+use crate::tui::format::sig;
+use crate::tui::worker::compute::{Compute, Level, Outcome};
 use std::fmt::Write;
 use std::sync::atomic::AtomicBool;
 
@@ -52,46 +53,59 @@ pub fn report(engine: &mut dyn Compute, scenario: &crate::scenario::Scenario) ->
             if let Some(p) = &pack {
                 let _ = writeln!(out, "  pack {p}");
             }
-            out.push_str(&numbers_text(&o.numbers));
+            out.push_str(&numbers_text(&o.report));
         }
         None => out.push_str("no results: the engine could not evaluate this scenario\n"),
     }
     out
 }
 
-/// The numbers, one `name value unit` per line; missing ones say "not available".
-pub fn numbers_text(n: &Numbers) -> String {
-    let rows: [(&str, Option<Val>, f64, &str); 18] = [
-        ("z", n.z, 1.0, ""),
-        ("z*", n.z_star, 1.0, ""),
-        ("x1", n.x1, 1.0, ""),
-        ("S", n.saturation, 1.0, ""),
-        ("<kn>", n.kn_mean, 1.0, "Eg~ R"),
-        ("<kt>", n.kt_mean, 1.0, "Eg~ R"),
-        ("K", n.bulk_pa, 1e6, "MPa"),
-        ("G", n.shear_pa, 1e6, "MPa"),
-        ("K0", n.bulk0_pa, 1e6, "MPa"),
-        ("G0", n.shear0_pa, 1e6, "MPa"),
-        ("K_Voigt", n.bulk_voigt_pa, 1e6, "MPa"),
-        ("G_Voigt", n.shear_voigt_pa, 1e6, "MPa"),
-        ("K_Reuss", n.bulk_reuss_pa, 1e6, "MPa"),
-        ("K_DN", n.bulk_dn_pa, 1e6, "MPa"),
-        ("G_DN", n.shear_dn_pa, 1e6, "MPa"),
-        ("nu*", n.poisson, 1.0, ""),
-        ("Vp", n.vp_m_s, 1.0, "m/s"),
-        ("Vs", n.vs_m_s, 1.0, "m/s"),
-    ];
+/// One row of the headless report: label, the report field, the scale it is printed
+/// divided by, the printed unit.
+type Row = (
+    &'static str,
+    fn(&SampleValues) -> Option<f64>,
+    f64,
+    &'static str,
+);
+
+/// The rows of the headless report, in order.
+const ROWS: [Row; 18] = [
+    ("z", |v| Some(v.network.z), 1.0, ""),
+    ("z*", |v| Some(v.network.z_star), 1.0, ""),
+    ("x1", |v| Some(v.network.x1), 1.0, ""),
+    ("S", |v| Some(v.network.saturation), 1.0, ""),
+    ("<kn>", |v| Some(v.network.kn_mean_egr), 1.0, "Eg~ R"),
+    ("<kt>", |v| Some(v.network.kt_mean_egr), 1.0, "Eg~ R"),
+    ("K", |v| v.bulk_pa, 1e6, "MPa"),
+    ("G", |v| v.shear_pa, 1e6, "MPa"),
+    ("K0", |v| v.bulk_uncemented_pa, 1e6, "MPa"),
+    ("G0", |v| v.shear_uncemented_pa, 1e6, "MPa"),
+    ("K_Voigt", |v| v.bulk_voigt_pa, 1e6, "MPa"),
+    ("G_Voigt", |v| v.shear_voigt_pa, 1e6, "MPa"),
+    ("K_Reuss", |v| v.bulk_reuss_pa, 1e6, "MPa"),
+    ("K_DN", |v| v.bulk_dn_pa, 1e6, "MPa"),
+    ("G_DN", |v| v.shear_dn_pa, 1e6, "MPa"),
+    ("nu*", |v| v.poisson, 1.0, ""),
+    ("Vp", |v| v.vp_m_s, 1.0, "m/s"),
+    ("Vs", |v| v.vs_m_s, 1.0, "m/s"),
+];
+
+/// The report's values, one `name value unit` per line (± the spread over samples when
+/// several were averaged); missing ones say "not available".
+pub fn numbers_text(r: &Report) -> String {
     let mut s = String::new();
-    for (name, v, scale, unit) in rows {
-        let _ = match v {
-            Some(v) => match v.std {
-                Some(sd) => writeln!(
+    for (name, get, scale, unit) in ROWS {
+        let value = get(&r.values).filter(|v| v.is_finite());
+        let _ = match value {
+            Some(v) => match r.stat(get) {
+                Some(st) => writeln!(
                     s,
                     "  {name:<8} {} ± {} {unit}",
-                    sig(v.v / scale),
-                    sig(sd / scale)
+                    sig(v / scale),
+                    sig(st.std / scale)
                 ),
-                None => writeln!(s, "  {name:<8} {} {unit}", sig(v.v / scale)),
+                None => writeln!(s, "  {name:<8} {} {unit}", sig(v / scale)),
             },
             None => writeln!(s, "  {name:<8} not available"),
         };

@@ -6,6 +6,10 @@
 //! engine must show (rises, falls, a ratio range, one value below another); the tests
 //! check every shipped claim on the engine.
 //!
+//! Here: the lesson files (the shipped ones, the user's folder, a file by path) and their
+//! check; the lesson as data is `crate::tui::state::lesson`'s, the lesson mode is the
+//! update's and the view's.
+//!
 //! ```ron
 //! (
 //!     title: "Bonds raise the coordination",
@@ -21,13 +25,9 @@
 //! )
 //! ```
 
-pub mod mode;
-
-use crate::bond::BondModelKind;
-use crate::network::Morphology;
-use crate::scenario::{PackSource, Samples, Scenario};
+use crate::scenario::Scenario;
+pub use crate::tui::state::lesson::{Change, Claim, Lesson, LessonStep, Look};
 use crate::{Error, Result};
-use serde::{Deserialize, Serialize};
 
 /// The shipped lessons, in the order the `L` key offers them: (file name, text).
 pub const SHIPPED: &[(&str, &str)] = &[
@@ -57,151 +57,6 @@ pub const SHIPPED: &[(&str, &str)] = &[
 /// Longest step text and question, in characters: a step fits the lesson pane at 80×24.
 pub const MAX_TEXT: usize = 190;
 pub const MAX_QUESTION: usize = 100;
-
-/// One lesson.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct Lesson {
-    /// Shown in the pane's title.
-    pub title: String,
-    /// Where the paper shows the finding (section, figure).
-    pub cites: String,
-    pub steps: Vec<LessonStep>,
-}
-
-/// One step of a lesson.
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct LessonStep {
-    /// Scenario fields set by this step (on top of the previous steps' changes).
-    #[serde(default)]
-    pub change: Change,
-    /// What happens, in a sentence or two.
-    pub text: String,
-    /// A question for the student.
-    pub question: String,
-    /// Where to look.
-    #[serde(default)]
-    pub look: Look,
-    /// Trends the engine must show at this step (checked by the tests).
-    #[serde(default)]
-    pub claims: Vec<Claim>,
-}
-
-/// Partial scenario: every field given replaces the scenario's.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Change {
-    pub source: Option<PackSource>,
-    pub samples: Option<Samples>,
-    pub morphology: Option<Morphology>,
-    pub model: Option<BondModelKind>,
-    /// Angular stiffness coefficient c0 (eq. 13), dimensionless.
-    pub c0: Option<f64>,
-    /// Cement shear modulus G_c, Pa.
-    pub cement_shear_pa: Option<f64>,
-    /// Cement Poisson ratio ν_c, dimensionless.
-    pub cement_poisson: Option<f64>,
-}
-
-/// What to look at: a picture (shown when the step opens) and result rows, by their
-/// catalogue id (the JSON key of `cempack solve --json`).
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct Look {
-    pub picture: Option<crate::tui::state::app::Picture>,
-    pub rows: Vec<String>,
-}
-
-/// A trend at one step, by report key (`cempack solve --json`).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-pub enum Claim {
-    /// The value is larger than at the previous step.
-    Rises(String),
-    /// The value is smaller than at the previous step.
-    Falls(String),
-    /// value / previous step's value lies in [lo, hi].
-    Ratio(String, f64, f64),
-    /// At this step, the first value is below the second.
-    Below(String, String),
-}
-
-impl Claim {
-    /// The report keys the claim reads.
-    pub fn keys(&self) -> Vec<&str> {
-        match self {
-            Claim::Rises(k) | Claim::Falls(k) | Claim::Ratio(k, _, _) => vec![k],
-            Claim::Below(a, b) => vec![a, b],
-        }
-    }
-
-    /// Whether the claim compares with the previous step.
-    pub fn needs_previous(&self) -> bool {
-        !matches!(self, Claim::Below(..))
-    }
-
-    /// Check the claim on values read by `get` (this step) and `prev` (the previous step):
-    /// `None` if it holds, else why not.
-    pub fn fails(
-        &self,
-        get: impl Fn(&str) -> Option<f64>,
-        prev: impl Fn(&str) -> Option<f64>,
-    ) -> Option<String> {
-        let val = |f: &dyn Fn(&str) -> Option<f64>, k: &str| f(k).filter(|v| v.is_finite());
-        let pair = |k: &str| Some((val(&get, k)?, val(&prev, k)?));
-        let holds = match self {
-            Claim::Rises(k) => pair(k).map(|(v, p)| v > p),
-            Claim::Falls(k) => pair(k).map(|(v, p)| v < p),
-            Claim::Ratio(k, lo, hi) => {
-                pair(k).map(|(v, p)| p != 0.0 && (*lo..=*hi).contains(&(v / p)))
-            }
-            Claim::Below(a, b) => val(&get, a).zip(val(&get, b)).map(|(x, y)| x < y),
-        };
-        match holds {
-            Some(true) => None,
-            Some(false) => Some(format!("{self:?} does not hold")),
-            None => Some(format!("{self:?}: a value is not available")),
-        }
-    }
-}
-
-impl Change {
-    /// Apply the change to `s`.
-    pub fn apply(&self, s: &mut Scenario) {
-        if let Some(v) = &self.source {
-            s.source = v.clone();
-        }
-        if let Some(v) = self.samples {
-            s.samples = v;
-        }
-        if let Some(v) = self.morphology {
-            s.morphology = v;
-        }
-        if let Some(v) = self.model {
-            s.model = v;
-        }
-        if let Some(v) = self.c0 {
-            s.c0 = v;
-        }
-        if let Some(v) = self.cement_shear_pa {
-            s.materials.cement.shear_pa = v;
-        }
-        if let Some(v) = self.cement_poisson {
-            s.materials.cement.poisson = v;
-        }
-    }
-}
-
-impl Lesson {
-    /// The scenario of step `k` (0-based): `base` with the changes of steps 0..=k.
-    pub fn scenario_at(&self, base: &Scenario, k: usize) -> Scenario {
-        let mut s = base.clone();
-        for st in self.steps.iter().take(k + 1) {
-            st.change.apply(&mut s);
-        }
-        s
-    }
-}
 
 /// The lesson field a validation error's parameter comes from.
 fn field_of(param: &str) -> &'static str {

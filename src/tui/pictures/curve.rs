@@ -1,141 +1,15 @@
-//! The K, G vs S picture: the curve along the active slider, its x axis, the y quantities
-//! cycled with `y`, and the pinned baseline's points on it.
+//! The K, G vs S picture: the curve along the active slider (its axes and y quantities are
+//! `crate::tui::state::curve`'s), and the pinned baseline's points on it.
 
 use crate::tui::pictures::{bounds, header, labels, line_ds, log_labels, unavailable};
 use crate::tui::state::app::{App, Curve};
-use crate::tui::view::Theme;
-use crate::tui::worker::compute::{Level, Numbers, Val};
+use crate::tui::state::curve::{CurveAxis, curve_axis, curve_points};
+use crate::tui::theme::Theme;
+use crate::tui::worker::compute::Level;
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::symbols::Marker;
 use ratatui::widgets::{Axis, Chart, Dataset, GraphType};
-
-/// The x axis of the curve: the quantity, and whether it is drawn on a log scale.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct CurveAxis {
-    pub name: &'static str,
-    /// True: x is S (else the slider value).
-    pub along_s: bool,
-    pub log: bool,
-}
-
-/// S when the curve's slider changes the saturation, else the slider itself (G_c, ν_c,
-/// c0 leave S unchanged). Log when the slider is log, or for S when the solved points
-/// span more than two decades.
-pub fn curve_axis(app: &App) -> CurveAxis {
-    let Some(c) = &app.curve else {
-        return CurveAxis {
-            name: "S",
-            along_s: true,
-            log: false,
-        };
-    };
-    let ss: Vec<f64> = c
-        .points
-        .iter()
-        .flatten()
-        .filter_map(|n| n.saturation.map(|v| v.v))
-        .collect();
-    let (lo, hi) = ss
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-            (a.min(x), b.max(x))
-        });
-    let moves_s = c.control.moves_saturation();
-    let along_s = moves_s && (ss.len() < 2 || hi - lo > 1e-9 * hi.abs().max(1e-12));
-    if along_s {
-        CurveAxis {
-            name: "S",
-            along_s,
-            log: lo > 0.0 && hi / lo > 100.0,
-        }
-    } else {
-        CurveAxis {
-            name: c.control.short_label(),
-            along_s,
-            log: c.control.range().is_some_and(|r| r.log),
-        }
-    }
-}
-
-/// The y quantities of the curve picture, cycled with `y`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum CurveY {
-    /// K and G, MPa.
-    Moduli,
-    /// K/K0 and G/G0: against the uncemented pack.
-    Uncemented,
-    /// K/Kᵛ and G/Gᵛ: against the Voigt (affine) estimate, eq. 19.
-    Voigt,
-    /// P- and S-wave velocities, m/s.
-    Velocities,
-}
-
-impl CurveY {
-    /// The next one (`y`).
-    pub fn next(self) -> CurveY {
-        match self {
-            CurveY::Moduli => CurveY::Uncemented,
-            CurveY::Uncemented => CurveY::Voigt,
-            CurveY::Voigt => CurveY::Velocities,
-            CurveY::Velocities => CurveY::Moduli,
-        }
-    }
-    /// Names of the two series.
-    pub fn names(self) -> (&'static str, &'static str) {
-        match self {
-            CurveY::Moduli => ("K", "G"),
-            CurveY::Uncemented => ("K/K0", "G/G0"),
-            CurveY::Voigt => ("K/Kᵛ", "G/Gᵛ"),
-            CurveY::Velocities => ("Vp", "Vs"),
-        }
-    }
-    /// The y axis title (unit, or "ratio").
-    pub fn unit(self) -> &'static str {
-        match self {
-            CurveY::Moduli => "MPa",
-            CurveY::Uncemented | CurveY::Voigt => "ratio",
-            CurveY::Velocities => "m/s",
-        }
-    }
-    /// The tab title's y part.
-    pub fn tab(self) -> String {
-        let (a, b) = self.names();
-        format!("{a},{b}")
-    }
-    /// The two values of one point, both from its one outcome.
-    pub fn values(self, n: &Numbers) -> Option<(f64, f64)> {
-        let r = |a: Option<Val>, b: Option<Val>| match (a, b) {
-            (Some(a), Some(b)) if b.v != 0.0 => Some(a.v / b.v),
-            _ => None,
-        };
-        match self {
-            CurveY::Moduli => Some((n.bulk_pa?.v / 1e6, n.shear_pa?.v / 1e6)),
-            CurveY::Uncemented => Some((r(n.bulk_pa, n.bulk0_pa)?, r(n.shear_pa, n.shear0_pa)?)),
-            CurveY::Voigt => Some((
-                r(n.bulk_pa, n.bulk_voigt_pa)?,
-                r(n.shear_pa, n.shear_voigt_pa)?,
-            )),
-            CurveY::Velocities => Some((n.vp_m_s?.v, n.vs_m_s?.v)),
-        }
-    }
-}
-
-/// A curve's solved points: (x on the axis, first y, second y); x is log10 on a log axis.
-pub fn curve_points(c: &Curve, ax: CurveAxis, y: CurveY) -> Vec<(f64, f64, f64)> {
-    c.points
-        .iter()
-        .zip(&c.xs)
-        .filter_map(|(p, &x)| {
-            let n = p.as_ref()?;
-            let x = if ax.along_s { n.saturation?.v } else { x };
-            let (a, b) = y.values(n)?;
-            Some((x, a, b))
-        })
-        .filter(|(x, _, _)| !ax.log || *x > 0.0)
-        .map(|(x, a, b)| (if ax.log { x.log10() } else { x }, a, b))
-        .collect()
-}
 
 /// Markers of the curve: K •, G ×-like block, and one mark where both share a cell;
 /// the pinned baseline's points.
@@ -147,9 +21,9 @@ const PINNED_MARK: &str = "∘";
 /// The pinned baseline's points on the current curve's axes, when its curve runs along
 /// the same slider; else the slider it runs along (said in the header).
 fn pinned_points(app: &App, c: &Curve, ax: CurveAxis) -> Pinned {
-    let b = app.baseline.as_ref()?.curve.as_ref()?;
+    let b = app.results.baseline.as_ref()?.curve.as_ref()?;
     Some(if b.control == c.control {
-        Ok(curve_points(b, ax, app.curve_y))
+        Ok(curve_points(b, ax, app.view.curve_y))
     } else {
         Err(b.control.short_label())
     })
@@ -162,12 +36,12 @@ type Pinned = Option<Result<Vec<(f64, f64, f64)>, &'static str>>;
 fn curve_header(app: &App, c: &Curve, ax: CurveAxis, pinned: &Pinned) -> String {
     let r = c.control.range().expect("slider");
     let done = c.points.iter().flatten().count();
-    let filling = if done < c.points.len() && app.refining {
+    let filling = if done < c.points.len() && app.results.refining {
         "…"
     } else {
         ""
     };
-    let (ka, ga) = app.curve_y.names();
+    let (ka, ga) = app.view.curve_y.names();
     let pinned_note = match pinned {
         None => String::new(),
         Some(Ok(_)) => format!(" · pinned {PINNED_MARK} ·"),
@@ -175,7 +49,7 @@ fn curve_header(app: &App, c: &Curve, ax: CurveAxis, pinned: &Pinned) -> String 
     };
     format!(
         "{ka} {K_MARK} {ga} {G_MARK} both {BOTH_MARK}{pinned_note} {} vs {}{} · {} {}–{} · {done}/{}{filling}",
-        app.curve_y.unit(),
+        app.view.curve_y.unit(),
         ax.name,
         if ax.log { " (log)" } else { "" },
         c.control.short_label(),
@@ -186,7 +60,7 @@ fn curve_header(app: &App, c: &Curve, ax: CurveAxis, pinned: &Pinned) -> String 
 }
 
 pub(super) fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
-    let Some(c) = &app.curve else {
+    let Some(c) = &app.results.curve else {
         return unavailable(frame, body, th, "no curve yet");
     };
     let ax = curve_axis(app);
@@ -198,7 +72,7 @@ pub(super) fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Th
         curve_header(app, c, ax, &pinned),
         Some((Level::OneSample, true)),
     );
-    let pts = curve_points(c, ax, app.curve_y);
+    let pts = curve_points(c, ax, app.view.curve_y);
     if pts.is_empty() {
         return unavailable(frame, body, th, "waiting for the first point…");
     }
@@ -243,7 +117,7 @@ pub(super) fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Th
         .x_axis(Axis::default().title(x_title).bounds(xb).labels(xl))
         .y_axis(
             Axis::default()
-                .title(app.curve_y.unit())
+                .title(app.view.curve_y.unit())
                 .bounds(yb)
                 .labels(labels(yb)),
         );
@@ -253,11 +127,14 @@ pub(super) fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Th
 /// The current scenario's x on the curve's axis, as a short vertical mark at the bottom.
 fn now_point(app: &App, ax: CurveAxis, pts: &[(f64, f64, f64)]) -> Vec<(f64, f64)> {
     let x = if ax.along_s {
-        app.number(|n| n.saturation).filter(|x| x.2).map(|x| x.0.v)
+        app.number(|v| Some(v.network.saturation))
+            .filter(|x| x.2)
+            .map(|x| x.0.v)
     } else {
-        app.curve
+        app.results
+            .curve
             .as_ref()
-            .and_then(|c| c.control.value(&app.scenario))
+            .and_then(|c| c.control.value(&app.edit.scenario))
     };
     match x {
         Some(x) if !ax.log || x > 0.0 => {

@@ -2,10 +2,10 @@
 //! histogram of the bond stiffnesses k_n and the pressure profile under one bond.
 
 use crate::network::Morphology;
+use crate::tui::format::sig;
 use crate::tui::pictures::{bounds, header, labels, line_ds, unavailable};
 use crate::tui::state::app::App;
-use crate::tui::view::Theme;
-use crate::tui::view::panels::sig;
+use crate::tui::theme::Theme;
 use crate::tui::worker::compute::Pictures;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -25,7 +25,7 @@ pub(super) fn z_of_h(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: T
         return unavailable(frame, body, th, "z(h) not available from the engine");
     };
     // The bonding range of the scenario, in d: h0 for bridging, 2Δ/d = Δ/R for coating.
-    let (mark, name) = match app.scenario.morphology {
+    let (mark, name) = match app.edit.scenario.morphology {
         Morphology::Bridging { h0_d, .. } => (h0_d, "h0"),
         Morphology::Coating { delta } => (delta, "2Δ"),
     };
@@ -71,7 +71,7 @@ pub(super) fn z_of_h(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: T
 
 /// The header's note on the pinned baseline's line in a picture.
 fn pinned_label(app: &App) -> &'static str {
-    if app.baseline.is_some() {
+    if app.results.baseline.is_some() {
         " · pinned: dim"
     } else {
         ""
@@ -80,7 +80,8 @@ fn pinned_label(app: &App) -> &'static str {
 
 /// The pinned baseline's points of the curve `pick` chooses (none without a baseline).
 fn pinned_points(app: &App, pick: impl Fn(&Pictures) -> Option<&Vec<(f64, f64)>>) -> &[(f64, f64)] {
-    app.baseline
+    app.results
+        .baseline
         .as_ref()
         .and_then(|b| b.picture(pick))
         .map_or(&[][..], |v| v.as_slice())
@@ -89,6 +90,7 @@ fn pinned_points(app: &App, pick: impl Fn(&Pictures) -> Option<&Vec<(f64, f64)>>
 /// The pinned baseline's histogram, summed up for the header.
 fn pinned_histogram(app: &App) -> String {
     match app
+        .results
         .baseline
         .as_ref()
         .and_then(|b| b.picture(|p| p.kn_hist.as_ref()))

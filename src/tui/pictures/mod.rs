@@ -7,12 +7,12 @@ pub mod dist;
 pub mod slice;
 pub mod tornado;
 
+use crate::tui::format::sig;
 use crate::tui::pictures::curve::curve;
-pub use crate::tui::pictures::curve::{CurveAxis, CurveY, curve_axis, curve_points};
 use crate::tui::pictures::dist::{histogram, pressure, z_of_h};
 use crate::tui::state::app::{App, Picture};
-use crate::tui::view::Theme;
-use crate::tui::view::panels::sig;
+use crate::tui::state::curve::tab_title;
+use crate::tui::theme::Theme;
 use crate::tui::worker::compute::Level;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -24,7 +24,7 @@ use ratatui::widgets::{Block, Dataset, GraphType, Paragraph};
 pub fn pictures(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     let mut tabs = vec![Span::raw(" ")];
     for p in Picture::ALL {
-        let style = if p == app.picture {
+        let style = if p == app.view.picture {
             th.selected()
         } else {
             th.dim()
@@ -38,21 +38,13 @@ pub fn pictures(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     let inner = block.inner(area);
     frame.render_widget(block, area);
     let [head, body] = Layout::vertical([Constraint::Length(1), Constraint::Min(1)]).areas(inner);
-    match app.picture {
+    match app.view.picture {
         Picture::Curve => curve(app, frame, head, body, th),
         Picture::ZofH => z_of_h(app, frame, head, body, th),
         Picture::Histogram => histogram(app, frame, head, body, th),
         Picture::Slice => slice::draw(app, frame, head, body, th),
         Picture::Pressure => pressure(app, frame, head, body, th),
         Picture::Sensitivity => crate::tui::pictures::tornado::draw(app, frame, head, body, th),
-    }
-}
-
-/// The tab title of picture `p`: the curve's follows its x quantity.
-pub fn tab_title(app: &App, p: Picture) -> String {
-    match p {
-        Picture::Curve => format!("{} vs {}", app.curve_y.tab(), curve_axis(app).name),
-        other => other.title().to_string(),
     }
 }
 

@@ -3,10 +3,10 @@
 //! its bonds are overlaid as dim dots where the current picture leaves the cell blank, and
 //! a key line says which glyph is which (readable without colour).
 
+use crate::tui::format::{fit, sig};
 use crate::tui::pictures::{header, unavailable};
 use crate::tui::state::app::App;
-use crate::tui::view::Theme;
-use crate::tui::view::format::{fit, sig};
+use crate::tui::theme::Theme;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Color;
@@ -25,6 +25,7 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         return unavailable(frame, body, th, "pack slice not available from the engine");
     };
     let pinned = app
+        .results
         .baseline
         .as_ref()
         .and_then(|b| b.picture(|p| p.slice.as_ref()));

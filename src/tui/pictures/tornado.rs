@@ -6,8 +6,8 @@
 use crate::sweep::sensitivity::Slope;
 use crate::tui::pictures::{header, unavailable};
 use crate::tui::state::app::App;
-use crate::tui::view::Theme;
-use crate::tui::worker::sensitivity::{self as sens, Entry, State};
+use crate::tui::state::sensitivity::{self as sens, Entry, State};
+use crate::tui::theme::Theme;
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::style::Style;
@@ -19,7 +19,7 @@ const LABEL_W: usize = 8;
 
 /// Draw the sensitivity picture into `head` (its caption) and `body`.
 pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
-    let Some(s) = &app.sensitivity else {
+    let Some(s) = &app.results.sensitivity else {
         header(frame, head, th, "sensitivity".into(), None);
         return unavailable(frame, body, th, "not computed yet");
     };
@@ -35,7 +35,7 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
     if done < n {
         caption.push_str(&format!(" · {done}/{n}"));
     }
-    if app.baseline.is_some() {
+    if app.results.baseline.is_some() {
         caption.push_str(" · (pinned)");
     }
     header(frame, head, th, caption, None);
@@ -47,7 +47,11 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         .flat_map(|sl| [sl.dlnk_dlnx.abs(), sl.dlng_dlnx.abs()])
         .filter(|v| v.is_finite())
         .fold(0.0_f64, f64::max);
-    let pinned = app.baseline.as_ref().and_then(|b| b.sensitivity.as_ref());
+    let pinned = app
+        .results
+        .baseline
+        .as_ref()
+        .and_then(|b| b.sensitivity.as_ref());
     let lines: Vec<Line> = rows
         .iter()
         .map(|(e, slope, fresh)| {
@@ -98,16 +102,20 @@ fn row<'a>(
         let room = width.saturating_sub(LABEL_W);
         return Line::from(vec![
             label,
-            Span::styled(crate::tui::view::format::fit(&why, room), th.dim()),
+            Span::styled(crate::tui::format::fit(&why, room), th.dim()),
         ]);
     };
     let (k, g) = (sl.dlnk_dlnx, sl.dlng_dlnx);
-    let mut numbers = format!("  K {} G {}", sens::short(k), sens::short(g));
+    let mut numbers = format!(
+        "  K {} G {}",
+        crate::tui::format::slope(k),
+        crate::tui::format::slope(g)
+    );
     if let Some(b) = pinned {
         numbers.push_str(&format!(
             " ({} {})",
-            sens::short(b.dlnk_dlnx),
-            sens::short(b.dlng_dlnx)
+            crate::tui::format::slope(b.dlnk_dlnx),
+            crate::tui::format::slope(b.dlng_dlnx)
         ));
     }
     let bar_w = width.saturating_sub(LABEL_W + numbers.chars().count());

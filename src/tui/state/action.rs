@@ -4,7 +4,7 @@
 
 use crate::scenario::Scenario;
 use crate::tui::io::presets::Item;
-use crate::tui::lessons::Lesson;
+use crate::tui::state::lesson::Lesson;
 use crate::tui::worker::Msg;
 use std::path::PathBuf;
 

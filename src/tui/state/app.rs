@@ -1,14 +1,26 @@
-//! Application state. [`crate::tui::update::update`] is the only code that changes it, and
-//! [`crate::tui::view::view`] draws it; nothing in here does I/O.
+//! Application state, in three parts: the scenario being edited ([`Edit`]), what the
+//! worker computed for it ([`Results`]) and how it is shown ([`ViewState`]). The update
+//! (`crate::tui::update`) is the only code that changes it, and the view
+//! (`crate::tui::view`) draws it; nothing in here does I/O.
 
 use crate::network::Morphology;
-use crate::scenario::{PackSource, Scenario};
+use crate::scenario::{PackSource, Report, Scenario};
 use crate::tui::io::presets::Item;
+use crate::tui::state::compare::Baseline;
 use crate::tui::state::controls::Control;
-use crate::tui::update::keymap::Context;
-use crate::tui::worker::compute::{Level, Numbers, Outcome, Pictures, Val};
+use crate::tui::state::curve::CurveY;
+use crate::tui::state::keymap::Context;
+use crate::tui::state::lesson::LessonState;
+use crate::tui::state::quantities::{Get, Quantity, Val};
+use crate::tui::state::sensitivity::Sensitivity;
+use crate::tui::worker::compute::{Level, Outcome, Pictures};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
+
+/// Smallest terminal the layout supports: below it the screen only says "too small" and
+/// keys are ignored.
+pub const MIN_WIDTH: u16 = 80;
+pub const MIN_HEIGHT: u16 = 24;
 
 /// The pictures of the lower panel, in Tab order (lessons name them by these variant
 /// names).
@@ -78,7 +90,7 @@ pub enum Mode {
         cursor: usize,
     },
     /// Choosing or walking a lesson (`L`).
-    Lesson(Box<crate::tui::lessons::mode::LessonState>),
+    Lesson(Box<LessonState>),
 }
 
 impl Mode {
@@ -106,9 +118,9 @@ pub struct Curve {
     pub key: Scenario,
     /// Slider values of the points (screen unit).
     pub xs: Vec<f64>,
-    /// The numbers of each point once solved (S, K, G, …: the y quantity is chosen
-    /// when drawing).
-    pub points: Vec<Option<Numbers>>,
+    /// The values of each point once solved (one sample: S, K, G, …; the y quantity is
+    /// chosen when drawing).
+    pub points: Vec<Option<crate::scenario::SampleValues>>,
     /// Generation of the job computing the points.
     pub generation: u64,
 }
@@ -140,64 +152,86 @@ pub use crate::tui::worker::Stage;
 /// The whole application state.
 #[derive(Clone, Debug)]
 pub struct App {
+    /// The scenario being edited, what the controls offer and where it is saved.
+    pub edit: Edit,
+    /// What the worker computed for the scenario (and for the pinned one).
+    pub results: Results,
+    /// How it is shown: mode, selection, picture, status line, terminal.
+    pub view: ViewState,
+}
+
+/// The scenario being edited, with what the controls offer and where it is saved.
+#[derive(Clone, Debug)]
+pub struct Edit {
     /// The scenario being explored.
     pub scenario: Scenario,
-    /// Index into [`Control::visible`] of the selected control.
-    pub selected: usize,
-    pub mode: Mode,
-    pub picture: Picture,
-    /// Generation of the latest job sent to the worker.
-    pub generation: u64,
-    /// Best outcome per level, with the generation that produced it.
-    pub results: [Option<(u64, Box<Outcome>)>; 3],
-    /// Levels that failed for the current generation, with the message.
-    pub failures: Vec<(Level, String)>,
-    /// True from submitting a job until its `Done` arrives.
-    pub refining: bool,
-    /// Spinner frame (advanced by ticks while refining).
-    pub spinner: usize,
-    pub curve: Option<Curve>,
-    pub status: Option<Status>,
     /// Pack sources offered by the state control, in order.
     pub sources: Vec<PackSource>,
     /// States 1–8 that are shipped (others are shown as unavailable).
     pub shipped_states: Vec<u8>,
-    /// Directory of presets (s / o).
-    pub presets_dir: PathBuf,
-    /// File name of the last preset saved or opened.
-    pub preset_name: Option<String>,
+    /// Sample indices shipped per state (1–8); other sources have sample 0 only.
+    pub sample_sets: Vec<(u8, Vec<usize>)>,
     /// Parameters of the other morphology, restored when switching back.
     pub other_morphology: Option<Morphology>,
+    /// The scenario as last opened or saved: the title marks "modified" when it differs.
+    pub saved: Option<Scenario>,
+    /// File name of the last preset saved or opened.
+    pub preset_name: Option<String>,
+    /// Description written into saved presets.
+    pub description: String,
+    /// Directory of presets (s / o).
+    pub presets_dir: PathBuf,
+    /// Where `x` makes its `cempack-export-<n>` folders (the export prompt's default).
+    pub export_dir: PathBuf,
+}
+
+/// What the worker computed: the levels of the current generation (and older ones while
+/// refining), the curve, the sensitivities and the pinned baseline.
+#[derive(Clone, Debug, Default)]
+pub struct Results {
+    /// Generation of the latest job sent to the worker.
+    pub generation: u64,
+    /// Best outcome per level, with the generation that produced it.
+    pub levels: [Option<(u64, Box<Outcome>)>; 3],
+    /// Levels that failed for the current generation, with the message.
+    pub failures: Vec<(Level, String)>,
+    /// True from submitting a job until its `Done` arrives.
+    pub refining: bool,
+    /// What the worker is computing (for the progress line).
+    pub running: Option<Running>,
+    pub curve: Option<Curve>,
+    /// d ln K/d ln x, d ln G/d ln x of each slider at the current point, filled once the
+    /// user stops moving.
+    pub sensitivity: Option<Sensitivity>,
+    /// The pinned scenario compared against (`p`, `P`).
+    pub baseline: Option<Box<Baseline>>,
+}
+
+/// How the state is shown.
+#[derive(Clone, Debug)]
+pub struct ViewState {
+    pub mode: Mode,
+    /// Index into [`Control::visible`] of the selected control.
+    pub selected: usize,
+    pub picture: Picture,
+    /// The y quantity of the curve picture (`y`).
+    pub curve_y: CurveY,
+    /// The picture fills the screen (`f`).
+    pub full_picture: bool,
+    /// Cursor (row, column) in the results table while the results have the focus (`v`).
+    pub result_cursor: Option<(usize, usize)>,
+    /// First line of the help overlay shown (it scrolls when the terminal is too small).
+    pub help_scroll: usize,
+    /// Spinner frame (advanced by ticks while refining).
+    pub spinner: usize,
+    pub status: Option<Status>,
     /// Colour allowed (false under NO_COLOR): selection is then reverse/bold only.
     pub colour: bool,
-    /// Set by `Quit`; the runtime leaves its loop.
-    pub quit: bool,
     /// Terminal size (columns, rows) when known; keys are ignored while it is below the
     /// supported minimum (the screen only says "too small" then).
     pub size: Option<(u16, u16)>,
-    /// The scenario as last opened or saved: the title marks "modified" when it differs.
-    pub saved: Option<Scenario>,
-    /// Description written into saved presets.
-    pub description: String,
-    /// Sample indices shipped per state (1–8); other sources have sample 0 only.
-    pub sample_sets: Vec<(u8, Vec<usize>)>,
-    /// What the worker is computing (for the progress line).
-    pub running: Option<Running>,
-    /// Cursor (row, column) in the results table while the results have the focus (`v`).
-    pub result_cursor: Option<(usize, usize)>,
-    /// The pinned scenario compared against (`p`, `P`).
-    pub baseline: Option<Box<crate::tui::state::compare::Baseline>>,
-    /// The y quantity of the curve picture (`y`).
-    pub curve_y: crate::tui::pictures::CurveY,
-    /// The picture fills the screen (`f`).
-    pub full_picture: bool,
-    /// Where `x` makes its `cempack-export-<n>` folders (the export prompt's default).
-    pub export_dir: PathBuf,
-    /// d ln K/d ln x, d ln G/d ln x of each slider at the current point, filled once the
-    /// user stops moving.
-    pub sensitivity: Option<crate::tui::worker::sensitivity::Sensitivity>,
-    /// First line of the help overlay shown (it scrolls when the terminal is too small).
-    pub help_scroll: usize,
+    /// Set by `Quit`; the runtime leaves its loop.
+    pub quit: bool,
 }
 
 impl App {
@@ -211,99 +245,95 @@ impl App {
         }
         sources.extend((1..=8).map(PackSource::State));
         App {
-            scenario,
-            selected: 0,
-            mode: Mode::Normal,
-            picture: Picture::Curve,
-            generation: 0,
-            results: [None, None, None],
-            failures: Vec::new(),
-            refining: false,
-            spinner: 0,
-            curve: None,
-            status: None,
-            sources,
-            shipped_states,
-            presets_dir,
-            preset_name: None,
-            other_morphology: None,
-            colour: true,
-            quit: false,
-            size: None,
-            saved: None,
-            description: "saved from the cempack application".into(),
-            sample_sets: Vec::new(),
-            running: None,
-            result_cursor: None,
-            baseline: None,
-            curve_y: crate::tui::pictures::CurveY::Moduli,
-            full_picture: false,
-            export_dir: PathBuf::from("."),
-            sensitivity: None,
-            help_scroll: 0,
+            edit: Edit {
+                scenario,
+                sources,
+                shipped_states,
+                sample_sets: Vec::new(),
+                other_morphology: None,
+                saved: None,
+                preset_name: None,
+                description: "saved from the cempack application".into(),
+                presets_dir,
+                export_dir: PathBuf::from("."),
+            },
+            results: Results::default(),
+            view: ViewState {
+                mode: Mode::Normal,
+                selected: 0,
+                picture: Picture::Curve,
+                curve_y: CurveY::Moduli,
+                full_picture: false,
+                result_cursor: None,
+                help_scroll: 0,
+                spinner: 0,
+                status: None,
+                colour: true,
+                size: None,
+                quit: false,
+            },
         }
     }
 
     /// The visible controls, in panel order.
     pub fn controls(&self) -> Vec<Control> {
-        Control::visible(&self.scenario)
+        Control::visible(&self.edit.scenario)
     }
 
     /// The selected control.
     pub fn selected_control(&self) -> Control {
         let c = self.controls();
-        c[self.selected.min(c.len() - 1)]
+        c[self.view.selected.min(c.len() - 1)]
     }
 
     /// The best outcome for the current generation: (level, outcome, fresh). Falls back
     /// to the best outcome of an older generation (`fresh` = false) while refining.
     pub fn best(&self) -> Option<(Level, &Outcome, bool)> {
-        self.pick(|_| true)
+        self.results.best()
     }
 
-    /// The best value of one number: (value, level, fresh).
-    pub fn number(&self, f: impl Fn(&Numbers) -> Option<Val>) -> Option<(Val, Level, bool)> {
-        self.pick(|o| f(&o.numbers).is_some())
-            .and_then(|(l, o, fresh)| f(&o.numbers).map(|v| (v, l, fresh)))
-    }
-
-    /// The best values of two numbers taken from one outcome (one generation and level),
-    /// so that a ratio never mixes scenarios: (a, b, level, fresh).
-    pub fn pair(
-        &self,
-        a: impl Fn(&Numbers) -> Option<Val>,
-        b: impl Fn(&Numbers) -> Option<Val>,
-    ) -> Option<(Val, Val, Level, bool)> {
-        self.pick(|o| a(&o.numbers).is_some() && b(&o.numbers).is_some())
-            .and_then(|(l, o, fresh)| Some((a(&o.numbers)?, b(&o.numbers)?, l, fresh)))
+    /// The best value of one report field: (value, level, fresh).
+    pub fn number(&self, get: Get) -> Option<(Val, Level, bool)> {
+        self.results
+            .pick(|o| Val::defined(&o.report, get))
+            .and_then(|(l, o, fresh)| Val::of(&o.report, get).map(|v| (v, l, fresh)))
     }
 
     /// The best value of a results cell, from one outcome: (value in the cell's unit,
     /// level, fresh).
-    pub fn value_of(
-        &self,
-        q: &crate::tui::state::quantities::Quantity,
-    ) -> Option<(Val, Level, bool)> {
-        self.pick(|o| q.present(&o.numbers))
-            .and_then(|(l, o, fresh)| q.of(&o.numbers).map(|v| (v, l, fresh)))
+    pub fn value_of(&self, q: &Quantity) -> Option<(Val, Level, bool)> {
+        self.results
+            .pick(|o| q.present(&o.report))
+            .and_then(|(l, o, fresh)| q.of(&o.report).map(|v| (v, l, fresh)))
+    }
+
+    /// The report behind the value of results cell `q` (the one [`App::value_of`] reads).
+    pub fn report_of(&self, q: &Quantity) -> Option<&Report> {
+        self.results
+            .pick(|o| q.present(&o.report))
+            .map(|(_, o, _)| &o.report)
     }
 
     /// True while the terminal is smaller than the layout supports.
     pub fn too_small(&self) -> bool {
-        self.size.is_some_and(|(w, h)| {
-            w < crate::tui::view::MIN_WIDTH || h < crate::tui::view::MIN_HEIGHT
-        })
+        self.view
+            .size
+            .is_some_and(|(w, h)| w < MIN_WIDTH || h < MIN_HEIGHT)
     }
 
     /// True when the scenario differs from the one last opened or saved.
     pub fn modified(&self) -> bool {
-        self.saved.as_ref().is_some_and(|s| *s != self.scenario)
+        self.edit
+            .saved
+            .as_ref()
+            .is_some_and(|s| *s != self.edit.scenario)
     }
 
     /// Sample indices the current source offers (at least sample 0).
     pub fn samples_offered(&self) -> Vec<usize> {
-        let set = match self.scenario.source {
+        let set = match self.edit.scenario.source {
             PackSource::State(n) => self
+                .edit
                 .sample_sets
                 .iter()
                 .find(|(s, _)| *s == n)
@@ -318,15 +348,39 @@ impl App {
         &self,
         f: impl Fn(&Pictures) -> Option<&T>,
     ) -> Option<(&T, Level, bool)> {
-        self.pick(|o| f(&o.pictures).is_some())
+        self.results
+            .pick(|o| f(&o.pictures).is_some())
             .and_then(|(l, o, fresh)| f(&o.pictures).map(|v| (v, l, fresh)))
     }
 
-    fn pick(&self, want: impl Fn(&Outcome) -> bool) -> Option<(Level, &Outcome, bool)> {
-        // Highest level of the current generation first; else the most recent stale one.
+    /// True when the current generation's full level has arrived (numbers are final).
+    pub fn is_final(&self) -> bool {
+        self.results.is_final()
+    }
+
+    /// Show a status message (it expires after [`STATUS_TTL`]).
+    pub fn say(&mut self, text: String, error: bool) {
+        self.view.status = Some(Status {
+            text,
+            error,
+            at: Instant::now(),
+        });
+    }
+}
+
+impl Results {
+    /// The best outcome for the current generation: (level, outcome, fresh). Falls back
+    /// to the best outcome of an older generation (`fresh` = false) while refining.
+    pub fn best(&self) -> Option<(Level, &Outcome, bool)> {
+        self.pick(|_| true)
+    }
+
+    /// The best outcome that `want` accepts: the highest level of the current generation,
+    /// else the most recent stale one.
+    pub fn pick(&self, want: impl Fn(&Outcome) -> bool) -> Option<(Level, &Outcome, bool)> {
         let mut stale: Option<(u64, usize, &Outcome)> = None;
         for i in (0..3).rev() {
-            if let Some((g, o)) = &self.results[i]
+            if let Some((g, o)) = &self.levels[i]
                 && want(o)
             {
                 if *g == self.generation {
@@ -342,6 +396,6 @@ impl App {
 
     /// True when the current generation's full level has arrived (numbers are final).
     pub fn is_final(&self) -> bool {
-        matches!(&self.results[2], Some((g, _)) if *g == self.generation)
+        matches!(&self.levels[2], Some((g, _)) if *g == self.generation)
     }
 }

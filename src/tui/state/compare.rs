@@ -7,12 +7,15 @@
 //! (as every number on screen), the baseline's from the outcomes of the pinned generation
 //! only, at the same level when the baseline has it.
 
+use crate::scenario::Report;
 use crate::scenario::Scenario;
 use crate::tui::state::app::{App, Curve};
 use crate::tui::state::controls::Control;
 use crate::tui::state::quantities::Quantity;
+use crate::tui::state::quantities::Val;
+use crate::tui::state::sensitivity::Sensitivity;
 use crate::tui::worker::Reply;
-use crate::tui::worker::compute::{Level, Numbers, Outcome, Pictures, Val};
+use crate::tui::worker::compute::{Level, Outcome, Pictures};
 
 /// The pinned scenario and what was computed for it.
 #[derive(Clone, Debug)]
@@ -26,7 +29,7 @@ pub struct Baseline {
     pub curve: Option<Curve>,
     /// The sliders' sensitivities of the pinned generation (points still arriving for it
     /// are added).
-    pub sensitivity: Option<crate::tui::worker::sensitivity::Sensitivity>,
+    pub sensitivity: Option<Sensitivity>,
 }
 
 impl Baseline {
@@ -34,22 +37,23 @@ impl Baseline {
     /// (a stale result belongs to another scenario).
     pub fn of(app: &App) -> Baseline {
         let mut results: [Option<Box<Outcome>>; 3] = [None, None, None];
-        for (i, r) in app.results.iter().enumerate() {
+        for (i, r) in app.results.levels.iter().enumerate() {
             if let Some((g, o)) = r
-                && *g == app.generation
+                && *g == app.results.generation
             {
                 results[i] = Some(o.clone());
             }
         }
         Baseline {
-            scenario: app.scenario.clone(),
-            generation: app.generation,
+            scenario: app.edit.scenario.clone(),
+            generation: app.results.generation,
             results,
-            curve: app.curve.clone(),
+            curve: app.results.curve.clone(),
             sensitivity: app
+                .results
                 .sensitivity
                 .clone()
-                .filter(|s| s.generation == app.generation),
+                .filter(|s| s.generation == app.results.generation),
         }
     }
 
@@ -72,27 +76,27 @@ impl Baseline {
                     && b.key == c.key
                     && *i < b.points.len()
                 {
-                    b.points[*i] = Some(out.numbers.clone());
+                    b.points[*i] = Some(out.report.values.clone());
                 }
             }
             _ => {}
         }
     }
 
-    /// The baseline's numbers at `level` if it has them, else its best level that holds
+    /// The baseline's report at `level` if it has one, else its best level's that holds
     /// what `want` needs.
-    pub fn numbers(&self, level: Level, want: impl Fn(&Numbers) -> bool) -> Option<&Numbers> {
+    pub fn report(&self, level: Level, want: impl Fn(&Report) -> bool) -> Option<&Report> {
         let at = self.results[level as usize]
             .as_ref()
-            .map(|o| &o.numbers)
-            .filter(|n| want(n));
+            .map(|o| &o.report)
+            .filter(|r| want(r));
         at.or_else(|| {
             self.results
                 .iter()
                 .rev()
                 .flatten()
-                .map(|o| &o.numbers)
-                .find(|n| want(n))
+                .map(|o| &o.report)
+                .find(|r| want(r))
         })
     }
 
@@ -103,20 +107,20 @@ impl Baseline {
 
     /// The baseline's value of cell `q` (printed unit), preferring `level`.
     pub fn value(&self, q: &Quantity, level: Level) -> Option<Val> {
-        self.numbers(level, |n| q.present(n)).and_then(|n| q.of(n))
+        self.report(level, |r| q.present(r)).and_then(|r| q.of(r))
     }
 }
 
 /// `p`: pin the current scenario.
 pub fn pin(app: &mut App) {
-    app.baseline = Some(Box::new(Baseline::of(app)));
-    crate::tui::update::say(app, "pinned: P clears it".into(), false);
+    app.results.baseline = Some(Box::new(Baseline::of(app)));
+    app.say("pinned: P clears it".into(), false);
 }
 
 /// `P`: forget the baseline.
 pub fn unpin(app: &mut App) {
-    if app.baseline.take().is_some() {
-        crate::tui::update::say(app, "baseline cleared".into(), false);
+    if app.results.baseline.take().is_some() {
+        app.say("baseline cleared".into(), false);
     }
 }
 

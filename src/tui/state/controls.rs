@@ -381,9 +381,9 @@ pub fn toggle_morphology(s: &mut Scenario, remembered: Option<Morphology>) {
     };
 }
 
-/// Three significant digits (the results' format, [`crate::tui::view::format::sig`]).
+/// Three significant digits (the results' format, [`crate::tui::format::sig`]).
 pub fn fmt_sig3(v: f64) -> String {
-    crate::tui::view::format::sig(v)
+    crate::tui::format::sig(v)
 }
 
 /// Default cement for the "stiff" case (G_c = G_g of glass), used by the presets test.

@@ -1,13 +1,43 @@
-//! The results panel as a table of quantities: each cell names its catalogue entry, how to
-//! read it from an outcome's [`Numbers`] and the unit it is printed in. The panel draws
+//! The results panel as a table of quantities: each cell names its catalogue entry, the
+//! field of the engine's [`Report`] it shows and the unit it is printed in. The panel draws
 //! this table, the `v` cursor walks it and the explain pane (`i`) explains its cells, so
-//! every number on screen has a catalogue entry.
+//! every number on screen has a catalogue entry and is a field of the report.
 
+use crate::scenario::{Report, SampleValues};
 use crate::tui::state::action::{Action, Step};
-use crate::tui::worker::compute::{Numbers, Val};
 
-/// Reads one number from an outcome.
-pub type Get = fn(&Numbers) -> Option<Val>;
+/// Reads one field from a sample's values (the report's means, or one sample's), in the
+/// report's unit.
+pub type Get = fn(&SampleValues) -> Option<f64>;
+
+/// One value as shown: the number and, when several samples were averaged, their standard
+/// deviation (same unit as the value).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Val {
+    pub v: f64,
+    pub std: Option<f64>,
+}
+
+impl Val {
+    /// A single value without spread.
+    pub fn one(v: f64) -> Val {
+        Val { v, std: None }
+    }
+
+    /// True when report `r` has a finite value of the field `get` reads.
+    pub fn defined(r: &Report, get: Get) -> bool {
+        get(&r.values).is_some_and(f64::is_finite)
+    }
+
+    /// The field `get` reads from report `r`, with its spread over the samples when
+    /// several were averaged ([`Report::stat`]); `None` when undefined or not finite.
+    pub fn of(r: &Report, get: Get) -> Option<Val> {
+        get(&r.values).filter(|v| v.is_finite()).map(|v| Val {
+            v,
+            std: r.stat(get).map(|s| s.std),
+        })
+    }
+}
 
 /// How a cell's value is obtained.
 #[derive(Clone, Copy, Debug)]
@@ -68,47 +98,70 @@ const fn then(mut q: Quantity, after: &'static str) -> Quantity {
 /// The rows of numbers under the pack line, in panel order.
 pub const ROWS: &[&[Quantity]] = &[
     &[
-        one("z", "z", |n| n.z, 1.0, ""),
-        then(one("z*", "z_star", |n| n.z_star, 1.0, ""), "(bonds)"),
-    ],
-    &[
-        one("x1", "x1", |n| n.x1, 1.0, ""),
-        one("S", "saturation", |n| n.saturation, 1.0, ""),
-    ],
-    &[
-        one("⟨kn⟩", "kn_mean_egr", |n| n.kn_mean, 1.0, "ẼgR"),
-        then(one("⟨kt⟩", "kt_mean_egr", |n| n.kt_mean, 1.0, "ẼgR"), "ẼgR"),
-    ],
-    &[
-        one("K", "bulk_pa", |n| n.bulk_pa, MPA, "MPa"),
-        then(one("G", "shear_pa", |n| n.shear_pa, MPA, "MPa"), "MPa"),
-    ],
-    &[
-        ratio("K/K0", "k_over_k0", |n| n.bulk_pa, |n| n.bulk0_pa),
-        ratio("G/G0", "g_over_g0", |n| n.shear_pa, |n| n.shear0_pa),
-        ratio("G/K", "g_over_k", |n| n.shear_pa, |n| n.bulk_pa),
-    ],
-    &[
-        one("Vp", "vp_m_s", |n| n.vp_m_s, 1.0, "m/s"),
-        then(one("Vs", "vs_m_s", |n| n.vs_m_s, 1.0, "m/s"), "m/s  "),
-        one("ν*", "poisson", |n| n.poisson, 1.0, ""),
-    ],
-    &[
-        ratio("K/Kᵛ", "k_over_kv", |n| n.bulk_pa, |n| n.bulk_voigt_pa),
-        ratio("G/Gᵛ", "g_over_gv", |n| n.shear_pa, |n| n.shear_voigt_pa),
-        ratio("Kᴿ/K", "kr_over_k", |n| n.bulk_reuss_pa, |n| n.bulk_pa),
-    ],
-    &[
-        one("Voigt K", "bulk_voigt_pa", |n| n.bulk_voigt_pa, MPA, "MPa"),
+        one("z", "z", |v| Some(v.network.z), 1.0, ""),
         then(
-            one("G", "shear_voigt_pa", |n| n.shear_voigt_pa, MPA, "MPa"),
+            one("z*", "z_star", |v| Some(v.network.z_star), 1.0, ""),
+            "(bonds)",
+        ),
+    ],
+    &[
+        one("x1", "x1", |v| Some(v.network.x1), 1.0, ""),
+        one("S", "saturation", |v| Some(v.network.saturation), 1.0, ""),
+    ],
+    &[
+        one(
+            "⟨kn⟩",
+            "kn_mean_egr",
+            |v| Some(v.network.kn_mean_egr),
+            1.0,
+            "ẼgR",
+        ),
+        then(
+            one(
+                "⟨kt⟩",
+                "kt_mean_egr",
+                |v| Some(v.network.kt_mean_egr),
+                1.0,
+                "ẼgR",
+            ),
+            "ẼgR",
+        ),
+    ],
+    &[
+        one("K", "bulk_pa", |v| v.bulk_pa, MPA, "MPa"),
+        then(one("G", "shear_pa", |v| v.shear_pa, MPA, "MPa"), "MPa"),
+    ],
+    &[
+        ratio("K/K0", "k_over_k0", |v| v.bulk_pa, |v| v.bulk_uncemented_pa),
+        ratio(
+            "G/G0",
+            "g_over_g0",
+            |v| v.shear_pa,
+            |v| v.shear_uncemented_pa,
+        ),
+        ratio("G/K", "g_over_k", |v| v.shear_pa, |v| v.bulk_pa),
+    ],
+    &[
+        one("Vp", "vp_m_s", |v| v.vp_m_s, 1.0, "m/s"),
+        then(one("Vs", "vs_m_s", |v| v.vs_m_s, 1.0, "m/s"), "m/s  "),
+        one("ν*", "poisson", |v| v.poisson, 1.0, ""),
+    ],
+    &[
+        ratio("K/Kᵛ", "k_over_kv", |v| v.bulk_pa, |v| v.bulk_voigt_pa),
+        ratio("G/Gᵛ", "g_over_gv", |v| v.shear_pa, |v| v.shear_voigt_pa),
+        ratio("Kᴿ/K", "kr_over_k", |v| v.bulk_reuss_pa, |v| v.bulk_pa),
+    ],
+    &[
+        one("Voigt K", "bulk_voigt_pa", |v| v.bulk_voigt_pa, MPA, "MPa"),
+        then(
+            one("G", "shear_voigt_pa", |v| v.shear_voigt_pa, MPA, "MPa"),
             "MPa",
         ),
     ],
     &[
-        one("DN K", "bulk_dn_pa", |n| n.bulk_dn_pa, MPA, "MPa"),
+        one("DN K", "bulk_dn_pa", |v| v.bulk_dn_pa, MPA, "MPa"),
         then(
-            one("G", "shear_dn_pa", |n| n.shear_dn_pa, MPA, "MPa"),
+            one("G", "shear_dn_pa", |v| v.shear_dn_pa, MPA, "MPa"),
             "MPa",
         ),
     ],
@@ -122,26 +175,26 @@ pub fn cell(row: usize, col: usize) -> (usize, usize, &'static Quantity) {
 }
 
 impl Quantity {
-    /// The value in one outcome's numbers, in the printed unit (ratios need both parts
-    /// and a non-zero denominator; the spread of a ratio is not shown).
-    pub fn of(&self, n: &Numbers) -> Option<Val> {
+    /// The value in one report, in the printed unit (ratios need both parts and a
+    /// non-zero denominator; the spread of a ratio is not shown).
+    pub fn of(&self, r: &Report) -> Option<Val> {
         match self.value {
-            Value::One(get, scale) => get(n).map(|v| Val {
+            Value::One(get, scale) => Val::of(r, get).map(|v| Val {
                 v: v.v / scale,
                 std: v.std.map(|s| s / scale),
             }),
-            Value::Ratio(a, b) => match (a(n), b(n)) {
+            Value::Ratio(a, b) => match (Val::of(r, a), Val::of(r, b)) {
                 (Some(x), Some(y)) if y.v != 0.0 => Some(Val::one(x.v / y.v)),
                 _ => None,
             },
         }
     }
 
-    /// True when the outcome holds every number this cell needs.
-    pub fn present(&self, n: &Numbers) -> bool {
+    /// True when the report holds every value this cell needs.
+    pub fn present(&self, r: &Report) -> bool {
         match self.value {
-            Value::One(get, _) => get(n).is_some(),
-            Value::Ratio(a, b) => a(n).is_some() && b(n).is_some(),
+            Value::One(get, _) => Val::defined(r, get),
+            Value::Ratio(a, b) => Val::defined(r, a) && Val::defined(r, b),
         }
     }
 

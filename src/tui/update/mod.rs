@@ -2,9 +2,13 @@
 //! whatever needs the outside world (a solve, a file) is returned as an [`Effect`] for
 //! the runtime (`crate::tui::run`) to carry out, which answers with another [`Action`].
 //! Here: the dispatch, the normal mode and the status line; the prompts and file results
-//! are in `prompt`, the solve jobs and the worker's replies in `worker`.
+//! are in `prompt`, the solve jobs and the worker's replies in `worker`, the help overlay's
+//! scrolling in `help`, the lesson mode in `lesson`, what an export gathers in `export`,
+//! and the mouse (hit-testing the view's layout) in `mouse`.
 
-pub mod keymap;
+pub mod export;
+pub mod help;
+pub mod lesson;
 pub mod mouse;
 pub mod prompt;
 pub mod worker;
@@ -12,7 +16,7 @@ pub mod worker;
 use crate::scenario::{PackSource, Scenario};
 use crate::tui::io::presets::{self, Origin};
 use crate::tui::state::action::{Action, Step};
-use crate::tui::state::app::{App, Mode, Picture, STATUS_TTL, Status};
+use crate::tui::state::app::{App, Mode, Picture, STATUS_TTL};
 use crate::tui::state::controls::{self, Control};
 pub use crate::tui::update::prompt::{MAX_PATH, MAX_TYPED, edit_text, typed_value};
 use crate::tui::update::prompt::{confirm_overwrite, file_result, list, prompt};
@@ -51,7 +55,7 @@ pub enum Effect {
 pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
     match action {
         Action::Quit => {
-            app.quit = true;
+            app.view.quit = true;
             vec![]
         }
         Action::Worker(msg) => {
@@ -59,14 +63,14 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             vec![]
         }
         Action::Tick => {
-            if app.refining {
-                app.spinner = app.spinner.wrapping_add(1);
+            if app.results.refining {
+                app.view.spinner = app.view.spinner.wrapping_add(1);
             }
             expire_status(app, Instant::now());
             vec![]
         }
         Action::Resize(w, h) => {
-            app.size = Some((w, h));
+            app.view.size = Some((w, h));
             vec![]
         }
         result @ (Action::PresetsListed(_)
@@ -85,11 +89,11 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
 
 /// A key's action in the current mode.
 fn by_mode(app: &mut App, action: Action) -> Vec<Effect> {
-    match app.mode.clone() {
-        Mode::Help => crate::tui::view::help::update(app, action),
+    match app.view.mode.clone() {
+        Mode::Help => help::update(app, action),
         Mode::Explain => {
             if matches!(action, Action::ToggleExplain | Action::Cancel) {
-                app.mode = Mode::Normal;
+                app.view.mode = Mode::Normal;
             }
             vec![]
         }
@@ -97,58 +101,60 @@ fn by_mode(app: &mut App, action: Action) -> Vec<Effect> {
         Mode::Edit { .. } | Mode::SaveAs { .. } | Mode::ExportTo { .. } => prompt(app, action),
         Mode::ConfirmOverwrite { name } => confirm_overwrite(app, action, name),
         Mode::Open { .. } => list(app, action),
-        Mode::Lesson(_) => crate::tui::lessons::mode::update(app, action),
+        Mode::Lesson(_) => lesson::update(app, action),
     }
 }
 
 /// Clear a status message older than [`STATUS_TTL`] at `now`.
 pub fn expire_status(app: &mut App, now: Instant) {
     if app
+        .view
         .status
         .as_ref()
         .is_some_and(|s| now.saturating_duration_since(s.at) >= STATUS_TTL)
     {
-        app.status = None;
+        app.view.status = None;
     }
 }
 
 fn normal(app: &mut App, action: Action) -> Vec<Effect> {
     let n = app.controls().len();
-    if crate::tui::state::quantities::steer(&mut app.result_cursor, &action) {
+    if crate::tui::state::quantities::steer(&mut app.view.result_cursor, &action) {
         return vec![];
     }
     if matches!(action, Action::SelectControl(_) | Action::SelectAndSet(..)) {
-        app.result_cursor = None;
+        app.view.result_cursor = None;
     }
     match action {
         Action::FocusResults => {
-            app.result_cursor = app.result_cursor.xor(Some((0, 0)));
+            app.view.result_cursor = app.view.result_cursor.xor(Some((0, 0)));
         }
         Action::Pin => crate::tui::state::compare::pin(app),
         Action::Unpin => crate::tui::state::compare::unpin(app),
-        Action::CycleCurveY => app.curve_y = app.curve_y.next(),
-        Action::ToggleFullPicture => app.full_picture = !app.full_picture,
-        Action::ToggleHelp => crate::tui::view::help::open(app),
+        Action::CycleCurveY => app.view.curve_y = app.view.curve_y.next(),
+        Action::ToggleFullPicture => app.view.full_picture = !app.view.full_picture,
+        Action::ToggleHelp => help::open(app),
         // The mouse gives a cell of the table (`crate::tui::update::mouse::result_at`).
-        Action::SelectResult(r, c) => app.result_cursor = Some((r, c)),
-        Action::ToggleExplain => app.mode = Mode::Explain,
+        Action::SelectResult(r, c) => app.view.result_cursor = Some((r, c)),
+        Action::ToggleExplain => app.view.mode = Mode::Explain,
         // No wrap-around: from the first row, ↑ stays there.
-        Action::SelectPrev => app.selected = app.selected.saturating_sub(1),
-        Action::SelectNext => app.selected = (app.selected + 1).min(n - 1),
+        Action::SelectPrev => app.view.selected = app.view.selected.saturating_sub(1),
+        Action::SelectNext => app.view.selected = (app.view.selected + 1).min(n - 1),
         Action::Adjust(step) => return adjust(app, step),
         Action::ToggleMorphology => return toggle_morphology(app),
-        Action::SelectControl(i) => app.selected = i.min(n - 1),
+        Action::SelectControl(i) => app.view.selected = i.min(n - 1),
         Action::SelectAndSet(i, f) => {
-            app.selected = i.min(n - 1);
+            app.view.selected = i.min(n - 1);
             return set_fraction(app, f);
         }
         Action::SetFraction(f) => return set_fraction(app, f),
-        Action::ShowPicture(p) => app.picture = p,
-        Action::NextPicture => app.picture = cycle_picture(app.picture, 1),
-        Action::PrevPicture => app.picture = cycle_picture(app.picture, -1),
+        Action::ShowPicture(p) => app.view.picture = p,
+        Action::NextPicture => app.view.picture = cycle_picture(app.view.picture, 1),
+        Action::PrevPicture => app.view.picture = cycle_picture(app.view.picture, -1),
         Action::BeginEdit => begin_edit(app),
         Action::SavePrompt => {
             let name = app
+                .edit
                 .preset_name
                 .clone()
                 .unwrap_or_else(|| "my-scenario".into());
@@ -158,26 +164,26 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
             } else {
                 name
             };
-            app.mode = Mode::SaveAs {
+            app.view.mode = Mode::SaveAs {
                 buffer,
                 fresh: true,
             }
         }
         Action::OpenPrompt => {
-            app.mode = Mode::Open {
+            app.view.mode = Mode::Open {
                 items: None,
                 cursor: 0,
             };
             return vec![Effect::ListPresets];
         }
         Action::Recompute => {
-            app.curve = None;
+            app.results.curve = None;
             return vec![resubmit(app)];
         }
-        Action::OpenLessons => return crate::tui::lessons::mode::open(app),
+        Action::OpenLessons => return lesson::open(app),
         Action::Export => {
-            app.mode = Mode::ExportTo {
-                buffer: app.export_dir.display().to_string(),
+            app.view.mode = Mode::ExportTo {
+                buffer: app.edit.export_dir.display().to_string(),
                 fresh: true,
             }
         }
@@ -191,7 +197,7 @@ fn set_fraction(app: &mut App, f: f64) -> Vec<Effect> {
     let c = app.selected_control();
     let Some(r) = c.range() else { return vec![] };
     let v = r.snap(r.at(f.clamp(0.0, 1.0)));
-    if c.value(&app.scenario) == Some(v) || !c.set(&mut app.scenario, v) {
+    if c.value(&app.edit.scenario) == Some(v) || !c.set(&mut app.edit.scenario, v) {
         return vec![];
     }
     vec![resubmit(app)]
@@ -201,18 +207,14 @@ fn set_fraction(app: &mut App, f: f64) -> Vec<Effect> {
 /// changed (that takes ←/→), a hint says so.
 fn begin_edit(app: &mut App) {
     let c = app.selected_control();
-    if c.range().is_some() && c.value(&app.scenario).is_some() {
-        app.mode = Mode::Edit {
+    if c.range().is_some() && c.value(&app.edit.scenario).is_some() {
+        app.view.mode = Mode::Edit {
             control: c,
-            buffer: c.display(&app.scenario),
+            buffer: c.display(&app.edit.scenario),
             fresh: true,
         };
     } else {
-        say(
-            app,
-            format!("{} is a choice: ←/→ change it", c.label()),
-            false,
-        );
+        app.say(format!("{} is a choice: ←/→ change it", c.label()), false);
     }
 }
 
@@ -221,10 +223,10 @@ fn begin_edit(app: &mut App) {
 /// by index).
 fn toggle_morphology(app: &mut App) -> Vec<Effect> {
     let keep = app.selected_control();
-    let here = app.scenario.morphology;
-    controls::toggle_morphology(&mut app.scenario, app.other_morphology);
-    app.other_morphology = Some(here);
-    let geometric = match app.scenario.morphology {
+    let here = app.edit.scenario.morphology;
+    controls::toggle_morphology(&mut app.edit.scenario, app.edit.other_morphology);
+    app.edit.other_morphology = Some(here);
+    let geometric = match app.edit.scenario.morphology {
         crate::network::Morphology::Bridging { .. } => Control::Alpha,
         crate::network::Morphology::Coating { .. } => Control::Delta,
     };
@@ -240,7 +242,7 @@ fn toggle_morphology(app: &mut App) -> Vec<Effect> {
 /// Select control `c` if shown, else row `fallback` (clamped).
 pub(super) fn select_or(app: &mut App, c: Control, fallback: usize) {
     let v = app.controls();
-    app.selected = v
+    app.view.selected = v
         .iter()
         .position(|x| *x == c)
         .unwrap_or(fallback.min(v.len() - 1));
@@ -249,9 +251,9 @@ pub(super) fn select_or(app: &mut App, c: Control, fallback: usize) {
 fn adjust(app: &mut App, step: Step) -> Vec<Effect> {
     let c = app.selected_control();
     let changed = if let Some(r) = c.range() {
-        let v = c.value(&app.scenario).unwrap_or(r.min);
+        let v = c.value(&app.edit.scenario).unwrap_or(r.min);
         let nv = r.step(v, step);
-        nv != v && c.set(&mut app.scenario, nv)
+        nv != v && c.set(&mut app.edit.scenario, nv)
     } else {
         let dir = match step {
             Step::Fine(d) | Step::Coarse(d) => d,
@@ -261,14 +263,14 @@ fn adjust(app: &mut App, step: Step) -> Vec<Effect> {
             return toggle_morphology(app);
         }
         let samples = app.samples_offered();
-        let changed = c.cycle(&mut app.scenario, dir, &app.sources, &samples);
+        let changed = c.cycle(&mut app.edit.scenario, dir, &app.edit.sources, &samples);
         if c == Control::State {
             // A sample the new state does not ship falls back to its first one.
             let offered = app.samples_offered();
-            if let crate::scenario::Samples::One(i) = app.scenario.samples
+            if let crate::scenario::Samples::One(i) = app.edit.scenario.samples
                 && !offered.contains(&i)
             {
-                app.scenario.samples = crate::scenario::Samples::One(offered[0]);
+                app.edit.scenario.samples = crate::scenario::Samples::One(offered[0]);
             }
         }
         changed
@@ -289,19 +291,10 @@ fn cycle_picture(p: Picture, dir: i8) -> Picture {
     all[i.rem_euclid(all.len() as i64) as usize]
 }
 
-/// Show a status message (it expires after [`STATUS_TTL`]).
-pub fn say(app: &mut App, text: String, error: bool) {
-    app.status = Some(Status {
-        text,
-        error,
-        at: Instant::now(),
-    });
-}
-
 fn say_state(app: &mut App) {
-    if let PackSource::State(n) = app.scenario.source
-        && !app.shipped_states.contains(&n)
+    if let PackSource::State(n) = app.edit.scenario.source
+        && !app.edit.shipped_states.contains(&n)
     {
-        say(app, format!("state {n} is not shipped yet (assets/)"), true);
+        app.say(format!("state {n} is not shipped yet (assets/)"), true);
     }
 }

@@ -8,12 +8,12 @@
 //! the picture panel's top line), computed here from the terminal size alone so that the
 //! mapping is a pure function, tested with synthesized crossterm events.
 
-use crate::tui::pictures::tab_title;
 use crate::tui::state::action::{Action, Step};
 use crate::tui::state::app::{App, Mode, Picture};
 use crate::tui::state::controls::Control;
+use crate::tui::state::curve::tab_title;
 use crate::tui::view::TOP_ROWS;
-use crossterm::event::{MouseButton, MouseEvent, MouseEventKind};
+use ratatui::crossterm::event::{MouseButton, MouseEvent, MouseEventKind};
 
 /// Columns before a slider's bar ([`crate::tui::view::panels::BAR_X`]).
 pub const BAR_X: u16 = crate::tui::view::panels::BAR_X as u16;
@@ -52,23 +52,23 @@ pub fn tab_spans(app: &App) -> Vec<(Picture, u16, u16)> {
 /// The action for mouse event `ev`, or `None`. The main screen takes the mouse; the help
 /// overlay takes the wheel (it scrolls the overlay, as ↑ ↓ do).
 pub fn action_for(app: &App, ev: &MouseEvent) -> Option<Action> {
-    if app.mode == Mode::Help {
+    if app.view.mode == Mode::Help {
         return match ev.kind {
             MouseEventKind::ScrollUp => Some(Action::Scroll(Step::Fine(-1))),
             MouseEventKind::ScrollDown => Some(Action::Scroll(Step::Fine(1))),
             _ => None,
         };
     }
-    if app.mode != Mode::Normal || app.too_small() {
+    if app.view.mode != Mode::Normal || app.too_small() {
         return None;
     }
-    let (w, _) = app.size?;
+    let (w, _) = app.view.size?;
     let (x, y) = (ev.column, ev.row);
     match ev.kind {
         MouseEventKind::ScrollUp => Some(Action::Adjust(Step::Fine(1))),
         MouseEventKind::ScrollDown => Some(Action::Adjust(Step::Fine(-1))),
         MouseEventKind::Down(MouseButton::Left) => {
-            let top = if app.full_picture { 0 } else { TOP_ROWS };
+            let top = if app.view.full_picture { 0 } else { TOP_ROWS };
             if y == 1 + top {
                 return tab_spans(app)
                     .into_iter()
@@ -76,7 +76,7 @@ pub fn action_for(app: &App, ev: &MouseEvent) -> Option<Action> {
                     .map(|(p, _, _)| Action::ShowPicture(p));
             }
             let left = controls_width(w);
-            if app.full_picture {
+            if app.view.full_picture {
                 return None;
             }
             if x >= left {
@@ -113,7 +113,7 @@ pub const RESULTS_Y: u16 = 3;
 
 /// The results cell (row, column of the table) under screen position (`x`, `y`).
 pub fn result_at(app: &App, x: u16, y: u16) -> Option<(usize, usize)> {
-    let (w, _) = app.size?;
+    let (w, _) = app.view.size?;
     // The results panel starts after the controls and a one-column gap.
     let left = controls_width(w) + 1;
     let r = usize::from(y.checked_sub(RESULTS_Y)?);

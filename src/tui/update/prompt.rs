@@ -2,12 +2,12 @@
 //! and the results of file effects (presets, export, lessons) coming back.
 
 use crate::scenario::{PackSource, Scenario};
+use crate::tui::format;
 use crate::tui::io::presets::{self, Origin};
 use crate::tui::state::action::Action;
 use crate::tui::state::app::{App, Mode};
 use crate::tui::state::controls::Control;
-use crate::tui::update::{Effect, resubmit, say, select_or};
-use crate::tui::view::format;
+use crate::tui::update::{Effect, resubmit, select_or};
 use std::path::PathBuf;
 
 /// Typing into a prompt's `buffer` (at most `max` characters): a character is added, or
@@ -41,7 +41,7 @@ pub fn edit_text(buffer: &mut String, fresh: &mut bool, action: &Action, max: us
 pub(super) fn file_result(app: &mut App, action: Action) -> Vec<Effect> {
     match action {
         Action::PresetsListed(items) => {
-            if let Mode::Open { items: it, cursor } = &mut app.mode {
+            if let Mode::Open { items: it, cursor } = &mut app.view.mode {
                 *cursor = 0;
                 *it = Some(items);
             }
@@ -49,10 +49,10 @@ pub(super) fn file_result(app: &mut App, action: Action) -> Vec<Effect> {
         }
         Action::PresetLoaded(name, scenario) => opened(app, name, *scenario),
         Action::PresetSaved(path) => {
-            app.preset_name = file_stem(&path);
-            app.saved = Some(app.scenario.clone());
-            app.mode = Mode::Normal;
-            say(app, format!("saved {}", path.display()), false);
+            app.edit.preset_name = file_stem(&path);
+            app.edit.saved = Some(app.edit.scenario.clone());
+            app.view.mode = Mode::Normal;
+            app.say(format!("saved {}", path.display()), false);
             vec![]
         }
         Action::Exported(path, missing) => {
@@ -61,25 +61,27 @@ pub(super) fn file_result(app: &mut App, action: Action) -> Vec<Effect> {
             } else {
                 format!(" ({missing})")
             };
-            say(app, format!("exported to {}{lacks}", path.display()), false);
+            app.say(format!("exported to {}{lacks}", path.display()), false);
             vec![]
         }
         Action::LessonsListed(found, errors) => {
-            crate::tui::lessons::mode::listed(app, found, errors)
+            crate::tui::update::lesson::listed(app, found, errors)
         }
-        Action::LessonLoaded(path, lesson) => crate::tui::lessons::mode::loaded(app, path, *lesson),
+        Action::LessonLoaded(path, lesson) => {
+            crate::tui::update::lesson::loaded(app, path, *lesson)
+        }
         Action::AskOverwrite(name) => {
-            app.mode = Mode::ConfirmOverwrite { name };
+            app.view.mode = Mode::ConfirmOverwrite { name };
             vec![]
         }
         Action::FileError(m) => {
             if matches!(
-                app.mode,
+                app.view.mode,
                 Mode::Open { items: None, .. } | Mode::ConfirmOverwrite { .. }
             ) {
-                app.mode = Mode::Normal;
+                app.view.mode = Mode::Normal;
             }
-            say(app, m, true);
+            app.say(m, true);
             vec![]
         }
         _ => vec![],
@@ -88,29 +90,29 @@ pub(super) fn file_result(app: &mut App, action: Action) -> Vec<Effect> {
 
 fn opened(app: &mut App, name: String, scenario: Scenario) -> Vec<Effect> {
     let keep = app.selected_control();
-    app.scenario = scenario;
-    if let PackSource::File(_) = &app.scenario.source
-        && !app.sources.contains(&app.scenario.source)
+    app.edit.scenario = scenario;
+    if let PackSource::File(_) = &app.edit.scenario.source
+        && !app.edit.sources.contains(&app.edit.scenario.source)
     {
-        app.sources.insert(0, app.scenario.source.clone());
+        app.edit.sources.insert(0, app.edit.scenario.source.clone());
     }
     // "name.ron (shipped)" or a path: the preset's name is the file stem.
     let file = name.strip_suffix(" (shipped)").unwrap_or(&name);
-    app.preset_name = file_stem(std::path::Path::new(file));
-    app.saved = Some(app.scenario.clone());
-    app.other_morphology = None;
-    app.mode = Mode::Normal;
+    app.edit.preset_name = file_stem(std::path::Path::new(file));
+    app.edit.saved = Some(app.edit.scenario.clone());
+    app.edit.other_morphology = None;
+    app.view.mode = Mode::Normal;
     select_or(app, keep, 0);
-    say(app, format!("opened {name}"), false);
+    app.say(format!("opened {name}"), false);
     vec![resubmit(app)]
 }
 
 pub(super) fn prompt(app: &mut App, action: Action) -> Vec<Effect> {
-    let max = match app.mode {
+    let max = match app.view.mode {
         Mode::ExportTo { .. } => MAX_PATH,
         _ => MAX_TYPED,
     };
-    let (buffer, fresh) = match &mut app.mode {
+    let (buffer, fresh) = match &mut app.view.mode {
         Mode::Edit { buffer, fresh, .. }
         | Mode::SaveAs { buffer, fresh }
         | Mode::ExportTo { buffer, fresh } => (buffer, fresh),
@@ -120,7 +122,7 @@ pub(super) fn prompt(app: &mut App, action: Action) -> Vec<Effect> {
         return vec![];
     }
     match action {
-        Action::Cancel => app.mode = Mode::Normal,
+        Action::Cancel => app.view.mode = Mode::Normal,
         Action::Confirm => return confirm_prompt(app),
         _ => {}
     }
@@ -133,24 +135,24 @@ pub const MAX_TYPED: usize = 40;
 pub const MAX_PATH: usize = 240;
 
 fn confirm_prompt(app: &mut App) -> Vec<Effect> {
-    match std::mem::replace(&mut app.mode, Mode::Normal) {
+    match std::mem::replace(&mut app.view.mode, Mode::Normal) {
         Mode::Edit {
             control, buffer, ..
         } => {
-            match typed_value(control, &buffer, &app.scenario) {
+            match typed_value(control, &buffer, &app.edit.scenario) {
                 Ok(v) => {
-                    if control.set_raw(&mut app.scenario, v) {
+                    if control.set_raw(&mut app.edit.scenario, v) {
                         return vec![resubmit(app)];
                     }
                 }
-                Err(m) => say(app, m, true),
+                Err(m) => app.say(m, true),
             }
             vec![]
         }
         Mode::SaveAs { buffer, .. } => save_as(app, buffer),
         Mode::ExportTo { buffer, .. } => export_to(app, buffer),
         other => {
-            app.mode = other;
+            app.view.mode = other;
             vec![]
         }
     }
@@ -163,8 +165,8 @@ fn save_as(app: &mut App, buffer: String) -> Vec<Effect> {
             .then(|| format!("{name} is a shipped preset (read-only): choose another name"))
     });
     if let Some(m) = problem {
-        say(app, m, true);
-        app.mode = Mode::SaveAs {
+        app.say(m, true);
+        app.view.mode = Mode::SaveAs {
             buffer,
             fresh: false,
         };
@@ -177,23 +179,23 @@ fn save_as(app: &mut App, buffer: String) -> Vec<Effect> {
 fn export_to(app: &mut App, buffer: String) -> Vec<Effect> {
     let typed = buffer.trim();
     if typed.is_empty() {
-        say(app, "export: type the folder to export into".into(), true);
-        app.mode = Mode::ExportTo {
+        app.say("export: type the folder to export into".into(), true);
+        app.view.mode = Mode::ExportTo {
             buffer,
             fresh: false,
         };
         return vec![];
     }
-    app.export_dir = PathBuf::from(typed);
-    let job = crate::tui::io::export::job(app, &app.export_dir);
+    app.edit.export_dir = PathBuf::from(typed);
+    let job = crate::tui::update::export::job(app, &app.edit.export_dir);
     vec![Effect::Export(Box::new(job))]
 }
 
 fn save_effect(app: &App, name: &str, overwrite: bool) -> Effect {
     Effect::SavePreset {
-        path: app.presets_dir.join(format!("{name}.ron")),
-        scenario: Box::new(app.scenario.clone()),
-        description: app.description.clone(),
+        path: app.edit.presets_dir.join(format!("{name}.ron")),
+        scenario: Box::new(app.edit.scenario.clone()),
+        description: app.edit.description.clone(),
         overwrite,
     }
 }
@@ -201,11 +203,11 @@ fn save_effect(app: &App, name: &str, overwrite: bool) -> Effect {
 pub(super) fn confirm_overwrite(app: &mut App, action: Action, name: String) -> Vec<Effect> {
     match action {
         Action::Yes => {
-            app.mode = Mode::Normal;
+            app.view.mode = Mode::Normal;
             vec![save_effect(app, &name, true)]
         }
         Action::No | Action::Cancel => {
-            app.mode = Mode::SaveAs {
+            app.view.mode = Mode::SaveAs {
                 buffer: name,
                 fresh: true,
             };
@@ -250,20 +252,20 @@ pub fn typed_value(control: Control, typed: &str, scenario: &Scenario) -> Result
 }
 
 pub(super) fn list(app: &mut App, action: Action) -> Vec<Effect> {
-    let Mode::Open { items, cursor } = &mut app.mode else {
+    let Mode::Open { items, cursor } = &mut app.view.mode else {
         return vec![];
     };
     let n = items.as_ref().map_or(0, Vec::len);
     match action {
         Action::SelectPrev if n > 0 => *cursor = cursor.saturating_sub(1),
         Action::SelectNext if n > 0 => *cursor = (*cursor + 1).min(n - 1),
-        Action::Cancel => app.mode = Mode::Normal,
+        Action::Cancel => app.view.mode = Mode::Normal,
         Action::Confirm => {
             if let Some(item) = items.as_ref().and_then(|v| v.get(*cursor)) {
                 let origin = if item.shipped {
                     Origin::Shipped(item.name.clone())
                 } else {
-                    Origin::File(app.presets_dir.join(&item.name))
+                    Origin::File(app.edit.presets_dir.join(&item.name))
                 };
                 return vec![Effect::LoadPreset(origin)];
             }

@@ -14,20 +14,20 @@ pub const CURVE_POINTS: usize = 9;
 
 /// Build the job for the current scenario (new generation) and mark the app refining.
 pub fn resubmit(app: &mut App) -> Effect {
-    app.generation += 1;
-    app.failures.clear();
-    app.refining = true;
+    app.results.generation += 1;
+    app.results.failures.clear();
+    app.results.refining = true;
     let curve = refresh_curve(app);
-    let (plan, sensitivity) = crate::tui::worker::sensitivity::Sensitivity::plan(
-        &app.scenario,
+    let (plan, sensitivity) = crate::tui::state::sensitivity::Sensitivity::plan(
+        &app.edit.scenario,
         &app.controls(),
-        app.generation,
-        app.sensitivity.as_ref(),
+        app.results.generation,
+        app.results.sensitivity.as_ref(),
     );
-    app.sensitivity = Some(plan);
+    app.results.sensitivity = Some(plan);
     Effect::Solve(Box::new(Job {
-        generation: app.generation,
-        scenario: app.scenario.clone(),
+        generation: app.results.generation,
+        scenario: app.edit.scenario.clone(),
         levels: Level::ALL.to_vec(),
         curve,
         sensitivity,
@@ -35,37 +35,37 @@ pub fn resubmit(app: &mut App) -> Effect {
 }
 
 pub(super) fn on_reply(app: &mut App, generation: u64, reply: Reply) {
-    if let Some(b) = &mut app.baseline {
-        b.on_reply(generation, &reply, app.curve.as_ref());
+    if let Some(b) = &mut app.results.baseline {
+        b.on_reply(generation, &reply, app.results.curve.as_ref());
     }
     match reply {
         Reply::CurvePoint(i, out) => {
-            if let Some(c) = &mut app.curve
+            if let Some(c) = &mut app.results.curve
                 && c.generation == generation
                 && i < c.points.len()
             {
-                c.points[i] = Some(out.numbers);
+                c.points[i] = Some(out.report.values);
             }
         }
-        _ if generation != app.generation => {} // stale: a newer job superseded it
+        _ if generation != app.results.generation => {} // stale: a newer job superseded it
         Reply::SensitivityPoint(i, r) => {
-            if let Some(sens) = &mut app.sensitivity
+            if let Some(sens) = &mut app.results.sensitivity
                 && sens.generation == generation
             {
                 sens.on_point(i, r);
             }
         }
         Reply::Started(stage) => {
-            app.running = Some(Running {
+            app.results.running = Some(Running {
                 stage,
                 since: Instant::now(),
             })
         }
-        Reply::Level(level, out) => app.results[level as usize] = Some((generation, out)),
-        Reply::Failed(level, m) => app.failures.push((level, m)),
+        Reply::Level(level, out) => app.results.levels[level as usize] = Some((generation, out)),
+        Reply::Failed(level, m) => app.results.failures.push((level, m)),
         Reply::Done => {
-            app.refining = false;
-            app.running = None;
+            app.results.refining = false;
+            app.results.running = None;
         }
     }
 }
@@ -77,7 +77,7 @@ fn refresh_curve(app: &mut App) -> Vec<(usize, Scenario)> {
     let control = if sel.range().is_some() {
         sel
     } else {
-        match &app.curve {
+        match &app.results.curve {
             Some(c) if visible.contains(&c.control) => c.control,
             _ => visible
                 .iter()
@@ -87,14 +87,14 @@ fn refresh_curve(app: &mut App) -> Vec<(usize, Scenario)> {
         }
     };
     let range = control.range().expect("curve controls are sliders");
-    let mut key = app.scenario.clone();
+    let mut key = app.edit.scenario.clone();
     control.set(&mut key, range.min);
-    let keep = matches!(&app.curve, Some(c) if c.control == control && c.key == key);
+    let keep = matches!(&app.results.curve, Some(c) if c.control == control && c.key == key);
     if !keep {
         let xs = (0..CURVE_POINTS)
             .map(|i| range.at(i as f64 / (CURVE_POINTS - 1) as f64))
             .collect();
-        app.curve = Some(Curve {
+        app.results.curve = Some(Curve {
             control,
             key,
             xs,
@@ -102,8 +102,8 @@ fn refresh_curve(app: &mut App) -> Vec<(usize, Scenario)> {
             generation: 0,
         });
     }
-    let curve = app.curve.as_mut().expect("curve set above");
-    curve.generation = app.generation;
+    let curve = app.results.curve.as_mut().expect("curve set above");
+    curve.generation = app.results.generation;
     curve
         .points
         .iter()

@@ -3,9 +3,13 @@
 //! and the samples behind it, the pinned baseline's value, and where the value stands
 //! against its validity (Dvorkin-Nur's calibration, pruned grains, extrapolated bonds).
 
+use crate::scenario::Report;
+use crate::tui::format::{pm, sig};
 use crate::tui::state::app::App;
+use crate::tui::state::controls::Control;
 use crate::tui::state::quantities::Quantity;
-use crate::tui::worker::compute::{Level, Numbers};
+use crate::tui::state::sensitivity::{STEP_PCT, Sensitivity, State, param_of};
+use crate::tui::worker::compute::Level;
 
 /// Rows (key, text) of the pane for results cell `q`.
 pub fn quantity_lines(app: &App, q: &Quantity) -> Vec<(String, String)> {
@@ -15,12 +19,12 @@ pub fn quantity_lines(app: &App, q: &Quantity) -> Vec<(String, String)> {
         format!("{} ({})", e.map_or(q.label, |e| e.symbol), q.id),
     )];
     rows.push(("value".into(), value_text(app, q)));
-    if let Some(b) = &app.baseline {
+    if let Some(b) = &app.results.baseline {
         let level = app.value_of(q).map_or(Level::Full, |(_, l, _)| l);
         let text = match (b.value(q, level), app.value_of(q)) {
             (Some(bv), Some((v, _, fresh))) => format!(
                 "{}{} · Δ {}",
-                crate::tui::view::format::pm(bv.v, bv.std),
+                pm(bv.v, bv.std),
                 unit_suffix(q),
                 // A stale value is of an earlier scenario, not the one compared.
                 if fresh {
@@ -30,7 +34,7 @@ pub fn quantity_lines(app: &App, q: &Quantity) -> Vec<(String, String)> {
                 }
             ),
             (Some(bv), None) => {
-                format!("{}{}", crate::tui::view::format::sig(bv.v), unit_suffix(q))
+                format!("{}{}", sig(bv.v), unit_suffix(q))
             }
             (None, _) => "– (not computed for the pinned scenario)".into(),
         };
@@ -76,7 +80,7 @@ fn value_text(app: &App, q: &Quantity) -> String {
     let samples = app
         .best()
         .filter(|(l, _, f)| *l == level && *f == fresh)
-        .map(|(_, o, _)| o.samples)
+        .map(|(_, o, _)| o.report.n_samples)
         .unwrap_or(1);
     let spread = if v.std.is_some() {
         format!(", ± = spread over {samples} samples")
@@ -85,7 +89,7 @@ fn value_text(app: &App, q: &Quantity) -> String {
     };
     format!(
         "{}{} · {}{}{}",
-        crate::tui::view::format::pm(v.v, v.std),
+        pm(v.v, v.std),
         unit_suffix(q),
         level.describe(),
         spread,
@@ -98,23 +102,25 @@ fn validity_text(app: &App, q: &Quantity, note: &str) -> String {
     let mut parts: Vec<String> = Vec::new();
     if q.is_dvorkin_nur() {
         parts.push(
-            match crate::tui::worker::validity::dvorkin_nur(&app.scenario) {
+            match crate::tui::worker::validity::dvorkin_nur(&app.edit.scenario) {
                 Some(why) => format!("OUTSIDE its calibration here: {why}"),
                 None => "inside its calibration here (cement at contacts, Λn ≥ 0.05)".into(),
             },
         );
     }
-    let numbers = app.best().map(|(_, o, _)| &o.numbers);
+    let report = app.best().map(|(_, o, _)| &o.report);
     if q.id == "x1"
-        && let Some(x) = numbers.and_then(|n| n.x1)
+        && let Some(x) = report
+            .map(|r| r.values.network.x1)
+            .filter(|x| x.is_finite())
     {
         parts.push(format!(
             "x1 = fraction of grains pruned: {} % of the grains carry no load",
-            crate::tui::view::format::sig(100.0 * x.v)
+            sig(100.0 * x)
         ));
     }
     if depends_on_bonds(q)
-        && let Some(text) = numbers.and_then(extrapolated)
+        && let Some(text) = report.and_then(extrapolated)
     {
         parts.push(text);
     }
@@ -130,18 +136,19 @@ fn depends_on_bonds(q: &Quantity) -> bool {
 }
 
 /// "n of N bonds lie outside the fits' range (extrapolated)", when there are any.
-fn extrapolated(n: &Numbers) -> Option<String> {
-    let x = n.n_extrapolated?.v;
-    if x <= 0.0 {
-        return None;
-    }
-    let of = n.n_bonds.map_or(String::new(), |b| {
-        format!(" of {}", crate::tui::view::format::sig(b.v))
-    });
+fn extrapolated(r: &Report) -> Option<String> {
+    let n = &r.values.network;
+    let x = Some(n.n_extrapolated.value()).filter(|x| *x > 0.0)?;
+    let bonds = n.n_bonds.value();
+    let of = if bonds.is_finite() {
+        format!(" of {}", sig(bonds))
+    } else {
+        String::new()
+    };
     let count = if x.fract() == 0.0 {
         format!("{x:.0}")
     } else {
-        crate::tui::view::format::sig(x)
+        sig(x)
     };
     let (noun, verb) = if count == "1" {
         ("bond", "lies")
@@ -151,4 +158,35 @@ fn extrapolated(n: &Numbers) -> Option<String> {
     Some(format!(
         "{count} {noun}{of} {verb} outside the bond model's fitted range (stiffness extrapolated)"
     ))
+}
+
+/// The explain pane's line for slider `c`: its slopes with the step and the command that
+/// gives the same numbers, or why there are none; `None` for a control without one.
+pub fn slope_line(s: Option<&Sensitivity>, c: Control) -> Option<String> {
+    let param = param_of(c)?;
+    let s = s?;
+    let e = s.entry(c)?;
+    let cmd = format!(
+        "`cempack sweep --param {} --sensitivity {STEP_PCT}`",
+        param.name()
+    );
+    Some(match e.state() {
+        State::Done(sl) => format!(
+            "d lnK/d lnx {}, d lnG/d lnx {} (central difference x {} → {} {}, sample {}{}; \
+             as {cmd})",
+            sig(sl.dlnk_dlnx),
+            sig(sl.dlng_dlnx),
+            sig(sl.x_lo),
+            sig(sl.x_hi),
+            param.unit(),
+            s.key.first_sample() + 1,
+            if s.table_for_slab {
+                ", table bonds for slab"
+            } else {
+                ""
+            }
+        ),
+        State::Pending(_) => format!("being solved (d lnK/d lnx, d lnG/d lnx as {cmd})"),
+        State::Failed(m) => format!("none here: {m}"),
+    })
 }

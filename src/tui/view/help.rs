@@ -3,10 +3,8 @@
 //! that is too little (80×24 with every context), the overlay scrolls (↑↓ a line, PgUp/PgDn
 //! a column) and "more ↑" / "more ↓" lines say what is hidden.
 
-use crate::tui::state::action::Step;
-use crate::tui::state::app::App;
-use crate::tui::update::keymap::{BINDINGS, Context, context_name};
-use crate::tui::view::Theme;
+use crate::tui::state::keymap::{BINDINGS, Context, context_name};
+use crate::tui::theme::Theme;
 use crate::tui::worker::compute::Level;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -52,7 +50,7 @@ pub fn lines(th: Theme) -> Vec<Line<'static>> {
 }
 
 /// The overlay's box in `area` and its layout: (box, columns, lines per column).
-fn layout(area: Rect, n: usize) -> (Rect, u16, usize) {
+pub fn layout(area: Rect, n: usize) -> (Rect, u16, usize) {
     let cols = (area.width.saturating_sub(2) / COLUMN).clamp(1, 4);
     let per = n.div_ceil(cols as usize) as u16;
     let w = (cols * COLUMN + 2).min(area.width);
@@ -63,7 +61,7 @@ fn layout(area: Rect, n: usize) -> (Rect, u16, usize) {
 
 /// The largest useful scroll offset for `n` lines in `slots` places: from there on the
 /// rest fits below the "more ↑" line.
-fn max_offset(n: usize, slots: usize) -> usize {
+pub fn max_offset(n: usize, slots: usize) -> usize {
     if n <= slots { 0 } else { n + 1 - slots.max(2) }
 }
 
@@ -88,45 +86,6 @@ fn window(all: Vec<Line<'static>>, offset: usize, slots: usize, th: Theme) -> Ve
         out.extend_from_slice(rest);
     }
     out
-}
-
-/// `?`: open the overlay at its top.
-pub fn open(app: &mut App) {
-    app.mode = crate::tui::state::app::Mode::Help;
-    app.help_scroll = 0;
-}
-
-/// An action while the overlay is shown: scroll, or close.
-pub fn update(
-    app: &mut App,
-    action: crate::tui::state::action::Action,
-) -> Vec<crate::tui::update::Effect> {
-    use crate::tui::state::action::Action;
-    match action {
-        Action::ToggleHelp | Action::Cancel => app.mode = crate::tui::state::app::Mode::Normal,
-        Action::Scroll(step) => scroll(app, step),
-        _ => {}
-    }
-    vec![]
-}
-
-/// Scroll the overlay by `step` (a line, or a column's height), within what the terminal
-/// size of `app` hides.
-pub fn scroll(app: &mut App, step: Step) {
-    let (w, h) = app
-        .size
-        .unwrap_or((crate::tui::view::MIN_WIDTH, crate::tui::view::MIN_HEIGHT));
-    let n = lines(Theme { colour: false }).len();
-    let (_, cols, rows) = layout(Rect::new(0, 0, w, h), n);
-    let max = max_offset(n, rows * cols as usize);
-    let now = app.help_scroll.min(max) as i64;
-    let next = match step {
-        Step::Fine(d) => now + i64::from(d),
-        Step::Coarse(d) => now + i64::from(d) * rows as i64,
-        Step::Min => 0,
-        Step::Max => max as i64,
-    };
-    app.help_scroll = next.clamp(0, max as i64) as usize;
 }
 
 /// Draw the overlay over `area`, scrolled to line `offset`.

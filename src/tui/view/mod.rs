@@ -1,79 +1,27 @@
 //! `view(&App, &mut Frame)`: the screen as a pure function of the state. Layout, the
 //! title and footer lines, the too-small guard and prompts live here (the help overlay in
-//! `help`, the lesson pane in `crate::tui::lessons::mode`);
-//! the panels are in `panels`, the pictures in `charts` and `slice`.
+//! `help`, the lesson pane in `lesson`, the explain pane's text in `explain`); the panels
+//! are in `panels`, the pictures in `crate::tui::pictures`.
 
 pub mod explain;
-pub mod format;
 pub mod help;
+pub mod lesson;
 pub mod panels;
 
+use crate::tui::format::{fit, grammar};
 use crate::tui::pictures as charts;
 use crate::tui::state::app::{App, Mode, Stage};
-use crate::tui::update::keymap;
+use crate::tui::state::app::{MIN_HEIGHT, MIN_WIDTH};
+use crate::tui::state::keymap;
+use crate::tui::theme::Theme;
 use crate::tui::worker::compute::Level;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
-use ratatui::style::{Color, Modifier, Style};
+use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, List, ListItem, ListState, Paragraph, Wrap};
-
-/// Smallest terminal the layout supports.
-pub const MIN_WIDTH: u16 = 80;
-pub const MIN_HEIGHT: u16 = 24;
 /// Rows of the controls and results panels (title rule + 11 lines).
 pub const TOP_ROWS: u16 = 12;
-
-/// Styles, with colour only when allowed (NO_COLOR): selection is always reverse + bold.
-#[derive(Clone, Copy, Debug)]
-pub struct Theme {
-    pub colour: bool,
-}
-
-impl Theme {
-    pub fn of(app: &App) -> Theme {
-        Theme { colour: app.colour }
-    }
-    fn fg(self, c: Color) -> Style {
-        if self.colour {
-            Style::new().fg(c)
-        } else {
-            Style::new()
-        }
-    }
-    /// The selected row or tab.
-    pub fn selected(self) -> Style {
-        Style::new().add_modifier(Modifier::REVERSED | Modifier::BOLD)
-    }
-    /// Titles and labels worth seeing first.
-    pub fn accent(self) -> Style {
-        self.fg(Color::Cyan).add_modifier(Modifier::BOLD)
-    }
-    /// Secondary or stale text.
-    pub fn dim(self) -> Style {
-        if self.colour {
-            Style::new().fg(Color::DarkGray)
-        } else {
-            Style::new().add_modifier(Modifier::DIM)
-        }
-    }
-    /// Errors.
-    pub fn error(self) -> Style {
-        self.fg(Color::Red).add_modifier(Modifier::BOLD)
-    }
-    /// Final numbers.
-    pub fn good(self) -> Style {
-        self.fg(Color::Green)
-    }
-    /// Bulk modulus series.
-    pub fn bulk(self) -> Style {
-        self.fg(Color::Yellow)
-    }
-    /// Shear modulus series.
-    pub fn shear(self) -> Style {
-        self.fg(Color::Magenta)
-    }
-}
 
 /// Spinner frames while refining.
 const SPINNER: [&str; 4] = ["|", "/", "-", "\\"];
@@ -81,14 +29,16 @@ const SPINNER: [&str; 4] = ["|", "/", "-", "\\"];
 /// Draw the whole screen.
 pub fn view(app: &App, frame: &mut Frame) {
     let area = frame.area();
-    let th = Theme::of(app);
+    let th = Theme {
+        colour: app.view.colour,
+    };
     if area.width < MIN_WIDTH || area.height < MIN_HEIGHT {
         too_small(frame, area, th);
         return;
     }
     // The panels have a title rule but no box, so that the picture keeps most of the
     // height at 80×24; full screen (`f`) the picture takes the panels' rows too.
-    let top_rows = if app.full_picture { 0 } else { TOP_ROWS };
+    let top_rows = if app.view.full_picture { 0 } else { TOP_ROWS };
     let [title, top, pictures, status, footer] = Layout::vertical([
         Constraint::Length(1),
         Constraint::Length(top_rows),
@@ -105,7 +55,7 @@ pub fn view(app: &App, frame: &mut Frame) {
     ])
     .areas(top);
     title_line(app, frame, title, th);
-    if !app.full_picture {
+    if !app.view.full_picture {
         panels::controls(app, frame, controls, th);
         panels::results(app, frame, results, th);
     }
@@ -118,8 +68,8 @@ pub fn view(app: &App, frame: &mut Frame) {
 /// What the mode draws over the screen: help, explain pane, a prompt, the preset list or
 /// the lesson pane (over the controls, `controls`).
 fn overlay(app: &App, frame: &mut Frame, area: Rect, controls: Rect, th: Theme) {
-    match &app.mode {
-        Mode::Help => crate::tui::view::help::draw(frame, area, th, app.help_scroll),
+    match &app.view.mode {
+        Mode::Help => help::draw(frame, area, th, app.view.help_scroll),
         Mode::Explain => explain(app, frame, area, th),
         Mode::Edit {
             control,
@@ -144,7 +94,7 @@ fn overlay(app: &App, frame: &mut Frame, area: Rect, controls: Rect, th: Theme) 
             (buffer, *fresh),
             &format!(
                 "in {}; letters, digits, - _ .",
-                crate::tui::view::format::fit(&app.presets_dir.display().to_string(), 30)
+                fit(&app.edit.presets_dir.display().to_string(), 30)
             ),
         ),
         Mode::ExportTo { buffer, fresh } => prompt(
@@ -164,7 +114,7 @@ fn overlay(app: &App, frame: &mut Frame, area: Rect, controls: Rect, th: Theme) 
             "y replaces it, n or Esc goes back to the name",
         ),
         Mode::Open { items, cursor } => open_list(app, frame, area, th, items.as_deref(), *cursor),
-        Mode::Lesson(st) => crate::tui::lessons::mode::draw(st, frame, controls, th),
+        Mode::Lesson(st) => lesson::draw(st, frame, controls, th),
         Mode::Normal => {}
     }
 }
@@ -182,17 +132,17 @@ fn too_small(frame: &mut Frame, area: Rect, th: Theme) {
 }
 
 fn title_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
-    let preset = app.preset_name.as_deref().unwrap_or("(unsaved)");
-    let state = if app.refining {
+    let preset = app.edit.preset_name.as_deref().unwrap_or("(unsaved)");
+    let state = if app.results.refining {
         Span::styled(
             format!(
                 " {} {}",
-                SPINNER[app.spinner % SPINNER.len()],
+                SPINNER[app.view.spinner % SPINNER.len()],
                 progress(app)
             ),
             th.accent(),
         )
-    } else if !app.failures.is_empty() {
+    } else if !app.results.failures.is_empty() {
         Span::styled(" error", th.error())
     } else if app.is_final() {
         Span::styled(" final", th.good())
@@ -205,15 +155,12 @@ fn title_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         Span::raw(format!("  preset {preset}{modified}  ")),
         state,
     ];
-    if let Some(b) = &app.baseline {
+    if let Some(b) = &app.results.baseline {
         let used: usize = spans.iter().map(|s| s.content.chars().count()).sum();
-        let diff = crate::tui::state::compare::differences(&app.scenario, &b.scenario);
+        let diff = crate::tui::state::compare::differences(&app.edit.scenario, &b.scenario);
         let room = (area.width as usize).saturating_sub(used + 2);
         spans.push(Span::styled(
-            format!(
-                "  {}",
-                crate::tui::view::format::fit(&format!("pinned: {diff}"), room)
-            ),
+            format!("  {}", fit(&format!("pinned: {diff}"), room)),
             th.bulk(),
         ));
     }
@@ -225,11 +172,11 @@ fn title_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
 /// fit ([`crate::tui::worker::engine::bond_model_at`]: a slab scenario runs table bonds below the full
 /// level), how long.
 pub fn progress(app: &App) -> String {
-    let Some(r) = &app.running else {
+    let Some(r) = &app.results.running else {
         return "refining".into();
     };
     let secs = r.since.elapsed().as_secs();
-    let model = |l| match crate::tui::worker::engine::bond_model_at(app.scenario.model, l) {
+    let model = |l| match crate::tui::worker::engine::bond_model_at(app.edit.scenario.model, l) {
         crate::bond::BondModelKind::Fit => String::new(),
         m => format!(" ({} bonds)", m.name()),
     };
@@ -255,14 +202,12 @@ pub fn progress(app: &App) -> String {
 
 fn status_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     let w = area.width as usize;
-    let line = match &app.status {
-        Some(s) if s.error => Line::styled(crate::tui::view::format::fit(&s.text, w), th.error()),
-        Some(s) => Line::raw(crate::tui::view::format::fit(&s.text, w)),
+    let line = match &app.view.status {
+        Some(s) if s.error => Line::styled(fit(&s.text, w), th.error()),
+        Some(s) => Line::raw(fit(&s.text, w)),
         None => Line::styled(
             app.best()
-                .map(|(_, o, _)| {
-                    crate::tui::view::format::fit(&crate::tui::view::format::grammar(&o.note), w)
-                })
+                .map(|(_, o, _)| fit(&grammar(&o.note), w))
                 .unwrap_or_default(),
             th.dim(),
         ),
@@ -272,7 +217,7 @@ fn status_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
 
 fn footer_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     let mut spans = Vec::new();
-    for (keys, hint) in keymap::footer(app.mode.context()) {
+    for (keys, hint) in keymap::footer(app.view.mode.context()) {
         spans.push(Span::styled(keys, th.selected()));
         spans.push(Span::raw(format!(" {hint} ")));
     }
@@ -286,10 +231,10 @@ pub fn explain_lines(
     app: &App,
     control: crate::tui::state::controls::Control,
 ) -> Vec<(String, String)> {
-    let mut rows = vec![("value".to_string(), control.display(&app.scenario))];
+    let mut rows = vec![("value".to_string(), control.display(&app.edit.scenario))];
     // The slope comes last: its text is long, and on a small terminal the catalogue's
     // facts (what, allowed range) must not be pushed out of the pane by it.
-    let slope = crate::tui::worker::sensitivity::explain(app.sensitivity.as_ref(), control)
+    let slope = explain::slope_line(app.results.sensitivity.as_ref(), control)
         .map(|t| ("slope".to_string(), t));
     let Some(e) = crate::catalogue::entry(control.catalogue_id()) else {
         rows.extend(slope);
@@ -324,10 +269,10 @@ pub fn explain_lines(
 /// The explain pane over the screen (fits 80×24; long lines wrap).
 fn explain(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     let rect = area.centered(Constraint::Length(78), Constraint::Length(16));
-    let (label, rows) = match app.result_cursor {
+    let (label, rows) = match app.view.result_cursor {
         Some((r, c)) => {
             let (_, _, q) = crate::tui::state::quantities::cell(r, c);
-            (q.label, crate::tui::view::explain::quantity_lines(app, q))
+            (q.label, explain::quantity_lines(app, q))
         }
         None => {
             let control = app.selected_control();
@@ -401,7 +346,7 @@ fn open_list(
 ) {
     let rect = area.centered(Constraint::Length(60), Constraint::Length(16));
     frame.render_widget(Clear, rect);
-    let dir = crate::tui::view::format::fit(&app.presets_dir.display().to_string(), 40);
+    let dir = fit(&app.edit.presets_dir.display().to_string(), 40);
     let block = Block::bordered()
         .title(" open a preset ")
         .title_bottom(format!(" yours: {dir} "));

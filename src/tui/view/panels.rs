@@ -1,11 +1,13 @@
 //! The controls panel (left) and the results panel (right).
 
 use crate::scenario::PackSource;
+use crate::tui::format::{fit, pm, sig, slope};
 use crate::tui::state::app::App;
 use crate::tui::state::controls::{self, Control};
+use crate::tui::state::quantities::Val;
 use crate::tui::state::quantities::{self, Quantity};
-use crate::tui::view::Theme;
-use crate::tui::worker::compute::{Level, Val};
+use crate::tui::theme::Theme;
+use crate::tui::worker::compute::Level;
 use crate::tui::worker::validity;
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -42,18 +44,18 @@ pub fn controls(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
             ));
         }
         // While the results have the cursor (`v`), no control is marked.
-        let selected = c == sel && app.result_cursor.is_none();
+        let selected = c == sel && app.view.result_cursor.is_none();
         let marker = if selected { "▶ " } else { "  " };
-        let mut value = c.display(&app.scenario);
+        let mut value = c.display(&app.edit.scenario);
         let mut value_style = ratatui::style::Style::new();
         if c == Control::State
-            && let PackSource::State(n) = app.scenario.source
-            && !app.shipped_states.contains(&n)
+            && let PackSource::State(n) = app.edit.scenario.source
+            && !app.edit.shipped_states.contains(&n)
         {
             value.push_str(" n/a");
             value_style = th.dim();
         }
-        let bar = match (c.range(), c.value(&app.scenario)) {
+        let bar = match (c.range(), c.value(&app.edit.scenario)) {
             (Some(r), Some(v)) => slider_bar(r.fraction(v), bar_w),
             _ => String::new(),
         };
@@ -86,8 +88,8 @@ pub fn controls(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
 /// The sensitivity of slider `c`, right-aligned in `w` columns: the slope(s), dimmed while
 /// they are the previous scenario's, `…` while being solved, `–` where there is none.
 fn sensitivity_cell<'a>(app: &App, c: Control, w: usize, th: Theme) -> Span<'a> {
-    use crate::tui::worker::sensitivity::{State, short};
-    let entry = app.sensitivity.as_ref().and_then(|s| s.entry(c));
+    use crate::tui::state::sensitivity::State;
+    let entry = app.results.sensitivity.as_ref().and_then(|s| s.entry(c));
     let (text, style) = match entry.map(|e| e.state()) {
         Some(State::Done(s)) => (pair(&s, w), ratatui::style::Style::new()),
         Some(State::Pending(Some(s))) => (pair(&s, w), th.dim()),
@@ -96,9 +98,9 @@ fn sensitivity_cell<'a>(app: &App, c: Control, w: usize, th: Theme) -> Span<'a> 
     };
     fn pair(s: &crate::sweep::sensitivity::Slope, w: usize) -> String {
         if w >= 12 {
-            format!("{} {}", short(s.dlnk_dlnx), short(s.dlng_dlnx))
+            format!("{} {}", slope(s.dlnk_dlnx), slope(s.dlng_dlnx))
         } else {
-            short(s.dlnk_dlnx)
+            slope(s.dlnk_dlnx)
         }
     }
     Span::styled(format!("{text:>w$}"), style)
@@ -123,11 +125,6 @@ pub fn slider_bar(f: f64, width: usize) -> String {
             std::cmp::Ordering::Greater => '─',
         })
         .collect()
-}
-
-/// Three significant digits ([`crate::tui::view::format::sig`]).
-pub fn sig(x: f64) -> String {
-    crate::tui::view::format::sig(x)
 }
 
 /// How much of a comparison with the pinned baseline a results cell shows: the richest
@@ -176,7 +173,7 @@ impl<'a> Row<'a> {
                 self.note(l, fresh);
                 // A stale value belongs to an earlier scenario: its Δ against the
                 // baseline would not be the difference the title names.
-                let base = match self.app.baseline.as_ref() {
+                let base = match self.app.results.baseline.as_ref() {
                     Some(b) if !fresh => Against::Pending(b.value(q, l)),
                     Some(b) => b.value(q, l).map_or(Against::Missing, Against::Of),
                     None => Against::Missing,
@@ -248,7 +245,7 @@ pub enum Against {
 /// The value text of one cell at `detail`: `1200±24 (1140) +5.3%`, `1200 +5.3%`, `+5.3%`;
 /// `Δ –` without a baseline value, `Δ …` while the value shown is stale.
 pub fn cell_text(v: Val, base: Against, detail: Detail) -> String {
-    let value = crate::tui::view::format::pm(v.v, v.std);
+    let value = pm(v.v, v.std);
     let d = match base {
         Against::Of(b) => crate::tui::state::compare::delta(v.v, b.v),
         Against::Missing => "Δ –".to_string(),
@@ -270,7 +267,11 @@ pub fn cell_text(v: Val, base: Against, detail: Detail) -> String {
 
 /// One results row of the table at `detail`, with the results cursor's cell marked.
 fn table_row<'a>(app: &'a App, r: usize, detail: Detail, th: Theme) -> Row<'a> {
-    let marked = app.result_cursor.filter(|(cr, _)| *cr == r).map(|(_, c)| c);
+    let marked = app
+        .view
+        .result_cursor
+        .filter(|(cr, _)| *cr == r)
+        .map(|(_, c)| c);
     table_row_marking(app, r, detail, th, marked)
 }
 
@@ -286,7 +287,9 @@ fn table_row_marking<'a>(
     for (c, q) in quantities::ROWS[r].iter().enumerate() {
         row = row.cell(q, detail, marked == Some(c));
     }
-    if quantities::ROWS[r][0].is_dvorkin_nur() && validity::dvorkin_nur(&app.scenario).is_some() {
+    if quantities::ROWS[r][0].is_dvorkin_nur()
+        && validity::dvorkin_nur(&app.edit.scenario).is_some()
+    {
         row = row.styled(" outside validity".into(), th.error());
     }
     row
@@ -296,7 +299,9 @@ fn table_row_marking<'a>(
 /// of the row, first and one-past-last screen column relative to the panel), as
 /// [`results`] draws them; cells cut off by the width are left out (mouse clicks).
 pub fn cell_spans(app: &App, r: usize, width: usize) -> Vec<(usize, u16, u16)> {
-    let th = Theme::of(app);
+    let th = Theme {
+        colour: app.view.colour,
+    };
     let detail = detail_for(app, r, width, th);
     let chars = |s: &[Span]| s.iter().map(|s| s.content.chars().count()).sum::<usize>();
     (0..quantities::ROWS[r].len())
@@ -313,7 +318,7 @@ pub fn cell_spans(app: &App, r: usize, width: usize) -> Vec<(usize, u16, u16)> {
 /// The richest detail at which results row `r` fits `width` (with room for its level
 /// tag): at 80 columns the wide rows show Δ % only.
 pub fn detail_for(app: &App, r: usize, width: usize, th: Theme) -> Detail {
-    if app.baseline.is_none() {
+    if app.results.baseline.is_none() {
         return Detail::Plain;
     }
     [Detail::Full, Detail::Delta]
@@ -326,16 +331,13 @@ pub fn detail_for(app: &App, r: usize, width: usize, th: Theme) -> Detail {
 /// baseline, its values and the differences).
 pub fn results(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     let w = area.width as usize;
-    let mut lines = vec![Line::styled(
-        crate::tui::view::format::fit(&pack_line(app), w),
-        th.accent(),
-    )];
+    let mut lines = vec![Line::styled(fit(&pack_line(app), w), th.accent())];
     for r in 0..quantities::ROWS.len() {
         let detail = detail_for(app, r, w, th);
         lines.push(table_row(app, r, detail, th).line(w, th));
     }
     lines.push(levels_line(app, th, w));
-    let title = if app.baseline.is_some() {
+    let title = if app.results.baseline.is_some() {
         " results (pinned) Δ % "
     } else {
         " results "
@@ -356,34 +358,34 @@ fn pressure(kpa: f64) -> String {
 /// coordination of Tables 1–2, not the bond network's z*), or the engine's description.
 fn pack_line(app: &App) -> String {
     let engine = app.best().and_then(|(_, o, _)| o.pack.clone());
-    match &app.scenario.source {
+    match &app.edit.scenario.source {
         PackSource::State(n) => {
             let paper = controls::paper_state(*n)
                 .map(|(p, kpa, phi, z)| format!("({p}, {}) paper Φ {phi}, z*c {z}", pressure(kpa)))
                 .unwrap_or_default();
-            if app.shipped_states.contains(n) {
+            if app.edit.shipped_states.contains(n) {
                 format!("state {n} {paper}")
             } else {
                 format!("state {n} not shipped {paper}")
             }
         }
-        _ => engine.unwrap_or_else(|| controls::Control::State.display(&app.scenario)),
+        _ => engine.unwrap_or_else(|| controls::Control::State.display(&app.edit.scenario)),
     }
 }
 
 /// Which levels have arrived for the current scenario.
 /// With a failure, the marks are followed by its message (cut to the width).
 fn levels_line<'a>(app: &App, th: Theme, width: usize) -> Line<'a> {
-    let failure = app.failures.first();
+    let failure = app.results.failures.first();
     let mut spans = vec![Span::raw(if failure.is_some() { "" } else { "levels " })];
     for (i, l) in Level::ALL.iter().enumerate() {
-        let done = matches!(&app.results[i], Some((g, _)) if *g == app.generation);
-        let failed = app.failures.iter().any(|(fl, _)| fl == l);
+        let done = matches!(&app.results.levels[i], Some((g, _)) if *g == app.results.generation);
+        let failed = app.results.failures.iter().any(|(fl, _)| fl == l);
         let (mark, style) = if failed {
             ("✗", th.error())
         } else if done {
             ("✓", th.good())
-        } else if app.refining {
+        } else if app.results.refining {
             ("…", th.accent())
         } else {
             ("·", th.dim())
@@ -394,7 +396,7 @@ fn levels_line<'a>(app: &App, th: Theme, width: usize) -> Line<'a> {
         let used: usize = spans.iter().map(|s| s.content.chars().count()).sum();
         let msg = format!("{}: {m}", l.tag());
         spans.push(Span::styled(
-            crate::tui::view::format::fit(&msg, width.saturating_sub(used)),
+            fit(&msg, width.saturating_sub(used)),
             th.error(),
         ));
         return Line::from(spans);
@@ -402,8 +404,8 @@ fn levels_line<'a>(app: &App, th: Theme, width: usize) -> Line<'a> {
     if let Some((_, o, true)) = app.best() {
         spans.push(Span::raw(format!(
             "({} sample{})",
-            o.samples,
-            if o.samples == 1 { "" } else { "s" }
+            o.report.n_samples,
+            if o.report.n_samples == 1 { "" } else { "s" }
         )));
     }
     Line::from(spans)

@@ -1,13 +1,13 @@
 //! The boundary between the application and the engine: what the worker asks for
-//! ([`Compute::evaluate`] at a [`Level`]) and what it gets back ([`Outcome`]), already
-//! in the units the screen shows (SI, or dimensionless, or the internal stiffness unit
-//! Ẽ_g R where the paper plots it so).
+//! ([`Compute::evaluate`] at a [`Level`]) and what it gets back ([`Outcome`]): the engine's
+//! typed [`Report`] as it is, with the picture data of the lower panel (in the units the
+//! pictures are drawn in: h/d, the internal stiffness unit Ẽ_g R, R).
 //!
 //! The worker thread owns one `Box<dyn Compute>`; [`crate::tui::worker::engine::EngineCompute`] is the
 //! real engine behind it. Tests drive the app with their own implementations.
 
 use crate::Result;
-use crate::scenario::Scenario;
+use crate::scenario::{Report, Scenario};
 use std::sync::atomic::AtomicBool;
 
 /// Progressive refinement levels, cheapest first.
@@ -53,68 +53,6 @@ impl Level {
     }
 }
 
-/// One reported quantity: value and, when several samples were averaged, their standard
-/// deviation (same unit as the value).
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Val {
-    pub v: f64,
-    pub std: Option<f64>,
-}
-
-impl Val {
-    /// A single value without spread.
-    pub fn one(v: f64) -> Val {
-        Val { v, std: None }
-    }
-}
-
-/// The numbers of the results panel. `None` means "this level does not compute it" (or the
-/// engine does not provide it); the app keeps the value of the best level that did.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Numbers {
-    /// Coordination number z = 2 N_bonds / N (section 3.2), dimensionless.
-    pub z: Option<Val>,
-    /// Rattler-corrected coordination z* (eq. 17), dimensionless.
-    pub z_star: Option<Val>,
-    /// Fraction of grains pruned after cementation, x₁, dimensionless (0–1).
-    pub x1: Option<Val>,
-    /// Saturation S = cement volume / pore volume, dimensionless (exact geometry).
-    pub saturation: Option<Val>,
-    /// Mean normal bond stiffness ⟨k_n⟩, in Ẽ_g R (Figs. 7–8).
-    pub kn_mean: Option<Val>,
-    /// Mean tangential bond stiffness ⟨k_t⟩, in Ẽ_g R.
-    pub kt_mean: Option<Val>,
-    /// Bulk modulus K of the cemented pack, Pa.
-    pub bulk_pa: Option<Val>,
-    /// Shear modulus G of the cemented pack, Pa.
-    pub shear_pa: Option<Val>,
-    /// Uncemented (Hertz-Mindlin) bulk modulus K0, Pa.
-    pub bulk0_pa: Option<Val>,
-    /// Uncemented shear modulus G0, Pa.
-    pub shear0_pa: Option<Val>,
-    /// Voigt (affine) bulk modulus K^V, Pa.
-    pub bulk_voigt_pa: Option<Val>,
-    /// Voigt shear modulus G^V, Pa.
-    pub shear_voigt_pa: Option<Val>,
-    /// Reuss bulk modulus K^R (eq. 20, corrected), Pa.
-    pub bulk_reuss_pa: Option<Val>,
-    /// Dvorkin-Nur bulk modulus, Pa (docs/quantities.md).
-    pub bulk_dn_pa: Option<Val>,
-    /// Dvorkin-Nur shear modulus, Pa.
-    pub shear_dn_pa: Option<Val>,
-    /// Effective Poisson ratio ν* of the pack, dimensionless.
-    pub poisson: Option<Val>,
-    /// P-wave velocity Vp = sqrt((K + 4G/3)/ρ), m/s.
-    pub vp_m_s: Option<Val>,
-    /// S-wave velocity Vs = sqrt(G/ρ), m/s.
-    pub vs_m_s: Option<Val>,
-    /// Bonds of the network after pruning, N_bonds (a count; mean over samples).
-    pub n_bonds: Option<Val>,
-    /// Bonds outside the bond model's validity range, whose stiffness is extrapolated
-    /// (Appendix A; a count, mean over samples).
-    pub n_extrapolated: Option<Val>,
-}
-
 /// A histogram: `counts[i]` values fell in `[edges[i], edges[i+1])`.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Histogram {
@@ -152,16 +90,14 @@ pub struct Pictures {
 /// What one evaluation produced.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Outcome {
-    pub numbers: Numbers,
+    /// The engine's typed report: every number on screen is one of its fields (those
+    /// `cempack solve --json` prints), and export writes it as it is.
+    pub report: Report,
     pub pictures: Pictures,
-    /// Samples behind the numbers.
-    pub samples: usize,
     /// One line describing the pack (protocol, N, Φ, …), if the engine provides it.
     pub pack: Option<String>,
     /// One line on how the numbers were obtained (solver, iterations, residual, time).
     pub note: String,
-    /// The engine's report behind the numbers (what export writes).
-    pub report: Option<Box<crate::scenario::Report>>,
 }
 
 /// The engine as seen by the worker thread.

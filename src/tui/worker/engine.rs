@@ -1,9 +1,9 @@
 //! The real engine behind [`Compute`]: the app is a thin client of
 //! [`crate::scenario::Engine`] (packs, neighbour lists and network topology cached, warm
 //! starts, the uncemented reference, cancellation between batches of bonds and between
-//! solver iterations). Each level is one engine evaluation at a [`Fidelity`]; its typed
-//! report becomes the app's outcome ([`crate::tui::worker::outcome`]), so the numbers on screen are
-//! the CLI's numbers.
+//! solver iterations). Each level is one engine evaluation at a [`Fidelity`] whose typed
+//! report the app's outcome carries as it is, so the numbers on screen are the CLI's
+//! numbers.
 //!
 //! Slab bonds: the slab problem is solved per bond (seconds per network), so a slab
 //! scenario's instant and one-sample levels and its curve points use the shipped table of
@@ -19,9 +19,8 @@ use crate::assets;
 use crate::bond::BondModelKind;
 use crate::network::NetworkStats;
 use crate::pack::Pack;
-use crate::scenario::{Engine, Fidelity, Samples, Scenario};
+use crate::scenario::{Engine, Fidelity, Report, Samples, Scenario};
 use crate::tui::worker::compute::{Compute, Level, Outcome};
-use crate::tui::worker::outcome::outcome_of;
 use crate::tui::worker::pictures;
 use std::sync::atomic::AtomicBool;
 
@@ -115,13 +114,30 @@ fn model_note(model: BondModelKind, level: Level) -> Option<&'static str> {
     }
 }
 
+/// The status line of a report: the solver's method, iterations, residual and time, then
+/// the first note.
+pub fn note_of(r: &Report) -> String {
+    let solver = r.solver.as_ref().map(|s| {
+        format!(
+            "{} · {} it · residual {:.1e} · {:.0} ms",
+            s.method, s.iterations, s.rel_residual, s.time_ms
+        )
+    });
+    match (solver, r.notes.first()) {
+        (None, Some(n)) => n.clone(),
+        (Some(s), Some(n)) => format!("{s} · {n}"),
+        (Some(s), None) => s,
+        (None, None) => String::new(),
+    }
+}
+
 fn describe(p: &Pack, st: &NetworkStats) -> String {
     format!(
         "{} N={} Φ {:.3} P {} kPa x0 {:.1}%",
         p.meta.protocol,
         p.n(),
         p.solid_fraction(),
-        crate::tui::view::panels::sig(p.meta.pressure_pa / 1e3),
+        crate::tui::format::sig(p.meta.pressure_pa / 1e3),
         100.0 * st.x0
     )
 }
@@ -130,7 +146,11 @@ impl Compute for EngineCompute {
     fn evaluate(&mut self, s: &Scenario, level: Level, cancel: &AtomicBool) -> Result<Outcome> {
         let (sc, fidelity) = Self::plan(s, level);
         let report = self.engine.evaluate(&sc, fidelity, Some(cancel))?;
-        let mut out = outcome_of(&report);
+        let mut out = Outcome {
+            note: note_of(&report),
+            report,
+            ..Outcome::default()
+        };
         if level == Level::Instant {
             self.pictures(&sc, &mut out)?;
         }
@@ -141,9 +161,7 @@ impl Compute for EngineCompute {
                 format!("{m} · {}", out.note)
             };
             // An export of this level says so too.
-            if let Some(r) = out.report.as_mut() {
-                r.notes.push(m.to_string());
-            }
+            out.report.notes.push(m.to_string());
         }
         Ok(out)
     }
@@ -158,4 +176,36 @@ pub fn shipped_states() -> Vec<u8> {
     (1..=crate::catalogue::N_STATES)
         .filter(|&n| !assets::available_samples(n).is_empty())
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::solver::SolverReport;
+
+    #[test]
+    fn the_note_names_the_solver_then_the_first_note() {
+        let mut r = Report {
+            notes: vec!["3 bonds extrapolated".into()],
+            ..Report::default()
+        };
+        assert_eq!(note_of(&r), "3 bonds extrapolated");
+        r.solver = Some(SolverReport {
+            method: "pcg".into(),
+            iterations: 42,
+            rel_residual: 1e-8,
+            time_ms: 55.0,
+            converged: true,
+            floppy_modes: 0,
+            n_grains: 10,
+            n_bonds: 20,
+            note: None,
+        });
+        assert_eq!(
+            note_of(&r),
+            "pcg · 42 it · residual 1.0e-8 · 55 ms · 3 bonds extrapolated"
+        );
+        r.notes.clear();
+        assert_eq!(note_of(&r), "pcg · 42 it · residual 1.0e-8 · 55 ms");
+    }
 }

@@ -11,10 +11,8 @@
 
 pub mod compute;
 pub mod engine;
-pub mod outcome;
 pub mod pictures;
 pub mod samples;
-pub mod sensitivity;
 pub mod validity;
 
 use crate::scenario::Scenario;
@@ -248,8 +246,8 @@ fn run_job(
             return false;
         }
         let r = guarded(engine, sc, Level::Full, cancel).and_then(|o| {
-            match (o.numbers.bulk_pa, o.numbers.shear_pa) {
-                (Some(k), Some(g)) => Ok((k.v, g.v)),
+            match (o.report.values.bulk_pa, o.report.values.shear_pa) {
+                (Some(k), Some(g)) => Ok((k, g)),
                 _ => Err("the engine gave no K, G".to_string()),
             }
         });

@@ -2,13 +2,13 @@
 //! key events.
 #![allow(dead_code)]
 
-use cempack::scenario::Scenario;
+use cempack::scenario::{Report, SampleValues, Scenario};
 use cempack::tui::state::action::Action;
 use cempack::tui::state::app::App;
-use cempack::tui::update::keymap::{self};
-use cempack::tui::worker::compute::{Histogram, Level, Numbers, Outcome, Pictures, Slice, Val};
+use cempack::tui::state::keymap;
+use cempack::tui::worker::compute::{Histogram, Level, Outcome, Pictures, Slice};
 use cempack::tui::worker::{Msg, Reply};
-use crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 /// A key press.
 pub fn key(code: KeyCode) -> KeyEvent {
@@ -17,47 +17,78 @@ pub fn key(code: KeyCode) -> KeyEvent {
 
 /// The action the keymap gives for `code` in the app's current mode.
 pub fn act(app: &App, code: KeyCode) -> Action {
-    keymap::action_for(app.mode.context(), &key(code))
-        .unwrap_or_else(|| panic!("{code:?} is unbound in {:?}", app.mode))
+    keymap::action_for(app.view.mode.context(), &key(code))
+        .unwrap_or_else(|| panic!("{code:?} is unbound in {:?}", app.view.mode))
 }
 
 /// A fresh app on the default scenario, no shipped states, presets in `dir`.
 pub fn app_in(dir: &std::path::Path) -> App {
     let mut a = App::new(Scenario::default(), vec![], dir.to_path_buf());
-    a.colour = false;
+    a.view.colour = false;
     a
 }
 
-/// Synthetic numbers for view tests: plausible magnitudes for hydrate bridging, with a
-/// spread at the full level.
+/// Offsets of the synthetic samples, in units of the spread: their mean is 0 and their
+/// sample standard deviation 1 + 1e-12, so that a spread on a rounding tie (16.5 shown
+/// as an integer) always rounds up, whatever the last bits of the samples' arithmetic.
+const SAMPLE_OFFSETS: [f64; 5] = [-1.0 - 1e-12, -1.0 - 1e-12, 0.0, 1.0 + 1e-12, 1.0 + 1e-12];
+
+/// Set one value of `o`'s report to `v` (its mean), each of its samples' to `v` plus
+/// `std` times an offset so that their spread is `std` (`put` writes the value into one
+/// sample's values); without samples the report has no spread.
+pub fn set(o: &mut Outcome, v: f64, std: Option<f64>, put: impl Fn(&mut SampleValues, f64)) {
+    put(&mut o.report.values, v);
+    for (s, c) in o.report.per_sample.iter_mut().zip(SAMPLE_OFFSETS) {
+        put(s, v + std.unwrap_or(0.0) * c);
+    }
+}
+
+/// Synthetic numbers for view tests: plausible magnitudes for hydrate bridging; at the
+/// full level a report of 5 samples, K and G spread by 2 %.
 pub fn outcome(level: Level) -> Outcome {
-    let spread = |v: f64| Val {
-        v,
-        std: (level == Level::Full).then_some(0.02 * v),
+    let mut v = SampleValues {
+        bulk_voigt_pa: Some(1.9e9),
+        shear_voigt_pa: Some(1.5e9),
+        bulk_dn_pa: Some(2.2e9),
+        shear_dn_pa: Some(2.0e9),
+        ..SampleValues::default()
     };
-    let mut n = Numbers {
-        z: Some(Val::one(5.1)),
-        z_star: Some(Val::one(5.4)),
-        x1: Some(Val::one(0.041)),
-        saturation: Some(Val::one(0.031)),
-        kn_mean: Some(Val::one(0.0912)),
-        kt_mean: Some(Val::one(0.0311)),
-        bulk_voigt_pa: Some(Val::one(1.9e9)),
-        shear_voigt_pa: Some(Val::one(1.5e9)),
-        bulk_dn_pa: Some(Val::one(2.2e9)),
-        shear_dn_pa: Some(Val::one(2.0e9)),
-        ..Numbers::default()
+    let n = &mut v.network;
+    (n.z, n.z_star, n.x1, n.saturation) = (5.1, 5.4, 0.041, 0.031);
+    (n.kn_mean_egr, n.kt_mean_egr) = (0.0912, 0.0311);
+    if level >= Level::OneSample {
+        v.bulk_uncemented_pa = Some(0.11e9);
+        v.shear_uncemented_pa = Some(0.06e9);
+        v.bulk_reuss_pa = Some(1.0e9);
+        v.poisson = Some(0.24);
+        v.vp_m_s = Some(1650.0);
+        v.vs_m_s = Some(950.0);
+    }
+    let full = level == Level::Full;
+    let samples = if full { 5 } else { 1 };
+    let mut o = Outcome {
+        report: Report {
+            per_sample: if full { vec![v.clone(); 5] } else { Vec::new() },
+            values: v,
+            n_samples: samples,
+            samples: (0..samples).collect(),
+            ..Report::default()
+        },
+        pack: Some("embedded: synthetic test pack, N = 4000".into()),
+        note: format!("synthetic {}", level.tag()),
+        ..Outcome::default()
     };
     if level >= Level::OneSample {
-        n.bulk_pa = Some(spread(1.2e9));
-        n.shear_pa = Some(spread(0.75e9));
-        n.bulk0_pa = Some(Val::one(0.11e9));
-        n.shear0_pa = Some(Val::one(0.06e9));
-        n.bulk_reuss_pa = Some(Val::one(1.0e9));
-        n.poisson = Some(Val::one(0.24));
-        n.vp_m_s = Some(Val::one(1650.0));
-        n.vs_m_s = Some(Val::one(950.0));
+        let spread = |x: f64| full.then_some(0.02 * x);
+        set(&mut o, 1.2e9, spread(1.2e9), |s, x| s.bulk_pa = Some(x));
+        set(&mut o, 0.75e9, spread(0.75e9), |s, x| s.shear_pa = Some(x));
     }
+    o.pictures = pictures();
+    o
+}
+
+/// Synthetic picture data: z(h), a k_n histogram and a slice (no pressure profile).
+fn pictures() -> Pictures {
     let z_of_h = (0..=20)
         .map(|i| {
             let h = i as f64 * 0.005;
@@ -75,27 +106,20 @@ pub fn outcome(level: Level) -> Outcome {
         ],
         bonds: vec![[2.0, 2.0, 4.0, 2.2], [4.0, 2.2, 3.0, 4.0]],
     };
-    Outcome {
-        numbers: n,
-        pictures: Pictures {
-            z_of_h: Some(z_of_h),
-            kn_hist: Some(Histogram {
-                edges: (0..=8).map(|i| 0.02 * i as f64).collect(),
-                counts: vec![3, 10, 25, 40, 31, 18, 6, 2],
-            }),
-            slice: Some(slice),
-            pressure: None,
-        },
-        samples: if level == Level::Full { 5 } else { 1 },
-        pack: Some("embedded: synthetic test pack, N = 4000".into()),
-        note: format!("synthetic {}", level.tag()),
-        report: None,
+    Pictures {
+        z_of_h: Some(z_of_h),
+        kn_hist: Some(Histogram {
+            edges: (0..=8).map(|i| 0.02 * i as f64).collect(),
+            counts: vec![3, 10, 25, 40, 31, 18, 6, 2],
+        }),
+        slice: Some(slice),
+        pressure: None,
     }
 }
 
 /// Deliver a worker reply for `app`'s current generation.
 pub fn deliver(app: &mut App, r: Reply) {
-    let generation = app.generation;
+    let generation = app.results.generation;
     cempack::tui::update(
         app,
         Action::Worker(Msg {
@@ -141,7 +165,13 @@ pub const SLOPES: [(f64, f64); 5] = [
 /// Deliver every sensitivity point of the current job with moduli K = 1.2 GPa · x^sK,
 /// G = 0.75 GPa · x^sG, so that each slider's slopes are [`SLOPES`].
 pub fn fill_sensitivity(app: &mut App) {
-    let entries = app.sensitivity.as_ref().expect("planned").entries.clone();
+    let entries = app
+        .results
+        .sensitivity
+        .as_ref()
+        .expect("planned")
+        .entries
+        .clone();
     for (i, e) in entries.iter().enumerate() {
         let (sk, sg) = SLOPES[i % SLOPES.len()];
         for side in 0..2 {

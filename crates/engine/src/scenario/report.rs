@@ -244,7 +244,7 @@ impl Serialize for Spread {
 }
 
 /// The report of one evaluation.
-#[derive(Clone, Debug, PartialEq, Serialize)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
 pub struct Report {
     /// One sample's values, or the means over the samples.
     #[serde(flatten)]
@@ -267,6 +267,19 @@ pub struct Report {
     pub per_sample: Vec<SampleValues>,
     /// Explanations (zero moduli, extrapolated bonds, non-convergence, …).
     pub notes: Vec<String>,
+}
+
+impl Report {
+    /// The statistics over the averaged samples of the value `get` reads from one sample's
+    /// values: a spread found by its field, not by its JSON key (the same numbers as the
+    /// `<key>_std` entries of [`Report::std`]). `None` for one sample, or when a sample
+    /// lacks the value.
+    pub fn stat(&self, get: impl Fn(&SampleValues) -> Option<f64>) -> Option<Stat> {
+        if self.per_sample.len() < 2 {
+            return None;
+        }
+        Stat::of_all(self.per_sample.iter().map(get))
+    }
 }
 
 /// Mean and statistics of every numeric value over `samples` (a value undefined in any
@@ -393,6 +406,44 @@ mod tests {
         let sd = s.get("bulk_pa").unwrap().std;
         assert!((sd - 2f64.sqrt()).abs() < 1e-12, "{sd}");
         assert_eq!(s.get("z").unwrap().n, 2);
+    }
+
+    #[test]
+    fn a_spread_found_by_its_field_is_the_one_of_its_key() {
+        let samples: Vec<SampleValues> = (0..4)
+            .map(|i| {
+                let x = f64::from(i);
+                let mut v = SampleValues {
+                    bulk_pa: Some(1.0e9 + 3.0e7 * x * x),
+                    poisson: Some(0.1 + 0.01 * x),
+                    ..SampleValues::default()
+                };
+                v.network.z = 5.0 + 0.1 * x;
+                v.network.n_extrapolated = Count::Exact(i as usize);
+                v
+            })
+            .collect();
+        let (values, std) = aggregate(&samples);
+        let r = Report {
+            values,
+            std,
+            n_samples: samples.len(),
+            per_sample: samples,
+            ..Report::default()
+        };
+        for (k, (key, _)) in SampleValues::default().scalars().iter().enumerate() {
+            assert_eq!(r.stat(|v| v.scalars()[k].1), r.std.get(key), "{key}");
+        }
+        let net = |v: &SampleValues| v.network.scalars(Count::value);
+        for (k, (key, _)) in net(&r.values).iter().enumerate() {
+            assert_eq!(r.stat(|v| net(v)[k].1), r.std.get(key), "{key}");
+        }
+        assert!(r.stat(|v| v.bulk_pa).unwrap().std > 0.0);
+        let one = Report {
+            per_sample: Vec::new(),
+            ..r.clone()
+        };
+        assert_eq!(one.stat(|v| v.bulk_pa), None, "no spread for one sample");
     }
 
     #[test]

@@ -184,70 +184,9 @@ fn points_of(s: &Scenario, param: Param) -> crate::Result<([f64; 2], Vec<Scenari
     Ok((xs, jobs.into_iter().map(|j| j.scenario).collect()))
 }
 
-/// The explain pane's line for slider `c`: its slopes with the step and the command that
-/// gives the same numbers, or why there are none; `None` for a control without one.
-pub fn explain(s: Option<&Sensitivity>, c: Control) -> Option<String> {
-    let param = param_of(c)?;
-    let s = s?;
-    let e = s.entry(c)?;
-    let cmd = format!(
-        "`cempack sweep --param {} --sensitivity {STEP_PCT}`",
-        param.name()
-    );
-    Some(match e.state() {
-        State::Done(sl) => format!(
-            "d lnK/d lnx {}, d lnG/d lnx {} (central difference x {} → {} {}, sample {}{}; \
-             as {cmd})",
-            crate::tui::view::format::sig(sl.dlnk_dlnx),
-            crate::tui::view::format::sig(sl.dlng_dlnx),
-            crate::tui::view::format::sig(sl.x_lo),
-            crate::tui::view::format::sig(sl.x_hi),
-            param.unit(),
-            s.key.first_sample() + 1,
-            if s.table_for_slab {
-                ", table bonds for slab"
-            } else {
-                ""
-            }
-        ),
-        State::Pending(_) => format!("being solved (d lnK/d lnx, d lnG/d lnx as {cmd})"),
-        State::Failed(m) => format!("none here: {m}"),
-    })
-}
-
-/// A slope as the controls column shows it: `+0.85`, `−1.2`, `+12`, at most 5 characters.
-pub fn short(v: f64) -> String {
-    if !v.is_finite() {
-        return "  n/a".into();
-    }
-    let t = if v.abs() < 9.995 {
-        format!("{:+.2}", v)
-    } else if v.abs() < 99.5 {
-        format!("{:+.1}", v)
-    } else {
-        format!("{:+.0}", v)
-    };
-    let t = if t.chars().count() > 5 {
-        format!("{:+.0e}", v)
-    } else {
-        t
-    };
-    t.replace('-', "−")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn short_slopes_fit_five_characters() {
-        assert_eq!(short(0.853), "+0.85");
-        assert_eq!(short(-1.234), "−1.23");
-        assert_eq!(short(12.34), "+12.3");
-        assert_eq!(short(-123.4), "−123");
-        assert!(short(1.0e7).chars().count() <= 5, "{}", short(1.0e7));
-        assert_eq!(short(f64::NAN), "  n/a");
-    }
 
     #[test]
     fn a_slider_at_zero_has_no_slope_and_says_why() {

@@ -1,5 +1,6 @@
-//! Number formats of the screen: three significant digits everywhere, spreads printed to
-//! the value's precision, and grammatical counts.
+//! Number formats of the screen (and of the headless report): three significant digits
+//! everywhere, spreads printed to the value's precision, slopes in five characters,
+//! grammatical counts, text cut to a width.
 
 /// Decimal places that give `x` three significant digits in fixed notation, or `None`
 /// when `x` is shown in exponent notation (outside 1e-3 ≤ |x| < 1e5) or is not finite.
@@ -99,6 +100,26 @@ pub fn fit(text: &str, width: usize) -> String {
     s
 }
 
+/// A slope as the controls column shows it: `+0.85`, `−1.2`, `+12`, at most 5 characters.
+pub fn slope(v: f64) -> String {
+    if !v.is_finite() {
+        return "  n/a".into();
+    }
+    let t = if v.abs() < 9.995 {
+        format!("{:+.2}", v)
+    } else if v.abs() < 99.5 {
+        format!("{:+.1}", v)
+    } else {
+        format!("{:+.0}", v)
+    };
+    let t = if t.chars().count() > 5 {
+        format!("{:+.0e}", v)
+    } else {
+        t
+    };
+    t.replace('-', "−")
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -126,6 +147,16 @@ mod tests {
         assert_eq!(pm(0.0, Some(0.0)), "0");
         assert_eq!(pm(5.4, None), "5.40");
         assert_eq!(pm(3e-5, Some(2e-6)), "3.00e-5±2.0e-6");
+    }
+
+    #[test]
+    fn slopes_fit_five_characters() {
+        assert_eq!(slope(0.853), "+0.85");
+        assert_eq!(slope(-1.234), "−1.23");
+        assert_eq!(slope(12.34), "+12.3");
+        assert_eq!(slope(-123.4), "−123");
+        assert!(slope(1.0e7).chars().count() <= 5, "{}", slope(1.0e7));
+        assert_eq!(slope(f64::NAN), "  n/a");
     }
 
     #[test]

@@ -2,7 +2,7 @@
 //! and the `?` help overlay are all generated from [`BINDINGS`], so they cannot drift.
 
 use crate::tui::state::action::{Action, Step};
-use crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 /// Where a binding applies.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
