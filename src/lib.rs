@@ -6,8 +6,8 @@
 //! (`cempack::scenario` is `cempack_engine::scenario`).
 
 pub use cempack_engine::{
-    Error, Result, assets, bond, catalogue, dem, error, estimates, material, network, pack, preset,
-    scenario, solver, states, sweep, units,
+    Error, Result, assets, atomic, bond, catalogue, dem, error, estimates, material, network, pack,
+    preset, scenario, solver, states, sweep, units,
 };
 
 pub mod alloc;

@@ -160,6 +160,9 @@ fn print_report(s: &Scenario, r: &Report) {
     for n in &r.notes {
         println!("note: {n}");
     }
+    for w in &r.warnings {
+        println!("warning: {}", w.reason);
+    }
 }
 
 /// The bounds and estimates of `v`: Voigt, Reuss, Dvorkin-Nur, the uncemented pack.

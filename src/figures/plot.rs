@@ -166,6 +166,18 @@ pub fn render(fig: &Figure, dir: &Path) -> Result<Vec<PathBuf>> {
     Ok(vec![svg, png, csv])
 }
 
+/// `fig` as SVG text (what [`render_svg`] writes), for a caller that writes it itself.
+pub fn svg_text(fig: &Figure) -> Result<String> {
+    register_font();
+    let (w, ph, lh, ch) = fig.layout();
+    let mut out = String::new();
+    {
+        let root = SVGBackend::with_string(&mut out, (w, ph + lh + ch)).into_drawing_area();
+        draw(root, fig).map_err(|e| Error::Numerical(format!("cannot draw the figure: {e}")))?;
+    }
+    Ok(out)
+}
+
 /// Write `fig` as SVG only, at `path`.
 pub fn render_svg(fig: &Figure, path: &Path) -> Result<()> {
     register_font();

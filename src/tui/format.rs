@@ -1,6 +1,6 @@
 //! Number formats of the screen (and of the headless report): three significant digits
-//! everywhere, spreads printed to the value's precision, slopes in five characters,
-//! grammatical counts, text cut to a width.
+//! everywhere, spreads printed to the value's precision, slopes in five characters, text cut to a
+//! width.
 
 /// Decimal places that give `x` three significant digits in fixed notation, or `None`
 /// when `x` is shown in exponent notation (outside 1e-3 ≤ |x| < 1e5) or is not finite.
@@ -61,33 +61,6 @@ pub fn pm(value: f64, spread: Option<f64>) -> String {
         }
         None => format!("{v}±{s:.1e}"),
     }
-}
-
-/// `n noun` with the noun in the singular for one (`1 bond`, `3 bonds`).
-pub fn count(n: usize, singular: &str, plural: &str) -> String {
-    format!("{n} {}", if n == 1 { singular } else { plural })
-}
-
-/// Engine messages made grammatical for one item ("1 bonds lie" → "1 bond lies").
-pub fn grammar(note: &str) -> String {
-    let mut out = note.to_string();
-    for (bad, good) in [
-        (" 1 bonds lie ", " 1 bond lies "),
-        (" 1 bonds ", " 1 bond "),
-        (" 1 grains ", " 1 grain "),
-    ] {
-        out = out.replace(bad, good);
-    }
-    for (bad, good) in [
-        ("1 bonds lie ", "1 bond lies "),
-        ("1 bonds ", "1 bond "),
-        ("1 grains ", "1 grain "),
-    ] {
-        if out.starts_with(bad) {
-            out = format!("{good}{}", &out[bad.len()..]);
-        }
-    }
-    out
 }
 
 /// `text` cut to `width` characters, with "…" marking a cut.
@@ -157,16 +130,5 @@ mod tests {
         assert_eq!(slope(-123.4), "−123");
         assert!(slope(1.0e7).chars().count() <= 5, "{}", slope(1.0e7));
         assert_eq!(slope(f64::NAN), "  n/a");
-    }
-
-    #[test]
-    fn one_bond_lies() {
-        assert_eq!(
-            grammar("pcg · 1 bonds lie outside the range"),
-            "pcg · 1 bond lies outside the range"
-        );
-        assert_eq!(grammar("1 bonds lie outside"), "1 bond lies outside");
-        assert_eq!(grammar("11 bonds lie outside"), "11 bonds lie outside");
-        assert_eq!(count(1, "bond", "bonds"), "1 bond");
     }
 }

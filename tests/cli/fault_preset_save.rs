@@ -139,7 +139,7 @@ fn orphans_of_p(dir: &Path) -> Vec<String> {
 }
 
 /// A user who killed a save does not want the litter forever: the next successful save of
-/// the same preset removes its orphan once it is a minute old (`preset::STALE_TMP_AGE`),
+/// the same preset removes its orphan once it is a minute old (`atomic::STALE_TMP_AGE`),
 /// but not a younger one (it could be another process's save in progress), nor files of
 /// other presets or of other shapes.
 #[test]

@@ -206,6 +206,10 @@ const SOLVE_REPORT: &[&str] = &[
     "solver.n_grains",
     "solver.rel_residual",
     "solver.time_ms",
+    "warnings",
+    "warnings[].quantities",
+    "warnings[].reason",
+    "warnings[].rule",
 ];
 
 fn solve_keys(samples: bool) -> Vec<String> {

@@ -333,11 +333,12 @@ fn very_soft_cement_is_extrapolated_and_flagged() {
     };
     use cempack::bond::BondModelKind::{Fit, Table};
     let fit = soft(Fit, 2.2e8);
-    assert!(
-        fit.notes.iter().any(|n| n.contains("extrapolated")),
-        "{:?}",
-        fit.notes
-    );
+    let extrapolated = |r: &Report| {
+        r.warnings
+            .iter()
+            .any(|w| w.rule == cempack::scenario::Rule::BondModelRange)
+    };
+    assert!(extrapolated(&fit), "{:?}", fit.warnings);
     let v = &fit.values;
     let (k, g) = (v.bulk_pa.unwrap(), v.shear_pa.unwrap());
     assert!(fit.solver.as_ref().unwrap().converged);
@@ -351,11 +352,7 @@ fn very_soft_cement_is_extrapolated_and_flagged() {
     );
     let slab = soft(Table, 2.2e8);
     let hydrate = soft(Table, 3.55e9);
-    assert!(
-        !slab.notes.iter().any(|n| n.contains("extrapolated")),
-        "{:?}",
-        slab.notes
-    );
+    assert!(!extrapolated(&slab), "{:?}", slab.warnings);
     let v = &slab.values;
     let (k, g) = (v.bulk_pa.unwrap(), v.shear_pa.unwrap());
     eprintln!(

@@ -3,6 +3,7 @@
 
 mod e2e_lessons;
 mod e2e_tui;
+mod fault_files;
 mod tui_compare;
 mod tui_defects;
 mod tui_explain;

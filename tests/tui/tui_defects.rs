@@ -39,7 +39,8 @@ fn solves(e: &[Effect]) -> usize {
 fn with_all_levels(mut app: App) -> App {
     resubmit(&mut app);
     for l in Level::ALL {
-        deliver(&mut app, Reply::Level(l, Box::new(outcome(l))));
+        let o = outcome_for(&app.edit.scenario, l);
+        deliver(&mut app, Reply::Level(l, Box::new(o)));
     }
     deliver(&mut app, Reply::Done);
     app
@@ -104,8 +105,11 @@ fn user_presets_get_the_umask_mode_and_replacing_asks() {
     assert!(matches!(first, Action::PresetSaved(_)), "{first:?}");
     update(&mut app, first);
     let path = dir.join("mine.ron");
-    let mode = std::fs::metadata(&path).unwrap().permissions().mode() & 0o777;
-    assert_eq!(mode, 0o666 & !presets::umask(), "mode {mode:o}");
+    let mode_of = |p: &std::path::Path| std::fs::metadata(p).unwrap().permissions().mode() & 0o777;
+    // The mode of a file made by open(2) here: 0666 minus the umask.
+    let probe = d.path().join("probe");
+    std::fs::File::create(&probe).unwrap();
+    assert_eq!(mode_of(&path), mode_of(&probe), "mode {:o}", mode_of(&path));
     // A comment header written by hand survives a save over the file.
     let text = std::fs::read_to_string(&path).unwrap();
     std::fs::write(&path, format!("// my notes\n// second line\n{text}")).unwrap();
@@ -311,7 +315,7 @@ fn all_samples_rows_fit_80_columns() {
         s.network.kt_mean_egr = x
     });
     o.note =
-        "pcg 42 it · 1 bonds lie outside the bond model's validity range (extrapolated)".into();
+        "pcg 42 it · 1 bond lies outside the bond model's validity range (extrapolated)".into();
     deliver(&mut app, Reply::Level(Level::Full, Box::new(o)));
     let scr = screen(&app, 80, 24);
     for want in [

@@ -5,7 +5,7 @@ use crate::tui_support::*;
 use cempack::network::Morphology;
 use cempack::tui::state::app::Mode;
 use cempack::tui::state::controls::Control;
-use cempack::tui::update::update;
+use cempack::tui::update::{resubmit, update};
 use cempack::tui::view::explain_lines;
 use ratatui::crossterm::event::KeyCode;
 
@@ -196,18 +196,35 @@ fn the_pane_says_where_a_value_stands_against_its_validity() {
     assert!(!validity(&app, "bulk_pa").contains("extrapolated"));
     // Extrapolated bonds are counted on the quantities computed from the bonds.
     let mut o = outcome(cempack::tui::worker::compute::Level::Full);
-    o.report.values.network.n_extrapolated = cempack::scenario::Count::Mean(1.0);
-    o.report.values.network.n_bonds = cempack::scenario::Count::Mean(10200.0);
+    // One bond in each of the 5 samples.
+    set(&mut o, 1.0, None, |s, x| {
+        s.network.n_extrapolated = cempack::scenario::Count::Mean(x)
+    });
+    warn(&mut o, &app.edit.scenario);
     deliver(
         &mut app,
         Reply::Level(cempack::tui::worker::compute::Level::Full, Box::new(o)),
     );
     let v = validity(&app, "bulk_pa");
-    assert!(v.contains("1 bond of 10200 lies outside"), "{v}");
+    assert!(
+        v.contains("1 bond per sample lies outside the bond model's validity range"),
+        "{v}"
+    );
     assert!(!validity(&app, "z").contains("extrapolated"));
     app.edit.scenario.morphology = Morphology::Bridging {
         alpha: 0.2,
         h0_d: 0.0,
     };
+    // The pane follows the report of the value shown: outside until this scenario's comes.
+    assert!(validity(&app, "shear_dn_pa").contains("OUTSIDE"));
+    resubmit(&mut app);
+    let o = outcome_for(
+        &app.edit.scenario,
+        cempack::tui::worker::compute::Level::Full,
+    );
+    deliver(
+        &mut app,
+        Reply::Level(cempack::tui::worker::compute::Level::Full, Box::new(o)),
+    );
     assert!(validity(&app, "shear_dn_pa").contains("inside its calibration"));
 }

@@ -10,6 +10,7 @@
 //! [`units`].
 
 pub mod assets;
+pub mod atomic;
 pub mod bond;
 pub mod catalogue;
 pub mod dem;

@@ -49,6 +49,36 @@ impl Grain {
         density_kg_m3: 2500.0,
     };
 
+    /// Quartz: E_g = 94.5 GPa, ν_g = 0.074 (from K = 37 GPa, G = 44 GPa of the
+    /// rock-physics handbooks), 2650 kg/m³.
+    pub const QUARTZ: Grain = Grain {
+        young_pa: 94.5e9,
+        poisson: 0.074,
+        density_kg_m3: 2650.0,
+    };
+
+    /// Steel: E_g = 210 GPa, ν_g = 0.29, 7850 kg/m³.
+    pub const STEEL: Grain = Grain {
+        young_pa: 210.0e9,
+        poisson: 0.29,
+        density_kg_m3: 7850.0,
+    };
+
+    /// The grain materials by name: the paper's glass, quartz and steel.
+    pub const NAMED: [(&'static str, Grain); 3] = [
+        ("glass", Grain::GLASS),
+        ("quartz", Grain::QUARTZ),
+        ("steel", Grain::STEEL),
+    ];
+
+    /// The name of this material among [`Grain::NAMED`], if it is one of them.
+    pub fn name(&self) -> Option<&'static str> {
+        Grain::NAMED
+            .iter()
+            .find(|(_, g)| g == self)
+            .map(|(n, _)| *n)
+    }
+
     /// Shear modulus G_g = E_g / (2(1+ν_g)), Pa.
     pub fn shear_pa(&self) -> f64 {
         self.young_pa / (2.0 * (1.0 + self.poisson))

@@ -13,17 +13,15 @@
 //!
 //! Rules: unknown fields are errors (`deny_unknown_fields`), every field except `version` may
 //! be omitted and takes its default ([`Scenario::default`]), errors name `file:line:col`,
-//! and [`save`] is atomic: it writes a temporary file in the same directory and renames it
-//! over the target, so an interrupted save never loses the previous preset. The orphan
-//! temporary file such a save leaves is removed by the next successful save of the same
-//! preset once it is [`STALE_TMP_AGE`] old ([`remove_stale_temps`]).
+//! and [`save`] is atomic ([`crate::atomic`]): it writes a temporary file in the same
+//! directory and renames it over the target, so an interrupted save never loses the previous
+//! preset. The orphan temporary file such a save leaves is removed by the next successful
+//! write of the same preset once it is [`crate::atomic::STALE_TMP_AGE`] old.
 
 use crate::error::{Error, Result};
 use crate::scenario::{SCENARIO_VERSION, Scenario};
 use serde::{Deserialize, Serialize};
-use std::io::Write;
-use std::path::{Path, PathBuf};
-use std::time::Duration;
+use std::path::Path;
 
 /// A preset file: a scenario with its format version and a free description.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -184,104 +182,9 @@ pub fn to_text(preset: &Preset) -> Result<String> {
         .map_err(|e| Error::Numerical(format!("cannot serialise the preset: {e}")))
 }
 
-/// Save atomically: write `path`'s sibling temporary file, flush and sync it, then rename it
-/// over `path`. On any error the previous file is untouched. A process killed during the
-/// save leaves the previous file (or, after the rename, the new one) and at most an orphan
-/// temporary file `.<name>.<random>.tmp` beside it, which no reader looks at; after the
-/// rename, a successful save removes the orphans of earlier saves of the same `path` that
-/// are at least [`STALE_TMP_AGE`] old (best effort: a file that cannot be removed is left,
-/// the save still succeeds).
+/// Save atomically ([`crate::atomic::write`]): the previous file survives any failure, a
+/// killed save leaves at most an orphan temporary file `.<name>.<random>.tmp` beside it, and
+/// a successful save removes the stale orphans of earlier saves of the same `path`.
 pub fn save(preset: &Preset, path: &Path) -> Result<()> {
-    let text = to_text(preset)?;
-    let dir = parent_dir(path);
-    let name = path
-        .file_name()
-        .map_or("preset".into(), |n| n.to_string_lossy());
-    let mut tmp = tempfile::Builder::new()
-        .prefix(&format!(".{name}."))
-        .rand_bytes(TMP_RAND_LEN)
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(|e| Error::io(dir.display(), e))?;
-    let bytes = text.as_bytes();
-    let half = bytes.len() / 2;
-    tmp.write_all(&bytes[..half])
-        .and_then(|_| {
-            test_fault("save-mid-write", tmp.as_file());
-            tmp.write_all(&bytes[half..])
-        })
-        .and_then(|_| tmp.as_file().sync_all())
-        .map_err(|e| Error::io(tmp.path().display(), e))?;
-    test_fault("save-before-rename", tmp.as_file());
-    tmp.persist(path)
-        .map_err(|e| Error::io(path.display(), e.error))?;
-    let _ = remove_stale_temps(path, STALE_TMP_AGE);
-    Ok(())
-}
-
-/// The directory `path` is in ("." for a bare file name), where a save's temporary file goes.
-fn parent_dir(path: &Path) -> &Path {
-    match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d,
-        _ => Path::new("."),
-    }
-}
-
-/// Random characters in a save's temporary file name `.<name>.<random>.tmp`.
-const TMP_RAND_LEN: usize = 6;
-
-/// Age (time since last modification) from which a save's temporary file is taken for the
-/// orphan of a killed save. A save writes a few hundred bytes and renames within
-/// milliseconds, so a temporary file untouched for a minute belongs to no running save;
-/// younger ones are left alone (another process may be saving the same preset right now).
-pub const STALE_TMP_AGE: Duration = Duration::from_secs(60);
-
-/// Remove the temporary files `.<name>.<random>.tmp` of interrupted saves of `path` (exactly
-/// [`save`]'s naming: `<random>` is 6 ASCII letters or digits; regular files only) that were
-/// last modified at least `min_age` ago; other presets' temporaries and younger files are
-/// kept. Returns the removed paths, sorted. Errors: the directory cannot be read.
-pub fn remove_stale_temps(path: &Path, min_age: Duration) -> Result<Vec<PathBuf>> {
-    let dir = parent_dir(path);
-    let Some(name) = path.file_name().map(|n| n.to_string_lossy()) else {
-        return Ok(vec![]);
-    };
-    let prefix = format!(".{name}.");
-    let is_orphan_name = |f: &str| {
-        f.strip_prefix(prefix.as_str())
-            .and_then(|r| r.strip_suffix(".tmp"))
-            .is_some_and(|r| {
-                r.len() == TMP_RAND_LEN && r.bytes().all(|c| c.is_ascii_alphanumeric())
-            })
-    };
-    let mut removed = Vec::new();
-    for entry in std::fs::read_dir(dir).map_err(|e| Error::io(dir.display(), e))? {
-        let Ok(entry) = entry else { continue };
-        let file = entry.path();
-        if !is_orphan_name(&entry.file_name().to_string_lossy()) {
-            continue;
-        }
-        let stale = std::fs::symlink_metadata(&file).is_ok_and(|m| {
-            m.is_file()
-                && m.modified()
-                    .ok()
-                    .and_then(|t| t.elapsed().ok())
-                    .is_some_and(|age| age >= min_age)
-        });
-        if stale && std::fs::remove_file(&file).is_ok() {
-            removed.push(file);
-        }
-    }
-    removed.sort();
-    Ok(removed)
-}
-
-/// Test-only fault injection (debug builds only; the fault tests): when the variable
-/// `CEMPACK_TEST_FAULT` equals `point`, the process aborts there, like a kill at that
-/// instant (no destructor runs, so the temporary file stays behind). Release builds ignore
-/// the variable.
-fn test_fault(point: &str, file: &std::fs::File) {
-    if cfg!(debug_assertions) && std::env::var("CEMPACK_TEST_FAULT").as_deref() == Ok(point) {
-        let _ = file.sync_all();
-        std::process::abort();
-    }
+    crate::atomic::write(path, to_text(preset)?.as_bytes())
 }

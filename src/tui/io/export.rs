@@ -101,9 +101,10 @@ pub fn new_folder(parent: &Path) -> Result<PathBuf> {
     ))
 }
 
+/// Write `dir/name` atomically ([`crate::atomic::write`]): a killed export leaves each of
+/// its files whole or absent.
 fn put(dir: &Path, name: &str, text: &str) -> Result<()> {
-    let p = dir.join(name);
-    std::fs::write(&p, text).map_err(|e| Error::io(p.display(), e))
+    crate::atomic::write(&dir.join(name), text.as_bytes())
 }
 
 /// Write the export: the folder's path and what it lacks (empty when complete).
@@ -126,7 +127,7 @@ pub fn write(job: &ExportJob) -> Result<(PathBuf, String)> {
         put(&dir, name, text)?;
     }
     match &job.figure {
-        Some(f) => crate::figures::plot::render_svg(f, &dir.join("picture.svg"))?,
+        Some(f) => put(&dir, "picture.svg", &crate::figures::plot::svg_text(f)?)?,
         None if !job.data.is_empty() => missing.push(format!("no SVG of the {}", job.picture)),
         None => {}
     }

@@ -1,6 +1,6 @@
 //! Preset files for the application: the shipped presets (embedded, read-only), the user's
-//! preset directory, load, and an atomic save that keeps the file's comment header and
-//! gives the file the mode the umask allows (0644 under the usual 022).
+//! preset directory, load, and an atomic save that keeps the file's comment header (a new
+//! file gets the mode the umask allows, 0644 under the usual 022).
 //!
 //! The format belongs to the engine ([`crate::preset`]); this module is the app's only
 //! door to it.
@@ -118,10 +118,10 @@ pub fn is_shipped(name: &str) -> bool {
     shipped_text(name).is_some()
 }
 
-/// Save `scenario` as a preset at `path` atomically ([`crate::preset::save`]: temporary
+/// Save `scenario` as a preset at `path` atomically ([`crate::atomic::write`]: temporary
 /// file + rename, the previous preset survives any failure), creating the directory. The
-/// leading `//` comment lines of a file being replaced are kept; the new file gets mode
-/// 0666 minus the umask.
+/// leading `//` comment lines of a file being replaced are kept; a new file gets mode 0666
+/// minus the umask, a replaced one keeps its mode.
 pub fn save(path: &Path, scenario: &Scenario, description: &str) -> Result<()> {
     let dir = path
         .parent()
@@ -131,16 +131,13 @@ pub fn save(path: &Path, scenario: &Scenario, description: &str) -> Result<()> {
     let header = std::fs::read_to_string(path)
         .map(|t| comment_header(&t))
         .unwrap_or_default();
-    let p = Preset::new(scenario.clone(), description);
-    if header.is_empty() {
-        preset::save(&p, path)?;
+    let body = preset::to_text(&Preset::new(scenario.clone(), description))?;
+    let text = if header.is_empty() {
+        body
     } else {
-        // Write the body through the engine's atomic save, then prepend the header with a
-        // second atomic save of the full text.
-        let text = format!("{header}{}\n", preset::to_text(&p)?);
-        atomic_write(path, &text)?;
-    }
-    set_umask_mode(path)
+        format!("{header}{body}\n")
+    };
+    crate::atomic::write(path, text.as_bytes())
 }
 
 /// The leading comment lines (`//…`) of a preset text, each with its newline.
@@ -149,59 +146,6 @@ pub fn comment_header(text: &str) -> String {
         .take_while(|l| l.trim_start().starts_with("//"))
         .map(|l| format!("{l}\n"))
         .collect()
-}
-
-fn atomic_write(path: &Path, text: &str) -> Result<()> {
-    use std::io::Write;
-    let dir = path
-        .parent()
-        .filter(|d| !d.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let mut tmp = tempfile::Builder::new()
-        .prefix(".cempack-preset.")
-        .suffix(".tmp")
-        .tempfile_in(dir)
-        .map_err(|e| Error::io(dir.display(), e))?;
-    tmp.write_all(text.as_bytes())
-        .and_then(|_| tmp.as_file().sync_all())
-        .map_err(|e| Error::io(tmp.path().display(), e))?;
-    tmp.persist(path)
-        .map_err(|e| Error::io(path.display(), e.error))?;
-    Ok(())
-}
-
-/// Give `path` mode 0666 & !umask, as a file made with `open(2)` would have (temporary
-/// files are created 0600).
-fn set_umask_mode(path: &Path) -> Result<()> {
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::PermissionsExt;
-        let mode = 0o666 & !umask();
-        std::fs::set_permissions(path, std::fs::Permissions::from_mode(mode))
-            .map_err(|e| Error::io(path.display(), e))?;
-    }
-    Ok(())
-}
-
-/// The process umask: read from `/proc/self/status` (no side effect), else set and
-/// restored with `umask(2)`.
-#[cfg(unix)]
-pub fn umask() -> u32 {
-    let proc = std::fs::read_to_string("/proc/self/status")
-        .ok()
-        .and_then(|s| {
-            s.lines()
-                .find_map(|l| l.strip_prefix("Umask:"))
-                .and_then(|v| u32::from_str_radix(v.trim(), 8).ok())
-        });
-    proc.unwrap_or_else(|| {
-        // SAFETY: umask only swaps the process's file-creation mask.
-        unsafe {
-            let m = libc::umask(0o022);
-            libc::umask(m);
-            m as u32
-        }
-    })
 }
 
 /// The open list: the `*.ron` files of `dir`, sorted, then the shipped presets (marked);

@@ -114,50 +114,12 @@ impl Range {
     }
 }
 
-/// The paper's values for a state (Tables 1 and 2): protocol, P (kPa), Φ, z*.
-pub fn paper_state(state: u8) -> Option<(&'static str, f64, f64, f64)> {
-    Some(match state {
-        1 => ("L", 80.0, 0.577, 4.75),
-        2 => ("D", 100.0, 0.594, 4.79),
-        3 => ("C", 100.0, 0.635, 4.82),
-        4 => ("B", 100.0, 0.627, 5.86),
-        5 => ("A", 100.0, 0.638, 6.17),
-        6 => ("D", 1.0, 0.593, 4.55),
-        7 => ("D", 1000.0, 0.596, 5.03),
-        8 => ("D", 10000.0, 0.606, 5.48),
-        _ => return None,
-    })
-}
-
-/// Grain materials offered in the advanced section: name and material.
-pub const GRAINS: &[(&str, Grain)] = &[
-    ("glass", Grain::GLASS),
-    (
-        // Quartz from K = 37 GPa, G = 44 GPa (rock-physics handbooks).
-        "quartz",
-        Grain {
-            young_pa: 94.5e9,
-            poisson: 0.074,
-            density_kg_m3: 2650.0,
-        },
-    ),
-    (
-        "steel",
-        Grain {
-            young_pa: 210.0e9,
-            poisson: 0.29,
-            density_kg_m3: 7850.0,
-        },
-    ),
-];
+/// Grain materials offered in the advanced section: the engine's named grains.
+pub const GRAINS: &[(&str, Grain)] = &Grain::NAMED;
 
 /// Name of the grain material of `g` (or "custom").
 pub fn grain_name(g: &Grain) -> &'static str {
-    GRAINS
-        .iter()
-        .find(|(_, m)| m == g)
-        .map(|(n, _)| *n)
-        .unwrap_or("custom")
+    g.name().unwrap_or("custom")
 }
 
 impl Control {

@@ -3,7 +3,7 @@
 //! this table, the `v` cursor walks it and the explain pane (`i`) explains its cells, so
 //! every number on screen has a catalogue entry and is a field of the report.
 
-use crate::scenario::{Report, SampleValues};
+use crate::scenario::{Report, SampleValues, Warning};
 use crate::tui::state::action::{Action, Step};
 
 /// Reads one field from a sample's values (the report's means, or one sample's), in the
@@ -198,9 +198,13 @@ impl Quantity {
         }
     }
 
-    /// True for the Dvorkin-Nur cells (validity: [`crate::tui::worker::validity::dvorkin_nur`]).
-    pub fn is_dvorkin_nur(&self) -> bool {
-        self.id.contains("_dn")
+    /// The warnings of report `r` that concern this cell's value (its rule of validity,
+    /// [`crate::scenario::validity`]).
+    pub fn warnings<'a>(&self, r: &'a Report) -> impl Iterator<Item = &'a Warning> {
+        let id = self.id;
+        r.warnings
+            .iter()
+            .filter(move |w| w.quantities.contains(&id))
     }
 }
 

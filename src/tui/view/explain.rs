@@ -3,7 +3,8 @@
 //! and the samples behind it, the pinned baseline's value, and where the value stands
 //! against its validity (Dvorkin-Nur's calibration, pruned grains, extrapolated bonds).
 
-use crate::scenario::Report;
+use crate::scenario::Rule;
+use crate::scenario::validity::DN_QUANTITIES;
 use crate::tui::format::{pm, sig};
 use crate::tui::state::app::App;
 use crate::tui::state::controls::Control;
@@ -97,18 +98,20 @@ fn value_text(app: &App, q: &Quantity) -> String {
     )
 }
 
-/// The catalogue's validity note with what applies to the current scenario.
+/// The catalogue's validity note with what applies here: the warnings of the report the
+/// value comes from (the engine's rules of validity, `crate::scenario::validity`), and
+/// what x1 means for the pack.
 fn validity_text(app: &App, q: &Quantity, note: &str) -> String {
     let mut parts: Vec<String> = Vec::new();
-    if q.is_dvorkin_nur() {
-        parts.push(
-            match crate::tui::worker::validity::dvorkin_nur(&app.edit.scenario) {
-                Some(why) => format!("OUTSIDE its calibration here: {why}"),
-                None => "inside its calibration here (cement at contacts, Λn ≥ 0.05)".into(),
-            },
-        );
+    let report = app.report_of(q);
+    if DN_QUANTITIES.contains(&q.id)
+        && let Some(r) = report
+    {
+        parts.push(match q.warnings(r).find(|w| w.rule == Rule::DvorkinNur) {
+            Some(w) => format!("OUTSIDE its calibration here: {}", w.reason),
+            None => "inside its calibration here (cement at contacts, Λn ≥ 0.05)".into(),
+        });
     }
-    let report = app.best().map(|(_, o, _)| &o.report);
     if q.id == "x1"
         && let Some(x) = report
             .map(|r| r.values.network.x1)
@@ -119,45 +122,17 @@ fn validity_text(app: &App, q: &Quantity, note: &str) -> String {
             sig(100.0 * x)
         ));
     }
-    if depends_on_bonds(q)
-        && let Some(text) = report.and_then(extrapolated)
-    {
-        parts.push(text);
+    if let Some(r) = report {
+        parts.extend(
+            q.warnings(r)
+                .filter(|w| w.rule != Rule::DvorkinNur)
+                .map(|w| w.reason.clone()),
+        );
     }
     if !note.is_empty() {
         parts.push(note.to_string());
     }
     parts.join("; ")
-}
-
-/// True for the quantities computed from the bond stiffnesses.
-fn depends_on_bonds(q: &Quantity) -> bool {
-    !matches!(q.id, "z" | "z_star" | "x1" | "saturation")
-}
-
-/// "n of N bonds lie outside the fits' range (extrapolated)", when there are any.
-fn extrapolated(r: &Report) -> Option<String> {
-    let n = &r.values.network;
-    let x = Some(n.n_extrapolated.value()).filter(|x| *x > 0.0)?;
-    let bonds = n.n_bonds.value();
-    let of = if bonds.is_finite() {
-        format!(" of {}", sig(bonds))
-    } else {
-        String::new()
-    };
-    let count = if x.fract() == 0.0 {
-        format!("{x:.0}")
-    } else {
-        sig(x)
-    };
-    let (noun, verb) = if count == "1" {
-        ("bond", "lies")
-    } else {
-        ("bonds", "lie")
-    };
-    Some(format!(
-        "{count} {noun}{of} {verb} outside the bond model's fitted range (stiffness extrapolated)"
-    ))
 }
 
 /// The explain pane's line for slider `c`: its slopes with the step and the command that

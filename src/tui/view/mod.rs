@@ -8,7 +8,7 @@ pub mod help;
 pub mod lesson;
 pub mod panels;
 
-use crate::tui::format::{fit, grammar};
+use crate::tui::format::fit;
 use crate::tui::pictures as charts;
 use crate::tui::state::app::{App, Mode, Stage};
 use crate::tui::state::app::{MIN_HEIGHT, MIN_WIDTH};
@@ -207,7 +207,7 @@ fn status_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         Some(s) => Line::raw(fit(&s.text, w)),
         None => Line::styled(
             app.best()
-                .map(|(_, o, _)| fit(&grammar(&o.note), w))
+                .map(|(_, o, _)| fit(&o.note, w))
                 .unwrap_or_default(),
             th.dim(),
         ),

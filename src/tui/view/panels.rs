@@ -1,6 +1,6 @@
 //! The controls panel (left) and the results panel (right).
 
-use crate::scenario::PackSource;
+use crate::scenario::{PackSource, Rule};
 use crate::tui::format::{fit, pm, sig, slope};
 use crate::tui::state::app::App;
 use crate::tui::state::controls::{self, Control};
@@ -8,7 +8,6 @@ use crate::tui::state::quantities::Val;
 use crate::tui::state::quantities::{self, Quantity};
 use crate::tui::theme::Theme;
 use crate::tui::worker::compute::Level;
-use crate::tui::worker::validity;
 use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
@@ -287,8 +286,12 @@ fn table_row_marking<'a>(
     for (c, q) in quantities::ROWS[r].iter().enumerate() {
         row = row.cell(q, detail, marked == Some(c));
     }
-    if quantities::ROWS[r][0].is_dvorkin_nur()
-        && validity::dvorkin_nur(&app.edit.scenario).is_some()
+    // A whole estimate outside its validity is marked on its row (the warnings of the
+    // report its values come from).
+    let first = &quantities::ROWS[r][0];
+    if app
+        .report_of(first)
+        .is_some_and(|rep| first.warnings(rep).any(|w| w.rule == Rule::DvorkinNur))
     {
         row = row.styled(" outside validity".into(), th.error());
     }
@@ -360,8 +363,16 @@ fn pack_line(app: &App) -> String {
     let engine = app.best().and_then(|(_, o, _)| o.pack.clone());
     match &app.edit.scenario.source {
         PackSource::State(n) => {
-            let paper = controls::paper_state(*n)
-                .map(|(p, kpa, phi, z)| format!("({p}, {}) paper Φ {phi}, z*c {z}", pressure(kpa)))
+            let paper = crate::states::paper(*n)
+                .map(|p| {
+                    format!(
+                        "({}, {}) paper Φ {}, z*c {}",
+                        p.protocol,
+                        pressure(p.pressure_pa / 1e3),
+                        p.phi,
+                        p.z_star
+                    )
+                })
                 .unwrap_or_default();
             if app.edit.shipped_states.contains(n) {
                 format!("state {n} {paper}")

@@ -19,7 +19,7 @@ use crate::assets;
 use crate::bond::BondModelKind;
 use crate::network::NetworkStats;
 use crate::pack::Pack;
-use crate::scenario::{Engine, Fidelity, Report, Samples, Scenario};
+use crate::scenario::{Engine, Fidelity, Report, Rule, Samples, Scenario};
 use crate::tui::worker::compute::{Compute, Level, Outcome};
 use crate::tui::worker::pictures;
 use std::sync::atomic::AtomicBool;
@@ -31,7 +31,7 @@ pub const LOOSE_TOL: f64 = 1e-4;
 #[derive(Default)]
 pub struct EngineCompute {
     engine: Engine,
-    slab: Option<crate::bond::slab::SlabSolver>,
+    traction: Option<crate::scenario::BondTraction>,
 }
 
 impl EngineCompute {
@@ -73,7 +73,7 @@ impl EngineCompute {
         };
         let view = self.engine.network(s, sample)?;
         out.pack = Some(describe(&view.pack, &view.stats));
-        out.pictures.z_of_h = Some(pictures::z_of_h(&view.neighbors));
+        out.pictures.z_of_h = Some(pictures::z_of_h(&view));
         out.pictures.kn_hist = Some(pictures::kn_histogram(&view.stats));
         out.pictures.slice = Some(pictures::slice(&view.pack, &view.network));
         out.pictures.pressure = Some(self.pressure_profile(s));
@@ -88,7 +88,7 @@ impl EngineCompute {
     /// a_0 of eq. 15), from the slab model of section 4: points (ρ = r/a, p), p in the
     /// normalisation of the slab equation (unit relative approach).
     pub fn pressure_profile(&mut self, s: &Scenario) -> Vec<(f64, f64)> {
-        pictures::pressure(&mut self.slab, s)
+        pictures::pressure(&mut self.traction, s)
     }
 }
 
@@ -115,7 +115,8 @@ fn model_note(model: BondModelKind, level: Level) -> Option<&'static str> {
 }
 
 /// The status line of a report: the solver's method, iterations, residual and time, then
-/// the first note.
+/// the first note, else the first warning about the bonds (the results panel marks the
+/// estimates outside their validity on their rows).
 pub fn note_of(r: &Report) -> String {
     let solver = r.solver.as_ref().map(|s| {
         format!(
@@ -123,7 +124,12 @@ pub fn note_of(r: &Report) -> String {
             s.method, s.iterations, s.rel_residual, s.time_ms
         )
     });
-    match (solver, r.notes.first()) {
+    let bonds = r
+        .warnings
+        .iter()
+        .filter(|w| w.rule == Rule::BondModelRange)
+        .map(|w| &w.reason);
+    match (solver, r.notes.iter().chain(bonds).next()) {
         (None, Some(n)) => n.clone(),
         (Some(s), Some(n)) => format!("{s} · {n}"),
         (Some(s), None) => s,
@@ -207,5 +213,18 @@ mod tests {
         );
         r.notes.clear();
         assert_eq!(note_of(&r), "pcg · 42 it · residual 1.0e-8 · 55 ms");
+        // Without a note, a warning about the bonds; an estimate's warning stays on its row.
+        let mut values = crate::scenario::SampleValues {
+            bulk_dn_pa: Some(1e9),
+            ..Default::default()
+        };
+        values.network.n_extrapolated = crate::scenario::Count::Exact(1);
+        r.warnings = crate::scenario::validity::warnings(&Scenario::default(), &values, &[]);
+        assert_eq!(r.warnings.len(), 2);
+        assert_eq!(
+            note_of(&r),
+            "pcg · 42 it · residual 1.0e-8 · 55 ms · 1 bond lies outside the bond model's \
+             validity range (extrapolated)"
+        );
     }
 }

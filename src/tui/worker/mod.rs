@@ -13,7 +13,6 @@ pub mod compute;
 pub mod engine;
 pub mod pictures;
 pub mod samples;
-pub mod validity;
 
 use crate::scenario::Scenario;
 use crate::tui::worker::compute::{Compute, Level, Outcome};

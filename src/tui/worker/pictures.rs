@@ -1,12 +1,10 @@
-//! Picture data from the engine's objects: z(h) from the neighbour list, the k_n histogram
-//! from the network statistics, a slice of the pack, and the slab traction under a bond.
+//! Picture data from the engine: z(h) and the traction under a bond as the engine computes
+//! them, sampled for the screen; the k_n histogram of the network statistics and a slice of
+//! the pack as the canvas draws them.
 
-use crate::bond::slab::SlabSolver;
-use crate::bond::{Shape, coating_radius_contact};
-use crate::network::stats::z_curve_d;
-use crate::network::{BondNetwork, Morphology, NetworkStats};
-use crate::pack::{NeighborList, Pack};
-use crate::scenario::Scenario;
+use crate::network::{BondNetwork, NetworkStats};
+use crate::pack::Pack;
+use crate::scenario::{BondTraction, NetworkView, Scenario};
 use crate::tui::worker::compute::{Histogram, Slice};
 
 /// Points of the z(h) curve, h/d from 0 to 0.2 (the h0 slider's range).
@@ -15,12 +13,13 @@ const Z_POINTS: usize = 41;
 /// 40 rings resolve the profile to well under a pixel).
 pub const PRESSURE_RINGS: usize = 40;
 
-/// z(h): coordination number against bonding range h/d (Fig. 5a), all grains.
-pub fn z_of_h(neighbors: &NeighborList) -> Vec<(f64, f64)> {
+/// z(h): coordination number against bonding range h/d (Fig. 5a), all grains, at
+/// [`Z_POINTS`] ranges over the h0 slider's.
+pub fn z_of_h(view: &NetworkView) -> Vec<(f64, f64)> {
     let hs: Vec<f64> = (0..Z_POINTS)
         .map(|i| 0.2 * i as f64 / (Z_POINTS - 1) as f64)
         .collect();
-    z_curve_d(neighbors, &hs)
+    view.z_of_h(&hs)
 }
 
 /// The network's k_n histogram (in Ẽ_g R) as bin edges and counts.
@@ -71,16 +70,11 @@ pub fn slice(pack: &Pack, net: &BondNetwork) -> Slice {
 }
 
 /// Normal traction p(ρ) under a bond of the scenario's radius at a point contact (γ = 0),
-/// slab model of section 4, on a cached solver.
-pub fn pressure(cache: &mut Option<SlabSolver>, s: &Scenario) -> Vec<(f64, f64)> {
-    let alpha = match s.morphology {
-        Morphology::Bridging { alpha, .. } => alpha,
-        Morphology::Coating { delta } => coating_radius_contact(delta),
-    };
-    let beta = s.materials.beta_n(alpha);
-    let solver = cache.get_or_insert_with(|| SlabSolver::new(PRESSURE_RINGS));
-    let p = solver.traction(beta, Shape::Gamma(0.0));
-    solver.mesh().nodes.iter().copied().zip(p).collect()
+/// on the engine's slab solver of [`PRESSURE_RINGS`] rings, made on first use.
+pub fn pressure(cache: &mut Option<BondTraction>, s: &Scenario) -> Vec<(f64, f64)> {
+    cache
+        .get_or_insert_with(|| BondTraction::new(PRESSURE_RINGS))
+        .at_contact(s)
 }
 
 #[cfg(test)]

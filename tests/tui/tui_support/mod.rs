@@ -44,8 +44,15 @@ pub fn set(o: &mut Outcome, v: f64, std: Option<f64>, put: impl Fn(&mut SampleVa
 }
 
 /// Synthetic numbers for view tests: plausible magnitudes for hydrate bridging; at the
-/// full level a report of 5 samples, K and G spread by 2 %.
+/// full level a report of 5 samples, K and G spread by 2 %; with the warnings the
+/// engine's rules give for the default scenario ([`outcome_for`]).
 pub fn outcome(level: Level) -> Outcome {
+    outcome_for(&Scenario::default(), level)
+}
+
+/// [`outcome`] with the warnings the engine's rules of validity give for scenario `s` and
+/// these values (`cempack::scenario::validity::warnings`).
+pub fn outcome_for(s: &Scenario, level: Level) -> Outcome {
     let mut v = SampleValues {
         bulk_voigt_pa: Some(1.9e9),
         shear_voigt_pa: Some(1.5e9),
@@ -84,7 +91,14 @@ pub fn outcome(level: Level) -> Outcome {
         set(&mut o, 0.75e9, spread(0.75e9), |s, x| s.shear_pa = Some(x));
     }
     o.pictures = pictures();
+    warn(&mut o, s);
     o
+}
+
+/// Give `o`'s report the warnings of the engine's rules of validity for scenario `s`.
+pub fn warn(o: &mut Outcome, s: &Scenario) {
+    let r = &mut o.report;
+    r.warnings = cempack::scenario::validity::warnings(s, &r.values, &r.per_sample);
 }
 
 /// Synthetic picture data: z(h), a k_n histogram and a slice (no pressure profile).

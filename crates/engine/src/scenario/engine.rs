@@ -266,6 +266,8 @@ impl Engine {
         } else {
             report::aggregate(&values)
         };
+        let per_sample = if values.len() > 1 { values } else { Vec::new() };
+        let warnings = super::validity::warnings(scenario, &mean, &per_sample);
         Ok(Report {
             values: mean,
             std,
@@ -273,8 +275,9 @@ impl Engine {
             n_samples: samples.len(),
             samples,
             solver: solver_total,
-            per_sample: if values.len() > 1 { values } else { Vec::new() },
+            per_sample,
             notes,
+            warnings,
         })
     }
 
@@ -395,12 +398,6 @@ impl Engine {
             sc.materials.cement.density_kg_m3,
         );
         report::derive(&mut v, density);
-        if stats.n_extrapolated > 0 {
-            notes.push(format!(
-                "{} bonds lie outside the bond model's validity range (extrapolated)",
-                stats.n_extrapolated
-            ));
-        }
         Ok((v, rep, notes))
     }
 }

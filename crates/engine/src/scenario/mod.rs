@@ -5,15 +5,21 @@
 //!
 //! Modules: the scenario types and their validation (here), the evaluator with its caches
 //! and warm starts (`engine`) with its bounded pack cache (`cache`), the estimates
-//! written into a report (`estimates`).
+//! written into a report (`estimates`), the rules of validity whose warnings a report
+//! carries (`validity`), what clients draw beside a report (`pictures`: z(h), the traction
+//! under a bond).
 
 mod cache;
 mod engine;
 mod estimates;
+mod pictures;
 pub mod report;
+pub mod validity;
 
 pub use engine::{Engine, Fidelity, NetworkView, evaluate};
+pub use pictures::BondTraction;
 pub use report::{Count, Report, SampleValues, Spread, Stat};
+pub use validity::{Rule, Warning};
 
 use crate::bond::BondModelKind;
 use crate::material::Materials;

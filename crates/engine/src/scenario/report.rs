@@ -3,6 +3,7 @@
 //! Moduli are in Pa, velocities in m/s, ratios dimensionless. A value that was not computed
 //! at the requested fidelity (or is undefined, e.g. K/K0 when K0 = 0) is `null`, never NaN.
 
+use super::validity::Warning;
 use crate::network::NetworkStats;
 use crate::solver::SolverReport;
 use serde::{Serialize, Serializer};
@@ -265,8 +266,11 @@ pub struct Report {
     /// Per-sample values when several samples were averaged.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub per_sample: Vec<SampleValues>,
-    /// Explanations (zero moduli, extrapolated bonds, non-convergence, …).
+    /// Explanations (zero moduli, non-convergence, …).
     pub notes: Vec<String>,
+    /// Values outside the range their model holds in, each with its rule, the keys it
+    /// concerns and the reason ([`super::validity`]).
+    pub warnings: Vec<Warning>,
 }
 
 impl Report {
