@@ -258,23 +258,9 @@ fn idle_cpu(secs: u64) -> Result<(f64, f64), String> {
 #[global_allocator]
 static ALLOC: cempack::alloc::ProgramAllocator = cempack::alloc::ProgramAllocator;
 
-fn main() {
-    let quick = std::env::args().any(|a| a == "--quick");
-    let reps = if quick { 50 } else { 500 };
-    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
-    let load: Vec<&str> = load.split_whitespace().take(3).collect();
-    println!(
-        "cempack TUI benchmark (2 cores shared with other jobs, load average {}): medians, 5–95 % spread\n",
-        load.join(" ")
-    );
-    println!("| measure | p50 | p5–p95 | n | target |");
-    println!("|---|---|---|---|---|");
-    row(
-        "key press → redraw (update + view, 80×24)",
-        key_to_redraw(reps),
-        "≤ 16 ms",
-    );
-    let n = if quick { 5 } else { 30 };
+/// The default scenario's rows: the instant and one-sample levels after a slider move, the
+/// sensitivity column, a state switch and all 5 samples of a state.
+fn default_rows(quick: bool, n: usize) {
     let (one, inst) = (Level::OneSample, Level::Instant);
     rows_of(
         levels_of(n, |g| alpha_move(Scenario::default(), g), &[inst, one]),
@@ -316,6 +302,11 @@ fn main() {
             "≤ 600 ms",
         )],
     );
+}
+
+/// The bond models' rows (fit, table, slab) and the near-isostatic network's.
+fn model_rows(n: usize) {
+    let (one, inst, full) = (Level::OneSample, Level::Instant, Level::Full);
     for (model, name, target) in [
         (
             BondModelKind::Fit,
@@ -337,7 +328,6 @@ fn main() {
             &[(one, name, target)],
         );
     }
-    let full = Level::Full;
     let slab = Scenario {
         model: BondModelKind::Slab,
         ..Scenario::default()
@@ -374,6 +364,27 @@ fn main() {
             (full, "state 6, h0 0, c0 0: result at 1e-8", "≤ 500 ms"),
         ],
     );
+}
+
+fn main() {
+    let quick = std::env::args().any(|a| a == "--quick");
+    let reps = if quick { 50 } else { 500 };
+    let load = std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
+    let load: Vec<&str> = load.split_whitespace().take(3).collect();
+    println!(
+        "cempack TUI benchmark (2 cores shared with other jobs, load average {}): medians, 5–95 % spread\n",
+        load.join(" ")
+    );
+    println!("| measure | p50 | p5–p95 | n | target |");
+    println!("|---|---|---|---|---|");
+    row(
+        "key press → redraw (update + view, 80×24)",
+        key_to_redraw(reps),
+        "≤ 16 ms",
+    );
+    let n = if quick { 5 } else { 30 };
+    default_rows(quick, n);
+    model_rows(n);
     match idle_cpu(if quick { 3 } else { 10 }) {
         Ok((cpu, secs)) => println!(
             "| idle CPU of `cempack` in tmux | {:.2} % | {cpu:.2} s CPU over {secs:.0} s | 1 | < 1 % |",

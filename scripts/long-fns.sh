@@ -1,10 +1,11 @@
 #!/bin/sh
-# List the functions of src/ longer than a limit (default 80 lines, signature to closing
-# brace), longest first: `scripts/long-fns.sh [LIMIT]`. Relies on rustfmt's layout (a
-# function's closing brace alone on a line at the indentation of its `fn`).
+# List the functions longer than a limit (default 80 lines, signature to closing brace) in
+# the sources, tests and benches of every crate, longest first: `scripts/long-fns.sh [LIMIT]`.
+# Relies on rustfmt's layout (a function's closing brace alone on a line at the indentation
+# of its `fn`).
 limit=${1:-80}
 cd "$(dirname "$0")/.." || exit 1
-find src/ crates/*/src/ -name '*.rs' | sort | while read -r f; do
+find src/ crates/*/src/ tests/ benches/ fuzz/ -name '*.rs' | sort | while read -r f; do
     awk -v file="$f" -v limit="$limit" '
         function indent(s) { match(s, /^ */); return RLENGTH }
         {

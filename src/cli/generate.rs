@@ -60,8 +60,8 @@ pub struct GenerateArgs {
     /// Normal damping, fraction ζ of critical (default 0.98).
     #[arg(long)]
     pub damping: Option<f64>,
-    /// Tangential viscous damping as a multiple of the normal coefficient (default 0, the
-    /// issue's law; 1 is LAMMPS's Tsuji damping with x_γt = 1). Given with --resume, it
+    /// Tangential viscous damping as a multiple of the normal coefficient (default 0: normal
+    /// damping only; 1 is LAMMPS's Tsuji damping with x_γt = 1). Given with --resume, it
     /// replaces the checkpoint's value from the current stage on (say so in the state's notes).
     #[arg(long)]
     pub tangential_damping: Option<f64>,

@@ -101,22 +101,11 @@ fn fig10_bulk(dir: &Path, series: &str, sat: f64) -> f64 {
         .3
 }
 
-/// Long (several seconds of solves or DEM steps), not in the default run:
-/// `cargo test --test cli figures_smoke::every_figure_is_written_as_svg_png_and_csv -- --ignored`.
-#[test]
-#[ignore]
-fn every_figure_is_written_as_svg_png_and_csv() {
-    let dir = tempfile::tempdir().unwrap();
-    let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
-        .args(["figures", "--quick", "--packs", "4:0", "--out"])
-        .arg(dir.path())
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-    let out = String::from_utf8(o.stdout).unwrap();
-    assert!(out.lines().any(|l| l.starts_with("total ")), "{out}");
+/// Every figure of `dir` is an SVG with labels and data, a PNG of whole panels and a CSV
+/// of its points.
+fn check_figure_files(dir: &std::path::Path) {
     for id in cempack::figures::ALL {
-        let svg = std::fs::read_to_string(dir.path().join(format!("{id}.svg"))).unwrap();
+        let svg = std::fs::read_to_string(dir.join(format!("{id}.svg"))).unwrap();
         assert!(
             svg.starts_with("<svg") && svg.trim_end().ends_with("</svg>"),
             "{id}.svg"
@@ -126,36 +115,23 @@ fn every_figure_is_written_as_svg_png_and_csv() {
             svg.contains("<polyline") || svg.contains("<circle"),
             "{id}.svg has data"
         );
-        let png = std::fs::read(dir.path().join(format!("{id}.png"))).unwrap();
+        let png = std::fs::read(dir.join(format!("{id}.png"))).unwrap();
         let (w, h) = png_size(&png);
         let (pw, ph) = (
             cempack::figures::plot::PANEL_W,
             cempack::figures::plot::PANEL_H,
         );
         assert!(w >= pw && w % pw == 0 && h > ph, "{id}.png is {w}×{h}");
-        rows(dir.path(), id);
+        rows(dir, id);
     }
-    // Fig. 10, coating at Δ = 0.01 R on state 4: the plotted K equals cempack solve's. Both
-    // solves stop at relative residual ≤ 1e-6 (the figure's grid starts warm), so K agrees
-    // to well within 1e-4 relative.
-    let (sat, k_gpa) = solve_coating_state4("fit", "1");
-    let pt = fig10_bulk(dir.path(), "coating", sat);
-    assert!(
-        (pt - k_gpa).abs() <= 1e-4 * k_gpa,
-        "fig10 K {pt} GPa vs solve {k_gpa} GPa"
-    );
-    // The same point with slab bonds (the tabulated slab model): fig10's "coating slab"
-    // cross equals cempack solve --model table, and differs from the fit point.
-    let (_, k_slab) = solve_coating_state4("table", "1");
-    let pt = fig10_bulk(dir.path(), "coating slab", sat);
-    assert!(
-        (pt - k_slab).abs() <= 1e-4 * k_slab,
-        "fig10 slab K {pt} GPa vs solve {k_slab} GPa"
-    );
-    assert!((k_slab - k_gpa).abs() > 1e-3 * k_gpa, "slab and fit differ");
-    // grid.csv: one row per solve with a units header; its Δ = 0.01 coating row carries
-    // the same K as the solve.
-    let grid = std::fs::read_to_string(dir.path().join("grid.csv")).unwrap();
+}
+
+/// grid.csv of `dir`: one row per solve with a units header; its Δ = 0.01 coating row
+/// carries `cempack solve`'s K (`k_gpa`, GPa), its c0 = 0 slab column the c0 = 0 solve's
+/// (softer than `k_slab`, the c0 = 1 slab K), and its slab bridging rows the fit rows'
+/// rigid-punch reference (which does not depend on the bond model).
+fn check_grid(dir: &std::path::Path, k_gpa: f64, k_slab: f64) {
+    let grid = std::fs::read_to_string(dir.join("grid.csv")).unwrap();
     let mut lines = grid.lines();
     let head = fields(lines.next().unwrap());
     let col = |name: &str| {
@@ -185,9 +161,7 @@ fn every_figure_is_written_as_svg_png_and_csv() {
         "{k_grid0} vs {k_slab0}"
     );
     assert!(k_slab0 < k_slab, "c0 = 0 {k_slab0} vs c0 = 1 {k_slab}");
-    // Its slab bridging rows carry the rigid-punch reference, which does not depend on the
-    // bond model: equal to the fit rows' (state 4 is also Fig. 14's pack here, as the only
-    // pack given).
+    // State 4 is also Fig. 14's pack here, as the only pack given.
     let (kr, skr) = (col("bulk_rigid_punch_pa"), col("slab.bulk_rigid_punch_pa"));
     let bridging: Vec<&Vec<String>> = rows_g
         .iter()
@@ -201,6 +175,42 @@ fn every_figure_is_written_as_svg_png_and_csv() {
             "rigid K {a} vs slab row {b}"
         );
     }
+}
+
+/// Long (several seconds of solves or DEM steps), not in the default run:
+/// `cargo test --test cli figures_smoke::every_figure_is_written_as_svg_png_and_csv -- --ignored`.
+#[test]
+#[ignore]
+fn every_figure_is_written_as_svg_png_and_csv() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = Command::new(env!("CARGO_BIN_EXE_cempack"))
+        .args(["figures", "--quick", "--packs", "4:0", "--out"])
+        .arg(dir.path())
+        .output()
+        .unwrap();
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let out = String::from_utf8(o.stdout).unwrap();
+    assert!(out.lines().any(|l| l.starts_with("total ")), "{out}");
+    check_figure_files(dir.path());
+    // Fig. 10, coating at Δ = 0.01 R on state 4: the plotted K equals cempack solve's. Both
+    // solves stop at relative residual ≤ 1e-6 (the figure's grid starts warm), so K agrees
+    // to well within 1e-4 relative.
+    let (sat, k_gpa) = solve_coating_state4("fit", "1");
+    let pt = fig10_bulk(dir.path(), "coating", sat);
+    assert!(
+        (pt - k_gpa).abs() <= 1e-4 * k_gpa,
+        "fig10 K {pt} GPa vs solve {k_gpa} GPa"
+    );
+    // The same point with slab bonds (the tabulated slab model): fig10's "coating slab"
+    // cross equals cempack solve --model table, and differs from the fit point.
+    let (_, k_slab) = solve_coating_state4("table", "1");
+    let pt = fig10_bulk(dir.path(), "coating slab", sat);
+    assert!(
+        (pt - k_slab).abs() <= 1e-4 * k_slab,
+        "fig10 slab K {pt} GPa vs solve {k_slab} GPa"
+    );
+    assert!((k_slab - k_gpa).abs() > 1e-3 * k_gpa, "slab and fit differ");
+    check_grid(dir.path(), k_gpa, k_slab);
 }
 
 #[test]

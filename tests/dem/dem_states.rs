@@ -1,4 +1,5 @@
-//! `cempack states --json`: every state listed with the keys; shipped ones measured.
+//! `cempack states --json`: every state listed with its keys (protocol, P, κ, Φ, z*, x0 and
+//! the paper's values); shipped ones measured.
 
 use std::process::Command;
 

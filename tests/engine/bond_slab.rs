@@ -32,7 +32,7 @@ fn rigid_punch_limit_within_1e4() {
 #[test]
 fn soft_cement_limit_within_2_percent() {
     // β(γ+ρ²) ≫ 1: grains rigid, k/k^R → (π²/(2β)) ln(1+1/γ). The next correction is of
-    // relative order 1/(β γ), so β γ ≥ 500 keeps it well inside the 2 % of the issue.
+    // relative order 1/(β γ), so β γ ≥ 500 keeps it well inside 2 %.
     for (beta, gamma) in [(100.0, 5.0), (50.0, 10.0), (100.0, 100.0)] {
         let r = model().ratio(beta, Shape::Gamma(gamma));
         let soft = PI * PI / (2.0 * beta) * (1.0 + 1.0 / gamma).ln();

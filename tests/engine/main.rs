@@ -3,7 +3,6 @@
 
 mod architecture;
 mod bond_paper;
-mod bond_report;
 mod bond_slab;
 mod bond_table;
 mod bond_table_shipped;
@@ -11,17 +10,16 @@ mod cli_json;
 mod dn_saturation;
 mod estimates_bounds;
 mod estimates_dn;
+mod grain_modulus_scales_moduli;
 mod history_words;
 mod network_geometry;
 mod network_pack;
-mod network_timing;
 mod pack_assets;
 mod pack_format;
 mod pack_lammps;
 mod pack_neighbors;
 mod preset_format;
 mod quantities_doc;
-mod regression_grain_modulus_scales_moduli;
 mod saturation_union;
 mod scenario_engine;
 mod slab_network;

@@ -11,15 +11,6 @@ use cempack::tui::worker::Reply;
 use cempack::tui::worker::compute::{Level, Outcome};
 use ratatui::crossterm::event::KeyCode;
 
-fn press(app: &mut App, code: KeyCode) {
-    let a = act(app, code);
-    update(app, a);
-}
-
-fn select(app: &mut App, c: Control) {
-    app.view.selected = app.controls().iter().position(|x| *x == c).unwrap();
-}
-
 /// The synthetic outcome with K and G multiplied by `scale`.
 fn scaled(level: Level, scale: f64) -> Outcome {
     let mut o = outcome(level);

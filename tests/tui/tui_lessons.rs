@@ -12,11 +12,6 @@ use cempack::tui::worker::Reply;
 use cempack::tui::worker::compute::Level;
 use ratatui::crossterm::event::KeyCode;
 
-fn press(app: &mut cempack::tui::App, code: KeyCode) -> Vec<Effect> {
-    let a = act(app, code);
-    update(app, a)
-}
-
 const SMALL: &str = r#"(
     title: "t",
     cites: "Fig. 5",

@@ -13,29 +13,6 @@ use cempack::tui::worker::{Msg, Reply};
 use ratatui::crossterm::event::KeyCode;
 use tui_support::*;
 
-fn press(app: &mut cempack::tui::App, code: KeyCode) -> Vec<Effect> {
-    let a = act(app, code);
-    update(app, a)
-}
-
-fn select(app: &mut cempack::tui::App, c: Control) {
-    app.view.selected = app
-        .controls()
-        .iter()
-        .position(|x| *x == c)
-        .expect("visible");
-}
-
-fn solve_jobs(effects: &[Effect]) -> Vec<&cempack::tui::worker::Job> {
-    effects
-        .iter()
-        .filter_map(|e| match e {
-            Effect::Solve(j) => Some(&**j),
-            _ => None,
-        })
-        .collect()
-}
-
 #[test]
 fn slider_keys_move_alpha_and_submit_a_new_generation() {
     let d = tempfile::tempdir().unwrap();

@@ -5,9 +5,11 @@
 use cempack::scenario::{Report, SampleValues, Scenario};
 use cempack::tui::state::action::Action;
 use cempack::tui::state::app::App;
+use cempack::tui::state::controls::Control;
 use cempack::tui::state::keymap;
+use cempack::tui::update::Effect;
 use cempack::tui::worker::compute::{Histogram, Level, Outcome, Pictures, Slice};
-use cempack::tui::worker::{Msg, Reply};
+use cempack::tui::worker::{Job, Msg, Reply};
 use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyModifiers};
 
 /// A key press.
@@ -19,6 +21,51 @@ pub fn key(code: KeyCode) -> KeyEvent {
 pub fn act(app: &App, code: KeyCode) -> Action {
     keymap::action_for(app.view.mode.context(), &key(code))
         .unwrap_or_else(|| panic!("{code:?} is unbound in {:?}", app.view.mode))
+}
+
+/// Press `code`: its action in the app's mode, through the update; the effects.
+pub fn press(app: &mut App, code: KeyCode) -> Vec<Effect> {
+    let a = act(app, code);
+    cempack::tui::update(app, a)
+}
+
+/// Type `text` one character at a time.
+pub fn typed(app: &mut App, text: &str) {
+    for c in text.chars() {
+        press(app, KeyCode::Char(c));
+    }
+}
+
+/// Select control `c` (it must be shown).
+pub fn select(app: &mut App, c: Control) {
+    app.view.selected = app
+        .controls()
+        .iter()
+        .position(|x| *x == c)
+        .expect("a visible control");
+}
+
+/// The solve jobs among `effects`.
+pub fn solve_jobs(effects: &[Effect]) -> Vec<&Job> {
+    effects
+        .iter()
+        .filter_map(|e| match e {
+            Effect::Solve(j) => Some(&**j),
+            _ => None,
+        })
+        .collect()
+}
+
+/// `app` with a job submitted and every level of it delivered ([`outcome_for`] its
+/// scenario), then the job done.
+pub fn with_all_levels(mut app: App) -> App {
+    cempack::tui::update::resubmit(&mut app);
+    for l in Level::ALL {
+        let o = outcome_for(&app.edit.scenario, l);
+        deliver(&mut app, Reply::Level(l, Box::new(o)));
+    }
+    deliver(&mut app, Reply::Done);
+    app
 }
 
 /// A fresh app on the default scenario, no shipped states, presets in `dir`.

@@ -1,9 +1,8 @@
-//! Regression: `scenario::Engine` converted moduli to pascals with the *pack's* grain
-//! modulus while the bond stiffnesses were in units of the *scenario's* grain modulus, so
-//! changing the grain material (the TUI's advanced control) scaled K and G wrongly.
-//!
-//! Check: multiplying E_g and G_c by the same factor leaves every dimensionless group
-//! (Λ_n, Λ_t, β, γ, δ) unchanged, so K, G and the Voigt estimates must scale by that factor.
+//! The moduli in pascals scale with the scenario's grain modulus: the engine converts them
+//! with the modulus the bond stiffnesses are in units of (the scenario's, not the pack's),
+//! so changing the grain material (the application's advanced control) scales K and G as
+//! it should. Multiplying E_g and G_c by the same factor leaves every dimensionless group
+//! (Λ_n, Λ_t, β, γ, δ) unchanged, so K, G and the Voigt estimates scale by that factor.
 
 use cempack::scenario::{Engine, Fidelity, Scenario};
 
