@@ -8,8 +8,10 @@ use std::process::Command;
 use std::time::{Duration, Instant};
 
 const BIN: &str = env!("CARGO_BIN_EXE_cempack");
-/// Generous: the binary starts in milliseconds, but CI machines are loaded.
-const DEADLINE: Duration = Duration::from_secs(20);
+/// Generous: these sessions check what the screen shows, not how fast (benches/tui.rs times
+/// that); waits for " final" include the sensitivity points, several seconds of solves on a
+/// debug build that a loaded machine can stretch many times over.
+const DEADLINE: Duration = Duration::from_secs(60);
 
 /// Whether tmux can be run; prints why a test is skipped when not, and panics instead
 /// when `CEMPACK_REQUIRE_TMUX=1` (CI, where tmux is installed).

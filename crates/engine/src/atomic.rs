@@ -1,5 +1,5 @@
 //! One atomic write for every file cempack writes for its users (presets, the application's
-//! export folders, anything it saves later): [`write`] puts the bytes in a temporary
+//! export folders, anything it saves later): [`write`](fn@write) puts the bytes in a temporary
 //! sibling `.<name>.<random>.tmp`, flushes and syncs it, then renames it over the target.
 //! On any error the previous file is untouched, and a reader never sees half a file. A
 //! process killed during a write leaves the previous file (or, after the rename, the new
@@ -82,7 +82,7 @@ fn keep_mode(path: &Path, tmp: &std::fs::File) -> std::io::Result<()> {
 }
 
 /// Remove the temporary files `.<name>.<random>.tmp` of interrupted writes of `path` (exactly
-/// [`write`]'s naming: `<random>` is 6 ASCII letters or digits; regular files only) that were
+/// [`write`](fn@write)'s naming: `<random>` is 6 ASCII letters or digits; regular files only) that were
 /// last modified at least `min_age` ago; other files' temporaries and younger files are
 /// kept. Returns the removed paths, sorted. Errors: the directory cannot be read.
 pub fn remove_stale_temps(path: &Path, min_age: Duration) -> Result<Vec<PathBuf>> {

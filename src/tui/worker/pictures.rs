@@ -14,7 +14,7 @@ const Z_POINTS: usize = 41;
 pub const PRESSURE_RINGS: usize = 40;
 
 /// z(h): coordination number against bonding range h/d (Fig. 5a), all grains, at
-/// [`Z_POINTS`] ranges over the h0 slider's.
+/// 41 ranges over the h0 slider's.
 pub fn z_of_h(view: &NetworkView) -> Vec<(f64, f64)> {
     let hs: Vec<f64> = (0..Z_POINTS)
         .map(|i| 0.2 * i as f64 / (Z_POINTS - 1) as f64)
