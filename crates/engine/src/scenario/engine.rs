@@ -344,6 +344,8 @@ impl Engine {
             (Some(load), Some(at)) => Some(self.force_report(scenario, at, load, cancel)?),
             _ => None,
         };
+        let per_sample = if values.len() > 1 { values } else { Vec::new() };
+        let warnings = super::validity::warnings(scenario, &mean, &per_sample);
         Ok(Report {
             bond_forces,
             values: mean,
@@ -352,8 +354,9 @@ impl Engine {
             n_samples: samples.len(),
             samples,
             solver: solver_total,
-            per_sample: if values.len() > 1 { values } else { Vec::new() },
+            per_sample,
             notes,
+            warnings,
         })
     }
 
@@ -470,12 +473,6 @@ impl Engine {
             sc.materials.cement.density_kg_m3,
         );
         report::derive(&mut v, density);
-        if stats.n_extrapolated > 0 {
-            notes.push(format!(
-                "{} bonds lie outside the bond model's validity range (extrapolated)",
-                stats.n_extrapolated
-            ));
-        }
         Ok((v, rep, notes))
     }
 }
