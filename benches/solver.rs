@@ -120,9 +120,23 @@ fn pcg(sys: &System, isa: Isa, threads: usize) -> usize {
     let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
     let mut x = vec![[0.0; 36]; sys.n()];
     let o = SolveOptions::default();
-    parts::pcg(&op, &pre, &sys.rhs, &sys.load_scale, &mut x, &o, None)
-        .unwrap()
-        .iterations
+    parts::in_team(threads, || {
+        parts::pcg(&op, &pre, &sys.rhs, &sys.load_scale, &mut x, &o, None)
+            .unwrap()
+            .iterations
+    })
+}
+
+/// The kernel variants timed side by side: every instruction set this CPU has on one
+/// thread, and the best one on two.
+fn kernel_variants() -> Vec<(Isa, usize)> {
+    let mut v: Vec<(Isa, usize)> = Isa::ALL
+        .into_iter()
+        .filter(|i| i.available())
+        .map(|i| (i, 1))
+        .collect();
+    v.push((Isa::detect(), 2));
+    v
 }
 
 fn main() {
@@ -152,6 +166,9 @@ fn main() {
     let load = || std::fs::read_to_string("/proc/loadavg").unwrap_or_default();
     println!("load average before: {}", load().trim());
     println!("best kernel on this CPU: {}", Isa::detect().name());
+    for isa in Isa::ALL.into_iter().filter(|i| !i.available()) {
+        println!("{} kernel: not available on this CPU (no row)", isa.name());
+    }
     println!("| phase (default scenario, N = 4000) | median ms | p5–p95 ms | runs |");
     println!("|---|---|---|---|");
     row(
@@ -177,7 +194,7 @@ fn main() {
     let x = sys.rhs.clone();
     let mut y = x.clone();
     let mut kx: Vec<(String, Operator)> = Vec::new();
-    for (isa, threads) in [(Isa::Portable, 1), (Isa::detect(), 1), (Isa::detect(), 2)] {
+    for (isa, threads) in kernel_variants() {
         kx.push((
             format!("K x ×10, {} kernel, {threads} thread(s)", isa.name()),
             Operator::with(sys.n(), &sys.elements, 0.0, isa, threads),
@@ -187,8 +204,24 @@ fn main() {
         row(
             name,
             time(reps, || {
+                parts::in_team(op.threads(), || {
+                    for _ in 0..10 {
+                        op.apply(&x, &mut y);
+                    }
+                })
+            }),
+        );
+    }
+    let sgs = parts::Sgs::new(
+        &kx[0].1,
+        &BlockJacobi::from_blocks(&kx[0].1.diagonal_blocks()),
+    );
+    for isa in Isa::ALL.into_iter().filter(|i| i.available()) {
+        row(
+            &format!("SGS application ×10, {} kernel, 1 thread", isa.name()),
+            time(reps, || {
                 for _ in 0..10 {
-                    op.apply(&x, &mut y);
+                    sgs.apply(isa, &x, &mut y);
                 }
             }),
         );
@@ -203,7 +236,7 @@ fn main() {
         }),
     );
     // Whole cold solves, interleaved so that load changes hit every variant alike.
-    let variants = [(Isa::Portable, 1), (Isa::detect(), 1), (Isa::detect(), 2)];
+    let variants = kernel_variants();
     let mut times = vec![Vec::new(); variants.len()];
     let mut its = vec![0; variants.len()];
     for _ in 0..reps {

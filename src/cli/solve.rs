@@ -28,8 +28,8 @@ pub struct SolveArgs {
     /// deflated-sgs only).
     #[arg(long, value_name = "NAME")]
     pub krylov: Option<String>,
-    /// Threads of the solve, 1 or 2 (default: 2 on a machine with two or more cores;
-    /// results agree to round-off).
+    /// Threads of the solve, 1 to 256 (default: the machine's cores; results agree to
+    /// round-off).
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
     /// Estimates only (network statistics, Voigt, Reuss, Dvorkin-Nur): no solve.

@@ -5,9 +5,9 @@
 use crate::solver_support;
 
 use cempack::solver::parts::BlockJacobi;
-use cempack::solver::parts::Isa;
 use cempack::solver::parts::Operator;
 use cempack::solver::parts::System;
+use cempack::solver::parts::{Isa, Sgs, in_team, pcg, pcg_sgs};
 use cempack::solver::{SolveOptions, solve};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -29,7 +29,8 @@ fn net() -> cempack::network::BondNetwork {
     random_network_fast(6, 0.4, 0.8, 1.0, 11)
 }
 
-/// Every kernel variant (portable/SIMD × 1/2 threads, with and without the energy) gives
+/// Every kernel variant (portable/AVX2/AVX-512 × 1–4 parts, with and without the energy,
+/// on a team of as many threads) gives
 /// the assembled product to round-off (1e-13 of the largest entry: a few ulps of sums of
 /// ~20 terms), and xᵀKx equals the dot product of x with Kx.
 #[test]
@@ -40,12 +41,13 @@ fn kernel_variants_equal_the_assembled_product() {
     let mut want = vec![[0.0; 36]; n];
     sys.matrix().mul(&x, &mut want);
     let scale = max_abs(&want);
-    for isa in [Isa::Portable, Isa::detect()] {
-        for threads in [1, 2] {
+    for isa in Isa::ALL.into_iter().filter(|i| i.available()) {
+        for threads in [1, 2, 3, 4] {
             let op = Operator::with(n, &sys.elements, 0.0, isa, threads);
-            assert_eq!(op.threads(), threads);
+            // 864 rows: at most 3 parts of 256 rows.
+            assert_eq!(op.threads(), threads.min(3));
             let mut y = vec![[0.0; 36]; n];
-            op.apply(&x, &mut y);
+            in_team(threads, || op.apply(&x, &mut y));
             for (a, b) in want.iter().flatten().zip(y.iter().flatten()) {
                 assert!(
                     (a - b).abs() <= 1e-13 * scale,
@@ -120,4 +122,62 @@ fn two_threads_are_deterministic_and_agree_with_one() {
     for (x, y) in [(s1.iso.bulk, a.iso.bulk), (s1.iso.shear, a.iso.shear)] {
         assert!((x - y).abs() <= 1e-10 * x.abs(), "{x} vs {y}");
     }
+}
+
+/// The AVX-512 kernels compute the AVX2 path's fused operations in the same order, so the
+/// product, an SGS application and whole PCG solves (block-Jacobi, SGS) agree with the
+/// AVX2 ones bit for bit, with the same iteration counts.
+#[test]
+fn the_avx512_kernels_equal_the_avx2_ones() {
+    if !Isa::Avx512.available() {
+        println!("skipped: this CPU has no AVX-512 (F, VL, DQ); the AVX2 path runs instead");
+        return;
+    }
+    let sys = System::assemble(&net());
+    let n = sys.n();
+    let x = random_vectors(n, 5);
+    let bits = |v: &[[f64; 36]]| -> Vec<u64> { v.iter().flatten().map(|a| a.to_bits()).collect() };
+    let mut runs = Vec::new();
+    for isa in [Isa::Avx2Fma, Isa::Avx512] {
+        let op = Operator::with(n, &sys.elements, 0.0, isa, 1);
+        let mut y = vec![[0.0; 36]; n];
+        let e = op.apply_energy(&x, &mut y);
+        let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
+        let sgs = Sgs::new(&op, &pre);
+        let mut z = vec![[0.0; 36]; n];
+        sgs.apply(isa, &x, &mut z);
+        let o = SolveOptions::default();
+        let mut xj = vec![[0.0; 36]; n];
+        let bj = pcg(&op, &pre, &sys.rhs, &sys.load_scale, &mut xj, &o, None).unwrap();
+        let mut xs = vec![[0.0; 36]; n];
+        let sg = pcg_sgs(
+            &op,
+            &sgs,
+            None,
+            &sys.rhs,
+            &sys.load_scale,
+            &mut xs,
+            None,
+            &o,
+            None,
+        )
+        .unwrap();
+        runs.push((
+            bits(&y),
+            e.map(f64::to_bits),
+            bits(&z),
+            (bj.iterations, bits(&xj)),
+            (sg.iterations, bits(&xs)),
+        ));
+    }
+    let (a, b) = (&runs[0], &runs[1]);
+    assert!(
+        a.0 == b.0 && a.1 == b.1,
+        "K x differs between AVX2 and AVX-512"
+    );
+    assert!(a.2 == b.2, "the SGS application differs");
+    assert_eq!(a.3.0, b.3.0, "block-Jacobi PCG iterations");
+    assert!(a.3.1 == b.3.1, "block-Jacobi PCG solution differs");
+    assert_eq!(a.4.0, b.4.0, "SGS PCG iterations");
+    assert!(a.4.1 == b.4.1, "SGS PCG solution differs");
 }

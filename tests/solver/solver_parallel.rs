@@ -1,11 +1,11 @@
-//! Both cores in one solve: the row order of `solver::split` (parts A', B, S₁, S₂) lets the
-//! SGS sweeps run two parts at a time. The split sweep must be the one-part sweep on the
-//! same rows, the parts must really be uncoupled and balanced, and a solve must give the
-//! same numbers on one thread or two.
+//! The cores in one solve: the row order of `solver::split` (slab interiors, then
+//! separators) lets the SGS sweeps run the interiors side by side, then the separators. The
+//! split sweep must be the one-part sweep on the same rows, the parts must really be
+//! uncoupled and balanced, and a solve must give the same numbers on 1, 2, 4 or 8 threads.
 
 use crate::solver_support;
 
-use cempack::solver::parts::{Block, BlockJacobi, Isa, Operator, Sgs, System};
+use cempack::solver::parts::{Block, BlockJacobi, Isa, Operator, Parts, Sgs, System};
 use cempack::solver::{SolveOptions, Topology, solve};
 use rand::{RngExt, SeedableRng};
 use rand_chacha::ChaCha8Rng;
@@ -30,48 +30,56 @@ fn pack_system(c0: f64) -> (Topology, System) {
 fn the_parts_are_uncoupled_balanced_and_the_separator_is_small() {
     let (topo, sys) = pack_system(1.0);
     let n = sys.n();
-    let [a, b, s] = topo.parts;
-    assert!(
-        0 < a && a < b && b < s && s < n,
-        "parts {:?} of {n}",
-        topo.parts
-    );
-    let part = |r: usize| match r {
-        r if r < a => 0,
-        r if r < b => 1,
-        r if r < s => 2,
-        _ => 3,
-    };
+    let parts = &topo.parts;
+    let p = parts.slabs();
+    assert!(parts.is_split() && p >= 2, "parts {:?} of {n}", parts.ends);
+    assert_eq!(parts.ends.len(), 2 * p);
+    assert_eq!(parts.ends.last(), Some(&n));
+    let part = parts.of_rows(n);
     for e in &sys.elements {
-        let (p, q) = (part(e.i).min(part(e.j)), part(e.i).max(part(e.j)));
+        let (a, b) = (part[e.i] as usize, part[e.j] as usize);
         assert!(
-            (p, q) != (0, 1) && (p, q) != (2, 3),
-            "bond {}–{} couples parts {p} and {q}",
+            a == b || (a < p) != (b < p),
+            "bond {}–{} couples parts {a} and {b} of one phase",
             e.i,
             e.j
         );
     }
-    let (na, nb, ns) = (a as f64, (b - a) as f64, (n - b) as f64);
-    assert!((na - nb).abs() < 0.1 * (na + nb), "A' {na} rows, B {nb}");
-    assert!(ns < 0.2 * n as f64, "separator {ns} of {n} rows");
-    let (n1, n2) = ((s - b) as f64, (n - s) as f64);
-    assert!(n1.min(n2) > 0.25 * ns, "separator layers {n1} and {n2}");
+    let len = |k: usize| parts.range(k).len() as f64;
+    let inner: Vec<f64> = (0..p).map(len).collect();
+    let mean = inner.iter().sum::<f64>() / p as f64;
+    assert!(
+        inner.iter().all(|&c| (c - mean).abs() < 0.1 * mean),
+        "interiors {inner:?}"
+    );
+    let sep: f64 = (p..2 * p).map(len).sum();
+    assert!(
+        sep < 0.1 * p as f64 * n as f64,
+        "separators {sep} of {n} rows"
+    );
+    for k in p..2 * p {
+        assert!(
+            len(k) > 0.25 * sep / p as f64,
+            "separator {k}: {} rows",
+            len(k)
+        );
+    }
 }
 
 /// The split sweep updates the same rows in the same order with the same couplings as the
-/// one-part sweep, so z is the same bit for bit, on one thread and on two.
+/// one-part sweep, so z is the same bit for bit, on any number of threads.
 #[test]
 fn the_split_sweep_is_the_one_part_sweep_bit_for_bit() {
     let (topo, sys) = pack_system(1.0);
     let op = Operator::new(sys.n(), &sys.elements, 0.0);
     let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
     let whole = Sgs::new(&op, &pre);
-    let split = Sgs::with_parts(&op, &pre, topo.parts);
+    let split = Sgs::with_parts(&op, &pre, &topo.parts);
     assert!(split.is_split() && !whole.is_split());
     let r = random_vectors(sys.n(), 7);
     let mut z0 = vec![[0.0; 36]; sys.n()];
     whole.apply(Isa::detect(), &r, &mut z0);
-    for threads in [1, 2] {
+    for threads in [1, 2, 3, 4, 8] {
         let mut z = vec![[f64::NAN; 36]; sys.n()];
         split.apply_with(Isa::detect(), threads, &r, &mut z);
         assert!(
@@ -93,15 +101,19 @@ fn parts_that_are_coupled_are_swept_as_one() {
     let op = Operator::new(sys.n(), &sys.elements, 0.0);
     let n = sys.n();
     let pre = BlockJacobi::from_blocks(&op.diagonal_blocks());
-    let s = Sgs::with_parts(&op, &pre, [n / 3, 2 * n / 3, 5 * n / 6]);
+    let ends = vec![n / 4, n / 2, 3 * n / 4, 7 * n / 8, n];
+    let s = Sgs::with_parts(&op, &pre, &Parts { ends });
     assert!(!s.is_split());
+    let ends = vec![n / 4, n / 2, 5 * n / 8, 3 * n / 4, 7 * n / 8, n];
+    assert!(!Sgs::with_parts(&op, &pre, &Parts { ends }).is_split());
 }
 
-/// A whole solve on one thread and on two: the same iterations and the same tensor up to
-/// round-off (the operator and the vector passes add their two halves' sums in another
-/// order), with the deflated sweep (c0 = 1) and the plain one (c0 = 0).
+/// A whole solve on 1, 2, 4 and 8 threads (4 and 8 more than this machine's cores: the
+/// parts then take turns): the same iterations and the same tensor up to round-off (the
+/// operator and the vector passes add their parts' sums in another order), with the
+/// deflated sweep (c0 = 1) and the plain one in block CG (c0 = 0).
 #[test]
-fn a_solve_gives_the_same_numbers_on_one_thread_and_two() {
+fn a_solve_gives_the_same_numbers_on_one_two_four_and_eight_threads() {
     for c0 in [1.0, 0.0] {
         let net = lammps_bridging(0.2, 0.02, c0);
         let run = |threads| {
@@ -111,26 +123,33 @@ fn a_solve_gives_the_same_numbers_on_one_thread_and_two() {
             };
             solve(&net, &o, None, None).unwrap()
         };
-        let (one, two) = (run(1), run(2));
+        let one = run(1);
         let want = if c0 > 0.0 {
             "pcg-deflated-sgs"
         } else {
             "block-pcg-sgs"
         };
         assert_eq!(one.report.method, want);
-        assert!(one.report.converged && two.report.converged);
-        assert_eq!(one.report.iterations, two.report.iterations, "c0 {c0}");
+        assert!(one.report.converged);
         let scale = one
             .tensor
             .iter()
             .flatten()
             .fold(0.0f64, |m, v| m.max(v.abs()));
-        let diff = (0..36)
-            .map(|k| (one.tensor[k / 6][k % 6] - two.tensor[k / 6][k % 6]).abs())
-            .fold(0.0f64, f64::max);
-        assert!(
-            diff <= 1e-12 * scale,
-            "c0 {c0}: tensors differ by {diff:e} of {scale:e}"
-        );
+        for threads in [2, 4, 8] {
+            let k = run(threads);
+            assert!(k.report.converged, "c0 {c0}, {threads} threads");
+            assert_eq!(
+                one.report.iterations, k.report.iterations,
+                "c0 {c0}, {threads} threads"
+            );
+            let diff = (0..36)
+                .map(|m| (one.tensor[m / 6][m % 6] - k.tensor[m / 6][m % 6]).abs())
+                .fold(0.0f64, f64::max);
+            assert!(
+                diff <= 1e-12 * scale,
+                "c0 {c0}, {threads} threads: tensors differ by {diff:e} of {scale:e}"
+            );
+        }
     }
 }

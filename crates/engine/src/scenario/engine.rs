@@ -164,7 +164,7 @@ pub struct Engine {
     preconditioner: solver::Preconditioner,
     /// Per-column or block CG of every solve ([`SolveOptions::krylov`]).
     krylov: solver::Krylov,
-    /// Threads of every PCG solve ([`SolveOptions::threads`]: 1 or 2).
+    /// Threads of every PCG solve ([`SolveOptions::threads`]).
     threads: usize,
 }
 
@@ -202,8 +202,8 @@ impl Engine {
         self.krylov = k;
     }
 
-    /// Threads of later PCG solves (default [`solver::default_threads`]: 2 on a machine
-    /// with two cores, 1 inside a parallel job; results agree to round-off). For
+    /// Threads of later PCG solves (default [`solver::default_threads`]: the machine's
+    /// cores, 1 inside a parallel job; results agree to round-off). For
     /// measurements; out-of-range values are rejected by the next solve.
     pub fn set_threads(&mut self, threads: usize) {
         self.threads = threads;

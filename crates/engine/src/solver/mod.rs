@@ -8,19 +8,18 @@
 //! - `assembly/`: mechanics and conventions, the right-hand sides, the assembled matrix;
 //! - `kernels/`: the bond kernel with run-time SIMD dispatch, the matrix-free operator and
 //!   the vector passes of one iteration;
-//! - `precond/`: block-Jacobi, block symmetric Gauss–Seidel (its couplings and two-thread
+//! - `precond/`: block-Jacobi, block symmetric Gauss–Seidel (its couplings and multi-thread
 //!   row order) and the deflation of aggregate rigid-body modes;
 //! - `coarse/`: the coarse level of the two-level preconditioner and its aggregates;
 //! - `pcg/`: the conjugate-gradient loops (per column, with SGS, block CG), their shared
 //!   pieces and the warm starts;
 //! - `direct` (sparse Cholesky), `tensor` (the 6×6 tensor and its isotropic reading),
-//!   `floppy` (floppy modes, percolation), `topology` (what a solve reuses), `duo` (the
-//!   second thread), `options`, `solution`, `export`.
+//!   `floppy` (floppy modes, percolation), `topology` (what a solve reuses), `team` (the
+//!   threads of one solve), `options`, `solution`, `export`.
 
 pub(crate) mod assembly;
 pub(crate) mod coarse;
 pub(crate) mod direct;
-pub(crate) mod duo;
 pub(crate) mod export;
 pub(crate) mod floppy;
 pub(crate) mod kernels;
@@ -28,6 +27,7 @@ mod options;
 pub(crate) mod pcg;
 pub(crate) mod precond;
 mod solution;
+pub(crate) mod team;
 pub(crate) mod tensor;
 pub(crate) mod topology;
 
@@ -50,7 +50,9 @@ pub mod parts {
     pub use super::pcg::{PcgOutcome, solve as pcg, solve_with as pcg_with};
     pub use super::precond::deflation::Deflation;
     pub use super::precond::sgs::Sgs;
+    pub use super::precond::split::Parts;
     pub use super::precond::{BlockJacobi, apply_block};
+    pub use super::team::scope as in_team;
     pub use super::tensor::{isotropic, permute};
 }
 
@@ -106,6 +108,22 @@ pub fn solve_reusing(
 ) -> Result<Solution> {
     let t0 = Instant::now();
     validate(opts)?;
+    let threads = match opts.method {
+        Method::Pcg => opts.threads,
+        Method::Direct => 1,
+    };
+    team::scope(threads, || solve_in_team(net, opts, warm, topo, cancel, t0))
+}
+
+/// [`solve_reusing`] on the threads of the current [`team`] (started at `t0`).
+fn solve_in_team(
+    net: &BondNetwork,
+    opts: &SolveOptions,
+    warm: Option<&Solution>,
+    topo: &mut Option<Topology>,
+    cancel: Option<&AtomicBool>,
+    t0: Instant,
+) -> Result<Solution> {
     if !topo.as_ref().is_some_and(|t| t.matches(net)) {
         *topo = Some(Topology::on(net, opts.threads));
     }
@@ -134,9 +152,6 @@ pub fn solve_reusing(
         None => vec![[0.0; 36]; n],
     };
     let (outcome, used) = match opts.method {
-        Method::Pcg if opts.threads >= 2 => {
-            duo::scope(|| pcg_path(&sys, topo, opts, &starts, &mut x, cancel))?
-        }
         Method::Pcg => pcg_path(&sys, topo, opts, &starts, &mut x, cancel)?,
         Method::Direct => {
             let (o, xd) = direct_path(&mut sys, opts)?;
@@ -174,9 +189,9 @@ fn pcg_path(
         _ => None,
     };
     // Without a warm start nothing can skip the preconditioner's set-up (below), so the
-    // coarse level is built on the other thread while this one inverts the diagonal blocks.
-    let (pre, early) = if starts.is_empty() && opts.threads >= 2 {
-        let (pre, c) = duo::join(|| precond::BlockJacobi::inverting(diag), || coarse_of(topo));
+    // coarse level is built on another thread while this one inverts the diagonal blocks.
+    let (pre, early) = if starts.is_empty() && team::active() {
+        let (pre, c) = team::join(|| precond::BlockJacobi::inverting(diag), || coarse_of(topo));
         (pre, Some(c))
     } else {
         (precond::BlockJacobi::inverting(diag), None)
@@ -200,47 +215,64 @@ fn pcg_path(
         .filter(|_| op.shift == 0.0 && opts.translations == Translations::Project);
     let coarse = early.unwrap_or_else(|| coarse_of(topo));
     if matches!(kind, Preconditioner::Sgs | Preconditioner::DeflatedSgs) {
-        let defl = coarse
-            .filter(|_| opts.translations == Translations::Project)
-            .map(|c| precond::deflation::Deflation::new(&op, c));
-        let used = match defl {
-            Some(_) => Preconditioner::DeflatedSgs,
-            None => Preconditioner::Sgs,
-        };
-        let s = precond::sgs::Sgs::with_parts(&op, &pre, topo.parts);
-        // The sweeps have their own (single-precision) copy of the inverses: the double
-        // ones are freed before the loop allocates its vectors, which then reuse their
-        // pages instead of touching fresh ones.
-        drop(pre);
-        let d = defl.as_ref();
-        let block = opts.block_krylov(used);
-        let o = restarted(
-            opts,
-            kx0,
-            |o, x, kx0| {
-                if block {
-                    pcg::block::solve(&op, &s, d, rhs, ls, x, kx0, o, cancel)
-                } else {
-                    pcg::sgs::solve(&op, &s, d, rhs, ls, x, kx0, o, cancel)
-                }
-            },
-            x,
-        )?;
-        Ok((o, used))
-    } else {
-        let used = match coarse {
-            Some(_) => Preconditioner::TwoLevel,
-            None => Preconditioner::BlockJacobi,
-        };
-        let c = coarse.as_ref();
-        let o = restarted(
-            opts,
-            kx0,
-            |o, x, kx0| pcg::solve_with(&op, &pre, c, rhs, ls, x, kx0, o, cancel),
-            x,
-        )?;
-        Ok((o, used))
+        return sgs_path(sys, &op, pre, coarse, topo, opts, kx0, x, cancel);
     }
+    let used = match coarse {
+        Some(_) => Preconditioner::TwoLevel,
+        None => Preconditioner::BlockJacobi,
+    };
+    let c = coarse.as_ref();
+    let o = restarted(
+        opts,
+        kx0,
+        |o, x, kx0| pcg::solve_with(&op, &pre, c, rhs, ls, x, kx0, o, cancel),
+        x,
+    )?;
+    Ok((o, used))
+}
+
+/// The SGS branch of [`pcg_path`]: the sweeps of `op` (deflated by the coarse level, when
+/// there is one and the translations are projected), then PCG per column or block CG.
+#[allow(clippy::too_many_arguments)]
+fn sgs_path(
+    sys: &System,
+    op: &kernels::operator::Operator,
+    pre: precond::BlockJacobi,
+    coarse: Option<coarse::Coarse>,
+    topo: &Topology,
+    opts: &SolveOptions,
+    kx0: Option<&[Block]>,
+    x: &mut [Block],
+    cancel: Option<&AtomicBool>,
+) -> Result<(pcg::PcgOutcome, Preconditioner)> {
+    let (rhs, ls) = (&sys.rhs, &sys.load_scale);
+    let defl = coarse
+        .filter(|_| opts.translations == Translations::Project)
+        .map(|c| precond::deflation::Deflation::new(op, c));
+    let used = match defl {
+        Some(_) => Preconditioner::DeflatedSgs,
+        None => Preconditioner::Sgs,
+    };
+    let s = precond::sgs::Sgs::with_parts(op, &pre, &topo.parts);
+    // The sweeps have their own (single-precision) copy of the inverses: the double
+    // ones are freed before the loop allocates its vectors, which then reuse their
+    // pages instead of touching fresh ones.
+    drop(pre);
+    let d = defl.as_ref();
+    let block = opts.block_krylov(used);
+    let o = restarted(
+        opts,
+        kx0,
+        |o, x, kx0| {
+            if block {
+                pcg::block::solve(op, &s, d, rhs, ls, x, kx0, o, cancel)
+            } else {
+                pcg::sgs::solve(op, &s, d, rhs, ls, x, kx0, o, cancel)
+            }
+        },
+        x,
+    )?;
+    Ok((o, used))
 }
 
 /// The matrix-free operator of `sys` (with the Tikhonov shift of `opts`, if any) and its

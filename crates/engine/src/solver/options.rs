@@ -4,11 +4,11 @@
 use crate::error::{Error, Result};
 use serde::{Deserialize, Serialize};
 
-/// Most threads one solve uses (the kernels split their work in two).
-pub const MAX_THREADS: usize = 2;
+/// Most threads one solve accepts.
+pub const MAX_THREADS: usize = 256;
 
-/// Threads for a solve started on the calling thread: [`MAX_THREADS`] when the machine has
-/// that many cores and the caller is not itself one of several parallel jobs (a rayon
+/// Threads for a solve started on the calling thread: the machine's cores (at most
+/// [`MAX_THREADS`]) when the caller is not itself one of several parallel jobs (a rayon
 /// worker: sweeps and figure grids already keep every core busy), else 1.
 pub fn default_threads() -> usize {
     let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
@@ -194,9 +194,11 @@ pub struct SolveOptions {
     /// Relative Tikhonov shift s: s·mean(diag K) is added to the diagonal (dimensionless).
     /// PCG needs none (0 by default); the direct path uses `crate::solver::direct::DEFAULT_SHIFT` if 0.
     pub shift: f64,
-    /// Threads of the PCG loop: 1, or 2 for the row split of `crate::solver::kernels::operator` and the
-    /// sweep parts of `crate::solver::precond::split` (deterministic: the same partial sums in the same
-    /// order every run; 1 and 2 agree up to the order of additions).
+    /// Threads of the PCG loop (1 to [`MAX_THREADS`]): the row parts of
+    /// `crate::solver::kernels::operator` and of the vector passes, and the threads that run
+    /// them and the sweep parts of `crate::solver::precond::split` (deterministic: the same
+    /// partial sums in the same order every run; any two thread counts agree up to the
+    /// order of additions in the operator and the passes).
     #[serde(default = "one")]
     pub threads: usize,
     /// Warm start (PCG, when a previous solution is given): 0 starts from the previous

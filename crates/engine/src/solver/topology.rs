@@ -22,8 +22,8 @@ pub struct Topology {
     /// Pack grain of each row (breadth-first order within the parts of
     /// `solver::split`).
     pub grain_of: Vec<usize>,
-    /// Ends of the sweep parts A', B and S₁ (`solver::split`).
-    pub parts: [usize; 3],
+    /// The sweep parts: slab interiors, then separators (`solver::split`).
+    pub parts: crate::solver::precond::split::Parts,
     /// Directions in which the network wraps the cell (0–3).
     pub dims: usize,
     /// Coarse aggregates, by the grid they were made for (`None`: the default grid).
@@ -47,7 +47,7 @@ impl Topology {
         };
         let rank = || crate::solver::floppy::percolation_dims(net);
         let ((grain_of, parts), dims) = if threads >= 2 {
-            crate::solver::duo::join(order, rank)
+            crate::solver::team::join(order, rank)
         } else {
             (order(), rank())
         };

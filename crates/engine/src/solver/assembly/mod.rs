@@ -276,7 +276,7 @@ impl System {
         let half = |es: &[Element]| Self::stress_sums(es, x);
         let c = if threads >= 2 && self.elements.len() >= 2048 {
             let (a, b) = self.elements.split_at(self.elements.len() / 2);
-            let (ca, cb) = crate::solver::duo::join(|| half(a), || half(b));
+            let (ca, cb) = crate::solver::team::join(|| half(a), || half(b));
             std::array::from_fn(|m| std::array::from_fn(|n| ca[m][n] + cb[m][n]))
         } else {
             half(&self.elements)

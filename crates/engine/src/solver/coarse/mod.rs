@@ -157,20 +157,14 @@ pub struct Rows<'a> {
 }
 
 impl<'a> Rows<'a> {
-    /// The rows before and from `m`.
-    pub fn split_at(self, m: usize) -> (Rows<'a>, Rows<'a>) {
-        let (a0, a1) = self.agg.split_at(m);
-        let (o0, o1) = self.offset.split_at(m);
-        (
-            Rows {
-                agg: a0,
-                offset: o0,
-            },
-            Rows {
-                agg: a1,
-                offset: o1,
-            },
-        )
+    /// The rows cut at `ends` (see [`crate::solver::team::pieces`]).
+    pub fn pieces(self, ends: &[usize]) -> Vec<Rows<'a>> {
+        let agg = crate::solver::team::pieces(self.agg, ends);
+        let offset = crate::solver::team::pieces(self.offset, ends);
+        agg.into_iter()
+            .zip(offset)
+            .map(|(agg, offset)| Rows { agg, offset })
+            .collect()
     }
 }
 

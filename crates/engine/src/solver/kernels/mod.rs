@@ -11,10 +11,14 @@
 //! ℓ (t × n) + m on θ_j, and twice the energy is t·δu + m·Δθ (eqs. 1–3).
 //!
 //! # Dispatch
-//! The default x86-64 target has SSE2 only. [`Isa::detect`] checks once at run time for AVX2
-//! and FMA (`is_x86_feature_detected!`) and the same generic code is then compiled twice: in
-//! a `#[target_feature(enable = "avx2,fma")]` function (4-wide vectors, fused multiply-adds)
-//! and as the portable fallback. Results differ only by round-off (FMA rounds once).
+//! The default x86-64 target has SSE2 only. [`Isa::detect`] checks at run time for
+//! AVX-512 (F, VL, DQ) and for AVX2 and FMA (`is_x86_feature_detected!`), and the same
+//! generic code is compiled three times: in a `#[target_feature(enable =
+//! "avx512f,avx512vl,avx512dq,avx2,fma")]` function (8-wide vectors where a loop runs over
+//! the 36 entries of a block, fused multiply-adds), in a `#[target_feature(enable =
+//! "avx2,fma")]` one (4-wide) and as the portable fallback. The two SIMD paths compute the
+//! same fused operations in the same order, so they agree bit for bit; the portable path
+//! differs from them by round-off (FMA rounds once).
 
 // Index loops over the 6 strain columns and 6 dofs mirror the formulas.
 #![allow(clippy::needless_range_loop)]
@@ -47,31 +51,63 @@ pub enum Isa {
     Portable,
     /// AVX2 + FMA, detected at run time.
     Avx2Fma,
+    /// AVX-512 (F, VL, DQ) with AVX2 + FMA, detected at run time.
+    Avx512,
 }
 
 impl Isa {
+    /// Every instruction set, the portable one first.
+    pub const ALL: [Isa; 3] = [Isa::Portable, Isa::Avx2Fma, Isa::Avx512];
+
     /// The best instruction set this CPU supports.
     pub fn detect() -> Isa {
+        [Isa::Avx512, Isa::Avx2Fma]
+            .into_iter()
+            .find(|i| i.available())
+            .unwrap_or(Isa::Portable)
+    }
+
+    /// Whether this CPU has the features of this instruction set (checked at run time).
+    pub fn available(self) -> bool {
         #[cfg(target_arch = "x86_64")]
         {
-            if std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma") {
-                return Isa::Avx2Fma;
+            let avx2 =
+                || std::is_x86_feature_detected!("avx2") && std::is_x86_feature_detected!("fma");
+            match self {
+                Isa::Portable => true,
+                Isa::Avx2Fma => avx2(),
+                Isa::Avx512 => {
+                    avx2()
+                        && std::is_x86_feature_detected!("avx512f")
+                        && std::is_x86_feature_detected!("avx512vl")
+                        && std::is_x86_feature_detected!("avx512dq")
+                }
             }
         }
-        Isa::Portable
+        #[cfg(not(target_arch = "x86_64"))]
+        {
+            self == Isa::Portable
+        }
     }
 
     /// True if this is [`Isa::Avx2Fma`] *and* the CPU has both features (checked at run
     /// time, so a hand-made `Isa::Avx2Fma` on an older CPU falls back to portable code).
     pub fn is_avx2_fma(self) -> bool {
-        self == Isa::Avx2Fma && Isa::detect() == Isa::Avx2Fma
+        self == Isa::Avx2Fma && self.available()
     }
 
-    /// "avx2+fma" or "portable".
+    /// True if this is [`Isa::Avx512`] *and* the CPU has its features (else the kernels
+    /// fall back to portable code).
+    pub fn is_avx512(self) -> bool {
+        self == Isa::Avx512 && self.available()
+    }
+
+    /// "avx512", "avx2+fma" or "portable".
     pub fn name(self) -> &'static str {
         match self {
             Isa::Portable => "portable",
             Isa::Avx2Fma => "avx2+fma",
+            Isa::Avx512 => "avx512",
         }
     }
 }
@@ -189,6 +225,8 @@ fn bond<const F: bool, const E: bool, const WI: bool, const WJ: bool>(
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Ends {
     Both,
+    /// Both, for the bonds whose j end lies in the rows written (the others are skipped).
+    Inside,
     OnlyI,
     OnlyJ,
 }
@@ -206,9 +244,12 @@ fn bonds_impl<const F: bool, const E: bool>(
     let mut e = [0.0; 6];
     let mut scratch = [0.0; 36];
     match ends {
-        Ends::Both => {
+        Ends::Both | Ends::Inside => {
             for b in bonds {
                 let (i, j) = (b.i as usize - base, b.j as usize - base);
+                if ends == Ends::Inside && j >= y.len() {
+                    continue;
+                }
                 let (xi, xj) = (&x[b.i as usize], &x[b.j as usize]);
                 if i == j {
                     // A grain bonded to its own periodic image (tiny cells): both ends
@@ -254,6 +295,18 @@ fn bonds_avx2<const E: bool>(
     bonds_impl::<true, E>(bonds, ends, x, y, base)
 }
 
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2,fma")]
+fn bonds_avx512<const E: bool>(
+    bonds: &[BondOp],
+    ends: Ends,
+    x: &[Block],
+    y: &mut [Block],
+    base: usize,
+) -> [f64; 6] {
+    bonds_impl::<true, E>(bonds, ends, x, y, base)
+}
+
 /// Add the forces of `bonds` to `y` (whose first block is row `base` of the full vector
 /// `x`); with `energy`, return twice their energy per column (xᵀ K_bonds x).
 pub fn add_bond_forces(
@@ -265,6 +318,17 @@ pub fn add_bond_forces(
     y: &mut [Block],
     base: usize,
 ) -> [f64; 6] {
+    #[cfg(target_arch = "x86_64")]
+    if isa.is_avx512() {
+        // SAFETY: `is_avx512` checked the CPU features at run time.
+        return unsafe {
+            if energy {
+                bonds_avx512::<true>(bonds, ends, x, y, base)
+            } else {
+                bonds_avx512::<false>(bonds, ends, x, y, base)
+            }
+        };
+    }
     #[cfg(target_arch = "x86_64")]
     if isa.is_avx2_fma() {
         // SAFETY: `is_avx2_fma` checked the CPU features at run time.

@@ -7,13 +7,13 @@
 //! feeds the direct solver. The bond kernel and its SIMD dispatch are in [`crate::solver::kernels`].
 //!
 //! # Threads
-//! With `threads = 2` the rows are cut into two contiguous halves (the rows are in
-//! breadth-first order within the sweep parts of `solver::split`, so each half is made of
-//! compact regions of the pack). Each half owns its
-//! rows of y: bonds inside a half are applied by that half's thread, a bond that crosses
-//! is evaluated by both threads and each writes only its own end. Every entry of y is
-//! therefore summed by one thread in a fixed order: the result does not depend on thread
-//! timing, and it is identical to the one-thread result up to the order of additions.
+//! With `threads = k` the rows are cut into k contiguous parts (the rows are in
+//! breadth-first order within the sweep parts of `solver::split`, so each part is made of
+//! compact regions of the pack). Each part owns its rows of y: bonds inside a part are
+//! applied by that part's task, a bond that crosses is evaluated by both parts' tasks and
+//! each writes only its own end. Every entry of y is therefore summed by one task in a
+//! fixed order: the result does not depend on which thread runs a task, and it is identical
+//! to the one-part result up to the order of additions.
 
 // Index loops over the 6 strain columns and 6 dofs mirror the formulas.
 #![allow(clippy::needless_range_loop)]
@@ -21,24 +21,25 @@
 use crate::solver::assembly::{Block, Element};
 pub use crate::solver::kernels::BondOp;
 use crate::solver::kernels::{Ends, Isa, add_bond_forces};
+use crate::solver::precond::split::MIN_SPLIT_ROWS;
+use crate::solver::team::pieces_mut;
 use std::ops::Range;
 
-/// The bonds one thread applies: rows `lo..hi`.
+/// Fewest rows of one part of the operator (and of the vector passes).
+pub const ROWS_PER_PART: usize = 256;
+
+/// The bonds one task applies: rows `lo..hi`.
 #[derive(Clone, Debug)]
 struct Part {
     lo: usize,
     hi: usize,
-    inner: List,
-    /// Crossing bonds whose i (resp. j) end lies in this part.
-    as_i: List,
-    as_j: List,
-}
-
-/// Where a part's bonds are: a range of [`Operator::bonds`] or of the operator's `split`.
-#[derive(Clone, Debug)]
-enum List {
-    Bonds(Range<usize>),
-    Split(Range<usize>),
+    /// The bonds of [`Operator::bonds`] whose i end is in the part (those whose j end is
+    /// past it are skipped there and applied from `as_i`).
+    own: Range<usize>,
+    /// Crossing bonds (ranges of [`Operator::cross`]) whose i (resp. j) end lies in this
+    /// part.
+    as_i: Range<usize>,
+    as_j: Range<usize>,
 }
 
 /// The matrix-free stiffness operator of a network, plus an optional diagonal shift.
@@ -51,11 +52,13 @@ pub struct Operator {
     pub shift: f64,
     /// Instruction set of the bond kernel.
     pub isa: Isa,
-    /// On two threads, the first half's bonds in the order of its lists: those inside
-    /// it, then those that cross to the second half. The other lists are ranges of
-    /// `bonds` (on one thread all of it), not copies.
-    split: Vec<BondOp>,
+    /// In several parts, the bonds that cross from one part to a later one: each part's
+    /// as its i end, then each part's as its j end (every crossing bond twice, in the
+    /// order of `bonds`).
+    cross: Vec<BondOp>,
     parts: Vec<Part>,
+    /// The end row of each part.
+    ends: Vec<usize>,
 }
 
 /// `make(s)` for each of `items`, grouped by `row(s)` < `n` in a stable counting sort, with
@@ -105,82 +108,66 @@ fn sorted_bonds(n: usize, elements: &[Element]) -> Vec<BondOp> {
 }
 
 impl Operator {
-    /// Operator of `elements` on `n` grains, one thread, best instruction set.
+    /// Operator of `elements` on `n` grains, one part, best instruction set.
     pub fn new(n: usize, elements: &[Element], shift: f64) -> Operator {
         Operator::with(n, elements, shift, Isa::detect(), 1)
     }
 
-    /// Operator with an explicit instruction set and thread count (1 or 2; more is
-    /// treated as 2, and small systems use 1).
+    /// Operator with an explicit instruction set and its rows in `threads` parts (at most
+    /// one part per [`ROWS_PER_PART`] rows; one part under [`MIN_SPLIT_ROWS`] rows).
     pub fn with(n: usize, elements: &[Element], shift: f64, isa: Isa, threads: usize) -> Operator {
         let bonds = sorted_bonds(n, elements);
-        let nb = bonds.len();
-        let (split, parts) = if threads >= 2 && n >= 512 {
-            // Bonds have i ≤ j and are sorted by i: those from the first half (i < m) come
-            // first, and every later one lies inside the second half, which applies them
-            // from `bonds` itself. No bond goes from the second half to the first.
-            let m = n / 2;
-            let k = bonds.partition_point(|b| (b.i as usize) < m);
-            let first = &bonds[..k];
-            let inside = |b: &&BondOp| (b.j as usize) < m;
-            let mut split = Vec::with_capacity(k);
-            split.extend(first.iter().filter(inside));
-            let c = split.len();
-            split.extend(first.iter().filter(|b| !inside(b)));
-            let parts = vec![
-                Part {
-                    lo: 0,
-                    hi: m,
-                    inner: List::Split(0..c),
-                    as_i: List::Split(c..k),
-                    as_j: List::Bonds(0..0),
-                },
-                Part {
-                    lo: m,
-                    hi: n,
-                    inner: List::Bonds(k..nb),
-                    as_i: List::Bonds(0..0),
-                    as_j: List::Split(c..k),
-                },
-            ];
-            (split, parts)
+        let k = if n >= MIN_SPLIT_ROWS {
+            threads.min(n / ROWS_PER_PART).max(1)
         } else {
-            let whole = Part {
-                lo: 0,
-                hi: n,
-                inner: List::Bonds(0..nb),
-                as_i: List::Bonds(0..0),
-                as_j: List::Bonds(0..0),
-            };
-            (Vec::new(), vec![whole])
+            1
         };
+        let ends: Vec<usize> = (1..=k).map(|t| t * n / k).collect();
+        let part_of = |r: u32| ends.partition_point(|&e| e <= r as usize);
+        // Bonds have i ≤ j and are sorted by i: a part's bonds as i end are one range.
+        let mut cross = Vec::new();
+        let mut parts = Vec::with_capacity(k);
+        for t in 0..k {
+            let (lo, hi) = (if t == 0 { 0 } else { ends[t - 1] }, ends[t]);
+            let own = bonds.partition_point(|b| (b.i as usize) < lo)
+                ..bonds.partition_point(|b| (b.i as usize) < hi);
+            let c = cross.len();
+            cross.extend(bonds[own.clone()].iter().filter(|b| b.j as usize >= hi));
+            parts.push(Part {
+                lo,
+                hi,
+                own,
+                as_i: c..cross.len(),
+                as_j: 0..0,
+            });
+        }
+        if k > 1 {
+            for t in 0..k {
+                let c = cross.len();
+                let into = |b: &&BondOp| part_of(b.j) == t && part_of(b.i) < t;
+                cross.extend(bonds[..parts[t].own.start].iter().filter(into));
+                parts[t].as_j = c..cross.len();
+            }
+        }
         Operator {
             n,
             bonds,
             shift,
             isa,
-            split,
+            cross,
             parts,
+            ends,
         }
     }
 
-    /// The bonds of `list`.
-    fn list(&self, list: &List) -> &[BondOp] {
-        match list {
-            List::Bonds(r) => &self.bonds[r.clone()],
-            List::Split(r) => &self.split[r.clone()],
-        }
-    }
-
-    /// Number of threads `apply` uses.
+    /// Number of parts `apply` cuts the rows into (the tasks of the solve's team).
     pub fn threads(&self) -> usize {
         self.parts.len()
     }
 
-    /// The first row of the second part when the rows are in two (the PCG vector passes
-    /// split there too); `None` on one thread.
-    pub fn split_row(&self) -> Option<usize> {
-        (self.parts.len() == 2).then(|| self.parts[1].lo)
+    /// The end row of each part (the PCG vector passes cut their rows there too).
+    pub fn row_ends(&self) -> &[usize] {
+        &self.ends
     }
 
     /// y = K x for the 6 columns (layout `[dof * 6 + strain]` per grain).
@@ -207,6 +194,7 @@ impl Operator {
     fn run_with(&self, energy: bool, init: bool, x: &[Block], y: &mut [Block]) -> [f64; 6] {
         assert_eq!(x.len(), self.n, "operator: x has the wrong length");
         assert_eq!(y.len(), self.n, "operator: y has the wrong length");
+        let whole = self.parts.len() == 1;
         let part = |p: &Part, yp: &mut [Block]| -> [f64; 6] {
             let mut e = [0.0; 6];
             if self.shift == 0.0 {
@@ -225,10 +213,11 @@ impl Operator {
                     }
                 }
             }
+            let own = if whole { Ends::Both } else { Ends::Inside };
             for (list, ends) in [
-                (self.list(&p.inner), Ends::Both),
-                (self.list(&p.as_i), Ends::OnlyI),
-                (self.list(&p.as_j), Ends::OnlyJ),
+                (&self.bonds[p.own.clone()], own),
+                (&self.cross[p.as_i.clone()], Ends::OnlyI),
+                (&self.cross[p.as_j.clone()], Ends::OnlyJ),
             ] {
                 let s = add_bond_forces(self.isa, energy, list, ends, x, yp, p.lo);
                 for q in 0..6 {
@@ -237,15 +226,13 @@ impl Operator {
             }
             e
         };
-        match self.parts.as_slice() {
-            [p] => part(p, y),
-            [p0, p1] => {
-                let (y0, y1) = y.split_at_mut(p1.lo);
-                let (e0, e1) = crate::solver::duo::join(|| part(p0, y0), || part(p1, y1));
-                std::array::from_fn(|q| e0[q] + e1[q])
-            }
-            _ => unreachable!("one or two parts"),
+        if whole {
+            return part(&self.parts[0], y);
         }
+        let items: Vec<_> = self.parts.iter().zip(pieces_mut(y, &self.ends)).collect();
+        let es = crate::solver::team::map(items, |(p, yp)| part(p, yp));
+        es.into_iter()
+            .fold([0.0; 6], |a, b| std::array::from_fn(|q| a[q] + b[q]))
     }
 
     /// The 6×6 diagonal blocks K_gg (shift included), straight from the bond data:

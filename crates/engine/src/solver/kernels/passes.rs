@@ -1,5 +1,6 @@
 //! The vector passes of one PCG iteration ([`crate::solver::pcg`]), on one row range, compiled
-//! twice (portable and AVX2 + FMA, chosen at run time like [`crate::solver::kernels`]).
+//! three times (portable, AVX2 + FMA and AVX-512, chosen at run time like
+//! [`crate::solver::kernels`]).
 //!
 //! Pass 2: x += α p, r −= α a, z = D⁺ r and the sums r·r, r·z, Σ z, Σ r; with the two-level
 //! preconditioner also the restriction rc += P_gᵀ r_g ([`crate::solver::coarse`]).
@@ -109,8 +110,19 @@ fn update_avx2(alpha: &[f64; 6], u: Update<'_>) -> Sums {
     update_impl(alpha, u)
 }
 
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2,fma")]
+fn update_avx512(alpha: &[f64; 6], u: Update<'_>) -> Sums {
+    update_impl(alpha, u)
+}
+
 /// Pass 2 with the instruction set `isa`.
 pub fn update(isa: Isa, alpha: &[f64; 6], u: Update<'_>) -> Sums {
+    #[cfg(target_arch = "x86_64")]
+    if isa.is_avx512() {
+        // SAFETY: `is_avx512` checked the CPU features at run time.
+        return unsafe { update_avx512(alpha, u) };
+    }
     #[cfg(target_arch = "x86_64")]
     if isa.is_avx2_fma() {
         // SAFETY: `is_avx2_fma` checked the CPU features at run time.
@@ -177,6 +189,19 @@ fn direction_avx2(
     direction_impl(beta, shift, p, z, coarse, xs)
 }
 
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2,fma")]
+fn direction_avx512(
+    beta: &[f64; 6],
+    shift: &[f64; 18],
+    p: &mut [Block],
+    z: &[Block],
+    coarse: Prolong<'_>,
+    xs: XStep<'_>,
+) {
+    direction_impl(beta, shift, p, z, coarse, xs)
+}
+
 /// Pass 3 with the instruction set `isa`: x += α p first when `xs` is given.
 pub fn direction(
     isa: Isa,
@@ -187,6 +212,11 @@ pub fn direction(
     coarse: Prolong<'_>,
     xs: XStep<'_>,
 ) {
+    #[cfg(target_arch = "x86_64")]
+    if isa.is_avx512() {
+        // SAFETY: `is_avx512` checked the CPU features at run time.
+        return unsafe { direction_avx512(beta, shift, p, z, coarse, xs) };
+    }
     #[cfg(target_arch = "x86_64")]
     if isa.is_avx2_fma() {
         // SAFETY: `is_avx2_fma` checked the CPU features at run time.

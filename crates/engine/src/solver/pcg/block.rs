@@ -25,8 +25,8 @@
 //! 4. the translations of Z handled, with RᵀZ;
 //! 5. X += P A and P = Z + P B, reading the old P once.
 //!
-//! Each pass splits its rows in the operator's two halves on two threads, the sums added in
-//! a fixed order.
+//! Each pass cuts its rows at the operator's row parts, run on the team's threads, the sums
+//! added in the parts' order.
 //!
 //! # Breakdown
 //! When the directions lose rank (two columns' residuals nearly parallel, or a column
@@ -48,6 +48,7 @@ use crate::solver::pcg::shared::{
 };
 use crate::solver::precond::deflation::Deflation;
 use crate::solver::precond::sgs::Sgs;
+use crate::solver::team::{self, pieces, pieces_mut};
 use crate::solver::{SolveOptions, Translations};
 use nalgebra::Matrix6;
 use std::sync::atomic::AtomicBool;
@@ -63,8 +64,9 @@ pub type Gram = [[f64; 6]; 6];
 /// Which columns take part in the block recurrence.
 type Mask = [bool; 6];
 
-/// `$name(isa, args…)`: the body compiled twice, portable and with AVX2 + FMA (4-wide
-/// vectors, fused multiply-adds), chosen at run time like [`crate::solver::kernels`].
+/// `$name(isa, args…)`: the body compiled three times, portable, with AVX2 + FMA (4-wide
+/// vectors, fused multiply-adds) and with AVX-512 (8-wide), chosen at run time like
+/// [`crate::solver::kernels`].
 macro_rules! dispatched {
     ($(#[$doc:meta])* fn $name:ident($($arg:ident: $ty:ty),*) $(-> $ret:ty)? $body:block) => {
         $(#[$doc])*
@@ -75,6 +77,16 @@ macro_rules! dispatched {
             #[target_feature(enable = "avx2,fma")]
             fn avx2($($arg: $ty),*) $(-> $ret)? {
                 portable($($arg),*)
+            }
+            #[cfg(target_arch = "x86_64")]
+            #[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2,fma")]
+            fn avx512($($arg: $ty),*) $(-> $ret)? {
+                portable($($arg),*)
+            }
+            #[cfg(target_arch = "x86_64")]
+            if isa.is_avx512() {
+                // SAFETY: `is_avx512` checked the CPU features at run time.
+                return unsafe { avx512($($arg),*) };
             }
             #[cfg(target_arch = "x86_64")]
             if isa.is_avx2_fma() {
@@ -190,36 +202,28 @@ fn plus(u: Gram, v: Gram) -> Gram {
     std::array::from_fn(|i| std::array::from_fn(|j| u[i][j] + v[i][j]))
 }
 
-/// [`gram`] over the operator's two row halves on two threads, when it has them.
+/// [`gram`] over the operator's row parts on the team's threads.
 fn gram_on(a: &Operator, u: &[Block], v: &[Block]) -> Gram {
-    match a.split_row() {
-        Some(m) => {
-            let (g0, g1) = crate::solver::duo::join(
-                || gram(a.isa, &u[..m], &v[..m]),
-                || gram(a.isa, &u[m..], &v[m..]),
-            );
-            plus(g0, g1)
-        }
-        None => gram(a.isa, u, v),
-    }
+    let ends = a.row_ends();
+    let items: Vec<_> = pieces(u, ends).into_iter().zip(pieces(v, ends)).collect();
+    let gs = team::map(items, |(u, v)| gram(a.isa, u, v));
+    gs.into_iter().reduce(plus).expect("one part at least")
 }
 
-/// [`step_r`] over the operator's row halves.
+/// [`step_r`] over the operator's row parts.
 fn step_on(a: &Operator, al: &Gram, r: &mut [Block], q: &[Block]) -> [f64; 6] {
-    match a.split_row() {
-        Some(m) => {
-            let (r0, r1) = r.split_at_mut(m);
-            let (s0, s1) = crate::solver::duo::join(
-                || step_r(a.isa, al, r0, &q[..m]),
-                || step_r(a.isa, al, r1, &q[m..]),
-            );
-            std::array::from_fn(|j| s0[j] + s1[j])
-        }
-        None => step_r(a.isa, al, r, q),
-    }
+    let ends = a.row_ends();
+    let items: Vec<_> = pieces_mut(r, ends)
+        .into_iter()
+        .zip(pieces(q, ends))
+        .collect();
+    let ss = team::map(items, |(r, q)| step_r(a.isa, al, r, q));
+    ss.into_iter()
+        .reduce(|s0, s1| std::array::from_fn(|j| s0[j] + s1[j]))
+        .expect("one part at least")
 }
 
-/// [`direction`] over the operator's row halves.
+/// [`direction`] over the operator's row parts.
 fn direction_on(
     a: &Operator,
     al: &Gram,
@@ -228,20 +232,14 @@ fn direction_on(
     p: &mut [Block],
     z: &[Block],
 ) {
-    match a.split_row() {
-        Some(m) => {
-            let (x0, x1) = x.split_at_mut(m);
-            let (p0, p1) = p.split_at_mut(m);
-            crate::solver::duo::join(
-                || direction(a.isa, al, b, x0, p0, &z[..m]),
-                || direction(a.isa, al, b, x1, p1, &z[m..]),
-            );
-        }
-        None => direction(a.isa, al, b, x, p, z),
-    }
+    let ends = a.row_ends();
+    let items: Vec<_> = (pieces_mut(x, ends).into_iter().zip(pieces_mut(p, ends)))
+        .zip(pieces(z, ends))
+        .collect();
+    team::map(items, |((x, p), z)| direction(a.isa, al, b, x, p, z));
 }
 
-/// [`close_gram`] over the operator's row halves, with the translations of z handled as
+/// [`close_gram`] over the operator's row parts, with the translations of z handled as
 /// `how` says: projection subtracts the mean z̄ of each translation entry (`zsum`: Σ z,
 /// the coarse share P₀ e included); pinning zeroes the first row's.
 fn close_on(
@@ -259,17 +257,13 @@ fn close_on(
             [0.0; 18]
         }
     };
-    match a.split_row() {
-        Some(m) => {
-            let (z0, z1) = z.split_at_mut(m);
-            let (g0, g1) = crate::solver::duo::join(
-                || close_gram(a.isa, &shift, mask, z0, &r[..m]),
-                || close_gram(a.isa, &shift, mask, z1, &r[m..]),
-            );
-            plus(g0, g1)
-        }
-        None => close_gram(a.isa, &shift, mask, z, r),
-    }
+    let ends = a.row_ends();
+    let items: Vec<_> = pieces_mut(z, ends)
+        .into_iter()
+        .zip(pieces(r, ends))
+        .collect();
+    let gs = team::map(items, |(z, r)| close_gram(a.isa, &shift, mask, z, r));
+    gs.into_iter().reduce(plus).expect("one part at least")
 }
 
 /// M⁻¹ `rhs` for the symmetric positive definite `m`, on the columns of `mask` (the

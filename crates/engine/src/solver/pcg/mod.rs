@@ -12,8 +12,8 @@
 //!    the coarse solve y = K_c⁻¹ rc;
 //! 3. p = (z + P y − z̄) + β p.
 //!
-//! Passes 2 and 3 use the operator's row split ([`Operator::split_row`]), so with two threads
-//! every sum is formed the same way each run (partial sums in a fixed order).
+//! Passes 2 and 3 use the operator's row parts ([`Operator::row_ends`]), so on any number of
+//! threads every sum is formed the same way each run (partial sums in a fixed order).
 //!
 //! # Global translations
 //! Either projected out of every preconditioned residual ([`Translations::Project`]:
@@ -34,6 +34,7 @@ use crate::solver::assembly::Block;
 use crate::solver::coarse::{Coarse, CoarseVec, add_coarse, coarse_dots};
 use crate::solver::kernels::operator::Operator;
 use crate::solver::kernels::passes::{self, Sums, Update};
+use crate::solver::team::{self, pieces, pieces_mut};
 use crate::solver::{SolveOptions, Translations};
 use std::sync::atomic::AtomicBool;
 
@@ -137,9 +138,9 @@ pub fn solve_with(
     Ok(finish(a, &bm, &bnorm, x, it, opts, floppy, &mut ap))
 }
 
-/// Pass 2 of one iteration: x += α p, r −= α a, z = D⁺ r and the sums, over the rows in one
-/// piece or (at [`Operator::split_row`]) in two on two threads, with the
-/// coarse restriction rc = Pᵀ r when `coarse` is given (returned).
+/// Pass 2 of one iteration: x += α p, r −= α a, z = D⁺ r and the sums, over the operator's
+/// row parts ([`Operator::row_ends`]) on the team's threads, with the coarse restriction
+/// rc = Pᵀ r when `coarse` is given (returned).
 #[inline]
 #[allow(clippy::too_many_arguments)]
 fn update_pass(
@@ -153,58 +154,43 @@ fn update_pass(
     p: &[Block],
     ap: &[Block],
 ) -> (Sums, Option<CoarseVec>) {
-    let mut rc = coarse.map(|c| c.zeros());
-    let rows = coarse.map(|c| c.rows());
-    let s = if let Some(m) = a.split_row() {
-        let (x0, x1) = x.split_at_mut(m);
-        let (r0, r1) = r.split_at_mut(m);
-        let (z0, z1) = z.split_at_mut(m);
-        let mut rc1 = coarse.map(|c| c.zeros());
-        let (rows0, rows1) = match rows {
-            Some(rw) => {
-                let (a, b) = rw.split_at(m);
-                (Some(a), Some(b))
-            }
-            None => (None, None),
-        };
-        let u0 = Update {
-            x: x0,
-            r: r0,
-            z: z0,
-            p: &p[..m],
-            ap: &ap[..m],
-            inv: &pre.inv[..m],
-            coarse: rows0.zip(rc.as_deref_mut()),
-        };
-        let u1 = Update {
-            x: x1,
-            r: r1,
-            z: z1,
-            p: &p[m..],
-            ap: &ap[m..],
-            inv: &pre.inv[m..],
-            coarse: rows1.zip(rc1.as_deref_mut()),
-        };
-        let (s0, s1) = crate::solver::duo::join(
-            || passes::update(a.isa, alpha, u0),
-            || passes::update(a.isa, alpha, u1),
-        );
-        if let (Some(c0), Some(c1)) = (rc.as_mut(), rc1.as_ref()) {
-            add_coarse(c0, c1);
-        }
-        s0.plus(s1)
-    } else {
-        let u = Update {
+    let ends = a.row_ends();
+    let mut rcs: Vec<Option<CoarseVec>> = ends.iter().map(|_| coarse.map(|c| c.zeros())).collect();
+    let rows: Vec<_> = match coarse {
+        Some(c) => c.rows().pieces(ends).into_iter().map(Some).collect(),
+        None => ends.iter().map(|_| None).collect(),
+    };
+    let (xs, rs, zs) = (
+        pieces_mut(x, ends),
+        pieces_mut(r, ends),
+        pieces_mut(z, ends),
+    );
+    let (ps, aps, invs) = (pieces(p, ends), pieces(ap, ends), pieces(&pre.inv, ends));
+    let items: Vec<Update<'_>> = (xs.into_iter().zip(rs).zip(zs))
+        .zip(ps.into_iter().zip(aps).zip(invs))
+        .zip(rows.into_iter().zip(rcs.iter_mut()))
+        .map(|((((x, r), z), ((p, ap), inv)), (rows, rc))| Update {
             x,
             r,
             z,
             p,
             ap,
-            inv: &pre.inv,
+            inv,
             coarse: rows.zip(rc.as_deref_mut()),
-        };
-        passes::update(a.isa, alpha, u)
-    };
+        })
+        .collect();
+    let sums = team::map(items, |u| passes::update(a.isa, alpha, u));
+    let s = sums
+        .into_iter()
+        .reduce(Sums::plus)
+        .expect("one part at least");
+    let mut rcs = rcs.into_iter();
+    let mut rc = rcs.next().flatten();
+    if let Some(c0) = rc.as_mut() {
+        for c in rcs.flatten() {
+            add_coarse(c0, &c);
+        }
+    }
     (s, rc)
 }
 
@@ -220,27 +206,22 @@ pub(super) fn direction_pass(
     pro: passes::Prolong<'_>,
     xs: passes::XStep<'_>,
 ) {
-    if let Some(m) = a.split_row() {
-        let (p0, p1) = p.split_at_mut(m);
-        let (pro0, pro1) = match pro {
-            Some((rw, y)) => {
-                let (a, b) = rw.split_at(m);
-                (Some((a, y)), Some((b, y)))
-            }
-            None => (None, None),
-        };
-        let (xs0, xs1) = match xs {
-            Some((alpha, x)) => {
-                let (x0, x1) = x.split_at_mut(m);
-                (Some((alpha, x0)), Some((alpha, x1)))
-            }
-            None => (None, None),
-        };
-        crate::solver::duo::join(
-            || passes::direction(a.isa, beta, shift, p0, &z[..m], pro0, xs0),
-            || passes::direction(a.isa, beta, shift, p1, &z[m..], pro1, xs1),
-        );
-    } else {
-        passes::direction(a.isa, beta, shift, p, z, pro, xs);
-    }
+    let ends = a.row_ends();
+    let pros: Vec<passes::Prolong<'_>> = match pro {
+        Some((rw, y)) => rw.pieces(ends).into_iter().map(|r| Some((r, y))).collect(),
+        None => ends.iter().map(|_| None).collect(),
+    };
+    let xss: Vec<passes::XStep<'_>> = match xs {
+        Some((alpha, x)) => pieces_mut(x, ends)
+            .into_iter()
+            .map(|x| Some((alpha, x)))
+            .collect(),
+        None => ends.iter().map(|_| None).collect(),
+    };
+    let items: Vec<_> = (pieces_mut(p, ends).into_iter().zip(pieces(z, ends)))
+        .zip(pros.into_iter().zip(xss))
+        .collect();
+    team::map(items, |((p, z), (pro, xs))| {
+        passes::direction(a.isa, beta, shift, p, z, pro, xs)
+    });
 }

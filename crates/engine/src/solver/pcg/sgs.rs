@@ -2,12 +2,12 @@
 //! deflated by the rigid-body modes of grain aggregates ([`crate::solver::precond::deflation`], A-DEF2).
 //!
 //! # Passes per iteration
-//! 1. a = K p with pᵀ K p (the operator, one or two threads);
+//! 1. a = K p with pᵀ K p (the operator, its row parts on the team's threads);
 //! 2. forward sweep: r −= α a, r·r, P₀ᵀ r and w = (D + L)⁻¹ r row by row;
 //! 3. backward sweep: y = (D + Lᵀ)⁻¹ D w in place, r·y, Σ y, Σ r and P₀ᵀ K y;
 //! 4. coarse solve e = K_c⁻¹ (P₀ᵀ r − P₀ᵀ K y), with r·(P₀ e) = (P₀ᵀ r)·e;
 //! 5. x += α p, then p = (y + P₀ e − z̄) + β p ([`crate::solver::kernels::passes::direction`]), the rows
-//!    in two halves on two threads.
+//!    the operator's row parts on the team's threads.
 //!
 //! The global translations are handled as in [`crate::solver::pcg`]. With pinned translations the
 //! deflation is not used (its coarse matrix would have to be that of the pinned operator):
@@ -49,8 +49,8 @@ pub(super) fn precondition(
         r,
         coarse: defl.map(|d| d.coarse.rows()).zip(rc.as_deref_mut()),
     };
-    let rr = sgs::forward(a.isa, a.threads(), s, fw, z);
-    let mut sums = sgs::backward(a.isa, a.threads(), s, r, defl.zip(vy.as_deref_mut()), z);
+    let rr = sgs::forward(a.isa, s, fw, z);
+    let mut sums = sgs::backward(a.isa, s, r, defl.zip(vy.as_deref_mut()), z);
     sums.rr = rr;
     let e = match (defl, rc, vy) {
         (Some(d), Some(rc), Some(vy)) => {

@@ -278,6 +278,30 @@ fn combine_avx2(
     combine_impl(starts, ks, cb, x, kx)
 }
 
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2,fma")]
+fn gram_avx512(
+    starts: &[&[Block]],
+    ks: &[Vec<Block>],
+    b: &[Block],
+    gb: &mut [Gram6],
+    fb: &mut [Gram6],
+) {
+    gram_impl(starts, ks, b, gb, fb)
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2,fma")]
+fn combine_avx512(
+    starts: &[&[Block]],
+    ks: &[Vec<Block>],
+    cb: &[Gram6],
+    x: &mut [Block],
+    kx: &mut [Block],
+) {
+    combine_impl(starts, ks, cb, x, kx)
+}
+
 fn gram(
     isa: Isa,
     starts: &[&[Block]],
@@ -286,6 +310,11 @@ fn gram(
     gb: &mut [Gram6],
     fb: &mut [Gram6],
 ) {
+    #[cfg(target_arch = "x86_64")]
+    if isa.is_avx512() {
+        // SAFETY: `is_avx512` checked the CPU features at run time.
+        return unsafe { gram_avx512(starts, ks, b, gb, fb) };
+    }
     #[cfg(target_arch = "x86_64")]
     if isa.is_avx2_fma() {
         // SAFETY: `is_avx2_fma` checked the CPU features at run time.
@@ -303,6 +332,11 @@ fn combine(
     x: &mut [Block],
     kx: &mut [Block],
 ) {
+    #[cfg(target_arch = "x86_64")]
+    if isa.is_avx512() {
+        // SAFETY: `is_avx512` checked the CPU features at run time.
+        return unsafe { combine_avx512(starts, ks, cb, x, kx) };
+    }
     #[cfg(target_arch = "x86_64")]
     if isa.is_avx2_fma() {
         // SAFETY: `is_avx2_fma` checked the CPU features at run time.

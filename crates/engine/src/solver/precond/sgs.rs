@@ -21,11 +21,11 @@
 //! approximation of the diagonal block (the preconditioner stays symmetric positive
 //! definite).
 //!
-//! The sweeps are sequential in the row order, except that rows ordered in the parts A',
-//! B, S₁, S₂ of [`crate::solver::precond::split`] (A' and B not coupled, nor S₁ and S₂) sweep two parts at
-//! a time when the operator uses two threads. Each thread's parts sum into their own
-//! accumulators, added in a fixed order, so the result does not depend on the thread
-//! count.
+//! The sweeps are sequential in the row order, except that rows ordered in the slab
+//! interiors and separators of [`crate::solver::precond::split`] (no two interiors coupled,
+//! nor two separators) sweep the interiors side by side, then the separators, on the
+//! threads of the solve's [`crate::solver::team`]. Each part sums into its own accumulators,
+//! added in the parts' order, so the result does not depend on the thread count.
 
 // Index loops over the 6 strain columns and 6 dofs mirror the formulas.
 #![allow(clippy::needless_range_loop)]
@@ -38,7 +38,8 @@ use crate::solver::kernels::{BondOp, Isa, add_coupling_ij, add_coupling_ji};
 use crate::solver::precond::BlockJacobi;
 use crate::solver::precond::couplings::{Coupling, Inverses, by_row};
 use crate::solver::precond::deflation::Deflation;
-use crate::solver::precond::split::MIN_SPLIT_ROWS;
+use crate::solver::precond::split::{MIN_SPLIT_ROWS, Parts};
+use crate::solver::team;
 
 /// The couplings and block inverses of the two sweeps, stored in single precision
 /// (`solver::couplings`; the inverses in double when they are too ill-conditioned).
@@ -54,42 +55,51 @@ pub struct Sgs {
     /// D_g⁺ of each row, rounded to single precision unless a block is too ill-conditioned
     /// for it (`solver::couplings`).
     inv: Inverses,
-    /// Ends of the parts A', B and S₁ (`solver::split`); all n when the rows are one part.
-    cut: [usize; 3],
+    /// The slab interiors and separators (`solver::split`), or one part.
+    cut: Parts,
     /// Single-grain modes the pseudo-inverses dropped ([`BlockJacobi::floppy_modes`]).
     pub floppy_modes: usize,
 }
 
-/// Whether `parts` (ends of A', B, S₁) are non-empty parts of `n` rows with no bond
-/// between A' and B nor between S₁ and S₂ (bonds with i ≤ j).
-fn uncoupled(n: usize, bonds: &[BondOp], parts: [usize; 3]) -> bool {
-    let [a, b, s] = parts;
-    let nonempty = 0 < a && a < b && b < s && s < n;
-    let coupled = |b_: &BondOp| {
-        let (i, j) = (b_.i as usize, b_.j as usize);
-        (i < a && (a..b).contains(&j)) || ((b..s).contains(&i) && j >= s)
+/// Whether `parts` are slab interiors and separators of `n` rows (non-empty interiors,
+/// ends in order) with no bond between two interiors nor between two separators.
+fn uncoupled(n: usize, bonds: &[BondOp], parts: &Parts) -> bool {
+    let p = parts.slabs();
+    let e = &parts.ends;
+    let ordered = parts.is_split()
+        && e.len() == 2 * p
+        && e.last() == Some(&n)
+        && e.windows(2).all(|w| w[0] <= w[1])
+        && (0..p).all(|k| !parts.range(k).is_empty());
+    if !ordered {
+        return false;
+    }
+    let part = parts.of_rows(n);
+    let p = p as u32;
+    let coupled = |b: &BondOp| {
+        let (a, c) = (part[b.i as usize], part[b.j as usize]);
+        a != c && ((a < p) == (c < p))
     };
-    nonempty && !bonds.iter().any(coupled)
+    !bonds.iter().any(coupled)
 }
 
 impl Sgs {
     /// The sweeps of operator `a` (its bonds are sorted by (i, j), i ≤ j) with the block
     /// inverses of `pre`, all rows one part.
     pub fn new(a: &Operator, pre: &BlockJacobi) -> Sgs {
-        Sgs::with_parts(a, pre, [a.n; 3])
+        Sgs::with_parts(a, pre, &Parts::whole(a.n))
     }
 
-    /// [`Sgs::new`] with the rows in the parts A' = `0..parts[0]`, B = `parts[0]..parts[1]`,
-    /// S₁ = `parts[1]..parts[2]` and S₂ = the rest (`solver::split`). Parts
-    /// that are coupled after all (rows not in that order), or too small to split, are
-    /// swept as one.
-    pub fn with_parts(a: &Operator, pre: &BlockJacobi, parts: [usize; 3]) -> Sgs {
+    /// [`Sgs::new`] with the rows in the slab interiors and separators `parts`
+    /// (`solver::split`). Parts that are coupled after all (rows not in that order), or
+    /// too small to split, are swept as one.
+    pub fn with_parts(a: &Operator, pre: &BlockJacobi, parts: &Parts) -> Sgs {
         let n = a.n;
         assert_eq!(pre.inv.len(), n, "block inverses of another operator");
         let cut = if n >= MIN_SPLIT_ROWS && uncoupled(n, &a.bonds, parts) {
-            parts
+            parts.clone()
         } else {
-            [n; 3]
+            Parts::whole(n)
         };
         let (lower, lower_ptr) = by_row(n, &a.bonds, |b| b.j, |b| b.i);
         let (upper, upper_ptr) = by_row(n, &a.bonds, |b| b.i, |b| b.j);
@@ -109,9 +119,14 @@ impl Sgs {
         self.inv.is_single()
     }
 
-    /// Whether the sweeps run in parts, two at a time.
+    /// Whether the sweeps run in parts, the interiors side by side, then the separators.
     pub fn is_split(&self) -> bool {
-        self.cut[0] < self.cut[1]
+        self.cut.is_split()
+    }
+
+    /// The slabs the sweeps run side by side (1 when not split).
+    pub fn slabs(&self) -> usize {
+        self.cut.slabs()
     }
 
     /// z = SGS(r) (no fused updates; for tests and the start).
@@ -119,16 +134,18 @@ impl Sgs {
         self.apply_with(isa, 1, r, z);
     }
 
-    /// [`Sgs::apply`] on `threads` (1 or 2) threads.
+    /// [`Sgs::apply`] on a team of `threads` threads.
     pub fn apply_with(&self, isa: Isa, threads: usize, r: &[Block], z: &mut [Block]) {
         let mut r = r.to_vec();
-        let fw = Forward {
-            step: None,
-            r: &mut r,
-            coarse: None,
-        };
-        forward(isa, threads, self, fw, z);
-        backward(isa, threads, self, &r, None, z);
+        team::scope(threads, || {
+            let fw = Forward {
+                step: None,
+                r: &mut r,
+                coarse: None,
+            };
+            forward(isa, self, fw, z);
+            backward(isa, self, &r, None, z);
+        });
     }
 }
 
@@ -141,11 +158,13 @@ pub struct Step<'a> {
 }
 
 impl<'a> Step<'a> {
-    /// The rows before `m` and from `m`.
-    fn split_at(self, m: usize) -> (Step<'a>, Step<'a>) {
-        let (a0, a1) = self.ap.split_at_mut(m);
+    /// The step of each part: the rows cut at `ends`.
+    fn pieces(self, ends: &[usize]) -> Vec<Step<'a>> {
         let alpha = self.alpha;
-        (Step { alpha, ap: a0 }, Step { alpha, ap: a1 })
+        team::pieces_mut(self.ap, ends)
+            .into_iter()
+            .map(|ap| Step { alpha, ap })
+            .collect()
     }
 }
 
@@ -262,7 +281,18 @@ fn forward_avx2(s: &Sgs, f: FwPart<'_, '_>, w: &mut View<'_>) -> [f64; 6] {
     forward_impl::<true>(s, f, w)
 }
 
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2,fma")]
+fn forward_avx512(s: &Sgs, f: FwPart<'_, '_>, w: &mut View<'_>) -> [f64; 6] {
+    forward_impl::<true>(s, f, w)
+}
+
 fn forward_part(isa: Isa, s: &Sgs, f: FwPart<'_, '_>, w: &mut View<'_>) -> [f64; 6] {
+    #[cfg(target_arch = "x86_64")]
+    if isa.is_avx512() {
+        // SAFETY: `is_avx512` checked the CPU features at run time.
+        return unsafe { forward_avx512(s, f, w) };
+    }
     #[cfg(target_arch = "x86_64")]
     if isa.is_avx2_fma() {
         // SAFETY: `is_avx2_fma` checked the CPU features at run time.
@@ -272,26 +302,30 @@ fn forward_part(isa: Isa, s: &Sgs, f: FwPart<'_, '_>, w: &mut View<'_>) -> [f64;
     forward_impl::<false>(s, f, w)
 }
 
-/// Both closures, on two threads when `threads` ≥ 2.
-fn both<A: Send, B: Send>(
-    threads: usize,
-    a: impl FnOnce() -> A + Send,
-    b: impl FnOnce() -> B + Send,
-) -> (A, B) {
-    if threads >= 2 {
-        crate::solver::duo::join(a, b)
-    } else {
-        (a(), b())
+/// The coarse accumulators of the `p` slabs: `main` for the first, `extra` for the others
+/// (none without a coarse vector).
+fn accumulators<'x>(
+    main: Option<&'x mut [Block]>,
+    extra: &'x mut [Vec<Block>],
+    p: usize,
+) -> Vec<Option<&'x mut [Block]>> {
+    match main {
+        None => (0..p).map(|_| None).collect(),
+        Some(m) => std::iter::once(Some(m))
+            .chain(extra.iter_mut().map(|v| Some(&mut v[..])))
+            .collect(),
     }
 }
 
-fn add6(a: [f64; 6], b: [f64; 6]) -> [f64; 6] {
-    std::array::from_fn(|q| a[q] + b[q])
+/// `p − 1` zero coarse vectors shaped as `main` (none without one).
+fn extra_accumulators(main: Option<&[Block]>, p: usize) -> Vec<Vec<Block>> {
+    main.map(|v| (1..p).map(|_| vec![[0.0; 36]; v.len()]).collect())
+        .unwrap_or_default()
 }
 
-/// The forward sweep w = (D + L)⁻¹ r (after the fused step), returning r·r per column:
-/// A' ∥ B, then S₁ ∥ S₂, on `threads` (1 or 2).
-pub fn forward(isa: Isa, threads: usize, s: &Sgs, f: Forward<'_>, w: &mut [Block]) -> [f64; 6] {
+/// The forward sweep w = (D + L)⁻¹ r (after the fused step), returning r·r per column: the
+/// slab interiors side by side, then the separators, on the current team's threads.
+pub fn forward(isa: Isa, s: &Sgs, f: Forward<'_>, w: &mut [Block]) -> [f64; 6] {
     let n = w.len();
     let Forward { step, r, coarse } = f;
     if !s.is_split() {
@@ -303,60 +337,75 @@ pub fn forward(isa: Isa, threads: usize, s: &Sgs, f: Forward<'_>, w: &mut [Block
         };
         return forward_part(isa, s, part, &mut View::alone(w, 0));
     }
-    let [ca, cb, cs] = s.cut;
+    let (ends, p) = (&s.cut.ends, s.cut.slabs());
     let (rows, mut rc) = coarse.unzip();
-    let mut rc2 = rc.as_ref().map(|v| vec![[0.0; 36]; v.len()]);
-    // The step's vectors and r, cut at the three ends.
-    let (st_ab, st_s) = step.map(|st| st.split_at(cb)).unzip();
-    let (st_a, st_b) = st_ab.map(|st| st.split_at(ca)).unzip();
-    let (st_s1, st_s2) = st_s.map(|st| st.split_at(cs - cb)).unzip();
-    let (r_ab, r_s) = r.split_at_mut(cb);
-    let (r_a, r_b) = r_ab.split_at_mut(ca);
-    let (r_s1, r_s2) = r_s.split_at_mut(cs - cb);
-    let (w_ab, w_s) = w.split_at_mut(cb);
-    // One closure per pair of parts: each pair borrows the coarse vectors anew.
-    let (rr_a, rr_b) = {
-        let (w_a, w_b) = w_ab.split_at_mut(ca);
-        let part = |rows, step, r, coarse| FwPart {
-            rows,
-            step,
-            r,
-            coarse,
-        };
-        let pa = part(0..ca, st_a, r_a, rows.zip(rc.as_deref_mut()));
-        let pb = part(ca..cb, st_b, r_b, rows.zip(rc2.as_deref_mut()));
-        both(
-            threads,
-            || forward_part(isa, s, pa, &mut View::alone(w_a, 0)),
-            || forward_part(isa, s, pb, &mut View::alone(w_b, ca)),
-        )
+    let mut extra = extra_accumulators(rc.as_deref(), p);
+    let mut steps: Vec<Option<Step<'_>>> = match step {
+        Some(st) => st.pieces(ends).into_iter().map(Some).collect(),
+        None => (0..2 * p).map(|_| None).collect(),
     };
-    let (w_s1, w_s2) = w_s.split_at_mut(cs - cb);
-    let done: &[Block] = w_ab;
-    let view = |own, base| View {
-        own,
-        base,
-        other: done,
-        other_at: 0,
-    };
-    let part = |rows, step, r, coarse| FwPart {
-        rows,
-        step,
-        r,
-        coarse,
-    };
-    let p1 = part(cb..cs, st_s1, r_s1, rows.zip(rc.as_deref_mut()));
-    let p2 = part(cs..n, st_s2, r_s2, rows.zip(rc2.as_deref_mut()));
-    let (mut v1, mut v2) = (view(w_s1, cb), view(w_s2, cs));
-    let (rr_1, rr_2) = both(
-        threads,
-        || forward_part(isa, s, p1, &mut v1),
-        || forward_part(isa, s, p2, &mut v2),
-    );
-    if let (Some(rc), Some(rc2)) = (rc, rc2) {
-        add_coarse(rc, &rc2);
+    let mut rs = team::pieces_mut(r, ends);
+    let (steps_s, rs_s) = (steps.split_off(p), rs.split_off(p));
+    let split = s.cut.interiors_end();
+    let (w_in, w_sep) = w.split_at_mut(split);
+    let sep_ends: Vec<usize> = ends[p..].iter().map(|e| e - split).collect();
+    let mut rr = [0.0; 6];
+    {
+        let acc = accumulators(rc.as_deref_mut(), &mut extra, p);
+        let items: Vec<_> = (steps.into_iter().zip(rs).zip(acc))
+            .zip(team::pieces_mut(w_in, &ends[..p]))
+            .enumerate()
+            .map(|(k, (((step, r), acc), own))| {
+                let rows_k = s.cut.range(k);
+                let base = rows_k.start;
+                let part = FwPart {
+                    rows: rows_k,
+                    step,
+                    r,
+                    coarse: rows.zip(acc),
+                };
+                (part, View::alone(own, base))
+            })
+            .collect();
+        for x in team::map(items, |(part, mut v)| forward_part(isa, s, part, &mut v)) {
+            rr = add6(rr, x);
+        }
     }
-    add6(add6(rr_a, rr_1), add6(rr_b, rr_2))
+    let done: &[Block] = w_in;
+    let acc = accumulators(rc.as_deref_mut(), &mut extra, p);
+    let items: Vec<_> = (steps_s.into_iter().zip(rs_s).zip(acc))
+        .zip(team::pieces_mut(w_sep, &sep_ends))
+        .enumerate()
+        .map(|(k, (((step, r), acc), own))| {
+            let rows_k = s.cut.range(p + k);
+            let view = View {
+                own,
+                base: rows_k.start,
+                other: done,
+                other_at: 0,
+            };
+            let part = FwPart {
+                rows: rows_k,
+                step,
+                r,
+                coarse: rows.zip(acc),
+            };
+            (part, view)
+        })
+        .collect();
+    for x in team::map(items, |(part, mut v)| forward_part(isa, s, part, &mut v)) {
+        rr = add6(rr, x);
+    }
+    if let Some(rc) = rc {
+        for v in &extra {
+            add_coarse(rc, v);
+        }
+    }
+    rr
+}
+
+fn add6(a: [f64; 6], b: [f64; 6]) -> [f64; 6] {
+    std::array::from_fn(|q| a[q] + b[q])
 }
 
 /// Deflation term of the backward sweep: vy += P₀ᵀ K z ([`Deflation::add_row`]).
@@ -401,6 +450,18 @@ fn backward_avx2(
     backward_impl::<true>(s, rows, r, defl, z)
 }
 
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,avx512vl,avx512dq,avx2,fma")]
+fn backward_avx512(
+    s: &Sgs,
+    rows: std::ops::Range<usize>,
+    r: &[Block],
+    defl: Defl<'_>,
+    z: &mut View<'_>,
+) -> Sums {
+    backward_impl::<true>(s, rows, r, defl, z)
+}
+
 fn backward_part(
     isa: Isa,
     s: &Sgs,
@@ -409,6 +470,11 @@ fn backward_part(
     defl: Defl<'_>,
     z: &mut View<'_>,
 ) -> Sums {
+    #[cfg(target_arch = "x86_64")]
+    if isa.is_avx512() {
+        // SAFETY: `is_avx512` checked the CPU features at run time.
+        return unsafe { backward_avx512(s, rows, r, defl, z) };
+    }
     #[cfg(target_arch = "x86_64")]
     if isa.is_avx2_fma() {
         // SAFETY: `is_avx2_fma` checked the CPU features at run time.
@@ -419,52 +485,65 @@ fn backward_part(
 }
 
 /// The backward sweep z = (D + Lᵀ)⁻¹ D w in place (`z` holds w on entry), with the sums
-/// r·z, Σ z, Σ r (rr left 0) and, when deflating, vy += P₀ᵀ K z: S₁ ∥ S₂ first, then
-/// A' ∥ B, on `threads` (1 or 2).
-pub fn backward(
-    isa: Isa,
-    threads: usize,
-    s: &Sgs,
-    r: &[Block],
-    defl: Defl<'_>,
-    z: &mut [Block],
-) -> Sums {
+/// r·z, Σ z, Σ r (rr left 0) and, when deflating, vy += P₀ᵀ K z: the separators side by
+/// side first, then the slab interiors, on the current team's threads.
+pub fn backward(isa: Isa, s: &Sgs, r: &[Block], defl: Defl<'_>, z: &mut [Block]) -> Sums {
     let n = z.len();
     let (d, mut vy) = defl.unzip();
     if !s.is_split() {
         let mut view = View::alone(z, 0);
         return backward_part(isa, s, 0..n, r, d.zip(vy), &mut view);
     }
-    let [ca, cb, cs] = s.cut;
-    let mut vy2 = vy.as_ref().map(|v| vec![[0.0; 36]; v.len()]);
-    let (z_ab, z_s) = z.split_at_mut(cb);
-    let (sums_1, sums_2) = {
-        let (z_s1, z_s2) = z_s.split_at_mut(cs - cb);
-        let (mut v1, mut v2) = (View::alone(z_s1, cb), View::alone(z_s2, cs));
-        let (d1, d2) = (d.zip(vy.as_deref_mut()), d.zip(vy2.as_deref_mut()));
-        both(
-            threads,
-            || backward_part(isa, s, cb..cs, r, d1, &mut v1),
-            || backward_part(isa, s, cs..n, r, d2, &mut v2),
-        )
-    };
-    let done: &[Block] = z_s;
-    let (z_a, z_b) = z_ab.split_at_mut(ca);
-    let view = |own, base| View {
-        own,
-        base,
-        other: done,
-        other_at: cb,
-    };
-    let (mut va, mut vb) = (view(z_a, 0), view(z_b, ca));
-    let (da, db) = (d.zip(vy.as_deref_mut()), d.zip(vy2.as_deref_mut()));
-    let (sums_a, sums_b) = both(
-        threads,
-        || backward_part(isa, s, 0..ca, r, da, &mut va),
-        || backward_part(isa, s, ca..cb, r, db, &mut vb),
-    );
-    if let (Some(vy), Some(vy2)) = (vy, vy2) {
-        add_coarse(vy, &vy2);
+    let (ends, p) = (&s.cut.ends, s.cut.slabs());
+    let mut extra = extra_accumulators(vy.as_deref(), p);
+    let split = s.cut.interiors_end();
+    let (z_in, z_sep) = z.split_at_mut(split);
+    let sep_ends: Vec<usize> = ends[p..].iter().map(|e| e - split).collect();
+    let mut sums = Vec::with_capacity(2 * p);
+    {
+        let acc = accumulators(vy.as_deref_mut(), &mut extra, p);
+        let items: Vec<_> = acc
+            .into_iter()
+            .zip(team::pieces_mut(z_sep, &sep_ends))
+            .enumerate()
+            .map(|(k, (acc, own))| {
+                let rows_k = s.cut.range(p + k);
+                let base = rows_k.start;
+                (rows_k, d.zip(acc), View::alone(own, base))
+            })
+            .collect();
+        sums.extend(team::map(items, |(rows_k, d, mut v)| {
+            backward_part(isa, s, rows_k, r, d, &mut v)
+        }));
     }
-    sums_1.plus(sums_a).plus(sums_2.plus(sums_b))
+    let done: &[Block] = z_sep;
+    let acc = accumulators(vy.as_deref_mut(), &mut extra, p);
+    let items: Vec<_> = acc
+        .into_iter()
+        .zip(team::pieces_mut(z_in, &ends[..p]))
+        .enumerate()
+        .map(|(k, (acc, own))| {
+            let rows_k = s.cut.range(k);
+            let view = View {
+                own,
+                base: rows_k.start,
+                other: done,
+                other_at: split,
+            };
+            (rows_k, d.zip(acc), view)
+        })
+        .collect();
+    let inner = team::map(items, |(rows_k, d, mut v)| {
+        backward_part(isa, s, rows_k, r, d, &mut v)
+    });
+    if let Some(vy) = vy {
+        for v in &extra {
+            add_coarse(vy, v);
+        }
+    }
+    // The parts' sums in the parts' order (interiors, then separators).
+    inner
+        .into_iter()
+        .chain(sums)
+        .fold(Sums::default(), |acc, x| acc.plus(x))
 }
