@@ -128,8 +128,8 @@ thread_local! {
     static CURRENT: Cell<*const Team<'static>> = const { Cell::new(std::ptr::null()) };
 }
 
-/// Run `f` with `threads − 1` helper threads serving its [`map`]s and [`join`]s (no
-/// helper for `threads` ≤ 1).
+/// Run `f` with `threads − 1` helper threads serving its `map`s and `join`s (no helper
+/// for `threads` ≤ 1).
 pub fn scope<R>(threads: usize, f: impl FnOnce() -> R) -> R {
     if threads <= 1 {
         return f();
@@ -161,7 +161,7 @@ pub fn scope<R>(threads: usize, f: impl FnOnce() -> R) -> R {
                 }
             }
         }
-        let me = &team as *const Team<'_> as *const Team<'static>;
+        let me = std::ptr::from_ref(&team).cast::<Team<'static>>();
         let _quit = Quit(&team, CURRENT.replace(me));
         f()
     })
