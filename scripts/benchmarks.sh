@@ -17,6 +17,7 @@
 #   cargo bench --bench solver / tui         (medians with p5–p95, printed as tables)
 #   scripts/bench-dem-vs-lammps.py           (only if its LAMMPS venv and pack exist)
 #   scripts/bench-solver-vs-petsc.py         (only if the script exists and PETSc is found)
+#   scripts/bench-threads.sh                 (default threads against one, quiet and loaded)
 # Raw outputs are kept in $CARGO_TARGET_DIR/benchmarks/ (default target/benchmarks/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -59,6 +60,7 @@ rm -rf "$RAW" && mkdir -p "$RAW"
   echo "date=$(date -u +%Y-%m-%d)"
   echo "cpu=$(grep -m1 'model name' /proc/cpuinfo 2>/dev/null | cut -d: -f2- | sed 's/^ *//' || uname -m)"
   echo "cores=$(nproc)"
+  echo "simd=$(grep -m1 '^flags' /proc/cpuinfo 2>/dev/null | tr ' ' '\n' | grep -E '^(sse2|sse4_2|avx|avx2|fma|avx512[a-z_0-9]*)$' | tr '\n' ' ' | sed 's/ $//')"
   echo "load=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)"
   echo "host_loop=$(host_loop)"
   echo "rustc=$(rustc --version)"
@@ -132,9 +134,18 @@ if [ -f scripts/bench-solver-vs-petsc.py ]; then
   fi
 fi
 
+# 6. The default thread count against one thread, quiet and beside a CPU-bound process.
+RUNS=10; [ $QUICK = 1 ] && RUNS=3
+echo "benchmarks: scripts/bench-threads.sh --runs $RUNS" >&2
+if scripts/bench-threads.sh --runs $RUNS --exe "$BIN" > "$RAW/table-threads.txt" 2> "$RAW/threads.err"; then
+  echo "scripts/bench-threads.sh --runs $RUNS" > "$RAW/table-threads.cmd"
+else
+  note "scripts/bench-threads.sh failed: $(tail -1 "$RAW/threads.err")"; rm -f "$RAW/table-threads.txt"
 fi
 
-# 6. Test-suite wall times from a clean clone (committed HEAD, empty target directory).
+fi
+
+# 7. Test-suite wall times from a clean clone (committed HEAD, empty target directory).
 clean_clone_time() { # $1 = name, $2... = command
   local name=$1; shift
   local dir; dir=$(mktemp -d)

@@ -202,6 +202,9 @@ def main():
     rows += printed_tables(raw, "solver", f"cargo bench --bench solver{qflag}")
     rows += printed_tables(raw, "tui", f"cargo bench --bench tui{qflag}")
     rows += printed_tables(raw, "petsc", "scripts/bench-solver-vs-petsc.py --markdown")
+    threads_cmd = os.path.join(raw, "table-threads.cmd")
+    rows += printed_tables(raw, "threads", read(threads_cmd).strip()
+                           if os.path.exists(threads_cmd) else "scripts/bench-threads.sh")
     rows += dem_vs_lammps(raw)
     rows += suite_time(raw, "test-time", "cargo test")
     rows += suite_time(raw, "ci-time", ".ci/run")
@@ -218,6 +221,8 @@ def main():
     out.append(f"| date | {esc(m.get('date', '?'))} |")
     out.append(f"| CPU | {esc(m.get('cpu', '?'))} |")
     out.append(f"| cores | {esc(m.get('cores', '?'))} |")
+    if m.get("simd"):
+        out.append(f"| CPU vector extensions | {esc(m['simd'])} |")
     out.append(f"| load average (1, 5, 15 min) at the start | {esc(m.get('load', '?'))} |")
     out.append(f"| load average at the end | {esc(m.get('load_end', '?'))} |")
     if "host_loop" in m:
