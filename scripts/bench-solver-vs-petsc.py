@@ -8,14 +8,14 @@ the rigid-body near-nullspace of a scenario; this script solves that system with
   size 6, the 3 translations as the null space; options printed), one set-up, 6 solves;
 - pyamg: smoothed aggregation on 6×6 blocks with the rigid-body modes as B, CG accelerated;
 - cempack: `cempack solve --json` on the same scenario (its solver time: set-up and the 6
-  strains solved together, from the network's bond list), on both cores (`--threads 2`,
-  the default on a two-core machine) and on one (`--threads 1`);
+  strains solved together, from the network's bond list), on the default thread count (no
+  `--threads`: the machine's cores) and on one (`--threads 1`);
 
 all to the relative residual ||b - K x|| / ||b|| ≤ 1e-8 per strain, repeats alternating
 between the three, and prints the median times, their ratio to cempack and the iterations,
 with K and G from each solution (they must agree). `--markdown` prints the table for
 docs/benchmarks.md. PETSc and pyamg run on one process with one thread, as a PETSc user
-on this machine would run them without MPI; ratios are to cempack on two threads, and the
+on this machine would run them without MPI; ratios are to cempack on the default threads, and the
 last lines give cempack's time over PETSc's for both thread counts.
 
     scripts/install-bench-deps.sh                       # once: Debian's petsc4py, pyamg
@@ -188,8 +188,10 @@ def run_pyamg(meta, k, b, rbm):
 
 
 def run_cempack(exe, args, threads):
+    """One fresh `cempack solve --json`, on `threads` threads (None: the default)."""
+    flag = [] if threads is None else ["--threads", str(threads)]
     t0 = time.perf_counter()
-    out = subprocess.run([exe, "solve", "--json", "--no-uncemented", "--threads", str(threads), *args],
+    out = subprocess.run([exe, "solve", "--json", "--no-uncemented", *flag, *args],
                          check=True,
                          capture_output=True, text=True).stdout
     wall = time.perf_counter() - t0
@@ -228,7 +230,7 @@ def main():
     subprocess.run([exe, "solve", "--no-uncemented", "--export-matrix", d, *a.solve_args], check=True,
                    capture_output=True)
     meta, k, b, rbm = load_problem(d)
-    runners = {"cempack": lambda: run_cempack(exe, a.solve_args, 2),
+    runners = {"cempack": lambda: run_cempack(exe, a.solve_args, None),
                "cempack-1": lambda: run_cempack(exe, a.solve_args, 1)}
     if not any(m.startswith("petsc4py") for m in missing):
         runners["petsc"] = lambda: run_petsc(meta, k, b, rbm)
@@ -261,7 +263,7 @@ def summary(meta, k, b, name, rs):
 
 
 LABELS = {
-    "cempack": "cempack `solve` (6 strains together; solver time), 2 threads",
+    "cempack": "cempack `solve` (6 strains together; solver time), default threads ({cores} cores)",
     "cempack-1": "cempack `solve --threads 1`",
     "petsc": "PETSc {v} CG + GAMG (options below)",
     "pyamg": "pyamg {v} smoothed aggregation + CG, rigid-body B, 6×6 blocks",
@@ -278,7 +280,7 @@ def label(name):
         import pyamg
 
         v = pyamg.__version__
-    return LABELS[name].format(v=v)
+    return LABELS[name].format(v=v, cores=os.cpu_count())
 
 
 def report(a, meta, k, b, results, missing):
@@ -290,7 +292,7 @@ def report(a, meta, k, b, results, missing):
             f"{meta['nnz_lower']} entries (lower triangle); source {sc['source']}, sample "
             f"{sc['sample']}, {sc['morphology']}, model {sc['model']}, c0 {sc['c0']}; "
             f"relative residual {TOL:g}; {a.repeats} alternating repeats, medians; "
-            f"load average {load:.2f} at the end; cempack on 2 threads and on 1, PETSc and pyamg "
+            f"load average {load:.2f} at the end; cempack on the default threads and on 1, PETSc and pyamg "
             f"on one process with one thread")
     if a.markdown:
         print(head + "\n")
@@ -310,7 +312,7 @@ def report(a, meta, k, b, results, missing):
                   f"K {row[5]} GPa, G {row[6]} GPa, residual {row[7]}; times "
                   + ", ".join(f"{t:.3f}" for t in v["times"]))
     if "petsc" in s:
-        for n, t in (("cempack", "2 threads"), ("cempack-1", "1 thread")):
+        for n, t in (("cempack", "default threads"), ("cempack-1", "1 thread")):
             print(("\n" if a.markdown else "") + f"cempack ({t}) / PETSc time: "
                   f"{s[n]['time'] / s['petsc']['time']:.3f}")
         opts = " ".join(f"-{key} {v}" for key, v in PETSC_OPTIONS.items())
