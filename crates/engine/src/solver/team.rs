@@ -1,4 +1,4 @@
-//! The threads of one solve: the caller and `threads − 1` helpers for the length of a
+//! The threads of one solve: the caller and `threads − 1` workers for the length of a
 //! [`scope`], which run the parts of each pass ([`map`], [`join`]).
 //!
 //! A PCG iteration hands out work several times (the operator, the sweeps' two phases, the
@@ -8,10 +8,10 @@
 //! another process, needs. So every wait here spins for at most [`SPIN`], then parks the
 //! thread (the kernel can then run whoever needs the core, the late partner included):
 //!
-//! - a helper between two batches spins, then parks until the next batch is posted;
-//! - the caller, done with its share, spins, then parks until the helpers are done.
+//! - a worker between two batches spins, then parks until the next batch is posted;
+//! - the caller, done with its share, spins, then parks until the workers are done.
 //!
-//! The parts of a batch are claimed from one counter, the caller included, so a helper
+//! The parts of a batch are claimed from one counter, the caller included, so a worker
 //! that is late (descheduled, or parked and still waking) leaves its part to the caller:
 //! a host that takes a core away costs no more than one thread. Which thread runs a part
 //! never changes what it computes, so a solve's result does not depend on the thread
@@ -34,26 +34,26 @@ pub const SPIN: Duration = Duration::from_micros(200);
 /// One batch of parts, type-erased: `run(t)` runs part t of `len`.
 type Job = dyn Fn(usize) + Sync;
 
-/// What the caller and the helpers of a scope share.
+/// What the caller and the workers of a scope share.
 struct State {
-    /// Bumped when a batch is posted; helpers wait for it to move.
+    /// Bumped when a batch is posted; workers wait for it to move.
     generation: AtomicUsize,
     /// A batch is posted and not yet closed.
     active: AtomicBool,
-    /// The posted batch (written by the caller while no helper is `busy` and `active` is
-    /// false; read by helpers that are `busy` and saw `active`).
+    /// The posted batch (written by the caller while no worker is `busy` and `active` is
+    /// false; read by workers that are `busy` and saw `active`).
     job: UnsafeCell<(*const Job, usize)>,
     /// The next unclaimed part, and the parts done.
     next: AtomicUsize,
     done: AtomicUsize,
-    /// Helpers inside the batch (they may touch `job`).
+    /// Workers inside the batch (they may touch `job`).
     busy: AtomicUsize,
     quit: AtomicBool,
     caller: Thread,
     panic: Mutex<Option<Box<dyn Any + Send>>>,
 }
 
-// SAFETY: `job` is written only by the caller when no helper can read it (see the field),
+// SAFETY: `job` is written only by the caller when no worker can read it (see the field),
 // and read only through the protocol of `State::serve`; everything else is atomic or
 // locked.
 unsafe impl Sync for State {}
@@ -78,7 +78,7 @@ impl State {
         }
     }
 
-    /// A helper's loop: wait for a batch, claim and run its parts, leave; until quit.
+    /// A worker's loop: wait for a batch, claim and run its parts, leave; until quit.
     fn serve(&self) {
         let mut seen = 0;
         loop {
@@ -116,10 +116,10 @@ impl State {
     }
 }
 
-/// The scope a thread is the caller of, with its helpers' handles.
+/// The scope a thread is the caller of, with its workers' handles.
 struct Team<'a> {
     state: &'a State,
-    helpers: Vec<Thread>,
+    workers: Vec<Thread>,
 }
 
 thread_local! {
@@ -128,7 +128,7 @@ thread_local! {
     static CURRENT: Cell<*const Team<'static>> = const { Cell::new(std::ptr::null()) };
 }
 
-/// Run `f` with `threads − 1` helper threads serving its `map`s and `join`s (no helper
+/// Run `f` with `threads − 1` worker threads serving its `map`s and `join`s (no worker
 /// for `threads` ≤ 1).
 pub fn scope<R>(threads: usize, f: impl FnOnce() -> R) -> R {
     if threads <= 1 {
@@ -147,16 +147,16 @@ pub fn scope<R>(threads: usize, f: impl FnOnce() -> R) -> R {
     };
     std::thread::scope(|s| {
         let state = &state;
-        let helpers = (1..threads)
+        let workers = (1..threads)
             .map(|_| s.spawn(move || state.serve()).thread().clone())
             .collect();
-        let team = Team { state, helpers };
+        let team = Team { state, workers };
         struct Quit<'a, 'b>(&'a Team<'b>, *const Team<'static>);
         impl Drop for Quit<'_, '_> {
             fn drop(&mut self) {
                 CURRENT.set(self.1);
                 self.0.state.quit.store(true, SeqCst);
-                for h in &self.0.helpers {
+                for h in &self.0.workers {
                     h.unpark();
                 }
             }
@@ -179,16 +179,16 @@ fn run(len: usize, task: &(dyn Fn(usize) + Sync)) {
     // the scope's guard resets it; it is reset to null below while a part runs here.
     let team = unsafe { &*cur };
     let st = team.state;
-    // SAFETY (lifetime): the batch is closed below (no helper busy) before `task` can go
+    // SAFETY (lifetime): the batch is closed below (no worker busy) before `task` can go
     // out of scope, also when a part panics here (the guard).
     let job: *const Job = unsafe { std::mem::transmute::<&(dyn Fn(usize) + Sync), &Job>(task) };
-    // SAFETY: no helper is busy and `active` is false: nothing reads `job` now.
+    // SAFETY: no worker is busy and `active` is false: nothing reads `job` now.
     unsafe { *st.job.get() = (job, len) };
     st.next.store(0, SeqCst);
     st.done.store(0, SeqCst);
     st.active.store(true, SeqCst);
     st.generation.fetch_add(1, SeqCst);
-    for h in team.helpers.iter().take(len - 1) {
+    for h in team.workers.iter().take(len - 1) {
         h.unpark();
     }
     struct Close<'a>(&'a State, *const Team<'static>);
@@ -285,7 +285,7 @@ pub fn pieces_mut<'a, T>(mut v: &'a mut [T], ends: &[usize]) -> Vec<&'a mut [T]>
     out
 }
 
-/// Whether the calling thread is the caller of a scope with helpers (outside a part).
+/// Whether the calling thread is the caller of a scope with workers (outside a part).
 pub fn active() -> bool {
     !CURRENT.get().is_null()
 }
@@ -357,21 +357,21 @@ mod tests {
         assert_eq!(ok, vec![3, 6]);
     }
 
-    /// Helpers that wait past the spin park: the scope's threads use no CPU while the
+    /// Workers that wait past the spin park: the scope's threads use no CPU while the
     /// caller works alone.
     #[test]
     #[cfg(target_os = "linux")]
-    fn waiting_helpers_park_instead_of_spinning() {
+    fn waiting_workers_park_instead_of_spinning() {
         scope(2, || {
             map(vec![0, 1], |_| ());
             let t0 = std::time::Instant::now();
             let before = process_cpu().unwrap();
             while t0.elapsed() < std::time::Duration::from_millis(50) {}
             let used = process_cpu().unwrap() - before;
-            // The caller spun 50 ms; a spinning helper would add about as much again.
+            // The caller spun 50 ms; a spinning worker would add about as much again.
             assert!(
                 used < 0.080,
-                "{used} s of CPU in 50 ms with a parked helper"
+                "{used} s of CPU in 50 ms with a parked worker"
             );
         });
     }
