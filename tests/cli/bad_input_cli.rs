@@ -117,14 +117,14 @@ fn solve_tolerance_must_lie_in_zero_one() {
     cli(&["solve", "--tol", "1e-16"], &["tol = ", "1e-10"]);
 }
 
-/// `--threads` takes 1 or 2, also with `--instant` (nothing to solve, still checked).
+/// `--threads` takes 1 to 256, also with `--instant` (nothing to solve, still checked).
 #[test]
-fn solve_threads_must_be_one_or_two() {
+fn solve_threads_must_lie_in_one_to_256() {
     cli(
-        &["solve", "--instant", "--threads", "3"],
-        &["threads = 3", "[1, 2]"],
+        &["solve", "--instant", "--threads", "257"],
+        &["threads = 257", "[1, 256]"],
     );
-    cli(&["solve", "--threads", "0"], &["threads = 0", "[1, 2]"]);
+    cli(&["solve", "--threads", "0"], &["threads = 0", "[1, 256]"]);
 }
 
 /// `--model` is one typed flag of the shared scenario flags: the same refusal, listing the

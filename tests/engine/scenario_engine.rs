@@ -96,14 +96,16 @@ fn engine_instant_warm_start_and_cancel() {
     ));
 }
 
-/// `Engine::set_threads(2)` splits the PCG rows over two threads: the same iterations and
-/// the same moduli (the row split sums the same partial sums in the same order), and an
-/// out-of-range thread count is rejected by the next solve.
+/// `Engine::set_threads(2)` and `(4)` split the PCG rows over two and four threads: the
+/// same iterations and the same moduli to round-off (the sweeps are the same sequence of
+/// block updates, the row parts' sums are added in a fixed order), and an out-of-range
+/// thread count is rejected by the next solve.
 #[test]
-fn two_pcg_threads_give_the_same_moduli_and_three_are_rejected() {
+fn more_pcg_threads_give_the_same_moduli_and_too_many_are_rejected() {
     let s = Scenario::default();
     let level = Fidelity::OneSample { tol: 1e-8 };
     let mut one = Engine::new();
+    one.set_threads(1);
     let a = one.evaluate(&s, level, None).unwrap();
     let mut two = Engine::new();
     two.set_threads(2);
@@ -113,7 +115,13 @@ fn two_pcg_threads_give_the_same_moduli_and_three_are_rejected() {
     let rel = |x: f64, y: f64| (x - y).abs() / x.abs();
     assert!(rel(a.values.bulk_pa.unwrap(), b.values.bulk_pa.unwrap()) < 1e-12);
     assert!(rel(a.values.shear_pa.unwrap(), b.values.shear_pa.unwrap()) < 1e-12);
-    two.set_threads(3);
+    let mut four = Engine::new();
+    four.set_threads(4);
+    let c = four.evaluate(&s, level, None).unwrap();
+    assert_eq!(sa.iterations, c.solver.as_ref().unwrap().iterations);
+    assert!(rel(a.values.bulk_pa.unwrap(), c.values.bulk_pa.unwrap()) < 1e-12);
+    assert!(rel(a.values.shear_pa.unwrap(), c.values.shear_pa.unwrap()) < 1e-12);
+    two.set_threads(257);
     let err = two.evaluate(&s, level, None).unwrap_err().to_string();
     assert!(err.contains("threads"), "{err}");
 }
