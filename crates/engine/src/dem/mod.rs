@@ -24,8 +24,9 @@
 //!
 //! # Determinism
 //!
-//! Pair forces are computed in parallel (rayon) but summed onto grains in a fixed sequential
-//! order, so a run is bitwise reproducible for a given seed, whatever the thread count.
+//! Pair forces are computed in parallel (rayon), each grain's summed in the list's order
+//! ([`forces`]), and the neighbour list is built in parallel into the same sorted list, so
+//! a run is bitwise reproducible for a given seed, whatever the thread count.
 
 pub mod checkpoint;
 pub mod cohesion;

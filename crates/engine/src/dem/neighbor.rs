@@ -6,6 +6,7 @@
 //! displacement since the build and λ = L/L_build the affine stretch (λ < 1 in compression).
 
 use super::contact::History;
+use rayon::prelude::*;
 
 /// One candidate pair of the Verlet list and its contact history.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
@@ -37,8 +38,8 @@ pub fn build_pairs(pos: &[[f64; 3]], l: f64, cutoff: f64) -> Vec<(u32, u32)> {
     let n = pos.len();
     let nb = (l / cutoff).floor() as usize;
     let c2 = cutoff * cutoff;
-    let mut out = Vec::with_capacity(n * 8);
     if nb < 3 {
+        let mut out = Vec::with_capacity(n * 8);
         // Small cell: all pairs, minimum image.
         for i in 0..n {
             for j in i + 1..n {
@@ -73,26 +74,42 @@ pub fn build_pairs(pos: &[[f64; 3]], l: f64, cutoff: f64) -> Vec<(u32, u32)> {
         members[fill[b]] = i as u32;
         fill[b] += 1;
     }
-    let mut js: Vec<u32> = Vec::with_capacity(64);
-    for i in 0..n {
-        let c = cell_of(pos[i]);
-        js.clear();
-        for dx in [nb - 1, 0, 1] {
-            for dy in [nb - 1, 0, 1] {
-                for dz in [nb - 1, 0, 1] {
-                    let b = idx([(c[0] + dx) % nb, (c[1] + dy) % nb, (c[2] + dz) % nb]);
-                    for &j in &members[start[b]..start[b + 1]] {
-                        if (j as usize) > i && dist2(pos[i], pos[j as usize], l) < c2 {
-                            js.push(j);
+    // The grains in consecutive ranges on the rayon pool's threads; each range's pairs in
+    // (i, j) order, the ranges concatenated in order: the same list for any thread count.
+    let range_pairs = |range: std::ops::Range<usize>| {
+        let mut out = Vec::with_capacity(range.len() * 8);
+        let mut js: Vec<u32> = Vec::with_capacity(64);
+        for i in range {
+            let c = cell_of(pos[i]);
+            js.clear();
+            for dx in [nb - 1, 0, 1] {
+                for dy in [nb - 1, 0, 1] {
+                    for dz in [nb - 1, 0, 1] {
+                        let b = idx([(c[0] + dx) % nb, (c[1] + dy) % nb, (c[2] + dz) % nb]);
+                        for &j in &members[start[b]..start[b + 1]] {
+                            if (j as usize) > i && dist2(pos[i], pos[j as usize], l) < c2 {
+                                js.push(j);
+                            }
                         }
                     }
                 }
             }
+            js.sort_unstable();
+            out.extend(js.iter().map(|&j| (i as u32, j)));
         }
-        js.sort_unstable();
-        out.extend(js.iter().map(|&j| (i as u32, j)));
+        out
+    };
+    let k = if n >= 2048 {
+        rayon::current_num_threads()
+    } else {
+        1
+    };
+    if k <= 1 {
+        return range_pairs(0..n);
     }
-    out
+    let ranges: Vec<std::ops::Range<usize>> = (0..k).map(|t| t * n / k..(t + 1) * n / k).collect();
+    let parts: Vec<Vec<(u32, u32)>> = ranges.into_par_iter().map(range_pairs).collect();
+    parts.concat()
 }
 
 /// Squared minimum-image distance.

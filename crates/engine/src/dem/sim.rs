@@ -6,7 +6,7 @@
 //! positive in expansion).
 
 use super::contact::ContactLaw;
-use super::forces::{Ctx, chunk_forces};
+use super::forces::{Chunks, Ctx, evaluate};
 use super::neighbor::{Pair, min_image, rebuild};
 use serde::{Deserialize, Serialize};
 
@@ -59,17 +59,17 @@ pub struct Sim {
     pub external: Option<Vec<[f64; 3]>>,
     /// Number of neighbour-list rebuilds.
     pub rebuilds: u64,
-    /// Scratch: force and torque accumulators of the second pair chunk (not part of the state).
+    /// Scratch: the pair list by grain range and the pairs' virials and normal forces
+    /// (not part of the state).
     #[serde(skip)]
     scratch: Scratch,
 }
 
-/// Accumulators of the second half of the pair list, reused between steps; never compared
-/// nor saved.
+/// The force loop's work space, reused between steps; never compared nor saved.
 #[derive(Clone, Debug, Default)]
 struct Scratch {
-    force: Vec<[f64; 3]>,
-    torque: Vec<[f64; 3]>,
+    chunks: Chunks,
+    vf: Vec<[f64; 2]>,
 }
 
 impl PartialEq for Scratch {
@@ -166,18 +166,27 @@ impl Sim {
 
     /// Evaluate forces, torques and observables at the current state.
     ///
-    /// The pair list is cut into two fixed halves, each summed in pair order into its own
-    /// accumulator (the two run in parallel with rayon when two threads are available), and the
-    /// second accumulator is then added to the first: the result is bitwise the same for any
-    /// thread count.
+    /// The pair loop runs on the rayon pool's threads, its pairs cut by grain range
+    /// ([`super::forces`]); every grain receives its pairs' forces in list order, so the
+    /// result is bitwise the same for any thread count.
     pub fn compute_forces(&mut self) {
         let n = self.pos.len();
         let mut force = std::mem::take(&mut self.force);
         let mut torque = std::mem::take(&mut self.torque);
         let mut sc = std::mem::take(&mut self.scratch);
-        for v in [&mut force, &mut torque, &mut sc.force, &mut sc.torque] {
+        for v in [&mut force, &mut torque] {
             v.clear();
             v.resize(n, [0.0; 3]);
+        }
+        // Below a few thousand pairs a thread's share does not pay for the hand-over.
+        let k = if self.pairs.len() >= 4096 {
+            rayon::current_num_threads()
+        } else {
+            1
+        };
+        let key = (self.pairs.len(), self.rebuilds, k);
+        if sc.chunks.key != key {
+            sc.chunks = Chunks::new(&self.pairs, n, k, key);
         }
         let ctx = Ctx {
             pos: &self.pos,
@@ -189,29 +198,14 @@ impl Sim {
             law: self.law,
             cohesion: self.cohesion,
         };
-        let half = self.pairs.len() / 2;
-        let (p0, p1) = self.pairs.split_at_mut(half);
-        let (a, b) = if p0.len() + p1.len() >= 2048 {
-            rayon::join(
-                || chunk_forces(p0, &ctx, &mut force, &mut torque),
-                || chunk_forces(p1, &ctx, &mut sc.force, &mut sc.torque),
-            )
-        } else {
-            (
-                chunk_forces(p0, &ctx, &mut force, &mut torque),
-                chunk_forces(p1, &ctx, &mut sc.force, &mut sc.torque),
-            )
-        };
-        for ((f, t), (f2, t2)) in force
-            .iter_mut()
-            .zip(torque.iter_mut())
-            .zip(sc.force.iter().zip(&sc.torque))
-        {
-            for k in 0..3 {
-                f[k] += f2[k];
-                t[k] += t2[k];
-            }
-        }
+        let a = evaluate(
+            &mut self.pairs,
+            &ctx,
+            &sc.chunks,
+            &mut force,
+            &mut torque,
+            &mut sc.vf,
+        );
         if let Some(ext) = &self.external {
             for (f, e) in force.iter_mut().zip(ext) {
                 for k in 0..3 {
@@ -225,9 +219,9 @@ impl Sim {
             .map(|v| v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
             .sum();
         self.obs = Observables {
-            pressure: (a.virial + b.virial + kin) / (3.0 * self.volume()),
-            contacts: a.contacts + b.contacts,
-            sum_fn: a.sum_fn + b.sum_fn,
+            pressure: (a.virial + kin) / (3.0 * self.volume()),
+            contacts: a.contacts,
+            sum_fn: a.sum_fn,
         };
         self.force = force;
         self.torque = torque;

@@ -114,7 +114,7 @@ impl Operator {
     }
 
     /// Operator with an explicit instruction set and its rows in `threads` parts (at most
-    /// one part per [`ROWS_PER_PART`] rows; one part under [`MIN_SPLIT_ROWS`] rows).
+    /// one part per [`ROWS_PER_PART`] rows; one part under 512 rows, the sweeps' bound).
     pub fn with(n: usize, elements: &[Element], shift: f64, isa: Isa, threads: usize) -> Operator {
         let bonds = sorted_bonds(n, elements);
         let k = if n >= MIN_SPLIT_ROWS {

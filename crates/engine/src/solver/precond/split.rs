@@ -37,7 +37,7 @@ pub const MAX_PARTS: usize = 16;
 
 /// The sweep parts of a row order: part k is rows `ends[k − 1]..ends[k]` (from 0 for k =
 /// 0); the first half of the parts are the interiors I_s, the second half the separators
-/// S_s. One part (`ends` = [n]) when the rows are not split.
+/// S_s. One part (`ends` = `[n]`) when the rows are not split.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Parts {
     pub ends: Vec<usize>,
