@@ -92,6 +92,8 @@ fn levels_of(
             levels: levels.to_vec(),
             curve: vec![],
             sensitivity: vec![],
+            // The forces picture is not shown: no force request.
+            forces: None,
         });
         loop {
             let m = rx

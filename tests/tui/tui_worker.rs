@@ -54,6 +54,7 @@ fn job(generation: u64, c0: f64) -> Job {
         levels: Level::ALL.to_vec(),
         curve: vec![],
         sensitivity: vec![],
+        forces: None,
     }
 }
 

@@ -1,9 +1,11 @@
 //! The lower panel: one picture at a time, chosen with Tab, and what the pictures share
 //! (header, axes, bounds, labels). The K, G vs S curve is drawn in `curve`, z(h),
-//! the k_n histogram and the pressure profile in `dist`, the pack slice in `slice`.
+//! the k_n histogram and the pressure profile in `dist`, the pack slice in `slice`, the
+//! bond forces (P(f/⟨f⟩) and the force slice) in `forces`.
 
 pub mod curve;
 pub mod dist;
+pub mod forces;
 pub mod slice;
 pub mod tornado;
 
@@ -43,6 +45,7 @@ pub fn pictures(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         Picture::ZofH => z_of_h(app, frame, head, body, th),
         Picture::Histogram => histogram(app, frame, head, body, th),
         Picture::Slice => slice::draw(app, frame, head, body, th),
+        Picture::Forces => forces::draw(app, frame, head, body, th),
         Picture::Pressure => pressure(app, frame, head, body, th),
         Picture::Sensitivity => crate::tui::pictures::tornado::draw(app, frame, head, body, th),
     }

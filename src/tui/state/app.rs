@@ -13,7 +13,7 @@ use crate::tui::state::keymap::Context;
 use crate::tui::state::lesson::LessonState;
 use crate::tui::state::quantities::{Get, Quantity, Val};
 use crate::tui::state::sensitivity::Sensitivity;
-use crate::tui::worker::compute::{Level, Outcome, Pictures};
+use crate::tui::worker::compute::{ForcePictures, Level, Outcome, Pictures};
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
@@ -34,6 +34,9 @@ pub enum Picture {
     Histogram,
     /// A slice of the pack with grains and bonds.
     Slice,
+    /// The bond forces under one load: P(f/⟨f⟩) of the cemented bonds and the uncemented
+    /// contacts, and the force slice.
+    Forces,
     /// Pressure under one bond (slab model).
     Pressure,
     /// The sliders ranked by d ln K/d ln x and d ln G/d ln x (a tornado chart).
@@ -41,11 +44,12 @@ pub enum Picture {
 }
 
 impl Picture {
-    pub const ALL: [Picture; 6] = [
+    pub const ALL: [Picture; 7] = [
         Picture::Curve,
         Picture::ZofH,
         Picture::Histogram,
         Picture::Slice,
+        Picture::Forces,
         Picture::Pressure,
         Picture::Sensitivity,
     ];
@@ -56,6 +60,7 @@ impl Picture {
             Picture::ZofH => "z(h)",
             Picture::Histogram => "k_n hist",
             Picture::Slice => "slice",
+            Picture::Forces => "forces",
             Picture::Pressure => "p(r) bond",
             Picture::Sensitivity => "sensitivity",
         }
@@ -205,6 +210,18 @@ pub struct Results {
     pub sensitivity: Option<Sensitivity>,
     /// The pinned scenario compared against (`p`, `P`).
     pub baseline: Option<Box<Baseline>>,
+    /// The bond forces (the forces picture): the generation they were asked for, and
+    /// once they arrive what the engine gave or why it gave none.
+    pub forces: Option<ForcesOf>,
+}
+
+/// The bond forces asked for one generation of the scenario.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ForcesOf {
+    pub generation: u64,
+    pub load: crate::mechanics::Load,
+    /// `None` while the worker computes them.
+    pub outcome: Option<Result<Box<ForcePictures>, String>>,
 }
 
 /// How the state is shown.
@@ -216,6 +233,8 @@ pub struct ViewState {
     pub picture: Picture,
     /// The y quantity of the curve picture (`y`).
     pub curve_y: CurveY,
+    /// The load of the forces picture.
+    pub force_load: crate::mechanics::Load,
     /// The picture fills the screen (`f`).
     pub full_picture: bool,
     /// Cursor (row, column) in the results table while the results have the focus (`v`).
@@ -263,6 +282,7 @@ impl App {
                 selected: 0,
                 picture: Picture::Curve,
                 curve_y: CurveY::Moduli,
+                force_load: crate::mechanics::Load::Shear,
                 full_picture: false,
                 result_cursor: None,
                 help_scroll: 0,

@@ -83,6 +83,7 @@ fn picture_data(app: &App) -> (Vec<(String, String)>, Option<Figure>) {
         },
         Picture::Histogram => histogram(app, &title),
         Picture::Slice => (slice(app), None),
+        Picture::Forces => forces(app, &title),
         Picture::Sensitivity => (sensitivity(app), None),
         Picture::Pressure => match app.picture_data(|p| p.pressure.as_ref()) {
             Some((pts, _, _)) => (
@@ -226,6 +227,69 @@ fn slice(app: &App) -> Vec<(String, String)> {
             ),
         ),
     ]
+}
+
+/// The bond forces of the forces picture: P(f/⟨f⟩) of the cemented bonds and the
+/// uncemented contacts (the engine's densities, one row per bin centre) and the force
+/// slice's bonds; the figure plots log10 P against f/⟨f⟩.
+fn forces(app: &App, title: &str) -> (Vec<(String, String)>, Option<Panel>) {
+    let Some(Some(Ok(fp))) = app
+        .results
+        .forces
+        .as_ref()
+        .filter(|f| f.generation == app.results.generation)
+        .map(|f| f.outcome.as_ref())
+    else {
+        return (vec![], None);
+    };
+    let cem = fp.report.cemented.density();
+    let unc = fp
+        .report
+        .uncemented
+        .as_ref()
+        .map(|u| u.density())
+        .unwrap_or_default();
+    let mut xs: Vec<f64> = cem.iter().chain(&unc).map(|p| p.0).collect();
+    xs.sort_by(f64::total_cmp);
+    xs.dedup();
+    let at = |v: &[(f64, f64)], x: f64| v.iter().find(|p| p.0 == x).map_or(0.0, |p| p.1);
+    let load = &fp.report.load;
+    let dist = csv(
+        &[
+            "f_over_mean [1]".into(),
+            format!("p_cemented_{load} [1]"),
+            format!("p_uncemented_{load} [1]"),
+        ],
+        xs.iter().map(|&x| vec![x, at(&cem, x), at(&unc, x)]),
+    );
+    let r = |n: &str| format!("{n} [R]");
+    let bonds = csv(
+        &[r("x1"), r("y1"), r("x2"), r("y2"), "f_over_mean [1]".into()],
+        fp.slice.bonds.iter().map(|b| {
+            let mut row = b.segment.to_vec();
+            row.push(b.f);
+            row
+        }),
+    );
+    let log = |v: &[(f64, f64)]| v.iter().map(|&(x, p)| (x, p.log10())).collect();
+    let mut series = vec![Series::markers("cemented bonds", log(&cem)).colored(0)];
+    if !unc.is_empty() {
+        series.push(Series::markers("uncemented contacts", log(&unc)).colored(1));
+    }
+    let p = panel(
+        &format!("{title}: P(f/⟨f⟩), {load} load"),
+        "f/⟨f⟩ (< 0 tension)",
+        "log10 P(f/⟨f⟩)",
+        series,
+        false,
+    );
+    (
+        vec![
+            ("force_distribution.csv".into(), dist),
+            ("force_slice.csv".into(), bonds),
+        ],
+        Some(p),
+    )
 }
 
 /// The solved sensitivities: one row per slider (the catalogue id of its parameter, the

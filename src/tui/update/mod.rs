@@ -83,7 +83,12 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
         | Action::FileError(_)) => file_result(app, result),
         // Nothing acts while the screen only says "terminal too small".
         _ if app.too_small() => vec![],
-        other => by_mode(app, other),
+        other => {
+            let mut effects = by_mode(app, other);
+            // A resubmitted job asks for the forces itself.
+            effects.extend(worker::forces_job(app));
+            effects
+        }
     }
 }
 

@@ -1,8 +1,9 @@
 //! The solve job for the current scenario, the K, G vs S curve along a slider that its
 //! points fill in, and the worker's replies coming back.
 
+use crate::mechanics::Load;
 use crate::scenario::Scenario;
-use crate::tui::state::app::{App, Curve, Running};
+use crate::tui::state::app::{App, Curve, ForcesOf, Picture, Running};
 use crate::tui::state::controls::Control;
 use crate::tui::update::Effect;
 use crate::tui::worker::compute::Level;
@@ -31,7 +32,44 @@ pub fn resubmit(app: &mut App) -> Effect {
         levels: Level::ALL.to_vec(),
         curve,
         sensitivity,
+        forces: ask_forces(app),
     }))
+}
+
+/// The load whose bond forces the current generation needs: only while the forces
+/// picture is shown, and once per generation and load (recorded as asked).
+fn ask_forces(app: &mut App) -> Option<Load> {
+    let load = app.view.force_load;
+    let asked = app
+        .results
+        .forces
+        .as_ref()
+        .is_some_and(|f| f.generation == app.results.generation && f.load == load);
+    if app.view.picture != Picture::Forces || asked {
+        return None;
+    }
+    app.results.forces = Some(ForcesOf {
+        generation: app.results.generation,
+        load,
+        outcome: None,
+    });
+    Some(load)
+}
+
+/// When the forces picture is shown without the current generation's forces, the job that
+/// adds them (same generation: the worker merges it into a queued job, or runs it after
+/// the running one); `None` otherwise.
+pub fn forces_job(app: &mut App) -> Option<Effect> {
+    let load = ask_forces(app)?;
+    app.results.refining = true;
+    Some(Effect::Solve(Box::new(Job {
+        generation: app.results.generation,
+        scenario: app.edit.scenario.clone(),
+        levels: Vec::new(),
+        curve: Vec::new(),
+        sensitivity: Vec::new(),
+        forces: Some(load),
+    })))
 }
 
 pub(super) fn on_reply(app: &mut App, generation: u64, reply: Reply) {
@@ -62,6 +100,13 @@ pub(super) fn on_reply(app: &mut App, generation: u64, reply: Reply) {
             })
         }
         Reply::Level(level, out) => app.results.levels[level as usize] = Some((generation, out)),
+        Reply::Forces(r) => {
+            if let Some(f) = &mut app.results.forces
+                && f.generation == generation
+            {
+                f.outcome = Some(r);
+            }
+        }
         Reply::Failed(level, m) => app.results.failures.push((level, m)),
         Reply::Done => {
             app.results.refining = false;

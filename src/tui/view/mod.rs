@@ -10,7 +10,7 @@ pub mod panels;
 
 use crate::tui::format::fit;
 use crate::tui::pictures as charts;
-use crate::tui::state::app::{App, Mode, Stage};
+use crate::tui::state::app::{App, Mode, Picture, Stage};
 use crate::tui::state::app::{MIN_HEIGHT, MIN_WIDTH};
 use crate::tui::state::keymap;
 use crate::tui::theme::Theme;
@@ -192,6 +192,7 @@ pub fn progress(app: &App) -> String {
         Stage::Sensitivity(i, n) => {
             format!("sensitivity point {}/{n}{}", i + 1, model(Level::OneSample))
         }
+        Stage::Forces => format!("bond forces ({})", app.view.force_load.name()),
     };
     if secs >= 1 {
         format!("{stage}, {secs} s")
@@ -273,6 +274,10 @@ fn explain(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         Some((r, c)) => {
             let (_, _, q) = crate::tui::state::quantities::cell(r, c);
             (q.label, explain::quantity_lines(app, q))
+        }
+        // With the forces picture on the whole screen, `i` explains the picture.
+        None if app.view.full_picture && app.view.picture == Picture::Forces => {
+            ("forces", crate::tui::pictures::forces::explain_rows(app))
         }
         None => {
             let control = app.selected_control();

@@ -7,6 +7,7 @@
 //! real engine behind it. Tests drive the app with their own implementations.
 
 use crate::Result;
+use crate::mechanics::{ForceReport, Load};
 use crate::scenario::{Report, Scenario};
 use std::sync::atomic::AtomicBool;
 
@@ -100,6 +101,40 @@ pub struct Outcome {
     pub note: String,
 }
 
+/// One bond of the force slice: its segment (x1, y1, x2, y2) in R, drawn from grain i
+/// along the branch vector (minimum image), and its normal force f_n over the network's
+/// mean ⟨|f_n|⟩ (positive in compression, negative in tension; dimensionless).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ForceBond {
+    pub segment: [f64; 4],
+    pub f: f64,
+}
+
+/// The bonds of a slab of the pack under one load, for the force slice.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct ForceSlice {
+    /// Cell side L, in R (the slice spans [0, L]² in x, y).
+    pub cell: f64,
+    /// Height of the slab's mid-plane (z), in R; the slab holds the grains whose centres
+    /// lie within one radius of it.
+    pub z: f64,
+    /// Grains in the slab.
+    pub grains: usize,
+    /// The cemented bonds between two grains of the slab.
+    pub bonds: Vec<ForceBond>,
+}
+
+/// The bond forces of one sample under one load ([`crate::scenario::Engine::bond_forces`]):
+/// the engine's statistics as they are (P(f/⟨f⟩), tension, the strongest 10 %, cemented
+/// and uncemented) and the slab of the pack the force slice draws.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ForcePictures {
+    pub load: Load,
+    /// The engine's statistics of this load (what `cempack solve --bond-forces` prints).
+    pub report: ForceReport,
+    pub slice: ForceSlice,
+}
+
 /// The engine as seen by the worker thread.
 pub trait Compute: Send {
     /// Evaluate `scenario` at `level`. Must return `Err(Error::Cancelled)` soon after
@@ -110,6 +145,21 @@ pub trait Compute: Send {
         level: Level,
         cancel: &AtomicBool,
     ) -> Result<Outcome>;
+
+    /// The bond forces of the first sample of `scenario` under `load`, at the scenario's
+    /// tolerance (the solve of its full level is reused when it is current). Asked for
+    /// only while the forces picture is shown.
+    fn forces(
+        &mut self,
+        scenario: &Scenario,
+        load: Load,
+        cancel: &AtomicBool,
+    ) -> Result<ForcePictures> {
+        let _ = (scenario, load, cancel);
+        Err(crate::Error::Numerical(
+            "bond forces are not provided by this engine".into(),
+        ))
+    }
 
     /// Forget caches (called after a panic inside `evaluate`, whose state may be broken).
     fn reset(&mut self) {}

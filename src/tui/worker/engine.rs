@@ -20,7 +20,7 @@ use crate::bond::BondModelKind;
 use crate::network::NetworkStats;
 use crate::pack::Pack;
 use crate::scenario::{Engine, Fidelity, Report, Rule, Samples, Scenario};
-use crate::tui::worker::compute::{Compute, Level, Outcome};
+use crate::tui::worker::compute::{Compute, ForcePictures, Level, Outcome};
 use crate::tui::worker::pictures;
 use std::sync::atomic::AtomicBool;
 
@@ -170,6 +170,24 @@ impl Compute for EngineCompute {
             out.report.notes.push(m.to_string());
         }
         Ok(out)
+    }
+
+    fn forces(
+        &mut self,
+        s: &Scenario,
+        load: crate::mechanics::Load,
+        cancel: &AtomicBool,
+    ) -> Result<ForcePictures> {
+        // The scenario of the full level on one sample: its solve is reused when current.
+        let (sc, _) = Self::plan(s, Level::Full);
+        let view = self
+            .engine
+            .bond_forces(&sc, sc.first_sample(), load, Some(cancel))?;
+        Ok(ForcePictures {
+            load,
+            report: view.report(),
+            slice: pictures::force_slice(&view),
+        })
     }
 
     fn reset(&mut self) {

@@ -7,6 +7,10 @@
 //! - Each job runs the refinement [`Level`]s in order, then the curve points along the
 //!   active slider, then the sensitivity points, and sends one [`Msg`] per result,
 //!   tagged with the job's generation so that the app drops stale ones.
+//! - A job may ask for the bond forces of one load (only while the forces picture is
+//!   shown): they are read right after the levels, from the full level's solve. A job of
+//!   the generation already queued adds its force request to the queued job instead of
+//!   replacing it.
 //! - A panic inside the engine is caught and sent as [`Reply::Failed`]; the thread lives on.
 
 pub mod compute;
@@ -14,8 +18,9 @@ pub mod engine;
 pub mod pictures;
 pub mod samples;
 
+use crate::mechanics::Load;
 use crate::scenario::Scenario;
-use crate::tui::worker::compute::{Compute, Level, Outcome};
+use crate::tui::worker::compute::{Compute, ForcePictures, Level, Outcome};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::mpsc::Sender;
@@ -39,6 +44,8 @@ pub struct Job {
     /// Sensitivity points still to solve: (index in the app's sensitivities, scenario of
     /// one sample), solved at [`Level::Full`] (the scenario's tolerance) after the curve.
     pub sensitivity: Vec<(usize, Scenario)>,
+    /// The load whose bond forces to compute after the levels (the forces picture), if any.
+    pub forces: Option<Load>,
 }
 
 /// A stage of a job, reported when it starts (the progress line).
@@ -49,6 +56,8 @@ pub enum Stage {
     Curve(usize, usize),
     /// Sensitivity point `i` (0-based) of `n` still to solve in this job.
     Sensitivity(usize, usize),
+    /// The bond forces of a load.
+    Forces,
 }
 
 /// What the worker reports.
@@ -63,6 +72,8 @@ pub enum Reply {
     /// One sensitivity point: its index (as in `Job::sensitivity`) and (K, G) in Pa, or
     /// why it has none (one line).
     SensitivityPoint(usize, Result<(f64, f64), String>),
+    /// The bond forces of the job's load, or why there are none (one line).
+    Forces(Result<Box<ForcePictures>, String>),
     /// A level failed (error or panic); `message` is one line.
     Failed(Level, String),
     /// The job finished (all levels and curve points ran or failed).
@@ -125,7 +136,11 @@ impl Worker {
         {
             flag.store(true, Ordering::Relaxed);
         }
-        slot.queued = Some(job);
+        match &mut slot.queued {
+            // Same generation: the job only adds the force request to the queued one.
+            Some(q) if q.generation == job.generation => q.forces = job.forces.or(q.forces),
+            _ => slot.queued = Some(job),
+        }
         self.shared.wake.notify_one();
     }
 
@@ -221,6 +236,20 @@ fn run_job(
             break;
         }
     }
+    if let Some(load) = job.forces
+        && !cancel.load(Ordering::Relaxed)
+    {
+        if !send(msg(Reply::Started(Stage::Forces))) {
+            return false;
+        }
+        let r = guarded_forces(engine, &job.scenario, load, cancel);
+        if cancel.load(Ordering::Relaxed) {
+            return send(msg(Reply::Done));
+        }
+        if !send(msg(Reply::Forces(r.map(Box::new)))) {
+            return false;
+        }
+    }
     for (k, (i, sc)) in job.curve.iter().enumerate() {
         if cancel.load(Ordering::Relaxed) {
             break;
@@ -268,7 +297,25 @@ fn guarded(
     level: Level,
     cancel: &AtomicBool,
 ) -> std::result::Result<Outcome, String> {
-    match catch_unwind(AssertUnwindSafe(|| engine.evaluate(s, level, cancel))) {
+    caught(engine, |e| e.evaluate(s, level, cancel))
+}
+
+/// The bond forces with panics caught, as [`guarded`].
+fn guarded_forces(
+    engine: &mut dyn Compute,
+    s: &Scenario,
+    load: Load,
+    cancel: &AtomicBool,
+) -> std::result::Result<ForcePictures, String> {
+    caught(engine, |e| e.forces(s, load, cancel))
+}
+
+/// Run `f` on the engine with panics caught (the engine is reset after one).
+fn caught<T>(
+    engine: &mut dyn Compute,
+    f: impl FnOnce(&mut dyn Compute) -> crate::Result<T>,
+) -> std::result::Result<T, String> {
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *engine))) {
         Ok(Ok(o)) => Ok(o),
         Ok(Err(e)) => Err(e.to_string()),
         Err(payload) => {

@@ -4,8 +4,8 @@
 
 use crate::network::{BondNetwork, NetworkStats};
 use crate::pack::Pack;
-use crate::scenario::{BondTraction, NetworkView, Scenario};
-use crate::tui::worker::compute::{Histogram, Slice};
+use crate::scenario::{BondTraction, ForceView, NetworkView, Scenario};
+use crate::tui::worker::compute::{ForceBond, ForceSlice, Histogram, Slice};
 
 /// Points of the z(h) curve, h/d from 0 to 0.2 (the h0 slider's range).
 const Z_POINTS: usize = 41;
@@ -66,6 +66,42 @@ pub fn slice(pack: &Pack, net: &BondNetwork) -> Slice {
         grains,
         bonds,
         z: z0,
+    }
+}
+
+/// The force slice of `view`: the cemented bonds between two grains whose centres lie
+/// within one radius of the plane z = L/2 (the grains the slice picture cuts), each with
+/// its f_n over ⟨|f_n|⟩ of the whole network.
+pub fn force_slice(view: &ForceView) -> ForceSlice {
+    let pack = &view.pack;
+    let set = &view.cemented;
+    let z0 = 0.5 * pack.cell;
+    let near = |g: u32| {
+        let mut d = pack.positions[g as usize][2] - z0;
+        d -= pack.cell * (d / pack.cell).round();
+        d.abs() < 1.0
+    };
+    let n = set.forces.len().max(1) as f64;
+    let mean = set.forces.iter().map(|f| f.f_n.abs()).sum::<f64>() / n;
+    let bonds = set
+        .network
+        .bonds
+        .iter()
+        .zip(&set.forces)
+        .filter(|(b, _)| near(b.i) && near(b.j))
+        .map(|(b, f)| {
+            let p = pack.positions[b.i as usize];
+            ForceBond {
+                segment: [p[0], p[1], p[0] + b.branch[0], p[1] + b.branch[1]],
+                f: if mean > 0.0 { f.f_n / mean } else { 0.0 },
+            }
+        })
+        .collect();
+    ForceSlice {
+        cell: pack.cell,
+        z: z0,
+        grains: (0..pack.n() as u32).filter(|&g| near(g)).count(),
+        bonds,
     }
 }
 
