@@ -9,6 +9,7 @@ mod fault_files;
 mod tui_charts;
 mod tui_compare;
 mod tui_explain;
+mod tui_export_curve;
 mod tui_forces;
 mod tui_keymap;
 mod tui_lessons;

@@ -3,7 +3,7 @@
 
 use crate::tui::pictures::{bounds, header, labels, line_ds, log_labels, unavailable};
 use crate::tui::state::app::{App, Curve};
-use crate::tui::state::curve::{CurveAxis, curve_axis, curve_points};
+use crate::tui::state::curve::{CurveAxis, curve_axis, curve_points, pinned_curve};
 use crate::tui::theme::Theme;
 use crate::tui::worker::compute::Level;
 use ratatui::Frame;
@@ -18,15 +18,10 @@ const G_MARK: &str = "▪";
 const BOTH_MARK: &str = "◆";
 const PINNED_MARK: &str = "∘";
 
-/// The pinned baseline's points on the current curve's axes, when its curve runs along
-/// the same slider; else the slider it runs along (said in the header).
-fn pinned_points(app: &App, c: &Curve, ax: CurveAxis) -> Pinned {
-    let b = app.results.baseline.as_ref()?.curve.as_ref()?;
-    Some(if b.control == c.control {
-        Ok(curve_points(b, ax, app.view.curve_y))
-    } else {
-        Err(b.control.short_label())
-    })
+/// The pinned baseline's points on the current curve's axes, when its curve can be drawn
+/// on them ([`pinned_curve`]); else the slider it runs along (said in the header).
+fn pinned_points(app: &App, ax: CurveAxis) -> Pinned {
+    Some(pinned_curve(app)?.map(|b| curve_points(b, ax, app.view.curve_y)))
 }
 
 type Pinned = Option<Result<Vec<(f64, f64, f64)>, &'static str>>;
@@ -64,7 +59,7 @@ pub(super) fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Th
         return unavailable(frame, body, th, "no curve yet");
     };
     let ax = curve_axis(app);
-    let pinned = pinned_points(app, c, ax);
+    let pinned = pinned_points(app, ax);
     header(
         frame,
         head,

@@ -147,3 +147,20 @@ pub fn tab_title(app: &App, p: Picture) -> String {
         other => other.title().to_string(),
     }
 }
+
+/// The pinned baseline's curve when it can be drawn on the current curve's axes: it runs
+/// along the same slider, or both run along S (the x axis is then the saturation of each
+/// point, whatever moved it). `Err` names the slider it runs along otherwise; `None`
+/// without a pinned curve.
+pub fn pinned_curve(app: &App) -> Option<Result<&Curve, &'static str>> {
+    let b = app.results.baseline.as_ref()?.curve.as_ref()?;
+    let c = app.results.curve.as_ref()?;
+    let ax = curve_axis(app);
+    Some(
+        if b.control == c.control || (ax.along_s && b.control.moves_saturation()) {
+            Ok(b)
+        } else {
+            Err(b.control.short_label())
+        },
+    )
+}
