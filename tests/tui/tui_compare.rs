@@ -25,7 +25,7 @@ fn scaled(level: Level, scale: f64) -> Outcome {
 
 /// Deliver every level and every curve point of the current generation, K and G
 /// multiplied by `scale`.
-fn fill(app: &mut App, scale: f64) {
+pub(crate) fn fill(app: &mut App, scale: f64) {
     for l in Level::ALL {
         deliver(app, Reply::Level(l, Box::new(scaled(l, scale))));
     }

@@ -2,34 +2,14 @@
 //! quantity shown (`y` then `x`), and a pinned curve drawn on the same axes is exported as
 //! a second series whose legend names each scenario (and its own CSV).
 
+use crate::tui_compare::fill;
 use crate::tui_support::*;
-use cempack::tui::state::app::{App, Picture};
+use cempack::tui::state::app::Picture;
 use cempack::tui::state::controls::Control;
 use cempack::tui::state::curve::CurveY;
 use cempack::tui::update::export::job;
 use cempack::tui::update::resubmit;
-use cempack::tui::worker::Reply;
-use cempack::tui::worker::compute::Level;
 use ratatui::crossterm::event::KeyCode;
-
-/// Deliver every level and curve point of the current generation; K and G times `scale`,
-/// S along the curve from 0.005 to 0.105.
-fn fill(app: &mut App, scale: f64) {
-    for l in Level::ALL {
-        deliver(app, Reply::Level(l, Box::new(outcome(l))));
-    }
-    let n = app.results.curve.as_ref().unwrap().points.len();
-    for i in 0..n {
-        let f = i as f64 / (n - 1) as f64;
-        let mut o = outcome(Level::OneSample);
-        let v = &mut o.report.values;
-        v.network.saturation = 0.005 + 0.1 * f * f;
-        v.bulk_pa = Some((0.3 + 2.0 * f) * 1e9 * scale);
-        v.shear_pa = Some((0.2 + 1.5 * f) * 1e9 * scale);
-        deliver(app, Reply::CurvePoint(i, Box::new(o)));
-    }
-    deliver(app, Reply::Done);
-}
 
 fn file(j: &cempack::tui::io::export::ExportJob, name: &str) -> Vec<Vec<String>> {
     let text = &j
@@ -184,4 +164,61 @@ fn a_pinned_curve_along_another_slider_that_moves_s_is_drawn_on_s() {
         "the pinned curve's own slider: {:?}",
         rows[0]
     );
+}
+
+#[test]
+fn the_exported_svg_names_the_scenario_and_the_level() {
+    let mut app = app_in(std::path::Path::new("presets"));
+    select(&mut app, Control::Alpha);
+    press(&mut app, KeyCode::Right);
+    resubmit(&mut app);
+    fill(&mut app, 1.0);
+    let a = Control::Alpha.display(&app.edit.scenario);
+    assert_ne!(a, "0.20", "a/R moved");
+    let j = job(&app, std::path::Path::new("out"));
+    let fig = j.figure.clone().expect("a figure");
+    let svg = svg_words(&cempack::figures::plot::svg_text(&fig).unwrap());
+    for want in [
+        "embedded".to_string(),
+        "bridging".into(),
+        format!("a/R {a}"),
+        "h0/d 0.010".into(),
+        "G_c 3.55 GPa".into(),
+        "c0 1.00".into(),
+        "sample 1".into(),
+        "fit bonds".into(),
+        "each point: one sample, loose tolerance".into(),
+    ] {
+        assert!(fig.caption.contains(&want), "{want} in {}", fig.caption);
+        assert!(svg.contains(&want), "{want} in the SVG");
+    }
+    assert!(fig.panels[0].title.contains("embedded, bridging"));
+    // The sensitivity table says each parameter's unit, no placeholder.
+    fill_sensitivity(&mut app);
+    app.view.picture = cempack::tui::state::app::Picture::Sensitivity;
+    let j = job(&app, std::path::Path::new("out"));
+    let rows = file(&j, "sensitivity.csv");
+    assert_eq!(
+        rows[0],
+        [
+            "param",
+            "unit",
+            "x_lo",
+            "x_hi",
+            "dlnK_dlnx [1]",
+            "dlnG_dlnx [1]"
+        ]
+    );
+    let g = rows.iter().find(|r| r[0] == "cement-g").expect("G_c's row");
+    assert_eq!(g[1], cempack::catalogue::entry("cement-g").unwrap().unit);
+}
+
+/// The text of an SVG's `<text>` elements joined by spaces (a wrapped caption reads as
+/// one line).
+fn svg_words(svg: &str) -> String {
+    svg.split("</text>")
+        .filter_map(|chunk| chunk.rsplit_once('>').map(|(_, t)| t.trim().to_string()))
+        .filter(|t| !t.is_empty())
+        .collect::<Vec<_>>()
+        .join(" ")
 }

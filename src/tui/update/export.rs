@@ -10,6 +10,7 @@ use crate::tui::state::app::Curve;
 use crate::tui::state::app::{App, Picture};
 use crate::tui::state::controls::Control;
 use crate::tui::state::curve::{CurveY, curve_axis, pinned_curve, tab_title};
+use crate::tui::worker::compute::Level;
 use std::path::Path;
 
 /// The export of the current state into a new folder under `parent`.
@@ -107,14 +108,62 @@ fn picture_data(app: &App) -> (Vec<(String, String)>, Option<Figure>) {
             None => (vec![], None),
         },
     };
-    let figure = panel.map(|p| Figure {
-        id: "picture".into(),
-        caption: format!("cempack application export: {title}"),
-        panels: vec![p],
-        cols: 1,
-        legend: Vec::new(),
+    let sc = &app.edit.scenario;
+    let figure = panel.map(|mut p| {
+        // The title names the pack and the morphology, the caption every value.
+        p.title = format!(
+            "{} · {}, {}",
+            p.title,
+            Control::State.display(sc),
+            Control::Morphology.display(sc)
+        );
+        Figure {
+            id: "picture".into(),
+            caption: format!(
+                "cempack: {title} · {} · {}",
+                scenario_line(sc),
+                level_note(app)
+            ),
+            panels: vec![p],
+            cols: 1,
+            legend: Vec::new(),
+        }
     });
     (data, figure)
+}
+
+/// The scenario in one line, every visible control with its value: "embedded, sample 1,
+/// bridging, a/R 0.20, h0/d 0.010, G_c 3.55 GPa, ν_c 0.30, c0 1.00, glass grains, fit bonds".
+pub fn scenario_line(s: &Scenario) -> String {
+    Control::visible(s)
+        .into_iter()
+        .map(|c| {
+            let v = c.display(s);
+            match c {
+                Control::State | Control::Morphology => v,
+                Control::Samples if v == "all" => "all samples".into(),
+                Control::Samples => v,
+                Control::Grain => format!("{v} grains"),
+                Control::Model => format!("{v} bonds"),
+                Control::CementShear => format!("G_c {v} GPa"),
+                _ => format!("{} {v}", c.short_label()),
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// How the exported picture's numbers were obtained: the level of its points.
+fn level_note(app: &App) -> String {
+    match app.view.picture {
+        Picture::Curve => format!("each point: {}", Level::OneSample.describe()),
+        Picture::Forces => format!(
+            "bond forces of sample {}, {}",
+            app.edit.scenario.first_sample() + 1,
+            "scenario tolerance"
+        ),
+        _ => format!("network of sample {}", app.edit.scenario.first_sample() + 1),
+    }
 }
 
 /// The catalogue ids of the two y quantities of the curve, and the factor from the
@@ -193,12 +242,16 @@ fn curve(app: &App) -> (Vec<(String, String)>, Option<Panel>) {
     let y = app.view.curve_y;
     let id = c.control.catalogue_id();
     let ([ya, yb], _) = y_ids(y);
-    let header = [
-        col(id, id),
-        col("saturation", "saturation"),
-        col(ya, ya),
-        col(yb, yb),
-    ];
+    // A curve's own slider column (the pinned curve's may differ when both run along S).
+    let header_of = |id: &str| {
+        [
+            col(id, id),
+            col("saturation", "saturation"),
+            col(ya, ya),
+            col(yb, yb),
+        ]
+    };
+    let header = header_of(id);
     let solved = solved_points(c, y);
     let mut files = vec![(
         "curve.csv".to_string(),
@@ -221,14 +274,7 @@ fn curve(app: &App) -> (Vec<(String, String)>, Option<Panel>) {
     match (pinned, &app.results.baseline) {
         (Some(b), Some(base)) => {
             let (now, was) = scenario_names(&app.edit.scenario, &base.scenario);
-            // The pinned curve's own slider column: it may differ when both run along S.
-            let bid = b.control.catalogue_id();
-            let bheader = [
-                col(bid, bid),
-                col("saturation", "saturation"),
-                col(ya, ya),
-                col(yb, yb),
-            ];
+            let bheader = header_of(b.control.catalogue_id());
             let bsolved = solved_points(b, y);
             let (cc, bc) = (c.control, b.control);
             series.push(Series::markers(format!("{na}, {now}"), xy(&solved, 2, cc)).colored(0));
@@ -388,8 +434,9 @@ fn sensitivity(app: &App) -> Vec<(String, String)> {
     for e in &s.entries {
         if let crate::tui::state::sensitivity::State::Done(sl) = e.state() {
             let id = e.control.catalogue_id();
+            let unit = crate::catalogue::entry(id).map_or("1", |e| e.unit);
             rows.push(format!(
-                "{id},{:e},{:e},{:e},{:e}",
+                "{id},{unit},{:e},{:e},{:e},{:e}",
                 sl.x_lo, sl.x_hi, sl.dlnk_dlnx, sl.dlng_dlnx
             ));
         }
@@ -397,8 +444,7 @@ fn sensitivity(app: &App) -> Vec<(String, String)> {
     if rows.is_empty() {
         return vec![];
     }
-    let mut text =
-        String::from("param,x_lo [param unit],x_hi [param unit],dlnK_dlnx [1],dlnG_dlnx [1]\n");
+    let mut text = String::from("param,unit,x_lo,x_hi,dlnK_dlnx [1],dlnG_dlnx [1]\n");
     for r in rows {
         text.push_str(&r);
         text.push('\n');
