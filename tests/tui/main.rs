@@ -6,6 +6,7 @@ mod busy;
 mod e2e_lessons;
 mod e2e_tui;
 mod fault_files;
+mod tui_bond_pane;
 mod tui_charts;
 mod tui_compare;
 mod tui_explain;

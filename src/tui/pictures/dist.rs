@@ -6,7 +6,7 @@ use crate::tui::format::sig;
 use crate::tui::pictures::{bounds, header, labels, line_ds, unavailable};
 use crate::tui::state::app::App;
 use crate::tui::theme::Theme;
-use crate::tui::worker::compute::Pictures;
+use crate::tui::worker::compute::{BondPane, Pictures};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::symbols::Marker;
@@ -175,6 +175,81 @@ pub(super) fn histogram(app: &App, frame: &mut Frame, head: Rect, body: Rect, th
     frame.render_widget(Paragraph::new(axis), xaxis);
 }
 
+/// Width of the bond pane beside the pressure profile, in columns.
+const BOND_PANE_WIDTH: u16 = 28;
+
+/// The bond pane's lines: the bond's radius and model, Λ_n, Λ_t, β_n, β_t, and its
+/// stiffness against the rigid bond at a point contact (b/a = 0).
+pub fn bond_lines(b: &BondPane) -> Vec<Line<'static>> {
+    let mut v = vec![
+        Line::raw(format!("bond a/R {} ({})", sig(b.alpha), b.model)),
+        Line::raw(format!(
+            "Λn {}  Λt(1−ν/2) {}",
+            sig(b.lambda_n),
+            sig(b.lambda_t_eff)
+        )),
+        Line::raw(format!("βn {}  βt {}", sig(b.beta_n), sig(b.beta_t))),
+        Line::raw("at contact γ 0, b/a 0:"),
+        Line::raw(format!(
+            "kn/knᴿ {}  kt/ktᴿ {}",
+            sig(b.kn_over_knr),
+            sig(b.kt_over_ktr)
+        )),
+    ];
+    if b.extrapolated {
+        v.push(Line::raw("⚠ outside the model's range"));
+    }
+    v
+}
+
+/// The `i` pane of the bond picture (the pressure profile and the bond pane).
+pub fn bond_explain_rows(app: &App) -> Vec<(String, String)> {
+    let mut rows = vec![
+        (
+            String::new(),
+            "one bond: its traction and its stiffness".to_string(),
+        ),
+        (
+            "left".into(),
+            "the normal traction p(ρ) the cement exerts on a grain under a bond at a contact, \
+             from the slab model (section 4): stiffest at the rim"
+                .into(),
+        ),
+        (
+            "Λn".into(),
+            "2 M_c/(π Ẽ_g): cement against grain stiffness in compression (eq. 5)".into(),
+        ),
+        (
+            "Λt(1−ν/2)".into(),
+            "2 G_c/(π E*_g): the same in shear (eq. 9)".into(),
+        ),
+        (
+            "βn, βt".into(),
+            "a/R over Λn and over Λt(1−ν/2) (eqs. 6, 10): large β, a wide soft bond whose \
+             stiffness the cement sets; small β, the grains set it"
+                .into(),
+        ),
+        (
+            "kn/knᴿ".into(),
+            "the bond's stiffness over the rigid bond's of the same radius (Appendix A), \
+             at a point contact (gap γ = 0, Hertz radius b/a = 0); kt/ktᴿ in shear"
+                .into(),
+        ),
+    ];
+    if let Some((b, _, _)) = app.picture_data(|p| p.bond.as_ref()) {
+        rows.push((
+            "values".into(),
+            bond_lines(b)
+                .iter()
+                .map(|l| l.to_string())
+                .collect::<Vec<_>>()
+                .join(" · "),
+        ));
+    }
+    rows.push(("same as".into(), "cempack bond --alpha α --gamma 0".into()));
+    rows
+}
+
 pub(super) fn pressure(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
     let Some((pts, level, fresh)) = app.picture_data(|p| p.pressure.as_ref()) else {
         header(
@@ -201,6 +276,17 @@ pub(super) fn pressure(app: &App, frame: &mut Frame, head: Rect, body: Rect, th:
         ),
         Some((level, fresh)),
     );
+    let body = match app.picture_data(|p| p.bond.as_ref()) {
+        Some((b, _, _)) => {
+            let [chart, pane] =
+                Layout::horizontal([Constraint::Min(20), Constraint::Length(BOND_PANE_WIDTH)])
+                    .spacing(2)
+                    .areas(body);
+            frame.render_widget(Paragraph::new(bond_lines(b)).style(th.dim()), pane);
+            chart
+        }
+        None => body,
+    };
     let base = pinned_points(app, |p| p.pressure.as_ref());
     let xb = [0.0, 1.0];
     let yb = [0.0, bounds(pts.iter().chain(base).map(|p| p.1))[1] * 1.05];

@@ -279,6 +279,9 @@ fn explain(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         None if app.view.full_picture && app.view.picture == Picture::Forces => {
             ("forces", crate::tui::pictures::forces::explain_rows(app))
         }
+        None if app.view.full_picture && app.view.picture == Picture::Pressure => {
+            ("bond", crate::tui::pictures::dist::bond_explain_rows(app))
+        }
         None => {
             let control = app.selected_control();
             (control.label(), explain_lines(app, control))

@@ -75,6 +75,26 @@ pub struct Slice {
     pub z: f64,
 }
 
+/// The numbers of one bond at the scenario's bond radius between two grains touching at
+/// one point (γ = h_m R/a² = 0, b/a = 0), as `cempack bond --alpha α --gamma 0` prints
+/// them: the material numbers Λ_n, Λ_t (eqs. 9–10), β_n, β_t at α, and the stiffness
+/// ratios k_n/k_n^R, k_t/k_t^R of the bond model (Appendix A) against the rigid bond.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct BondPane {
+    /// The bond model's name (fit, table or slab).
+    pub model: &'static str,
+    /// α = a/R: the bridging radius, or a₀ of eq. 15 for a coating at a contact.
+    pub alpha: f64,
+    pub lambda_n: f64,
+    pub lambda_t_eff: f64,
+    pub beta_n: f64,
+    pub beta_t: f64,
+    pub kn_over_knr: f64,
+    pub kt_over_ktr: f64,
+    /// Outside the range the model was fitted or tabulated on.
+    pub extrapolated: bool,
+}
+
 /// The pictures of the lower panel. `None`: not provided by the engine or this level.
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Pictures {
@@ -86,6 +106,8 @@ pub struct Pictures {
     pub slice: Option<Slice>,
     /// Pressure under one bond, points (ρ = r/a, p / (Ẽ_g δ/a)) (slab model, section 4).
     pub pressure: Option<Vec<(f64, f64)>>,
+    /// The bond at the scenario's radius (shown beside the pressure profile).
+    pub bond: Option<BondPane>,
 }
 
 /// What one evaluation produced.

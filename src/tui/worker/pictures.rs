@@ -2,10 +2,12 @@
 //! them, sampled for the screen; the k_n histogram of the network statistics and a slice of
 //! the pack as the canvas draws them.
 
+use crate::bond::{BondModelKind, Shape, coating_radius_contact};
+use crate::network::Morphology;
 use crate::network::{BondNetwork, NetworkStats};
 use crate::pack::Pack;
 use crate::scenario::{BondTraction, ForceView, NetworkView, Scenario};
-use crate::tui::worker::compute::{ForceBond, ForceSlice, Histogram, Slice};
+use crate::tui::worker::compute::{BondPane, ForceBond, ForceSlice, Histogram, Slice};
 
 /// Points of the z(h) curve, h/d from 0 to 0.2 (the h0 slider's range).
 const Z_POINTS: usize = 41;
@@ -102,6 +104,31 @@ pub fn force_slice(view: &ForceView) -> ForceSlice {
         z: z0,
         grains: (0..pack.n() as u32).filter(|&g| near(g)).count(),
         bonds,
+    }
+}
+
+/// The bond pane of `s` with bond model `model`: α = a/R (a₀ of eq. 15 for a coating), the
+/// material numbers and the model's stiffness ratios at a point contact (γ = 0).
+pub fn bond_pane(s: &Scenario, model: BondModelKind) -> BondPane {
+    let alpha = match s.morphology {
+        Morphology::Bridging { alpha, .. } => alpha,
+        Morphology::Coating { delta } => coating_radius_contact(delta),
+    };
+    let m = &s.materials;
+    let (beta_n, beta_t) = (m.beta_n(alpha), m.beta_t(alpha));
+    let b = model.build();
+    let rn = b.normal_ratio(beta_n, Shape::Gamma(0.0));
+    let rt = b.tangential_ratio(beta_t, Shape::Gamma(0.0));
+    BondPane {
+        model: model.name(),
+        alpha,
+        lambda_n: m.lambda_n(),
+        lambda_t_eff: m.lambda_t_eff(),
+        beta_n,
+        beta_t,
+        kn_over_knr: rn.value,
+        kt_over_ktr: rt.value,
+        extrapolated: rn.extrapolated || rt.extrapolated,
     }
 }
 

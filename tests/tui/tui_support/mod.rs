@@ -175,6 +175,7 @@ fn pictures() -> Pictures {
         }),
         slice: Some(slice),
         pressure: None,
+        bond: None,
     }
 }
 
