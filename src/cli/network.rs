@@ -3,8 +3,9 @@
 use super::args::{ComputeArgs, ScenarioArgs, scenario_of};
 use crate::error::{Error, Result};
 use crate::network::{CurvePoint, NetworkStats};
-use crate::scenario::{Engine, NetworkView, PackSource, Scenario};
+use crate::scenario::{Count, Engine, NetworkSummary, NetworkView, PackSource, Samples, Scenario};
 use clap::Args;
+use serde::Serialize;
 
 /// Cement a pack (bridging or coating) and print the bond network's statistics: the
 /// scenario flags of `solve` ([`ScenarioArgs`]), and what to print.
@@ -31,7 +32,9 @@ fn z_curve_h0() -> Vec<f64> {
 pub fn run(a: NetworkArgs) -> Result<()> {
     let s = scenario_of(&a.scenario, &ComputeArgs::default())?;
     a.export.check()?;
-    // One sample: the chosen one, else the first (a preset may ask for all of them).
+    if s.samples == Samples::All {
+        return run_all(&a, &s);
+    }
     let sample = s.first_sample();
     let mut engine = Engine::new();
     let t0 = std::time::Instant::now();
@@ -51,6 +54,114 @@ pub fn run(a: NetworkArgs) -> Result<()> {
         print_curve(&c);
     }
     Ok(())
+}
+
+/// `--samples all`: the means over the samples with their sample standard deviations.
+fn run_all(a: &NetworkArgs, s: &Scenario) -> Result<()> {
+    let one_sample = |what: &str| {
+        Error::param(
+            "samples",
+            "all",
+            &format!("{what} shows one sample's network: choose it with --sample"),
+        )
+    };
+    if a.z_curve {
+        return Err(one_sample("--z-curve"));
+    }
+    if !a.export.files.is_empty() {
+        return Err(one_sample("--export-3d"));
+    }
+    let mut engine = Engine::new();
+    let t0 = std::time::Instant::now();
+    let mut sum = engine.networks(s)?;
+    // The wall time of the whole command, not a mean over samples: no spread.
+    sum.mean.time_ms = t0.elapsed().as_secs_f64() * 1e3;
+    sum.std.0.retain(|(key, _)| *key != "time_ms");
+    if a.json {
+        return print_json_all(&sum);
+    }
+    print_text_all(s, &sum);
+    Ok(())
+}
+
+/// The JSON of `--samples all`: the mean statistics under their keys, `<key>_std` beside
+/// each, and the samples averaged.
+#[derive(Serialize)]
+struct MeanJson<'a> {
+    #[serde(flatten)]
+    mean: &'a NetworkStats<Count>,
+    #[serde(flatten)]
+    std: &'a crate::scenario::Spread,
+    n_samples: usize,
+    samples: &'a [usize],
+}
+
+fn print_json_all(sum: &NetworkSummary) -> Result<()> {
+    let v = MeanJson {
+        mean: &sum.mean,
+        std: &sum.std,
+        n_samples: sum.samples.len(),
+        samples: &sum.samples,
+    };
+    let text = serde_json::to_string_pretty(&v)
+        .map_err(|e| Error::Numerical(format!("cannot print JSON: {e}")))?;
+    println!("{text}");
+    Ok(())
+}
+
+fn print_text_all(s: &Scenario, sum: &NetworkSummary) {
+    let m = &sum.mean;
+    // A mean shown as `mean ± std`, both multiplied by `scale` (100 for a percentage).
+    let pm = |key: &str, x: f64, scale: f64, digits: usize| match sum.std.get(key) {
+        Some(st) => format!("{:.digits$} ± {:.digits$}", scale * x, scale * st.std),
+        None => format!("{:.digits$}", scale * x),
+    };
+    let samples: Vec<String> = sum.samples.iter().map(usize::to_string).collect();
+    let source = match &s.source {
+        PackSource::State(k) => format!("state {k}"),
+        other => origin(other, sum.samples[0]),
+    };
+    println!(
+        "pack: {source}: means over {} samples ({}), ± one sample standard deviation",
+        sum.samples.len(),
+        samples.join(", ")
+    );
+    println!(
+        "N = {}, Φ = {}, z_c = {}, x0 = {} %",
+        pm("n_grains", m.n_grains.value(), 1.0, 0),
+        pm("phi", m.phi, 1.0, 4),
+        pm("z_c", m.z_c, 1.0, 3),
+        pm("x0", m.x0, 100.0, 2)
+    );
+    println!(
+        "morphology: {:?}, model {}, c0 = {}",
+        s.morphology,
+        s.model.name(),
+        s.c0
+    );
+    println!(
+        "bonds: {} kept ({} contact, {} gap)",
+        pm("n_bonds", m.n_bonds.value(), 1.0, 1),
+        pm("n_contact_bonds", m.n_contact_bonds.value(), 1.0, 1),
+        pm("n_gap_bonds", m.n_gap_bonds.value(), 1.0, 1)
+    );
+    println!(
+        "z = {}, z* = {}, x1 = {} %",
+        pm("z", m.z, 1.0, 3),
+        pm("z_star", m.z_star, 1.0, 3),
+        pm("x1", m.x1, 100.0, 2)
+    );
+    println!(
+        "⟨k_n⟩ = {} Ẽ_g R, ⟨k_t⟩/⟨k_n⟩ = {}",
+        pm("kn_mean_egr", m.kn_mean_egr, 1.0, 5),
+        pm("kt_over_kn", m.kt_over_kn, 1.0, 3)
+    );
+    println!(
+        "saturation: exact {}, Appendix B {}",
+        pm("saturation", m.saturation, 1.0, 5),
+        pm("saturation_appendix_b", m.saturation_appendix_b, 1.0, 5)
+    );
+    println!("time: {:.2} ms (every sample)", m.time_ms);
 }
 
 /// The statistics as pretty JSON, with the z curve under `z_curve` when asked for.

@@ -15,7 +15,7 @@ const DUMP: &str = concat!(
 );
 
 #[test]
-fn json_has_the_issue_keys() {
+fn json_has_the_network_keys() {
     let o = cempack(&[
         "network",
         "--pack",
@@ -57,20 +57,22 @@ fn json_has_the_issue_keys() {
     );
 }
 
-/// The statistics of `network --json` with `args`, without the timing.
+/// The statistics of `network --json` with `args`, without the timing (and its spread).
 fn stats(args: &[&str]) -> serde_json::Value {
     let mut a = vec!["network", "--json"];
     a.extend_from_slice(args);
     let o = cempack(&a);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let mut v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
-    v.as_object_mut().unwrap().remove("time_ms");
+    let m = v.as_object_mut().unwrap();
+    m.remove("time_ms");
+    m.remove("time_ms_std");
     v
 }
 
 /// `network` takes the scenario flags of `solve`: without flags it describes the default
 /// scenario (bridging, α = 0.2, h0 = 0.01 d on the embedded pack), a preset sets every
-/// field and flags override it, one sample of a preset's "all samples" (the first).
+/// field and flags override it; a preset's "all samples" averages them, as `--samples all`.
 #[test]
 fn network_takes_the_scenario_flags_and_presets_of_solve() {
     let default = stats(&[]);
@@ -86,8 +88,8 @@ fn network_takes_the_scenario_flags_and_presets_of_solve() {
     let coated = stats(&[
         "--state",
         "3",
-        "--sample",
-        "0",
+        "--samples",
+        "all",
         "--coating",
         "--delta",
         "0.01",
@@ -97,7 +99,15 @@ fn network_takes_the_scenario_flags_and_presets_of_solve() {
     // A flag overrides the preset's field.
     assert_eq!(
         stats(&["--preset", preset, "--delta", "0.02"]),
-        stats(&["--state", "3", "--coating", "--delta", "0.02"])
+        stats(&[
+            "--state",
+            "3",
+            "--samples",
+            "all",
+            "--coating",
+            "--delta",
+            "0.02"
+        ])
     );
     // The model flag is the typed one of `solve`.
     let table = stats(&["--model", "table"]);
@@ -213,4 +223,74 @@ fn a_dump_without_contacts_has_a_pressure_of_plus_zero_and_is_refused() {
     );
     assert_eq!(cempack::cli::import::pressure_text(-0.0), "0 Pa");
     assert_eq!(cempack::cli::import::pressure_text(98300.0), "9.8300e4 Pa");
+}
+
+/// `--samples all` averages every sample of the state: each mean is the mean of the
+/// one-sample runs, each `<key>_std` their sample standard deviation (n − 1).
+#[test]
+fn samples_all_gives_the_mean_and_spread_of_the_samples() {
+    let flags = [
+        "--state",
+        "3",
+        "--bridging",
+        "--alpha",
+        "0.2",
+        "--h0",
+        "0.01",
+    ];
+    let mut all_args = vec!["--samples", "all"];
+    all_args.extend(flags);
+    let all = stats(&all_args);
+    let samples = all["samples"].as_array().expect("samples listed").clone();
+    assert_eq!(all["n_samples"], samples.len());
+    assert!(samples.len() >= 2, "{all}");
+    let singles: Vec<serde_json::Value> = samples
+        .iter()
+        .map(|k| {
+            let k = k.as_u64().unwrap().to_string();
+            let mut a = vec!["--sample", k.as_str()];
+            a.extend(flags);
+            stats(&a)
+        })
+        .collect();
+    for key in ["z", "z_star", "x1", "saturation", "n_bonds"] {
+        let x: Vec<f64> = singles.iter().map(|v| v[key].as_f64().unwrap()).collect();
+        let n = x.len() as f64;
+        let mean = x.iter().sum::<f64>() / n;
+        let std = (x.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / (n - 1.0)).sqrt();
+        let got = all[key].as_f64().unwrap();
+        assert!(
+            (got - mean).abs() <= 1e-12 * mean.abs(),
+            "{key}: {got} vs {mean}"
+        );
+        let got_std = all[format!("{key}_std")].as_f64().unwrap();
+        assert!(
+            (got_std - std).abs() <= 1e-9 * std.max(1e-300),
+            "{key}_std: {got_std} vs {std}"
+        );
+    }
+    assert!(
+        x_differs(&singles, "z"),
+        "the samples should differ, or the test shows nothing"
+    );
+}
+
+fn x_differs(v: &[serde_json::Value], key: &str) -> bool {
+    v.windows(2).any(|w| w[0][key] != w[1][key])
+}
+
+#[test]
+fn samples_all_refuses_what_shows_one_sample() {
+    for extra in [&["--z-curve"][..], &["--export-3d", "x.vtp"][..]] {
+        let mut a = vec!["network", "--state", "3", "--samples", "all"];
+        a.extend(extra);
+        let o = cempack(&a);
+        assert_eq!(o.status.code(), Some(2), "{extra:?}");
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert!(err.contains("--sample"), "{extra:?}: {err}");
+        assert_eq!(err.trim().lines().count(), 1, "{err}");
+    }
+    let o = cempack(&["network", "--samples", "all"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&o.stderr).contains("embedded pack is one sample"));
 }

@@ -93,6 +93,19 @@ fn samples_of(scenario: &Scenario, level: Fidelity) -> crate::Result<Vec<usize>>
     Err(crate::Error::param("samples", "all", &why))
 }
 
+/// The networks of a scenario's samples ([`Engine::networks`]).
+pub struct NetworkSummary {
+    /// Means over the samples (the one sample's statistics for one sample; counts become
+    /// [`Count::Mean`] over several); the stiffness distributions are the first sample's.
+    pub mean: NetworkStats<Count>,
+    /// Sample standard deviations (n − 1) over the samples; empty for one sample.
+    pub std: Spread,
+    /// The sample indices, in order.
+    pub samples: Vec<usize>,
+    /// Each sample's network, in the order of `samples`.
+    pub views: Vec<NetworkView>,
+}
+
 /// A pack file's metadata names the grain it was made (or imported) with; a scenario on it
 /// must use that grain, so that a modulus the file states is never replaced by a default.
 /// (The shipped states are glass packs whose grain may be varied: their geometry is taken
@@ -410,6 +423,30 @@ impl Engine {
             neighbors,
             network: c.net.clone(),
             stats: c.stats.clone(),
+        })
+    }
+
+    /// The networks of every sample `scenario` asks for (its one sample, or with
+    /// [`Samples::All`] each sample of its source, at least two), in sample order, with
+    /// their means and sample standard deviations over the samples
+    /// ([`report::aggregate_networks`]).
+    pub fn networks(&mut self, scenario: &Scenario) -> crate::Result<NetworkSummary> {
+        scenario.validate()?;
+        let samples = samples_of(scenario, Fidelity::Instant)?;
+        let mut views = Vec::with_capacity(samples.len());
+        for &k in &samples {
+            views.push(self.network(scenario, k)?);
+        }
+        let counted: Vec<NetworkStats<Count>> = views
+            .iter()
+            .map(|v| v.stats.clone().map_counts(Count::Exact))
+            .collect();
+        let (mean, std) = report::aggregate_networks(&counted);
+        Ok(NetworkSummary {
+            mean,
+            std,
+            samples,
+            views,
         })
     }
 

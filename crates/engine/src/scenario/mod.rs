@@ -16,7 +16,7 @@ mod pictures;
 pub mod report;
 pub mod validity;
 
-pub use engine::{Engine, Fidelity, ForceSet, ForceView, NetworkView, evaluate};
+pub use engine::{Engine, Fidelity, ForceSet, ForceView, NetworkSummary, NetworkView, evaluate};
 pub use pictures::BondTraction;
 pub use report::{Count, Report, SampleValues, Spread, Stat};
 pub use validity::{Rule, Warning};

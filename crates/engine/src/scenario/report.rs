@@ -298,14 +298,7 @@ pub fn aggregate(samples: &[SampleValues]) -> (SampleValues, Spread) {
         return (SampleValues::default(), Spread::default());
     };
     let nets: Vec<&NetworkStats<Count>> = samples.iter().map(|s| &s.network).collect();
-    let mut spread = Vec::new();
-    let per_key: Vec<Vec<(&'static str, Option<f64>)>> =
-        nets.iter().map(|n| n.scalars(Count::value)).collect();
-    for (k, (key, _)) in per_key[0].iter().enumerate() {
-        if let Some(st) = Stat::of_all(per_key.iter().map(|s| s[k].1)) {
-            spread.push((*key, st));
-        }
-    }
+    let mut spread = network_spread(&nets);
     let mut mean = SampleValues {
         network: mean_network(&nets),
         ..first.clone()
@@ -321,6 +314,33 @@ pub fn aggregate(samples: &[SampleValues]) -> (SampleValues, Spread) {
     }
     mean.elastic_tensor_pa = mean_tensor(samples);
     (mean, Spread(spread))
+}
+
+/// Mean and sample standard deviation (n − 1) of every network statistic over `nets`
+/// (`cempack network --samples all`); counts become [`Count::Mean`], the stiffness
+/// distributions are the first network's. One network: itself, with no spread.
+pub fn aggregate_networks(nets: &[NetworkStats<Count>]) -> (NetworkStats<Count>, Spread) {
+    match nets {
+        [] => (NetworkStats::default(), Spread::default()),
+        [one] => (one.clone(), Spread::default()),
+        _ => {
+            let refs: Vec<&NetworkStats<Count>> = nets.iter().collect();
+            (mean_network(&refs), Spread(network_spread(&refs)))
+        }
+    }
+}
+
+/// The statistics over `nets` of each network scalar defined in all of them, by JSON key.
+fn network_spread(nets: &[&NetworkStats<Count>]) -> Vec<(&'static str, Stat)> {
+    let per_key: Vec<Vec<(&'static str, Option<f64>)>> =
+        nets.iter().map(|n| n.scalars(Count::value)).collect();
+    let mut spread = Vec::new();
+    for (k, (key, _)) in per_key[0].iter().enumerate() {
+        if let Some(st) = Stat::of_all(per_key.iter().map(|s| s[k].1)) {
+            spread.push((*key, st));
+        }
+    }
+    spread
 }
 
 /// Entry-by-entry mean of the tensors (`None` if a sample has none).
