@@ -460,7 +460,11 @@ impl Engine {
             e.solved = Some((net.clone(), opts.tol));
             e.references(sc, &net, opts, cancel, &mut v, &mut notes)?;
         }
-        if sc.references.saturation_union
+        // Where bridges can overlap, the union saturation is computed unasked: the
+        // pairwise S counts their common cement twice (`validity::overlapping_bridges`).
+        let may_overlap = matches!(sc.morphology, crate::network::Morphology::Bridging { alpha, .. }
+            if alpha > super::validity::OVERLAP_ALPHA);
+        if (sc.references.saturation_union || may_overlap)
             && let Some(u) = e.builder.saturation_union()
         {
             v.saturation_union = Some(u.saturation);

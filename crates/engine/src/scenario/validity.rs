@@ -16,6 +16,15 @@
 //! - [`Rule::BondModelRange`]: bonds whose geometry lies outside the bond model's validity
 //!   range (the fits of Appendix A, the slab's table): their stiffness is extrapolated, and
 //!   so is every value computed from the bond stiffnesses.
+//! - [`Rule::PaperRange`]: a parameter outside the range the paper explores (Tables 1–3,
+//!   section 3): the engine computes there, but the paper's fits and conclusions were not
+//!   checked there.
+//! - [`Rule::OverlappingBridges`]: bridging whose pairwise saturation S (the sum of the
+//!   lens volumes, Appendix B) counts cement twice where bridges overlap (α > 0.45); the
+//!   union saturation S_∪ counts it once. S > 1 cannot be physical.
+//! - [`Rule::SofterThanUncemented`]: the cemented pack is softer than the same pack
+//!   uncemented (K < K_u or G < G_u): the model replaces every Hertz contact by its bond,
+//!   so a cement much softer than the grains removes stiffness a real contact keeps.
 
 use super::{SampleValues, Scenario};
 use crate::network::Morphology;
@@ -33,6 +42,12 @@ pub enum Rule {
     DvorkinNur,
     /// Bonds outside the bond model's validity range (stiffness extrapolated).
     BondModelRange,
+    /// A parameter outside the range the paper explores.
+    PaperRange,
+    /// Overlapping bridges counted twice by the pairwise saturation.
+    OverlappingBridges,
+    /// The cemented pack softer than the uncemented one.
+    SofterThanUncemented,
 }
 
 /// A value of the report outside the range its model holds in.
@@ -167,7 +182,136 @@ pub fn warnings(s: &Scenario, values: &SampleValues, per_sample: &[SampleValues]
             reason,
         });
     }
+    for (quantities, reason) in paper_range(s) {
+        out.push(Warning {
+            rule: Rule::PaperRange,
+            quantities,
+            reason,
+        });
+    }
+    if let Some(reason) = overlapping_bridges(s, values.network.saturation, values.saturation_union)
+    {
+        out.push(Warning {
+            rule: Rule::OverlappingBridges,
+            quantities: &["saturation", "saturation_union"],
+            reason,
+        });
+    }
+    if let Some((quantities, reason)) = softer_than_uncemented(s, values) {
+        out.push(Warning {
+            rule: Rule::SofterThanUncemented,
+            quantities,
+            reason,
+        });
+    }
     out
+}
+
+/// Bridging bonds of radius α ≤ this cannot meet outside their grains (touching grains'
+/// neighbours are ≥ 60° apart, `crate::network::union_volume`): the pairwise saturation
+/// is exact below it, and the engine computes the union saturation above it.
+pub const OVERLAP_ALPHA: f64 = 0.45;
+
+/// The union saturation differs from the pairwise one by more than this (relative) before
+/// the overlap is worth a warning (the union's Monte Carlo error is ~1e-3 relative).
+const OVERLAP_REL: f64 = 0.01;
+
+/// The parameters of `s` outside the paper's range, one sentence each with the report key
+/// of the parameter. Parameters the paper holds at one value (the grain) are not
+/// flagged: changing them leaves the paper's study, which the user chose.
+pub fn paper_range(s: &Scenario) -> Vec<(&'static [&'static str], String)> {
+    use crate::catalogue::params::PARAMETERS;
+    let mut out = Vec::new();
+    for p in PARAMETERS {
+        let (Some((lo, hi)), Some(v)) = (p.paper, p.param.get(s)) else {
+            continue;
+        };
+        if lo >= hi || (lo..=hi).contains(&v) {
+            continue;
+        }
+        let scale = p.screen.scale;
+        let unit = match p.screen.unit {
+            "" | "1" => String::new(),
+            u => format!(" {u}"),
+        };
+        let num = |x: f64| short(x / scale);
+        out.push((
+            std::slice::from_ref(&p.entry.id),
+            format!(
+                "{} = {}{unit} lies outside the paper's range {}–{}{unit}: computed, but \
+                 the paper's fits and conclusions were not checked there",
+                p.entry.symbol,
+                num(v),
+                num(lo),
+                num(hi)
+            ),
+        ));
+    }
+    out
+}
+
+/// Why the pairwise saturation `pairwise` of scenario `s` overcounts, given the union
+/// saturation `union` (`None` when it was not computed or the two agree).
+pub fn overlapping_bridges(s: &Scenario, pairwise: f64, union: Option<f64>) -> Option<String> {
+    let Morphology::Bridging { alpha, .. } = s.morphology else {
+        return None;
+    };
+    let u = union?;
+    // NaN in either saturation: nothing to compare, no warning.
+    let overcount = pairwise - u > OVERLAP_REL * u.abs();
+    if alpha <= OVERLAP_ALPHA || !overcount {
+        return None;
+    }
+    let head = if pairwise > 1.0 {
+        format!("S = {pairwise:.3} > 1 cannot be physical")
+    } else {
+        format!("S = {pairwise:.3} overcounts")
+    };
+    Some(format!(
+        "{head}: bridges of a/R = {alpha} overlap and the pairwise sum counts their common \
+         cement twice; counted once, the union saturation is S∪ = {u:.3}"
+    ))
+}
+
+/// Why the cemented moduli of `values` lie below the uncemented ones, with the keys
+/// concerned (`None` when both are at least the uncemented ones, or either is missing).
+pub fn softer_than_uncemented(
+    s: &Scenario,
+    values: &SampleValues,
+) -> Option<(&'static [&'static str], String)> {
+    let below = |a: Option<f64>, b: Option<f64>| match (a, b) {
+        (Some(a), Some(b)) if a.is_finite() && b.is_finite() && b > 0.0 && a < b => Some(a / b),
+        _ => None,
+    };
+    let k = below(values.bulk_pa, values.bulk_uncemented_pa);
+    let g = below(values.shear_pa, values.shear_uncemented_pa);
+    let (keys, ratio): (&'static [&'static str], String) = match (k, g) {
+        (Some(k), Some(g)) => (
+            &["bulk_pa", "shear_pa", "k_over_k0", "g_over_g0"],
+            format!("K/K_u = {k:.3}, G/G_u = {g:.3}"),
+        ),
+        (Some(k), None) => (&["bulk_pa", "k_over_k0"], format!("K/K_u = {k:.3}")),
+        (None, Some(g)) => (&["shear_pa", "g_over_g0"], format!("G/G_u = {g:.3}")),
+        (None, None) => return None,
+    };
+    Some((
+        keys,
+        format!(
+            "cement softer than the uncemented pack ({ratio} < 1): the model replaces each \
+             Hertz contact by its bond, and a cement this soft (G_c = {} GPa) carries less \
+             than the contact it replaces",
+            short(s.materials.cement.shear_pa / 1e9)
+        ),
+    ))
+}
+
+/// `x` to three significant digits in the shortest form (0.06, 26.9, 1e-7).
+fn short(x: f64) -> String {
+    if x == 0.0 || !x.is_finite() {
+        return format!("{x}");
+    }
+    let p = 10f64.powi(2 - x.abs().log10().floor() as i32);
+    format!("{}", (x * p).round() / p)
 }
 
 /// Readers of the Dvorkin-Nur values: a warning about them only when there are some.
@@ -181,6 +325,7 @@ const DN_QUANTITIES_PRESENT: [fn(&SampleValues) -> Option<f64>; 4] = [
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::network::NetworkStats;
     use crate::scenario::Count;
 
     fn bridging(h0_d: f64) -> Scenario {
@@ -279,5 +424,91 @@ mod tests {
         let mut none = v.clone();
         none.bulk_dn_pa = None;
         assert_eq!(warnings(&bridging(0.01), &none, &[]).len(), 1);
+    }
+
+    #[test]
+    fn a_parameter_outside_the_papers_range_is_named_with_its_range() {
+        assert!(paper_range(&bridging(0.01)).is_empty());
+        let s = Scenario {
+            morphology: Morphology::Bridging {
+                alpha: 0.9,
+                h0_d: 0.01,
+            },
+            ..Scenario::default()
+        };
+        let w = paper_range(&s);
+        assert_eq!(w.len(), 1, "{w:?}");
+        assert_eq!(w[0].0, ["alpha"]);
+        assert!(
+            w[0].1.contains("α = 0.9") && w[0].1.contains("0.06–0.6"),
+            "{}",
+            w[0].1
+        );
+        let mut soft = bridging(0.01);
+        soft.materials.cement.shear_pa = 1e6;
+        let w = paper_range(&soft);
+        assert_eq!(w[0].0, ["cement-g"]);
+        assert!(
+            w[0].1.contains("0.001 GPa") && w[0].1.contains("3.55–26.9 GPa"),
+            "{}",
+            w[0].1
+        );
+    }
+
+    #[test]
+    fn overlapping_bridges_give_the_union_saturation_and_s_over_one_is_impossible() {
+        let wide = Scenario {
+            morphology: Morphology::Bridging {
+                alpha: 0.9,
+                h0_d: 0.01,
+            },
+            ..Scenario::default()
+        };
+        let r = overlapping_bridges(&wide, 1.63, Some(0.83)).unwrap();
+        assert!(r.contains("S = 1.630 > 1 cannot be physical"), "{r}");
+        assert!(r.contains("S∪ = 0.830"), "{r}");
+        let r = overlapping_bridges(&wide, 0.9, Some(0.7)).unwrap();
+        assert!(r.contains("overcounts") && !r.contains("> 1"), "{r}");
+        // Agreeing values, no union, narrow bridges, coating: nothing to say.
+        assert_eq!(overlapping_bridges(&wide, 0.5, Some(0.499)), None);
+        assert_eq!(overlapping_bridges(&wide, 1.63, None), None);
+        assert_eq!(overlapping_bridges(&bridging(0.01), 0.3, Some(0.2)), None);
+        let v = SampleValues {
+            saturation_union: Some(0.83),
+            network: NetworkStats {
+                saturation: 1.63,
+                ..Default::default()
+            },
+            ..SampleValues::default()
+        };
+        let w = warnings(&wide, &v, &[]);
+        let o = w
+            .iter()
+            .find(|w| w.rule == Rule::OverlappingBridges)
+            .unwrap();
+        assert!(o.quantities.contains(&"saturation"));
+    }
+
+    #[test]
+    fn cement_softer_than_the_uncemented_pack_marks_the_moduli_it_lowers() {
+        let s = bridging(0.01);
+        let mut v = SampleValues {
+            bulk_pa: Some(0.23e9),
+            bulk_uncemented_pa: Some(1e9),
+            shear_pa: Some(2e9),
+            shear_uncemented_pa: Some(1e9),
+            ..SampleValues::default()
+        };
+        let (keys, reason) = softer_than_uncemented(&s, &v).unwrap();
+        assert_eq!(keys, ["bulk_pa", "k_over_k0"]);
+        assert!(reason.contains("K/K_u = 0.230 < 1"), "{reason}");
+        v.shear_pa = Some(0.5e9);
+        assert_eq!(softer_than_uncemented(&s, &v).unwrap().0.len(), 4);
+        v.bulk_pa = Some(3e9);
+        v.shear_pa = Some(3e9);
+        assert_eq!(softer_than_uncemented(&s, &v), None);
+        v.bulk_uncemented_pa = None;
+        v.shear_uncemented_pa = None;
+        assert_eq!(softer_than_uncemented(&s, &v), None);
     }
 }
