@@ -342,8 +342,8 @@ pub static QUANTITIES: &[Entry] = &[
         "K^R",
         "Pa",
         "Reuss estimate of K from the pre-cementation contact forces",
-        "",
-        "eq. 20 (corrected)",
+        "K^R = z_c Φ ⟨k_n⟩_c / (6π Z̃ R), Z̃ of eq. 20",
+        "eq. 21 (Z̃ of eq. 20 corrected)",
         "a lower bound"
     ),
     q!(
@@ -384,20 +384,20 @@ pub static QUANTITIES: &[Entry] = &[
     ),
     q!(
         "bulk_uncemented_pa",
-        "K₀",
+        "K_u",
         "Pa",
-        "K of the uncemented contact network (Hertz-Mindlin, same solver)",
+        "K of the same pack before cementation: its grains touch on Hertz contacts (Hertz-Mindlin, same solver); not the paper's K0, which is the cemented K with c0 = 0",
         "k_n = Ẽ_g b, k_t = E*_g b",
-        "section 3.4",
+        "section 3.4.2 (Fig. 10's ratios to the uncemented material)",
         ""
     ),
     q!(
         "shear_uncemented_pa",
-        "G₀",
+        "G_u",
         "Pa",
-        "G of the uncemented contact network",
-        "",
-        "section 3.4",
+        "G of the same pack before cementation (Hertz-Mindlin contacts); not the paper's G0 (cemented, c0 = 0)",
+        "k_n = Ẽ_g b, k_t = E*_g b",
+        "section 3.4.2 (Fig. 10's ratios to the uncemented material)",
         ""
     ),
     q!(
@@ -537,20 +537,20 @@ pub static QUANTITIES: &[Entry] = &[
     ),
     q!(
         "k1_over_k0c",
-        "K₁/K₀c",
+        "K₁/K₀",
         "1",
-        "bulk modulus with c0 = 1 over that with c0 = 0",
-        "",
-        "section 3.4.1",
+        "bulk modulus with c0 = 1 (rolling and pivoting stiffness) over that with c0 = 0, the paper's K1/K0",
+        "K₁/K₀ = K(c0 = 1)/K(c0 = 0)",
+        "section 3.4.1, Fig. 9a",
         "on request (--c0-sensitivity)"
     ),
     q!(
         "g1_over_g0c",
-        "G₁/G₀c",
+        "G₁/G₀",
         "1",
-        "shear modulus with c0 = 1 over that with c0 = 0",
-        "",
-        "section 3.4.1",
+        "shear modulus with c0 = 1 over that with c0 = 0, the paper's G1/G0",
+        "G₁/G₀ = G(c0 = 1)/G(c0 = 0)",
+        "section 3.4.1, Fig. 9b",
         "on request (--c0-sensitivity)"
     ),
     q!(
@@ -591,20 +591,20 @@ pub static QUANTITIES: &[Entry] = &[
     ),
     q!(
         "k_over_k0",
-        "K/K₀",
+        "K/K_u",
         "1",
-        "stiffening of K by the cement",
-        "",
-        "Figs. 9–12",
+        "stiffening of K by the cement: K over the uncemented pack's K_u",
+        "K/K_u",
+        "section 3.4.2 (Fig. 10: from 1 to over 50); section 5: ≈ a/b at fixed coordination",
         ""
     ),
     q!(
         "g_over_g0",
-        "G/G₀",
+        "G/G_u",
         "1",
-        "stiffening of G by the cement",
-        "",
-        "Figs. 9–12",
+        "stiffening of G by the cement: G over the uncemented pack's G_u",
+        "G/G_u",
+        "section 3.4.2 (Fig. 10: from 1 to over 50); section 5: ≈ a/b at fixed coordination",
         ""
     ),
     q!(
@@ -631,7 +631,7 @@ pub static QUANTITIES: &[Entry] = &[
         "1",
         "Reuss estimate over K",
         "",
-        "eq. 20",
+        "eq. 21, Fig. 17",
         ""
     ),
     q!(
