@@ -47,6 +47,12 @@ pub struct Cli {
     /// `cempack-export-<n>` folders (default: the working directory).
     #[arg(long, value_name = "DIR")]
     pub export_dir: Option<std::path::PathBuf>,
+    /// Without a subcommand: start the application from the default scenario, not the
+    /// last run's (kept in $XDG_STATE_HOME/cempack/last.ron, else
+    /// ~/.local/state/cempack/last.ron, and restored when no preset, pack or scenario
+    /// flag is given).
+    #[arg(long)]
+    pub fresh: bool,
 }
 
 /// Subcommands. Without one, cempack opens the terminal application (or, with no
@@ -191,9 +197,16 @@ fn launch(cli: Cli) -> crate::Result<()> {
         .as_deref()
         .and_then(|p| p.file_stem())
         .map(|s| s.to_string_lossy().into_owned());
+    // The last run's scenario is restored only when nothing on the command line chose
+    // one: a preset, a pack or a flag that changes the default takes effect instead.
+    let restore = !cli.fresh
+        && a.preset.is_none()
+        && a.pack.is_none()
+        && scenario == crate::tui::initial_scenario(None, None)?;
     let options = crate::tui::Options {
         preset_dir: cli.preset_dir,
         export_dir: cli.export_dir,
+        restore,
     };
     crate::tui::launch(scenario, name, options)
 }

@@ -55,20 +55,58 @@ pub fn run(
     presets_dir: PathBuf,
     name: Option<String>,
     export_dir: Option<PathBuf>,
+    last: Start,
 ) -> Result<()> {
+    let (scenario, restored) = match &last {
+        Start::Restore(p) => match io::last::load(p) {
+            Ok(Some(s)) => (s, Ok(true)),
+            Ok(None) => (scenario, Ok(false)),
+            Err(e) => (scenario, Err(e)),
+        },
+        Start::Given(_) => (scenario, Ok(false)),
+    };
     let mut app = App::new(scenario, worker::engine::shipped_states(), presets_dir);
-    if let Some(d) = export_dir {
-        app.edit.export_dir = d;
-    }
+    // The export prompt shows where its folder goes: an absolute path, not ".".
+    let export_dir = export_dir.unwrap_or_else(|| PathBuf::from("."));
+    app.edit.export_dir = std::path::absolute(&export_dir).unwrap_or(export_dir);
     app.view.colour = colour_allowed();
     app.edit.saved = name.as_ref().map(|_| app.edit.scenario.clone());
     app.edit.preset_name = name;
     app.edit.sample_sets = worker::samples::sample_sets();
+    match restored {
+        Ok(true) => app.say(
+            "restored the last scenario (--fresh starts from the default)".into(),
+            false,
+        ),
+        Ok(false) => {}
+        // Said, not hidden: the default is used and the unreadable file is left as it is
+        // until this run ends and replaces it.
+        Err(e) => app.say(format!("last scenario not restored: {e}"), true),
+    }
     install_panic_hook();
     let mut terminal = init_terminal()?;
     let out = event_loop(&mut terminal, &mut app);
     restore_terminal();
-    out
+    let kept = io::last::save(last.path(), &app.edit.scenario);
+    out.and(kept)
+}
+
+/// Where the application's scenario comes from and where it is kept for the next run.
+#[derive(Clone, Debug)]
+pub enum Start {
+    /// Restore the last run's scenario from this file (nothing given on the command line).
+    Restore(PathBuf),
+    /// The scenario given (a preset, a pack, flags or `--fresh`); still kept in this file.
+    Given(PathBuf),
+}
+
+impl Start {
+    /// The file the scenario is kept in.
+    pub fn path(&self) -> &std::path::Path {
+        match self {
+            Start::Restore(p) | Start::Given(p) => p,
+        }
+    }
 }
 
 fn init_terminal() -> Result<ratatui::DefaultTerminal> {
@@ -312,6 +350,8 @@ pub struct Options {
     pub preset_dir: Option<PathBuf>,
     /// Where `x` makes its export folders (default: the working directory).
     pub export_dir: Option<PathBuf>,
+    /// Start from the last run's scenario ([`io::last`]) rather than the one given.
+    pub restore: bool,
 }
 
 /// The scenario to open: `preset` (or the embedded default), with the pack replaced by
@@ -353,7 +393,12 @@ pub fn launch(scenario: Scenario, name: Option<String>, options: Options) -> Res
     let dumb = std::env::var("TERM").is_ok_and(|t| t == "dumb");
     if std::io::stdout().is_terminal() && std::io::stdin().is_terminal() && !dumb {
         let dir = options.preset_dir.unwrap_or_else(io::presets::default_dir);
-        run(scenario, dir, name, options.export_dir)
+        let last = if options.restore {
+            Start::Restore(io::last::path())
+        } else {
+            Start::Given(io::last::path())
+        };
+        run(scenario, dir, name, options.export_dir, last)
     } else {
         let mut engine = worker::engine::EngineCompute::new();
         print!("{}", io::headless::report(&mut engine, &scenario));

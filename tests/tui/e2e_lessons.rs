@@ -28,7 +28,10 @@ fn walk_a_lesson_forward_and_back() {
     s.keys(&["Escape"]);
     let scr = s.wait_for("left the lesson");
     assert!(scr.contains("controls ──"), "{scr}");
-    s.quit_and_check_restored(&["q"], 0);
+    // The lesson's scenario is not saved: `q` asks first.
+    s.keys(&["q"]);
+    s.wait_for("quit?");
+    s.quit_and_check_restored(&["y"], 0);
 }
 
 #[test]
@@ -41,9 +44,10 @@ fn export_writes_a_folder_whose_files_parse() {
     s.wait_for(" final");
     s.keys(&["Tab"]);
     s.keys(&["x"]);
-    s.wait_for("export into .");
+    // The prompt names the working directory as an absolute path.
+    s.wait_for("export into /");
     s.keys(&["Enter"]);
-    s.wait_for("exported to ./cempack-export-1");
+    s.wait_for("cempack-export-1");
     let dir = d.path().join("cempack-export-1");
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("report.json")).unwrap()).unwrap();
@@ -68,8 +72,8 @@ fn export_writes_a_folder_whose_files_parse() {
     );
     cempack::preset::load(&dir.join("preset.ron")).unwrap();
     s.keys(&["x"]);
-    s.wait_for("export into .");
+    s.wait_for("export into /");
     s.keys(&["Enter"]);
-    s.wait_for("exported to ./cempack-export-2");
+    s.wait_for("cempack-export-2");
     s.quit_and_check_restored(&["q"], 0);
 }

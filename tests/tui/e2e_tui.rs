@@ -53,8 +53,12 @@ impl Session {
         }
         let socket = format!("cempack-e2e-{}-{tag}", std::process::id());
         let name = "s".to_string();
+        // The state folder is the test's own (the last scenario is kept there), unless
+        // `env` names another.
+        let state = dir.join(".state");
         let script = format!(
-            "{env} '{BIN}' {args}; echo EXIT=$?; stty -a | tr ' ;' '\\n\\n' | grep -x -e icanon -e -icanon -e echo -e -echo | tr '\\n' ' '; echo; sleep 600"
+            "XDG_STATE_HOME='{}' {env} '{BIN}' {args}; echo EXIT=$?; stty -a | tr ' ;' '\\n\\n' | grep -x -e icanon -e -icanon -e echo -e -echo | tr '\\n' ' '; echo; sleep 600",
+            state.display()
         );
         let st = Command::new("tmux")
             .args([
@@ -188,7 +192,10 @@ fn sliders_morphology_and_quit_restore_the_terminal() {
     s.wait_for("help — ? or Esc to close");
     s.keys(&["Escape"]);
     s.wait("help closed", |x| !x.contains("help — ?"));
-    s.quit_and_check_restored(&["q"], 0);
+    // The scenario changed: `q` asks first.
+    s.keys(&["q"]);
+    s.wait_for("quit?");
+    s.quit_and_check_restored(&["y"], 0);
 }
 
 #[test]
@@ -212,7 +219,10 @@ fn save_and_reload_a_preset() {
     // Move away, then open the preset again.
     s.keys(&["End"]);
     s.wait_for("h0/d    0.200");
+    // Changed since the save: `o` asks first.
     s.keys(&["o"]);
+    s.wait_for("open another?");
+    s.keys(&["y"]);
     s.wait_for("e2e-one.ron");
     s.keys(&["Enter"]);
     let scr = s.wait_for("opened presets/e2e-one.ron");
@@ -247,7 +257,9 @@ fn worker_panic_is_shown_and_ui_panic_restores_the_terminal() {
     s.wait_for("engine panicked");
     s.keys(&["j", "j", "j", "l"]);
     s.wait_for("a/R     0.21"); // the UI still responds
-    s.quit_and_check_restored(&["q"], 0);
+    s.keys(&["q"]);
+    s.wait_for("quit?");
+    s.quit_and_check_restored(&["y"], 0);
     drop(s);
     // A panic on the UI thread: the hook restores the terminal before the message.
     let Some(s) = Session::start("uipanic", d.path(), 80, 24, "CEMPACK_TEST_PANIC=ui", "") else {
@@ -349,7 +361,7 @@ fn failed_preset_save_is_shown_and_the_app_keeps_responding() {
     assert!(!scr.contains("saved presets/"), "{scr}");
     s.keys(&["j", "j", "j", "l"]);
     s.wait_for("a/R     0.21");
-    s.quit_and_check_restored(&["q"], 0);
+    s.quit_and_check_restored(&["q", "y"], 0);
     assert_eq!(
         std::fs::read_to_string(d.path().join("presets")).unwrap(),
         "not a directory"
@@ -371,7 +383,7 @@ fn a_typed_value_with_a_comma_is_read_as_a_decimal() {
     s.keys(&["Enter"]);
     let scr = s.wait_for("G_c GPa 1.50");
     assert!(!scr.contains("G_c GPa 15"), "{scr}");
-    s.quit_and_check_restored(&["q"], 0);
+    s.quit_and_check_restored(&["q", "y"], 0);
 }
 
 /// The shipped presets are offered (read-only, marked) from a directory without any, and
@@ -409,8 +421,9 @@ fn the_explain_pane_for_a_control_and_for_a_result() {
     );
     s.keys(&["Escape"]);
     s.wait("pane closed", |x| !x.contains("i or Esc to close"));
-    // Results: the row of K and G, then K's pane once the solve has given it.
-    s.keys(&["v", "j", "j", "j"]);
+    // Results: ↓ walks the cells in reading order (z, z*, x1, S, ⟨kn⟩, ⟨kt⟩, K), then
+    // K's pane once the solve has given it.
+    s.keys(&["v", "j", "j", "j", "j", "j", "j"]);
     // Every level final (the header says so): K itself is solved, not only its Voigt row.
     s.wait("K solved", |x| {
         x.lines().next().is_some_and(|l| l.contains(" final"))
@@ -453,7 +466,7 @@ fn pin_change_and_see_the_differences() {
     assert!(z_row.contains('+'), "z rises with h0: {z_row}");
     s.keys(&["P"]);
     s.wait("baseline cleared", |x| !x.contains("pinned:"));
-    s.quit_and_check_restored(&["q"], 0);
+    s.quit_and_check_restored(&["q", "y"], 0);
 }
 
 /// The sensitivity column fills in once the levels are solved (a signed slope beside

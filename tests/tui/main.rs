@@ -3,6 +3,7 @@
 
 #[path = "../common/busy.rs"]
 mod busy;
+mod e2e_last;
 mod e2e_lessons;
 mod e2e_tui;
 mod fault_files;
@@ -19,6 +20,7 @@ mod tui_sensitivity;
 mod tui_slab;
 mod tui_status;
 mod tui_support;
+mod tui_teaching;
 mod tui_typing;
 mod tui_update;
 mod tui_views;

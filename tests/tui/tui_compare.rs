@@ -82,7 +82,7 @@ fn p_pins_the_results_and_the_panel_shows_the_differences() {
     // 160 columns: value ± spread, the baseline in brackets, Δ.
     let s = render(&app, 160, 48);
     assert!(s.contains("K 1320±26 (1200) +10.0%"), "{s}");
-    assert!(s.contains("K/K0 12.0 (10.9) +10.0%"), "{s}");
+    assert!(s.contains("K/K_u 12.0 (10.9) +10.0%"), "{s}");
 }
 
 #[test]
@@ -205,7 +205,7 @@ fn y_cycles_the_curves_quantity_and_the_titles_follow() {
     press(&mut app, KeyCode::Char('y'));
     let s = render(&app, 80, 24);
     assert!(
-        s.contains("K/K0,G/G0 vs S") && s.contains("ratio vs S"),
+        s.contains("K/K_u,G/G_u vs S") && s.contains("ratio vs S"),
         "{s}"
     );
     press(&mut app, KeyCode::Char('y'));

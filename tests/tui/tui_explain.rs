@@ -111,8 +111,14 @@ fn every_result_cell_has_a_catalogue_entry_and_a_value_in_the_pane() {
             let rows = cempack::tui::view::explain::quantity_lines(&app, cell(r, c).2);
             assert!(rows.iter().any(|(k, v)| k == "what" && v == e.definition));
             let value = &rows.iter().find(|(k, _)| k == "value").unwrap().1;
+            // An optional cell (the union saturation) has a value only where it applies.
+            if q.optional {
+                assert!(value.contains("not computed"), "{}: {value}", q.id);
+                n += 1;
+                continue;
+            }
             assert!(
-                value.contains("all samples, full tolerance"),
+                value.contains("mean of 5 samples solved to relative residual 1e-8"),
                 "{}: level in {value:?}",
                 q.id
             );
@@ -129,8 +135,12 @@ fn v_moves_the_cursor_through_the_results_and_back() {
     let mut app = app_in(d.path());
     full(&mut app);
     let before = app.edit.scenario.clone();
+    // ↓ walks the cells in reading order (z*, x1, S, ⟨kn⟩, ⟨kt⟩, K), → to G.
     for k in [
         KeyCode::Char('v'),
+        KeyCode::Down,
+        KeyCode::Down,
+        KeyCode::Down,
         KeyCode::Down,
         KeyCode::Down,
         KeyCode::Down,

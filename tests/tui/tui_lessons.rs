@@ -500,7 +500,11 @@ fn x_asks_for_the_folder_prefilled_and_selected() {
 
 /// The lesson list with the runtime's answers applied (the user's lesson folder listed).
 fn open_lessons(app: &mut cempack::tui::App) {
-    let e = press(app, KeyCode::Char('L'));
+    let mut e = press(app, KeyCode::Char('L'));
+    // A changed scenario: `L` asks first.
+    if matches!(app.view.mode, Mode::ConfirmDiscard { .. }) {
+        e = press(app, KeyCode::Char('y'));
+    }
     for eff in e {
         let a = cempack::tui::run_file_effect(&app.edit.presets_dir.clone(), eff);
         update(app, a);

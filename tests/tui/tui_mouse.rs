@@ -110,7 +110,9 @@ fn the_wheel_adjusts_the_selected_control() {
 fn a_click_on_a_tab_shows_that_picture() {
     let mut app = app80();
     for (p, x0, x1) in tab_spans(&app) {
-        mouse(&mut app, LEFT, (x0 + x1) / 2, 13);
+        // The tabs: the title line, the panels, then the picture panel's top line.
+        let tabs_y = 1 + cempack::tui::view::TOP_ROWS;
+        mouse(&mut app, LEFT, (x0 + x1) / 2, tabs_y);
         assert_eq!(app.view.picture, p);
     }
     assert_eq!(app.view.picture, Picture::Sensitivity);
@@ -166,7 +168,8 @@ fn a_click_on_a_result_selects_it_and_i_explains_it() {
     // The same selection `v` and the arrows give: the cell is marked, no control is.
     let mut by_keys = app80_with_results();
     update(&mut by_keys, cempack::tui::Action::FocusResults);
-    for _ in 0..3 {
+    // ↓ walks the cells in reading order: z*, x1, S, ⟨kn⟩, ⟨kt⟩, K.
+    for _ in 0..6 {
         update(&mut by_keys, cempack::tui::Action::SelectNext);
     }
     update(
@@ -180,10 +183,10 @@ fn a_click_on_a_result_selects_it_and_i_explains_it() {
     mouse(&mut app, LEFT, x, y);
     assert_eq!(app.view.result_cursor, Some((3, 0)));
     // A third-column cell: ν* on the velocities row.
-    let y5 = RESULTS_Y + 5;
+    let y5 = RESULTS_Y + 6;
     let x5 = column_of(&app, y5, "ν*") + 1;
     mouse(&mut app, LEFT, x5, y5);
-    assert_eq!(app.view.result_cursor, Some((5, 2)));
+    assert_eq!(app.view.result_cursor, Some((6, 2)));
     // `i` explains the cell clicked.
     let a = act(&app, ratatui::crossterm::event::KeyCode::Char('i'));
     update(&mut app, a);

@@ -80,15 +80,14 @@ fn a_ratio_never_mixes_two_scenarios() {
 fn dvorkin_nur_is_marked_outside_its_validity() {
     let d = tempfile::tempdir().unwrap();
     let app = with_all_levels(app_in(d.path()));
-    assert!(
-        screen(&app, 80, 24).contains("outside validity"),
-        "h0 = 0.01 d"
-    );
+    let scr = screen(&app, 80, 24);
+    assert!(scr.contains("DN K 2200!  G 2000!"), "h0 = 0.01 d:\n{scr}");
     let mut app = app_in(d.path());
     app.edit.scenario.morphology = Morphology::Bridging {
         alpha: 0.2,
         h0_d: 0.0,
     };
     let app = with_all_levels(app);
-    assert!(!screen(&app, 80, 24).contains("outside validity"));
+    let scr = screen(&app, 80, 24);
+    assert!(scr.contains("DN K 2200  G 2000 "), "h0 = 0:\n{scr}");
 }

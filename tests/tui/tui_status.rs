@@ -39,10 +39,10 @@ fn the_title_says_which_stage_is_running() {
     // Below the full level (and on the curve) a slab scenario runs the slab's table.
     deliver(&mut app, Reply::Started(Stage::Level(Level::OneSample)));
     let scr = screen(&app, 80, 24);
-    assert!(scr.contains("level 2/3 1smp (table bonds)"), "{scr}");
+    assert!(scr.contains("level 2/3 1s 1e-4 (table bonds)"), "{scr}");
     deliver(&mut app, Reply::Started(Stage::Level(Level::Full)));
     let scr = screen(&app, 80, 24);
-    assert!(scr.contains("level 3/3 full (slab bonds)"), "{scr}");
+    assert!(scr.contains("level 3/3 1s 1e-8 (slab bonds)"), "{scr}");
     deliver(&mut app, Reply::Started(Stage::Curve(3, 9)));
     assert!(screen(&app, 80, 24).contains("curve point 4/9 (table bonds)"));
     deliver(&mut app, Reply::Done);

@@ -3,4 +3,5 @@
 
 pub mod export;
 pub mod headless;
+pub mod last;
 pub mod presets;

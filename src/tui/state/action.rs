@@ -26,6 +26,8 @@ pub enum Step {
 pub enum Action {
     /// Leave the application (q, Ctrl-C).
     Quit,
+    /// `q`: quit, asking first when the scenario has unsaved changes.
+    QuitAsk,
     /// Show or hide the help overlay.
     ToggleHelp,
     /// Show or hide the explain pane of the selected control.

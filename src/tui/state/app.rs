@@ -84,6 +84,9 @@ pub enum Mode {
     ExportTo { buffer: String, fresh: bool },
     /// Asking whether to replace the existing user preset `name` (y / n).
     ConfirmOverwrite { name: String },
+    /// Asking whether to leave a scenario changed since it was opened, saved or restored
+    /// (y / n), before `then` replaces or ends it.
+    ConfirmDiscard { then: Discard },
     /// Choosing a preset to open; `None` while the directory is being listed.
     Open {
         items: Option<Vec<Item>>,
@@ -101,11 +104,22 @@ impl Mode {
             Mode::Help => Context::Help,
             Mode::Edit { .. } | Mode::SaveAs { .. } | Mode::ExportTo { .. } => Context::Prompt,
             Mode::Lesson(st) if st.prompt.is_some() => Context::Prompt,
-            Mode::ConfirmOverwrite { .. } => Context::Confirm,
+            Mode::ConfirmOverwrite { .. } | Mode::ConfirmDiscard { .. } => Context::Confirm,
             Mode::Open { .. } => Context::List,
             Mode::Lesson(_) => Context::Lesson,
         }
     }
+}
+
+/// What would replace or end a changed scenario, once the user agrees.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Discard {
+    /// `q`: quit (the scenario is still kept for the next start).
+    Quit,
+    /// `o`: open a preset in its place.
+    Open,
+    /// `L`: a lesson sets its own scenarios.
+    Lesson,
 }
 
 /// The K, G vs S curve along one slider, filled progressively.
@@ -175,6 +189,9 @@ pub struct Edit {
     pub other_morphology: Option<Morphology>,
     /// The scenario as last opened or saved: the title marks "modified" when it differs.
     pub saved: Option<Scenario>,
+    /// The scenario the application started on (the default, a preset, or the one
+    /// restored from the last run): without a preset, changes are counted from it.
+    pub start: Scenario,
     /// File name of the last preset saved or opened.
     pub preset_name: Option<String>,
     /// Description written into saved presets.
@@ -246,6 +263,7 @@ impl App {
         sources.extend((1..=8).map(PackSource::State));
         App {
             edit: Edit {
+                start: scenario.clone(),
                 scenario,
                 sources,
                 shipped_states,
@@ -329,6 +347,12 @@ impl App {
             .is_some_and(|s| *s != self.edit.scenario)
     }
 
+    /// True when the scenario differs from the one last opened or saved, or (none opened)
+    /// from the one the application started on: leaving it asks first.
+    pub fn unsaved(&self) -> bool {
+        self.edit.scenario != *self.edit.saved.as_ref().unwrap_or(&self.edit.start)
+    }
+
     /// Sample indices the current source offers (at least sample 0).
     pub fn samples_offered(&self) -> Vec<usize> {
         let set = match self.edit.scenario.source {
@@ -356,6 +380,56 @@ impl App {
     /// True when the current generation's full level has arrived (numbers are final).
     pub fn is_final(&self) -> bool {
         self.results.is_final()
+    }
+
+    /// The samples and the solver tolerance behind `level`'s numbers: (samples, tolerance),
+    /// tolerance `None` at the instant level (no solve). The samples are those of the
+    /// level's latest outcome (before it arrives, those asked for), the tolerance the worker's for the
+    /// scenario being edited ([`crate::tui::worker::engine::LOOSE_TOL`] below the full
+    /// level).
+    pub fn level_basis(&self, level: Level) -> (usize, Option<f64>) {
+        let i = Level::ALL.iter().position(|l| *l == level).unwrap_or(0);
+        // Before the level's outcome: the samples the scenario asks for.
+        let asked = match self.edit.scenario.samples {
+            crate::scenario::Samples::One(_) => 1,
+            crate::scenario::Samples::All => self.samples_offered().len().max(1),
+        };
+        let n = self.results.levels[i]
+            .as_ref()
+            .map_or(asked, |(_, o)| o.report.n_samples.max(1));
+        let tol = self.edit.scenario.tol;
+        match level {
+            Level::Instant => (1, None),
+            Level::OneSample => (1, Some(crate::tui::worker::engine::LOOSE_TOL.max(tol))),
+            Level::Full => (n, Some(tol)),
+        }
+    }
+
+    /// The tag beside a number of `level`: `inst` (network only, no solve), or samples
+    /// and tolerance, `1s 1e-4`, `5s 1e-8`.
+    pub fn level_tag(&self, level: Level) -> String {
+        match self.level_basis(level) {
+            (_, None) => level.tag().to_string(),
+            (n, Some(tol)) => format!("{n}s {tol:.0e}"),
+        }
+    }
+
+    /// [`App::level_tag`] without the tolerance, where a row has no room for it: `inst`,
+    /// `1s`, `5s`.
+    pub fn level_tag_short(&self, level: Level) -> String {
+        match self.level_basis(level) {
+            (_, None) => level.tag().to_string(),
+            (n, Some(_)) => format!("{n}s"),
+        }
+    }
+
+    /// The same in words: "1 sample solved to relative residual 1e-8".
+    pub fn level_words(&self, level: Level) -> String {
+        match self.level_basis(level) {
+            (_, None) => "instant: network statistics, Voigt, Dvorkin-Nur (no solve)".into(),
+            (1, Some(tol)) => format!("1 sample solved to relative residual {tol:.0e}"),
+            (n, Some(tol)) => format!("mean of {n} samples solved to relative residual {tol:.0e}"),
+        }
     }
 
     /// Show a status message (it expires after [`STATUS_TTL`]).

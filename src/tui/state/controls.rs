@@ -259,11 +259,18 @@ impl Control {
             },
             Control::Grain => grain_name(&s.materials.grain).into(),
             Control::Model => s.model.name().into(),
-            Control::H0 => self.value(s).map(|v| format!("{v:.3}")).unwrap_or_default(),
-            Control::Delta | Control::CementShear => {
-                self.value(s).map(fmt_sig3).unwrap_or_default()
-            }
-            _ => self.value(s).map(|v| format!("{v:.2}")).unwrap_or_default(),
+            Control::H0 => self
+                .value(s)
+                .map(|v| faithful(v, format!("{v:.3}")))
+                .unwrap_or_default(),
+            Control::Delta | Control::CementShear => self
+                .value(s)
+                .map(|v| faithful(v, fmt_sig3(v)))
+                .unwrap_or_default(),
+            _ => self
+                .value(s)
+                .map(|v| faithful(v, format!("{v:.2}")))
+                .unwrap_or_default(),
         }
     }
 
@@ -283,8 +290,10 @@ impl Control {
                 if states.is_empty() {
                     return false;
                 }
-                let i = states.iter().position(|x| *x == s.source).unwrap_or(0);
-                s.source = states[wrap(i, dir, states.len())].clone();
+                // In order, no wrap past either end (8 is not next to the embedded pack).
+                let i = states.iter().position(|x| *x == s.source).unwrap_or(0) as i64;
+                let j = (i + i64::from(dir)).clamp(0, states.len() as i64 - 1) as usize;
+                s.source = states[j].clone();
             }
             Control::Samples => {
                 // sample 1 … sample n, then all, in order (no wrap past either end).
@@ -338,6 +347,35 @@ pub fn toggle_morphology(s: &mut Scenario, remembered: Option<Morphology>) {
 }
 
 /// Three significant digits (the results' format, [`crate::tui::format::sig`]).
+/// A control's value as shown: the slider's own format `usual` when it reads back as `v`,
+/// else as few significant digits (3 to 6, exponent notation outside 1e-3–1e5) as show
+/// the value typed, so that 0.4999 is not shown as 0.50 nor 1e-7 as 0.00, and a long
+/// value never takes more than 10 columns.
+pub fn faithful(v: f64, usual: String) -> String {
+    let same = |t: &str| {
+        t.parse::<f64>()
+            .is_ok_and(|x| (x - v).abs() <= 1e-9 * v.abs().max(1e-300))
+    };
+    let a = v.abs();
+    let plain = v == 0.0 || (1e-3..1e5).contains(&a);
+    if plain && same(&usual) {
+        return usual;
+    }
+    let digits = |n: usize| -> String {
+        if plain {
+            let e = a.log10().floor() as i32;
+            let d = (n as i32 - 1 - e).max(0) as usize;
+            format!("{v:.d$}")
+        } else {
+            format!("{v:.*e}", n - 1)
+        }
+    };
+    (3..=6)
+        .map(digits)
+        .find(|t| same(t))
+        .unwrap_or_else(|| digits(if plain { 6 } else { 5 }))
+}
+
 pub fn fmt_sig3(v: f64) -> String {
     crate::tui::format::sig(v)
 }

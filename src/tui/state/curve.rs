@@ -58,7 +58,7 @@ pub fn curve_axis(app: &App) -> CurveAxis {
 pub enum CurveY {
     /// K and G, MPa.
     Moduli,
-    /// K/K0 and G/G0: against the uncemented pack.
+    /// K/K_u and G/G_u: against the uncemented pack.
     Uncemented,
     /// K/Kᵛ and G/Gᵛ: against the Voigt (affine) estimate, eq. 19.
     Voigt,
@@ -80,7 +80,7 @@ impl CurveY {
     pub fn names(self) -> (&'static str, &'static str) {
         match self {
             CurveY::Moduli => ("K", "G"),
-            CurveY::Uncemented => ("K/K0", "G/G0"),
+            CurveY::Uncemented => ("K/K_u", "G/G_u"),
             CurveY::Voigt => ("K/Kᵛ", "G/Gᵛ"),
             CurveY::Velocities => ("Vp", "Vs"),
         }

@@ -38,6 +38,7 @@ pub enum Key {
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Bound {
     Quit,
+    QuitAsk,
     ToggleHelp,
     ToggleExplain,
     SelectPrev,
@@ -97,8 +98,8 @@ pub const BINDINGS: &[Binding] = &[
     b(
         Main,
         &[Code(K::Char('q'))],
-        Bound::Quit,
-        "quit",
+        Bound::QuitAsk,
+        "quit (asks if changed)",
         Some("quit"),
     ),
     b(
@@ -112,7 +113,7 @@ pub const BINDINGS: &[Binding] = &[
         Main,
         &[Code(K::Char('i'))],
         Bound::ToggleExplain,
-        "explain the selected item",
+        "explain the selection",
         None,
     ),
     b(
@@ -189,7 +190,7 @@ pub const BINDINGS: &[Binding] = &[
         Main,
         &[Code(K::Char('m'))],
         Bound::ToggleMorphology,
-        "switch bridging / coating",
+        "bridging / coating",
         Some("morph"),
     ),
     b(
@@ -224,14 +225,14 @@ pub const BINDINGS: &[Binding] = &[
         Main,
         &[Code(K::Char('L'))],
         Bound::OpenLessons,
-        "walk a lesson of the paper",
+        "lessons of the paper",
         None,
     ),
     b(
         Main,
         &[Code(K::Char('x'))],
         Bound::Export,
-        "export report and picture",
+        "export report, picture",
         None,
     ),
     b(
@@ -266,14 +267,14 @@ pub const BINDINGS: &[Binding] = &[
         Main,
         &[Code(K::Char('f'))],
         Bound::ToggleFullPicture,
-        "picture full screen / back",
+        "picture full screen/back",
         None,
     ),
     b(
         Main,
         &[Code(K::Esc)],
         Bound::Cancel,
-        "close pane / leave results",
+        "close pane/leave results",
         None,
     ),
     b(Prompt, &[AnyChar], Bound::Char, "type", None),
@@ -281,7 +282,7 @@ pub const BINDINGS: &[Binding] = &[
         Prompt,
         &[Code(K::Backspace)],
         Bound::Backspace,
-        "delete the last character",
+        "delete a character",
         None,
     ),
     b(
@@ -330,15 +331,15 @@ pub const BINDINGS: &[Binding] = &[
         Confirm,
         &[Code(K::Char('y'))],
         Bound::Yes,
-        "yes: replace the preset",
-        Some("replace"),
+        "yes: replace or leave",
+        Some("yes"),
     ),
     b(
         Confirm,
         &[Code(K::Char('n')), Code(K::Esc)],
         Bound::No,
-        "no: back to the name",
-        Some("keep"),
+        "no: keep it, go back",
+        Some("no"),
     ),
     b(
         Lesson,
@@ -393,14 +394,14 @@ pub const BINDINGS: &[Binding] = &[
         Help,
         &[Code(K::PageUp), Code(K::Left)],
         Bound::Scroll(Step::Coarse(-1)),
-        "scroll up a column",
+        "scroll up a page",
         None,
     ),
     b(
         Help,
         &[Code(K::PageDown), Code(K::Right)],
         Bound::Scroll(Step::Coarse(1)),
-        "scroll down a column",
+        "scroll down a page",
         Some("page"),
     ),
     b(
@@ -433,6 +434,7 @@ impl Bound {
     pub fn to_action(self, c: char) -> Action {
         match self {
             Bound::Quit => Action::Quit,
+            Bound::QuitAsk => Action::QuitAsk,
             Bound::ToggleHelp => Action::ToggleHelp,
             Bound::ToggleExplain => Action::ToggleExplain,
             Bound::SelectPrev => Action::SelectPrev,

@@ -60,6 +60,9 @@ pub struct Quantity {
     pub unit: &'static str,
     /// Text printed after the cell (a unit shared by the cells before it).
     pub after: &'static str,
+    /// Left out of its row while no outcome has its value (a reference computed only
+    /// where it applies, such as the union saturation of overlapping bridges).
+    pub optional: bool,
 }
 
 const MPA: f64 = 1e6;
@@ -77,6 +80,7 @@ const fn one(
         value: Value::One(get, scale),
         unit,
         after: "",
+        optional: false,
     }
 }
 
@@ -87,11 +91,17 @@ const fn ratio(label: &'static str, id: &'static str, a: Get, b: Get) -> Quantit
         value: Value::Ratio(a, b),
         unit: "",
         after: "",
+        optional: false,
     }
 }
 
 const fn then(mut q: Quantity, after: &'static str) -> Quantity {
     q.after = after;
+    q
+}
+
+const fn optional(mut q: Quantity) -> Quantity {
+    q.optional = true;
     q
 }
 
@@ -107,6 +117,13 @@ pub const ROWS: &[&[Quantity]] = &[
     &[
         one("x1", "x1", |v| Some(v.network.x1), 1.0, ""),
         one("S", "saturation", |v| Some(v.network.saturation), 1.0, ""),
+        optional(one(
+            "S∪",
+            "saturation_union",
+            |v| v.saturation_union,
+            1.0,
+            "",
+        )),
     ],
     &[
         one(
@@ -132,9 +149,33 @@ pub const ROWS: &[&[Quantity]] = &[
         then(one("G", "shear_pa", |v| v.shear_pa, MPA, "MPa"), "MPa"),
     ],
     &[
-        ratio("K/K0", "k_over_k0", |v| v.bulk_pa, |v| v.bulk_uncemented_pa),
+        one(
+            "K_u",
+            "bulk_uncemented_pa",
+            |v| v.bulk_uncemented_pa,
+            MPA,
+            "MPa",
+        ),
+        then(
+            one(
+                "G_u",
+                "shear_uncemented_pa",
+                |v| v.shear_uncemented_pa,
+                MPA,
+                "MPa",
+            ),
+            "MPa (uncemented)",
+        ),
+    ],
+    &[
         ratio(
-            "G/G0",
+            "K/K_u",
+            "k_over_k0",
+            |v| v.bulk_pa,
+            |v| v.bulk_uncemented_pa,
+        ),
+        ratio(
+            "G/G_u",
             "g_over_g0",
             |v| v.shear_pa,
             |v| v.shear_uncemented_pa,
@@ -208,15 +249,35 @@ impl Quantity {
     }
 }
 
-/// Move the results cursor for `action` while the results have the focus: ↑/↓ rows,
-/// ←/→ cells, Esc back to the controls. True when the action was the cursor's.
-pub fn steer(cursor: &mut Option<(usize, usize)>, action: &Action) -> bool {
+/// The cell `d` (±1) steps from (row, column) in reading order, staying at either end;
+/// the cells in `absent` (optional cells not shown) are passed over.
+fn neighbour(r: usize, c: usize, d: i64, absent: &[(usize, usize)]) -> (usize, usize) {
+    let order: Vec<(usize, usize)> = ROWS
+        .iter()
+        .enumerate()
+        .flat_map(|(r, row)| (0..row.len()).map(move |c| (r, c)))
+        .filter(|x| !absent.contains(x))
+        .collect();
+    let (r, c, _) = cell(r, c);
+    let i = order.iter().position(|x| *x == (r, c)).unwrap_or(0) as i64;
+    order[(i + d).clamp(0, order.len() as i64 - 1) as usize]
+}
+
+/// Move the results cursor for `action` while the results have the focus: ↑/↓ the
+/// previous / next cell in reading order, ←/→ cells of the row, Esc back to the controls. True when the action was the cursor's.
+/// `absent`: the optional cells not shown (the cursor passes over them).
+pub fn steer(
+    cursor: &mut Option<(usize, usize)>,
+    action: &Action,
+    absent: &[(usize, usize)],
+) -> bool {
     let Some((r, c)) = *cursor else {
         return false;
     };
     let (r, c) = match action {
-        Action::SelectPrev => (r.saturating_sub(1), c),
-        Action::SelectNext => (r + 1, c),
+        // ↑/↓ walk every cell in reading order (no row's cell is skipped).
+        Action::SelectPrev => neighbour(r, c, -1, absent),
+        Action::SelectNext => neighbour(r, c, 1, absent),
         Action::Adjust(Step::Fine(d) | Step::Coarse(d)) => {
             (r, (c as i64 + i64::from(*d)).max(0) as usize)
         }
@@ -229,6 +290,8 @@ pub fn steer(cursor: &mut Option<(usize, usize)>, action: &Action) -> bool {
         _ => return false,
     };
     let (r, c, _) = cell(r, c);
-    *cursor = Some((r, c));
+    if !absent.contains(&(r, c)) {
+        *cursor = Some((r, c));
+    }
     true
 }

@@ -24,8 +24,8 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
     vec![]
 }
 
-/// Scroll the overlay by `step` (a line, or a column's height), within what the terminal
-/// size of `app` hides.
+/// Scroll the overlay by `step` (a line, or a page: every line shown but the "more"
+/// markers), within what the terminal size of `app` hides.
 pub fn scroll(app: &mut App, step: Step) {
     let (w, h) = app.view.size.unwrap_or((MIN_WIDTH, MIN_HEIGHT));
     let n = lines(Theme { colour: false }).len();
@@ -34,7 +34,9 @@ pub fn scroll(app: &mut App, step: Step) {
     let now = app.view.help_scroll.min(max) as i64;
     let next = match step {
         Step::Fine(d) => now + i64::from(d),
-        Step::Coarse(d) => now + i64::from(d) * rows as i64,
+        Step::Coarse(d) => {
+            now + i64::from(d) * (rows * cols as usize).saturating_sub(2).max(1) as i64
+        }
         Step::Min => 0,
         Step::Max => max as i64,
     };

@@ -16,7 +16,7 @@ pub mod worker;
 use crate::scenario::{PackSource, Scenario};
 use crate::tui::io::presets::{self, Origin};
 use crate::tui::state::action::{Action, Step};
-use crate::tui::state::app::{App, Mode, Picture, STATUS_TTL};
+use crate::tui::state::app::{App, Discard, Mode, Picture, STATUS_TTL};
 use crate::tui::state::controls::{self, Control};
 pub use crate::tui::update::prompt::{MAX_PATH, MAX_TYPED, edit_text, typed_value};
 use crate::tui::update::prompt::{confirm_overwrite, file_result, list, prompt};
@@ -81,6 +81,11 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
         | Action::LessonLoaded(..)
         | Action::AskOverwrite(_)
         | Action::FileError(_)) => file_result(app, result),
+        // Too small to ask: `q` quits (the scenario is kept for the next start).
+        Action::QuitAsk if app.too_small() => {
+            app.view.quit = true;
+            vec![]
+        }
         // Nothing acts while the screen only says "terminal too small".
         _ if app.too_small() => vec![],
         other => by_mode(app, other),
@@ -100,6 +105,7 @@ fn by_mode(app: &mut App, action: Action) -> Vec<Effect> {
         Mode::Normal => normal(app, action),
         Mode::Edit { .. } | Mode::SaveAs { .. } | Mode::ExportTo { .. } => prompt(app, action),
         Mode::ConfirmOverwrite { name } => confirm_overwrite(app, action, name),
+        Mode::ConfirmDiscard { then } => confirm_discard(app, action, then),
         Mode::Open { .. } => list(app, action),
         Mode::Lesson(_) => lesson::update(app, action),
     }
@@ -119,7 +125,8 @@ pub fn expire_status(app: &mut App, now: Instant) {
 
 fn normal(app: &mut App, action: Action) -> Vec<Effect> {
     let n = app.controls().len();
-    if crate::tui::state::quantities::steer(&mut app.view.result_cursor, &action) {
+    let absent = absent_cells(app);
+    if crate::tui::state::quantities::steer(&mut app.view.result_cursor, &action, &absent) {
         return vec![];
     }
     if matches!(action, Action::SelectControl(_) | Action::SelectAndSet(..)) {
@@ -133,6 +140,8 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
         Action::Unpin => crate::tui::state::compare::unpin(app),
         Action::CycleCurveY => app.view.curve_y = app.view.curve_y.next(),
         Action::ToggleFullPicture => app.view.full_picture = !app.view.full_picture,
+        // Esc leaves the full-screen picture.
+        Action::Cancel if app.view.full_picture => app.view.full_picture = false,
         Action::ToggleHelp => help::open(app),
         // The mouse gives a cell of the table (`crate::tui::update::mouse::result_at`).
         Action::SelectResult(r, c) => app.view.result_cursor = Some((r, c)),
@@ -169,18 +178,13 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
                 fresh: true,
             }
         }
-        Action::OpenPrompt => {
-            app.view.mode = Mode::Open {
-                items: None,
-                cursor: 0,
-            };
-            return vec![Effect::ListPresets];
-        }
+        Action::QuitAsk => return leave(app, Discard::Quit),
+        Action::OpenPrompt => return leave(app, Discard::Open),
         Action::Recompute => {
             app.results.curve = None;
             return vec![resubmit(app)];
         }
-        Action::OpenLessons => return lesson::open(app),
+        Action::OpenLessons => return leave(app, Discard::Lesson),
         Action::Export => {
             app.view.mode = Mode::ExportTo {
                 buffer: app.edit.export_dir.display().to_string(),
@@ -190,6 +194,62 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
         _ => {}
     }
     vec![]
+}
+
+/// `q`, `o`, `L`: go on at once when nothing would be lost, else ask first.
+fn leave(app: &mut App, then: Discard) -> Vec<Effect> {
+    if app.unsaved() {
+        app.view.mode = Mode::ConfirmDiscard { then };
+        vec![]
+    } else {
+        carry_out(app, then)
+    }
+}
+
+/// Do what the question was about.
+fn carry_out(app: &mut App, then: Discard) -> Vec<Effect> {
+    app.view.mode = Mode::Normal;
+    match then {
+        Discard::Quit => {
+            app.view.quit = true;
+            vec![]
+        }
+        Discard::Open => {
+            app.view.mode = Mode::Open {
+                items: None,
+                cursor: 0,
+            };
+            vec![Effect::ListPresets]
+        }
+        Discard::Lesson => lesson::open(app),
+    }
+}
+
+/// The answer to "leave the changed scenario?": `y` goes on, `n` or Esc stays.
+fn confirm_discard(app: &mut App, action: Action, then: Discard) -> Vec<Effect> {
+    match action {
+        Action::Yes => carry_out(app, then),
+        Action::No | Action::Cancel => {
+            app.view.mode = Mode::Normal;
+            app.say("kept the scenario (s saves it as a preset)".into(), false);
+            vec![]
+        }
+        _ => vec![],
+    }
+}
+
+/// The optional results cells not shown (no outcome has their value).
+fn absent_cells(app: &App) -> Vec<(usize, usize)> {
+    use crate::tui::state::quantities::ROWS;
+    let mut out = Vec::new();
+    for (r, row) in ROWS.iter().enumerate() {
+        for (c, q) in row.iter().enumerate() {
+            if q.optional && app.value_of(q).is_none() {
+                out.push((r, c));
+            }
+        }
+    }
+    out
 }
 
 /// Set the selected slider at fraction `f` of its bar, on its step grid.
@@ -257,6 +317,9 @@ fn adjust(app: &mut App, step: Step) -> Vec<Effect> {
     } else {
         let dir = match step {
             Step::Fine(d) | Step::Coarse(d) => d,
+            // Home / End: the first or last pack (the other choices have no ends).
+            Step::Min if c == Control::State => -(app.edit.sources.len() as i8).max(1),
+            Step::Max if c == Control::State => (app.edit.sources.len() as i8).max(1),
             Step::Min | Step::Max => return vec![],
         };
         if c == Control::Morphology {

@@ -78,21 +78,17 @@ fn value_text(app: &App, q: &Quantity) -> String {
     let Some((v, level, fresh)) = app.value_of(q) else {
         return "– (not computed yet)".into();
     };
-    let samples = app
-        .best()
-        .filter(|(l, _, f)| *l == level && *f == fresh)
-        .map(|(_, o, _)| o.report.n_samples)
-        .unwrap_or(1);
     let spread = if v.std.is_some() {
-        format!(", ± = spread over {samples} samples")
+        ", ± = spread over the samples"
     } else {
-        String::new()
+        ""
     };
     format!(
-        "{}{} · {}{}{}",
+        "{}{} · {} ({}){}{}",
         pm(v.v, v.std),
         unit_suffix(q),
-        level.describe(),
+        app.level_words(level),
+        app.level_tag(level),
         spread,
         if fresh { "" } else { " (previous scenario)" }
     )

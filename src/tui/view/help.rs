@@ -1,10 +1,11 @@
 //! The `?` overlay: every binding of the keymap table by context, then the result tags,
-//! flowed top to bottom into as many 38-column columns as the terminal holds. When even
+//! flowed top to bottom into as many 39-column columns (two blank columns between them) as the terminal holds. When even
 //! that is too little (80×24 with every context), the overlay scrolls (↑↓ a line, PgUp/PgDn
 //! a column) and "more ↑" / "more ↓" lines say what is hidden.
 
-use crate::tui::state::keymap::{BINDINGS, Context, context_name};
+use crate::tui::state::keymap::{BINDINGS, Context, MOUSE, context_name};
 use crate::tui::theme::Theme;
+use crate::tui::view::panels::WARNING_MARK;
 use crate::tui::worker::compute::Level;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -13,7 +14,7 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, Paragraph};
 
 /// Width of one column of the overlay.
-const COLUMN: u16 = 38;
+const COLUMN: u16 = 39;
 
 /// Contexts in the order the overlay lists them.
 const ORDER: [Context; 7] = [
@@ -32,21 +33,64 @@ pub fn lines(th: Theme) -> Vec<Line<'static>> {
     for ctx in ORDER {
         out.push(Line::styled(context_name(ctx), th.accent()));
         for bd in BINDINGS.iter().filter(|b| b.context == ctx) {
-            out.push(Line::from(vec![
-                Span::styled(
-                    format!("  {:<10}", bd.keys_label()),
-                    Style::new().add_modifier(Modifier::BOLD),
-                ),
-                Span::raw(bd.help),
-            ]));
+            push_wrapped(&mut out, &bd.keys_label(), bd.help);
         }
     }
-    out.push(Line::styled("result tags", th.accent()));
-    for l in Level::ALL {
-        out.push(Line::raw(format!("  {:<5} {}", l.tag(), l.brief())));
+    out.push(Line::styled("mouse", th.accent()));
+    for (gesture, effect) in MOUSE {
+        push_wrapped(&mut out, gesture, effect);
     }
-    out.push(Line::raw("  ~tag  previous scenario (refining)"));
+    out.push(Line::styled("result tags", th.accent()));
+    push_wrapped(&mut out, "inst", Level::Instant.brief());
+    push_wrapped(&mut out, "1s 1e-4", "1 sample, solver tolerance 1e-4");
+    push_wrapped(&mut out, "5s 1e-8", "mean of 5 samples, tolerance 1e-8");
+    push_wrapped(&mut out, "~tag", "previous scenario (refining)");
+    push_wrapped(
+        &mut out,
+        WARNING_MARK,
+        "outside the paper's range or a model's validity, or not physical: i says why",
+    );
     out
+}
+
+/// Columns of a line's description: a line never comes nearer the next column than two
+/// blank columns.
+const TEXT: usize = COLUMN as usize - 15;
+
+/// `  keys       description` lines, the description wrapped at word boundaries into
+/// [`TEXT`] columns (continuation lines indented under it).
+fn push_wrapped(out: &mut Vec<Line<'static>>, keys: &str, text: &str) {
+    let mut rows: Vec<String> = vec![String::new()];
+    for word in text.split(' ') {
+        let last = rows.last_mut().expect("one row");
+        if !last.is_empty() && last.chars().count() + 1 + word.chars().count() > TEXT {
+            rows.push(word.to_string());
+        } else {
+            if !last.is_empty() {
+                last.push(' ');
+            }
+            last.push_str(word);
+        }
+    }
+    // Keys too long for their column get a line of their own.
+    let mut keys = keys;
+    if keys.chars().count() > 10 {
+        out.push(Line::styled(
+            format!("  {keys}"),
+            Style::new().add_modifier(Modifier::BOLD),
+        ));
+        keys = "";
+    }
+    for (i, row) in rows.into_iter().enumerate() {
+        let head = if i == 0 { keys } else { "" };
+        out.push(Line::from(vec![
+            Span::styled(
+                format!("  {head:<10} "),
+                Style::new().add_modifier(Modifier::BOLD),
+            ),
+            Span::raw(row),
+        ]));
+    }
 }
 
 /// The overlay's box in `area` and its layout: (box, columns, lines per column).

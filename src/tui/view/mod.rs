@@ -10,7 +10,7 @@ pub mod panels;
 
 use crate::tui::format::fit;
 use crate::tui::pictures as charts;
-use crate::tui::state::app::{App, Mode, Stage};
+use crate::tui::state::app::{App, Discard, Mode, Stage};
 use crate::tui::state::app::{MIN_HEIGHT, MIN_WIDTH};
 use crate::tui::state::keymap;
 use crate::tui::theme::Theme;
@@ -20,11 +20,32 @@ use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Modifier, Style};
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, List, ListItem, ListState, Paragraph, Wrap};
-/// Rows of the controls and results panels (title rule + 11 lines).
-pub const TOP_ROWS: u16 = 12;
+/// Rows of the controls and results panels (title rule + 12 lines).
+pub const TOP_ROWS: u16 = 13;
 
 /// Spinner frames while refining.
 const SPINNER: [&str; 4] = ["|", "/", "-", "\\"];
+
+/// A value to show as an example of typing, inside the slider's range [min, max]: its
+/// middle (geometric for a wide positive range) to two significant digits.
+pub fn example(min: f64, max: f64) -> String {
+    let mid = if min > 0.0 && max / min > 100.0 {
+        (min * max).sqrt()
+    } else {
+        0.5 * (min + max)
+    };
+    let digits = if mid == 0.0 {
+        1
+    } else {
+        (1 - mid.abs().log10().floor() as i32).max(1) as usize
+    };
+    let text = format!("{mid:.digits$}");
+    // Rounding must not leave the range; if it does, its upper end is the example.
+    match text.parse::<f64>() {
+        Ok(v) if (min..=max).contains(&v) => text,
+        _ => format!("{max}"),
+    }
+}
 
 /// Draw the whole screen.
 pub fn view(app: &App, frame: &mut Frame) {
@@ -83,7 +104,15 @@ fn overlay(app: &App, frame: &mut Frame, area: Rect, controls: Rect, th: Theme) 
             (buffer, *fresh),
             &control
                 .range()
-                .map(|r| format!("slider {} – {}; 1.5 or 1,5; typing replaces", r.min, r.max))
+                .map(|r| {
+                    let e = example(r.min, r.max);
+                    format!(
+                        "slider {} – {}; {e} or {}; typing replaces",
+                        r.min,
+                        r.max,
+                        e.replace('.', ",")
+                    )
+                })
                 .unwrap_or_default(),
         ),
         Mode::SaveAs { buffer, fresh } => prompt(
@@ -112,6 +141,21 @@ fn overlay(app: &App, frame: &mut Frame, area: Rect, controls: Rect, th: Theme) 
             &format!("{name}.ron exists: replace it? "),
             ("y/n", false),
             "y replaces it, n or Esc goes back to the name",
+        ),
+        Mode::ConfirmDiscard { then } => prompt(
+            frame,
+            area,
+            th,
+            match then {
+                Discard::Quit => "scenario changed, not saved: quit? ",
+                Discard::Open => "scenario changed, not saved: open another? ",
+                Discard::Lesson => "scenario changed, not saved: start a lesson? ",
+            },
+            ("y/n", false),
+            match then {
+                Discard::Quit => "y quits (the next start restores it); n or Esc stays",
+                _ => "y replaces it; n or Esc keeps it (s saves it first)",
+            },
         ),
         Mode::Open { items, cursor } => open_list(app, frame, area, th, items.as_deref(), *cursor),
         Mode::Lesson(st) => lesson::draw(st, frame, controls, th),
@@ -184,7 +228,7 @@ pub fn progress(app: &App) -> String {
         Stage::Level(l) => format!(
             "level {}/3 {}{}",
             Level::ALL.iter().position(|x| *x == l).unwrap_or(0) + 1,
-            l.tag(),
+            app.level_tag(l),
             model(l)
         ),
         Stage::Curve(i, n) => format!("curve point {}/{n}{}", i + 1, model(Level::OneSample)),

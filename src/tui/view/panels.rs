@@ -1,6 +1,6 @@
 //! The controls panel (left) and the results panel (right).
 
-use crate::scenario::{PackSource, Rule};
+use crate::scenario::PackSource;
 use crate::tui::format::{fit, pm, sig, slope};
 use crate::tui::state::app::App;
 use crate::tui::state::controls::{self, Control};
@@ -12,6 +12,11 @@ use ratatui::Frame;
 use ratatui::layout::Rect;
 use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Borders, Paragraph};
+
+/// The mark after a value (results cell or control) that a rule of validity concerns
+/// (`crate::scenario::validity`): outside the paper's range, a model's validity, or not
+/// physical; `i` explains it.
+pub const WARNING_MARK: &str = "!";
 
 /// Columns before a slider's bar: marker (2), label (8), value (10).
 pub const BAR_X: usize = 20;
@@ -54,6 +59,10 @@ pub fn controls(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
             value.push_str(" n/a");
             value_style = th.dim();
         }
+        if control_warned(app, c) {
+            value.push_str(WARNING_MARK);
+            value_style = th.error();
+        }
         let bar = match (c.range(), c.value(&app.edit.scenario)) {
             (Some(r), Some(v)) => slider_bar(r.fraction(v), bar_w),
             _ => String::new(),
@@ -82,6 +91,17 @@ pub fn controls(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     };
     let block = panel_block(" controls ").title_top(Line::from(head).right_aligned());
     frame.render_widget(Paragraph::new(lines).block(block), area);
+}
+
+/// True when control `c`'s parameter lies outside the paper's range in the scenario being
+/// edited (the engine's rule, [`crate::scenario::validity::paper_range`]).
+pub fn control_warned(app: &App, c: Control) -> bool {
+    let Some(p) = c.param() else {
+        return false;
+    };
+    crate::scenario::validity::paper_range(&app.edit.scenario)
+        .iter()
+        .any(|(keys, _)| keys.contains(&p.id()))
 }
 
 /// The sensitivity of slider `c`, right-aligned in `w` columns: the slope(s), dimmed while
@@ -167,7 +187,11 @@ impl<'a> Row<'a> {
     /// One cell: `label value` (with the baseline's value and Δ at `detail`), then the
     /// text the cell is followed by.
     fn cell(mut self, q: &Quantity, detail: Detail, selected: bool) -> Self {
-        let text = match self.app.value_of(q) {
+        let value = self.app.value_of(q);
+        if q.optional && value.is_none() {
+            return self;
+        }
+        let text = match value {
             Some((v, l, fresh)) => {
                 self.note(l, fresh);
                 // A stale value belongs to an earlier scenario: its Δ against the
@@ -181,6 +205,18 @@ impl<'a> Row<'a> {
             }
             None => "–".into(),
         };
+        // A value a rule of validity concerns carries the mark, not colour alone; `i`
+        // gives the rule's reason.
+        let mark = if self
+            .app
+            .report_of(q)
+            .is_some_and(|r| q.warnings(r).next().is_some())
+        {
+            WARNING_MARK
+        } else {
+            ""
+        };
+        let text = format!("{text}{mark}");
         if selected {
             self.selected = Some(self.spans.len());
         }
@@ -191,28 +227,31 @@ impl<'a> Row<'a> {
         }
         self
     }
-    fn styled(mut self, t: String, style: ratatui::style::Style) -> Self {
-        self.spans.push(Span::styled(t, style));
-        self
-    }
     fn used(&self) -> usize {
         self.spans.iter().map(|s| s.content.chars().count()).sum()
     }
     /// The finished line with the level tag right-aligned at `width`.
     fn line(self, width: usize, th: Theme) -> Line<'a> {
         let used = self.used();
-        let (tag, style) = match self.level {
-            None => (String::new(), th.dim()),
-            Some(l) if self.stale => (format!("~{}", l.tag()), th.dim()),
-            Some(Level::Full) => (Level::Full.tag().to_string(), th.good()),
-            Some(l) => (l.tag().to_string(), th.accent()),
+        let (tags, style) = match self.level {
+            None => ([String::new(), String::new()], th.dim()),
+            Some(l) => {
+                let [long, short] = [self.app.level_tag(l), self.app.level_tag_short(l)];
+                let style = match l {
+                    _ if self.stale => th.dim(),
+                    Level::Full => th.good(),
+                    _ => th.accent(),
+                };
+                let mark = if self.stale { "~" } else { "" };
+                ([format!("{mark}{long}"), format!("{mark}{short}")], style)
+            }
         };
-        // The tag gives way when the row needs the whole width.
-        let tag = if used + 1 + tag.chars().count() > width {
-            String::new()
-        } else {
-            tag
-        };
+        // The tag shortens (samples only; the levels line keeps the tolerance), then gives
+        // way, when the row needs the width.
+        let tag = tags
+            .into_iter()
+            .find(|t| used + 1 + t.chars().count() <= width)
+            .unwrap_or_default();
         let pad = width.saturating_sub(used + tag.chars().count());
         let mut spans = self.spans;
         if self.stale {
@@ -279,21 +318,12 @@ fn table_row_marking<'a>(
     app: &'a App,
     r: usize,
     detail: Detail,
-    th: Theme,
+    _th: Theme,
     marked: Option<usize>,
 ) -> Row<'a> {
     let mut row = Row::new(app);
     for (c, q) in quantities::ROWS[r].iter().enumerate() {
         row = row.cell(q, detail, marked == Some(c));
-    }
-    // A whole estimate outside its validity is marked on its row (the warnings of the
-    // report its values come from).
-    let first = &quantities::ROWS[r][0];
-    if app
-        .report_of(first)
-        .is_some_and(|rep| first.warnings(rep).any(|w| w.rule == Rule::DvorkinNur))
-    {
-        row = row.styled(" outside validity".into(), th.error());
     }
     row
 }
@@ -401,7 +431,13 @@ fn levels_line<'a>(app: &App, th: Theme, width: usize) -> Line<'a> {
         } else {
             ("·", th.dim())
         };
-        spans.push(Span::styled(format!("{} {mark} ", l.tag()), style));
+        // With a failure the message needs the room: the levels' short names then.
+        let tag = if failure.is_some() {
+            l.tag().to_string()
+        } else {
+            app.level_tag(*l)
+        };
+        spans.push(Span::styled(format!("{tag} {mark} "), style));
     }
     if let Some((l, m)) = failure {
         let used: usize = spans.iter().map(|s| s.content.chars().count()).sum();
@@ -411,13 +447,6 @@ fn levels_line<'a>(app: &App, th: Theme, width: usize) -> Line<'a> {
             th.error(),
         ));
         return Line::from(spans);
-    }
-    if let Some((_, o, true)) = app.best() {
-        spans.push(Span::raw(format!(
-            "({} sample{})",
-            o.report.n_samples,
-            if o.report.n_samples == 1 { "" } else { "s" }
-        )));
     }
     Line::from(spans)
 }

@@ -39,7 +39,7 @@ impl Level {
         match self {
             Level::Instant => "network stats, Voigt, DN",
             Level::OneSample => "one sample, loose tol",
-            Level::Full => "all samples, full tol",
+            Level::Full => "requested samples, full tol",
         }
     }
 
@@ -48,7 +48,7 @@ impl Level {
         match self {
             Level::Instant => "instant: network statistics, Voigt, Dvorkin-Nur",
             Level::OneSample => "one sample, loose tolerance",
-            Level::Full => "all samples, full tolerance",
+            Level::Full => "the requested samples at the scenario's tolerance",
         }
     }
 }
