@@ -1,12 +1,13 @@
 //! The scenario flags shared by `solve`, `network`, `sweep` and the application launcher
 //! (`cempack` without a subcommand; a clap `flatten` struct):
 //! a preset (optional), then flags that override its fields. What to compute on top of the
-//! scenario (tolerance, references) is [`ComputeArgs`], shared by `solve` and `sweep`.
+//! scenario (tolerance, references) is [`ComputeArgs`], shared by `solve` and `sweep`. How
+//! the flags combine is the engine's ([`flags::apply`]), shared with the Python package.
 
 use crate::bond::BondModelKind;
-use crate::error::{Error, Result};
-use crate::network::Morphology;
-use crate::scenario::{PackSource, Samples, Scenario};
+use crate::error::Result;
+use crate::scenario::Scenario;
+use crate::scenario::flags::{self, FlagValue};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -104,108 +105,79 @@ impl From<ModelArg> for BondModelKind {
 /// The validated scenario described by the arguments (preset, then scenario flags, then
 /// what to compute).
 pub fn scenario_of(a: &ScenarioArgs, c: &ComputeArgs) -> Result<Scenario> {
-    let base = match &a.preset {
-        Some(p) => crate::preset::load(p)?.scenario,
-        None => Scenario::default(),
-    };
-    let mut s = a.override_fields(base)?;
-    c.apply(&mut s);
-    s.validate()?;
-    Ok(s)
+    let mut given = Vec::new();
+    if let Some(p) = &a.preset {
+        given.push((
+            "preset".to_string(),
+            FlagValue::Text(p.display().to_string()),
+        ));
+    }
+    given.extend(a.flags());
+    given.extend(c.flags());
+    crate::preset::apply_flags(Scenario::default(), &given)
 }
 
 /// `base` (the scenario of the preset the caller resolved) with the scenario flags applied,
 /// validated.
 pub fn scenario_from(a: &ScenarioArgs, base: Scenario) -> Result<Scenario> {
-    let s = a.override_fields(base)?;
-    s.validate()?;
-    Ok(s)
+    flags::apply(base, &a.flags())
+}
+
+fn number(name: &str, v: Option<f64>) -> Option<(String, FlagValue)> {
+    v.map(|x| (name.to_string(), FlagValue::Number(x)))
+}
+
+fn switch(name: &str, on: bool) -> Option<(String, FlagValue)> {
+    on.then(|| (name.to_string(), FlagValue::Switch(true)))
+}
+
+fn text(name: &str, v: Option<String>) -> Option<(String, FlagValue)> {
+    v.map(|t| (name.to_string(), FlagValue::Text(t)))
 }
 
 impl ScenarioArgs {
-    /// `s` with the fields the flags give replaced (not validated).
-    fn override_fields(&self, mut s: Scenario) -> Result<Scenario> {
-        apply_source(self, &mut s)?;
-        apply_morphology(self, &mut s)?;
-        if let Some(m) = self.model {
-            s.model = m.into();
-        }
-        if let Some(v) = self.grain_e {
-            s.materials.grain.young_pa = v;
-        }
-        if let Some(v) = self.grain_nu {
-            s.materials.grain.poisson = v;
-        }
-        if let Some(v) = self.cement_g {
-            s.materials.cement.shear_pa = v;
-        }
-        if let Some(v) = self.cement_nu {
-            s.materials.cement.poisson = v;
-        }
-        if let Some(v) = self.c0 {
-            s.c0 = v;
-        }
-        Ok(s)
+    /// The scenario flags given (not the preset), for [`flags::apply`].
+    fn flags(&self) -> Vec<(String, FlagValue)> {
+        let path = |p: &Option<PathBuf>| p.as_ref().map(|p| p.display().to_string());
+        [
+            number("state", self.state.map(f64::from)),
+            text("pack", path(&self.pack)),
+            number("sample", self.sample.map(|k| k as f64)),
+            text("samples", self.samples.clone()),
+            switch("bridging", self.bridging),
+            number("alpha", self.alpha),
+            number("h0", self.h0),
+            switch("coating", self.coating),
+            number("delta", self.delta),
+            text(
+                "model",
+                self.model.map(|m| BondModelKind::from(m).name().into()),
+            ),
+            number("grain-e", self.grain_e),
+            number("grain-nu", self.grain_nu),
+            number("cement-g", self.cement_g),
+            number("cement-nu", self.cement_nu),
+            number("c0", self.c0),
+        ]
+        .into_iter()
+        .flatten()
+        .collect()
     }
-}
-
-/// `--state`, `--pack`, `--sample`, `--samples`.
-fn apply_source(a: &ScenarioArgs, s: &mut Scenario) -> Result<()> {
-    if let Some(st) = a.state {
-        s.source = PackSource::State(st);
-    }
-    if let Some(p) = &a.pack {
-        s.source = PackSource::File(p.clone());
-    }
-    if let Some(k) = a.sample {
-        s.samples = Samples::One(k);
-    }
-    match a.samples.as_deref() {
-        None => Ok(()),
-        Some("all") => {
-            s.samples = Samples::All;
-            Ok(())
-        }
-        Some(x) => Err(Error::param("samples", x, "the only value is `all`")),
-    }
-}
-
-/// `--coating`/`--delta`, else `--bridging`/`--alpha`/`--h0` (the missing one of α, h0
-/// from the preset's bridging, else from the default).
-fn apply_morphology(a: &ScenarioArgs, s: &mut Scenario) -> Result<()> {
-    if a.coating || a.delta.is_some() {
-        let delta = match (a.delta, s.morphology) {
-            (Some(d), _) => d,
-            (None, Morphology::Coating { delta }) => delta,
-            _ => return Err(Error::param("coating", "", "needs --delta")),
-        };
-        s.morphology = Morphology::Coating { delta };
-    } else if a.bridging || a.alpha.is_some() || a.h0.is_some() {
-        let (a0, h0) = match (s.morphology, crate::scenario::DEFAULT_BRIDGING) {
-            (Morphology::Bridging { alpha, h0_d }, _)
-            | (_, Morphology::Bridging { alpha, h0_d }) => (alpha, h0_d),
-            _ => unreachable!("the default morphology is bridging"),
-        };
-        s.morphology = Morphology::Bridging {
-            alpha: a.alpha.unwrap_or(a0),
-            h0_d: a.h0.unwrap_or(h0),
-        };
-    }
-    Ok(())
 }
 
 impl ComputeArgs {
-    /// Set the tolerance and the references asked for on `s`.
-    fn apply(&self, s: &mut Scenario) {
-        if let Some(v) = self.tol {
-            s.tol = v;
-        }
-        s.references.rigid |= self.rigid;
-        s.references.rigid_punch |= self.rigid_punch;
-        s.references.saturation_union |= self.saturation_union;
-        s.references.c0_sensitivity |= self.c0_sensitivity;
-        if self.no_uncemented {
-            s.references.uncemented = false;
-        }
+    /// The tolerance and the references asked for, for [`flags::apply`].
+    fn flags(&self) -> Vec<(String, FlagValue)> {
+        [
+            number("tol", self.tol),
+            switch("rigid", self.rigid),
+            switch("rigid-punch", self.rigid_punch),
+            switch("saturation-union", self.saturation_union),
+            switch("c0-sensitivity", self.c0_sensitivity),
+            switch("no-uncemented", self.no_uncemented),
+        ]
+        .into_iter()
+        .flatten()
+        .collect()
     }
 }

@@ -1,7 +1,7 @@
 //! `cempack bond`: stiffness of one bond (paper section 2, Appendix A; docs/bond-model.md).
 
-use crate::bond::{BondModelKind, Shape, c0_rigid};
-use crate::error::{Error, Result};
+use crate::bond::report::{self, BondQuery, BondReport};
+use crate::error::Result;
 use crate::material::{Cement, Grain, Materials};
 use clap::Args;
 
@@ -31,7 +31,14 @@ pub struct MaterialArgs {
 impl MaterialArgs {
     /// The validated materials.
     pub fn materials(&self) -> Result<Materials> {
-        let m = Materials {
+        let m = self.unchecked();
+        m.validate()?;
+        Ok(m)
+    }
+
+    /// The materials as given (not validated).
+    pub fn unchecked(&self) -> Materials {
+        Materials {
             grain: Grain {
                 young_pa: self.grain_e,
                 poisson: self.grain_nu,
@@ -42,9 +49,7 @@ impl MaterialArgs {
                 poisson: self.cement_nu,
                 density_kg_m3: self.cement_density,
             },
-        };
-        m.validate()?;
-        Ok(m)
+        }
     }
 }
 
@@ -73,111 +78,17 @@ pub struct BondArgs {
     pub json: bool,
 }
 
-/// The result of `cempack bond`, as printed.
-#[derive(Debug, Clone, serde::Serialize)]
-pub struct BondReport {
-    pub model: &'static str,
-    pub alpha: f64,
-    pub gamma: Option<f64>,
-    pub delta: Option<f64>,
-    pub c0: f64,
-    pub lambda_n: f64,
-    pub lambda_t_eff: f64,
-    pub beta_n: f64,
-    pub beta_t: f64,
-    pub kn_over_knr: f64,
-    pub kt_over_ktr: f64,
-    pub kt_over_kn: f64,
-    pub kr_over_kn_a2: f64,
-    /// k_n in N/m per metre of grain radius (k_n / R), i.e. Ẽ_g a (k_n/k_n^R) / R.
-    pub kn_over_r_pa: f64,
-    pub extrapolated: bool,
-}
-
-fn finite(name: &str, v: f64) -> Result<f64> {
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(Error::param(name, v, "must be a finite number"))
-    }
-}
-
 /// Compute the report of `cempack bond` (validates every input).
 pub fn compute(args: &BondArgs) -> Result<BondReport> {
-    let alpha = finite("alpha", args.alpha)?;
-    if alpha <= 0.0 {
-        return Err(Error::param(
-            "alpha",
-            alpha,
-            "the bond radius a/R must be > 0",
-        ));
-    }
-    let kind = BondModelKind::parse(&args.model)
-        .ok_or_else(|| Error::param("model", &args.model, "must be fit, slab or table"))?;
-    let shape = match (args.gamma, args.delta) {
-        (Some(_), Some(_)) => {
-            return Err(Error::param(
-                "gamma",
-                "and --delta",
-                "give only one of --gamma and --delta",
-            ));
-        }
-        (None, None) => {
-            return Err(Error::param(
-                "gamma/delta",
-                "none",
-                "give --gamma G or --delta D",
-            ));
-        }
-        (Some(g), None) => {
-            let g = finite("gamma", g)?;
-            if g < 0.0 {
-                return Err(Error::param(
-                    "gamma",
-                    g,
-                    "the gap number h_m R/a² must be ≥ 0",
-                ));
-            }
-            Shape::Gamma(g)
-        }
-        (None, Some(d)) => {
-            let d = finite("delta", d)?;
-            if !(0.0..=1.0).contains(&d) {
-                return Err(Error::param(
-                    "delta",
-                    d,
-                    "δ = b/a must lie in [0, 1] (b > a is a rigid punch of radius b: use --alpha b/R --delta 1)",
-                ));
-            }
-            Shape::Delta(d)
-        }
-    };
-    let m = args.materials.materials()?;
-    let c0 = finite("c0", args.c0.unwrap_or_else(|| c0_rigid(m.grain.poisson)))?;
-    if c0 < 0.0 {
-        return Err(Error::param("c0", c0, "must be ≥ 0"));
-    }
-    let model = kind.build();
-    let (beta_n, beta_t) = (m.beta_n(alpha), m.beta_t(alpha));
-    let rn = model.normal_ratio(beta_n, shape);
-    let rt = model.tangential_ratio(beta_t, shape);
-    Ok(BondReport {
-        model: kind.name(),
-        alpha,
+    let kind = report::model_kind(&args.model)?;
+    let q = BondQuery {
+        alpha: args.alpha,
         gamma: args.gamma,
         delta: args.delta,
-        c0,
-        lambda_n: m.lambda_n(),
-        lambda_t_eff: m.lambda_t_eff(),
-        beta_n,
-        beta_t,
-        kn_over_knr: rn.value,
-        kt_over_ktr: rt.value,
-        kt_over_kn: m.e_star_over_e_tilde() * rt.value / rn.value,
-        kr_over_kn_a2: c0,
-        kn_over_r_pa: m.grain.e_tilde_pa() * alpha * rn.value,
-        extrapolated: rn.extrapolated || rt.extrapolated,
-    })
+        c0: args.c0,
+        materials: args.materials.unchecked(),
+    };
+    report::report(kind, kind.build().as_ref(), &q)
 }
 
 /// Run `cempack bond`.

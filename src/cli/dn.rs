@@ -1,11 +1,8 @@
 //! `cempack dn`: the Dvorkin-Nur cemented-sand moduli (Dvorkin & Nur, Geophysics 61(5), 1996; docs/quantities.md).
 
 use super::bond::MaterialArgs;
-use crate::error::{Error, Result};
-use crate::estimates::dvorkin_nur::{
-    DnScheme, dn_coating_delta, dvorkin_nur, dvorkin_nur_at_alpha,
-};
-use crate::estimates::{dry_density, velocities_m_s};
+use crate::error::Result;
+use crate::estimates::dvorkin_nur::{DnReport, report};
 use clap::Args;
 
 /// Arguments of `cempack dn`.
@@ -34,74 +31,16 @@ pub struct DnArgs {
     pub json: bool,
 }
 
-/// The result of `cempack dn`, as printed.
-#[derive(Debug, Clone, serde::Serialize)]
-pub struct DnReport {
-    pub scheme: u32,
-    /// How the saturation was read: "S" (scheme's own α from S) or "S0" (`--eq15`).
-    pub dn_saturation: String,
-    /// Coating layer Δ/R from S = S₀ (`--eq15` only).
-    pub delta: Option<f64>,
-    pub alpha: f64,
-    pub bulk_pa: f64,
-    pub shear_pa: f64,
-    pub lambda_n: f64,
-    pub lambda_tau: f64,
-    pub s_n: f64,
-    pub s_tau: f64,
-    pub density_kg_m3: f64,
-    pub vp_m_s: f64,
-    pub vs_m_s: f64,
-}
-
 /// Compute the report of `cempack dn` (validates every input).
 pub fn compute(args: &DnArgs) -> Result<DnReport> {
-    let scheme = DnScheme::from_number(args.scheme)?;
-    let m = args.materials.materials()?;
-    let (r, delta) = if args.eq15 {
-        if scheme != DnScheme::Coating {
-            return Err(Error::param(
-                "eq15",
-                args.scheme,
-                "needs --scheme 2 (coating)",
-            ));
-        }
-        let d = dn_coating_delta(1.0 - args.porosity, args.saturation)?;
-        let a0 = crate::bond::coating_radius_contact(d);
-        let r = dvorkin_nur_at_alpha(&m, args.porosity, args.coordination, a0)?;
-        (r, Some(d))
-    } else {
-        let r = dvorkin_nur(
-            &m,
-            scheme,
-            args.porosity,
-            args.coordination,
-            args.saturation,
-        )?;
-        (r, None)
-    };
-    let rho = dry_density(
+    report(
+        &args.materials.unchecked(),
+        args.scheme,
         args.porosity,
+        args.coordination,
         args.saturation,
-        m.grain.density_kg_m3,
-        m.cement.density_kg_m3,
-    );
-    let (vp, vs) = velocities_m_s(r.bulk_pa, r.shear_pa, rho);
-    Ok(DnReport {
-        scheme: args.scheme,
-        dn_saturation: if args.eq15 { "S0" } else { "S" }.into(),
-        delta,
-        alpha: r.alpha,
-        bulk_pa: r.bulk_pa,
-        shear_pa: r.shear_pa,
-        lambda_n: r.lambda_n,
-        lambda_tau: r.lambda_tau,
-        s_n: r.s_n,
-        s_tau: r.s_tau,
-        density_kg_m3: rho,
-        vp_m_s: vp,
-        vs_m_s: vs,
-    })
+        args.eq15,
+    )
 }
 
 /// Run `cempack dn`.

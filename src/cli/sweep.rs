@@ -180,54 +180,15 @@ fn run_sensitivity(base: &Scenario, param: Param, pct: f64, a: &SweepArgs) -> Re
 fn run_sensitivity_all(base: &Scenario, pct: f64, a: &SweepArgs) -> Result<()> {
     use crate::sweep::sensitivity as sens;
     let t0 = std::time::Instant::now();
-    let mut planned = Vec::new();
-    let mut jobs = Vec::new();
-    for param in sens::params_of(base) {
-        let plan = sens::base_value(param, base).and_then(|x0| {
-            let xs = sens::values(x0, pct)?;
-            Ok((x0, xs.clone(), sweep::jobs(base, param, &xs)?))
-        });
-        match plan {
-            Ok((x0, xs, js)) => {
-                planned.push((param, Ok((x0, xs, jobs.len()))));
-                jobs.extend(js);
-            }
-            Err(e) => planned.push((param, Err(e.to_string()))),
-        }
-    }
-    let results = run_with_progress(&jobs);
-    let mut ranked: Vec<sens::Ranked> = Vec::new();
-    for (param, plan) in planned {
-        let r = plan.and_then(|(x0, xs, at)| {
-            let reports: Vec<serde_json::Value> = results[at..at + 4]
-                .iter()
-                .map(|r| r.as_ref().map_err(|e| e.to_string()).cloned())
-                .collect::<std::result::Result<_, _>>()?;
-            let sl = sens::slopes(pct, &xs, &reports).map_err(|e| e.to_string())?;
-            Ok((x0, sl))
-        });
-        ranked.push((param, r));
-    }
+    let plan = sens::plan(base, &sens::params_of(base), pct);
+    let jobs = &plan.jobs;
+    let ranked = plan.ranked(&run_with_progress(jobs));
     let text = if a.jsonl {
-        let mut s = String::new();
-        for (param, r) in &ranked {
-            let line = match r {
-                Ok((x0, sl)) => sl
-                    .iter()
-                    .map(|sl| {
-                        let mut v = serde_json::to_value(sl).unwrap_or_default();
-                        v["param"] = param.name().into();
-                        v["x0"] = (*x0).into();
-                        v.to_string()
-                    })
-                    .collect::<Vec<_>>()
-                    .join("\n"),
-                Err(e) => serde_json::json!({"param": param.name(), "error": e}).to_string(),
-            };
-            s.push_str(&line);
-            s.push('\n');
-        }
-        s
+        let rows: Vec<String> = sens::json_rows(&ranked)
+            .iter()
+            .map(|v| v.to_string() + "\n")
+            .collect();
+        rows.concat()
     } else {
         sens::ranking_table(pct, &ranked)
     };

@@ -51,6 +51,21 @@ impl Preset {
     }
 }
 
+/// `base`, or the scenario of the preset file a `preset` flag names, with the other flags
+/// applied ([`crate::scenario::flags::apply`]): `--preset FILE --alpha 0.3` in one call.
+pub fn apply_flags(
+    base: Scenario,
+    flags: &[(String, crate::scenario::flags::FlagValue)],
+) -> Result<Scenario> {
+    let (preset, rest): (Vec<_>, Vec<_>) = flags.iter().cloned().partition(|(n, _)| n == "preset");
+    let base = match preset.last() {
+        Some((_, crate::scenario::flags::FlagValue::Text(p))) => load(Path::new(p))?.scenario,
+        Some((_, v)) => return Err(Error::param("preset", v, "must be a file name")),
+        None => base,
+    };
+    crate::scenario::flags::apply(base, &rest)
+}
+
 /// Parse preset text; `origin` names the source in errors (a path, or e.g. "`<embedded>`").
 ///
 /// Every error names `origin:line:col`: syntax and type errors where RON found them, an

@@ -6,10 +6,11 @@
 //! numbers only: β (β_n or β_t, eqs. 6, 10) and the shape number γ = h_m R/a² or δ = b/a.
 //! Three interchangeable [`BondModel`]s compute that correction:
 //! [`fit::FitModel`] (Appendix A), `slab` (the bond problem solved numerically) and `table`
-//! (slab results tabulated and interpolated).
+//! (slab results tabulated and interpolated). [`report`] is one bond as `cempack bond` reports it.
 
 pub mod elliptic;
 pub mod fit;
+pub mod report;
 pub mod slab;
 pub mod table;
 

@@ -163,6 +163,83 @@ pub fn dn_coating_delta(phi: f64, s0: f64) -> Result<f64> {
     Ok((1.0 + s0 * (1.0 - phi) / phi).cbrt() - 1.0)
 }
 
+/// The result of `cempack dn` (and of the Python package's `dn`, element by element).
+#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+pub struct DnReport {
+    /// 1 (cement at contacts) or 2 (coating).
+    pub scheme: u32,
+    /// How the saturation was read: "S" (the scheme's own α from S) or "S0" (`eq15`).
+    pub dn_saturation: String,
+    /// Coating layer Δ/R from S = S₀ (`eq15` only).
+    pub delta: Option<f64>,
+    /// α = a/R, dimensionless.
+    pub alpha: f64,
+    /// Dvorkin-Nur K, G, Pa.
+    pub bulk_pa: f64,
+    pub shear_pa: f64,
+    /// Λ_n, Λ_τ, S_n, S_τ of the scheme, dimensionless.
+    pub lambda_n: f64,
+    pub lambda_tau: f64,
+    pub s_n: f64,
+    pub s_tau: f64,
+    /// Dry density ρ = (1 − φ₀) ρ_grain + S φ₀ ρ_cement, kg/m³.
+    pub density_kg_m3: f64,
+    /// P- and S-wave velocities from K, G and the dry density, m/s.
+    pub vp_m_s: f64,
+    pub vs_m_s: f64,
+}
+
+/// The Dvorkin-Nur report for porosity φ₀, coordination C and saturation S with `scheme`
+/// 1 or 2; with `eq15` (scheme 2 only) the paper's reading (Appendix B, end): S is S₀ of
+/// eq. (B.6), inverted for the layer Δ, and α = a₀ of eq. (15). Every input is checked.
+pub fn report(
+    materials: &Materials,
+    scheme: u32,
+    porosity: f64,
+    coordination: f64,
+    saturation: f64,
+    eq15: bool,
+) -> Result<DnReport> {
+    let kind = DnScheme::from_number(scheme)?;
+    materials.validate()?;
+    let (r, delta) = if eq15 {
+        if kind != DnScheme::Coating {
+            return Err(Error::param("eq15", scheme, "needs --scheme 2 (coating)"));
+        }
+        let d = dn_coating_delta(1.0 - porosity, saturation)?;
+        let a0 = crate::bond::coating_radius_contact(d);
+        (
+            dvorkin_nur_at_alpha(materials, porosity, coordination, a0)?,
+            Some(d),
+        )
+    } else {
+        let r = dvorkin_nur(materials, kind, porosity, coordination, saturation)?;
+        (r, None)
+    };
+    let rho = crate::estimates::dry_density(
+        porosity,
+        saturation,
+        materials.grain.density_kg_m3,
+        materials.cement.density_kg_m3,
+    );
+    let (vp, vs) = crate::estimates::velocities_m_s(r.bulk_pa, r.shear_pa, rho);
+    Ok(DnReport {
+        scheme,
+        dn_saturation: if eq15 { "S0" } else { "S" }.into(),
+        delta,
+        alpha: r.alpha,
+        bulk_pa: r.bulk_pa,
+        shear_pa: r.shear_pa,
+        lambda_n: r.lambda_n,
+        lambda_tau: r.lambda_tau,
+        s_n: r.s_n,
+        s_tau: r.s_tau,
+        density_kg_m3: rho,
+        vp_m_s: vp,
+        vs_m_s: vs,
+    })
+}
+
 fn check_porosity(porosity: f64) -> Result<()> {
     if porosity > 0.0 && porosity < 1.0 {
         Ok(())

@@ -41,6 +41,21 @@ impl Fidelity {
         }
     }
 
+    /// The fidelity named `name` ([`Fidelity::name`]) at tolerance `tol` (unused by
+    /// "instant"; checked by the evaluation).
+    pub fn from_name(name: &str, tol: f64) -> crate::Result<Fidelity> {
+        match name {
+            "instant" => Ok(Fidelity::Instant),
+            "one-sample" => Ok(Fidelity::OneSample { tol }),
+            "all-samples" => Ok(Fidelity::AllSamples { tol }),
+            _ => Err(crate::Error::param(
+                "fidelity",
+                name,
+                "must be instant, one-sample or all-samples",
+            )),
+        }
+    }
+
     /// "instant", "one-sample" or "all-samples".
     pub fn name(self) -> &'static str {
         match self {

@@ -5,11 +5,12 @@
 //!
 //! Modules: the scenario types and their validation (here), the evaluator with its caches
 //! and warm starts (`engine`) with its bounded pack cache (`cache`), the estimates
-//! written into a report (`estimates`).
+//! written into a report (`estimates`), the scenario as command-line flags (`flags`).
 
 mod cache;
 mod engine;
 mod estimates;
+pub mod flags;
 pub mod report;
 
 pub use engine::{Engine, Fidelity, NetworkView, evaluate};

@@ -7,6 +7,7 @@
 use crate::error::{Error, Result};
 use crate::scenario::{self, Fidelity, Samples, Scenario};
 use serde_json::{Map, Value};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The fidelity `cempack solve` uses for `s`.
 pub fn fidelity(s: &Scenario) -> Fidelity {
@@ -15,7 +16,16 @@ pub fn fidelity(s: &Scenario) -> Fidelity {
 
 /// Evaluate `s`: the `cempack solve --json` object (moduli in Pa).
 pub fn evaluate(s: &Scenario) -> Result<Value> {
-    let r = scenario::evaluate(s, fidelity(s), None)?;
+    evaluate_cancellable(s, None)
+}
+
+/// [`evaluate`] that stops with [`Error::Cancelled`] soon after `cancel` is raised (it is
+/// polled between batches of bonds and between solver iterations).
+pub fn evaluate_cancellable(s: &Scenario, cancel: Option<&AtomicBool>) -> Result<Value> {
+    if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+        return Err(Error::Cancelled);
+    }
+    let r = scenario::evaluate(s, fidelity(s), cancel)?;
     serde_json::to_value(&r)
         .map_err(|e| Error::Numerical(format!("cannot serialise a report: {e}")))
 }

@@ -140,6 +140,86 @@ pub fn params_of(s: &Scenario) -> Vec<Param> {
 /// it has none.
 pub type Ranked = (Param, std::result::Result<(f64, Vec<Slope>), String>);
 
+/// One parameter of a [`Plan`]: its base value, its four values and where its jobs start in
+/// [`Plan::jobs`], or why it has no sensitivity.
+pub type Planned = (Param, std::result::Result<(f64, Vec<f64>, usize), String>);
+
+/// The sensitivities of several parameters as one batch of jobs: [`plan`] lists the four
+/// points of every parameter, the caller evaluates [`Plan::jobs`] (in one parallel run,
+/// [`super::run`]), and [`Plan::ranked`] turns the results into slopes.
+#[derive(Clone, Debug)]
+pub struct Plan {
+    /// Relative step h, percent.
+    pub pct: f64,
+    /// Per parameter, in the order asked.
+    pub params: Vec<Planned>,
+    /// Every point to evaluate.
+    pub jobs: Vec<super::Job>,
+}
+
+/// The plan of the sensitivities of `params` at `base` for a step of `pct` %: a parameter
+/// `base` does not have, or whose values are out of range, gets its reason instead of jobs.
+pub fn plan(base: &Scenario, params: &[Param], pct: f64) -> Plan {
+    let mut out = Plan {
+        pct,
+        params: Vec::new(),
+        jobs: Vec::new(),
+    };
+    for &param in params {
+        let p = base_value(param, base).and_then(|x0| {
+            let xs = values(x0, pct)?;
+            Ok((x0, xs.clone(), super::jobs(base, param, &xs)?))
+        });
+        match p {
+            Ok((x0, xs, js)) => {
+                out.params.push((param, Ok((x0, xs, out.jobs.len()))));
+                out.jobs.extend(js);
+            }
+            Err(e) => out.params.push((param, Err(e.to_string()))),
+        }
+    }
+    out
+}
+
+impl Plan {
+    /// Each parameter's slopes from the reports of [`Plan::jobs`] (same order; a failed
+    /// evaluation becomes that parameter's reason).
+    pub fn ranked(&self, results: &[Result<Value>]) -> Vec<Ranked> {
+        self.params
+            .iter()
+            .map(|(param, p)| {
+                let r = p.clone().and_then(|(x0, xs, at)| {
+                    let reports: Vec<Value> = results[at..at + 4]
+                        .iter()
+                        .map(|r| r.as_ref().map_err(|e| e.to_string()).cloned())
+                        .collect::<std::result::Result<_, _>>()?;
+                    let sl = slopes(self.pct, &xs, &reports).map_err(|e| e.to_string())?;
+                    Ok((x0, sl))
+                });
+                (*param, r)
+            })
+            .collect()
+    }
+}
+
+/// The rows of `cempack sweep --param all --sensitivity PCT --jsonl`: one object per slope
+/// with its `param` and base value `x0`, or `{param, error}` for a parameter without one.
+pub fn json_rows(ranked: &[Ranked]) -> Vec<Value> {
+    let mut rows = Vec::new();
+    for (param, r) in ranked {
+        match r {
+            Ok((x0, sl)) => rows.extend(sl.iter().map(|sl| {
+                let mut v = serde_json::to_value(sl).unwrap_or_default();
+                v["param"] = param.name().into();
+                v["x0"] = (*x0).into();
+                v
+            })),
+            Err(e) => rows.push(serde_json::json!({"param": param.name(), "error": e})),
+        }
+    }
+    rows
+}
+
 /// A plain-text table ranking the parameters by the larger of |d ln K/d ln x| and
 /// |d ln G/d ln x| at step h (those without a slope last, with the reason).
 pub fn ranking_table(pct: f64, rows: &[Ranked]) -> String {
