@@ -17,6 +17,7 @@
 #   cargo bench --bench solver / tui         (medians with p5–p95, printed as tables)
 #   scripts/bench-dem-vs-lammps.py           (only if its LAMMPS venv and pack exist)
 #   scripts/bench-solver-vs-petsc.py         (only if the script exists and PETSc is found)
+#   python/bench/solve_vs_cli.py             (the Python package, installed into a venv here)
 # Raw outputs are kept in $CARGO_TARGET_DIR/benchmarks/ (default target/benchmarks/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -132,9 +133,20 @@ if [ -f scripts/bench-solver-vs-petsc.py ]; then
   fi
 fi
 
+# 6. cempack.solve from Python beside the release binary: the package built into a venv
+# under the target directory (pip install ./python builds the engine in release).
+PY_VENV=$TARGET/python-venv
+echo "benchmarks: python/bench/solve_vs_cli.py (pip install ./python into $PY_VENV)" >&2
+if { [ -x "$PY_VENV/bin/python" ] || python3 -m venv "$PY_VENV"; } \
+    && "$PY_VENV/bin/python" -m pip install --quiet ./python > "$RAW/python.err" 2>&1 \
+    && "$PY_VENV/bin/python" python/bench/solve_vs_cli.py --cli "$BIN" > "$RAW/table-python.txt" 2>> "$RAW/python.err"; then
+  echo "python/bench/solve_vs_cli.py --cli target/release/cempack" > "$RAW/table-python.cmd"
+else
+  note "python/bench/solve_vs_cli.py not measured: $(tail -1 "$RAW/python.err")"; rm -f "$RAW/table-python.txt"
+fi
 fi
 
-# 6. Test-suite wall times from a clean clone (committed HEAD, empty target directory).
+# 7. Test-suite wall times from a clean clone (committed HEAD, empty target directory).
 clean_clone_time() { # $1 = name, $2... = command
   local name=$1; shift
   local dir; dir=$(mktemp -d)

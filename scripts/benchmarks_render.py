@@ -202,6 +202,7 @@ def main():
     rows += printed_tables(raw, "solver", f"cargo bench --bench solver{qflag}")
     rows += printed_tables(raw, "tui", f"cargo bench --bench tui{qflag}")
     rows += printed_tables(raw, "petsc", "scripts/bench-solver-vs-petsc.py --markdown")
+    rows += printed_tables(raw, "python", "python/bench/solve_vs_cli.py --cli target/release/cempack")
     rows += dem_vs_lammps(raw)
     rows += suite_time(raw, "test-time", "cargo test")
     rows += suite_time(raw, "ci-time", ".ci/run")

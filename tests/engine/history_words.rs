@@ -1,6 +1,7 @@
 //! The product's files speak to users about the product as it is: no development history.
 //! This test reads README.md, REPRODUCTION.md, docs/, assets/README.md (and the other
-//! README files under assets/), src/, crates/, tests/ and benches/ and lists, as `file:line: why`,
+//! README files under assets/), src/, crates/, tests/, benches/, python/ and examples/
+//! and lists, as `file:line: why`,
 //! every line that names a work session, an issue number, a person of the development team,
 //! a time of day, a machine-load narrative, a path outside the repository, or a commit hash.
 //! History belongs in CHANGELOG.md and the commit messages, measurements with their
@@ -19,10 +20,14 @@ const ROOTS: &[&str] = &[
     "crates",
     "tests",
     "benches",
+    "python",
+    "examples",
 ];
 
 /// Text files worth reading (everything else, e.g. packs and pictures, is skipped).
-const TEXT_EXT: &[&str] = &["rs", "md", "toml", "ron", "sh", "py", "snap", "txt"];
+const TEXT_EXT: &[&str] = &[
+    "rs", "md", "toml", "ron", "sh", "py", "pyi", "ipynb", "snap", "txt",
+];
 
 /// Not scanned: this file spells the patterns out, and the generated benchmarks page states
 /// the machine, its load and the source revision of its measurements by design.
@@ -71,6 +76,11 @@ fn files() -> Vec<PathBuf> {
 }
 
 fn walk(p: &Path, out: &mut Vec<PathBuf>) {
+    // Caches that tools leave beside the sources (pytest, Python bytecode) are not ours.
+    let name = p.file_name().and_then(|n| n.to_str()).unwrap_or("");
+    if p.is_dir() && (name.starts_with('.') || name == "__pycache__") {
+        return;
+    }
     if p.is_dir() {
         let mut entries: Vec<_> = fs::read_dir(p)
             .unwrap()

@@ -1,0 +1,98 @@
+//! The engine's tables: the scenario flags, the catalogue, the shipped states, the
+//! sweepable parameters and the default materials. The Python package builds its
+//! docstrings and keyword lists from them.
+
+use crate::py_err;
+use cempack_engine::catalogue::{CHOICES, Entry, PARAMETERS, QUANTITIES, range_text};
+use cempack_engine::material::Materials;
+use cempack_engine::scenario::flags::{FLAGS, FlagKind, help};
+use cempack_engine::sweep::Param;
+use pyo3::prelude::*;
+use pyo3::types::PyDict;
+
+/// Every scenario flag as (Python keyword, kind, help line): kind is "number", "whole",
+/// "switch", "word" or "path".
+#[pyfunction]
+pub fn flags() -> Vec<(String, &'static str, String)> {
+    FLAGS
+        .iter()
+        .map(|f| {
+            let kind = match f.kind {
+                FlagKind::Number => "number",
+                FlagKind::Whole => "whole",
+                FlagKind::Switch => "switch",
+                FlagKind::Word => "word",
+                FlagKind::Path => "path",
+            };
+            (f.name.replace('-', "_"), kind, help(f.name))
+        })
+        .collect()
+}
+
+fn entry<'py>(py: Python<'py>, kind: &str, e: &Entry) -> PyResult<Bound<'py, PyDict>> {
+    let d = PyDict::new(py);
+    d.set_item("id", e.id)?;
+    d.set_item("kind", kind)?;
+    d.set_item("symbol", e.symbol)?;
+    d.set_item("unit", e.unit)?;
+    d.set_item("definition", e.definition)?;
+    d.set_item("formula", e.formula)?;
+    d.set_item("reference", e.reference)?;
+    d.set_item("validity", e.validity)?;
+    match e.range {
+        Some(r) => {
+            d.set_item("range", (r.min, r.max, r.min_inclusive, r.max_inclusive))?;
+            d.set_item("allowed", range_text(e))?;
+        }
+        None => {
+            d.set_item("range", py.None())?;
+            d.set_item("allowed", "")?;
+        }
+    }
+    Ok(d)
+}
+
+/// Every entry of the catalogue (parameters, choices, quantities) as a dict.
+#[pyfunction]
+pub fn catalogue(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
+    let kinds = [
+        ("parameter", PARAMETERS),
+        ("choice", CHOICES),
+        ("quantity", QUANTITIES),
+    ];
+    let mut out = Vec::new();
+    for (kind, entries) in kinds {
+        for e in entries {
+            out.push(entry(py, kind, e)?);
+        }
+    }
+    Ok(out)
+}
+
+/// `cempack states --json`: each paper state beside its shipped samples.
+#[pyfunction]
+pub fn states(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    let rows = py.detach(cempack_engine::states::summary).map_err(py_err)?;
+    pythonize::pythonize(py, &rows)
+        .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
+}
+
+/// The names `sweep` and `sensitivity` take (`cempack sweep --param`).
+#[pyfunction]
+pub fn sweep_params() -> Vec<&'static str> {
+    Param::ALL.iter().map(|p| p.name()).collect()
+}
+
+/// The default materials of `bond` and `dn` (glass grains, hydrate cement), by keyword.
+#[pyfunction]
+pub fn materials() -> Vec<(&'static str, f64)> {
+    let m = Materials::HYDRATE;
+    vec![
+        ("grain_e", m.grain.young_pa),
+        ("grain_nu", m.grain.poisson),
+        ("grain_density", m.grain.density_kg_m3),
+        ("cement_g", m.cement.shear_pa),
+        ("cement_nu", m.cement.poisson),
+        ("cement_density", m.cement.density_kg_m3),
+    ]
+}

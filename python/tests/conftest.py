@@ -1,0 +1,43 @@
+"""Shared helpers: the command-line binary the Python results are compared with.
+
+The binary is $CEMPACK_BIN, else target/release/cempack or target/debug/cempack of this
+checkout (`cargo build` makes the latter); a test that needs it fails without it.
+"""
+
+import json
+import os
+import subprocess
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def cli_path() -> str:
+    env = os.environ.get("CEMPACK_BIN")
+    if env:
+        return env
+    for profile in ("release", "debug"):
+        p = ROOT / "target" / profile / "cempack"
+        if p.exists():
+            return str(p)
+    pytest.fail("no cempack binary: set CEMPACK_BIN or run `cargo build` at the top")
+
+
+def run_cli(*args: str, check: bool = True) -> subprocess.CompletedProcess:
+    """Run the command line; with `check`, a non-zero exit fails the test."""
+    p = subprocess.run([cli_path(), *args], capture_output=True, text=True, timeout=600)
+    if check and p.returncode != 0:
+        pytest.fail(f"cempack {' '.join(args)} exited {p.returncode}: {p.stderr}")
+    return p
+
+
+def cli_json(*args: str):
+    return json.loads(run_cli(*args).stdout)
+
+
+def rel(a: float, b: float) -> float:
+    """Relative difference of a and b (0 when both are 0)."""
+    scale = max(abs(a), abs(b))
+    return 0.0 if scale == 0 else abs(a - b) / scale
