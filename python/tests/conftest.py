@@ -1,7 +1,8 @@
 """Shared helpers: the command-line binary the Python results are compared with.
 
-The binary is $CEMPACK_BIN, else target/release/cempack or target/debug/cempack of this
-checkout (`cargo build` makes the latter); a test that needs it fails without it.
+The binary is $CEMPACK_BIN, else the newer of target/release/cempack and
+target/debug/cempack of this checkout (`cargo build` makes the latter); a test that needs
+it fails without it.
 """
 
 import json
@@ -18,11 +19,10 @@ def cli_path() -> str:
     env = os.environ.get("CEMPACK_BIN")
     if env:
         return env
-    for profile in ("release", "debug"):
-        p = ROOT / "target" / profile / "cempack"
-        if p.exists():
-            return str(p)
-    pytest.fail("no cempack binary: set CEMPACK_BIN or run `cargo build` at the top")
+    built = [p for p in (ROOT / "target" / d / "cempack" for d in ("release", "debug")) if p.exists()]
+    if not built:
+        pytest.fail("no cempack binary: set CEMPACK_BIN or run `cargo build` at the top")
+    return str(max(built, key=lambda p: p.stat().st_mtime))
 
 
 def run_cli(*args: str, check: bool = True) -> subprocess.CompletedProcess:
