@@ -438,7 +438,7 @@ def _material_inputs(*given: Any) -> Dict[str, Any]:
 def bond(
     alpha: Any,
     gamma: Any = None,
-    delta: Any = None,
+    b_over_a: Any = None,
     model: str = "fit",
     c0: Any = None,
     grain_e: Any = None,
@@ -452,16 +452,17 @@ def bond(
     broadcasting.
 
     ``alpha``: bond radius a/R (> 0); one of ``gamma`` (gap bond, h_m R/a² ≥ 0) and
-    ``delta`` (precompressed contact, b/a in [0, 1]); ``model``: "fit", "slab" or
-    "table"; ``c0``: angular coefficient of eq. (13) (default: the rigid limit
-    (4 − 2ν_g)/3); materials in SI (default: glass grains, hydrate cement). Returns a
+    ``b_over_a`` (precompressed contact, δ = b/a in [0, 1], reported as ``delta``);
+    ``model``: "fit", "slab" or "table"; ``c0``: angular coefficient of eq. (13)
+    (default 1, as in a scenario; the rigid-punch value (4 − 2ν_g)/3 is reported as
+    ``c0_rigid``); materials in SI (default: glass grains, hydrate cement). Returns a
     :class:`Record` of arrays of the broadcast shape (floats for scalar inputs), one per
     key of ``cempack bond --json`` (``kn_over_knr``, ``kt_over_ktr``, ``beta_n``, …;
     ``model`` as one string). A bad element raises ValueError naming its flat index,
     e.g. ``invalid parameter alpha[3] = -1: …``.
     """
     inputs: Dict[str, Any] = {"alpha": alpha}
-    for name, v in (("gamma", gamma), ("delta", delta), ("c0", c0)):
+    for name, v in (("gamma", gamma), ("b_over_a", b_over_a), ("c0", c0)):
         if v is not None:
             inputs[name] = v
     inputs.update(_material_inputs(grain_e, grain_nu, grain_density,
@@ -471,7 +472,7 @@ def bond(
         model,
         flat["alpha"],
         flat.get("gamma"),
-        flat.get("delta"),
+        flat.get("b_over_a"),
         flat.get("c0"),
         [flat[k] for k in _MATERIALS],
     )

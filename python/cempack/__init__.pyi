@@ -204,7 +204,7 @@ def network(scenario: Optional[Scenario] = ..., sample: Optional[int] = ...) -> 
 def bond(
     alpha: _Array,
     gamma: Optional[_Array] = ...,
-    delta: Optional[_Array] = ...,
+    b_over_a: Optional[_Array] = ...,
     model: Literal["fit", "slab", "table"] = ...,
     c0: Optional[_Array] = ...,
     grain_e: Optional[_Array] = ...,

@@ -28,7 +28,7 @@ def bond(
     model: str,
     alpha: np.ndarray,
     gamma: Optional[np.ndarray],
-    delta: Optional[np.ndarray],
+    b_over_a: Optional[np.ndarray],
     c0: Optional[np.ndarray],
     materials: List[np.ndarray],
 ) -> Dict[str, Any]: ...

@@ -9,6 +9,7 @@ use cempack_engine::Error;
 use cempack_engine::bond::report::{self as bond_report, BondQuery};
 use cempack_engine::estimates::dvorkin_nur;
 use cempack_engine::material::{Cement, Grain, Materials};
+use cempack_engine::scenario::Scenario;
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -146,23 +147,24 @@ fn length(inputs: &[&[f64]]) -> PyResult<usize> {
     Ok(n)
 }
 
-/// `cempack bond` at every element of the flat, equally long inputs; `gamma`, `delta`
-/// and `c0` may be absent (`c0`: the rigid limit).
+/// `cempack bond` at every element of the flat, equally long inputs; `gamma`, `b_over_a`
+/// and `c0` may be absent (`c0`: the scenario's default, as on the command line).
 #[pyfunction]
-#[pyo3(signature = (model, alpha, gamma, delta, c0, materials))]
+#[pyo3(signature = (model, alpha, gamma, b_over_a, c0, materials))]
 pub fn bond<'py>(
     py: Python<'py>,
     model: &str,
     alpha: Arr<'py>,
     gamma: Option<Arr<'py>>,
-    delta: Option<Arr<'py>>,
+    b_over_a: Option<Arr<'py>>,
     c0: Option<Arr<'py>>,
     materials: [Arr<'py>; 6],
 ) -> PyResult<Bound<'py, PyDict>> {
     let kind = bond_report::model_kind(model).map_err(py_err)?;
     let alpha = vec(&alpha)?;
     let opt = |a: &Option<Arr<'py>>| a.as_ref().map(vec).transpose();
-    let (gamma, delta, c0) = (opt(&gamma)?, opt(&delta)?, opt(&c0)?);
+    let (gamma, b_over_a, c0) = (opt(&gamma)?, opt(&b_over_a)?, opt(&c0)?);
+    let c0_default = Scenario::default().c0;
     let m = material_vecs(&materials)?;
     let mut all: Vec<&[f64]> = vec![&alpha];
     all.extend(m.iter().map(|v| v.as_slice()));
@@ -179,8 +181,8 @@ pub fn bond<'py>(
             let q = BondQuery {
                 alpha: alpha[k],
                 gamma: gamma.as_ref().map(|g| g[k]),
-                delta: delta.as_ref().map(|d| d[k]),
-                c0: c0.as_ref().map(|c| c[k]),
+                b_over_a: b_over_a.as_ref().map(|d| d[k]),
+                c0: c0.as_ref().map_or(c0_default, |c| c[k]),
                 materials: self::materials(&m, k),
             };
             bond_report::report(kind, model.as_ref(), &q)
@@ -190,8 +192,8 @@ pub fn bond<'py>(
         let q = BondQuery {
             alpha: 0.2,
             gamma: Some(0.0),
-            delta: None,
-            c0: None,
+            b_over_a: None,
+            c0: c0_default,
             materials: Materials::HYDRATE,
         };
         bond_report::report(kind, kind.build().as_ref(), &q)

@@ -81,8 +81,8 @@ def test_bond_over_arrays_equals_the_scalar_calls_and_the_command_line():
     assert r.kn_over_knr.shape == (12,) and r.model == "fit"
     for k in (0, 5, 11):
         assert cempack.bond(alpha[k], gamma=0.5).kn_over_knr == r.kn_over_knr[k]
-    want = cli_json("bond", "--alpha", "0.3", "--delta", "0.4", "--json")
-    got = cempack.bond(0.3, delta=0.4).to_dict()
+    want = cli_json("bond", "--alpha", "0.3", "--b-over-a", "0.4", "--json")
+    got = cempack.bond(0.3, b_over_a=0.4).to_dict()
     assert set(got) == set(want)
     for k, v in want.items():
         assert got[k] == v, k
@@ -93,7 +93,7 @@ def test_bond_over_arrays_equals_the_scalar_calls_and_the_command_line():
 def test_bond_refuses_bad_inputs():
     with pytest.raises(ValueError, match=r"invalid parameter alpha\[1\] = -0.1"):
         cempack.bond([0.2, -0.1], gamma=0.0)
-    with pytest.raises(ValueError, match="give --gamma G or --delta D"):
+    with pytest.raises(ValueError, match=r"give --gamma G \(gap bond\) or --b-over-a D"):
         cempack.bond(0.2)
     with pytest.raises(ValueError, match="must be fit, slab or table"):
         cempack.bond(0.2, gamma=0.0, model="exact")

@@ -1,8 +1,9 @@
 //! `cempack bond`: stiffness of one bond (paper section 2, Appendix A; docs/bond-model.md).
 
 use crate::bond::report::{self, BondQuery, BondReport};
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::material::{Cement, Grain, Materials};
+use crate::scenario::Scenario;
 use clap::Args;
 
 /// Grain and cement flags shared by `bond` and `dn` (SI; defaults: the paper's hydrate case).
@@ -59,16 +60,23 @@ pub struct BondArgs {
     /// Bond radius α = a/R (> 0).
     #[arg(long, allow_negative_numbers = true)]
     pub alpha: f64,
-    /// Gap bond: γ = h_m R/a² ≥ 0 (exclusive with --delta).
+    /// Gap bond: γ = h_m R/a² ≥ 0 (exclusive with --b-over-a).
     #[arg(long, allow_negative_numbers = true)]
     pub gamma: Option<f64>,
-    /// Precompressed contact: δ = b/a in [0, 1] (exclusive with --gamma).
-    #[arg(long, allow_negative_numbers = true)]
+    /// Precompressed contact: δ = b/a in [0, 1], the Hertz contact radius b over the bond
+    /// radius a (Appendix A's δ; exclusive with --gamma).
+    #[arg(long, allow_negative_numbers = true, value_name = "B_OVER_A")]
+    pub b_over_a: Option<f64>,
+    /// Deprecated spelling of --b-over-a (δ = b/a); everywhere else --delta is the coating
+    /// thickness Δ/R. Still accepted, with a warning on stderr.
+    #[arg(long, allow_negative_numbers = true, value_name = "B_OVER_A")]
     pub delta: Option<f64>,
     /// Bond model: fit, slab or table.
     #[arg(long, default_value = "fit")]
     pub model: String,
-    /// Angular coefficient c0 of eq. (13); default: the rigid limit (4-2ν_g)/3.
+    /// Angular coefficient c0 of eq. (13), k_r = c0 a² k_n [default: 1, as in solve, network
+    /// and the paper's moduli]; the rigid-punch value (4−2ν_g)/3 of eq. (12) is printed beside
+    /// it as c0_rigid.
     #[arg(long, allow_negative_numbers = true)]
     pub c0: Option<f64>,
     #[command(flatten)]
@@ -81,11 +89,21 @@ pub struct BondArgs {
 /// Compute the report of `cempack bond` (validates every input).
 pub fn compute(args: &BondArgs) -> Result<BondReport> {
     let kind = report::model_kind(&args.model)?;
+    let b_over_a = match (args.b_over_a, args.delta) {
+        (Some(_), Some(_)) => {
+            return Err(Error::param(
+                "delta",
+                "and --b-over-a",
+                "--delta is the old spelling of --b-over-a: give one of them",
+            ));
+        }
+        (x, y) => x.or(y),
+    };
     let q = BondQuery {
         alpha: args.alpha,
         gamma: args.gamma,
-        delta: args.delta,
-        c0: args.c0,
+        b_over_a,
+        c0: args.c0.unwrap_or(Scenario::default().c0),
         materials: args.materials.unchecked(),
     };
     report::report(kind, kind.build().as_ref(), &q)
@@ -94,6 +112,12 @@ pub fn compute(args: &BondArgs) -> Result<BondReport> {
 /// Run `cempack bond`.
 pub fn run(args: BondArgs) -> Result<()> {
     let r = compute(&args)?;
+    if args.delta.is_some() {
+        eprintln!(
+            "warning: `cempack bond --delta` is deprecated: use --b-over-a (δ = b/a); \
+             elsewhere --delta is the coating thickness Δ/R"
+        );
+    }
     if args.json {
         return super::print_json(&r);
     }
@@ -114,6 +138,7 @@ pub fn run(args: BondArgs) -> Result<()> {
         ("k_t/k_t^R", format!("{:.6}", r.kt_over_ktr)),
         ("k_t/k_n", format!("{:.6}", r.kt_over_kn)),
         ("k_r/(k_n a²) = c0", format!("{:.6}", r.kr_over_kn_a2)),
+        ("c0 rigid (4-2ν_g)/3", format!("{:.6}", r.c0_rigid)),
         ("k_n/R (N/m²)", format!("{:.6e}", r.kn_over_r_pa)),
         (
             "extrapolated",

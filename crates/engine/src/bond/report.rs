@@ -12,12 +12,13 @@ use serde::Serialize;
 pub struct BondQuery {
     /// Bond radius α = a/R, dimensionless (> 0).
     pub alpha: f64,
-    /// Gap bond: γ = h_m R/a² ≥ 0 (exclusive with `delta`).
+    /// Gap bond: γ = h_m R/a² ≥ 0 (exclusive with `b_over_a`).
     pub gamma: Option<f64>,
-    /// Precompressed contact: δ = b/a ∈ [0, 1] (exclusive with `gamma`).
-    pub delta: Option<f64>,
-    /// Angular coefficient c0 of eq. (13); `None`: the rigid limit (4 − 2ν_g)/3.
-    pub c0: Option<f64>,
+    /// Precompressed contact: δ = b/a ∈ [0, 1], the Hertz contact radius over the bond
+    /// radius (Appendix A's δ; exclusive with `gamma`).
+    pub b_over_a: Option<f64>,
+    /// Angular coefficient c0 of eq. (13), k_r = c0 a² k_n, dimensionless (≥ 0).
+    pub c0: f64,
     pub materials: Materials,
 }
 
@@ -27,8 +28,11 @@ pub struct BondReport {
     pub model: &'static str,
     pub alpha: f64,
     pub gamma: Option<f64>,
+    /// δ = b/a of a precompressed contact (the value of --b-over-a).
     pub delta: Option<f64>,
     pub c0: f64,
+    /// Rigid-punch angular coefficient (4−2ν_g)/3 (eq. 12), for comparison with `c0`.
+    pub c0_rigid: f64,
     /// Λ_n (eq. 6), dimensionless.
     pub lambda_n: f64,
     /// Λ_t (1 − ν_g/2) (eq. 10), dimensionless.
@@ -62,18 +66,18 @@ fn finite(name: &str, v: f64) -> Result<f64> {
     }
 }
 
-/// The shape number of `q`: exactly one of γ ≥ 0 and δ ∈ [0, 1].
+/// The shape number of `q`: exactly one of γ ≥ 0 and δ = b/a ∈ [0, 1].
 fn shape(q: &BondQuery) -> Result<Shape> {
-    match (q.gamma, q.delta) {
+    match (q.gamma, q.b_over_a) {
         (Some(_), Some(_)) => Err(Error::param(
             "gamma",
-            "and --delta",
-            "give only one of --gamma and --delta",
+            "and --b-over-a",
+            "give only one of --gamma and --b-over-a",
         )),
         (None, None) => Err(Error::param(
-            "gamma/delta",
+            "gamma/b-over-a",
             "none",
-            "give --gamma G or --delta D",
+            "give --gamma G (gap bond) or --b-over-a D (precompressed contact)",
         )),
         (Some(g), None) => {
             let g = finite("gamma", g)?;
@@ -87,12 +91,12 @@ fn shape(q: &BondQuery) -> Result<Shape> {
             Ok(Shape::Gamma(g))
         }
         (None, Some(d)) => {
-            let d = finite("delta", d)?;
+            let d = finite("b-over-a", d)?;
             if !(0.0..=1.0).contains(&d) {
                 return Err(Error::param(
-                    "delta",
+                    "b-over-a",
                     d,
-                    "δ = b/a must lie in [0, 1] (b > a is a rigid punch of radius b: use --alpha b/R --delta 1)",
+                    "δ = b/a must lie in [0, 1] (b > a is a rigid punch of radius b: use --alpha b/R --b-over-a 1)",
                 ));
             }
             Ok(Shape::Delta(d))
@@ -114,7 +118,7 @@ pub fn report(kind: BondModelKind, model: &dyn BondModel, q: &BondQuery) -> Resu
     let shape = shape(q)?;
     let m = q.materials;
     m.validate()?;
-    let c0 = finite("c0", q.c0.unwrap_or_else(|| c0_rigid(m.grain.poisson)))?;
+    let c0 = finite("c0", q.c0)?;
     if c0 < 0.0 {
         return Err(Error::param("c0", c0, "must be ≥ 0"));
     }
@@ -125,8 +129,9 @@ pub fn report(kind: BondModelKind, model: &dyn BondModel, q: &BondQuery) -> Resu
         model: kind.name(),
         alpha,
         gamma: q.gamma,
-        delta: q.delta,
+        delta: q.b_over_a,
         c0,
+        c0_rigid: c0_rigid(m.grain.poisson),
         lambda_n: m.lambda_n(),
         lambda_t_eff: m.lambda_t_eff(),
         beta_n,
