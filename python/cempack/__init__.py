@@ -228,7 +228,7 @@ def _value(key: str, v: Any) -> Any:
     nested objects as records, per-sample values as a list of records."""
     if key == "elastic_tensor_pa" and v is not None:
         return np.array(v, dtype=float)
-    if key == "per_sample":
+    if key in ("per_sample", "warnings"):
         return [Record(x) for x in v]
     if isinstance(v, dict):
         return Record(v)
@@ -261,6 +261,8 @@ class Report(Record):
     ``elastic_tensor_pa`` is a 6×6 numpy array (Voigt order xx yy zz yz xz xy,
     engineering shear strains); ``solver`` is a :class:`Record` (None at the instant
     fidelity); ``per_sample`` a list of records when several samples were averaged;
+    ``warnings`` the values outside the range their model holds in, one record each
+    (``rule``, ``quantities``: the keys concerned, ``reason``);
     :meth:`std` the standard deviation of a value over them. :meth:`to_dict` gives the
     JSON object, :meth:`to_row` the flat row of ``cempack sweep`` (a sweep's report has
     its ``sweep_param``, ``sweep_value`` and ``in_*`` columns).
@@ -305,6 +307,7 @@ class Report(Record):
             f", uncemented K0 = {_gpa(d.get('bulk_uncemented_pa'))}",
         ]
         lines += [f"  note: {n}" for n in d.get("notes", [])]
+        lines += [f"  warning: {w['reason']}" for w in d.get("warnings", [])]
         return "\n".join(lines)
 
 

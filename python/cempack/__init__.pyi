@@ -20,22 +20,22 @@ class Scenario:
         *,
         preset: Optional[_Path] = ...,
         state: Optional[int] = ...,
-        pack: Optional[_Path] = ...,
         sample: Optional[int] = ...,
         samples: Optional[str] = ...,
+        pack: Optional[_Path] = ...,
         bridging: Optional[bool] = ...,
+        coating: Optional[bool] = ...,
+        model: Optional[str] = ...,
         alpha: Optional[float] = ...,
         h0: Optional[float] = ...,
-        coating: Optional[bool] = ...,
         delta: Optional[float] = ...,
-        model: Optional[str] = ...,
+        cement_g: Optional[float] = ...,
+        cement_nu: Optional[float] = ...,
+        c0: Optional[float] = ...,
         grain_e: Optional[float] = ...,
         grain_nu: Optional[float] = ...,
         grain_density: Optional[float] = ...,
-        cement_g: Optional[float] = ...,
-        cement_nu: Optional[float] = ...,
         cement_density: Optional[float] = ...,
-        c0: Optional[float] = ...,
         tol: Optional[float] = ...,
         rigid: Optional[bool] = ...,
         rigid_punch: Optional[bool] = ...,
@@ -49,22 +49,22 @@ class Scenario:
     def replace(self, **flags: Any) -> Scenario: ...
     def to_flags(self) -> Dict[str, Any]: ...
     state: Optional[int]
-    pack: Optional[_Path]
     sample: Optional[int]
     samples: Optional[str]
+    pack: Optional[_Path]
     bridging: Optional[bool]
+    coating: Optional[bool]
+    model: Optional[str]
     alpha: Optional[float]
     h0: Optional[float]
-    coating: Optional[bool]
     delta: Optional[float]
-    model: Optional[str]
+    cement_g: Optional[float]
+    cement_nu: Optional[float]
+    c0: Optional[float]
     grain_e: Optional[float]
     grain_nu: Optional[float]
     grain_density: Optional[float]
-    cement_g: Optional[float]
-    cement_nu: Optional[float]
     cement_density: Optional[float]
-    c0: Optional[float]
     tol: Optional[float]
     rigid: Optional[bool]
     rigid_punch: Optional[bool]
@@ -155,6 +155,7 @@ class Report(Record):
     samples: List[int]
     solver: Optional[Record]
     notes: List[str]
+    warnings: List[Record]
     per_sample: List[Record]
     def __init__(self, data: Dict[str, Any], row: Optional[Dict[str, Any]] = ...) -> None: ...
     def std(self, key: str) -> Optional[float]: ...

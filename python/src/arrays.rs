@@ -169,7 +169,7 @@ pub fn bond<'py>(
     let mut all: Vec<&[f64]> = vec![&alpha];
     all.extend(m.iter().map(|v| v.as_slice()));
     all.extend(
-        [&gamma, &delta, &c0]
+        [&gamma, &b_over_a, &c0]
             .into_iter()
             .flatten()
             .map(|v| v.as_slice()),

@@ -7,8 +7,7 @@ use crate::scenario::Scenario;
 use crate::{interruptible, py_err};
 use cempack_engine::Error;
 use cempack_engine::bond::BondGeometry;
-use cempack_engine::scenario::flags::{self, FlagValue};
-use cempack_engine::scenario::{Engine, Fidelity};
+use cempack_engine::scenario::{Engine, Fidelity, Report};
 use cempack_engine::sweep::{self as jobs, Param, eval, rows, sensitivity as sens};
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::prelude::*;
@@ -23,11 +22,21 @@ fn to_py<'py>(py: Python<'py>, v: &Value) -> PyResult<Bound<'py, PyAny>> {
     pythonize(py, v).map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
 }
 
+/// The JSON form of a typed report, `cempack solve --json`'s object: the edge where the
+/// report becomes Python dicts.
+fn json(r: &Report) -> PyResult<Value> {
+    serde_json::to_value(r)
+        .map_err(|e| py_err(Error::Numerical(format!("cannot serialise a report: {e}"))))
+}
+
 /// A report and its flat row (`rows::flatten_into`; a sweep's row has its sweep columns).
 type Pair<'py> = (Bound<'py, PyAny>, Bound<'py, PyAny>);
 
-fn pair<'py>(py: Python<'py>, report: &Value, row: &rows::Row) -> PyResult<Pair<'py>> {
-    Ok((to_py(py, report)?, to_py(py, &Value::Object(row.clone()))?))
+fn pair<'py>(py: Python<'py>, report: &Report, row: &rows::Row) -> PyResult<Pair<'py>> {
+    Ok((
+        to_py(py, &json(report)?)?,
+        to_py(py, &Value::Object(row.clone()))?,
+    ))
 }
 
 /// `cempack solve --json` of `scenario`: at `fidelity` (default: every sample when the
@@ -42,19 +51,17 @@ pub fn solve<'py>(
 ) -> PyResult<Pair<'py>> {
     let mut s = scenario.inner.clone();
     if let Some(t) = tol {
-        s = flags::apply(s, &[("tol".into(), FlagValue::Number(t))]).map_err(py_err)?;
+        s = Param::Tol.apply(&s, t).map_err(py_err)?;
     }
     let level = match fidelity {
         None => Fidelity::of(&s),
         Some(name) => Fidelity::from_name(name, s.tol).map_err(py_err)?,
     };
     let report = interruptible(py, |cancel| {
-        let r = Engine::new().evaluate(&s, level, Some(cancel.as_ref()))?;
-        serde_json::to_value(&r)
-            .map_err(|e| Error::Numerical(format!("cannot serialise a report: {e}")))
+        Engine::new().evaluate(&s, level, Some(cancel.as_ref()))
     })?;
     let mut row = rows::Row::new();
-    rows::flatten_into("", &report, &mut row);
+    rows::flatten_into("", &json(&report)?, &mut row);
     pair(py, &report, &row)
 }
 
@@ -69,7 +76,7 @@ fn run_jobs(
     jobs: &[jobs::Job],
     workers: Option<usize>,
     cancel: &Arc<AtomicBool>,
-) -> cempack_engine::Result<Vec<cempack_engine::Result<Value>>> {
+) -> cempack_engine::Result<Vec<cempack_engine::Result<Report>>> {
     let cancel = Arc::clone(cancel);
     let evaluate =
         move |s: &cempack_engine::scenario::Scenario| eval::evaluate_cancellable(s, Some(&cancel));
@@ -114,7 +121,7 @@ pub fn sweep<'py>(
         jobs.iter()
             .zip(results)
             .map(|(j, r)| match r {
-                Ok(v) => Ok((jobs::row(j, &v), v)),
+                Ok(r) => Ok((rows::row(j, &r), r)),
                 Err(Error::Numerical(e)) => Err(Error::Numerical(format!(
                     "sweep {} = {}: {e}",
                     j.param.name(),
@@ -124,7 +131,7 @@ pub fn sweep<'py>(
             })
             .collect::<cempack_engine::Result<Vec<_>>>()
     })?;
-    results.iter().map(|(row, v)| pair(py, v, row)).collect()
+    results.iter().map(|(row, r)| pair(py, r, row)).collect()
 }
 
 /// `cempack sweep --param all --sensitivity PCT --jsonl` (or of the parameters named):

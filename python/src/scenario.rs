@@ -1,6 +1,6 @@
 //! `Scenario`: the engine's scenario, built from flags as `cempack solve` builds it
-//! ([`cempack_engine::scenario::flags`]), the Python keyword of a flag being its name with
-//! `_` for `-`.
+//! ([`cempack_engine::scenario::flags`]: the catalogue's parameters and the other flags),
+//! the Python keyword of a flag being its name with `_` for `-`.
 
 use crate::py_err;
 use cempack_engine::preset::{self, Preset};
@@ -18,7 +18,7 @@ pub struct Scenario {
 }
 
 /// The flag of Python keyword `key`, or the TypeError Python gives an unknown keyword.
-fn flag_of(caller: &str, key: &str) -> PyResult<&'static flags::Flag> {
+fn flag_of(caller: &str, key: &str) -> PyResult<flags::Flag> {
     flags::find(&key.replace('_', "-")).ok_or_else(|| {
         PyTypeError::new_err(format!(
             "{caller}() got an unexpected keyword argument '{key}'"
@@ -35,7 +35,7 @@ fn flag_value(caller: &str, key: &str, v: &Bound<'_, PyAny>) -> PyResult<FlagVal
     if v.is_instance_of::<PyString>() {
         return Ok(FlagValue::Text(v.extract()?));
     }
-    if f.kind == FlagKind::Path
+    if f.kind() == FlagKind::Path
         && let Ok(p) = v.extract::<PathBuf>()
     {
         return Ok(FlagValue::Text(p.display().to_string()));
@@ -44,7 +44,7 @@ fn flag_value(caller: &str, key: &str, v: &Bound<'_, PyAny>) -> PyResult<FlagVal
         Ok(x) => Ok(FlagValue::Number(x)),
         Err(_) => Err(PyTypeError::new_err(format!(
             "{caller}(): {key} takes {}, not {}",
-            match f.kind {
+            match f.kind() {
                 FlagKind::Number | FlagKind::Whole => "a number",
                 FlagKind::Switch => "True or False",
                 FlagKind::Word => "a string",
@@ -70,7 +70,7 @@ fn flag_list(
 
 /// A flag value as a Python object: whole numbers as int, numbers as float.
 fn to_py<'py>(py: Python<'py>, name: &str, v: FlagValue) -> PyResult<Bound<'py, PyAny>> {
-    let whole = flags::find(name).is_some_and(|f| f.kind == FlagKind::Whole);
+    let whole = flags::find(name).is_some_and(|f| f.kind() == FlagKind::Whole);
     Ok(match v {
         FlagValue::Number(x) if whole => (x as u64).into_pyobject(py)?.into_any(),
         FlagValue::Number(x) => x.into_pyobject(py)?.into_any(),

@@ -5,7 +5,7 @@
 use crate::py_err;
 use cempack_engine::catalogue::{CHOICES, Entry, PARAMETERS, QUANTITIES, range_text};
 use cempack_engine::material::Materials;
-use cempack_engine::scenario::flags::{FLAGS, FlagKind, help};
+use cempack_engine::scenario::flags::{self as engine_flags, FlagKind};
 use cempack_engine::sweep::Param;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -14,17 +14,17 @@ use pyo3::types::PyDict;
 /// "switch", "word" or "path".
 #[pyfunction]
 pub fn flags() -> Vec<(String, &'static str, String)> {
-    FLAGS
-        .iter()
+    engine_flags::all()
+        .into_iter()
         .map(|f| {
-            let kind = match f.kind {
+            let kind = match f.kind() {
                 FlagKind::Number => "number",
                 FlagKind::Whole => "whole",
                 FlagKind::Switch => "switch",
                 FlagKind::Word => "word",
                 FlagKind::Path => "path",
             };
-            (f.name.replace('-', "_"), kind, help(f.name))
+            (f.name().replace('-', "_"), kind, f.help())
         })
         .collect()
 }
@@ -55,18 +55,14 @@ fn entry<'py>(py: Python<'py>, kind: &str, e: &Entry) -> PyResult<Bound<'py, PyD
 /// Every entry of the catalogue (parameters, choices, quantities) as a dict.
 #[pyfunction]
 pub fn catalogue(py: Python<'_>) -> PyResult<Vec<Bound<'_, PyDict>>> {
-    let kinds = [
-        ("parameter", PARAMETERS),
-        ("choice", CHOICES),
-        ("quantity", QUANTITIES),
-    ];
-    let mut out = Vec::new();
-    for (kind, entries) in kinds {
-        for e in entries {
-            out.push(entry(py, kind, e)?);
-        }
-    }
-    Ok(out)
+    let parameters = PARAMETERS.iter().map(|p| ("parameter", &p.entry));
+    let choices = CHOICES.iter().map(|e| ("choice", e));
+    let quantities = QUANTITIES.iter().map(|e| ("quantity", e));
+    parameters
+        .chain(choices)
+        .chain(quantities)
+        .map(|(kind, e)| entry(py, kind, e))
+        .collect()
 }
 
 /// `cempack states --json`: each paper state beside its shipped samples.
@@ -77,10 +73,14 @@ pub fn states(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
         .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()))
 }
 
-/// The names `sweep` and `sensitivity` take (`cempack sweep --param`).
+/// The names `sweep` and `sensitivity` take: the catalogue's parameters (`cempack sweep
+/// --param`), as keywords (`_` for `-`).
 #[pyfunction]
-pub fn sweep_params() -> Vec<&'static str> {
-    Param::ALL.iter().map(|p| p.name()).collect()
+pub fn sweep_params() -> Vec<String> {
+    Param::ALL
+        .iter()
+        .map(|p| p.name().replace('-', "_"))
+        .collect()
 }
 
 /// The default materials of `bond` and `dn` (glass grains, hydrate cement), by keyword.

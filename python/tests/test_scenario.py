@@ -37,8 +37,9 @@ def test_flags_combine_as_on_the_command_line():
         (dict(alpha=-0.1), ["--alpha", "-0.1"]),
         (dict(cement_nu=0.6), ["--cement-nu", "0.6"]),
         (dict(state=9), ["--state", "9"]),
-        (dict(samples="two"), ["--samples", "two"]),
         (dict(coating=True), ["--coating"]),
+        (dict(alpha=0.3, delta=0.02), ["--alpha", "0.3", "--delta", "0.02"]),
+        (dict(state=2, sample=1, samples="all"), ["--state", "2", "--sample", "1", "--samples", "all"]),
         (dict(tol=0.0), ["--tol", "0"]),
     ],
 )
@@ -50,6 +51,14 @@ def test_a_bad_value_raises_value_error_with_the_command_lines_line(kw, flags):
     with pytest.raises(ValueError) as e:
         cempack.Scenario(**kw)
     assert str(e.value) == line[len("error: "):]
+
+
+def test_words_outside_their_choices_are_value_errors():
+    # The command line refuses these in its argument parser, with the list of values.
+    with pytest.raises(ValueError, match="samples = two: the only value is `all`"):
+        cempack.Scenario(samples="two")
+    with pytest.raises(ValueError, match="model = stiff: must be fit, slab or table"):
+        cempack.Scenario(model="stiff")
 
 
 def test_unknown_keywords_and_wrong_types_are_type_errors():

@@ -29,7 +29,9 @@ def test_solve_equals_the_command_line(case):
         if isinstance(v, float):
             assert rel(got, v) <= 1e-10, (case, key, got, v)
         else:
-            assert got == v, (case, key)
+            assert r.to_dict()[key] == v, (case, key)
+    # The warnings of the command line, as records.
+    assert [w.reason for w in r.warnings] == [w["reason"] for w in want["warnings"]]
 
 
 def test_report_tensor_dict_and_repr():

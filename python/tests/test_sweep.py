@@ -24,15 +24,23 @@ def _same_row(got, want, where):
             assert g == v, (where, k, g, v)
 
 
-def test_sweep_equals_the_command_line_row_for_row():
-    values = [0.005, 0.02, 0.04]
-    # The command line sweeps every sample by default: samples="all" is the same scenario.
-    reports = cempack.sweep(cempack.Scenario(samples="all"), "h0", values)
-    rows = _jsonl("sweep", "--param", "h0", "--values", ",".join(map(str, values)), "--jsonl")
-    assert len(reports) == len(rows) == 3
+@pytest.mark.parametrize(
+    "kw, flags, values",
+    [
+        (dict(), [], [0.005, 0.02, 0.04]),
+        # The command line sweeps every sample of a state by default: samples="all".
+        (dict(state=2, samples="all"), ["--state", "2"], [0.005, 0.02]),
+    ],
+)
+def test_sweep_equals_the_command_line_row_for_row(kw, flags, values):
+    reports = cempack.sweep(cempack.Scenario(**kw), "h0", values)
+    rows = _jsonl("sweep", *flags, "--param", "h0", "--values", ",".join(map(str, values)),
+                  "--jsonl")
+    assert len(reports) == len(rows) == len(values)
     for k, (r, want) in enumerate(zip(reports, rows)):
         _same_row(r.to_row(), want, k)
         assert r.to_row()["sweep_value"] == values[k]
+    assert len(reports[0].samples) == (5 if kw else 1)
 
 
 def test_sweep_reports_and_workers():

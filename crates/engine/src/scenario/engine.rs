@@ -17,7 +17,10 @@ use std::collections::HashMap;
 use std::sync::Arc;
 use std::sync::atomic::AtomicBool;
 
+mod forces;
 mod references;
+
+pub use forces::{ForceSet, ForceView};
 
 /// How much to compute.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -75,6 +78,64 @@ pub fn evaluate(
     Engine::new().evaluate(scenario, level, cancel)
 }
 
+/// The samples `scenario` is evaluated on at `level`: its one sample, or every sample of its
+/// source when it (or the level) asks for all. Every sample needs at least two: a mean over
+/// one pack labelled as a mean over samples is refused, with what the source holds.
+fn samples_of(scenario: &Scenario, level: Fidelity) -> crate::Result<Vec<usize>> {
+    let want_all = matches!(level, Fidelity::AllSamples { .. }) || scenario.samples == Samples::All;
+    if !want_all {
+        return Ok(vec![scenario.first_sample()]);
+    }
+    let all = scenario.source.available_samples();
+    if all.len() >= 2 {
+        return Ok(all);
+    }
+    let why = match &scenario.source {
+        PackSource::Embedded => "the embedded pack is one sample: choose a state".to_string(),
+        PackSource::File(p) => format!(
+            "{} is one pack: a mean over samples needs a state",
+            p.display()
+        ),
+        PackSource::State(s) => match crate::assets::state_path(*s, 0) {
+            Some(p) => format!(
+                "state {s} has {} sample(s) in {} (CEMPACK_ASSETS): a mean needs two or more",
+                all.len(),
+                p.parent().map_or(p.clone(), |d| d.to_path_buf()).display()
+            ),
+            None => format!("state {s} has {} shipped sample(s)", all.len()),
+        },
+    };
+    Err(crate::Error::param("samples", "all", &why))
+}
+
+/// A pack file's metadata names the grain it was made (or imported) with; a scenario on it
+/// must use that grain, so that a modulus the file states is never replaced by a default.
+/// (The shipped states are glass packs whose grain may be varied: their geometry is taken
+/// at the same stiffness number κ, see docs/formats.md.)
+fn check_grain(sc: &Scenario, pack: &Pack) -> crate::Result<()> {
+    let PackSource::File(path) = &sc.source else {
+        return Ok(());
+    };
+    let (want, have) = (pack.meta.grain, sc.materials.grain);
+    if want == have {
+        return Ok(());
+    }
+    Err(crate::Error::format(
+        path.display(),
+        format!(
+            "the pack was made with grain E_g = {} Pa, ν_g = {}, {} kg/m³; the scenario asks \
+             for E_g = {} Pa, ν_g = {}, {} kg/m³: drop the grain flags (the pack's grain is \
+             then used) or re-import the pack with the grain meant",
+            want.young_pa,
+            want.poisson,
+            want.density_kg_m3,
+            have.young_pa,
+            have.poisson,
+            have.density_kg_m3
+        ),
+    ))
+}
+
 /// The last network built on a pack and what it was built for.
 struct CachedNetwork {
     morphology: Morphology,
@@ -120,6 +181,11 @@ struct PackEntry {
     topology: Option<solver::topology::Topology>,
     /// Uncemented K0, G0 (Ẽ_g) keyed by the grain material (they depend on nothing else).
     uncemented: HashMap<(u64, u64), (f64, f64)>,
+    /// The network `warm` is the solution of, and the tolerance it was solved to: the bond
+    /// forces read that solution only while it is current (`forces`).
+    solved: Option<(Arc<BondNetwork>, f64)>,
+    /// The last uncemented solve, for the forces of the uncemented contacts.
+    uncemented_solution: Option<forces::UncementedSolve>,
 }
 
 impl PackEntry {
@@ -179,8 +245,11 @@ pub struct Engine {
     preconditioner: solver::Preconditioner,
     /// Per-column or block CG of every solve ([`SolveOptions::krylov`]).
     krylov: solver::Krylov,
-    /// Threads of every PCG solve ([`SolveOptions::threads`]: 1 or 2).
+    /// Threads of every PCG solve ([`SolveOptions::threads`]).
     threads: usize,
+    /// The load whose bond-force statistics every evaluation adds to its report
+    /// ([`Engine::set_bond_forces`]); none by default.
+    bond_forces: Option<crate::mechanics::Load>,
 }
 
 impl Default for Engine {
@@ -191,6 +260,7 @@ impl Default for Engine {
             preconditioner: solver::Preconditioner::default(),
             krylov: solver::Krylov::default(),
             threads: solver::default_threads(),
+            bond_forces: None,
         }
     }
 }
@@ -217,8 +287,8 @@ impl Engine {
         self.krylov = k;
     }
 
-    /// Threads of later PCG solves (default [`solver::default_threads`]: 2 on a machine
-    /// with two cores, 1 inside a parallel job; results agree to round-off). For
+    /// Threads of later PCG solves (default [`solver::default_threads`]: the machine's
+    /// cores, 1 inside a parallel job; results agree to round-off). For
     /// measurements; out-of-range values are rejected by the next solve.
     pub fn set_threads(&mut self, threads: usize) {
         self.threads = threads;
@@ -246,7 +316,7 @@ impl Engine {
         cancel: Option<&AtomicBool>,
     ) -> crate::Result<Report> {
         scenario.validate()?;
-        let samples = self.samples_of(scenario, level);
+        let samples = samples_of(scenario, level)?;
         let tol = match level {
             Fidelity::Instant => None,
             Fidelity::OneSample { tol } | Fidelity::AllSamples { tol } => Some(tol),
@@ -254,6 +324,10 @@ impl Engine {
         if let Some(t) = tol {
             crate::catalogue::check("tol", t)?;
         }
+        let request = match self.bond_forces {
+            Some(_) => Some(forces::force_request(&samples, tol)?),
+            None => None,
+        };
         let mut values = Vec::new();
         let mut notes = Vec::new();
         let mut solver_total: Option<SolverReport> = None;
@@ -281,25 +355,24 @@ impl Engine {
         } else {
             report::aggregate(&values)
         };
+        let bond_forces = match (self.bond_forces, request) {
+            (Some(load), Some(at)) => Some(self.force_report(scenario, at, load, cancel)?),
+            _ => None,
+        };
+        let per_sample = if values.len() > 1 { values } else { Vec::new() };
+        let warnings = super::validity::warnings(scenario, &mean, &per_sample);
         Ok(Report {
+            bond_forces,
             values: mean,
             std,
             fidelity: level.name().to_string(),
             n_samples: samples.len(),
             samples,
             solver: solver_total,
-            per_sample: if values.len() > 1 { values } else { Vec::new() },
+            per_sample,
             notes,
+            warnings,
         })
-    }
-
-    fn samples_of(&self, scenario: &Scenario, level: Fidelity) -> Vec<usize> {
-        let all = scenario.source.available_samples();
-        let one = scenario.first_sample();
-        match (level, scenario.samples) {
-            (Fidelity::AllSamples { .. }, _) | (_, Samples::All) if !all.is_empty() => all,
-            _ => vec![one],
-        }
     }
 
     fn entry(&mut self, source: &PackSource, sample: usize) -> crate::Result<&mut PackEntry> {
@@ -319,6 +392,8 @@ impl Engine {
                 warm: None,
                 topology: None,
                 uncemented: HashMap::new(),
+                solved: None,
+                uncemented_solution: None,
             })
         })
     }
@@ -342,6 +417,7 @@ impl Engine {
     pub fn network(&mut self, scenario: &Scenario, sample: usize) -> crate::Result<NetworkView> {
         scenario.validate()?;
         let e = self.entry(&scenario.source, sample)?;
+        check_grain(scenario, &e.pack)?;
         let (pack, neighbors) = (e.pack.clone(), e.neighbors.clone());
         let c = e.network_for(scenario, None)?;
         Ok(NetworkView {
@@ -375,6 +451,7 @@ impl Engine {
     ) -> crate::Result<(SampleValues, Option<SolverReport>, Vec<String>)> {
         let opts = tol.map(|t| self.solve_options(t));
         let e = self.entry(&sc.source, sample)?;
+        check_grain(sc, &e.pack)?;
         let cached = e.network_for(sc, cancel)?;
         let (net, stats) = (cached.net.clone(), cached.stats.clone());
         let scales = e.scales(sc);
@@ -395,6 +472,7 @@ impl Engine {
             v.elastic_tensor_pa = Some(sol.tensor.map(|r| r.map(pa)));
             rep = Some(sol.report.clone());
             e.warm = Some(sol);
+            e.solved = Some((net.clone(), opts.tol));
             e.references(sc, &net, opts, cancel, &mut v, &mut notes)?;
         }
         if sc.references.saturation_union
@@ -410,12 +488,6 @@ impl Engine {
             sc.materials.cement.density_kg_m3,
         );
         report::derive(&mut v, density);
-        if stats.n_extrapolated > 0 {
-            notes.push(format!(
-                "{} bonds lie outside the bond model's validity range (extrapolated)",
-                stats.n_extrapolated
-            ));
-        }
         Ok((v, rep, notes))
     }
 }
