@@ -205,6 +205,7 @@ def main():
     threads_cmd = os.path.join(raw, "table-threads.cmd")
     rows += printed_tables(raw, "threads", read(threads_cmd).strip()
                            if os.path.exists(threads_cmd) else "scripts/bench-threads.sh")
+    rows += printed_tables(raw, "python", "python/bench/solve_vs_cli.py --cli target/release/cempack")
     rows += dem_vs_lammps(raw)
     rows += suite_time(raw, "test-time", "cargo test")
     rows += suite_time(raw, "ci-time", ".ci/run")

@@ -1,42 +1,36 @@
 //! The scenario flags shared by `solve`, `network`, `sweep` and the application launcher
 //! (`cempack` without a subcommand; a clap `flatten` struct):
 //! a preset (optional), then flags that override its fields. What to compute on top of the
-//! scenario (tolerance, references) is [`ComputeArgs`], shared by `solve` and `sweep`.
+//! scenario (tolerance, references) is [`ComputeArgs`], shared by `solve` and `sweep`. How
+//! the flags combine, and the help of those that are not catalogue parameters, are the
+//! engine's ([`flags`]), shared with the Python package.
 
 use crate::bond::BondModelKind;
-use crate::catalogue::{Belongs, Flag, Param};
-use crate::error::{Error, Result};
-use crate::network::Morphology;
-use crate::scenario::{PackSource, Samples, Scenario};
+use crate::catalogue::{Flag, Param};
+use crate::error::Result;
+use crate::scenario::Scenario;
+use crate::scenario::flags::{self, Given, Reference};
 use clap::{ArgMatches, Args, FromArgMatches};
 use std::path::PathBuf;
 
 /// The scenario: a preset (optional), then flags that override its fields.
 #[derive(Clone, Debug, Default, Args)]
 pub struct ScenarioArgs {
-    /// Start from this preset (RON); flags override its fields.
-    #[arg(long, value_name = "FILE")]
+    #[arg(long, value_name = "FILE", help = flags::help("preset"))]
     pub preset: Option<PathBuf>,
     #[arg(long, conflicts_with = "pack", help = crate::catalogue::help("state"))]
     pub state: Option<u8>,
-    /// Sample of the state, 0-based.
-    #[arg(long)]
+    #[arg(long, help = flags::help("sample"))]
     pub sample: Option<usize>,
-    /// `--samples all`: every sample of the state (means and standard deviations).
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, help = flags::help("samples"))]
     pub samples: Option<SamplesArg>,
-    /// A pack file: native .cpk or LAMMPS text dump. Its grain material (the file's
-    /// metadata) is used; --grain-e/--grain-nu that differ from it are refused.
-    #[arg(long)]
+    #[arg(long, help = flags::help("pack"))]
     pub pack: Option<PathBuf>,
-    /// Bridging cementation with bond radius α = a/R and range h0 (in d).
-    #[arg(long, conflicts_with = "coating")]
+    #[arg(long, conflicts_with = "coating", help = flags::help("bridging"))]
     pub bridging: bool,
-    /// Grain coating of thickness Δ.
-    #[arg(long)]
+    #[arg(long, help = flags::help("coating"))]
     pub coating: bool,
-    /// Bond stiffness model.
-    #[arg(long, value_enum)]
+    #[arg(long, value_enum, help = flags::help("model"))]
     pub model: Option<ModelArg>,
     /// The parameter flags of the catalogue (`--alpha`, `--h0`, `--delta`, `--cement-g`, …).
     #[command(flatten)]
@@ -50,23 +44,15 @@ pub struct ComputeArgs {
     /// The compute flags of the catalogue (`--tol`).
     #[command(flatten)]
     pub params: ParamFlags<true>,
-    /// Also compute the stiff-cement reference of Fig. 14 (the same bond model with
-    /// G_c = G_g, ν_c = 0.125): keys bulk_stiff_cement_pa, shear_stiff_cement_pa.
-    #[arg(long)]
+    #[arg(long, help = flags::help("rigid"))]
     pub rigid: bool,
-    /// Also compute the rigid-punch reference (eqs. 7, 11): keys bulk_rigid_punch_pa,
-    /// shear_rigid_punch_pa (and their deprecated aliases bulk_rigid_pa, shear_rigid_pa).
-    #[arg(long)]
+    #[arg(long, help = flags::help("rigid-punch"))]
     pub rigid_punch: bool,
-    /// Also compute the union saturation (overlapping bridges counted once): keys
-    /// saturation_union, saturation_union_error.
-    #[arg(long)]
+    #[arg(long, help = flags::help("saturation-union"))]
     pub saturation_union: bool,
-    /// Also compute the c0 sensitivity K1/K0c, G1/G0c.
-    #[arg(long)]
+    #[arg(long, help = flags::help("c0-sensitivity"))]
     pub c0_sensitivity: bool,
-    /// Skip the uncemented reference.
-    #[arg(long)]
+    #[arg(long, help = flags::help("no-uncemented"))]
     pub no_uncemented: bool,
 }
 
@@ -229,18 +215,15 @@ pub fn scenario_of(a: &ScenarioArgs, c: &ComputeArgs) -> Result<Scenario> {
         Some(p) => crate::preset::load(p)?.scenario,
         None => Scenario::default(),
     };
-    let mut s = a.override_fields(base)?;
-    c.apply(&mut s)?;
-    s.validate()?;
-    Ok(s)
+    let mut given = a.given();
+    c.add_to(&mut given);
+    flags::apply(base, &given)
 }
 
 /// `base` (the scenario of the preset the caller resolved) with the scenario flags applied,
 /// validated.
 pub fn scenario_from(a: &ScenarioArgs, base: Scenario) -> Result<Scenario> {
-    let s = a.override_fields(base)?;
-    s.validate()?;
-    Ok(s)
+    flags::apply(base, &a.given())
 }
 
 impl ScenarioArgs {
@@ -249,101 +232,97 @@ impl ScenarioArgs {
         self.params.get(p)
     }
 
-    /// `s` with the fields the flags give replaced (not validated).
-    fn override_fields(&self, mut s: Scenario) -> Result<Scenario> {
-        apply_source(self, &mut s)?;
-        apply_morphology(self, &mut s)?;
-        if let Some(m) = self.model {
-            s.model = m.into();
+    /// The scenario flags given (not the preset), for [`flags::apply`].
+    fn given(&self) -> Given {
+        let mut params: Vec<(Param, f64)> = self
+            .state
+            .map(|st| (Param::State, f64::from(st)))
+            .into_iter()
+            .collect();
+        params.extend(self.params.values.iter().copied());
+        Given {
+            pack: self.pack.clone(),
+            sample: self.sample,
+            all_samples: self.samples == Some(SamplesArg::All),
+            bridging: self.bridging,
+            coating: self.coating,
+            model: self.model.map(BondModelKind::from),
+            params,
+            references: Vec::new(),
         }
-        if let Some(p) = &self.pack {
-            // The pack's own grain, so that a modulus the file states is used (grain flags
-            // below may restate it; a different one is refused by the engine).
-            s.materials.grain = PackSource::File(p.clone()).load(0)?.meta.grain;
-        }
-        for &(p, v) in &self.params.values {
-            p.set(&mut s, v)?;
-        }
-        Ok(s)
-    }
-}
-
-/// `--state`, `--pack`, `--sample`, `--samples`.
-fn apply_source(a: &ScenarioArgs, s: &mut Scenario) -> Result<()> {
-    if let Some(st) = a.state {
-        s.source = PackSource::State(st);
-    }
-    if let Some(p) = &a.pack {
-        s.source = PackSource::File(p.clone());
-    }
-    if let Some(k) = a.sample {
-        s.samples = Samples::One(k);
-    }
-    if a.samples == Some(SamplesArg::All) {
-        s.samples = Samples::All;
-    }
-    Ok(())
-}
-
-/// The morphology the flags ask for: `--bridging` or a bridging parameter (`--alpha`,
-/// `--h0`), `--coating` or a coating parameter (`--delta`); both at once is refused. A
-/// scenario of the other morphology is switched: to bridging with the default α and h0
-/// (the flags then override them); to coating with the `--delta` given (coating without a
-/// thickness is refused).
-fn apply_morphology(a: &ScenarioArgs, s: &mut Scenario) -> Result<()> {
-    let given = |b: Belongs| {
-        a.params
-            .values
-            .iter()
-            .filter(|(p, _)| p.def().belongs == b)
-            .map(|(p, _)| format!("--{}", p.id()))
-            .collect::<Vec<_>>()
-    };
-    let (mut bridging, mut coating) = (given(Belongs::Bridging), given(Belongs::Coating));
-    if a.bridging {
-        bridging.insert(0, "--bridging".into());
-    }
-    if a.coating {
-        coating.insert(0, "--coating".into());
-    }
-    match (bridging.is_empty(), coating.is_empty()) {
-        (false, false) => Err(Error::param(
-            "morphology",
-            format!("{} {}", bridging.join(" "), coating.join(" ")),
-            &format!(
-                "{} ask for bridging and {} for coating: choose one",
-                bridging.join(", "),
-                coating.join(", ")
-            ),
-        )),
-        (true, false) if !matches!(s.morphology, Morphology::Coating { .. }) => {
-            let delta = a
-                .value(Param::Delta)
-                .ok_or_else(|| Error::param("coating", "", "needs --delta"))?;
-            s.morphology = Morphology::Coating { delta };
-            Ok(())
-        }
-        (false, true) if !matches!(s.morphology, Morphology::Bridging { .. }) => {
-            s.morphology = crate::scenario::DEFAULT_BRIDGING;
-            Ok(())
-        }
-        _ => Ok(()),
     }
 }
 
 impl ComputeArgs {
-    /// Set the tolerance and the references asked for on `s`.
-    fn apply(&self, s: &mut Scenario) -> Result<()> {
-        for &(p, v) in &self.params.values {
-            p.set(s, v)?;
-        }
-        s.references.rigid |= self.rigid;
-        s.references.rigid_punch |= self.rigid_punch;
-        s.references.saturation_union |= self.saturation_union;
-        s.references.c0_sensitivity |= self.c0_sensitivity;
-        if self.no_uncemented {
-            s.references.uncemented = false;
-        }
-        Ok(())
+    /// Add the tolerance and the references asked for to `g`.
+    fn add_to(&self, g: &mut Given) {
+        g.params.extend(self.params.values.iter().copied());
+        let on = [
+            (Reference::Rigid, self.rigid),
+            (Reference::RigidPunch, self.rigid_punch),
+            (Reference::SaturationUnion, self.saturation_union),
+            (Reference::C0Sensitivity, self.c0_sensitivity),
+            (Reference::NoUncemented, self.no_uncemented),
+        ];
+        g.references
+            .extend(on.into_iter().filter(|(_, on)| *on).map(|(r, _)| (r, true)));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory;
+
+    #[derive(clap::Parser)]
+    struct Both {
+        #[command(flatten)]
+        scenario: ScenarioArgs,
+        #[command(flatten)]
+        compute: ComputeArgs,
+    }
+
+    #[test]
+    fn the_scenario_flags_are_the_engines_flag_table() {
+        let mut cli: Vec<String> = Both::command()
+            .get_arguments()
+            .filter_map(|a| a.get_long().map(str::to_string))
+            .collect();
+        let mut engine: Vec<String> = flags::all().iter().map(|f| f.name().into()).collect();
+        cli.sort();
+        engine.sort();
+        assert_eq!(cli, engine);
+    }
+
+    #[test]
+    fn parsed_flags_reach_the_scenario() {
+        use clap::Parser;
+        let b = Both::try_parse_from([
+            "x",
+            "--state",
+            "2",
+            "--samples",
+            "all",
+            "--delta",
+            "0.02",
+            "--model",
+            "slab",
+            "--c0",
+            "0.5",
+            "--tol",
+            "1e-6",
+            "--rigid",
+            "--no-uncemented",
+        ])
+        .unwrap();
+        let s = scenario_of(&b.scenario, &b.compute).unwrap();
+        assert_eq!(s.source, crate::scenario::PackSource::State(2));
+        assert_eq!(s.samples, crate::scenario::Samples::All);
+        assert_eq!(
+            s.morphology,
+            crate::network::Morphology::Coating { delta: 0.02 }
+        );
+        assert_eq!((s.model, s.c0, s.tol), (BondModelKind::Slab, 0.5, 1e-6));
+        assert!(s.references.rigid && !s.references.uncemented);
     }
 }

@@ -19,6 +19,7 @@
 //! write of the same preset once it is [`crate::atomic::STALE_TMP_AGE`] old.
 
 use crate::error::{Error, Result};
+use crate::scenario::flags::FlagValue;
 use crate::scenario::{SCENARIO_VERSION, Scenario};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
@@ -47,6 +48,20 @@ impl Preset {
             scenario,
         }
     }
+}
+
+/// `base`, or the scenario of the preset file a `preset` flag names, with the other flags
+/// (name without dashes, value) applied ([`crate::scenario::flags::apply`]):
+/// `--preset FILE --alpha 0.3` in one call.
+pub fn apply_flags(base: Scenario, flags: &[(String, FlagValue)]) -> Result<Scenario> {
+    let (preset, rest): (Vec<_>, Vec<_>) = flags.iter().cloned().partition(|(n, _)| n == "preset");
+    let given = crate::scenario::flags::Given::from_pairs(&rest)?;
+    let base = match preset.last() {
+        Some((_, FlagValue::Text(p))) => load(Path::new(p))?.scenario,
+        Some((_, v)) => return Err(Error::param("preset", v, "must be a file name")),
+        None => base,
+    };
+    crate::scenario::flags::apply(base, &given)
 }
 
 /// Parse preset text; `origin` names the source in errors (a path, or e.g. "`<embedded>`").

@@ -7,11 +7,12 @@
 //! and warm starts (`engine`) with its bounded pack cache (`cache`), the estimates
 //! written into a report (`estimates`), the rules of validity whose warnings a report
 //! carries (`validity`), what clients draw beside a report (`pictures`: z(h), the traction
-//! under a bond).
+//! under a bond), the scenario as command-line flags and Python keywords (`flags`).
 
 mod cache;
 mod engine;
 mod estimates;
+pub mod flags;
 mod pictures;
 pub mod report;
 pub mod validity;

@@ -4,8 +4,9 @@
 //!
 //! [`scenario::evaluate`]: crate::scenario::evaluate
 
-use crate::error::Result;
+use crate::error::{Error, Result};
 use crate::scenario::{self, Fidelity, Report, Samples, Scenario};
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// The fidelity `cempack solve` uses for `s`.
 pub fn fidelity(s: &Scenario) -> Fidelity {
@@ -14,7 +15,16 @@ pub fn fidelity(s: &Scenario) -> Fidelity {
 
 /// Evaluate `s`: the report of `cempack solve` (moduli in Pa).
 pub fn evaluate(s: &Scenario) -> Result<Report> {
-    scenario::evaluate(s, fidelity(s), None)
+    evaluate_cancellable(s, None)
+}
+
+/// [`evaluate`] that stops with [`Error::Cancelled`] soon after `cancel` is raised (it is
+/// polled between batches of bonds and between solver iterations).
+pub fn evaluate_cancellable(s: &Scenario, cancel: Option<&AtomicBool>) -> Result<Report> {
+    if cancel.is_some_and(|c| c.load(Ordering::Relaxed)) {
+        return Err(Error::Cancelled);
+    }
+    scenario::evaluate(s, fidelity(s), cancel)
 }
 
 /// Evaluate one sample of `s` (figures: one point per sample, error bars from their spread).

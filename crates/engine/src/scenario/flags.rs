@@ -1,0 +1,595 @@
+//! The scenario as flags: the scenario flags of `cempack solve` (`--state 4 --alpha 0.3
+//! --rigid`), which the Python package takes as keywords with `_` for `-` (`state=4,
+//! alpha=0.3, rigid=True`), and the one place that knows how they combine ([`apply`]: a
+//! `--delta` makes the scenario coating, an `--alpha` bridging, both at once are refused, …).
+//! The command line fills a [`Given`] from its parsed arguments, the Python package from
+//! (name, value) pairs ([`Given::from_pairs`]); [`of`] gives the flags that describe a
+//! scenario, so `apply(Scenario::default(), of(s)) == s`.
+//!
+//! The numeric flags are the catalogue's parameters ([`crate::catalogue::Param`], flag
+//! `--{id}`, help [`crate::catalogue::help`]); the others (the source, the morphology
+//! switches, the bond model, the references) are [`OTHERS`], with their help lines, which
+//! the command line's `--help` shows too.
+
+use super::{DEFAULT_BRIDGING, PackSource, Samples, Scenario};
+use crate::bond::BondModelKind;
+use crate::catalogue::{self, Belongs, Param};
+use crate::error::{Error, Result};
+use crate::network::Morphology;
+use std::path::PathBuf;
+
+/// What a flag takes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum FlagKind {
+    /// A number: a catalogue parameter.
+    Number,
+    /// A whole number ≥ 0.
+    Whole,
+    /// On or off (`--rigid`; `rigid=True` / `rigid=False`).
+    Switch,
+    /// A word (`--samples all`, `--model slab`).
+    Word,
+    /// A file.
+    Path,
+}
+
+/// A value given to a flag.
+#[derive(Clone, Debug, PartialEq)]
+pub enum FlagValue {
+    Number(f64),
+    Switch(bool),
+    Text(String),
+}
+
+impl std::fmt::Display for FlagValue {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            FlagValue::Number(x) => write!(f, "{x}"),
+            FlagValue::Switch(b) => write!(f, "{b}"),
+            FlagValue::Text(t) => write!(f, "{t}"),
+        }
+    }
+}
+
+/// A scenario flag that is not a catalogue parameter.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Other {
+    /// The flag without its dashes (`rigid-punch`); the Python keyword is `rigid_punch`.
+    pub name: &'static str,
+    pub kind: FlagKind,
+    /// Its help line (the command line's `--help` shows it).
+    pub about: &'static str,
+    /// The reference it switches on, if it is one of [`References`](super::References).
+    reference: Option<Reference>,
+}
+
+/// A reference switch of [`super::References`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Reference {
+    Rigid,
+    RigidPunch,
+    SaturationUnion,
+    C0Sensitivity,
+    /// Skip the uncemented reference (on = `uncemented` off).
+    NoUncemented,
+}
+
+impl Reference {
+    /// Set the switch in `s`.
+    fn set(self, s: &mut Scenario, on: bool) {
+        let r = &mut s.references;
+        match self {
+            Reference::Rigid => r.rigid = on,
+            Reference::RigidPunch => r.rigid_punch = on,
+            Reference::SaturationUnion => r.saturation_union = on,
+            Reference::C0Sensitivity => r.c0_sensitivity = on,
+            Reference::NoUncemented => r.uncemented = !on,
+        }
+    }
+
+    /// The switch in `s`.
+    fn get(self, s: &Scenario) -> bool {
+        let r = &s.references;
+        match self {
+            Reference::Rigid => r.rigid,
+            Reference::RigidPunch => r.rigid_punch,
+            Reference::SaturationUnion => r.saturation_union,
+            Reference::C0Sensitivity => r.c0_sensitivity,
+            Reference::NoUncemented => !r.uncemented,
+        }
+    }
+
+    /// Its flag name.
+    pub fn name(self) -> &'static str {
+        OTHERS
+            .iter()
+            .find(|o| o.reference == Some(self))
+            .map_or("", |o| o.name)
+    }
+}
+
+const fn other(name: &'static str, kind: FlagKind, about: &'static str) -> Other {
+    Other {
+        name,
+        kind,
+        about,
+        reference: None,
+    }
+}
+
+const fn reference(name: &'static str, r: Reference, about: &'static str) -> Other {
+    Other {
+        name,
+        kind: FlagKind::Switch,
+        about,
+        reference: Some(r),
+    }
+}
+
+use FlagKind::{Path, Switch, Whole, Word};
+
+/// The scenario flags that are not catalogue parameters.
+pub static OTHERS: &[Other] = &[
+    other(
+        "preset",
+        Path,
+        "Start from this preset (RON); flags override its fields",
+    ),
+    other("sample", Whole, "Sample of the state, 0-based"),
+    other(
+        "samples",
+        Word,
+        "`--samples all`: every sample of the state (means and standard deviations)",
+    ),
+    other(
+        "pack",
+        Path,
+        "A pack file: native .cpk or LAMMPS text dump. Its grain material (the file's \
+         metadata) is used; --grain-e/--grain-nu that differ from it are refused",
+    ),
+    other(
+        "bridging",
+        Switch,
+        "Bridging cementation with bond radius α = a/R and range h0 (in d)",
+    ),
+    other("coating", Switch, "Grain coating of thickness Δ"),
+    other("model", Word, "Bond stiffness model"),
+    reference(
+        "rigid",
+        Reference::Rigid,
+        "Also compute the stiff-cement reference of Fig. 14 (the same bond model with \
+         G_c = G_g, ν_c = 0.125): keys bulk_stiff_cement_pa, shear_stiff_cement_pa",
+    ),
+    reference(
+        "rigid-punch",
+        Reference::RigidPunch,
+        "Also compute the rigid-punch reference (eqs. 7, 11): keys bulk_rigid_punch_pa, \
+         shear_rigid_punch_pa (and their deprecated aliases bulk_rigid_pa, shear_rigid_pa)",
+    ),
+    reference(
+        "saturation-union",
+        Reference::SaturationUnion,
+        "Also compute the union saturation (overlapping bridges counted once): keys \
+         saturation_union, saturation_union_error",
+    ),
+    reference(
+        "c0-sensitivity",
+        Reference::C0Sensitivity,
+        "Also compute the c0 sensitivity K1/K0c, G1/G0c",
+    ),
+    reference(
+        "no-uncemented",
+        Reference::NoUncemented,
+        "Skip the uncemented reference",
+    ),
+];
+
+/// A scenario flag: a catalogue parameter, or one of [`OTHERS`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Flag {
+    Param(Param),
+    Other(&'static Other),
+}
+
+impl Flag {
+    /// The flag without its dashes.
+    pub fn name(self) -> &'static str {
+        match self {
+            Flag::Param(p) => p.id(),
+            Flag::Other(o) => o.name,
+        }
+    }
+
+    pub fn kind(self) -> FlagKind {
+        match self {
+            Flag::Param(p) if p.def().integer => FlagKind::Whole,
+            Flag::Param(_) => FlagKind::Number,
+            Flag::Other(o) => o.kind,
+        }
+    }
+
+    /// The help line: the catalogue's for a parameter, else the flag's own.
+    pub fn help(self) -> String {
+        match self {
+            Flag::Param(p) => catalogue::help(p.id()),
+            Flag::Other(o) => o.about.to_string(),
+        }
+    }
+}
+
+/// Every scenario flag: the preset, the source (the state first), the morphology switches
+/// and the bond model, then the catalogue's other parameters (catalogue order), then the
+/// references.
+pub fn all() -> Vec<Flag> {
+    let (refs, rest): (Vec<&Other>, Vec<&Other>) =
+        OTHERS.iter().partition(|o| o.reference.is_some());
+    let (source, params): (Vec<Param>, Vec<Param>) = Param::ALL
+        .into_iter()
+        .partition(|p| p.def().flag == catalogue::Flag::Source);
+    let mut v: Vec<Flag> = rest.into_iter().map(Flag::Other).collect();
+    v.splice(1..1, source.into_iter().map(Flag::Param));
+    v.extend(params.into_iter().map(Flag::Param));
+    v.extend(refs.into_iter().map(Flag::Other));
+    v
+}
+
+/// The flag named `name` (dashes, as on the command line).
+pub fn find(name: &str) -> Option<Flag> {
+    all().into_iter().find(|f| f.name() == name)
+}
+
+/// The help line of flag `name` (empty for an unknown name).
+pub fn help(name: &str) -> String {
+    find(name).map_or(String::new(), Flag::help)
+}
+
+/// The scenario flags given, typed: what [`apply`] sets on a base scenario. The preset
+/// itself is not among them: the caller loads it as the base
+/// ([`crate::preset::apply_flags`]).
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct Given {
+    pub pack: Option<PathBuf>,
+    pub sample: Option<usize>,
+    /// `--samples all`.
+    pub all_samples: bool,
+    /// `--bridging`, `--coating`: they act when on.
+    pub bridging: bool,
+    pub coating: bool,
+    pub model: Option<BondModelKind>,
+    /// The catalogue parameters given (the state, α, …, tol); the last of a name counts.
+    pub params: Vec<(Param, f64)>,
+    /// The reference switches given, on or off.
+    pub references: Vec<(Reference, bool)>,
+}
+
+impl Given {
+    /// The value given for `p`, if any (the last).
+    pub fn value(&self, p: Param) -> Option<f64> {
+        self.params.iter().rev().find(|(q, _)| *q == p).map(|x| x.1)
+    }
+
+    /// The flags of (name without dashes, value) pairs: a number to a parameter or a
+    /// whole-number flag, `true`/`false` to a switch, text to a word or a file. An unknown
+    /// name, a value of the wrong kind and `preset` (a base, not a flag to apply) are
+    /// errors naming the flag.
+    pub fn from_pairs(pairs: &[(String, FlagValue)]) -> Result<Given> {
+        let mut g = Given::default();
+        for (name, v) in pairs {
+            let Some(flag) = find(name) else {
+                return Err(Error::param(name, v, "is not a scenario flag"));
+            };
+            match flag {
+                Flag::Param(p) => g.params.push((p, number(name, v)?)),
+                Flag::Other(o) => g.set_other(o, v)?,
+            }
+        }
+        Ok(g)
+    }
+
+    fn set_other(&mut self, o: &Other, v: &FlagValue) -> Result<()> {
+        let name = o.name;
+        if let Some(r) = o.reference {
+            self.references.push((r, switch(name, v)?));
+            return Ok(());
+        }
+        match name {
+            "preset" => {
+                return Err(Error::param(
+                    "preset",
+                    v,
+                    "is read before the other flags (preset::apply_flags)",
+                ));
+            }
+            "pack" => self.pack = Some(PathBuf::from(text(name, v)?)),
+            "sample" => self.sample = Some(whole(name, v)?),
+            "samples" => match text(name, v)? {
+                "all" => self.all_samples = true,
+                x => return Err(Error::param(name, x, "the only value is `all`")),
+            },
+            "bridging" => self.bridging = switch(name, v)?,
+            "coating" => self.coating = switch(name, v)?,
+            "model" => {
+                let m = text(name, v)?;
+                let kind = BondModelKind::parse(m)
+                    .ok_or_else(|| Error::param(name, m, "must be fit, slab or table"))?;
+                self.model = Some(kind);
+            }
+            _ => unreachable!("every flag of OTHERS is read above"),
+        }
+        Ok(())
+    }
+}
+
+fn number(name: &str, v: &FlagValue) -> Result<f64> {
+    match v {
+        FlagValue::Number(x) => Ok(*x),
+        _ => Err(Error::param(name, v, "must be a number")),
+    }
+}
+
+fn whole(name: &str, v: &FlagValue) -> Result<usize> {
+    let x = number(name, v)?;
+    if x.fract() != 0.0 || x < 0.0 || !x.is_finite() {
+        return Err(Error::param(name, v, "must be a whole number ≥ 0"));
+    }
+    Ok(x as usize)
+}
+
+fn switch(name: &str, v: &FlagValue) -> Result<bool> {
+    match v {
+        FlagValue::Switch(b) => Ok(*b),
+        _ => Err(Error::param(name, v, "is a switch: true or false")),
+    }
+}
+
+fn text<'a>(name: &str, v: &'a FlagValue) -> Result<&'a str> {
+    match v {
+        FlagValue::Text(t) => Ok(t),
+        _ => Err(Error::param(name, v, "must be text")),
+    }
+}
+
+/// `base` with the flags `g` applied, validated: the source (`state` and `pack` exclude
+/// each other, as do `sample` and `samples`; a pack file brings its grain material, which
+/// grain flags may restate), the morphology ([`apply_morphology`]), the bond model, the
+/// parameters (through [`Param::set`]) and the references.
+pub fn apply(base: Scenario, g: &Given) -> Result<Scenario> {
+    let mut s = base;
+    apply_source(g, &mut s)?;
+    apply_morphology(g, &mut s)?;
+    if let Some(m) = g.model {
+        s.model = m;
+    }
+    if let Some(p) = &g.pack {
+        s.materials.grain = PackSource::File(p.clone()).load(0)?.meta.grain;
+    }
+    for &(p, v) in &g.params {
+        p.set(&mut s, v)?;
+    }
+    for &(r, on) in &g.references {
+        r.set(&mut s, on);
+    }
+    s.validate()?;
+    Ok(s)
+}
+
+/// `pack`, `sample`, `samples` (`state` is a parameter).
+fn apply_source(g: &Given, s: &mut Scenario) -> Result<()> {
+    if let Some(p) = &g.pack {
+        if let Some(st) = g.value(Param::State) {
+            return Err(Error::param(
+                "pack",
+                p.display(),
+                &format!("conflicts with --state {st}: choose one"),
+            ));
+        }
+        s.source = PackSource::File(p.clone());
+    }
+    match (g.sample, g.all_samples) {
+        (Some(k), true) => Err(Error::param(
+            "samples",
+            "all",
+            &format!("conflicts with --sample {k}: choose one"),
+        )),
+        (Some(k), false) => {
+            s.samples = Samples::One(k);
+            Ok(())
+        }
+        (None, true) => {
+            s.samples = Samples::All;
+            Ok(())
+        }
+        (None, false) => Ok(()),
+    }
+}
+
+/// The morphology the flags ask for: `--bridging` or a bridging parameter (`--alpha`,
+/// `--h0`), `--coating` or a coating parameter (`--delta`); both at once is refused. A
+/// scenario of the other morphology is switched: to bridging with the default α and h0
+/// (the flags then override them); to coating with the `--delta` given (coating without a
+/// thickness is refused).
+fn apply_morphology(g: &Given, s: &mut Scenario) -> Result<()> {
+    let given = |b: Belongs| {
+        g.params
+            .iter()
+            .filter(|(p, _)| p.def().belongs == b)
+            .map(|(p, _)| format!("--{}", p.id()))
+            .collect::<Vec<_>>()
+    };
+    let (mut bridging, mut coating) = (given(Belongs::Bridging), given(Belongs::Coating));
+    if g.bridging {
+        bridging.insert(0, "--bridging".into());
+    }
+    if g.coating {
+        coating.insert(0, "--coating".into());
+    }
+    match (bridging.is_empty(), coating.is_empty()) {
+        (false, false) => Err(Error::param(
+            "morphology",
+            format!("{} {}", bridging.join(" "), coating.join(" ")),
+            &format!(
+                "{} ask for bridging and {} for coating: choose one",
+                bridging.join(", "),
+                coating.join(", ")
+            ),
+        )),
+        (true, false) if !matches!(s.morphology, Morphology::Coating { .. }) => {
+            let delta = g
+                .value(Param::Delta)
+                .ok_or_else(|| Error::param("coating", "", "needs --delta"))?;
+            s.morphology = Morphology::Coating { delta };
+            Ok(())
+        }
+        (false, true) if !matches!(s.morphology, Morphology::Bridging { .. }) => {
+            s.morphology = DEFAULT_BRIDGING;
+            Ok(())
+        }
+        _ => Ok(()),
+    }
+}
+
+/// The flags that describe `s`, in [`all`] order: its source (nothing for the embedded
+/// pack), its samples, its morphology switch, the bond model, every parameter it has
+/// ([`Scenario::parameters`]) and every reference switch.
+pub fn of(s: &Scenario) -> Vec<(&'static str, FlagValue)> {
+    use FlagValue::{Number as N, Switch as B, Text as T};
+    let mut v = Vec::new();
+    if let PackSource::File(p) = &s.source {
+        v.push(("pack", T(p.display().to_string())));
+    }
+    match s.samples {
+        Samples::One(k) => v.push(("sample", N(k as f64))),
+        Samples::All => v.push(("samples", T("all".into()))),
+    }
+    match s.morphology {
+        Morphology::Bridging { .. } => v.push(("bridging", B(true))),
+        Morphology::Coating { .. } => v.push(("coating", B(true))),
+    }
+    v.push(("model", T(s.model.name().into())));
+    v.extend(s.parameters().into_iter().map(|(p, x)| (p.id(), N(x))));
+    v.extend(OTHERS.iter().filter_map(|o| {
+        let r = o.reference?;
+        Some((o.name, B(r.get(s))))
+    }));
+    let order = all();
+    let at = |n: &str| order.iter().position(|f| f.name() == n);
+    v.sort_by_key(|(n, _)| at(n));
+    v
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn given(v: &[(&str, FlagValue)]) -> Result<Given> {
+        let pairs: Vec<(String, FlagValue)> =
+            v.iter().map(|(n, x)| (n.to_string(), x.clone())).collect();
+        Given::from_pairs(&pairs)
+    }
+
+    fn applied(base: Scenario, v: &[(&str, FlagValue)]) -> Result<Scenario> {
+        apply(base, &given(v)?)
+    }
+
+    #[test]
+    fn of_then_apply_gives_the_scenario_back() {
+        let mut coat = Scenario {
+            source: PackSource::State(4),
+            samples: Samples::All,
+            morphology: Morphology::Coating { delta: 0.02 },
+            model: BondModelKind::Slab,
+            c0: 0.5,
+            ..Scenario::default()
+        };
+        coat.references.rigid = true;
+        coat.references.uncemented = false;
+        coat.materials.grain.density_kg_m3 = 2650.0;
+        for s in [Scenario::default(), coat] {
+            let f: Vec<(String, FlagValue)> =
+                of(&s).into_iter().map(|(n, v)| (n.into(), v)).collect();
+            assert_eq!(
+                apply(Scenario::default(), &Given::from_pairs(&f).unwrap()).unwrap(),
+                s
+            );
+        }
+    }
+
+    #[test]
+    fn flags_combine_as_on_the_command_line() {
+        use FlagValue::{Number as N, Switch as B, Text as T};
+        let coat = applied(Scenario::default(), &[("delta", N(0.01))]).unwrap();
+        assert_eq!(coat.morphology, Morphology::Coating { delta: 0.01 });
+        let back = applied(coat.clone(), &[("alpha", N(0.3))]).unwrap();
+        assert_eq!(
+            back.morphology,
+            Morphology::Bridging {
+                alpha: 0.3,
+                h0_d: 0.01
+            }
+        );
+        let msg = |r: Result<Scenario>| r.unwrap_err().to_string();
+        assert_eq!(
+            msg(applied(Scenario::default(), &[("coating", B(true))])),
+            "invalid parameter coating = : needs --delta"
+        );
+        assert_eq!(
+            msg(applied(
+                Scenario::default(),
+                &[("alpha", N(0.3)), ("delta", N(0.01))]
+            )),
+            "invalid parameter morphology = --alpha --delta: --alpha ask for bridging and \
+             --delta for coating: choose one"
+        );
+        assert_eq!(
+            msg(applied(Scenario::default(), &[("h0", N(0.3))])),
+            "invalid parameter h0 = 0.3: must lie in [0, 0.2] (d)"
+        );
+        assert_eq!(
+            msg(applied(Scenario::default(), &[("state", N(9.0))])),
+            "invalid parameter state = 9: must lie in [1, 8]"
+        );
+        assert!(msg(applied(Scenario::default(), &[("state", N(2.5))])).contains("whole"));
+        assert!(
+            msg(applied(
+                Scenario::default(),
+                &[("sample", N(1.0)), ("samples", T("all".into()))]
+            ))
+            .contains("conflicts with --sample 1")
+        );
+        assert!(
+            msg(applied(
+                Scenario::default(),
+                &[("state", N(2.0)), ("pack", T("p.cpk".into()))]
+            ))
+            .contains("conflicts with --state 2")
+        );
+        let e = given(&[("samples", T("two".into()))]).unwrap_err();
+        assert!(e.to_string().contains("the only value is `all`"));
+        let e = given(&[("sample", N(-1.0))]).unwrap_err();
+        assert!(e.to_string().contains("whole number"));
+        let e = given(&[("alpha", B(true))]).unwrap_err();
+        assert!(e.to_string().contains("must be a number"));
+        let e = given(&[("beta", N(1.0))]).unwrap_err();
+        assert!(e.to_string().contains("is not a scenario flag"));
+        let off = applied(Scenario::default(), &[("no-uncemented", B(true))]).unwrap();
+        assert!(!off.references.uncemented);
+        let on = applied(off, &[("no-uncemented", B(false))]).unwrap();
+        assert!(on.references.uncemented);
+    }
+
+    #[test]
+    fn every_flag_has_help_a_kind_and_one_name() {
+        let flags = all();
+        for f in &flags {
+            assert!(!f.help().is_empty(), "{}", f.name());
+            assert_eq!(find(f.name()), Some(*f));
+        }
+        let mut names: Vec<&str> = flags.iter().map(|f| f.name()).collect();
+        names.sort();
+        names.dedup();
+        assert_eq!(names.len(), flags.len(), "a flag named twice");
+        assert_eq!(find("state").map(Flag::kind), Some(FlagKind::Whole));
+        assert_eq!(find("alpha").map(Flag::kind), Some(FlagKind::Number));
+        assert_eq!(Reference::NoUncemented.name(), "no-uncemented");
+    }
+}
