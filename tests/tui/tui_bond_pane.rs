@@ -17,7 +17,7 @@ use cempack::tui::worker::pictures::bond_pane;
 use ratatui::crossterm::event::KeyCode;
 use std::sync::atomic::AtomicBool;
 
-fn cli(alpha: f64, s: &Scenario, model: &str) -> cempack::cli::bond::BondReport {
+fn cli(alpha: f64, s: &Scenario, model: &str) -> cempack::bond::report::BondReport {
     let m = &s.materials;
     compute(&BondArgs {
         alpha,
