@@ -95,7 +95,7 @@ pub fn summary(fp: &ForcePictures) -> String {
 }
 
 /// The points P(f/⟨f⟩) the distribution draws: the engine's densities
-/// ([`ForceStats::density`]), cemented and (when computed) uncemented.
+/// ([`crate::mechanics::ForceStats::density`]), cemented and (when computed) uncemented.
 pub fn densities(fp: &ForcePictures) -> [Vec<(f64, f64)>; 2] {
     let r = &fp.report;
     [
