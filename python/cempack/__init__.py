@@ -9,7 +9,8 @@ report out, with the same names as the command line (a flag ``--cement-g`` is th
     print(r.bulk_pa, r.shear_pa)
 
 Functions: :func:`solve`, :func:`sweep`, :func:`sensitivity`, :func:`network`,
-:func:`bond`, :func:`dn`, :func:`states`, :func:`catalogue`, :func:`to_pandas`.
+:func:`bond_forces`, :func:`bond`, :func:`dn`, :func:`states`, :func:`catalogue`,
+:func:`to_pandas`.
 Units are SI (Pa, m/s, kg/m³) unless a name says otherwise; network arrays are in the
 engine's units (lengths in grain radii R, stiffnesses in Ẽ_g R). A long computation runs
 without the interpreter's lock and stops on Ctrl-C (KeyboardInterrupt).
@@ -31,10 +32,12 @@ __all__ = [
     "Report",
     "Record",
     "Network",
+    "BondForces",
     "solve",
     "sweep",
     "sensitivity",
     "network",
+    "bond_forces",
     "bond",
     "dn",
     "states",
@@ -42,6 +45,7 @@ __all__ = [
     "to_pandas",
     "FLAGS",
     "SWEEP_PARAMS",
+    "LOADS",
 ]
 
 #: The scenario keywords: (keyword, kind, help line), from the engine's flag table.
@@ -326,6 +330,7 @@ def solve(
     scenario: Optional[Scenario] = None,
     fidelity: Optional[str] = None,
     tol: Optional[float] = None,
+    bond_forces: Optional[str] = None,
 ) -> Report:
     """Evaluate ``scenario`` (default: ``Scenario()``): ``cempack solve --json``.
 
@@ -333,9 +338,12 @@ def solve(
     or "all-samples" (means and standard deviations over the shipped samples); default:
     every sample when the scenario asks for them (``samples="all"``), else its sample.
     ``tol``: the relative residual of the solve (default: the scenario's).
+    ``bond_forces``: a load of :data:`LOADS`; the report's ``bond_forces`` then has the
+    statistics of the bond forces under it (``cempack solve --bond-forces LOAD``), from
+    the solve's own grain motions (one sample; :func:`bond_forces` gives every bond's).
     """
     s = Scenario() if scenario is None else scenario
-    data, row = _native.solve(s._native, fidelity, tol)
+    data, row = _native.solve(s._native, fidelity, tol, bond_forces)
     return Report(data, row)
 
 
@@ -409,6 +417,62 @@ def network(scenario: Optional[Scenario] = None, sample: Optional[int] = None) -
     or the first one when it asks for all)."""
     s = Scenario() if scenario is None else scenario
     return Network(_native.network(s._native, sample))
+
+
+#: The loads of :func:`bond_forces` (``cempack solve --bond-forces LOAD``).
+LOADS = tuple(_native.loads())
+
+
+class BondForces(Record):
+    """Which bonds carry the load: the force and moment of every bond under one
+    macroscopic strain, **per unit strain** of the load, in SI (``cempack solve
+    --bond-forces LOAD --bond-forces-out FILE``).
+
+    ``load``, ``strain`` (the load in words, with its normalisation), ``force_unit``,
+    ``sample``, ``of`` ("cemented": the bond network; "uncemented": the pack's
+    force-carrying contacts); per bond (M rows, the network's order): ``bonds`` (M×2
+    grain indices i < j), ``branch_m`` (M×3, from i to j, m), ``f_n_n`` (normal force on
+    grain j, N, positive in compression), ``f_t_n`` (M×3 tangential force, N),
+    ``m_twist_nm`` (twisting moment, N·m), ``m_roll_nm`` (M×3 rolling moment, N·m),
+    ``tension`` (bool, f_n < 0), ``kn_n_m``, ``kt_n_m`` (N/m), ``kr_nm_rad``,
+    ``kp_nm_rad`` (N·m/rad); ``stress_pa``: the stress the forces carry,
+    −(1/V) Σ sym(F ⊗ r) in Voigt order (Pa per unit strain: C·ε of the solve's tensor),
+    ``stress_skew`` its antisymmetric part relative to it, ``volume_m3`` the cell volume V,
+    ``radius_m`` the grain radius; ``stats``: the statistics of ``cempack solve
+    --bond-forces`` (P(f/⟨f⟩) as ``f_n_histogram``, ``tension_fraction``,
+    ``top10_share``, ``load_stress_pa``, ``max_imbalance``, …) as a :class:`Record`.
+    The response is linear: the forces at a strain of 1e-5 are 1e-5 times these.
+    """
+
+    __slots__ = ()
+
+    def __repr__(self) -> str:
+        d = self._data
+        st = d["stats"]
+        return (
+            f"BondForces(load={d['load']!r}, of={d['of']!r}, sample={d['sample']}, "
+            f"bonds={len(d['f_n_n'])}, mean |f_n| = {st['mean_abs_f_n_n']:.4g} N, "
+            f"in tension {100 * st['tension_fraction']:.1f} %)"
+        )
+
+
+def bond_forces(
+    scenario: Optional[Scenario] = None,
+    load: str = "shear",
+    sample: Optional[int] = None,
+    of: str = "cemented",
+    tol: Optional[float] = None,
+) -> BondForces:
+    """The force and moment of every bond of ``scenario`` (default: ``Scenario()``) on
+    ``sample`` (default: the scenario's, or the first when it asks for all) under ``load``,
+    one of :data:`LOADS`: "isotropic" (ε = −I/3, conjugate stress p = K), "shear" (ε_xx
+    = ½, ε_yy = −½, conjugate stress (σ_xx − σ_yy)/2), or a unit Voigt strain "xx" … "xy".
+    ``of``: "cemented" or "uncemented" (``--bond-forces-of``); ``tol``: the solve's
+    relative residual (default: the scenario's). The forces come from the solve's own
+    grain motions; their statistics are also in ``solve(s, bond_forces=load)``.
+    """
+    s = Scenario() if scenario is None else scenario
+    return BondForces(_native.bond_forces(s._native, load, sample, of, tol))
 
 
 _MATERIALS = dict(_native.materials())

@@ -12,6 +12,7 @@ SWEEP_PARAMS: Tuple[str, ...]
 
 _Path = Union[str, "os.PathLike[str]"]
 _Fidelity = Literal["instant", "one-sample", "all-samples"]
+_Load = Literal["isotropic", "shear", "xx", "yy", "zz", "yz", "xz", "xy"]
 _Array = Any  # a number or an array-like of numbers
 
 class Scenario:
@@ -156,6 +157,7 @@ class Report(Record):
     solver: Optional[Record]
     notes: List[str]
     warnings: List[Record]
+    bond_forces: Optional[Record]
     per_sample: List[Record]
     def __init__(self, data: Dict[str, Any], row: Optional[Dict[str, Any]] = ...) -> None: ...
     def std(self, key: str) -> Optional[float]: ...
@@ -188,6 +190,7 @@ def solve(
     scenario: Optional[Scenario] = ...,
     fidelity: Optional[_Fidelity] = ...,
     tol: Optional[float] = ...,
+    bond_forces: Optional[_Load] = ...,
 ) -> Report: ...
 def sweep(
     scenario: Optional[Scenario],
@@ -202,6 +205,39 @@ def sensitivity(
     workers: Optional[int] = ...,
 ) -> List[Dict[str, Any]]: ...
 def network(scenario: Optional[Scenario] = ..., sample: Optional[int] = ...) -> Network: ...
+
+class BondForces(Record):
+    load: str
+    strain: str
+    force_unit: str
+    sample: int
+    of: str
+    radius_m: float
+    volume_m3: float
+    bonds: np.ndarray
+    branch_m: np.ndarray
+    kn_n_m: np.ndarray
+    kt_n_m: np.ndarray
+    kr_nm_rad: np.ndarray
+    kp_nm_rad: np.ndarray
+    f_n_n: np.ndarray
+    f_t_n: np.ndarray
+    m_twist_nm: np.ndarray
+    m_roll_nm: np.ndarray
+    tension: np.ndarray
+    stress_pa: np.ndarray
+    stress_skew: float
+    stats: Record
+
+LOADS: Tuple[str, ...]
+
+def bond_forces(
+    scenario: Optional[Scenario] = ...,
+    load: _Load = ...,
+    sample: Optional[int] = ...,
+    of: Literal["cemented", "uncemented"] = ...,
+    tol: Optional[float] = ...,
+) -> BondForces: ...
 def bond(
     alpha: _Array,
     gamma: Optional[_Array] = ...,

@@ -7,6 +7,7 @@ use crate::scenario::Scenario;
 use crate::{interruptible, py_err};
 use cempack_engine::Error;
 use cempack_engine::bond::BondGeometry;
+use cempack_engine::mechanics::{self, Load};
 use cempack_engine::scenario::{Engine, Fidelity, Report};
 use cempack_engine::sweep::{self as jobs, Param, eval, rows, sensitivity as sens};
 use numpy::{PyArray1, PyArrayMethods};
@@ -40,14 +41,16 @@ fn pair<'py>(py: Python<'py>, report: &Report, row: &rows::Row) -> PyResult<Pair
 }
 
 /// `cempack solve --json` of `scenario`: at `fidelity` (default: every sample when the
-/// scenario asks for them, else its sample) and `tol` (default: the scenario's).
+/// scenario asks for them, else its sample) and `tol` (default: the scenario's), with the
+/// statistics of the bond forces under `bond_forces` (a load name) as `--bond-forces` adds.
 #[pyfunction]
-#[pyo3(signature = (scenario, fidelity = None, tol = None))]
+#[pyo3(signature = (scenario, fidelity = None, tol = None, bond_forces = None))]
 pub fn solve<'py>(
     py: Python<'py>,
     scenario: &Scenario,
     fidelity: Option<&str>,
     tol: Option<f64>,
+    bond_forces: Option<&str>,
 ) -> PyResult<Pair<'py>> {
     let mut s = scenario.inner.clone();
     if let Some(t) = tol {
@@ -57,8 +60,11 @@ pub fn solve<'py>(
         None => Fidelity::of(&s),
         Some(name) => Fidelity::from_name(name, s.tol).map_err(py_err)?,
     };
+    let load = bond_forces.map(self::load).transpose()?;
     let report = interruptible(py, |cancel| {
-        Engine::new().evaluate(&s, level, Some(cancel.as_ref()))
+        let mut engine = Engine::new();
+        engine.set_bond_forces(load);
+        engine.evaluate(&s, level, Some(cancel.as_ref()))
     })?;
     let mut row = rows::Row::new();
     rows::flatten_into("", &json(&report)?, &mut row);
@@ -223,6 +229,122 @@ pub fn network<'py>(
         array(py, b.iter().map(|b| b.extrapolated).collect()),
     )?;
     let stats = serde_json::to_value(&view.stats).map_err(|e| {
+        py_err(Error::Numerical(format!(
+            "cannot serialise statistics: {e}"
+        )))
+    })?;
+    d.set_item("stats", to_py(py, &stats)?)?;
+    Ok(d)
+}
+
+/// The load named `name`, as `cempack solve --bond-forces LOAD` reads it.
+fn load(name: &str) -> PyResult<Load> {
+    Load::parse("bond-forces", name).map_err(py_err)
+}
+
+/// The force and moment of every bond of `scenario`'s network on `sample` under `load`,
+/// per unit strain of the load, in SI: the rows of `cempack solve --bond-forces LOAD
+/// --bond-forces-out FILE` as arrays (`of`: the cemented bonds, or the uncemented pack's
+/// contacts as `--bond-forces-of` chooses), with their statistics and the stress they carry.
+#[pyfunction]
+#[pyo3(signature = (scenario, load, sample = None, of = "cemented", tol = None))]
+pub fn bond_forces<'py>(
+    py: Python<'py>,
+    scenario: &Scenario,
+    load: &str,
+    sample: Option<usize>,
+    of: &str,
+    tol: Option<f64>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let mut s = scenario.inner.clone();
+    if let Some(t) = tol {
+        s = Param::Tol.apply(&s, t).map_err(py_err)?;
+    }
+    let load = self::load(load)?;
+    let uncemented = match of {
+        "cemented" => false,
+        "uncemented" => true,
+        _ => {
+            return Err(py_err(Error::param(
+                "bond-forces-of",
+                of,
+                "must be cemented or uncemented",
+            )));
+        }
+    };
+    let no_reference = || {
+        py_err(Error::param(
+            "bond-forces-of",
+            "uncemented",
+            "needs the uncemented reference (no_uncemented=False)",
+        ))
+    };
+    if uncemented && !s.references.uncemented {
+        return Err(no_reference());
+    }
+    let sample = sample.unwrap_or_else(|| s.first_sample());
+    let view = interruptible(py, |cancel| {
+        Engine::new().bond_forces(&s, sample, load, Some(cancel.as_ref()))
+    })?;
+    let set = if uncemented {
+        view.uncemented.as_ref().ok_or_else(no_reference)?
+    } else {
+        &view.cemented
+    };
+    let (sc, net, f) = (view.scales, &set.network, &set.forces);
+    let d = PyDict::new(py);
+    d.set_item("load", load.name())?;
+    d.set_item("strain", load.description())?;
+    d.set_item("force_unit", "N per unit strain")?;
+    d.set_item("sample", sample)?;
+    d.set_item("of", of)?;
+    d.set_item("radius_m", sc.radius_m)?;
+    d.set_item("volume_m3", sc.length_m(net.cell).powi(3))?;
+    let b = &net.bonds;
+    let pairs: Vec<[i64; 2]> = b.iter().map(|b| [i64::from(b.i), i64::from(b.j)]).collect();
+    d.set_item("bonds", matrix(py, pairs)?)?;
+    let branch = b.iter().map(|b| b.branch.map(|x| sc.length_m(x))).collect();
+    d.set_item("branch_m", matrix(py, branch)?)?;
+    let col = |g: &dyn Fn(&cempack_engine::network::Bond) -> f64| b.iter().map(g).collect();
+    d.set_item(
+        "kn_n_m",
+        array::<f64>(py, col(&|b| sc.stiffness_n_per_m(b.kn))),
+    )?;
+    d.set_item(
+        "kt_n_m",
+        array::<f64>(py, col(&|b| sc.stiffness_n_per_m(b.kt))),
+    )?;
+    d.set_item(
+        "kr_nm_rad",
+        array::<f64>(py, col(&|b| sc.angular_stiffness_nm(b.kr))),
+    )?;
+    d.set_item(
+        "kp_nm_rad",
+        array::<f64>(py, col(&|b| sc.angular_stiffness_nm(b.kp))),
+    )?;
+    d.set_item(
+        "f_n_n",
+        array(py, f.iter().map(|f| sc.force_n(f.f_n)).collect()),
+    )?;
+    let f_t = f.iter().map(|f| f.f_t.map(|x| sc.force_n(x))).collect();
+    d.set_item("f_t_n", matrix(py, f_t)?)?;
+    d.set_item(
+        "m_twist_nm",
+        array(py, f.iter().map(|f| sc.moment_nm(f.twist)).collect()),
+    )?;
+    let roll = f.iter().map(|f| f.roll.map(|x| sc.moment_nm(x))).collect();
+    d.set_item("m_roll_nm", matrix(py, roll)?)?;
+    d.set_item(
+        "tension",
+        array(py, f.iter().map(|f| f.tension()).collect()),
+    )?;
+    let (sigma, skew) = mechanics::stress(net, f);
+    d.set_item(
+        "stress_pa",
+        array(py, sigma.map(|x| sc.modulus_pa(x)).to_vec()),
+    )?;
+    d.set_item("stress_skew", skew)?;
+    let stats = serde_json::to_value(&set.stats).map_err(|e| {
         py_err(Error::Numerical(format!(
             "cannot serialise statistics: {e}"
         )))

@@ -105,6 +105,7 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(compute::sweep, m)?)?;
     m.add_function(wrap_pyfunction!(compute::sensitivity, m)?)?;
     m.add_function(wrap_pyfunction!(compute::network, m)?)?;
+    m.add_function(wrap_pyfunction!(compute::bond_forces, m)?)?;
     m.add_function(wrap_pyfunction!(arrays::bond, m)?)?;
     m.add_function(wrap_pyfunction!(arrays::dn, m)?)?;
     m.add_function(wrap_pyfunction!(tables::flags, m)?)?;
@@ -112,5 +113,6 @@ fn native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(tables::states, m)?)?;
     m.add_function(wrap_pyfunction!(tables::sweep_params, m)?)?;
     m.add_function(wrap_pyfunction!(tables::materials, m)?)?;
+    m.add_function(wrap_pyfunction!(tables::loads, m)?)?;
     Ok(())
 }

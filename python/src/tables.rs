@@ -96,3 +96,12 @@ pub fn materials() -> Vec<(&'static str, f64)> {
         ("cement_density", m.cement.density_kg_m3),
     ]
 }
+
+/// The loads of the bond forces (`cempack solve --bond-forces LOAD`).
+#[pyfunction]
+pub fn loads() -> Vec<&'static str> {
+    cempack_engine::mechanics::Load::ALL
+        .iter()
+        .map(|l| l.name())
+        .collect()
+}

@@ -31,7 +31,7 @@ def test_report_attributes_are_the_report_keys():
     declared = {n.target.id for n in classes["Report"].body if isinstance(n, ast.AnnAssign)}
     full = cempack.Scenario(rigid=True, rigid_punch=True, saturation_union=True,
                             c0_sensitivity=True)
-    keys = set(cempack.solve(full).to_dict())
+    keys = set(cempack.solve(full, bond_forces="shear").to_dict())
     assert keys - declared == set(), "undeclared report keys"
     assert declared - keys == {"per_sample"}, "declared attributes no report has"
 

@@ -45,6 +45,10 @@ impl Scales {
     pub fn force_n(&self, f: f64) -> f64 {
         f * self.e_tilde_pa * self.radius_m * self.radius_m
     }
+    /// Moment in Ẽ_g R³ → N·m.
+    pub fn moment_nm(&self, m: f64) -> f64 {
+        self.force_n(m) * self.radius_m
+    }
     /// Force in N → Ẽ_g R².
     pub fn force_internal(&self, f_n: f64) -> f64 {
         f_n / (self.e_tilde_pa * self.radius_m * self.radius_m)

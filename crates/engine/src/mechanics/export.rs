@@ -98,7 +98,7 @@ impl Scene<'_> {
     }
 
     fn moment_nm(&self, m: f64) -> f64 {
-        self.scales.force_n(m) * self.scales.radius_m
+        self.scales.moment_nm(m)
     }
 
     /// The bonds as CSV: a header row with units in brackets, one row per bond (grains by

@@ -69,7 +69,6 @@ impl ForceStats {
             .map(|g| (g[0] * g[0] + g[1] * g[1] + g[2] * g[2]).sqrt())
             .fold(0.0, f64::max);
         let mean_of = |f: &dyn Fn(&BondForce) -> f64| forces.iter().map(f).sum::<f64>() / nf;
-        let moment_nm = |m: f64| scales.force_n(m) * scales.radius_m;
         ForceStats {
             n_bonds: n,
             mean_abs_f_n_n: scales.force_n(mean),
@@ -77,8 +76,8 @@ impl ForceStats {
             tension_fraction: forces.iter().filter(|f| f.tension()).count() as f64 / nf,
             top10_share: if sum > 0.0 { top_sum / sum } else { 0.0 },
             f_t_over_f_n: ratio(mean_of(&|f| f.f_t_norm())),
-            mean_twist_nm: moment_nm(mean_of(&|f| f.twist.abs())),
-            mean_roll_nm: moment_nm(mean_of(&|f| f.roll_norm())),
+            mean_twist_nm: scales.moment_nm(mean_of(&|f| f.twist.abs())),
+            mean_roll_nm: scales.moment_nm(mean_of(&|f| f.roll_norm())),
             load_stress_pa: scales.modulus_pa(load.conjugate(&sigma)),
             max_imbalance: ratio(imbalance),
             f_n_histogram: normalised_histogram(forces.iter().map(|f| ratio(f.f_n))),

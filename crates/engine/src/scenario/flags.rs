@@ -351,8 +351,9 @@ fn text<'a>(name: &str, v: &'a FlagValue) -> Result<&'a str> {
 
 /// `base` with the flags `g` applied, validated: the source (`state` and `pack` exclude
 /// each other, as do `sample` and `samples`; a pack file brings its grain material, which
-/// grain flags may restate), the morphology ([`apply_morphology`]), the bond model, the
-/// parameters (through [`Param::set`]) and the references.
+/// grain flags may restate), the morphology (both at once refused; a scenario of the other
+/// morphology switched), the bond model, the parameters (through [`Param::set`]) and the
+/// references.
 pub fn apply(base: Scenario, g: &Given) -> Result<Scenario> {
     let mut s = base;
     apply_source(g, &mut s)?;
