@@ -2,6 +2,8 @@
 //! packs and parameters (seeded: see `support::config`). Each test is named by its
 //! invariant.
 
+#![allow(clippy::needless_range_loop)] // tensor indices read better as C[i][j]
+
 mod support;
 
 use cempack_engine::bond::fit::FitModel;

@@ -2,6 +2,8 @@
 //! where the paper gives a formula, so that mutation testing of the physics modules
 //! (`scripts/mutants.sh`, docs/mutation.md) measures them with this binary alone.
 
+#![allow(clippy::needless_range_loop)] // tensor indices read better as C[i][j]
+
 mod bond_elliptic;
 mod bond_fit;
 mod bond_slab;
