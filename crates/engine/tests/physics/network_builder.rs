@@ -91,6 +91,8 @@ fn bridging_bonds_pairs_closer_than_h0_and_prunes_the_rattler() {
     // Too short a range: no bonds, every grain pruned.
     let (net, st) = b.build(bridging(0.2, 0.04), &M, &FitModel, 1.0).unwrap();
     assert_eq!((st.n_bonds, st.n_kept, st.x1, st.z), (0, 0, 1.0, 0.0));
+    // Without bonds the ratios are 0, not NaN.
+    assert_eq!((st.kt_over_kn, st.kn_r2_ratio, st.a_mean), (0.0, 0.0, 0.0));
     assert!(net.bonds.is_empty());
 }
 
@@ -293,8 +295,10 @@ fn bridging_saturations_exact_and_appendix_b() {
     // α = 0.8: neighbouring bridges overlap, so the union is smaller, with a stated error.
     let (_, st) = b.build(bridging(0.8, h0_d), &M, &FitModel, 1.0).unwrap();
     let u = b.saturation_union().unwrap();
+    assert!(u.n_sampled == 81 && u.saturation < st.saturation, "{u:?}");
+    // Its error is a small fraction of it (both are divided by the pore volume).
     assert!(
-        u.n_sampled == 81 && u.saturation < st.saturation && u.std_error > 0.0,
+        u.std_error > 1e-5 * u.saturation && u.std_error < 0.02 * u.saturation,
         "{u:?}"
     );
     assert!(
@@ -453,4 +457,51 @@ fn the_neighbour_list_must_fit_the_pack() {
     let other = lattice_pack(Lattice::Sc, 3, 2.1, [0.0; 3]).unwrap();
     let e = NetworkBuilder::new(&p, &NeighborList::build(&other, 0.4).unwrap()).unwrap_err();
     assert!(e.to_string().contains("N = 64"), "{e}");
+}
+
+#[test]
+fn the_build_reports_its_wall_time_in_ms() {
+    // The slab model makes the build take tens of milliseconds, nearly all of it inside.
+    let p = displaced_sc();
+    let mut b = builder(&p);
+    let slab = bond::slab::SlabModel::default();
+    let t = std::time::Instant::now();
+    let (_, st) = b.build(bridging(0.2, 0.06), &M, &slab, 1.0).unwrap();
+    let outer = t.elapsed().as_secs_f64() * 1e3;
+    assert!(
+        st.time_ms <= outer && st.time_ms >= 0.5 * outer,
+        "{} ms of {outer} ms",
+        st.time_ms
+    );
+}
+
+#[test]
+fn appendix_b_bridging_counts_contacts_apart_from_gaps() {
+    // One contact (the overlap) among 190 gap bonds: z_c = 2/64 enters (B.4) through z − z_c.
+    let p = displaced_sc();
+    let mut b = builder(&p);
+    let (alpha, h0_d) = (0.3, 0.06);
+    let (_, st) = b.build(bridging(alpha, h0_d), &M, &FitModel, 1.0).unwrap();
+    assert_eq!((st.z_c, st.z_unpruned), (2.0 / 64.0, 2.0 * 191.0 / 64.0));
+    let phi = 1.0 - pore_volume(64, 8.4) / 8.4f64.powi(3);
+    let m = b.power_law().map_or(0.5, |p| p.m);
+    let want = sat::appendix_b_bridging(phi, st.z_unpruned, st.z_c, alpha, 2.0 * h0_d, m);
+    assert!(
+        close(st.saturation_appendix_b, want, 1e-12),
+        "{} vs {want}",
+        st.saturation_appendix_b
+    );
+    let nl = NeighborList::build(&p, 0.4).unwrap();
+    let gaps: f64 = nl
+        .pairs
+        .iter()
+        .filter(|q| q.gap > 0.0 && q.gap < 2.0 * h0_d)
+        .map(|q| q.gap)
+        .sum();
+    let direct = sat::appendix_b_bridging_direct(phi, st.z_unpruned, alpha, gaps, 64);
+    assert!(close(
+        st.saturation_appendix_b_direct.unwrap(),
+        direct,
+        1e-12
+    ));
 }
