@@ -8,7 +8,7 @@ cd "$(dirname "$0")"
 secs=${1:-600}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(preset cpk lammps)
+[ ${#targets[@]} -eq 0 ] && targets=(preset cpk lammps lesson)
 mkdir -p logs
 export RUSTC_BOOTSTRAP=1
 nice -n 10 cargo fuzz build -s none || exit 1
