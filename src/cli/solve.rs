@@ -1,9 +1,8 @@
 //! `cempack solve`: elastic moduli of a cemented pack (paper section 3.4).
 
-use super::args::{ComputeArgs, ScenarioArgs, scenario_of};
+use super::args::{ComputeArgs, KrylovArg, PrecondArg, ScenarioArgs, scenario_of};
 use crate::error::{Error, Result};
 use crate::scenario::{Engine, Fidelity, Report, SampleValues, Scenario};
-use crate::solver::{Krylov, Preconditioner};
 use clap::Args;
 use std::path::PathBuf;
 
@@ -21,15 +20,15 @@ pub struct SolveArgs {
     pub compute: ComputeArgs,
     /// PCG preconditioner: auto (default: deflated-sgs when the bonds have angular
     /// stiffness, else sgs), block-jacobi, two-level, sgs or deflated-sgs.
-    #[arg(long, value_name = "NAME")]
-    pub precond: Option<String>,
+    #[arg(long, value_name = "NAME", value_enum)]
+    pub precond: Option<PrecondArg>,
     /// PCG over the 6 strains: auto (default: block with sgs, else columns), columns (six
     /// recurrences sharing each product) or block (block CG, one Krylov space; sgs and
     /// deflated-sgs only).
-    #[arg(long, value_name = "NAME")]
-    pub krylov: Option<String>,
-    /// Threads of the solve, 1 or 2 (default: 2 on a machine with two or more cores;
-    /// results agree to round-off).
+    #[arg(long, value_name = "NAME", value_enum)]
+    pub krylov: Option<KrylovArg>,
+    /// Threads of the solve, 1 to 256 (default: the machine's cores; results agree to
+    /// round-off).
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
     /// Estimates only (network statistics, Voigt, Reuss, Dvorkin-Nur): no solve.
@@ -42,11 +41,14 @@ pub struct SolveArgs {
     /// Market) with meta.json into this directory, then solve as usual.
     #[arg(long, value_name = "DIR")]
     pub export_matrix: Option<PathBuf>,
+    #[command(flatten)]
+    pub forces: super::forces::ForceArgs,
 }
 
 /// Run `cempack solve`.
 pub fn run(a: SolveArgs) -> Result<()> {
     let s = scenario_of(&a.scenario, &a.compute)?;
+    let load = a.forces.load()?;
     if let Some(dir) = &a.export_matrix {
         let info = super::export::export_matrix(&s, dir)?;
         eprintln!(
@@ -62,16 +64,17 @@ pub fn run(a: SolveArgs) -> Result<()> {
         Fidelity::of(&s)
     };
     let mut engine = Engine::new();
-    if let Some(p) = &a.precond {
-        engine.set_preconditioner(parse_precond(p)?);
+    if let Some(p) = a.precond {
+        engine.set_preconditioner(p.0);
     }
-    if let Some(k) = &a.krylov {
-        engine.set_krylov(parse_krylov(k)?);
+    if let Some(k) = a.krylov {
+        engine.set_krylov(k.0);
     }
     if let Some(t) = a.threads {
         crate::solver::check_threads(t)?;
         engine.set_threads(t);
     }
+    engine.set_bond_forces(load);
     let r = engine.evaluate(&s, level, None)?;
     if a.json {
         let t = serde_json::to_string_pretty(&r)
@@ -80,23 +83,10 @@ pub fn run(a: SolveArgs) -> Result<()> {
     } else {
         print_report(&s, &r);
     }
+    if let Some(load) = load {
+        super::forces::write_outputs(&a.forces, load, &mut engine, &s)?;
+    }
     Ok(())
-}
-
-/// `--precond` value: one of the names of [`Preconditioner::name`].
-pub fn parse_precond(p: &str) -> Result<Preconditioner> {
-    Preconditioner::from_name(p).ok_or_else(|| {
-        let names: Vec<&str> = Preconditioner::ALL.iter().map(|q| q.name()).collect();
-        Error::param("precond", p, &format!("one of {}", names.join(", ")))
-    })
-}
-
-/// `--krylov` value: one of the names of [`Krylov::name`].
-pub fn parse_krylov(k: &str) -> Result<Krylov> {
-    Krylov::from_name(k).ok_or_else(|| {
-        let names: Vec<&str> = Krylov::ALL.iter().map(|q| q.name()).collect();
-        Error::param("krylov", k, &format!("one of {}", names.join(", ")))
-    })
 }
 
 fn gpa(x: Option<f64>) -> String {
@@ -118,6 +108,14 @@ fn print_report(s: &Scenario, r: &Report) {
         r.n_samples,
         r.samples,
         r.fidelity
+    );
+    let (g, c) = (&s.materials.grain, &s.materials.cement);
+    println!(
+        "materials: grain E_g = {} GPa, ν_g = {}; cement G_c = {} GPa, ν_c = {}",
+        g.young_pa / 1e9,
+        g.poisson,
+        c.shear_pa / 1e9,
+        c.poisson
     );
     println!(
         "network: z = {:.3}, z* = {:.3}, x1 = {:.2} %, saturation {:.4}",
@@ -157,8 +155,12 @@ fn print_report(s: &Scenario, r: &Report) {
             sr.method, sr.iterations, sr.rel_residual, sr.time_ms, sr.n_grains, sr.n_bonds
         );
     }
+    super::forces::print_stats(r);
     for n in &r.notes {
         println!("note: {n}");
+    }
+    for w in &r.warnings {
+        println!("warning: {}", w.reason);
     }
 }
 

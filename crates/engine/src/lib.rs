@@ -10,12 +10,14 @@
 //! [`units`].
 
 pub mod assets;
+pub mod atomic;
 pub mod bond;
 pub mod catalogue;
 pub mod dem;
 pub mod error;
 pub mod estimates;
 pub mod material;
+pub mod mechanics;
 pub mod network;
 pub mod pack;
 pub mod preset;

@@ -1,6 +1,7 @@
 //! Parameter sweeps: one scenario parameter over a list or range of values →
-//! a list of independent [`Job`]s, evaluated in parallel (rayon), each result flattened
-//! into one row of `key → value` (CSV with a units header, or JSON lines).
+//! a list of independent [`Job`]s, evaluated in parallel (rayon) into typed [`Report`]s,
+//! which only the writers of [`rows`] flatten into rows (CSV with a units header, or JSON
+//! lines).
 //!
 //! A job is self-contained (parameter, value, full scenario), so a sweep can be cut into
 //! lines for a batch scheduler (`--emit-jobs`), run anywhere, and joined again
@@ -12,124 +13,13 @@ pub mod rows;
 pub mod sensitivity;
 
 use crate::error::{Error, Result};
-use crate::material::Materials;
-use crate::network::Morphology;
-use crate::scenario::{PackSource, Scenario};
+use crate::scenario::{Report, Scenario};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
-use serde_json::{Map, Value};
 
-/// A sweepable scenario parameter.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Param {
-    /// Bond radius α = a/R (bridging), dimensionless.
-    A,
-    /// Bonding range h0 (bridging), in units of the diameter d.
-    H0,
-    /// Coating thickness Δ/R (coating), dimensionless.
-    Delta,
-    /// Cement shear modulus G_c, Pa.
-    Gc,
-    /// Cement Poisson ratio ν_c, dimensionless.
-    Nuc,
-    /// Angular stiffness coefficient c0 (eq. 13), dimensionless.
-    C0,
-    /// The paper's initial state 1–8 (Tables 1, 2).
-    State,
-}
-
-impl Param {
-    /// Every parameter, in CLI order.
-    pub const ALL: [Param; 7] = [
-        Param::A,
-        Param::H0,
-        Param::Delta,
-        Param::Gc,
-        Param::Nuc,
-        Param::C0,
-        Param::State,
-    ];
-
-    /// CLI name.
-    pub fn name(self) -> &'static str {
-        match self {
-            Param::A => "a",
-            Param::H0 => "h0",
-            Param::Delta => "delta",
-            Param::Gc => "gc",
-            Param::Nuc => "nuc",
-            Param::C0 => "c0",
-            Param::State => "state",
-        }
-    }
-
-    /// Unit of the parameter's values, as written in CSV headers.
-    pub fn unit(self) -> &'static str {
-        match self {
-            Param::A => "R",
-            Param::H0 => "d",
-            Param::Delta => "R",
-            Param::Gc => "Pa",
-            Param::Nuc | Param::C0 | Param::State => "1",
-        }
-    }
-
-    /// Parse a CLI name.
-    pub fn parse(name: &str) -> Result<Param> {
-        Param::ALL
-            .into_iter()
-            .find(|p| p.name() == name)
-            .ok_or_else(|| {
-                let names: Vec<&str> = Param::ALL.iter().map(|p| p.name()).collect();
-                Error::param(
-                    "param",
-                    name,
-                    &format!("must be one of {}", names.join(", ")),
-                )
-            })
-    }
-
-    /// `base` with this parameter set to `v` (validated). α and h0 need a bridging scenario,
-    /// Δ a coating one: a bridging base gets coating with Δ = v (and vice versa, keeping the
-    /// default of the other parameter) so that `--param delta` works on the default scenario.
-    pub fn apply(self, base: &Scenario, v: f64) -> Result<Scenario> {
-        let mut s = base.clone();
-        let (alpha0, h00) = match crate::scenario::DEFAULT_BRIDGING {
-            Morphology::Bridging { alpha, h0_d } => (alpha, h0_d),
-            Morphology::Coating { .. } => unreachable!("the default morphology is bridging"),
-        };
-        match self {
-            Param::A => {
-                let h0_d = match s.morphology {
-                    Morphology::Bridging { h0_d, .. } => h0_d,
-                    Morphology::Coating { .. } => h00,
-                };
-                s.morphology = Morphology::Bridging { alpha: v, h0_d };
-            }
-            Param::H0 => {
-                let alpha = match s.morphology {
-                    Morphology::Bridging { alpha, .. } => alpha,
-                    Morphology::Coating { .. } => alpha0,
-                };
-                s.morphology = Morphology::Bridging { alpha, h0_d: v };
-            }
-            Param::Delta => s.morphology = Morphology::Coating { delta: v },
-            Param::Gc => s.materials.cement.shear_pa = v,
-            Param::Nuc => s.materials.cement.poisson = v,
-            Param::C0 => s.c0 = v,
-            Param::State => {
-                crate::catalogue::check("state", v)?;
-                if v.fract() != 0.0 {
-                    return Err(Error::param("state", v, "must be a whole number"));
-                }
-                s.source = PackSource::State(v as u8);
-            }
-        }
-        s.validate()?;
-        Ok(s)
-    }
-}
+/// A sweepable scenario parameter: every parameter of the catalogue, named by its flag
+/// (`alpha`, `h0`, `delta`, `cement-g`, …; older names such as `a` and `gc` are aliases).
+pub use crate::catalogue::Param;
 
 /// Parse `v1,v2,…`.
 pub fn parse_values(text: &str) -> Result<Vec<f64>> {
@@ -213,8 +103,8 @@ pub fn jobs(base: &Scenario, param: Param, values: &[f64]) -> Result<Vec<Job>> {
         .collect()
 }
 
-/// An evaluator: scenario → the `cempack solve --json` object.
-pub type Evaluator = dyn Fn(&Scenario) -> Result<Value> + Sync;
+/// An evaluator: scenario → its typed report.
+pub type Evaluator = dyn Fn(&Scenario) -> Result<Report> + Sync;
 
 /// Evaluate every job in parallel (rayon), results in job order. `done(k)` is called after
 /// each job finishes (from worker threads; `k` is the job index).
@@ -222,7 +112,7 @@ pub fn run(
     jobs: &[Job],
     evaluate: &Evaluator,
     done: &(dyn Fn(usize) + Sync),
-) -> Vec<Result<Value>> {
+) -> Vec<Result<Report>> {
     jobs.par_iter()
         .enumerate()
         .map(|(k, j)| {
@@ -231,32 +121,4 @@ pub fn run(
             r
         })
         .collect()
-}
-
-/// One output row: the sweep columns (`param`, `value`, the scenario's morphology and
-/// materials) followed by the flattened report (`rows::flatten`).
-pub fn row(job: &Job, report: &Value) -> Map<String, Value> {
-    let mut m = Map::new();
-    m.insert("sweep_param".into(), Value::from(job.param.name()));
-    m.insert("sweep_value".into(), Value::from(job.value));
-    let (alpha, h0, delta) = match job.scenario.morphology {
-        Morphology::Bridging { alpha, h0_d } => (Some(alpha), Some(h0_d), None),
-        Morphology::Coating { delta } => (None, None, Some(delta)),
-    };
-    m.insert("in_alpha".into(), alpha.into());
-    m.insert("in_h0_d".into(), h0.into());
-    m.insert("in_delta".into(), delta.into());
-    let Materials { cement, .. } = job.scenario.materials;
-    m.insert("in_gc_pa".into(), cement.shear_pa.into());
-    m.insert("in_nuc".into(), cement.poisson.into());
-    m.insert("in_c0".into(), job.scenario.c0.into());
-    m.insert("in_model".into(), job.scenario.model.name().into());
-    let state = match &job.scenario.source {
-        PackSource::State(s) => Value::from(*s),
-        PackSource::Embedded => Value::from("embedded"),
-        PackSource::File(p) => Value::from(p.display().to_string()),
-    };
-    m.insert("in_source".into(), state);
-    rows::flatten_into("", report, &mut m);
-    m
 }

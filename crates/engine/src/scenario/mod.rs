@@ -5,15 +5,21 @@
 //!
 //! Modules: the scenario types and their validation (here), the evaluator with its caches
 //! and warm starts (`engine`) with its bounded pack cache (`cache`), the estimates
-//! written into a report (`estimates`).
+//! written into a report (`estimates`), the rules of validity whose warnings a report
+//! carries (`validity`), what clients draw beside a report (`pictures`: z(h), the traction
+//! under a bond).
 
 mod cache;
 mod engine;
 mod estimates;
+mod pictures;
 pub mod report;
+pub mod validity;
 
-pub use engine::{Engine, Fidelity, NetworkView, evaluate};
+pub use engine::{Engine, Fidelity, ForceSet, ForceView, NetworkView, evaluate};
+pub use pictures::BondTraction;
 pub use report::{Count, Report, SampleValues, Spread, Stat};
+pub use validity::{Rule, Warning};
 
 use crate::bond::BondModelKind;
 use crate::material::Materials;
@@ -27,6 +33,9 @@ pub const DEFAULT_BRIDGING: Morphology = Morphology::Bridging {
     alpha: 0.2,
     h0_d: 0.01,
 };
+
+/// The coating a scenario takes when switched to coating without a thickness: Δ = 0.01 R.
+pub const DEFAULT_COATING: Morphology = Morphology::Coating { delta: 0.01 };
 
 /// Current scenario/preset format version.
 pub const SCENARIO_VERSION: u32 = 1;
@@ -44,17 +53,24 @@ pub enum PackSource {
 
 impl PackSource {
     /// Load sample `sample` of this source (files and the embedded pack have only sample 0,
-    /// which any index reads).
+    /// which any index reads). A pack file must also be plausible
+    /// ([`crate::pack::plausibility`]: contacts, a solid fraction of a sphere pack), else it
+    /// is refused with the reason.
     pub fn load(&self, sample: usize) -> crate::Result<crate::pack::Pack> {
         match self {
             PackSource::Embedded => Ok(crate::assets::default_pack()),
             PackSource::State(s) => crate::assets::state_pack(*s, sample),
-            PackSource::File(p) => crate::pack::load(p),
+            PackSource::File(p) => {
+                let pack = crate::pack::load(p)?;
+                crate::pack::plausibility(&pack)
+                    .map_err(|why| crate::Error::format(p.display(), why))?;
+                Ok(pack)
+            }
         }
     }
 
-    /// The sample indices available for this source (all shipped samples of a state; 0
-    /// otherwise).
+    /// The sample indices available for this source (the samples of a state, see
+    /// [`crate::assets::available_samples`]; 0 otherwise).
     pub fn available_samples(&self) -> Vec<usize> {
         match self {
             PackSource::State(s) => crate::assets::available_samples(*s),
@@ -68,7 +84,8 @@ impl PackSource {
 pub enum Samples {
     /// One sample, by index (0-based).
     One(usize),
-    /// Every shipped sample; results are means with standard deviations.
+    /// Every sample of the source (at least two); results are means with standard
+    /// deviations.
     All,
 }
 
@@ -152,8 +169,8 @@ impl Scenario {
     /// (h0 ≤ 0.2 d and Δ ≤ 0.15 R: the neighbour list's reach), so a scenario accepted
     /// here builds.
     pub fn validate(&self) -> crate::Result<()> {
-        for (id, v) in self.parameters() {
-            crate::catalogue::check(id, v)?;
+        for (p, v) in self.parameters() {
+            p.check(v)?;
         }
         Ok(())
     }
@@ -172,27 +189,12 @@ impl Scenario {
         }
     }
 
-    /// Every checked parameter of the scenario with its catalogue id, in the order they are
-    /// checked (materials, c0, tol, morphology, state).
-    pub fn parameters(&self) -> Vec<(&'static str, f64)> {
-        let (g, c) = (&self.materials.grain, &self.materials.cement);
-        let mut p = vec![
-            ("grain-e", g.young_pa),
-            ("grain-nu", g.poisson),
-            ("grain-density", g.density_kg_m3),
-            ("cement-g", c.shear_pa),
-            ("cement-nu", c.poisson),
-            ("cement-density", c.density_kg_m3),
-            ("c0", self.c0),
-            ("tol", self.tol),
-        ];
-        match self.morphology {
-            Morphology::Bridging { alpha, h0_d } => p.extend([("alpha", alpha), ("h0", h0_d)]),
-            Morphology::Coating { delta } => p.push(("delta", delta)),
-        }
-        if let PackSource::State(s) = self.source {
-            p.push(("state", f64::from(s)));
-        }
-        p
+    /// Every parameter the scenario has, with its value, in catalogue order (α and h0 of
+    /// a bridging scenario or Δ of a coating one; the state of a state source).
+    pub fn parameters(&self) -> Vec<(crate::catalogue::Param, f64)> {
+        crate::catalogue::Param::ALL
+            .into_iter()
+            .filter_map(|p| p.get(self).map(|v| (p, v)))
+            .collect()
     }
 }
