@@ -10,14 +10,16 @@ use std::f64::consts::FRAC_PI_2;
 /// `k` ∈ [0, 1) (not the parameter m = k²), by the arithmetic-geometric mean:
 /// a₀ = 1, b₀ = √(1-k²), c₀ = k; K = π/(2 a_N), E = K (1 - Σₙ 2ⁿ⁻¹ cₙ²)
 /// (Abramowitz & Stegun 17.6). Converges quadratically: 4–6 steps reach 1e-16 for k ≤ 0.999.
-/// Returns K = ∞ at k = 1.
+/// Returns K = ∞ at k = 1. b₀ is formed as √((1-k)(1+k)): 1 - k² from k² would lose the
+/// digits of the small complementary modulus near k = 1 (K off by 2e-11 at k = 1 - 1e-9).
 pub fn ellip_ke(k: f64) -> (f64, f64) {
     let k2 = k * k;
     if k2 >= 1.0 {
         return (f64::INFINITY, 1.0);
     }
     let mut a = 1.0;
-    let mut b = (1.0 - k2).sqrt();
+    let k = k.abs();
+    let mut b = ((1.0 - k) * (1.0 + k)).sqrt();
     let mut sum = 0.5 * k2; // 2^{-1} c_0²
     let mut pow = 0.5;
     for _ in 0..40 {

@@ -25,6 +25,33 @@ fn k_and_e_match_reference_values_to_full_precision() {
     }
 }
 
+/// (k, K(k), E(k)) from mpmath near the unit modulus, where k' = √(1 − k²) is tiny and
+/// 1 − k² loses digits to cancellation when it is formed from k².
+const NEAR_ONE: [(f64, f64, f64); 3] = [
+    (0.999_999, 7.947_479_773_547_967, 1.000_007_447_477_724_3),
+    (
+        0.999_999_999,
+        11.401_353_708_904_766,
+        1.000_000_010_901_353_4,
+    ),
+    (
+        0.999_999_999_999,
+        14.855_242_389_793_775,
+        1.000_000_000_014_355,
+    ),
+];
+
+#[test]
+fn k_keeps_full_precision_as_the_modulus_nears_one() {
+    // √(1 − k²) from k² is off by ~1e-16/k'² relative (K by 2e-11 at k = 1 − 1e-9);
+    // √((1 − k)(1 + k)) is exact to round-off there.
+    for &(k, kk, e) in &NEAR_ONE {
+        let (a, b) = ellip_ke(k);
+        assert!((a - kk).abs() <= 4e-15 * kk, "K({k}) = {a}, want {kk}");
+        assert!((b - e).abs() <= 8e-15 * e, "E({k}) = {b}, want {e}");
+    }
+}
+
 #[test]
 fn k_is_infinite_at_the_unit_modulus() {
     assert_eq!(ellip_ke(1.0), (f64::INFINITY, 1.0));

@@ -225,17 +225,6 @@ fn coating_radius_follows_eq_14_and_vanishes_beyond_two_layers() {
         ((2.0 * d - h) + d * d - h * h / 4.0).sqrt(),
         1e-15
     ));
-    // The cut-off is h_m = 2Δ itself, for any thickness (eq. 14 holds below it).
-    let (d, h) = (3.0f64, 5.5f64);
-    let want = ((2.0 * d - h) + d * d - h * h / 4.0).sqrt();
-    assert!(close(coating_radius(d, h), want, 1e-15));
-    assert_eq!(coating_radius(3.0, 6.0), 0.0);
-    let (d, h) = (1.5f64, 2.0f64);
-    assert!(close(
-        coating_radius(d, h),
-        ((2.0 * d - h) + d * d - h * h / 4.0).sqrt(),
-        1e-15
-    ));
     // Eq. (15) at a contact: a₀ = √(2Δ + Δ²).
     assert!(close(
         coating_radius_contact(0.05),

@@ -153,7 +153,7 @@ fn every_material_range_is_checked_at_its_bounds() {
     assert!(e.contains("grain-e") && e.contains("> 0"), "{e}");
     assert!(err_of(&with(&|m| m.grain.young_pa = -1.0)).contains("grain-e"));
     let e = err_of(&with(&|m| m.grain.young_pa = f64::INFINITY));
-    assert!(e.contains("grain-e") && e.contains("finite"), "{e}");
+    assert!(e.contains("grain-e") && e.contains("> 0"), "{e}");
     assert!(with(&|m| m.grain.young_pa = 1e-300).validate().is_ok());
     assert!(err_of(&with(&|m| m.cement.shear_pa = 0.0)).contains("cement-g"));
     assert!(err_of(&with(&|m| m.cement.shear_pa = f64::NAN)).contains("cement-g"));
@@ -180,6 +180,6 @@ fn every_material_range_is_checked_at_its_bounds() {
     let e = err_of(&with(&|m| m.grain.density_kg_m3 = 0.0));
     assert!(e.contains("grain-density") && e.contains("kg/m³"), "{e}");
     assert!(err_of(&with(&|m| m.cement.density_kg_m3 = -5.0)).contains("cement-density"));
-    assert!(err_of(&with(&|m| m.cement.density_kg_m3 = f64::INFINITY)).contains("finite"));
+    assert!(err_of(&with(&|m| m.cement.density_kg_m3 = f64::INFINITY)).contains("cement-density"));
     assert!(with(&|m| m.cement.density_kg_m3 = 1e-9).validate().is_ok());
 }

@@ -407,7 +407,8 @@ fn every_parameter_is_checked() {
     }
     assert!(b.build(bridging(0.2, 0.2), &M, &FitModel, 1.0).is_ok());
     assert!(b.build(bridging(0.2, 0.0), &M, &FitModel, 1.0).is_ok());
-    for d in [-0.01, 0.1501, f64::NAN] {
+    // A coating has a thickness: Δ ∈ (0, 0.15 R].
+    for d in [-0.01, 0.0, 0.1501, f64::NAN] {
         assert!(
             err(&mut b, Morphology::Coating { delta: d }, 1.0).contains("delta"),
             "Δ {d}"
@@ -418,7 +419,7 @@ fn every_parameter_is_checked() {
             .is_ok()
     );
     assert!(
-        b.build(Morphology::Coating { delta: 0.0 }, &M, &FitModel, 1.0)
+        b.build(Morphology::Coating { delta: 1e-6 }, &M, &FitModel, 1.0)
             .is_ok()
     );
     for c0 in [-1e-9, f64::NAN, f64::INFINITY] {
