@@ -141,6 +141,10 @@ fn confirm_prompt(app: &mut App) -> Vec<Effect> {
         } => {
             match typed_value(control, &buffer, &app.edit.scenario) {
                 Ok(v) => {
+                    // The refusal of a value typed before is answered by this one.
+                    if app.view.status.as_ref().is_some_and(|s| s.error) {
+                        app.view.status = None;
+                    }
                     if control.set_raw(&mut app.edit.scenario, v) {
                         return vec![resubmit(app)];
                     }
