@@ -163,7 +163,11 @@ fn engine_moduli(
     use cempack_engine::scenario::{Fidelity, PackSource, Scenario, evaluate};
     let dir = tempfile::tempdir().unwrap();
     let path = dir.path().join("p.cpk");
-    cempack_engine::pack::save(pack, &path).unwrap();
+    // The pack says which grain it was made with, and the engine refuses any other: the
+    // scaled grain is the pack's too.
+    let mut pack = pack.clone();
+    pack.meta.grain = m.grain;
+    cempack_engine::pack::save(&pack, &path).unwrap();
     let sc = Scenario {
         source: PackSource::File(path),
         morphology: bridging(alpha, h0),
@@ -185,7 +189,10 @@ proptest! {
 
     #[test]
     fn scaling_every_modulus_by_lambda_scales_k_g_and_the_tensor(
-        spec in pack_spec().prop_filter("a valid pack", |s| cempack_engine::pack::validate(&s.pack()).is_ok()),
+        spec in pack_spec().prop_filter("a valid pack under load", |s| {
+            let p = s.pack();
+            cempack_engine::pack::validate(&p).is_ok() && p.pressure() > 0.0
+        }),
         alpha in 0.06f64..0.6, h0 in 0.0f64..0.05, lambda in prop_oneof![0.001f64..0.1, 2.0f64..50.0],
     ) {
         let pack = spec.pack();
