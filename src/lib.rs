@@ -7,7 +7,7 @@
 
 pub use cempack_engine::{
     Error, Result, assets, atomic, bond, catalogue, dem, error, estimates, material, mechanics,
-    network, pack, preset, scenario, solver, states, sweep, units,
+    network, pack, preset, provenance, scenario, solver, states, sweep, units,
 };
 
 pub mod alloc;

@@ -22,9 +22,19 @@ from collections import defaultdict
 CEMPACK = os.environ.get("CEMPACK", "target/release/cempack")
 
 
+def data_lines(f):
+    """The lines of a CSV file after its provenance block (leading `# key: value` lines)."""
+    lines = iter(f)
+    for line in lines:
+        if not line.startswith("#"):
+            yield line
+            break
+    yield from lines
+
+
 def load(path):
     with open(path, newline="") as f:
-        r = csv.reader(f)
+        r = csv.reader(data_lines(f))
         head = [h.split(" [")[0] for h in next(r)]
         rows = []
         for line in r:
@@ -263,7 +273,7 @@ def fig_csv(directory, fid):
     if not os.path.exists(path):
         return []
     with open(path, newline="") as f:
-        r = csv.reader(f)
+        r = csv.reader(data_lines(f))
         next(r)
         return [(p, sr, float(x), float(y), float(e) if e else 0.0)
                 for p, sr, _, x, _, y, e in r]

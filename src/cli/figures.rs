@@ -52,12 +52,20 @@ pub fn run(a: FiguresArgs) -> Result<()> {
             .map(|s| s.to_string())
             .collect()
     };
+    let sets = match &a.packs {
+        Some(p) => figures::parse_packs(p)?,
+        None => figures::pack_sets(),
+    };
+    let mut digests = Vec::new();
+    for set in &sets {
+        for &k in &set.samples {
+            digests.push(set.source.read(k)?.1);
+        }
+    }
     let o = Options {
         quick: a.quick,
-        sets: match &a.packs {
-            Some(p) => figures::parse_packs(p)?,
-            None => figures::pack_sets(),
-        },
+        sets,
+        comments: super::provenance::of(Vec::new(), &digests).comment_block(),
     };
     let labels: Vec<&str> = o.sets.iter().map(|s| s.label.as_str()).collect();
     eprintln!("figures: packs {}", labels.join(", "));

@@ -125,7 +125,9 @@ pub fn write_outputs(a: &ForceArgs, load: Load, engine: &mut Engine, s: &Scenari
     );
     let scene = scene_of(&view, set, &label);
     if let Some(path) = &a.bond_forces_out {
-        write_all(&[(path.clone(), scene.csv())])?;
+        let digest = engine.pack_digest(&s.source, s.first_sample())?;
+        let block = super::provenance::of(vec![s.clone()], &[digest]).comment_block();
+        write_all(&[(path.clone(), block + &scene.csv())])?;
         eprintln!(
             "bond forces: {} bonds written to {} (N per unit strain)",
             set.forces.len(),

@@ -19,6 +19,7 @@ pub mod import;
 pub mod lesson;
 pub mod network;
 pub mod preset;
+pub mod provenance;
 pub mod solve;
 pub mod states;
 pub mod sweep;
@@ -28,7 +29,7 @@ pub mod table;
 #[derive(Debug, Parser)]
 #[command(
     name = "cempack",
-    version,
+    version = provenance::VERSION,
     about,
     args_conflicts_with_subcommands = true
 )]

@@ -44,7 +44,9 @@ pub fn run(a: NetworkArgs) -> Result<()> {
         None
     };
     if a.json {
-        return print_json(&view.stats, curve.as_deref());
+        let digest = engine.pack_digest(&s.source, sample)?;
+        let prov = super::provenance::of(vec![s.clone()], &[digest]);
+        return print_json(&view.stats, curve.as_deref(), &prov);
     }
     print_text(&s, sample, &view);
     if let Some(c) = curve {
@@ -53,13 +55,19 @@ pub fn run(a: NetworkArgs) -> Result<()> {
     Ok(())
 }
 
-/// The statistics as pretty JSON, with the z curve under `z_curve` when asked for.
-fn print_json(stats: &NetworkStats, curve: Option<&[CurvePoint]>) -> Result<()> {
+/// The statistics as pretty JSON, with the z curve under `z_curve` when asked for and the
+/// provenance under `provenance`.
+fn print_json(
+    stats: &NetworkStats,
+    curve: Option<&[CurvePoint]>,
+    prov: &crate::provenance::Provenance,
+) -> Result<()> {
     let json_err = |e: serde_json::Error| Error::Numerical(format!("cannot print JSON: {e}"));
     let mut v = serde_json::to_value(stats).map_err(json_err)?;
     if let Some(c) = curve {
         v["z_curve"] = serde_json::to_value(c).map_err(json_err)?;
     }
+    v["provenance"] = serde_json::to_value(prov).map_err(json_err)?;
     println!(
         "{}",
         serde_json::to_string_pretty(&v).expect("a JSON value prints")

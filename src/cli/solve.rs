@@ -77,7 +77,12 @@ pub fn run(a: SolveArgs) -> Result<()> {
     engine.set_bond_forces(load);
     let r = engine.evaluate(&s, level, None)?;
     if a.json {
-        let t = serde_json::to_string_pretty(&r)
+        let prov = super::provenance::of(vec![s.clone()], &r.packs);
+        let out = super::provenance::With {
+            value: &r,
+            provenance: &prov,
+        };
+        let t = serde_json::to_string_pretty(&out)
             .map_err(|e| Error::Numerical(format!("cannot print JSON: {e}")))?;
         println!("{t}");
     } else {
@@ -136,6 +141,13 @@ fn print_report(s: &Scenario, r: &Report) {
         gpa(v.shear_pa),
         std("shear_pa")
     );
+    if r.n_samples > 1 {
+        println!(
+            "(means over {} samples; ± is the {})",
+            r.n_samples,
+            crate::scenario::aggregation::STD_ESTIMATOR
+        );
+    }
     println!(
         "ν* = {}, G/K = {}, anisotropy = {}",
         ratio(v.poisson),
@@ -151,8 +163,19 @@ fn print_report(s: &Scenario, r: &Report) {
     );
     if let Some(sr) = &r.solver {
         println!(
-            "solver: {} — {} iterations, relative residual {:.1e}, {:.0} ms, {} grains, {} bonds",
-            sr.method, sr.iterations, sr.rel_residual, sr.time_ms, sr.n_grains, sr.n_bonds
+            "solver: {} — {} iterations, relative residual {:.1e}, {:.0} ms, {} grains, {} bonds{}",
+            sr.method,
+            sr.iterations,
+            sr.rel_residual,
+            sr.time_ms,
+            sr.n_grains,
+            sr.n_bonds,
+            if r.n_samples > 1 {
+                " (iterations and time summed over the samples, the worst residual, the first \
+                 sample's grains and bonds)"
+            } else {
+                ""
+            }
         );
     }
     super::forces::print_stats(r);

@@ -5,7 +5,7 @@ use super::args::{ParamArg, ScenarioArgs};
 use crate::catalogue::Belongs;
 use crate::error::{Error, Result};
 use crate::network::Morphology;
-use crate::scenario::{PackSource, Samples, Scenario};
+use crate::scenario::{PackSource, Report, Samples, Scenario};
 use crate::sweep::{self, Job, Param, rows};
 use clap::{ArgGroup, Args};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -91,9 +91,7 @@ fn param_help() -> String {
 /// Run `cempack sweep`.
 pub fn run(a: SweepArgs) -> Result<()> {
     if !a.merge.is_empty() {
-        let paths: Vec<&std::path::Path> = a.merge.iter().map(|p| p.as_path()).collect();
-        let rows = rows::merge(&paths)?;
-        return write_rows(&rows, &a);
+        return run_merge(&a);
     }
     let jobs = match &a.jobs {
         Some(path) => read_jobs(path)?,
@@ -142,7 +140,15 @@ pub fn run(a: SweepArgs) -> Result<()> {
     if a.emit_jobs {
         let mut out = std::io::stdout().lock();
         for j in &jobs {
-            let line = serde_json::to_string(j)
+            // A job runs from any directory: a relative pack path is made absolute.
+            let mut j = j.clone();
+            if let PackSource::File(p) = &j.scenario.source
+                && p.is_relative()
+            {
+                let abs = std::path::absolute(p).map_err(|e| Error::io(p.display(), e))?;
+                j.scenario.source = PackSource::File(abs);
+            }
+            let line = serde_json::to_string(&j)
                 .map_err(|e| Error::Numerical(format!("cannot serialise a job: {e}")))?;
             writeln!(out, "{line}").map_err(|e| Error::io("<stdout>", e))?;
         }
@@ -150,14 +156,13 @@ pub fn run(a: SweepArgs) -> Result<()> {
     }
     let t0 = std::time::Instant::now();
     let results = run_with_progress(&jobs);
-    let mut out_rows = Vec::with_capacity(jobs.len());
+    let mut reports = Vec::with_capacity(jobs.len());
     for (j, r) in jobs.iter().zip(results) {
-        let report = r.map_err(|e| {
+        reports.push(r.map_err(|e| {
             Error::Numerical(format!("sweep {} = {}: {e}", j.param.name(), j.value))
-        })?;
-        out_rows.push(rows::row(j, &report));
+        })?);
     }
-    write_rows(&out_rows, &a)?;
+    write_job_rows(&jobs, &reports, &a)?;
     eprintln!(
         "sweep: {} point(s) in {:.1} s",
         jobs.len(),
@@ -211,12 +216,7 @@ fn run_sensitivity(base: &Scenario, param: Param, pct: f64, a: &SweepArgs) -> Re
         })?);
     }
     if a.out.is_some() {
-        let rows: Vec<rows::Row> = jobs
-            .iter()
-            .zip(&reports)
-            .map(|(j, r)| rows::row(j, r))
-            .collect();
-        write_rows(&rows, a)?;
+        write_job_rows(&jobs, &reports, a)?;
     }
     let slopes = sens::slopes(pct, &xs, &reports)?;
     let text = if a.jsonl {
@@ -362,12 +362,137 @@ fn read_jobs(path: &std::path::Path) -> Result<Vec<Job>> {
         .collect()
 }
 
-fn write_rows(r: &[rows::Row], a: &SweepArgs) -> Result<()> {
+/// The rows of `jobs` and their reports: JSON lines each with the `provenance` of its job
+/// (its scenario, its packs), CSV after the provenance block of the whole sweep.
+fn write_job_rows(jobs: &[Job], reports: &[Report], a: &SweepArgs) -> Result<()> {
+    let scenarios = jobs.iter().map(|j| j.scenario.clone()).collect();
+    let mut all = super::provenance::of(scenarios, &[]);
+    let mut out = Vec::with_capacity(jobs.len());
+    for (j, r) in jobs.iter().zip(reports) {
+        all.add_packs(&r.packs);
+        let mut row = rows::row(j, r);
+        if a.jsonl {
+            let p = super::provenance::of(vec![j.scenario.clone()], &r.packs);
+            row.insert("provenance".into(), to_json(&p)?);
+        }
+        out.push(row);
+    }
+    write_rows(&out, &all, a)
+}
+
+fn to_json<T: serde::Serialize>(v: &T) -> Result<serde_json::Value> {
+    serde_json::to_value(v).map_err(|e| Error::Numerical(format!("cannot serialise: {e}")))
+}
+
+/// `--merge`: the rows of the inputs in sweep order. A CSV output starts with the
+/// provenance block of the merge (this command), the scenarios and packs the inputs
+/// record, and one `input` line per file (its SHA-256 and the commit it was written by).
+fn run_merge(a: &SweepArgs) -> Result<()> {
+    let mut block = super::provenance::of(Vec::new(), &[]);
+    let mut inputs = Vec::with_capacity(a.merge.len());
+    let mut input_lines = String::new();
+    let mut seen: Vec<(PathBuf, String, &PathBuf)> = Vec::new();
+    for path in &a.merge {
+        let input = rows::read_input(path)?;
+        let canon = std::fs::canonicalize(path).map_err(|e| Error::io(path.display(), e))?;
+        if let Some((_, _, first)) = seen
+            .iter()
+            .find(|(c, h, _)| *c == canon || *h == input.sha256)
+        {
+            return Err(Error::param(
+                "merge",
+                path.display(),
+                &format!(
+                    "is given twice: it is {} (same file or same contents); each input once",
+                    first.display()
+                ),
+            ));
+        }
+        seen.push((canon, input.sha256.clone(), path));
+        let mut commit = "unknown".to_string();
+        let block_of_csv = crate::provenance::parse_comment_block(
+            &input
+                .comments
+                .iter()
+                .map(String::as_str)
+                .collect::<Vec<_>>(),
+        );
+        for (k, v) in block_of_csv {
+            match k {
+                "commit" => commit = v.to_string(),
+                "scenario" => {
+                    let sc: Scenario = serde_json::from_str(v).map_err(|e| {
+                        Error::format(path.display(), format!("provenance scenario: {e}"))
+                    })?;
+                    block.scenarios.push(sc);
+                }
+                "pack" => block.add_packs(&[pack_line(v, path)?]),
+                _ => {}
+            }
+        }
+        for row in &input.rows {
+            if let Some(p) = row.get("provenance") {
+                let p: crate::provenance::Provenance = serde_json::from_value(p.clone())
+                    .map_err(|e| Error::format(path.display(), format!("provenance: {e}")))?;
+                commit = p.commit.clone();
+                block.scenarios.extend(p.scenarios);
+                block.add_packs(&p.packs);
+            }
+        }
+        input_lines.push_str(&format!(
+            "# input: sha256 {} commit {commit} {}\n",
+            input.sha256,
+            path.display()
+        ));
+        inputs.push(input);
+    }
+    let rows = rows::merge_inputs(inputs);
+    write_rows_with(&rows, &block, &input_lines, a)
+}
+
+/// A `# pack: sample K sha256 HEX FILE` value read back.
+fn pack_line(v: &str, path: &std::path::Path) -> Result<crate::provenance::PackDigest> {
+    let bad = || Error::format(path.display(), format!("provenance pack line `{v}`"));
+    let mut w = v.splitn(5, ' ');
+    let (Some("sample"), Some(k), Some("sha256"), Some(h), Some(f)) =
+        (w.next(), w.next(), w.next(), w.next(), w.next())
+    else {
+        return Err(bad());
+    };
+    Ok(crate::provenance::PackDigest {
+        sample: k.parse().map_err(|_| bad())?,
+        file: f.to_string(),
+        sha256: h.to_string(),
+    })
+}
+
+fn write_rows(r: &[rows::Row], prov: &crate::provenance::Provenance, a: &SweepArgs) -> Result<()> {
+    write_rows_with(r, prov, "", a)
+}
+
+/// Write `r` as JSON lines (as they are) or as CSV after the comment block of `prov` and
+/// the `extra` comment lines (the rows' own `provenance` objects left out).
+fn write_rows_with(
+    r: &[rows::Row],
+    prov: &crate::provenance::Provenance,
+    extra: &str,
+    a: &SweepArgs,
+) -> Result<()> {
     let mut buf = Vec::new();
     let res = if a.jsonl {
         rows::write_jsonl(r, &mut buf)
     } else {
-        rows::write_csv(r, &mut buf)
+        buf.extend_from_slice(prov.comment_block().as_bytes());
+        buf.extend_from_slice(extra.as_bytes());
+        let flat: Vec<rows::Row> = r
+            .iter()
+            .map(|row| {
+                let mut row = row.clone();
+                row.remove("provenance");
+                row
+            })
+            .collect();
+        rows::write_csv(&flat, &mut buf)
     };
     res.map_err(|e| Error::io("<buffer>", e))?;
     match &a.out {

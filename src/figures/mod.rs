@@ -204,6 +204,9 @@ pub struct Options {
     pub quick: bool,
     /// Packs to use (default: [`pack_sets`]).
     pub sets: Vec<PackSet>,
+    /// The comment block every CSV written starts with (the provenance, `# key: value`
+    /// lines; may be empty).
+    pub comments: String,
 }
 
 /// One written figure.
@@ -226,7 +229,7 @@ pub fn run(out: &Path, ids: &[String], o: &Options) -> Result<Vec<Written>> {
     let (n_slab, n_h, n_a) = if o.quick { (3, 5, 3) } else { (8, 21, 10) };
     let mut done = Vec::new();
     let mut emit = |fig: plot::Figure, t: Instant| -> Result<()> {
-        let files = plot::render(&fig, out)?;
+        let files = plot::render(&fig, out, &o.comments)?;
         done.push(Written {
             id: fig.id.clone(),
             files,
@@ -265,10 +268,10 @@ pub fn run(out: &Path, ids: &[String], o: &Options) -> Result<Vec<Written>> {
     if !mods.is_empty() {
         let t = Instant::now();
         let (figs, fams) = grid_figures(&mods, &o.sets, o.quick)?;
-        write_grid(out, &fams, &o.sets)?;
+        write_grid(out, &fams, &o.sets, &o.comments)?;
         let per = figs.len().max(1) as f64;
         for fig in figs {
-            let files = plot::render(&fig, out)?;
+            let files = plot::render(&fig, out, &o.comments)?;
             done.push(Written {
                 id: fig.id.clone(),
                 files,
@@ -284,9 +287,9 @@ pub fn run(out: &Path, ids: &[String], o: &Options) -> Result<Vec<Written>> {
 
 /// Write every solve of the grid to `DIR/grid.csv` ([`csv::grid_rows`]; header `key [unit]`):
 /// the numbers REPRODUCTION.md quotes that no figure plots (K/K0 at its maximum, …).
-fn write_grid(out: &Path, fams: &[grid::Family], sets: &[PackSet]) -> Result<()> {
+fn write_grid(out: &Path, fams: &[grid::Family], sets: &[PackSet], comments: &str) -> Result<()> {
     let path = out.join("grid.csv");
-    let mut buf = Vec::new();
+    let mut buf = comments.as_bytes().to_vec();
     crate::sweep::rows::write_csv(&csv::grid_rows(fams, sets), &mut buf)
         .map_err(|e| Error::io(path.display(), e))?;
     std::fs::write(&path, buf).map_err(|e| Error::io(path.display(), e))

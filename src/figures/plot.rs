@@ -148,9 +148,9 @@ pub struct Figure {
     pub legend: Vec<LegendEntry>,
 }
 
-/// Write `DIR/<id>.svg`, `DIR/<id>.png` and the plotted data as `DIR/<id>.csv`; returns the
-/// three paths.
-pub fn render(fig: &Figure, dir: &Path) -> Result<Vec<PathBuf>> {
+/// Write `DIR/<id>.svg`, `DIR/<id>.png` and the plotted data as `DIR/<id>.csv` (after the
+/// comment block `comments`); returns the three paths.
+pub fn render(fig: &Figure, dir: &Path, comments: &str) -> Result<Vec<PathBuf>> {
     register_font();
     let (w, ph, lh, ch) = fig.layout();
     let h = ph + lh + ch;
@@ -162,7 +162,8 @@ pub fn render(fig: &Figure, dir: &Path) -> Result<Vec<PathBuf>> {
         let root = BitMapBackend::new(&png, (w, h)).into_drawing_area();
         draw(root, fig).map_err(|e| Error::io(png.display(), e))?;
     }
-    std::fs::write(&csv, super::csv::data_csv(fig)?).map_err(|e| Error::io(csv.display(), e))?;
+    let text = format!("{comments}{}", super::csv::data_csv(fig)?);
+    std::fs::write(&csv, text).map_err(|e| Error::io(csv.display(), e))?;
     Ok(vec![svg, png, csv])
 }
 

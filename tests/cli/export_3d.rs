@@ -84,7 +84,8 @@ fn bond_forces_statistics_csv_and_3d_files_agree_with_the_network() {
     assert!((tau - g).abs() < 0.1 * g, "τ {tau} vs G {g}");
 
     let text = std::fs::read_to_string(&csv).unwrap();
-    let mut lines = text.lines();
+    assert!(text.starts_with("# program: cempack\n"), "provenance block");
+    let mut lines = cempack::provenance::strip_comments(&text).lines();
     let header = lines.next().unwrap();
     assert!(
         header.starts_with("bond_i [1],bond_j [1],branch_x_m [m]"),

@@ -36,7 +36,11 @@ fn fields(line: &str) -> Vec<String> {
 /// Rows of a figure CSV: (panel, series, x, y).
 fn rows(dir: &Path, id: &str) -> Vec<(String, String, f64, f64)> {
     let text = std::fs::read_to_string(dir.join(format!("{id}.csv"))).unwrap();
-    let mut lines = text.lines();
+    assert!(
+        text.starts_with("# program: cempack\n"),
+        "{id}.csv provenance"
+    );
+    let mut lines = cempack::provenance::strip_comments(&text).lines();
     assert_eq!(
         lines.next(),
         Some("panel,series,x_label,x,y_label,y,y_std"),
@@ -132,7 +136,11 @@ fn check_figure_files(dir: &std::path::Path) {
 /// rigid-punch reference (which does not depend on the bond model).
 fn check_grid(dir: &std::path::Path, k_gpa: f64, k_slab: f64) {
     let grid = std::fs::read_to_string(dir.join("grid.csv")).unwrap();
-    let mut lines = grid.lines();
+    assert!(
+        grid.contains("\n# pack: sample 0 sha256 "),
+        "grid.csv provenance"
+    );
+    let mut lines = cempack::provenance::strip_comments(&grid).lines();
     let head = fields(lines.next().unwrap());
     let col = |name: &str| {
         head.iter()

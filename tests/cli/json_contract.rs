@@ -212,6 +212,78 @@ const SOLVE_REPORT: &[&str] = &[
     "warnings[].rule",
 ];
 
+/// Keys of the `provenance` object of `--json` outputs, for a scenario whose source,
+/// samples and morphology add the keys `extra` (relative to `provenance.scenarios[]`).
+fn provenance_keys(extra: &[&str]) -> Vec<String> {
+    let top = [
+        "",
+        ".command",
+        ".commit",
+        ".packs",
+        ".packs[].file",
+        ".packs[].sample",
+        ".packs[].sha256",
+        ".program",
+        ".scenarios",
+        ".version",
+    ];
+    let scenario = [
+        "c0",
+        "materials",
+        "materials.cement",
+        "materials.cement.density_kg_m3",
+        "materials.cement.poisson",
+        "materials.cement.shear_pa",
+        "materials.grain",
+        "materials.grain.density_kg_m3",
+        "materials.grain.poisson",
+        "materials.grain.young_pa",
+        "model",
+        "morphology",
+        "references",
+        "references.c0_sensitivity",
+        "references.rigid",
+        "references.rigid_punch",
+        "references.saturation_union",
+        "references.uncemented",
+        "samples",
+        "source",
+        "tol",
+    ];
+    let mut keys: Vec<String> = top.iter().map(|k| format!("provenance{k}")).collect();
+    keys.extend(
+        scenario
+            .iter()
+            .chain(extra)
+            .map(|k| format!("provenance.scenarios[].{k}")),
+    );
+    keys
+}
+
+const BRIDGING: &[&str] = &[
+    "morphology.Bridging",
+    "morphology.Bridging.alpha",
+    "morphology.Bridging.h0_d",
+];
+
+/// Keys of the `aggregation` object of a report over several samples (with a solve).
+const AGGREGATION: &[&str] = &[
+    "aggregation",
+    "aggregation.<key>_std",
+    "aggregation.elastic_tensor_pa",
+    "aggregation.kn",
+    "aggregation.kt",
+    "aggregation.solver.converged",
+    "aggregation.solver.floppy_modes",
+    "aggregation.solver.iterations",
+    "aggregation.solver.method",
+    "aggregation.solver.n_bonds",
+    "aggregation.solver.n_grains",
+    "aggregation.solver.rel_residual",
+    "aggregation.solver.time_ms",
+    "aggregation.values",
+];
+
 fn solve_keys(samples: bool) -> Vec<String> {
     let values = NETWORK.iter().chain(SOLVE_VALUES);
     let mut keys: Vec<String> = values
@@ -226,6 +298,12 @@ fn solve_keys(samples: bool) -> Vec<String> {
             .iter()
             .chain(SOLVE_VALUES.iter().filter(|k| !NOT_AVERAGED.contains(k)));
         keys.extend(averaged.map(|k| format!("{k}_std")));
+        keys.extend(AGGREGATION.iter().map(|k| k.to_string()));
+        keys.extend(provenance_keys(
+            &[&BRIDGING[..], &["source.State"]].concat(),
+        ));
+    } else {
+        keys.extend(provenance_keys(&[&BRIDGING[..], &["samples.One"]].concat()));
     }
     keys
 }
@@ -282,7 +360,10 @@ fn network_json_keys() {
         "0.01",
         "--json",
     ]);
-    assert_keys("network --json", &v, NETWORK);
+    let mut keys: Vec<String> = NETWORK.iter().map(|k| k.to_string()).collect();
+    keys.extend(provenance_keys(&[&BRIDGING[..], &["samples.One"]].concat()));
+    let keys: Vec<&str> = keys.iter().map(String::as_str).collect();
+    assert_keys("network --json", &v, &keys);
     let v = cempack_json(&[
         "network",
         "--coating",
@@ -291,7 +372,13 @@ fn network_json_keys() {
         "--z-curve",
         "--json",
     ]);
+    let prov = provenance_keys(&[
+        "morphology.Coating",
+        "morphology.Coating.delta",
+        "samples.One",
+    ]);
     let mut keys: Vec<&str> = NETWORK.to_vec();
+    keys.extend(prov.iter().map(String::as_str));
     keys.extend([
         "z_curve",
         "z_curve[].h0_d",

@@ -1,6 +1,7 @@
 //! The `cempack` binary end to end: subcommands, bad input (one-line errors naming the place,
 //! non-zero exit), broken pipes and interrupted runs.
 
+mod aggregates;
 mod bad_input_cli;
 mod bad_input_lammps;
 mod bad_input_pack;
@@ -18,6 +19,8 @@ mod json_contract;
 mod launcher_cli;
 mod network_cli;
 mod no_silent_substitution;
+mod provenance;
 mod readme_keys;
 mod reproduction_numbers;
 mod sweep_cli;
+mod tidy_tables;

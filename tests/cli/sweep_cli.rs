@@ -71,7 +71,9 @@ fn sweep_rows_equal_the_engine_report_and_jobs_merge() {
             "--h0",
             &h0_d.to_string(),
         ]);
-        let report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        let mut report: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+        // A CSV row's provenance is the file's comment block (tests/cli/provenance.rs).
+        report.as_object_mut().unwrap().remove("provenance");
         let mut want = rows::Row::new();
         rows::flatten_into("", &report, &mut want);
         let mut compared = 0;

@@ -10,6 +10,7 @@
 //! searched along [`asset_dirs`].
 
 use crate::error::{Error, Result};
+use crate::pack::PackDigest;
 use crate::pack::{self, Pack};
 use std::path::PathBuf;
 use std::sync::OnceLock;
@@ -61,6 +62,13 @@ pub fn default_pack() -> Pack {
             .expect("the embedded default pack is valid (tested by tests/engine/pack_assets.rs)")
     })
     .clone()
+}
+
+/// The SHA-256 of the embedded default pack (computed once).
+pub fn default_pack_digest() -> PackDigest {
+    static D: OnceLock<PackDigest> = OnceLock::new();
+    D.get_or_init(|| PackDigest::of(0, "embedded assets/default.cpk", DEFAULT_PACK_BYTES))
+        .clone()
 }
 
 /// The folder set by `$CEMPACK_ASSETS` (unset or empty: none).
@@ -125,16 +133,25 @@ pub fn embedded_state(state: u8, sample: usize) -> Option<&'static [u8]> {
 /// Load sample `sample` (0-based) of paper state `state` (1–8): from `$CEMPACK_ASSETS/states/`
 /// when that is set, else the shipped copy.
 pub fn state_pack(state: u8, sample: usize) -> Result<Pack> {
+    state_pack_read(state, sample).map(|(p, _)| p)
+}
+
+/// [`state_pack`] with the SHA-256 of the bytes it decoded (a file of `$CEMPACK_ASSETS` or
+/// the embedded copy).
+pub fn state_pack_read(state: u8, sample: usize) -> Result<(Pack, PackDigest)> {
     check_state(state)?;
     match state_source(state, sample)? {
         Some(StateSource::File(p)) => {
-            let pk = pack::load(&p)?;
-            pack::plausibility(&pk).map_err(|why| Error::format(p.display(), why))?;
-            Ok(pk)
+            let place = p.display().to_string();
+            let bytes = std::fs::read(&p).map_err(|e| Error::io(&place, e))?;
+            let pk = pack::decode(&bytes, &place)?;
+            pack::plausibility(&pk).map_err(|why| Error::format(&place, why))?;
+            Ok((pk, PackDigest::of(sample, place, &bytes)))
         }
         Some(StateSource::Embedded(b)) => {
             let name = format!("embedded assets/{}", state_file(state, sample).display());
-            pack::format::decode_from(b, &name)
+            let pk = pack::format::decode_from(b, &name)?;
+            Ok((pk, PackDigest::of(sample, name, b)))
         }
         None => Err(Error::NotYet(format!(
             "state {state} sample {sample} is not shipped (available samples: {:?}); make it \

@@ -21,6 +21,7 @@ pub mod mechanics;
 pub mod network;
 pub mod pack;
 pub mod preset;
+pub mod provenance;
 pub mod scenario;
 pub mod solver;
 pub mod states;

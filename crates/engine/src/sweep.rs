@@ -38,7 +38,9 @@ pub fn parse_values(text: &str) -> Result<Vec<f64>> {
 }
 
 /// Parse `start:stop:n`: n values from start to stop inclusive, evenly spaced (or evenly in
-/// log if `log`, which needs start, stop > 0).
+/// log if `log`, which needs start, stop > 0), each rounded to 12 significant digits
+/// ([`tidy`]): `0.1:0.5:5` gives 0.3, not 0.30000000000000004, and the ends are the values
+/// typed.
 pub fn parse_range(text: &str, log: bool) -> Result<Vec<f64>> {
     let bad = |why: &str| Error::param("range", text, why);
     let parts: Vec<&str> = text.split(':').collect();
@@ -71,12 +73,21 @@ pub fn parse_range(text: &str, log: bool) -> Result<Vec<f64>> {
                 k as f64 / (n - 1) as f64
             };
             if log {
-                (start.ln() + t * (stop.ln() - start.ln())).exp()
+                tidy((start.ln() + t * (stop.ln() - start.ln())).exp())
             } else {
-                start + t * (stop - start)
+                tidy(start + t * (stop - start))
             }
         })
         .collect())
+}
+
+/// `x` rounded to 12 significant digits: the round-off of `start + t·(stop − start)` and of
+/// `exp(ln …)` (a few units in the 16th digit) goes, every digit a user types stays.
+pub fn tidy(x: f64) -> f64 {
+    if x == 0.0 || !x.is_finite() {
+        return x;
+    }
+    format!("{x:.11e}").parse().unwrap_or(x)
 }
 
 /// One point of a sweep: which parameter, its value, and the complete scenario to evaluate.

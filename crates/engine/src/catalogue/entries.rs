@@ -260,7 +260,7 @@ pub static QUANTITIES: &[Entry] = &[
         "kn",
         "k_n",
         "Ẽ_g R",
-        "distribution of k_n: mean, std, min, max, histogram",
+        "distribution of k_n: mean, std, min, max, histogram (over several samples: the first sample's)",
         "",
         "Fig. 7",
         ""
@@ -269,7 +269,7 @@ pub static QUANTITIES: &[Entry] = &[
         "kt",
         "k_t",
         "Ẽ_g R",
-        "distribution of k_t: mean, std, min, max, histogram",
+        "distribution of k_t: mean, std, min, max, histogram (over several samples: the first sample's)",
         "",
         "Fig. 7",
         ""

@@ -107,12 +107,14 @@ impl Pack {
     }
 }
 
+pub mod digest;
 pub mod format;
 pub mod lammps;
 pub mod lattice;
 pub mod neighbors;
 mod replicate;
 
+pub use digest::PackDigest;
 pub use neighbors::{NeighborList, NeighborPair};
 pub use replicate::replicate;
 
@@ -303,11 +305,17 @@ pub(crate) fn size_hint(phi: f64) -> Option<String> {
 /// from the overlaps ([`lammps`]); glass grains are assumed.
 pub fn load(path: &Path) -> Result<Pack> {
     let bytes = std::fs::read(path).map_err(|e| Error::io(path.display(), e))?;
-    let place = path.display().to_string();
-    if format::is_native(&bytes) {
-        format::decode_from(&bytes, &place)
+    decode(&bytes, &path.display().to_string())
+}
+
+/// Decode the bytes of a pack file read from `place` (named in errors), native or LAMMPS
+/// text dump, as [`load`] does.
+pub fn decode(bytes: &[u8], place: &str) -> Result<Pack> {
+    let place = place.to_string();
+    if format::is_native(bytes) {
+        format::decode_from(bytes, &place)
     } else if bytes.trim_ascii_start().starts_with(b"ITEM:") {
-        let text = std::str::from_utf8(&bytes)
+        let text = std::str::from_utf8(bytes)
             .map_err(|e| Error::format(&place, format!("LAMMPS dump is not UTF-8 text: {e}")))?;
         lammps::import(text, &place, &lammps::ImportOptions::default())
     } else {

@@ -153,6 +153,8 @@ struct PackKey {
 
 /// Everything cached for one pack (one sample of one source).
 struct PackEntry {
+    /// The SHA-256 of the bytes `pack` was decoded from.
+    digest: crate::pack::PackDigest,
     pack: Arc<Pack>,
     neighbors: Arc<NeighborList>,
     builder: NetworkBuilder,
@@ -344,8 +346,13 @@ impl Engine {
             (Some(load), Some(at)) => Some(self.force_report(scenario, at, load, cancel)?),
             _ => None,
         };
+        let mut packs = Vec::with_capacity(samples.len());
+        for &s in &samples {
+            packs.push(self.pack_digest(&scenario.source, s)?);
+        }
         let per_sample = if values.len() > 1 { values } else { Vec::new() };
         let warnings = super::validity::warnings(scenario, &mean, &per_sample);
+        let aggregation = super::Aggregation::over(&samples, solver_total.is_some());
         Ok(Report {
             bond_forces,
             values: mean,
@@ -357,7 +364,19 @@ impl Engine {
             per_sample,
             notes,
             warnings,
+            aggregation,
+            packs,
         })
+    }
+
+    /// The SHA-256 of sample `sample` of `source` as the engine read it (loading the pack
+    /// if it is not cached): the pack behind [`Engine::network`] and every report.
+    pub fn pack_digest(
+        &mut self,
+        source: &PackSource,
+        sample: usize,
+    ) -> crate::Result<crate::pack::PackDigest> {
+        Ok(self.entry(source, sample)?.digest.clone())
     }
 
     fn entry(&mut self, source: &PackSource, sample: usize) -> crate::Result<&mut PackEntry> {
@@ -366,10 +385,11 @@ impl Engine {
             sample,
         };
         self.packs.get_or_try_insert(key, || {
-            let pack = source.load(sample)?;
+            let (pack, digest) = source.read(sample)?;
             let nl = NeighborList::build(&pack, DEFAULT_CAP)?;
             let builder = NetworkBuilder::new(&pack, &nl)?;
             Ok(PackEntry {
+                digest,
                 pack: Arc::new(pack),
                 neighbors: Arc::new(nl),
                 builder,

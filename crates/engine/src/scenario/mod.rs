@@ -7,8 +7,9 @@
 //! and warm starts (`engine`) with its bounded pack cache (`cache`), the estimates
 //! written into a report (`estimates`), the rules of validity whose warnings a report
 //! carries (`validity`), what clients draw beside a report (`pictures`: z(h), the traction
-//! under a bond).
+//! under a bond), how a report over several samples combined them (`aggregation`).
 
+pub mod aggregation;
 mod cache;
 mod engine;
 mod estimates;
@@ -16,6 +17,7 @@ mod pictures;
 pub mod report;
 pub mod validity;
 
+pub use aggregation::Aggregation;
 pub use engine::{Engine, Fidelity, ForceSet, ForceView, NetworkView, evaluate};
 pub use pictures::BondTraction;
 pub use report::{Count, Report, SampleValues, Spread, Stat};
@@ -57,14 +59,28 @@ impl PackSource {
     /// ([`crate::pack::plausibility`]: contacts, a solid fraction of a sphere pack), else it
     /// is refused with the reason.
     pub fn load(&self, sample: usize) -> crate::Result<crate::pack::Pack> {
+        self.read(sample).map(|(p, _)| p)
+    }
+
+    /// [`PackSource::load`] with the SHA-256 of the bytes it decoded (the file, or the
+    /// embedded copy): what a result's provenance lists.
+    pub fn read(
+        &self,
+        sample: usize,
+    ) -> crate::Result<(crate::pack::Pack, crate::pack::PackDigest)> {
         match self {
-            PackSource::Embedded => Ok(crate::assets::default_pack()),
-            PackSource::State(s) => crate::assets::state_pack(*s, sample),
+            PackSource::Embedded => Ok((
+                crate::assets::default_pack(),
+                crate::assets::default_pack_digest(),
+            )),
+            PackSource::State(s) => crate::assets::state_pack_read(*s, sample),
             PackSource::File(p) => {
-                let pack = crate::pack::load(p)?;
+                let place = p.display().to_string();
+                let bytes = std::fs::read(p).map_err(|e| crate::Error::io(&place, e))?;
+                let pack = crate::pack::decode(&bytes, &place)?;
                 crate::pack::plausibility(&pack)
-                    .map_err(|why| crate::Error::format(p.display(), why))?;
-                Ok(pack)
+                    .map_err(|why| crate::Error::format(&place, why))?;
+                Ok((pack, crate::pack::PackDigest::of(0, place, &bytes)))
             }
         }
     }

@@ -275,6 +275,15 @@ pub struct Report {
     /// Values outside the range their model holds in, each with its rule, the keys it
     /// concerns and the reason ([`super::validity`]).
     pub warnings: Vec<Warning>,
+    /// Over several samples, how each value was combined where it is not a plain mean (a
+    /// sum, a maximum, the first sample's) and the estimator of the `<key>_std` spreads;
+    /// absent for one sample ([`super::Aggregation`]).
+    #[serde(skip_serializing_if = "super::Aggregation::is_empty")]
+    pub aggregation: super::Aggregation,
+    /// The SHA-256 of each pack evaluated, in `samples` order. Not a key of the report
+    /// itself: clients print it in their provenance.
+    #[serde(skip)]
+    pub packs: Vec<crate::pack::PackDigest>,
 }
 
 impl Report {

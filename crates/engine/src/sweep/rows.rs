@@ -111,7 +111,8 @@ pub fn unit_of(key: &str) -> &'static str {
     "1"
 }
 
-/// Column order over `rows`: first-seen order.
+/// Column order over `rows`: the keys of every row, sorted by name with array indices in
+/// numeric order (`counts.2` before `counts.10`, `per_sample.9` before `per_sample.10`).
 pub fn columns(rows: &[Row]) -> Vec<String> {
     let mut cols: Vec<String> = Vec::new();
     let mut seen = std::collections::HashSet::new();
@@ -122,7 +123,23 @@ pub fn columns(rows: &[Row]) -> Vec<String> {
             }
         }
     }
+    cols.sort_by(|a, b| natural_key(a).cmp(&natural_key(b)));
     cols
+}
+
+/// One `.`-separated segment of a column name: array indices sort as numbers, before names.
+#[derive(PartialEq, Eq, PartialOrd, Ord)]
+enum Segment<'a> {
+    Index(u64),
+    Name(&'a str),
+}
+
+/// The sort key of a column name: its segments, indices as numbers (the text order of the
+/// report's keys otherwise).
+fn natural_key(c: &str) -> Vec<Segment<'_>> {
+    c.split('.')
+        .map(|s| s.parse().map_or(Segment::Name(s), Segment::Index))
+        .collect()
 }
 
 /// The CSV text of a cell: empty for null or missing, strings as they are (the writer
@@ -180,11 +197,16 @@ pub fn split_csv_line(line: &str) -> Vec<String> {
     }
 }
 
-/// A CSV cell read back: empty is null, a number a number, `true`/`false` a boolean, the
-/// rest text.
+/// A CSV cell read back: empty is null, an integer an integer (written from one: a float
+/// always prints with a `.` or an exponent), another number a float, `true`/`false` a
+/// boolean, the rest text.
 fn value_of(x: &str) -> Value {
     if x.is_empty() {
         Value::Null
+    } else if let Ok(i) = x.parse::<i64>() {
+        Value::from(i)
+    } else if let Ok(u) = x.parse::<u64>() {
+        Value::from(u)
     } else if let Ok(f) = x.parse::<f64>() {
         serde_json::to_value(f).unwrap_or(Value::Null)
     } else if x == "true" || x == "false" {
@@ -200,6 +222,8 @@ pub fn parse_csv(text: &str, origin: &str) -> Result<Vec<Row>> {
     let mut r = csv::ReaderBuilder::new()
         .has_headers(true)
         .flexible(true)
+        // The provenance block (`# key: value` lines, [`crate::provenance`]).
+        .comment(Some(b'#'))
         .from_reader(text.as_bytes());
     let at = |line: u64, why: String| Error::format(format!("{origin}:{line}"), why);
     let cols: Vec<String> = match r.headers() {
@@ -257,23 +281,54 @@ pub fn parse_jsonl(text: &str, origin: &str) -> Result<Vec<Row>> {
         .collect()
 }
 
-/// Read a sweep output file; JSON lines if its first non-blank character is `{`, else CSV.
+/// Read a sweep output file; JSON lines if its first non-blank character is `{`, else CSV
+/// (its leading `#` comment block skipped).
 pub fn read(path: &Path) -> Result<Vec<Row>> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path.display(), e))?;
+    read_input(path).map(|i| i.rows)
+}
+
+/// A sweep output file as read: its rows, its leading comment block (the provenance of a
+/// CSV file; JSON lines carry theirs in each row) and the SHA-256 of its bytes.
+#[derive(Clone, Debug)]
+pub struct Input {
+    pub rows: Vec<Row>,
+    pub comments: Vec<String>,
+    pub sha256: String,
+}
+
+/// Read a sweep output file ([`read`]) with its comment block and digest.
+pub fn read_input(path: &Path) -> Result<Input> {
+    let bytes = std::fs::read(path).map_err(|e| Error::io(path.display(), e))?;
     let origin = path.display().to_string();
-    if text.trim_start().starts_with('{') {
-        parse_jsonl(&text, &origin)
+    let text = std::str::from_utf8(&bytes).map_err(|e| Error::format(&origin, e))?;
+    let (comments, _) = crate::provenance::split_comments(text);
+    let rows = if text.trim_start().starts_with('{') {
+        parse_jsonl(text, &origin)?
     } else {
-        parse_csv(&text, &origin)
-    }
+        parse_csv(text, &origin)?
+    };
+    Ok(Input {
+        rows,
+        comments: comments.into_iter().map(String::from).collect(),
+        sha256: crate::provenance::sha256_hex(&bytes),
+    })
 }
 
 /// Join the rows of several outputs (CSV and JSON lines may be mixed), sorted by
 /// (`sweep_param`, `sweep_value`) when present so split jobs come back in sweep order.
 pub fn merge(paths: &[&Path]) -> Result<Vec<Row>> {
+    let inputs = paths
+        .iter()
+        .map(|p| read_input(p))
+        .collect::<Result<Vec<_>>>()?;
+    Ok(merge_inputs(inputs))
+}
+
+/// The rows of `inputs` joined and sorted as [`merge`] does.
+pub fn merge_inputs(inputs: Vec<Input>) -> Vec<Row> {
     let mut rows = Vec::new();
-    for p in paths {
-        rows.extend(read(p)?);
+    for i in inputs {
+        rows.extend(i.rows);
     }
     let key = |r: &Row| {
         (
@@ -290,5 +345,5 @@ pub fn merge(paths: &[&Path]) -> Result<Vec<Row>> {
         let (ka, kb) = (key(a), key(b));
         ka.0.cmp(&kb.0).then(ka.1.total_cmp(&kb.1))
     });
-    Ok(rows)
+    rows
 }
