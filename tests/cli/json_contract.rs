@@ -299,11 +299,9 @@ fn solve_keys(samples: bool) -> Vec<String> {
             .chain(SOLVE_VALUES.iter().filter(|k| !NOT_AVERAGED.contains(k)));
         keys.extend(averaged.map(|k| format!("{k}_std")));
         keys.extend(AGGREGATION.iter().map(|k| k.to_string()));
-        keys.extend(provenance_keys(
-            &[&BRIDGING[..], &["source.State"]].concat(),
-        ));
+        keys.extend(provenance_keys(&[BRIDGING, &["source.State"]].concat()));
     } else {
-        keys.extend(provenance_keys(&[&BRIDGING[..], &["samples.One"]].concat()));
+        keys.extend(provenance_keys(&[BRIDGING, &["samples.One"]].concat()));
     }
     keys
 }
@@ -361,7 +359,7 @@ fn network_json_keys() {
         "--json",
     ]);
     let mut keys: Vec<String> = NETWORK.iter().map(|k| k.to_string()).collect();
-    keys.extend(provenance_keys(&[&BRIDGING[..], &["samples.One"]].concat()));
+    keys.extend(provenance_keys(&[BRIDGING, &["samples.One"]].concat()));
     let keys: Vec<&str> = keys.iter().map(String::as_str).collect();
     assert_keys("network --json", &v, &keys);
     let v = cempack_json(&[
