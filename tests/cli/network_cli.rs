@@ -57,7 +57,7 @@ fn json_has_the_issue_keys() {
     );
 }
 
-/// The statistics of `network --json` with `args`, without the timing.
+/// The statistics of `network --json` with `args`, without the timing and the provenance.
 fn stats(args: &[&str]) -> serde_json::Value {
     let mut a = vec!["network", "--json"];
     a.extend_from_slice(args);
@@ -65,6 +65,9 @@ fn stats(args: &[&str]) -> serde_json::Value {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let mut v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
     v.as_object_mut().unwrap().remove("time_ms");
+    // The statistics only: the provenance records how each was asked for (command line,
+    // a preset's samples and tolerance) and is tested in provenance.rs.
+    v.as_object_mut().unwrap().remove("provenance");
     v
 }
 
