@@ -47,7 +47,9 @@ pub fn run(a: NetworkArgs) -> Result<()> {
         None
     };
     if a.json {
-        return print_json(&view.stats, curve.as_deref());
+        let digest = engine.pack_digest(&s.source, sample)?;
+        let prov = super::provenance::of(vec![s.clone()], &[digest]);
+        return print_json(&view.stats, curve.as_deref(), &prov);
     }
     print_text(&s, sample, &view);
     if let Some(c) = curve {
@@ -78,14 +80,20 @@ fn run_all(a: &NetworkArgs, s: &Scenario) -> Result<()> {
     sum.mean.time_ms = t0.elapsed().as_secs_f64() * 1e3;
     sum.std.0.retain(|(key, _)| *key != "time_ms");
     if a.json {
-        return print_json_all(&sum);
+        let digests = sum
+            .samples
+            .iter()
+            .map(|&k| engine.pack_digest(&s.source, k))
+            .collect::<Result<Vec<_>>>()?;
+        let prov = super::provenance::of(vec![s.clone()], &digests);
+        return print_json_all(&sum, &prov);
     }
     print_text_all(s, &sum);
     Ok(())
 }
 
 /// The JSON of `--samples all`: the mean statistics under their keys, `<key>_std` beside
-/// each, and the samples averaged.
+/// each, the samples averaged and the provenance.
 #[derive(Serialize)]
 struct MeanJson<'a> {
     #[serde(flatten)]
@@ -94,14 +102,16 @@ struct MeanJson<'a> {
     std: &'a crate::scenario::Spread,
     n_samples: usize,
     samples: &'a [usize],
+    provenance: &'a crate::provenance::Provenance,
 }
 
-fn print_json_all(sum: &NetworkSummary) -> Result<()> {
+fn print_json_all(sum: &NetworkSummary, prov: &crate::provenance::Provenance) -> Result<()> {
     let v = MeanJson {
         mean: &sum.mean,
         std: &sum.std,
         n_samples: sum.samples.len(),
         samples: &sum.samples,
+        provenance: prov,
     };
     let text = serde_json::to_string_pretty(&v)
         .map_err(|e| Error::Numerical(format!("cannot print JSON: {e}")))?;
@@ -164,13 +174,19 @@ fn print_text_all(s: &Scenario, sum: &NetworkSummary) {
     println!("time: {:.2} ms (every sample)", m.time_ms);
 }
 
-/// The statistics as pretty JSON, with the z curve under `z_curve` when asked for.
-fn print_json(stats: &NetworkStats, curve: Option<&[CurvePoint]>) -> Result<()> {
+/// The statistics as pretty JSON, with the z curve under `z_curve` when asked for and the
+/// provenance under `provenance`.
+fn print_json(
+    stats: &NetworkStats,
+    curve: Option<&[CurvePoint]>,
+    prov: &crate::provenance::Provenance,
+) -> Result<()> {
     let json_err = |e: serde_json::Error| Error::Numerical(format!("cannot print JSON: {e}"));
     let mut v = serde_json::to_value(stats).map_err(json_err)?;
     if let Some(c) = curve {
         v["z_curve"] = serde_json::to_value(c).map_err(json_err)?;
     }
+    v["provenance"] = serde_json::to_value(prov).map_err(json_err)?;
     println!(
         "{}",
         serde_json::to_string_pretty(&v).expect("a JSON value prints")

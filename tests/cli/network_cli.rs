@@ -57,7 +57,8 @@ fn json_has_the_network_keys() {
     );
 }
 
-/// The statistics of `network --json` with `args`, without the timing (and its spread).
+/// The statistics of `network --json` with `args`, without the timing (and its spread) and
+/// the provenance.
 fn stats(args: &[&str]) -> serde_json::Value {
     let mut a = vec!["network", "--json"];
     a.extend_from_slice(args);
@@ -67,6 +68,9 @@ fn stats(args: &[&str]) -> serde_json::Value {
     let m = v.as_object_mut().unwrap();
     m.remove("time_ms");
     m.remove("time_ms_std");
+    // The statistics only: the provenance records how each was asked for (command line,
+    // a preset's samples and tolerance) and is tested in provenance.rs.
+    m.remove("provenance");
     v
 }
 
