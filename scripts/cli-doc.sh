@@ -7,7 +7,9 @@ OUT=docs/cli.md
 [ "${1:-}" = "--out" ] && OUT=$2
 BIN=${CEMPACK_BIN:-${CARGO_TARGET_DIR:-target}/release/cempack}
 [ -x "$BIN" ] || cargo build --release --quiet
-subs=$("$BIN" --help | awk '/^Commands:/{on=1; next} on && /^$/{exit} on {print $1}' | grep -v '^help$')
+# awk reads to the end: stopping early would close the pipe on the binary (SIGPIPE, and
+# pipefail ends the script without a word).
+subs=$("$BIN" --help | awk '/^Commands:/{on=1; next} on && /^$/{on=0} on {print $1}' | grep -v '^help$')
 {
   echo "# Command-line reference"
   echo
