@@ -4,7 +4,7 @@
 //! as Python objects (reports as the dicts of `cempack solve --json`, arrays as numpy
 //! arrays). Long computations run on a worker thread without the interpreter's lock while
 //! the calling thread polls for signals, so Ctrl-C raises the engine's cancel flag
-//! ([`interruptible`]). Errors become `ValueError` (a bad value or file content), `OSError`
+//! (`interruptible`). Errors become `ValueError` (a bad value or file content), `OSError`
 //! (a file that cannot be read or written), `RuntimeError` (a computation that could not
 //! produce a result) or `NotImplementedError`, with the engine's one-line message.
 

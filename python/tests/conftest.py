@@ -33,8 +33,15 @@ def run_cli(*args: str, check: bool = True) -> subprocess.CompletedProcess:
     return p
 
 
+def without_provenance(v: dict) -> dict:
+    """The command line's output without its `provenance` (how it was run: program, commit,
+    command line, packs read); a Python report holds the results only."""
+    v.pop("provenance", None)
+    return v
+
+
 def cli_json(*args: str):
-    return json.loads(run_cli(*args).stdout)
+    return without_provenance(json.loads(run_cli(*args).stdout))
 
 
 def rel(a: float, b: float) -> float:

@@ -127,7 +127,8 @@ def test_arrays_equal_the_command_lines_csv(scenario, tmp_path, of):
     run_cli("solve", "--tol", str(TOL), "--bond-forces", "xy", "--bond-forces-of", of,
             "--bond-forces-out", str(out))
     with out.open() as fh:
-        rows = list(csv.reader(fh))
+        # The file opens with its provenance as `# key: value` lines.
+        rows = list(csv.reader(line for line in fh if not line.startswith("#")))
     head = [h.split(" [")[0] for h in rows[0]]
     data = np.array([[float(x) for x in row] for row in rows[1:]])
     col = {h: data[:, k] for k, h in enumerate(head)}

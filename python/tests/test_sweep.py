@@ -5,11 +5,15 @@ import json
 import pytest
 
 import cempack
-from conftest import rel, run_cli
+from conftest import rel, run_cli, without_provenance
 
 
 def _jsonl(*args):
-    return [json.loads(line) for line in run_cli(*args).stdout.splitlines() if line.strip()]
+    return [
+        without_provenance(json.loads(line))
+        for line in run_cli(*args).stdout.splitlines()
+        if line.strip()
+    ]
 
 
 def _same_row(got, want, where):

@@ -358,10 +358,32 @@ mod tests {
     }
 
     /// Workers that wait past the spin park: the scope's threads use no CPU while the
-    /// caller works alone.
+    /// caller works alone. The CPU time is the process's, so the measurement runs in a
+    /// child process that runs this test alone (other tests beside it would add theirs).
     #[test]
     #[cfg(target_os = "linux")]
     fn waiting_workers_park_instead_of_spinning() {
+        const CHILD: &str = "CEMPACK_TEAM_PARK_CHILD";
+        if std::env::var_os(CHILD).is_none() {
+            let out = std::process::Command::new(std::env::current_exe().unwrap())
+                .args([
+                    "solver::team::tests::waiting_workers_park_instead_of_spinning",
+                    "--exact",
+                    "--test-threads=1",
+                    "--nocapture",
+                ])
+                .env(CHILD, "1")
+                .output()
+                .unwrap();
+            let text = String::from_utf8_lossy(&out.stdout);
+            assert!(
+                out.status.success(),
+                "{text}{}",
+                String::from_utf8_lossy(&out.stderr)
+            );
+            assert!(text.contains("1 passed"), "the child ran no test: {text}");
+            return;
+        }
         scope(2, || {
             map(vec![0, 1], |_| ());
             let t0 = std::time::Instant::now();
