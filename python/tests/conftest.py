@@ -33,10 +33,12 @@ def run_cli(*args: str, check: bool = True) -> subprocess.CompletedProcess:
     return p
 
 
-def without_provenance(v: dict) -> dict:
+def without_provenance(v):
     """The command line's output without its `provenance` (how it was run: program, commit,
-    command line, packs read); a Python report holds the results only."""
-    v.pop("provenance", None)
+    command line, packs read); a Python report holds the results only. Outputs that are
+    not objects (lists) carry none."""
+    if isinstance(v, dict):
+        v.pop("provenance", None)
     return v
 
 
