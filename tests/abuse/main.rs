@@ -11,3 +11,5 @@ mod memory;
 mod prop_actions;
 mod soak;
 mod tmux;
+#[path = "../common/tmux.rs"]
+mod tmux_check;

@@ -9,20 +9,7 @@ use std::time::{Duration, Instant};
 pub const BIN: &str = env!("CARGO_BIN_EXE_cempack");
 
 /// Whether tmux can be run (see the module documentation).
-pub fn available() -> bool {
-    let ok = Command::new("tmux")
-        .arg("-V")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !ok {
-        assert!(
-            std::env::var("CEMPACK_REQUIRE_TMUX").as_deref() != Ok("1"),
-            "tmux is required (CEMPACK_REQUIRE_TMUX=1) but cannot be run"
-        );
-        eprintln!("skipped: tmux is not installed (set CEMPACK_REQUIRE_TMUX=1 to fail instead)");
-    }
-    ok
-}
+pub use crate::tmux_check::available;
 
 pub struct Session {
     socket: String,

@@ -13,22 +13,7 @@ const BIN: &str = env!("CARGO_BIN_EXE_cempack");
 /// second, so only a hang or a missing screen trips it.
 const DEADLINE: Duration = Duration::from_secs(20);
 
-/// Whether tmux can be run; prints why a test is skipped when not, and panics instead
-/// when `CEMPACK_REQUIRE_TMUX=1` (CI, where tmux is installed).
-fn tmux_available() -> bool {
-    let ok = Command::new("tmux")
-        .arg("-V")
-        .output()
-        .is_ok_and(|o| o.status.success());
-    if !ok {
-        assert!(
-            std::env::var("CEMPACK_REQUIRE_TMUX").as_deref() != Ok("1"),
-            "tmux is required (CEMPACK_REQUIRE_TMUX=1) but cannot be run"
-        );
-        eprintln!("skipped: tmux is not installed (set CEMPACK_REQUIRE_TMUX=1 to fail instead)");
-    }
-    ok
-}
+use crate::tmux_check::available as tmux_available;
 
 pub(crate) struct Session {
     socket: String,

@@ -7,6 +7,8 @@ mod e2e_last;
 mod e2e_lessons;
 mod e2e_tui;
 mod fault_files;
+#[path = "../common/tmux.rs"]
+mod tmux_check;
 mod tui_bond_pane;
 mod tui_charts;
 mod tui_compare;
