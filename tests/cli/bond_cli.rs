@@ -198,3 +198,19 @@ fn bond_c0_defaults_to_the_moduli_default_with_the_rigid_value_beside_it() {
     let v: serde_json::Value = serde_json::from_str(&out).unwrap();
     assert_eq!(v["c0"].as_f64(), Some(0.8));
 }
+
+#[test]
+fn bond_refuses_a_bond_radius_with_the_message_of_solve() {
+    for alpha in ["0", "1.5", "-0.1"] {
+        let (code, _, bond) = run(&["bond", "--alpha", alpha, "--gamma", "0"]);
+        assert_eq!(code, 2, "bond --alpha {alpha}: {bond}");
+        let (code, _, solve) = run(&["solve", "--alpha", alpha]);
+        assert_eq!(code, 2, "solve --alpha {alpha}: {solve}");
+        assert_eq!(bond.trim(), solve.trim(), "--alpha {alpha}");
+        assert_eq!(bond.trim().lines().count(), 1, "{bond}");
+    }
+    let (code, _, bond) = run(&["bond", "--alpha", "0.2", "--gamma", "0", "--c0", "-1"]);
+    let (_, _, solve) = run(&["solve", "--c0", "-1"]);
+    assert_eq!(code, 2);
+    assert_eq!(bond.trim(), solve.trim());
+}

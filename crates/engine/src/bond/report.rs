@@ -3,6 +3,7 @@
 //! checked (names as on the command line).
 
 use super::{BondModel, BondModelKind, Shape, c0_rigid};
+use crate::catalogue::Param;
 use crate::error::{Error, Result};
 use crate::material::Materials;
 use serde::Serialize;
@@ -105,23 +106,17 @@ fn shape(q: &BondQuery) -> Result<Shape> {
 }
 
 /// The report of bond `q` with `model` (of kind `kind`, built once by the caller for many
-/// bonds): checks α > 0, the shape, the materials and c0 ≥ 0, in that order.
+/// bonds): checks α, the shape, the materials and c0 against the catalogue's ranges, in that
+/// order.
 pub fn report(kind: BondModelKind, model: &dyn BondModel, q: &BondQuery) -> Result<BondReport> {
-    let alpha = finite("alpha", q.alpha)?;
-    if alpha <= 0.0 {
-        return Err(Error::param(
-            "alpha",
-            alpha,
-            "the bond radius a/R must be > 0",
-        ));
-    }
+    // The catalogue's ranges and messages, as for a scenario: one validator.
+    let alpha = q.alpha;
+    Param::Alpha.check(alpha)?;
     let shape = shape(q)?;
     let m = q.materials;
     m.validate()?;
-    let c0 = finite("c0", q.c0)?;
-    if c0 < 0.0 {
-        return Err(Error::param("c0", c0, "must be ≥ 0"));
-    }
+    let c0 = q.c0;
+    Param::C0.check(c0)?;
     let (beta_n, beta_t) = (m.beta_n(alpha), m.beta_t(alpha));
     let rn = model.normal_ratio(beta_n, shape);
     let rt = model.tangential_ratio(beta_t, shape);
