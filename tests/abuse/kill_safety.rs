@@ -56,14 +56,23 @@ fn a_preset_save_killed_at_any_instant_leaves_the_old_file_or_the_new_one() {
     let sources = [source(dir, "a.ron", "0.3"), source(dir, "b.ron", "0.45")];
     // What a complete save of each source writes.
     let mut complete = Vec::new();
-    let mut took = Duration::ZERO;
     for (k, s) in sources.iter().enumerate() {
-        let t = Instant::now();
         let st = save(dir, &format!("ref{k}.ron"), s).wait().unwrap();
-        took = took.max(t.elapsed());
         assert!(st.success());
         complete.push(std::fs::read(dir.join(format!("ref{k}.ron"))).unwrap());
     }
+    // How long a warm save takes: the median of several, since the first runs of a fresh
+    // binary are slower by far, and kill instants scaled to those would all fall after it.
+    let mut runs: Vec<Duration> = (0..7)
+        .map(|r| {
+            let t = Instant::now();
+            let st = save(dir, "warm.ron", &sources[r % 2]).wait().unwrap();
+            assert!(st.success());
+            t.elapsed()
+        })
+        .collect();
+    runs.sort();
+    let took = runs[runs.len() / 2];
     assert_ne!(complete[0], complete[1]);
     assert!(save(dir, "p.ron", &sources[0]).wait().unwrap().success());
     let mut now = complete[0].clone();
@@ -76,8 +85,10 @@ fn a_preset_save_killed_at_any_instant_leaves_the_old_file_or_the_new_one() {
     for i in 0..60 {
         let k = (i + 1) % 2;
         let mut child = save(dir, "p.ron", &sources[k]);
-        // Anywhere from the start of the process to a little after a save's usual end.
-        std::thread::sleep(took.mul_f64(1.3 * rng.random::<f64>()));
+        // From the start of the process to twice a save's usual length, spread evenly
+        // over the 60 kills (one random instant in each sixtieth) so both ends are covered.
+        let at = (i as f64 + rng.random::<f64>()) / 60.0;
+        std::thread::sleep(took.mul_f64(2.0 * at));
         let _ = child.kill();
         let _ = child.wait();
         let after = std::fs::read(dir.join("p.ron")).unwrap();
