@@ -24,8 +24,8 @@ pub struct ScenarioArgs {
     pub sample: Option<usize>,
     #[arg(long, value_enum, help = flags::help("samples"))]
     pub samples: Option<SamplesArg>,
-    #[arg(long, help = flags::help("pack"))]
-    pub pack: Option<PathBuf>,
+    #[arg(long, value_name = "FILE|DIR", help = flags::help("pack"))]
+    pub pack: Vec<PathBuf>,
     #[arg(long, conflicts_with = "coating", help = flags::help("bridging"))]
     pub bridging: bool,
     #[arg(long, help = flags::help("coating"))]
@@ -156,7 +156,7 @@ engine_value_enum!(
 /// `--samples` values.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, clap::ValueEnum)]
 pub enum SamplesArg {
-    /// Every sample of the state (means and standard deviations).
+    /// Every sample of the state or of the --pack set (means and standard deviations).
     All,
 }
 
@@ -241,7 +241,7 @@ impl ScenarioArgs {
             .collect();
         params.extend(self.params.values.iter().copied());
         Given {
-            pack: self.pack.clone(),
+            packs: self.pack.clone(),
             sample: self.sample,
             all_samples: self.samples == Some(SamplesArg::All),
             bridging: self.bridging,

@@ -191,7 +191,12 @@ pub fn run(cli: Cli) -> crate::Result<()> {
 /// the scenario flags applied, validated like every other command's scenario.
 fn launch(cli: Cli) -> crate::Result<()> {
     let a = &cli.scenario;
-    let base = crate::tui::initial_scenario(a.preset.as_deref(), a.pack.as_deref())?;
+    // One pack file opens on it; a sample set (several, or a folder) is the flags' source.
+    let one = match a.pack.as_slice() {
+        [p] if !p.is_dir() => Some(p.as_path()),
+        _ => None,
+    };
+    let base = crate::tui::initial_scenario(a.preset.as_deref(), one)?;
     let scenario = args::scenario_from(a, base)?;
     let name = a
         .preset
@@ -202,7 +207,7 @@ fn launch(cli: Cli) -> crate::Result<()> {
     // one: a preset, a pack or a flag that changes the default takes effect instead.
     let restore = !cli.fresh
         && a.preset.is_none()
-        && a.pack.is_none()
+        && a.pack.is_empty()
         && scenario == crate::tui::initial_scenario(None, None)?;
     let options = crate::tui::Options {
         preset_dir: cli.preset_dir,

@@ -198,6 +198,9 @@ fn print_json(
 fn origin(source: &PackSource, sample: usize) -> String {
     match source {
         PackSource::File(path) => path.display().to_string(),
+        PackSource::Files(v) => v
+            .get(sample)
+            .map_or_else(|| format!("sample {sample}"), |p| p.display().to_string()),
         PackSource::State(s) => format!("state {s} sample {sample}"),
         PackSource::Embedded => "embedded default pack".into(),
     }

@@ -114,6 +114,7 @@ fn print_report(s: &Scenario, r: &Report) {
         r.samples,
         r.fidelity
     );
+    print_sample_set(s, r);
     let (g, c) = (&s.materials.grain, &s.materials.cement);
     println!(
         "materials: grain E_g = {} GPa, ν_g = {}; cement G_c = {} GPa, ν_c = {}",
@@ -242,6 +243,26 @@ fn print_references(v: &SampleValues) {
             "c0 sensitivity: K1/K0c = {}, G1/G0c = {}",
             ratio(v.k1_over_k0c),
             ratio(v.g1_over_g0c)
+        );
+    }
+}
+
+/// A sample set of one's own: each pack by its sample index, file and SHA-256, with its
+/// K and G, so that the mean printed below is seen to be over exactly these packs.
+fn print_sample_set(s: &Scenario, r: &Report) {
+    if !matches!(s.source, crate::scenario::PackSource::Files(_)) {
+        return;
+    }
+    for (k, d) in r.packs.iter().enumerate() {
+        let v = r.per_sample.get(k);
+        let gpa = |x: Option<f64>| x.map_or("—".into(), |x| format!("{:.4} GPa", x * 1e-9));
+        println!(
+            "pack {}: {} (sha256 {}): K = {}, G = {}",
+            d.sample,
+            d.file,
+            d.sha256,
+            gpa(v.and_then(|v| v.bulk_pa)),
+            gpa(v.and_then(|v| v.shear_pa))
         );
     }
 }

@@ -1,5 +1,5 @@
 //! `cempack sweep`: one scenario parameter over a list or range, every point evaluated
-//! (all samples) in parallel, one flat row per point (CSV with units, or JSON lines).
+//! (on the scenario's samples, as `solve` takes them) in parallel, one flat row per point (CSV with units, or JSON lines).
 
 use super::args::{ParamArg, ScenarioArgs};
 use crate::catalogue::Belongs;
@@ -51,8 +51,9 @@ pub struct SweepArgs {
     pub scenario: super::args::ScenarioArgs,
     #[command(flatten)]
     pub compute: super::args::ComputeArgs,
-    /// Only the first sample of each state (default: all shipped samples).
-    #[arg(long)]
+    /// Deprecated: one sample is the default, as in `solve` (sample 0, or `--sample K`;
+    /// `--samples all` for the mean over every sample). Kept as `--sample 0`.
+    #[arg(long, conflicts_with_all = ["sample", "samples"])]
     pub one_sample: bool,
     /// Write JSON lines instead of CSV.
     #[arg(long)]
@@ -108,13 +109,11 @@ pub fn run(a: SweepArgs) -> Result<()> {
                 }
             };
             let mut base = super::args::scenario_of(&scenario_args(&a, param)?, &a.compute)?;
+            // The samples are the scenario's, as `solve` takes them: the same flags give
+            // the same K in both.
             if a.one_sample {
+                eprintln!("warning: --one-sample is deprecated: one sample is the default");
                 base.samples = Samples::One(0);
-            } else if a.scenario.sample.is_none()
-                && a.scenario.samples.is_none()
-                && matches!(base.source, PackSource::State(_))
-            {
-                base.samples = Samples::All;
             }
             let Some(param) = param else {
                 let pct = a.sensitivity.unwrap_or_default();
@@ -142,11 +141,15 @@ pub fn run(a: SweepArgs) -> Result<()> {
         for j in &jobs {
             // A job runs from any directory: a relative pack path is made absolute.
             let mut j = j.clone();
-            if let PackSource::File(p) = &j.scenario.source
-                && p.is_relative()
-            {
-                let abs = std::path::absolute(p).map_err(|e| Error::io(p.display(), e))?;
-                j.scenario.source = PackSource::File(abs);
+            let files = j.scenario.source.files();
+            if files.iter().any(|p| p.is_relative()) {
+                let abs = files
+                    .iter()
+                    .map(|p| std::path::absolute(p).map_err(|e| Error::io(p.display(), e)))
+                    .collect::<Result<Vec<_>>>()?;
+                if let Some(src) = PackSource::of_files(&abs) {
+                    j.scenario.source = src;
+                }
             }
             let line = serde_json::to_string(&j)
                 .map_err(|e| Error::Numerical(format!("cannot serialise a job: {e}")))?;

@@ -271,7 +271,7 @@ fn families(
                         color: match sets[p].source {
                             PackSource::State(s) => s as usize - 1,
                             PackSource::Embedded => 9,
-                            PackSource::File(_) => 8,
+                            PackSource::File(_) | PackSource::Files(_) => 8,
                         },
                         series: si,
                         kind: *kind,

@@ -276,7 +276,7 @@ impl App {
         // Every state is offered; those not shipped are marked unavailable and the
         // engine says so when asked for them.
         let mut sources = vec![PackSource::Embedded];
-        if let PackSource::File(_) = &scenario.source {
+        if let PackSource::File(_) | PackSource::Files(_) = &scenario.source {
             sources.insert(0, scenario.source.clone());
         }
         sources.extend((1..=8).map(PackSource::State));
@@ -382,6 +382,7 @@ impl App {
                 .iter()
                 .find(|(s, _)| *s == n)
                 .map(|(_, v)| v.clone()),
+            PackSource::Files(ref v) => Some((0..v.len()).collect()),
             _ => None,
         };
         set.filter(|v| !v.is_empty()).unwrap_or_else(|| vec![0])

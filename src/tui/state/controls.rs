@@ -248,6 +248,7 @@ impl Control {
                     .file_name()
                     .map(|f| f.to_string_lossy().into_owned())
                     .unwrap_or_else(|| "file".into()),
+                PackSource::Files(v) => format!("{} packs", v.len()),
             },
             Control::Samples => match s.samples {
                 Samples::One(i) => format!("sample {}", i + 1),

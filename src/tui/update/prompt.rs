@@ -91,7 +91,7 @@ pub(super) fn file_result(app: &mut App, action: Action) -> Vec<Effect> {
 fn opened(app: &mut App, name: String, scenario: Scenario) -> Vec<Effect> {
     let keep = app.selected_control();
     app.edit.scenario = scenario;
-    if let PackSource::File(_) = &app.edit.scenario.source
+    if let PackSource::File(_) | PackSource::Files(_) = &app.edit.scenario.source
         && !app.edit.sources.contains(&app.edit.scenario.source)
     {
         app.edit.sources.insert(0, app.edit.scenario.source.clone());

@@ -19,6 +19,7 @@ use std::sync::atomic::AtomicBool;
 
 mod forces;
 mod references;
+mod sets;
 
 pub use forces::{ForceSet, ForceView};
 
@@ -93,8 +94,12 @@ fn samples_of(scenario: &Scenario, level: Fidelity) -> crate::Result<Vec<usize>>
     let why = match &scenario.source {
         PackSource::Embedded => "the embedded pack is one sample: choose a state".to_string(),
         PackSource::File(p) => format!(
-            "{} is one pack: a mean over samples needs a state",
+            "{} is one pack: a mean over samples needs a state or several --pack files",
             p.display()
+        ),
+        PackSource::Files(v) => format!(
+            "the sample set has {} pack(s): a mean needs two or more",
+            v.len()
         ),
         PackSource::State(s) => match crate::assets::state_path(*s, 0) {
             Some(p) => format!(
@@ -119,34 +124,6 @@ pub struct NetworkSummary {
     pub samples: Vec<usize>,
     /// Each sample's network, in the order of `samples`.
     pub views: Vec<NetworkView>,
-}
-
-/// A pack file's metadata names the grain it was made (or imported) with; a scenario on it
-/// must use that grain, so that a modulus the file states is never replaced by a default.
-/// (The shipped states are glass packs whose grain may be varied: their geometry is taken
-/// at the same stiffness number κ, see docs/formats.md.)
-fn check_grain(sc: &Scenario, pack: &Pack) -> crate::Result<()> {
-    let PackSource::File(path) = &sc.source else {
-        return Ok(());
-    };
-    let (want, have) = (pack.meta.grain, sc.materials.grain);
-    if want == have {
-        return Ok(());
-    }
-    Err(crate::Error::format(
-        path.display(),
-        format!(
-            "the pack was made with grain E_g = {} Pa, ν_g = {}, {} kg/m³; the scenario asks \
-             for E_g = {} Pa, ν_g = {}, {} kg/m³: drop the grain flags (the pack's grain is \
-             then used) or re-import the pack with the grain meant",
-            want.young_pa,
-            want.poisson,
-            want.density_kg_m3,
-            have.young_pa,
-            have.poisson,
-            have.density_kg_m3
-        ),
-    ))
 }
 
 /// The last network built on a pack and what it was built for.
@@ -407,6 +384,24 @@ impl Engine {
         Ok(self.entry(source, sample)?.digest.clone())
     }
 
+    /// The cached pack of sample `sample` of `sc`'s source, checked against the scenario:
+    /// its grain is the scenario's, and a sample set's pack is of the first pack's material
+    /// and state ([`sets`]).
+    fn checked_entry(&mut self, sc: &Scenario, sample: usize) -> crate::Result<&mut PackEntry> {
+        if let PackSource::Files(files) = &sc.source
+            && sample > 0
+            && let Some(first) = files.first()
+        {
+            let m0 = self.entry(&sc.source, 0)?.pack.meta.clone();
+            let m1 = &self.entry(&sc.source, sample)?.pack.meta;
+            let here = files.get(sample).map_or(first.as_path(), |p| p.as_path());
+            sets::check_same_state((first, &m0), (here, m1))?;
+        }
+        let e = self.entry(&sc.source, sample)?;
+        sets::check_grain(sc, sample, &e.pack)?;
+        Ok(e)
+    }
+
     fn entry(&mut self, source: &PackSource, sample: usize) -> crate::Result<&mut PackEntry> {
         let key = PackKey {
             source: source.clone(),
@@ -449,8 +444,7 @@ impl Engine {
     /// pack: evaluating the same scenario afterwards (or before) does not rebuild it.
     pub fn network(&mut self, scenario: &Scenario, sample: usize) -> crate::Result<NetworkView> {
         scenario.validate()?;
-        let e = self.entry(&scenario.source, sample)?;
-        check_grain(scenario, &e.pack)?;
+        let e = self.checked_entry(scenario, sample)?;
         let (pack, neighbors) = (e.pack.clone(), e.neighbors.clone());
         let c = e.network_for(scenario, None)?;
         Ok(NetworkView {
@@ -507,8 +501,7 @@ impl Engine {
         cancel: Option<&AtomicBool>,
     ) -> crate::Result<(SampleValues, Option<SolverReport>, Vec<String>)> {
         let opts = tol.map(|t| self.solve_options(t));
-        let e = self.entry(&sc.source, sample)?;
-        check_grain(sc, &e.pack)?;
+        let e = self.checked_entry(sc, sample)?;
         let cached = e.network_for(sc, cancel)?;
         let (net, stats) = (cached.net.clone(), cached.stats.clone());
         let scales = e.scales(sc);

@@ -135,17 +135,26 @@ pub static OTHERS: &[Other] = &[
         Path,
         "Start from this preset (RON); flags override its fields",
     ),
-    other("sample", Whole, "Sample of the state, 0-based"),
+    other(
+        "sample",
+        Whole,
+        "Sample of the state or of the --pack set, 0-based (default: 0; one sample is the \
+         default of every command)",
+    ),
     other(
         "samples",
         Word,
-        "`--samples all`: every sample of the state (means and standard deviations)",
+        "`--samples all`: every sample of the state or of the --pack set (means and \
+         standard deviations); without it one sample (--sample)",
     ),
     other(
         "pack",
         Path,
         "A pack file: native .cpk or LAMMPS text dump. Its grain material (the file's \
-         metadata) is used; --grain-e/--grain-nu that differ from it are refused",
+         metadata) is used; --grain-e/--grain-nu that differ from it are refused. Repeat it \
+         (--pack a.cpk --pack b.cpk …) for a sample set of your own: sample k is the k-th \
+         file, --samples all the mean ± standard deviation over them; the packs must share \
+         grain, radius, protocol and pressure (within 5 %)",
     ),
     other(
         "bridging",
@@ -248,7 +257,8 @@ pub fn help(name: &str) -> String {
 /// ([`crate::preset::apply_flags`]).
 #[derive(Clone, Debug, Default, PartialEq)]
 pub struct Given {
-    pub pack: Option<PathBuf>,
+    /// `--pack` files, in order: one pack, or a sample set of several.
+    pub packs: Vec<PathBuf>,
     pub sample: Option<usize>,
     /// `--samples all`.
     pub all_samples: bool,
@@ -300,7 +310,7 @@ impl Given {
                     "is read before the other flags (preset::apply_flags)",
                 ));
             }
-            "pack" => self.pack = Some(PathBuf::from(text(name, v)?)),
+            "pack" => self.packs.push(PathBuf::from(text(name, v)?)),
             "sample" => self.sample = Some(whole(name, v)?),
             "samples" => match text(name, v)? {
                 "all" => self.all_samples = true,
@@ -361,7 +371,7 @@ pub fn apply(base: Scenario, g: &Given) -> Result<Scenario> {
     if let Some(m) = g.model {
         s.model = m;
     }
-    if let Some(p) = &g.pack {
+    if let Some(p) = s.source.files().first().filter(|_| !g.packs.is_empty()) {
         s.materials.grain = PackSource::File(p.clone()).load(0)?.meta.grain;
     }
     for &(p, v) in &g.params {
@@ -376,15 +386,24 @@ pub fn apply(base: Scenario, g: &Given) -> Result<Scenario> {
 
 /// `pack`, `sample`, `samples` (`state` is a parameter).
 fn apply_source(g: &Given, s: &mut Scenario) -> Result<()> {
-    if let Some(p) = &g.pack {
+    let files = pack_files(&g.packs)?;
+    if let Some(src) = PackSource::of_files(&files) {
         if let Some(st) = g.value(Param::State) {
             return Err(Error::param(
                 "pack",
-                p.display(),
+                g.packs[0].display(),
                 &format!("conflicts with --state {st}: choose one"),
             ));
         }
-        s.source = PackSource::File(p.clone());
+        s.source = src;
+    }
+    if files.len() > 1 && g.sample.is_none() && !g.all_samples && s.samples != Samples::All {
+        // One file of the set would stand for all of them.
+        return Err(Error::param(
+            "pack",
+            format!("{} files", files.len()),
+            "a sample set: add --samples all (the mean over its packs) or --sample K (one)",
+        ));
     }
     match (g.sample, g.all_samples) {
         (Some(k), true) => Err(Error::param(
@@ -402,6 +421,44 @@ fn apply_source(g: &Given, s: &mut Scenario) -> Result<()> {
         }
         (None, false) => Ok(()),
     }
+}
+
+/// The pack files of the `--pack` values: a file as given, a folder as its pack files
+/// (`.cpk`, `.dump`) in name order. A folder without one is refused, as is a file named
+/// twice (it would count as two samples).
+fn pack_files(given: &[PathBuf]) -> Result<Vec<PathBuf>> {
+    let mut out: Vec<PathBuf> = Vec::new();
+    for p in given {
+        if p.is_dir() {
+            let place = p.display().to_string();
+            let mut found: Vec<PathBuf> = std::fs::read_dir(p)
+                .map_err(|e| Error::io(&place, e))?
+                .filter_map(|d| d.ok().map(|d| d.path()))
+                .filter(|f| f.is_file() && f.extension().is_some_and(|x| x == "cpk" || x == "dump"))
+                .collect();
+            if found.is_empty() {
+                return Err(Error::param(
+                    "pack",
+                    &place,
+                    "the folder holds no .cpk or .dump file",
+                ));
+            }
+            found.sort();
+            out.extend(found);
+        } else {
+            out.push(p.clone());
+        }
+    }
+    for (k, p) in out.iter().enumerate() {
+        if out[..k].contains(p) {
+            return Err(Error::param(
+                "pack",
+                p.display(),
+                "is named twice in the sample set",
+            ));
+        }
+    }
+    Ok(out)
 }
 
 /// The morphology the flags ask for: `--bridging` or a bridging parameter (`--alpha`,
@@ -455,7 +512,7 @@ fn apply_morphology(g: &Given, s: &mut Scenario) -> Result<()> {
 pub fn of(s: &Scenario) -> Vec<(&'static str, FlagValue)> {
     use FlagValue::{Number as N, Switch as B, Text as T};
     let mut v = Vec::new();
-    if let PackSource::File(p) = &s.source {
+    for p in s.source.files() {
         v.push(("pack", T(p.display().to_string())));
     }
     match s.samples {

@@ -13,7 +13,7 @@
 pub mod aggregation;
 mod cache;
 mod engine;
-mod estimates;
+pub mod estimates;
 pub mod flags;
 mod pictures;
 pub mod report;
@@ -53,11 +53,23 @@ pub enum PackSource {
     State(u8),
     /// A pack file: native format or a LAMMPS text dump.
     File(PathBuf),
+    /// A sample set of one's own: pack files (native or LAMMPS dumps), sample k being the
+    /// k-th file. Every pack must be of one material and one state (the same grain, grain
+    /// radius and assembly protocol, confining pressures within
+    /// [`SET_PRESSURE_SPREAD`]), so that a mean over them is a mean over samples of one
+    /// thing.
+    Files(Vec<PathBuf>),
 }
 
+/// The largest relative difference of confining pressure between two packs of one sample
+/// set ([`PackSource::Files`]): the equilibrium pressure of a DEM sample scatters about its
+/// target by far less (the LAMMPS fixture is at 0.999 of its target), while the paper's
+/// states differ by a factor of 10 or more.
+pub const SET_PRESSURE_SPREAD: f64 = 0.05;
+
 impl PackSource {
-    /// Load sample `sample` of this source (files and the embedded pack have only sample 0,
-    /// which any index reads). A pack file must also be plausible
+    /// Load sample `sample` of this source (a pack file and the embedded pack have only
+    /// sample 0, which any index reads; a sample set's index must name one of its files). A pack file must also be plausible
     /// ([`crate::pack::plausibility`]: contacts, a solid fraction of a sphere pack), else it
     /// is refused with the reason.
     pub fn load(&self, sample: usize) -> crate::Result<crate::pack::Pack> {
@@ -76,14 +88,19 @@ impl PackSource {
                 crate::assets::default_pack_digest(),
             )),
             PackSource::State(s) => crate::assets::state_pack_read(*s, sample),
-            PackSource::File(p) => {
-                let place = p.display().to_string();
-                let bytes = std::fs::read(p).map_err(|e| crate::Error::io(&place, e))?;
-                let pack = crate::pack::decode(&bytes, &place)?;
-                crate::pack::plausibility(&pack)
-                    .map_err(|why| crate::Error::format(&place, why))?;
-                Ok((pack, crate::pack::PackDigest::of(0, place, &bytes)))
-            }
+            PackSource::File(p) => read_file(p, 0),
+            PackSource::Files(v) => match v.get(sample) {
+                Some(p) => read_file(p, sample),
+                None => Err(crate::Error::param(
+                    "sample",
+                    sample,
+                    &format!(
+                        "the sample set has {} packs (0 to {})",
+                        v.len(),
+                        v.len() - 1
+                    ),
+                )),
+            },
         }
     }
 
@@ -92,9 +109,41 @@ impl PackSource {
     pub fn available_samples(&self) -> Vec<usize> {
         match self {
             PackSource::State(s) => crate::assets::available_samples(*s),
+            PackSource::Files(v) => (0..v.len()).collect(),
             _ => vec![0],
         }
     }
+
+    /// The pack files of this source (none for the embedded pack and the states).
+    pub fn files(&self) -> &[PathBuf] {
+        match self {
+            PackSource::File(p) => std::slice::from_ref(p),
+            PackSource::Files(v) => v,
+            _ => &[],
+        }
+    }
+
+    /// The source of the pack files `files`: one file, or a sample set of several (empty:
+    /// none).
+    pub fn of_files(files: &[PathBuf]) -> Option<PackSource> {
+        match files {
+            [] => None,
+            [one] => Some(PackSource::File(one.clone())),
+            many => Some(PackSource::Files(many.to_vec())),
+        }
+    }
+}
+
+/// Pack file `p` as sample `sample`, checked for plausibility, with the SHA-256 of its bytes.
+fn read_file(
+    p: &std::path::Path,
+    sample: usize,
+) -> crate::Result<(crate::pack::Pack, crate::pack::PackDigest)> {
+    let place = p.display().to_string();
+    let bytes = std::fs::read(p).map_err(|e| crate::Error::io(&place, e))?;
+    let pack = crate::pack::decode(&bytes, &place)?;
+    crate::pack::plausibility(&pack).map_err(|why| crate::Error::format(&place, why))?;
+    Ok((pack, crate::pack::PackDigest::of(sample, place, &bytes)))
 }
 
 /// Which samples of a state to use.

@@ -99,7 +99,24 @@ pub const BOND_QUANTITIES: &[&str] = &[
 /// Why Dvorkin-Nur is outside its validity for scenario `s` whose network has pairwise
 /// saturation `saturation`, or `None` when it applies.
 pub fn dvorkin_nur(s: &Scenario, saturation: f64) -> Option<String> {
-    if let Morphology::Bridging { h0_d, .. } = s.morphology {
+    let h0 = match s.morphology {
+        Morphology::Bridging { h0_d, .. } => Some(h0_d),
+        Morphology::Coating { .. } => None,
+    };
+    dvorkin_nur_inputs(&s.materials, h0, saturation)
+}
+
+/// Why Dvorkin-Nur is outside its validity for cement `materials` at saturation S
+/// (dimensionless) on a bridging network of range `bridging_h0` (in d; `None`: coating,
+/// or inputs given as numbers), or `None` when it applies: h0 > 0 (the scheme is
+/// calibrated for cement at contacts, h0 = 0), S counting overlapping bridges twice,
+/// S = 0 (no cement), S ≥ 1 (the pore space filled), Λ_n (eq. 5) below the fit's range.
+pub fn dvorkin_nur_inputs(
+    materials: &crate::material::Materials,
+    bridging_h0: Option<f64>,
+    saturation: f64,
+) -> Option<String> {
+    if let Some(h0_d) = bridging_h0 {
         if h0_d > 0.0 {
             return Some(
                 "Dvorkin-Nur is outside its validity: h0 > 0 bonds grains across gaps, the \
@@ -114,7 +131,21 @@ pub fn dvorkin_nur(s: &Scenario, saturation: f64) -> Option<String> {
             ));
         }
     }
-    let l = s.materials.lambda_n();
+    if saturation <= 0.0 {
+        return Some(
+            "Dvorkin-Nur is outside its validity: S = 0, no cement (α = 0), while the scheme \
+             is for cemented contacts"
+                .into(),
+        );
+    }
+    if saturation >= 1.0 {
+        return Some(
+            "Dvorkin-Nur is outside its validity: S = 1, the pore space is full of cement, \
+             far beyond the thin cement of the scheme"
+                .into(),
+        );
+    }
+    let l = materials.lambda_n();
     if l.is_nan() || l < DN_MIN_LAMBDA_N {
         return Some(format!(
             "Dvorkin-Nur is outside its validity: the cement is too soft for the scheme's fit \

@@ -36,6 +36,13 @@ pub fn row(job: &Job, report: &Report) -> Row {
         PackSource::State(s) => Value::from(*s),
         PackSource::Embedded => Value::from("embedded"),
         PackSource::File(p) => Value::from(p.display().to_string()),
+        // A sample set: its files, each named (the provenance block has their checksums).
+        PackSource::Files(v) => Value::from(
+            v.iter()
+                .map(|p| p.display().to_string())
+                .collect::<Vec<_>>()
+                .join(";"),
+        ),
     };
     m.insert("in_source".into(), state);
     // A report always serialises (numbers, strings, arrays); the fallback is never taken.
