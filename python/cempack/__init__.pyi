@@ -23,7 +23,7 @@ class Scenario:
         state: Optional[int] = ...,
         sample: Optional[int] = ...,
         samples: Optional[str] = ...,
-        pack: Optional[_Path] = ...,
+        pack: Optional[Union[_Path, Sequence[_Path]]] = ...,
         bridging: Optional[bool] = ...,
         coating: Optional[bool] = ...,
         model: Optional[str] = ...,
@@ -52,7 +52,7 @@ class Scenario:
     state: Optional[int]
     sample: Optional[int]
     samples: Optional[str]
-    pack: Optional[_Path]
+    pack: Optional[Union[_Path, List[str]]]
     bridging: Optional[bool]
     coating: Optional[bool]
     model: Optional[str]

@@ -8,7 +8,7 @@ use cempack_engine::scenario::flags::{self, FlagKind, FlagValue};
 use cempack_engine::scenario::{self as engine, Samples};
 use pyo3::exceptions::PyTypeError;
 use pyo3::prelude::*;
-use pyo3::types::{PyBool, PyString};
+use pyo3::types::{PyBool, PyList, PyString, PyTuple};
 use std::path::PathBuf;
 
 /// A scenario of the engine (validated). The Python class `cempack.Scenario` wraps it.
@@ -55,17 +55,26 @@ fn flag_value(caller: &str, key: &str, v: &Bound<'_, PyAny>) -> PyResult<FlagVal
     }
 }
 
-/// The flags of Python keywords `kw` (name, value) for [`preset::apply_flags`].
+/// The flags of Python keywords `kw` (name, value) for [`preset::apply_flags`]. A list or
+/// tuple given to a path flag (`pack=["a.cpk", "b.cpk"]`, a sample set) is that flag once
+/// per element, in order, as `--pack` repeated on the command line.
 fn flag_list(
     caller: &str,
     kw: Vec<(String, Bound<'_, PyAny>)>,
 ) -> PyResult<Vec<(String, FlagValue)>> {
-    kw.into_iter()
-        .map(|(k, v)| {
-            let value = flag_value(caller, &k, &v)?;
-            Ok((k.replace('_', "-"), value))
-        })
-        .collect()
+    let mut out = Vec::new();
+    for (k, v) in kw {
+        let name = k.replace('_', "-");
+        let is_path = flag_of(caller, &k)?.kind() == FlagKind::Path;
+        if is_path && (v.is_instance_of::<PyList>() || v.is_instance_of::<PyTuple>()) {
+            for item in v.try_iter()? {
+                out.push((name.clone(), flag_value(caller, &k, &item?)?));
+            }
+        } else {
+            out.push((name, flag_value(caller, &k, &v)?));
+        }
+    }
+    Ok(out)
 }
 
 /// A flag value as a Python object: whole numbers as int, numbers as float.
@@ -96,12 +105,28 @@ impl Scenario {
         Ok(Scenario { inner })
     }
 
-    /// The flags that describe this scenario: (Python keyword, value) pairs.
+    /// The flags that describe this scenario: (Python keyword, value) pairs; the packs of a
+    /// sample set as one `pack` list.
     fn flags<'py>(&self, py: Python<'py>) -> PyResult<Vec<(String, Bound<'py, PyAny>)>> {
-        flags::of(&self.inner)
-            .into_iter()
-            .map(|(n, v)| Ok((n.replace('-', "_"), to_py(py, n, v)?)))
-            .collect()
+        let all = flags::of(&self.inner);
+        let packs: Vec<Bound<'py, PyAny>> = all
+            .iter()
+            .filter(|(n, _)| *n == "pack")
+            .map(|(n, v)| to_py(py, n, v.clone()))
+            .collect::<PyResult<_>>()?;
+        let mut out = Vec::new();
+        let mut packs_done = false;
+        for (n, v) in all {
+            if n == "pack" && packs.len() > 1 {
+                if !packs_done {
+                    out.push(("pack".to_string(), PyList::new(py, &packs)?.into_any()));
+                    packs_done = true;
+                }
+                continue;
+            }
+            out.push((n.replace('-', "_"), to_py(py, n, v)?));
+        }
+        Ok(out)
     }
 
     /// Write this scenario as a preset file (RON), atomically.

@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 import cempack
-from conftest import cli_json, rel
+from conftest import ROOT, cli_json, rel
 
 CASES = {
     "bridging": (dict(alpha=0.3, h0=0.02), ["--alpha", "0.3", "--h0", "0.02"]),
@@ -71,3 +71,19 @@ def test_tol_overrides_the_scenario_and_is_checked():
     assert r.solver.rel_residual <= 1e-4
     with pytest.raises(ValueError, match=r"invalid parameter tol = 2: must lie in"):
         cempack.solve(cempack.Scenario(), tol=2.0)
+
+
+def test_a_sample_set_of_pack_files_is_the_command_lines():
+    packs = [str(ROOT / "assets" / "states" / f"s1_{k}.cpk") for k in range(3)]
+    s = cempack.Scenario(pack=packs, samples="all", tol=1e-4, no_uncemented=True)
+    assert s.to_flags()["pack"] == packs
+    assert cempack.Scenario(**s.to_flags()) == s
+    r = cempack.solve(s)
+    flags = [f for p in packs for f in ("--pack", p)]
+    want = cli_json("solve", "--json", "--samples", "all", "--tol", "1e-4",
+                    "--no-uncemented", *flags)
+    assert r.n_samples == 3 == want["n_samples"]
+    for key in ("bulk_pa", "shear_pa", "bulk_pa_std"):
+        assert rel(getattr(r, key), want[key]) <= 1e-12, key
+    with pytest.raises(ValueError, match="sample set"):
+        cempack.Scenario(pack=packs[:2])
