@@ -151,7 +151,7 @@ fn a_folder_is_its_pack_files_in_name_order() {
     let e = empty.path().display().to_string();
     refused(
         &["solve", "--pack", &e, "--instant"],
-        &[&e, "no .cpk or .dump"],
+        &[&e, "directory without a .cpk or .dump"],
     );
 }
 

@@ -2,7 +2,7 @@
 //! decimal mark, a non-number or an out-of-range value is refused with the engine's one-line
 //! message (within 80 columns), Enter on a choice does not change it, the selection does not
 //! wrap, `m` keeps the selected control, and the samples control offers each shipped sample
-//! then all.
+//! (or each pack of a sample set of one's own) then all.
 
 use crate::tui_support::*;
 use cempack::network::Morphology;
@@ -146,4 +146,27 @@ fn samples_offer_each_shipped_sample_then_all() {
     );
     press(&mut app, KeyCode::Left);
     assert_eq!(app.edit.scenario.samples, Samples::One(2));
+}
+
+#[test]
+fn samples_of_a_pack_set_offer_each_pack_then_all() {
+    let d = tempfile::tempdir().unwrap();
+    let set = PackSource::Files(vec!["a.cpk".into(), "b.cpk".into()]);
+    let s = Scenario {
+        source: set.clone(),
+        ..Scenario::default()
+    };
+    let mut app = App::new(s, vec![], d.path().to_path_buf());
+    assert_eq!(app.edit.sources.first(), Some(&set));
+    assert_eq!(Control::State.display(&app.edit.scenario), "2 packs");
+    select(&mut app, Control::Samples);
+    let mut seen = vec![app.edit.scenario.samples];
+    for _ in 0..3 {
+        press(&mut app, KeyCode::Right);
+        seen.push(app.edit.scenario.samples);
+    }
+    assert_eq!(
+        seen,
+        vec![Samples::One(0), Samples::One(1), Samples::All, Samples::All]
+    );
 }

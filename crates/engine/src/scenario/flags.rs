@@ -440,7 +440,7 @@ fn pack_files(given: &[PathBuf]) -> Result<Vec<PathBuf>> {
                 return Err(Error::param(
                     "pack",
                     &place,
-                    "the folder holds no .cpk or .dump file",
+                    "is a directory without a .cpk or .dump pack file",
                 ));
             }
             found.sort();
