@@ -2,39 +2,9 @@
 //! saturation, the scheme following the morphology, the inputs and the validity recorded;
 //! the same numbers as the estimates beside a solve.
 
+use crate::bad_input_support::refused;
+use crate::json_support::{f, json, run};
 use serde_json::Value;
-use std::process::{Command, Output};
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cempack"))
-        .args(args)
-        .env_remove("CEMPACK_ASSETS")
-        .output()
-        .unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    let o = run(args);
-    assert!(
-        o.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    serde_json::from_slice(&o.stdout).unwrap()
-}
-
-fn f(v: &Value, key: &str) -> f64 {
-    v[key].as_f64().unwrap_or_else(|| panic!("{key} in {v}"))
-}
-
-fn refused(args: &[&str], words: &[&str]) {
-    let o = run(args);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-    for w in words {
-        assert!(err.contains(w), "{args:?}: `{w}` not in {err}");
-    }
-}
 
 #[test]
 fn dn_on_a_bridging_network_is_scheme_1_with_its_inputs_as_beside_a_solve() {
@@ -131,19 +101,19 @@ fn dn_says_when_its_inputs_are_outside_the_scheme() {
 #[test]
 fn dn_refuses_flags_that_would_not_take_effect() {
     refused(
-        &["dn", "--state", "1", "--c0", "0.5"],
+        &run(&["dn", "--state", "1", "--c0", "0.5"]),
         &["c0", "does not change"],
     );
     refused(
-        &["dn", "--state", "1", "--model", "slab"],
+        &run(&["dn", "--state", "1", "--model", "slab"]),
         &["model", "does not change"],
     );
     refused(
-        &["dn", "--state", "1", "--samples", "all"],
+        &run(&["dn", "--state", "1", "--samples", "all"]),
         &["samples", "--sample K"],
     );
     refused(
-        &[
+        &run(&[
             "dn",
             "--porosity",
             "0.36",
@@ -153,11 +123,11 @@ fn dn_refuses_flags_that_would_not_take_effect() {
             "0.1",
             "--state",
             "2",
-        ],
+        ]),
         &["--state", "choose one"],
     );
     refused(
-        &["dn", "--porosity", "0.36"],
+        &run(&["dn", "--porosity", "0.36"]),
         &["--coordination --saturation", "missing"],
     );
 }

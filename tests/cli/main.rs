@@ -17,6 +17,7 @@ mod fault_generate_kill;
 mod fault_preset_save;
 mod figures_smoke;
 mod json_contract;
+mod json_support;
 mod launcher_cli;
 mod network_cli;
 mod no_silent_substitution;

@@ -3,9 +3,10 @@
 //! mixing materials or states is refused; `solve` and `sweep` take the same samples by
 //! default.
 
+use crate::bad_input_support::refused;
+use crate::json_support::{f, json, run};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
 
 fn repo(rel: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(rel)
@@ -16,39 +17,6 @@ fn state_pack(state: u8, k: usize) -> String {
     repo(&format!("assets/states/s{state}_{k}.cpk"))
         .display()
         .to_string()
-}
-
-fn run(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_cempack"))
-        .args(args)
-        .env_remove("CEMPACK_ASSETS")
-        .output()
-        .unwrap()
-}
-
-fn json(args: &[&str]) -> Value {
-    let o = run(args);
-    assert!(
-        o.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&o.stderr)
-    );
-    serde_json::from_slice(&o.stdout).unwrap()
-}
-
-/// The one-line error of a refused command (exit 2), checked to name every word of `words`.
-fn refused(args: &[&str], words: &[&str]) {
-    let o = run(args);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-    assert_eq!(err.trim().lines().count(), 1, "{err}");
-    for w in words {
-        assert!(err.contains(w), "{args:?}: `{w}` not in {err}");
-    }
-}
-
-fn f(v: &Value, key: &str) -> f64 {
-    v[key].as_f64().unwrap_or_else(|| panic!("{key} in {v}"))
 }
 
 #[test]
@@ -150,7 +118,7 @@ fn a_folder_is_its_pack_files_in_name_order() {
     let empty = tempfile::tempdir().unwrap();
     let e = empty.path().display().to_string();
     refused(
-        &["solve", "--pack", &e, "--instant"],
+        &run(&["solve", "--pack", &e, "--instant"]),
         &[&e, "directory without a .cpk or .dump"],
     );
 }
@@ -173,7 +141,7 @@ fn a_set_mixing_states_or_naming_a_pack_twice_is_refused() {
     let args = set(&s1, &s2);
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
     refused(
-        &args,
+        &run(&args),
         &[
             "s2_0.cpk",
             "s1_0.cpk",
@@ -184,17 +152,17 @@ fn a_set_mixing_states_or_naming_a_pack_twice_is_refused() {
     // States 2 and 6 share the protocol, at 100 kPa and 1 kPa.
     let args = set(&s2, &s6);
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
-    refused(&args, &["s6_0.cpk", "confining pressure"]);
+    refused(&run(&args), &["s6_0.cpk", "confining pressure"]);
     let args = set(&s1, &s1);
     let args: Vec<&str> = args.iter().map(String::as_str).collect();
-    refused(&args, &["s1_0.cpk", "named twice"]);
+    refused(&run(&args), &["s1_0.cpk", "named twice"]);
 }
 
 #[test]
 fn several_packs_without_a_choice_of_samples_are_refused() {
     let (a, b) = (state_pack(1, 0), state_pack(1, 1));
     refused(
-        &["solve", "--pack", &a, "--pack", &b, "--instant"],
+        &run(&["solve", "--pack", &a, "--pack", &b, "--instant"]),
         &["pack", "--samples all", "--sample K"],
     );
     // One of the set, by index, is that pack alone.
