@@ -1,11 +1,12 @@
 //! Kill safety: the real binary killed (SIGKILL) at random instants while it writes a
-//! preset; every time the file is the old preset or the new one, byte for byte, never a
-//! mix or a truncated one, and no temporary file is left once the next run has started.
+//! preset, or the bond-force CSV and the 3D export files; every time each file is the old
+//! one or the new one, byte for byte, never a mix or a truncated one, and no temporary file
+//! is left once the next run has started.
 
 use crate::tmux::BIN;
 use rand::{RngExt, SeedableRng};
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant, SystemTime};
 
 /// A preset that differs from the default one in α, and one byte longer or shorter each
@@ -21,10 +22,10 @@ fn source(dir: &Path, name: &str, alpha: &str) -> PathBuf {
     p
 }
 
-fn save(dir: &Path, out: &str, from: &Path) -> std::process::Child {
+/// The binary with `args`, in `dir`, silent.
+fn spawn(dir: &Path, args: &[String]) -> Child {
     Command::new(BIN)
-        .args(["preset", "save", out, "--from"])
-        .arg(from)
+        .args(args)
         .current_dir(dir)
         .env_remove("CEMPACK_TEST_FAULT")
         .stdin(Stdio::null())
@@ -49,32 +50,38 @@ fn temporaries(dir: &Path, name: &str) -> Vec<PathBuf> {
         .collect()
 }
 
-#[test]
-fn a_preset_save_killed_at_any_instant_leaves_the_old_file_or_the_new_one() {
-    let d = tempfile::tempdir().unwrap();
-    let dir = d.path();
-    let sources = [source(dir, "a.ron", "0.3"), source(dir, "b.ron", "0.45")];
-    // What a complete save of each source writes.
+/// Kill the command `run(k)` (k = 0, 1 alternately: two runs that write different bytes to
+/// the same `files`) `kills` times at instants spread from its start to twice a run's
+/// length; after each kill every file must be what it was or what a complete run `k`
+/// writes. Then one more complete run must remove the orphaned temporary files.
+fn kill_while_writing(
+    dir: &Path,
+    run: impl Fn(usize) -> Vec<String>,
+    files: &[&str],
+    kills: usize,
+) {
+    let read = |f: &str| std::fs::read(dir.join(f)).unwrap_or_default();
+    let complete_run = |k: usize| {
+        let t = Instant::now();
+        let st = spawn(dir, &run(k)).wait().unwrap();
+        assert!(st.success(), "run {k} fails: {:?}", run(k));
+        t.elapsed()
+    };
+    // What a complete run of each kind writes.
     let mut complete = Vec::new();
-    for (k, s) in sources.iter().enumerate() {
-        let st = save(dir, &format!("ref{k}.ron"), s).wait().unwrap();
-        assert!(st.success());
-        complete.push(std::fs::read(dir.join(format!("ref{k}.ron"))).unwrap());
+    for k in 0..2 {
+        complete_run(k);
+        complete.push(files.iter().map(|f| read(f)).collect::<Vec<_>>());
     }
-    // How long a warm save takes: the median of several, since the first runs of a fresh
+    for (f, (a, b)) in files.iter().zip(complete[0].iter().zip(&complete[1])) {
+        assert!(a != b, "{f}: the two runs write the same bytes");
+    }
+    // How long a warm run takes: the median of several, since the first runs of a fresh
     // binary are slower by far, and kill instants scaled to those would all fall after it.
-    let mut runs: Vec<Duration> = (0..7)
-        .map(|r| {
-            let t = Instant::now();
-            let st = save(dir, "warm.ron", &sources[r % 2]).wait().unwrap();
-            assert!(st.success());
-            t.elapsed()
-        })
-        .collect();
+    let mut runs: Vec<Duration> = (0..5).map(|r| complete_run(r % 2)).collect();
     runs.sort();
     let took = runs[runs.len() / 2];
-    assert_ne!(complete[0], complete[1]);
-    assert!(save(dir, "p.ron", &sources[0]).wait().unwrap().success());
+    complete_run(0);
     let mut now = complete[0].clone();
     let seed = std::env::var("CEMPACK_KILL_SEED")
         .ok()
@@ -82,43 +89,93 @@ fn a_preset_save_killed_at_any_instant_leaves_the_old_file_or_the_new_one() {
         .unwrap_or(5);
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     let (mut old, mut new, mut orphaned) = (0, 0, 0);
-    for i in 0..60 {
+    for i in 0..kills {
         let k = (i + 1) % 2;
-        let mut child = save(dir, "p.ron", &sources[k]);
-        // From the start of the process to twice a save's usual length, spread evenly
-        // over the 60 kills (one random instant in each sixtieth) so both ends are covered.
-        let at = (i as f64 + rng.random::<f64>()) / 60.0;
+        let mut child = spawn(dir, &run(k));
+        // One random instant in each of `kills` equal slices of [0, 2 × took], so that both
+        // ends are covered.
+        let at = (i as f64 + rng.random::<f64>()) / kills as f64;
         std::thread::sleep(took.mul_f64(2.0 * at));
         let _ = child.kill();
         let _ = child.wait();
-        let after = std::fs::read(dir.join("p.ron")).unwrap();
-        if after == now {
-            old += 1;
-        } else {
-            assert_eq!(
-                after, complete[k],
-                "kill {i}: p.ron is neither the old preset nor the new one"
-            );
-            new += 1;
-            now = after;
+        for (n, f) in files.iter().enumerate() {
+            let after = read(f);
+            if after == now[n] {
+                old += 1;
+            } else {
+                assert!(
+                    after == complete[k][n],
+                    "kill {i}: {f} is neither the old file nor the new one ({} bytes)",
+                    after.len()
+                );
+                new += 1;
+                now[n] = after;
+            }
+            orphaned = orphaned.max(temporaries(dir, f).len());
         }
-        orphaned = orphaned.max(temporaries(dir, "p.ron").len());
     }
     eprintln!(
-        "60 kills: {old} left the old preset, {new} the new one; up to {orphaned} temporary files"
+        "{kills} kills × {} files: {old} left the old file, {new} the new one; up to \
+         {orphaned} temporary files",
+        files.len()
     );
     assert!(
         old > 0 && new > 0,
-        "the kills never fell before or after the rename: {old} / {new}"
+        "the kills never fell before or after the renames: {old} / {new}"
     );
-    // The next run, once the temporaries are older than a running save's could be, removes
-    // them (a save takes milliseconds; the age guards a save running in parallel).
-    for t in temporaries(dir, "p.ron") {
-        let f = std::fs::File::options().write(true).open(&t).unwrap();
-        f.set_modified(SystemTime::now() - Duration::from_secs(120))
-            .unwrap();
+    // The next run, once the temporaries are older than a running write's could be, removes
+    // them (a write takes milliseconds; the age guards a write running in parallel).
+    for f in files {
+        for t in temporaries(dir, f) {
+            let h = std::fs::File::options().write(true).open(&t).unwrap();
+            h.set_modified(SystemTime::now() - Duration::from_secs(120))
+                .unwrap();
+        }
     }
-    assert!(save(dir, "p.ron", &sources[0]).wait().unwrap().success());
-    assert_eq!(temporaries(dir, "p.ron"), Vec::<PathBuf>::new());
-    assert_eq!(std::fs::read(dir.join("p.ron")).unwrap(), complete[0]);
+    complete_run(0);
+    for (n, f) in files.iter().enumerate() {
+        assert_eq!(temporaries(dir, f), Vec::<PathBuf>::new(), "{f}");
+        assert!(read(f) == complete[0][n], "{f} is not the complete file");
+    }
+}
+
+#[test]
+fn a_preset_save_killed_at_any_instant_leaves_the_old_file_or_the_new_one() {
+    let d = tempfile::tempdir().unwrap();
+    let dir = d.path();
+    let sources = [source(dir, "a.ron", "0.3"), source(dir, "b.ron", "0.45")];
+    let run = |k: usize| {
+        let from = sources[k].to_string_lossy().into_owned();
+        ["preset", "save", "p.ron", "--from", &from]
+            .map(String::from)
+            .to_vec()
+    };
+    kill_while_writing(dir, run, &["p.ron"], 60);
+}
+
+#[test]
+fn an_export_killed_at_any_instant_leaves_each_file_old_or_new() {
+    let d = tempfile::tempdir().unwrap();
+    let run = |k: usize| {
+        // Different bond sets (h0), so that every file differs between the two.
+        let (alpha, h0) = [("0.2", "0.01"), ("0.3", "0.02")][k];
+        [
+            "solve",
+            "--alpha",
+            alpha,
+            "--h0",
+            h0,
+            "--bond-forces",
+            "shear",
+            "--bond-forces-out",
+            "f.csv",
+            "--export-3d",
+            "f.vtp",
+            "--export-3d",
+            "f.data",
+        ]
+        .map(String::from)
+        .to_vec()
+    };
+    kill_while_writing(d.path(), run, &["f.csv", "f.vtp", "f.data", "f.bonds"], 20);
 }
