@@ -11,6 +11,7 @@
 pub mod eval;
 pub mod rows;
 pub mod sensitivity;
+pub mod tidy;
 
 use crate::error::{Error, Result};
 use crate::scenario::{Report, Scenario};
@@ -90,25 +91,98 @@ pub fn tidy(x: f64) -> f64 {
     format!("{x:.11e}").parse().unwrap_or(x)
 }
 
-/// One point of a sweep: which parameter, its value, and the complete scenario to evaluate.
+/// One point of a sweep: which parameter, its value, the other coordinates of a grid
+/// point, the complete scenario to evaluate, its place in the sweep and the threads of
+/// its solves.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Job {
     pub param: Param,
     /// Value of `param`, in [`Param::unit`].
     pub value: f64,
+    /// The other parameters of a grid point and their values, in the order the grid
+    /// names them (empty for a sweep of one parameter).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub grid: Vec<(Param, f64)>,
+    /// Position of the point in sweep order: `--merge` restores this order, whatever the
+    /// values and however the jobs were split.
+    #[serde(default)]
+    pub point: usize,
+    /// Threads of each solve of this job. Pinned in the job, never taken from the machine:
+    /// the sums of a solve follow its thread count in the last bits, so a job run alone
+    /// and the same job run beside others give the same bits only if they use the same
+    /// count.
+    #[serde(default = "one_thread")]
+    pub threads: usize,
+    /// The PCG preconditioner of each solve (`None`: the engine's automatic choice).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub precond: Option<crate::solver::Preconditioner>,
     pub scenario: Scenario,
+}
+
+fn one_thread() -> usize {
+    1
+}
+
+impl Job {
+    /// Every coordinate of the point: `param` first, then the rest of the grid.
+    pub fn coordinates(&self) -> Vec<(Param, f64)> {
+        let mut c = vec![(self.param, self.value)];
+        c.extend(self.grid.iter().copied());
+        c
+    }
 }
 
 /// The jobs of sweeping `param` over `values` from `base`; an invalid value is an error
 /// naming it (nothing is run).
 pub fn jobs(base: &Scenario, param: Param, values: &[f64]) -> Result<Vec<Job>> {
-    values
-        .iter()
-        .map(|&v| {
+    grid(base, &[(param, values.to_vec())])
+}
+
+/// The jobs of a grid: every combination of the `axes`' values (the first axis varies
+/// slowest), each point numbered in that order, one solve thread each. A parameter named
+/// twice, an empty axis or an invalid point is an error naming it (nothing is run).
+pub fn grid(base: &Scenario, axes: &[(Param, Vec<f64>)]) -> Result<Vec<Job>> {
+    let Some(((first, _), _)) = axes.split_first() else {
+        return Err(Error::param("param", "", "names no parameter"));
+    };
+    for (k, (p, values)) in axes.iter().enumerate() {
+        if axes[..k].iter().any(|(q, _)| q == p) {
+            return Err(Error::param("param", p.id(), "is named twice"));
+        }
+        if values.is_empty() {
+            return Err(Error::param(p.id(), "", "has no values"));
+        }
+    }
+    let mut points: Vec<Vec<(Param, f64)>> = vec![Vec::new()];
+    for (p, values) in axes {
+        points = points
+            .into_iter()
+            .flat_map(|pt| {
+                values.iter().map(move |&v| {
+                    let mut pt = pt.clone();
+                    pt.push((*p, v));
+                    pt
+                })
+            })
+            .collect();
+    }
+    points
+        .into_iter()
+        .enumerate()
+        .map(|(k, pt)| {
+            let mut scenario = base.clone();
+            for &(p, v) in &pt {
+                p.set(&mut scenario, v)?;
+            }
+            scenario.validate()?;
             Ok(Job {
-                param,
-                value: v,
-                scenario: param.apply(base, v)?,
+                param: *first,
+                value: pt[0].1,
+                grid: pt[1..].to_vec(),
+                point: k,
+                threads: 1,
+                precond: None,
+                scenario,
             })
         })
         .collect()
@@ -128,6 +202,20 @@ pub fn run(
         .enumerate()
         .map(|(k, j)| {
             let r = evaluate(&j.scenario);
+            done(k);
+            r
+        })
+        .collect()
+}
+
+/// Evaluate every job in parallel as [`run`] does, each with its own pinned solver
+/// settings ([`Job::threads`], [`Job::precond`]), so a row does not depend on how many
+/// jobs ran beside it.
+pub fn run_jobs(jobs: &[Job], done: &(dyn Fn(usize) + Sync)) -> Vec<Result<Report>> {
+    jobs.par_iter()
+        .enumerate()
+        .map(|(k, j)| {
+            let r = eval::evaluate_job(j);
             done(k);
             r
         })

@@ -35,3 +35,16 @@ pub fn evaluate_sample(s: &Scenario, sample: usize) -> Result<Report> {
     };
     evaluate(&s)
 }
+
+/// Evaluate a sweep job's scenario with the solver settings the job pins (its thread
+/// count and preconditioner) on an engine of its own: the report of `cempack solve` with
+/// the same `--threads` and `--precond`, bit for bit.
+pub fn evaluate_job(job: &super::Job) -> Result<Report> {
+    crate::solver::check_threads(job.threads)?;
+    let mut engine = scenario::Engine::new();
+    engine.set_threads(job.threads);
+    if let Some(p) = job.precond {
+        engine.set_preconditioner(p);
+    }
+    engine.evaluate(&job.scenario, fidelity(&job.scenario), None)
+}

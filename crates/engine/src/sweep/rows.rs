@@ -14,10 +14,15 @@ use std::path::Path;
 /// A flat row: column name → scalar JSON value (number, string, bool or null).
 pub type Row = Map<String, Value>;
 
-/// One output row: the sweep columns (`param`, `value`, the scenario's morphology and
-/// materials) followed by the flattened report ([`flatten_into`]).
+/// One row of the wide table: the sweep columns (the point's number, `param`, `value`,
+/// the grid's other values, the scenario's morphology and materials) followed by the
+/// flattened report ([`flatten_into`]).
 pub fn row(job: &Job, report: &Report) -> Row {
     let mut m = Map::new();
+    m.insert("point".into(), Value::from(job.point));
+    for (p, v) in &job.grid {
+        m.insert(format!("sweep_grid.{}", p.id()), Value::from(*v));
+    }
     m.insert("sweep_param".into(), Value::from(job.param.name()));
     m.insert("sweep_value".into(), Value::from(job.value));
     let (alpha, h0, delta) = match job.scenario.morphology {
@@ -156,20 +161,32 @@ fn csv_error(e: csv::Error) -> std::io::Error {
     std::io::Error::other(e.to_string())
 }
 
+/// The header cell of a wide column: `key [unit]`, `-` for text.
+pub fn wide_header(rows: &[Row], c: &str) -> String {
+    let is_text = rows
+        .iter()
+        .filter_map(|r| r.get(c))
+        .any(|v| v.is_string() || v.is_boolean());
+    format!("{c} [{}]", if is_text { "-" } else { unit_of(c) })
+}
+
 /// Write `rows` as CSV: header `key [unit]`, empty cells for null or missing values.
 pub fn write_csv(rows: &[Row], w: &mut dyn Write) -> std::io::Result<()> {
     let cols = columns(rows);
-    let is_text = |c: &str| {
-        rows.iter()
-            .filter_map(|r| r.get(c))
-            .any(|v| v.is_string() || v.is_boolean())
-    };
-    let header: Vec<String> = cols
-        .iter()
-        .map(|c| format!("{c} [{}]", if is_text(c) { "-" } else { unit_of(c) }))
-        .collect();
+    let header: Vec<String> = cols.iter().map(|c| wide_header(rows, c)).collect();
+    write_table(rows, &cols, &header, w)
+}
+
+/// Write the `cols` of `rows` as CSV under the `header` cells (one per column), empty
+/// cells for null or missing values.
+pub fn write_table(
+    rows: &[Row],
+    cols: &[String],
+    header: &[String],
+    w: &mut dyn Write,
+) -> std::io::Result<()> {
     let mut out = csv::Writer::from_writer(w);
-    out.write_record(&header).map_err(csv_error)?;
+    out.write_record(header).map_err(csv_error)?;
     for r in rows {
         out.write_record(cols.iter().map(|c| cell(r.get(c))))
             .map_err(csv_error)?;
@@ -219,6 +236,11 @@ fn value_of(x: &str) -> Value {
 /// Parse CSV text written by [`write_csv`]: numbers become numbers, empty cells null,
 /// the unit is stripped from the header names. Errors name `origin:line`.
 pub fn parse_csv(text: &str, origin: &str) -> Result<Vec<Row>> {
+    parse_csv_table(text, origin).map(|t| t.1)
+}
+
+/// [`parse_csv`] with the header cells as written (names with their units).
+pub fn parse_csv_table(text: &str, origin: &str) -> Result<(Vec<String>, Vec<Row>)> {
     let mut r = csv::ReaderBuilder::new()
         .has_headers(true)
         .flexible(true)
@@ -226,6 +248,10 @@ pub fn parse_csv(text: &str, origin: &str) -> Result<Vec<Row>> {
         .comment(Some(b'#'))
         .from_reader(text.as_bytes());
     let at = |line: u64, why: String| Error::format(format!("{origin}:{line}"), why);
+    let header: Vec<String> = match r.headers() {
+        Ok(h) => h.iter().map(String::from).collect(),
+        Err(e) => return Err(at(1, e.to_string())),
+    };
     let cols: Vec<String> = match r.headers() {
         Ok(h) => h
             .iter()
@@ -237,7 +263,7 @@ pub fn parse_csv(text: &str, origin: &str) -> Result<Vec<Row>> {
         Err(e) => return Err(at(1, e.to_string())),
     };
     if cols.iter().all(String::is_empty) {
-        return Ok(Vec::new());
+        return Ok((Vec::new(), Vec::new()));
     }
     let mut rows = Vec::new();
     for rec in r.records() {
@@ -262,7 +288,7 @@ pub fn parse_csv(text: &str, origin: &str) -> Result<Vec<Row>> {
                 .collect(),
         );
     }
-    Ok(rows)
+    Ok((header, rows))
 }
 
 /// Parse JSON-lines text.
@@ -292,6 +318,8 @@ pub fn read(path: &Path) -> Result<Vec<Row>> {
 #[derive(Clone, Debug)]
 pub struct Input {
     pub rows: Vec<Row>,
+    /// The header cells of a CSV file as written (`name [unit]`); empty for JSON lines.
+    pub header: Vec<String>,
     pub comments: Vec<String>,
     pub sha256: String,
 }
@@ -302,20 +330,22 @@ pub fn read_input(path: &Path) -> Result<Input> {
     let origin = path.display().to_string();
     let text = std::str::from_utf8(&bytes).map_err(|e| Error::format(&origin, e))?;
     let (comments, _) = crate::provenance::split_comments(text);
-    let rows = if text.trim_start().starts_with('{') {
-        parse_jsonl(text, &origin)?
+    let (header, rows) = if text.trim_start().starts_with('{') {
+        (Vec::new(), parse_jsonl(text, &origin)?)
     } else {
-        parse_csv(text, &origin)?
+        parse_csv_table(text, &origin)?
     };
     Ok(Input {
         rows,
+        header,
         comments: comments.into_iter().map(String::from).collect(),
         sha256: crate::provenance::sha256_hex(&bytes),
     })
 }
 
 /// Join the rows of several outputs (CSV and JSON lines may be mixed), sorted by
-/// (`sweep_param`, `sweep_value`) when present so split jobs come back in sweep order.
+/// (`point`, `sample`) — or, in files without point numbers, by (`sweep_param`,
+/// `sweep_value`) — so split jobs come back in sweep order.
 pub fn merge(paths: &[&Path]) -> Result<Vec<Row>> {
     let inputs = paths
         .iter()
@@ -329,6 +359,11 @@ pub fn merge_inputs(inputs: Vec<Input>) -> Vec<Row> {
     let mut rows = Vec::new();
     for i in inputs {
         rows.extend(i.rows);
+    }
+    let int = |r: &Row, k: &str| r.get(k).and_then(Value::as_u64).unwrap_or(0);
+    if rows.iter().all(|r| r.contains_key("point")) {
+        rows.sort_by_key(|r| (int(r, "point"), int(r, "sample")));
+        return rows;
     }
     let key = |r: &Row| {
         (
