@@ -1,6 +1,6 @@
 //! The batch recipes of docs/batch.md, run locally: a sweep's jobs through GNU parallel and
-//! through the task body of `scripts/slurm-sweep.sh`, merged and compared row for row with
-//! the same sweep run in one process; `cempack generate --emit-jobs` lines, and such lines
+//! through the task body of `scripts/slurm-sweep.sh`, merged and compared byte for byte
+//! with the table of the same sweep run in one process; `cempack generate --emit-jobs` lines, and such lines
 //! run by GNU parallel. Without GNU parallel the parallel tests print why and pass, unless
 //! `CEMPACK_REQUIRE_PARALLEL=1` (set by `.ci/run`, which installs it).
 
@@ -11,7 +11,7 @@ use std::process::{Command, Output};
 const BIN: &str = env!("CARGO_BIN_EXE_cempack");
 const VALUES: &str = "0.1,0.2,0.3";
 
-fn ok(cmd: &mut Command) -> Output {
+pub fn ok(cmd: &mut Command) -> Output {
     let o = cmd.output().expect("the command runs");
     assert!(
         o.status.success(),
@@ -24,7 +24,7 @@ fn ok(cmd: &mut Command) -> Output {
 
 /// Whether GNU parallel runs; without it the caller skips (reason printed), unless
 /// `CEMPACK_REQUIRE_PARALLEL=1`, where a missing parallel fails the test.
-fn have_parallel() -> bool {
+pub fn have_parallel() -> bool {
     let found = Command::new("parallel")
         .arg("--version")
         .output()
@@ -56,8 +56,9 @@ fn small_preset(dir: &Path) -> PathBuf {
     p
 }
 
-/// `sweep --emit-jobs` of a over [`VALUES`] into `jobs.txt`, and the same sweep in process.
-fn jobs_and_direct(dir: &Path) -> (PathBuf, Vec<Row>) {
+/// `sweep --emit-jobs` of a over [`VALUES`] into `jobs.txt`, and the same sweep in process
+/// (its CSV file).
+fn jobs_and_direct(dir: &Path) -> (PathBuf, PathBuf) {
     let preset = small_preset(dir);
     let sweep = |extra: &[&str]| {
         let mut c = Command::new(BIN);
@@ -69,31 +70,28 @@ fn jobs_and_direct(dir: &Path) -> (PathBuf, Vec<Row>) {
     std::fs::write(&jobs, ok(&mut sweep(&["--emit-jobs"])).stdout).unwrap();
     let direct = dir.join("direct.csv");
     ok(sweep(&["--out"]).arg(&direct));
-    let rows = rows::read(&direct).unwrap();
-    assert_eq!(rows.len(), 3);
-    (jobs, rows)
+    assert_eq!(rows::read(&direct).unwrap().len(), 3);
+    (jobs, direct)
 }
 
-/// Same rows in the same order: every key, every value (wall times excepted).
-fn assert_same_rows(merged: &[Row], direct: &[Row]) {
-    assert_eq!(merged.len(), direct.len(), "row count");
-    for (k, (m, d)) in merged.iter().zip(direct).enumerate() {
-        let keys = |r: &Row| r.keys().cloned().collect::<Vec<_>>();
-        assert_eq!(keys(m), keys(d), "row {k}: columns");
-        let mut compared = 0;
-        for (key, v) in d {
-            if key.contains("time") {
-                continue; // wall times differ between runs
-            }
-            assert_eq!(&m[key], v, "row {k}, {key}");
-            compared += 1;
-        }
-        assert!(compared > 30, "row {k}: only {compared} values compared");
-    }
-    let a: Vec<f64> = merged
-        .iter()
-        .map(|r| r["sweep_value"].as_f64().unwrap())
+/// The table of a sweep CSV file: its bytes after the provenance block (which names the
+/// command that wrote the file, so it differs between a sweep and a merge).
+pub fn table_bytes(path: &Path) -> String {
+    let text = std::fs::read_to_string(path).unwrap();
+    let table: String = text
+        .split_inclusive('\n')
+        .skip_while(|l| l.starts_with('#'))
         .collect();
+    assert!(!table.is_empty(), "{}: no table", path.display());
+    table
+}
+
+/// docs/batch.md's claim: the merged table is the in-process table, byte for byte, in
+/// sweep order.
+fn assert_same_table(merged: &Path, direct: &Path) {
+    assert_eq!(table_bytes(merged), table_bytes(direct));
+    let rows: Vec<Row> = rows::read(merged).unwrap();
+    let a: Vec<f64> = rows.iter().map(|r| r["alpha"].as_f64().unwrap()).collect();
     assert_eq!(a, [0.1, 0.2, 0.3]);
 }
 
@@ -125,8 +123,7 @@ fn gnu_parallel_recipe_merges_to_the_in_process_sweep() {
         })
         .count();
     assert_eq!(parts, 3, "one part per job line");
-    let merged = rows::read(&d.path().join("sweep.csv")).unwrap();
-    assert_same_rows(&merged, &direct);
+    assert_same_table(&d.path().join("sweep.csv"), &direct);
 }
 
 fn slurm_script() -> PathBuf {
@@ -166,8 +163,7 @@ fn slurm_script_parses_and_its_task_bodies_merge_to_the_in_process_sweep() {
         assert!(String::from_utf8_lossy(&o.stderr).contains("is not a line of"));
     }
     ok(&mut script("merge"));
-    let merged = rows::read(&out.join("sweep.csv")).unwrap();
-    assert_same_rows(&merged, &direct);
+    assert_same_table(&out.join("sweep.csv"), &direct);
 }
 
 fn emit(args: &[&str]) -> Vec<String> {

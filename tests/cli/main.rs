@@ -15,6 +15,7 @@ mod export_3d;
 mod fault_generate_kill;
 mod fault_preset_save;
 mod figures_smoke;
+mod grid_sweep;
 mod json_contract;
 mod launcher_cli;
 mod network_cli;

@@ -284,6 +284,7 @@ fn a_sweep_on_a_single_pack_file_is_labelled_one_sample() {
             "--values",
             "0.2",
             "--jsonl",
+            "--wide",
         ],
     );
     let row = json_of(&out);

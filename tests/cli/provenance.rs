@@ -257,6 +257,6 @@ fn sweep_json_lines_carry_each_rows_provenance() {
             }
         );
         assert_eq!(p.packs.len(), 1);
-        assert_eq!(r["sweep_value"].as_f64(), Some(h0));
+        assert_eq!(r["h0"].as_f64(), Some(h0));
     }
 }

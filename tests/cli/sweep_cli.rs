@@ -35,11 +35,12 @@ fn sweep_rows_equal_the_engine_report_and_jobs_merge() {
     assert_eq!(lines.len(), 2, "{text}");
     std::fs::write(d("j1"), lines[0]).unwrap();
     std::fs::write(d("j2"), lines[1]).unwrap();
-    run(&["sweep", "--jobs", &d("j1"), "--out", &d("p1.csv")]);
+    run(&["sweep", "--jobs", &d("j1"), "--wide", "--out", &d("p1.csv")]);
     run(&[
         "sweep",
         "--jobs",
         &d("j2"),
+        "--wide",
         "--jsonl",
         "--out",
         &d("p2.jsonl"),
@@ -61,10 +62,13 @@ fn sweep_rows_equal_the_engine_report_and_jobs_merge() {
         let Morphology::Bridging { alpha, h0_d } = job.scenario.morphology else {
             panic!("a sweep of a is bridging")
         };
-        // The embedded pack is one sample: the sweep solves it as `solve` does.
+        // The embedded pack is one sample: the sweep solves it as `solve` does, on the
+        // one thread a job pins by default, so to the bit.
         let o = run(&[
             "solve",
             "--json",
+            "--threads",
+            "1",
             "--bridging",
             "--alpha",
             &alpha.to_string(),
@@ -84,12 +88,9 @@ fn sweep_rows_equal_the_engine_report_and_jobs_merge() {
             match v.as_f64() {
                 Some(x) => {
                     let y = row[k].as_f64().unwrap_or(f64::NAN);
-                    // Same deterministic computation; only the CSV text round trip
-                    // (shortest repr, exact for f64) stands between them.
-                    assert!(
-                        x == y || (x - y).abs() <= 1e-12 * x.abs(),
-                        "{k}: {x} vs {y}"
-                    );
+                    // Same computation on the same thread count; the CSV text round
+                    // trip (shortest repr) is exact for f64.
+                    assert_eq!(x.to_bits(), y.to_bits(), "{k}: {x} vs {y}");
                     compared += 1;
                 }
                 None => assert_eq!(&row[k], v, "{k}"),

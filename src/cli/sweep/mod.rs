@@ -2,6 +2,7 @@
 //! over one state or several), every point evaluated (all samples) in parallel, one tidy
 //! row per point (or per point and sample; CSV with units, or JSON lines).
 
+mod jobs;
 mod merge;
 mod output;
 mod sensitivity;
@@ -13,11 +14,10 @@ use crate::network::Morphology;
 use crate::scenario::{PackSource, Samples};
 use crate::sweep::{self, Job, Param, tidy};
 use clap::{ArgGroup, Args};
-use indicatif::{ProgressBar, ProgressStyle};
+use jobs::{read_jobs, run_with_progress};
 use output::write_job_rows;
-use std::io::{IsTerminal, Write};
+use std::io::Write;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// Sweep scenario parameters of a preset (or of the default scenario) and write one row
 /// per point: the tidy table (docs/formats.md), or every report key with --wide.
@@ -195,13 +195,13 @@ fn check_flags(a: &SweepArgs) -> Result<()> {
     } else {
         None
     };
-    if !a.merge.is_empty() {
-        if let Some(f) = table_flag {
-            return refuse(
-                f,
-                "does not apply to --merge: the merge keeps its inputs' table",
-            );
-        }
+    if !a.merge.is_empty()
+        && let Some(f) = table_flag
+    {
+        return refuse(
+            f,
+            "does not apply to --merge: the merge keeps its inputs' table",
+        );
     }
     if a.jobs.is_some() || !a.merge.is_empty() {
         for (set, f) in [
@@ -384,61 +384,4 @@ fn scenario_args(a: &SweepArgs, param: Option<Param>) -> Result<ScenarioArgs> {
         }
     }
     Ok(s)
-}
-
-/// Evaluate with an indicatif bar on a terminal, plain `done k/n` lines otherwise.
-pub(super) fn run_with_progress(jobs: &[Job]) -> Vec<Result<crate::scenario::Report>> {
-    let n = jobs.len();
-    let tty = std::io::stderr().is_terminal();
-    let bar = tty.then(|| {
-        let b = ProgressBar::new(n as u64);
-        if let Ok(st) = ProgressStyle::with_template("{bar:40} {pos}/{len} {elapsed} eta {eta}") {
-            b.set_style(st);
-        }
-        b
-    });
-    let count = AtomicUsize::new(0);
-    let done = |k: usize| {
-        let c = count.fetch_add(1, Ordering::Relaxed) + 1;
-        match &bar {
-            Some(b) => b.inc(1),
-            None => eprintln!("sweep: {c}/{n} done ({})", point_text(&jobs[k])),
-        }
-    };
-    let r = sweep::run_jobs(jobs, &done);
-    if let Some(b) = bar {
-        b.finish_and_clear();
-    }
-    r
-}
-
-fn read_jobs(path: &std::path::Path) -> Result<Vec<Job>> {
-    let text = std::fs::read_to_string(path).map_err(|e| Error::io(path.display(), e))?;
-    text.lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty())
-        .map(|(n, l)| {
-            let j: Job = serde_json::from_str(l)
-                .map_err(|e| Error::format(format!("{}:{}", path.display(), n + 1), e))?;
-            let place = || format!("{}:{}", path.display(), n + 1);
-            j.scenario
-                .validate()
-                .map_err(|e| Error::format(place(), e))?;
-            if let Some((p, _)) = j
-                .coordinates()
-                .into_iter()
-                .find(|(p, _)| !p.fits(j.scenario.morphology))
-            {
-                return Err(Error::format(
-                    place(),
-                    format!(
-                        "the job sweeps {}, which its scenario's morphology does not have",
-                        p.name()
-                    ),
-                ));
-            }
-            crate::solver::check_threads(j.threads).map_err(|e| Error::format(place(), e))?;
-            Ok(j)
-        })
-        .collect()
 }
