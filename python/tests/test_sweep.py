@@ -39,7 +39,7 @@ def _same_row(got, want, where):
 def test_sweep_equals_the_command_line_row_for_row(kw, flags, values):
     reports = cempack.sweep(cempack.Scenario(**kw), "h0", values)
     rows = _jsonl("sweep", *flags, "--param", "h0", "--values", ",".join(map(str, values)),
-                  "--jsonl")
+                  "--jsonl", "--wide")
     assert len(reports) == len(rows) == len(values)
     for k, (r, want) in enumerate(zip(reports, rows)):
         _same_row(r.to_row(), want, k)
