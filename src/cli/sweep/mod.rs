@@ -179,7 +179,8 @@ pub fn run(a: SweepArgs) -> Result<()> {
 
 /// The flags that do not apply to what was asked are refused, each with the reason.
 fn check_flags(a: &SweepArgs) -> Result<()> {
-    let refuse = |flag: &str, why: &str| Err(Error::param(flag, "given", why));
+    // A flag misplaced is not a bad value: the message names the flag itself.
+    let refuse = |flag: &str, why: &str| Err(Error::format(format!("--{flag}"), why));
     if let Some(t) = a.threads {
         crate::solver::check_threads(t)?;
     }
@@ -344,9 +345,8 @@ fn plan(a: &SweepArgs) -> Result<Option<Vec<Job>>> {
     let mut axes: Vec<(Param, Vec<f64>)> = params.into_iter().zip(specs).collect();
     if let Some(s) = states {
         if axes.iter().any(|(p, _)| *p == Param::State) {
-            return Err(Error::param(
-                "states",
-                "given",
+            return Err(Error::format(
+                "--states",
                 "the grid already sweeps state (--param state)",
             ));
         }
