@@ -40,7 +40,7 @@ pub fn parse_values(text: &str) -> Result<Vec<f64>> {
 
 /// Parse `start:stop:n`: n values from start to stop inclusive, evenly spaced (or evenly in
 /// log if `log`, which needs start, stop > 0), each rounded to 12 significant digits
-/// ([`tidy`]): `0.1:0.5:5` gives 0.3, not 0.30000000000000004, and the ends are the values
+/// ([`tidy()`]): `0.1:0.5:5` gives 0.3, not 0.30000000000000004, and the ends are the values
 /// typed.
 pub fn parse_range(text: &str, log: bool) -> Result<Vec<f64>> {
     let bad = |why: &str| Error::param("range", text, why);
