@@ -16,6 +16,7 @@ mod export_3d;
 mod fault_generate_kill;
 mod fault_preset_save;
 mod figures_smoke;
+mod grid_sweep;
 mod json_contract;
 mod json_support;
 mod launcher_cli;
