@@ -18,6 +18,7 @@ mod tui_forces;
 mod tui_keymap;
 mod tui_lessons;
 mod tui_mouse;
+mod tui_pins;
 mod tui_preset_files;
 mod tui_presets;
 mod tui_results;

@@ -9,25 +9,59 @@ use cempack::tui::state::controls::Control;
 use cempack::tui::update::resubmit;
 use cempack::tui::worker::Reply;
 use cempack::tui::worker::compute::Level;
+use ratatui::crossterm::event::KeyCode;
 
 #[test]
 fn the_curve_tab_follows_the_x_quantity_and_log_axes() {
+    use cempack::tui::state::curve::CurveX;
     let d = tempfile::tempdir().unwrap();
     let mut app = app_in(d.path());
-    select(&mut app, Control::CementShear);
     resubmit(&mut app);
     let n = app.results.curve.as_ref().unwrap().points.len();
-    for i in 0..n {
-        let mut o = outcome(Level::OneSample);
-        o.report.values.bulk_pa = Some((0.5 + i as f64) * 1e8);
-        deliver(&mut app, Reply::CurvePoint(i, Box::new(o)));
-    }
+    let fill_up = |app: &mut cempack::tui::state::app::App| {
+        for i in 0..n {
+            let mut o = outcome(Level::OneSample);
+            o.report.values.bulk_pa = Some((0.5 + i as f64) * 1e8);
+            o.report.values.network.saturation = 0.01 * (i + 1) as f64;
+            deliver(app, Reply::CurvePoint(i, Box::new(o)));
+        }
+    };
+    fill_up(&mut app);
+    assert!(screen(&app, 80, 24).contains("K,G vs S"));
+    // `a`: a/R runs along the same slider, only the axis changes (no job).
+    let e = press(&mut app, KeyCode::Char('a'));
+    assert!(solve_jobs(&e).is_empty(), "{e:?}");
     let scr = screen(&app, 80, 24);
     assert!(
-        scr.contains("K,G vs G_c") && !scr.contains("K,G vs S"),
+        scr.contains("K,G vs a/R") && !scr.contains("K,G vs S"),
         "{scr}"
     );
-    assert!(scr.contains("G_c (log)"), "{scr}");
+    // Selecting and moving another slider keeps the x the user picked.
+    select(&mut app, Control::CementShear);
+    press(&mut app, KeyCode::Right);
+    fill_up(&mut app);
+    assert!(screen(&app, 80, 24).contains("K,G vs a/R"));
+    // h0/d: another slider, its points solved.
+    let e = press(&mut app, KeyCode::Char('a'));
+    assert_eq!(app.view.curve_x, CurveX::H0);
+    assert_eq!(solve_jobs(&e)[0].curve.len(), n);
+    assert_eq!(app.results.curve.as_ref().unwrap().control, Control::H0);
+    fill_up(&mut app);
+    assert!(screen(&app, 80, 24).contains("K,G vs h0/d"));
+    // Δ/R is not a bridging parameter: refused in the picture, not replaced.
+    press(&mut app, KeyCode::Char('a'));
+    assert!(app.results.curve.is_none());
+    let scr = screen(&app, 80, 24);
+    assert!(scr.contains("Δ/R is not a parameter of bridging"), "{scr}");
+    // Coating has it, on a log slider.
+    press(&mut app, KeyCode::Char('m'));
+    assert_eq!(app.results.curve.as_ref().unwrap().control, Control::Delta);
+    fill_up(&mut app);
+    let scr = screen(&app, 80, 24);
+    assert!(
+        scr.contains("K,G vs Δ/R") && scr.contains("Δ/R (log)"),
+        "{scr}"
+    );
     // S spanning more than two decades: log S.
     let mut app = app_in(d.path());
     select(&mut app, Control::Alpha);

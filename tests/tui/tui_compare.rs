@@ -65,7 +65,7 @@ fn compared() -> App {
 #[test]
 fn p_pins_the_results_and_the_panel_shows_the_differences() {
     let app = compared();
-    let b = app.results.baseline.as_ref().expect("pinned");
+    let b = app.results.baseline().expect("pinned");
     assert_eq!(b.scenario.model, cempack::bond::BondModelKind::Fit);
     let s = render(&app, 80, 24);
     assert!(
@@ -89,7 +89,7 @@ fn p_pins_the_results_and_the_panel_shows_the_differences() {
 fn capital_p_clears_the_baseline() {
     let mut app = compared();
     press(&mut app, KeyCode::Char('P'));
-    assert!(app.results.baseline.is_none());
+    assert!(app.results.baseline().is_none());
     let s = render(&app, 80, 24);
     assert!(
         !s.contains("pinned") && s.contains("K 1320±26  G 825"),
@@ -106,14 +106,14 @@ fn a_baseline_pinned_while_refining_takes_its_own_later_results_only() {
         Reply::Level(Level::Instant, Box::new(outcome(Level::Instant))),
     );
     press(&mut app, KeyCode::Char('p'));
-    let b = app.results.baseline.as_ref().unwrap();
+    let b = app.results.baseline().unwrap();
     assert!(b.results[0].is_some() && b.results[2].is_none());
     // Its full level arrives: the baseline takes it.
     deliver(
         &mut app,
         Reply::Level(Level::Full, Box::new(outcome(Level::Full))),
     );
-    assert!(app.results.baseline.as_ref().unwrap().results[2].is_some());
+    assert!(app.results.baseline().unwrap().results[2].is_some());
     // A newer scenario's results never enter the baseline.
     select(&mut app, Control::C0);
     press(&mut app, KeyCode::Right);
@@ -121,7 +121,7 @@ fn a_baseline_pinned_while_refining_takes_its_own_later_results_only() {
         &mut app,
         Reply::Level(Level::Full, Box::new(scaled(Level::Full, 2.0))),
     );
-    let b = app.results.baseline.as_ref().unwrap();
+    let b = app.results.baseline().unwrap();
     let k = b.results[2]
         .as_ref()
         .unwrap()
@@ -139,8 +139,7 @@ fn a_baseline_pinned_while_refining_takes_its_own_later_results_only() {
     press(&mut app, KeyCode::Char('p'));
     assert!(
         app.results
-            .baseline
-            .as_ref()
+            .baseline()
             .unwrap()
             .results
             .iter()
@@ -151,8 +150,9 @@ fn a_baseline_pinned_while_refining_takes_its_own_later_results_only() {
 #[test]
 fn a_delta_never_mixes_generations() {
     let mut app = compared();
-    // Pin the table scenario, then change c0: only the new instant level has arrived
-    // (a new Voigt K, no K yet), so K/Kᵛ is still the previous scenario's own ratio.
+    // Pin the table scenario alone, then change c0: only the new instant level has
+    // arrived (a new Voigt K, no K yet), so K/Kᵛ is still the previous scenario's own ratio.
+    press(&mut app, KeyCode::Char('P'));
     press(&mut app, KeyCode::Char('p'));
     select(&mut app, Control::C0);
     press(&mut app, KeyCode::Right);
@@ -174,12 +174,12 @@ fn the_curve_overlays_the_pinned_curve() {
     let s = render(&app, 80, 24);
     assert!(s.contains("pinned ∘"), "legend names the baseline:\n{s}");
     assert!(s.matches('∘').count() > 3, "baseline points drawn:\n{s}");
-    // Along another slider the baseline's curve is not drawn; the header says why.
+    // Against another x the baseline's curve is not drawn; the header says why.
     let mut app = compared();
-    select(&mut app, Control::C0);
-    press(&mut app, KeyCode::Right);
+    press(&mut app, KeyCode::Char('a'));
     let s = render(&app, 80, 24);
-    assert!(s.contains("(pinned curve: along a/R)"), "{s}");
+    assert!(s.contains("(pinned curve: vs S)"), "{s}");
+    assert_eq!(s.matches('∘').count(), 1, "only the legend's mark:\n{s}");
 }
 
 #[test]
@@ -272,7 +272,7 @@ fn the_slice_overlays_the_pinned_bonds_with_a_key() {
         // Without a baseline: no key, no dots.
         let mut none = compared();
         none.view.picture = Picture::Slice;
-        none.results.baseline = None;
+        none.results.pins.clear();
         let plain = render(&none, w, h);
         assert!(!plain.contains("key:") && !plain.contains('·'), "{plain}");
     }
@@ -306,8 +306,7 @@ fn the_sensitivity_picture_shows_the_pinned_slopes() {
     // The pinned slopes stay with the baseline; the current ones are being solved.
     let b = app
         .results
-        .baseline
-        .as_ref()
+        .baseline()
         .unwrap()
         .sensitivity
         .as_ref()

@@ -99,7 +99,7 @@ fn a_pinned_curve_on_the_same_axes_is_drawn_and_exported_as_a_second_series() {
     select(&mut app, Control::Alpha);
     resubmit(&mut app);
     fill(&mut app, 1.5);
-    assert!(app.results.baseline.is_some());
+    assert!(app.results.baseline().is_some());
     app.view.picture = Picture::Curve;
     let s = render(&app, 160, 48);
     assert!(s.contains("pinned ∘"), "the pinned curve is drawn:\n{s}");
@@ -139,22 +139,14 @@ fn a_pinned_curve_along_another_slider_that_moves_s_is_drawn_on_s() {
     resubmit(&mut app);
     fill(&mut app, 1.0);
     press(&mut app, KeyCode::Char('p'));
-    // The bonding range now: the curve runs along h0, x is S for both curves.
-    select(&mut app, Control::H0);
-    press(&mut app, KeyCode::Right);
+    // Coating now: the curve runs along Δ/R, x is S for both curves.
+    press(&mut app, KeyCode::Char('m'));
     fill(&mut app, 1.2);
     let c = app.results.curve.as_ref().unwrap();
-    let b = app
-        .results
-        .baseline
-        .as_ref()
-        .unwrap()
-        .curve
-        .as_ref()
-        .unwrap();
+    let b = app.results.baseline().unwrap().curve.as_ref().unwrap();
     assert_ne!(c.control, b.control);
     let s = render(&app, 160, 48);
-    assert!(!s.contains("(pinned curve: along"), "{s}");
+    assert!(!s.contains("(pinned curve: vs"), "{s}");
     assert!(s.contains("pinned ∘"), "{s}");
     let j = job(&app, std::path::Path::new("out"));
     assert_eq!(j.figure.as_ref().unwrap().panels[0].series.len(), 4);

@@ -260,14 +260,16 @@ fn curve_is_kept_when_only_its_own_slider_moves() {
         solve_jobs(&e)[0].curve.is_empty(),
         "same curve: nothing to recompute"
     );
-    // Another slider changes the curve's other parameters: recomputed along that slider.
+    // Another slider changes the curve's other parameters: recomputed, still along the
+    // x the user picked (selecting or moving a slider does not change it).
     select(&mut app, Control::CementPoisson);
     let e = press(&mut app, KeyCode::Right);
     let job = solve_jobs(&e)[0];
     assert_eq!(job.curve.len(), CURVE_POINTS);
+    let c = app.results.curve.as_ref().unwrap();
     assert_eq!(
-        app.results.curve.as_ref().unwrap().control,
-        Control::CementPoisson
+        (c.control, c.x),
+        (Control::Alpha, cempack::tui::state::curve::CurveX::S)
     );
 }
 

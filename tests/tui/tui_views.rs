@@ -210,7 +210,7 @@ fn worker_error_is_shown_in_the_results_panel() {
 }
 
 #[test]
-fn curve_along_a_slider_that_keeps_s_is_drawn_against_the_slider() {
+fn selecting_a_slider_that_keeps_s_leaves_the_curve_against_s() {
     let mut app = app_in(std::path::Path::new("presets"));
     app.view.selected = app
         .controls()
@@ -224,5 +224,5 @@ fn curve_along_a_slider_that_keeps_s_is_drawn_against_the_slider() {
         deliver(&mut app, Reply::CurvePoint(i, Box::new(o)));
     }
     let s = screen(&app, 80, 24);
-    assert!(s.contains("MPa vs G_c (log) · G_c 0.1–100 · 9/9"), "{s}");
+    assert!(s.contains("MPa vs S · a/R 0.06–0.6 · 9/9"), "{s}");
 }

@@ -1,9 +1,10 @@
-//! The K, G vs S picture: the curve along the active slider (its axes and y quantities are
-//! `crate::tui::state::curve`'s), and the pinned baseline's points on it.
+//! The curve picture: K, G (or the y quantity of `y`) against the x quantity of `a` (its
+//! axes are `crate::tui::state::curve`'s), and the pinned baseline's points on it.
 
 use crate::tui::pictures::{bounds, header, labels, line_ds, log_labels, unavailable};
 use crate::tui::state::app::{App, Curve};
-use crate::tui::state::curve::{CurveAxis, curve_axis, curve_points, pinned_curve};
+use crate::tui::state::compare::PIN_MARKS;
+use crate::tui::state::curve::{CurveAxis, curve_axis, curve_points, pinned_curves};
 use crate::tui::theme::Theme;
 use crate::tui::worker::compute::Level;
 use ratatui::Frame;
@@ -11,23 +12,25 @@ use ratatui::layout::Rect;
 use ratatui::symbols::Marker;
 use ratatui::widgets::{Axis, Chart, Dataset, GraphType};
 
-/// Markers of the curve: K •, G ×-like block, and one mark where both share a cell;
-/// the pinned baseline's points.
+/// Markers of the curve: K •, G ×-like block, and one mark where both share a cell (the
+/// pinned scenarios' points carry their pin's mark, [`PIN_MARKS`]).
 const K_MARK: &str = "•";
 const G_MARK: &str = "▪";
 const BOTH_MARK: &str = "◆";
-const PINNED_MARK: &str = "∘";
 
-/// The pinned baseline's points on the current curve's axes, when its curve can be drawn
-/// on them ([`pinned_curve`]); else the slider it runs along (said in the header).
+/// Each pin's points on the current curve's axes, when its curve can be drawn on them
+/// ([`pinned_curves`]); else the x quantity it runs against (said in the header).
 fn pinned_points(app: &App, ax: CurveAxis) -> Pinned {
-    Some(pinned_curve(app)?.map(|b| curve_points(b, ax, app.view.curve_y)))
+    pinned_curves(app)
+        .into_iter()
+        .map(|(i, b)| (i, b.map(|b| curve_points(b, ax, app.view.curve_y))))
+        .collect()
 }
 
-type Pinned = Option<Result<Vec<(f64, f64, f64)>, &'static str>>;
+type Pinned = Vec<(usize, Result<Vec<(f64, f64, f64)>, &'static str>)>;
 
-/// The curve's header: the legend (series, marks, the pinned baseline), the axes and how
-/// many points are solved.
+/// The curve's header: the legend (series, marks, the pinned scenarios' marks), the axes
+/// and how many points are solved.
 fn curve_header(app: &App, c: &Curve, ax: CurveAxis, pinned: &Pinned) -> String {
     let r = c.control.range().expect("slider");
     let done = c.points.iter().flatten().count();
@@ -37,11 +40,27 @@ fn curve_header(app: &App, c: &Curve, ax: CurveAxis, pinned: &Pinned) -> String 
         ""
     };
     let (ka, ga) = app.view.curve_y.names();
-    let pinned_note = match pinned {
-        None => String::new(),
-        Some(Ok(_)) => format!(" · pinned {PINNED_MARK} ·"),
-        Some(Err(along)) => format!(" (pinned curve: along {along})"),
+    let drawn: String = pinned
+        .iter()
+        .filter(|(_, p)| p.is_ok())
+        .map(|(i, _)| PIN_MARKS[*i])
+        .collect();
+    let mut pinned_note = if drawn.is_empty() {
+        String::new()
+    } else {
+        format!(" · pinned {drawn} ·")
     };
+    // A pinned curve against another x is not drawn: the header says against what.
+    for (i, p) in pinned {
+        if let Err(x) = p {
+            let mark = if app.results.pins.len() > 1 {
+                format!("{} ", PIN_MARKS[*i])
+            } else {
+                String::new()
+            };
+            pinned_note.push_str(&format!(" (pinned {mark}curve: vs {x})"));
+        }
+    }
     format!(
         "{ka} {K_MARK} {ga} {G_MARK} both {BOTH_MARK}{pinned_note} {} vs {}{} · {} {}–{} · {done}/{}{filling}",
         app.view.curve_y.unit(),
@@ -56,7 +75,18 @@ fn curve_header(app: &App, c: &Curve, ax: CurveAxis, pinned: &Pinned) -> String 
 
 pub(super) fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
     let Some(c) = &app.results.curve else {
-        return unavailable(frame, body, th, "no curve yet");
+        let x = app.view.curve_x;
+        // Refused, not replaced by another quantity: the user picked this one.
+        let why = if x.control(&app.edit.scenario).is_none() {
+            format!(
+                "{} is not a parameter of {}: a picks another x",
+                x.name(),
+                crate::tui::state::controls::Control::Morphology.display(&app.edit.scenario)
+            )
+        } else {
+            "no curve yet".to_string()
+        };
+        return unavailable(frame, body, th, &why);
     };
     let ax = curve_axis(app);
     let pinned = pinned_points(app, ax);
@@ -71,37 +101,49 @@ pub(super) fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Th
     if pts.is_empty() {
         return unavailable(frame, body, th, "waiting for the first point…");
     }
-    let base = match pinned {
-        Some(Ok(p)) => p,
-        _ => vec![],
-    };
+    // Each pin drawn: its K and G lines and its points with its mark.
+    let pins: Vec<(usize, Pts, Pts)> = pinned
+        .into_iter()
+        .filter_map(|(i, p)| {
+            let p = p.ok()?;
+            Some((
+                i,
+                p.iter().map(|p| (p.0, p.1)).collect(),
+                p.iter().map(|p| (p.0, p.2)).collect(),
+            ))
+        })
+        .collect();
     let k: Vec<(f64, f64)> = pts.iter().map(|p| (p.0, p.1)).collect();
     let g: Vec<(f64, f64)> = pts.iter().map(|p| (p.0, p.2)).collect();
-    let bk: Vec<(f64, f64)> = base.iter().map(|p| (p.0, p.1)).collect();
-    let bg: Vec<(f64, f64)> = base.iter().map(|p| (p.0, p.2)).collect();
-    let xb = bounds(k.iter().chain(&bk).map(|p| p.0));
+    let pinned_xy = || pins.iter().flat_map(|(_, bk, bg)| bk.iter().chain(bg));
+    let xb = bounds(k.iter().chain(pinned_xy()).map(|p| p.0));
     let yb = [
         0.0,
-        bounds(k.iter().chain(&g).chain(&bk).chain(&bg).map(|p| p.1))[1] * 1.05,
+        bounds(k.iter().chain(&g).chain(pinned_xy()).map(|p| p.1))[1] * 1.05,
     ];
     // A point of K and one of G closer than a cell row: one "both" mark instead.
     let rows = f64::from(body.height.saturating_sub(2).max(1));
     let cell = (yb[1] - yb[0]) / rows;
     let (both, k_only, g_only) = split_shared(&pts, cell);
     let now = now_point(app, ax, &pts);
-    let bmarks: Vec<(f64, f64)> = bk.iter().chain(&bg).copied().collect();
-    let ds = vec![
-        mark_ds(&now, "│", th.dim()),
-        line_ds(&bk, th.dim()),
-        line_ds(&bg, th.dim()),
-        line_ds(&k, th.bulk()),
-        line_ds(&g, th.shear()),
-        // The pinned points over the current lines, under the current points.
-        mark_ds(&bmarks, PINNED_MARK, th.dim()),
-        mark_ds(&k_only, K_MARK, th.bulk()),
-        mark_ds(&g_only, G_MARK, th.shear()),
-        mark_ds(&both, BOTH_MARK, th.accent()),
-    ];
+    let bmarks: Vec<(usize, Vec<(f64, f64)>)> = pins
+        .iter()
+        .map(|(i, bk, bg)| (*i, bk.iter().chain(bg).copied().collect()))
+        .collect();
+    let mut ds = vec![mark_ds(&now, "│", th.dim())];
+    for (_, bk, bg) in &pins {
+        ds.push(line_ds(bk, th.dim()));
+        ds.push(line_ds(bg, th.dim()));
+    }
+    ds.push(line_ds(&k, th.bulk()));
+    ds.push(line_ds(&g, th.shear()));
+    // The pinned points over the current lines, under the current points.
+    for (i, m) in &bmarks {
+        ds.push(mark_ds(m, PIN_MARKS[*i], th.dim()));
+    }
+    ds.push(mark_ds(&k_only, K_MARK, th.bulk()));
+    ds.push(mark_ds(&g_only, G_MARK, th.shear()));
+    ds.push(mark_ds(&both, BOTH_MARK, th.accent()));
     let (x_title, xl) = if ax.log {
         (format!("{} (log)", ax.name), log_labels(xb))
     } else {

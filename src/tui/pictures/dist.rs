@@ -5,6 +5,7 @@ use crate::network::Morphology;
 use crate::tui::format::sig;
 use crate::tui::pictures::{bounds, header, labels, line_ds, unavailable};
 use crate::tui::state::app::App;
+use crate::tui::state::compare::PIN_MARKS;
 use crate::tui::theme::Theme;
 use crate::tui::worker::compute::{BondPane, Pictures};
 use ratatui::Frame;
@@ -41,9 +42,11 @@ pub(super) fn z_of_h(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: T
         Some((level, fresh)),
     );
     let base = pinned_points(app, |p| p.z_of_h.as_ref());
-    let xb = bounds(pts.iter().chain(base).map(|p| p.0).chain([mark]));
+    let marks = pin_mark_points(&base);
+    let all_base = || base.iter().flat_map(|(_, p)| p.iter());
+    let xb = bounds(pts.iter().chain(all_base()).map(|p| p.0).chain([mark]));
     // z starts near the uncemented coordination, not at 0: the axis spans the data.
-    let yd = bounds(pts.iter().chain(base).map(|p| p.1));
+    let yd = bounds(pts.iter().chain(all_base()).map(|p| p.1));
     let pad = 0.05 * (yd[1] - yd[0]);
     let yb = [yd[0] - pad, yd[1] + pad];
     let line = [(mark, yb[0]), (mark, yb[1])];
@@ -60,8 +63,11 @@ pub(super) fn z_of_h(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: T
             .graph_type(GraphType::Line)
             .style(th.accent())
             .data(&line),
-        line_ds(base, th.dim()),
     ];
+    let ds: Vec<Dataset> = ds
+        .into_iter()
+        .chain(pin_datasets(&base, &marks, th))
+        .collect();
     let chart = Chart::new(ds)
         .legend_position(None)
         .x_axis(Axis::default().title("h/d").bounds(xb).labels(labels(xb)))
@@ -69,39 +75,78 @@ pub(super) fn z_of_h(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: T
     frame.render_widget(chart, body);
 }
 
-/// The header's note on the pinned baseline's line in a picture.
-fn pinned_label(app: &App) -> &'static str {
-    if app.results.baseline.is_some() {
-        " · pinned: dim"
-    } else {
-        ""
+/// The header's note on the pinned scenarios' lines in a picture: dim, each marked with
+/// its pin's mark.
+fn pinned_label(app: &App) -> String {
+    let n = app.results.pins.len();
+    if n == 0 {
+        return String::new();
     }
+    let marks: String = PIN_MARKS[..n].concat();
+    format!(" · pinned: dim {marks}")
 }
 
-/// The pinned baseline's points of the curve `pick` chooses (none without a baseline).
-fn pinned_points(app: &App, pick: impl Fn(&Pictures) -> Option<&Vec<(f64, f64)>>) -> &[(f64, f64)] {
+/// Each pin's points of the curve `pick` chooses, by pin index (pins without it are left
+/// out).
+fn pinned_points(
+    app: &App,
+    pick: impl Fn(&Pictures) -> Option<&Vec<(f64, f64)>>,
+) -> Vec<(usize, &[(f64, f64)])> {
     app.results
-        .baseline
-        .as_ref()
-        .and_then(|b| b.picture(pick))
-        .map_or(&[][..], |v| v.as_slice())
+        .pins
+        .iter()
+        .enumerate()
+        .filter_map(|(i, b)| b.picture(&pick).map(|v| (i, v.as_slice())))
+        .collect()
 }
 
-/// The pinned baseline's histogram, summed up for the header.
-fn pinned_histogram(app: &App) -> String {
-    match app
-        .results
-        .baseline
-        .as_ref()
-        .and_then(|b| b.picture(|p| p.kn_hist.as_ref()))
-    {
-        Some(h) => format!(
-            " · pinned: {} bonds, tallest {}",
-            h.counts.iter().sum::<u64>(),
-            h.counts.iter().copied().max().unwrap_or(0)
-        ),
-        None => String::new(),
+/// A few of each pinned line's points (about `MARKS_PER_LINE`, evenly spaced) where its
+/// pin's mark is drawn, so that the dim lines can be told apart.
+fn pin_mark_points(base: &[(usize, &[(f64, f64)])]) -> Vec<(usize, Vec<(f64, f64)>)> {
+    const MARKS_PER_LINE: usize = 6;
+    base.iter()
+        .map(|(i, pts)| {
+            let step = (pts.len() / MARKS_PER_LINE).max(1);
+            (*i, pts.iter().step_by(step).copied().collect())
+        })
+        .collect()
+}
+
+/// The datasets of the pinned lines: each dim, with its marks over it.
+fn pin_datasets<'a>(
+    base: &[(usize, &'a [(f64, f64)])],
+    marks: &'a [(usize, Vec<(f64, f64)>)],
+    th: Theme,
+) -> Vec<Dataset<'a>> {
+    let mut ds: Vec<Dataset<'a>> = base.iter().map(|(_, p)| line_ds(p, th.dim())).collect();
+    for (i, m) in marks {
+        ds.push(
+            Dataset::default()
+                .marker(Marker::Custom(PIN_MARKS[*i].chars().next().unwrap_or('∘')))
+                .graph_type(GraphType::Scatter)
+                .style(th.dim())
+                .data(m),
+        );
     }
+    ds
+}
+
+/// The pinned scenarios' histograms, summed up for the header (each after its mark).
+fn pinned_histogram(app: &App) -> String {
+    app.results
+        .pins
+        .iter()
+        .enumerate()
+        .filter_map(|(i, b)| {
+            let h = b.picture(|p| p.kn_hist.as_ref())?;
+            Some(format!(
+                " · pinned {}: {} bonds, tallest {}",
+                PIN_MARKS[i],
+                h.counts.iter().sum::<u64>(),
+                h.counts.iter().copied().max().unwrap_or(0)
+            ))
+        })
+        .collect()
 }
 
 pub(super) fn histogram(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
@@ -288,17 +333,25 @@ pub(super) fn pressure(app: &App, frame: &mut Frame, head: Rect, body: Rect, th:
         None => body,
     };
     let base = pinned_points(app, |p| p.pressure.as_ref());
+    let marks = pin_mark_points(&base);
     let xb = [0.0, 1.0];
-    let yb = [0.0, bounds(pts.iter().chain(base).map(|p| p.1))[1] * 1.05];
-    let ds = vec![
+    let yb = [
+        0.0,
+        bounds(
+            pts.iter()
+                .chain(base.iter().flat_map(|(_, p)| p.iter()))
+                .map(|p| p.1),
+        )[1] * 1.05,
+    ];
+    let mut ds = vec![
         Dataset::default()
             .name("p")
             .marker(Marker::Braille)
             .graph_type(GraphType::Line)
             .style(th.bulk())
             .data(pts),
-        line_ds(base, th.dim()),
     ];
+    ds.extend(pin_datasets(&base, &marks, th));
     let chart = Chart::new(ds)
         .legend_position(None)
         .x_axis(

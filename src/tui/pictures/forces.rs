@@ -6,10 +6,10 @@
 //! ([`crate::mechanics::ForceStats`], the statistics `cempack solve --bond-forces` prints).
 
 use crate::tui::format::{fit, sig};
-use crate::tui::pictures::{header, labels, unavailable};
+use crate::tui::pictures::{header, header_tagged, labels, unavailable};
 use crate::tui::state::app::App;
 use crate::tui::theme::Theme;
-use crate::tui::worker::compute::{ForcePictures, ForceSlice, Level};
+use crate::tui::worker::compute::{ForcePictures, ForceSlice};
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::{Color, Style};
@@ -62,7 +62,17 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
             return unavailable(frame, body, th, &what);
         }
     };
-    header(frame, head, th, summary(fp), Some((Level::Full, true)));
+    // The forces are the first sample's at the scenario's tolerance: the rows' form of
+    // that basis (`1s 1e-8`), not the full level's, which may average several samples.
+    // Where the header has no room for the tolerance, the samples alone (as the rows).
+    let text = summary(fp);
+    let long = format!("1s {:.0e}", app.edit.scenario.tol);
+    let tag = if text.chars().count() + 4 + long.chars().count() <= head.width as usize {
+        long
+    } else {
+        "1s".to_string()
+    };
+    header_tagged(frame, head, th, text, Some((tag, true)));
     let [left, right] =
         Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(body);
     distribution(frame, left, fp, th);

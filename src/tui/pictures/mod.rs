@@ -37,8 +37,22 @@ pub fn pictures(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     let block = Block::new()
         .borders(ratatui::widgets::Borders::TOP)
         .title(Line::from(tabs));
-    let inner = block.inner(area);
+    let mut inner = block.inner(area);
     frame.render_widget(block, area);
+    // The pins' legend above the picture: each pinned scenario's mark and what differs
+    // from the current one, wrapped rather than cut so that every difference shows.
+    let legend = pin_legend(app, inner.width as usize);
+    if !legend.is_empty() {
+        let n = (legend.len() as u16).min(inner.height.saturating_sub(2));
+        let [top, rest] =
+            Layout::vertical([Constraint::Length(n), Constraint::Min(1)]).areas(inner);
+        let lines: Vec<Line> = legend
+            .into_iter()
+            .map(|l| Line::styled(l, th.dim()))
+            .collect();
+        frame.render_widget(Paragraph::new(lines), top);
+        inner = rest;
+    }
     let [head, body] = Layout::vertical([Constraint::Length(1), Constraint::Min(1)]).areas(inner);
     match app.view.picture {
         Picture::Curve => curve(app, frame, head, body, th),
@@ -51,6 +65,50 @@ pub fn pictures(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     }
 }
 
+/// The legend of the pinned scenarios in lines of at most `width` columns: `pinned ∘ state
+/// 4, a/R 0.35 · × slab` (each pin's mark, then its values where it differs from the
+/// current scenario). A line breaks between two differences, never inside one (a
+/// difference longer than the line is cut). Empty without pins.
+pub fn pin_legend(app: &App, width: usize) -> Vec<String> {
+    use crate::tui::state::compare::{PIN_MARKS, pin_name};
+    // (starts a pin, text)
+    let mut words: Vec<(bool, String)> = Vec::new();
+    for (i, p) in app.results.pins.iter().enumerate() {
+        let name = pin_name(&app.edit.scenario, &p.scenario);
+        let parts: Vec<&str> = name.split(", ").collect();
+        let last = parts.len() - 1;
+        for (k, part) in parts.iter().enumerate() {
+            let mut w = if k == 0 {
+                format!("{} {part}", PIN_MARKS[i])
+            } else {
+                (*part).to_string()
+            };
+            if k < last {
+                w.push(',');
+            }
+            words.push((k == 0, w));
+        }
+    }
+    if words.is_empty() {
+        return vec![];
+    }
+    let mut lines: Vec<String> = Vec::new();
+    let mut line = String::from("pinned");
+    for (i, (starts, w)) in words.into_iter().enumerate() {
+        let sep = if starts && i > 0 { " · " } else { " " };
+        let len = |t: &str| t.chars().count();
+        if len(&line) + len(sep) + len(&w) > width {
+            lines.push(std::mem::take(&mut line));
+            line = crate::tui::format::fit(&w, width);
+        } else {
+            line.push_str(sep);
+            line.push_str(&w);
+        }
+    }
+    lines.push(line);
+    lines
+}
+
 /// Header text with the level tag of the data shown.
 pub fn header(
     frame: &mut Frame,
@@ -59,12 +117,29 @@ pub fn header(
     text: String,
     level: Option<(Level, bool)>,
 ) {
+    header_tagged(
+        frame,
+        area,
+        th,
+        text,
+        level.map(|(l, f)| (l.tag().to_string(), f)),
+    );
+}
+
+/// Header text with a tag in brackets (`~` before it while the data are stale).
+pub fn header_tagged(
+    frame: &mut Frame,
+    area: Rect,
+    th: Theme,
+    text: String,
+    tag: Option<(String, bool)>,
+) {
     let mut spans = vec![Span::raw(text)];
-    if let Some((l, fresh)) = level {
+    if let Some((t, fresh)) = tag {
         let tag = if fresh {
-            format!("  [{}]", l.tag())
+            format!("  [{t}]")
         } else {
-            format!("  [~{}]", l.tag())
+            format!("  [~{t}]")
         };
         spans.push(Span::styled(
             tag,

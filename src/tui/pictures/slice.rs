@@ -26,8 +26,7 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
     };
     let pinned = app
         .results
-        .baseline
-        .as_ref()
+        .baseline()
         .and_then(|b| b.picture(|p| p.slice.as_ref()));
     let body = match pinned {
         Some(p) => key_line(frame, body, (s.bonds.len(), p.bonds.len()), th),

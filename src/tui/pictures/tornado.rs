@@ -35,7 +35,7 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
     if done < n {
         caption.push_str(&format!(" · {done}/{n}"));
     }
-    if app.results.baseline.is_some() {
+    if app.results.baseline().is_some() {
         caption.push_str(" · (pinned)");
     }
     header(frame, head, th, caption, None);
@@ -47,11 +47,7 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         .flat_map(|sl| [sl.dlnk_dlnx.abs(), sl.dlng_dlnx.abs()])
         .filter(|v| v.is_finite())
         .fold(0.0_f64, f64::max);
-    let pinned = app
-        .results
-        .baseline
-        .as_ref()
-        .and_then(|b| b.sensitivity.as_ref());
+    let pinned = app.results.baseline().and_then(|b| b.sensitivity.as_ref());
     let lines: Vec<Line> = rows
         .iter()
         .map(|(e, slope, fresh)| {

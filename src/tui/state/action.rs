@@ -60,6 +60,8 @@ pub enum Action {
     Unpin,
     /// Next y quantity of the curve picture.
     CycleCurveY,
+    /// Next x quantity of the curve picture (S, a/R, h0/d, Δ/R).
+    CycleCurveX,
     /// Show the picture full screen, or back.
     ToggleFullPicture,
     /// A typed character in a prompt.

@@ -8,7 +8,7 @@ use crate::scenario::{PackSource, Report, Scenario};
 use crate::tui::io::presets::Item;
 use crate::tui::state::compare::Baseline;
 use crate::tui::state::controls::Control;
-use crate::tui::state::curve::CurveY;
+use crate::tui::state::curve::{CurveX, CurveY};
 use crate::tui::state::keymap::Context;
 use crate::tui::state::lesson::LessonState;
 use crate::tui::state::quantities::{Get, Quantity, Val};
@@ -127,11 +127,13 @@ pub enum Discard {
     Lesson,
 }
 
-/// The K, G vs S curve along one slider, filled progressively.
+/// The curve along one slider, against S or the slider (`a`), filled progressively.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Curve {
     /// The slider the curve runs along.
     pub control: Control,
+    /// The x quantity it is drawn against (S or the slider itself).
+    pub x: CurveX,
     /// The scenario with the slider's value normalised: the curve is valid while this
     /// does not change.
     pub key: Scenario,
@@ -225,8 +227,10 @@ pub struct Results {
     /// d ln K/d ln x, d ln G/d ln x of each slider at the current point, filled once the
     /// user stops moving.
     pub sensitivity: Option<Sensitivity>,
-    /// The pinned scenario compared against (`p`, `P`).
-    pub baseline: Option<Box<Baseline>>,
+    /// The pinned scenarios, in pinning order (`p`, `P`; at most
+    /// [`crate::tui::state::compare::MAX_PINS`]): the first is the baseline the results'
+    /// Δ are against, the pictures overlay them all.
+    pub pins: Vec<Baseline>,
     /// The bond forces (the forces picture): the generation they were asked for, and
     /// once they arrive what the engine gave or why it gave none.
     pub forces: Option<ForcesOf>,
@@ -250,6 +254,8 @@ pub struct ViewState {
     pub picture: Picture,
     /// The y quantity of the curve picture (`y`).
     pub curve_y: CurveY,
+    /// The x quantity of the curve picture (`a`): it changes only when the user picks it.
+    pub curve_x: CurveX,
     /// The load of the forces picture.
     pub force_load: crate::mechanics::Load,
     /// The picture fills the screen (`f`).
@@ -300,6 +306,7 @@ impl App {
                 selected: 0,
                 picture: Picture::Curve,
                 curve_y: CurveY::Moduli,
+                curve_x: CurveX::S,
                 force_load: crate::mechanics::Load::Shear,
                 full_picture: false,
                 result_cursor: None,
@@ -463,6 +470,11 @@ impl App {
 }
 
 impl Results {
+    /// The baseline: the first pin, which the results' Δ % are against.
+    pub fn baseline(&self) -> Option<&Baseline> {
+        self.pins.first()
+    }
+
     /// The best outcome for the current generation: (level, outcome, fresh). Falls back
     /// to the best outcome of an older generation (`fresh` = false) while refining.
     pub fn best(&self) -> Option<(Level, &Outcome, bool)> {

@@ -1,7 +1,9 @@
 //! Pin and compare: `p` keeps the current scenario's results (its curve and its
-//! sensitivities) as the baseline, `P` forgets it. The results panel then shows each value
-//! beside the baseline's and their difference Δ %, the pictures overlay the baseline's
-//! curves (the sensitivity picture its slopes) and the title says what differs ("state 4 vs state 1", "slab vs fit", "a/R 0.35 vs 0.20").
+//! sensitivities), up to [`MAX_PINS`] scenarios side by side, `P` forgets them. The
+//! results panel then shows each value beside the first pin's (the baseline) and their
+//! difference Δ %, the pictures overlay every pin's curves (each with its mark, named in
+//! a legend by what differs from the current scenario), and the title says what differs
+//! from the baseline ("state 4 vs state 1", "slab vs fit", "a/R 0.35 vs 0.20").
 //!
 //! Both sides of a Δ come from one generation each: the current value from one outcome
 //! (as every number on screen), the baseline's from the outcomes of the pinned generation
@@ -111,16 +113,90 @@ impl Baseline {
     }
 }
 
-/// `p`: pin the current scenario.
+/// How many scenarios can be pinned at once (Fig. 11 puts several states on one plot).
+pub const MAX_PINS: usize = 3;
+
+/// The mark of each pin, in pinning order: its points in the pictures and its name in
+/// the legend (glyphs, not colour alone).
+pub const PIN_MARKS: [&str; MAX_PINS] = ["∘", "×", "+"];
+
+/// `p`: pin the current scenario beside the others; refused (with the way out) when
+/// [`MAX_PINS`] are pinned already.
 pub fn pin(app: &mut App) {
-    app.results.baseline = Some(Box::new(Baseline::of(app)));
-    app.say("pinned: P clears it".into(), false);
+    let n = app.results.pins.len();
+    if n >= MAX_PINS {
+        app.say(
+            format!("{MAX_PINS} scenarios are pinned already: P clears them"),
+            true,
+        );
+        return;
+    }
+    app.results.pins.push(Baseline::of(app));
+    let text = if n == 0 {
+        "pinned: P clears it".to_string()
+    } else {
+        format!(
+            "pinned {} ({} of {MAX_PINS}): P clears the pins",
+            PIN_MARKS[n],
+            n + 1
+        )
+    };
+    app.say(text, false);
 }
 
-/// `P`: forget the baseline.
+/// `P`: forget every pin.
 pub fn unpin(app: &mut App) {
-    if app.results.baseline.take().is_some() {
+    if !app.results.pins.is_empty() {
+        app.results.pins.clear();
         app.say("baseline cleared".into(), false);
+    }
+}
+
+/// The pinned scenario `base` named by its values where it differs from the current one
+/// `cur` ("state 4, a/R 0.35, slab"); "same scenario", or "other settings" when only a
+/// setting without a control differs.
+pub fn pin_name(cur: &Scenario, base: &Scenario) -> String {
+    if cur == base {
+        return "same scenario".into();
+    }
+    let parts = differing(cur, base)
+        .into_iter()
+        .map(|(c, _, b)| named(c, &b))
+        .collect::<Vec<_>>();
+    if parts.is_empty() {
+        "other settings".into()
+    } else {
+        parts.join(", ")
+    }
+}
+
+/// The controls in which `cur` and `base` differ, with the value of each (screen text);
+/// a morphology's own sliders are left out when the morphology itself differs.
+fn differing(cur: &Scenario, base: &Scenario) -> Vec<(Control, String, String)> {
+    let morph_differs = Control::Morphology.display(cur) != Control::Morphology.display(base);
+    Control::visible(cur)
+        .into_iter()
+        .filter(|c| !(morph_differs && matches!(c, Control::Alpha | Control::H0 | Control::Delta)))
+        .map(|c| (c, c.display(cur), c.display(base)))
+        .filter(|(_, a, b)| a != b)
+        .collect()
+}
+
+/// True for the controls whose values name themselves ("state 4", "all", "coating",
+/// "slab"): no label before them.
+fn self_named(c: Control) -> bool {
+    matches!(
+        c,
+        Control::State | Control::Samples | Control::Morphology | Control::Model | Control::Grain
+    )
+}
+
+/// The value `v` of control `c` as a name: "state 4", "a/R 0.35".
+fn named(c: Control, v: &str) -> String {
+    if self_named(c) {
+        v.to_string()
+    } else {
+        format!("{} {v}", c.short_label())
     }
 }
 
@@ -155,26 +231,16 @@ pub fn differences(cur: &Scenario, base: &Scenario) -> String {
     if cur == base {
         return "same scenario".into();
     }
-    let morph_differs = Control::Morphology.display(cur) != Control::Morphology.display(base);
-    let mut parts = Vec::new();
-    for c in Control::visible(cur) {
-        if morph_differs && matches!(c, Control::Alpha | Control::H0 | Control::Delta) {
-            continue;
-        }
-        let (a, b) = (c.display(cur), c.display(base));
-        if a == b {
-            continue;
-        }
-        parts.push(match c {
-            // Their values name themselves: "state 4", "all", "coating", "slab".
-            Control::State
-            | Control::Samples
-            | Control::Morphology
-            | Control::Model
-            | Control::Grain => format!("{a} vs {b}"),
-            _ => format!("{} {a} vs {b}", c.short_label()),
-        });
-    }
+    let parts: Vec<String> = differing(cur, base)
+        .into_iter()
+        .map(|(c, a, b)| {
+            if self_named(c) {
+                format!("{a} vs {b}")
+            } else {
+                format!("{} {a} vs {b}", c.short_label())
+            }
+        })
+        .collect();
     if parts.is_empty() {
         "other settings differ".into()
     } else {

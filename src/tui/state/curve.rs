@@ -1,8 +1,62 @@
 //! The K, G vs S curve's axes, as the picture, the tab title and export read them: the x
-//! quantity (S, or the slider itself) and its scale, and the y quantities cycled with `y`.
+//! quantity picked with `a` (S, a/R, h0/d, Δ/R) and its scale, and the y quantities
+//! cycled with `y`.
 
-use crate::scenario::SampleValues;
+use crate::scenario::{SampleValues, Scenario};
 use crate::tui::state::app::{App, Curve, Picture};
+use crate::tui::state::controls::Control;
+
+/// What the curve runs along, picked with `a` (and only then): the saturation S along
+/// the morphology's geometric slider (a/R for bridging, Δ/R for coating), or a/R, h0/d,
+/// Δ/R themselves.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum CurveX {
+    /// S, dimensionless (eq. 3), along a/R (bridging) or Δ/R (coating).
+    #[default]
+    S,
+    /// α = a/R, dimensionless.
+    Alpha,
+    /// h0/d, dimensionless.
+    H0,
+    /// Δ/R, dimensionless.
+    Delta,
+}
+
+impl CurveX {
+    pub const ALL: [CurveX; 4] = [CurveX::S, CurveX::Alpha, CurveX::H0, CurveX::Delta];
+
+    /// The next one (`a`), whether or not the scenario's morphology has it.
+    pub fn next(self) -> CurveX {
+        let i = CurveX::ALL.iter().position(|x| *x == self).unwrap_or(0);
+        CurveX::ALL[(i + 1) % CurveX::ALL.len()]
+    }
+
+    /// The axis name (tab title, header, export).
+    pub fn name(self) -> &'static str {
+        match self {
+            CurveX::S => "S",
+            CurveX::Alpha => Control::Alpha.short_label(),
+            CurveX::H0 => Control::H0.short_label(),
+            CurveX::Delta => Control::Delta.short_label(),
+        }
+    }
+
+    /// The slider the curve's points run along in `scenario`, or `None` when its
+    /// morphology has no such parameter (a/R and h0/d for coating, Δ/R for bridging):
+    /// the picture then says so instead of drawing another quantity.
+    pub fn control(self, scenario: &Scenario) -> Option<Control> {
+        let visible = Control::visible(scenario);
+        let c = match self {
+            CurveX::S => *visible
+                .iter()
+                .find(|c| matches!(c, Control::Alpha | Control::Delta))?,
+            CurveX::Alpha => Control::Alpha,
+            CurveX::H0 => Control::H0,
+            CurveX::Delta => Control::Delta,
+        };
+        visible.contains(&c).then_some(c)
+    }
+}
 
 /// The x axis of the curve: the quantity, and whether it is drawn on a log scale.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -13,41 +67,36 @@ pub struct CurveAxis {
     pub log: bool,
 }
 
-/// S when the curve's slider changes the saturation, else the slider itself (G_c, ν_c,
-/// c0 leave S unchanged). Log when the slider is log, or for S when the solved points
-/// span more than two decades.
+/// The axis the user picked (`a`): S, log when the solved points span more than two
+/// decades, or the slider itself, log when the slider is.
 pub fn curve_axis(app: &App) -> CurveAxis {
+    let x = app.view.curve_x;
     let Some(c) = &app.results.curve else {
         return CurveAxis {
-            name: "S",
-            along_s: true,
+            name: x.name(),
+            along_s: x == CurveX::S,
             log: false,
         };
     };
-    let ss: Vec<f64> = c
-        .points
-        .iter()
-        .flatten()
-        .map(|n| n.network.saturation)
-        .filter(|s| s.is_finite())
-        .collect();
-    let (lo, hi) = ss
-        .iter()
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| {
-            (a.min(x), b.max(x))
-        });
-    let moves_s = c.control.moves_saturation();
-    let along_s = moves_s && (ss.len() < 2 || hi - lo > 1e-9 * hi.abs().max(1e-12));
-    if along_s {
+    if c.x == CurveX::S {
+        let (lo, hi) = c
+            .points
+            .iter()
+            .flatten()
+            .map(|n| n.network.saturation)
+            .filter(|s| s.is_finite())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+                (a.min(x), b.max(x))
+            });
         CurveAxis {
             name: "S",
-            along_s,
+            along_s: true,
             log: lo > 0.0 && hi / lo > 100.0,
         }
     } else {
         CurveAxis {
-            name: c.control.short_label(),
-            along_s,
+            name: c.x.name(),
+            along_s: false,
             log: c.control.range().is_some_and(|r| r.log),
         }
     }
@@ -148,19 +197,30 @@ pub fn tab_title(app: &App, p: Picture) -> String {
     }
 }
 
-/// The pinned baseline's curve when it can be drawn on the current curve's axes: it runs
-/// along the same slider, or both run along S (the x axis is then the saturation of each
-/// point, whatever moved it). `Err` names the slider it runs along otherwise; `None`
-/// without a pinned curve.
+/// The pinned baseline's curve when it can be drawn on the current curve's axes
+/// ([`pinned_curves`] of the first pin); `None` without a pinned curve.
 pub fn pinned_curve(app: &App) -> Option<Result<&Curve, &'static str>> {
-    let b = app.results.baseline.as_ref()?.curve.as_ref()?;
-    let c = app.results.curve.as_ref()?;
-    let ax = curve_axis(app);
-    Some(
-        if b.control == c.control || (ax.along_s && b.control.moves_saturation()) {
-            Ok(b)
-        } else {
-            Err(b.control.short_label())
-        },
-    )
+    pinned_curves(app)
+        .into_iter()
+        .find(|(i, _)| *i == 0)
+        .map(|(_, c)| c)
+}
+
+/// Each pin's curve (by pin index) when it can be drawn on the current curve's axes: both
+/// have the same x quantity (along S, the x of each point is its saturation, whatever
+/// slider moved it). `Err` names the pinned curve's x quantity otherwise. Pins without a
+/// curve are left out.
+pub fn pinned_curves(app: &App) -> Vec<(usize, Result<&Curve, &'static str>)> {
+    let Some(c) = app.results.curve.as_ref() else {
+        return vec![];
+    };
+    app.results
+        .pins
+        .iter()
+        .enumerate()
+        .filter_map(|(i, p)| {
+            let b = p.curve.as_ref()?;
+            Some((i, if b.x == c.x { Ok(b) } else { Err(b.x.name()) }))
+        })
+        .collect()
 }

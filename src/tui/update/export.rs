@@ -9,7 +9,7 @@ use crate::tui::io::export::ExportJob;
 use crate::tui::state::app::Curve;
 use crate::tui::state::app::{App, Picture};
 use crate::tui::state::controls::Control;
-use crate::tui::state::curve::{CurveY, curve_axis, pinned_curve, tab_title};
+use crate::tui::state::curve::{CurveY, curve_axis, pinned_curves, tab_title};
 use crate::tui::worker::compute::Level;
 use std::path::Path;
 
@@ -266,29 +266,58 @@ fn curve(app: &App) -> (Vec<(String, String)>, Option<Panel>) {
             .collect()
     };
     let (na, nb) = y.names();
-    let pinned = match pinned_curve(app) {
-        Some(Ok(b)) => Some(b),
-        _ => None,
-    };
+    // Every pin whose curve the picture draws (same x quantity), with its scenario.
+    let pinned: Vec<(usize, &Curve, &Scenario)> = pinned_curves(app)
+        .into_iter()
+        .filter_map(|(i, b)| Some((i, b.ok()?, &app.results.pins[i].scenario)))
+        .collect();
     let mut series = Vec::new();
-    match (pinned, &app.results.baseline) {
-        (Some(b), Some(base)) => {
-            let (now, was) = scenario_names(&app.edit.scenario, &base.scenario);
-            let bheader = header_of(b.control.catalogue_id());
+    if pinned.is_empty() {
+        series.push(Series::markers(na, xy(&solved, 2, c.control)).colored(0));
+        series.push(Series::markers(nb, xy(&solved, 3, c.control)).colored(1));
+    } else {
+        // One pin: the legend names both by what differs; several: the current one is
+        // "now" and each pin is named by its mark and what differs from "now".
+        let now = match pinned.as_slice() {
+            [(_, _, base)] if app.results.pins.len() == 1 => {
+                scenario_names(&app.edit.scenario, base).0
+            }
+            _ => "now".to_string(),
+        };
+        let cc = c.control;
+        series.push(Series::markers(format!("{na}, {now}"), xy(&solved, 2, cc)).colored(0));
+        series.push(Series::markers(format!("{nb}, {now}"), xy(&solved, 3, cc)).colored(1));
+        for (k, (i, b, base)) in pinned.iter().enumerate() {
+            let was = if app.results.pins.len() == 1 {
+                scenario_names(&app.edit.scenario, base).1
+            } else {
+                format!(
+                    "pinned {}: {}",
+                    crate::tui::state::compare::PIN_MARKS[*i],
+                    crate::tui::state::compare::pin_name(&app.edit.scenario, base)
+                )
+            };
             let bsolved = solved_points(b, y);
-            let (cc, bc) = (c.control, b.control);
-            series.push(Series::markers(format!("{na}, {now}"), xy(&solved, 2, cc)).colored(0));
-            series.push(Series::markers(format!("{nb}, {now}"), xy(&solved, 3, cc)).colored(1));
-            series.push(Series::markers(format!("{na}, {was}"), xy(&bsolved, 2, bc)).colored(2));
-            series.push(Series::markers(format!("{nb}, {was}"), xy(&bsolved, 3, bc)).colored(3));
+            let bc = b.control;
+            let colour = 2 + 2 * k;
+            series
+                .push(Series::markers(format!("{na}, {was}"), xy(&bsolved, 2, bc)).colored(colour));
+            series.push(
+                Series::markers(format!("{nb}, {was}"), xy(&bsolved, 3, bc)).colored(colour + 1),
+            );
+            // The first pin's file keeps its name; the others are numbered by pin.
+            let name = if *i == 0 {
+                "curve_pinned.csv".to_string()
+            } else {
+                format!("curve_pinned_{}.csv", i + 1)
+            };
             files.push((
-                "curve_pinned.csv".to_string(),
-                csv(&bheader, bsolved.iter().map(|p| p.to_vec())),
+                name,
+                csv(
+                    &header_of(bc.catalogue_id()),
+                    bsolved.iter().map(|p| p.to_vec()),
+                ),
             ));
-        }
-        _ => {
-            series.push(Series::markers(na, xy(&solved, 2, c.control)).colored(0));
-            series.push(Series::markers(nb, xy(&solved, 3, c.control)).colored(1));
         }
     }
     let x_label = if ax.along_s {

@@ -144,6 +144,7 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
         Action::Pin => crate::tui::state::compare::pin(app),
         Action::Unpin => crate::tui::state::compare::unpin(app),
         Action::CycleCurveY => app.view.curve_y = app.view.curve_y.next(),
+        Action::CycleCurveX => return worker::next_curve_x(app),
         Action::ToggleFullPicture => app.view.full_picture = !app.view.full_picture,
         // Esc leaves the full-screen picture.
         Action::Cancel if app.view.full_picture => app.view.full_picture = false,

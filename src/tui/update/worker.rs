@@ -4,7 +4,6 @@
 use crate::mechanics::Load;
 use crate::scenario::Scenario;
 use crate::tui::state::app::{App, Curve, ForcesOf, Picture, Running};
-use crate::tui::state::controls::Control;
 use crate::tui::update::Effect;
 use crate::tui::worker::compute::Level;
 use crate::tui::worker::{Job, Reply};
@@ -73,7 +72,7 @@ pub fn forces_job(app: &mut App) -> Option<Effect> {
 }
 
 pub(super) fn on_reply(app: &mut App, generation: u64, reply: Reply) {
-    if let Some(b) = &mut app.results.baseline {
+    for b in &mut app.results.pins {
         b.on_reply(generation, &reply, app.results.curve.as_ref());
     }
     match reply {
@@ -115,21 +114,15 @@ pub(super) fn on_reply(app: &mut App, generation: u64, reply: Reply) {
     }
 }
 
-/// Keep or rebuild the curve for the current scenario; returns the points to solve.
+/// Keep or rebuild the curve for the current scenario along the x quantity the user
+/// picked ([`crate::tui::state::curve::CurveX`]; selecting or moving a slider does not
+/// change it); returns the points to solve. No curve when the morphology has no such
+/// parameter: the picture says so.
 fn refresh_curve(app: &mut App) -> Vec<(usize, Scenario)> {
-    let visible = app.controls();
-    let sel = app.selected_control();
-    let control = if sel.range().is_some() {
-        sel
-    } else {
-        match &app.results.curve {
-            Some(c) if visible.contains(&c.control) => c.control,
-            _ => visible
-                .iter()
-                .copied()
-                .find(|c| matches!(c, Control::Alpha | Control::Delta))
-                .unwrap_or(Control::CementShear),
-        }
+    let x = app.view.curve_x;
+    let Some(control) = x.control(&app.edit.scenario) else {
+        app.results.curve = None;
+        return vec![];
     };
     let range = control.range().expect("curve controls are sliders");
     let mut key = app.edit.scenario.clone();
@@ -141,6 +134,7 @@ fn refresh_curve(app: &mut App) -> Vec<(usize, Scenario)> {
             .collect();
         app.results.curve = Some(Curve {
             control,
+            x,
             key,
             xs,
             points: vec![None; CURVE_POINTS],
@@ -148,6 +142,7 @@ fn refresh_curve(app: &mut App) -> Vec<(usize, Scenario)> {
         });
     }
     let curve = app.results.curve.as_mut().expect("curve set above");
+    curve.x = x;
     curve.generation = app.results.generation;
     curve
         .points
@@ -160,4 +155,23 @@ fn refresh_curve(app: &mut App) -> Vec<(usize, Scenario)> {
             (i, s)
         })
         .collect()
+}
+
+/// `a`: the curve's next x quantity. Along the same slider (S and a/R run along a/R for
+/// bridging) only the axis changes; along another one the points are solved anew.
+pub fn next_curve_x(app: &mut App) -> Vec<Effect> {
+    app.view.curve_x = app.view.curve_x.next();
+    let x = app.view.curve_x;
+    let want = x.control(&app.edit.scenario);
+    let Some(want) = want else {
+        app.results.curve = None;
+        return vec![];
+    };
+    if let Some(c) = &mut app.results.curve
+        && c.control == want
+    {
+        c.x = x;
+        return vec![];
+    }
+    vec![resubmit(app)]
 }

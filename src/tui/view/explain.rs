@@ -20,7 +20,7 @@ pub fn quantity_lines(app: &App, q: &Quantity) -> Vec<(String, String)> {
         format!("{} ({})", e.map_or(q.label, |e| e.symbol), q.id),
     )];
     rows.push(("value".into(), value_text(app, q)));
-    if let Some(b) = &app.results.baseline {
+    if let Some(b) = app.results.baseline() {
         let level = app.value_of(q).map_or(Level::Full, |(_, l, _)| l);
         let text = match (b.value(q, level), app.value_of(q)) {
             (Some(bv), Some((v, _, fresh))) => format!(

@@ -199,14 +199,19 @@ fn title_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         Span::raw(format!("  preset {preset}{modified}  ")),
         state,
     ];
-    if let Some(b) = &app.results.baseline {
+    if let Some(b) = app.results.baseline() {
         let used: usize = spans.iter().map(|s| s.content.chars().count()).sum();
         let diff = crate::tui::state::compare::differences(&app.edit.scenario, &b.scenario);
         let room = (area.width as usize).saturating_sub(used + 2);
-        spans.push(Span::styled(
-            format!("  {}", fit(&format!("pinned: {diff}"), room)),
-            th.bulk(),
-        ));
+        // Several pins: the Δ are against the first (the picture's legend names them all).
+        let text = match app.results.pins.len() {
+            1 => format!("pinned: {diff}"),
+            n => format!(
+                "{n} pinned, Δ vs {}: {diff}",
+                crate::tui::state::compare::PIN_MARKS[0]
+            ),
+        };
+        spans.push(Span::styled(format!("  {}", fit(&text, room)), th.bulk()));
     }
     let line = Line::from(spans);
     frame.render_widget(Paragraph::new(line), area);

@@ -196,7 +196,7 @@ impl<'a> Row<'a> {
                 self.note(l, fresh);
                 // A stale value belongs to an earlier scenario: its Δ against the
                 // baseline would not be the difference the title names.
-                let base = match self.app.results.baseline.as_ref() {
+                let base = match self.app.results.baseline() {
                     Some(b) if !fresh => Against::Pending(b.value(q, l)),
                     Some(b) => b.value(q, l).map_or(Against::Missing, Against::Of),
                     None => Against::Missing,
@@ -351,7 +351,7 @@ pub fn cell_spans(app: &App, r: usize, width: usize) -> Vec<(usize, u16, u16)> {
 /// The richest detail at which results row `r` fits `width` (with room for its level
 /// tag): at 80 columns the wide rows show Δ % only.
 pub fn detail_for(app: &App, r: usize, width: usize, th: Theme) -> Detail {
-    if app.results.baseline.is_none() {
+    if app.results.baseline().is_none() {
         return Detail::Plain;
     }
     [Detail::Full, Detail::Delta]
@@ -370,10 +370,10 @@ pub fn results(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         lines.push(table_row(app, r, detail, th).line(w, th));
     }
     lines.push(levels_line(app, th, w));
-    let title = if app.results.baseline.is_some() {
-        " results (pinned) Δ % "
-    } else {
-        " results "
+    let title = match app.results.pins.len() {
+        0 => " results ",
+        1 => " results (pinned) Δ % ",
+        _ => " results Δ % vs ∘ ",
     };
     frame.render_widget(Paragraph::new(lines).block(panel_block(title)), area);
 }

@@ -1,0 +1,124 @@
+//! Up to three pinned scenarios: each is overlaid in the pictures with its own mark, the
+//! legend above the picture names each by what differs from the current scenario (every
+//! difference visible at 80 columns, wrapped), a fourth pin is refused with the way out,
+//! and the export writes each drawn pin as its own series and file. Snapshot at 80×24.
+
+use crate::tui_compare::fill;
+use crate::tui_support::*;
+use cempack::tui::state::app::{App, Picture};
+use cempack::tui::state::compare::{MAX_PINS, PIN_MARKS, pin_name};
+use cempack::tui::state::controls::Control;
+use cempack::tui::update::export::job;
+use cempack::tui::update::resubmit;
+use ratatui::crossterm::event::KeyCode;
+
+/// Move each of `controls` one step right, then deliver the new scenario's results with
+/// K and G multiplied by `scale`.
+fn change(app: &mut App, controls: &[Control], scale: f64) {
+    for &c in controls {
+        select(app, c);
+        press(app, KeyCode::Right);
+    }
+    fill(app, scale);
+}
+
+/// Three pins, each three controls away from the next, and the current scenario three
+/// controls away from the last pin.
+fn three_pins() -> App {
+    let mut app = app_in(std::path::Path::new("presets"));
+    resubmit(&mut app);
+    fill(&mut app, 1.0);
+    press(&mut app, KeyCode::Char('p'));
+    change(
+        &mut app,
+        &[Control::Model, Control::C0, Control::CementPoisson],
+        1.1,
+    );
+    press(&mut app, KeyCode::Char('p'));
+    change(
+        &mut app,
+        &[Control::Alpha, Control::H0, Control::CementShear],
+        1.2,
+    );
+    press(&mut app, KeyCode::Char('p'));
+    change(
+        &mut app,
+        &[Control::Model, Control::C0, Control::CementPoisson],
+        1.3,
+    );
+    app.view.picture = Picture::Curve;
+    app
+}
+
+#[test]
+fn three_pins_are_overlaid_and_named_with_every_difference_at_80_columns() {
+    let app = three_pins();
+    assert_eq!(app.results.pins.len(), MAX_PINS);
+    let s = render(&app, 80, 24);
+    assert!(s.lines().all(|l| l.chars().count() <= 80), "{s}");
+    // Every difference of every pin, whole, on screen (the legend wraps, never cuts).
+    for p in &app.results.pins {
+        let name = pin_name(&app.edit.scenario, &p.scenario);
+        let parts: Vec<&str> = name.split(", ").collect();
+        assert!(parts.len() >= 3, "three differences at least: {name}");
+        for part in parts {
+            assert!(s.contains(part), "{part} of {name} on screen:\n{s}");
+        }
+    }
+    // Each pin's curve drawn with its own mark, the header lists the marks.
+    assert!(s.contains("pinned ∘×+"), "{s}");
+    for m in PIN_MARKS {
+        assert!(s.matches(m).count() > 2, "{m} drawn:\n{s}");
+    }
+    assert!(s.contains("3 pinned, Δ vs ∘"), "{s}");
+    insta::assert_snapshot!(s);
+}
+
+#[test]
+fn a_fourth_pin_is_refused_and_capital_p_clears_them_all() {
+    let mut app = three_pins();
+    press(&mut app, KeyCode::Char('p'));
+    assert_eq!(app.results.pins.len(), MAX_PINS);
+    let st = app.view.status.as_ref().expect("a status line");
+    assert!(st.error && st.text.contains("P clears them"), "{st:?}");
+    press(&mut app, KeyCode::Char('P'));
+    assert!(app.results.pins.is_empty());
+    let s = render(&app, 80, 24);
+    assert!(!s.contains("pinned ∘"), "{s}");
+}
+
+#[test]
+fn the_export_writes_every_drawn_pin_as_its_own_series_and_file() {
+    let app = three_pins();
+    let j = job(&app, std::path::Path::new("out"));
+    let fig = j.figure.clone().expect("a figure");
+    let labels: Vec<&str> = fig.panels[0]
+        .series
+        .iter()
+        .map(|s| s.label.as_str())
+        .collect();
+    assert_eq!(labels.len(), 2 + 2 * MAX_PINS, "{labels:?}");
+    for m in PIN_MARKS {
+        assert_eq!(
+            labels
+                .iter()
+                .filter(|l| l.contains(&format!("pinned {m}:")))
+                .count(),
+            2,
+            "{labels:?}"
+        );
+    }
+    for name in [
+        "curve_pinned.csv",
+        "curve_pinned_2.csv",
+        "curve_pinned_3.csv",
+    ] {
+        assert!(j.data.iter().any(|(n, _)| n == name), "{name}");
+    }
+    // The third pin's series hold its own values: K 1.2/1.3 of the current one.
+    let cur = &fig.panels[0].series[0].points;
+    let third = &fig.panels[0].series[6].points;
+    for (a, b) in cur.iter().zip(third) {
+        assert!((b.1 / a.1 - 1.2 / 1.3).abs() < 1e-9, "{a:?} {b:?}");
+    }
+}
