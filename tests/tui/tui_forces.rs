@@ -351,3 +351,29 @@ fn the_export_of_the_forces_picture_holds_the_engines_distribution() {
         .collect();
     assert_eq!(labels, ["cemented bonds", "uncemented contacts"]);
 }
+
+#[test]
+fn a_on_the_forces_picture_picks_the_load_and_the_header_names_it() {
+    let shear = engine_forces(Load::Shear);
+    let mut app = app_with(shear.clone());
+    let e = press(&mut app, KeyCode::Char('a'));
+    assert_eq!(app.view.force_load, Load::Voigt(0));
+    let jobs = solve_jobs(&e);
+    assert_eq!(jobs.len(), 1, "{e:?}");
+    assert_eq!(jobs[0].forces, Some(Load::Voigt(0)));
+    assert!(jobs[0].levels.is_empty(), "the same scenario: forces only");
+    // The curve's x is not the forces picture's to change.
+    assert_eq!(app.view.curve_x, cempack::tui::state::curve::CurveX::S);
+    // While computing, and once they arrive, the header names the load.
+    assert!(screen(&app, 80, 24).contains("bond forces, xx load"));
+    let mut xx = shear;
+    xx.load = Load::Voigt(0);
+    deliver(&mut app, Reply::Forces(Ok(Box::new(xx))));
+    let s = screen(&app, 80, 24);
+    assert!(s.contains("ε_xx: top 10 %"), "{s}");
+    // Round the eight loads, back to shear.
+    for _ in 1..Load::ALL.len() {
+        press(&mut app, KeyCode::Char('a'));
+    }
+    assert_eq!(app.view.force_load, Load::Shear);
+}

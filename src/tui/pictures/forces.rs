@@ -85,11 +85,16 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
 pub fn summary(fp: &ForcePictures) -> String {
     let pct = |x: f64| format!("{} %", sig(100.0 * x));
     let r = &fp.report;
+    // A Voigt strain by its component (ε_xx), the others by their names.
+    let load = match fp.load {
+        crate::mechanics::Load::Voigt(_) => format!("ε_{}", fp.load.name()),
+        l => l.name().to_string(),
+    };
     let c = &r.cemented;
     match &r.uncemented {
         Some(u) => format!(
             "{}: top 10 % carry {} (uncem. {}) · tension {} ({})",
-            r.load,
+            load,
             pct(c.top10_share),
             pct(u.top10_share),
             pct(c.tension_fraction),
@@ -97,7 +102,7 @@ pub fn summary(fp: &ForcePictures) -> String {
         ),
         None => format!(
             "{}: top 10 % carry {} · tension {}",
-            r.load,
+            load,
             pct(c.top10_share),
             pct(c.tension_fraction)
         ),

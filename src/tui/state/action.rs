@@ -60,7 +60,8 @@ pub enum Action {
     Unpin,
     /// Next y quantity of the curve picture.
     CycleCurveY,
-    /// Next x quantity of the curve picture (S, a/R, h0/d, Δ/R).
+    /// Next x quantity of the curve picture (S, a/R, h0/d, Δ/R), or the next load of the
+    /// forces picture.
     CycleCurveX,
     /// Show the picture full screen, or back.
     ToggleFullPicture,

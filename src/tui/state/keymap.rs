@@ -268,7 +268,7 @@ pub const BINDINGS: &[Binding] = &[
         Main,
         &[Code(K::Char('a'))],
         Bound::CycleCurveX,
-        "next x: S a/R h0/d Δ/R",
+        "curve x / forces load",
         None,
     ),
     b(

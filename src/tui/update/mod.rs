@@ -144,7 +144,16 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
         Action::Pin => crate::tui::state::compare::pin(app),
         Action::Unpin => crate::tui::state::compare::unpin(app),
         Action::CycleCurveY => app.view.curve_y = app.view.curve_y.next(),
-        Action::CycleCurveX => return worker::next_curve_x(app),
+        // `a` picks what the picture shown is drawn against: the curve's x, the forces'
+        // load.
+        Action::CycleCurveX => match app.view.picture {
+            Picture::Curve => return worker::next_curve_x(app),
+            Picture::Forces => next_load(app),
+            _ => app.say(
+                "a picks the curve's x or the forces' load: Tab to that picture".into(),
+                false,
+            ),
+        },
         Action::ToggleFullPicture => app.view.full_picture = !app.view.full_picture,
         // Esc leaves the full-screen picture.
         Action::Cancel if app.view.full_picture => app.view.full_picture = false,
@@ -352,6 +361,17 @@ fn adjust(app: &mut App, step: Step) -> Vec<Effect> {
     } else {
         vec![]
     }
+}
+
+/// `a` on the forces picture: the next load (isotropic, shear, the six Voigt strains);
+/// its forces are asked for by the update's forces job, once.
+fn next_load(app: &mut App) {
+    use crate::mechanics::Load;
+    let i = Load::ALL
+        .iter()
+        .position(|l| *l == app.view.force_load)
+        .unwrap_or(0);
+    app.view.force_load = Load::ALL[(i + 1) % Load::ALL.len()];
 }
 
 fn cycle_picture(p: Picture, dir: i8) -> Picture {
