@@ -377,3 +377,28 @@ fn a_on_the_forces_picture_picks_the_load_and_the_header_names_it() {
     }
     assert_eq!(app.view.force_load, Load::Shear);
 }
+
+#[test]
+fn the_pinned_forces_of_the_same_load_are_overlaid_on_the_distribution() {
+    let shear = engine_forces(Load::Shear);
+    let mut app = app_with(shear.clone());
+    press(&mut app, KeyCode::Char('p'));
+    let pinned = app.results.pins[0].forces.as_ref().expect("pinned forces");
+    assert_eq!(pinned.load, Load::Shear);
+    // Another scenario: its forces arrive, the pin's are drawn beside them.
+    select(&mut app, cempack::tui::state::controls::Control::Alpha);
+    press(&mut app, KeyCode::Right);
+    deliver(&mut app, Reply::Forces(Ok(Box::new(shear.clone()))));
+    let s = screen(&app, 160, 48);
+    assert!(s.contains("• uncemented · pinned ∘"), "{s}");
+    let legend_and_key = 2;
+    assert!(s.matches('∘').count() > legend_and_key + 2, "{s}");
+    // Another load: the pin has no forces of it, none are drawn.
+    press(&mut app, KeyCode::Char('a'));
+    let mut xx = shear;
+    xx.load = Load::Voigt(0);
+    deliver(&mut app, Reply::Forces(Ok(Box::new(xx))));
+    let s = screen(&app, 160, 48);
+    assert!(!s.contains("· pinned ∘"), "{s}");
+    assert_eq!(s.matches('∘').count(), 1, "the legend's only:\n{s}");
+}

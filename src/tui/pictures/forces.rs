@@ -8,6 +8,7 @@
 use crate::tui::format::{fit, sig};
 use crate::tui::pictures::{header, header_tagged, labels, unavailable};
 use crate::tui::state::app::App;
+use crate::tui::state::compare::PIN_MARKS;
 use crate::tui::theme::Theme;
 use crate::tui::worker::compute::{ForcePictures, ForceSlice};
 use ratatui::Frame;
@@ -75,7 +76,18 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
     header_tagged(frame, head, th, text, Some((tag, true)));
     let [left, right] =
         Layout::horizontal([Constraint::Percentage(50), Constraint::Percentage(50)]).areas(body);
-    distribution(frame, left, fp, th);
+    // The pins whose forces are of the same load: their cemented P(f/⟨f⟩), each marked.
+    let pinned: Vec<(usize, Vec<(f64, f64)>)> = app
+        .results
+        .pins
+        .iter()
+        .enumerate()
+        .filter_map(|(i, p)| {
+            let f = p.forces.as_ref().filter(|f| f.load == load)?;
+            Some((i, f.report.cemented.density()))
+        })
+        .collect();
+    distribution(frame, left, fp, &pinned, th);
     slice(frame, right, &fp.slice, th);
 }
 
@@ -123,7 +135,13 @@ pub fn densities(fp: &ForcePictures) -> [Vec<(f64, f64)>; 2] {
 }
 
 /// P(f/⟨f⟩) on a log axis: the cemented bonds as bars, the uncemented contacts as dots.
-fn distribution(frame: &mut Frame, area: Rect, fp: &ForcePictures, th: Theme) {
+fn distribution(
+    frame: &mut Frame,
+    area: Rect,
+    fp: &ForcePictures,
+    pinned: &[(usize, Vec<(f64, f64)>)],
+    th: Theme,
+) {
     let [cem, unc] = densities(fp);
     let [key, chart_area] =
         Layout::vertical([Constraint::Length(1), Constraint::Min(1)]).areas(area);
@@ -143,8 +161,21 @@ fn distribution(frame: &mut Frame, area: Rect, fp: &ForcePictures, th: Theme) {
             "log P: ⡇ cemented".into(),
         ],
     };
+    // The pins drawn, by their marks, after the key.
+    let marks: String = pinned.iter().map(|(i, _)| PIN_MARKS[*i]).collect();
+    let text = text.map(|t| {
+        if marks.is_empty() {
+            t
+        } else {
+            format!("{t} · pinned {marks}")
+        }
+    });
     key_line(frame, key, &text, th);
-    let all = || cem.iter().chain(&unc);
+    let all = || {
+        cem.iter()
+            .chain(&unc)
+            .chain(pinned.iter().flat_map(|(_, d)| d))
+    };
     let lo = all().map(|p| p.1).fold(f64::INFINITY, f64::min);
     let hi = all().map(|p| p.1).fold(0.0, f64::max);
     if !lo.is_finite() || hi <= 0.0 {
@@ -157,12 +188,13 @@ fn distribution(frame: &mut Frame, area: Rect, fp: &ForcePictures, th: Theme) {
         v.iter().map(|&(x, p)| (x, p.log10() - floor)).collect()
     };
     let (cem_l, unc_l) = (lift(&cem), lift(&unc));
+    let pin_l: Vec<(usize, Vec<(f64, f64)>)> = pinned.iter().map(|(i, d)| (*i, lift(d))).collect();
     let xb = [
         all().map(|p| p.0).fold(f64::INFINITY, f64::min) - 0.25,
         all().map(|p| p.0).fold(f64::NEG_INFINITY, f64::max) + 0.25,
     ];
     let yb = [0.0, top - floor];
-    let ds = vec![
+    let mut ds = vec![
         Dataset::default()
             .marker(Marker::Braille)
             .graph_type(GraphType::Bar)
@@ -174,6 +206,15 @@ fn distribution(frame: &mut Frame, area: Rect, fp: &ForcePictures, th: Theme) {
             .style(th.shear())
             .data(&unc_l),
     ];
+    for (i, d) in &pin_l {
+        ds.push(
+            Dataset::default()
+                .marker(Marker::Custom(PIN_MARKS[*i].chars().next().unwrap_or('∘')))
+                .graph_type(GraphType::Scatter)
+                .style(th.dim())
+                .data(d),
+        );
+    }
     let ylabels = [yb[0], yb[1]]
         .iter()
         .map(|y| Line::raw(sig(10f64.powf(y + floor))))

@@ -17,7 +17,7 @@ use crate::tui::state::quantities::Quantity;
 use crate::tui::state::quantities::Val;
 use crate::tui::state::sensitivity::Sensitivity;
 use crate::tui::worker::Reply;
-use crate::tui::worker::compute::{Level, Outcome, Pictures};
+use crate::tui::worker::compute::{ForcePictures, Level, Outcome, Pictures};
 
 /// The pinned scenario and what was computed for it.
 #[derive(Clone, Debug)]
@@ -32,6 +32,9 @@ pub struct Baseline {
     /// The sliders' sensitivities of the pinned generation (points still arriving for it
     /// are added).
     pub sensitivity: Option<Sensitivity>,
+    /// The bond forces of the pinned generation, when they were asked for it (the forces
+    /// picture shown while it was current); of the load they were asked for.
+    pub forces: Option<Box<ForcePictures>>,
 }
 
 impl Baseline {
@@ -56,6 +59,12 @@ impl Baseline {
                 .sensitivity
                 .clone()
                 .filter(|s| s.generation == app.results.generation),
+            forces: app
+                .results
+                .forces
+                .as_ref()
+                .filter(|f| f.generation == app.results.generation)
+                .and_then(|f| f.outcome.clone()?.ok()),
         }
     }
 
@@ -65,6 +74,9 @@ impl Baseline {
         match reply {
             Reply::Level(l, out) if generation == self.generation => {
                 self.results[*l as usize] = Some(out.clone());
+            }
+            Reply::Forces(Ok(fp)) if generation == self.generation => {
+                self.forces = Some(fp.clone());
             }
             Reply::SensitivityPoint(i, r) if generation == self.generation => {
                 if let Some(s) = &mut self.sensitivity {
