@@ -488,6 +488,8 @@ def _broadcast(inputs: Dict[str, Any]) -> "tuple[tuple[int, ...], Dict[str, np.n
 def _shaped(out: Dict[str, Any], shape: "tuple[int, ...]") -> Record:
     res = {}
     for k, v in out.items():
+        if isinstance(v, list):
+            v = np.array(v, dtype=object)
         if isinstance(v, np.ndarray):
             v = v.reshape(shape)
             if shape == ():
@@ -569,8 +571,11 @@ def dn(
     grains, hydrate cement). Returns a :class:`Record` of arrays of the broadcast shape
     (floats for scalar inputs): ``bulk_pa``, ``shear_pa``, ``alpha``, ``lambda_n``,
     ``lambda_tau``, ``s_n``, ``s_tau``, ``density_kg_m3``, ``vp_m_s``, ``vs_m_s``,
-    ``delta`` (``eq15`` only, else None), and ``scheme``, ``dn_saturation`` as single
-    values. A bad element raises ValueError naming its flat index.
+    ``delta`` (``eq15`` only, else None), ``porosity``, ``coordination``, ``saturation``
+    (the inputs used), ``valid`` (bools: the inputs within the scheme's validity) and
+    ``invalid_reason`` (why not; None where valid), and ``scheme``, ``dn_saturation``,
+    ``inputs`` (``"given"``) as single values. A bad element raises ValueError naming its
+    flat index.
     """
     inputs: Dict[str, Any] = {
         "porosity": porosity,

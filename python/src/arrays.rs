@@ -1,5 +1,5 @@
 //! `bond` and `dn` over arrays: the engine's `cempack bond` and `cempack dn` reports
-//! ([`cempack_engine::bond::report`], [`cempack_engine::estimates::dvorkin_nur::report`])
+//! ([`cempack_engine::bond::report`], [`cempack_engine::scenario::estimates::dn_given`])
 //! element by element. The Python side broadcasts the inputs to one shape and passes them
 //! flat; the results come back as one array per report field (a field equal in every
 //! element and not a float, such as the scheme or the model, as one value).
@@ -10,6 +10,7 @@ use cempack_engine::bond::report::{self as bond_report, BondQuery};
 use cempack_engine::estimates::dvorkin_nur;
 use cempack_engine::material::{Cement, Grain, Materials};
 use cempack_engine::scenario::Scenario;
+use cempack_engine::scenario::estimates::dn_given;
 use numpy::{PyArray1, PyReadonlyArray1};
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
@@ -86,6 +87,13 @@ fn column<'py>(py: Python<'py>, key: &str, rows: &[Value]) -> PyResult<Bound<'py
     }
     if same && (first.is_string() || first.is_u64() || first.is_i64()) {
         return pythonize::pythonize(py, first)
+            .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()));
+    }
+    if vals.iter().all(|v| v.is_string() || v.is_null()) {
+        // Texts that differ between elements (a reason for some, none for others): a list,
+        // shaped like the inputs on the Python side.
+        let list: Vec<Value> = vals.iter().map(|v| (*v).clone()).collect();
+        return pythonize::pythonize(py, &list)
             .map_err(|e| pyo3::exceptions::PyRuntimeError::new_err(e.to_string()));
     }
     if vals.iter().all(|v| v.is_boolean()) {
@@ -221,11 +229,11 @@ pub fn dn<'py>(
     let n = length(&all)?;
     let rows = interruptible(py, |cancel| {
         each(n, cancel, |k| {
-            dvorkin_nur::report(&self::materials(&m, k), scheme, phi[k], c[k], s[k], eq15)
+            dn_given(&self::materials(&m, k), scheme, (phi[k], c[k], s[k]), eq15)
         })
     })?;
     let keys = keys(&rows, || {
-        dvorkin_nur::report(&Materials::HYDRATE, scheme, 0.4, 6.0, 0.1, eq15)
+        dn_given(&Materials::HYDRATE, scheme, (0.4, 6.0, 0.1), eq15)
     })?;
     columns(py, &rows, &keys)
 }

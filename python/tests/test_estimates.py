@@ -43,6 +43,17 @@ def test_dn_equals_the_command_line(scheme, eq15):
         assert got[k] == v, k
 
 
+def test_dn_says_when_its_inputs_are_outside_its_validity():
+    one = cempack.dn(0.37, 7.8, 1.0)
+    assert not one.valid
+    assert isinstance(one.invalid_reason, str) and one.invalid_reason
+    assert one.inputs == "given" and one.saturation == 1.0
+    arr = cempack.dn(0.37, 7.8, np.array([0.2, 1.0]))
+    assert list(arr.valid) == [True, False]
+    assert arr.invalid_reason.shape == (2,)
+    assert arr.invalid_reason[0] is None and arr.invalid_reason[1] == one.invalid_reason
+
+
 def _rockphypy_moduli(phi0, c, s, scheme, e_g, nu_g, g_c, nu_c):
     """rockphypy's contact-cement model for the same inputs: grain K0, G0 and cement Kc
     from (E, ν) and (G, ν); rockphypy reads the cement as the porosity lost,

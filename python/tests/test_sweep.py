@@ -32,8 +32,8 @@ def _same_row(got, want, where):
     "kw, flags, values",
     [
         (dict(), [], [0.005, 0.02, 0.04]),
-        # The command line sweeps every sample of a state by default: samples="all".
-        (dict(state=2, samples="all"), ["--state", "2"], [0.005, 0.02]),
+        # Every sample of a state, asked for in both (one sample is the default of each).
+        (dict(state=2, samples="all"), ["--state", "2", "--samples", "all"], [0.005, 0.02]),
     ],
 )
 def test_sweep_equals_the_command_line_row_for_row(kw, flags, values):

@@ -37,8 +37,19 @@ fn cempack(dir: &Path, args: &[&str]) -> Command {
 }
 
 const GRID: &[&str] = &[
-    "sweep", "--param", "alpha,h0", "--values", "0.2,0.1", "--values", "0,0.01", "--states", "1,3",
-    "--tol", "1e-6",
+    "sweep",
+    "--param",
+    "alpha,h0",
+    "--values",
+    "0.2,0.1",
+    "--values",
+    "0,0.01",
+    "--states",
+    "1,3",
+    "--samples",
+    "all",
+    "--tol",
+    "1e-6",
 ];
 
 #[test]
@@ -81,7 +92,15 @@ fn the_default_table_has_no_empty_deprecated_or_timing_columns() {
     let o = ok(&mut cempack(
         d.path(),
         &[
-            "sweep", "--param", "h0", "--values", "0,0.01", "--state", "1",
+            "sweep",
+            "--param",
+            "h0",
+            "--values",
+            "0,0.01",
+            "--state",
+            "1",
+            "--samples",
+            "all",
         ],
     ));
     let text = String::from_utf8(o.stdout).unwrap();

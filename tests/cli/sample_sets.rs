@@ -215,6 +215,7 @@ fn network_and_sweep_average_over_the_set() {
         "1e-3",
         "--no-uncemented",
         "--jsonl",
+        "--wide",
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let row: Value = serde_json::from_slice(&o.stdout).unwrap();
@@ -224,7 +225,17 @@ fn network_and_sweep_average_over_the_set() {
 
 #[test]
 fn solve_and_a_one_point_sweep_take_the_same_samples_and_give_the_same_k() {
-    let solve = json(&["solve", "--state", "2", "--no-uncemented", "--json"]);
+    // A sweep pins each solve to one thread (rows the same however the work is split), so
+    // the solve it equals bit for bit is the one-thread solve.
+    let solve = json(&[
+        "solve",
+        "--state",
+        "2",
+        "--threads",
+        "1",
+        "--no-uncemented",
+        "--json",
+    ]);
     let o = run(&[
         "sweep",
         "--param",
@@ -235,6 +246,7 @@ fn solve_and_a_one_point_sweep_take_the_same_samples_and_give_the_same_k() {
         "2",
         "--no-uncemented",
         "--jsonl",
+        "--wide",
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let row: Value = serde_json::from_slice(&o.stdout).unwrap();

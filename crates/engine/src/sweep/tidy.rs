@@ -168,6 +168,11 @@ fn input_cells(job: &Job) -> Row {
         PackSource::State(n) => m.insert("state".into(), Value::from(*n)),
         PackSource::Embedded => m.insert("pack".into(), Value::from("embedded")),
         PackSource::File(p) => m.insert("pack".into(), Value::from(p.display().to_string())),
+        // A sample set: its files joined by `;`, as in the wide table's `in_source`.
+        PackSource::Files(ps) => {
+            let names: Vec<String> = ps.iter().map(|p| p.display().to_string()).collect();
+            m.insert("pack".into(), Value::from(names.join(";")))
+        }
     };
     let morph = match s.morphology {
         Morphology::Bridging { .. } => "bridging",
