@@ -14,18 +14,21 @@ fn walk_a_lesson_forward_and_back() {
     s.wait_for("▶ Bonds raise the coordination");
     s.keys(&["Enter"]);
     let scr = s.wait_for("step 1/5");
-    assert!(scr.contains("State 4 with a/R = 0.2"), "{scr}");
+    assert!(scr.contains("State 4, a/R 0.2, h0 = 0"), "{scr}");
     // The step's scenario reaches the results: state 4's pack line, final numbers.
     s.wait("state 4 results", |x| {
         x.contains("state 4 (") && x.contains(" final")
     });
     s.keys(&["Right"]);
     s.wait("step 2", |x| {
-        x.contains("step 2/5") && x.contains("Bridging reaches")
+        x.contains("step 2/5") && x.contains("sets h0/d 0.020")
     });
     s.keys(&["b"]);
     s.wait_for("step 1/5");
+    // Esc asks whether to restore the scenario the lesson started from; n keeps the step's.
     s.keys(&["Escape"]);
+    s.wait_for("restore the scenario you had?");
+    s.keys(&["n"]);
     let scr = s.wait_for("left the lesson");
     assert!(scr.contains("controls ──"), "{scr}");
     // The lesson's scenario is not saved: `q` asks first.

@@ -16,6 +16,7 @@ mod tui_explain;
 mod tui_export_curve;
 mod tui_forces;
 mod tui_keymap;
+mod tui_lesson_steps;
 mod tui_lessons;
 mod tui_mouse;
 mod tui_preset_files;

@@ -63,6 +63,10 @@ fn every_shipped_lesson_passes_check_and_cites_the_paper() {
             l.cites
         );
         assert!(l.steps.len() >= 3, "{name}");
+        // Every question is answered (on the next step, or when the last one is done).
+        for (k, st) in l.steps.iter().enumerate() {
+            assert!(!st.answer.trim().is_empty(), "{name} step {}", k + 1);
+        }
         // The file on disk is the one embedded.
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
             .join("lessons")
@@ -70,7 +74,15 @@ fn every_shipped_lesson_passes_check_and_cites_the_paper() {
         assert_eq!(lessons::load(&path).unwrap(), l);
     }
     let all: String = lessons::shipped().iter().map(|l| l.cites.clone()).collect();
-    for fig in ["Fig. 5", "Fig. 9", "Figs. 15-16", "Fig. 3", "Fig. 11"] {
+    for fig in [
+        "Fig. 5",
+        "Fig. 9",
+        "Figs. 15-16",
+        "Fig. 3",
+        "Fig. 11",
+        "Fig. 14",
+        "Fig. 18",
+    ] {
         assert!(all.contains(fig), "no lesson cites {fig}: {all}");
     }
 }
@@ -109,6 +121,17 @@ fn bad_lessons_are_refused_with_the_place() {
         e.contains("step 1 (of 2), field text: 300 characters"),
         "{e}"
     );
+    let long_answer = SMALL.replace(
+        "question: \"why?\",",
+        &format!("question: \"why?\", answer: {:?},", "y".repeat(90)),
+    );
+    let e = lessons::parse(&long_answer, "a.ron")
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("step 1 (of 2), field answer: 90 characters"),
+        "{e}"
+    );
     let first_trend = SMALL.replace(
         "look: (picture: ZofH",
         "claims: [Falls(\"bulk_pa\")],\n            look: (picture: ZofH",
@@ -119,14 +142,44 @@ fn bad_lessons_are_refused_with_the_place() {
     assert!(e.contains("no previous step"), "{e}");
 }
 
-/// The report keys of one engine evaluation at the lesson's step, one sample.
-fn values(engine: &mut Engine, s: &Scenario) -> serde_json::Value {
+/// The report keys of one engine evaluation at the lesson's step, one sample, with the
+/// ratios the results panel shows (K/K_u, G/G_u) and, when `forces` asks for them, the
+/// statistics of the bond forces under shear (the forces picture's load): the cemented
+/// bonds' under their own keys, the uncemented contacts' as `uncemented.<key>`.
+fn values(engine: &mut Engine, s: &Scenario, forces: bool) -> serde_json::Value {
     let mut s = s.clone();
     s.samples = Samples::One(s.first_sample());
+    engine.set_bond_forces(forces.then_some(cempack::mechanics::Load::Shear));
     let r = engine
         .evaluate(&s, Fidelity::OneSample { tol: 1e-6 }, None)
         .unwrap_or_else(|e| panic!("{e}"));
-    serde_json::to_value(&r).unwrap()
+    let mut v = serde_json::to_value(&r).unwrap();
+    let ratio = |a: Option<f64>, b: Option<f64>| a.zip(b).map(|(a, b)| a / b);
+    let m = v.as_object_mut().unwrap();
+    for (key, x) in [
+        (
+            "k_over_k0",
+            ratio(r.values.bulk_pa, r.values.bulk_uncemented_pa),
+        ),
+        (
+            "g_over_g0",
+            ratio(r.values.shear_pa, r.values.shear_uncemented_pa),
+        ),
+    ] {
+        m.insert(key.into(), serde_json::json!(x));
+    }
+    if let Some(f) = &r.bond_forces {
+        let stats = |x: &cempack::mechanics::ForceStats| serde_json::to_value(x).unwrap();
+        for (k, x) in stats(&f.cemented).as_object().unwrap() {
+            m.insert(k.clone(), x.clone());
+        }
+        if let Some(u) = &f.uncemented {
+            for (k, x) in stats(u).as_object().unwrap() {
+                m.insert(format!("uncemented.{k}"), x.clone());
+            }
+        }
+    }
+    v
 }
 
 /// What a lesson says happens is what the engine computes: every claim of every shipped
@@ -149,7 +202,7 @@ fn every_shipped_trend_claim_holds_on_the_engine() {
             }
             let s = l.scenario_at(&base, k);
             assert_ne!(s.model, cempack::bond::BondModelKind::Slab, "{name}: slow");
-            let v = values(&mut engine, &s);
+            let v = values(&mut engine, &s, st.look.picture == Some(Picture::Forces));
             for c in &st.claims {
                 let get = |key: &str| v.get(key).and_then(|x| x.as_f64());
                 let before = |key: &str| {
@@ -236,7 +289,9 @@ fn walking_a_lesson_sets_each_steps_scenario_and_picture() {
         Action::Adjust(cempack::tui::state::action::Step::Fine(1)),
     );
     assert_eq!(app.edit.scenario, kept);
+    // Esc asks whether to restore the scenario the lesson started from; n keeps the step's.
     press(&mut app, KeyCode::Esc);
+    press(&mut app, KeyCode::Char('n'));
     assert_eq!(app.view.mode, Mode::Normal);
     assert_eq!(app.edit.scenario, kept);
 }
@@ -558,6 +613,10 @@ fn a_lesson_file_opens_from_the_list_and_a_bad_one_says_where() {
     open_lessons(&mut app);
     let n = SHIPPED.len();
     assert_eq!(lesson_state(&app).lessons.len(), n);
+    // The list scrolls at 80×24: at its end, the file entry shows.
+    for _ in 0..n {
+        press(&mut app, KeyCode::Down);
+    }
     let s = render(&app, 80, 24);
     assert!(s.contains("open a lesson file…"), "{s}");
     // A good file: checked, added to the list, selected; Enter starts it.
@@ -571,6 +630,7 @@ fn a_lesson_file_opens_from_the_list_and_a_bad_one_says_where() {
     assert!(matches!(e.as_slice(), [Effect::Solve(_)]), "{e:?}");
     assert_eq!(app.edit.scenario.c0, 0.5);
     press(&mut app, KeyCode::Esc);
+    press(&mut app, KeyCode::Char('n'));
     // A bad file: the checker's one-line error with the place; the app goes on, in the list.
     open_lessons(&mut app);
     let bad = d.path().join("bad.ron");
@@ -615,8 +675,11 @@ fn lessons_beside_the_user_presets_are_listed_as_user() {
     assert_eq!(st.lessons.len(), SHIPPED.len() + 1);
     assert_eq!(st.lessons.last().unwrap().title, "t");
     assert_eq!(st.origins.last(), Some(&"user"));
+    for _ in 0..SHIPPED.len() {
+        press(&mut app, KeyCode::Down);
+    }
     let s = render(&app, 80, 24);
-    assert!(s.lines().any(|l| l.starts_with("t  user")), "{s}");
+    assert!(s.contains("t  user"), "{s}");
     // The broken one is named in the status line, with its place.
     let status = app.view.status.clone().unwrap();
     assert!(status.error && status.text.contains("b.ron:"), "{status:?}");

@@ -19,6 +19,7 @@
 //!             change: (source: State(4), morphology: Bridging(alpha: 0.2, h0_d: 0.0)),
 //!             text: "Only the contacts are bonded.",
 //!             question: "What is z*?",
+//!             answer: "Near 5.9: the contacts of state 4.",
 //!             look: (picture: ZofH, rows: ["z_star"]),
 //!         ),
 //!     ],
@@ -52,11 +53,29 @@ pub const SHIPPED: &[(&str, &str)] = &[
         "sensitivity.ron",
         include_str!("../../../lessons/sensitivity.ron"),
     ),
+    (
+        "why-cement-stiffens.ron",
+        include_str!("../../../lessons/why-cement-stiffens.ron"),
+    ),
+    (
+        "dvorkin-nur.ron",
+        include_str!("../../../lessons/dvorkin-nur.ron"),
+    ),
+    (
+        "stiff-cement.ron",
+        include_str!("../../../lessons/stiff-cement.ron"),
+    ),
+    (
+        "bond-forces.ron",
+        include_str!("../../../lessons/bond-forces.ron"),
+    ),
 ];
 
-/// Longest step text and question, in characters: a step fits the lesson pane at 80×24.
-pub const MAX_TEXT: usize = 190;
-pub const MAX_QUESTION: usize = 100;
+/// Longest step text, question and answer, in characters: a step, the previous step's
+/// answer and the values it refers to fit the lesson pane at 80×24 together.
+pub const MAX_TEXT: usize = 125;
+pub const MAX_QUESTION: usize = 66;
+pub const MAX_ANSWER: usize = 72;
 
 /// The lesson field a validation error's parameter comes from.
 fn field_of(param: &str) -> &'static str {
@@ -114,6 +133,15 @@ pub fn parse(text: &str, origin: &str) -> Result<Lesson> {
             if t.trim().is_empty() || n > max {
                 return Err(bad(k, field, format!("{n} characters: must be 1–{max}")));
             }
+        }
+        // The answer may be left out (a user's lesson), not be too long to show.
+        let n = st.answer.chars().count();
+        if n > MAX_ANSWER {
+            return Err(bad(
+                k,
+                "answer",
+                format!("{n} characters: must be at most {MAX_ANSWER}"),
+            ));
         }
         let keys = st
             .look

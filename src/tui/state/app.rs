@@ -109,6 +109,7 @@ impl Mode {
             Mode::Help => Context::Help,
             Mode::Edit { .. } | Mode::SaveAs { .. } | Mode::ExportTo { .. } => Context::Prompt,
             Mode::Lesson(st) if st.prompt.is_some() => Context::Prompt,
+            Mode::Lesson(st) if st.leaving => Context::Confirm,
             Mode::ConfirmOverwrite { .. } | Mode::ConfirmDiscard { .. } => Context::Confirm,
             Mode::Open { .. } => Context::List,
             Mode::Lesson(_) => Context::Lesson,
@@ -268,6 +269,9 @@ pub struct ViewState {
     pub size: Option<(u16, u16)>,
     /// Set by `Quit`; the runtime leaves its loop.
     pub quit: bool,
+    /// The lesson an overlay (`?`, `i`, `g`, `x`) was opened from: closing the overlay
+    /// goes back to it instead of the main screen.
+    pub lesson_behind: Option<Box<LessonState>>,
 }
 
 impl App {
@@ -309,6 +313,7 @@ impl App {
                 colour: true,
                 size: None,
                 quit: false,
+                lesson_behind: None,
             },
         }
     }

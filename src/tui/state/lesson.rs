@@ -30,6 +30,10 @@ pub struct LessonStep {
     pub text: String,
     /// A question for the student.
     pub question: String,
+    /// The answer to the question, shown on the next step (on the last step, when the
+    /// student asks for the next one).
+    #[serde(default)]
+    pub answer: String,
     /// Where to look.
     #[serde(default)]
     pub look: Look,
@@ -74,20 +78,36 @@ pub enum Claim {
     Ratio(String, f64, f64),
     /// At this step, the first value is below the second.
     Below(String, String),
+    /// At this step, the value lies in [lo, hi].
+    Between(String, f64, f64),
+    /// At this step, a statistic of the bond forces (a field of the report's
+    /// `bond_forces`, under the load the forces picture shows) is smaller for the cemented
+    /// bonds than for the uncemented contacts of the same pack; read as `key` and
+    /// `uncemented.key`.
+    BelowUncemented(String),
 }
 
 impl Claim {
     /// The report keys the claim reads.
     pub fn keys(&self) -> Vec<&str> {
         match self {
-            Claim::Rises(k) | Claim::Falls(k) | Claim::Ratio(k, _, _) => vec![k],
+            Claim::Rises(k)
+            | Claim::Falls(k)
+            | Claim::Ratio(k, _, _)
+            | Claim::Between(k, _, _)
+            | Claim::BelowUncemented(k) => {
+                vec![k]
+            }
             Claim::Below(a, b) => vec![a, b],
         }
     }
 
     /// Whether the claim compares with the previous step.
     pub fn needs_previous(&self) -> bool {
-        !matches!(self, Claim::Below(..))
+        !matches!(
+            self,
+            Claim::Below(..) | Claim::Between(..) | Claim::BelowUncemented(_)
+        )
     }
 
     /// Check the claim on values read by `get` (this step) and `prev` (the previous step):
@@ -106,6 +126,10 @@ impl Claim {
                 pair(k).map(|(v, p)| p != 0.0 && (*lo..=*hi).contains(&(v / p)))
             }
             Claim::Below(a, b) => val(&get, a).zip(val(&get, b)).map(|(x, y)| x < y),
+            Claim::Between(k, lo, hi) => val(&get, k).map(|v| (*lo..=*hi).contains(&v)),
+            Claim::BelowUncemented(k) => val(&get, k)
+                .zip(val(&get, &format!("uncemented.{k}")))
+                .map(|(x, y)| x < y),
         };
         match holds {
             Some(true) => None,
@@ -165,6 +189,13 @@ pub struct LessonState {
     pub step: Option<usize>,
     pub base: Scenario,
     pub prompt: Option<(String, bool)>,
+    /// The values seen at each step (catalogue id → value in the results panel's unit,
+    /// the latest the worker delivered there): the "then" of the next step's then → now.
+    pub seen: Vec<std::collections::BTreeMap<String, f64>>,
+    /// The last step's answer is shown (the student asked for a next step).
+    pub answered: bool,
+    /// Leaving the lesson: asking whether to restore the scenario it started from.
+    pub leaving: bool,
 }
 
 impl LessonState {
@@ -178,8 +209,36 @@ impl LessonState {
         self.cursor >= self.lessons.len()
     }
 
+    /// A fresh lesson list over `base` (the scenario the lesson starts from).
+    pub fn new(lessons: Vec<Lesson>, base: Scenario) -> LessonState {
+        LessonState {
+            origins: vec![""; lessons.len()],
+            lessons,
+            cursor: 0,
+            step: None,
+            base,
+            prompt: None,
+            seen: Vec::new(),
+            answered: false,
+            leaving: false,
+        }
+    }
+
+    /// The value of `id` seen at step `k`, if it was delivered there.
+    pub fn seen_at(&self, k: usize, id: &str) -> Option<f64> {
+        self.seen.get(k).and_then(|m| m.get(id)).copied()
+    }
+
     pub fn add(&mut self, lesson: Lesson, origin: &'static str) {
         self.lessons.push(lesson);
         self.origins.push(origin);
     }
+}
+
+/// The results cell (row, column) of catalogue id `id`, if the panel shows it.
+pub fn cell_of(id: &str) -> Option<(usize, usize)> {
+    use crate::tui::state::quantities::ROWS;
+    ROWS.iter()
+        .enumerate()
+        .find_map(|(r, row)| row.iter().position(|q| q.id == id).map(|c| (r, c)))
 }

@@ -60,6 +60,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
         }
         Action::Worker(msg) => {
             on_reply(app, msg.generation, msg.reply);
+            lesson::record(app);
             vec![]
         }
         Action::Tick => {
@@ -90,6 +91,8 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
         _ if app.too_small() => vec![],
         other => {
             let mut effects = by_mode(app, other);
+            // An overlay opened from a lesson closes back to it.
+            lesson::resume(app);
             // A resubmitted job asks for the forces itself.
             effects.extend(worker::forces_job(app));
             effects

@@ -158,7 +158,7 @@ fn overlay(app: &App, frame: &mut Frame, area: Rect, controls: Rect, th: Theme) 
             },
         ),
         Mode::Open { items, cursor } => open_list(app, frame, area, th, items.as_deref(), *cursor),
-        Mode::Lesson(st) => lesson::draw(st, frame, controls, th),
+        Mode::Lesson(st) => lesson::draw(app, st, frame, controls, th),
         Mode::Normal => {}
     }
 }
@@ -194,9 +194,18 @@ fn title_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         Span::styled(" idle", th.dim())
     };
     let modified = if app.modified() { " (modified)" } else { "" };
+    // In a lesson the scenario is the lesson's: the header names it.
+    let named = match &app.view.mode {
+        Mode::Lesson(st) if st.step.is_some() => format!(
+            "  lesson: {} · {}  ",
+            fit(&st.lesson().title, 34),
+            crate::tui::state::controls::Control::State.display(&app.edit.scenario)
+        ),
+        _ => format!("  preset {preset}{modified}  "),
+    };
     let mut spans = vec![
         Span::styled("cempack", th.accent()),
-        Span::raw(format!("  preset {preset}{modified}  ")),
+        Span::raw(named),
         state,
     ];
     if let Some(b) = &app.results.baseline {
