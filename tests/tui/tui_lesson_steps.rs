@@ -235,3 +235,35 @@ fn a_step_says_what_it_sets_answers_the_last_question_and_shows_then_and_now() {
     assert!(s.contains(&format!("✓ {answer}")), "{s}");
     assert!(s.contains("step 1→2: z* 5.40→5.94"), "{s}");
 }
+
+#[test]
+fn g_opens_the_glossary_in_the_help_from_the_main_screen_and_from_a_lesson() {
+    let d = tempfile::tempdir().unwrap();
+    let mut app = with_all_levels(app_in(d.path()));
+    app.view.size = Some((80, 24));
+    press(&mut app, KeyCode::Char('g'));
+    assert_eq!(app.view.mode, Mode::Help);
+    let s = render(&app, 80, 24);
+    for term in ["glossary", "rattler", "pruning"] {
+        assert!(s.contains(term), "{term}:\n{s}");
+    }
+    insta::assert_snapshot!("glossary_80x24", screen(&app, 80, 24));
+    press(&mut app, KeyCode::Esc);
+    assert_eq!(app.view.mode, Mode::Normal);
+    // Every term the glossary lists is in the help, reachable by scrolling.
+    let all: String = cempack::tui::view::help::lines(cempack::tui::theme::Theme { colour: false })
+        .iter()
+        .map(|l| l.to_string() + "\n")
+        .collect();
+    for (term, _) in cempack::tui::view::help::GLOSSARY {
+        assert!(all.contains(term), "{term}");
+    }
+    // From a lesson step: the glossary, then Esc back to the same step.
+    let mut app = started(d.path(), 0);
+    app.view.size = Some((80, 24));
+    press(&mut app, KeyCode::Char('g'));
+    assert_eq!(app.view.mode, Mode::Help);
+    assert!(render(&app, 80, 24).contains("rattler"));
+    press(&mut app, KeyCode::Esc);
+    assert_eq!(in_step(&app), Some(0));
+}

@@ -30,6 +30,8 @@ pub enum Action {
     QuitAsk,
     /// Show or hide the help overlay.
     ToggleHelp,
+    /// `g`: the help overlay at its glossary of the terms on screen.
+    Glossary,
     /// Show or hide the explain pane of the selected control.
     ToggleExplain,
     /// Move the selection up one control (or one preset in the preset list).

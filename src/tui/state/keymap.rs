@@ -40,6 +40,7 @@ pub enum Bound {
     Quit,
     QuitAsk,
     ToggleHelp,
+    Glossary,
     ToggleExplain,
     SelectPrev,
     SelectNext,
@@ -114,6 +115,13 @@ pub const BINDINGS: &[Binding] = &[
         &[Code(K::Char('i'))],
         Bound::ToggleExplain,
         "explain the selection",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Char('g'))],
+        Bound::Glossary,
+        "glossary of the terms",
         None,
     ),
     b(
@@ -385,6 +393,13 @@ pub const BINDINGS: &[Binding] = &[
     ),
     b(
         Lesson,
+        &[Code(K::Char('g'))],
+        Bound::Glossary,
+        "glossary; Esc comes back",
+        None,
+    ),
+    b(
+        Lesson,
         &[Code(K::Char('i'))],
         Bound::ToggleExplain,
         "explain the first row",
@@ -471,6 +486,7 @@ impl Bound {
             Bound::Quit => Action::Quit,
             Bound::QuitAsk => Action::QuitAsk,
             Bound::ToggleHelp => Action::ToggleHelp,
+            Bound::Glossary => Action::Glossary,
             Bound::ToggleExplain => Action::ToggleExplain,
             Bound::SelectPrev => Action::SelectPrev,
             Bound::SelectNext => Action::SelectNext,

@@ -14,6 +14,20 @@ pub fn open(app: &mut App) {
     app.view.help_scroll = 0;
 }
 
+/// `g`: the overlay at its glossary (its heading at the top, as far as the overlay
+/// scrolls).
+pub fn glossary(app: &mut App) {
+    open(app);
+    let at = lines(Theme { colour: false })
+        .iter()
+        .position(|l| l.to_string() == crate::tui::view::help::GLOSSARY_TITLE)
+        .unwrap_or(0);
+    let (w, h) = app.view.size.unwrap_or((MIN_WIDTH, MIN_HEIGHT));
+    let n = lines(Theme { colour: false }).len();
+    let (_, cols, rows) = layout(Rect::new(0, 0, w, h), n);
+    app.view.help_scroll = at.min(max_offset(n, rows * cols as usize));
+}
+
 /// An action while the overlay is shown: scroll, or close.
 pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
     match action {

@@ -139,6 +139,10 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             suspend(app, Mode::Help);
             app.view.help_scroll = 0;
         }
+        (Action::Glossary, _) => {
+            suspend(app, Mode::Help);
+            crate::tui::update::help::glossary(app);
+        }
         // `i` explains the first row the step looks at (else the selected control).
         (Action::ToggleExplain, Some(k)) => {
             let first = st.lesson().steps[k].look.rows.first().cloned();

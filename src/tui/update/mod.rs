@@ -151,6 +151,7 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
         // Esc leaves the full-screen picture.
         Action::Cancel if app.view.full_picture => app.view.full_picture = false,
         Action::ToggleHelp => help::open(app),
+        Action::Glossary => help::glossary(app),
         // The mouse gives a cell of the table (`crate::tui::update::mouse::result_at`).
         Action::SelectResult(r, c) => app.view.result_cursor = Some((r, c)),
         Action::ToggleExplain => app.view.mode = Mode::Explain,

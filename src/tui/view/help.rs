@@ -50,8 +50,71 @@ pub fn lines(th: Theme) -> Vec<Line<'static>> {
         WARNING_MARK,
         "outside the paper's range or a model's validity, or not physical: i says why",
     );
+    out.push(Line::styled(GLOSSARY_TITLE, th.accent()));
+    for (term, meaning) in GLOSSARY {
+        push_wrapped(&mut out, term, meaning);
+    }
     out
 }
+
+/// The heading of the glossary section (`g` opens the overlay there).
+pub const GLOSSARY_TITLE: &str = "glossary";
+
+/// The terms the screens use, in plain words: (term, meaning).
+pub const GLOSSARY: &[(&str, &str)] = &[
+    (
+        "bond",
+        "cement joining two grains: a disk of radius a (bridge) or a coat's neck",
+    ),
+    ("a/R", "bond radius over grain radius"),
+    (
+        "b",
+        "radius of the Hertz contact disk where pressed grains touch",
+    ),
+    (
+        "h0/d",
+        "largest gap a bridge spans, over the grain diameter",
+    ),
+    ("Δ/R", "coating thickness over grain radius"),
+    ("S", "saturation: cement volume over pore volume"),
+    ("S∪", "S counting overlapping bridges once"),
+    (
+        "rattler",
+        "a grain with too few bonds to carry load, left out",
+    ),
+    ("pruning", "removing rattlers and their bonds, repeatedly"),
+    ("z, z*", "bonds per grain; z* after pruning the rattlers"),
+    ("z*c", "z* of the uncemented contacts of a paper state"),
+    ("x1", "fraction of grains left out as rattlers"),
+    (
+        "⟨kn⟩ ẼgR",
+        "mean bond stiffness in units of the grain's Ẽ_g R",
+    ),
+    ("Ẽ_g", "grain modulus E_g/(1−ν_g²), the Hertz contact's"),
+    ("K_u, G_u", "moduli of the same pack without cement"),
+    (
+        "Voigt",
+        "estimate if every grain followed the mean strain: an upper bound",
+    ),
+    ("Reuss", "estimate under uniform stress: a lower bound"),
+    ("DN", "Dvorkin-Nur's cemented-sand formula"),
+    ("c0", "how much bonds resist rolling and twist (eq. 13)"),
+    (
+        "A–D, L",
+        "the paper's protocols that made the states (Tables 1-2)",
+    ),
+    (
+        "pcg",
+        "the iterative solver (preconditioned conjugate gradient)",
+    ),
+    (
+        "deflated",
+        "with a coarse correction for floppy grain groups",
+    ),
+    ("sgs", "symmetric Gauss-Seidel preconditioner"),
+    ("17 it", "iterations the solver took"),
+    ("direct", "a factorised solve, no iterations"),
+];
 
 /// Columns of a line's description: a line never comes nearer the next column than two
 /// blank columns.
