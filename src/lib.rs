@@ -3,7 +3,8 @@
 //! The cempack application: the command line ([`cli`]), the terminal application ([`tui`])
 //! and the paper's figures ([`figures`]), thin clients of the engine crate
 //! [`cempack_engine`], whose modules are re-exported here under their own names
-//! (`cempack::scenario` is `cempack_engine::scenario`).
+//! (`cempack::scenario` is `cempack_engine::scenario`). The three share one provenance of
+//! this program's outputs ([`origin`]).
 
 pub use cempack_engine::{
     Error, Result, assets, atomic, bond, catalogue, dem, error, estimates, material, mechanics,
@@ -13,4 +14,5 @@ pub use cempack_engine::{
 pub mod alloc;
 pub mod cli;
 pub mod figures;
+pub mod origin;
 pub mod tui;

@@ -21,7 +21,8 @@ pub struct FiguresArgs {
     #[arg(long)]
     pub quick: bool,
     /// Comma-separated packs: states with all their samples, e.g. 2,4,5; one sample of a
-    /// state as STATE:SAMPLE, e.g. 4:0; or embedded (default: every shipped state).
+    /// state as STATE:SAMPLE, e.g. 4:0; pack files (a path with a / or ending in .cpk,
+    /// e.g. ./mine.cpk); or embedded (default: every shipped state).
     #[arg(long)]
     pub packs: Option<String>,
 }

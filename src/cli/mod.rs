@@ -19,7 +19,8 @@ pub mod import;
 pub mod lesson;
 pub mod network;
 pub mod preset;
-pub mod provenance;
+/// This program's provenance (the application shares it: [`crate::origin`]).
+pub use crate::origin as provenance;
 pub mod solve;
 pub mod states;
 pub mod sweep;

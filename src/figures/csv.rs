@@ -10,16 +10,35 @@ use crate::sweep::rows::{Row, flatten_into};
 use serde_json::{Map, Value};
 
 /// The plotted points as CSV: `panel,series,x_label,x,y_label,y,y_std` (units in the
-/// axis labels; y_std empty without error bars). Text fields are quoted, numbers are not.
+/// axis labels; y_std empty without error bars), then the scenario columns of the series
+/// ([`super::plot::Series::columns`]: pack, cementation, α or Δ/R, samples …; empty where
+/// a series has none). Text fields are quoted, numbers are not.
 pub fn data_csv(fig: &Figure) -> Result<String> {
     let err = |e: csv::Error| Error::Numerical(format!("cannot write the CSV of {}: {e}", fig.id));
+    let mut extra: Vec<&str> = Vec::new();
+    for s in fig.panels.iter().flat_map(|p| &p.series) {
+        for (k, _) in &s.columns {
+            if k != "series" && !extra.contains(&k.as_str()) {
+                extra.push(k);
+            }
+        }
+    }
     let mut head = csv::Writer::from_writer(Vec::new());
-    head.write_record(["panel", "series", "x_label", "x", "y_label", "y", "y_std"])
-        .map_err(err)?;
+    let mut names = vec!["panel", "series", "x_label", "x", "y_label", "y", "y_std"];
+    names.extend(&extra);
+    head.write_record(&names).map_err(err)?;
     let buf = head.into_inner().map_err(|e| err(e.into_error().into()))?;
     let mut w = csv::WriterBuilder::new()
         .quote_style(csv::QuoteStyle::NonNumeric)
         .from_writer(buf);
+    let column = |s: &super::plot::Series, k: &str, i: usize| -> String {
+        s.columns
+            .iter()
+            .find(|(n, _)| n == k)
+            .and_then(|(_, v)| if v.len() == 1 { v.first() } else { v.get(i) })
+            .cloned()
+            .unwrap_or_default()
+    };
     for p in &fig.panels {
         for s in &p.series {
             for (i, (x, y)) in s.points.iter().enumerate() {
@@ -30,8 +49,15 @@ pub fn data_csv(fig: &Figure) -> Result<String> {
                     .map(|e| format!("{e:e}"))
                     .unwrap_or_default();
                 let (x, y) = (format!("{x:e}"), format!("{y:e}"));
-                w.write_record([&p.title, &s.label, &p.x_label, &x, &p.y_label, &y, &e])
-                    .map_err(err)?;
+                let label = if s.label.is_empty() {
+                    column(s, "series", i)
+                } else {
+                    s.label.clone()
+                };
+                let mut rec = vec![p.title.clone(), label, p.x_label.clone(), x];
+                rec.extend([p.y_label.clone(), y, e]);
+                rec.extend(extra.iter().map(|k| column(s, k, i)));
+                w.write_record(&rec).map_err(err)?;
             }
         }
     }

@@ -37,7 +37,7 @@ impl Figure {
     /// legend holds for every panel.
     pub fn legend_entries(&self) -> Vec<LegendEntry> {
         let mut v: Vec<LegendEntry> = if !self.legend.is_empty() {
-            self.legend.clone()
+            self.drawn_entries()
         } else {
             let mut v: Vec<LegendEntry> = Vec::new();
             for p in &self.panels {
@@ -59,6 +59,31 @@ impl Figure {
             v.insert(0, LegendEntry::heading("all panels:"));
         }
         v
+    }
+
+    /// The explicit legend without the entries no drawn series matches (a colour, a
+    /// marker shape or both that no series with points has), and without the headings
+    /// left with nothing under them: a legend names only what the panels show.
+    fn drawn_entries(&self) -> Vec<LegendEntry> {
+        let drawn = |e: &LegendEntry| {
+            self.panels.iter().any(|p| {
+                p.series.iter().enumerate().any(|(k, s)| {
+                    (!s.points.is_empty() || !s.rects.is_empty())
+                        && e.color.is_none_or(|c| s.color.unwrap_or(k) == c)
+                        && e.shape.is_none_or(|m| s.markers && s.shape == m)
+                })
+            })
+        };
+        let kept: Vec<&LegendEntry> = self
+            .legend
+            .iter()
+            .filter(|e| e.is_heading() || drawn(e))
+            .collect();
+        kept.iter()
+            .enumerate()
+            .filter(|(i, e)| !e.is_heading() || kept.get(i + 1).is_some_and(|n| !n.is_heading()))
+            .map(|(_, e)| (*e).clone())
+            .collect()
     }
 
     /// Legend cells (entry, column, row): rows of `LEGEND_COL_W`-wide columns across the

@@ -85,7 +85,9 @@ pub fn pack_sets() -> Vec<PackSet> {
 }
 
 /// Parse `--packs`: comma-separated `embedded`, state numbers 1–8 (all their shipped
-/// samples) or `STATE:SAMPLE` (that one sample, e.g. `4:0`); each must be shipped.
+/// samples), `STATE:SAMPLE` (that one sample, e.g. `4:0`, labelled "state 4 sample 0") or
+/// pack files (a path with a `/` or ending in `.cpk`, labelled by its file name); each
+/// state must be shipped and each file must exist.
 pub fn parse_packs(list: &str) -> Result<Vec<PackSet>> {
     list.split(',')
         .map(str::trim)
@@ -93,6 +95,9 @@ pub fn parse_packs(list: &str) -> Result<Vec<PackSet>> {
         .map(|t| {
             if t == "embedded" {
                 return Ok(embedded_set());
+            }
+            if t.contains('/') || t.ends_with(".cpk") {
+                return file_set(t);
             }
             let (state, sample) = match t.split_once(':') {
                 Some((s, k)) => (s, Some(k)),
@@ -128,10 +133,28 @@ pub fn parse_packs(list: &str) -> Result<Vec<PackSet>> {
                         )
                     })?;
                 set.samples = vec![k];
+                set.label = format!("state {s} sample {k}");
             }
             Ok(set)
         })
         .collect()
+}
+
+/// A pack file as a set of its one sample, labelled by its file name; a missing file is
+/// refused here, before any figure is computed.
+fn file_set(t: &str) -> Result<PackSet> {
+    let path = std::path::Path::new(t);
+    if !path.is_file() {
+        return Err(Error::param("packs", t, "no such pack file"));
+    }
+    let label = path
+        .file_name()
+        .map_or_else(|| t.to_string(), |f| f.to_string_lossy().into_owned());
+    Ok(PackSet {
+        label,
+        source: PackSource::File(path.to_path_buf()),
+        samples: vec![0],
+    })
 }
 
 /// The indices of `sets` holding the paper's states `want`, and a caption note naming the

@@ -19,12 +19,14 @@ type BoxFx = Box<dyn Fn(&Point) -> f64>;
 pub fn series(fam: &Family, fx: Fx, fy: Fx, joined: bool) -> Series {
     let mut points = Vec::new();
     let mut err = Vec::new();
-    for pts in &fam.points {
+    let mut kept = Vec::new();
+    for (i, pts) in fam.points.iter().enumerate() {
         let xs: Vec<f64> = pts.iter().map(fx).collect();
         let ys: Vec<f64> = pts.iter().map(fy).collect();
         if ys.iter().chain(&xs).any(|v| !v.is_finite()) || ys.is_empty() {
             continue;
         }
+        kept.push(i);
         let (ym, ysd) = mean_std(&ys);
         points.push((mean_std(&xs).0, ym));
         err.push(ysd);
@@ -37,7 +39,35 @@ pub fn series(fam: &Family, fx: Fx, fy: Fx, joined: bool) -> Series {
         joined,
         shape: Marker::nth(fam.series),
         color: Some(fam.color),
+        columns: family_columns(fam, &kept),
+        ..Series::default()
     }
+}
+
+/// The scenario values of the grid points `kept` of `fam`, as CSV columns: the series, the
+/// pack, the cementation, h0/d (bridging), α or Δ/R, a/d and the number of samples
+/// averaged.
+pub fn family_columns(fam: &Family, kept: &[usize]) -> Vec<(String, Vec<String>)> {
+    let each = |f: &dyn Fn(usize) -> String| kept.iter().map(|&i| f(i)).collect::<Vec<_>>();
+    let mut v = vec![
+        ("series".to_string(), vec![fam.label()]),
+        ("pack".to_string(), vec![fam.pack_label.clone()]),
+        ("cementation".to_string(), vec![fam.kind.label()]),
+    ];
+    let param = match fam.kind {
+        Kind::Bridging { h0_d } => {
+            v.push(("h0_d".into(), vec![h0_d.to_string()]));
+            "alpha"
+        }
+        Kind::Coating => "delta_r",
+    };
+    v.push((param.into(), each(&|i| fam.values[i].to_string())));
+    v.push((
+        "a_over_d".into(),
+        each(&|i| format!("{:.6}", a_over_d(fam.kind, fam.values[i]))),
+    ));
+    v.push(("samples".into(), each(&|i| fam.points[i].len().to_string())));
+    v
 }
 
 /// A panel of `fams` (colour = pack, marker = series).
@@ -47,7 +77,7 @@ pub fn panel(t: &str, x: &str, y: &str, fams: &[&Family], fx: Fx, fy: Fx, joined
         x_label: x.into(),
         y_label: y.into(),
         series: fams.iter().map(|f| series(f, fx, fy, joined)).collect(),
-        log_x: false,
+        ..Panel::default()
     }
 }
 
@@ -147,7 +177,9 @@ pub fn points_by_ad(fams: &[&Family], fx: Fx, fy: Fx) -> Vec<Series> {
             .collect();
         for (k, &i) in kept.iter().enumerate() {
             let ad = a_over_d(f.kind, f.values[i]);
+            let columns = family_columns(f, &[i]);
             out.push(Series {
+                columns,
                 label: String::new(),
                 points: vec![s.points[k]],
                 err: s.err.as_ref().map(|e| vec![e[k]]),
@@ -155,18 +187,28 @@ pub fn points_by_ad(fams: &[&Family], fx: Fx, fy: Fx) -> Vec<Series> {
                 joined: false,
                 shape: Marker::nth(f.color),
                 color: Some(super::plot::scale_index(ad / AD_SCALE_MAX)),
+                ..Series::default()
             });
         }
     }
     out
 }
 
-/// Legend of [`points_by_ad`]: the a/d colour scale at the grid's α, then one marker per pack.
-pub fn legend_by_ad(fams: &[&Family]) -> Vec<LegendEntry> {
+/// Legend of [`points_by_ad`]: the a/d values of the points drawn (`drawn`, the series of
+/// the figure's panels) on the colour scale, then one marker per pack drawn.
+pub fn legend_by_ad(fams: &[&Family], drawn: &[&Series]) -> Vec<LegendEntry> {
+    let mut ads: Vec<f64> = drawn
+        .iter()
+        .filter(|s| !s.points.is_empty())
+        .flat_map(|s| s.columns.iter().filter(|(k, _)| k == "a_over_d"))
+        .flat_map(|(_, v)| v.iter().filter_map(|x| x.parse::<f64>().ok()))
+        .collect();
+    ads.sort_by(f64::total_cmp);
+    ads.dedup_by(|a, b| (*a - *b).abs() < 5e-4);
     let mut v = vec![LegendEntry::heading("all panels, colour a/d:")];
-    for ad in [0.03, 0.05, 0.1, 0.15, 0.225, 0.3] {
+    for ad in ads {
         v.push(LegendEntry {
-            label: format!("{ad}"),
+            label: format!("{}", (ad * 1000.0).round() / 1000.0),
             color: Some(super::plot::scale_index(ad / AD_SCALE_MAX)),
             shape: Some(Marker::Circle),
             line: false,
@@ -195,8 +237,14 @@ pub fn fig9(fams: &[&Family], _quick: bool) -> super::plot::Figure {
         x_label: "z*".into(),
         y_label: y.into(),
         series: points_by_ad(fams, &zs, fy),
-        log_x: false,
+        ..Panel::default()
     };
+    let panels = vec![
+        pan("(a) bulk", "K1 / K0", &k),
+        pan("(b) shear", "G1 / G0", &g),
+    ];
+    let drawn: Vec<&Series> = panels.iter().flat_map(|p| &p.series).collect();
+    let legend = legend_by_ad(fams, &drawn);
     super::plot::Figure {
         id: "fig9".into(),
         caption: format!(
@@ -204,12 +252,9 @@ pub fn fig9(fams: &[&Family], _quick: bool) -> super::plot::Figure {
              Colour: a/d (bridging α/2; coating a₀/d of eq. 15); marker: pack. Every bridging \
              h0 and the coating series are drawn; z* separates them."
         ),
-        panels: vec![
-            pan("(a) bulk", "K1 / K0", &k),
-            pan("(b) shear", "G1 / G0", &g),
-        ],
+        panels,
         cols: 0,
-        legend: legend_by_ad(fams),
+        legend,
     }
 }
 

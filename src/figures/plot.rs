@@ -98,6 +98,14 @@ pub struct Series {
     pub shape: Marker,
     /// Palette index (default: the series' position), to pair fit lines with slab dots.
     pub color: Option<usize>,
+    /// Filled rectangles `[x0, y0, x1, y1]` in data units, drawn before the points: the
+    /// bars of a histogram (a count is an area over its bin, not a point on a line) or of
+    /// a tornado.
+    pub rects: Vec<[f64; 4]>,
+    /// The scenario values of the points, written as columns of the figure's CSV: (column,
+    /// one value per point, or one value for every point). A column `series` names the
+    /// series in the CSV where the legend does not (single-point series).
+    pub columns: Vec<(String, Vec<String>)>,
 }
 
 impl Series {
@@ -113,6 +121,14 @@ impl Series {
     pub fn colored(mut self, k: usize) -> Series {
         self.color = Some(k);
         self
+    }
+    /// Bars: one filled rectangle per bin `[low, high)` from zero up to its value.
+    pub fn bars(label: impl Into<String>, bins: &[(f64, f64, f64)]) -> Series {
+        Series {
+            label: label.into(),
+            rects: bins.iter().map(|&(lo, hi, v)| [lo, 0.0, hi, v]).collect(),
+            ..Series::default()
+        }
     }
     /// Markers at `points`.
     pub fn markers(label: impl Into<String>, points: Vec<(f64, f64)>) -> Series {
@@ -134,6 +150,17 @@ pub struct Panel {
     pub series: Vec<Series>,
     /// Logarithmic x axis (x > 0 values only).
     pub log_x: bool,
+    /// The y axis reaches zero (a quantity that cannot be negative is not drawn as if its
+    /// smallest value were nothing).
+    pub y_zero: bool,
+    /// The same for a linear x axis.
+    pub x_zero: bool,
+    /// One data unit is as long in x as in y (a slice of the pack: circles stay round).
+    pub equal_aspect: bool,
+    /// Text drawn at data coordinates (x, y), left-aligned (the names of a tornado's bars).
+    pub texts: Vec<(f64, f64, String)>,
+    /// No tick labels on the y axis (its positions are categories named by `texts`).
+    pub hide_y_ticks: bool,
 }
 
 /// A figure: an id (file stem, e.g. "fig3"), a caption naming the bond model and pack, and
@@ -149,26 +176,31 @@ pub struct Figure {
 }
 
 /// Write `DIR/<id>.svg`, `DIR/<id>.png` and the plotted data as `DIR/<id>.csv` (after the
-/// comment block `comments`); returns the three paths.
+/// comment block `comments`); returns the three paths. The SVG and the PNG carry the same
+/// block in their metadata ([`svg_text_with`], [`png_bytes`]).
 pub fn render(fig: &Figure, dir: &Path, comments: &str) -> Result<Vec<PathBuf>> {
-    register_font();
-    let (w, ph, lh, ch) = fig.layout();
-    let h = ph + lh + ch;
     let svg = dir.join(format!("{}.svg", fig.id));
     let png = dir.join(format!("{}.png", fig.id));
     let csv = dir.join(format!("{}.csv", fig.id));
-    render_svg(fig, &svg)?;
-    {
-        let root = BitMapBackend::new(&png, (w, h)).into_drawing_area();
-        draw(root, fig).map_err(|e| Error::io(png.display(), e))?;
-    }
+    let text = svg_text_with(fig, comments)?;
+    std::fs::write(&svg, text).map_err(|e| Error::io(svg.display(), e))?;
+    let bytes = png_bytes(fig, comments).map_err(|e| Error::io(png.display(), e))?;
+    std::fs::write(&png, bytes).map_err(|e| Error::io(png.display(), e))?;
     let text = format!("{comments}{}", super::csv::data_csv(fig)?);
     std::fs::write(&csv, text).map_err(|e| Error::io(csv.display(), e))?;
     Ok(vec![svg, png, csv])
 }
 
-/// `fig` as SVG text (what [`render_svg`] writes), for a caller that writes it itself.
+/// `fig` as SVG text with its title and caption as the SVG's `<title>` (what a viewer
+/// names the file by).
 pub fn svg_text(fig: &Figure) -> Result<String> {
+    svg_text_with(fig, "")
+}
+
+/// `fig` as SVG text whose `<title>` names the figure (its panels' titles and the
+/// caption) and whose `<desc>` holds `comments` (the provenance block: `# key: value`
+/// lines), so that the file says where it comes from after it is separated from its CSV.
+pub fn svg_text_with(fig: &Figure, comments: &str) -> Result<String> {
     register_font();
     let (w, ph, lh, ch) = fig.layout();
     let mut out = String::new();
@@ -176,15 +208,87 @@ pub fn svg_text(fig: &Figure) -> Result<String> {
         let root = SVGBackend::with_string(&mut out, (w, ph + lh + ch)).into_drawing_area();
         draw(root, fig).map_err(|e| Error::Numerical(format!("cannot draw the figure: {e}")))?;
     }
+    Ok(with_metadata(&out, &title_of(fig), comments))
+}
+
+/// What the file's metadata names the figure: its panels' titles and the caption.
+pub fn title_of(fig: &Figure) -> String {
+    let titles: Vec<&str> = fig
+        .panels
+        .iter()
+        .map(|p| p.title.as_str())
+        .filter(|t| !t.is_empty())
+        .collect();
+    match (titles.is_empty(), fig.caption.is_empty()) {
+        (false, false) => format!("{}: {}", titles.join("; "), fig.caption),
+        (false, true) => titles.join("; "),
+        _ => fig.caption.clone(),
+    }
+}
+
+/// `svg` with `<title>` and `<desc>` (when `desc` is not empty) as the first children of
+/// its `<svg>` element, text escaped for XML.
+pub fn with_metadata(svg: &str, title: &str, desc: &str) -> String {
+    let Some(open) = svg.find("<svg") else {
+        return svg.to_string();
+    };
+    let Some(end) = svg[open..].find('>').map(|i| open + i + 1) else {
+        return svg.to_string();
+    };
+    let mut meta = format!("\n<title>{}</title>", xml_escape(title));
+    if !desc.is_empty() {
+        meta.push_str(&format!("\n<desc>{}</desc>", xml_escape(desc.trim_end())));
+    }
+    format!("{}{meta}{}", &svg[..end], &svg[end..])
+}
+
+/// `s` with the five XML special characters escaped.
+pub fn xml_escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+        .replace('\'', "&apos;")
+}
+
+/// `fig` as PNG bytes with text chunks: `Title` (as [`title_of`]) and one chunk per line
+/// of `comments` (`# key: value` → keyword `key`, the value as text; `tEXt` when the text
+/// is ASCII, else the UTF-8 `iTXt`).
+pub fn png_bytes(fig: &Figure, comments: &str) -> std::result::Result<Vec<u8>, String> {
+    register_font();
+    let (w, ph, lh, ch) = fig.layout();
+    let h = ph + lh + ch;
+    let mut rgb = vec![0u8; (w * h * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut rgb, (w, h)).into_drawing_area();
+        draw(root, fig)?;
+    }
+    let mut out = Vec::new();
+    let mut enc = png::Encoder::new(&mut out, w, h);
+    enc.set_color(png::ColorType::Rgb);
+    enc.set_depth(png::BitDepth::Eight);
+    let mut chunks = vec![("Title".to_string(), title_of(fig))];
+    for (k, v) in crate::provenance::parse_comment_block(&comments.lines().collect::<Vec<_>>()) {
+        chunks.push((k.to_string(), v.to_string()));
+    }
+    for (k, v) in chunks {
+        let r = if v.is_ascii() {
+            enc.add_text_chunk(k, v)
+        } else {
+            enc.add_itxt_chunk(k, v)
+        };
+        r.map_err(|e| e.to_string())?;
+    }
+    let mut wr = enc.write_header().map_err(|e| e.to_string())?;
+    wr.write_image_data(&rgb).map_err(|e| e.to_string())?;
+    wr.finish().map_err(|e| e.to_string())?;
     Ok(out)
 }
 
-/// Write `fig` as SVG only, at `path`.
+/// Write `fig` as SVG only, at `path` (with its `<title>`).
 pub fn render_svg(fig: &Figure, path: &Path) -> Result<()> {
-    register_font();
-    let (w, ph, lh, ch) = fig.layout();
-    let root = SVGBackend::new(path, (w, ph + lh + ch)).into_drawing_area();
-    draw(root, fig).map_err(|e| Error::io(path.display(), e))
+    let text = svg_text(fig)?;
+    std::fs::write(path, text).map_err(|e| Error::io(path.display(), e))
 }
 
 /// Ten well-separated colours (matplotlib's "tab10"), cycled.

@@ -252,7 +252,7 @@ fn coating_panels(fam: &Family) -> Vec<Panel> {
                 Series::line(format!("DN, C = z_min = {zmin:.2}"), dn_line(zmin, shear)).colored(2),
                 own,
             ],
-            log_x: false,
+            ..Panel::default()
         });
     }
     panels

@@ -26,7 +26,7 @@ pub use view::view;
 use crate::Result;
 use crate::scenario::Scenario;
 use ratatui::crossterm::event::{self, Event};
-use std::io::stdout;
+use std::io::{Write, stdout};
 use std::path::PathBuf;
 use std::sync::mpsc::{self, RecvTimeoutError};
 use std::time::Duration;
@@ -283,6 +283,14 @@ pub fn apply(app: &mut App, effects: Vec<Effect>, worker: &Worker) {
                 worker.submit(*job);
                 continue;
             }
+            Effect::CopyResults { ref text, .. } => {
+                // The terminal sets its clipboard from the sequence; a terminal without
+                // OSC 52 ignores it, and the file is written either way.
+                let mut out = stdout();
+                let _ = out.write_all(io::copy::osc52(text).as_bytes());
+                let _ = out.flush();
+                run_file_effect(&app.edit.presets_dir, e)
+            }
             other => run_file_effect(&app.edit.presets_dir, other),
         };
         queue.extend(update(app, follow));
@@ -322,6 +330,10 @@ pub fn run_file_effect(presets_dir: &std::path::Path, e: Effect) -> Action {
         },
         Effect::ListPresets => match io::presets::list(presets_dir) {
             Ok(v) => Action::PresetsListed(v),
+            Err(e) => Action::FileError(e.to_string()),
+        },
+        Effect::CopyResults { dir, text } => match io::copy::write(&dir, &text) {
+            Ok(path) => Action::Copied(path),
             Err(e) => Action::FileError(e.to_string()),
         },
         Effect::Export(job) => match io::export::write(&job) {

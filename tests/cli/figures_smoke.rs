@@ -41,15 +41,17 @@ fn rows(dir: &Path, id: &str) -> Vec<(String, String, f64, f64)> {
         "{id}.csv provenance"
     );
     let mut lines = cempack::provenance::strip_comments(&text).lines();
-    assert_eq!(
-        lines.next(),
-        Some("panel,series,x_label,x,y_label,y,y_std"),
+    // The plotted columns, then the scenario values of the points (pack, cementation …).
+    let header = lines.next().unwrap_or_default();
+    assert!(
+        header.starts_with("panel,series,x_label,x,y_label,y,y_std"),
         "{id}.csv header"
     );
+    let n = fields(header).len();
     let v: Vec<_> = lines
         .map(|l| {
             let f = fields(l);
-            assert_eq!(f.len(), 7, "{id}.csv: {l}");
+            assert_eq!(f.len(), n, "{id}.csv: {l}");
             let x: f64 = f[3].parse().unwrap();
             let y: f64 = f[5].parse().unwrap();
             assert!(x.is_finite() && y.is_finite(), "{id}.csv: {l}");
@@ -254,10 +256,10 @@ fn packs_option_selects_one_sample_or_all() {
     assert_eq!(one.len(), 2);
     assert_eq!(
         (one[0].label.as_str(), &one[0].samples[..]),
-        ("state 2", &[1][..])
+        ("state 2 sample 1", &[1][..])
     );
     assert_eq!(
         (one[1].label.as_str(), &one[1].samples[..]),
-        ("state 4", &[0][..])
+        ("state 4 sample 0", &[0][..])
     );
 }

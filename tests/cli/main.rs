@@ -14,6 +14,7 @@ mod cli_doc;
 mod export_3d;
 mod fault_generate_kill;
 mod fault_preset_save;
+mod figures_metadata;
 mod figures_smoke;
 mod json_contract;
 mod launcher_cli;

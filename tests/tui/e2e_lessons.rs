@@ -52,10 +52,14 @@ fn export_writes_a_folder_whose_files_parse() {
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(dir.join("report.json")).unwrap()).unwrap();
     assert!(json["bulk_pa"].as_f64().unwrap() > 0.0, "{json}");
+    // Each CSV: the provenance block, then the header and the rows.
     let csv = std::fs::read_to_string(dir.join("report.csv")).unwrap();
+    assert!(csv.starts_with("# program: cempack\n"), "{csv}");
+    let csv = cempack::provenance::strip_comments(&csv);
     assert!(csv.lines().next().unwrap().contains("shear_pa [Pa]"));
     assert_eq!(csv.lines().count(), 2);
     let z = std::fs::read_to_string(dir.join("z_of_h.csv")).unwrap();
+    let z = cempack::provenance::strip_comments(&z);
     assert!(
         z.starts_with("h [d],z [1]\n") && z.lines().count() > 3,
         "{z}"

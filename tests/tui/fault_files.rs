@@ -41,6 +41,7 @@ fn export_job(dir: &Path) -> ExportJob {
         picture: "z(h)".into(),
         data: vec![("z_of_h.csv".into(), "h [d],z [1]\n0,4.5\n".into())],
         figure: None,
+        ..ExportJob::default()
     }
 }
 
@@ -155,6 +156,13 @@ fn killed_writes_of_the_application_leave_whole_files() {
     );
     assert_eq!(
         names_in(&job_dir),
-        ["preset.ron", "report.csv", "report.json", "z_of_h.csv"]
+        [
+            "handout.html",
+            "handout.md",
+            "preset.ron",
+            "report.csv",
+            "report.json",
+            "z_of_h.csv"
+        ]
     );
 }

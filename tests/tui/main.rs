@@ -14,6 +14,7 @@ mod tui_charts;
 mod tui_compare;
 mod tui_explain;
 mod tui_export_curve;
+mod tui_export_slides;
 mod tui_forces;
 mod tui_keymap;
 mod tui_lessons;

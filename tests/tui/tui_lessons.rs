@@ -358,6 +358,7 @@ fn export_writes_files_that_parse_into_a_new_folder() {
     assert_eq!(json["bulk_pa"].as_f64(), Some(1.2e9));
     assert_eq!(json, serde_json::to_value(report()).unwrap());
     let csv = read("report.csv");
+    let csv = cempack::provenance::strip_comments(&csv);
     let (head, row) = csv.split_once('\n').unwrap();
     assert!(
         head.contains("bulk_pa [Pa]") && head.contains("z_star [1]"),
@@ -369,7 +370,7 @@ fn export_writes_files_that_parse_into_a_new_folder() {
     let k = header.iter().position(|h| h == "bulk_pa [Pa]").unwrap();
     assert_eq!(cells[k].parse::<f64>().unwrap(), 1.2e9);
     let z = read("z_of_h.csv");
-    let mut lines = z.lines();
+    let mut lines = cempack::provenance::strip_comments(&z).lines();
     assert_eq!(lines.next(), Some("h [d],z [1]"));
     let rows: Vec<Vec<f64>> = lines
         .map(|l| l.split(',').map(|c| c.parse().unwrap()).collect())
@@ -384,7 +385,7 @@ fn export_writes_files_that_parse_into_a_new_folder() {
 }
 
 #[test]
-fn export_of_the_slice_says_it_has_no_svg() {
+fn export_of_the_slice_has_its_svg() {
     let d = tempfile::tempdir().unwrap();
     let mut app = app_with_results(d.path());
     app.view.picture = Picture::Slice;
@@ -393,9 +394,10 @@ fn export_of_the_slice_says_it_has_no_svg() {
     let Action::Exported(dir, missing) = &answer else {
         panic!("{answer:?}")
     };
-    assert_eq!(missing, "no SVG of the slice");
-    assert!(!dir.join("picture.svg").exists());
+    assert_eq!(missing, "");
+    assert!(dir.join("picture.svg").exists() && dir.join("slice.svg").exists());
     let grains = std::fs::read_to_string(dir.join("slice_grains.csv")).unwrap();
+    let grains = cempack::provenance::strip_comments(&grains);
     assert!(grains.starts_with("x [R],y [R],radius [R]\n"), "{grains}");
     assert_eq!(grains.lines().count(), 5);
 }

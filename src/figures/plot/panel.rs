@@ -53,13 +53,48 @@ pub(in crate::figures) fn draw_marker<DB: DrawingBackend>(
     }
 }
 
+/// The pixel size of a panel's plot area in `area` (the margins, label areas and caption
+/// of [`draw_panel`]), for an equal-aspect panel.
+fn plot_px(area_w: u32, area_h: u32) -> (f64, f64) {
+    (
+        (area_w.saturating_sub(60 + 20)).max(1) as f64,
+        (area_h.saturating_sub(40 + 20 + 26)).max(1) as f64,
+    )
+}
+
+/// `(lo, hi)` widened to reach zero.
+fn with_zero((lo, hi): (f64, f64)) -> (f64, f64) {
+    (lo.min(0.0), hi.max(0.0))
+}
+
+/// `(x0, x1)`, `(y0, y1)` widened about their centres so that one data unit spans as many
+/// pixels in x as in y on a plot area of `px` pixels.
+fn equal_aspect(x: (f64, f64), y: (f64, f64), px: (f64, f64)) -> ((f64, f64), (f64, f64)) {
+    let per_px = ((x.1 - x.0) / px.0).max((y.1 - y.0) / px.1);
+    let widen = |(lo, hi): (f64, f64), n: f64| {
+        let (c, half) = (0.5 * (lo + hi), 0.5 * per_px * n);
+        (c - half, c + half)
+    };
+    (widen(x, px.0), widen(y, px.1))
+}
+
 pub(super) fn draw_panel<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
     p: &Panel,
 ) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
     let tx = |x: f64| if p.log_x { x.log10() } else { x };
-    let all = || p.series.iter().flat_map(|s| s.points.iter());
-    let (x0, x1) = bounds(all().filter(|q| !p.log_x || q.0 > 0.0).map(|q| tx(q.0)));
+    let rect_corners = || {
+        p.series
+            .iter()
+            .flat_map(|s| s.rects.iter().flat_map(|r| [(r[0], r[1]), (r[2], r[3])]))
+    };
+    let all = || {
+        p.series
+            .iter()
+            .flat_map(|s| s.points.iter().copied())
+            .chain(rect_corners())
+    };
+    let mut xr = bounds(all().filter(|q| !p.log_x || q.0 > 0.0).map(|q| tx(q.0)));
     let ys = p.series.iter().flat_map(|s| {
         s.points.iter().enumerate().flat_map(move |(i, q)| {
             let e = s
@@ -71,7 +106,18 @@ pub(super) fn draw_panel<DB: DrawingBackend>(
             [q.1 - e, q.1 + e]
         })
     });
-    let (y0, y1) = bounds(ys);
+    let mut yr = bounds(ys.chain(rect_corners().map(|q| q.1)));
+    if p.y_zero {
+        yr = with_zero(yr);
+    }
+    if p.x_zero && !p.log_x {
+        xr = with_zero(xr);
+    }
+    if p.equal_aspect {
+        let (w, h) = area.dim_in_pixel();
+        (xr, yr) = equal_aspect(xr, yr, plot_px(w, h));
+    }
+    let ((x0, x1), (y0, y1)) = (xr, yr);
     let mut chart = ChartBuilder::on(area)
         .caption(&p.title, ("sans-serif", 16))
         .margin(10)
@@ -83,16 +129,35 @@ pub(super) fn draw_panel<DB: DrawingBackend>(
         let x = if log_x { 10f64.powf(*v) } else { *v };
         format_sig(x)
     };
+    let hide_y = p.hide_y_ticks;
+    let fmt_y = move |v: &f64| {
+        if hide_y {
+            String::new()
+        } else {
+            format_sig(*v)
+        }
+    };
     chart
         .configure_mesh()
         .x_desc(&p.x_label)
         .y_desc(&p.y_label)
         .x_label_formatter(&fmt_x)
-        .y_label_formatter(&|v| format_sig(*v))
+        .y_label_formatter(&fmt_y)
         .light_line_style(WHITE.mix(0.0))
         .draw()?;
     for (k, s) in p.series.iter().enumerate() {
         let color = color_of(Some(s.color.unwrap_or(k)));
+        if !s.rects.is_empty() {
+            chart.draw_series(s.rects.iter().map(|r| {
+                Rectangle::new(
+                    [(tx(r[0]), r[1]), (tx(r[2]), r[3])],
+                    color.mix(0.8).filled(),
+                )
+            }))?;
+            if s.points.is_empty() {
+                continue;
+            }
+        }
         let pts: Vec<(f64, f64)> = s
             .points
             .iter()
@@ -104,6 +169,12 @@ pub(super) fn draw_panel<DB: DrawingBackend>(
             draw_error_bars(&mut chart, s, err, &tx, color)?;
         }
     }
+    let font = ("sans-serif", 13).into_font();
+    chart.draw_series(
+        p.texts
+            .iter()
+            .map(|(x, y, t)| Text::new(t.clone(), (tx(*x), *y), font.clone())),
+    )?;
     Ok(())
 }
 

@@ -1,13 +1,20 @@
 //! Export (`x`): the current scenario's report (JSON as `cempack solve --json`, and CSV with
 //! the catalogue's units in the header), the current picture's data (CSV with units), an
-//! SVG of the picture drawn by the plotting code of `cempack figures`, and the scenario as
-//! a preset, all in one new folder `cempack-export-<n>` (never an existing one) in the
-//! folder the user confirms at the prompt (pre-filled with `--export-dir`, default `.`).
+//! SVG of the picture drawn by the plotting code of `cempack figures` (`picture.svg`), an
+//! SVG of every picture that has data, a one-page handout (`handout.md`, `handout.html`:
+//! the values table and the pictures) and the scenario as a preset, all in one new folder
+//! `cempack-export-<n>` (never an existing one) in the folder the user confirms at the
+//! prompt (pre-filled with `--export-dir`, default `.`).
+//!
+//! Every CSV starts with the provenance block of the command line's CSVs (`# key: value`
+//! lines from [`crate::origin`]), then the level and samples of its numbers; every SVG
+//! carries the same block in its `<desc>`.
 //!
 //! The update gathers everything from the application state into an [`ExportJob`] (pure,
 //! `crate::tui::update::export`); [`write`](fn@write) does the I/O for the runtime.
 
 use crate::figures::plot::Figure;
+use crate::provenance::Provenance;
 use crate::scenario::{Report, Scenario};
 use crate::{Error, Result};
 use serde_json::Value;
@@ -17,7 +24,7 @@ use std::path::{Path, PathBuf};
 pub const FOLDER_PREFIX: &str = "cempack-export-";
 
 /// Everything one export writes, gathered from the application state.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, Default)]
 pub struct ExportJob {
     /// The directory the new folder is made in.
     pub parent: PathBuf,
@@ -30,8 +37,37 @@ pub struct ExportJob {
     pub picture: String,
     /// The picture's data files: (file name, CSV text).
     pub data: Vec<(String, String)>,
-    /// The picture as a figure, when it has one (the slice has none).
+    /// The picture as a figure, when it has data.
     pub figure: Option<Figure>,
+    /// Comment lines of the picture's data files (`# key: value` after the provenance):
+    /// the picture, the level of its numbers, the samples.
+    pub notes: Vec<(String, String)>,
+    /// The same for `report.csv`.
+    pub report_notes: Vec<(String, String)>,
+    /// Every picture that has data: (SVG file name, figure), for the handout.
+    pub pictures: Vec<(String, Figure)>,
+    /// The handout's heading: the pack and the morphology.
+    pub headline: String,
+    /// The handout's values table: symbol, value, unit, meaning.
+    pub values: Vec<[String; 4]>,
+}
+
+impl ExportJob {
+    /// The provenance of this export: this program, the scenario, the packs of its report.
+    pub fn provenance(&self) -> Provenance {
+        let packs = self.report.as_ref().map_or(&[][..], |r| &r.packs[..]);
+        crate::origin::of(vec![self.scenario.clone()], packs)
+    }
+}
+
+/// `text` (a CSV) after the provenance block and `notes` as `# key: value` lines.
+pub fn with_block(block: &str, notes: &[(String, String)], text: &str) -> String {
+    let mut out = block.to_string();
+    for (k, v) in notes {
+        out.push_str(&format!("# {k}: {}\n", v.replace(['\n', '\r'], " ")));
+    }
+    out.push_str(text);
+    out
 }
 
 /// The report as one CSV row: every scalar of the JSON (nested objects joined with `.`,
@@ -110,13 +146,15 @@ fn put(dir: &Path, name: &str, text: &str) -> Result<()> {
 /// Write the export: the folder's path and what it lacks (empty when complete).
 pub fn write(job: &ExportJob) -> Result<(PathBuf, String)> {
     let dir = new_folder(&job.parent)?;
+    let block = job.provenance().comment_block();
     let mut missing = Vec::new();
     match &job.report {
         Some(r) => {
             let json = serde_json::to_string_pretty(r)
                 .map_err(|e| Error::Numerical(format!("cannot write JSON: {e}")))?;
             put(&dir, "report.json", &format!("{json}\n"))?;
-            put(&dir, "report.csv", &report_csv(r)?)?;
+            let csv = with_block(&block, &job.report_notes, &report_csv(r)?);
+            put(&dir, "report.csv", &csv)?;
         }
         None => missing.push("no report yet".to_string()),
     }
@@ -124,13 +162,19 @@ pub fn write(job: &ExportJob) -> Result<(PathBuf, String)> {
         missing.push(format!("no {} data yet", job.picture));
     }
     for (name, text) in &job.data {
-        put(&dir, name, text)?;
+        put(&dir, name, &with_block(&block, &job.notes, text))?;
     }
+    let svg = |f: &Figure| crate::figures::plot::svg_text_with(f, &block);
     match &job.figure {
-        Some(f) => put(&dir, "picture.svg", &crate::figures::plot::svg_text(f)?)?,
+        Some(f) => put(&dir, "picture.svg", &svg(f)?)?,
         None if !job.data.is_empty() => missing.push(format!("no SVG of the {}", job.picture)),
         None => {}
     }
+    for (name, f) in &job.pictures {
+        put(&dir, name, &svg(f)?)?;
+    }
+    put(&dir, "handout.md", &super::handout::markdown(job, &block))?;
+    put(&dir, "handout.html", &super::handout::html(job, &block)?)?;
     crate::tui::io::presets::save(&dir.join("preset.ron"), &job.scenario, &job.description)?;
     Ok((dir, missing.join(", ")))
 }

@@ -1,7 +1,9 @@
-//! The application's files and the headless mode: export (`x`), presets (shipped and the
+//! The application's files and the headless mode: export (`x`) and its handout, the results table copied (`c`), presets (shipped and the
 //! user's, atomic save) and the solve printed when there is no terminal.
 
+pub mod copy;
 pub mod export;
+pub mod handout;
 pub mod headless;
 pub mod last;
 pub mod presets;

@@ -112,6 +112,10 @@ pub enum Action {
     Export,
     /// The export folder was written; what it lacks (empty when complete).
     Exported(PathBuf, String),
+    /// Copy the results table as plain text (a file in the export folder, the clipboard).
+    CopyResults,
+    /// The results table was written to this file (and sent to the clipboard).
+    Copied(PathBuf),
     /// The runtime read the user's lesson folder: the lessons that passed the check, by
     /// file name, and the one-line errors of those that did not.
     LessonsListed(Vec<(String, Lesson)>, Vec<String>),

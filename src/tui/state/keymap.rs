@@ -66,6 +66,7 @@ pub enum Bound {
     LessonNext,
     LessonPrev,
     Export,
+    CopyResults,
     /// Scroll the help overlay: a line (`Fine`) or a column (`Coarse`).
     Scroll(Step),
 }
@@ -233,6 +234,13 @@ pub const BINDINGS: &[Binding] = &[
         &[Code(K::Char('x'))],
         Bound::Export,
         "export report, picture",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Char('c'))],
+        Bound::CopyResults,
+        "copy the results table",
         None,
     ),
     b(
@@ -462,6 +470,7 @@ impl Bound {
             Bound::LessonNext => Action::LessonNext,
             Bound::LessonPrev => Action::LessonPrev,
             Bound::Export => Action::Export,
+            Bound::CopyResults => Action::CopyResults,
             Bound::Scroll(s) => Action::Scroll(s),
         }
     }

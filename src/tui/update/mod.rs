@@ -45,6 +45,9 @@ pub enum Effect {
     ListPresets,
     /// Write an export folder.
     Export(Box<crate::tui::io::export::ExportJob>),
+    /// Write the results table `text` to a new file in `dir` and put it on the
+    /// clipboard (OSC 52, by the runtime).
+    CopyResults { dir: PathBuf, text: String },
     /// List and check the lessons in the user's lesson folder.
     ListLessons(PathBuf),
     /// Read and check a lesson file.
@@ -77,6 +80,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
         | Action::PresetLoaded(..)
         | Action::PresetSaved(_)
         | Action::Exported(..)
+        | Action::Copied(_)
         | Action::LessonsListed(..)
         | Action::LessonLoaded(..)
         | Action::AskOverwrite(_)
@@ -195,6 +199,12 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
                 buffer: app.edit.export_dir.display().to_string(),
                 fresh: true,
             }
+        }
+        Action::CopyResults => {
+            return vec![Effect::CopyResults {
+                dir: app.edit.export_dir.clone(),
+                text: crate::tui::view::copy::results_text(app),
+            }];
         }
         _ => {}
     }

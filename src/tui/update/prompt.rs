@@ -64,6 +64,16 @@ pub(super) fn file_result(app: &mut App, action: Action) -> Vec<Effect> {
             app.say(format!("exported to {}{lacks}", path.display()), false);
             vec![]
         }
+        Action::Copied(path) => {
+            app.say(
+                format!(
+                    "results table copied to the clipboard and {}",
+                    path.display()
+                ),
+                false,
+            );
+            vec![]
+        }
         Action::LessonsListed(found, errors) => {
             crate::tui::update::lesson::listed(app, found, errors)
         }

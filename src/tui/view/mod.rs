@@ -3,6 +3,7 @@
 //! `help`, the lesson pane in `lesson`, the explain pane's text in `explain`); the panels
 //! are in `panels`, the pictures in `crate::tui::pictures`.
 
+pub mod copy;
 pub mod explain;
 pub mod help;
 pub mod lesson;

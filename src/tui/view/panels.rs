@@ -161,7 +161,7 @@ pub enum Detail {
 }
 
 /// A results row being built: text spans and the weakest level behind them.
-struct Row<'a> {
+pub(super) struct Row<'a> {
     spans: Vec<Span<'a>>,
     level: Option<Level>,
     stale: bool,
@@ -227,11 +227,11 @@ impl<'a> Row<'a> {
         }
         self
     }
-    fn used(&self) -> usize {
+    pub(super) fn used(&self) -> usize {
         self.spans.iter().map(|s| s.content.chars().count()).sum()
     }
     /// The finished line with the level tag right-aligned at `width`.
-    fn line(self, width: usize, th: Theme) -> Line<'a> {
+    pub(super) fn line(self, width: usize, th: Theme) -> Line<'a> {
         let used = self.used();
         let (tags, style) = match self.level {
             None => ([String::new(), String::new()], th.dim()),
@@ -304,7 +304,7 @@ pub fn cell_text(v: Val, base: Against, detail: Detail) -> String {
 }
 
 /// One results row of the table at `detail`, with the results cursor's cell marked.
-fn table_row<'a>(app: &'a App, r: usize, detail: Detail, th: Theme) -> Row<'a> {
+pub(super) fn table_row<'a>(app: &'a App, r: usize, detail: Detail, th: Theme) -> Row<'a> {
     let marked = app
         .view
         .result_cursor
@@ -389,7 +389,7 @@ fn pressure(kpa: f64) -> String {
 
 /// What pack the numbers are on: the paper's state data (its z*c is the contact
 /// coordination of Tables 1–2, not the bond network's z*), or the engine's description.
-fn pack_line(app: &App) -> String {
+pub(super) fn pack_line(app: &App) -> String {
     let engine = app.best().and_then(|(_, o, _)| o.pack.clone());
     match &app.edit.scenario.source {
         PackSource::State(n) => {
@@ -416,7 +416,7 @@ fn pack_line(app: &App) -> String {
 
 /// Which levels have arrived for the current scenario.
 /// With a failure, the marks are followed by its message (cut to the width).
-fn levels_line<'a>(app: &App, th: Theme, width: usize) -> Line<'a> {
+pub(super) fn levels_line<'a>(app: &App, th: Theme, width: usize) -> Line<'a> {
     let failure = app.results.failures.first();
     let mut spans = vec![Span::raw(if failure.is_some() { "" } else { "levels " })];
     for (i, l) in Level::ALL.iter().enumerate() {

@@ -1,5 +1,7 @@
 //! The provenance of this program's outputs ([`crate::provenance`]): version, the commit it
-//! was built from, the command line, the scenarios and the packs read.
+//! was built from, the command line, the scenarios and the packs read. The command line,
+//! the terminal application's exports and the figures all take it from here, so that
+//! every output carries the same block.
 
 use crate::provenance::{PackDigest, Provenance};
 use crate::scenario::Scenario;

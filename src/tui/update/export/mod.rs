@@ -1,0 +1,311 @@
+//! What an export (`x`) writes, gathered from the application state (pure): the current
+//! scenario's report, the current picture's data as CSV with the catalogue's units in the
+//! header and the level its numbers were obtained at, every picture that has data as a
+//! figure for the plotting code of `cempack figures`, and the values table of the handout.
+//! The runtime writes it (`crate::tui::io::export::write`), each file with the program's
+//! provenance.
+
+mod curve;
+mod pictures;
+
+pub use curve::scenario_names;
+
+use crate::figures::plot::{Figure, Panel, Series};
+use crate::scenario::Scenario;
+use crate::tui::io::export::ExportJob;
+use crate::tui::state::app::{App, Picture};
+use crate::tui::state::controls::Control;
+use crate::tui::state::curve::tab_title;
+use crate::tui::state::quantities::ROWS;
+use crate::tui::worker::compute::Level;
+use std::path::Path;
+
+/// The export of the current state into a new folder under `parent`.
+pub fn job(app: &App, parent: &Path) -> ExportJob {
+    // Only a report of the current scenario: never one of a previous generation.
+    let best = app.best().filter(|(_, _, fresh)| *fresh);
+    let report = best.map(|(_, o, _)| o.report.clone());
+    let report_notes = best
+        .map(|(l, _, _)| {
+            vec![
+                ("level".to_string(), app.level_words(l)),
+                ("samples".to_string(), samples_words(app, l)),
+            ]
+        })
+        .unwrap_or_default();
+    let (data, figure) = picture_data(app, app.view.picture);
+    let pictures = Picture::ALL
+        .into_iter()
+        .filter_map(|p| {
+            let fig = if p == app.view.picture {
+                figure.clone()
+            } else {
+                picture_data(app, p).1
+            }?;
+            Some((format!("{}.svg", file_stem(p)), fig))
+        })
+        .collect();
+    ExportJob {
+        parent: parent.to_path_buf(),
+        scenario: app.edit.scenario.clone(),
+        description: app.edit.description.clone(),
+        report,
+        picture: tab_title(app, app.view.picture),
+        notes: data_notes(app, app.view.picture),
+        report_notes,
+        data,
+        figure,
+        pictures,
+        headline: headline(&app.edit.scenario),
+        values: values_table(app),
+    }
+}
+
+/// The file stem of a picture's SVG in the export folder.
+fn file_stem(p: Picture) -> &'static str {
+    match p {
+        Picture::Curve => "curve",
+        Picture::ZofH => "z_of_h",
+        Picture::Histogram => "kn_histogram",
+        Picture::Slice => "slice",
+        Picture::Forces => "forces",
+        Picture::Pressure => "pressure",
+        Picture::Sensitivity => "sensitivity",
+    }
+}
+
+/// A CSV text from a header and rows of numbers.
+fn csv(header: &[String], rows: impl Iterator<Item = Vec<f64>>) -> String {
+    let mut out = header.join(",");
+    out.push('\n');
+    for r in rows {
+        let cells: Vec<String> = r.iter().map(|x| format!("{x:e}")).collect();
+        out.push_str(&cells.join(","));
+        out.push('\n');
+    }
+    out
+}
+
+/// `id [unit]` with the catalogue's unit of `unit_of`.
+fn col(id: &str, unit_of: &str) -> String {
+    let unit = crate::catalogue::entry(unit_of).map_or("1", |e| e.unit);
+    format!("{id} [{unit}]")
+}
+
+/// A panel whose axes reach zero (a picture whose numbers cannot be negative starts its
+/// axes there, so that no difference looks larger than it is); a log axis never does.
+fn panel(title: &str, x: &str, y: &str, series: Vec<Series>, log_x: bool) -> Panel {
+    Panel {
+        title: title.into(),
+        x_label: x.into(),
+        y_label: y.into(),
+        series,
+        log_x,
+        y_zero: true,
+        ..Panel::default()
+    }
+}
+
+/// The data files and figure of picture `pic` (empty while it has no data).
+fn picture_data(app: &App, pic: Picture) -> (Vec<(String, String)>, Option<Figure>) {
+    let title = tab_title(app, pic);
+    let (data, panel) = match pic {
+        Picture::Curve => curve::curve(app),
+        Picture::ZofH => match app.picture_data(|p| p.z_of_h.as_ref()) {
+            Some((pts, _, _)) => {
+                let mut p = panel(
+                    &title,
+                    "h (d)",
+                    "z",
+                    vec![Series::line("z(h)", pts.clone())],
+                    false,
+                );
+                p.x_zero = true;
+                (
+                    vec![(
+                        "z_of_h.csv".into(),
+                        csv(
+                            &[col("h", "h0"), col("z", "z")],
+                            pts.iter().map(|p| vec![p.0, p.1]),
+                        ),
+                    )],
+                    Some(p),
+                )
+            }
+            None => (vec![], None),
+        },
+        Picture::Histogram => pictures::histogram(app, &title),
+        Picture::Slice => pictures::slice(app, &title),
+        Picture::Forces => pictures::forces(app, &title),
+        Picture::Sensitivity => pictures::sensitivity(app, &title),
+        Picture::Pressure => match app.picture_data(|p| p.pressure.as_ref()) {
+            Some((pts, _, _)) => {
+                let mut p = panel(
+                    &title,
+                    "ρ = r/a",
+                    "p / (Ẽ_g δ/a)",
+                    vec![Series::line("p(ρ)", pts.clone())],
+                    false,
+                );
+                p.x_zero = true;
+                (
+                    vec![(
+                        "pressure.csv".into(),
+                        csv(
+                            &[String::from("rho [1]"), String::from("p [1]")],
+                            pts.iter().map(|p| vec![p.0, p.1]),
+                        ),
+                    )],
+                    Some(p),
+                )
+            }
+            None => (vec![], None),
+        },
+    };
+    let sc = &app.edit.scenario;
+    let figure = panel.map(|mut p| {
+        // The title names the pack and the morphology, the caption every value.
+        p.title = format!("{} · {}", p.title, headline(sc));
+        Figure {
+            id: file_stem(pic).into(),
+            caption: format!(
+                "cempack: {title} · {} · {}",
+                scenario_line(sc),
+                level_note(app, pic)
+            ),
+            panels: vec![p],
+            cols: 1,
+            legend: Vec::new(),
+        }
+    });
+    (data, figure)
+}
+
+/// The pack and the morphology: "state 4, coating".
+fn headline(s: &Scenario) -> String {
+    format!(
+        "{}, {}",
+        Control::State.display(s),
+        Control::Morphology.display(s)
+    )
+}
+
+/// The scenario in one line, every visible control with its value: "embedded, sample 1,
+/// bridging, a/R 0.20, h0/d 0.010, G_c 3.55 GPa, ν_c 0.30, c0 1.00, glass grains, fit bonds".
+pub fn scenario_line(s: &Scenario) -> String {
+    Control::visible(s)
+        .into_iter()
+        .map(|c| {
+            let v = c.display(s);
+            match c {
+                Control::State | Control::Morphology => v,
+                Control::Samples if v == "all" => "all samples".into(),
+                Control::Samples => v,
+                Control::Grain => format!("{v} grains"),
+                Control::Model => format!("{v} bonds"),
+                Control::CementShear => format!("G_c {v} GPa"),
+                _ => format!("{} {v}", c.short_label()),
+            }
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The first sample, as the screen numbers it.
+fn first_sample(app: &App) -> usize {
+    app.edit.scenario.first_sample() + 1
+}
+
+/// How the exported picture's numbers were obtained: the level of its points.
+fn level_note(app: &App, pic: Picture) -> String {
+    let tol = app.edit.scenario.tol;
+    match pic {
+        Picture::Curve => format!(
+            "each point: {} (sample {}, {})",
+            Level::OneSample.describe(),
+            first_sample(app),
+            app.level_words(Level::OneSample)
+        ),
+        Picture::Forces => format!(
+            "bond forces of sample {}, solved to relative residual {tol:.0e}",
+            first_sample(app)
+        ),
+        Picture::Sensitivity => format!(
+            "slopes on sample {}, each solved to relative residual {tol:.0e}",
+            first_sample(app)
+        ),
+        Picture::Pressure => "one bond (slab model), no pack".into(),
+        _ => format!("network of sample {} (no solve)", first_sample(app)),
+    }
+}
+
+/// Which samples a level's numbers are of, in words: "sample 1", "mean of samples 1–5".
+fn samples_words(app: &App, l: Level) -> String {
+    match app.level_basis(l) {
+        (n, Some(_)) if n > 1 => format!("mean of {n} samples"),
+        _ => format!("sample {}", first_sample(app)),
+    }
+}
+
+/// The comment lines of the picture's data files: the picture, the level of its numbers
+/// and the samples they are of.
+fn data_notes(app: &App, pic: Picture) -> Vec<(String, String)> {
+    let samples = match pic {
+        Picture::Pressure => "none (one bond)".to_string(),
+        _ => format!("sample {}", first_sample(app)),
+    };
+    vec![
+        ("picture".into(), tab_title(app, pic)),
+        ("level".into(), level_note(app, pic)),
+        ("samples".into(), samples),
+    ]
+}
+
+/// The handout's values table: (symbol, value, unit, meaning) of every control shown and
+/// every result of the current report, the meanings from the catalogue.
+fn values_table(app: &App) -> Vec<[String; 4]> {
+    let sc = &app.edit.scenario;
+    let meaning = |id: &str| crate::catalogue::entry(id).map_or("", |e| e.definition);
+    let mut rows = Vec::new();
+    for c in Control::visible(sc) {
+        let id = c.catalogue_id();
+        let e = crate::catalogue::entry(id);
+        let unit = match c {
+            Control::CementShear => "GPa",
+            _ => e.map_or("", |e| e.unit),
+        };
+        let symbol = e.map_or(c.short_label(), |e| e.symbol);
+        rows.push([
+            symbol.to_string(),
+            c.display(sc),
+            unit_text(unit),
+            meaning(id).into(),
+        ]);
+    }
+    if let Some((l, o, true)) = app.best() {
+        for q in ROWS.iter().flat_map(|r| r.iter()) {
+            let Some(v) = q.of(&o.report) else { continue };
+            let value = format!(
+                "{} ({})",
+                crate::tui::format::pm(v.v, v.std),
+                app.level_tag(l)
+            );
+            rows.push([
+                q.label.to_string(),
+                value,
+                unit_text(q.unit),
+                meaning(q.id).into(),
+            ]);
+        }
+    }
+    rows
+}
+
+/// A unit for the table: "1" and "" (dimensionless) as "–".
+fn unit_text(u: &str) -> String {
+    if u.is_empty() || u == "1" {
+        "–".into()
+    } else {
+        u.into()
+    }
+}
