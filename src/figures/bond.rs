@@ -60,13 +60,18 @@ pub fn fig3(n_slab: usize) -> Figure {
         ));
     }
     if !sb.is_empty() {
+        // The dots share the colour (and the legend) of their fit line; the CSV names them.
+        let dots = |name: String, pts: Vec<(f64, f64)>, k: usize| Series {
+            columns: vec![("series".into(), vec![name])],
+            ..Series::markers("", pts).colored(k)
+        };
         for (k, d) in B_OVER_A.into_iter().enumerate() {
-            pa.series
-                .push(Series::markers("", curve(slab.as_ref(), &sb, Shape::Delta(d))).colored(k));
+            let pts = curve(slab.as_ref(), &sb, Shape::Delta(d));
+            pa.series.push(dots(format!("slab b/a={d}"), pts, k));
         }
         for (k, g) in GAMMA.into_iter().enumerate() {
-            pb.series
-                .push(Series::markers("", curve(slab.as_ref(), &sb, Shape::Gamma(g))).colored(k));
+            let pts = curve(slab.as_ref(), &sb, Shape::Gamma(g));
+            pb.series.push(dots(format!("slab hR/a²={g}"), pts, k));
         }
     }
     // One key per panel: the colours mean b/a in (a) and h_m R/a² in (b).

@@ -112,26 +112,12 @@ fn picture_data(app: &App, pic: Picture) -> (Vec<(String, String)>, Option<Figur
     let (data, panel) = match pic {
         Picture::Curve => curve::curve(app),
         Picture::ZofH => match app.picture_data(|p| p.z_of_h.as_ref()) {
-            Some((pts, _, _)) => {
-                let mut p = panel(
-                    &title,
-                    "h (d)",
-                    "z",
-                    vec![Series::line("z(h)", pts.clone())],
-                    false,
-                );
-                p.x_zero = true;
-                (
-                    vec![(
-                        "z_of_h.csv".into(),
-                        csv(
-                            &[col("h", "h0"), col("z", "z")],
-                            pts.iter().map(|p| vec![p.0, p.1]),
-                        ),
-                    )],
-                    Some(p),
-                )
-            }
+            Some((pts, _, _)) => line_picture(
+                &title,
+                ["h (d)", "z", "z(h)"],
+                ("z_of_h.csv", [col("h", "h0"), col("z", "z")]),
+                pts,
+            ),
             None => (vec![], None),
         },
         Picture::Histogram => pictures::histogram(app, &title),
@@ -139,26 +125,12 @@ fn picture_data(app: &App, pic: Picture) -> (Vec<(String, String)>, Option<Figur
         Picture::Forces => pictures::forces(app, &title),
         Picture::Sensitivity => pictures::sensitivity(app, &title),
         Picture::Pressure => match app.picture_data(|p| p.pressure.as_ref()) {
-            Some((pts, _, _)) => {
-                let mut p = panel(
-                    &title,
-                    "ρ = r/a",
-                    "p / (Ẽ_g δ/a)",
-                    vec![Series::line("p(ρ)", pts.clone())],
-                    false,
-                );
-                p.x_zero = true;
-                (
-                    vec![(
-                        "pressure.csv".into(),
-                        csv(
-                            &[String::from("rho [1]"), String::from("p [1]")],
-                            pts.iter().map(|p| vec![p.0, p.1]),
-                        ),
-                    )],
-                    Some(p),
-                )
-            }
+            Some((pts, _, _)) => line_picture(
+                &title,
+                ["ρ = r/a", "p / (Ẽ_g δ/a)", "p(ρ)"],
+                ("pressure.csv", ["rho [1]".into(), "p [1]".into()]),
+                pts,
+            ),
             None => (vec![], None),
         },
     };
@@ -179,6 +151,20 @@ fn picture_data(app: &App, pic: Picture) -> (Vec<(String, String)>, Option<Figur
         }
     });
     (data, figure)
+}
+
+/// A picture of one line through `pts`: `[x label, y label, legend]`, its file `(name,
+/// header)` of the points; both axes from zero.
+fn line_picture(
+    title: &str,
+    [x, y, legend]: [&str; 3],
+    (name, header): (&str, [String; 2]),
+    pts: &[(f64, f64)],
+) -> (Vec<(String, String)>, Option<Panel>) {
+    let mut p = panel(title, x, y, vec![Series::line(legend, pts.to_vec())], false);
+    p.x_zero = true;
+    let text = csv(&header, pts.iter().map(|p| vec![p.0, p.1]));
+    (vec![(name.to_string(), text)], Some(p))
 }
 
 /// The pack and the morphology: "state 4, coating".

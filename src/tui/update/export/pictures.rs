@@ -138,13 +138,15 @@ pub(super) fn forces(app: &App, title: &str) -> (Vec<(String, String)>, Option<P
     if !unc.is_empty() {
         series.push(Series::markers("uncemented contacts", log(&unc)).colored(1));
     }
-    let p = panel(
+    let mut p = panel(
         &format!("{title}: P(f/⟨f⟩), {load} load"),
         "f/⟨f⟩ (< 0 tension)",
         "log10 P(f/⟨f⟩)",
         series,
         false,
     );
+    // A logarithm has no natural zero: the axis spans the densities drawn.
+    p.y_zero = false;
     (
         vec![
             ("force_distribution.csv".into(), dist),
