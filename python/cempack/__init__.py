@@ -308,7 +308,7 @@ class Report(Record):
             f", S = {_g(d.get('saturation'))}",
             f"  Voigt K = {_gpa(d.get('bulk_voigt_pa'))}"
             f", Dvorkin-Nur K = {_gpa(d.get('bulk_dn_pa'))}"
-            f", uncemented K0 = {_gpa(d.get('bulk_uncemented_pa'))}",
+            f", uncemented K_u = {_gpa(d.get('bulk_uncemented_pa'))}",
         ]
         lines += [f"  note: {n}" for n in d.get("notes", [])]
         lines += [f"  warning: {w['reason']}" for w in d.get("warnings", [])]

@@ -207,7 +207,7 @@ fn print_estimates(v: &SampleValues) {
         gpa(v.shear_dn_zc_pa)
     );
     println!(
-        "uncemented K0 = {}, G0 = {}  (K/K0 = {}, G/G0 = {})",
+        "uncemented K_u = {}, G_u = {}  (K/K_u = {}, G/G_u = {})",
         gpa(v.bulk_uncemented_pa),
         gpa(v.shear_uncemented_pa),
         ratio(v.k_over_k0),

@@ -15,6 +15,7 @@ mod dn_network;
 mod export_3d;
 mod fault_generate_kill;
 mod fault_preset_save;
+mod figures_metadata;
 mod figures_smoke;
 mod grid_sweep;
 mod json_contract;

@@ -68,6 +68,7 @@ pub enum Bound {
     LessonNext,
     LessonPrev,
     Export,
+    CopyResults,
     /// Scroll the help overlay: a line (`Fine`) or a column (`Coarse`).
     Scroll(Step),
 }
@@ -242,6 +243,13 @@ pub const BINDINGS: &[Binding] = &[
         &[Code(K::Char('x'))],
         Bound::Export,
         "export report, picture",
+        None,
+    ),
+    b(
+        Main,
+        &[Code(K::Char('c'))],
+        Bound::CopyResults,
+        "copy the results table",
         None,
     ),
     b(
@@ -522,6 +530,7 @@ impl Bound {
             Bound::LessonNext => Action::LessonNext,
             Bound::LessonPrev => Action::LessonPrev,
             Bound::Export => Action::Export,
+            Bound::CopyResults => Action::CopyResults,
             Bound::Scroll(s) => Action::Scroll(s),
         }
     }
