@@ -157,9 +157,9 @@ fn help_explain_and_export_open_over_a_lesson_and_come_back_to_it() {
 fn pin_and_the_curve_quantity_act_inside_a_lesson() {
     let d = tempfile::tempdir().unwrap();
     let mut app = started(d.path(), 0);
-    assert!(app.results.baseline.is_none());
+    assert!(app.results.baseline().is_none());
     press(&mut app, KeyCode::Char('p'));
-    assert!(app.results.baseline.is_some());
+    assert!(app.results.baseline().is_some());
     let y = app.view.curve_y;
     press(&mut app, KeyCode::Char('y'));
     assert_ne!(app.view.curve_y, y);
