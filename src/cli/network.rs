@@ -32,6 +32,18 @@ fn z_curve_h0() -> Vec<f64> {
 pub fn run(a: NetworkArgs) -> Result<()> {
     let s = scenario_of(&a.scenario, &ComputeArgs::default())?;
     a.export.check()?;
+    // c0 sets k_r = c0 a² k_n, which the statistics do not contain: it would not take
+    // effect without a 3D export (whose bonds carry k_r).
+    if let Some(c0) = a.scenario.value(crate::catalogue::Param::C0)
+        && a.export.files.is_empty()
+    {
+        return Err(Error::param(
+            "c0",
+            c0,
+            "does not change the network's statistics (k_r = c0 a² k_n enters the solve and \
+             --export-3d only)",
+        ));
+    }
     if s.samples == Samples::All {
         return run_all(&a, &s);
     }

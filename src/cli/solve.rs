@@ -45,10 +45,35 @@ pub struct SolveArgs {
     pub forces: super::forces::ForceArgs,
 }
 
+/// `--instant` computes no solve: the flags that only set up a solve would not take effect.
+fn refuse_without_solve(a: &SolveArgs, forces: bool) -> Result<()> {
+    let given = [
+        (
+            "tol",
+            a.compute.params.get(crate::catalogue::Param::Tol).is_some(),
+        ),
+        ("precond", a.precond.is_some()),
+        ("krylov", a.krylov.is_some()),
+        ("threads", a.threads.is_some()),
+        ("bond-forces", forces),
+    ];
+    match given.iter().find(|(_, on)| *on) {
+        Some((flag, _)) => Err(Error::param(
+            flag,
+            "with --instant",
+            "sets up the solve, which --instant skips: drop one of them",
+        )),
+        None => Ok(()),
+    }
+}
+
 /// Run `cempack solve`.
 pub fn run(a: SolveArgs) -> Result<()> {
     let s = scenario_of(&a.scenario, &a.compute)?;
     let load = a.forces.load()?;
+    if a.instant {
+        refuse_without_solve(&a, load.is_some())?;
+    }
     if let Some(dir) = &a.export_matrix {
         let info = super::export::export_matrix(&s, dir)?;
         eprintln!(

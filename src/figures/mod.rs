@@ -315,7 +315,7 @@ fn write_grid(out: &Path, fams: &[grid::Family], sets: &[PackSet], comments: &st
     let mut buf = comments.as_bytes().to_vec();
     crate::sweep::rows::write_csv(&csv::grid_rows(fams, sets), &mut buf)
         .map_err(|e| Error::io(path.display(), e))?;
-    std::fs::write(&path, buf).map_err(|e| Error::io(path.display(), e))
+    crate::atomic::write(&path, &buf)
 }
 
 /// Solve the grid once and draw the grid figures among `ids` (in `GRID_IDS` order); the

@@ -183,11 +183,11 @@ pub fn render(fig: &Figure, dir: &Path, comments: &str) -> Result<Vec<PathBuf>> 
     let png = dir.join(format!("{}.png", fig.id));
     let csv = dir.join(format!("{}.csv", fig.id));
     let text = svg_text_with(fig, comments)?;
-    std::fs::write(&svg, text).map_err(|e| Error::io(svg.display(), e))?;
+    crate::atomic::write(&svg, text.as_bytes())?;
     let bytes = png_bytes(fig, comments).map_err(|e| Error::io(png.display(), e))?;
-    std::fs::write(&png, bytes).map_err(|e| Error::io(png.display(), e))?;
+    crate::atomic::write(&png, &bytes)?;
     let text = format!("{comments}{}", super::csv::data_csv(fig)?);
-    std::fs::write(&csv, text).map_err(|e| Error::io(csv.display(), e))?;
+    crate::atomic::write(&csv, text.as_bytes())?;
     Ok(vec![svg, png, csv])
 }
 
@@ -288,7 +288,7 @@ pub fn png_bytes(fig: &Figure, comments: &str) -> std::result::Result<Vec<u8>, S
 /// Write `fig` as SVG only, at `path` (with its `<title>`).
 pub fn render_svg(fig: &Figure, path: &Path) -> Result<()> {
     let text = svg_text(fig)?;
-    std::fs::write(path, text).map_err(|e| Error::io(path.display(), e))
+    crate::atomic::write(path, text.as_bytes())
 }
 
 /// Ten well-separated colours (matplotlib's "tab10"), cycled.

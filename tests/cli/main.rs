@@ -17,6 +17,7 @@ mod fault_generate_kill;
 mod fault_preset_save;
 mod figures_metadata;
 mod figures_smoke;
+mod flags_that_do_not_apply;
 mod grid_sweep;
 mod json_contract;
 mod json_support;

@@ -87,7 +87,8 @@ pub(super) fn write_rows_with(
     };
     res.map_err(|e| Error::io("<buffer>", e))?;
     match &a.out {
-        Some(p) => std::fs::write(p, buf).map_err(|e| Error::io(p.display(), e)),
+        // Atomically: a killed or failed sweep leaves the previous table whole.
+        Some(p) => crate::atomic::write(p, &buf),
         None => std::io::stdout()
             .write_all(&buf)
             .map_err(|e| Error::io("<stdout>", e)),

@@ -167,7 +167,7 @@ pub fn export(
     let text = serde_json::to_string_pretty(&meta)
         .map_err(|e| Error::Numerical(format!("cannot write JSON: {e}")))?;
     let path = dir.join("meta.json");
-    std::fs::write(&path, text + "\n").map_err(|e| Error::io(path.display(), e))?;
+    crate::atomic::write(&path, (text + "\n").as_bytes())?;
     Ok(info)
 }
 
