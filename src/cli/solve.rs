@@ -56,6 +56,10 @@ fn refuse_without_solve(a: &SolveArgs, forces: bool) -> Result<()> {
         ("krylov", a.krylov.is_some()),
         ("threads", a.threads.is_some()),
         ("bond-forces", forces),
+        // References that are solves of their own.
+        ("rigid", a.compute.rigid),
+        ("rigid-punch", a.compute.rigid_punch),
+        ("c0-sensitivity", a.compute.c0_sensitivity),
     ];
     match given.iter().find(|(_, on)| *on) {
         Some((flag, _)) => Err(Error::param(

@@ -121,7 +121,7 @@ fn solve_tolerance_must_lie_in_zero_one() {
 #[test]
 fn solve_threads_must_lie_in_one_to_256() {
     cli(
-        &["solve", "--instant", "--threads", "257"],
+        &["solve", "--threads", "257"],
         &["threads = 257", "[1, 256]"],
     );
     cli(&["solve", "--threads", "0"], &["threads = 0", "[1, 256]"]);

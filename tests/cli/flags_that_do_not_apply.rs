@@ -37,6 +37,11 @@ fn cases() -> Vec<(Vec<&'static str>, &'static str)> {
             vec!["solve", "--instant", "--bond-forces", "shear"],
             "bond-forces",
         ),
+        (vec!["solve", "--instant", "--rigid"], "rigid"),
+        (
+            vec!["solve", "--instant", "--c0-sensitivity"],
+            "c0-sensitivity",
+        ),
         // A parameter of the other morphology.
         (vec!["solve", "--bridging", "--delta", "0.02"], "--delta"),
         (vec!["solve", "--coating", "--h0", "0.01"], "--h0"),

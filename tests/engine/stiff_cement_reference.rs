@@ -54,8 +54,14 @@ fn rigid_equals_a_solve_with_the_stiff_cement() {
 
 #[test]
 fn rigid_alone_computes_no_rigid_punch() {
-    let r = solve(&["--rigid", "--instant"]);
-    assert!(r["bulk_stiff_cement_pa"].is_null(), "instant: no solve");
+    // --instant runs no solve, so a reference that is a solve is refused beside it.
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_cempack"))
+        .args(["solve", "--rigid", "--instant", "--json"])
+        .output()
+        .unwrap();
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(err.contains("rigid") && err.contains("--instant"), "{err}");
     let r = solve(&["--rigid"]);
     assert!(r["bulk_stiff_cement_pa"].as_f64().unwrap() > 0.0);
     assert!(r["bulk_rigid_punch_pa"].is_null() && r["bulk_rigid_pa"].is_null());

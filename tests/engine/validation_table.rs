@@ -172,7 +172,12 @@ fn verdicts(dir: &Path, p: Param, v: f64, refusal: bool) -> Vec<(String, bool, S
         args.extend(morphology_flags(p).iter().map(|a| a.to_string()));
         args
     };
-    let mut commands: Vec<Vec<&'static str>> = vec![vec!["solve", "--instant"]];
+    // --instant skips the solve, and refuses the flags that only set one up (--tol).
+    let mut commands: Vec<Vec<&'static str>> = vec![if p.def().flag == Flag::Compute {
+        vec!["solve"]
+    } else {
+        vec!["solve", "--instant"]
+    }];
     commands.push(vec![
         "sweep",
         "--param",
@@ -182,7 +187,12 @@ fn verdicts(dir: &Path, p: Param, v: f64, refusal: bool) -> Vec<(String, bool, S
         "--emit-jobs",
     ]);
     if p.def().flag != Flag::Compute {
-        commands.push(vec!["network"]);
+        // c0 reaches a network's output only through the k_r of its 3D export.
+        commands.push(if p == Param::C0 {
+            vec!["network", "--export-3d", "n.vtp"]
+        } else {
+            vec!["network"]
+        });
         if refusal {
             commands.push(vec![]);
         }
