@@ -3,7 +3,8 @@
 //! changes the result or is refused; none is silently ignored.
 
 use crate::bad_input_support::{BIN, refused};
-use std::process::{Command, Stdio};
+use std::path::Path;
+use std::process::{Command, Output, Stdio};
 
 /// `cempack dn` on numbers given, then `extra`.
 const DN: [&str; 7] = [
@@ -105,17 +106,22 @@ fn cases() -> Vec<(Vec<&'static str>, &'static str)> {
     ]
 }
 
+/// The binary with `args` in `dir`, without an asset folder of the caller's.
+fn run(dir: &Path, args: &[&str]) -> Output {
+    Command::new(BIN)
+        .args(args)
+        .current_dir(dir)
+        .env_remove("CEMPACK_ASSETS")
+        .stdin(Stdio::null())
+        .output()
+        .expect("the binary runs")
+}
+
 #[test]
 fn every_flag_that_would_not_take_effect_is_refused_naming_it() {
     let d = tempfile::tempdir().unwrap();
     for (args, needle) in cases() {
-        let out = Command::new(BIN)
-            .args(&args)
-            .current_dir(d.path())
-            .env_remove("CEMPACK_ASSETS")
-            .stdin(Stdio::null())
-            .output()
-            .expect("the binary runs");
+        let out = run(d.path(), &args);
         let err = refused(&out, &[needle]);
         assert!(
             out.stdout.is_empty(),
@@ -135,13 +141,7 @@ fn the_same_flags_where_they_apply_are_accepted() {
         vec!["network", "--c0", "0.5", "--export-3d", "n.vtp"],
         vec!["solve", "--tol", "1e-4", "--json"],
     ] {
-        let out = Command::new(BIN)
-            .args(&args)
-            .current_dir(d.path())
-            .env_remove("CEMPACK_ASSETS")
-            .stdin(Stdio::null())
-            .output()
-            .expect("the binary runs");
+        let out = run(d.path(), &args);
         assert!(
             out.status.success(),
             "{args:?}: {}",
