@@ -112,14 +112,23 @@ fn a_minute_of_random_keys_neither_crashes_nor_leaves_it_busy_or_writing_elsewhe
         "soak: {keys} keys in {secs} s; idle afterwards at {:.2} % of a core",
         100.0 * used
     );
-    // Files: only presets in the preset folder and export folders (wherever typed).
+    // Files: only presets in the preset folder, export folders (wherever typed) and the
+    // copies of the results table (`c`) in the export folder, by default the working one.
     let presets = data.join("cempack");
+    let results_copy = |p: &Path| {
+        p.parent() == Some(work.as_path())
+            && p.file_name().is_some_and(|n| {
+                n.to_string_lossy()
+                    .starts_with(cempack::tui::io::copy::FILE_PREFIX)
+            })
+    };
     let mut all = Vec::new();
     files_under(root.path(), &mut all);
     let stray: Vec<_> = all
         .iter()
         .filter(|p| {
             !p.starts_with(&presets)
+                && !results_copy(p)
                 && !p.ancestors().any(|a| {
                     a.file_name()
                         .is_some_and(|n| n.to_string_lossy().starts_with("cempack-export-"))
@@ -130,11 +139,12 @@ fn a_minute_of_random_keys_neither_crashes_nor_leaves_it_busy_or_writing_elsewhe
         stray.is_empty(),
         "files outside the preset and export folders: {stray:?}"
     );
-    s.keys(&["Escape", "Escape", "q"]);
+    // `q` asks first when the scenario was changed (it always is by now): `y` quits.
+    s.keys(&["Escape", "Escape", "q", "y"]);
     let t = Instant::now();
     while s.alive() && t.elapsed() < Duration::from_secs(20) {
         std::thread::sleep(Duration::from_millis(100));
-        s.keys(&["Escape", "q"]);
+        s.keys(&["Escape", "q", "y"]);
     }
     assert_eq!(s.exit_status(), Some(0), "{}", s.screen());
 }
