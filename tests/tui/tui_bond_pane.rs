@@ -47,7 +47,7 @@ fn the_bond_pane_holds_the_numbers_of_cempack_bond() {
     }
     s.materials.cement.shear_pa = 1.2e9;
     for (model, name) in [(BondModelKind::Fit, "fit"), (BondModelKind::Table, "table")] {
-        let b = bond_pane(&s, model);
+        let b = bond_pane(&s, model).expect("the bond of a valid scenario");
         let r = cli(0.35, &s, name);
         assert_eq!(b.alpha, r.alpha);
         assert_eq!(b.model, r.model);
@@ -75,7 +75,7 @@ fn the_bond_pane_holds_the_numbers_of_cempack_bond() {
     let out = EngineCompute::new()
         .evaluate(&s, Level::Instant, &AtomicBool::new(false))
         .unwrap();
-    assert_eq!(out.pictures.bond, Some(bond_pane(&s, BondModelKind::Fit)));
+    assert_eq!(out.pictures.bond, bond_pane(&s, BondModelKind::Fit));
 }
 
 #[test]
@@ -85,13 +85,13 @@ fn the_bond_pane_is_drawn_beside_the_profile_and_explained() {
     cempack::tui::update::resubmit(&mut app);
     for l in Level::ALL {
         let mut o = outcome(l);
-        o.pictures.bond = Some(bond_pane(&s, BondModelKind::Fit));
+        o.pictures.bond = bond_pane(&s, BondModelKind::Fit);
         o.pictures.pressure = Some(vec![(0.1, 1.0), (0.5, 1.2), (0.9, 2.0)]);
         deliver(&mut app, Reply::Level(l, Box::new(o)));
     }
     deliver(&mut app, Reply::Done);
     app.view.picture = Picture::Pressure;
-    let b = bond_pane(&s, BondModelKind::Fit);
+    let b = bond_pane(&s, BondModelKind::Fit).expect("the bond of a valid scenario");
     let screen80 = screen(&app, 80, 24);
     for want in [
         format!("bond a/R {} (fit)", sig(b.alpha)),

@@ -77,7 +77,7 @@ impl EngineCompute {
         out.pictures.kn_hist = Some(pictures::kn_histogram(&view.stats));
         out.pictures.slice = Some(pictures::slice(&view.pack, &view.network));
         out.pictures.pressure = Some(self.pressure_profile(s));
-        out.pictures.bond = Some(pictures::bond_pane(s, s.model));
+        out.pictures.bond = pictures::bond_pane(s, s.model);
         if out.note.is_empty() {
             out.note = format!("network built in {:.1} ms", view.stats.time_ms);
         }

@@ -2,7 +2,8 @@
 //! them, sampled for the screen; the k_n histogram of the network statistics and a slice of
 //! the pack as the canvas draws them.
 
-use crate::bond::{BondModelKind, Shape, coating_radius_contact};
+use crate::bond::report::{BondQuery, report};
+use crate::bond::{BondModelKind, coating_radius_contact};
 use crate::network::Morphology;
 use crate::network::{BondNetwork, NetworkStats};
 use crate::pack::Pack;
@@ -108,28 +109,33 @@ pub fn force_slice(view: &ForceView) -> ForceSlice {
 }
 
 /// The bond pane of `s` with bond model `model`: α = a/R (a₀ of eq. 15 for a coating), the
-/// material numbers and the model's stiffness ratios at a point contact (γ = 0).
-pub fn bond_pane(s: &Scenario, model: BondModelKind) -> BondPane {
+/// material numbers and the model's stiffness ratios at a point contact (γ = 0), read from
+/// the engine's bond report ([`crate::bond::report::report`], the numbers of `cempack
+/// bond`); `None` when that report refuses the inputs.
+pub fn bond_pane(s: &Scenario, model: BondModelKind) -> Option<BondPane> {
     let alpha = match s.morphology {
         Morphology::Bridging { alpha, .. } => alpha,
         Morphology::Coating { delta } => coating_radius_contact(delta),
     };
-    let m = &s.materials;
-    let (beta_n, beta_t) = (m.beta_n(alpha), m.beta_t(alpha));
-    let b = model.build();
-    let rn = b.normal_ratio(beta_n, Shape::Gamma(0.0));
-    let rt = b.tangential_ratio(beta_t, Shape::Gamma(0.0));
-    BondPane {
-        model: model.name(),
+    let q = BondQuery {
         alpha,
-        lambda_n: m.lambda_n(),
-        lambda_t_eff: m.lambda_t_eff(),
-        beta_n,
-        beta_t,
-        kn_over_knr: rn.value,
-        kt_over_ktr: rt.value,
-        extrapolated: rn.extrapolated || rt.extrapolated,
-    }
+        gamma: Some(0.0),
+        b_over_a: None,
+        c0: s.c0,
+        materials: s.materials,
+    };
+    let r = report(model, model.build().as_ref(), &q).ok()?;
+    Some(BondPane {
+        model: r.model,
+        alpha: r.alpha,
+        lambda_n: r.lambda_n,
+        lambda_t_eff: r.lambda_t_eff,
+        beta_n: r.beta_n,
+        beta_t: r.beta_t,
+        kn_over_knr: r.kn_over_knr,
+        kt_over_ktr: r.kt_over_ktr,
+        extrapolated: r.extrapolated,
+    })
 }
 
 /// Normal traction p(ρ) under a bond of the scenario's radius at a point contact (γ = 0),
