@@ -2,12 +2,15 @@
 # Regenerate docs/benchmarks.md: every measured figure of cempack in one table, with the
 # machine, the load at the start and the command that reproduces each number.
 #
-# Usage: scripts/benchmarks.sh [--quick] [--test-time] [--ci-time] [--suites-only] [--out FILE]
+# Usage: scripts/benchmarks.sh [--quick] [--test-time] [--ci-time] [--against COMMIT]...
+#                              [--suites-only] [--out FILE]
 #   --quick      short runs (fewer repetitions, no slab or size rows): minutes, not tens
 #   --test-time  also time `cargo test` in a clean clone with an empty target directory
 #                (compiles everything: 10–20 min on 2 cores)
 #   --ci-time    also time `.ci/run` in a clean clone with an empty target directory
-#   --suites-only  only the --test-time / --ci-time runs, added to the raw outputs of the
+#   --against COMMIT  also the tui and solver benches of an earlier commit beside this
+#                checkout's, in turn (scripts/bench-against.sh; repeatable)
+#   --suites-only  only the --test-time / --ci-time / --against runs, added to the raw outputs of the
 #                last run (kept in $CARGO_TARGET_DIR/benchmarks/), then the page is re-rendered
 #   --out FILE   write the page there (default: docs/benchmarks.md)
 #
@@ -24,15 +27,16 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 
-QUICK=0 TEST_TIME=0 CI_TIME=0 SUITES_ONLY=0 OUT=docs/benchmarks.md
+QUICK=0 TEST_TIME=0 CI_TIME=0 SUITES_ONLY=0 OUT=docs/benchmarks.md AGAINST=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) QUICK=1 ;;
     --test-time) TEST_TIME=1 ;;
     --ci-time) CI_TIME=1 ;;
+    --against) AGAINST+=("$2"); shift ;;
     --suites-only) SUITES_ONLY=1 ;;
     --out) OUT=$2; shift ;;
-    -h|--help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "error: scripts/benchmarks.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -172,6 +176,12 @@ clean_clone_time() { # $1 = name, $2... = command
     > "$RAW/$name.time"
   rm -rf "$dir"
 }
+# 9. Earlier commits' tui and solver benches beside this checkout's, in turn.
+if [ ${#AGAINST[@]} -gt 0 ]; then
+  ROUNDS=3; [ $QUICK = 1 ] && ROUNDS=2
+  scripts/bench-against.sh --rounds $ROUNDS --out "$RAW/against" "${AGAINST[@]}" \
+    || note "scripts/bench-against.sh failed: see its output above"
+fi
 [ $TEST_TIME = 1 ] && clean_clone_time test-time cargo test
 [ $CI_TIME = 1 ] && clean_clone_time ci-time .ci/run
 

@@ -11,6 +11,8 @@ import json
 import os
 import sys
 
+import benchmarks_against
+
 
 def esc(s):
     return str(s).replace("|", "\\|").replace("\n", " ").strip()
@@ -264,6 +266,7 @@ def main():
             out.append("")
             for l in prose:
                 out.append(f"- {l}")
+    out += benchmarks_against.section(raw, esc)
     notes = [n for n in read(os.path.join(raw, "notes.txt")).splitlines() if n.strip()]
     if not (os.path.exists(os.path.join(raw, "test-time.time"))):
         notes.append("`cargo test` wall time from a clean clone not measured in this run "

@@ -1,0 +1,115 @@
+"""The "before and after" section of docs/benchmarks.md, from the raw outputs of
+scripts/bench-against.sh (RAW_DIR/against/): for each earlier commit, the rows its benches
+share with this checkout's, each the median over the rounds of the row's median, and the
+ratio this checkout / that commit with its range over the rounds (each round ran both builds
+one after the other, so a round's ratio saw one load)."""
+
+import os
+import re
+import statistics
+
+
+def _rows(path):
+    """{measure: milliseconds} of the markdown tables a bench printed (second column)."""
+    out, header = {}, None
+    with open(path, encoding="utf-8") as f:
+        lines = f.read().splitlines()
+    def split(line):
+        return [c.strip() for c in line.strip().strip("|").split("|")]
+
+    def separator(cells):
+        return all(c and set(c) <= set("-: ") for c in cells)
+
+    for k, line in enumerate(lines):
+        if not line.startswith("|"):
+            header = None
+            continue
+        cells = split(line)
+        if separator(cells):
+            continue
+        following = lines[k + 1] if k + 1 < len(lines) else ""
+        if header is None or (following.startswith("|") and separator(split(following))):
+            header = cells
+            continue
+        # A ratio row (for example "2 threads / 1 thread") is not a time.
+        if " / " in cells[0]:
+            continue
+        if len(cells) < 2:
+            continue
+        value = cells[1]
+        scale = 1.0
+        for unit, s in ((" ms", 1.0), (" µs", 1e-3), (" s", 1e3)):
+            if value.endswith(unit):
+                value, scale = value[: -len(unit)], s
+                break
+        else:
+            h1 = header[1] if len(header) > 1 else ""
+            if not h1.endswith(" ms"):
+                continue
+        try:
+            ms = float(value) * scale
+        except ValueError:
+            continue
+        context = header[0] if header[0] not in ("measure", "what") else ""
+        # Iteration counts in a row's name may differ between builds: not part of its key.
+        what = re.sub(r"\s*\(\d+ it\.\)|,? \d+ it\.", "", cells[0])
+        out[f"{context + ' — ' if context else ''}{what}"] = ms
+    return out
+
+
+def section(raw, esc):
+    """Markdown lines of the section, or [] when scripts/bench-against.sh has not run."""
+    d = os.path.join(raw, "against")
+    listing = os.path.join(d, "commits.txt")
+    if not os.path.exists(listing):
+        return []
+    commits = []
+    with open(listing, encoding="utf-8") as f:
+        for line in f:
+            label, sha, subject = (line.rstrip("\n").split(" ", 2) + ["", ""])[:3]
+            commits.append((label, sha, subject))
+    meta = {}
+    if os.path.exists(listing + ".meta"):
+        with open(listing + ".meta", encoding="utf-8") as f:
+            meta = dict(l.rstrip("\n").partition("=")[::2] for l in f if "=" in l)
+    rounds = int(meta.get("rounds", "0") or 0)
+    flags = meta.get("flags", "--quick")
+    head = next((c for c in commits if c[0] == "head"), None)
+    if head is None or rounds == 0:
+        return []
+
+    def runs(label, bench):
+        return [_rows(p) for r in range(1, rounds + 1)
+                if os.path.exists(p := os.path.join(d, f"{label}-{bench}-{r}.txt"))]
+
+    old_labels = " ".join(c[1] for c in commits if c[0] != "head")
+    out = ["", "## Before and after", "",
+           f"`scripts/bench-against.sh --rounds {rounds}"
+           f"{'' if flags == '--quick' else ' --full'} {old_labels}`: the benches of each "
+           f"commit below and of this checkout ({esc(head[1])}), built in release and run in turn "
+           f"({rounds} rounds, `-- {flags}`), load average {esc(meta.get('load_start', '?'))} at the start and "
+           f"{esc(meta.get('load_end', '?'))} at the end. "
+           "Each value is the median over the rounds of the row's median; the ratio is this "
+           "checkout over that commit (median over the rounds, their range in brackets). "
+           "Rows that exist in only one of the two builds are left out.", ""]
+    for label, sha, subject in commits:
+        if label == "head":
+            continue
+        out += [f"### Against {esc(sha)} ({esc(subject)})", "",
+                f"| row | {esc(sha)} | {esc(head[1])} | ratio |", "|---|---|---|---|"]
+        for bench in ("tui", "solver"):
+            old, new = runs(label, bench), runs("head", bench)
+            if not old or not new:
+                continue
+            for measure in new[0]:
+                pairs = [(o[measure], n[measure]) for o, n in zip(old, new)
+                         if measure in o and measure in n and o[measure] > 0]
+                if not pairs:
+                    continue
+                ratios = sorted(n / o for o, n in pairs)
+                o_med = statistics.median(o for o, _ in pairs)
+                n_med = statistics.median(n for _, n in pairs)
+                out.append(f"| {bench}: {esc(measure)} | {o_med:.3f} ms | {n_med:.3f} ms | "
+                           f"{statistics.median(ratios):.2f} [{ratios[0]:.2f}–{ratios[-1]:.2f}] |")
+        out.append("")
+    return out
