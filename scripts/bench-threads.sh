@@ -8,20 +8,27 @@
 # solver's own time (the report's solver time_ms) and the process's wall time: medians,
 # ranges, and the ratio of the medians default / 1 thread.
 #
-# Usage: scripts/bench-threads.sh [--runs 10] [--exe BIN] [--no-load] [--only-load]
+# With --sizes, the crossover instead: the same alternation between explicit counts
+# (--threads <cores> against --threads 1) on packs of several sizes (assets/bench, the
+# default pack, the LAMMPS pack and that pack replicated 2×2×2), the solver time's medians
+# and their ratio per size: where more threads start to pay (solver::GRAINS_PER_THREAD).
+#
+# Usage: scripts/bench-threads.sh [--runs 10] [--exe BIN] [--no-load] [--only-load] [--sizes]
 #   --runs N      runs of each variant in each set (default 10), alternating ABAB / BABA
 #   --exe BIN     the binary (default: target/release/cempack, built if missing)
 #   --no-load     the quiet set only;  --only-load  the loaded set only
+#   --sizes       the thread-count crossover over pack sizes (quiet and loaded sets)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-RUNS=10 EXE="" SETS="quiet loaded"
+RUNS=10 EXE="" SETS="quiet loaded" SIZES=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --runs) RUNS=$2; shift ;;
     --exe) EXE=$2; shift ;;
     --no-load) SETS="quiet" ;;
     --only-load) SETS="loaded" ;;
-    -h|--help) sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --sizes) SIZES=1 ;;
+    -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "error: scripts/bench-threads.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -31,20 +38,64 @@ if [ -z "$EXE" ]; then
   [ -x "$EXE" ] || cargo build --release --quiet
 fi
 PACK=tests/data/lammps-direct-4000-seed12345.dump
+CORES=$(nproc)
 OUT=$(mktemp -d)
 trap 'rm -rf "$OUT"' EXIT
 
-# One run: solver time and wall time in ms, appended to $OUT/<set>-<case>-<variant>.
-one() { # set case variant args...
-  local f="$OUT/$1-$2-$3"; shift 3
-  local t0 t1 ms
+# The cases: name and the solve's pack arguments.
+if [ $SIZES = 1 ]; then
+  # The LAMMPS pack replicated 2×2×2 (31 576 grains): its dump with the copies appended.
+  python3 - "$PACK" "$OUT/lammps-x8.dump" <<'PY'
+import sys
+lines = open(sys.argv[1]).read().splitlines()
+n = int(lines[3]); lo, hi = map(float, lines[5].split()); side = hi - lo
+atoms = [l.split() for l in lines[9:9 + n]]
+out = lines[:3] + [str(8 * n), lines[4]] + [f"{lo!r} {lo + 2 * side!r}"] * 3 + [lines[8]]
+k = 0
+for a in range(2):
+    for b in range(2):
+        for c in range(2):
+            for at in atoms:
+                k += 1
+                x = [float(at[1 + d]) + s * side for d, s in enumerate((a, b, c))]
+                out.append(" ".join([str(k)] + [repr(v) for v in x] + at[4:]))
+open(sys.argv[2], "w").write("\n".join(out) + "\n")
+PY
+  CASES="d500 d1000 d2000 default lammps lammps8"
+  VARIANTS="many one"
+else
+  CASES="default lammps"
+  VARIANTS="default one"
+fi
+args_of() { # case -> pack arguments
+  case $1 in
+    d500|d1000|d2000) echo "--pack assets/bench/${1}_s1.cpk" ;;
+    lammps) echo "--pack $PACK" ;;
+    lammps8) echo "--pack $OUT/lammps-x8.dump" ;;
+    *) echo "" ;;
+  esac
+}
+threads_of() { # variant -> thread arguments
+  case $1 in
+    one) echo "--threads 1" ;;
+    many) echo "--threads $CORES" ;;
+    *) echo "" ;;
+  esac
+}
+
+# One run: solver time and wall time in ms, kept grains, appended to $OUT/<set>-<case>-<variant>.
+one() { # set case variant
+  local f="$OUT/$1-$2-$3" t0 t1 ms
   t0=$(date +%s%N)
-  ms=$("$EXE" solve --no-uncemented --json "$@" |
-    python3 -c 'import json,sys; print(json.load(sys.stdin)["solver"]["time_ms"])')
+  # shellcheck disable=SC2046
+  ms=$("$EXE" solve --no-uncemented --json $(threads_of "$3") $(args_of "$2") |
+    python3 -c 'import json,sys; s=json.load(sys.stdin)["solver"]; print(s["time_ms"], s["n_grains"])')
   t1=$(date +%s%N)
   echo "$ms $(( (t1 - t0) / 1000 ))" >> "$f"
 }
 
+set -- $VARIANTS
+A=$1 B=$2
 for set in $SETS; do
   hog=""
   if [ "$set" = loaded ]; then
@@ -55,12 +106,11 @@ for set in $SETS; do
   echo "$set: load average before $(cut -d' ' -f1-3 /proc/loadavg)" >&2
   echo "$set $(cut -d' ' -f1 /proc/loadavg)" >> "$OUT/load-before"
   for k in $(seq "$RUNS"); do
-    for case in default lammps; do
-      args=(); [ $case = lammps ] && args=(--pack "$PACK")
+    for case in $CASES; do
       if [ $((k % 2)) = 1 ]; then
-        one "$set" $case default "${args[@]}"; one "$set" $case one --threads 1 "${args[@]}"
+        one "$set" "$case" "$A"; one "$set" "$case" "$B"
       else
-        one "$set" $case one --threads 1 "${args[@]}"; one "$set" $case default "${args[@]}"
+        one "$set" "$case" "$B"; one "$set" "$case" "$A"
       fi
     done
   done
@@ -69,30 +119,48 @@ for set in $SETS; do
   [ -n "$hog" ] && kill "$hog"
 done
 
-python3 - "$OUT" "$RUNS" "$(nproc)" <<'PY'
+python3 - "$OUT" "$RUNS" "$CORES" "$SIZES" "$CASES" <<'PY'
 import os, statistics, sys
-out, runs, cores = sys.argv[1], int(sys.argv[2]), sys.argv[3]
+out, runs, cores, sizes, cases = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4] == "1", sys.argv[5].split()
 load = lambda f: dict(l.split() for l in open(os.path.join(out, f)))
 before, after = load("load-before"), load("load-after")
-print(f"Default threads ({cores} cores) against --threads 1, {runs} alternating fresh "
-      "processes each; solver time of the report and wall time of the process.")
-print()
-print("| measure | median ms | range ms | wall median ms | default / 1 thread | load before, after |")
-print("|---|---|---|---|---|---|")
-names = {"default": "default scenario", "lammps": "LAMMPS pack (3 947 grains)"}
+names = {"default": "default scenario", "lammps": "LAMMPS pack (3 947 grains)",
+         "lammps8": "LAMMPS pack replicated 2×2×2", "d500": "DEM pack of 500",
+         "d1000": "DEM pack of 1000", "d2000": "DEM pack of 2000"}
+where = {"quiet": "machine as it is", "loaded": "one CPU-bound process beside"}
+if sizes:
+    print(f"--threads {cores} against --threads 1 by pack size, {runs} alternating fresh "
+          "processes each; solver time of the report.")
+    print()
+    print(f"| measure | {cores} / 1 thread | spread ms | kept grains | median ms, {cores} threads | "
+          "median ms, 1 thread | load before, after |")
+    print("|---|---|---|---|---|---|---|")
+else:
+    print(f"Default threads ({cores} cores) against --threads 1, {runs} alternating fresh "
+          "processes each; solver time of the report and wall time of the process.")
+    print()
+    print("| measure | median ms | range ms | wall median ms | default / 1 thread | load before, after |")
+    print("|---|---|---|---|---|---|")
 for s in ["quiet", "loaded"]:
     if s not in before:
         continue
-    for case in ["default", "lammps"]:
-        med = {}
+    for case in cases:
+        rows = {}
+        for var in (["many", "one"] if sizes else ["default", "one"]):
+            rows[var] = [tuple(map(float, l.split())) for l in open(os.path.join(out, f"{s}-{case}-{var}"))]
+        med = {v: statistics.median(r[0] for r in rs) for v, rs in rows.items()}
+        if sizes:
+            t = [r[0] for rs in rows.values() for r in rs]
+            kept = int(rows["one"][0][1])
+            print(f"| thread crossover, {names[case]} ({where[s]}) | {med['many'] / med['one']:.3f} | "
+                  f"{min(t):.1f}–{max(t):.1f} | {kept} | {med['many']:.1f} | {med['one']:.1f} | "
+                  f"{before[s]}, {after[s]} |")
+            continue
         for var in ["default", "one"]:
-            rows = [tuple(map(float, l.split())) for l in open(os.path.join(out, f"{s}-{case}-{var}"))]
-            t = [r[0] for r in rows]; w = [r[1] / 1000 for r in rows]
-            med[var] = statistics.median(t)
+            t = [r[0] for r in rows[var]]; w = [r[2] / 1000 for r in rows[var]]
             label = "default threads" if var == "default" else "1 thread"
-            where = "machine as it is" if s == "quiet" else "one CPU-bound process beside"
             ratio = f"{med['default'] / med['one']:.3f}" if var == "one" else ""
-            print(f"| cempack solve, {names[case]}, {label} ({where}) | {statistics.median(t):.1f} | "
+            print(f"| cempack solve, {names[case]}, {label} ({where[s]}) | {med[var]:.1f} | "
                   f"{min(t):.1f}–{max(t):.1f} | {statistics.median(w):.1f} | {ratio} | "
                   f"{before[s]}, {after[s]} |")
 PY

@@ -18,6 +18,7 @@
 #   scripts/bench-dem-vs-lammps.py           (only if its LAMMPS venv and pack exist)
 #   scripts/bench-solver-vs-petsc.py         (only if the script exists and PETSc is found)
 #   scripts/bench-threads.sh                 (default threads against one, quiet and loaded)
+#   scripts/bench-states.sh                  (one paper state: the paper's and the direct route)
 #   python/bench/solve_vs_cli.py             (the Python package, installed into a venv here)
 # Raw outputs are kept in $CARGO_TARGET_DIR/benchmarks/ (default target/benchmarks/).
 set -euo pipefail
@@ -142,6 +143,26 @@ if scripts/bench-threads.sh --runs $RUNS --exe "$BIN" > "$RAW/table-threads.txt"
   echo "scripts/bench-threads.sh --runs $RUNS" > "$RAW/table-threads.cmd"
 else
   note "scripts/bench-threads.sh failed: $(tail -1 "$RAW/threads.err")"; rm -f "$RAW/table-threads.txt"
+fi
+
+# 6a. Where more threads start to pay: explicit counts by pack size (not in --quick).
+if [ $QUICK = 0 ]; then
+  echo "benchmarks: scripts/bench-threads.sh --sizes --runs 5" >&2
+  if scripts/bench-threads.sh --sizes --runs 5 --exe "$BIN" > "$RAW/table-threads-sizes.txt" 2> "$RAW/threads-sizes.err"; then
+    echo "scripts/bench-threads.sh --sizes --runs 5" > "$RAW/table-threads-sizes.cmd"
+  else
+    note "scripts/bench-threads.sh --sizes failed: $(tail -1 "$RAW/threads-sizes.err")"; rm -f "$RAW/table-threads-sizes.txt"
+  fi
+fi
+
+# 6b. The time to make one paper state (state 2) by the paper's route and by the direct
+# route: minutes per run at N = 4000; the quick mode makes 500-grain packs instead.
+STATE_N=4000; [ $QUICK = 1 ] && STATE_N=500
+echo "benchmarks: scripts/bench-states.sh --n $STATE_N" >&2
+if scripts/bench-states.sh --n $STATE_N --exe "$BIN" > "$RAW/table-states.txt" 2> "$RAW/states.err"; then
+  echo "scripts/bench-states.sh --n $STATE_N" > "$RAW/table-states.cmd"
+else
+  note "scripts/bench-states.sh failed: $(tail -1 "$RAW/states.err")"; rm -f "$RAW/table-states.txt"
 fi
 
 # 7. cempack.solve from Python beside the release binary: the package built into a venv

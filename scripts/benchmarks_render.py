@@ -202,9 +202,10 @@ def main():
     rows += printed_tables(raw, "solver", f"cargo bench --bench solver{qflag}")
     rows += printed_tables(raw, "tui", f"cargo bench --bench tui{qflag}")
     rows += printed_tables(raw, "petsc", "scripts/bench-solver-vs-petsc.py --markdown")
-    threads_cmd = os.path.join(raw, "table-threads.cmd")
-    rows += printed_tables(raw, "threads", read(threads_cmd).strip()
-                           if os.path.exists(threads_cmd) else "scripts/bench-threads.sh")
+    for name, script in (("threads", "threads"), ("threads-sizes", "threads"), ("states", "states")):
+        cmd_file = os.path.join(raw, f"table-{name}.cmd")
+        rows += printed_tables(raw, name, read(cmd_file).strip()
+                               if os.path.exists(cmd_file) else f"scripts/bench-{script}.sh")
     rows += printed_tables(raw, "python", "python/bench/solve_vs_cli.py --cli target/release/cempack")
     rows += dem_vs_lammps(raw)
     rows += suite_time(raw, "test-time", "cargo test")
