@@ -28,6 +28,8 @@ pub struct Ctx<'a> {
     pub dt: f64,
     pub law: ContactLaw,
     pub cohesion: Option<Cohesion>,
+    /// Square of the pair range (2 + the meniscus rupture distance with cohesion), R².
+    pub range2: f64,
 }
 
 /// Sums over the pairs.
@@ -39,8 +41,9 @@ pub struct Sums {
 }
 
 /// The force of pair `p` at the state `c`, its history updated; `None` when it exerts
-/// none (out of range: history cleared).
-#[inline]
+/// none (out of range: history cleared). Inlined into the pair loops: as a call it costs
+/// a tenth of the loop (the 64-byte result through memory, for every pair of the list).
+#[inline(always)]
 fn pair_force(p: &mut Pair, c: &Ctx) -> Option<PairForce> {
     let (i, j) = (p.i as usize, p.j as usize);
     let (pi, pj) = (c.pos[i], c.pos[j]);
@@ -51,8 +54,7 @@ fn pair_force(p: &mut Pair, c: &Ctx) -> Option<PairForce> {
         min_image(pj[2] - pi[2], l),
     ];
     let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-    let range = 2.0 + c.cohesion.map_or(0.0, |c| c.rupture);
-    if r2 >= range * range {
+    if r2 >= c.range2 {
         if p.hist.kt != 0.0 || p.bridge {
             p.hist = Default::default();
             p.bridge = false;
@@ -155,8 +157,8 @@ fn cut<'a, T>(mut v: &'a mut [T], ranges: &[Range<usize>]) -> Vec<&'a mut [T]> {
 }
 
 /// Add `pf` to its pair's two grains, at the indices (i, j) of `force` and `torque`
-/// (`i_only`: grain i alone, j lies elsewhere).
-#[inline]
+/// (`i_only`: grain i alone, j lies elsewhere). Inlined, as [`pair_force`].
+#[inline(always)]
 fn apply(
     pf: &PairForce,
     (i, j): (usize, usize),

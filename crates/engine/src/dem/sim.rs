@@ -197,6 +197,7 @@ impl Sim {
             dt: self.dt,
             law: self.law,
             cohesion: self.cohesion,
+            range2: self.range() * self.range(),
         };
         let a = evaluate(
             &mut self.pairs,
