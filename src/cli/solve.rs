@@ -27,8 +27,8 @@ pub struct SolveArgs {
     /// deflated-sgs only).
     #[arg(long, value_name = "NAME", value_enum)]
     pub krylov: Option<KrylovArg>,
-    /// Threads of the solve, 1 to 256 (default: the machine's cores; results agree to
-    /// round-off).
+    /// Threads of the solve, 1 to 256 (default: the machine's cores, one per 8000 kept
+    /// grains at most; results agree to round-off).
     #[arg(long, value_name = "N")]
     pub threads: Option<usize>,
     /// Estimates only (network statistics, Voigt, Reuss, Dvorkin-Nur): no solve.

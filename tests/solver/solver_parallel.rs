@@ -153,3 +153,16 @@ fn a_solve_gives_the_same_numbers_on_one_two_four_and_eight_threads() {
         }
     }
 }
+
+/// The default thread count grows with the network: one thread below
+/// `GRAINS_PER_THREAD` kept grains per thread (the paper's 4 000-grain packs solve on one),
+/// never more than the machine's cores, never 0.
+#[test]
+fn the_default_thread_count_is_one_per_grains_per_thread_up_to_the_cores() {
+    use cempack::solver::{GRAINS_PER_THREAD, default_threads, threads_for};
+    assert_eq!(threads_for(0), 1);
+    assert_eq!(threads_for(4000), 1);
+    assert_eq!(threads_for(2 * GRAINS_PER_THREAD - 1), 1);
+    assert_eq!(threads_for(2 * GRAINS_PER_THREAD), default_threads().min(2));
+    assert_eq!(threads_for(1000 * GRAINS_PER_THREAD), default_threads());
+}

@@ -237,8 +237,9 @@ pub struct Engine {
     preconditioner: solver::Preconditioner,
     /// Per-column or block CG of every solve ([`SolveOptions::krylov`]).
     krylov: solver::Krylov,
-    /// Threads of every PCG solve ([`SolveOptions::threads`]).
-    threads: usize,
+    /// Threads of every PCG solve ([`SolveOptions::threads`]); `None`: chosen for each
+    /// network by [`solver::threads_for`].
+    threads: Option<usize>,
     /// The load whose bond-force statistics every evaluation adds to its report
     /// ([`Engine::set_bond_forces`]); none by default.
     bond_forces: Option<crate::mechanics::Load>,
@@ -251,7 +252,7 @@ impl Default for Engine {
             warm_history: solver::WARM_HISTORY,
             preconditioner: solver::Preconditioner::default(),
             krylov: solver::Krylov::default(),
-            threads: solver::default_threads(),
+            threads: None,
             bond_forces: None,
         }
     }
@@ -279,11 +280,11 @@ impl Engine {
         self.krylov = k;
     }
 
-    /// Threads of later PCG solves (default [`solver::default_threads`]: the machine's
-    /// cores, 1 inside a parallel job; results agree to round-off). For
-    /// measurements; out-of-range values are rejected by the next solve.
+    /// Threads of later PCG solves (default: [`solver::threads_for`] the network's kept
+    /// grains, at most the machine's cores, 1 inside a parallel job; results agree to
+    /// round-off). Out-of-range values are rejected by the next solve.
     pub fn set_threads(&mut self, threads: usize) {
-        self.threads = threads;
+        self.threads = Some(threads);
     }
 
     /// Forget every cache.
@@ -479,14 +480,15 @@ impl Engine {
         })
     }
 
-    /// The options of every solve of this engine at tolerance `tol`.
-    fn solve_options(&self, tol: f64) -> SolveOptions {
+    /// The options of every solve of this engine at tolerance `tol` on a network of
+    /// `kept` grains.
+    fn solve_options(&self, tol: f64, kept: usize) -> SolveOptions {
         SolveOptions {
             tol,
             warm_history: self.warm_history,
             preconditioner: self.preconditioner,
             krylov: self.krylov,
-            threads: self.threads,
+            threads: self.threads.unwrap_or_else(|| solver::threads_for(kept)),
             ..SolveOptions::default()
         }
     }
@@ -500,10 +502,11 @@ impl Engine {
         tol: Option<f64>,
         cancel: Option<&AtomicBool>,
     ) -> crate::Result<(SampleValues, Option<SolverReport>, Vec<String>)> {
-        let opts = tol.map(|t| self.solve_options(t));
-        let e = self.checked_entry(sc, sample)?;
-        let cached = e.network_for(sc, cancel)?;
+        let cached = self.checked_entry(sc, sample)?.network_for(sc, cancel)?;
         let (net, stats) = (cached.net.clone(), cached.stats.clone());
+        // The thread count depends on the network; the entry is looked up again after.
+        let opts = tol.map(|t| self.solve_options(t, net.n_kept()));
+        let e = self.entry(&sc.source, sample)?;
         let scales = e.scales(sc);
         let pa = |m: f64| scales.modulus_pa(m);
         let mut notes = Vec::new();

@@ -61,8 +61,9 @@ use crate::network::BondNetwork;
 use assembly::{Block, System};
 use options::validate;
 pub use options::{
-    Krylov, MAX_THREADS, MAX_WARM_HISTORY, MIN_TOL, Method, Preconditioner, SolveOptions,
-    Translations, WARM_HISTORY, check_threads, check_tol, default_threads,
+    GRAINS_PER_THREAD, Krylov, MAX_THREADS, MAX_WARM_HISTORY, MIN_TOL, Method, Preconditioner,
+    SolveOptions, Translations, WARM_HISTORY, check_threads, check_tol, default_threads,
+    threads_for,
 };
 use solution::zero_solution;
 pub use solution::{Solution, SolverReport};

@@ -19,6 +19,23 @@ pub fn default_threads() -> usize {
     }
 }
 
+/// Kept grains each thread of a solve needs before [`threads_for`] gives it one. A PCG
+/// iteration hands out several batches (the operator, the sweep phases, the vector passes),
+/// each ending when the last thread is done with its part; with a few thousand grains the
+/// parts are short, and a worker preempted inside one (another process on its core) stalls
+/// the caller for longer than the part saves. Measured on 2 cores
+/// (`scripts/bench-threads.sh --sizes`): no gain from 2 threads up to 4 000 grains, 2
+/// threads 0.77× one thread at 31 664 grains, with or without a CPU-bound process beside.
+pub const GRAINS_PER_THREAD: usize = 8_000;
+
+/// Threads for a solve of a network of `kept` grains when the caller asked for no count:
+/// [`default_threads`], but no more than one per [`GRAINS_PER_THREAD`] kept grains (at
+/// least 1). The thread count never changes the result beyond round-off (the sweeps' row
+/// order comes from the network, not from it).
+pub fn threads_for(kept: usize) -> usize {
+    default_threads().min((kept / GRAINS_PER_THREAD).max(1))
+}
+
 /// Check a thread count for [`SolveOptions::threads`]: 1 to [`MAX_THREADS`].
 pub fn check_threads(threads: usize) -> Result<()> {
     if (1..=MAX_THREADS).contains(&threads) {

@@ -94,10 +94,14 @@ impl Engine {
     ) -> crate::Result<ForceView> {
         load.check()?;
         crate::catalogue::check("tol", tol)?;
-        let opts = self.solve_options(tol);
+        let net = self
+            .entry(&sc.source, sample)?
+            .network_for(sc, cancel)?
+            .net
+            .clone();
+        let opts = self.solve_options(tol, net.n_kept());
         let e = self.entry(&sc.source, sample)?;
         let scales = e.scales(sc);
-        let net = e.network_for(sc, cancel)?.net.clone();
         let mut notes = Vec::new();
         let current = e.warm.is_some()
             && e.solved
