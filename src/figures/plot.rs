@@ -161,6 +161,11 @@ pub struct Panel {
     pub texts: Vec<(f64, f64, String)>,
     /// No tick labels on the y axis (its positions are categories named by `texts`).
     pub hide_y_ticks: bool,
+    /// Which linear axes (x, y) carry a break mark when their range leaves zero out: an
+    /// axis that does not start at zero says so. Off for an axis of logarithms (log10 P
+    /// plotted linearly has no zero to reach) and for the paper's figures, which span
+    /// their data as the paper does.
+    pub mark_breaks: [bool; 2],
 }
 
 /// A figure: an id (file stem, e.g. "fig3"), a caption naming the bond model and pack, and

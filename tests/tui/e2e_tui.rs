@@ -475,8 +475,8 @@ fn the_sensitivity_column_fills_in_and_the_picture_ranks_the_sliders() {
     // The moduli rise with the bond radius: d ln K/d ln α > 0 (checked above), and the
     // column's header names the quantity.
     assert!(scr.contains("dlnK/dlnx"), "{scr}");
-    // The sensitivity picture is the last: one step back from the first.
-    s.keys(&["BTab"]);
+    // The sensitivity picture is the last but one: two steps back from the first.
+    s.keys(&["BTab", "BTab"]);
     let scr = s.wait_for("d lnK (▀) and d lnG (▄) per d ln x");
     s.wait("every slider ranked", |x| {
         x.lines()

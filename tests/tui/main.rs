@@ -9,8 +9,10 @@ mod e2e_tui;
 mod fault_files;
 #[path = "../common/tmux.rs"]
 mod tmux_check;
+mod tui_axes;
 mod tui_bond_pane;
 mod tui_charts;
+mod tui_collapse;
 mod tui_compare;
 mod tui_explain;
 mod tui_export_curve;
@@ -21,6 +23,7 @@ mod tui_lesson_steps;
 mod tui_lessons;
 mod tui_mouse;
 mod tui_pins;
+mod tui_pins_pictures;
 mod tui_preset_files;
 mod tui_presets;
 mod tui_results;

@@ -105,11 +105,9 @@ fn the_picture_keeps_its_height_at_80x24() {
     let mut app = with_all_levels(app_in(d.path()));
     app.view.picture = Picture::ZofH;
     let scr = screen(&app, 80, 24);
-    // Rows with a y axis bar: the plot's height.
-    let rows = scr
-        .lines()
-        .filter(|l| l.contains('│') && !l.contains("└"))
-        .count();
+    // Rows with a y axis bar (or its break mark): the plot's height.
+    let axis = |l: &str| l.contains('│') || l.contains(cempack::tui::pictures::AXIS_BREAK);
+    let rows = scr.lines().filter(|l| axis(l) && !l.contains("└")).count();
     assert!(rows >= 5, "{rows} plot rows:\n{scr}");
     // z(h) does not start at 0: synthetic z spans 4.6–7.6.
     assert!(!scr.lines().any(|l| l.starts_with("0 ")), "{scr}");

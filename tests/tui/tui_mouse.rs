@@ -115,7 +115,7 @@ fn a_click_on_a_tab_shows_that_picture() {
         mouse(&mut app, LEFT, (x0 + x1) / 2, tabs_y);
         assert_eq!(app.view.picture, p);
     }
-    assert_eq!(app.view.picture, Picture::Sensitivity);
+    assert_eq!(app.view.picture, Picture::Collapse);
 }
 
 #[test]

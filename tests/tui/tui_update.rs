@@ -288,7 +288,7 @@ fn help_overlay_swallows_keys_until_closed() {
     assert_eq!(app.view.picture, Picture::ZofH);
     press(&mut app, KeyCode::BackTab);
     press(&mut app, KeyCode::BackTab);
-    assert_eq!(app.view.picture, Picture::Sensitivity);
+    assert_eq!(app.view.picture, Picture::Collapse);
     press(&mut app, KeyCode::Char('q'));
     assert!(app.view.quit);
 }

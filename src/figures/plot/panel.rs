@@ -145,6 +145,18 @@ pub(super) fn draw_panel<DB: DrawingBackend>(
         .y_label_formatter(&fmt_y)
         .light_line_style(WHITE.mix(0.0))
         .draw()?;
+    let [bx, by] = axis_breaks(p, xr, yr);
+    if bx || by {
+        let base = area.get_base_pixel();
+        let (cx, cy) = chart.backend_coord(&(x0, y0));
+        let corner = (cx - base.0, cy - base.1);
+        if by {
+            draw_break(area, (corner.0, corner.1 - BREAK_OFFSET), true)?;
+        }
+        if bx {
+            draw_break(area, (corner.0 + BREAK_OFFSET, corner.1), false)?;
+        }
+    }
     for (k, s) in p.series.iter().enumerate() {
         let color = color_of(Some(s.color.unwrap_or(k)));
         if !s.rects.is_empty() {
@@ -175,6 +187,44 @@ pub(super) fn draw_panel<DB: DrawingBackend>(
             .iter()
             .map(|(x, y, t)| Text::new(t.clone(), (tx(*x), *y), font.clone())),
     )?;
+    Ok(())
+}
+
+/// Pixels from the plot's corner to the centre of a break mark.
+const BREAK_OFFSET: i32 = 14;
+
+/// Which axes of panel `p`, drawn over ranges `x`, `y`, carry a break mark: those allowed
+/// to ([`Panel::mark_breaks`]), linear, and whose range leaves zero out.
+pub fn axis_breaks(p: &Panel, x: (f64, f64), y: (f64, f64)) -> [bool; 2] {
+    let leaves_zero = |(lo, hi): (f64, f64)| lo > 0.0 || hi < 0.0;
+    [
+        p.mark_breaks[0] && !p.log_x && leaves_zero(x),
+        p.mark_breaks[1] && leaves_zero(y),
+    ]
+}
+
+/// A break mark centred at pixel `at` on an axis line (`on_y`: the vertical axis): a gap
+/// in the line between two short slanted strokes.
+fn draw_break<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    (x, y): (i32, i32),
+    on_y: bool,
+) -> std::result::Result<(), DrawingAreaErrorKind<DB::ErrorType>> {
+    let (gap, strokes) = if on_y {
+        (
+            [(x - 6, y - 3), (x + 6, y + 3)],
+            [[(x - 6, y), (x + 6, y - 6)], [(x - 6, y + 6), (x + 6, y)]],
+        )
+    } else {
+        (
+            [(x - 3, y - 6), (x + 3, y + 6)],
+            [[(x - 6, y + 6), (x, y - 6)], [(x, y + 6), (x + 6, y - 6)]],
+        )
+    };
+    area.draw(&Rectangle::new(gap, WHITE.filled()))?;
+    for s in strokes {
+        area.draw(&PathElement::new(s.to_vec(), BLACK.stroke_width(1)))?;
+    }
     Ok(())
 }
 

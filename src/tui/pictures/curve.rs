@@ -159,6 +159,8 @@ pub(super) fn curve(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Th
                 .labels(labels(yb)),
         );
     frame.render_widget(chart, body);
+    let x = (!ax.log).then_some(xb);
+    crate::tui::pictures::mark_breaks(frame, body, [x, Some(yb)], th);
 }
 
 /// The current scenario's x on the curve's axis, as a short vertical mark at the bottom.

@@ -45,7 +45,8 @@ pub(super) fn z_of_h(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: T
     let marks = pin_mark_points(&base);
     let all_base = || base.iter().flat_map(|(_, p)| p.iter());
     let xb = bounds(pts.iter().chain(all_base()).map(|p| p.0).chain([mark]));
-    // z starts near the uncemented coordination, not at 0: the axis spans the data.
+    // z starts near the uncemented coordination, not at 0: the axis spans the data, and
+    // its break mark says so.
     let yd = bounds(pts.iter().chain(all_base()).map(|p| p.1));
     let pad = 0.05 * (yd[1] - yd[0]);
     let yb = [yd[0] - pad, yd[1] + pad];
@@ -73,6 +74,7 @@ pub(super) fn z_of_h(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: T
         .x_axis(Axis::default().title("h/d").bounds(xb).labels(labels(xb)))
         .y_axis(Axis::default().title("z").bounds(yb).labels(labels(yb)));
     frame.render_widget(chart, body);
+    crate::tui::pictures::mark_breaks(frame, body, [Some(xb), Some(yb)], th);
 }
 
 /// The header's note on the pinned scenarios' lines in a picture: dim, each marked with

@@ -225,6 +225,8 @@ fn distribution(
         .x_axis(Axis::default().bounds(xb).labels(labels(xb)))
         .y_axis(Axis::default().bounds(yb).labels(ylabels));
     frame.render_widget(chart, chart_area);
+    // The y axis is logarithmic (no zero to reach); the x axis may leave zero out.
+    crate::tui::pictures::mark_breaks(frame, chart_area, [Some(xb), None], th);
 }
 
 /// The force slice: a key line, then the slab's bonds on a grid of cells, each cell

@@ -1,8 +1,10 @@
 //! The lower panel: one picture at a time, chosen with Tab, and what the pictures share
 //! (header, axes, bounds, labels). The K, G vs S curve is drawn in `curve`, z(h),
 //! the k_n histogram and the pressure profile in `dist`, the pack slice in `slice`, the
-//! bond forces (P(f/⟨f⟩) and the force slice) in `forces`.
+//! bond forces (P(f/⟨f⟩) and the force slice) in `forces`, the sensitivities in
+//! `tornado`, Fig. 12's collapse in `collapse`.
 
+pub mod collapse;
 pub mod curve;
 pub mod dist;
 pub mod forces;
@@ -62,6 +64,7 @@ pub fn pictures(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         Picture::Forces => forces::draw(app, frame, head, body, th),
         Picture::Pressure => pressure(app, frame, head, body, th),
         Picture::Sensitivity => crate::tui::pictures::tornado::draw(app, frame, head, body, th),
+        Picture::Collapse => collapse::draw(app, frame, head, body, th),
     }
 }
 
@@ -155,6 +158,40 @@ pub fn unavailable(frame: &mut Frame, area: Rect, th: Theme, what: &str) {
         Paragraph::new(Line::styled(what.to_string(), th.dim())),
         area,
     );
+}
+
+/// The glyph that marks a linear axis which does not start at zero, drawn on the axis
+/// line beside the corner (the y axis just above it, the x axis just right of it).
+pub const AXIS_BREAK: &str = "≈";
+
+/// True when a linear axis with bounds `b` leaves zero out: it then carries a break mark,
+/// so that no difference on it looks larger than it is.
+pub fn breaks(b: [f64; 2]) -> bool {
+    b[0] > 0.0 || b[1] < 0.0
+}
+
+/// Mark the axes of the chart drawn in `area` that leave zero out (`x`, `y`: bounds of the
+/// linear axes; `None` for a log axis, which has no zero): the break glyph on the axis
+/// line next to the corner `└` the chart drew.
+pub(super) fn mark_breaks(frame: &mut Frame, area: Rect, [x, y]: [Option<[f64; 2]>; 2], th: Theme) {
+    let buf = frame.buffer_mut();
+    let corner = (area.top()..area.bottom())
+        .flat_map(|r| (area.left()..area.right()).map(move |c| (c, r)))
+        .find(|&p| buf.cell(p).is_some_and(|c| c.symbol() == "└"));
+    let Some((cx, cy)) = corner else { return };
+    let mut put = |p: (u16, u16), line: &str| {
+        if let Some(c) = buf.cell_mut(p)
+            && c.symbol() == line
+        {
+            c.set_symbol(AXIS_BREAK).set_style(th.dim());
+        }
+    };
+    if y.is_some_and(breaks) && cy > area.top() {
+        put((cx, cy - 1), "│");
+    }
+    if x.is_some_and(breaks) {
+        put((cx + 1, cy), "─");
+    }
 }
 
 pub(super) fn bounds(xs: impl Iterator<Item = f64>) -> [f64; 2] {

@@ -1,12 +1,14 @@
 //! A slice of the pack on a ratatui Canvas: the grains cut by a horizontal plane as
-//! circles, the bonds between grains near the plane as segments. With a pinned baseline
-//! its bonds are overlaid as dim dots where the current picture leaves the cell blank, and
-//! a key line says which glyph is which (readable without colour).
+//! circles, the bonds between grains near the plane as segments. With pinned scenarios
+//! their bonds are overlaid as dim glyphs where the current picture leaves the cell blank
+//! (one pin: dots; several: each pin's mark, so that each reads without colour), and a
+//! key line says which glyph is which.
 
 use crate::tui::format::{fit, sig};
 use crate::tui::pictures::{header, unavailable};
 use crate::tui::state::app::App;
 use crate::tui::theme::Theme;
+use crate::tui::worker::compute::Slice;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
 use ratatui::style::Color;
@@ -15,8 +17,7 @@ use ratatui::text::Line;
 use ratatui::widgets::Paragraph;
 use ratatui::widgets::canvas::{Canvas, Circle, Line as CLine};
 
-/// The glyph of the pinned baseline's bonds.
-pub const PINNED_BOND: &str = "·";
+pub use crate::tui::state::compare::{PINNED_BOND, differing_bonds, pinned_slices};
 
 /// Draw the slice.
 pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
@@ -24,13 +25,11 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         header(frame, head, th, "slice of the pack".into(), None);
         return unavailable(frame, body, th, "pack slice not available from the engine");
     };
-    let pinned = app
-        .results
-        .baseline()
-        .and_then(|b| b.picture(|p| p.slice.as_ref()));
-    let body = match pinned {
-        Some(p) => key_line(frame, body, (s.bonds.len(), p.bonds.len()), th),
-        None => body,
+    let pinned = pinned_slices(app);
+    let body = if pinned.is_empty() {
+        body
+    } else {
+        key_line(frame, body, s.bonds.len(), &pinned, th)
     };
     // Terminal cells are about twice as tall as wide: a strip of the cell's full width and
     // of height L·(2 rows / cols) keeps circles round.
@@ -71,25 +70,45 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
             }
         });
     frame.render_widget(canvas, body);
-    if let Some(p) = pinned {
-        // A bond both scenarios have is drawn once, as the current one.
-        let differ: Vec<[f64; 4]> = p
-            .bonds
-            .iter()
-            .filter(|b| !s.bonds.contains(b))
-            .copied()
-            .collect();
-        overlay(frame, body, ([0.0, cell], [y0, y1]), &differ, th);
+    for (_, glyph, p) in &pinned {
+        // A bond both scenarios have is drawn once, as the current one; the first pin's
+        // glyphs go down first and keep their cells.
+        overlay(
+            frame,
+            body,
+            ([0.0, cell], [y0, y1]),
+            &differing_bonds(s, p),
+            (glyph, th),
+        );
     }
 }
 
-/// The key to the glyphs on the first line of `body` (`n` bonds now, `pinned` pinned);
-/// returns the rest of `body`.
-fn key_line(frame: &mut Frame, body: Rect, (n, pinned): (usize, usize), th: Theme) -> Rect {
+/// The key to the glyphs on the first line of `body` (`n` bonds now, each pin's glyph
+/// and bond count); returns the rest of `body`.
+fn key_line(
+    frame: &mut Frame,
+    body: Rect,
+    n: usize,
+    pinned: &[(usize, &str, &Slice)],
+    th: Theme,
+) -> Rect {
     let [key, rest] = Layout::vertical([Constraint::Length(1), Constraint::Min(1)]).areas(body);
-    let text = format!(
-        "key: ⠉⠒ bonds now ({n}), {PINNED_BOND}{PINNED_BOND} pinned bonds ({pinned}, dim) where they differ"
-    );
+    let text = match pinned {
+        [(_, g, p)] => format!(
+            "key: ⠉⠒ bonds now ({n}), {g}{g} pinned bonds ({}, dim) where they differ",
+            p.bonds.len()
+        ),
+        _ => {
+            let each: Vec<String> = pinned
+                .iter()
+                .map(|(_, g, p)| format!("{g}{g} ({})", p.bonds.len()))
+                .collect();
+            format!(
+                "key: ⠉⠒ bonds now ({n}), pinned bonds where they differ {}",
+                each.join(" ")
+            )
+        }
+    };
     let line = Line::styled(fit(&text, key.width as usize), th.dim());
     frame.render_widget(Paragraph::new(line), key);
     rest
@@ -102,7 +121,7 @@ fn overlay(
     area: Rect,
     (xb, yb): ([f64; 2], [f64; 2]),
     bonds: &[[f64; 4]],
-    th: Theme,
+    (glyph, th): (&str, Theme),
 ) {
     let (w, h) = (f64::from(area.width), f64::from(area.height));
     // The canvas's own mapping onto its grid of 2×4 braille dots per cell.
@@ -129,7 +148,7 @@ fn overlay(
             if let Some(c) = buf.cell_mut(pos)
                 && c.symbol() == " "
             {
-                c.set_symbol(PINNED_BOND).set_style(th.dim());
+                c.set_symbol(glyph).set_style(th.dim());
             }
         }
     }

@@ -1,12 +1,14 @@
 //! The sensitivity picture: every slider ranked by how strongly the moduli respond to it
 //! at the current point, d ln K/d ln x and d ln G/d ln x drawn as bars either side of a
 //! zero axis (a tornado chart). K is the upper half of a row's cells (▀), G the lower
-//! half (▄), so both read without colour.
+//! half (▄), so both read without colour. Each pinned scenario's slopes follow the
+//! numbers: in brackets for one pin, after each pin's mark for several.
 
 use crate::sweep::sensitivity::Slope;
 use crate::tui::pictures::{header, unavailable};
 use crate::tui::state::app::App;
-use crate::tui::state::sensitivity::{self as sens, Entry, State};
+use crate::tui::state::compare::PIN_MARKS;
+use crate::tui::state::sensitivity::{self as sens, Entry, State, pinned_slope};
 use crate::tui::theme::Theme;
 use ratatui::Frame;
 use ratatui::layout::Rect;
@@ -35,8 +37,12 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
     if done < n {
         caption.push_str(&format!(" · {done}/{n}"));
     }
-    if app.results.baseline().is_some() {
+    let pins = &app.results.pins;
+    if pins.len() == 1 {
         caption.push_str(" · (pinned)");
+    } else if !pins.is_empty() {
+        let marks: String = PIN_MARKS[..pins.len()].concat();
+        caption.push_str(&format!(" · pinned {marks}"));
     }
     header(frame, head, th, caption, None);
     let rows = ranked(&s.entries);
@@ -47,17 +53,14 @@ pub fn draw(app: &App, frame: &mut Frame, head: Rect, body: Rect, th: Theme) {
         .flat_map(|sl| [sl.dlnk_dlnx.abs(), sl.dlng_dlnx.abs()])
         .filter(|v| v.is_finite())
         .fold(0.0_f64, f64::max);
-    let pinned = app.results.baseline().and_then(|b| b.sensitivity.as_ref());
     let lines: Vec<Line> = rows
         .iter()
         .map(|(e, slope, fresh)| {
-            let base = pinned
-                .and_then(|p| p.entry(e.control))
-                .and_then(|b| match b.state() {
-                    State::Done(s) => Some(s),
-                    _ => None,
-                });
-            row(e, (slope.as_ref(), *fresh), base.as_ref(), scale, w, th)
+            let base: Vec<Option<Slope>> = pins
+                .iter()
+                .map(|b| pinned_slope(b.sensitivity.as_ref(), e.control))
+                .collect();
+            row(e, (slope.as_ref(), *fresh), &base, scale, w, th)
         })
         .collect();
     frame.render_widget(Paragraph::new(lines), body);
@@ -79,12 +82,12 @@ fn ranked(entries: &[Entry]) -> Vec<(&Entry, Option<Slope>, bool)> {
     v
 }
 
-/// One row: label, bars, numbers (or why there are none), and the pinned baseline's
-/// numbers in brackets.
+/// One row: label, bars, numbers (or why there are none), and the pinned scenarios'
+/// numbers (one pin: in brackets; several: each after its mark, – where it has none).
 fn row<'a>(
     e: &Entry,
     (slope, fresh): (Option<&Slope>, bool),
-    pinned: Option<&Slope>,
+    pinned: &[Option<Slope>],
     scale: f64,
     width: usize,
     th: Theme,
@@ -107,12 +110,21 @@ fn row<'a>(
         crate::tui::format::slope(k),
         crate::tui::format::slope(g)
     );
-    if let Some(b) = pinned {
-        numbers.push_str(&format!(
-            " ({} {})",
-            crate::tui::format::slope(b.dlnk_dlnx),
-            crate::tui::format::slope(b.dlng_dlnx)
-        ));
+    let f = crate::tui::format::slope;
+    match pinned {
+        [Some(b)] => numbers.push_str(&format!(" ({} {})", f(b.dlnk_dlnx), f(b.dlng_dlnx))),
+        [_] | [] => {}
+        several => {
+            for (i, b) in several.iter().enumerate() {
+                let m = PIN_MARKS[i];
+                match b {
+                    Some(b) => {
+                        numbers.push_str(&format!(" {m}{}/{}", f(b.dlnk_dlnx), f(b.dlng_dlnx)))
+                    }
+                    None => numbers.push_str(&format!(" {m}{:^11}", "–")),
+                }
+            }
+        }
     }
     let bar_w = width.saturating_sub(LABEL_W + numbers.chars().count());
     let mut spans = vec![label];

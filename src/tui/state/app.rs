@@ -41,10 +41,12 @@ pub enum Picture {
     Pressure,
     /// The sliders ranked by d ln K/d ln x and d ln G/d ln x (a tornado chart).
     Sensitivity,
+    /// Fig. 12's collapse: K d/⟨k_n⟩ and G d/⟨k_n⟩ against z Φ.
+    Collapse,
 }
 
 impl Picture {
-    pub const ALL: [Picture; 7] = [
+    pub const ALL: [Picture; 8] = [
         Picture::Curve,
         Picture::ZofH,
         Picture::Histogram,
@@ -52,6 +54,7 @@ impl Picture {
         Picture::Forces,
         Picture::Pressure,
         Picture::Sensitivity,
+        Picture::Collapse,
     ];
     /// Tab title.
     pub fn title(self) -> &'static str {
@@ -63,6 +66,7 @@ impl Picture {
             Picture::Forces => "forces",
             Picture::Pressure => "p(r) bond",
             Picture::Sensitivity => "sensitivity",
+            Picture::Collapse => "zΦ",
         }
     }
 }

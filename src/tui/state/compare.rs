@@ -17,7 +17,7 @@ use crate::tui::state::quantities::Quantity;
 use crate::tui::state::quantities::Val;
 use crate::tui::state::sensitivity::Sensitivity;
 use crate::tui::worker::Reply;
-use crate::tui::worker::compute::{ForcePictures, Level, Outcome, Pictures};
+use crate::tui::worker::compute::{ForcePictures, Level, Outcome, Pictures, Slice};
 
 /// The pinned scenario and what was computed for it.
 #[derive(Clone, Debug)]
@@ -258,6 +258,35 @@ pub fn differences(cur: &Scenario, base: &Scenario) -> String {
     } else {
         parts.join(", ")
     }
+}
+
+/// The glyph of the pinned baseline's bonds when it is the only pin.
+pub const PINNED_BOND: &str = "·";
+
+/// Each pin's slice, by pin index, with the glyph its bonds are drawn with.
+pub fn pinned_slices(app: &App) -> Vec<(usize, &'static str, &Slice)> {
+    let pins = &app.results.pins;
+    pins.iter()
+        .enumerate()
+        .filter_map(|(i, b)| {
+            let glyph = if pins.len() == 1 {
+                PINNED_BOND
+            } else {
+                PIN_MARKS[i]
+            };
+            Some((i, glyph, b.picture(|p| p.slice.as_ref())?))
+        })
+        .collect()
+}
+
+/// The bonds of `pinned` that `now` does not have.
+pub fn differing_bonds(now: &Slice, pinned: &Slice) -> Vec<[f64; 4]> {
+    pinned
+        .bonds
+        .iter()
+        .filter(|b| !now.bonds.contains(b))
+        .copied()
+        .collect()
 }
 
 #[cfg(test)]

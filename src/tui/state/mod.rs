@@ -5,6 +5,7 @@
 
 pub mod action;
 pub mod app;
+pub mod collapse;
 pub mod compare;
 pub mod controls;
 pub mod curve;

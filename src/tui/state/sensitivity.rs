@@ -176,6 +176,14 @@ fn points_of(s: &Scenario, param: Param) -> crate::Result<([f64; 2], Vec<Scenari
     Ok((xs, jobs.into_iter().map(|j| j.scenario).collect()))
 }
 
+/// A pinned scenario's solved slope of slider `c`, if it has one.
+pub fn pinned_slope(s: Option<&Sensitivity>, c: Control) -> Option<Slope> {
+    match s?.entry(c)?.state() {
+        State::Done(s) => Some(s),
+        _ => None,
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -338,6 +338,9 @@ fn explain(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         None if app.view.full_picture && app.view.picture == Picture::Forces => {
             ("forces", crate::tui::pictures::forces::explain_rows(app))
         }
+        None if app.view.full_picture && app.view.picture == Picture::Collapse => {
+            ("zΦ", crate::tui::pictures::collapse::explain_rows(app))
+        }
         None if app.view.full_picture && app.view.picture == Picture::Pressure => {
             ("bond", crate::tui::pictures::dist::bond_explain_rows(app))
         }

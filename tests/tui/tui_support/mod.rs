@@ -109,7 +109,7 @@ pub fn outcome_for(s: &Scenario, level: Level) -> Outcome {
     };
     let n = &mut v.network;
     (n.z, n.z_star, n.x1, n.saturation) = (5.1, 5.4, 0.041, 0.031);
-    (n.kn_mean_egr, n.kt_mean_egr) = (0.0912, 0.0311);
+    (n.kn_mean_egr, n.kt_mean_egr, n.phi) = (0.0912, 0.0311, 0.64);
     if level >= Level::OneSample {
         v.bulk_uncemented_pa = Some(0.11e9);
         v.shear_uncemented_pa = Some(0.06e9);

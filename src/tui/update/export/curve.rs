@@ -129,16 +129,8 @@ pub(super) fn curve(app: &App) -> (Vec<(String, String)>, Option<Panel>) {
         let cc = c.control;
         series.push(Series::markers(format!("{na}, {now}"), xy(&solved, 2, cc)).colored(0));
         series.push(Series::markers(format!("{nb}, {now}"), xy(&solved, 3, cc)).colored(1));
-        for (k, (i, b, base)) in pinned.iter().enumerate() {
-            let was = if app.results.pins.len() == 1 {
-                scenario_names(&app.edit.scenario, base).1
-            } else {
-                format!(
-                    "pinned {}: {}",
-                    crate::tui::state::compare::PIN_MARKS[*i],
-                    crate::tui::state::compare::pin_name(&app.edit.scenario, base)
-                )
-            };
+        for (k, (i, b, _)) in pinned.iter().enumerate() {
+            let was = super::pin_label(app, *i);
             let bsolved = solved_points(b, y);
             let bc = b.control;
             let colour = 2 + 2 * k;
@@ -147,14 +139,8 @@ pub(super) fn curve(app: &App) -> (Vec<(String, String)>, Option<Panel>) {
             series.push(
                 Series::markers(format!("{nb}, {was}"), xy(&bsolved, 3, bc)).colored(colour + 1),
             );
-            // The first pin's file keeps its name; the others are numbered by pin.
-            let name = if *i == 0 {
-                "curve_pinned.csv".to_string()
-            } else {
-                format!("curve_pinned_{}.csv", i + 1)
-            };
             files.push((
-                name,
+                super::pinned_file("curve", *i),
                 csv(
                     &header_of(bc.catalogue_id()),
                     bsolved.iter().map(|p| p.to_vec()),

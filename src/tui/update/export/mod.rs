@@ -5,6 +5,7 @@
 //! The runtime writes it (`crate::tui::io::export::write`), each file with the program's
 //! provenance.
 
+mod collapse;
 mod curve;
 mod pictures;
 
@@ -71,6 +72,32 @@ fn file_stem(p: Picture) -> &'static str {
         Picture::Forces => "forces",
         Picture::Pressure => "pressure",
         Picture::Sensitivity => "sensitivity",
+        Picture::Collapse => "collapse",
+    }
+}
+
+/// The file of pin `i`'s data beside the current scenario's `stem.csv`: the first pin's
+/// is `stem_pinned.csv`, the others are numbered by pin (`stem_pinned_2.csv`).
+fn pinned_file(stem: &str, i: usize) -> String {
+    if i == 0 {
+        format!("{stem}_pinned.csv")
+    } else {
+        format!("{stem}_pinned_{}.csv", i + 1)
+    }
+}
+
+/// Pin `i`'s name in a legend: with one pin, its values where it differs ("pinned: a/R
+/// 0.20"); with several, its mark too ("pinned ×: a/R 0.20, fit").
+fn pin_label(app: &App, i: usize) -> String {
+    let base = &app.results.pins[i].scenario;
+    if app.results.pins.len() == 1 {
+        scenario_names(&app.edit.scenario, base).1
+    } else {
+        format!(
+            "pinned {}: {}",
+            crate::tui::state::compare::PIN_MARKS[i],
+            crate::tui::state::compare::pin_name(&app.edit.scenario, base)
+        )
     }
 }
 
@@ -92,8 +119,10 @@ fn col(id: &str, unit_of: &str) -> String {
     format!("{id} [{unit}]")
 }
 
-/// A panel whose axes reach zero (a picture whose numbers cannot be negative starts its
-/// axes there, so that no difference looks larger than it is); a log axis never does.
+/// A panel whose y axis reaches zero (a picture whose numbers cannot be negative starts
+/// its axes there, so that no difference looks larger than it is); a log axis never does.
+/// A linear axis that still leaves zero out (the curve's x, from its first point) carries
+/// a break mark.
 fn panel(title: &str, x: &str, y: &str, series: Vec<Series>, log_x: bool) -> Panel {
     Panel {
         title: title.into(),
@@ -102,6 +131,7 @@ fn panel(title: &str, x: &str, y: &str, series: Vec<Series>, log_x: bool) -> Pan
         series,
         log_x,
         y_zero: true,
+        mark_breaks: [true, true],
         ..Panel::default()
     }
 }
@@ -109,6 +139,10 @@ fn panel(title: &str, x: &str, y: &str, series: Vec<Series>, log_x: bool) -> Pan
 /// The data files and figure of picture `pic` (empty while it has no data).
 fn picture_data(app: &App, pic: Picture) -> (Vec<(String, String)>, Option<Figure>) {
     let title = tab_title(app, pic);
+    if pic == Picture::Collapse {
+        let (data, panels) = collapse::collapse(app, "Fig. 12 collapse");
+        return (data, figure_of(app, pic, &title, panels));
+    }
     let (data, panel) = match pic {
         Picture::Curve => curve::curve(app),
         Picture::ZofH => match app.picture_data(|p| p.z_of_h.as_ref()) {
@@ -124,6 +158,7 @@ fn picture_data(app: &App, pic: Picture) -> (Vec<(String, String)>, Option<Figur
         Picture::Slice => pictures::slice(app, &title),
         Picture::Forces => pictures::forces(app, &title),
         Picture::Sensitivity => pictures::sensitivity(app, &title),
+        Picture::Collapse => unreachable!("drawn above"),
         Picture::Pressure => match app.picture_data(|p| p.pressure.as_ref()) {
             Some((pts, _, _)) => line_picture(
                 &title,
@@ -134,23 +169,33 @@ fn picture_data(app: &App, pic: Picture) -> (Vec<(String, String)>, Option<Figur
             None => (vec![], None),
         },
     };
+    (
+        data,
+        figure_of(app, pic, &title, panel.into_iter().collect()),
+    )
+}
+
+/// The figure of picture `pic` from its panels (none while it has no data): each panel's
+/// title names the pack and the morphology, the caption every value and the level.
+fn figure_of(app: &App, pic: Picture, title: &str, mut panels: Vec<Panel>) -> Option<Figure> {
+    if panels.is_empty() {
+        return None;
+    }
     let sc = &app.edit.scenario;
-    let figure = panel.map(|mut p| {
-        // The title names the pack and the morphology, the caption every value.
+    for p in &mut panels {
         p.title = format!("{} · {}", p.title, headline(sc));
-        Figure {
-            id: file_stem(pic).into(),
-            caption: format!(
-                "cempack: {title} · {} · {}",
-                scenario_line(sc),
-                level_note(app, pic)
-            ),
-            panels: vec![p],
-            cols: 1,
-            legend: Vec::new(),
-        }
-    });
-    (data, figure)
+    }
+    Some(Figure {
+        id: file_stem(pic).into(),
+        caption: format!(
+            "cempack: {title} · {} · {}",
+            scenario_line(sc),
+            level_note(app, pic)
+        ),
+        cols: panels.len(),
+        panels,
+        legend: Vec::new(),
+    })
 }
 
 /// A picture of one line through `pts`: `[x label, y label, legend]`, its file `(name,
@@ -221,8 +266,26 @@ fn level_note(app: &App, pic: Picture) -> String {
             first_sample(app)
         ),
         Picture::Pressure => "one bond (slab model), no pack".into(),
+        Picture::Collapse => collapse_note(app),
         _ => format!("network of sample {} (no solve)", first_sample(app)),
     }
+}
+
+/// The collapse picture's level: its current point's, and the curve's points'.
+fn collapse_note(app: &App) -> String {
+    let now = crate::tui::state::collapse::drawn(app).now;
+    let mut s = match now {
+        Some((_, l)) => format!("current point: {}", app.level_words(l)),
+        None => "no current point".to_string(),
+    };
+    if app.results.curve.is_some() {
+        s.push_str(&format!(
+            "; curve points: sample {}, {}",
+            first_sample(app),
+            app.level_words(Level::OneSample)
+        ));
+    }
+    s
 }
 
 /// Which samples a level's numbers are of, in words: "sample 1", "mean of samples 1–5".
@@ -238,6 +301,10 @@ fn samples_words(app: &App, l: Level) -> String {
 fn data_notes(app: &App, pic: Picture) -> Vec<(String, String)> {
     let samples = match pic {
         Picture::Pressure => "none (one bond)".to_string(),
+        Picture::Collapse => match crate::tui::state::collapse::drawn(app).now {
+            Some((_, l)) => samples_words(app, l),
+            None => format!("sample {}", first_sample(app)),
+        },
         _ => format!("sample {}", first_sample(app)),
     };
     vec![

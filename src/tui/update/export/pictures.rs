@@ -2,9 +2,12 @@
 //! data as CSV and each as a figure (the histogram as bars, the slice as circles and
 //! segments, the sensitivities as a tornado).
 
-use super::{col, csv, panel};
+use super::{col, csv, panel, pin_label, pinned_file};
 use crate::figures::plot::{Panel, Series};
 use crate::tui::state::app::App;
+use crate::tui::state::compare::{differing_bonds, pinned_slices};
+use crate::tui::state::sensitivity::{Sensitivity, State, pinned_slope};
+use crate::tui::worker::compute::Slice;
 
 pub(super) fn histogram(app: &App, title: &str) -> (Vec<(String, String)>, Option<Panel>) {
     let Some((h, _, _)) = app.picture_data(|p| p.kn_hist.as_ref()) else {
@@ -42,22 +45,30 @@ pub(super) fn slice(app: &App, title: &str) -> (Vec<(String, String)>, Option<Pa
         return (vec![], None);
     };
     let r = |n: &str| format!("{n} [R]");
-    let files = vec![
-        (
-            "slice_grains.csv".into(),
-            csv(
-                &[r("x"), r("y"), r("radius")],
-                s.grains.iter().map(|g| g.to_vec()),
-            ),
-        ),
-        (
-            "slice_bonds.csv".into(),
-            csv(
-                &[r("x1"), r("y1"), r("x2"), r("y2")],
-                s.bonds.iter().map(|b| b.to_vec()),
-            ),
-        ),
+    let grains_csv = |s: &Slice| {
+        csv(
+            &[r("x"), r("y"), r("radius")],
+            s.grains.iter().map(|g| g.to_vec()),
+        )
+    };
+    let bonds_csv = |s: &Slice| {
+        csv(
+            &[r("x1"), r("y1"), r("x2"), r("y2")],
+            s.bonds.iter().map(|b| b.to_vec()),
+        )
+    };
+    let mut files = vec![
+        ("slice_grains.csv".into(), grains_csv(s)),
+        ("slice_bonds.csv".into(), bonds_csv(s)),
     ];
+    // Each pin's bonds in its own file, its grains too when they are another pack's.
+    let pinned = pinned_slices(app);
+    for (i, _, p) in &pinned {
+        files.push((pinned_file("slice_bonds", *i), bonds_csv(p)));
+        if p.grains != s.grains || p.cell != s.cell {
+            files.push((pinned_file("slice_grains", *i), grains_csv(p)));
+        }
+    }
     let l = s.cell;
     let outline = vec![(0.0, 0.0), (l, 0.0), (l, l), (0.0, l), (0.0, 0.0)];
     let mut series = vec![Series::line("", outline).colored(7)];
@@ -79,6 +90,17 @@ pub(super) fn slice(app: &App, title: &str) -> (Vec<(String, String)>, Option<Pa
     for (k, b) in s.bonds.iter().enumerate() {
         let label = if k == 0 { "bonds" } else { "" };
         series.push(Series::line(label, vec![(b[0], b[1]), (b[2], b[3])]).colored(3));
+    }
+    // The pins' bonds where they differ from the current ones, each pin in its colour.
+    for (k, (i, _, p)) in pinned.iter().enumerate() {
+        for (n, b) in differing_bonds(s, p).iter().enumerate() {
+            let label = if n == 0 {
+                format!("bonds of {} where they differ", pin_label(app, *i))
+            } else {
+                String::new()
+            };
+            series.push(Series::line(label, vec![(b[0], b[1]), (b[2], b[3])]).colored(4 + k));
+        }
     }
     let mut p = panel(
         &format!("{title} at z = {} R", crate::tui::format::sig(s.z)),
@@ -145,8 +167,9 @@ pub(super) fn forces(app: &App, title: &str) -> (Vec<(String, String)>, Option<P
         series,
         false,
     );
-    // A logarithm has no natural zero: the axis spans the densities drawn.
+    // A logarithm has no natural zero: the axis spans the densities drawn, unbroken.
     p.y_zero = false;
+    p.mark_breaks[1] = false;
     (
         vec![
             ("force_distribution.csv".into(), dist),
@@ -164,37 +187,49 @@ pub(super) fn sensitivity(app: &App, title: &str) -> (Vec<(String, String)>, Opt
     let Some(s) = &app.results.sensitivity else {
         return (vec![], None);
     };
-    let mut rows = Vec::new();
+    let Some(text) = slopes_csv(s) else {
+        return (vec![], None);
+    };
+    let mut files = vec![("sensitivity.csv".to_string(), text)];
     let mut bars = Vec::new();
     for e in &s.entries {
-        if let crate::tui::state::sensitivity::State::Done(sl) = e.state() {
-            let id = e.control.catalogue_id();
-            let unit = crate::catalogue::entry(id).map_or("1", |e| e.unit);
-            rows.push(format!(
-                "{id},{unit},{:e},{:e},{:e},{:e}",
-                sl.x_lo, sl.x_hi, sl.dlnk_dlnx, sl.dlng_dlnx
-            ));
-            bars.push((e.control.short_label(), sl.dlnk_dlnx, sl.dlng_dlnx));
+        if let State::Done(sl) = e.state() {
+            bars.push((e.control, sl.dlnk_dlnx, sl.dlng_dlnx));
         }
-    }
-    if rows.is_empty() {
-        return (vec![], None);
-    }
-    let mut text = String::from("param,unit,x_lo,x_hi,dlnK_dlnx [1],dlnG_dlnx [1]\n");
-    for r in rows {
-        text.push_str(&r);
-        text.push('\n');
     }
     bars.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
     let n = bars.len();
     let lo = bars.iter().fold(0.0f64, |m, b| m.min(b.1).min(b.2));
     let (mut k_rects, mut g_rects, mut names) = (Vec::new(), Vec::new(), Vec::new());
-    for (i, (name, k, g)) in bars.iter().enumerate() {
+    // Each pin's slopes as its markers on the bars' rows, K's beside K's bar.
+    let pins = &app.results.pins;
+    let mut pin_k: Vec<Vec<(f64, f64)>> = vec![Vec::new(); pins.len()];
+    let mut pin_g = pin_k.clone();
+    for (i, (control, k, g)) in bars.iter().enumerate() {
         // Slot i spans y ± 0.5: the name on top, K's bar above G's.
         let y = (n - 1 - i) as f64;
         k_rects.push([0.0, y - 0.05, *k, y + 0.2]);
         g_rects.push([0.0, y - 0.3, *g, y - 0.07]);
-        names.push((lo, y + 0.48, name.to_string()));
+        names.push((lo, y + 0.48, control.short_label().to_string()));
+        for (j, b) in pins.iter().enumerate() {
+            if let Some(sl) = pinned_slope(b.sensitivity.as_ref(), *control) {
+                pin_k[j].push((sl.dlnk_dlnx, y + 0.075));
+                pin_g[j].push((sl.dlng_dlnx, y - 0.185));
+            }
+        }
+    }
+    let mut pin_series = Vec::new();
+    for (j, b) in pins.iter().enumerate() {
+        if let Some(text) = b.sensitivity.as_ref().and_then(slopes_csv) {
+            files.push((pinned_file("sensitivity", j), text));
+        }
+        let name = pin_label(app, j);
+        for (what, pts) in [("d ln K", &pin_k[j]), ("d ln G", &pin_g[j])] {
+            if !pts.is_empty() {
+                pin_series
+                    .push(Series::markers(format!("{what}, {name}"), pts.clone()).colored(2 + j));
+            }
+        }
     }
     let zero = Series::line("", vec![(0.0, -0.5), (0.0, n as f64 - 0.5)]).colored(7);
     let kb = Series {
@@ -207,15 +242,37 @@ pub(super) fn sensitivity(app: &App, title: &str) -> (Vec<(String, String)>, Opt
         ..Series::line("d ln G / d ln x", vec![])
     }
     .colored(1);
+    let mut series = vec![zero, kb, gb];
+    series.extend(pin_series);
     let mut p = panel(
         title,
         "d ln K / d ln x, d ln G / d ln x (1)",
         "",
-        vec![zero, kb, gb],
+        series,
         false,
     );
     p.texts = names;
     p.hide_y_ticks = true;
     p.x_zero = true;
-    (vec![("sensitivity.csv".into(), text)], Some(p))
+    (files, Some(p))
+}
+
+/// The solved slopes of `s` as CSV: one row per slider (the catalogue id of its
+/// parameter, its unit, the two values in that unit, the slopes), as `cempack sweep
+/// --sensitivity` computes them; `None` before any is solved.
+fn slopes_csv(s: &Sensitivity) -> Option<String> {
+    let mut text = String::from("param,unit,x_lo,x_hi,dlnK_dlnx [1],dlnG_dlnx [1]\n");
+    let mut any = false;
+    for e in &s.entries {
+        if let State::Done(sl) = e.state() {
+            let id = e.control.catalogue_id();
+            let unit = crate::catalogue::entry(id).map_or("1", |e| e.unit);
+            text.push_str(&format!(
+                "{id},{unit},{:e},{:e},{:e},{:e}\n",
+                sl.x_lo, sl.x_hi, sl.dlnk_dlnx, sl.dlng_dlnx
+            ));
+            any = true;
+        }
+    }
+    any.then_some(text)
 }
