@@ -122,3 +122,25 @@ fn the_export_writes_every_drawn_pin_as_its_own_series_and_file() {
         assert!((b.1 / a.1 - 1.2 / 1.3).abs() < 1e-9, "{a:?} {b:?}");
     }
 }
+
+#[test]
+fn the_ratio_row_keeps_value_and_change_at_80_columns_with_three_pins() {
+    use cempack::tui::format::sig;
+    use cempack::tui::state::compare::delta_short;
+    let app = three_pins();
+    let s = render(&app, 80, 24);
+    let b = app.results.baseline().expect("pinned");
+    // The row of the ratios to the uncemented pack, and the rows beside it that showed Δ
+    // only before (the Voigt row, 48 columns compact, still does at 46).
+    for label in ["K/K_u", "G/G_u", "G/K", "K_u", "G_u", "Vp", "Vs", "ν*"] {
+        let q = cempack::tui::state::quantities::ROWS
+            .iter()
+            .flat_map(|r| r.iter())
+            .find(|q| q.label == label)
+            .unwrap_or_else(|| panic!("{label} is a results cell"));
+        let (v, level, _) = app.value_of(q).expect("a value");
+        let bv = b.value(q, level).expect("a pinned value");
+        let want = format!("{label} {} {}", sig(v.v), delta_short(v.v, bv.v));
+        assert!(s.contains(&want), "{want}:\n{s}");
+    }
+}

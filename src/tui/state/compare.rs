@@ -237,6 +237,24 @@ pub fn delta(cur: f64, base: f64) -> String {
     format!("{sign}{text}")
 }
 
+/// [`delta`] to two digits where it has more (`+30%` for +30.4 %, `+5.3%` stays, `±0%`
+/// for no change): the narrow results rows.
+pub fn delta_short(cur: f64, base: f64) -> String {
+    let d = delta(cur, base);
+    let digits: String = d
+        .chars()
+        .filter(|c| c.is_ascii_digit() || *c == '.')
+        .collect();
+    match digits.parse::<f64>() {
+        Ok(0.0) => "±0%".into(),
+        Ok(x) if x >= 9.95 && d.contains('.') => {
+            let sign: String = d.chars().take(1).collect();
+            format!("{sign}{x:.0}%")
+        }
+        _ => d,
+    }
+}
+
 /// What differs between the current scenario `cur` and the baseline `base`, control by
 /// control ("state 4 vs state 1, a/R 0.35 vs 0.20"); "same scenario" when nothing does.
 pub fn differences(cur: &Scenario, base: &Scenario) -> String {
@@ -291,6 +309,15 @@ pub fn differing_bonds(now: &Slice, pinned: &Slice) -> Vec<[f64; 4]> {
 
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn the_short_delta_keeps_two_digits() {
+        assert_eq!(delta_short(1.304, 1.0), "+30%");
+        assert_eq!(delta_short(1.053, 1.0), "+5.3%");
+        assert_eq!(delta_short(0.769, 1.0), "−23%");
+        assert_eq!(delta_short(1.0, 1.0), "±0%");
+        assert_eq!(delta_short(3.0, 1.0), "+200%");
+    }
+
     use super::*;
 
     #[test]

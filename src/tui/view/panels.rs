@@ -156,6 +156,9 @@ pub enum Detail {
     Full,
     /// Value and Δ %.
     Delta,
+    /// Value and Δ % to two digits, one space between cells: at 80 columns the rows of
+    /// three ratios keep their values.
+    Compact,
     /// Δ % only.
     DeltaOnly,
 }
@@ -221,7 +224,11 @@ impl<'a> Row<'a> {
             self.selected = Some(self.spans.len());
         }
         self.spans.push(Span::raw(format!("{} {text}", q.label)));
-        self.spans.push(Span::raw("  "));
+        self.spans.push(Span::raw(if detail == Detail::Compact {
+            " "
+        } else {
+            "  "
+        }));
         if !q.after.is_empty() {
             self.spans.push(Span::raw(q.after));
         }
@@ -299,6 +306,14 @@ pub fn cell_text(v: Val, base: Against, detail: Detail) -> String {
             }
         ),
         Detail::Delta => format!("{} {d}", sig(v.v)),
+        Detail::Compact => match base {
+            Against::Of(b) => format!(
+                "{} {}",
+                sig(v.v),
+                crate::tui::state::compare::delta_short(v.v, b.v)
+            ),
+            _ => format!("{} {d}", sig(v.v)),
+        },
         Detail::DeltaOnly => d,
     }
 }
@@ -349,14 +364,18 @@ pub fn cell_spans(app: &App, r: usize, width: usize) -> Vec<(usize, u16, u16)> {
 }
 
 /// The richest detail at which results row `r` fits `width` (with room for its level
-/// tag): at 80 columns the wide rows show Δ % only.
+/// tag, except at [`Detail::Compact`], where the tag gives way to the values): at 80
+/// columns the rows of three ratios show value and Δ compactly.
 pub fn detail_for(app: &App, r: usize, width: usize, th: Theme) -> Detail {
     if app.results.baseline().is_none() {
         return Detail::Plain;
     }
+    let used = |d| table_row(app, r, d, th).used();
     [Detail::Full, Detail::Delta]
         .into_iter()
-        .find(|&d| table_row(app, r, d, th).used() + 5 <= width)
+        .find(|&d| used(d) + 5 <= width)
+        // The separator after the last cell may fall off the edge: it is a blank.
+        .or_else(|| (used(Detail::Compact) <= width + 1).then_some(Detail::Compact))
         .unwrap_or(Detail::DeltaOnly)
 }
 
