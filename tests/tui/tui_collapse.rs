@@ -17,14 +17,7 @@ use ratatui::crossterm::event::KeyCode;
 /// Give every outcome of the current generation, and the curve's points, coordination
 /// `z` (the curve's point i: z + 0.1 i), so that the points spread along z Φ.
 fn at_z(app: &mut App, z: f64) {
-    let g = app.results.generation;
-    for (_, o) in app
-        .results
-        .levels
-        .iter_mut()
-        .flatten()
-        .filter(|(k, _)| *k == g)
-    {
+    for o in current_outcomes(app) {
         let r = &mut o.report;
         for v in std::iter::once(&mut r.values).chain(&mut r.per_sample) {
             v.network.z = z;

@@ -45,14 +45,7 @@ fn pinned_three() -> App {
         fill(&mut app, 1.0 + 0.1 * k as f64);
         slopes_times(&mut app, 1.0 + 0.5 * k as f64);
         if k < 3 {
-            let g = app.results.generation;
-            for (_, o) in app
-                .results
-                .levels
-                .iter_mut()
-                .flatten()
-                .filter(|(x, _)| *x == g)
-            {
+            for o in current_outcomes(&mut app) {
                 o.pictures.slice.as_mut().unwrap().bonds.push(own_bond(k));
             }
             press(&mut app, KeyCode::Char('p'));

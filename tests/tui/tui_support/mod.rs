@@ -179,6 +179,17 @@ fn pictures() -> Pictures {
     }
 }
 
+/// The outcomes of `app`'s current generation, to change their synthetic values.
+pub fn current_outcomes(app: &mut App) -> impl Iterator<Item = &mut Outcome> {
+    let g = app.results.generation;
+    app.results
+        .levels
+        .iter_mut()
+        .flatten()
+        .filter(move |(k, _)| *k == g)
+        .map(|(_, o)| o.as_mut())
+}
+
 /// Deliver a worker reply for `app`'s current generation.
 pub fn deliver(app: &mut App, r: Reply) {
     let generation = app.results.generation;
