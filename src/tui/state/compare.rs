@@ -17,7 +17,7 @@ use crate::tui::state::quantities::Quantity;
 use crate::tui::state::quantities::Val;
 use crate::tui::state::sensitivity::Sensitivity;
 use crate::tui::worker::Reply;
-use crate::tui::worker::compute::{ForcePictures, Level, Outcome, Pictures};
+use crate::tui::worker::compute::{ForcePictures, Level, Outcome, Pictures, Slice};
 
 /// The pinned scenario and what was computed for it.
 #[derive(Clone, Debug)]
@@ -237,6 +237,24 @@ pub fn delta(cur: f64, base: f64) -> String {
     format!("{sign}{text}")
 }
 
+/// [`delta`] to two digits where it has more (`+30%` for +30.4 %, `+5.3%` stays, `±0%`
+/// for no change): the narrow results rows.
+pub fn delta_short(cur: f64, base: f64) -> String {
+    let d = delta(cur, base);
+    let digits: String = d
+        .chars()
+        .filter(|c| c.is_ascii_digit() || *c == '.')
+        .collect();
+    match digits.parse::<f64>() {
+        Ok(0.0) => "±0%".into(),
+        Ok(x) if x >= 9.95 && d.contains('.') => {
+            let sign: String = d.chars().take(1).collect();
+            format!("{sign}{x:.0}%")
+        }
+        _ => d,
+    }
+}
+
 /// What differs between the current scenario `cur` and the baseline `base`, control by
 /// control ("state 4 vs state 1, a/R 0.35 vs 0.20"); "same scenario" when nothing does.
 pub fn differences(cur: &Scenario, base: &Scenario) -> String {
@@ -260,8 +278,46 @@ pub fn differences(cur: &Scenario, base: &Scenario) -> String {
     }
 }
 
+/// The glyph of the pinned baseline's bonds when it is the only pin.
+pub const PINNED_BOND: &str = "·";
+
+/// Each pin's slice, by pin index, with the glyph its bonds are drawn with.
+pub fn pinned_slices(app: &App) -> Vec<(usize, &'static str, &Slice)> {
+    let pins = &app.results.pins;
+    pins.iter()
+        .enumerate()
+        .filter_map(|(i, b)| {
+            let glyph = if pins.len() == 1 {
+                PINNED_BOND
+            } else {
+                PIN_MARKS[i]
+            };
+            Some((i, glyph, b.picture(|p| p.slice.as_ref())?))
+        })
+        .collect()
+}
+
+/// The bonds of `pinned` that `now` does not have.
+pub fn differing_bonds(now: &Slice, pinned: &Slice) -> Vec<[f64; 4]> {
+    pinned
+        .bonds
+        .iter()
+        .filter(|b| !now.bonds.contains(b))
+        .copied()
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
+    #[test]
+    fn the_short_delta_keeps_two_digits() {
+        assert_eq!(delta_short(1.304, 1.0), "+30%");
+        assert_eq!(delta_short(1.053, 1.0), "+5.3%");
+        assert_eq!(delta_short(0.769, 1.0), "−23%");
+        assert_eq!(delta_short(1.0, 1.0), "±0%");
+        assert_eq!(delta_short(3.0, 1.0), "+200%");
+    }
+
     use super::*;
 
     #[test]
