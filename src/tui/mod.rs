@@ -73,6 +73,7 @@ pub fn run(
     app.edit.saved = name.as_ref().map(|_| app.edit.scenario.clone());
     app.edit.preset_name = name;
     app.edit.sample_sets = worker::samples::sample_sets();
+    app.view.welcome = io::welcome::shown_at_start(&io::welcome::beside(last.path()));
     match restored {
         Ok(true) => app.say(
             "restored the last scenario (--fresh starts from the default)".into(),
@@ -256,6 +257,13 @@ fn handle_input(app: &mut App, input: Input, worker: &Worker) -> Result<bool> {
     }
     let action = match input {
         Input::Worker(m) => Some(Action::Worker(m)),
+        // Any key closes the first-start overlay, bound or not.
+        Input::Term(Event::Key(k))
+            if app.view.welcome.is_some()
+                && k.kind == ratatui::crossterm::event::KeyEventKind::Press =>
+        {
+            Some(Action::DismissWelcome)
+        }
         Input::Term(Event::Key(k)) => state::keymap::action_for(app.view.mode.context(), &k),
         Input::Term(Event::Resize(w, h)) => Some(Action::Resize(w, h)),
         Input::Term(Event::Mouse(m)) => update::mouse::action_for(app, &m),
@@ -283,6 +291,11 @@ pub fn apply(app: &mut App, effects: Vec<Effect>, worker: &Worker) {
                 worker.submit(*job);
                 continue;
             }
+            // Not remembered: said on the status line; the overlay comes back next start.
+            Effect::RememberWelcome(flag) => match io::welcome::remember(&flag) {
+                Ok(()) => continue,
+                Err(e) => Action::FileError(e.to_string()),
+            },
             Effect::CopyResults { ref text, .. } => {
                 // The terminal sets its clipboard from the sequence; a terminal without
                 // OSC 52 ignores it, and the file is written either way.
@@ -349,6 +362,10 @@ pub fn run_file_effect(presets_dir: &std::path::Path, e: Effect) -> Action {
             Err(e) => Action::FileError(e.to_string()),
         },
         Effect::Solve(_) => Action::FileError("internal: solve is not a file effect".into()),
+        Effect::RememberWelcome(flag) => match io::welcome::remember(&flag) {
+            Ok(()) => Action::Tick,
+            Err(e) => Action::FileError(e.to_string()),
+        },
     }
 }
 

@@ -28,6 +28,20 @@ impl Session {
         env: &[(&str, &Path)],
         args: &str,
     ) -> Session {
+        // A returning user: the first-start overlay was seen (its flag in the state
+        // folder of `HOME`, or of `XDG_STATE_HOME` when given).
+        let state = env
+            .iter()
+            .find(|(k, _)| *k == "XDG_STATE_HOME")
+            .map(|(_, v)| v.to_path_buf())
+            .or_else(|| {
+                env.iter()
+                    .find(|(k, _)| *k == "HOME")
+                    .map(|(_, v)| v.join(".local/state"))
+            });
+        if let Some(state) = state {
+            cempack::tui::io::welcome::remember(&state.join("cempack/welcomed")).unwrap();
+        }
         let socket = format!("cempack-abuse-{}-{tag}", std::process::id());
         let exports: String = env
             .iter()

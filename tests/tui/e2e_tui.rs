@@ -25,7 +25,27 @@ impl Session {
     /// After the app exits the shell prints its exit status and the tty modes, then waits.
     /// `None` (test skipped, reason printed) when tmux is not installed, unless
     /// `CEMPACK_REQUIRE_TMUX=1`, which makes a missing tmux a failure.
+    /// A returning user's start: the first-start overlay was seen (its flag is written
+    /// in the state folder the session uses: `env`'s `XDG_STATE_HOME`, else the test's).
     pub(crate) fn start(
+        tag: &str,
+        dir: &Path,
+        w: u16,
+        h: u16,
+        env: &str,
+        args: &str,
+    ) -> Option<Session> {
+        let state = env
+            .split_whitespace()
+            .find_map(|kv| kv.strip_prefix("XDG_STATE_HOME="))
+            .map(|v| std::path::PathBuf::from(v.trim_matches('\'')))
+            .unwrap_or_else(|| dir.join(".state"));
+        cempack::tui::io::welcome::remember(&state.join("cempack/welcomed")).unwrap();
+        Session::first_start(tag, dir, w, h, env, args)
+    }
+
+    /// [`Session::start`] as on the very first start: no flag, the overlay shows.
+    pub(crate) fn first_start(
         tag: &str,
         dir: &Path,
         w: u16,

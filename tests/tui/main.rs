@@ -3,6 +3,7 @@
 
 #[path = "../common/busy.rs"]
 mod busy;
+mod e2e_homework;
 mod e2e_last;
 mod e2e_lessons;
 mod e2e_tui;
@@ -10,15 +11,19 @@ mod fault_files;
 #[path = "../common/tmux.rs"]
 mod tmux_check;
 mod tui_bond_pane;
+mod tui_c0_ratio;
 mod tui_charts;
 mod tui_compare;
 mod tui_explain;
+mod tui_explain_plain;
 mod tui_export_curve;
 mod tui_export_slides;
 mod tui_forces;
+mod tui_glossary;
 mod tui_keymap;
 mod tui_lesson_steps;
 mod tui_lessons;
+mod tui_log_steps;
 mod tui_mouse;
 mod tui_pins;
 mod tui_preset_files;
@@ -32,4 +37,5 @@ mod tui_teaching;
 mod tui_typing;
 mod tui_update;
 mod tui_views;
+mod tui_welcome;
 mod tui_worker;

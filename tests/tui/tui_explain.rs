@@ -93,7 +93,7 @@ fn full(app: &mut cempack::tui::state::app::App) {
     deliver(app, Reply::Done);
 }
 
-use cempack::tui::state::quantities::{ROWS, cell};
+use cempack::tui::state::quantities::{ROWS, Shown, cell};
 use cempack::tui::worker::Reply;
 
 #[test]
@@ -111,8 +111,9 @@ fn every_result_cell_has_a_catalogue_entry_and_a_value_in_the_pane() {
             let rows = cempack::tui::view::explain::quantity_lines(&app, cell(r, c).2);
             assert!(rows.iter().any(|(k, v)| k == "what" && v == e.definition));
             let value = &rows.iter().find(|(k, _)| k == "value").unwrap().1;
-            // An optional cell (the union saturation) has a value only where it applies.
-            if q.optional {
+            // An optional cell (the union saturation, the c0 ratio) has a value only where
+            // it applies or while it is shown.
+            if q.shown != Shown::Always {
                 assert!(value.contains("not computed"), "{}: {value}", q.id);
                 n += 1;
                 continue;

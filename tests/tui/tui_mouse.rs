@@ -47,7 +47,10 @@ fn a_click_selects_the_control_under_it() {
     let mut app = app80();
     let y = row_of(&app, Control::C0);
     let e = mouse(&mut app, LEFT, 3, y);
-    assert!(e.is_empty());
+    // Selecting c0 asks for its ratio K₁/K₀, G₁/G₀ (shown while c0 is selected).
+    let jobs = solve_jobs(&e);
+    assert_eq!(e.len(), jobs.len(), "{e:?}");
+    assert!(jobs.iter().all(|j| j.scenario.references.c0_sensitivity));
     assert_eq!(app.selected_control(), Control::C0);
     // The grain row sits below the "advanced" rule.
     let y = row_of(&app, Control::Grain);

@@ -309,7 +309,7 @@ fn keys_as_people_expect() {
     let cells: usize = quantities::ROWS
         .iter()
         .flat_map(|r| r.iter())
-        .filter(|q| !q.optional)
+        .filter(|q| app.cell_shown(q))
         .count();
     seen.dedup();
     assert_eq!(seen.len(), cells, "{seen:?}");

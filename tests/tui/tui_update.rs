@@ -69,11 +69,9 @@ fn cement_shear_is_a_log_slider() {
     let before = app.edit.scenario.materials.cement.shear_pa;
     press(&mut app, KeyCode::Char('+'));
     let after = app.edit.scenario.materials.cement.shear_pa;
-    // Coarse = 4 steps per decade from the grid point nearest 3.55 GPa (10^(2/4) = 3.16).
-    assert!(
-        (after / 1e9 - 10f64.powf(0.75)).abs() < 1e-9,
-        "{before} → {after}"
-    );
+    // Coarse = 4 steps per decade from the grid point nearest 3.55 GPa (10^(2/4) = 3.16):
+    // 10^(3/4) to the three significant digits shown, 5.62 GPa.
+    assert!((after / 1e9 - 5.62).abs() < 1e-12, "{before} → {after}");
     press(&mut app, KeyCode::Down); // next control
     assert_eq!(app.selected_control(), Control::CementPoisson);
 }

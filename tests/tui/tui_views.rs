@@ -146,11 +146,11 @@ fn every_binding_is_reachable_in_the_help_at_80x24() {
     assert_eq!(app.view.mode, Mode::Normal);
     press(&mut app, ratatui::crossterm::event::KeyCode::Char('?'));
     assert_eq!(app.view.help_scroll, 0);
-    // Where everything fits, nothing scrolls.
-    app.view.size = Some((160, 48));
+    // Where everything fits (four columns of 60 lines), nothing scrolls.
+    app.view.size = Some((160, 64));
     press(&mut app, ratatui::crossterm::event::KeyCode::PageDown);
     assert_eq!(app.view.help_scroll, 0);
-    assert!(!render(&app, 160, 48).contains("more ↓"));
+    assert!(!render(&app, 160, 64).contains("more ↓"));
 }
 
 #[test]

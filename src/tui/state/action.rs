@@ -26,6 +26,9 @@ pub enum Step {
 pub enum Action {
     /// Leave the application (q, Ctrl-C).
     Quit,
+    /// Any key while the first-start overlay is shown: it closes (the key does nothing
+    /// else).
+    DismissWelcome,
     /// `q`: quit, asking first when the scenario has unsaved changes.
     QuitAsk,
     /// Show or hide the help overlay.

@@ -11,7 +11,7 @@ use crate::tui::state::controls::Control;
 use crate::tui::state::curve::{CurveX, CurveY};
 use crate::tui::state::keymap::Context;
 use crate::tui::state::lesson::LessonState;
-use crate::tui::state::quantities::{Get, Quantity, Val};
+use crate::tui::state::quantities::{Get, Quantity, Shown, Val};
 use crate::tui::state::sensitivity::Sensitivity;
 use crate::tui::worker::compute::{ForcePictures, Level, Outcome, Pictures};
 use std::path::PathBuf;
@@ -235,6 +235,9 @@ pub struct Results {
     /// The bond forces (the forces picture): the generation they were asked for, and
     /// once they arrive what the engine gave or why it gave none.
     pub forces: Option<ForcesOf>,
+    /// The generation whose job asked for the c0 ratio (the row shown while the c0
+    /// control is selected), if the latest did.
+    pub c0_asked: Option<u64>,
 }
 
 /// The bond forces asked for one generation of the scenario.
@@ -265,6 +268,11 @@ pub struct ViewState {
     pub result_cursor: Option<(usize, usize)>,
     /// First line of the help overlay shown (it scrolls when the terminal is too small).
     pub help_scroll: usize,
+    /// Lines the explain pane (`i`) is scrolled by (0 when it opens).
+    pub explain_scroll: usize,
+    /// The first-start overlay ("what am I looking at"), shown while this is set: the
+    /// flag file to write when it is dismissed ([`crate::tui::io::welcome`]).
+    pub welcome: Option<PathBuf>,
     /// Spinner frame (advanced by ticks while refining).
     pub spinner: usize,
     pub status: Option<Status>,
@@ -315,6 +323,8 @@ impl App {
                 full_picture: false,
                 result_cursor: None,
                 help_scroll: 0,
+                explain_scroll: 0,
+                welcome: None,
                 spinner: 0,
                 status: None,
                 colour: true,
@@ -340,6 +350,28 @@ impl App {
     /// to the best outcome of an older generation (`fresh` = false) while refining.
     pub fn best(&self) -> Option<(Level, &Outcome, bool)> {
         self.results.best()
+    }
+
+    /// True while the c0 ratio K₁/K₀, G₁/G₀ is on screen (and asked of the engine): while
+    /// the c0 control is selected, the slider whose effect the ratio measures.
+    pub fn c0_ratio_shown(&self) -> bool {
+        self.selected_control() == Control::C0
+    }
+
+    /// True when results cell `q` is on screen ([`Shown`]).
+    pub fn cell_shown(&self, q: &Quantity) -> bool {
+        match q.shown {
+            Shown::Always => true,
+            Shown::WhenComputed => self.value_of(q).is_some(),
+            Shown::WithC0 => self.c0_ratio_shown(),
+        }
+    }
+
+    /// True when results row `r` has a cell on screen.
+    pub fn row_shown(&self, r: usize) -> bool {
+        crate::tui::state::quantities::ROWS[r]
+            .iter()
+            .any(|q| self.cell_shown(q))
     }
 
     /// The best value of one report field: (value, level, fresh).

@@ -37,6 +37,17 @@ pub enum Control {
     Model,
 }
 
+/// `x` to three significant digits: a log slider's grid point as it is shown and used
+/// (10^(11/20) GPa is 3.55, not 3.548…), so that a step lands on a value the control
+/// displays in full. A grid at up to 100 steps per decade stays strictly increasing.
+fn sig3(x: f64) -> f64 {
+    if x <= 0.0 || !x.is_finite() {
+        return x;
+    }
+    let f = 10f64.powi(2 - x.log10().floor() as i32);
+    (x * f).round() / f
+}
+
 /// How a slider moves (the catalogue's [`crate::catalogue::Slider`] of its parameter).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Range {
@@ -83,7 +94,7 @@ impl Range {
     /// clamped to the range.
     pub fn snap(&self, v: f64) -> f64 {
         let out = if self.log {
-            10f64.powf((v.log10() * self.fine).round() / self.fine)
+            sig3(10f64.powf((v.log10() * self.fine).round() / self.fine))
         } else {
             (v / self.fine).round() * self.fine
         };
@@ -100,7 +111,7 @@ impl Range {
         let out = if self.log {
             let per = size;
             let k = (v.log10() * per).round() + f64::from(dir);
-            10f64.powf(k / per)
+            sig3(10f64.powf(k / per))
         } else {
             let k = (v / size).round() + f64::from(dir);
             k * size

@@ -60,9 +60,20 @@ pub struct Quantity {
     pub unit: &'static str,
     /// Text printed after the cell (a unit shared by the cells before it).
     pub after: &'static str,
+    /// When the cell is on screen.
+    pub shown: Shown,
+}
+
+/// When a results cell is on screen.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shown {
+    Always,
     /// Left out of its row while no outcome has its value (a reference computed only
     /// where it applies, such as the union saturation of overlapping bridges).
-    pub optional: bool,
+    WhenComputed,
+    /// Only while the c0 control is selected, and computed only then: the c0 ratio costs
+    /// two more solves per level ([`App::c0_ratio_shown`](crate::tui::state::app::App::c0_ratio_shown)).
+    WithC0,
 }
 
 const MPA: f64 = 1e6;
@@ -80,7 +91,7 @@ const fn one(
         value: Value::One(get, scale),
         unit,
         after: "",
-        optional: false,
+        shown: Shown::Always,
     }
 }
 
@@ -91,7 +102,7 @@ const fn ratio(label: &'static str, id: &'static str, a: Get, b: Get) -> Quantit
         value: Value::Ratio(a, b),
         unit: "",
         after: "",
-        optional: false,
+        shown: Shown::Always,
     }
 }
 
@@ -101,9 +112,17 @@ const fn then(mut q: Quantity, after: &'static str) -> Quantity {
 }
 
 const fn optional(mut q: Quantity) -> Quantity {
-    q.optional = true;
+    q.shown = Shown::WhenComputed;
     q
 }
+
+const fn with_c0(mut q: Quantity) -> Quantity {
+    q.shown = Shown::WithC0;
+    q
+}
+
+/// The row of the c0 ratio K₁/K₀, G₁/G₀ (the last row: hiding it moves no other row).
+pub const C0_ROW: usize = ROWS.len() - 1;
 
 /// The rows of numbers under the pack line, in panel order.
 pub const ROWS: &[&[Quantity]] = &[
@@ -205,6 +224,15 @@ pub const ROWS: &[&[Quantity]] = &[
             one("G", "shear_dn_pa", |v| v.shear_dn_pa, MPA, "MPa"),
             "MPa",
         ),
+    ],
+    // Moduli with c0 = 1 over c0 = 0 on the same network (section 3.4.1, Fig. 9): how
+    // much the rolling and pivoting stiffness matters here.
+    &[
+        with_c0(one("K₁/K₀", "k1_over_k0c", |v| v.k1_over_k0c, 1.0, "")),
+        with_c0(then(
+            one("G₁/G₀", "g1_over_g0c", |v| v.g1_over_g0c, 1.0, ""),
+            "(c0 1 vs 0)",
+        )),
     ],
 ];
 

@@ -52,10 +52,18 @@ pub enum Effect {
     ListLessons(PathBuf),
     /// Read and check a lesson file.
     LoadLesson(PathBuf),
+    /// Remember that the first-start overlay was seen: write its flag file (atomically).
+    RememberWelcome(PathBuf),
 }
 
 /// Apply `action` to `app`; returns the effects to run.
 pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
+    // The first-start overlay takes the first key (or click) for itself: it closes and
+    // is remembered; nothing else happens to that key.
+    if app.view.welcome.is_some() && is_input(&action) {
+        let flag = app.view.welcome.take().expect("checked above");
+        return vec![Effect::RememberWelcome(flag)];
+    }
     match action {
         Action::Quit => {
             app.view.quit = true;
@@ -97,7 +105,8 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             let mut effects = by_mode(app, other);
             // An overlay opened from a lesson closes back to it.
             lesson::resume(app);
-            // A resubmitted job asks for the forces itself.
+            // A resubmitted job asks for the forces and the c0 ratio itself.
+            effects.extend(worker::c0_job(app));
             effects.extend(worker::forces_job(app));
             effects
         }
@@ -109,9 +118,7 @@ fn by_mode(app: &mut App, action: Action) -> Vec<Effect> {
     match app.view.mode.clone() {
         Mode::Help => help::update(app, action),
         Mode::Explain => {
-            if matches!(action, Action::ToggleExplain | Action::Cancel) {
-                app.view.mode = Mode::Normal;
-            }
+            explain(app, action);
             vec![]
         }
         Mode::Normal => normal(app, action),
@@ -121,6 +128,50 @@ fn by_mode(app: &mut App, action: Action) -> Vec<Effect> {
         Mode::Open { .. } => list(app, action),
         Mode::Lesson(_) => lesson::update(app, action),
     }
+}
+
+/// True for what the user did (a key, a click), as against the worker's replies, the
+/// clock, a resize and the answers of file operations.
+fn is_input(action: &Action) -> bool {
+    !matches!(
+        action,
+        Action::Worker(_)
+            | Action::Tick
+            | Action::Resize(..)
+            | Action::PresetsListed(_)
+            | Action::PresetLoaded(..)
+            | Action::PresetSaved(_)
+            | Action::Exported(..)
+            | Action::Copied(_)
+            | Action::LessonsListed(..)
+            | Action::LessonLoaded(..)
+            | Action::AskOverwrite(_)
+            | Action::FileError(_)
+    )
+}
+
+/// A key while the explain pane is shown: ↑↓ scroll a line, PgUp/PgDn a page, Home/End
+/// to either end (within what the pane hides), `i` or Esc close it.
+fn explain(app: &mut App, action: Action) {
+    use crate::tui::state::action::Step;
+    let page = usize::from(crate::tui::view::explain::PANE.1 - 3);
+    let now = app.view.explain_scroll;
+    let next = match action {
+        Action::ToggleExplain | Action::Cancel => {
+            app.view.mode = Mode::Normal;
+            app.view.explain_scroll = 0;
+            return;
+        }
+        Action::SelectPrev => now.saturating_sub(1),
+        Action::SelectNext => now + 1,
+        // PgDn is the coarse step down (−), PgUp the coarse step up (+).
+        Action::Adjust(Step::Coarse(d)) if d < 0 => now + page,
+        Action::Adjust(Step::Coarse(_)) => now.saturating_sub(page),
+        Action::Adjust(Step::Min) => 0,
+        Action::Adjust(Step::Max) => usize::MAX,
+        _ => return,
+    };
+    app.view.explain_scroll = next.min(crate::tui::view::explain::max_scroll(app));
 }
 
 /// Clear a status message older than [`STATUS_TTL`] at `now`.
@@ -267,13 +318,14 @@ fn confirm_discard(app: &mut App, action: Action, then: Discard) -> Vec<Effect> 
     }
 }
 
-/// The optional results cells not shown (no outcome has their value).
+/// The results cells not shown (an optional cell without a value, the c0 ratio while the
+/// c0 control is not selected).
 fn absent_cells(app: &App) -> Vec<(usize, usize)> {
     use crate::tui::state::quantities::ROWS;
     let mut out = Vec::new();
     for (r, row) in ROWS.iter().enumerate() {
         for (c, q) in row.iter().enumerate() {
-            if q.optional && app.value_of(q).is_none() {
+            if !app.cell_shown(q) {
                 out.push((r, c));
             }
         }

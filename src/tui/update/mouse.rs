@@ -4,7 +4,7 @@
 //! the arrows do).
 //!
 //! The geometry is the layout of [`crate::tui::view::view`] (title line, panels of
-//! [`crate::tui::view::TOP_ROWS`] rows, slider bar after the label and value columns, tabs on
+//! [`crate::tui::view::top_rows`] rows, slider bar after the label and value columns, tabs on
 //! the picture panel's top line), computed here from the terminal size alone so that the
 //! mapping is a pure function, tested with synthesized crossterm events.
 
@@ -12,7 +12,6 @@ use crate::tui::state::action::{Action, Step};
 use crate::tui::state::app::{App, Mode, Picture};
 use crate::tui::state::controls::Control;
 use crate::tui::state::curve::tab_title;
-use crate::tui::view::TOP_ROWS;
 use ratatui::crossterm::event::{MouseButton, MouseEvent, MouseEventKind};
 
 /// Columns before a slider's bar ([`crate::tui::view::panels::BAR_X`]).
@@ -68,7 +67,7 @@ pub fn action_for(app: &App, ev: &MouseEvent) -> Option<Action> {
         MouseEventKind::ScrollUp => Some(Action::Adjust(Step::Fine(1))),
         MouseEventKind::ScrollDown => Some(Action::Adjust(Step::Fine(-1))),
         MouseEventKind::Down(MouseButton::Left) => {
-            let top = if app.view.full_picture { 0 } else { TOP_ROWS };
+            let top = crate::tui::view::top_rows(app);
             if y == 1 + top {
                 return tab_spans(app)
                     .into_iter()

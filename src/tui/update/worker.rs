@@ -25,9 +25,13 @@ pub fn resubmit(app: &mut App) -> Effect {
         app.results.sensitivity.as_ref(),
     );
     app.results.sensitivity = Some(plan);
+    // The c0 ratio costs two more solves per level: asked only while its row is shown.
+    let mut scenario = app.edit.scenario.clone();
+    scenario.references.c0_sensitivity = app.c0_ratio_shown();
+    app.results.c0_asked = app.c0_ratio_shown().then_some(app.results.generation);
     Effect::Solve(Box::new(Job {
         generation: app.results.generation,
-        scenario: app.edit.scenario.clone(),
+        scenario,
         levels: Level::ALL.to_vec(),
         curve,
         sensitivity,
@@ -53,6 +57,14 @@ fn ask_forces(app: &mut App) -> Option<Load> {
         outcome: None,
     });
     Some(load)
+}
+
+/// When the c0 ratio's row is shown without the current generation having asked for it,
+/// the job that computes it (a new generation: every level again, with the ratio, so that
+/// its row has the level of the others); `None` otherwise.
+pub fn c0_job(app: &mut App) -> Option<Effect> {
+    let asked = app.results.c0_asked == Some(app.results.generation);
+    (app.c0_ratio_shown() && !asked).then(|| resubmit(app))
 }
 
 /// When the forces picture is shown without the current generation's forces, the job that

@@ -34,7 +34,7 @@ pub fn results_text(app: &App) -> String {
         },
         pack_line(app),
     ];
-    for r in 0..ROWS.len() {
+    for r in (0..ROWS.len()).filter(|&r| app.row_shown(r)) {
         lines.push(text_of(&table_row(app, r, detail, th).line(width, th)));
     }
     lines.push(text_of(&levels_line(app, th, width)));

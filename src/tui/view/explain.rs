@@ -1,16 +1,25 @@
-//! The explain pane's text for a results cell: its catalogue entry (what it is, the
-//! formula, the paper's equation or figure, the unit), the current value with the level
-//! and the samples behind it, the pinned baseline's value, and where the value stands
-//! against its validity (Dvorkin-Nur's calibration, pruned grains, extrapolated bonds).
+//! The explain pane (`i`): for a control, a results cell or a picture, plain words first
+//! (what it is, why it matters, the physical picture: `crate::tui::view::plain`), then
+//! the paper's terms: its catalogue entry (the definition, the formula, the paper's
+//! equation or figure, the unit), the current value with the level and the samples
+//! behind it, the pinned baseline's value, and where the value stands against its
+//! validity (Dvorkin-Nur's calibration, pruned grains, extrapolated bonds). The pane is
+//! 78×16 (it fits 80×24); what does not fit scrolls with ↑↓ and PgUp/PgDn.
 
 use crate::scenario::Rule;
 use crate::scenario::validity::DN_QUANTITIES;
 use crate::tui::format::{pm, sig};
-use crate::tui::state::app::App;
+use crate::tui::state::app::{App, Picture};
 use crate::tui::state::controls::Control;
 use crate::tui::state::quantities::Quantity;
 use crate::tui::state::sensitivity::{STEP_PCT, Sensitivity, State, param_of};
+use crate::tui::theme::Theme;
+use crate::tui::view::plain;
 use crate::tui::worker::compute::Level;
+use ratatui::Frame;
+use ratatui::layout::{Constraint, Rect};
+use ratatui::text::{Line, Span};
+use ratatui::widgets::{Block, Clear, Paragraph};
 
 /// Rows (key, text) of the pane for results cell `q`.
 pub fn quantity_lines(app: &App, q: &Quantity) -> Vec<(String, String)> {
@@ -19,6 +28,13 @@ pub fn quantity_lines(app: &App, q: &Quantity) -> Vec<(String, String)> {
         String::new(),
         format!("{} ({})", e.map_or(q.label, |e| e.symbol), q.id),
     )];
+    // Plain words first: what it is, why it matters, the physical picture; the paper's
+    // terms (definition, formula, equation) after the value.
+    rows.extend(
+        plain::of_quantity(q.id)
+            .map(plain::rows)
+            .unwrap_or_default(),
+    );
     rows.push(("value".into(), value_text(app, q)));
     if let Some(b) = app.results.baseline() {
         let level = app.value_of(q).map_or(Level::Full, |(_, l, _)| l);
@@ -160,4 +176,167 @@ pub fn slope_line(s: Option<&Sensitivity>, c: Control) -> Option<String> {
         State::Pending(_) => format!("being solved (d lnK/d lnx, d lnG/d lnx as {cmd})"),
         State::Failed(m) => format!("none here: {m}"),
     })
+}
+
+/// The lines of the explain pane for `control`: its catalogue entry (what it is, formula,
+/// the paper's reference, unit, allowed range, validity), its current value and its
+/// slopes (the sensitivity column's numbers).
+pub fn explain_lines(
+    app: &App,
+    control: crate::tui::state::controls::Control,
+) -> Vec<(String, String)> {
+    let mut rows = vec![("value".to_string(), control.display(&app.edit.scenario))];
+    // The slope comes last: its text is long, and on a small terminal the catalogue's
+    // facts (what, allowed range) must not be pushed out of the pane by it.
+    let slope =
+        slope_line(app.results.sensitivity.as_ref(), control).map(|t| ("slope".to_string(), t));
+    let Some(e) = crate::catalogue::entry(control.catalogue_id()) else {
+        let mut rows = [plain::rows(plain::of_control(control)), rows].concat();
+        rows.extend(slope);
+        return rows;
+    };
+    let unit = match e.unit {
+        "" => "—".to_string(),
+        "1" => "dimensionless".to_string(),
+        u => u.to_string(),
+    };
+    let range = match crate::catalogue::range_text(e) {
+        r if r.is_empty() => "—".to_string(),
+        r => r,
+    };
+    for (k, v) in [
+        ("what", e.definition.to_string()),
+        ("formula", e.formula.to_string()),
+        ("paper", e.reference.to_string()),
+        ("unit", unit),
+        ("allowed", range),
+        ("validity", e.validity.to_string()),
+    ] {
+        if !v.is_empty() {
+            rows.push((k.to_string(), v));
+        }
+    }
+    rows.extend(slope);
+    rows.insert(0, ("".to_string(), format!("{} ({})", e.symbol, e.id)));
+    // Plain words first, under the heading: what it is, why it matters, the picture.
+    rows.splice(1..1, plain::rows(plain::of_control(control)));
+    rows
+}
+
+/// The pane's size: it fits 80×24.
+pub const PANE: (u16, u16) = (78, 16);
+
+/// Width of the key column.
+const KEY_W: usize = 9;
+
+/// What `i` explains now: the pane's label and its rows (key, text).
+pub fn subject(app: &App) -> (&'static str, Vec<(String, String)>) {
+    let picture = |name: &'static str, mut rows: Vec<(String, String)>| {
+        let at = usize::from(rows.first().is_some_and(|(k, _)| k.is_empty()));
+        rows.splice(
+            at..at,
+            plain::of_picture(name).map(plain::rows).unwrap_or_default(),
+        );
+        (name, rows)
+    };
+    match app.view.result_cursor {
+        Some((r, c)) => {
+            let (_, _, q) = crate::tui::state::quantities::cell(r, c);
+            (q.label, quantity_lines(app, q))
+        }
+        // With the forces picture on the whole screen, `i` explains the picture.
+        None if app.view.full_picture && app.view.picture == Picture::Forces => {
+            picture("forces", crate::tui::pictures::forces::explain_rows(app))
+        }
+        None if app.view.full_picture && app.view.picture == Picture::Pressure => {
+            picture("bond", crate::tui::pictures::dist::bond_explain_rows(app))
+        }
+        None => {
+            let control = app.selected_control();
+            (control.label(), explain_lines(app, control))
+        }
+    }
+}
+
+/// The rows as the pane's screen lines, `width` columns wide: each row's key, then its
+/// text wrapped at word boundaries beside the key column (a word longer than the room is
+/// cut into pieces, so that nothing is lost).
+pub fn wrapped(rows: &[(String, String)], width: usize) -> Vec<(String, String)> {
+    let room = width.saturating_sub(KEY_W).max(1);
+    let mut out = Vec::new();
+    for (k, v) in rows {
+        let mut pieces: Vec<String> = vec![String::new()];
+        for word in v.split_whitespace() {
+            let mut word: Vec<char> = word.chars().collect();
+            while word.len() > room {
+                let rest = word.split_off(room);
+                pieces.push(word.iter().collect());
+                word = rest;
+            }
+            let last = pieces.last_mut().expect("one piece at least");
+            let n = last.chars().count();
+            if n > 0 && n + 1 + word.len() <= room {
+                last.push(' ');
+                last.extend(word.iter());
+            } else if n == 0 {
+                last.extend(word.iter());
+            } else {
+                pieces.push(word.iter().collect());
+            }
+        }
+        for (i, piece) in pieces.into_iter().enumerate() {
+            if i > 0 && piece.is_empty() {
+                continue;
+            }
+            out.push((if i == 0 { k.clone() } else { String::new() }, piece));
+        }
+    }
+    out
+}
+
+/// The pane's text area: (columns, rows) inside its border.
+fn inner() -> (usize, usize) {
+    (usize::from(PANE.0 - 2), usize::from(PANE.1 - 2))
+}
+
+/// How far the pane scrolls: the lines that do not fit below its first screen.
+pub fn max_scroll(app: &App) -> usize {
+    let (w, h) = inner();
+    wrapped(&subject(app).1, w).len().saturating_sub(h)
+}
+
+/// The explain pane over the screen, scrolled to `app.view.explain_scroll`.
+pub fn draw(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
+    let rect = area.centered(Constraint::Length(PANE.0), Constraint::Length(PANE.1));
+    let (label, rows) = subject(app);
+    let (w, h) = inner();
+    let all = wrapped(&rows, w);
+    let max = all.len().saturating_sub(h);
+    let at = app.view.explain_scroll.min(max);
+    let lines: Vec<Line> = all
+        .into_iter()
+        .skip(at)
+        .take(h)
+        .map(|(k, v)| {
+            Line::from(vec![
+                Span::styled(format!("{k:<KEY_W$}"), th.accent()),
+                Span::raw(v),
+            ])
+        })
+        .collect();
+    frame.render_widget(Clear, rect);
+    let mut block = Block::bordered().title(format!(" {label} — i or Esc to close "));
+    // What is hidden, and the keys that show it, on the lower border.
+    let more = match (at > 0, at < max) {
+        (true, true) => " ↑ more above · ↑↓ PgUp PgDn scroll · more below ↓ ",
+        (false, true) => " ↑↓ PgUp PgDn scroll · more below ↓ ",
+        (true, false) => " ↑ more above · ↑↓ PgUp PgDn scroll ",
+        (false, false) => "",
+    };
+    if !more.is_empty() {
+        block = block.title_bottom(Line::from(more).right_aligned());
+    }
+    let inner = block.inner(rect);
+    frame.render_widget(block, rect);
+    frame.render_widget(Paragraph::new(lines), inner);
 }

@@ -66,16 +66,17 @@ pub const GLOSSARY: &[(&str, &str)] = &[
         "bond",
         "cement joining two grains: a disk of radius a (bridge) or a coat's neck",
     ),
-    ("a/R", "bond radius over grain radius"),
+    ("a, a/R", "bond radius; over grain radius"),
+    ("R, d", "grain radius and diameter: the unit of lengths"),
     (
         "b",
         "radius of the Hertz contact disk where pressed grains touch",
     ),
     (
-        "h0/d",
+        "h0, h0/d",
         "largest gap a bridge spans, over the grain diameter",
     ),
-    ("Δ/R", "coating thickness over grain radius"),
+    ("Δ, Δ/R", "coating thickness; over grain radius"),
     ("S", "saturation: cement volume over pore volume"),
     ("S∪", "S counting overlapping bridges once"),
     (
@@ -91,13 +92,63 @@ pub const GLOSSARY: &[(&str, &str)] = &[
         "mean bond stiffness in units of the grain's Ẽ_g R",
     ),
     ("Ẽ_g", "grain modulus E_g/(1−ν_g²), the Hertz contact's"),
+    (
+        "K, G",
+        "bulk and shear modulus: resistance to squeezing, to shearing",
+    ),
     ("K_u, G_u", "moduli of the same pack without cement"),
+    (
+        "K₁/K₀, G₁/G₀, G1/G0",
+        "moduli with c0 = 1 over those with c0 = 0 (Fig. 9)",
+    ),
+    ("Vp, Vs", "speeds of compression and shear waves"),
+    (
+        "ν*",
+        "the pack's Poisson ratio: sideways bulge under a squeeze",
+    ),
+    (
+        "Kᵛ, Gᵛ, Kᴿ",
+        "the Voigt estimates of K, G; the Reuss one of K (eq. 21)",
+    ),
+    ("K^rigid", "K with a cement as stiff as the grain (Fig. 14)"),
+    ("⟨kt⟩", "mean tangential (sliding) bond stiffness"),
+    ("k_n, k_t", "normal and tangential stiffness of one bond"),
+    (
+        "h_m R/a²",
+        "gap parameter of a bond across a gap h_m (Fig. 3)",
+    ),
+    ("P(f/⟨f⟩)", "how many bonds carry f times the mean force"),
+    (
+        "G_c, ν_c, G_g",
+        "cement shear modulus, Poisson ratio; grain's G",
+    ),
+    ("Φ", "solid fraction: grain volume over total volume"),
+    ("N", "number of grains in the pack"),
+    (
+        "kPa, MPa, GPa",
+        "pressure and modulus units: 10³, 10⁶, 10⁹ Pa",
+    ),
+    (
+        "inst, 1s, 5s",
+        "level tags: no solve; 1 or 5 samples solved (then the tolerance)",
+    ),
+    ("1smp", "drawn from one sample"),
+    ("z(h)", "bonds per grain against the bonding range h"),
+    (
+        "p(r)",
+        "pressure the cement puts on a grain, against radius",
+    ),
+    (
+        "dlnK/dlnx, d lnK, d lnG",
+        "sensitivity: % change of K (G) per % of the slider",
+    ),
+    ("Fig., eq.", "a figure, an equation of the paper"),
     (
         "Voigt",
         "estimate if every grain followed the mean strain: an upper bound",
     ),
     ("Reuss", "estimate under uniform stress: a lower bound"),
-    ("DN", "Dvorkin-Nur's cemented-sand formula"),
+    ("DN, Dvorkin-Nur", "Dvorkin-Nur's cemented-sand formula"),
     ("c0", "how much bonds resist rolling and twist (eq. 13)"),
     (
         "A–D, L",

@@ -8,13 +8,16 @@ pub mod explain;
 pub mod help;
 pub mod lesson;
 pub mod panels;
+pub mod plain;
+pub mod welcome;
 
 use crate::tui::format::fit;
 use crate::tui::pictures as charts;
-use crate::tui::state::app::{App, Discard, Mode, Picture, Stage};
+use crate::tui::state::app::{App, Discard, Mode, Stage};
 use crate::tui::state::app::{MIN_HEIGHT, MIN_WIDTH};
 use crate::tui::state::keymap;
 use crate::tui::theme::Theme;
+pub use crate::tui::view::explain::explain_lines;
 use crate::tui::worker::compute::Level;
 use ratatui::Frame;
 use ratatui::layout::{Constraint, Layout, Rect};
@@ -23,6 +26,16 @@ use ratatui::text::{Line, Span};
 use ratatui::widgets::{Block, Clear, List, ListItem, ListState, Paragraph, Wrap};
 /// Rows of the controls and results panels (title rule + 12 lines).
 pub const TOP_ROWS: u16 = 13;
+
+/// Rows of the panels as drawn: [`TOP_ROWS`], one more while the c0 ratio's row is shown
+/// (the picture gives up that line), none in full screen.
+pub fn top_rows(app: &App) -> u16 {
+    if app.view.full_picture {
+        0
+    } else {
+        TOP_ROWS + u16::from(app.row_shown(crate::tui::state::quantities::C0_ROW))
+    }
+}
 
 /// Spinner frames while refining.
 const SPINNER: [&str; 4] = ["|", "/", "-", "\\"];
@@ -60,11 +73,10 @@ pub fn view(app: &App, frame: &mut Frame) {
     }
     // The panels have a title rule but no box, so that the picture keeps most of the
     // height at 80×24; full screen (`f`) the picture takes the panels' rows too.
-    let top_rows = if app.view.full_picture { 0 } else { TOP_ROWS };
     let [title, top, pictures, status, footer] = Layout::vertical([
         Constraint::Length(1),
-        Constraint::Length(top_rows),
-        Constraint::Min(8),
+        Constraint::Length(top_rows(app)),
+        Constraint::Min(7),
         Constraint::Length(1),
         Constraint::Length(1),
     ])
@@ -85,6 +97,9 @@ pub fn view(app: &App, frame: &mut Frame) {
     status_line(app, frame, status, th);
     footer_line(app, frame, footer, th);
     overlay(app, frame, area, controls, th);
+    if app.view.welcome.is_some() {
+        welcome::draw(frame, area, th);
+    }
 }
 
 /// What the mode draws over the screen: help, explain pane, a prompt, the preset list or
@@ -92,7 +107,7 @@ pub fn view(app: &App, frame: &mut Frame) {
 fn overlay(app: &App, frame: &mut Frame, area: Rect, controls: Rect, th: Theme) {
     match &app.view.mode {
         Mode::Help => help::draw(frame, area, th, app.view.help_scroll),
-        Mode::Explain => explain(app, frame, area, th),
+        Mode::Explain => explain::draw(app, frame, area, th),
         Mode::Edit {
             control,
             buffer,
@@ -282,87 +297,6 @@ fn footer_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
         spans.push(Span::raw(format!(" {hint} ")));
     }
     frame.render_widget(Paragraph::new(Line::from(spans)), area);
-}
-
-/// The lines of the explain pane for `control`: its catalogue entry (what it is, formula,
-/// the paper's reference, unit, allowed range, validity), its current value and its
-/// slopes (the sensitivity column's numbers).
-pub fn explain_lines(
-    app: &App,
-    control: crate::tui::state::controls::Control,
-) -> Vec<(String, String)> {
-    let mut rows = vec![("value".to_string(), control.display(&app.edit.scenario))];
-    // The slope comes last: its text is long, and on a small terminal the catalogue's
-    // facts (what, allowed range) must not be pushed out of the pane by it.
-    let slope = explain::slope_line(app.results.sensitivity.as_ref(), control)
-        .map(|t| ("slope".to_string(), t));
-    let Some(e) = crate::catalogue::entry(control.catalogue_id()) else {
-        rows.extend(slope);
-        return rows;
-    };
-    let unit = match e.unit {
-        "" => "—".to_string(),
-        "1" => "dimensionless".to_string(),
-        u => u.to_string(),
-    };
-    let range = match crate::catalogue::range_text(e) {
-        r if r.is_empty() => "—".to_string(),
-        r => r,
-    };
-    for (k, v) in [
-        ("what", e.definition.to_string()),
-        ("formula", e.formula.to_string()),
-        ("paper", e.reference.to_string()),
-        ("unit", unit),
-        ("allowed", range),
-        ("validity", e.validity.to_string()),
-    ] {
-        if !v.is_empty() {
-            rows.push((k.to_string(), v));
-        }
-    }
-    rows.extend(slope);
-    rows.insert(0, ("".to_string(), format!("{} ({})", e.symbol, e.id)));
-    rows
-}
-
-/// The explain pane over the screen (fits 80×24; long lines wrap).
-fn explain(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
-    let rect = area.centered(Constraint::Length(78), Constraint::Length(16));
-    let (label, rows) = match app.view.result_cursor {
-        Some((r, c)) => {
-            let (_, _, q) = crate::tui::state::quantities::cell(r, c);
-            (q.label, explain::quantity_lines(app, q))
-        }
-        // With the forces picture on the whole screen, `i` explains the picture.
-        None if app.view.full_picture && app.view.picture == Picture::Forces => {
-            ("forces", crate::tui::pictures::forces::explain_rows(app))
-        }
-        None if app.view.full_picture && app.view.picture == Picture::Pressure => {
-            ("bond", crate::tui::pictures::dist::bond_explain_rows(app))
-        }
-        None => {
-            let control = app.selected_control();
-            (control.label(), explain_lines(app, control))
-        }
-    };
-    let lines: Vec<Line> = rows
-        .into_iter()
-        .map(|(k, v)| {
-            Line::from(vec![
-                Span::styled(format!("{k:<9}"), th.accent()),
-                Span::raw(v),
-            ])
-        })
-        .collect();
-    frame.render_widget(Clear, rect);
-    let block = Block::bordered().title(format!(" {label} — i or Esc to close "));
-    let inner = block.inner(rect);
-    frame.render_widget(block, rect);
-    frame.render_widget(
-        Paragraph::new(lines).wrap(ratatui::widgets::Wrap { trim: true }),
-        inner,
-    );
 }
 
 /// A one-line prompt: `label`, the typed text (reverse video when it is selected: the

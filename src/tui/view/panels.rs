@@ -188,7 +188,7 @@ impl<'a> Row<'a> {
     /// text the cell is followed by.
     fn cell(mut self, q: &Quantity, detail: Detail, selected: bool) -> Self {
         let value = self.app.value_of(q);
-        if q.optional && value.is_none() {
+        if !self.app.cell_shown(q) {
             return self;
         }
         let text = match value {
@@ -365,7 +365,7 @@ pub fn detail_for(app: &App, r: usize, width: usize, th: Theme) -> Detail {
 pub fn results(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     let w = area.width as usize;
     let mut lines = vec![Line::styled(fit(&pack_line(app), w), th.accent())];
-    for r in 0..quantities::ROWS.len() {
+    for r in (0..quantities::ROWS.len()).filter(|&r| app.row_shown(r)) {
         let detail = detail_for(app, r, w, th);
         lines.push(table_row(app, r, detail, th).line(w, th));
     }
