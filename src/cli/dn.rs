@@ -4,8 +4,9 @@
 
 use super::args::{ScenarioArgs, scenario_from};
 use crate::error::{Error, Result};
+use crate::scenario::dn_set::{DnSet, dn_over_samples};
 use crate::scenario::estimates::{DnRecord, dn_given, dn_of_network};
-use crate::scenario::{Engine, Scenario};
+use crate::scenario::{Engine, Samples, Scenario, Spread};
 use clap::Args;
 
 /// Arguments of `cempack dn`.
@@ -29,7 +30,8 @@ pub struct DnArgs {
     /// eq. (B.6), invert it for the layer Δ and take α = a₀ of eq. (15).
     #[arg(long)]
     pub eq15: bool,
-    /// The scenario whose network gives φ₀ = 1 − Φ, C = z and S (one sample), and the
+    /// The scenario whose network gives φ₀ = 1 − Φ, C = z and S (one sample, or with
+    /// --samples all each sample's, averaged), and the
     /// materials (--grain-e, --cement-g, … also with the numbers given).
     #[command(flatten)]
     pub scenario: ScenarioArgs,
@@ -38,18 +40,26 @@ pub struct DnArgs {
     pub json: bool,
 }
 
-/// The output of `cempack dn`: the record, and on a network the scenario it was built from.
+/// What `cempack dn` computed: one record, or over every sample their means and spreads.
+#[derive(serde::Serialize)]
+#[serde(untagged)]
+enum Dn {
+    One(DnRecord),
+    Set(DnSet),
+}
+
+/// The output of `cempack dn`: the result, and on a network the scenario it was built from.
 #[derive(serde::Serialize)]
 struct Output<'a> {
     #[serde(flatten)]
-    record: &'a DnRecord,
+    record: &'a Dn,
     #[serde(skip_serializing_if = "Option::is_none")]
     provenance: Option<crate::provenance::Provenance>,
 }
 
 /// Compute the record of `cempack dn` (validates every input), with the scenario and the
 /// pack digest when it came from a network.
-fn compute(args: &DnArgs) -> Result<(DnRecord, Option<crate::provenance::Provenance>)> {
+fn compute(args: &DnArgs) -> Result<(Dn, Option<crate::provenance::Provenance>)> {
     let numbers = [args.porosity, args.coordination, args.saturation];
     let a = &args.scenario;
     let from_network = a.state.is_some() || !a.pack.is_empty() || a.preset.is_some();
@@ -58,13 +68,6 @@ fn compute(args: &DnArgs) -> Result<(DnRecord, Option<crate::provenance::Provena
     }
     // Flags that do not change a network's porosity, coordination or saturation would not
     // take effect: they are refused.
-    if a.samples.is_some() {
-        return Err(Error::param(
-            "samples",
-            "all",
-            "dn reads one network: choose one with --sample K",
-        ));
-    }
     if let Some(m) = a.model {
         return Err(Error::param(
             "model",
@@ -84,20 +87,33 @@ fn compute(args: &DnArgs) -> Result<(DnRecord, Option<crate::provenance::Provena
         None => Scenario::default(),
     };
     let s = scenario_from(a, base)?;
-    let sample = s.first_sample();
     let mut engine = Engine::new();
-    let view = engine.network(&s, sample)?;
-    let digest = engine.pack_digest(&s.source, sample)?;
-    let record = dn_of_network(&s, &view.stats, args.scheme, args.eq15)?;
-    let prov = super::provenance::of(vec![s], &[digest]);
-    Ok((record, Some(prov)))
+    // The engine's sample loop: the one sample asked for, or every sample of the source.
+    let nets = engine.networks(&s)?;
+    let digests = nets
+        .samples
+        .iter()
+        .map(|&k| engine.pack_digest(&s.source, k))
+        .collect::<Result<Vec<_>>>()?;
+    let result = if s.samples == Samples::All {
+        Dn::Set(dn_over_samples(&s, &nets, args.scheme, args.eq15)?)
+    } else {
+        Dn::One(dn_of_network(
+            &s,
+            &nets.views[0].stats,
+            args.scheme,
+            args.eq15,
+        )?)
+    };
+    let prov = super::provenance::of(vec![s], &digests);
+    Ok((result, Some(prov)))
 }
 
 /// The numbers given: all three, and of the scenario flags only the materials.
 fn given(
     args: &DnArgs,
     numbers: [Option<f64>; 3],
-) -> Result<(DnRecord, Option<crate::provenance::Provenance>)> {
+) -> Result<(Dn, Option<crate::provenance::Provenance>)> {
     let names = ["porosity", "coordination", "saturation"];
     let [Some(phi), Some(c), Some(sat)] = numbers else {
         let missing: Vec<String> = names
@@ -151,7 +167,7 @@ fn given(
         (phi, c, sat),
         args.eq15,
     )?;
-    Ok((record, None))
+    Ok((Dn::One(record), None))
 }
 
 /// Run `cempack dn`.
@@ -163,28 +179,71 @@ pub fn run(args: DnArgs) -> Result<()> {
             provenance,
         });
     }
+    match &r {
+        Dn::One(r) => print_record(r, &Spread::default()),
+        Dn::Set(set) => print_set(set),
+    }
+    Ok(())
+}
+
+/// Over several samples: one line per sample's inputs and result, then the means with
+/// their spreads and the estimator, in the words of `solve`'s all-samples rows.
+fn print_set(set: &DnSet) {
+    println!("{:<20} {}", "samples", set.n_samples);
+    for (k, r) in set.samples.iter().zip(&set.per_sample) {
+        println!(
+            "sample {k:<13} φ₀ {:.6}, C {:.6}, S {:.6}: K {:.4} GPa, G {:.4} GPa, valid {}",
+            r.porosity,
+            r.coordination,
+            r.saturation,
+            r.report.bulk_pa * 1e-9,
+            r.report.shear_pa * 1e-9,
+            if r.valid { "yes" } else { "no" }
+        );
+    }
+    print_record(&set.mean, &set.std);
+    println!(
+        "(means over {} samples; ± is the {})",
+        set.n_samples,
+        crate::scenario::aggregation::STD_ESTIMATOR
+    );
+}
+
+/// The rows of one record; a number with a spread in `std` (by JSON key) gets `± spread`.
+fn print_record(r: &DnRecord, std: &Spread) {
     let d = &r.report;
+    // `x` in `digits` decimals after scaling by `scale`, with its spread when averaged.
+    let num = |key: &str, x: f64, scale: f64, digits: usize| match std.get(key) {
+        Some(st) => format!("{:.digits$} ± {:.digits$}", x * scale, st.std * scale),
+        None => format!("{:.digits$}", x * scale),
+    };
     let rows = [
         ("inputs", r.inputs.clone()),
         ("scheme", format!("{}", d.scheme)),
-        ("porosity φ₀", format!("{:.6}", r.porosity)),
-        ("coordination C", format!("{:.6}", r.coordination)),
-        ("saturation S", format!("{:.6}", r.saturation)),
+        ("porosity φ₀", num("porosity", r.porosity, 1.0, 6)),
+        (
+            "coordination C",
+            num("coordination", r.coordination, 1.0, 6),
+        ),
+        ("saturation S", num("saturation", r.saturation, 1.0, 6)),
         ("saturation read as", d.dn_saturation.clone()),
         (
             "Δ/R (from S₀)",
-            d.delta.map_or("—".into(), |d| format!("{d:.6}")),
+            d.delta.map_or("—".into(), |x| num("delta", x, 1.0, 6)),
         ),
-        ("α = a/R", format!("{:.6}", d.alpha)),
-        ("Λ_n", format!("{:.6}", d.lambda_n)),
-        ("Λ_τ", format!("{:.6}", d.lambda_tau)),
-        ("S_n", format!("{:.6}", d.s_n)),
-        ("S_τ", format!("{:.6}", d.s_tau)),
-        ("K (GPa)", format!("{:.4}", d.bulk_pa * 1e-9)),
-        ("G (GPa)", format!("{:.4}", d.shear_pa * 1e-9)),
-        ("dry density (kg/m³)", format!("{:.1}", d.density_kg_m3)),
-        ("Vp (m/s)", format!("{:.1}", d.vp_m_s)),
-        ("Vs (m/s)", format!("{:.1}", d.vs_m_s)),
+        ("α = a/R", num("alpha", d.alpha, 1.0, 6)),
+        ("Λ_n", num("lambda_n", d.lambda_n, 1.0, 6)),
+        ("Λ_τ", num("lambda_tau", d.lambda_tau, 1.0, 6)),
+        ("S_n", num("s_n", d.s_n, 1.0, 6)),
+        ("S_τ", num("s_tau", d.s_tau, 1.0, 6)),
+        ("K (GPa)", num("bulk_pa", d.bulk_pa, 1e-9, 4)),
+        ("G (GPa)", num("shear_pa", d.shear_pa, 1e-9, 4)),
+        (
+            "dry density (kg/m³)",
+            num("density_kg_m3", d.density_kg_m3, 1.0, 1),
+        ),
+        ("Vp (m/s)", num("vp_m_s", d.vp_m_s, 1.0, 1)),
+        ("Vs (m/s)", num("vs_m_s", d.vs_m_s, 1.0, 1)),
         (
             "valid",
             match &r.invalid_reason {
@@ -196,5 +255,4 @@ pub fn run(args: DnArgs) -> Result<()> {
     for (k, v) in rows {
         println!("{k:<20} {v}");
     }
-    Ok(())
 }

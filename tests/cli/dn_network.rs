@@ -109,10 +109,6 @@ fn dn_refuses_flags_that_would_not_take_effect() {
         &["model", "does not change"],
     );
     refused(
-        &run(&["dn", "--state", "1", "--samples", "all"]),
-        &["samples", "--sample K"],
-    );
-    refused(
         &run(&[
             "dn",
             "--porosity",

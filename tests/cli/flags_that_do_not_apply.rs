@@ -82,7 +82,6 @@ fn cases() -> Vec<(Vec<&'static str>, &'static str)> {
         (dn(&["--tol", "1e-6"]), "--tol"),
         (vec!["dn", "--state", "1", "--c0", "0.5"], "c0"),
         (vec!["dn", "--state", "1", "--model", "slab"], "model"),
-        (vec!["dn", "--state", "1", "--samples", "all"], "samples"),
         // One bond has no pack, no cementation range, no solve.
         (
             vec!["bond", "--alpha", "0.2", "--gamma", "0", "--state", "3"],

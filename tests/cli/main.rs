@@ -12,6 +12,7 @@ mod bond_cli;
 mod cli_broken_pipe;
 mod cli_doc;
 mod dn_network;
+mod dn_samples;
 mod export_3d;
 mod fault_generate_kill;
 mod fault_preset_save;

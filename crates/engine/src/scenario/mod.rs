@@ -12,6 +12,7 @@
 
 pub mod aggregation;
 mod cache;
+pub mod dn_set;
 mod engine;
 pub mod estimates;
 pub mod flags;
