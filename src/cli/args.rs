@@ -24,7 +24,14 @@ pub struct ScenarioArgs {
     pub sample: Option<usize>,
     #[arg(long, value_enum, help = flags::help("samples"))]
     pub samples: Option<SamplesArg>,
-    #[arg(long, value_name = "FILE|DIR", help = flags::help("pack"))]
+    // Several values after one `--pack` are what a shell glob expands to.
+    #[arg(
+        long,
+        value_name = "FILE|DIR|GLOB",
+        num_args = 1..,
+        action = clap::ArgAction::Append,
+        help = flags::help("pack")
+    )]
     pub pack: Vec<PathBuf>,
     #[arg(long, conflicts_with = "coating", help = flags::help("bridging"))]
     pub bridging: bool,

@@ -192,9 +192,25 @@ pub fn run(cli: Cli) -> crate::Result<()> {
 /// the scenario flags applied, validated like every other command's scenario.
 fn launch(cli: Cli) -> crate::Result<()> {
     let a = &cli.scenario;
-    // One pack file opens on it; a sample set (several, or a folder) is the flags' source.
+    // `--pack` takes several values (a shell glob's files), so a subcommand written after
+    // it reads as one more pack: say so rather than report a missing file.
+    let command = <Cli as clap::CommandFactory>::command();
+    if let Some(p) = a.pack.iter().find(|p| {
+        !p.exists()
+            && command
+                .get_subcommands()
+                .any(|c| std::ffi::OsStr::new(c.get_name()) == p.as_os_str())
+    }) {
+        return Err(crate::Error::param(
+            "pack",
+            p.display(),
+            "is a subcommand: write it first (cempack SUBCOMMAND --pack FILE …)",
+        ));
+    }
+    // One pack file opens on it; a sample set (several, a folder or a pattern) is the
+    // flags' source.
     let one = match a.pack.as_slice() {
-        [p] if !p.is_dir() => Some(p.as_path()),
+        [p] if !p.is_dir() && !crate::scenario::flags::is_pattern(p) => Some(p.as_path()),
         _ => None,
     };
     let base = crate::tui::initial_scenario(a.preset.as_deref(), one)?;

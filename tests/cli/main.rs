@@ -25,6 +25,7 @@ mod json_support;
 mod launcher_cli;
 mod network_cli;
 mod no_silent_substitution;
+mod pack_globs;
 mod provenance;
 mod readme_keys;
 mod reproduction_numbers;

@@ -152,9 +152,11 @@ pub static OTHERS: &[Other] = &[
         Path,
         "A pack file: native .cpk or LAMMPS text dump. Its grain material (the file's \
          metadata) is used; --grain-e/--grain-nu that differ from it are refused. Repeat it \
-         (--pack a.cpk --pack b.cpk …) for a sample set of your own: sample k is the k-th \
-         file, --samples all the mean ± standard deviation over them; the packs must share \
-         grain, radius, protocol and pressure (within 5 %)",
+         (--pack a.cpk --pack b.cpk …, or --pack a.cpk b.cpk … as a shell glob expands), or \
+         give a folder (its .cpk and .dump files) or a quoted pattern ('dir/*.cpk', the \
+         files it matches), all in name order, for a sample set of your own: sample k is \
+         the k-th file, --samples all the mean ± standard deviation over them; the packs \
+         must share grain, radius, protocol and pressure (within 5 %)",
     ),
     other(
         "bridging",
@@ -424,9 +426,11 @@ fn apply_source(g: &Given, s: &mut Scenario) -> Result<()> {
 }
 
 /// The pack files of the `--pack` values: a file as given, a folder as its pack files
-/// (`.cpk`, `.dump`) in name order. A folder without one is refused, as is a file named
-/// twice (it would count as two samples).
-fn pack_files(given: &[PathBuf]) -> Result<Vec<PathBuf>> {
+/// (`.cpk`, `.dump`) in name order, a pattern (`dir/*.cpk`, one the shell did not expand,
+/// or typed in the application) as the files it matches in name order. A folder without a
+/// pack file and a pattern matching no file are refused, as is a file named twice (it would
+/// count as two samples).
+pub fn pack_files(given: &[PathBuf]) -> Result<Vec<PathBuf>> {
     let mut out: Vec<PathBuf> = Vec::new();
     for p in given {
         if p.is_dir() {
@@ -445,6 +449,8 @@ fn pack_files(given: &[PathBuf]) -> Result<Vec<PathBuf>> {
             }
             found.sort();
             out.extend(found);
+        } else if !p.exists() && is_pattern(p) {
+            out.extend(expand(p)?);
         } else {
             out.push(p.clone());
         }
@@ -459,6 +465,31 @@ fn pack_files(given: &[PathBuf]) -> Result<Vec<PathBuf>> {
         }
     }
     Ok(out)
+}
+
+/// Whether `p` is a glob pattern (`*`, `?` or `[`) rather than a file's name.
+pub fn is_pattern(p: &std::path::Path) -> bool {
+    p.to_string_lossy().contains(['*', '?', '['])
+}
+
+/// The files `pattern` matches, in name order; none, an unreadable match or a malformed
+/// pattern is refused naming the pattern.
+fn expand(pattern: &std::path::Path) -> Result<Vec<PathBuf>> {
+    let text = pattern.to_string_lossy();
+    let bad = |why: &str| Error::param("pack", &text, why);
+    let matches = glob::glob(&text).map_err(|e| bad(&format!("is not a valid pattern: {e}")))?;
+    let mut files = Vec::new();
+    for m in matches {
+        let f = m.map_err(|e| bad(&format!("cannot be read: {e}")))?;
+        if f.is_file() {
+            files.push(f);
+        }
+    }
+    if files.is_empty() {
+        return Err(bad("is a pattern that matches no file"));
+    }
+    files.sort();
+    Ok(files)
 }
 
 /// The morphology the flags ask for: `--bridging` or a bridging parameter (`--alpha`,
