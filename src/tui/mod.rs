@@ -328,6 +328,10 @@ pub fn run_file_effect(presets_dir: &std::path::Path, e: Effect) -> Action {
             }
             Err(e) => Action::FileError(e.to_string()),
         },
+        Effect::OpenPacks { typed, scenario } => match io::packs::open(&typed, *scenario) {
+            Ok(s) => Action::PacksOpened(typed, Box::new(s)),
+            Err(e) => Action::FileError(e.to_string()),
+        },
         Effect::ListPresets => match io::presets::list(presets_dir) {
             Ok(v) => Action::PresetsListed(v),
             Err(e) => Action::FileError(e.to_string()),

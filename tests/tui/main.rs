@@ -20,6 +20,7 @@ mod tui_keymap;
 mod tui_lesson_steps;
 mod tui_lessons;
 mod tui_mouse;
+mod tui_open_packs;
 mod tui_pins;
 mod tui_preset_files;
 mod tui_presets;

@@ -6,4 +6,5 @@ pub mod export;
 pub mod handout;
 pub mod headless;
 pub mod last;
+pub mod packs;
 pub mod presets;

@@ -52,6 +52,8 @@ pub enum Action {
     SavePrompt,
     /// Open the preset list (the runtime lists `presets/`).
     OpenPrompt,
+    /// Open the prompt for a pack file, folder or pattern (a new pack or sample set).
+    PackPrompt,
     /// Recompute the current scenario from scratch.
     Recompute,
     /// Move the cursor to the results table, or back to the controls.
@@ -99,6 +101,8 @@ pub enum Action {
     PresetsListed(Vec<Item>),
     /// A preset was read: its name as shown, and the scenario.
     PresetLoaded(String, Box<Scenario>),
+    /// The packs typed (as typed) were read and checked: the scenario on them.
+    PacksOpened(String, Box<Scenario>),
     /// Saving would replace the user preset of this name: ask first.
     AskOverwrite(String),
     /// A preset file was written.

@@ -87,6 +87,9 @@ pub enum Mode {
     SaveAs { buffer: String, fresh: bool },
     /// Typing the folder an export is written into (`fresh` as for [`Mode::Edit`]).
     ExportTo { buffer: String, fresh: bool },
+    /// Typing a pack file, a folder or a pattern to open as the scenario's pack or sample
+    /// set (`fresh` as for [`Mode::Edit`]).
+    OpenPack { buffer: String, fresh: bool },
     /// Asking whether to replace the existing user preset `name` (y / n).
     ConfirmOverwrite { name: String },
     /// Asking whether to leave a scenario changed since it was opened, saved or restored
@@ -107,7 +110,10 @@ impl Mode {
         match self {
             Mode::Normal | Mode::Explain => Context::Main,
             Mode::Help => Context::Help,
-            Mode::Edit { .. } | Mode::SaveAs { .. } | Mode::ExportTo { .. } => Context::Prompt,
+            Mode::Edit { .. }
+            | Mode::SaveAs { .. }
+            | Mode::ExportTo { .. }
+            | Mode::OpenPack { .. } => Context::Prompt,
             Mode::Lesson(st) if st.prompt.is_some() => Context::Prompt,
             Mode::Lesson(st) if st.leaving => Context::Confirm,
             Mode::ConfirmOverwrite { .. } | Mode::ConfirmDiscard { .. } => Context::Confirm,

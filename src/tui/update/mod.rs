@@ -41,6 +41,12 @@ pub enum Effect {
     },
     /// Read a preset.
     LoadPreset(Origin),
+    /// Read and check the packs `typed` (a file, a folder or a pattern) and put them in
+    /// `scenario` as its pack or sample set.
+    OpenPacks {
+        typed: String,
+        scenario: Box<Scenario>,
+    },
     /// List the shipped presets and the user's preset directory.
     ListPresets,
     /// Write an export folder.
@@ -79,6 +85,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
         }
         result @ (Action::PresetsListed(_)
         | Action::PresetLoaded(..)
+        | Action::PacksOpened(..)
         | Action::PresetSaved(_)
         | Action::Exported(..)
         | Action::Copied(_)
@@ -115,7 +122,9 @@ fn by_mode(app: &mut App, action: Action) -> Vec<Effect> {
             vec![]
         }
         Mode::Normal => normal(app, action),
-        Mode::Edit { .. } | Mode::SaveAs { .. } | Mode::ExportTo { .. } => prompt(app, action),
+        Mode::Edit { .. } | Mode::SaveAs { .. } | Mode::ExportTo { .. } | Mode::OpenPack { .. } => {
+            prompt(app, action)
+        }
         Mode::ConfirmOverwrite { name } => confirm_overwrite(app, action, name),
         Mode::ConfirmDiscard { then } => confirm_discard(app, action, then),
         Mode::Open { .. } => list(app, action),
@@ -203,6 +212,7 @@ fn normal(app: &mut App, action: Action) -> Vec<Effect> {
         }
         Action::QuitAsk => return leave(app, Discard::Quit),
         Action::OpenPrompt => return leave(app, Discard::Open),
+        Action::PackPrompt => prompt::pack_prompt(app),
         Action::Recompute => {
             app.results.curve = None;
             return vec![resubmit(app)];

@@ -48,6 +48,7 @@ pub(super) fn file_result(app: &mut App, action: Action) -> Vec<Effect> {
             vec![]
         }
         Action::PresetLoaded(name, scenario) => opened(app, name, *scenario),
+        Action::PacksOpened(typed, scenario) => packs_opened(app, typed, *scenario),
         Action::PresetSaved(path) => {
             app.edit.preset_name = file_stem(&path);
             app.edit.saved = Some(app.edit.scenario.clone());
@@ -119,13 +120,14 @@ fn opened(app: &mut App, name: String, scenario: Scenario) -> Vec<Effect> {
 
 pub(super) fn prompt(app: &mut App, action: Action) -> Vec<Effect> {
     let max = match app.view.mode {
-        Mode::ExportTo { .. } => MAX_PATH,
+        Mode::ExportTo { .. } | Mode::OpenPack { .. } => MAX_PATH,
         _ => MAX_TYPED,
     };
     let (buffer, fresh) = match &mut app.view.mode {
         Mode::Edit { buffer, fresh, .. }
         | Mode::SaveAs { buffer, fresh }
-        | Mode::ExportTo { buffer, fresh } => (buffer, fresh),
+        | Mode::ExportTo { buffer, fresh }
+        | Mode::OpenPack { buffer, fresh } => (buffer, fresh),
         _ => return vec![],
     };
     if edit_text(buffer, fresh, &action, max) {
@@ -165,6 +167,7 @@ fn confirm_prompt(app: &mut App) -> Vec<Effect> {
         }
         Mode::SaveAs { buffer, .. } => save_as(app, buffer),
         Mode::ExportTo { buffer, .. } => export_to(app, buffer),
+        Mode::OpenPack { buffer, .. } => open_pack(app, buffer),
         other => {
             app.view.mode = other;
             vec![]
@@ -203,6 +206,63 @@ fn export_to(app: &mut App, buffer: String) -> Vec<Effect> {
     app.edit.export_dir = PathBuf::from(typed);
     let job = crate::tui::update::export::job(app, &app.edit.export_dir);
     vec![Effect::Export(Box::new(job))]
+}
+
+/// `O`: the pack prompt, offering the current pack file or its folder for editing.
+pub(super) fn pack_prompt(app: &mut App) {
+    let buffer = match app.edit.scenario.source.files() {
+        [one] => one.display().to_string(),
+        [first, ..] => first
+            .parent()
+            .map_or(String::new(), |d| d.display().to_string()),
+        [] => String::new(),
+    };
+    app.view.mode = Mode::OpenPack {
+        buffer,
+        fresh: true,
+    };
+}
+
+/// Enter in the pack prompt: the runtime reads and checks the packs typed; the scenario
+/// changes only when they are accepted ([`Action::PacksOpened`]).
+fn open_pack(app: &mut App, buffer: String) -> Vec<Effect> {
+    let typed = buffer.trim().to_string();
+    if typed.is_empty() {
+        app.say(
+            "open: type a pack file, a folder or a pattern (dir/*.cpk)".into(),
+            true,
+        );
+        app.view.mode = Mode::OpenPack {
+            buffer,
+            fresh: false,
+        };
+        return vec![];
+    }
+    vec![Effect::OpenPacks {
+        typed,
+        scenario: Box::new(app.edit.scenario.clone()),
+    }]
+}
+
+/// The packs typed were accepted: the scenario is on them (its other settings kept), the
+/// controls offer the new source, and the results are recomputed.
+fn packs_opened(app: &mut App, typed: String, scenario: Scenario) -> Vec<Effect> {
+    let keep = app.selected_control();
+    app.edit.scenario = scenario;
+    let source = app.edit.scenario.source.clone();
+    if !app.edit.sources.contains(&source) {
+        app.edit.sources.insert(0, source);
+    }
+    app.view.mode = Mode::Normal;
+    select_or(app, keep, 0);
+    let n = app.edit.scenario.source.files().len();
+    let what = if n == 1 {
+        "1 pack".to_string()
+    } else {
+        format!("a sample set of {n} packs")
+    };
+    app.say(format::fit(&format!("opened {what}: {typed}"), 80), false);
+    vec![resubmit(app)]
 }
 
 fn save_effect(app: &App, name: &str, overwrite: bool) -> Effect {

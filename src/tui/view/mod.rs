@@ -135,6 +135,14 @@ fn overlay(app: &App, frame: &mut Frame, area: Rect, controls: Rect, th: Theme) 
             (buffer, *fresh),
             "a new cempack-export-<n> folder is made there; Esc cancels",
         ),
+        Mode::OpenPack { buffer, fresh } => prompt(
+            frame,
+            area,
+            th,
+            "open packs ",
+            (buffer, *fresh),
+            "a pack file, a folder or a pattern (dir/*.cpk); Esc cancels",
+        ),
         Mode::ConfirmOverwrite { name } => prompt(
             frame,
             area,

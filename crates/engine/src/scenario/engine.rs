@@ -20,6 +20,7 @@ use std::sync::atomic::AtomicBool;
 mod forces;
 mod references;
 mod sets;
+pub use sets::check_packs;
 
 pub use forces::{ForceSet, ForceView};
 

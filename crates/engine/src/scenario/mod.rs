@@ -21,7 +21,9 @@ pub mod report;
 pub mod validity;
 
 pub use aggregation::Aggregation;
-pub use engine::{Engine, Fidelity, ForceSet, ForceView, NetworkSummary, NetworkView, evaluate};
+pub use engine::{
+    Engine, Fidelity, ForceSet, ForceView, NetworkSummary, NetworkView, check_packs, evaluate,
+};
 pub use pictures::BondTraction;
 pub use report::{Count, Report, SampleValues, Spread, Stat};
 pub use validity::{Rule, Warning};

@@ -87,3 +87,21 @@ pub(super) fn check_same_state(
         )),
     }
 }
+
+/// Read every pack of `sc`'s sample set (or its one pack file) and check each as an
+/// evaluation would: readable and plausible, of the scenario's grain, and of the first
+/// pack's material and state. A client that changes a scenario's source checks it here
+/// first, so that a bad pack is refused before the scenario changes.
+pub fn check_packs(sc: &Scenario) -> crate::Result<()> {
+    let files = sc.source.files();
+    let mut first: Option<PackMeta> = None;
+    for k in 0..files.len() {
+        let (pack, _) = sc.source.read(k)?;
+        check_grain(sc, k, &pack)?;
+        match &first {
+            None => first = Some(pack.meta),
+            Some(m0) => check_same_state((&files[0], m0), (&files[k], &pack.meta))?,
+        }
+    }
+    Ok(())
+}
