@@ -27,6 +27,7 @@ mod tui_lesson_steps;
 mod tui_lessons;
 mod tui_log_steps;
 mod tui_mouse;
+mod tui_open_packs;
 mod tui_pins;
 mod tui_pins_pictures;
 mod tui_preset_files;

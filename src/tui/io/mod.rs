@@ -6,5 +6,6 @@ pub mod export;
 pub mod handout;
 pub mod headless;
 pub mod last;
+pub mod packs;
 pub mod presets;
 pub mod welcome;
