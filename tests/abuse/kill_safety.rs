@@ -35,11 +35,13 @@ fn spawn(dir: &Path, args: &[String]) -> Child {
         .expect("the binary runs")
 }
 
-/// The temporary files of interrupted writes of `name` in `dir`.
-fn temporaries(dir: &Path, name: &str) -> Vec<PathBuf> {
-    let prefix = format!(".{name}.");
+/// The temporary files of interrupted writes of `file` (in its folder).
+pub fn temporaries(file: &Path) -> Vec<PathBuf> {
+    let dir = file.parent().unwrap();
+    let prefix = format!(".{}.", file.file_name().unwrap().to_string_lossy());
     std::fs::read_dir(dir)
-        .unwrap()
+        .into_iter()
+        .flatten()
         .flatten()
         .map(|e| e.path())
         .filter(|p| {
@@ -50,38 +52,58 @@ fn temporaries(dir: &Path, name: &str) -> Vec<PathBuf> {
         .collect()
 }
 
-/// Kill the command `run(k)` (k = 0, 1 alternately: two runs that write different bytes to
-/// the same `files`) `kills` times at instants spread from its start to twice a run's
-/// length; after each kill every file must be what it was or what a complete run `k`
-/// writes. Then one more complete run must remove the orphaned temporary files.
-fn kill_while_writing(
-    dir: &Path,
-    run: impl Fn(usize) -> Vec<String>,
-    files: &[&str],
-    kills: usize,
-) {
-    let read = |f: &str| std::fs::read(dir.join(f)).unwrap_or_default();
-    let complete_run = |k: usize| {
+/// Two runs of the binary (k = 0, 1) that write different bytes to the same files.
+pub trait Runs {
+    /// Run `k` to its end; returns how long it took from the instant its writes may start.
+    fn complete(&self, k: usize) -> Duration;
+    /// Run `k`, killed (SIGKILL) `at` after the instant its writes may start; returns once
+    /// the process is gone.
+    fn killed(&self, k: usize, at: Duration);
+}
+
+/// A command line whose whole run may write: `run(k)` is its arguments.
+struct CommandLine<F> {
+    dir: PathBuf,
+    run: F,
+}
+
+impl<F: Fn(usize) -> Vec<String>> Runs for CommandLine<F> {
+    fn complete(&self, k: usize) -> Duration {
         let t = Instant::now();
-        let st = spawn(dir, &run(k)).wait().unwrap();
-        assert!(st.success(), "run {k} fails: {:?}", run(k));
+        let st = spawn(&self.dir, &(self.run)(k)).wait().unwrap();
+        assert!(st.success(), "run {k} fails: {:?}", (self.run)(k));
         t.elapsed()
-    };
+    }
+
+    fn killed(&self, k: usize, at: Duration) {
+        let mut child = spawn(&self.dir, &(self.run)(k));
+        std::thread::sleep(at);
+        let _ = child.kill();
+        let _ = child.wait();
+    }
+}
+
+/// Kill `runs` (k = 0, 1 alternately) `kills` times at instants spread from the start of its
+/// writes to twice a run's length; after each kill every one of `files` must be what it was
+/// or what a complete run `k` writes. Then one more complete run must remove the orphaned
+/// temporary files.
+pub fn kill_while_writing(runs: &impl Runs, files: &[PathBuf], kills: usize) {
+    let read = |f: &Path| std::fs::read(f).unwrap_or_default();
     // What a complete run of each kind writes.
     let mut complete = Vec::new();
     for k in 0..2 {
-        complete_run(k);
+        runs.complete(k);
         complete.push(files.iter().map(|f| read(f)).collect::<Vec<_>>());
     }
     for (f, (a, b)) in files.iter().zip(complete[0].iter().zip(&complete[1])) {
-        assert!(a != b, "{f}: the two runs write the same bytes");
+        assert!(a != b, "{}: the two runs write the same bytes", f.display());
     }
     // How long a warm run takes: the median of several, since the first runs of a fresh
     // binary are slower by far, and kill instants scaled to those would all fall after it.
-    let mut runs: Vec<Duration> = (0..5).map(|r| complete_run(r % 2)).collect();
-    runs.sort();
-    let took = runs[runs.len() / 2];
-    complete_run(0);
+    let mut took: Vec<Duration> = (0..5).map(|r| runs.complete(r % 2)).collect();
+    took.sort();
+    let took = took[took.len() / 2];
+    runs.complete(0);
     let mut now = complete[0].clone();
     let seed = std::env::var("CEMPACK_KILL_SEED")
         .ok()
@@ -91,13 +113,10 @@ fn kill_while_writing(
     let (mut old, mut new, mut orphaned) = (0, 0, 0);
     for i in 0..kills {
         let k = (i + 1) % 2;
-        let mut child = spawn(dir, &run(k));
         // One random instant in each of `kills` equal slices of [0, 2 × took], so that both
         // ends are covered.
         let at = (i as f64 + rng.random::<f64>()) / kills as f64;
-        std::thread::sleep(took.mul_f64(2.0 * at));
-        let _ = child.kill();
-        let _ = child.wait();
+        runs.killed(k, took.mul_f64(2.0 * at));
         for (n, f) in files.iter().enumerate() {
             let after = read(f);
             if after == now[n] {
@@ -105,18 +124,19 @@ fn kill_while_writing(
             } else {
                 assert!(
                     after == complete[k][n],
-                    "kill {i}: {f} is neither the old file nor the new one ({} bytes)",
+                    "kill {i}: {} is neither the old file nor the new one ({} bytes)",
+                    f.display(),
                     after.len()
                 );
                 new += 1;
                 now[n] = after;
             }
-            orphaned = orphaned.max(temporaries(dir, f).len());
+            orphaned = orphaned.max(temporaries(f).len());
         }
     }
     eprintln!(
-        "{kills} kills × {} files: {old} left the old file, {new} the new one; up to \
-         {orphaned} temporary files",
+        "{kills} kills × {} files (a run {took:?}): {old} left the old file, {new} the new \
+         one; up to {orphaned} temporary files",
         files.len()
     );
     assert!(
@@ -126,16 +146,20 @@ fn kill_while_writing(
     // The next run, once the temporaries are older than a running write's could be, removes
     // them (a write takes milliseconds; the age guards a write running in parallel).
     for f in files {
-        for t in temporaries(dir, f) {
+        for t in temporaries(f) {
             let h = std::fs::File::options().write(true).open(&t).unwrap();
             h.set_modified(SystemTime::now() - Duration::from_secs(120))
                 .unwrap();
         }
     }
-    complete_run(0);
+    runs.complete(0);
     for (n, f) in files.iter().enumerate() {
-        assert_eq!(temporaries(dir, f), Vec::<PathBuf>::new(), "{f}");
-        assert!(read(f) == complete[0][n], "{f} is not the complete file");
+        assert_eq!(temporaries(f), Vec::<PathBuf>::new(), "{}", f.display());
+        assert!(
+            read(f) == complete[0][n],
+            "{} is not the complete file",
+            f.display()
+        );
     }
 }
 
@@ -150,7 +174,11 @@ fn a_preset_save_killed_at_any_instant_leaves_the_old_file_or_the_new_one() {
             .map(String::from)
             .to_vec()
     };
-    kill_while_writing(dir, run, &["p.ron"], 60);
+    let runs = CommandLine {
+        dir: dir.to_path_buf(),
+        run,
+    };
+    kill_while_writing(&runs, &[dir.join("p.ron")], 60);
 }
 
 #[test]
@@ -177,5 +205,10 @@ fn an_export_killed_at_any_instant_leaves_each_file_old_or_new() {
         .map(String::from)
         .to_vec()
     };
-    kill_while_writing(d.path(), run, &["f.csv", "f.vtp", "f.data", "f.bonds"], 20);
+    let runs = CommandLine {
+        dir: d.path().to_path_buf(),
+        run,
+    };
+    let files = ["f.csv", "f.vtp", "f.data", "f.bonds"].map(|f| d.path().join(f));
+    kill_while_writing(&runs, &files, 20);
 }

@@ -7,6 +7,7 @@
 mod busy;
 mod harness;
 mod kill_safety;
+mod kill_session;
 mod memory;
 mod prop_actions;
 mod soak;

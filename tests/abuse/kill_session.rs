@@ -1,0 +1,144 @@
+//! Kill safety of the application's saved scenario (`last.ron` in the state folder, written
+//! when the application quits): the real binary under tmux, killed (SIGKILL) at random
+//! instants after `q`, leaves the file old or new byte for byte, and the next run leaves no
+//! temporary file beside it.
+
+use crate::kill_safety::{Runs, kill_while_writing, temporaries};
+use crate::tmux::{self, Session};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+/// Runs started so far, to name their tmux sockets.
+static RUN: AtomicUsize = AtomicUsize::new(0);
+
+/// The application in `dir` on a pack of 27 grains (its solves take milliseconds, so a run
+/// is mostly its start and its quit), its state, data and home folders in `dir` too,
+/// started on an α that differs between the two runs, so that their saved scenarios differ.
+struct Application {
+    dir: PathBuf,
+    /// `CEMPACK_TEST_FAULT` of the runs: the instant at which a debug build aborts.
+    fault: Option<&'static str>,
+}
+
+impl Application {
+    /// Run `k` started and idle (its first result drawn), the clock started just before
+    /// `q` is sent: from then on it may write.
+    fn quitting(&self, k: usize) -> (Session, Instant) {
+        let alpha = ["0.3", "0.45"][k];
+        let (st, data, home) = (
+            self.dir.join("st"),
+            self.dir.join("data"),
+            self.dir.join("home"),
+        );
+        let fault = Path::new(self.fault.unwrap_or(""));
+        let s = Session::start(
+            // A socket of its own per run: a new server never meets the one just killed.
+            &format!("kill{}", RUN.fetch_add(1, Ordering::Relaxed)),
+            &self.dir,
+            80,
+            24,
+            &[
+                ("XDG_STATE_HOME", &st),
+                ("XDG_DATA_HOME", &data),
+                ("HOME", &home),
+                ("CEMPACK_TEST_FAULT", fault),
+            ],
+            &format!("--pack pack.cpk --alpha {alpha}"),
+        );
+        s.wait("the main screen", Duration::from_secs(60), |x| {
+            x.contains("controls ──")
+        });
+        s.idle(0.05, Duration::from_millis(200), Duration::from_secs(60));
+        let t = Instant::now();
+        // Unchanged since it started: `q` quits at once, saving the scenario.
+        s.keys(&["q"]);
+        (s, t)
+    }
+}
+
+/// Whether process `pid` has ended (gone, or a zombie not yet reaped by tmux).
+fn ended(pid: u32) -> bool {
+    std::fs::read_to_string(format!("/proc/{pid}/stat"))
+        .ok()
+        .and_then(|s| {
+            s.rsplit_once(')')
+                .map(|(_, r)| r.trim_start().starts_with('Z'))
+        })
+        .unwrap_or(true)
+}
+
+/// Wait for `pid` to end (bounded: a hang is a failure).
+fn wait_ended(pid: u32, s: &Session) {
+    let limit = crate::busy::bound(Duration::from_secs(20));
+    let t = Instant::now();
+    while !ended(pid) {
+        assert!(t.elapsed() < limit, "did not quit:\n{}", s.screen());
+        std::thread::sleep(Duration::from_micros(200));
+    }
+}
+
+impl Runs for Application {
+    fn complete(&self, k: usize) -> Duration {
+        let (s, t) = self.quitting(k);
+        wait_ended(s.pid, &s);
+        let took = t.elapsed();
+        // tmux reports the exit status once it has reaped the process, which can take a
+        // minute on a busy machine (seen: a zombie pane that long): a status seen within a
+        // short wait must be success; otherwise the saved bytes, which the caller compares
+        // with the other run's, say whether the save completed.
+        for _ in 0..50 {
+            if let Some(c) = s.exit_status() {
+                assert_eq!(c, 0, "run {k} failed:\n{}", s.screen());
+                break;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
+        took
+    }
+
+    fn killed(&self, k: usize, at: Duration) {
+        let (s, t) = self.quitting(k);
+        std::thread::sleep(at.saturating_sub(t.elapsed()));
+        if !ended(s.pid) {
+            // SAFETY: kill(2) has no memory preconditions; the pid is still the pane's
+            // process (not reaped, so not reused).
+            unsafe { libc::kill(s.pid as i32, libc::SIGKILL) };
+        }
+        wait_ended(s.pid, &s);
+    }
+}
+
+#[test]
+fn a_saved_scenario_killed_at_any_instant_of_the_quit_is_old_or_new() {
+    if !tmux::available() {
+        return;
+    }
+    let d = tempfile::tempdir().unwrap();
+    std::fs::write(
+        d.path().join("pack.cpk"),
+        include_bytes!("../../fuzz/seeds/cpk/touching27.cpk"),
+    )
+    .unwrap();
+    let mut app = Application {
+        dir: d.path().to_path_buf(),
+        fault: None,
+    };
+    let last = d.path().join("st/cempack/last.ron");
+    kill_while_writing(&app, std::slice::from_ref(&last), 20);
+    // The worst instant, which random kills seldom meet: half of the new file written.
+    let old = std::fs::read(&last).unwrap();
+    app.fault = Some("save-mid-write");
+    let (s, _) = app.quitting(1);
+    wait_ended(s.pid, &s);
+    assert_eq!(
+        std::fs::read(&last).unwrap(),
+        old,
+        "a save aborted half-way changed the saved scenario"
+    );
+    assert_eq!(
+        temporaries(&last).len(),
+        1,
+        "the save was not aborted half-way"
+    );
+}
