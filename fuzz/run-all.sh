@@ -11,12 +11,12 @@ targets=("$@")
 [ ${#targets[@]} -eq 0 ] && targets=(preset cpk lammps lesson)
 mkdir -p logs
 export RUSTC_BOOTSTRAP=1
-nice -n 10 cargo fuzz build -s none || exit 1
+nice -n 19 cargo fuzz build -s none || exit 1
 status=0
 for t in "${targets[@]}"; do
   mkdir -p "corpus/$t" "seeds/$t"
   start=$(date +%s)
-  nice -n 10 cargo fuzz run -s none "$t" "corpus/$t" "seeds/$t" -- \
+  nice -n 19 cargo fuzz run -s none "$t" "corpus/$t" "seeds/$t" -- \
     -max_total_time="$secs" -rss_limit_mb=2048 -max_len=65536 >"logs/$t.log" 2>&1
   rc=$?
   end=$(date +%s)

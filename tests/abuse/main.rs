@@ -6,8 +6,8 @@
 #[path = "../common/busy.rs"]
 mod busy;
 mod harness;
+mod kill_last;
 mod kill_safety;
-mod kill_session;
 mod memory;
 mod prop_actions;
 mod soak;
