@@ -6,6 +6,7 @@
 #[path = "../common/busy.rs"]
 mod busy;
 mod harness;
+mod kill_last;
 mod kill_safety;
 mod memory;
 mod prop_actions;
