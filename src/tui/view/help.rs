@@ -123,6 +123,10 @@ pub const GLOSSARY: &[(&str, &str)] = &[
         "cement shear modulus, Poisson ratio; grain's G",
     ),
     ("Φ", "solid fraction: grain volume over total volume"),
+    (
+        "zΦ",
+        "z times Φ: bonds per unit volume; Fig. 12 plots K d/⟨kn⟩ against it",
+    ),
     ("N", "number of grains in the pack"),
     (
         "kPa, MPa, GPa",
