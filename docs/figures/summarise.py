@@ -273,10 +273,10 @@ def fig_csv(directory, fid):
     if not os.path.exists(path):
         return []
     with open(path, newline="") as f:
-        r = csv.reader(data_lines(f))
-        next(r)
-        return [(p, sr, float(x), float(y), float(e) if e else 0.0)
-                for p, sr, _, x, _, y, e in r]
+        # By header name: the rows also carry their scenario's columns.
+        return [(t["panel"], t["series"], float(t["x"]), float(t["y"]),
+                 float(t["y_std"]) if t["y_std"] else 0.0)
+                for t in csv.DictReader(data_lines(f))]
 
 
 def figure_csvs(directory, rows):
