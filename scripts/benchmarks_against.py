@@ -8,29 +8,15 @@ import os
 import re
 import statistics
 
+from benchmarks_tables import table_rows
+
 
 def _rows(path):
     """{measure: milliseconds} of the markdown tables a bench printed (second column)."""
-    out, header = {}, None
+    out = {}
     with open(path, encoding="utf-8") as f:
-        lines = f.read().splitlines()
-    def split(line):
-        return [c.strip() for c in line.strip().strip("|").split("|")]
-
-    def separator(cells):
-        return all(c and set(c) <= set("-: ") for c in cells)
-
-    for k, line in enumerate(lines):
-        if not line.startswith("|"):
-            header = None
-            continue
-        cells = split(line)
-        if separator(cells):
-            continue
-        following = lines[k + 1] if k + 1 < len(lines) else ""
-        if header is None or (following.startswith("|") and separator(split(following))):
-            header = cells
-            continue
+        text = f.read()
+    for header, cells in table_rows(text):
         # A ratio row (for example "2 threads / 1 thread") is not a time.
         if " / " in cells[0]:
             continue

@@ -12,6 +12,7 @@ import os
 import sys
 
 import benchmarks_against
+from benchmarks_tables import table_rows
 
 
 def esc(s):
@@ -83,10 +84,6 @@ def bench_of(raw, full_id):
     return "bond network"
 
 
-def is_separator(cells):
-    return all(set(c) <= set("-: ") for c in cells)
-
-
 def criterion_printed(raw, crit_names, qflag):
     """Figures a criterion bench prints itself (`what: value` lines beside criterion's own
     report), e.g. the table model's error against the slab."""
@@ -104,29 +101,14 @@ def criterion_printed(raw, crit_names, qflag):
     return rows
 
 
-def split_row(line):
-    return [c.strip() for c in line.strip().strip("|").split("|")]
-
-
 def printed_tables(raw, name, cmd):
     """Rows of the markdown tables a bench printed: first column what, second value, third
     spread, the others as notes (with their header names)."""
     path = os.path.join(raw, f"table-{name}.txt")
     if not os.path.exists(path):
         return []
-    rows, header = [], None
-    lines = read(path).splitlines()
-    for k, line in enumerate(lines):
-        if not line.startswith("|"):
-            header = None
-            continue
-        cells = split_row(line)
-        if is_separator(cells):
-            continue
-        following = lines[k + 1] if k + 1 < len(lines) else ""
-        if header is None or (following.startswith("|") and is_separator(split_row(following))):
-            header = cells
-            continue
+    rows = []
+    for header, cells in table_rows(read(path)):
         what = cells[0]
         value = cells[1] if len(cells) > 1 else ""
         h1 = header[1] if len(header) > 1 else ""

@@ -142,6 +142,28 @@ fn bad_lessons_are_refused_with_the_place() {
     assert!(e.contains("no previous step"), "{e}");
 }
 
+#[test]
+fn a_claim_bound_that_is_not_a_number_or_reversed_is_refused() {
+    // RON reads `-NaN` and `inf` as numbers; a claim with such a bound, or with the bounds
+    // reversed, can never hold whatever the engine computes.
+    for (bounds, file) in [
+        ("0.85, -NaN", "nan.ron"),
+        ("inf, 2.0", "inf.ron"),
+        ("2.0, 1.0", "reversed.ron"),
+    ] {
+        let text = SMALL.replace("Rises(\"z_star\")", &format!("Ratio(\"z_star\", {bounds})"));
+        assert_ne!(text, SMALL);
+        let e = lessons::parse(&text, file).unwrap_err().to_string();
+        assert!(
+            e.starts_with(&format!("{file}: step 2 (of 2), field claims: Ratio(")),
+            "{e}"
+        );
+        assert!(e.contains("must be finite numbers"), "{e}");
+    }
+    let ok = SMALL.replace("Rises(\"z_star\")", "Between(\"z_star\", 1.0, 1.0)");
+    assert!(lessons::parse(&ok, "ok.ron").is_ok());
+}
+
 /// The report keys of one engine evaluation at the lesson's step, one sample, with the
 /// ratios the results panel shows (K/K_u, G/G_u) and, when `forces` asks for them, the
 /// statistics of the bond forces under shear (the forces picture's load): the cemented

@@ -158,6 +158,19 @@ pub fn parse(text: &str, origin: &str) -> Result<Lesson> {
                 ));
             }
         }
+        // A bound that is not a number would make the claim fail (or hold) whatever the
+        // engine computes.
+        for c in &st.claims {
+            if let Claim::Ratio(_, lo, hi) | Claim::Between(_, lo, hi) = c
+                && !(lo.is_finite() && hi.is_finite() && lo <= hi)
+            {
+                return Err(bad(
+                    k,
+                    "claims",
+                    format!("{c:?}: the bounds must be finite numbers, the first ≤ the second"),
+                ));
+            }
+        }
         if k == 0 && st.claims.iter().any(Claim::needs_previous) {
             return Err(bad(
                 k,

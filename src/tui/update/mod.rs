@@ -91,16 +91,7 @@ pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
             app.view.size = Some((w, h));
             vec![]
         }
-        result @ (Action::PresetsListed(_)
-        | Action::PresetLoaded(..)
-        | Action::PacksOpened(..)
-        | Action::PresetSaved(_)
-        | Action::Exported(..)
-        | Action::Copied(_)
-        | Action::LessonsListed(..)
-        | Action::LessonLoaded(..)
-        | Action::AskOverwrite(_)
-        | Action::FileError(_)) => file_result(app, result),
+        result if is_file_answer(&result) => file_result(app, result),
         // Too small to ask: `q` quits (the scenario is kept for the next start).
         Action::QuitAsk if app.too_small() => {
             app.view.quit = true;
@@ -144,11 +135,17 @@ fn by_mode(app: &mut App, action: Action) -> Vec<Effect> {
 fn is_input(action: &Action) -> bool {
     !matches!(
         action,
-        Action::Worker(_)
-            | Action::Tick
-            | Action::Resize(..)
-            | Action::PresetsListed(_)
+        Action::Worker(_) | Action::Tick | Action::Resize(..)
+    ) && !is_file_answer(action)
+}
+
+/// True for the answers of file operations (listing, loading, saving, exporting, copying).
+fn is_file_answer(action: &Action) -> bool {
+    matches!(
+        action,
+        Action::PresetsListed(_)
             | Action::PresetLoaded(..)
+            | Action::PacksOpened(..)
             | Action::PresetSaved(_)
             | Action::Exported(..)
             | Action::Copied(_)
