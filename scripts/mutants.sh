@@ -31,7 +31,7 @@ case "$module" in
   # The validation only: the markdown page, --help text and CSV headers are text.
   catalogue)
     files=("$e/catalogue/mod.rs")
-    exclude=(-E 'markdown|fn row|in row|help|header') ;;
+    exclude=(-E 'markdown|replace row |in row|help|header') ;;
   list)
     echo "modules: bond estimates network tensor material catalogue"
     exit 0 ;;

@@ -8,6 +8,7 @@ mod bond_elliptic;
 mod bond_fit;
 mod bond_slab;
 mod bond_stiffness;
+mod catalogue;
 mod estimates;
 mod estimates_dn;
 mod material;
