@@ -112,9 +112,17 @@ fn a_minute_of_random_keys_neither_crashes_nor_leaves_it_busy_or_writing_elsewhe
         "soak: {keys} keys in {secs} s; idle afterwards at {:.2} % of a core",
         100.0 * used
     );
-    // Files: only presets in the preset folder, export folders (wherever typed) and the
-    // copies of the results table (`c`) in the export folder, by default the working one.
+    // Files: only presets in the preset folder, export folders (wherever typed), the
+    // copies of the results table (`c`) in the export folder, by default the working one,
+    // and the application's own state: the first-start flag and the kept scenario.
     let presets = data.join("cempack");
+    let state = home.join(".local/state/cempack");
+    let own_state = |p: &Path| {
+        p.parent() == Some(state.as_path())
+            && p.file_name().is_some_and(|n| {
+                n == cempack::tui::io::welcome::FILE || n == cempack::tui::io::last::FILE
+            })
+    };
     let results_copy = |p: &Path| {
         p.parent() == Some(work.as_path())
             && p.file_name().is_some_and(|n| {
@@ -129,6 +137,7 @@ fn a_minute_of_random_keys_neither_crashes_nor_leaves_it_busy_or_writing_elsewhe
         .filter(|p| {
             !p.starts_with(&presets)
                 && !results_copy(p)
+                && !own_state(p)
                 && !p.ancestors().any(|a| {
                     a.file_name()
                         .is_some_and(|n| n.to_string_lossy().starts_with("cempack-export-"))
@@ -137,7 +146,7 @@ fn a_minute_of_random_keys_neither_crashes_nor_leaves_it_busy_or_writing_elsewhe
         .collect();
     assert!(
         stray.is_empty(),
-        "files outside the preset and export folders: {stray:?}"
+        "files outside the preset, export and state folders: {stray:?}"
     );
     // `q` asks first when the scenario was changed (it always is by now): `y` quits.
     s.keys(&["Escape", "Escape", "q", "y"]);
