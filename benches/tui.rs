@@ -201,6 +201,15 @@ fn rows_of(measured: Result<Vec<(Level, Vec<f64>)>, String>, names: &[(Level, &s
 fn idle_cpu(secs: u64) -> Result<(f64, f64), String> {
     let bin = env!("CARGO_BIN_EXE_cempack");
     let sock = format!("cempack-bench-{}", std::process::id());
+    // A returning user (the first-start overlay seen) on the default scenario (`--fresh`),
+    // in a state folder of its own: the user's saved session does not decide what is idle.
+    let state = tempfile::tempdir().map_err(|e| e.to_string())?;
+    cempack::tui::io::welcome::remember(&state.path().join("cempack/welcomed"))
+        .map_err(|e| e.to_string())?;
+    let cmd = format!(
+        "exec env XDG_STATE_HOME='{}' '{bin}' --fresh",
+        state.path().display()
+    );
     let tmux = |args: &[&str]| {
         std::process::Command::new("tmux")
             .args(["-L", &sock])
@@ -217,7 +226,7 @@ fn idle_cpu(secs: u64) -> Result<(f64, f64), String> {
         "80",
         "-y",
         "24",
-        bin,
+        &cmd,
     ])?;
     let pid = (|| {
         let t = Instant::now();

@@ -5,9 +5,10 @@
 # $CARGO_TARGET_DIR/against, reused by later runs) and here, then run in turn, ROUNDS times
 # (commit 1, commit 2, …, this checkout; again), so every build sees the same load.
 #
-# Usage: scripts/bench-against.sh [--rounds N] [--full] [--out DIR] COMMIT...
+# Usage: scripts/bench-against.sh [--rounds N] [--full] [--bench NAME] [--out DIR] COMMIT...
 #   --rounds N  rounds of alternation (default 3)
 #   --full      the benches' full repetitions (default: `-- --quick`)
+#   --bench B   only this bench (tui or solver; repeatable; default both)
 #   --out DIR   raw outputs (default $CARGO_TARGET_DIR/benchmarks/against): DIR/commits.txt
 #               (label, commit, subject per line; label `head` is this checkout) and
 #               DIR/<label>-<bench>-<round>.txt; scripts/benchmarks_render.py renders them
@@ -16,11 +17,12 @@ cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 TARGET=${CARGO_TARGET_DIR:-$ROOT/target}
 ROUNDS=3 QFLAG=--quick OUT=$TARGET/benchmarks/against
-COMMITS=()
+COMMITS=() ONLY=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --rounds) ROUNDS=$2; shift ;;
     --full) QFLAG="" ;;
+    --bench) case "$2" in tui|solver) ONLY+=("$2") ;; *) echo "error: scripts/bench-against.sh: --bench '$2' must be tui or solver" >&2; exit 2 ;; esac; shift ;;
     --out) OUT=$2; shift ;;
     -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "error: scripts/bench-against.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
@@ -33,7 +35,8 @@ case "$ROUNDS" in ''|*[!0-9]*|0) echo "error: scripts/bench-against.sh: --rounds
 
 DIR=${BENCH_AGAINST_DIR:-$TARGET/against}
 BENCHES=(tui solver)
-labels=() trees=()
+[ ${#ONLY[@]} -eq 0 ] || BENCHES=("${ONLY[@]}")
+labels=() trees=() targets=()
 for c in "${COMMITS[@]}"; do
   sha=$(git rev-parse --verify --quiet "$c^{commit}") \
     || { echo "error: scripts/bench-against.sh: '$c' is not a commit of this repository" >&2; exit 2; }
@@ -45,9 +48,10 @@ for c in "${COMMITS[@]}"; do
   fi
   [ "$(git -C "$tree" rev-parse HEAD)" = "$sha" ] \
     || { echo "error: scripts/bench-against.sh: $tree is not at $sha" >&2; exit 2; }
-  labels+=("$label") trees+=("$tree")
+  # Each tree builds into its own target directory: an older Cargo.lock must not evict ours.
+  labels+=("$label") trees+=("$tree") targets+=("$tree/target")
 done
-labels+=(head) trees+=("$ROOT")
+labels+=(head) trees+=("$ROOT") targets+=("$TARGET")
 
 rm -rf "$OUT" && mkdir -p "$OUT"
 echo "load_start=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)" > "$OUT/commits.txt.meta"
@@ -55,15 +59,13 @@ for k in "${!labels[@]}"; do
   t=${trees[$k]}
   echo "${labels[$k]} $(git -C "$t" rev-parse --short=7 HEAD) $(git -C "$t" log -1 --format=%s)" >> "$OUT/commits.txt"
   echo "bench-against: building the benches of ${labels[$k]}" >&2
-  # Each tree builds into its own target directory: an older Cargo.lock must not evict ours.
-  target=$TARGET; [ "${labels[$k]}" = head ] || target=$t/target
+  target=${targets[$k]}
   args=(); for b in "${BENCHES[@]}"; do args+=(--bench "$b"); done
   (cd "$t" && CARGO_TARGET_DIR=$target cargo bench --quiet --no-run "${args[@]}") >&2
 done
 for r in $(seq 1 "$ROUNDS"); do
   for k in "${!labels[@]}"; do
-    t=${trees[$k]}
-    target=$TARGET; [ "${labels[$k]}" = head ] || target=$t/target
+    t=${trees[$k]} target=${targets[$k]}
     for b in "${BENCHES[@]}"; do
       echo "bench-against: round $r/$ROUNDS, ${labels[$k]}, --bench $b" >&2
       # shellcheck disable=SC2086
@@ -75,5 +77,6 @@ for r in $(seq 1 "$ROUNDS"); do
 done
 echo "rounds=$ROUNDS" >> "$OUT/commits.txt.meta"
 echo "flags=${QFLAG:-(full)}" >> "$OUT/commits.txt.meta"
+echo "benches=${BENCHES[*]}" >> "$OUT/commits.txt.meta"
 echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)" >> "$OUT/commits.txt.meta"
 echo "bench-against: wrote $OUT" >&2

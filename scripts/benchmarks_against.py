@@ -69,11 +69,13 @@ def section(raw, esc):
                 if os.path.exists(p := os.path.join(d, f"{label}-{bench}-{r}.txt"))]
 
     old_labels = " ".join(c[1] for c in commits if c[0] != "head")
+    benches = meta.get("benches", "tui solver").split()
+    only = "".join(f" --bench {b}" for b in benches) if benches != ["tui", "solver"] else ""
     out = ["", "## Before and after", "",
            f"`scripts/bench-against.sh --rounds {rounds}"
-           f"{'' if flags == '--quick' else ' --full'} {old_labels}`: the benches of each "
+           f"{'' if flags == '--quick' else ' --full'}{only} {old_labels}`: the benches of each "
            f"commit below and of this checkout ({esc(head[1])}), built in release and run in turn "
-           f"({rounds} rounds, `-- {flags}`), load average {esc(meta.get('load_start', '?'))} at the start and "
+           f"({rounds} rounds, {'`-- --quick`' if flags == '--quick' else 'full repetitions'}), load average {esc(meta.get('load_start', '?'))} at the start and "
            f"{esc(meta.get('load_end', '?'))} at the end. "
            "Each value is the median over the rounds of the row's median; the ratio is this "
            "checkout over that commit (median over the rounds, their range in brackets). "
@@ -83,7 +85,7 @@ def section(raw, esc):
             continue
         out += [f"### Against {esc(sha)} ({esc(subject)})", "",
                 f"| row | {esc(sha)} | {esc(head[1])} | ratio |", "|---|---|---|---|"]
-        for bench in ("tui", "solver"):
+        for bench in benches:
             old, new = runs(label, bench), runs("head", bench)
             if not old or not new:
                 continue

@@ -65,6 +65,9 @@ pub fn run(
         },
         Start::Given(_) => (scenario, Ok(false)),
     };
+    // A run killed while it saved left an orphan temporary file beside the saved scenario:
+    // gone from the start of the next run (once it is older than a write in progress).
+    let _ = crate::atomic::remove_stale_temps(last.path(), crate::atomic::STALE_TMP_AGE);
     let mut app = App::new(scenario, worker::engine::shipped_states(), presets_dir);
     // The export prompt shows where its folder goes: an absolute path, not ".".
     let export_dir = export_dir.unwrap_or_else(|| PathBuf::from("."));

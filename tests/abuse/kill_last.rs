@@ -1,6 +1,6 @@
 //! Kill safety of the application's saved scenario (`last.ron` in the state folder, written
 //! when the application quits): the real binary under tmux, killed (SIGKILL) at random
-//! instants after `q`, leaves the file old or new byte for byte, and the next run leaves no
+//! instants after `q`, leaves the file old or new byte for byte, and the next start leaves no
 //! temporary file beside it.
 
 use crate::kill_safety::{Runs, kill_while_writing, temporaries};
@@ -25,6 +25,15 @@ impl Application {
     /// Run `k` started and idle (its first result drawn), the clock started just before
     /// `q` is sent: from then on it may write.
     fn quitting(&self, k: usize) -> (Session, Instant) {
+        let s = self.started(k);
+        let t = Instant::now();
+        // Unchanged since it started: `q` quits at once, saving the scenario.
+        s.keys(&["q"]);
+        (s, t)
+    }
+
+    /// Run `k` started and idle: its first result drawn.
+    fn started(&self, k: usize) -> Session {
         let alpha = ["0.3", "0.45"][k];
         let (st, data, home) = (
             self.dir.join("st"),
@@ -50,10 +59,7 @@ impl Application {
             x.contains("controls ──")
         });
         s.idle(0.05, Duration::from_millis(200), Duration::from_secs(60));
-        let t = Instant::now();
-        // Unchanged since it started: `q` quits at once, saving the scenario.
-        s.keys(&["q"]);
-        (s, t)
+        s
     }
 }
 
@@ -141,4 +147,17 @@ fn a_saved_scenario_killed_at_any_instant_of_the_quit_is_old_or_new() {
         1,
         "the save was not aborted half-way"
     );
+    // The next start removes that orphan (older than a write in progress could be) before
+    // anything is saved.
+    for t in temporaries(&last) {
+        let h = std::fs::File::options().write(true).open(&t).unwrap();
+        h.set_modified(std::time::SystemTime::now() - Duration::from_secs(120))
+            .unwrap();
+    }
+    app.fault = None;
+    let s = app.started(0);
+    let left = temporaries(&last);
+    s.keys(&["q"]);
+    wait_ended(s.pid, &s);
+    assert_eq!(left, Vec::<PathBuf>::new(), "the start left the orphan");
 }
