@@ -1,0 +1,56 @@
+//! The application's engine work for a sequence of slider moves, without a terminal or a
+//! worker thread: each move changes α (or switches between states 1 and 4) and evaluates
+//! the levels the application would show. `scripts/bench-moves.sh` runs it under
+//! callgrind at several commits and reports the instructions per move, which a loaded
+//! machine does not change.
+//!
+//! Usage: `cargo run --release --example worker_moves -- MODE MOVES`, MODE one of `inst`
+//! (the instant level), `one` (instant and one-sample), `full` (the three levels), `state`
+//! (instant and one-sample, alternating states 1 and 4).
+
+use cempack::alloc::ProgramAllocator;
+use cempack::scenario::{PackSource, Scenario};
+use cempack::tui::worker::compute::{Compute, Level};
+use cempack::tui::worker::engine::EngineCompute;
+
+#[global_allocator]
+static ALLOC: ProgramAllocator = ProgramAllocator;
+
+fn main() {
+    let mut args = std::env::args().skip(1);
+    let mode = args.next().unwrap_or_else(|| "inst".into());
+    let moves: u64 = match args.next().map(|s| s.parse()) {
+        None => 1,
+        Some(Ok(n)) => n,
+        Some(Err(e)) => {
+            eprintln!("error: worker_moves: MOVES: {e}");
+            std::process::exit(2);
+        }
+    };
+    let levels: &[Level] = match mode.as_str() {
+        "inst" => &[Level::Instant],
+        "one" | "state" => &[Level::Instant, Level::OneSample],
+        "full" => &Level::ALL,
+        m => {
+            eprintln!("error: worker_moves: MODE '{m}' must be inst, one, full or state");
+            std::process::exit(2);
+        }
+    };
+    let mut engine = EngineCompute::new();
+    let cancel = Default::default();
+    for g in 0..moves {
+        let mut s = Scenario::default();
+        if mode == "state" {
+            s.source = PackSource::State(if g % 2 == 0 { 1 } else { 4 });
+        }
+        if let cempack::network::Morphology::Bridging { alpha, .. } = &mut s.morphology {
+            *alpha = 0.2 + 0.002 * g as f64;
+        }
+        for &l in levels {
+            if let Err(e) = engine.evaluate(&s, l, &cancel) {
+                eprintln!("error: worker_moves: move {g}, level {}: {e}", l.tag());
+                std::process::exit(1);
+            }
+        }
+    }
+}
