@@ -9,7 +9,8 @@
 #                (compiles everything: 10–20 min on 2 cores)
 #   --ci-time    also time `.ci/run` in a clean clone with an empty target directory
 #   --against COMMIT  also the tui and solver benches of an earlier commit beside this
-#                checkout's, in turn (scripts/bench-against.sh; repeatable)
+#                checkout's, in turn (scripts/bench-against.sh; repeatable), and the
+#                instructions per slider move at both (scripts/bench-moves.sh)
 #   --suites-only  only the --test-time / --ci-time / --against runs, added to the raw outputs of the
 #                last run (kept in $CARGO_TARGET_DIR/benchmarks/), then the page is re-rendered
 #   --out FILE   write the page there (default: docs/benchmarks.md)
@@ -202,6 +203,8 @@ if [ ${#AGAINST[@]} -gt 0 ]; then
   ROUNDS=3; [ $QUICK = 1 ] && ROUNDS=2
   scripts/bench-against.sh --rounds $ROUNDS --out "$RAW/against" "${AGAINST[@]}" \
     || note "scripts/bench-against.sh failed: see its output above"
+  scripts/bench-moves.sh --out "$RAW/against" "${AGAINST[@]}" \
+    || note "scripts/bench-moves.sh failed: see its output above"
 fi
 [ $TEST_TIME = 1 ] && clean_clone_time test-time cargo test
 [ $CI_TIME = 1 ] && clean_clone_time ci-time .ci/run

@@ -100,4 +100,54 @@ def section(raw, esc):
                 out.append(f"| {bench}: {esc(measure)} | {o_med:.3f} ms | {n_med:.3f} ms | "
                            f"{statistics.median(ratios):.2f} [{ratios[0]:.2f}–{ratios[-1]:.2f}] |")
         out.append("")
+    out += _moves(d, esc)
+    return out
+
+
+MOVE_MODES = {
+    "inst": "instant level",
+    "one": "instant and one-sample levels",
+    "state": "state switch (1 ↔ 4): instant and one-sample levels",
+    "full": "instant, one-sample and full levels",
+}
+
+
+def _moves(d, esc):
+    """The instructions-per-move table of scripts/bench-moves.sh, or [] when it has not run."""
+    path = os.path.join(d, "moves.txt")
+    if not os.path.exists(path):
+        return []
+    counts, order, moves = {}, [], "?"
+    with open(path, encoding="utf-8") as f:
+        for line in f:
+            if line.startswith("moves="):
+                moves = line.strip().partition("=")[2]
+                continue
+            label, sha, mode, n = line.split()
+            if (label, sha) not in order:
+                order.append((label, sha))
+            counts[(label, mode)] = int(n)
+    head = next((sha for label, sha in order if label == "head"), None)
+    olds = [(label, sha) for label, sha in order if label != "head"]
+    if head is None or not olds:
+        return []
+    out = ["### Instructions per slider move", "",
+           f"`scripts/bench-moves.sh --moves {esc(moves)} {' '.join(s for _, s in olds)}`: the "
+           "application's engine work for one slider move (α changed, or the state switched), "
+           "without a terminal (`examples/worker_moves.rs`), counted by callgrind at each "
+           "commit: millions of instructions per move, which the machine's load does not "
+           "change; the ratio is this checkout over that commit.", "",
+           "| move | " + " | ".join(esc(s) for _, s in olds) + f" | {esc(head)} | "
+           + " | ".join(f"ratio to {esc(s)}" for _, s in olds) + " |",
+           "|---" * (2 * len(olds) + 2) + "|"]
+    for mode, name in MOVE_MODES.items():
+        new = counts.get(("head", mode))
+        if new is None:
+            continue
+        old = [counts.get((label, mode)) for label, _ in olds]
+        cells = [f"{o / 1e6:.1f} M" if o else "—" for o in old]
+        ratios = [f"{new / o:.3f}" if o else "—" for o in old]
+        out.append(f"| {name} | " + " | ".join(cells) + f" | {new / 1e6:.1f} M | "
+                   + " | ".join(ratios) + " |")
+    out.append("")
     return out
