@@ -37,7 +37,10 @@ fn homework_why_cement_stiffens_with_a_pin_and_two_exports_at_80x24() {
         return;
     };
     // The first start says what the screen is; any key closes it, for good.
-    let scr = s.wait_for("what am I looking at");
+    // Its last line drawn: a terminal is painted in pieces, and a capture can fall between.
+    let scr = s.wait("the overlay drawn", |x| {
+        x.contains("what am I looking at") && x.contains("L lessons")
+    });
     assert!(
         scr.contains("i explain it") && scr.contains("L lessons"),
         "{scr}"

@@ -105,13 +105,31 @@ impl Session {
     fn text(&self, t: &str) {
         self.tmux(&["send-keys", "-t", &self.name, "-l", t]);
     }
-    /// Poll until `pred(screen)` holds; panic with the last screen at the deadline.
+    /// Poll until `pred(screen)` holds; panic with the last screen at the deadline. The
+    /// screen returned is settled where it can be: a frame reaches the terminal in pieces,
+    /// so a capture can hold the awaited text and only half of the rest; up to a few more
+    /// captures are taken until two agree (a screen that keeps moving, a spinner, returns
+    /// the last one).
     pub(crate) fn wait(&self, what: &str, pred: impl Fn(&str) -> bool) -> String {
         let (t, limit) = (Instant::now(), crate::busy::bound(DEADLINE));
         loop {
-            let s = self.screen();
+            let mut s = self.screen();
             if pred(&s) {
-                return s;
+                for _ in 0..5 {
+                    std::thread::sleep(Duration::from_millis(30));
+                    let again = self.screen();
+                    if !pred(&again) {
+                        break;
+                    }
+                    if again == s {
+                        return s;
+                    }
+                    s = again;
+                }
+                if pred(&s) {
+                    return s;
+                }
+                continue;
             }
             assert!(
                 t.elapsed() < limit,
