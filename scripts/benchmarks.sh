@@ -3,7 +3,7 @@
 # machine, the load at the start and the command that reproduces each number.
 #
 # Usage: scripts/benchmarks.sh [--quick] [--test-time] [--ci-time] [--against COMMIT]...
-#                              [--suites-only] [--out FILE]
+#                              [--suites-only] [--only SECTION,...] [--out FILE]
 #   --quick      short runs (fewer repetitions, no slab or size rows): minutes, not tens
 #   --test-time  also time `cargo test` in a clean clone with an empty target directory
 #                (compiles everything: 10–20 min on 2 cores)
@@ -13,6 +13,9 @@
 #                instructions per slider move at both (scripts/bench-moves.sh)
 #   --suites-only  only the --test-time / --ci-time / --against runs, added to the raw outputs of the
 #                last run (kept in $CARGO_TARGET_DIR/benchmarks/), then the page is re-rendered
+#   --only SECTION,...  re-measure only these sources (ladder, criterion, tables, dem, petsc,
+#                threads, sizes, states, python) into the raw outputs of the last run; the
+#                page's machine table says which were re-measured, at which commit and load
 #   --out FILE   write the page there (default: docs/benchmarks.md)
 #
 # Sources, each skipped with a note on the page when it cannot run:
@@ -29,7 +32,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 
-QUICK=0 TEST_TIME=0 CI_TIME=0 SUITES_ONLY=0 OUT=docs/benchmarks.md AGAINST=()
+QUICK=0 TEST_TIME=0 CI_TIME=0 SUITES_ONLY=0 OUT=docs/benchmarks.md AGAINST=() ONLY=""
+SECTIONS="ladder criterion tables dem petsc threads sizes states python"
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) QUICK=1 ;;
@@ -37,8 +41,14 @@ while [ $# -gt 0 ]; do
     --ci-time) CI_TIME=1 ;;
     --against) AGAINST+=("$2"); shift ;;
     --suites-only) SUITES_ONLY=1 ;;
+    --only)
+      ONLY=" ${2//,/ } "
+      for x in $ONLY; do
+        case " $SECTIONS " in *" $x "*) ;; *) echo "error: scripts/benchmarks.sh: --only: unknown source '$x' (one of: $SECTIONS)" >&2; exit 2 ;; esac
+      done
+      shift ;;
     --out) OUT=$2; shift ;;
-    -h|--help) sed -n '2,23p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,26p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "error: scripts/benchmarks.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
@@ -47,9 +57,11 @@ done
 TARGET=${CARGO_TARGET_DIR:-$ROOT/target}
 RAW=$TARGET/benchmarks
 BIN=$TARGET/release/cempack
-if [ $SUITES_ONLY = 1 ]; then
-  [ -f "$RAW/machine.env" ] || { echo "error: scripts/benchmarks.sh: --suites-only needs the raw outputs of a full run in $RAW" >&2; exit 2; }
+if [ $SUITES_ONLY = 1 ] || [ -n "$ONLY" ]; then
+  [ -f "$RAW/machine.env" ] || { echo "error: scripts/benchmarks.sh: --suites-only and --only need the raw outputs of a full run in $RAW" >&2; exit 2; }
 fi
+# Whether source $1 runs: every source in a full run, the named ones with --only.
+want() { [ -z "$ONLY" ] || [[ "$ONLY" == *" $1 "* ]]; }
 
 # A fixed CPU-bound reference (10^7 float additions in Python), in seconds: the load
 # average misses a host whose cores are shared with other machines, this does not.
@@ -60,7 +72,16 @@ for i in range(10**7): s += i * 1e-9
 print(f"{time.perf_counter() - t:.2f}")' 2>/dev/null || echo unknown
 }
 
+if [ -n "$ONLY" ]; then
+  [ $SUITES_ONLY = 0 ] || { echo "error: scripts/benchmarks.sh: --only and --suites-only exclude each other" >&2; exit 2; }
+  [ "$(sed -n 's/^quick=//p' "$RAW/machine.env")" = $QUICK ] \
+    || { echo "error: scripts/benchmarks.sh: --only must use the last run's mode (--quick or not)" >&2; exit 2; }
+  ONLY_LOAD=$(cut -d' ' -f1 /proc/loadavg 2>/dev/null || echo unknown)
+fi
+note() { echo "$1" >> "$RAW/notes.txt"; echo "benchmarks: $1" >&2; }
+
 if [ $SUITES_ONLY = 0 ]; then
+if [ -z "$ONLY" ]; then
 rm -rf "$RAW" && mkdir -p "$RAW"
 # The machine and the load before anything runs.
 {
@@ -74,14 +95,14 @@ rm -rf "$RAW" && mkdir -p "$RAW"
   echo "commit=$(git rev-parse --short HEAD 2>/dev/null || echo unknown)$(git diff --quiet 2>/dev/null || echo ' (with uncommitted changes)')"
   echo "quick=$QUICK"
 } > "$RAW/machine.env"
-
-note() { echo "$1" >> "$RAW/notes.txt"; echo "benchmarks: $1" >&2; }
 touch "$RAW/notes.txt"
+fi
 
 echo "benchmarks: cargo build --release" >&2
 cargo build --release --quiet
 
 # 1. The moduli engine's speed-against-error ladder.
+if want ladder; then
 if [ $QUICK = 1 ]; then BENCH_FLAGS="--no-slab --no-sizes --replicate 1"; else BENCH_FLAGS=""; fi
 echo "benchmarks: cempack bench $BENCH_FLAGS --json" >&2
 # shellcheck disable=SC2086
@@ -90,9 +111,11 @@ if "$BIN" bench $BENCH_FLAGS --json > "$RAW/cempack-bench.json" 2> "$RAW/cempack
 else
   note "cempack bench failed: $(tail -1 "$RAW/cempack-bench.err")"; rm -f "$RAW/cempack-bench.json"
 fi
+fi
 
 # 2. criterion benches (their estimates are read from target/criterion after the run).
 QFLAG=""; [ $QUICK = 1 ] && QFLAG="--quick"
+if want criterion; then
 touch "$RAW/criterion.start"
 for b in bond network; do
   echo "benchmarks: cargo bench --bench $b -- $QFLAG" >&2
@@ -101,9 +124,10 @@ for b in bond network; do
     note "cargo bench --bench $b failed: $(tail -1 "$RAW/bench-$b.txt")"
   fi
 done
+fi
 
 # 3. Benches that print their own tables (medians with p5–p95).
-for b in solver tui; do
+want tables && for b in solver tui; do
   echo "benchmarks: cargo bench --bench $b -- $QFLAG" >&2
   # shellcheck disable=SC2086
   if ! cargo bench --quiet --bench $b -- $QFLAG > "$RAW/table-$b.txt" 2>&1; then
@@ -113,7 +137,8 @@ done
 
 # 4. DEM against LAMMPS, only where its environment already exists (never installs it).
 LMP_VENV=${LAMMPS_VENV:-/work/venv-lammps}
-if [ -x "$LMP_VENV/bin/lmp" ]; then
+if ! want dem; then :
+elif [ -x "$LMP_VENV/bin/lmp" ]; then
   REPEATS=3; [ $QUICK = 1 ] && REPEATS=1
   echo "benchmarks: scripts/bench-dem-vs-lammps.py --repeats $REPEATS" >&2
   if python3 scripts/bench-dem-vs-lammps.py --repeats $REPEATS --no-build --exe "$BIN" \
@@ -132,7 +157,7 @@ PETSC_PY=python3
 for py in /usr/bin/python3 python3; do
   if "$py" scripts/bench-solver-vs-petsc.py --check-deps > /dev/null 2>&1; then PETSC_PY=$py; break; fi
 done
-if [ -f scripts/bench-solver-vs-petsc.py ]; then
+if want petsc && [ -f scripts/bench-solver-vs-petsc.py ]; then
   echo "benchmarks: scripts/bench-solver-vs-petsc.py --markdown" >&2
   if "$PETSC_PY" scripts/bench-solver-vs-petsc.py --markdown > "$RAW/table-petsc.txt" 2> "$RAW/petsc.err"; then
     echo "scripts/bench-solver-vs-petsc.py --markdown" > "$RAW/table-petsc.cmd"
@@ -143,15 +168,15 @@ fi
 
 # 6. The default thread count against one thread, quiet and beside a CPU-bound process.
 RUNS=10; [ $QUICK = 1 ] && RUNS=3
-echo "benchmarks: scripts/bench-threads.sh --runs $RUNS" >&2
-if scripts/bench-threads.sh --runs $RUNS --exe "$BIN" > "$RAW/table-threads.txt" 2> "$RAW/threads.err"; then
+if ! want threads; then :
+elif echo "benchmarks: scripts/bench-threads.sh --runs $RUNS" >&2; scripts/bench-threads.sh --runs $RUNS --exe "$BIN" > "$RAW/table-threads.txt" 2> "$RAW/threads.err"; then
   echo "scripts/bench-threads.sh --runs $RUNS" > "$RAW/table-threads.cmd"
 else
   note "scripts/bench-threads.sh failed: $(tail -1 "$RAW/threads.err")"; rm -f "$RAW/table-threads.txt"
 fi
 
 # 6a. Where more threads start to pay: explicit counts by pack size (not in --quick).
-if [ $QUICK = 0 ]; then
+if [ $QUICK = 0 ] && want sizes; then
   echo "benchmarks: scripts/bench-threads.sh --sizes --runs 5" >&2
   if scripts/bench-threads.sh --sizes --runs 5 --exe "$BIN" > "$RAW/table-threads-sizes.txt" 2> "$RAW/threads-sizes.err"; then
     echo "scripts/bench-threads.sh --sizes --runs 5" > "$RAW/table-threads-sizes.cmd"
@@ -163,8 +188,8 @@ fi
 # 6b. The time to make one paper state (state 2) by the paper's route and by the direct
 # route: minutes per run at N = 4000; the quick mode makes 500-grain packs instead.
 STATE_N=4000; [ $QUICK = 1 ] && STATE_N=500
-echo "benchmarks: scripts/bench-states.sh --n $STATE_N" >&2
-if scripts/bench-states.sh --n $STATE_N --exe "$BIN" > "$RAW/table-states.txt" 2> "$RAW/states.err"; then
+if ! want states; then :
+elif echo "benchmarks: scripts/bench-states.sh --n $STATE_N" >&2; scripts/bench-states.sh --n $STATE_N --exe "$BIN" > "$RAW/table-states.txt" 2> "$RAW/states.err"; then
   echo "scripts/bench-states.sh --n $STATE_N" > "$RAW/table-states.cmd"
 else
   note "scripts/bench-states.sh failed: $(tail -1 "$RAW/states.err")"; rm -f "$RAW/table-states.txt"
@@ -173,8 +198,8 @@ fi
 # 7. cempack.solve from Python beside the release binary: the package built into a venv
 # under the target directory (pip install ./python builds the engine in release).
 PY_VENV=$TARGET/python-venv
-echo "benchmarks: python/bench/solve_vs_cli.py (pip install ./python into $PY_VENV)" >&2
-if { [ -x "$PY_VENV/bin/python" ] || python3 -m venv "$PY_VENV"; } \
+if ! want python; then :
+elif echo "benchmarks: python/bench/solve_vs_cli.py (pip install ./python into $PY_VENV)" >&2; { [ -x "$PY_VENV/bin/python" ] || python3 -m venv "$PY_VENV"; } \
     && "$PY_VENV/bin/python" -m pip install --quiet ./python > "$RAW/python.err" 2>&1 \
     && "$PY_VENV/bin/python" python/bench/solve_vs_cli.py --cli "$BIN" > "$RAW/table-python.txt" 2>> "$RAW/python.err"; then
   echo "python/bench/solve_vs_cli.py --cli target/release/cempack" > "$RAW/table-python.cmd"
@@ -209,7 +234,9 @@ fi
 [ $TEST_TIME = 1 ] && clean_clone_time test-time cargo test
 [ $CI_TIME = 1 ] && clean_clone_time ci-time .ci/run
 
-if [ $SUITES_ONLY = 0 ]; then
+if [ -n "$ONLY" ]; then
+  echo "$(echo $ONLY | tr ' ' ','): \`scripts/benchmarks.sh --only $(echo $ONLY | tr ' ' ',')$([ $QUICK = 1 ] && echo ' --quick')\`, source $(git rev-parse --short HEAD)$(git diff --quiet || echo ' (with uncommitted changes)'), $(date -u +%Y-%m-%d), load $ONLY_LOAD → $(cut -d' ' -f1 /proc/loadavg)" >> "$RAW/rerun.txt"
+elif [ $SUITES_ONLY = 0 ]; then
   echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)" >> "$RAW/machine.env"
   echo "host_loop_end=$(host_loop)" >> "$RAW/machine.env"
 fi

@@ -44,8 +44,18 @@ def _rows(path):
 
 
 def section(raw, esc):
-    """Markdown lines of the section, or [] when scripts/bench-against.sh has not run."""
-    d = os.path.join(raw, "against")
+    """Markdown lines of the section, or [] when scripts/bench-against.sh has not run: one
+    part per raw folder `against*` (`scripts/bench-against.sh --out RAW/against-…` keeps a
+    run of other flags beside the last one), in name order."""
+    parts = []
+    for name in sorted(os.listdir(raw)) if os.path.isdir(raw) else []:
+        if name.startswith("against") and os.path.isdir(os.path.join(raw, name)):
+            parts += _run(os.path.join(raw, name), esc)
+    return ["", "## Before and after", ""] + parts if parts else []
+
+
+def _run(d, esc):
+    """The part of one bench-against run (folder `d`), or [] without one."""
     listing = os.path.join(d, "commits.txt")
     if not os.path.exists(listing):
         return []
@@ -71,8 +81,7 @@ def section(raw, esc):
     old_labels = " ".join(c[1] for c in commits if c[0] != "head")
     benches = meta.get("benches", "tui solver").split()
     only = "".join(f" --bench {b}" for b in benches) if benches != ["tui", "solver"] else ""
-    out = ["", "## Before and after", "",
-           f"`scripts/bench-against.sh --rounds {rounds}"
+    out = [f"`scripts/bench-against.sh --rounds {rounds}"
            f"{'' if flags == '--quick' else ' --full'}{only} {old_labels}`: the benches of each "
            f"commit below and of this checkout ({esc(head[1])}), built in release and run in turn "
            f"({rounds} rounds, {'`-- --quick`' if flags == '--quick' else 'full repetitions'}), load average {esc(meta.get('load_start', '?'))} at the start and "
