@@ -3,7 +3,8 @@
 # run: `cargo bench --bench tui` and `--bench solver` are built at each COMMIT (a detached git
 # worktree with its own target directory under $BENCH_AGAINST_DIR, default
 # $CARGO_TARGET_DIR/against, reused by later runs) and here, then run in turn, ROUNDS times
-# (commit 1, commit 2, …, this checkout; again), so every build sees the same load.
+# (commit 1, commit 2, …, this checkout; again, the order turned by one), so every build
+# sees the same load.
 #
 # Usage: scripts/bench-against.sh [--rounds N] [--full] [--bench NAME] [--out DIR] COMMIT...
 #   --rounds N  rounds of alternation (default 3)
@@ -24,7 +25,7 @@ while [ $# -gt 0 ]; do
     --full) QFLAG="" ;;
     --bench) case "$2" in tui|solver) ONLY+=("$2") ;; *) echo "error: scripts/bench-against.sh: --bench '$2' must be tui or solver" >&2; exit 2 ;; esac; shift ;;
     --out) OUT=$2; shift ;;
-    -h|--help) sed -n '2,14p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    -h|--help) sed -n '2,15p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     -*) echo "error: scripts/bench-against.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
     *) COMMITS+=("$1") ;;
   esac
@@ -63,8 +64,12 @@ for k in "${!labels[@]}"; do
   args=(); for b in "${BENCHES[@]}"; do args+=(--bench "$b"); done
   (cd "$t" && CARGO_TARGET_DIR=$target cargo bench --quiet --no-run "${args[@]}") >&2
 done
+n=${#labels[@]}
 for r in $(seq 1 "$ROUNDS"); do
-  for k in "${!labels[@]}"; do
+  # The order turns by one build each round, so that a load rising (or falling) through the
+  # run does not always meet the same build last.
+  for i in $(seq 0 $((n - 1))); do
+    k=$(( (i + r - 1) % n ))
     t=${trees[$k]} target=${targets[$k]}
     for b in "${BENCHES[@]}"; do
       echo "bench-against: round $r/$ROUNDS, ${labels[$k]}, --bench $b" >&2
