@@ -183,3 +183,32 @@ fn every_material_range_is_checked_at_its_bounds() {
     assert!(err_of(&with(&|m| m.cement.density_kg_m3 = f64::INFINITY)).contains("cement-density"));
     assert!(with(&|m| m.cement.density_kg_m3 = 1e-9).validate().is_ok());
 }
+
+#[test]
+fn a_grain_is_named_only_when_every_field_is_a_named_material_s() {
+    assert_eq!(Grain::GLASS.name(), Some("glass"));
+    assert_eq!(Grain::QUARTZ.name(), Some("quartz"));
+    assert_eq!(Grain::STEEL.name(), Some("steel"));
+    for (n, g) in Grain::NAMED {
+        assert_eq!(g.name(), Some(n));
+    }
+    // One field off is another material, without a name.
+    let off = [
+        Grain {
+            young_pa: 71.0e9,
+            ..Grain::GLASS
+        },
+        Grain {
+            poisson: 0.29,
+            ..Grain::GLASS
+        },
+        Grain {
+            density_kg_m3: 2600.0,
+            ..Grain::GLASS
+        },
+        QUARTZ,
+    ];
+    for g in off {
+        assert_eq!(g.name(), None, "{g:?}");
+    }
+}
