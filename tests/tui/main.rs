@@ -30,6 +30,7 @@ mod tui_mouse;
 mod tui_open_packs;
 mod tui_pins;
 mod tui_pins_pictures;
+mod tui_pins_rows;
 mod tui_preset_files;
 mod tui_presets;
 mod tui_results;

@@ -168,6 +168,14 @@ fn a_delta_never_mixes_generations() {
     assert!(s.contains("Voigt K 4000 (1900) +111%"), "{s}");
 }
 
+/// The lines of screen `s` from the picture panel's tab line down.
+pub(crate) fn picture_part(s: &str) -> String {
+    s.lines()
+        .skip_while(|l| !l.contains(" zΦ "))
+        .collect::<Vec<_>>()
+        .join("\n")
+}
+
 #[test]
 fn the_curve_overlays_the_pinned_curve() {
     let app = compared();
@@ -179,7 +187,13 @@ fn the_curve_overlays_the_pinned_curve() {
     press(&mut app, KeyCode::Char('a'));
     let s = render(&app, 80, 24);
     assert!(s.contains("(pinned curve: vs S)"), "{s}");
-    assert_eq!(s.matches('∘').count(), 1, "only the legend's mark:\n{s}");
+    // In the picture (the controls mark the bond model the pin differs in).
+    let picture = picture_part(&s);
+    assert_eq!(
+        picture.matches('∘').count(),
+        1,
+        "only the legend's mark:\n{s}"
+    );
 }
 
 #[test]
@@ -203,9 +217,15 @@ fn y_cycles_the_curves_quantity_and_the_titles_follow() {
     );
     assert_eq!(app.view.curve_y, CurveY::Moduli, "back to K, G");
     press(&mut app, KeyCode::Char('y'));
-    let s = render(&app, 80, 24);
+    let s = render(&app, 100, 30);
     assert!(
         s.contains("K/K_u,G/G_u vs S") && s.contains("ratio vs S"),
+        "{s}"
+    );
+    // At 80 columns the tab keeps the x (every tab stays on the line), the header the y.
+    let s = render(&app, 80, 24);
+    assert!(
+        s.contains(" vs S ") && s.contains("K/K_u • G/G_u") && s.contains(" zΦ "),
         "{s}"
     );
     press(&mut app, KeyCode::Char('y'));

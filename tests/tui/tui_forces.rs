@@ -392,7 +392,8 @@ fn the_pinned_forces_of_the_same_load_are_overlaid_on_the_distribution() {
     let s = screen(&app, 160, 48);
     assert!(s.contains("• uncemented · pinned ∘"), "{s}");
     let legend_and_key = 2;
-    assert!(s.matches('∘').count() > legend_and_key + 2, "{s}");
+    let picture = crate::tui_compare::picture_part(&s);
+    assert!(picture.matches('∘').count() > legend_and_key + 2, "{s}");
     // Another load: the pin has no forces of it, none are drawn.
     press(&mut app, KeyCode::Char('a'));
     let mut xx = shear;
@@ -400,5 +401,7 @@ fn the_pinned_forces_of_the_same_load_are_overlaid_on_the_distribution() {
     deliver(&mut app, Reply::Forces(Ok(Box::new(xx))));
     let s = screen(&app, 160, 48);
     assert!(!s.contains("· pinned ∘"), "{s}");
-    assert_eq!(s.matches('∘').count(), 1, "the legend's only:\n{s}");
+    // In the picture (the controls mark the slider the pin differs in).
+    let picture = crate::tui_compare::picture_part(&s);
+    assert_eq!(picture.matches('∘').count(), 1, "the legend's only:\n{s}");
 }

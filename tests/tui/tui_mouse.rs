@@ -66,7 +66,7 @@ fn a_click_selects_the_control_under_it() {
 fn click_and_drag_on_a_bar_set_the_slider() {
     let mut app = app80();
     let y = row_of(&app, Control::C0);
-    let bar_w = cempack::tui::view::panels::bar_width(controls_width(80).into()) as u16;
+    let bar_w = cempack::tui::view::panels::bar_width(controls_width(&app, 80).into()) as u16;
     // The bar's last cell is the top of the range (c0 = 2).
     let e = mouse(&mut app, LEFT, BAR_X + bar_w - 1, y);
     assert_eq!(app.selected_control(), Control::C0);
@@ -119,6 +119,34 @@ fn a_click_on_a_tab_shows_that_picture() {
         assert_eq!(app.view.picture, p);
     }
     assert_eq!(app.view.picture, Picture::Collapse);
+}
+
+#[test]
+fn every_tab_stays_on_the_80_column_line_with_the_longest_curve_title() {
+    use cempack::tui::state::curve::{CurveX, CurveY, tab_title};
+    let mut app = app80();
+    app.view.curve_y = CurveY::Uncemented;
+    app.view.curve_x = CurveX::H0;
+    assert_eq!(tab_title(&app, Picture::Curve), "K/K_u,G/G_u vs h0/d");
+    let s = render(&app, 80, 24);
+    let tabs_y = 1 + cempack::tui::view::TOP_ROWS;
+    let line = s.lines().nth(usize::from(tabs_y)).expect("the tab line");
+    for title in [" vs h0/d ", " sensitivity ", " zΦ "] {
+        assert!(line.contains(title), "{title}: {line}");
+    }
+    // The mouse's tabs are the drawn ones: each inside the line, each click shows it.
+    for (p, x0, x1) in tab_spans(&app) {
+        assert!(x1 <= 80, "{p:?} at {x0}–{x1}");
+        mouse(&mut app, LEFT, (x0 + x1) / 2, tabs_y);
+        assert_eq!(app.view.picture, p);
+    }
+    // Wide enough, the curve's tab keeps its full title.
+    app.view.size = Some((120, 40));
+    assert!(
+        render(&app, 120, 40).contains(" K/K_u,G/G_u vs h0/d "),
+        "{}",
+        render(&app, 120, 40)
+    );
 }
 
 #[test]

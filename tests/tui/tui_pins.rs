@@ -1,7 +1,9 @@
 //! Up to three pinned scenarios: each is overlaid in the pictures with its own mark, the
-//! legend above the picture names each by what differs from the current scenario (every
-//! difference visible at 80 columns, wrapped), a fourth pin is refused with the way out,
-//! and the export writes each drawn pin as its own series and file. Snapshot at 80×24.
+//! one-line legend above the picture names each by what differs from the current scenario
+//! (every difference on screen at 80 columns: the controls a pin differs in carry its
+//! mark, the selected one's value in every pin is on the status line), a fourth pin is
+//! refused with the way out, and the export writes each drawn pin as its own series and
+//! file. Snapshot at 80×24.
 
 use crate::tui_compare::fill;
 use crate::tui_support::*;
@@ -14,7 +16,7 @@ use ratatui::crossterm::event::KeyCode;
 
 /// Move each of `controls` one step right, then deliver the new scenario's results with
 /// K and G multiplied by `scale`.
-fn change(app: &mut App, controls: &[Control], scale: f64) {
+pub(crate) fn change(app: &mut App, controls: &[Control], scale: f64) {
     for &c in controls {
         select(app, c);
         press(app, KeyCode::Right);
@@ -24,7 +26,7 @@ fn change(app: &mut App, controls: &[Control], scale: f64) {
 
 /// Three pins, each three controls away from the next, and the current scenario three
 /// controls away from the last pin.
-fn three_pins() -> App {
+pub(crate) fn three_pins() -> App {
     let mut app = app_in(std::path::Path::new("presets"));
     resubmit(&mut app);
     fill(&mut app, 1.0);
@@ -52,19 +54,73 @@ fn three_pins() -> App {
 
 #[test]
 fn three_pins_are_overlaid_and_named_with_every_difference_at_80_columns() {
-    let app = three_pins();
+    let mut app = three_pins();
     assert_eq!(app.results.pins.len(), MAX_PINS);
     let s = render(&app, 80, 24);
     assert!(s.lines().all(|l| l.chars().count() <= 80), "{s}");
-    // Every difference of every pin, whole, on screen (the legend wraps, never cuts).
-    for p in &app.results.pins {
+    // The legend is one line, under the tab line; the picture's header follows it.
+    let lines: Vec<&str> = s.lines().collect();
+    let tabs = lines.iter().position(|l| l.contains(" zΦ ")).expect("tabs");
+    let legend = lines[tabs + 1];
+    assert!(legend.starts_with("pinned ∘ "), "{s}");
+    assert!(lines[tabs + 2].starts_with("K • G"), "{s}");
+    // Every pin is named there by its first difference, whole, after its mark.
+    for (p, m) in app.results.pins.iter().zip(PIN_MARKS) {
         let name = pin_name(&app.edit.scenario, &p.scenario);
         let parts: Vec<&str> = name.split(", ").collect();
         assert!(parts.len() >= 3, "three differences at least: {name}");
-        for part in parts {
-            assert!(s.contains(part), "{part} of {name} on screen:\n{s}");
+        assert!(
+            legend.contains(&format!("{m} {}", parts[0])),
+            "{name}:\n{s}"
+        );
+    }
+    // Every difference of every pin is on screen: the control's row carries the marks of
+    // the pins that differ there, and with it selected the status line gives each
+    // pin's value.
+    let rows = cempack::tui::update::mouse::control_rows(&app);
+    let mut differences = 0;
+    for (c, y) in rows {
+        let now = c.display(&app.edit.scenario);
+        let marks: String = app
+            .results
+            .pins
+            .iter()
+            .zip(PIN_MARKS)
+            .filter(|(p, _)| c.display(&p.scenario) != now)
+            .map(|(_, m)| m)
+            .collect();
+        if marks.is_empty() {
+            continue;
+        }
+        let row = lines[usize::from(y)];
+        // After the value (and its warning mark, if any): exactly these pins' marks.
+        let after = row.split_once(&now).map(|(_, r)| r).unwrap_or_default();
+        let after = after.trim_start_matches('!');
+        assert!(after.starts_with(&format!(" {marks} ")), "{c:?}: {row}");
+        select(&mut app, c);
+        cempack::tui::update::expire_status(
+            &mut app,
+            std::time::Instant::now() + cempack::tui::state::app::STATUS_TTL,
+        );
+        let shown = render(&app, 80, 24);
+        let status = shown.lines().nth(22).expect("the status line");
+        for (p, m) in app.results.pins.iter().zip(PIN_MARKS) {
+            let want = format!("{m} {}", c.display(&p.scenario));
+            assert!(status.contains(&want), "{c:?}: {want} in {status}");
+            differences += usize::from(c.display(&p.scenario) != now);
         }
     }
+    let named: usize = app
+        .results
+        .pins
+        .iter()
+        .map(|p| {
+            pin_name(&app.edit.scenario, &p.scenario)
+                .split(", ")
+                .count()
+        })
+        .sum();
+    assert_eq!(differences, named, "every named difference is on screen");
     // Each pin's curve drawn with its own mark, the header lists the marks.
     assert!(s.contains("pinned ∘×+"), "{s}");
     for m in PIN_MARKS {
@@ -120,27 +176,5 @@ fn the_export_writes_every_drawn_pin_as_its_own_series_and_file() {
     let third = &fig.panels[0].series[6].points;
     for (a, b) in cur.iter().zip(third) {
         assert!((b.1 / a.1 - 1.2 / 1.3).abs() < 1e-9, "{a:?} {b:?}");
-    }
-}
-
-#[test]
-fn the_ratio_row_keeps_value_and_change_at_80_columns_with_three_pins() {
-    use cempack::tui::format::sig;
-    use cempack::tui::state::compare::delta_short;
-    let app = three_pins();
-    let s = render(&app, 80, 24);
-    let b = app.results.baseline().expect("pinned");
-    // The row of the ratios to the uncemented pack, and the rows beside it that showed Δ
-    // only before (the Voigt row, 48 columns compact, still does at 46).
-    for label in ["K/K_u", "G/G_u", "G/K", "K_u", "G_u", "Vp", "Vs", "ν*"] {
-        let q = cempack::tui::state::quantities::ROWS
-            .iter()
-            .flat_map(|r| r.iter())
-            .find(|q| q.label == label)
-            .unwrap_or_else(|| panic!("{label} is a results cell"));
-        let (v, level, _) = app.value_of(q).expect("a value");
-        let bv = b.value(q, level).expect("a pinned value");
-        let want = format!("{label} {} {}", sig(v.v), delta_short(v.v, bv.v));
-        assert!(s.contains(&want), "{want}:\n{s}");
     }
 }

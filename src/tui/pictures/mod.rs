@@ -15,7 +15,7 @@ use crate::tui::format::sig;
 use crate::tui::pictures::curve::curve;
 use crate::tui::pictures::dist::{histogram, pressure, z_of_h};
 use crate::tui::state::app::{App, Picture};
-use crate::tui::state::curve::tab_title;
+use crate::tui::state::curve::tab_titles;
 use crate::tui::theme::Theme;
 use crate::tui::worker::compute::Level;
 use ratatui::Frame;
@@ -27,13 +27,13 @@ use ratatui::widgets::{Block, Dataset, GraphType, Paragraph};
 /// Draw the picture panel with its tab titles.
 pub fn pictures(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     let mut tabs = vec![Span::raw(" ")];
-    for p in Picture::ALL {
+    for (p, title) in tab_titles(app, area.width as usize) {
         let style = if p == app.view.picture {
             th.selected()
         } else {
             th.dim()
         };
-        tabs.push(Span::styled(format!(" {} ", tab_title(app, p)), style));
+        tabs.push(Span::styled(format!(" {title} "), style));
         tabs.push(Span::raw(" "));
     }
     let block = Block::new()
@@ -42,7 +42,7 @@ pub fn pictures(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     let mut inner = block.inner(area);
     frame.render_widget(block, area);
     // The pins' legend above the picture: each pinned scenario's mark and what differs
-    // from the current one, wrapped rather than cut so that every difference shows.
+    // from the current one, on one line so that the picture keeps its rows.
     let legend = pin_legend(app, inner.width as usize);
     if !legend.is_empty() {
         let n = (legend.len() as u16).min(inner.height.saturating_sub(2));
@@ -68,48 +68,65 @@ pub fn pictures(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     }
 }
 
-/// The legend of the pinned scenarios in lines of at most `width` columns: `pinned ∘ state
-/// 4, a/R 0.35 · × slab` (each pin's mark, then its values where it differs from the
-/// current scenario). A line breaks between two differences, never inside one (a
-/// difference longer than the line is cut). Empty without pins.
+/// The legend of the pinned scenarios, one line of at most `width` columns: `pinned ∘
+/// state 4, a/R 0.35 · × slab` (each pin's mark, then its values where it differs from
+/// the current scenario). When every difference does not fit, each pin keeps its first
+/// ones that do and says how many more it has (`(4 more)`): the controls panel marks
+/// every control a pin differs in, and the status line gives the selected control's
+/// value in every pin. Empty without pins.
 pub fn pin_legend(app: &App, width: usize) -> Vec<String> {
-    use crate::tui::state::compare::{PIN_MARKS, pin_name};
-    // (starts a pin, text)
-    let mut words: Vec<(bool, String)> = Vec::new();
-    for (i, p) in app.results.pins.iter().enumerate() {
-        let name = pin_name(&app.edit.scenario, &p.scenario);
-        let parts: Vec<&str> = name.split(", ").collect();
-        let last = parts.len() - 1;
-        for (k, part) in parts.iter().enumerate() {
-            let mut w = if k == 0 {
-                format!("{} {part}", PIN_MARKS[i])
-            } else {
-                (*part).to_string()
-            };
-            if k < last {
-                w.push(',');
-            }
-            words.push((k == 0, w));
-        }
-    }
-    if words.is_empty() {
+    use crate::tui::state::compare::pin_name;
+    let names: Vec<Vec<String>> = app
+        .results
+        .pins
+        .iter()
+        .map(|p| {
+            pin_name(&app.edit.scenario, &p.scenario)
+                .split(", ")
+                .map(str::to_string)
+                .collect()
+        })
+        .collect();
+    if names.is_empty() {
         return vec![];
     }
-    let mut lines: Vec<String> = Vec::new();
-    let mut line = String::from("pinned");
-    for (i, (starts, w)) in words.into_iter().enumerate() {
-        let sep = if starts && i > 0 { " · " } else { " " };
-        let len = |t: &str| t.chars().count();
-        if len(&line) + len(sep) + len(&w) > width {
-            lines.push(std::mem::take(&mut line));
-            line = crate::tui::format::fit(&w, width);
-        } else {
-            line.push_str(sep);
-            line.push_str(&w);
+    let len = |t: &str| t.chars().count();
+    // Each pin's first difference, then one more per pin in turn while the line fits.
+    let mut shown = vec![1; names.len()];
+    loop {
+        let mut grew = false;
+        for i in 0..names.len() {
+            if shown[i] < names[i].len() {
+                shown[i] += 1;
+                if len(&legend_text(&names, &shown)) <= width {
+                    grew = true;
+                } else {
+                    shown[i] -= 1;
+                }
+            }
+        }
+        if !grew {
+            break;
         }
     }
-    lines.push(line);
-    lines
+    vec![crate::tui::format::fit(&legend_text(&names, &shown), width)]
+}
+
+/// The legend line with the first `shown[i]` differences of pin `i` (`names[i]`).
+fn legend_text(names: &[Vec<String>], shown: &[usize]) -> String {
+    use crate::tui::state::compare::PIN_MARKS;
+    let mut line = String::from("pinned");
+    for (i, parts) in names.iter().enumerate() {
+        let k = shown[i].min(parts.len());
+        line.push_str(if i == 0 { " " } else { " · " });
+        line.push_str(PIN_MARKS[i]);
+        line.push(' ');
+        line.push_str(&parts[..k].join(", "));
+        if k < parts.len() {
+            line.push_str(&format!(" ({} more)", parts.len() - k));
+        }
+    }
+    line
 }
 
 /// Header text with the level tag of the data shown.

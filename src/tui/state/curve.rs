@@ -197,6 +197,30 @@ pub fn tab_title(app: &App, p: Picture) -> String {
     }
 }
 
+/// The tab titles of every picture on a tab line `width` columns wide (` title ` each,
+/// one column before and between): [`tab_title`]'s, except the curve's, which keeps only
+/// its x quantity (`vs h0/d`) when the full titles would push the last tabs off the line
+/// (the picture's header names its y quantity).
+pub fn tab_titles(app: &App, width: usize) -> Vec<(Picture, String)> {
+    let mut titles: Vec<(Picture, String)> = Picture::ALL
+        .iter()
+        .map(|&p| (p, tab_title(app, p)))
+        .collect();
+    // One column before the first tab, ` title ` each, one between two (none after the
+    // last: the rule that follows it may be cut).
+    let line = |t: &[(Picture, String)]| -> usize {
+        t.iter().map(|(_, s)| s.chars().count() + 3).sum::<usize>()
+    };
+    if line(&titles) > width {
+        for (p, t) in &mut titles {
+            if *p == Picture::Curve {
+                *t = format!("vs {}", curve_axis(app).name);
+            }
+        }
+    }
+    titles
+}
+
 /// The pinned baseline's curve when it can be drawn on the current curve's axes
 /// ([`pinned_curves`] of the first pin); `None` without a pinned curve.
 pub fn pinned_curve(app: &App) -> Option<Result<&Curve, &'static str>> {

@@ -11,15 +11,15 @@
 use crate::tui::state::action::{Action, Step};
 use crate::tui::state::app::{App, Mode, Picture};
 use crate::tui::state::controls::Control;
-use crate::tui::state::curve::tab_title;
+use crate::tui::state::curve::tab_titles;
 use ratatui::crossterm::event::{MouseButton, MouseEvent, MouseEventKind};
 
 /// Columns before a slider's bar ([`crate::tui::view::panels::BAR_X`]).
 pub const BAR_X: u16 = crate::tui::view::panels::BAR_X as u16;
 
 /// Width of the controls panel for a terminal `width` columns wide (as the view lays it).
-pub fn controls_width(width: u16) -> u16 {
-    (width / 3).clamp(33, 48)
+pub fn controls_width(app: &App, width: u16) -> u16 {
+    crate::tui::view::controls_width(app, width)
 }
 
 /// The row (screen y) of each visible control, in panel order.
@@ -40,8 +40,9 @@ pub fn control_rows(app: &App) -> Vec<(Control, u16)> {
 pub fn tab_spans(app: &App) -> Vec<(Picture, u16, u16)> {
     let mut x = 1;
     let mut out = Vec::new();
-    for p in Picture::ALL {
-        let w = tab_title(app, p).chars().count() as u16 + 2;
+    let width = app.view.size.map_or(u16::MAX, |(w, _)| w);
+    for (p, title) in tab_titles(app, usize::from(width)) {
+        let w = title.chars().count() as u16 + 2;
         out.push((p, x, x + w));
         x += w + 1;
     }
@@ -74,7 +75,7 @@ pub fn action_for(app: &App, ev: &MouseEvent) -> Option<Action> {
                     .find(|(_, a, b)| (*a..*b).contains(&x))
                     .map(|(p, _, _)| Action::ShowPicture(p));
             }
-            let left = controls_width(w);
+            let left = controls_width(app, w);
             if app.view.full_picture {
                 return None;
             }
@@ -89,7 +90,7 @@ pub fn action_for(app: &App, ev: &MouseEvent) -> Option<Action> {
             }
         }
         MouseEventKind::Drag(MouseButton::Left) => {
-            let left = controls_width(w);
+            let left = controls_width(app, w);
             let rows = control_rows(app);
             let sel = app.selected_control();
             let on_row = rows.iter().any(|(c, r)| *c == sel && *r == y);
@@ -114,7 +115,7 @@ pub const RESULTS_Y: u16 = 3;
 pub fn result_at(app: &App, x: u16, y: u16) -> Option<(usize, usize)> {
     let (w, _) = app.view.size?;
     // The results panel starts after the controls and a one-column gap.
-    let left = controls_width(w) + 1;
+    let left = controls_width(app, w) + 1;
     let r = usize::from(y.checked_sub(RESULTS_Y)?);
     if x < left || r >= crate::tui::state::quantities::ROWS.len() {
         return None;

@@ -2,9 +2,10 @@
 //! (what it is, why it matters, the physical picture: `crate::tui::view::plain`), then
 //! the paper's terms: its catalogue entry (the definition, the formula, the paper's
 //! equation or figure, the unit), the current value with the level and the samples
-//! behind it, the pinned baseline's value, and where the value stands against its
-//! validity (Dvorkin-Nur's calibration, pruned grains, extrapolated bonds). The pane is
-//! 78×16 (it fits 80×24); what does not fit scrolls with ↑↓ and PgUp/PgDn.
+//! behind it, each pinned scenario's value and the change against it, and where the value
+//! stands against its validity (Dvorkin-Nur's calibration, pruned grains, extrapolated
+//! bonds). The pane is 78×16 (it fits 80×24); what does not fit scrolls with ↑↓ and
+//! PgUp/PgDn.
 
 use crate::scenario::Rule;
 use crate::scenario::validity::DN_QUANTITIES;
@@ -36,7 +37,9 @@ pub fn quantity_lines(app: &App, q: &Quantity) -> Vec<(String, String)> {
             .unwrap_or_default(),
     );
     rows.push(("value".into(), value_text(app, q)));
-    if let Some(b) = app.results.baseline() {
+    // Each pin's value and the change against it (the panel's Δ is against the first).
+    let pins = &app.results.pins;
+    for (i, b) in pins.iter().enumerate() {
         let level = app.value_of(q).map_or(Level::Full, |(_, l, _)| l);
         let text = match (b.value(q, level), app.value_of(q)) {
             (Some(bv), Some((v, _, fresh))) => format!(
@@ -55,7 +58,11 @@ pub fn quantity_lines(app: &App, q: &Quantity) -> Vec<(String, String)> {
             }
             (None, _) => "– (not computed for the pinned scenario)".into(),
         };
-        rows.push(("pinned".into(), text));
+        let key = match pins.len() {
+            1 => "pinned".to_string(),
+            _ => format!("pinned {}", crate::tui::state::compare::PIN_MARKS[i]),
+        };
+        rows.push((key, text));
     }
     if let Some(e) = e {
         let unit = match (e.unit, q.unit) {

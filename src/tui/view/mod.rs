@@ -3,6 +3,7 @@
 //! `help`, the lesson pane in `lesson`, the explain pane's text in `explain`); the panels
 //! are in `panels`, the pictures in `crate::tui::pictures`.
 
+pub mod compare;
 pub mod copy;
 pub mod explain;
 pub mod help;
@@ -17,6 +18,7 @@ use crate::tui::state::app::{App, Discard, Mode, Stage};
 use crate::tui::state::app::{MIN_HEIGHT, MIN_WIDTH};
 use crate::tui::state::keymap;
 use crate::tui::theme::Theme;
+pub use crate::tui::view::compare::{PINNED_RESULTS_W, controls_width};
 pub use crate::tui::view::explain::explain_lines;
 use crate::tui::worker::compute::Level;
 use ratatui::Frame;
@@ -81,7 +83,7 @@ pub fn view(app: &App, frame: &mut Frame) {
         Constraint::Length(1),
     ])
     .areas(area);
-    let left_w = (area.width / 3).clamp(33, 48);
+    let left_w = controls_width(app, area.width);
     let [controls, _, results] = Layout::horizontal([
         Constraint::Length(left_w),
         Constraint::Length(1),
@@ -288,12 +290,21 @@ fn status_line(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
     let line = match &app.view.status {
         Some(s) if s.error => Line::styled(fit(&s.text, w), th.error()),
         Some(s) => Line::raw(fit(&s.text, w)),
-        None => Line::styled(
-            app.best()
-                .map(|(_, o, _)| fit(&o.note, w))
-                .unwrap_or_default(),
-            th.dim(),
-        ),
+        // The results cursor's cell against every pin (the cells hold the first's Δ), or
+        // the selected control's value in every pin where one differs.
+        None => match compare::cursor_against_pins(app).or_else(|| {
+            matches!(app.view.mode, Mode::Normal)
+                .then(|| compare::control_against_pins(app))
+                .flatten()
+        }) {
+            Some(t) => Line::raw(fit(&t, w)),
+            None => Line::styled(
+                app.best()
+                    .map(|(_, o, _)| fit(&o.note, w))
+                    .unwrap_or_default(),
+                th.dim(),
+            ),
+        },
     };
     frame.render_widget(Paragraph::new(line), area);
 }

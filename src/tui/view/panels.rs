@@ -67,10 +67,19 @@ pub fn controls(app: &App, frame: &mut Frame, area: Rect, th: Theme) {
             (Some(r), Some(v)) => slider_bar(r.fraction(v), bar_w),
             _ => String::new(),
         };
+        // The pins that differ here, after the value (their values: the status line).
+        let marks = super::compare::differing_marks(app, c);
+        let marks = if marks.is_empty() {
+            marks
+        } else {
+            format!(" {marks}")
+        };
+        let pad = 10usize.saturating_sub(value.chars().count() + marks.chars().count());
         let label = Span::raw(format!("{marker}{:<8}", c.label()));
         let mut spans = vec![
             label,
-            Span::styled(format!("{value:<10}"), value_style),
+            Span::styled(value, value_style),
+            Span::styled(format!("{marks}{}", " ".repeat(pad)), th.bulk()),
             Span::styled(bar, th.dim()),
         ];
         if selected {
