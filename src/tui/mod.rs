@@ -257,9 +257,11 @@ fn handle_input(app: &mut App, input: Input, worker: &Worker) -> Result<bool> {
     }
     let action = match input {
         Input::Worker(m) => Some(Action::Worker(m)),
-        // Any key closes the first-start overlay, bound or not.
+        // Any key closes the first-start overlay, bound or not, once it is drawn (a
+        // terminal too small to draw it takes `q` as quit).
         Input::Term(Event::Key(k))
             if app.view.welcome.is_some()
+                && !app.too_small()
                 && k.kind == ratatui::crossterm::event::KeyEventKind::Press =>
         {
             Some(Action::DismissWelcome)

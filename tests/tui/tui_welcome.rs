@@ -71,3 +71,36 @@ fn the_overlay_fits_80x24() {
     app.view.welcome = Some(d.path().join("welcomed"));
     insta::assert_snapshot!(screen(&app, 80, 24));
 }
+
+#[test]
+fn a_terminal_too_small_to_draw_the_overlay_keeps_it_unseen_and_q_quits() {
+    let d = tempfile::tempdir().unwrap();
+    let flag = d.path().join("welcomed");
+    let mut app = with_all_levels(app_in(d.path()));
+    app.view.welcome = Some(flag.clone());
+    update(
+        &mut app,
+        cempack::tui::state::action::Action::Resize(60, 20),
+    );
+    assert!(app.too_small());
+    assert!(!screen(&app, 60, 20).contains(TITLE.trim()));
+    // A key while the overlay cannot be seen neither closes nor remembers it.
+    let effects = press(&mut app, KeyCode::Down);
+    assert!(effects.is_empty(), "{effects:?}");
+    assert_eq!(app.view.welcome, Some(flag.clone()));
+    // Enlarged, the overlay is drawn and takes the next key.
+    update(
+        &mut app,
+        cempack::tui::state::action::Action::Resize(80, 24),
+    );
+    assert!(screen(&app, 80, 24).contains(TITLE.trim()));
+    update(
+        &mut app,
+        cempack::tui::state::action::Action::Resize(60, 20),
+    );
+    // `q` quits, as the too-small screen says, and the overlay stays unseen.
+    let effects = press(&mut app, KeyCode::Char('q'));
+    assert!(app.view.quit);
+    assert!(effects.is_empty(), "{effects:?}");
+    assert_eq!(app.view.welcome, Some(flag));
+}

@@ -65,8 +65,9 @@ pub enum Effect {
 /// Apply `action` to `app`; returns the effects to run.
 pub fn update(app: &mut App, action: Action) -> Vec<Effect> {
     // The first-start overlay takes the first key (or click) for itself: it closes and
-    // is remembered; nothing else happens to that key.
-    if app.view.welcome.is_some() && is_input(&action) {
+    // is remembered; nothing else happens to that key. While the terminal is too small
+    // the overlay is not drawn: it waits, unseen and not remembered, and `q` quits.
+    if app.view.welcome.is_some() && is_input(&action) && !app.too_small() {
         let flag = app.view.welcome.take().expect("checked above");
         return vec![Effect::RememberWelcome(flag)];
     }
