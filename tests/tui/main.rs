@@ -24,6 +24,7 @@ mod tui_forces;
 mod tui_glossary;
 mod tui_keymap;
 mod tui_lesson_steps;
+mod tui_lesson_symbols;
 mod tui_lessons;
 mod tui_log_steps;
 mod tui_mouse;
