@@ -3,6 +3,7 @@
 //! `help`, the lesson pane in `lesson`, the explain pane's text in `explain`); the panels
 //! are in `panels`, the pictures in `crate::tui::pictures`.
 
+pub mod cells;
 pub mod compare;
 pub mod copy;
 pub mod explain;
