@@ -16,7 +16,7 @@ use ratatui::crossterm::event::KeyCode;
 
 /// Move each of `controls` one step right, then deliver the new scenario's results with
 /// K and G multiplied by `scale`.
-pub(crate) fn change(app: &mut App, controls: &[Control], scale: f64) {
+fn change(app: &mut App, controls: &[Control], scale: f64) {
     for &c in controls {
         select(app, c);
         press(app, KeyCode::Right);
@@ -24,32 +24,46 @@ pub(crate) fn change(app: &mut App, controls: &[Control], scale: f64) {
     fill(app, scale);
 }
 
+/// The default scenario's results, then for each step a pin and the step's controls
+/// moved one step right, with K and G multiplied by the step's scale.
+pub(crate) fn pinned_along(steps: &[(&[Control], f64)]) -> App {
+    let mut app = app_in(std::path::Path::new("presets"));
+    resubmit(&mut app);
+    fill(&mut app, 1.0);
+    for (controls, scale) in steps {
+        press(&mut app, KeyCode::Char('p'));
+        change(&mut app, controls, *scale);
+    }
+    app.view.picture = Picture::Curve;
+    app
+}
+
 /// Three pins, each three controls away from the next, and the current scenario three
 /// controls away from the last pin.
 pub(crate) fn three_pins() -> App {
+    pinned_along(&[
+        (&[Control::Model, Control::C0, Control::CementPoisson], 1.1),
+        (&[Control::Alpha, Control::H0, Control::CementShear], 1.2),
+        (&[Control::Model, Control::C0, Control::CementPoisson], 1.3),
+    ])
+}
+
+#[test]
+fn a_pin_of_the_other_morphology_marks_the_morphology_not_its_sliders() {
     let mut app = app_in(std::path::Path::new("presets"));
     resubmit(&mut app);
     fill(&mut app, 1.0);
     press(&mut app, KeyCode::Char('p'));
-    change(
-        &mut app,
-        &[Control::Model, Control::C0, Control::CementPoisson],
-        1.1,
-    );
-    press(&mut app, KeyCode::Char('p'));
-    change(
-        &mut app,
-        &[Control::Alpha, Control::H0, Control::CementShear],
-        1.2,
-    );
-    press(&mut app, KeyCode::Char('p'));
-    change(
-        &mut app,
-        &[Control::Model, Control::C0, Control::CementPoisson],
-        1.3,
-    );
-    app.view.picture = Picture::Curve;
-    app
+    press(&mut app, KeyCode::Char('m'));
+    fill(&mut app, 1.3);
+    let s = render(&app, 80, 24);
+    assert!(s.contains("pinned ∘ bridging"), "{s}");
+    // Coating's Δ/R has no value in the bridging pin: not a difference, as in its name.
+    let lines: Vec<&str> = s.lines().collect();
+    for (c, y) in cempack::tui::update::mouse::control_rows(&app) {
+        let row = lines[usize::from(y)];
+        assert_eq!(row.contains('∘'), c == Control::Morphology, "{c:?}: {row}");
+    }
 }
 
 #[test]

@@ -3,31 +3,20 @@
 //! results their columns), and the results cursor's cell is spelled out against every
 //! pin on the status line. Snapshots at 80×24 with one and three pins.
 
-use crate::tui_compare::fill;
-use crate::tui_pins::{change, three_pins};
+use crate::tui_pins::{pinned_along, three_pins};
 use crate::tui_support::*;
 use cempack::tui::format::{pm, sig};
-use cempack::tui::state::app::{App, Picture, STATUS_TTL};
+use cempack::tui::state::app::{App, STATUS_TTL};
 use cempack::tui::state::compare::{PIN_MARKS, delta, delta_short};
 use cempack::tui::state::controls::Control;
 use cempack::tui::state::quantities::ROWS;
-use cempack::tui::update::{expire_status, resubmit};
+use cempack::tui::update::expire_status;
 use ratatui::crossterm::event::KeyCode;
 
 /// One pin, and the current scenario three controls away from it with K and G 30 %
 /// higher.
 fn one_pin() -> App {
-    let mut app = app_in(std::path::Path::new("presets"));
-    resubmit(&mut app);
-    fill(&mut app, 1.0);
-    press(&mut app, KeyCode::Char('p'));
-    change(
-        &mut app,
-        &[Control::Alpha, Control::H0, Control::CementShear],
-        1.3,
-    );
-    app.view.picture = Picture::Curve;
-    app
+    pinned_along(&[(&[Control::Alpha, Control::H0, Control::CementShear], 1.3)])
 }
 
 /// The results panel's part of each screen line (right of the controls panel).

@@ -185,13 +185,20 @@ pub fn pin_name(cur: &Scenario, base: &Scenario) -> String {
 /// The controls in which `cur` and `base` differ, with the value of each (screen text);
 /// a morphology's own sliders are left out when the morphology itself differs.
 fn differing(cur: &Scenario, base: &Scenario) -> Vec<(Control, String, String)> {
-    let morph_differs = Control::Morphology.display(cur) != Control::Morphology.display(base);
     Control::visible(cur)
         .into_iter()
-        .filter(|c| !(morph_differs && matches!(c, Control::Alpha | Control::H0 | Control::Delta)))
+        .filter(|&c| differs_in(cur, base, c))
         .map(|c| (c, c.display(cur), c.display(base)))
-        .filter(|(_, a, b)| a != b)
         .collect()
+}
+
+/// True when `base` differs from `cur` in control `c` as a pin's name counts it: a
+/// morphology's own sliders (a/R, h0/d, Δ/R) do not count when the morphology itself
+/// differs (the other morphology has no value there).
+pub fn differs_in(cur: &Scenario, base: &Scenario, c: Control) -> bool {
+    let morph_differs = Control::Morphology.display(cur) != Control::Morphology.display(base);
+    !(morph_differs && matches!(c, Control::Alpha | Control::H0 | Control::Delta))
+        && c.display(cur) != c.display(base)
 }
 
 /// True for the controls whose values name themselves ("state 4", "all", "coating",

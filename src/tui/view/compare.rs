@@ -7,7 +7,7 @@
 
 use crate::tui::format::{pm, sig};
 use crate::tui::state::app::{App, Mode};
-use crate::tui::state::compare::{PIN_MARKS, delta};
+use crate::tui::state::compare::{PIN_MARKS, delta, differs_in};
 use crate::tui::state::controls::Control;
 use crate::tui::state::quantities;
 
@@ -66,14 +66,14 @@ pub fn cursor_against_pins(app: &App) -> Option<String> {
 }
 
 /// The marks of the pins whose value of control `c` differs from the current one
-/// (`∘×`), in pinning order; empty when none differs.
+/// (`∘×`), in pinning order, as the pins' names count a difference
+/// ([`differs_in`]); empty when none differs.
 pub fn differing_marks(app: &App, c: Control) -> String {
-    let now = c.display(&app.edit.scenario);
     app.results
         .pins
         .iter()
         .zip(PIN_MARKS)
-        .filter(|(p, _)| c.display(&p.scenario) != now)
+        .filter(|(p, _)| differs_in(&app.edit.scenario, &p.scenario, c))
         .map(|(_, m)| m)
         .collect()
 }
@@ -95,7 +95,12 @@ pub fn control_against_pins(app: &App) -> Option<String> {
         c.display(&app.edit.scenario)
     )];
     for (p, m) in app.results.pins.iter().zip(PIN_MARKS) {
-        parts.push(format!("{m} {}", c.display(&p.scenario)));
+        // A slider of the other morphology has no value in that pin.
+        let v = c.display(&p.scenario);
+        parts.push(format!(
+            "{m} {}",
+            if v.is_empty() { "–" } else { v.as_str() }
+        ));
     }
     Some(parts.join(" · "))
 }
