@@ -12,7 +12,9 @@
 //! the pairs in list order after the loop), are bitwise those of one sequential pass, so a
 //! run does not depend on the thread count.
 
+use super::batch::Batch;
 use super::contact::{ContactLaw, PairForce, PairState};
+use super::lanes::Width;
 use super::neighbor::{Pair, min_image};
 use super::sim::Cohesion;
 use rayon::prelude::*;
@@ -30,6 +32,10 @@ pub struct Ctx<'a> {
     pub cohesion: Option<Cohesion>,
     /// Square of the pair range (2 + the meniscus rupture distance with cohesion), R².
     pub range2: f64,
+    /// The build of the contact law on [`LANES`] contacts at once ([`super::lanes`]), or
+    /// `None` for the scalar law a pair at a time (always so with cohesion). Both give
+    /// bitwise the same forces.
+    pub lanes: Option<Width>,
 }
 
 /// Sums over the pairs.
@@ -44,7 +50,7 @@ pub struct Sums {
 /// none (out of range: history cleared). Inlined into the pair loops: as a call it costs
 /// a tenth of the loop (the 64-byte result through memory, for every pair of the list).
 #[inline(always)]
-fn pair_force(p: &mut Pair, c: &Ctx) -> Option<PairForce> {
+pub(super) fn pair_force(p: &mut Pair, c: &Ctx) -> Option<PairForce> {
     let (i, j) = (p.i as usize, p.j as usize);
     let (pi, pj) = (c.pos[i], c.pos[j]);
     let l = c.cell;
@@ -198,10 +204,15 @@ pub fn evaluate(
         }
     };
     if ch.len() <= 1 {
-        for p in pairs.iter_mut() {
-            if let Some(pf) = pair_force(p, c) {
-                apply(&pf, (p.i as usize, p.j as usize), false, force, torque);
-                add(&mut acc, pf.virial, pf.f_n);
+        let mut b = Batch::new(c);
+        let n = pairs.len();
+        // One pass more than the pairs: the last one flushes the batch.
+        for l in 0..=n {
+            if l == n || b.push(pairs, l, l, c) {
+                for &(_, i, j, pf) in b.run(pairs, c) {
+                    apply(&pf, (i, j), false, force, torque);
+                    add(&mut acc, pf.virial, pf.f_n);
+                }
             }
         }
         return acc;
@@ -214,10 +225,21 @@ pub fn evaluate(
         .enumerate()
         .map(|(t, ps)| {
             let base = ch.pairs[t].start;
-            ch.out[t]
-                .iter()
-                .map(|&idx| pair_force(&mut ps[idx as usize - base], c))
-                .collect()
+            let idx = &ch.out[t];
+            let mut out = vec![None; idx.len()];
+            let mut b = Batch::new(c);
+            // One pass more than the pairs: the last one flushes the batch.
+            for q in 0..=idx.len() {
+                let due = idx
+                    .get(q)
+                    .is_none_or(|&p| b.push(ps, p as usize - base, q, c));
+                if due {
+                    for &(q, _, _, pf) in b.run(ps, c) {
+                        out[q] = Some(pf);
+                    }
+                }
+            }
+            out
         })
         .collect();
     // Phase 2: each range's grains, incoming pairs first, then its own in list order.
@@ -239,19 +261,24 @@ pub fn evaluate(
                 }
             }
         }
-        let mut next = 0;
-        for (l, p) in ps.iter_mut().enumerate() {
-            let leaves = out.get(next).is_some_and(|&o| o as usize == base + l);
-            let pf = if leaves {
+        let mut b = Batch::new(c);
+        let (n, mut next) = (ps.len(), 0);
+        for l in 0..=n {
+            let leaves = l < n && out.get(next).is_some_and(|&o| o as usize == base + l);
+            // A leaving pair's force comes after those of the pairs before it.
+            if l == n || leaves || b.push(ps, l, l, c) {
+                for &(l, i, j, pf) in b.run(ps, c) {
+                    apply(&pf, (i - g0, j.wrapping_sub(g0)), false, f, tq);
+                    vft[l] = [pf.virial, pf.f_n];
+                }
+            }
+            if leaves {
                 next += 1;
-                crossing[t][next - 1]
-            } else {
-                pair_force(p, c)
-            };
-            if let Some(pf) = pf {
-                let (i, j) = (p.i as usize - g0, (p.j as usize).wrapping_sub(g0));
-                apply(&pf, (i, j), leaves, f, tq);
-                vft[l] = [pf.virial, pf.f_n];
+                if let Some(pf) = &crossing[t][next - 1] {
+                    let (i, j) = (ps[l].i as usize - g0, ps[l].j as usize);
+                    apply(pf, (i, j.wrapping_sub(g0)), true, f, tq);
+                    vft[l] = [pf.virial, pf.f_n];
+                }
             }
         }
     });

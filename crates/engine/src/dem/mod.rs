@@ -28,11 +28,13 @@
 //! ([`forces`]), and the neighbour list is built in parallel into the same sorted list, so
 //! a run is bitwise reproducible for a given seed, whatever the thread count.
 
+pub mod batch;
 pub mod checkpoint;
 pub mod cohesion;
 pub mod contact;
 pub mod control;
 pub mod forces;
+pub mod lanes;
 pub mod measure;
 pub mod neighbor;
 pub mod protocol;

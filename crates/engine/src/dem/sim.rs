@@ -198,6 +198,7 @@ impl Sim {
             law: self.law,
             cohesion: self.cohesion,
             range2: self.range() * self.range(),
+            lanes: Some(super::lanes::Width::detect()),
         };
         let a = evaluate(
             &mut self.pairs,
