@@ -57,17 +57,13 @@ impl Batch {
             min_image(pj[2] - pi[2], l_),
         ];
         let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-        // About half the list's pairs touch, in no order a branch predictor could learn, so
-        // nothing here branches on it: every pair is written into the next lane, which only
-        // a pair in range keeps, and a pair out of range has its history cleared by a
-        // select (the scalar law clears it only when not already clear: the same result).
-        let keep = r2 < c.range2;
-        let hist = &mut p.hist;
-        for x in &mut hist.ft {
-            *x = std::hint::select_unpredictable(keep, *x, 0.0);
+        if r2 >= c.range2 {
+            if p.hist.kt != 0.0 || p.bridge {
+                p.hist = Default::default();
+                p.bridge = false;
+            }
+            return false;
         }
-        hist.kt = std::hint::select_unpredictable(keep, hist.kt, 0.0);
-        p.bridge &= keep;
         let (vi, vj, wi, wj) = (c.vel[i], c.vel[j], c.omega[i], c.omega[j]);
         let (k, x) = (self.len, &mut self.x);
         for d in 0..3 {
@@ -80,7 +76,7 @@ impl Batch {
         x.kt[k] = p.hist.kt;
         self.at[k] = l;
         self.tag[k] = tag;
-        self.len += keep as usize;
+        self.len += 1;
         self.len == LANES
     }
 
