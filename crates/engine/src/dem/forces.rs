@@ -32,9 +32,9 @@ pub struct Ctx<'a> {
     pub cohesion: Option<Cohesion>,
     /// Square of the pair range (2 + the meniscus rupture distance with cohesion), R².
     pub range2: f64,
-    /// The build of the contact law on [`LANES`] contacts at once ([`super::lanes`]), or
-    /// `None` for the scalar law a pair at a time (always so with cohesion). Both give
-    /// bitwise the same forces.
+    /// The build of the contact law on [`super::lanes::LANES`] contacts at once
+    /// ([`super::lanes`]), or `None` for the scalar law a pair at a time (always so with
+    /// cohesion). Both give bitwise the same forces.
     pub lanes: Option<Width>,
 }
 
