@@ -6,10 +6,11 @@
 //!
 //! Usage: `cargo run --release --example worker_moves -- MODE MOVES`, MODE one of `inst`
 //! (the instant level), `one` (instant and one-sample), `full` (the three levels), `state`
-//! (instant and one-sample, alternating states 1 and 4).
+//! (instant and one-sample, alternating states 1 and 4), `all` (the three levels on all 5
+//! samples of state 4).
 
 use cempack::alloc::ProgramAllocator;
-use cempack::scenario::{PackSource, Scenario};
+use cempack::scenario::{PackSource, Samples, Scenario};
 use cempack::tui::worker::compute::{Compute, Level};
 use cempack::tui::worker::engine::EngineCompute;
 
@@ -30,9 +31,9 @@ fn main() {
     let levels: &[Level] = match mode.as_str() {
         "inst" => &[Level::Instant],
         "one" | "state" => &[Level::Instant, Level::OneSample],
-        "full" => &Level::ALL,
+        "full" | "all" => &Level::ALL,
         m => {
-            eprintln!("error: worker_moves: MODE '{m}' must be inst, one, full or state");
+            eprintln!("error: worker_moves: MODE '{m}' must be inst, one, full, state or all");
             std::process::exit(2);
         }
     };
@@ -42,6 +43,10 @@ fn main() {
         let mut s = Scenario::default();
         if mode == "state" {
             s.source = PackSource::State(if g % 2 == 0 { 1 } else { 4 });
+        }
+        if mode == "all" {
+            s.source = PackSource::State(4);
+            s.samples = Samples::All;
         }
         if let cempack::network::Morphology::Bridging { alpha, .. } = &mut s.morphology {
             *alpha = 0.2 + 0.002 * g as f64;

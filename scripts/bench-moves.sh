@@ -72,7 +72,7 @@ for k in "${!labels[@]}"; do
     (cd "$t" && valgrind --tool=callgrind --callgrind-out-file=/dev/null "$bin" "$@" 2>&1) \
       | sed -n 's/.*Collected : \([0-9]*\).*/\1/p'
   }
-  for mode in inst one state full; do
+  for mode in inst one state full all; do
     echo "bench-moves: $label $mode" >&2
     a=$(count "$mode" 2) b=$(count "$mode" $((MOVES + 2)))
     [ -n "$a" ] && [ -n "$b" ] || { echo "error: scripts/bench-moves.sh: callgrind gave no count at $label ($mode)" >&2; exit 1; }

@@ -118,6 +118,7 @@ MOVE_MODES = {
     "one": "instant and one-sample levels",
     "state": "state switch (1 ↔ 4): instant and one-sample levels",
     "full": "instant, one-sample and full levels",
+    "all": "all 5 samples of state 4: instant, one-sample and full levels",
 }
 
 
