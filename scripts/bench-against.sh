@@ -34,25 +34,11 @@ done
 [ ${#COMMITS[@]} -gt 0 ] || { echo "error: scripts/bench-against.sh: no commit given (see --help)" >&2; exit 2; }
 case "$ROUNDS" in ''|*[!0-9]*|0) echo "error: scripts/bench-against.sh: --rounds '$ROUNDS' must be a positive integer" >&2; exit 2 ;; esac
 
-DIR=${BENCH_AGAINST_DIR:-$TARGET/against}
 BENCHES=(tui solver)
 [ ${#ONLY[@]} -eq 0 ] || BENCHES=("${ONLY[@]}")
-labels=() trees=() targets=()
-for c in "${COMMITS[@]}"; do
-  sha=$(git rev-parse --verify --quiet "$c^{commit}") \
-    || { echo "error: scripts/bench-against.sh: '$c' is not a commit of this repository" >&2; exit 2; }
-  label=$(git rev-parse --short=7 "$sha")
-  tree=$DIR/$label
-  if [ ! -d "$tree" ]; then
-    mkdir -p "$DIR"
-    git worktree add --quiet --detach "$tree" "$sha"
-  fi
-  [ "$(git -C "$tree" rev-parse HEAD)" = "$sha" ] \
-    || { echo "error: scripts/bench-against.sh: $tree is not at $sha" >&2; exit 2; }
-  # Each tree builds into its own target directory: an older Cargo.lock must not evict ours.
-  labels+=("$label") trees+=("$tree") targets+=("$tree/target")
-done
-labels+=(head) trees+=("$ROOT") targets+=("$TARGET")
+# shellcheck source=scripts/against-trees.sh
+. scripts/against-trees.sh
+against_trees scripts/bench-against.sh "${COMMITS[@]}"
 
 rm -rf "$OUT" && mkdir -p "$OUT"
 echo "load_start=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)" > "$OUT/commits.txt.meta"

@@ -31,20 +31,10 @@ while [ $# -gt 0 ]; do
 done
 case "$MOVES" in ''|*[!0-9]*|0) echo "error: scripts/bench-moves.sh: --moves '$MOVES' must be a positive integer" >&2; exit 2 ;; esac
 command -v valgrind >/dev/null || { echo "error: scripts/bench-moves.sh: valgrind is not installed" >&2; exit 2; }
-DIR=${BENCH_AGAINST_DIR:-$TARGET/against}
 EXAMPLE=$ROOT/examples/worker_moves.rs
-labels=() trees=() targets=()
-for c in "${COMMITS[@]}"; do
-  sha=$(git rev-parse --verify --quiet "$c^{commit}") \
-    || { echo "error: scripts/bench-moves.sh: '$c' is not a commit of this repository" >&2; exit 2; }
-  label=$(git rev-parse --short=7 "$sha")
-  tree=$DIR/$label
-  [ -d "$tree" ] || { mkdir -p "$DIR"; git worktree add --quiet --detach "$tree" "$sha"; }
-  [ "$(git -C "$tree" rev-parse HEAD)" = "$sha" ] \
-    || { echo "error: scripts/bench-moves.sh: $tree is not at $sha" >&2; exit 2; }
-  labels+=("$label") trees+=("$tree") targets+=("$tree/target")
-done
-labels+=(head) trees+=("$ROOT") targets+=("$TARGET")
+# shellcheck source=scripts/against-trees.sh
+. scripts/against-trees.sh
+against_trees scripts/bench-moves.sh "${COMMITS[@]}"
 
 mkdir -p "$OUT"
 : > "$OUT/moves.txt.new"
