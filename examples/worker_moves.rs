@@ -4,10 +4,11 @@
 //! callgrind at several commits and reports the instructions per move, which a loaded
 //! machine does not change.
 //!
-//! Usage: `cargo run --release --example worker_moves -- MODE MOVES`, MODE one of `inst`
-//! (the instant level), `one` (instant and one-sample), `full` (the three levels), `state`
-//! (instant and one-sample, alternating states 1 and 4), `all` (the three levels on all 5
-//! samples of state 4).
+//! Usage: `cargo run --release --example worker_moves -- MODE MOVES [THREADS]`, MODE one of
+//! `inst` (the instant level), `one` (instant and one-sample), `full` (the three levels),
+//! `state` (instant and one-sample, alternating states 1 and 4), `all` (the three levels on
+//! all 5 samples of state 4); THREADS `tuned` (the application's choice, the default) or a
+//! fixed count (`scripts/bench-threads.sh --worker` compares them).
 
 use cempack::alloc::ProgramAllocator;
 use cempack::scenario::{PackSource, Samples, Scenario};
@@ -38,7 +39,18 @@ fn main() {
         }
     };
     let mut engine = EngineCompute::new();
+    match args.next().as_deref() {
+        None | Some("tuned") => {}
+        Some(t) => match t.parse() {
+            Ok(n) => engine.set_threads(n),
+            Err(e) => {
+                eprintln!("error: worker_moves: THREADS '{t}' must be 'tuned' or a count: {e}");
+                std::process::exit(2);
+            }
+        },
+    }
     let cancel = Default::default();
+    let mut threads = std::collections::BTreeMap::<usize, usize>::new();
     for g in 0..moves {
         let mut s = Scenario::default();
         if mode == "state" {
@@ -52,10 +64,26 @@ fn main() {
             *alpha = 0.2 + 0.002 * g as f64;
         }
         for &l in levels {
-            if let Err(e) = engine.evaluate(&s, l, &cancel) {
-                eprintln!("error: worker_moves: move {g}, level {}: {e}", l.tag());
-                std::process::exit(1);
+            match engine.evaluate(&s, l, &cancel) {
+                Ok(out) => {
+                    if let Some(r) = &out.report.solver {
+                        *threads.entry(r.threads).or_insert(0) += 1;
+                    }
+                }
+                Err(e) => {
+                    eprintln!("error: worker_moves: move {g}, level {}: {e}", l.tag());
+                    std::process::exit(1);
+                }
             }
         }
     }
+    // Which counts the solves used (the most of each evaluation's samples), to stderr.
+    let used: Vec<String> = threads
+        .iter()
+        .map(|(t, n)| format!("{t} thread(s) {n}×"))
+        .collect();
+    eprintln!(
+        "worker_moves: evaluations by solver threads: {}",
+        used.join(", ")
+    );
 }

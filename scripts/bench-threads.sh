@@ -13,14 +13,22 @@
 # default pack, the LAMMPS pack and that pack replicated 2×2×2), the solver time's medians
 # and their ratio per size: where more threads start to pay (solver::GRAINS_PER_THREAD).
 #
+#
+# With --worker, the application's engine instead: examples/worker_moves (a run of slider
+# moves, the three levels on the 5 samples of state 4, in one process as the application's
+# worker does) with the worker's tuned thread count, with 1 thread and with <cores>,
+# the order turning each run; the wall time of each process and the ratios of the medians.
+#
 # Usage: scripts/bench-threads.sh [--runs 10] [--exe BIN] [--no-load] [--only-load] [--sizes]
+#                                 [--worker [--moves 10]]
 #   --runs N      runs of each variant in each set (default 10), alternating ABAB / BABA
 #   --exe BIN     the binary (default: target/release/cempack, built if missing)
 #   --no-load     the quiet set only;  --only-load  the loaded set only
 #   --sizes       the thread-count crossover over pack sizes (quiet and loaded sets)
+#   --worker      the application worker's thread choice; --moves N slider moves a run
 set -euo pipefail
 cd "$(dirname "$0")/.."
-RUNS=10 EXE="" SETS="quiet loaded" SIZES=0
+RUNS=10 EXE="" SETS="quiet loaded" SIZES=0 WORKER=0 MOVES=10
 while [ $# -gt 0 ]; do
   case "$1" in
     --runs) RUNS=$2; shift ;;
@@ -28,19 +36,82 @@ while [ $# -gt 0 ]; do
     --no-load) SETS="quiet" ;;
     --only-load) SETS="loaded" ;;
     --sizes) SIZES=1 ;;
-    -h|--help) sed -n '2,22p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+    --worker) WORKER=1 ;;
+    --moves) MOVES=$2; shift ;;
+    -h|--help) sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
     *) echo "error: scripts/bench-threads.sh: unknown argument '$1' (see --help)" >&2; exit 2 ;;
   esac
   shift
 done
+CORES=$(nproc)
+OUT=$(mktemp -d)
+trap 'rm -rf "$OUT"' EXIT
+load_set() { # set: a CPU-bound process beside for "loaded"; its pid in $hog
+  hog=""
+  if [ "$1" = loaded ]; then
+    sh -c 'while :; do :; done' &
+    hog=$!
+    sleep 1
+  fi
+  echo "$1: load average before $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+  echo "$1 $(cut -d' ' -f1 /proc/loadavg)" >> "$OUT/load-before"
+}
+end_set() { # set
+  echo "$1 $(cut -d' ' -f1 /proc/loadavg)" >> "$OUT/load-after"
+  echo "$1: load average after $(cut -d' ' -f1-3 /proc/loadavg)" >&2
+  if [ -n "$hog" ]; then kill "$hog"; fi
+}
+
+if [ $WORKER = 1 ]; then
+  if [ -z "$EXE" ]; then
+    EXE=${CARGO_TARGET_DIR:-target}/release/examples/worker_moves
+    cargo build --release --quiet --example worker_moves
+  fi
+  variants=(tuned 1 "$CORES")
+  for set in $SETS; do
+    load_set "$set"
+    for k in $(seq "$RUNS"); do
+      for v in 0 1 2; do
+        var=${variants[$(( (k + v) % 3 ))]}
+        t0=$(date +%s%N)
+        "$EXE" all "$MOVES" "$var"
+        t1=$(date +%s%N)
+        echo $(( (t1 - t0) / 1000000 )) >> "$OUT/$set-$var"
+      done
+    done
+    end_set "$set"
+  done
+  python3 - "$OUT" "$RUNS" "$CORES" "$MOVES" <<'PY'
+import os, statistics, sys
+out, runs, cores, moves = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4]
+load = lambda f: dict(l.split() for l in open(os.path.join(out, f)))
+before, after = load("load-before"), load("load-after")
+where = {"quiet": "machine as it is", "loaded": "one CPU-bound process beside"}
+print(f"The application's worker: {moves} slider moves (the three levels on the 5 samples of "
+      f"state 4, `examples/worker_moves.rs`), {runs} runs of each thread choice in turn; "
+      "wall time of the process.")
+print()
+print(f"| measure | median s | range s | tuned / 1 thread | tuned / {cores} threads | load before, after |")
+print("|---|---|---|---|---|---|")
+for s in ["quiet", "loaded"]:
+    if s not in before:
+        continue
+    t = {v: [int(l) / 1000 for l in open(os.path.join(out, f"{s}-{v}"))] for v in ("tuned", "1", cores)}
+    med = {v: statistics.median(x) for v, x in t.items()}
+    for v, label in (("tuned", "tuned (the application)"), ("1", "1 thread"), (cores, f"{cores} threads")):
+        r1 = f"{med['tuned'] / med['1']:.3f}" if v == "tuned" else ""
+        rc = f"{med['tuned'] / med[cores]:.3f}" if v == "tuned" else ""
+        print(f"| worker threads, {label} ({where[s]}) | {med[v]:.2f} | {min(t[v]):.2f}–{max(t[v]):.2f} | "
+              f"{r1} | {rc} | {before[s]}, {after[s]} |")
+PY
+  exit 0
+fi
+
 if [ -z "$EXE" ]; then
   EXE=${CARGO_TARGET_DIR:-target}/release/cempack
   [ -x "$EXE" ] || cargo build --release --quiet
 fi
 PACK=tests/data/lammps-direct-4000-seed12345.dump
-CORES=$(nproc)
-OUT=$(mktemp -d)
-trap 'rm -rf "$OUT"' EXIT
 
 # The cases: name and the solve's pack arguments.
 if [ $SIZES = 1 ]; then
@@ -97,14 +168,7 @@ one() { # set case variant
 set -- $VARIANTS
 A=$1 B=$2
 for set in $SETS; do
-  hog=""
-  if [ "$set" = loaded ]; then
-    sh -c 'while :; do :; done' &
-    hog=$!
-    sleep 1
-  fi
-  echo "$set: load average before $(cut -d' ' -f1-3 /proc/loadavg)" >&2
-  echo "$set $(cut -d' ' -f1 /proc/loadavg)" >> "$OUT/load-before"
+  load_set "$set"
   for k in $(seq "$RUNS"); do
     for case in $CASES; do
       if [ $((k % 2)) = 1 ]; then
@@ -114,9 +178,7 @@ for set in $SETS; do
       fi
     done
   done
-  echo "$set $(cut -d' ' -f1 /proc/loadavg)" >> "$OUT/load-after"
-  echo "$set: load average after $(cut -d' ' -f1-3 /proc/loadavg)" >&2
-  [ -n "$hog" ] && kill "$hog"
+  end_set "$set"
 done
 
 python3 - "$OUT" "$RUNS" "$CORES" "$SIZES" "$CASES" <<'PY'

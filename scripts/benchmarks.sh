@@ -14,7 +14,7 @@
 #   --suites-only  only the --test-time / --ci-time / --against runs, added to the raw outputs of the
 #                last run (kept in $CARGO_TARGET_DIR/benchmarks/), then the page is re-rendered
 #   --only SECTION,...  re-measure only these sources (ladder, criterion, tables, dem, petsc,
-#                threads, sizes, states, python) into the raw outputs of the last run; the
+#                threads, worker, sizes, states, python) into the raw outputs of the last run; the
 #                page's machine table says which were re-measured, at which commit and load
 #   --out FILE   write the page there (default: docs/benchmarks.md)
 #
@@ -25,6 +25,7 @@
 #   scripts/bench-dem-vs-lammps.py           (only if its LAMMPS venv and pack exist)
 #   scripts/bench-solver-vs-petsc.py         (only if the script exists and PETSc is found)
 #   scripts/bench-threads.sh                 (default threads against one, quiet and loaded)
+#   scripts/bench-threads.sh --worker        (the application worker's tuned threads)
 #   scripts/bench-states.sh                  (one paper state: the paper's and the direct route)
 #   python/bench/solve_vs_cli.py             (the Python package, installed into a venv here)
 # Raw outputs are kept in $CARGO_TARGET_DIR/benchmarks/ (default target/benchmarks/).
@@ -33,7 +34,7 @@ cd "$(dirname "$0")/.."
 ROOT=$(pwd)
 
 QUICK=0 TEST_TIME=0 CI_TIME=0 SUITES_ONLY=0 OUT=docs/benchmarks.md AGAINST=() ONLY=""
-SECTIONS="ladder criterion tables dem petsc threads sizes states python"
+SECTIONS="ladder criterion tables dem petsc threads worker sizes states python"
 while [ $# -gt 0 ]; do
   case "$1" in
     --quick) QUICK=1 ;;
@@ -173,6 +174,14 @@ elif echo "benchmarks: scripts/bench-threads.sh --runs $RUNS" >&2; scripts/bench
   echo "scripts/bench-threads.sh --runs $RUNS" > "$RAW/table-threads.cmd"
 else
   note "scripts/bench-threads.sh failed: $(tail -1 "$RAW/threads.err")"; rm -f "$RAW/table-threads.txt"
+fi
+
+# 6. (cont.) The application worker's tuned thread count against fixed counts.
+if ! want worker; then :
+elif echo "benchmarks: scripts/bench-threads.sh --worker --runs $RUNS" >&2; scripts/bench-threads.sh --worker --runs $RUNS > "$RAW/table-threads-worker.txt" 2> "$RAW/threads-worker.err"; then
+  echo "scripts/bench-threads.sh --worker --runs $RUNS" > "$RAW/table-threads-worker.cmd"
+else
+  note "scripts/bench-threads.sh --worker failed: $(tail -1 "$RAW/threads-worker.err")"; rm -f "$RAW/table-threads-worker.txt"
 fi
 
 # 6a. Where more threads start to pay: explicit counts by pack size (not in --quick).

@@ -186,7 +186,8 @@ def main():
     rows += printed_tables(raw, "solver", f"cargo bench --bench solver{qflag}")
     rows += printed_tables(raw, "tui", f"cargo bench --bench tui{qflag}")
     rows += printed_tables(raw, "petsc", "scripts/bench-solver-vs-petsc.py --markdown")
-    for name, script in (("threads", "threads"), ("threads-sizes", "threads"), ("states", "states")):
+    for name, script in (("threads", "threads"), ("threads-worker", "threads"),
+                         ("threads-sizes", "threads"), ("states", "states")):
         cmd_file = os.path.join(raw, f"table-{name}.cmd")
         rows += printed_tables(raw, name, read(cmd_file).strip()
                                if os.path.exists(cmd_file) else f"scripts/bench-{script}.sh")

@@ -193,16 +193,19 @@ fn print_report(s: &Scenario, r: &Report) {
     );
     if let Some(sr) = &r.solver {
         println!(
-            "solver: {} — {} iterations, relative residual {:.1e}, {:.0} ms, {} grains, {} bonds{}",
+            "solver: {} — {} iterations, relative residual {:.1e}, {:.0} ms on {} thread{}, {} grains, \
+             {} bonds{}",
             sr.method,
             sr.iterations,
             sr.rel_residual,
             sr.time_ms,
+            sr.threads,
+            if sr.threads == 1 { "" } else { "s" },
             sr.n_grains,
             sr.n_bonds,
             if r.n_samples > 1 {
-                " (iterations and time summed over the samples, the worst residual, the first \
-                 sample's grains and bonds)"
+                " (iterations and time summed over the samples, the worst residual, the most \
+                 threads, the first sample's grains and bonds)"
             } else {
                 ""
             }

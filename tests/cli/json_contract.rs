@@ -205,6 +205,7 @@ const SOLVE_REPORT: &[&str] = &[
     "solver.n_bonds",
     "solver.n_grains",
     "solver.rel_residual",
+    "solver.threads",
     "solver.time_ms",
     "warnings",
     "warnings[].quantities",
@@ -280,6 +281,7 @@ const AGGREGATION: &[&str] = &[
     "aggregation.solver.n_bonds",
     "aggregation.solver.n_grains",
     "aggregation.solver.rel_residual",
+    "aggregation.solver.threads",
     "aggregation.solver.time_ms",
     "aggregation.values",
 ];

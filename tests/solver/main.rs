@@ -12,5 +12,6 @@ mod solver_random;
 mod solver_residual;
 mod solver_scaling;
 mod solver_support;
+mod solver_tuner;
 mod solver_two_level;
 mod solver_warm;

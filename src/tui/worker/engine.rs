@@ -28,15 +28,32 @@ use std::sync::atomic::AtomicBool;
 pub const LOOSE_TOL: f64 = 1e-4;
 
 /// The engine adapter owned by the worker thread.
-#[derive(Default)]
 pub struct EngineCompute {
     engine: Engine,
     traction: Option<crate::scenario::BondTraction>,
 }
 
+impl Default for EngineCompute {
+    /// The worker's engine chooses its threads by timing its solves: one solve per slider
+    /// move gives it the measurements a single `cempack solve` lacks.
+    fn default() -> EngineCompute {
+        let mut engine = Engine::new();
+        engine.tune_threads();
+        EngineCompute {
+            engine,
+            traction: None,
+        }
+    }
+}
+
 impl EngineCompute {
     pub fn new() -> EngineCompute {
         EngineCompute::default()
+    }
+
+    /// Solve on `threads` threads instead of the tuned count (for measurements).
+    pub fn set_threads(&mut self, threads: usize) {
+        self.engine.set_threads(threads);
     }
 
     /// The scenario and fidelity of one level: the first two levels use the first sample
@@ -220,6 +237,7 @@ mod tests {
             iterations: 42,
             rel_residual: 1e-8,
             time_ms: 55.0,
+            threads: 1,
             converged: true,
             floppy_modes: 0,
             n_grains: 10,

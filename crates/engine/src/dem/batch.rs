@@ -2,9 +2,9 @@
 //! back in the order the pairs came.
 
 use super::contact::PairForce;
-use super::forces::{Ctx, pair_force};
+use super::forces::{Ctx, pair_force, pair_state};
 use super::lanes::{self, Inputs, LANES, Width};
-use super::neighbor::{Pair, min_image};
+use super::neighbor::Pair;
 
 /// A pair's force ready to be summed: its tag, grains i and j, and the force.
 pub type Ready = (usize, usize, usize, PairForce);
@@ -50,29 +50,17 @@ impl Batch {
             }
             return true;
         }
-        let (pi, pj, l_) = (c.pos[i], c.pos[j], c.cell);
-        let r = [
-            min_image(pj[0] - pi[0], l_),
-            min_image(pj[1] - pi[1], l_),
-            min_image(pj[2] - pi[2], l_),
-        ];
-        let r2 = r[0] * r[0] + r[1] * r[1] + r[2] * r[2];
-        if r2 >= c.range2 {
-            if p.hist.kt != 0.0 || p.bridge {
-                p.hist = Default::default();
-                p.bridge = false;
-            }
+        let Some(st) = pair_state(p, c) else {
             return false;
-        }
-        let (vi, vj, wi, wj) = (c.vel[i], c.vel[j], c.omega[i], c.omega[j]);
+        };
         let (k, x) = (self.len, &mut self.x);
         for d in 0..3 {
-            x.r[d][k] = r[d];
-            x.dv[d][k] = vj[d] - vi[d] + c.rate * r[d];
-            x.wsum[d][k] = wi[d] + wj[d];
+            x.r[d][k] = st.r[d];
+            x.dv[d][k] = st.dv[d];
+            x.wsum[d][k] = st.wsum[d];
             x.ft[d][k] = p.hist.ft[d];
         }
-        x.r2[k] = r2;
+        x.r2[k] = st.r2;
         x.kt[k] = p.hist.kt;
         self.at[k] = l;
         self.tag[k] = tag;

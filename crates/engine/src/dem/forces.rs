@@ -51,6 +51,19 @@ pub struct Sums {
 /// a tenth of the loop (the 64-byte result through memory, for every pair of the list).
 #[inline(always)]
 pub(super) fn pair_force(p: &mut Pair, c: &Ctx) -> Option<PairForce> {
+    let st = pair_state(p, c)?;
+    let mut pf = c.law.force(&st, c.dt, &mut p.hist);
+    if let Some(coh) = c.cohesion {
+        super::cohesion::apply(coh, &st, &mut p.bridge, &mut pf);
+    }
+    (pf.virial != 0.0 || pf.f_n != 0.0).then_some(pf)
+}
+
+/// The branch vector and relative motion of pair `p`, or `None` when its grains are out of
+/// range (the pair's history and bridge are then cleared: a contact that opened starts
+/// afresh). Shared by the scalar law and the lanes ([`super::batch`]).
+#[inline(always)]
+pub(super) fn pair_state(p: &mut Pair, c: &Ctx) -> Option<PairState> {
     let (i, j) = (p.i as usize, p.j as usize);
     let (pi, pj) = (c.pos[i], c.pos[j]);
     let l = c.cell;
@@ -68,7 +81,7 @@ pub(super) fn pair_force(p: &mut Pair, c: &Ctx) -> Option<PairForce> {
         return None;
     }
     let (vi, vj, wi, wj) = (c.vel[i], c.vel[j], c.omega[i], c.omega[j]);
-    let st = PairState {
+    Some(PairState {
         r,
         r2,
         dv: [
@@ -77,12 +90,7 @@ pub(super) fn pair_force(p: &mut Pair, c: &Ctx) -> Option<PairForce> {
             vj[2] - vi[2] + c.rate * r[2],
         ],
         wsum: [wi[0] + wj[0], wi[1] + wj[1], wi[2] + wj[2]],
-    };
-    let mut pf = c.law.force(&st, c.dt, &mut p.hist);
-    if let Some(coh) = c.cohesion {
-        super::cohesion::apply(coh, &st, &mut p.bridge, &mut pf);
-    }
-    (pf.virial != 0.0 || pf.f_n != 0.0).then_some(pf)
+    })
 }
 
 /// The list's pairs by grain range, for a list of `pairs` pairs (see the module docs).

@@ -46,6 +46,7 @@ impl Aggregation {
                     "solver.converged",
                     "true if every sample converged".to_string(),
                 ),
+                ("solver.threads", "maximum over the samples".to_string()),
                 ("solver.method", first.clone()),
                 ("solver.floppy_modes", first.clone()),
                 ("solver.n_grains", first.clone()),

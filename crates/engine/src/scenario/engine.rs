@@ -226,6 +226,16 @@ impl PackEntry {
     }
 }
 
+/// How an [`Engine`] picks the threads of a PCG solve.
+enum Threads {
+    /// The count of [`Engine::set_threads`].
+    Fixed(usize),
+    /// [`solver::threads_for`] each network (the default: the rule for solves on their own).
+    PerNetwork,
+    /// Learned from the engine's own solves ([`Engine::tune_threads`]).
+    Tuned(solver::ThreadTuner),
+}
+
 /// A reusable evaluator: caches loaded packs, their neighbour lists and network topology,
 /// the uncemented reference and the previous solution (warm start). The TUI's worker thread
 /// owns one; a CLI call uses [`evaluate`].
@@ -238,9 +248,8 @@ pub struct Engine {
     preconditioner: solver::Preconditioner,
     /// Per-column or block CG of every solve ([`SolveOptions::krylov`]).
     krylov: solver::Krylov,
-    /// Threads of every PCG solve ([`SolveOptions::threads`]); `None`: chosen for each
-    /// network by [`solver::threads_for`].
-    threads: Option<usize>,
+    /// Threads of every PCG solve ([`SolveOptions::threads`]).
+    threads: Threads,
     /// The load whose bond-force statistics every evaluation adds to its report
     /// ([`Engine::set_bond_forces`]); none by default.
     bond_forces: Option<crate::mechanics::Load>,
@@ -253,7 +262,7 @@ impl Default for Engine {
             warm_history: solver::WARM_HISTORY,
             preconditioner: solver::Preconditioner::default(),
             krylov: solver::Krylov::default(),
-            threads: None,
+            threads: Threads::PerNetwork,
             bond_forces: None,
         }
     }
@@ -285,7 +294,14 @@ impl Engine {
     /// grains, at most the machine's cores, 1 inside a parallel job; results agree to
     /// round-off). Out-of-range values are rejected by the next solve.
     pub fn set_threads(&mut self, threads: usize) {
-        self.threads = Some(threads);
+        self.threads = Threads::Fixed(threads);
+    }
+
+    /// Choose the threads of later PCG solves by timing them ([`solver::ThreadTuner`]):
+    /// for an engine that solves many times, such as the application's worker. Results
+    /// agree with every other count to round-off; each report says the count used.
+    pub fn tune_threads(&mut self) {
+        self.threads = Threads::Tuned(solver::ThreadTuner::new());
     }
 
     /// Forget every cache.
@@ -336,6 +352,7 @@ impl Engine {
                         t.iterations += r.iterations;
                         t.time_ms += r.time_ms;
                         t.rel_residual = t.rel_residual.max(r.rel_residual);
+                        t.threads = t.threads.max(r.threads);
                         t.converged &= r.converged;
                         t
                     }
@@ -483,13 +500,17 @@ impl Engine {
 
     /// The options of every solve of this engine at tolerance `tol` on a network of
     /// `kept` grains.
-    fn solve_options(&self, tol: f64, kept: usize) -> SolveOptions {
+    fn solve_options(&mut self, tol: f64, kept: usize) -> SolveOptions {
         SolveOptions {
             tol,
             warm_history: self.warm_history,
             preconditioner: self.preconditioner,
             krylov: self.krylov,
-            threads: self.threads.unwrap_or_else(|| solver::threads_for(kept)),
+            threads: match &mut self.threads {
+                Threads::Fixed(n) => *n,
+                Threads::PerNetwork => solver::threads_for(kept),
+                Threads::Tuned(t) => t.choose(kept, tol),
+            },
             ..SolveOptions::default()
         }
     }
@@ -517,6 +538,7 @@ impl Engine {
         };
         estimates_into(&mut v, &net, &stats, sc, &mut notes, pa);
         let mut rep = None;
+        let mut timed = None;
         if let Some(opts) = &opts {
             let sol = e.solve_cemented(&net, opts, cancel, &mut notes)?;
             v.bulk_pa = Some(pa(sol.iso.bulk));
@@ -525,6 +547,7 @@ impl Engine {
             v.anisotropy = Some(sol.iso.anisotropy);
             v.elastic_tensor_pa = Some(sol.tensor.map(|r| r.map(pa)));
             rep = Some(sol.report.clone());
+            timed = Some((net.n_kept(), opts.tol, sol.report.clone()));
             e.warm = Some(sol);
             e.solved = Some((net.clone(), opts.tol));
             e.references(sc, &net, opts, cancel, &mut v, &mut notes)?;
@@ -546,6 +569,9 @@ impl Engine {
             sc.materials.cement.density_kg_m3,
         );
         report::derive(&mut v, density);
+        if let (Threads::Tuned(t), Some((kept, tol, r))) = (&mut self.threads, timed) {
+            t.record(r.threads, kept, tol, r.iterations, r.time_ms * 1e-3);
+        }
         Ok((v, rep, notes))
     }
 }

@@ -15,7 +15,8 @@
 //!   pieces and the warm starts;
 //! - `direct` (sparse Cholesky), `tensor` (the 6×6 tensor and its isotropic reading),
 //!   `floppy` (floppy modes, percolation), `topology` (what a solve reuses), `team` (the
-//!   threads of one solve), `options`, `solution`, `export`.
+//!   threads of one solve), `tuner` (the thread count an engine learns from its solves),
+//!   `options`, `solution`, `export`.
 
 pub(crate) mod assembly;
 pub(crate) mod coarse;
@@ -30,6 +31,7 @@ mod solution;
 pub(crate) mod team;
 pub(crate) mod tensor;
 pub(crate) mod topology;
+mod tuner;
 
 pub use export::{ExportInfo, export};
 pub use tensor::{Isotropic, Voigt};
@@ -69,6 +71,7 @@ use solution::zero_solution;
 pub use solution::{Solution, SolverReport};
 use std::sync::atomic::AtomicBool;
 use std::time::Instant;
+pub use tuner::ThreadTuner;
 
 /// `f` of each item of `items()`, in a vector allocated once at their count: `items` is
 /// walked twice, to count (without `f`) and to fill, rather than the vector grown by
@@ -113,7 +116,12 @@ pub fn solve_reusing(
         Method::Pcg => opts.threads,
         Method::Direct => 1,
     };
-    team::scope(threads, || solve_in_team(net, opts, warm, topo, cancel, t0))
+    let mut sol = team::scope(threads, || solve_in_team(net, opts, warm, topo, cancel, t0))?;
+    sol.report.threads = threads;
+    // The wall time again, now that the team's workers have ended: on a loaded machine a
+    // worker can take a while to be scheduled and see that the solve is over.
+    sol.report.time_ms = t0.elapsed().as_secs_f64() * 1e3;
+    Ok(sol)
 }
 
 /// [`solve_reusing`] on the threads of the current [`team`] (started at `t0`).
@@ -353,6 +361,7 @@ fn finish(
             iterations: o.iterations,
             rel_residual: o.rel_residual,
             time_ms: t0.elapsed().as_secs_f64() * 1e3,
+            threads: 1, // the team's count, set by `solve_reusing`
             converged: o.converged,
             floppy_modes: o.floppy_modes,
             n_grains: sys.n(),

@@ -19,6 +19,9 @@ pub struct SolverReport {
     pub rel_residual: f64,
     /// Wall time of the solve (assembly included), ms.
     pub time_ms: f64,
+    /// Threads the solve ran on (1 for the direct solver); over several samples, the most
+    /// any sample used.
+    pub threads: usize,
     pub converged: bool,
     /// Zero-energy single-grain modes found in the diagonal blocks (e.g. spinning 2-bond
     /// grains with c0 = 0).
@@ -116,6 +119,7 @@ pub(crate) fn zero_solution(sys: &System, n: usize, note: Option<String>, t0: In
             iterations: 0,
             rel_residual: 0.0,
             time_ms: t0.elapsed().as_secs_f64() * 1e3,
+            threads: 1,
             converged: true,
             floppy_modes: 0,
             n_grains: n,

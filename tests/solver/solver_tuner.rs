@@ -1,0 +1,136 @@
+//! The thread count an engine learns from its own solves (`solver::ThreadTuner`): both
+//! counts are timed first, then the cheaper one runs, the other again after `RECHECK`
+//! solves, then rarer, so a change of load changes the choice; and an engine that tunes its threads
+//! gives the numbers of one thread and says which count it used.
+
+use cempack::scenario::{Engine, Fidelity, Scenario};
+use cempack::solver::ThreadTuner;
+
+const RECHECK: u32 = ThreadTuner::RECHECK;
+const MAX_RECHECK: u32 = ThreadTuner::MAX_RECHECK;
+
+const TOL: f64 = 1e-8;
+const COUNTS: [usize; 2] = [1, 2];
+
+/// Run `n` solves of 4 000 grains, 20 iterations each, whose time per iteration on `t`
+/// threads is `ms(t)`; the thread counts picked.
+fn run(tuner: &mut ThreadTuner, n: usize, ms: impl Fn(usize) -> f64) -> Vec<usize> {
+    (0..n)
+        .map(|_| {
+            let t = tuner.pick(COUNTS, TOL);
+            tuner.record_kind(COUNTS, t, 4000, TOL, 20, 20.0 * ms(t) * 1e-3);
+            t
+        })
+        .collect()
+}
+
+#[test]
+fn both_counts_are_timed_then_the_faster_runs_and_rechecks_of_the_other_grow_rarer() {
+    let mut tuner = ThreadTuner::new();
+    let picked = run(&mut tuner, 190, |t| if t == 2 { 1.0 } else { 1.6 });
+    assert_eq!(&picked[..2], &[1, 2], "first each count once: {picked:?}");
+    let rechecks: Vec<usize> = (2..picked.len()).filter(|&i| picked[i] == 1).collect();
+    let gaps: Vec<usize> = std::iter::once(1)
+        .chain(rechecks.iter().copied())
+        .collect::<Vec<_>>()
+        .windows(2)
+        .map(|w| w[1] - w[0])
+        .collect();
+    // RECHECK, 2 RECHECK, 4 RECHECK, ... up to MAX_RECHECK, then every MAX_RECHECK.
+    let want: Vec<usize> = (0..)
+        .map(|i| (RECHECK as usize) << i)
+        .take_while(|&g| g <= MAX_RECHECK as usize)
+        .collect();
+    assert_eq!(gaps, want, "rechecks of 1 thread at {rechecks:?}");
+}
+
+#[test]
+fn a_load_that_slows_the_second_thread_moves_the_choice_back_to_one() {
+    let mut tuner = ThreadTuner::new();
+    let m = MAX_RECHECK as usize;
+    // Quiet long enough for the rechecks to be rare: two threads 1.4× faster.
+    run(&mut tuner, 2 * m, |t| if t == 2 { 1.0 } else { 1.4 });
+    // A neighbour takes a core: two threads 2× slower than one. Two slow solves move the
+    // choice; after that, rechecks only.
+    let loaded = run(&mut tuner, 2 * m, |t| if t == 2 { 2.8 } else { 1.4 });
+    assert_eq!(&loaded[..3], &[2, 2, 1], "{loaded:?}");
+    let twos = loaded[2..].iter().filter(|&&t| t == 2).count();
+    assert!(twos <= loaded.len() / 16, "still on 2 threads: {loaded:?}");
+    // Quiet again: back on two threads within the longest interval, then rechecks only.
+    let quiet = run(&mut tuner, 3 * m, |t| if t == 2 { 1.0 } else { 1.4 });
+    let first = quiet
+        .iter()
+        .position(|&t| t == 2)
+        .expect("never back on 2 threads");
+    assert!(
+        first < m,
+        "back on 2 threads after {first} solves: {quiet:?}"
+    );
+    let ones = quiet[first + 1..].iter().filter(|&&t| t == 1).count();
+    assert!(ones <= quiet.len() / 16, "still on 1 thread: {quiet:?}");
+}
+
+#[test]
+fn kinds_of_solve_are_timed_apart_and_short_solves_are_left_out() {
+    let mut tuner = ThreadTuner::new();
+    // A solve of 1 iteration (a warm start that had converged) says nothing.
+    assert_eq!(tuner.pick(COUNTS, TOL), 1);
+    tuner.record_kind(COUNTS, 1, 4000, TOL, 1, 1e-3);
+    assert_eq!(tuner.pick(COUNTS, TOL), 1, "a 1-iteration solve counted");
+    tuner.record_kind(COUNTS, 1, 4000, TOL, 20, 20e-3);
+    assert_eq!(tuner.pick(COUNTS, TOL), 2);
+    // Another tolerance is another kind, timed from the start.
+    assert_eq!(tuner.pick(COUNTS, 1e-4), 1);
+    // One count to choose from: that count, whatever was timed.
+    assert_eq!(tuner.pick([3, 3], TOL), 3);
+    assert_eq!(tuner.pick([4, 2], TOL), 4);
+}
+
+#[test]
+fn an_engine_that_tunes_its_threads_gives_the_numbers_of_one_thread() {
+    let sc = Scenario::default();
+    let level = Fidelity::OneSample { tol: 1e-6 };
+    let mut one = Engine::new();
+    one.set_threads(1);
+    let want = one.evaluate(&sc, level, None).unwrap();
+    let mut tuned = Engine::new();
+    tuned.tune_threads();
+    let cores = cempack::solver::default_threads().min(2);
+    let mut used = Vec::new();
+    for _ in 0..3 {
+        // Cold each time, so that every solve does the same iterations as the one above.
+        tuned.forget_solutions();
+        let got = tuned.evaluate(&sc, level, None).unwrap();
+        let r = got.solver.as_ref().expect("a solve");
+        used.push(r.threads);
+        assert_eq!(r.iterations, want.solver.as_ref().unwrap().iterations);
+        for (g, w) in [
+            (got.values.bulk_pa, want.values.bulk_pa),
+            (got.values.shear_pa, want.values.shear_pa),
+        ] {
+            let (g, w) = (g.unwrap(), w.unwrap());
+            assert!(
+                (g - w).abs() <= 1e-12 * w,
+                "{g} against {w} on {} threads",
+                r.threads
+            );
+        }
+    }
+    // The first solve runs the rule's count (1 at 4 000 grains), the second the larger one.
+    assert_eq!(&used[..2], &[1, cores], "threads used: {used:?}");
+}
+
+#[test]
+fn one_slow_solve_does_not_move_the_choice() {
+    let mut tuner = ThreadTuner::new();
+    run(&mut tuner, 4, |t| if t == 2 { 1.0 } else { 1.4 });
+    // One solve on two threads preempted (5× its time), then quiet again.
+    let t = tuner.pick(COUNTS, TOL);
+    assert_eq!(t, 2);
+    tuner.record_kind(COUNTS, t, 4000, TOL, 20, 20.0 * 5.0e-3);
+    assert_eq!(
+        tuner.pick(COUNTS, TOL),
+        2,
+        "one slow solve moved the choice"
+    );
+}
