@@ -4,8 +4,8 @@
 //! → maybe an [`Effect`] (a job for the [`worker`], a preset file) → a result [`Action`]
 //! → [`view()`]. The runtime below owns the terminal and the channels and does the I/O.
 //!
-//! The terminal is restored on every exit path: normal quit, error, Ctrl-C (a key in raw
-//! mode) and panics in the UI thread (panic hook). Panics in the worker are caught there
+//! The terminal ([`io::terminal`]) is restored on every exit path: normal quit, error,
+//! Ctrl-C (a key in raw mode) and panics in the UI thread (panic hook). Panics in the worker are caught there
 //! and shown in the status line; the hook leaves the terminal alone for them.
 
 pub mod format;
@@ -30,7 +30,7 @@ use std::io::{Write, stdout};
 use std::path::PathBuf;
 use std::sync::mpsc::{self, RecvTimeoutError};
 use std::time::Duration;
-use worker::{Msg, WORKER_THREAD, Worker};
+use worker::{Msg, Worker};
 
 /// Spinner period while the worker is busy (the only periodic redraw).
 const TICK: Duration = Duration::from_millis(120);
@@ -87,10 +87,10 @@ pub fn run(
         // until this run ends and replaces it.
         Err(e) => app.say(format!("last scenario not restored: {e}"), true),
     }
-    install_panic_hook();
-    let mut terminal = init_terminal()?;
+    io::terminal::install_panic_hook();
+    let mut terminal = io::terminal::init()?;
     let out = event_loop(&mut terminal, &mut app);
-    restore_terminal();
+    io::terminal::restore();
     let kept = io::last::save(last.path(), &app.edit.scenario);
     out.and(kept)
 }
@@ -111,47 +111,6 @@ impl Start {
             Start::Restore(p) | Start::Given(p) => p,
         }
     }
-}
-
-fn init_terminal() -> Result<ratatui::DefaultTerminal> {
-    let io = |e: std::io::Error| crate::Error::io("terminal", e);
-    ratatui::crossterm::terminal::enable_raw_mode().map_err(io)?;
-    if let Err(e) = ratatui::crossterm::execute!(
-        stdout(),
-        ratatui::crossterm::terminal::EnterAlternateScreen,
-        ratatui::crossterm::event::EnableMouseCapture
-    ) {
-        restore_terminal();
-        return Err(io(e));
-    }
-    ratatui::Terminal::new(ratatui::backend::CrosstermBackend::new(stdout())).map_err(|e| {
-        restore_terminal();
-        io(e)
-    })
-}
-
-/// Undo everything `init_terminal` did (mouse capture included, which ratatui's restore
-/// does not undo); safe to call more than once. The panic hook calls it too.
-pub fn restore_terminal() {
-    let _ = ratatui::crossterm::execute!(
-        stdout(),
-        ratatui::crossterm::event::DisableMouseCapture,
-        ratatui::crossterm::cursor::Show
-    );
-    ratatui::restore();
-}
-
-/// Restore the terminal before the default panic message, except for panics on the
-/// worker thread, which the worker catches and reports in the UI.
-fn install_panic_hook() {
-    let previous = std::panic::take_hook();
-    std::panic::set_hook(Box::new(move |info| {
-        if std::thread::current().name() == Some(WORKER_THREAD) {
-            return;
-        }
-        restore_terminal();
-        previous(info);
-    }));
 }
 
 fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> Result<()> {
@@ -175,7 +134,7 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> Result<
             }
         })
         .map_err(|e| crate::Error::io("input thread", e))?;
-    let worker = Worker::start(engine_for_run(), tx, Input::Worker);
+    let worker = Worker::start(worker::inject::engine_for_run(), tx, Input::Worker);
     let first = update::resubmit(app);
     apply(app, vec![first], &worker);
     let draw = |t: &mut ratatui::DefaultTerminal, app: &App| {
@@ -221,42 +180,10 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> Result<
     Ok(())
 }
 
-/// Test-only fault injection (end-to-end tests): `CEMPACK_TEST_PANIC=worker` makes the
-/// engine panic inside the worker on every evaluation; `=ui` makes the UI thread panic
-/// on the first key press. Read in debug builds only ([`test_panic`]); release builds
-/// ignore the variable.
-const TEST_PANIC: &str = "CEMPACK_TEST_PANIC";
-
-/// Whether the test-only panic hook asks for `what` (always false in release builds).
-fn test_panic(what: &str) -> bool {
-    cfg!(debug_assertions) && std::env::var(TEST_PANIC).as_deref() == Ok(what)
-}
-
-struct PanickingEngine;
-
-impl worker::compute::Compute for PanickingEngine {
-    fn evaluate(
-        &mut self,
-        _: &Scenario,
-        _: worker::compute::Level,
-        _: &std::sync::atomic::AtomicBool,
-    ) -> Result<worker::compute::Outcome> {
-        panic!("injected by {TEST_PANIC}=worker");
-    }
-}
-
-fn engine_for_run() -> Box<dyn worker::compute::Compute> {
-    if test_panic("worker") {
-        Box::new(PanickingEngine)
-    } else {
-        Box::new(worker::engine::EngineCompute::new())
-    }
-}
-
 /// Handle one input; true if the screen must be redrawn.
 fn handle_input(app: &mut App, input: Input, worker: &Worker) -> Result<bool> {
-    if matches!(input, Input::Term(Event::Key(_))) && test_panic("ui") {
-        panic!("injected by {TEST_PANIC}=ui");
+    if matches!(input, Input::Term(Event::Key(_))) && worker::inject::test_panic("ui") {
+        panic!("injected by {}=ui", worker::inject::TEST_PANIC);
     }
     let action = match input {
         Input::Worker(m) => Some(Action::Worker(m)),

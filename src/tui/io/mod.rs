@@ -8,4 +8,5 @@ pub mod headless;
 pub mod last;
 pub mod packs;
 pub mod presets;
+pub mod terminal;
 pub mod welcome;

@@ -11,5 +11,6 @@ pub mod controls;
 pub mod curve;
 pub mod keymap;
 pub mod lesson;
+pub mod mode;
 pub mod quantities;
 pub mod sensitivity;

@@ -15,6 +15,7 @@
 
 pub mod compute;
 pub mod engine;
+pub mod inject;
 pub mod pictures;
 pub mod samples;
 
