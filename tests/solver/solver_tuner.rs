@@ -28,9 +28,14 @@ fn run(tuner: &mut ThreadTuner, n: usize, ms: impl Fn(usize) -> f64) -> Vec<usiz
 fn both_counts_are_timed_then_the_faster_runs_and_rechecks_of_the_other_grow_rarer() {
     let mut tuner = ThreadTuner::new();
     let picked = run(&mut tuner, 190, |t| if t == 2 { 1.0 } else { 1.6 });
-    assert_eq!(&picked[..2], &[1, 2], "first each count once: {picked:?}");
-    let rechecks: Vec<usize> = (2..picked.len()).filter(|&i| picked[i] == 1).collect();
-    let gaps: Vec<usize> = std::iter::once(1)
+    // The first solve makes what the others reuse and is not timed: then each count once.
+    assert_eq!(
+        &picked[..3],
+        &[1, 1, 2],
+        "first each count once: {picked:?}"
+    );
+    let rechecks: Vec<usize> = (3..picked.len()).filter(|&i| picked[i] == 1).collect();
+    let gaps: Vec<usize> = std::iter::once(2)
         .chain(rechecks.iter().copied())
         .collect::<Vec<_>>()
         .windows(2)
@@ -53,7 +58,12 @@ fn a_load_that_slows_the_second_thread_moves_the_choice_back_to_one() {
     // A neighbour takes a core: two threads 2× slower than one. Two slow solves move the
     // choice; after that, rechecks only.
     let loaded = run(&mut tuner, 2 * m, |t| if t == 2 { 2.8 } else { 1.4 });
-    assert_eq!(&loaded[..3], &[2, 2, 1], "{loaded:?}");
+    let longest = loaded
+        .split(|&t| t == 1)
+        .map(<[usize]>::len)
+        .max()
+        .unwrap_or(0);
+    assert!(longest <= 2, "{longest} slow solves in a row: {loaded:?}");
     let twos = loaded[2..].iter().filter(|&&t| t == 2).count();
     assert!(twos <= loaded.len() / 16, "still on 2 threads: {loaded:?}");
     // Quiet again: back on two threads within the longest interval, then rechecks only.
@@ -71,14 +81,21 @@ fn a_load_that_slows_the_second_thread_moves_the_choice_back_to_one() {
 }
 
 #[test]
-fn kinds_of_solve_are_timed_apart_and_short_solves_are_left_out() {
+fn kinds_of_solve_are_timed_apart_and_the_first_solve_of_a_kind_is_not_timed() {
     let mut tuner = ThreadTuner::new();
-    // A solve of 1 iteration (a warm start that had converged) says nothing.
+    // The first solve of a kind pays for what the later ones reuse: not timed.
     assert_eq!(tuner.pick(COUNTS, TOL), 1);
-    tuner.record_kind(COUNTS, 1, 4000, TOL, 1, 1e-3);
-    assert_eq!(tuner.pick(COUNTS, TOL), 1, "a 1-iteration solve counted");
-    tuner.record_kind(COUNTS, 1, 4000, TOL, 20, 20e-3);
+    tuner.record_kind(COUNTS, 1, 4000, TOL, 20, 50e-3);
+    assert_eq!(tuner.pick(COUNTS, TOL), 1, "the first solve timed");
+    // A solve that a warm start ends at once counts (its set-up as one iteration).
+    tuner.record_kind(COUNTS, 1, 4000, TOL, 0, 2e-3);
     assert_eq!(tuner.pick(COUNTS, TOL), 2);
+    tuner.record_kind(COUNTS, 2, 4000, TOL, 0, 1e-3);
+    assert_eq!(
+        tuner.pick(COUNTS, TOL),
+        2,
+        "the faster 0-iteration solves not kept"
+    );
     // Another tolerance is another kind, timed from the start.
     assert_eq!(tuner.pick(COUNTS, 1e-4), 1);
     // One count to choose from: that count, whatever was timed.
@@ -116,21 +133,26 @@ fn an_engine_that_tunes_its_threads_gives_the_numbers_of_one_thread() {
             );
         }
     }
-    // The first solve runs the rule's count (1 at 4 000 grains), the second the larger one.
-    assert_eq!(&used[..2], &[1, cores], "threads used: {used:?}");
+    // The first two solves run the rule's count (1 at 4 000 grains; the first is not
+    // timed), the third the larger one.
+    assert_eq!(used, [1, 1, cores], "threads used: {used:?}");
 }
 
 #[test]
 fn one_slow_solve_does_not_move_the_choice() {
-    let mut tuner = ThreadTuner::new();
-    run(&mut tuner, 4, |t| if t == 2 { 1.0 } else { 1.4 });
-    // One solve on two threads preempted (5× its time), then quiet again.
-    let t = tuner.pick(COUNTS, TOL);
-    assert_eq!(t, 2);
-    tuner.record_kind(COUNTS, t, 4000, TOL, 20, 20.0 * 5.0e-3);
+    let quiet = |t| if t == 2 { 1.0 } else { 1.4 };
+    let (mut a, mut b) = (ThreadTuner::new(), ThreadTuner::new());
+    run(&mut a, 20, quiet);
+    run(&mut b, 20, quiet);
+    // One solve on two threads preempted (5× its time) in b only, then quiet again: the
+    // choices that follow are those of a.
+    let t = b.pick(COUNTS, TOL);
+    assert_eq!(t, a.pick(COUNTS, TOL));
+    a.record_kind(COUNTS, t, 4000, TOL, 20, 20.0 * quiet(t) * 1e-3);
+    b.record_kind(COUNTS, t, 4000, TOL, 20, 20.0 * 5.0 * quiet(t) * 1e-3);
     assert_eq!(
-        tuner.pick(COUNTS, TOL),
-        2,
+        run(&mut b, 40, quiet),
+        run(&mut a, 40, quiet),
         "one slow solve moved the choice"
     );
 }

@@ -8,8 +8,9 @@
 //! application's worker) has that second solve. On a quiet machine its solves of a
 //! 4 000-grain network run faster on two threads than on one; on a loaded one they do not.
 //! Which holds is measured, not assumed: the tuner runs solves on the rule's count `a`
-//! and on `b` = min(cores, 2a), keeps the faster per unit of work (seconds per iteration
-//! per kept grain, compared between solves to the same tolerance), and runs the other
+//! and on `b` = min(cores, 2a), keeps the faster per unit of work (seconds per kept grain
+//! and per iteration plus one for the set-up, compared between solves to the same
+//! tolerance), and runs the other
 //! again after [`ThreadTuner::RECHECK`] solves, the interval doubling while the choice
 //! stays, up to [`ThreadTuner::MAX_RECHECK`]: a machine that becomes loaded is followed
 //! within two solves, one that becomes quiet within `MAX_RECHECK`. The choice never
@@ -35,7 +36,7 @@ struct Kind {
     tol: u64,
     /// The thread counts compared: the rule's, and the larger one.
     counts: [usize; 2],
-    /// Seconds per iteration per kept grain of the last two solves on each count, newest
+    /// Seconds per kept grain and iteration (plus one) of the last two solves on each count, newest
     /// first (infinite: not timed yet). A count's cost is the lower of its two: a solve
     /// slowed once (a preemption) does not move the choice, a load that stays does within
     /// two solves, and one fast recheck brings a count back.
@@ -45,6 +46,8 @@ struct Kind {
     since: u32,
     interval: u32,
     best: usize,
+    /// A solve of this kind has finished (the next ones reuse what it made).
+    warm: bool,
 }
 
 impl ThreadTuner {
@@ -105,8 +108,11 @@ impl ThreadTuner {
     }
 
     /// Record a finished solve of `kept` grains to `tol` on `threads` threads: `iterations`
-    /// in `seconds`. A solve of fewer than 2 iterations says little about the cost of one
-    /// and is left out, as is a count the tuner did not pick for this kind.
+    /// in `seconds`. Its cost is counted per iteration plus one, the set-up (the
+    /// preconditioner, the warm start) weighing about one iteration: a solve that a warm
+    /// start ends in 0 or 1 iteration costs mostly its set-up, which the threads share too.
+    /// The first solve of a kind is left out (it makes what the later ones reuse: the row
+    /// order, the coarse aggregates), as is a count the tuner did not pick for this kind.
     pub fn record(
         &mut self,
         threads: usize,
@@ -136,14 +142,18 @@ impl ThreadTuner {
         iterations: usize,
         seconds: f64,
     ) {
-        if counts[1] <= counts[0] || iterations < 2 || kept == 0 || !seconds.is_finite() {
+        if counts[1] <= counts[0] || kept == 0 || !seconds.is_finite() {
             return;
         }
         let Some(i) = counts.iter().position(|&c| c == threads) else {
             return;
         };
-        let cost = seconds / (iterations as f64 * kept as f64);
+        let cost = seconds / ((iterations + 1) as f64 * kept as f64);
         let k = self.kind(counts, tol);
+        if !k.warm {
+            k.warm = true;
+            return;
+        }
         k.last[i] = [cost, k.last[i][0]];
     }
 
@@ -167,6 +177,7 @@ impl ThreadTuner {
                     since: 0,
                     interval: Self::RECHECK,
                     best: 0,
+                    warm: false,
                 });
                 self.kinds.len() - 1
             }
