@@ -4,7 +4,7 @@
 
 use cempack_engine::estimates::dvorkin_nur::{
     DnScheme, dn_alpha, dn_coating_alpha, dn_coating_delta, dn_normal_stiffness, dn_sn,
-    dvorkin_nur, dvorkin_nur_at_alpha, sn_coefficients, stau_coefficients,
+    dvorkin_nur, dvorkin_nur_at_alpha, report, sn_coefficients, stau_coefficients,
 };
 use cempack_engine::material::Materials;
 use std::f64::consts::PI;
@@ -160,4 +160,30 @@ fn coating_inputs_are_b6_and_eq_15() {
     assert_eq!(dn_coating_delta(0.6, 0.0).unwrap(), 0.0);
     assert!(dn_coating_delta(0.6, -0.1).is_err() && dn_coating_delta(0.6, 1.1).is_err());
     assert!(dn_coating_delta(1.0, 0.5).is_err() && dn_coating_delta(0.0, 0.5).is_err());
+}
+
+/// `cempack dn --eq15` (the paper's reading, Appendix B's end): S is S₀ of eq. (B.6) on the
+/// pack's solid fraction 1 − φ₀, so the layer Δ it reports puts back S through (B.6), its
+/// α is a₀ = √(2Δ + Δ²) of eq. (15), and K, G are the coating scheme's at that α. Only the
+/// coating scheme has such a reading.
+#[test]
+fn the_eq15_report_reads_s_as_s0_of_b6_on_the_solid_fraction() {
+    let m = Materials::default();
+    let (porosity, c, s) = (0.36, 8.5, 0.3);
+    let r = report(&m, 2, porosity, c, s, true).unwrap();
+    assert_eq!(r.dn_saturation, "S0");
+    let d = r.delta.expect("eq15 reports Δ");
+    let solid = 1.0 - porosity;
+    let s_back = solid / porosity * (3.0 * d + 3.0 * d * d + d.powi(3));
+    assert!(close(s_back, s, 1e-12), "S₀(Δ = {d}) = {s_back}, not {s}");
+    assert!(close(r.alpha, (2.0 * d + d * d).sqrt(), 1e-14));
+    let want = dvorkin_nur_at_alpha(&m, porosity, c, r.alpha).unwrap();
+    assert!(close(r.bulk_pa, want.bulk_pa, 1e-14) && close(r.shear_pa, want.shear_pa, 1e-14));
+    // Without eq15, S is the scheme's own and no Δ is reported.
+    let plain = report(&m, 2, porosity, c, s, false).unwrap();
+    assert_eq!((plain.dn_saturation.as_str(), plain.delta), ("S", None));
+    assert!(close(plain.alpha, dn_alpha(DnScheme::Coating, porosity, c, s), 1e-15));
+    // The contact scheme has no S₀ reading.
+    let e = report(&m, 1, porosity, c, s, true).unwrap_err().to_string();
+    assert!(e.contains("eq15") && e.contains("scheme 2"), "{e}");
 }
