@@ -244,6 +244,12 @@ fi
 [ $CI_TIME = 1 ] && clean_clone_time ci-time .ci/run
 
 if [ -n "$ONLY" ]; then
+  # A source re-measured again replaces its earlier line (the rows are the new run's).
+  list=$(echo $ONLY | tr ' ' ',')
+  if [ -f "$RAW/rerun.txt" ]; then
+    grep -v "^$list: " "$RAW/rerun.txt" > "$RAW/rerun.txt.tmp" || true
+    mv "$RAW/rerun.txt.tmp" "$RAW/rerun.txt"
+  fi
   echo "$(echo $ONLY | tr ' ' ','): \`scripts/benchmarks.sh --only $(echo $ONLY | tr ' ' ',')$([ $QUICK = 1 ] && echo ' --quick')\`, source $(git rev-parse --short HEAD)$(git diff --quiet || echo ' (with uncommitted changes)'), $(date -u +%Y-%m-%d), load $ONLY_LOAD → $(cut -d' ' -f1 /proc/loadavg)" >> "$RAW/rerun.txt"
 elif [ $SUITES_ONLY = 0 ]; then
   echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)" >> "$RAW/machine.env"

@@ -182,7 +182,11 @@ fn the_eq15_report_reads_s_as_s0_of_b6_on_the_solid_fraction() {
     // Without eq15, S is the scheme's own and no Δ is reported.
     let plain = report(&m, 2, porosity, c, s, false).unwrap();
     assert_eq!((plain.dn_saturation.as_str(), plain.delta), ("S", None));
-    assert!(close(plain.alpha, dn_alpha(DnScheme::Coating, porosity, c, s), 1e-15));
+    assert!(close(
+        plain.alpha,
+        dn_alpha(DnScheme::Coating, porosity, c, s),
+        1e-15
+    ));
     // The contact scheme has no S₀ reading.
     let e = report(&m, 1, porosity, c, s, true).unwrap_err().to_string();
     assert!(e.contains("eq15") && e.contains("scheme 2"), "{e}");
