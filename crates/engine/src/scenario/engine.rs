@@ -538,7 +538,6 @@ impl Engine {
         };
         estimates_into(&mut v, &net, &stats, sc, &mut notes, pa);
         let mut rep = None;
-        let mut timed = None;
         if let Some(opts) = &opts {
             let sol = e.solve_cemented(&net, opts, cancel, &mut notes)?;
             v.bulk_pa = Some(pa(sol.iso.bulk));
@@ -547,7 +546,6 @@ impl Engine {
             v.anisotropy = Some(sol.iso.anisotropy);
             v.elastic_tensor_pa = Some(sol.tensor.map(|r| r.map(pa)));
             rep = Some(sol.report.clone());
-            timed = Some((net.n_kept(), opts.tol, sol.report.clone()));
             e.warm = Some(sol);
             e.solved = Some((net.clone(), opts.tol));
             e.references(sc, &net, opts, cancel, &mut v, &mut notes)?;
@@ -569,8 +567,14 @@ impl Engine {
             sc.materials.cement.density_kg_m3,
         );
         report::derive(&mut v, density);
-        if let (Threads::Tuned(t), Some((kept, tol, r))) = (&mut self.threads, timed) {
-            t.record(r.threads, kept, tol, r.iterations, r.time_ms * 1e-3);
+        if let (Threads::Tuned(t), Some(o), Some(r)) = (&mut self.threads, &opts, &rep) {
+            t.record(
+                r.threads,
+                net.n_kept(),
+                o.tol,
+                r.iterations,
+                r.time_ms * 1e-3,
+            );
         }
         Ok((v, rep, notes))
     }

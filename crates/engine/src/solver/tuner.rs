@@ -19,6 +19,13 @@
 
 use super::options::{default_threads, threads_for};
 
+/// The two counts compared for a network of `kept` grains: [`threads_for`]'s, and up to
+/// twice as many (at most [`default_threads`]).
+fn counts_for(kept: usize) -> [usize; 2] {
+    let a = threads_for(kept);
+    [a, default_threads().min(2 * a)]
+}
+
 /// Kinds of solve the tuner remembers at most (least recently added forgotten first).
 const KINDS: usize = 16;
 
@@ -71,8 +78,7 @@ impl ThreadTuner {
     /// [`ThreadTuner::pick`] between [`threads_for`] and up to twice as many (at most
     /// [`default_threads`]).
     pub fn choose(&mut self, kept: usize, tol: f64) -> usize {
-        let a = threads_for(kept);
-        self.pick([a, default_threads().min(2 * a)], tol)
+        self.pick(counts_for(kept), tol)
     }
 
     /// Threads for the next solve of the kind (`counts`, `tol`): the first count until it
@@ -121,15 +127,7 @@ impl ThreadTuner {
         iterations: usize,
         seconds: f64,
     ) {
-        let a = threads_for(kept);
-        self.record_kind(
-            [a, default_threads().min(2 * a)],
-            threads,
-            kept,
-            tol,
-            iterations,
-            seconds,
-        );
+        self.record_kind(counts_for(kept), threads, kept, tol, iterations, seconds);
     }
 
     /// [`ThreadTuner::record`] for the kind (`counts`, `tol`).
