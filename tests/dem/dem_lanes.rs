@@ -2,7 +2,7 @@
 //! loop.
 
 use cempack::dem::contact::{ContactLaw, HERTZ_K, History, PairState};
-use cempack::dem::forces::{Chunks, Ctx, evaluate};
+use cempack::dem::forces::{Buffers, Chunks, Ctx, evaluate};
 use cempack::dem::lanes::{self, Inputs, LANES, Width};
 use cempack::dem::sim::Sim;
 use rand::{RngExt, SeedableRng};
@@ -142,8 +142,10 @@ fn the_force_loop_gives_the_same_forces_with_the_lanes_and_the_scalar_law() {
             lanes,
         };
         let ch = Chunks::new(&pairs, n, k, (pairs.len(), 0, k));
-        let (mut f, mut t, mut vf) = (vec![[0.0; 3]; n], vec![[0.0; 3]; n], Vec::new());
-        let s = evaluate(&mut pairs, &c, &ch, &mut f, &mut t, &mut vf);
+        // What the force arrays held before is dropped.
+        let (mut f, mut t) = (vec![[f64::NAN; 3]; n], vec![[1.0; 3]; n]);
+        let mut buf = Buffers::default();
+        let s = evaluate(&mut pairs, &c, &ch, &mut f, &mut t, &mut buf);
         (
             f,
             t,
@@ -156,7 +158,7 @@ fn the_force_loop_gives_the_same_forces_with_the_lanes_and_the_scalar_law() {
     let scalar = run(None, 1);
     assert!(scalar.4 > 1000, "{} contacts", scalar.4);
     for w in Width::ALL.into_iter().filter(|w| w.available()) {
-        for k in [1, 3] {
+        for k in [1, 2, 3, 8] {
             let got = run(Some(w), k);
             assert!(
                 got == scalar,

@@ -2,15 +2,19 @@
 //! law ([`super::contact`]) and optional menisci ([`super::cohesion`]), summed onto the
 //! grains, on k threads.
 //!
-//! The grains are cut into k ranges of consecutive indices holding about as many pairs
-//! ([`Chunks`]); the list is sorted by (i, j), so the pairs whose i end lies in a range are
-//! one run of it. Each range's task owns its grains' forces and torques and its pairs'
-//! histories. A pair whose j end lies in a later range is evaluated first (one parallel
-//! phase), then every task adds, for each of its grains, the forces of the pairs coming in
-//! from earlier ranges, then those of its own pairs in list order. Each grain thus receives
-//! its pairs' forces in list order, whatever k: the forces, and the pressure (summed over
-//! the pairs in list order after the loop), are bitwise those of one sequential pass, so a
-//! run does not depend on the thread count.
+//! The grains are cut into k ranges of consecutive indices ([`Chunks`]); the list is sorted
+//! by (i, j), so the pairs whose i end lies in a range are one run of it. Each range's task
+//! owns its grains' forces and torques and its pairs' histories. The pairs whose j end lies
+//! in a later range ("crossing") are evaluated first, on copies cut into k equal parts (one
+//! parallel phase; with grains in spatial order they are the pairs across the ranges'
+//! boundary planes, and all of them start in the first ranges, so cutting them by range
+//! would leave the last task idle). Then every task adds, for each of its grains, the forces
+//! of the pairs coming in from earlier ranges, then those of its own pairs in list order,
+//! and writes its crossing pairs' histories back. Each grain thus receives its pairs' forces
+//! in list order, whatever k: the forces, and the pressure (summed over the pairs in list
+//! order after the loop), are bitwise those of one sequential pass, so a run does not
+//! depend on the thread count. The ranges are drawn so that each holds about as many pairs
+//! that are not crossing: the second phase's work.
 
 use super::batch::Batch;
 use super::contact::{ContactLaw, PairForce, PairState};
@@ -39,11 +43,47 @@ pub struct Ctx<'a> {
 }
 
 /// Sums over the pairs.
+///
+/// Summed in blocks of [`SUM_BLOCK`] consecutive pairs of the list, each block in list
+/// order, then the blocks in list order: the order depends on the list alone, so the sums
+/// are bitwise the same for any k, and the ranges' tasks sum their own blocks.
 #[derive(Clone, Copy, Default)]
 pub struct Sums {
     pub virial: f64,
     pub contacts: usize,
     pub sum_fn: f64,
+}
+
+/// Pairs of the list in one block of [`Sums`].
+pub const SUM_BLOCK: usize = 1024;
+
+impl Sums {
+    /// Add one pair's virial and elastic normal force (a contact when it is positive).
+    #[inline(always)]
+    fn add(&mut self, virial: f64, f_n: f64) {
+        self.virial += virial;
+        if f_n > 0.0 {
+            self.contacts += 1;
+            self.sum_fn += f_n;
+        }
+    }
+
+    /// Add a block's sums.
+    fn fold(mut self, b: Sums) -> Sums {
+        self.virial += b.virial;
+        self.contacts += b.contacts;
+        self.sum_fn += b.sum_fn;
+        self
+    }
+
+    /// The sums of pairs' (virial, elastic normal force), in order.
+    fn of(vf: &[[f64; 2]]) -> Sums {
+        let mut s = Sums::default();
+        for v in vf {
+            s.add(v[0], v[1]);
+        }
+        s
+    }
 }
 
 /// The force of pair `p` at the state `c`, its history updated; `None` when it exerts
@@ -99,50 +139,65 @@ pub struct Chunks {
     /// The grains and the pairs (those whose i end is one of the grains) of each range.
     grains: Vec<Range<usize>>,
     pairs: Vec<Range<usize>>,
-    /// Per range: its pairs whose j end lies in a later range (indices into the list).
-    out: Vec<Vec<u32>>,
-    /// Per range: the pairs from earlier ranges whose j end lies here, in list order, as
-    /// (range, position in that range's `out`, grain j).
-    into: Vec<Vec<(u32, u32, u32)>>,
+    /// The crossing pairs (j end in a later range than i), indices into the list in list
+    /// order; those of range t are `cross[cross_at[t]..cross_at[t + 1]]`.
+    cross: Vec<u32>,
+    cross_at: Vec<usize>,
+    /// Per range: the crossing pairs whose j end lies here, in list order, as (position in
+    /// `cross`, grain j).
+    into: Vec<Vec<(u32, u32)>>,
     /// What the chunks were made for: the list's length and build count, and k.
     pub key: (usize, u64, usize),
+}
+
+/// Scratch of [`evaluate`], kept between calls.
+#[derive(Clone, Debug, Default)]
+pub struct Buffers {
+    /// Two numbers a pair: its virial and elastic normal force, summed in list order at
+    /// the end.
+    vf: Vec<[f64; 2]>,
+    /// Copies of the crossing pairs, and their forces.
+    xs: Vec<Pair>,
+    xf: Vec<Option<PairForce>>,
 }
 
 impl Chunks {
     /// `k` ranges of the `n` grains for the sorted list `pairs`.
     pub fn new(pairs: &[Pair], n: usize, k: usize, key: (usize, u64, usize)) -> Chunks {
-        let np = pairs.len();
-        let mut starts: Vec<usize> = (0..k)
-            .map(|t| pairs.get(t * np / k).map_or(n, |p| p.i as usize))
-            .collect();
-        starts[0] = 0;
-        for t in 1..k {
-            starts[t] = starts[t].max(starts[t - 1]);
+        // Ranges of equal pair counts first; then, twice, ranges of equal counts of the
+        // pairs that do not cross the ranges just drawn.
+        let mut grains = cut_grains(pairs, n, k, |_| true);
+        for _ in 0..2 {
+            let chunk_of = |g: usize| grains.partition_point(|r| r.end <= g);
+            let next = cut_grains(pairs, n, k, |p| {
+                chunk_of(p.j as usize) == chunk_of(p.i as usize)
+            });
+            grains = next;
         }
-        let grains: Vec<Range<usize>> = (0..k)
-            .map(|t| starts[t]..starts.get(t + 1).copied().unwrap_or(n))
-            .collect();
         let pairs_of = |g: &Range<usize>| {
             pairs.partition_point(|p| (p.i as usize) < g.start)
                 ..pairs.partition_point(|p| (p.i as usize) < g.end)
         };
         let prs: Vec<Range<usize>> = grains.iter().map(pairs_of).collect();
         let chunk_of = |g: usize| grains.partition_point(|r| r.end <= g);
-        let mut out = vec![Vec::new(); k];
+        let mut cross = Vec::new();
+        let mut cross_at = vec![0];
         let mut into = vec![Vec::new(); k];
         for (t, r) in prs.iter().enumerate() {
             for idx in r.clone() {
                 let j = pairs[idx].j as usize;
                 if j >= grains[t].end {
-                    into[chunk_of(j)].push((t as u32, out[t].len() as u32, j as u32));
-                    out[t].push(idx as u32);
+                    into[chunk_of(j)].push((cross.len() as u32, j as u32));
+                    cross.push(idx as u32);
                 }
             }
+            cross_at.push(cross.len());
         }
         Chunks {
             grains,
             pairs: prs,
-            out,
+            cross,
+            cross_at,
             into,
             key,
         }
@@ -157,6 +212,36 @@ impl Chunks {
     pub fn is_empty(&self) -> bool {
         self.grains.is_empty()
     }
+}
+
+/// `k` consecutive grain ranges covering the `n` grains, each holding about as many of the
+/// pairs `counted` as the others (by their i end; the list is sorted by i).
+fn cut_grains(
+    pairs: &[Pair],
+    n: usize,
+    k: usize,
+    counted: impl Fn(&Pair) -> bool,
+) -> Vec<Range<usize>> {
+    // The i end of the pair that starts each share of the counted pairs.
+    let total = pairs.iter().filter(|p| counted(p)).count();
+    let mut starts = vec![0; k];
+    let (mut seen, mut t) = (0, 1);
+    for p in pairs {
+        if !counted(p) {
+            continue;
+        }
+        while t < k && seen >= t * total / k {
+            starts[t] = (p.i as usize).max(starts[t - 1]);
+            t += 1;
+        }
+        seen += 1;
+    }
+    for t in t..k {
+        starts[t] = n.max(starts[t - 1]);
+    }
+    (0..k)
+        .map(|t| starts[t]..starts.get(t + 1).copied().unwrap_or(n))
+        .collect()
 }
 
 /// `v` cut into the given consecutive ranges (which cover it from its start).
@@ -192,64 +277,61 @@ fn apply(
     }
 }
 
-/// Forces and torques of every pair, accumulated onto `force` and `torque` (zero on entry);
-/// contact histories updated; `vf`: scratch of two numbers a pair (its virial and elastic
-/// normal force, summed in list order at the end).
+/// Forces and torques of every pair, summed into `force` and `torque` (one entry a grain;
+/// what they held is dropped: each range's task clears its own grains); contact histories
+/// updated.
 pub fn evaluate(
     pairs: &mut [Pair],
     c: &Ctx,
     ch: &Chunks,
     force: &mut [[f64; 3]],
     torque: &mut [[f64; 3]],
-    vf: &mut Vec<[f64; 2]>,
+    buf: &mut Buffers,
 ) -> Sums {
-    let mut acc = Sums::default();
-    let add = |acc: &mut Sums, v: f64, f_n: f64| {
-        acc.virial += v;
-        if f_n > 0.0 {
-            acc.contacts += 1;
-            acc.sum_fn += f_n;
-        }
-    };
+    let np = pairs.len();
     if ch.len() <= 1 {
+        force.fill([0.0; 3]);
+        torque.fill([0.0; 3]);
+        let (mut total, mut block, mut at) = (Sums::default(), Sums::default(), 0);
         let mut b = Batch::new(c);
-        let n = pairs.len();
         // One pass more than the pairs: the last one flushes the batch.
-        for l in 0..=n {
-            if l == n || b.push(pairs, l, l, c) {
-                for &(_, i, j, pf) in b.run(pairs, c) {
+        for l in 0..=np {
+            if l == np || b.push(pairs, l, l, c) {
+                for &(l, i, j, pf) in b.run(pairs, c) {
                     apply(&pf, (i, j), false, force, torque);
-                    add(&mut acc, pf.virial, pf.f_n);
+                    if l / SUM_BLOCK != at {
+                        (total, block, at) = (total.fold(block), Sums::default(), l / SUM_BLOCK);
+                    }
+                    block.add(pf.virial, pf.f_n);
                 }
             }
         }
-        return acc;
+        return total.fold(block);
     }
-    vf.clear();
-    vf.resize(pairs.len(), [0.0; 2]);
-    // Phase 1: the pairs that leave their range.
-    let crossing: Vec<Vec<Option<PairForce>>> = cut(pairs, &ch.pairs)
-        .into_par_iter()
-        .enumerate()
-        .map(|(t, ps)| {
-            let base = ch.pairs[t].start;
-            let idx = &ch.out[t];
-            let mut out = vec![None; idx.len()];
+    let Buffers { vf, xs, xf } = buf;
+    // Cleared by the ranges' tasks, each its own part.
+    vf.truncate(np);
+    vf.resize(np, [0.0; 2]);
+    // Phase 1: the crossing pairs, copied out and cut into k equal parts.
+    xs.clear();
+    xs.extend(ch.cross.iter().map(|&l| pairs[l as usize]));
+    xf.clear();
+    xf.resize(xs.len(), None);
+    let part = xs.len().div_ceil(ch.len()).max(1);
+    xs.par_chunks_mut(part)
+        .zip(xf.par_chunks_mut(part))
+        .for_each(|(xs, xf)| {
             let mut b = Batch::new(c);
             // One pass more than the pairs: the last one flushes the batch.
-            for q in 0..=idx.len() {
-                let due = idx
-                    .get(q)
-                    .is_none_or(|&p| b.push(ps, p as usize - base, q, c));
-                if due {
-                    for &(q, _, _, pf) in b.run(ps, c) {
-                        out[q] = Some(pf);
+            for q in 0..=xs.len() {
+                if q == xs.len() || b.push(xs, q, q, c) {
+                    for &(q, _, _, pf) in b.run(xs, c) {
+                        xf[q] = Some(pf);
                     }
                 }
             }
-            out
-        })
-        .collect();
+        });
+    let (xs, xf) = (&*xs, &*xf);
     // Phase 2: each range's grains, incoming pairs first, then its own in list order.
     let (fs, ts) = (cut(force, &ch.grains), cut(torque, &ch.grains));
     let items: Vec<_> = cut(pairs, &ch.pairs)
@@ -258,40 +340,71 @@ pub fn evaluate(
         .zip(fs.into_iter().zip(ts))
         .enumerate()
         .collect();
-    items.into_par_iter().for_each(|(t, ((ps, vft), (f, tq)))| {
-        let (g0, base, out) = (ch.grains[t].start, ch.pairs[t].start, &ch.out[t]);
-        for &(s, pos, j) in &ch.into[t] {
-            if let Some(pf) = &crossing[s as usize][pos as usize] {
-                let j = j as usize - g0;
-                for k in 0..3 {
-                    f[j][k] += pf.f[k];
-                    tq[j][k] += pf.torque[k];
+    let blocks = |r: &Range<usize>| {
+        let end = if r.end == np {
+            np.div_ceil(SUM_BLOCK)
+        } else {
+            r.end / SUM_BLOCK
+        };
+        r.start.div_ceil(SUM_BLOCK)..end.max(r.start.div_ceil(SUM_BLOCK))
+    };
+    let block = |k: usize| k * SUM_BLOCK..((k + 1) * SUM_BLOCK).min(np);
+    let own: Vec<Vec<Sums>> = items
+        .into_par_iter()
+        .map(|(t, ((ps, vft), (f, tq)))| {
+            let (g0, base) = (ch.grains[t].start, ch.pairs[t].start);
+            f.fill([0.0; 3]);
+            tq.fill([0.0; 3]);
+            vft.fill([0.0; 2]);
+            for &(m, j) in &ch.into[t] {
+                if let Some(pf) = &xf[m as usize] {
+                    let j = j as usize - g0;
+                    for k in 0..3 {
+                        f[j][k] += pf.f[k];
+                        tq[j][k] += pf.torque[k];
+                    }
                 }
             }
+            let cross = ch.cross_at[t]..ch.cross_at[t + 1];
+            let mut b = Batch::new(c);
+            let (n, mut next) = (ps.len(), cross.start);
+            for l in 0..=n {
+                let leaves = l < n && next < cross.end && ch.cross[next] as usize == base + l;
+                // A crossing pair's force comes after those of the pairs before it.
+                if l == n || leaves || b.push(ps, l, l, c) {
+                    for &(l, i, j, pf) in b.run(ps, c) {
+                        apply(&pf, (i - g0, j.wrapping_sub(g0)), false, f, tq);
+                        vft[l] = [pf.virial, pf.f_n];
+                    }
+                }
+                if leaves {
+                    ps[l] = xs[next];
+                    if let Some(pf) = &xf[next] {
+                        let (i, j) = (ps[l].i as usize - g0, ps[l].j as usize);
+                        apply(pf, (i, j.wrapping_sub(g0)), true, f, tq);
+                        vft[l] = [pf.virial, pf.f_n];
+                    }
+                    next += 1;
+                }
+            }
+            // The blocks that lie in this range's pairs.
+            let local = |k| {
+                let r = block(k);
+                r.start - base..r.end - base
+            };
+            blocks(&ch.pairs[t])
+                .map(|k| Sums::of(&vft[local(k)]))
+                .collect()
+        })
+        .collect();
+    // The blocks across two ranges from the scratch, then all in order.
+    let mut sums = vec![None; np.div_ceil(SUM_BLOCK)];
+    for (r, own) in ch.pairs.iter().zip(own) {
+        for (k, s) in blocks(r).zip(own) {
+            sums[k] = Some(s);
         }
-        let mut b = Batch::new(c);
-        let (n, mut next) = (ps.len(), 0);
-        for l in 0..=n {
-            let leaves = l < n && out.get(next).is_some_and(|&o| o as usize == base + l);
-            // A leaving pair's force comes after those of the pairs before it.
-            if l == n || leaves || b.push(ps, l, l, c) {
-                for &(l, i, j, pf) in b.run(ps, c) {
-                    apply(&pf, (i - g0, j.wrapping_sub(g0)), false, f, tq);
-                    vft[l] = [pf.virial, pf.f_n];
-                }
-            }
-            if leaves {
-                next += 1;
-                if let Some(pf) = &crossing[t][next - 1] {
-                    let (i, j) = (ps[l].i as usize - g0, ps[l].j as usize);
-                    apply(pf, (i, j.wrapping_sub(g0)), true, f, tq);
-                    vft[l] = [pf.virial, pf.f_n];
-                }
-            }
-        }
-    });
-    for v in vf.iter() {
-        add(&mut acc, v[0], v[1]);
     }
-    acc
+    (sums.iter().enumerate()).fold(Sums::default(), |total, (k, s)| {
+        total.fold(s.unwrap_or_else(|| Sums::of(&vf[block(k)])))
+    })
 }

@@ -6,8 +6,9 @@
 //! positive in expansion).
 
 use super::contact::ContactLaw;
-use super::forces::{Chunks, Ctx, evaluate};
+use super::forces::{Buffers, Chunks, Ctx, evaluate};
 use super::neighbor::{Pair, min_image, rebuild};
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 /// Capillary cohesion (protocol L): a meniscus forms when two grains touch and pulls them
@@ -69,7 +70,7 @@ pub struct Sim {
 #[derive(Clone, Debug, Default)]
 struct Scratch {
     chunks: Chunks,
-    vf: Vec<[f64; 2]>,
+    buf: Buffers,
 }
 
 impl PartialEq for Scratch {
@@ -174,16 +175,10 @@ impl Sim {
         let mut force = std::mem::take(&mut self.force);
         let mut torque = std::mem::take(&mut self.torque);
         let mut sc = std::mem::take(&mut self.scratch);
-        for v in [&mut force, &mut torque] {
-            v.clear();
-            v.resize(n, [0.0; 3]);
-        }
-        // Below a few thousand pairs a thread's share does not pay for the hand-over.
-        let k = if self.pairs.len() >= 4096 {
-            rayon::current_num_threads()
-        } else {
-            1
-        };
+        // Cleared by the pair loop, each range by its own task.
+        force.resize(n, [0.0; 3]);
+        torque.resize(n, [0.0; 3]);
+        let k = self.threads();
         let key = (self.pairs.len(), self.rebuilds, k);
         if sc.chunks.key != key {
             sc.chunks = Chunks::new(&self.pairs, n, k, key);
@@ -206,7 +201,7 @@ impl Sim {
             &sc.chunks,
             &mut force,
             &mut torque,
-            &mut sc.vf,
+            &mut sc.buf,
         );
         if let Some(ext) = &self.external {
             for (f, e) in force.iter_mut().zip(ext) {
@@ -230,6 +225,16 @@ impl Sim {
         self.scratch = sc;
     }
 
+    /// The number of parts the grains and pairs are cut into: the pool's threads, or one
+    /// below a few thousand pairs, where a thread's share does not pay for the hand-over.
+    fn threads(&self) -> usize {
+        if self.pairs.len() >= 4096 {
+            rayon::current_num_threads()
+        } else {
+            1
+        }
+    }
+
     /// One velocity-Verlet step of length `dt` with the cell strained at `strain_rate`.
     ///
     /// One pass over the grains does the first half kick, the drift, the affine strain, the
@@ -243,15 +248,14 @@ impl Sim {
         self.cell *= lam;
         let l = self.cell;
         let lb = l / self.build_cell;
-        let mut umax2: f64 = 0.0;
-        for ((((p, v), w), (f, t)), q) in self
-            .pos
-            .iter_mut()
-            .zip(self.vel.iter_mut())
-            .zip(self.omega.iter_mut())
-            .zip(self.force.iter().zip(&self.torque))
-            .zip(&self.build_pos)
-        {
+        // Each grain on its own: on one thread, or in k equal parts on the pool's threads (k
+        // as in the pair loop); the largest displacement is the same whatever the parts.
+        let drift = |p: &mut [f64; 3],
+                     v: &mut [f64; 3],
+                     w: &mut [f64; 3],
+                     f: &[f64; 3],
+                     t: &[f64; 3],
+                     q: &[f64; 3]| {
             let mut u2 = 0.0;
             for k in 0..3 {
                 v[k] += h * f[k];
@@ -267,22 +271,51 @@ impl Sim {
                 let d = min_image(x - q[k] * lb, l);
                 u2 += d * d;
             }
-            umax2 = umax2.max(u2);
-        }
+            u2
+        };
+        let k = self.threads();
+        let part = self.pos.len().div_ceil(k).max(1);
+        let umax2 = if k == 1 {
+            (self.pos.iter_mut())
+                .zip(self.vel.iter_mut())
+                .zip(self.omega.iter_mut())
+                .zip(self.force.iter().zip(&self.torque))
+                .zip(&self.build_pos)
+                .map(|((((p, v), w), (f, t)), q)| drift(p, v, w, f, t, q))
+                .fold(0.0, f64::max)
+        } else {
+            (self.pos.par_iter_mut())
+                .zip(self.vel.par_iter_mut())
+                .zip(self.omega.par_iter_mut())
+                .zip(self.force.par_iter().zip(&self.torque))
+                .zip(&self.build_pos)
+                .with_min_len(part)
+                .map(|((((p, v), w), (f, t)), q)| drift(p, v, w, f, t, q))
+                .reduce(|| 0.0, f64::max)
+        };
         if 2.0 * umax2.sqrt() + (self.range() + self.skin) * (1.0 - lb) >= self.skin {
             self.rebuild();
         }
         self.compute_forces();
-        for ((v, w), (f, t)) in self
-            .vel
-            .iter_mut()
-            .zip(self.omega.iter_mut())
-            .zip(self.force.iter().zip(&self.torque))
-        {
+        let kick = |v: &mut [f64; 3], w: &mut [f64; 3], f: &[f64; 3], t: &[f64; 3]| {
             for k in 0..3 {
                 v[k] += h * f[k];
                 w[k] += hi * t[k];
             }
+        };
+        let k = self.threads();
+        let part = self.vel.len().div_ceil(k).max(1);
+        if k == 1 {
+            (self.vel.iter_mut())
+                .zip(self.omega.iter_mut())
+                .zip(self.force.iter().zip(&self.torque))
+                .for_each(|((v, w), (f, t))| kick(v, w, f, t));
+        } else {
+            (self.vel.par_iter_mut())
+                .zip(self.omega.par_iter_mut())
+                .zip(self.force.par_iter().zip(&self.torque))
+                .with_min_len(part)
+                .for_each(|((v, w), (f, t))| kick(v, w, f, t));
         }
         self.steps += 1;
         self.time += dt;
