@@ -241,6 +241,16 @@ impl Sim {
     /// periodic wrap and the largest non-affine displacement |u| since the last list build;
     /// the list is rebuilt unless 2 max|u| + (range + skin)(1 − λ) < skin ([`super::neighbor`]).
     pub fn step(&mut self) {
+        if self.threads() > 1 && rayon::current_thread_index().is_none() {
+            // On a thread of the pool: one hand-over a step instead of one a parallel pass
+            // (a pass from outside the pool queues its work and sleeps until it is done).
+            return rayon::scope(|_| self.step_here());
+        }
+        self.step_here()
+    }
+
+    /// [`Sim::step`] on the calling thread.
+    fn step_here(&mut self) {
         let dt = self.dt;
         let h = 0.5 * dt;
         let hi = h / 0.4;
