@@ -368,23 +368,34 @@ pub fn evaluate(
             let cross = ch.cross_at[t]..ch.cross_at[t + 1];
             let mut b = Batch::new(c);
             let (n, mut next) = (ps.len(), cross.start);
+            // The crossing pairs met since the batch last ran, as (list position, position
+            // in `cross`, grain i): their forces are merged with the batch's in list order,
+            // so that they do not run the lanes part-filled.
+            let mut met: Vec<(usize, usize, usize)> = Vec::new();
+            let crossing =
+                |(l, m, i): (usize, usize, usize), f: &mut [_], tq: &mut [_], vft: &mut [_]| {
+                    if let Some(pf) = &xf[m] {
+                        apply(pf, (i, 0), true, f, tq);
+                        vft[l] = [pf.virial, pf.f_n];
+                    }
+                };
             for l in 0..=n {
-                let leaves = l < n && next < cross.end && ch.cross[next] as usize == base + l;
-                // A crossing pair's force comes after those of the pairs before it.
-                if l == n || leaves || b.push(ps, l, l, c) {
+                if l < n && next < cross.end && ch.cross[next] as usize == base + l {
+                    ps[l] = xs[next];
+                    met.push((l, next, ps[l].i as usize - g0));
+                    next += 1;
+                    continue;
+                }
+                if l == n || b.push(ps, l, l, c) {
+                    let mut met = met.drain(..).peekable();
                     for &(l, i, j, pf) in b.run(ps, c) {
+                        while let Some(e) = met.next_if(|e| e.0 < l) {
+                            crossing(e, f, tq, vft);
+                        }
                         apply(&pf, (i - g0, j.wrapping_sub(g0)), false, f, tq);
                         vft[l] = [pf.virial, pf.f_n];
                     }
-                }
-                if leaves {
-                    ps[l] = xs[next];
-                    if let Some(pf) = &xf[next] {
-                        let (i, j) = (ps[l].i as usize - g0, ps[l].j as usize);
-                        apply(pf, (i, j.wrapping_sub(g0)), true, f, tq);
-                        vft[l] = [pf.virial, pf.f_n];
-                    }
-                    next += 1;
+                    met.for_each(|e| crossing(e, f, tq, vft));
                 }
             }
             // The blocks that lie in this range's pairs.
