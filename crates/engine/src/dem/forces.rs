@@ -10,11 +10,12 @@
 //! boundary planes, and all of them start in the first ranges, so cutting them by range
 //! would leave the last task idle). Then every task adds, for each of its grains, the forces
 //! of the pairs coming in from earlier ranges, then those of its own pairs in list order,
-//! and writes its crossing pairs' histories back. Each grain thus receives its pairs' forces
-//! in list order, whatever k: the forces, and the pressure (summed over the pairs in list
-//! order after the loop), are bitwise those of one sequential pass, so a run does not
-//! depend on the thread count. The ranges are drawn so that each holds about as many pairs
-//! that are not crossing: the second phase's work.
+//! and writes its crossing pairs' histories back (their forces are merged into the lanes'
+//! output by list position, so they do not run the lanes part-filled). Each grain thus
+//! receives its pairs' forces in list order, whatever k: the forces are bitwise those of one
+//! sequential pass, and the pressure's sums go by fixed blocks of the list ([`Sums`]), so a
+//! run does not depend on the thread count. The ranges are drawn so that each holds about
+//! as many pairs that are not crossing: the second phase's work.
 
 use super::batch::Batch;
 use super::contact::{ContactLaw, PairForce, PairState};
