@@ -54,6 +54,27 @@ fn check_mesh(m: &Mesh) {
 }
 
 #[test]
+fn a_mesh_without_rings_is_empty_and_every_built_mesh_has_rings() {
+    let none = Mesh {
+        edges: vec![0.0],
+        nodes: Vec::new(),
+        areas: Vec::new(),
+    };
+    assert!(none.is_empty());
+    assert_eq!(none.len(), 0);
+    for n in [0, 1, 5] {
+        assert!(
+            !Mesh::graded(n, P0, Q).is_empty(),
+            "graded, {n} rings asked"
+        );
+        assert!(
+            !Mesh::contact(n, 0.5, Q).is_empty(),
+            "contact, {n} rings asked"
+        );
+    }
+}
+
+#[test]
 fn graded_mesh_has_the_stated_edges() {
     // ρ_j = (1 − (1 − t)^q)^p0, t = j/N.
     for &(n, p0, q) in &[(10, 3.0, 3.0), (7, 1.0, 2.0), (16, 2.0, 1.5)] {
