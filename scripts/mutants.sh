@@ -38,7 +38,7 @@ case "$module" in
   *) echo "unknown module $module (try: scripts/mutants.sh list)" >&2; exit 2 ;;
 esac
 
-args=(-p cempack-engine --cargo-arg=--test=physics --shard "$shard"
+args=(-p cempack-engine --cargo-arg=--test=physics --shard "$shard" --sharding slice
       --timeout 300 --build-timeout 900 -o "mutants.out/$module-${shard/\//of}")
 for f in "${files[@]}"; do args+=(-f "$f"); done
 if [ "${CEMPACK_MUTANTS_IN_PLACE:-0}" = 1 ]; then

@@ -201,6 +201,24 @@ fn ratio_falls_with_beta_and_with_the_gap() {
 }
 
 #[test]
+fn a_contact_of_zero_width_is_the_touching_gap_bond_on_the_gap_mesh() {
+    // δ = 0 and γ = 0 are the same touching grains: the gap mesh of N rings, even in a model
+    // whose contact mesh has another ring count.
+    let m = [1e-2, 3e-3, 1e-3]
+        .into_iter()
+        .map(SlabModel::with_tolerance)
+        .find(|m| m.contact_rings != m.rings)
+        .expect("a tolerance whose gap and contact meshes differ");
+    for beta in [0.0, 2.0, 30.0] {
+        let (touch, gap) = (
+            m.ratio(beta, Shape::Delta(0.0)),
+            m.ratio(beta, Shape::Gamma(0.0)),
+        );
+        assert_eq!(touch.to_bits(), gap.to_bits(), "β {beta}: {touch} vs {gap}");
+    }
+}
+
+#[test]
 fn richardson_combines_n_and_n_over_2_rings() {
     for shape in [Shape::Gamma(0.3), Shape::Delta(0.0)] {
         let (f, c) = (SlabSolver::new(12), SlabSolver::new(6));
