@@ -154,8 +154,8 @@ pub struct Chunks {
 /// Scratch of [`evaluate`], kept between calls.
 #[derive(Clone, Debug, Default)]
 pub struct Buffers {
-    /// Two numbers a pair: its virial and elastic normal force, summed in list order at
-    /// the end.
+    /// Two numbers a pair: its virial and elastic normal force, summed by blocks
+    /// ([`Sums`]).
     vf: Vec<[f64; 2]>,
     /// Copies of the crossing pairs, and their forces.
     xs: Vec<Pair>,
@@ -169,18 +169,15 @@ impl Chunks {
         // pairs that do not cross the ranges just drawn.
         let mut grains = cut_grains(pairs, n, k, |_| true);
         for _ in 0..2 {
-            let chunk_of = |g: usize| grains.partition_point(|r| r.end <= g);
-            let next = cut_grains(pairs, n, k, |p| {
-                chunk_of(p.j as usize) == chunk_of(p.i as usize)
+            grains = cut_grains(pairs, n, k, |p| {
+                range_of(&grains, p.j as usize) == range_of(&grains, p.i as usize)
             });
-            grains = next;
         }
         let pairs_of = |g: &Range<usize>| {
             pairs.partition_point(|p| (p.i as usize) < g.start)
                 ..pairs.partition_point(|p| (p.i as usize) < g.end)
         };
         let prs: Vec<Range<usize>> = grains.iter().map(pairs_of).collect();
-        let chunk_of = |g: usize| grains.partition_point(|r| r.end <= g);
         let mut cross = Vec::new();
         let mut cross_at = vec![0];
         let mut into = vec![Vec::new(); k];
@@ -188,7 +185,7 @@ impl Chunks {
             for idx in r.clone() {
                 let j = pairs[idx].j as usize;
                 if j >= grains[t].end {
-                    into[chunk_of(j)].push((cross.len() as u32, j as u32));
+                    into[range_of(&grains, j)].push((cross.len() as u32, j as u32));
                     cross.push(idx as u32);
                 }
             }
@@ -213,6 +210,11 @@ impl Chunks {
     pub fn is_empty(&self) -> bool {
         self.grains.is_empty()
     }
+}
+
+/// The index of the range of `grains` (consecutive, covering) that holds grain `g`.
+fn range_of(grains: &[Range<usize>], g: usize) -> usize {
+    grains.partition_point(|r| r.end <= g)
 }
 
 /// `k` consecutive grain ranges covering the `n` grains, each holding about as many of the
