@@ -244,13 +244,25 @@ fi
 [ $CI_TIME = 1 ] && clean_clone_time ci-time .ci/run
 
 if [ -n "$ONLY" ]; then
-  # A source re-measured again replaces its earlier line (the rows are the new run's).
+  # The sources re-measured leave the earlier lines' lists (their rows are this run's); a
+  # line left with none goes.
   list=$(echo $ONLY | tr ' ' ',')
   if [ -f "$RAW/rerun.txt" ]; then
-    grep -v "^$list: " "$RAW/rerun.txt" > "$RAW/rerun.txt.tmp" || true
-    mv "$RAW/rerun.txt.tmp" "$RAW/rerun.txt"
+    python3 - "$RAW/rerun.txt" "$list" <<'PY'
+import sys
+path, now = sys.argv[1], set(sys.argv[2].split(","))
+kept = []
+for line in open(path):
+    head, sep, rest = line.partition(": ")
+    left = [s for s in head.split(",") if s not in now]
+    if not sep:
+        kept.append(line)
+    elif left:
+        kept.append(",".join(left) + sep + rest)
+open(path, "w").writelines(kept)
+PY
   fi
-  echo "$(echo $ONLY | tr ' ' ','): \`scripts/benchmarks.sh --only $(echo $ONLY | tr ' ' ',')$([ $QUICK = 1 ] && echo ' --quick')\`, source $(git rev-parse --short HEAD)$(git diff --quiet || echo ' (with uncommitted changes)'), $(date -u +%Y-%m-%d), load $ONLY_LOAD → $(cut -d' ' -f1 /proc/loadavg)" >> "$RAW/rerun.txt"
+  echo "$list: \`scripts/benchmarks.sh --only $list$([ $QUICK = 1 ] && echo ' --quick')\`, source $(git rev-parse --short HEAD)$(git diff --quiet || echo ' (with uncommitted changes)'), $(date -u +%Y-%m-%d), load $ONLY_LOAD → $(cut -d' ' -f1 /proc/loadavg)" >> "$RAW/rerun.txt"
 elif [ $SUITES_ONLY = 0 ]; then
   echo "load_end=$(cut -d' ' -f1-3 /proc/loadavg 2>/dev/null || echo unknown)" >> "$RAW/machine.env"
   echo "host_loop_end=$(host_loop)" >> "$RAW/machine.env"
