@@ -122,8 +122,10 @@ fn event_loop(terminal: &mut ratatui::DefaultTerminal, app: &mut App) -> Result<
             loop {
                 match event::read() {
                     Ok(ev) => {
-                        if tx_in.send(Input::Term(ev)).is_err() {
-                            return;
+                        for ev in state::keymap::typed(ev) {
+                            if tx_in.send(Input::Term(ev)).is_err() {
+                                return;
+                            }
                         }
                     }
                     Err(e) => {

@@ -30,6 +30,50 @@ fn i_opens_the_pane_and_i_or_esc_closes_it() {
     assert!(matches!(app.view.mode, Mode::Normal), "{:?}", app.view.mode);
 }
 
+/// A quick `Esc` then `v` can reach the application in one terminal read, which the
+/// terminal layer reports as Alt-v: it still closes the pane and then moves to the results.
+#[test]
+fn esc_and_a_key_read_together_close_the_pane_and_then_act() {
+    use cempack::tui::state::keymap::{action_for, typed};
+    use ratatui::crossterm::event::{Event, KeyEvent, KeyModifiers};
+    let d = tempfile::tempdir().unwrap();
+    let mut app = app_in(d.path());
+    let a = act(&app, KeyCode::Char('i'));
+    update(&mut app, a);
+    assert!(
+        matches!(app.view.mode, Mode::Explain),
+        "{:?}",
+        app.view.mode
+    );
+    assert_eq!(app.view.result_cursor, None);
+    let alt_v = Event::Key(KeyEvent::new(KeyCode::Char('v'), KeyModifiers::ALT));
+    let events = typed(alt_v);
+    assert_eq!(events.len(), 2, "{events:?}");
+    for ev in events {
+        let Event::Key(k) = ev else {
+            panic!("{ev:?} is not a key")
+        };
+        assert!(!k.modifiers.contains(KeyModifiers::ALT), "{k:?}");
+        if let Some(a) = action_for(app.view.mode.context(), &k) {
+            update(&mut app, a);
+        }
+    }
+    assert!(matches!(app.view.mode, Mode::Normal), "{:?}", app.view.mode);
+    assert!(app.view.result_cursor.is_some(), "v moved to the results");
+    // Ctrl keeps its meaning: Esc then Ctrl-C read together is Esc, then Ctrl-C.
+    let both = KeyModifiers::ALT | KeyModifiers::CONTROL;
+    let events = typed(Event::Key(KeyEvent::new(KeyCode::Char('c'), both)));
+    assert_eq!(
+        events,
+        vec![
+            Event::Key(KeyEvent::new(KeyCode::Esc, KeyModifiers::NONE)),
+            Event::Key(KeyEvent::new(KeyCode::Char('c'), KeyModifiers::CONTROL)),
+        ]
+    );
+    let plain = Event::Key(KeyEvent::new(KeyCode::Char('v'), KeyModifiers::NONE));
+    assert_eq!(typed(plain.clone()), vec![plain]);
+}
+
 #[test]
 fn every_control_of_both_morphologies_has_a_catalogue_entry() {
     let d = tempfile::tempdir().unwrap();

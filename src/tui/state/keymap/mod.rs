@@ -2,7 +2,7 @@
 //! and the `?` help overlay are all generated from [`BINDINGS`], so they cannot drift.
 
 use crate::tui::state::action::{Action, Step};
-use ratatui::crossterm::event::{KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
+use ratatui::crossterm::event::{Event, KeyCode, KeyEvent, KeyEventKind, KeyModifiers};
 
 mod bindings;
 
@@ -203,6 +203,25 @@ pub fn action_for(context: Context, ev: &KeyEvent) -> Option<Action> {
             .find(|bd| bd.context == context && bd.keys.contains(&AnyChar) && AnyChar.matches(ev))
     });
     found.map(|bd| bd.action.to_action(c))
+}
+
+/// The keys one terminal event stands for. A terminal sends Esc as one byte and the next
+/// key right after it; when both land in one read, crossterm reports them as a single
+/// Alt+key event (`Esc v` reads as Alt-v), so a quick `Esc` then `v` would lose the Esc.
+/// No binding uses Alt, so such an event is taken as the two keys typed: Esc, then the
+/// key without Alt. Every other event is itself.
+pub fn typed(ev: Event) -> Vec<Event> {
+    match ev {
+        Event::Key(k) if k.modifiers.contains(KeyModifiers::ALT) => {
+            let esc = KeyEvent::new_with_kind(KeyCode::Esc, KeyModifiers::NONE, k.kind);
+            let key = KeyEvent {
+                modifiers: k.modifiers - KeyModifiers::ALT,
+                ..k
+            };
+            vec![Event::Key(esc), Event::Key(key)]
+        }
+        other => vec![other],
+    }
 }
 
 /// Footer hints for `context`: (keys, hint) pairs in table order.
