@@ -63,31 +63,10 @@ impl Application {
     }
 }
 
-/// Whether process `pid` has ended (gone, or a zombie not yet reaped by tmux).
-fn ended(pid: u32) -> bool {
-    std::fs::read_to_string(format!("/proc/{pid}/stat"))
-        .ok()
-        .and_then(|s| {
-            s.rsplit_once(')')
-                .map(|(_, r)| r.trim_start().starts_with('Z'))
-        })
-        .unwrap_or(true)
-}
-
-/// Wait for `pid` to end (bounded: a hang is a failure).
-fn wait_ended(pid: u32, s: &Session) {
-    let limit = crate::busy::bound(Duration::from_secs(20));
-    let t = Instant::now();
-    while !ended(pid) {
-        assert!(t.elapsed() < limit, "did not quit:\n{}", s.screen());
-        std::thread::sleep(Duration::from_micros(200));
-    }
-}
-
 impl Runs for Application {
     fn complete(&self, k: usize) -> Duration {
         let (s, t) = self.quitting(k);
-        wait_ended(s.pid, &s);
+        s.wait_ended();
         let took = t.elapsed();
         // tmux reports the exit status once it has reaped the process, which can take a
         // minute on a busy machine (seen: a zombie pane that long): a status seen within a
@@ -106,12 +85,12 @@ impl Runs for Application {
     fn killed(&self, k: usize, at: Duration) {
         let (s, t) = self.quitting(k);
         std::thread::sleep(at.saturating_sub(t.elapsed()));
-        if !ended(s.pid) {
+        if !s.ended() {
             // SAFETY: kill(2) has no memory preconditions; the pid is still the pane's
             // process (not reaped, so not reused).
             unsafe { libc::kill(s.pid as i32, libc::SIGKILL) };
         }
-        wait_ended(s.pid, &s);
+        s.wait_ended();
     }
 }
 
@@ -136,7 +115,7 @@ fn a_saved_scenario_killed_at_any_instant_of_the_quit_is_old_or_new() {
     let old = std::fs::read(&last).unwrap();
     app.fault = Some("save-mid-write");
     let (s, _) = app.quitting(1);
-    wait_ended(s.pid, &s);
+    s.wait_ended();
     assert_eq!(
         std::fs::read(&last).unwrap(),
         old,
@@ -158,6 +137,6 @@ fn a_saved_scenario_killed_at_any_instant_of_the_quit_is_old_or_new() {
     let s = app.started(0);
     let left = temporaries(&last);
     s.keys(&["q"]);
-    wait_ended(s.pid, &s);
+    s.wait_ended();
     assert_eq!(left, Vec::<PathBuf>::new(), "the start left the orphan");
 }

@@ -149,11 +149,16 @@ fn a_minute_of_random_keys_neither_crashes_nor_leaves_it_busy_or_writing_elsewhe
         "files outside the preset, export and state folders: {stray:?}"
     );
     // `q` asks first when the scenario was changed (it always is by now): `y` quits.
+    // The process is watched, not the pane: tmux may be slow to reap it.
     s.keys(&["Escape", "Escape", "q", "y"]);
-    let t = Instant::now();
-    while s.alive() && t.elapsed() < Duration::from_secs(20) {
+    let (t, limit) = (Instant::now(), crate::busy::bound(Duration::from_secs(20)));
+    while !s.ended() && t.elapsed() < limit {
         std::thread::sleep(Duration::from_millis(100));
-        s.keys(&["Escape", "q", "y"]);
+        if !s.ended() {
+            s.keys(&["Escape", "q", "y"]);
+        }
     }
-    assert_eq!(s.exit_status(), Some(0), "{}", s.screen());
+    s.wait_ended();
+    let status = s.reaped_status(crate::busy::bound(Duration::from_secs(60)));
+    assert_eq!(status, Some(0), "{}", s.screen());
 }

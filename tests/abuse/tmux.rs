@@ -124,6 +124,44 @@ impl Session {
             == "0"
     }
 
+    /// Whether the application's process has ended: gone, or a zombie that tmux has not
+    /// reaped yet. On a busy machine tmux can take a minute to reap it (a zombie pane that
+    /// long has been seen), so its pane can still read as alive after the process ended.
+    pub fn ended(&self) -> bool {
+        std::fs::read_to_string(format!("/proc/{}/stat", self.pid))
+            .ok()
+            .and_then(|s| {
+                s.rsplit_once(')')
+                    .map(|(_, r)| r.trim_start().starts_with('Z'))
+            })
+            .unwrap_or(true)
+    }
+
+    /// Wait for the process to end (bounded: a hang is a failure).
+    pub fn wait_ended(&self) {
+        let limit = crate::busy::bound(Duration::from_secs(20));
+        let t = Instant::now();
+        while !self.ended() {
+            assert!(t.elapsed() < limit, "did not quit:\n{}", self.screen());
+            std::thread::sleep(Duration::from_micros(200));
+        }
+    }
+
+    /// The exit status tmux reports for the ended process, waiting up to `limit` for tmux
+    /// to reap it; `None` when it has not by then.
+    pub fn reaped_status(&self, limit: Duration) -> Option<i32> {
+        let t = Instant::now();
+        loop {
+            if let Some(c) = self.exit_status() {
+                return Some(c);
+            }
+            if t.elapsed() >= limit {
+                return None;
+            }
+            std::thread::sleep(Duration::from_millis(100));
+        }
+    }
+
     /// The application's exit status once it has ended.
     pub fn exit_status(&self) -> Option<i32> {
         if self.alive() {
