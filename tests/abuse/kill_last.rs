@@ -68,17 +68,14 @@ impl Runs for Application {
         let (s, t) = self.quitting(k);
         s.wait_ended();
         let took = t.elapsed();
-        // tmux reports the exit status once it has reaped the process, which can take a
-        // minute on a busy machine (seen: a zombie pane that long): a status seen within a
-        // short wait must be success; otherwise the saved bytes, which the caller compares
-        // with the other run's, say whether the save completed.
-        for _ in 0..50 {
-            if let Some(c) = s.exit_status() {
-                assert_eq!(c, 0, "run {k} failed:\n{}", s.screen());
-                break;
-            }
-            std::thread::sleep(Duration::from_millis(20));
-        }
+        let status = s.reaped_status(crate::busy::bound(Duration::from_secs(20)));
+        assert_eq!(
+            status,
+            Some(0),
+            "run {k} failed: {}\n{}",
+            s.end_state(),
+            s.screen()
+        );
         took
     }
 

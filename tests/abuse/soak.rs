@@ -149,7 +149,7 @@ fn a_minute_of_random_keys_neither_crashes_nor_leaves_it_busy_or_writing_elsewhe
         "files outside the preset, export and state folders: {stray:?}"
     );
     // `q` asks first when the scenario was changed (it always is by now): `y` quits.
-    // The process is watched, not the pane: tmux may be slow to reap it.
+    // The process is watched, not the pane: tmux can be late to reap it.
     s.keys(&["Escape", "Escape", "q", "y"]);
     let (t, limit) = (Instant::now(), crate::busy::bound(Duration::from_secs(20)));
     while !s.ended() && t.elapsed() < limit {
@@ -160,5 +160,5 @@ fn a_minute_of_random_keys_neither_crashes_nor_leaves_it_busy_or_writing_elsewhe
     }
     s.wait_ended();
     let status = s.reaped_status(crate::busy::bound(Duration::from_secs(60)));
-    assert_eq!(status, Some(0), "{}", s.screen());
+    assert_eq!(status, Some(0), "{}\n{}", s.end_state(), s.screen());
 }

@@ -8,6 +8,8 @@ use std::time::{Duration, Instant};
 
 pub const BIN: &str = env!("CARGO_BIN_EXE_cempack");
 
+const SECOND: Duration = Duration::from_secs(1);
+
 /// Whether tmux can be run (see the module documentation).
 pub use crate::tmux_check::available;
 
@@ -149,8 +151,13 @@ impl Session {
 
     /// The exit status tmux reports for the ended process, waiting up to `limit` for tmux
     /// to reap it; `None` when it has not by then.
+    ///
+    /// tmux can miss the SIGCHLD of the pane's process: seen, a pane marked dead with no
+    /// status while its process stayed a zombie of the tmux server for minutes, until a
+    /// second SIGCHLD made the server call waitpid(2) again. So while the process is an
+    /// unreaped zombie, the server is sent SIGCHLD again (its handler only reaps).
     pub fn reaped_status(&self, limit: Duration) -> Option<i32> {
-        let t = Instant::now();
+        let (t, mut nudged) = (Instant::now(), false);
         loop {
             if let Some(c) = self.exit_status() {
                 return Some(c);
@@ -158,8 +165,40 @@ impl Session {
             if t.elapsed() >= limit {
                 return None;
             }
+            // A second for tmux to reap it as it should, then a SIGCHLD each time round.
+            if let Some(server) = self.zombie_parent().filter(|_| t.elapsed() > SECOND) {
+                if !nudged {
+                    eprintln!("tmux has not reaped the ended process: SIGCHLD sent again");
+                    nudged = true;
+                }
+                // SAFETY: kill(2) has no memory preconditions; `server` is the parent of an
+                // unreaped child, so it is alive and its pid not reused.
+                unsafe { libc::kill(server, libc::SIGCHLD) };
+            }
             std::thread::sleep(Duration::from_millis(100));
         }
+    }
+
+    /// The parent (the tmux server) of the application's process while that is a zombie.
+    fn zombie_parent(&self) -> Option<i32> {
+        let stat = std::fs::read_to_string(format!("/proc/{}/stat", self.pid)).ok()?;
+        let mut rest = stat.rsplit_once(')')?.1.split_whitespace();
+        (rest.next()? == "Z").then(|| rest.next()?.parse().ok())?
+    }
+
+    /// What tmux and /proc say of the application's end, for a failure's message: whether
+    /// the pane is dead, its exit status or signal, and the process's state line.
+    pub fn end_state(&self) -> String {
+        let pane = self.out(&[
+            "display-message",
+            "-p",
+            "-t",
+            "s",
+            "pane dead: #{pane_dead}, status: #{pane_dead_status}, signal: #{pane_dead_signal}",
+        ]);
+        let stat = std::fs::read_to_string(format!("/proc/{}/stat", self.pid))
+            .unwrap_or_else(|_| "gone".into());
+        format!("{}; process {}: {}", pane.trim(), self.pid, stat.trim())
     }
 
     /// The application's exit status once it has ended.
