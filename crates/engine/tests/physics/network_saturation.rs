@@ -212,3 +212,20 @@ fn power_law_fit_recovers_prefactor_exponent_and_range() {
     assert!(fit_power_law(&[]).is_none());
     assert!(fit_power_law(&[(0.01, 1.0), (0.02, 2.0), (0.03, 3.0)]).is_some());
 }
+
+/// The fit takes the means out before it multiplies (Σ (x − x̄)(y − ȳ) / Σ (x − x̄)²): on
+/// sizes h that differ by far less than h itself (here by parts per million), the one-pass
+/// forms Σ x (y − ȳ) or Σ (x + x̄)(x − x̄), equal in exact arithmetic, lose the exponent to
+/// cancellation (by 10⁻⁵ and more); the centred sums keep it to round-off.
+#[test]
+fn power_law_fit_keeps_its_exponent_on_a_narrow_range_of_h() {
+    let s: Vec<(f64, f64)> = (1..=12)
+        .map(|k| {
+            let h = 0.01 * (1.0 + 1e-6 * k as f64);
+            (h, 2.5 * h.powf(0.55))
+        })
+        .collect();
+    let p = fit_power_law(&s).unwrap();
+    assert!((p.m - 0.55).abs() < 1e-9, "{p:?}");
+    assert!(close(p.a, 2.5, 1e-8), "{p:?}");
+}
