@@ -103,8 +103,9 @@ pub struct PowerLaw {
     pub h_max: f64,
 }
 
-/// Least-squares fit of log(z(h) − z_c) = log A + m log h over `samples` pairs (h, z(h) − z_c)
-/// with positive values; None if fewer than 3 usable points.
+/// Least-squares fit of log(z(h) − z_c) = log A + m log h (the power law of eq. B.3) over
+/// `samples` pairs (h, z(h) − z_c) with positive values; None if fewer than 3 usable points.
+/// The sums are centred on the means, which keeps the exponent on a narrow range of h.
 pub fn fit_power_law(samples: &[(f64, f64)]) -> Option<PowerLaw> {
     let pts: Vec<(f64, f64)> = samples
         .iter()
