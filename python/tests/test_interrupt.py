@@ -10,10 +10,14 @@ import time
 import cempack
 
 # A sweep of several seconds: every sample of state 4 at sixteen values.
+# Python keeps SIGINT ignored when it starts with it ignored (as in a background job of a
+# non-interactive shell, which some CI runners are): the child installs the handler Ctrl-C
+# has in an interactive session, so the test sees the engine's answer to it either way.
 LONG_SWEEP = textwrap.dedent(
     """
-    import sys, time
+    import signal, sys, time
     import cempack
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     s = cempack.Scenario(state=4, samples="all")
     print("started", flush=True)
     t0 = time.monotonic()
