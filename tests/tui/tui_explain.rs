@@ -9,10 +9,9 @@ use cempack::tui::update::{resubmit, update};
 use cempack::tui::view::explain_lines;
 use ratatui::crossterm::event::KeyCode;
 
-#[test]
-fn i_opens_the_pane_and_i_or_esc_closes_it() {
-    let d = tempfile::tempdir().unwrap();
-    let mut app = app_in(d.path());
+/// A fresh application in `dir` with the explain pane opened by `i`.
+fn with_the_pane_open(dir: &std::path::Path) -> cempack::tui::state::app::App {
+    let mut app = app_in(dir);
     let a = act(&app, KeyCode::Char('i'));
     update(&mut app, a);
     assert!(
@@ -20,6 +19,13 @@ fn i_opens_the_pane_and_i_or_esc_closes_it() {
         "{:?}",
         app.view.mode
     );
+    app
+}
+
+#[test]
+fn i_opens_the_pane_and_i_or_esc_closes_it() {
+    let d = tempfile::tempdir().unwrap();
+    let mut app = with_the_pane_open(d.path());
     let a = act(&app, KeyCode::Char('i'));
     update(&mut app, a);
     assert!(matches!(app.view.mode, Mode::Normal), "{:?}", app.view.mode);
@@ -37,14 +43,7 @@ fn esc_and_a_key_read_together_close_the_pane_and_then_act() {
     use cempack::tui::state::keymap::{action_for, typed};
     use ratatui::crossterm::event::{Event, KeyEvent, KeyModifiers};
     let d = tempfile::tempdir().unwrap();
-    let mut app = app_in(d.path());
-    let a = act(&app, KeyCode::Char('i'));
-    update(&mut app, a);
-    assert!(
-        matches!(app.view.mode, Mode::Explain),
-        "{:?}",
-        app.view.mode
-    );
+    let mut app = with_the_pane_open(d.path());
     assert_eq!(app.view.result_cursor, None);
     let alt_v = Event::Key(KeyEvent::new(KeyCode::Char('v'), KeyModifiers::ALT));
     let events = typed(alt_v);
