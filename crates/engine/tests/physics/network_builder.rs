@@ -506,3 +506,37 @@ fn appendix_b_bridging_counts_contacts_apart_from_gaps() {
         1e-12
     ));
 }
+
+/// The list of a network's numbers by key (what the spread over samples is taken of) holds
+/// every number of its statistics, each under its JSON key with the same value, and a
+/// quantity the network does not define as `None` (JSON null).
+#[test]
+fn the_scalars_of_the_statistics_are_its_json_numbers_by_key() {
+    let p = displaced_sc();
+    let mut b = builder(&p);
+    let (_, st) = b.build(bridging(0.2, 0.0502), &M, &FitModel, 1.0).unwrap();
+    let json = serde_json::to_value(&st).unwrap();
+    let fields = json.as_object().unwrap();
+    let scalars = st.scalars(|c| c as f64);
+    for (key, v) in &scalars {
+        let f = fields
+            .get(*key)
+            .unwrap_or_else(|| panic!("{key} is not a field"));
+        match v {
+            Some(x) => assert_eq!(f.as_f64(), Some(*x), "{key}"),
+            None => assert!(f.is_null(), "{key}: {f}"),
+        }
+    }
+    // Every number (or absent number) of the statistics is listed; the distributions and
+    // the power law's other parameters are objects.
+    let numeric: Vec<&String> = fields
+        .iter()
+        .filter(|(_, f)| f.is_number() || f.is_null())
+        .map(|(k, _)| k)
+        .collect();
+    for k in &numeric {
+        assert!(scalars.iter().any(|(s, _)| s == k), "{k} is not listed");
+    }
+    assert_eq!(scalars.len(), numeric.len());
+    assert!(scalars.iter().any(|(_, v)| v.is_some_and(|x| x != 0.0)));
+}
