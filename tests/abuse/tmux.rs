@@ -127,16 +127,10 @@ impl Session {
     }
 
     /// Whether the application's process has ended: gone, or a zombie that tmux has not
-    /// reaped yet. On a busy machine tmux can take a minute to reap it (a zombie pane that
-    /// long has been seen), so its pane can still read as alive after the process ended.
+    /// reaped yet (see [`Session::reaped_status`]), so its pane can still read as alive
+    /// after the process ended.
     pub fn ended(&self) -> bool {
-        std::fs::read_to_string(format!("/proc/{}/stat", self.pid))
-            .ok()
-            .and_then(|s| {
-                s.rsplit_once(')')
-                    .map(|(_, r)| r.trim_start().starts_with('Z'))
-            })
-            .unwrap_or(true)
+        stat_fields(self.pid).is_none_or(|f| f.first().is_some_and(|st| st == "Z"))
     }
 
     /// Wait for the process to end (bounded: a hang is a failure).
@@ -181,9 +175,8 @@ impl Session {
 
     /// The parent (the tmux server) of the application's process while that is a zombie.
     fn zombie_parent(&self) -> Option<i32> {
-        let stat = std::fs::read_to_string(format!("/proc/{}/stat", self.pid)).ok()?;
-        let mut rest = stat.rsplit_once(')')?.1.split_whitespace();
-        (rest.next()? == "Z").then(|| rest.next()?.parse().ok())?
+        let f = stat_fields(self.pid)?;
+        (f.first()? == "Z").then(|| f.get(1)?.parse().ok())?
     }
 
     /// What tmux and /proc say of the application's end, for a failure's message: whether
@@ -283,16 +276,18 @@ impl Drop for Session {
 
 /// CPU time (user + system) of process `pid`, from /proc/<pid>/stat (0 once it is gone).
 pub fn cpu_of(pid: u32) -> Duration {
-    let s = std::fs::read_to_string(format!("/proc/{pid}/stat")).unwrap_or_default();
-    // The fields after the command name (in parentheses, which may hold spaces): the state
-    // is the first, utime and stime the 12th and 13th.
-    let f: Vec<&str> = s
-        .rsplit_once(')')
-        .map_or("", |(_, r)| r)
-        .split_whitespace()
-        .collect();
+    let f = stat_fields(pid).unwrap_or_default();
     let tick = |i: usize| f.get(i).and_then(|x| x.parse::<u64>().ok()).unwrap_or(0);
     // SAFETY: sysconf has no preconditions.
     let hz = unsafe { libc::sysconf(libc::_SC_CLK_TCK) }.max(1) as f64;
     Duration::from_secs_f64((tick(11) + tick(12)) as f64 / hz)
+}
+
+/// The fields of /proc/<pid>/stat after the command name (in parentheses, which may hold
+/// spaces): the state first, the parent's pid second, utime and stime the 12th and 13th;
+/// `None` once the process is gone.
+fn stat_fields(pid: u32) -> Option<Vec<String>> {
+    let s = std::fs::read_to_string(format!("/proc/{pid}/stat")).ok()?;
+    let (_, rest) = s.rsplit_once(')')?;
+    Some(rest.split_whitespace().map(String::from).collect())
 }
